@@ -1,0 +1,44 @@
+# Kinevo — the two commands of the README's Quick start, and a few more.
+#   make run    installs what is missing, builds, opens the demo project
+#   make test   installs what is missing, builds, runs the whole test suite
+# Everything goes through CMake with Ninja into build/<config>.
+
+JOBS ?= $(shell nproc)
+DEMO ?= assets/demo/demo.kinevo
+CMAKE_FLAGS ?=
+
+.PHONY: run test deps build build-asan bench demo format clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+build/release/build.ninja:
+	cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps build/release/build.ninja
+	cmake --build build/release -j $(JOBS)
+
+build/asan/build.ninja:
+	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON \
+	  -DKINEVO_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+
+build-asan: deps build/asan/build.ninja
+	cmake --build build/asan -j $(JOBS)
+
+run: build
+	@bash scripts/run.sh $(DEMO)
+
+test: deps
+	@bash scripts/test.sh
+
+bench: build
+	@bash scripts/bench.sh
+
+demo: build
+	build/release/assets/kinevo-make-demo $(DEMO)
+
+format:
+	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf build

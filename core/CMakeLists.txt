@@ -1,0 +1,6 @@
+# kinevo_core: the animation model. Includes nothing of ui/, evolve/, learn/,
+# ImGui or Vulkan (checked by tests/tools/include_rules.sh).
+file(GLOB_RECURSE KINEVO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(kinevo_core STATIC ${KINEVO_CORE_SOURCES})
+target_include_directories(kinevo_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinevo_core PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads)

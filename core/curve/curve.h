@@ -1,0 +1,114 @@
+// Curve: one scalar channel (a DOF or an environment value) as a function of
+// time, defined by keys. The editable "gene" of evolution, what the curve
+// editor shows, and what sampling bakes.
+//
+// The interpolation stored on a key governs the segment from that key to the
+// next one (as in Blender). Bezier handles are absolute (time, value) points,
+// like Blender's F-curve handles; their types are resolved by
+// Curve::RecalculateHandles(), which every editing method calls for you.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "core/curve/easing.h"
+
+namespace kinevo::core {
+
+enum class Interpolation { kConstant, kLinear, kBezier, kEasing };
+
+// Blender's handle types.
+//   kFree: both handles move independently.
+//   kAligned: the handles stay collinear through the key (lengths free).
+//   kVector: the handle points a third of the way toward the neighbouring key.
+//   kAuto: smooth, computed from the neighbours (Catmull-Rom-like).
+//   kAutoClamped: like kAuto, but flat at extremes so the curve never
+//     overshoots the key values.
+enum class HandleType { kFree, kAligned, kVector, kAuto, kAutoClamped };
+
+// What the curve does before its first key and after its last.
+enum class Extrapolation { kConstant, kLinear, kCycle };
+
+struct Key {
+  float time = 0.0f;   // seconds
+  float value = 0.0f;  // radians, metres, or the channel's unit
+  Interpolation interpolation = Interpolation::kBezier;  // of the segment leaving this key
+  Easing easing{};     // used when interpolation == kEasing
+  HandleType left_type = HandleType::kAutoClamped;
+  HandleType right_type = HandleType::kAutoClamped;
+  glm::vec2 left_handle{0.0f};   // absolute (time, value); left_handle.x <= time
+  glm::vec2 right_handle{0.0f};  // absolute (time, value); right_handle.x >= time
+
+  bool operator==(const Key&) const = default;
+};
+
+// Makes a key with the given interpolation and auto-clamped handles.
+Key MakeKey(float time, float value, Interpolation interpolation = Interpolation::kBezier);
+Key MakeEasedKey(float time, float value, Easing easing);
+
+class Curve {
+ public:
+  Curve() = default;
+  explicit Curve(std::vector<Key> keys);  // sorts by time, then recalculates handles
+
+  // Keys are sorted by strictly increasing time.
+  const std::vector<Key>& keys() const { return keys_; }
+  int KeyCount() const { return static_cast<int>(keys_.size()); }
+  bool empty() const { return keys_.empty(); }
+  const Key& key(int i) const { return keys_[i]; }
+
+  Extrapolation extrapolation() const { return extrapolation_; }
+  void set_extrapolation(Extrapolation e) { extrapolation_ = e; }
+
+  // Inserts a key, or replaces the key already at that time (within 1e-6 s).
+  // Returns the key's index.
+  int InsertKey(const Key& key);
+  // Replaces key i (re-sorting if its time moved past a neighbour); returns
+  // its new index.
+  int SetKey(int i, const Key& key);
+  void RemoveKey(int i);
+  void Clear() { keys_.clear(); }
+
+  // Resolves auto / auto-clamped / vector / aligned handles and clamps every
+  // handle's time into its segment so each bezier segment stays a function of
+  // time. Idempotent.
+  void RecalculateHandles();
+
+  // The value at time t. O(log k). An empty curve evaluates to 0.
+  float Evaluate(float t) const;
+  // Index of the segment (key i to key i+1) containing t, clamped to
+  // [0, KeyCount() - 2]; -1 when KeyCount() < 2.
+  int FindSegment(float t) const;
+  // The value at t in segment i (keys i and i+1), with no search.
+  float EvaluateSegment(int i, float t) const;
+
+  float StartTime() const { return keys_.empty() ? 0.0f : keys_.front().time; }
+  float EndTime() const { return keys_.empty() ? 0.0f : keys_.back().time; }
+
+  bool operator==(const Curve&) const = default;
+
+ private:
+  std::vector<Key> keys_;
+  Extrapolation extrapolation_ = Extrapolation::kConstant;
+};
+
+// Sequential sampling in O(1) amortised: remembers the last segment and walks
+// forward (or back) from it. Valid while the curve is not edited.
+class CurveCursor {
+ public:
+  explicit CurveCursor(const Curve& curve) : curve_(&curve) {}
+  float Evaluate(float t);
+
+ private:
+  const Curve* curve_;
+  int segment_ = 0;
+};
+
+// Evaluates the cubic bezier segment from p0 (key) via handles p1, p2 to p3
+// (next key) at time t: solves x(u) = t for u in [0, 1], returns y(u).
+// Requires p0.x <= p1.x, p2.x <= p3.x (the curve clamps handles so).
+float EvaluateBezierSegment(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, glm::vec2 p3, float t);
+
+}  // namespace kinevo::core

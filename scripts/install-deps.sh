@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Kinevo needs to build, run and test.
+# Idempotent: packages already present are left alone. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
+  # window, math, glTF, images
+  libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev
+  # Vulkan: loader, headers, shader compiler, software driver (lavapipe), tools
+  libvulkan-dev vulkan-validationlayers glslc mesa-vulkan-drivers vulkan-tools
+  # Dear ImGui 1.86 (its GLFW/Vulkan backends ship as sources in the doc folder)
+  libimgui-dev
+  # linear algebra, FFT, JSON
+  libeigen3-dev libkissfft-dev nlohmann-json3-dev
+  # tests and benchmarks, and the peers benchmarks compare against
+  libgtest-dev libgmock-dev libbenchmark-dev libga-dev libfftw3-dev libfann-dev
+  # running the editor without a display
+  xvfb xauth
+  # glTF validator (npm package) runs on Node.js (its package brings npm)
+  nodejs
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The whole test suite: a Release build (unit tests, tool tests) and the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer. Prints
+# CTest's summary for each and exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=${JOBS:-$(nproc)}
+
+configure() {  # configure DIR ARGS...
+  local dir=$1; shift
+  [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja "$@" > "$dir.configure.log" 2>&1 \
+    || { cat "$dir.configure.log"; exit 1; }
+}
+mkdir -p build
+
+echo "== Release build"
+configure build/release -DCMAKE_BUILD_TYPE=Release
+cmake --build build/release -j "$jobs"
+
+echo "== ASan + UBSan build"
+configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON -DKINEVO_BUILD_BENCH=OFF
+cmake --build build/asan -j "$jobs"
+
+status=0
+echo "== Tests (Release)"
+ctest --test-dir build/release --output-on-failure -j "$jobs" || status=1
+
+echo "== Tests (ASan + UBSan)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow || status=1
+
+if [ $status -eq 0 ]; then echo "test.sh: all suites passed"; else echo "test.sh: FAILURES above"; fi
+exit $status

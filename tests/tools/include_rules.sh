@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Checks the module include rules of DESIGN §2:
+#   core/   includes nothing of ui/, evolve/, learn/, app/, ImGui or Vulkan;
+#   evolve/ and learn/ never include each other, nor ui/ or app/;
+#   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers.
+# Prints every violation as file:line and exits 1 if there is any.
+set -u
+root=${1:-.}
+cd "$root" || exit 2
+status=0
+
+check() {  # check DIR REGEX WHY
+  local dir=$1 regex=$2 why=$3
+  [ -d "$dir" ] || return 0
+  local hits
+  hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
+         "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($regex)" "$dir")
+  if [ -n "$hits" ]; then
+    echo "include rule broken: $why"
+    echo "$hits"
+    status=1
+  fi
+}
+
+gfx='imgui|vulkan/|GLFW/|backends/imgui'
+check core "ui/|evolve/|learn/|app/|$gfx" "core/ must not include ui, evolve, learn, app, ImGui or Vulkan"
+check evolve "learn/|ui/|app/|$gfx" "evolve/ must not include learn, ui, app, ImGui or Vulkan"
+check learn "evolve/|ui/|app/|$gfx" "learn/ must not include evolve, ui, app, ImGui or Vulkan"
+check assets "ui/|evolve/|learn/|app/|$gfx" "assets/ code must build on core alone"
+
+# The checker must itself catch a violation: run it on a planted file.
+if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
+  tmp=$(mktemp -d)
+  mkdir -p "$tmp/core"
+  printf '#include "learn/mogen/mogen.h"\n' > "$tmp/core/bad.cpp"
+  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
+    echo "include_rules.sh self-test failed: a planted core -> learn include was not reported"
+    status=1
+  fi
+  rm -rf "$tmp"
+fi
+
+[ $status -eq 0 ] && echo "include rules: ok"
+exit $status
