@@ -34,12 +34,15 @@ class Command {
   }
 };
 
+// Keeps at most max_depth undo steps; pushing one more drops the oldest.
 class UndoStack {
  public:
   explicit UndoStack(size_t max_depth = 1000) : max_depth_(max_depth) {}
 
   // Applies the command to the project and, on success, pushes it (dropping
-  // the redo history). With `merge`, tries to merge into the top command.
+  // the redo history). With `merge`, tries to merge into the top command;
+  // only when there was nothing to redo (after an undo, an edit is a new step).
+  // A failed command is dropped, and the stack and the project are unchanged.
   Status Execute(Project& project, std::unique_ptr<Command> command, bool merge = false);
   bool CanUndo() const { return cursor_ > 0; }
   bool CanRedo() const { return cursor_ < commands_.size(); }
@@ -64,6 +67,13 @@ class UndoStack {
 
 // ---- Edits --------------------------------------------------------------
 // Addressing is by clip index and channel index into Project::clips.
+// Every command checks its indices and values when applied and fails with a
+// message naming the action and what is wrong ("Set key: clip 3 does not
+// exist (the project has 2 clips)"), leaving the project untouched. Commands
+// that set absolute values (node transform, rest value, clip numbers, strip,
+// track properties, timeline range) merge with the next command of the same
+// kind on the same thing executed with merge = true, so a slider drag is one
+// undo step.
 
 // Inserts (or replaces at the same time) a key in a clip channel, creating the
 // channel when `target` has none.
@@ -72,7 +82,11 @@ std::unique_ptr<Command> InsertKeyCommand(int clip, std::string target, ChannelK
 std::unique_ptr<Command> SetKeyCommand(int clip, int channel, int key_index, Key key);
 std::unique_ptr<Command> RemoveKeyCommand(int clip, int channel, int key_index);
 // Moves keys by (dt, dv); `keys` lists (channel, key index) pairs. Used for
-// dragging selections in the dope sheet and curve editor; merges while dragging.
+// dragging selections in the dope sheet and curve editor; merges while dragging
+// (consecutive moves of the same clip and the same KeyRef list). Handles move
+// with their keys; a moved key landing on an unmoved key's time replaces it.
+// Keys may re-sort, so after a move past a neighbour the selection's indices
+// change and the next move is a new command.
 struct KeyRef {
   int channel = 0;
   int key = 0;
@@ -82,19 +96,36 @@ std::unique_ptr<Command> MoveKeysCommand(int clip, std::vector<KeyRef> keys, flo
 // Replaces a whole channel curve (GA, MoGen, paste, bake operations).
 std::unique_ptr<Command> SetCurveCommand(int clip, int channel, Curve curve);
 std::unique_ptr<Command> AddClipCommand(Clip clip);
+// Removes the clip and every timeline strip that plays it (undo restores both).
 std::unique_ptr<Command> RemoveClipCommand(int clip);
-// Sets clip properties (name, duration, frame rate, loop, character); channels untouched.
+// Sets clip properties (name, duration, frame rate, loop); channels and the
+// clip's character untouched. The name must stay unique; a rename also renames
+// the clip in every timeline strip that plays it. Merges only while the name
+// does not change.
 std::unique_ptr<Command> SetClipPropertiesCommand(int clip, std::string name, float duration,
                                                   float frame_rate, bool loop);
 std::unique_ptr<Command> SetNodeTransformCommand(int node, glm::vec3 position, glm::quat rotation,
                                                  glm::vec3 scale);
-// Sets a DOF's default (rest) value on a character's skeleton.
+// Sets a DOF's default (rest) value on a character's skeleton; the value must
+// lie within the DOF's limits.
 std::unique_ptr<Command> SetDofDefaultCommand(int character, int dof, float value);
+// Strips are kept sorted by start: Add inserts after strips with the same
+// start, Set re-sorts (the strip may change index).
 std::unique_ptr<Command> AddStripCommand(int track, ClipStrip strip);
 std::unique_ptr<Command> SetStripCommand(int track, int strip, ClipStrip value);
 std::unique_ptr<Command> RemoveStripCommand(int track, int strip);
+// Appends a track (its character must exist, its strips be valid and sorted).
 std::unique_ptr<Command> AddTrackCommand(Track track);
+std::unique_ptr<Command> RemoveTrackCommand(int track);
+std::unique_ptr<Command> SetTrackPropertiesCommand(int track, std::string name, float weight,
+                                                   bool mute);
 std::unique_ptr<Command> SetTimelineRangeCommand(float start, float end, float frame_rate,
                                                  PlayMode mode);
+
+// Several commands as one undo step (keying every DOF of a joint, pasting a
+// pose). Applies them in order; if one fails, the ones already applied are
+// reverted and the whole command fails. Reverts in reverse order.
+std::unique_ptr<Command> MacroCommand(std::string label,
+                                      std::vector<std::unique_ptr<Command>> commands);
 
 }  // namespace kinevo::core

@@ -60,7 +60,11 @@ class Curve {
   const Key& key(int i) const { return keys_[i]; }
 
   Extrapolation extrapolation() const { return extrapolation_; }
-  void set_extrapolation(Extrapolation e) { extrapolation_ = e; }
+  // Also recalculates handles: auto handles of the end keys depend on it.
+  void set_extrapolation(Extrapolation e) {
+    extrapolation_ = e;
+    RecalculateHandles();
+  }
 
   // Inserts a key, or replaces the key already at that time (within 1e-6 s).
   // Returns the key's index.
@@ -69,7 +73,15 @@ class Curve {
   // its new index.
   int SetKey(int i, const Key& key);
   void RemoveKey(int i);
-  void Clear() { keys_.clear(); }
+  // Moves key i's left (or right) handle to `position`, as dragging it in the
+  // curve editor does in Blender: an auto / auto-clamped pair becomes aligned,
+  // a vector handle becomes free, and an aligned partner turns to stay
+  // collinear with the moved handle. Returns i.
+  int MoveHandle(int i, bool left, glm::vec2 position);
+  void Clear() {
+    keys_.clear();
+    segments_.clear();
+  }
 
   // Resolves auto / auto-clamped / vector / aligned handles and clamps every
   // handle's time into its segment so each bezier segment stays a function of
@@ -87,11 +99,31 @@ class Curve {
   float StartTime() const { return keys_.empty() ? 0.0f : keys_.front().time; }
   float EndTime() const { return keys_.empty() ? 0.0f : keys_.back().time; }
 
-  bool operator==(const Curve&) const = default;
+  bool operator==(const Curve& other) const {
+    return keys_ == other.keys_ && extrapolation_ == other.extrapolation_;
+  }
 
  private:
+  friend float EvaluateBezierSegment(glm::vec2, glm::vec2, glm::vec2, glm::vec2, float);
+  // A bezier segment in solver form: time normalised to s in [0, 1] over the
+  // segment, x(u) = ((ax u + bx) u + cx) u and y(u) = ((ay u + by) u + cy) u + y0.
+  // Derived from the keys (RecalculateHandles keeps one per segment) so that
+  // sampling does no set-up work.
+  struct BezierSolver {
+    double x0 = 0.0, inv_span = 0.0;
+    double ax = 0.0, bx = 0.0, cx = 0.0;
+    double ay = 0.0, by = 0.0, cy = 0.0, y0 = 0.0;
+    bool linear_x = false;  // handles at thirds of the span: x(u) ~ u
+    static BezierSolver Make(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, glm::vec2 p3);
+    // y at time t, for t strictly inside the segment.
+    double Solve(double t) const;
+  };
+
   std::vector<Key> keys_;
   Extrapolation extrapolation_ = Extrapolation::kConstant;
+  // segments_[i] solves the segment from key i to key i+1 (only meaningful
+  // when key i's interpolation is kBezier). Rebuilt by RecalculateHandles.
+  std::vector<BezierSolver> segments_;
 };
 
 // Sequential sampling in O(1) amortised: remembers the last segment and walks

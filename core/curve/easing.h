@@ -20,6 +20,13 @@ struct Easing {
 
 // e(t) for t in [0, 1]; t outside is clamped.
 float Ease(Easing easing, float t);
+// The same in double precision (what EasingDeviation integrates).
+double EaseExact(Easing easing, double t);
+
+// Every family in every mode, families in enum order, modes in, out, in_out:
+// 33 easings, for pickers, tables and tests.
+inline constexpr int kEasingCount = 33;
+Easing EasingAt(int index);  // index in [0, kEasingCount)
 
 // "sine", "quad", ... and "in", "out", "in_out"; "ease_in_quad" style names via
 // EasingName / ParseEasing.

@@ -20,11 +20,20 @@ struct Project {
   int FindClip(std::string_view name) const;
   // The skeleton of the clip's character, nullptr when the character is absent.
   const Skeleton* SkeletonFor(const Clip& clip) const;
-  // Scene::Validate plus every clip against its character's skeleton, unique
-  // clip names, and timeline strips naming existing clips.
+  // Scene::Validate plus every clip against its character's skeleton (a clip
+  // with only environment channels may name no character), unique non-empty
+  // clip names, a timeline range with end > start and rate > 0, tracks on
+  // existing characters with weights in [0, 1], and strips sorted by start,
+  // naming existing clips, with valid numbers (ValidateStrip). The message
+  // names the offending item by index and name ("timeline track 0 'hero'
+  // strip 2: clip 'walk' does not exist").
   Status Validate() const;
 };
 
+// Exact equality of everything a project holds: its name, the scene (nodes,
+// characters with every joint and DOF field of their skeletons, props,
+// cameras), the clips and the timeline. Floats compare with ==, so this is
+// what "undo restores the project bit for bit" is tested with.
 bool operator==(const Project& a, const Project& b);
 
 }  // namespace kinevo::core

@@ -1,0 +1,230 @@
+// kinevo-cli: the headless command line. Everything the editor does is meant
+// to be reachable from here (DESIGN §1.6).
+//
+// Each subcommand is one function that takes the arguments after its name and
+// returns the process exit code (0 success, 1 failure, with the reason on
+// stderr). kSubcommands lists them; `kinevo-cli --help` prints the list and
+// `kinevo-cli help COMMAND` one command's usage. To add a subcommand (export,
+// evolve, train, render, ...), write its function — in its own file under
+// app/cli/ once it grows, added to app/CMakeLists.txt — and add a row.
+#include <cstdio>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/project/project_io.h"
+
+namespace {
+
+using kinevo::core::ChannelKind;
+using kinevo::core::Clip;
+using kinevo::core::Expected;
+using kinevo::core::Project;
+
+using Args = std::span<const std::string_view>;
+
+struct Subcommand {
+  std::string_view name;
+  std::string_view arguments;  // the usage line after the name
+  std::string_view summary;    // one line for the command list
+  std::string_view details;    // the rest of `help COMMAND`
+  int (*run)(Args args);
+};
+
+int RunInfo(Args args);
+int RunHelp(Args args);
+
+constexpr Subcommand kSubcommands[] = {
+    {"info", "PROJECT", "load a project and print what it holds",
+     "Loads PROJECT (a .kinevo file), checks it, and prints its characters\n"
+     "(joints, DOFs), clips (duration, frame rate, frames, channels, keys),\n"
+     "props, cameras and timeline tracks. Exits 1 with the reason if the file\n"
+     "cannot be loaded.",
+     RunInfo},
+    {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
+};
+
+const Subcommand* FindSubcommand(std::string_view name) {
+  for (const Subcommand& c : kSubcommands) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+void PrintUsage(std::FILE* to) {
+  std::fprintf(to,
+               "usage: kinevo-cli COMMAND [ARGUMENTS]\n"
+               "\n"
+               "Kinevo's headless command line. Commands:\n");
+  for (const Subcommand& c : kSubcommands) {
+    const std::string head = std::string(c.name) + " " + std::string(c.arguments);
+    std::fprintf(to, "  %-20s %.*s\n", head.c_str(), static_cast<int>(c.summary.size()),
+                 c.summary.data());
+  }
+  std::fprintf(to,
+               "\n"
+               "Run 'kinevo-cli help COMMAND' for one command's details.\n");
+}
+
+void PrintCommandUsage(const Subcommand& c, std::FILE* to) {
+  std::fprintf(to, "usage: kinevo-cli %.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
+               static_cast<int>(c.arguments.size()), c.arguments.data());
+  std::fprintf(to, "\n%.*s\n", static_cast<int>(c.summary.size()), c.summary.data());
+  if (!c.details.empty()) {
+    std::fprintf(to, "\n%.*s\n", static_cast<int>(c.details.size()), c.details.data());
+  }
+}
+
+bool IsHelpFlag(std::string_view a) { return a == "--help" || a == "-h"; }
+
+// A usage error: the message, then how to get help; exit code 1.
+int UsageError(const Subcommand& c, const std::string& message) {
+  std::fprintf(stderr, "kinevo-cli %.*s: %s\n", static_cast<int>(c.name.size()), c.name.data(),
+               message.c_str());
+  std::fprintf(stderr, "usage: kinevo-cli %.*s %.*s (see 'kinevo-cli help %.*s')\n",
+               static_cast<int>(c.name.size()), c.name.data(), static_cast<int>(c.arguments.size()),
+               c.arguments.data(), static_cast<int>(c.name.size()), c.name.data());
+  return 1;
+}
+
+// ---------------------------------------------------------------------------
+// help
+
+int RunHelp(Args args) {
+  if (args.empty()) {
+    PrintUsage(stdout);
+    return 0;
+  }
+  const Subcommand* c = FindSubcommand(args[0]);
+  if (c == nullptr) {
+    std::fprintf(stderr, "kinevo-cli help: unknown command '%.*s'\n", static_cast<int>(args[0].size()),
+                 args[0].data());
+    PrintUsage(stderr);
+    return 1;
+  }
+  PrintCommandUsage(*c, stdout);
+  return 0;
+}
+
+// ---------------------------------------------------------------------------
+// info
+
+std::string Format(const char* format, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, a);
+  return buf;
+}
+
+std::string Plural(size_t n, std::string_view one, std::string_view many) {
+  return std::to_string(n) + " " + std::string(n == 1 ? one : many);
+}
+
+void PrintClip(const Project& project, const Clip& clip) {
+  size_t dof_channels = 0, env_channels = 0, keys = 0;
+  for (const auto& ch : clip.channels) {
+    (ch.kind == ChannelKind::kDof ? dof_channels : env_channels) += 1;
+    keys += static_cast<size_t>(ch.curve.KeyCount());
+  }
+  std::string line = "  " + clip.name;
+  if (!clip.character.empty()) line += " (" + clip.character + ")";
+  line += ": " + Format("%.3f s", clip.duration) + " at " + Format("%g fps", clip.frame_rate) + ", " +
+          Plural(static_cast<size_t>(clip.FrameCount()), "frame", "frames");
+  if (clip.loop) line += ", loops";
+  line += ", " + Plural(clip.channels.size(), "channel", "channels") + " (" +
+          std::to_string(dof_channels) + " DOF, " + std::to_string(env_channels) + " environment), " +
+          Plural(keys, "key", "keys");
+  if (const auto* skeleton = project.SkeletonFor(clip); skeleton != nullptr) {
+    line += "; animates " + std::to_string(dof_channels) + " of " +
+            std::to_string(skeleton->DofCount()) + " DOFs";
+  }
+  std::printf("%s\n", line.c_str());
+}
+
+void PrintProject(const Project& p, const std::string& path) {
+  using kinevo::core::PlayMode;
+  std::printf("%s: project \"%s\"\n", path.c_str(), p.name.c_str());
+  std::printf("scene: %s, %s, %s, %s\n", Plural(p.scene.nodes.size(), "node", "nodes").c_str(),
+              Plural(p.scene.characters.size(), "character", "characters").c_str(),
+              Plural(p.scene.props.size(), "prop", "props").c_str(),
+              Plural(p.scene.cameras.size(), "camera", "cameras").c_str());
+
+  std::printf("characters: %zu\n", p.scene.characters.size());
+  for (const auto& c : p.scene.characters) {
+    std::printf("  %s: %s, %s\n", c.name.c_str(),
+                Plural(static_cast<size_t>(c.skeleton.JointCount()), "joint", "joints").c_str(),
+                Plural(static_cast<size_t>(c.skeleton.DofCount()), "DOF", "DOFs").c_str());
+  }
+
+  std::printf("clips: %zu\n", p.clips.size());
+  for (const Clip& clip : p.clips) PrintClip(p, clip);
+
+  static constexpr const char* kPropKinds[] = {"box", "target", "door", "barrier", "bridge"};
+  for (const auto& prop : p.scene.props) {
+    std::printf("prop %s: %s, %g x %g x %g m\n", prop.name.c_str(),
+                kPropKinds[static_cast<int>(prop.kind)], prop.size.x, prop.size.y, prop.size.z);
+  }
+  for (const auto& cam : p.scene.cameras) {
+    std::printf("camera %s: vertical field of view %.1f degrees\n", cam.name.c_str(),
+                cam.fov_y * 57.29577951308232);
+  }
+
+  const auto& tl = p.timeline;
+  const char* mode = tl.mode == PlayMode::kOnce   ? "plays once"
+                     : tl.mode == PlayMode::kLoop ? "loops"
+                                                  : "plays ping-pong";
+  std::printf("timeline: %.3f s to %.3f s at %g fps, %s, %s\n", tl.start, tl.end, tl.frame_rate,
+              mode, Plural(tl.tracks.size(), "track", "tracks").c_str());
+  for (const auto& track : tl.tracks) {
+    std::string strips;
+    for (const auto& s : track.strips) {
+      strips += (strips.empty() ? "" : ", ") + s.clip + Format(" @%.2f s", s.start);
+    }
+    std::printf("  track %s (%s): weight %g%s, %s%s%s\n", track.name.c_str(), track.character.c_str(),
+                track.weight, track.mute ? ", muted" : "",
+                Plural(track.strips.size(), "strip", "strips").c_str(), strips.empty() ? "" : ": ",
+                strips.c_str());
+  }
+}
+
+int RunInfo(Args args) {
+  const Subcommand& self = *FindSubcommand("info");
+  if (!args.empty() && IsHelpFlag(args[0])) {
+    PrintCommandUsage(self, stdout);
+    return 0;
+  }
+  if (args.size() != 1) {
+    return UsageError(self, args.empty() ? "missing PROJECT" : "expected one PROJECT, got " +
+                                                                   std::to_string(args.size()) + " arguments");
+  }
+  const std::string path(args[0]);
+  Expected<Project> project = kinevo::core::LoadProject(path);
+  if (!project) {
+    std::fprintf(stderr, "kinevo-cli info: %s\n", project.message().c_str());
+    return 1;
+  }
+  PrintProject(*project, path);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string_view> all(argv + 1, argv + argc);
+  if (all.empty()) {
+    PrintUsage(stderr);
+    return 1;
+  }
+  if (IsHelpFlag(all[0])) {
+    PrintUsage(stdout);
+    return 0;
+  }
+  const Subcommand* command = FindSubcommand(all[0]);
+  if (command == nullptr) {
+    std::fprintf(stderr, "kinevo-cli: unknown command '%.*s'\n", static_cast<int>(all[0].size()),
+                 all[0].data());
+    std::fprintf(stderr, "Run 'kinevo-cli --help' for the list of commands.\n");
+    return 1;
+  }
+  return command->run(Args(all).subspan(1));
+}

@@ -1,0 +1,209 @@
+// Clip: channel lookup, validation, and baking into frame-major samples.
+//
+// A DOF channel whose curve has no keys animates nothing: Bake and SamplePose
+// leave that DOF at its default, as if the channel were absent. An empty
+// environment channel samples as 0 (an empty Curve's value).
+#include "core/clip/clip.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace kinevo::core {
+namespace {
+
+// More frames than this is a mistake (a duration typed in frames, a rate in
+// milliseconds), not a motion: at 120 fps it is over two hours.
+constexpr double kMaxFrames = 1'000'000.0;
+
+std::string Quoted(std::string_view s) {
+  std::string out = "\"";
+  out += s;
+  out += '"';
+  return out;
+}
+
+std::string ClipPlace(const Clip& clip) {
+  return "clip " + Quoted(clip.name);
+}
+
+std::string ChannelPlace(const Clip& clip, int c) {
+  return ClipPlace(clip) + " channel " + std::to_string(c) + " (" +
+         Quoted(clip.channels[c].target) + ")";
+}
+
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+bool Finite(float v) {
+  return std::isfinite(v);
+}
+
+Status ValidateCurve(const Clip& clip, int c) {
+  const Curve& curve = clip.channels[c].curve;
+  for (int k = 0; k < curve.KeyCount(); ++k) {
+    const Key& key = curve.key(k);
+    if (!Finite(key.time) || !Finite(key.value) || !Finite(key.left_handle.x) ||
+        !Finite(key.left_handle.y) || !Finite(key.right_handle.x) || !Finite(key.right_handle.y)) {
+      return Status::Error(ChannelPlace(clip, c) + ": key " + std::to_string(k) +
+                           " has a time, value or handle that is not a finite number");
+    }
+    if (k > 0 && !(key.time > curve.key(k - 1).time)) {
+      return Status::Error(ChannelPlace(clip, c) + ": key " + std::to_string(k) + " at " +
+                           Number(key.time) + " s is not after key " + std::to_string(k - 1) +
+                           " at " + Number(curve.key(k - 1).time) + " s");
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+int Clip::FindChannel(std::string_view target, ChannelKind kind) const {
+  for (size_t i = 0; i < channels.size(); ++i) {
+    if (channels[i].kind == kind && channels[i].target == target) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Channel& Clip::GetOrAddChannel(std::string_view target, ChannelKind kind) {
+  const int i = FindChannel(target, kind);
+  if (i >= 0) return channels[i];
+  Channel& c = channels.emplace_back();
+  c.target = std::string(target);
+  c.kind = kind;
+  return c;
+}
+
+int Clip::FrameCount() const {
+  const double frames = static_cast<double>(duration) * frame_rate;
+  // Invalid clips (ValidateClip rejects them) still get a usable count.
+  if (!(frames > 0.0)) return 1;
+  if (frames > kMaxFrames) return static_cast<int>(kMaxFrames) + 1;
+  return static_cast<int>(std::floor(frames + 0.5)) + 1;
+}
+
+Status ValidateClip(const Clip& clip, const Skeleton& skeleton) {
+  if (!(clip.duration > 0.0f) || !Finite(clip.duration)) {
+    return Status::Error(ClipPlace(clip) + ": duration must be a positive number of seconds, got " +
+                         Number(clip.duration));
+  }
+  if (!(clip.frame_rate > 0.0f) || !Finite(clip.frame_rate)) {
+    return Status::Error(ClipPlace(clip) + ": frame rate must be a positive number, got " +
+                         Number(clip.frame_rate));
+  }
+  if (static_cast<double>(clip.duration) * clip.frame_rate > kMaxFrames) {
+    return Status::Error(ClipPlace(clip) + ": " + Number(clip.duration) + " s at " +
+                         Number(clip.frame_rate) + " fps is more than " +
+                         std::to_string(static_cast<int>(kMaxFrames)) +
+                         " frames; check the duration and frame rate units");
+  }
+  const int n = static_cast<int>(clip.channels.size());
+  for (int c = 0; c < n; ++c) {
+    const Channel& ch = clip.channels[c];
+    if (ch.target.empty()) {
+      return Status::Error(ClipPlace(clip) + " channel " + std::to_string(c) +
+                           ": the target name is empty");
+    }
+    // Quadratic, but clips have tens of channels and this runs once per bake.
+    for (int e = 0; e < c; ++e) {
+      if (clip.channels[e].kind == ch.kind && clip.channels[e].target == ch.target) {
+        return Status::Error(ChannelPlace(clip, c) + ": duplicate target; channel " +
+                             std::to_string(e) + " already animates it");
+      }
+    }
+    if (ch.kind == ChannelKind::kDof && skeleton.FindDof(ch.target) < 0) {
+      return Status::Error(ChannelPlace(clip, c) + ": no such DOF in skeleton of " +
+                           Quoted(clip.character));
+    }
+    if (Status s = ValidateCurve(clip, c); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+std::vector<int> ResolveDofChannels(const Clip& clip, const Skeleton& skeleton) {
+  std::vector<int> dof_channel(clip.channels.size(), -1);
+  for (size_t c = 0; c < clip.channels.size(); ++c) {
+    if (clip.channels[c].kind == ChannelKind::kDof) {
+      dof_channel[c] = skeleton.FindDof(clip.channels[c].target);
+    }
+  }
+  return dof_channel;
+}
+
+void SamplePose(const Clip& clip, std::span<const int> dof_channel, const Skeleton& skeleton,
+                float t, std::span<float> q) {
+  assert(dof_channel.size() == clip.channels.size());
+  assert(q.size() == static_cast<size_t>(skeleton.DofCount()));
+  const std::vector<Dof>& dofs = skeleton.Dofs();
+  for (size_t i = 0; i < dofs.size(); ++i) q[i] = dofs[i].default_value;
+  for (size_t c = 0; c < dof_channel.size(); ++c) {
+    const int dof = dof_channel[c];
+    const Curve& curve = clip.channels[c].curve;
+    if (dof >= 0 && !curve.empty()) q[dof] = curve.Evaluate(t);
+  }
+}
+
+Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
+  if (Status s = ValidateClip(clip, skeleton); !s.ok()) return s;
+
+  BakedClip baked;
+  baked.frame_count = clip.FrameCount();
+  baked.dof_count = skeleton.DofCount();
+  baked.frame_rate = clip.frame_rate;
+
+  // Resolve every channel to its column once; the sampling loop below does no
+  // lookups and no allocation.
+  struct Source {
+    int column;
+    const Curve* curve;
+  };
+  std::vector<Source> sources;
+  sources.reserve(clip.channels.size());
+  for (const Channel& ch : clip.channels) {
+    if (ch.kind == ChannelKind::kDof) {
+      if (!ch.curve.empty()) sources.push_back({skeleton.FindDof(ch.target), &ch.curve});
+    } else {
+      const int column = baked.dof_count + static_cast<int>(baked.environment_names.size());
+      baked.environment_names.push_back(ch.target);
+      sources.push_back({column, &ch.curve});
+    }
+  }
+  baked.channel_count = baked.dof_count + static_cast<int>(baked.environment_names.size());
+  // Writing each frame's columns in ascending order keeps the stores sequential.
+  std::sort(sources.begin(), sources.end(),
+            [](const Source& a, const Source& b) { return a.column < b.column; });
+  std::vector<CurveCursor> cursors;
+  std::vector<int> columns;
+  cursors.reserve(sources.size());
+  columns.reserve(sources.size());
+  for (const Source& s : sources) {
+    cursors.emplace_back(*s.curve);
+    columns.push_back(s.column);
+  }
+
+  // Defaults: the rest pose for DOFs, 0 for environment channels.
+  std::vector<float> defaults(baked.channel_count, 0.0f);
+  for (int i = 0; i < baked.dof_count; ++i) defaults[i] = skeleton.dof(i).default_value;
+
+  const size_t cc = static_cast<size_t>(baked.channel_count);
+  baked.values.resize(static_cast<size_t>(baked.frame_count) * cc);
+  const double rate = clip.frame_rate;
+  const float duration = clip.duration;
+  const size_t source_count = cursors.size();
+  for (int f = 0; f < baked.frame_count; ++f) {
+    float* row = baked.values.data() + static_cast<size_t>(f) * cc;
+    if (cc > 0) std::memcpy(row, defaults.data(), cc * sizeof(float));
+    const float t = std::min(static_cast<float>(f / rate), duration);
+    for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);
+  }
+  return baked;
+}
+
+}  // namespace kinevo::core

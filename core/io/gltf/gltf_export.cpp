@@ -1,0 +1,810 @@
+// glTF export. Section index:
+//   1. Binary buffer and accessors
+//   2. Curve shape analysis (which channels glTF can write exactly)
+//   3. Channel keys: exact STEP / LINEAR plans, resampling, the DOF-space check
+//   4. Document assembly: nodes, skin, figure mesh, animations, extras
+//   5. Files: GLB container, data URIs, ExportGltf
+#include "core/io/gltf/gltf_export.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/gltf/figure_mesh.h"
+#include "core/io/gltf/key_reduction.h"
+#include "core/project/project_io.h"
+
+namespace kinevo::core {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kFloat = 5126;
+constexpr int kUnsignedByte = 5121;
+constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+
+// ---------------------------------------------------------------------------
+// 1. Binary buffer and accessors
+
+class BinWriter {
+ public:
+  // Appends a 4-byte aligned buffer view; target 0 writes none.
+  int AddView(const void* data, size_t bytes, int target) {
+    while (bin_.size() % 4 != 0) bin_.push_back('\0');
+    Json view = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
+    if (target != 0) view["target"] = target;
+    bin_.append(static_cast<const char*>(data), bytes);
+    views_.push_back(std::move(view));
+    return static_cast<int>(views_.size()) - 1;
+  }
+
+  int AddAccessor(int view, int component_type, size_t count, const char* type, Json min = nullptr,
+                  Json max = nullptr) {
+    Json a = {{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
+    if (!min.is_null()) a["min"] = std::move(min);
+    if (!max.is_null()) a["max"] = std::move(max);
+    accessors_.push_back(std::move(a));
+    return static_cast<int>(accessors_.size()) - 1;
+  }
+
+  int AddFloats(std::span<const float> values, const char* type, int components, int target, bool min_max) {
+    const int view = AddView(values.data(), values.size_bytes(), target);
+    Json min = nullptr, max = nullptr;
+    if (min_max) {
+      min = Json::array();
+      max = Json::array();
+      for (int c = 0; c < components; ++c) {
+        float lo = values[c], hi = values[c];
+        for (size_t i = c; i < values.size(); i += components) {
+          lo = std::min(lo, values[i]);
+          hi = std::max(hi, values[i]);
+        }
+        min.push_back(lo);
+        max.push_back(hi);
+      }
+    }
+    return AddAccessor(view, kFloat, values.size() / components, type, std::move(min), std::move(max));
+  }
+
+  // Animation inputs are shared between channels with identical key times.
+  int AddTimes(const std::vector<float>& times) {
+    auto it = time_accessors_.find(times);
+    if (it != time_accessors_.end()) return it->second;
+    const int a = AddFloats(times, "SCALAR", 1, 0, true);
+    time_accessors_.emplace(times, a);
+    return a;
+  }
+
+  std::string TakeBin() {
+    while (bin_.size() % 4 != 0) bin_.push_back('\0');
+    return std::move(bin_);
+  }
+  Json& views() { return views_; }
+  Json& accessors() { return accessors_; }
+
+ private:
+  std::string bin_;
+  Json views_ = Json::array();
+  Json accessors_ = Json::array();
+  std::map<std::vector<float>, int> time_accessors_;
+};
+
+Json QuatJson(const glm::quat& q) { return Json::array({q.x, q.y, q.z, q.w}); }
+Json Vec3Json(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+// ---------------------------------------------------------------------------
+// 2. Curve shape analysis
+//
+// Only the window [0, duration] matters. The analysis picks a plan; the
+// frame-by-frame check in section 3 has the last word, so a wrong guess here
+// costs keys, never accuracy.
+
+struct CurveShape {
+  bool constant = true;            // one value over the whole window
+  bool piecewise_constant = true;  // steps only
+  bool piecewise_linear = true;    // straight segments and steps
+  std::vector<float> key_times;    // key times inside (0, duration)
+  std::vector<float> jump_times;   // key times where a step lands on a new value
+};
+
+bool SameValue(float a, float b) { return a == b; }
+
+CurveShape AnalyseCurve(const Curve& curve, float duration) {
+  CurveShape s;
+  const auto& keys = curve.keys();
+  if (keys.size() <= 1) return s;
+  for (size_t i = 0; i + 1 < keys.size(); ++i) {
+    const Key& k0 = keys[i];
+    const Key& k1 = keys[i + 1];
+    if (k1.time <= 0.0f || k0.time >= duration) continue;  // segment outside the window
+    const bool equal = SameValue(k0.value, k1.value);
+    bool flat = false, linear = false, step = false;
+    switch (k0.interpolation) {
+      case Interpolation::kConstant:
+        step = true;
+        flat = equal;
+        break;
+      case Interpolation::kLinear:
+        linear = true;
+        flat = equal;
+        break;
+      case Interpolation::kEasing:
+        flat = equal;
+        linear = k0.easing.family == EasingFamily::kLinear;
+        break;
+      case Interpolation::kBezier: {
+        const glm::dvec2 p0(k0.time, k0.value), p1(k0.right_handle), p2(k1.left_handle), p3(k1.time, k1.value);
+        flat = equal && p1.y == k0.value && p2.y == k0.value;
+        const glm::dvec2 d = p3 - p0;
+        const double scale = glm::dot(d, d);
+        auto cross = [&](const glm::dvec2& p) { return std::abs(d.x * (p.y - p0.y) - d.y * (p.x - p0.x)); };
+        linear = cross(p1) <= 1e-9 * scale && cross(p2) <= 1e-9 * scale;
+        break;
+      }
+    }
+    if (!flat) {
+      s.constant = false;
+      if (!step) s.piecewise_constant = false;
+      if (!step && !linear) s.piecewise_linear = false;
+    }
+    if (step && !equal && k1.time < duration) s.jump_times.push_back(k1.time);
+    if (k1.time > 0.0f && k1.time < duration) s.key_times.push_back(k1.time);
+  }
+  if (keys.front().time > 0.0f) s.key_times.insert(s.key_times.begin(), keys.front().time);
+  // Outside the keys the curve extrapolates; only holding the end value is
+  // known to be exact.
+  const bool uncovered = keys.front().time > 0.0f || keys.back().time < duration;
+  if (uncovered && curve.extrapolation() != Extrapolation::kConstant && !s.constant) {
+    s.piecewise_constant = false;
+    s.piecewise_linear = false;
+  }
+  std::erase_if(s.key_times, [&](float t) { return t <= 0.0f || t >= duration; });
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// 3. Channel keys
+
+enum class ChannelPath { kRotation, kTranslation };
+
+struct ChannelKeys {
+  ChannelPath path = ChannelPath::kRotation;
+  bool step = false;
+  std::vector<float> times;
+  std::vector<glm::vec4> values;  // (x, y, z, w) for rotations; (x, y, z, 0) for translations
+  enum class Plan { kStep, kLinear, kResampled } plan = Plan::kResampled;
+};
+
+// The clip sampled once at every frame: poses[f * dof_count + d].
+struct ClipFrames {
+  std::vector<float> times;
+  std::vector<float> poses;
+  int dof_count = 0;
+  std::span<const float> Pose(int f) const {
+    return {poses.data() + static_cast<size_t>(f) * dof_count, static_cast<size_t>(dof_count)};
+  }
+};
+
+class ChannelBuilder {
+ public:
+  ChannelBuilder(const Skeleton& skeleton, const Clip& clip, const std::vector<int>& dof_channel,
+                 const ClipFrames& frames, const GltfExportOptions& options)
+      : skeleton_(skeleton), clip_(clip), dof_channel_(dof_channel), frames_(frames), options_(options) {
+    pose_.resize(skeleton.DofCount());
+    channel_of_dof_.assign(skeleton.DofCount(), -1);
+    for (size_t c = 0; c < dof_channel.size(); ++c) {
+      if (dof_channel[c] >= 0 && !clip.channels[c].curve.empty()) channel_of_dof_[dof_channel[c]] = static_cast<int>(c);
+    }
+  }
+
+  ChannelKeys Build(int joint, ChannelPath path, GltfExportStats* stats) {
+    const Joint& j = skeleton_.joint(joint);
+    const auto& slots = path == ChannelPath::kRotation ? j.rotation_dof : j.translation_dof;
+    std::vector<CurveShape> moving;
+    int moving_dof = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int d = slots[axis];
+      if (d < 0 || channel_of_dof_[d] < 0) continue;
+      CurveShape shape = AnalyseCurve(clip_.channels[channel_of_dof_[d]].curve, clip_.duration);
+      if (!shape.constant) {
+        moving.push_back(std::move(shape));
+        moving_dof = d;
+      }
+    }
+    const bool all_constant = std::all_of(moving.begin(), moving.end(), [](const CurveShape& s) { return s.piecewise_constant; });
+    const bool all_linear = std::all_of(moving.begin(), moving.end(), [](const CurveShape& s) { return s.piecewise_linear; });
+    const bool exact_linear = all_linear && (path == ChannelPath::kTranslation || moving.size() <= 1);
+
+    ChannelKeys keys;
+    keys.path = path;
+    if (all_constant || exact_linear) {
+      keys = ExactKeys(joint, path, moving, all_constant, moving.size() == 1 ? moving_dof : -1);
+      double err = 0.0;
+      if (Violations(joint, keys, &err).empty()) {
+        Record(keys, path, err, stats);
+        return keys;
+      }
+    }
+    keys = Resampled(joint, path, stats);
+    return keys;
+  }
+
+ private:
+  glm::vec4 ValueAt(int joint, ChannelPath path, float t) {
+    SamplePose(clip_, dof_channel_, skeleton_, t, pose_);
+    return FromTransform(skeleton_.LocalTransform(joint, pose_), path);
+  }
+
+  static glm::vec4 FromTransform(const Transform& local, ChannelPath path) {
+    if (path == ChannelPath::kRotation) {
+      const glm::quat q = glm::normalize(local.rotation);
+      return {q.x, q.y, q.z, q.w};
+    }
+    return {local.translation, 0.0f};
+  }
+
+  // `moving_dof`: the one DOF that moves in a LINEAR rotation channel (-1 if none).
+  ChannelKeys ExactKeys(int joint, ChannelPath path, const std::vector<CurveShape>& moving, bool step, int moving_dof) {
+    const float duration = clip_.duration;
+    std::set<float> times = {0.0f, duration};
+    std::set<float> jumps;
+    for (const CurveShape& s : moving) {
+      times.insert(s.key_times.begin(), s.key_times.end());
+      if (!step) jumps.insert(s.jump_times.begin(), s.jump_times.end());
+    }
+    std::vector<float> t(times.begin(), times.end());
+    // A step inside a LINEAR sampler: hold the old value until just before the
+    // jump. The hold key must stay strictly after the previous key.
+    if (!jumps.empty()) {
+      std::vector<float> with_holds;
+      for (size_t i = 0; i < t.size(); ++i) {
+        if (i > 0 && jumps.count(t[i])) {
+          const float gap = t[i] - t[i - 1];
+          const float hold = t[i] - std::min(1e-3f, 0.5f * gap);
+          if (hold > t[i - 1] && hold < t[i]) with_holds.push_back(hold);
+        }
+        with_holds.push_back(t[i]);
+      }
+      t = std::move(with_holds);
+    }
+    ChannelKeys keys;
+    keys.path = path;
+    keys.step = step;
+    keys.plan = step ? ChannelKeys::Plan::kStep : ChannelKeys::Plan::kLinear;
+    for (float ti : t) {
+      keys.times.push_back(ti);
+      keys.values.push_back(ValueAt(joint, path, ti));
+    }
+    if (path == ChannelPath::kRotation && !step && moving_dof >= 0) {
+      // Slerp reproduces a single-axis rotation only along the short arc:
+      // split segments over which the moving DOF turns by more than 1.5 rad
+      // (the quaternions then stay far from antipodal).
+      std::vector<float> split_t;
+      std::vector<glm::vec4> split_v;
+      std::vector<float> dof_at(keys.times.size());
+      for (size_t i = 0; i < keys.times.size(); ++i) {
+        ValueAt(joint, path, keys.times[i]);
+        dof_at[i] = pose_[moving_dof];
+      }
+      for (size_t i = 0; i < keys.times.size(); ++i) {
+        if (i > 0) {
+          const float turn = std::abs(dof_at[i] - dof_at[i - 1]);
+          const int pieces = static_cast<int>(std::ceil(turn / 1.5f));
+          for (int p = 1; p < pieces; ++p) {
+            float tp = keys.times[i - 1] + (keys.times[i] - keys.times[i - 1]) * p / pieces;
+            // On the frame grid when possible, so importers infer the rate.
+            const float on_frame = static_cast<float>(std::round(tp * static_cast<double>(clip_.frame_rate)) /
+                                                      static_cast<double>(clip_.frame_rate));
+            if (on_frame > split_t.back() && on_frame < keys.times[i]) tp = on_frame;
+            if (tp > split_t.back() && tp < keys.times[i]) {
+              split_t.push_back(tp);
+              split_v.push_back(ValueAt(joint, path, tp));
+            }
+          }
+        }
+        split_t.push_back(keys.times[i]);
+        split_v.push_back(keys.values[i]);
+      }
+      keys.times = std::move(split_t);
+      keys.values = std::move(split_v);
+    }
+    AlignHemispheres(&keys);
+    return keys;
+  }
+
+  ChannelKeys Resampled(int joint, ChannelPath path, GltfExportStats* stats) {
+    const int n = static_cast<int>(frames_.times.size());
+    std::vector<glm::vec4> samples(n);
+    for (int f = 0; f < n; ++f) samples[f] = FromTransform(skeleton_.LocalTransform(joint, frames_.Pose(f)), path);
+    std::vector<glm::quat> quats;
+    std::vector<glm::vec3> points;
+    if (path == ChannelPath::kRotation) {
+      quats.resize(n);
+      for (int f = 0; f < n; ++f) {
+        quats[f] = ToQuat(samples[f]);
+        if (f > 0 && glm::dot(quats[f], quats[f - 1]) < 0.0f) quats[f] = -quats[f];
+        samples[f] = {quats[f].x, quats[f].y, quats[f].z, quats[f].w};
+      }
+    } else {
+      points.resize(n);
+      for (int f = 0; f < n; ++f) points[f] = glm::vec3(samples[f]);
+    }
+    std::vector<char> keep(n, 0);
+    ChannelKeys keys;
+    keys.path = path;
+    keys.plan = ChannelKeys::Plan::kResampled;
+    double err = 0.0;
+    // Each round keeps the frames the DOF-space check rejected; the last round
+    // keeps every frame, which reproduces the samples exactly.
+    for (int round = 0; round < 8; ++round) {
+      if (round == 7) std::fill(keep.begin(), keep.end(), 1);
+      const std::vector<int> kept =
+          path == ChannelPath::kRotation
+              ? ReduceSlerpSamples(frames_.times, quats, options_.rotation_tolerance, keep)
+              : ReduceLinearSamples(frames_.times, points, options_.translation_tolerance, keep);
+      keys.times.clear();
+      keys.values.clear();
+      for (int f : kept) {
+        keys.times.push_back(frames_.times[f]);
+        keys.values.push_back(samples[f]);
+      }
+      const std::vector<int> bad = Violations(joint, keys, &err);
+      if (bad.empty()) break;
+      for (int f : bad) keep[f] = 1;
+    }
+    stats->frames += n;
+    Record(keys, path, err, stats);
+    return keys;
+  }
+
+  void Record(const ChannelKeys& keys, ChannelPath path, double err, GltfExportStats* stats) {
+    switch (keys.plan) {
+      case ChannelKeys::Plan::kStep: ++stats->step_channels; break;
+      case ChannelKeys::Plan::kLinear: ++stats->linear_channels; break;
+      case ChannelKeys::Plan::kResampled: ++stats->resampled_channels; break;
+    }
+    ++stats->channels;
+    stats->keys += static_cast<long long>(keys.times.size());
+    double& max_err = path == ChannelPath::kRotation ? stats->max_rotation_error : stats->max_translation_error;
+    max_err = std::max(max_err, err);
+  }
+
+  static glm::quat ToQuat(const glm::vec4& v) { return glm::quat(v.w, v.x, v.y, v.z); }
+
+  static void AlignHemispheres(ChannelKeys* keys) {
+    if (keys->path != ChannelPath::kRotation) return;
+    for (size_t i = 1; i < keys->values.size(); ++i) {
+      if (glm::dot(keys->values[i], keys->values[i - 1]) < 0.0f) keys->values[i] = -keys->values[i];
+    }
+  }
+
+  // The frames at which decoding the keys as glTF (and then as ImportGltf
+  // does, back into the joint's DOFs) misses the clip by more than the
+  // tolerance. `max_error` receives the largest DOF error.
+  std::vector<int> Violations(int joint, const ChannelKeys& keys, double* max_error) const {
+    std::vector<int> bad;
+    const Joint& j = skeleton_.joint(joint);
+    const glm::quat rest_inv = glm::inverse(glm::normalize(j.rest_rotation));
+    const int n = static_cast<int>(frames_.times.size());
+    const bool rotation = keys.path == ChannelPath::kRotation;
+    const float tol = rotation ? options_.rotation_tolerance : options_.translation_tolerance;
+    const auto& slots = rotation ? j.rotation_dof : j.translation_dof;
+    double worst = 0.0;
+    size_t seg = 0;
+    for (int f = 0; f < n; ++f) {
+      const float t = frames_.times[f];
+      while (seg + 1 < keys.times.size() && keys.times[seg + 1] <= t) ++seg;
+      glm::vec4 v;
+      if (t <= keys.times.front()) {
+        v = keys.values.front();
+      } else if (seg + 1 >= keys.times.size()) {
+        v = keys.values.back();
+      } else if (keys.step) {
+        v = keys.values[seg];
+      } else {
+        const float u = (t - keys.times[seg]) / (keys.times[seg + 1] - keys.times[seg]);
+        if (rotation) {
+          const glm::quat q = GltfSlerp(ToQuat(keys.values[seg]), ToQuat(keys.values[seg + 1]), u);
+          v = {q.x, q.y, q.z, q.w};
+        } else {
+          v = keys.values[seg] + (keys.values[seg + 1] - keys.values[seg]) * u;
+        }
+      }
+      const std::span<const float> pose = frames_.Pose(f);
+      glm::vec3 original(0.0f);
+      for (int axis = 0; axis < 3; ++axis) {
+        if (slots[axis] >= 0) original[axis] = pose[slots[axis]];
+      }
+      glm::vec3 decoded;
+      if (rotation) {
+        decoded = QuatToEulerNear(j.order, rest_inv * ToQuat(v), original);
+      } else {
+        decoded = glm::vec3(v) - j.rest_translation;
+      }
+      double e = 0.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        if (slots[axis] >= 0) e = std::max(e, std::abs(static_cast<double>(decoded[axis]) - original[axis]));
+      }
+      worst = std::max(worst, e);
+      if (e > tol) bad.push_back(f);
+    }
+    *max_error = worst;
+    return bad;
+  }
+
+  const Skeleton& skeleton_;
+  const Clip& clip_;
+  const std::vector<int>& dof_channel_;
+  const ClipFrames& frames_;
+  const GltfExportOptions& options_;
+  std::vector<float> pose_;
+  std::vector<int> channel_of_dof_;
+};
+
+// ---------------------------------------------------------------------------
+// 4. Document assembly
+
+Json DofKindJson(DofKind kind) { return DofKindSuffix(kind); }
+
+struct CharacterNodes {
+  int first_node = 0;  // node index of joint 0; joint j is first_node + j
+};
+
+int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin, Json* doc) {
+  const Skeleton& skeleton = character.skeleton;
+  const int first = static_cast<int>((*doc)["nodes"].size());
+  const std::vector<float> rest_pose = skeleton.DefaultPose();
+  const std::vector<glm::mat4> bind = skeleton.Forward(rest_pose);
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    const Joint& joint = skeleton.joint(j);
+    const Transform local = skeleton.LocalTransform(j, rest_pose);
+    Json node = {{"name", joint.name}};
+    const std::vector<int> children = skeleton.Children(j);
+    if (!children.empty()) {
+      Json c = Json::array();
+      for (int child : children) c.push_back(first + child);
+      node["children"] = std::move(c);
+    }
+    node["rotation"] = QuatJson(glm::normalize(local.rotation));
+    node["translation"] = Vec3Json(local.translation);
+    Json dofs = Json::array();
+    for (int d = 0; d < skeleton.DofCount(); ++d) {
+      const Dof& dof = skeleton.dof(d);
+      if (dof.joint != j) continue;
+      dofs.push_back({{"kind", DofKindJson(dof.kind)}, {"min", dof.min}, {"max", dof.max}, {"default", dof.default_value}});
+    }
+    node["extras"] = {{"kinevo",
+                       {{"order", std::string(RotationOrderName(joint.order))},
+                        {"rest_translation", Vec3Json(joint.rest_translation)},
+                        {"rest_rotation", QuatJson(joint.rest_rotation)},
+                        {"dofs", std::move(dofs)}}}};
+    (*doc)["nodes"].push_back(std::move(node));
+  }
+  // Skin: inverse bind matrices of the rest pose, rigid, so the bottom row is
+  // exactly (0, 0, 0, 1) as the validator requires.
+  std::vector<float> ibm;
+  ibm.reserve(static_cast<size_t>(skeleton.JointCount()) * 16);
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    glm::mat4 m = glm::inverse(bind[j]);
+    m[0][3] = m[1][3] = m[2][3] = 0.0f;
+    m[3][3] = 1.0f;
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) ibm.push_back(m[c][r]);
+    }
+  }
+  const int ibm_accessor = bin->AddFloats(ibm, "MAT4", 16, 0, false);
+  Json joints = Json::array();
+  for (int j = 0; j < skeleton.JointCount(); ++j) joints.push_back(first + j);
+  const int skin = static_cast<int>((*doc)["skins"].size());
+  (*doc)["skins"].push_back({{"name", character.name},
+                             {"inverseBindMatrices", ibm_accessor},
+                             {"skeleton", first},
+                             {"joints", std::move(joints)},
+                             {"extras", {{"kinevo", {{"character", character.name}, {"version", 1}}}}}});
+  (*doc)["scenes"][0]["nodes"].push_back(first);
+
+  if (generate_mesh) {
+    const FigureMesh mesh = BuildFigureMesh(skeleton, bind);
+    const size_t vcount = mesh.positions.size();
+    std::vector<float> pos, nrm, wts;
+    pos.reserve(vcount * 3);
+    nrm.reserve(vcount * 3);
+    wts.reserve(vcount * 4);
+    for (size_t v = 0; v < vcount; ++v) {
+      for (int c = 0; c < 3; ++c) {
+        pos.push_back(mesh.positions[v][c]);
+        nrm.push_back(mesh.normals[v][c]);
+      }
+      wts.insert(wts.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+    }
+    Json attributes;
+    attributes["POSITION"] = bin->AddFloats(pos, "VEC3", 3, kArrayBuffer, true);
+    attributes["NORMAL"] = bin->AddFloats(nrm, "VEC3", 3, kArrayBuffer, false);
+    if (skeleton.JointCount() <= 256) {
+      std::vector<uint8_t> jnt(vcount * 4, 0);
+      for (size_t v = 0; v < vcount; ++v) jnt[v * 4] = static_cast<uint8_t>(mesh.joints[v]);
+      attributes["JOINTS_0"] =
+          bin->AddAccessor(bin->AddView(jnt.data(), jnt.size(), kArrayBuffer), kUnsignedByte, vcount, "VEC4");
+    } else {
+      std::vector<uint16_t> jnt(vcount * 4, 0);
+      for (size_t v = 0; v < vcount; ++v) jnt[v * 4] = mesh.joints[v];
+      attributes["JOINTS_0"] = bin->AddAccessor(bin->AddView(jnt.data(), jnt.size() * 2, kArrayBuffer),
+                                                kUnsignedShort, vcount, "VEC4");
+    }
+    attributes["WEIGHTS_0"] = bin->AddFloats(wts, "VEC4", 4, kArrayBuffer, false);
+    int indices;
+    if (vcount <= 65535) {
+      std::vector<uint16_t> idx(mesh.indices.begin(), mesh.indices.end());
+      indices = bin->AddAccessor(bin->AddView(idx.data(), idx.size() * 2, kElementArrayBuffer), kUnsignedShort,
+                                 idx.size(), "SCALAR");
+    } else {
+      indices = bin->AddAccessor(bin->AddView(mesh.indices.data(), mesh.indices.size() * 4, kElementArrayBuffer),
+                                 kUnsignedInt, mesh.indices.size(), "SCALAR");
+    }
+    const int mesh_index = static_cast<int>((*doc)["meshes"].size());
+    (*doc)["meshes"].push_back(
+        {{"name", character.name + "_figure"},
+         {"primitives", Json::array({{{"attributes", std::move(attributes)}, {"indices", indices}, {"material", 0}}})}});
+    const int mesh_node = static_cast<int>((*doc)["nodes"].size());
+    (*doc)["nodes"].push_back({{"name", character.name + "_figure"}, {"mesh", mesh_index}, {"skin", skin}});
+    (*doc)["scenes"][0]["nodes"].push_back(mesh_node);
+  }
+  return first;
+}
+
+Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node, const GltfExportOptions& options,
+                    BinWriter* bin, Json* doc, GltfExportStats* stats) {
+  if (!(clip.duration > 0.0f) || !(clip.frame_rate > 0.0f) || !std::isfinite(clip.duration) ||
+      !std::isfinite(clip.frame_rate)) {
+    return Status::Error("clip '" + clip.name + "': duration and frame rate must be positive");
+  }
+  const std::vector<int> dof_channel = ResolveDofChannels(clip, skeleton);
+  ClipFrames frames;
+  frames.dof_count = skeleton.DofCount();
+  const int n = clip.FrameCount();
+  frames.times.reserve(n);
+  frames.poses.resize(static_cast<size_t>(n) * frames.dof_count);
+  float last = -1.0f;
+  for (int f = 0; f < n; ++f) {
+    const float t = std::min(static_cast<float>(f / static_cast<double>(clip.frame_rate)), clip.duration);  // as Bake
+    if (t <= last) continue;  // guards a float tie at the very end
+    last = t;
+    frames.times.push_back(t);
+  }
+  frames.poses.resize(frames.times.size() * frames.dof_count);
+  for (size_t f = 0; f < frames.times.size(); ++f) {
+    SamplePose(clip, dof_channel, skeleton, frames.times[f],
+               std::span<float>(frames.poses.data() + f * frames.dof_count, frames.dof_count));
+  }
+
+  ChannelBuilder builder(skeleton, clip, dof_channel, frames, options);
+  Json channels = Json::array();
+  Json samplers = Json::array();
+  auto add = [&](int joint, ChannelPath path) {
+    const ChannelKeys keys = builder.Build(joint, path, stats);
+    std::vector<float> out;
+    const int comps = path == ChannelPath::kRotation ? 4 : 3;
+    out.reserve(keys.values.size() * comps);
+    for (const glm::vec4& v : keys.values) {
+      for (int c = 0; c < comps; ++c) out.push_back(v[c]);
+    }
+    const int input = bin->AddTimes(keys.times);
+    const int output = bin->AddFloats(out, comps == 4 ? "VEC4" : "VEC3", comps, 0, false);
+    const int sampler = static_cast<int>(samplers.size());
+    samplers.push_back({{"input", input}, {"interpolation", keys.step ? "STEP" : "LINEAR"}, {"output", output}});
+    channels.push_back({{"sampler", sampler},
+                        {"target", {{"node", first_node + joint}, {"path", path == ChannelPath::kRotation ? "rotation" : "translation"}}}});
+  };
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    const Joint& joint = skeleton.joint(j);
+    auto has = [](const std::array<int, 3>& s) { return s[0] >= 0 || s[1] >= 0 || s[2] >= 0; };
+    if (has(joint.rotation_dof)) add(j, ChannelPath::kRotation);
+    if (has(joint.translation_dof)) add(j, ChannelPath::kTranslation);
+  }
+  if (channels.empty()) {
+    return Status::Error("clip '" + clip.name + "': character '" + clip.character +
+                         "' has no DOFs, so there is nothing to animate");
+  }
+  ++stats->animations;
+  (*doc)["animations"].push_back({{"name", clip.name},
+                                  {"channels", std::move(channels)},
+                                  {"samplers", std::move(samplers)},
+                                  {"extras",
+                                   {{"kinevo",
+                                     {{"character", clip.character},
+                                      {"frame_rate", clip.frame_rate},
+                                      {"duration", clip.duration},
+                                      {"loop", clip.loop}}}}}});
+  return Status::Ok();
+}
+
+// ---------------------------------------------------------------------------
+// 5. Files
+
+std::string Base64(std::string_view bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const uint32_t v = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  if (i < bytes.size()) {
+    uint32_t v = uint8_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= uint8_t(bytes[i + 1]) << 8;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+// Percent-encodes everything but RFC 3986's unreserved characters.
+std::string UriEncode(std::string_view name) {
+  std::string out;
+  for (unsigned char c : name) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+void PutU32(std::string* s, uint32_t v) {
+  for (int i = 0; i < 4; ++i) s->push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+}  // namespace
+
+Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions& options, const std::string& bin_uri,
+                                 bool embed) {
+  if (!(options.rotation_tolerance > 0.0f) || !(options.translation_tolerance > 0.0f)) {
+    return Status::Error("glTF export: tolerances must be positive");
+  }
+  std::vector<const Clip*> clips;
+  if (options.clips.empty()) {
+    for (const Clip& c : project.clips) clips.push_back(&c);
+  } else {
+    for (const std::string& name : options.clips) {
+      const int i = project.FindClip(name);
+      if (i < 0) return Status::Error("glTF export: project '" + project.name + "' has no clip named '" + name + "'");
+      clips.push_back(&project.clips[i]);
+    }
+  }
+  // Characters: those the clips animate, in scene order; all when no clips.
+  std::vector<int> characters;
+  for (const Clip* clip : clips) {
+    const int c = project.scene.FindCharacter(clip->character);
+    if (c < 0) {
+      return Status::Error("glTF export: clip '" + clip->name + "' animates character '" + clip->character +
+                           "', which the scene does not have");
+    }
+    if (std::find(characters.begin(), characters.end(), c) == characters.end()) characters.push_back(c);
+  }
+  if (clips.empty()) {
+    for (int c = 0; c < static_cast<int>(project.scene.characters.size()); ++c) characters.push_back(c);
+  }
+  if (characters.empty()) return Status::Error("glTF export: project '" + project.name + "' has no character to export");
+  std::sort(characters.begin(), characters.end());
+
+  Json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", "Kinevo glTF exporter"}};
+  doc["scene"] = 0;
+  doc["scenes"] = Json::array({{{"name", project.name}, {"nodes", Json::array()}}});
+  doc["nodes"] = Json::array();
+  doc["skins"] = Json::array();
+  doc["meshes"] = Json::array();
+  doc["animations"] = Json::array();
+  BinWriter bin;
+  GltfDocument out;
+  std::map<int, int> first_node;
+  for (int c : characters) {
+    const Character& character = project.scene.characters[c];
+    if (Status s = character.skeleton.Validate(); !s.ok()) {
+      return Status::Error("glTF export: character '" + character.name + "': " + s.message());
+    }
+    first_node[c] = AddCharacter(character, options.generate_mesh, &bin, &doc);
+  }
+  for (const Clip* clip : clips) {
+    const int c = project.scene.FindCharacter(clip->character);
+    const Skeleton& skeleton = project.scene.characters[c].skeleton;
+    if (Status s = AddAnimation(*clip, skeleton, first_node[c], options, &bin, &doc, &out.stats); !s.ok()) {
+      return Status::Error("glTF export: " + s.message());
+    }
+  }
+  if (options.generate_mesh) {
+    doc["materials"] = Json::array({{{"name", "kinevo_figure"},
+                                     {"pbrMetallicRoughness",
+                                      {{"baseColorFactor", {0.72, 0.74, 0.78, 1.0}},
+                                       {"metallicFactor", 0.0},
+                                       {"roughnessFactor", 0.7}}}}});
+  }
+  for (const char* key : {"meshes", "animations", "skins"}) {
+    if (doc[key].empty()) doc.erase(key);
+  }
+  out.bin = bin.TakeBin();
+  doc["accessors"] = std::move(bin.accessors());
+  doc["bufferViews"] = std::move(bin.views());
+  Json buffer = {{"byteLength", out.bin.size()}};
+  if (!bin_uri.empty()) {
+    buffer["uri"] = bin_uri;
+  } else if (embed) {
+    buffer["uri"] = "data:application/octet-stream;base64," + Base64(out.bin);
+  }
+  doc["buffers"] = Json::array({std::move(buffer)});
+  out.json = doc.dump(1);
+  return out;
+}
+
+std::string PackGlb(const GltfDocument& document) {
+  std::string json = document.json;
+  while (json.size() % 4 != 0) json.push_back(' ');
+  std::string bin = document.bin;
+  while (bin.size() % 4 != 0) bin.push_back('\0');
+  const bool has_bin = !bin.empty();
+  const size_t total = 12 + 8 + json.size() + (has_bin ? 8 + bin.size() : 0);
+  std::string out;
+  out.reserve(total);
+  out += "glTF";
+  PutU32(&out, 2);
+  PutU32(&out, static_cast<uint32_t>(total));
+  PutU32(&out, static_cast<uint32_t>(json.size()));
+  PutU32(&out, 0x4E4F534Au);  // "JSON"
+  out += json;
+  if (has_bin) {
+    PutU32(&out, static_cast<uint32_t>(bin.size()));
+    PutU32(&out, 0x004E4942u);  // "BIN\0"
+    out += bin;
+  }
+  return out;
+}
+
+Status ExportGltf(const Project& project, const GltfExportOptions& options, const std::string& path,
+                  GltfExportStats* stats) {
+  const size_t slash = path.find_last_of('/');
+  const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = file.find_last_of('.');
+  const std::string ext = dot == std::string::npos ? "" : Lower(file.substr(dot));
+  if (ext != ".glb" && ext != ".gltf") {
+    return Status::Error(path + ": unknown glTF extension '" + ext + "'; use .glb or .gltf");
+  }
+  const bool glb = ext == ".glb";
+  const std::string stem = file.substr(0, dot);
+  const std::string bin_name = stem + ".bin";
+  const bool external = !glb && !options.embed_buffers;
+  Expected<GltfDocument> doc = BuildGltf(project, options, external ? UriEncode(bin_name) : "", !glb);
+  if (!doc.ok()) return Status::Error(path + ": " + doc.message());
+  if (stats) *stats = doc->stats;
+  if (glb) return WriteFileAtomic(path, PackGlb(*doc), false);
+  if (external) {
+    const std::string bin_path = path.substr(0, path.size() - file.size()) + bin_name;
+    if (Status s = WriteFileAtomic(bin_path, doc->bin, false); !s.ok()) return s;
+  }
+  return WriteFileAtomic(path, doc->json, false);
+}
+
+}  // namespace kinevo::core

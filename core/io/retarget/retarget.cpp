@@ -1,0 +1,274 @@
+#include "core/io/retarget/retarget.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/gltf/key_reduction.h"
+#include "core/project/project_io.h"
+
+namespace kinevo::core {
+namespace {
+
+// Far below what an animator sees: keys this close to a straight line are dropped.
+constexpr float kKeyTolerance = 1e-5f;
+
+std::string Canonical(std::string_view name) {
+  const size_t colon = name.find_last_of(':');
+  if (colon != std::string_view::npos) name.remove_prefix(colon + 1);
+  std::string out;
+  for (char c : name) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (out.rfind("mixamorig_", 0) == 0) out = out.substr(10);
+  return out;
+}
+
+struct Candidates {
+  std::string target;
+  std::vector<std::string> sources;  // canonical names, in priority order
+};
+
+// Upper arms come before shoulders, so that CMU 3ds Max's "LeftShoulder" (an
+// upper arm) is taken as one when "LeftArm" is absent, and cgspeed's and
+// Mixamo's "LeftShoulder" (a clavicle) as the shoulder otherwise.
+const std::vector<Candidates>& DefaultCandidates() {
+  static const std::vector<Candidates> kList = [] {
+    std::vector<Candidates> list = {
+        {"hips", {"hips", "pelvis", "root"}},
+        {"spine", {"lowerback", "spine", "spine_01", "spine1"}},
+        {"chest", {"spine2", "spine1", "chest2", "chest", "spine_03", "spine_02", "upperchest"}},
+        {"neck", {"neck", "lowerneck", "neck1", "neck_01"}},
+        {"head", {"head"}},
+    };
+    for (const std::string ch : {"l", "r"}) {
+      const std::string s = ch == "l" ? "left" : "right";
+      list.push_back({ch + "_upper_arm", {s + "arm", s + "uparm", "upperarm_" + ch, s + "upperarm", s + "shoulder"}});
+      list.push_back({ch + "_shoulder", {s + "collar", s + "shoulder", "clavicle_" + ch, s + "clavicle"}});
+      list.push_back({ch + "_elbow", {s + "forearm", s + "elbow", "lowerarm_" + ch, s + "lowerarm"}});
+      list.push_back({ch + "_wrist", {s + "hand", s + "wrist", "hand_" + ch}});
+      list.push_back({ch + "_thigh", {s + "upleg", s + "hip", "thigh_" + ch, s + "thigh", s + "upperleg"}});
+      list.push_back({ch + "_knee", {s + "leg", s + "knee", "calf_" + ch, s + "shin", s + "lowerleg"}});
+      list.push_back({ch + "_ankle", {s + "foot", s + "ankle", "foot_" + ch}});
+      list.push_back({ch + "_toe", {s + "toebase", s + "toe", "ball_" + ch, s + "toes"}});
+    }
+    return list;
+  }();
+  return kList;
+}
+
+glm::quat RotationBetween(const glm::vec3& from, const glm::vec3& to) {
+  const glm::vec3 a = glm::normalize(from), b = glm::normalize(to);
+  const float d = glm::dot(a, b);
+  if (d > 1.0f - 1e-7f) return glm::quat(1, 0, 0, 0);
+  if (d < -1.0f + 1e-7f) {
+    glm::vec3 axis = glm::cross(a, glm::vec3(1, 0, 0));
+    if (glm::length(axis) < 1e-4f) axis = glm::cross(a, glm::vec3(0, 1, 0));
+    return glm::angleAxis(3.14159265f, glm::normalize(axis));
+  }
+  const glm::vec3 c = glm::cross(a, b);
+  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+}
+
+glm::quat RotationOf(const glm::mat4& m) {
+  glm::mat3 r(m);
+  for (int i = 0; i < 3; ++i) r[i] = glm::normalize(r[i]);
+  return glm::normalize(glm::quat_cast(r));
+}
+
+}  // namespace
+
+JointMap DefaultJointMap(const Skeleton& source, const Skeleton& target) {
+  JointMap map;
+  std::map<std::string, std::string> source_by_canonical;
+  for (const Joint& j : source.Joints()) source_by_canonical.emplace(Canonical(j.name), j.name);
+  std::set<std::string> used;
+  for (const Candidates& c : DefaultCandidates()) {
+    if (target.FindJoint(c.target) < 0) continue;
+    for (const std::string& candidate : c.sources) {
+      auto it = source_by_canonical.find(candidate);
+      if (it == source_by_canonical.end() || used.count(it->second)) continue;
+      map[c.target] = it->second;
+      used.insert(it->second);
+      break;
+    }
+  }
+  return map;
+}
+
+Expected<JointMap> ParseJointMap(std::string_view json, const std::string& name) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json.begin(), json.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    return Status::Error(name + ": invalid JSON at byte " + std::to_string(e.byte));
+  }
+  if (!doc.is_object()) return Status::Error(name + " /: expected an object {\"target joint\": \"source joint\"}");
+  JointMap map;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (!it.value().is_string()) {
+      return Status::Error(name + " /" + it.key() + ": expected the source joint's name as a string");
+    }
+    map[it.key()] = it.value().get<std::string>();
+  }
+  return map;
+}
+
+Expected<JointMap> LoadJointMap(const std::string& path) {
+  Expected<std::string> text = ReadFile(path, size_t{16} << 20);
+  if (!text.ok()) return text.status();
+  const size_t slash = path.find_last_of('/');
+  return ParseJointMap(*text, slash == std::string::npos ? path : path.substr(slash + 1));
+}
+
+Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, const Skeleton& target,
+                            const std::string& target_character, const JointMap& map,
+                            const RetargetOptions& options) {
+  const int tn = target.JointCount();
+  std::vector<int> src_of(tn, -1);
+  int mapped = 0;
+  for (const auto& [t, s] : map) {
+    const int tj = target.FindJoint(t);
+    if (tj < 0) return Status::Error("retarget: the target skeleton has no joint '" + t + "'");
+    const int sj = source.FindJoint(s);
+    if (sj < 0) return Status::Error("retarget: the source skeleton has no joint '" + s + "' (mapped to '" + t + "')");
+    src_of[tj] = sj;
+    ++mapped;
+  }
+  if (mapped == 0) return Status::Error("retarget: the joint map maps no joint");
+  Expected<BakedClip> baked = Bake(source_clip, source);
+  if (!baked.ok()) return Status::Error("retarget: " + baked.message());
+
+  const std::vector<glm::mat4> s_rest = source.Forward(source.DefaultPose());
+  const std::vector<float> t_rest_pose = target.DefaultPose();
+  const std::vector<glm::mat4> t_rest = target.Forward(t_rest_pose);
+  auto pos = [](const glm::mat4& m) { return glm::vec3(m[3]); };
+
+  // 1. Facing.
+  glm::quat facing(1, 0, 0, 0);
+  if (options.align_facing) {
+    const int tl = target.FindJoint("l_thigh"), tr = target.FindJoint("r_thigh");
+    if (tl >= 0 && tr >= 0 && src_of[tl] >= 0 && src_of[tr] >= 0) {
+      glm::vec3 ls = pos(s_rest[src_of[tl]]) - pos(s_rest[src_of[tr]]);
+      glm::vec3 lt = pos(t_rest[tl]) - pos(t_rest[tr]);
+      ls.y = lt.y = 0.0f;
+      if (glm::length(ls) > 1e-6f && glm::length(lt) > 1e-6f) {
+        // The turn about +Y taking ls onto lt: try both signs of the angle.
+        const float angle = std::acos(std::clamp(glm::dot(glm::normalize(ls), glm::normalize(lt)), -1.0f, 1.0f));
+        const glm::quat a = glm::angleAxis(angle, glm::vec3(0, 1, 0));
+        const glm::quat b = glm::angleAxis(-angle, glm::vec3(0, 1, 0));
+        facing = glm::dot(a * ls, lt) >= glm::dot(b * ls, lt) ? a : b;
+      }
+    }
+  }
+  const glm::quat facing_inv = glm::inverse(facing);
+
+  // 2. Rest alignment per mapped target joint.
+  std::vector<glm::quat> align(tn, glm::quat(1, 0, 0, 0));
+  for (int j = 0; j < tn; ++j) {
+    if (src_of[j] < 0) continue;
+    if (target.joint(j).parent >= 0) align[j] = align[target.joint(j).parent];
+    if (!options.align_rest) continue;
+    // First mapped descendant, depth first in joint order.
+    int child = -1;
+    for (int k = j + 1; k < tn && child < 0; ++k) {
+      if (src_of[k] < 0) continue;
+      for (int p = target.joint(k).parent; p >= 0; p = target.joint(p).parent) {
+        if (p == j) {
+          child = k;
+          break;
+        }
+      }
+    }
+    if (child < 0) continue;
+    const glm::vec3 dt = pos(t_rest[child]) - pos(t_rest[j]);
+    const glm::vec3 ds = facing * (pos(s_rest[src_of[child]]) - pos(s_rest[src_of[j]]));
+    if (glm::length(dt) > 1e-6f && glm::length(ds) > 1e-6f) align[j] = RotationBetween(dt, ds);
+  }
+
+  // 5. Root motion scale.
+  const int troot = 0;
+  const int sroot = src_of[troot] >= 0 ? src_of[troot] : 0;
+  float height_ratio = 1.0f;
+  if (options.scale_root_motion) {
+    const float hs = pos(s_rest[sroot]).y, ht = pos(t_rest[troot]).y;
+    if (hs > 1e-4f && ht > 1e-4f) height_ratio = ht / hs;
+  }
+
+  const int frames = baked->frame_count;
+  std::vector<float> times(frames);
+  for (int f = 0; f < frames; ++f) times[f] = std::min(static_cast<float>(f / static_cast<double>(source_clip.frame_rate)), source_clip.duration);
+  std::vector<std::vector<float>> dof_values(target.DofCount(), std::vector<float>(frames, 0.0f));
+  std::vector<char> dof_used(target.DofCount(), 0);
+  std::vector<glm::mat4> s_global(source.JointCount());
+  std::vector<glm::quat> reached(tn);
+  std::vector<glm::vec3> prev(tn, glm::vec3(0.0f));
+  for (int j = 0; j < tn; ++j) {
+    const Joint& joint = target.joint(j);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (joint.rotation_dof[axis] >= 0) prev[j][axis] = target.dof(joint.rotation_dof[axis]).default_value;
+    }
+  }
+  for (int f = 0; f < frames; ++f) {
+    source.Forward(baked->Pose(f), s_global);
+    for (int j = 0; j < tn; ++j) {
+      const Joint& joint = target.joint(j);
+      const glm::quat parent_reached = joint.parent >= 0 ? reached[joint.parent] : glm::quat(1, 0, 0, 0);
+      const Transform rest_local = target.LocalTransform(j, t_rest_pose);
+      if (src_of[j] < 0) {
+        reached[j] = parent_reached * rest_local.rotation;
+        continue;
+      }
+      const int s = src_of[j];
+      const glm::quat delta = facing * RotationOf(s_global[s]) * glm::inverse(RotationOf(s_rest[s])) * facing_inv;
+      const glm::quat wanted = delta * align[j] * RotationOf(t_rest[j]);
+      const glm::quat local = glm::inverse(parent_reached) * wanted;
+      glm::vec3 e = QuatToEulerNear(joint.order, glm::inverse(joint.rest_rotation) * local, prev[j]);
+      prev[j] = e;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int d = joint.rotation_dof[axis];
+        if (d < 0) {
+          e[axis] = 0.0f;
+          continue;
+        }
+        if (options.clamp_to_limits) e[axis] = target.dof(d).Clamp(e[axis]);
+        dof_values[d][f] = e[axis];
+        dof_used[d] = 1;
+      }
+      reached[j] = parent_reached * joint.rest_rotation * EulerToQuat(joint.order, e);
+    }
+    // Root translation.
+    const Joint& root = target.joint(troot);
+    const glm::vec3 disp = facing * (pos(s_global[sroot]) - pos(s_rest[sroot])) * height_ratio;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int d = root.translation_dof[axis];
+      if (d < 0) continue;
+      float v = disp[axis];
+      if (options.clamp_to_limits) v = target.dof(d).Clamp(v);
+      dof_values[d][f] = v;
+      dof_used[d] = 1;
+    }
+  }
+
+  Clip out;
+  out.name = source_clip.name;
+  out.character = target_character;
+  out.duration = source_clip.duration;
+  out.frame_rate = source_clip.frame_rate;
+  out.loop = source_clip.loop;
+  for (int d = 0; d < target.DofCount(); ++d) {
+    if (!dof_used[d]) continue;
+    const std::vector<int> kept = ReduceScalarSamples(times, dof_values[d], kKeyTolerance);
+    std::vector<Key> keys;
+    keys.reserve(kept.size());
+    for (int k : kept) keys.push_back(MakeKey(times[k], dof_values[d][k], Interpolation::kLinear));
+    Channel ch;
+    ch.target = target.dof(d).name;
+    ch.curve = Curve(std::move(keys));
+    out.channels.push_back(std::move(ch));
+  }
+  return out;
+}
+
+}  // namespace kinevo::core

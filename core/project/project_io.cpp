@@ -1,0 +1,1420 @@
+// Reading and writing .kinevo project files; the format is described in
+// docs/FILE_FORMAT.md.
+//
+// Sections:
+//   1. Limits and the names enums have in the file
+//   2. JsonWriter: a streaming pretty-printer whose float text round-trips
+//   3. Project -> JSON
+//   4. JsonReader: typed, path-tracking access to a parsed document
+//   5. JSON -> Project
+//   6. Files: ReadFile, WriteFileAtomic, SaveProject, LoadProject
+//
+// Writing does not go through a JSON DOM: the writer streams text so that the
+// layout (one key per line, small vectors inline) and the float text are
+// ours. Reading parses with nlohmann-json and walks the document with a
+// reader that records the first error (with its JSON pointer) and turns every
+// later read into a no-op, so the schema code reads straight through without
+// an error check per field.
+#include "core/project/project_io.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace kinevo::core {
+namespace {
+
+// ---------------------------------------------------------------------------
+// 1. Limits and enum names
+
+constexpr std::string_view kFormatTag = "kinevo-project";
+
+// Counts above these are refused before anything is reserved: a real project
+// is orders of magnitude smaller, so a larger count means a damaged or hostile
+// file (the 1 GiB size limit bounds the rest).
+constexpr size_t kMaxSceneObjects = 1'000'000;  // nodes, characters, props, cameras each
+constexpr size_t kMaxJoints = 10'000;           // per skeleton
+constexpr size_t kMaxDofsPerJoint = 6;          // 3 rotations + 3 translations
+constexpr size_t kMaxClips = 100'000;
+constexpr size_t kMaxChannels = 100'000;  // per clip
+constexpr size_t kMaxKeys = 10'000'000;   // per channel
+constexpr size_t kMaxTracks = 10'000;
+constexpr size_t kMaxStrips = 1'000'000;  // per track
+
+template <typename E>
+struct EnumName {
+  E value;
+  std::string_view name;
+};
+
+constexpr EnumName<NodeKind> kNodeKinds[] = {{NodeKind::kGroup, "group"},
+                                             {NodeKind::kCharacter, "character"},
+                                             {NodeKind::kProp, "prop"},
+                                             {NodeKind::kCamera, "camera"}};
+constexpr EnumName<PropKind> kPropKinds[] = {{PropKind::kBox, "box"},
+                                             {PropKind::kTarget, "target"},
+                                             {PropKind::kDoor, "door"},
+                                             {PropKind::kBarrier, "barrier"},
+                                             {PropKind::kBridge, "bridge"}};
+// The same suffixes as DofKindSuffix (DOF names end in them).
+constexpr EnumName<DofKind> kDofKinds[] = {
+    {DofKind::kRotateX, "rx"},    {DofKind::kRotateY, "ry"},    {DofKind::kRotateZ, "rz"},
+    {DofKind::kTranslateX, "tx"}, {DofKind::kTranslateY, "ty"}, {DofKind::kTranslateZ, "tz"}};
+constexpr EnumName<RotationOrder> kRotationOrders[] = {
+    {RotationOrder::kXYZ, "XYZ"}, {RotationOrder::kXZY, "XZY"}, {RotationOrder::kYXZ, "YXZ"},
+    {RotationOrder::kYZX, "YZX"}, {RotationOrder::kZXY, "ZXY"}, {RotationOrder::kZYX, "ZYX"}};
+constexpr EnumName<Interpolation> kInterpolations[] = {{Interpolation::kConstant, "constant"},
+                                                       {Interpolation::kLinear, "linear"},
+                                                       {Interpolation::kBezier, "bezier"},
+                                                       {Interpolation::kEasing, "easing"}};
+constexpr EnumName<HandleType> kHandleTypes[] = {{HandleType::kFree, "free"},
+                                                 {HandleType::kAligned, "aligned"},
+                                                 {HandleType::kVector, "vector"},
+                                                 {HandleType::kAuto, "auto"},
+                                                 {HandleType::kAutoClamped, "auto_clamped"}};
+constexpr EnumName<Extrapolation> kExtrapolations[] = {{Extrapolation::kConstant, "constant"},
+                                                       {Extrapolation::kLinear, "linear"},
+                                                       {Extrapolation::kCycle, "cycle"}};
+constexpr EnumName<ChannelKind> kChannelKinds[] = {{ChannelKind::kDof, "dof"},
+                                                   {ChannelKind::kEnvironment, "environment"}};
+constexpr EnumName<PlayMode> kPlayModes[] = {{PlayMode::kOnce, "once"},
+                                             {PlayMode::kLoop, "loop"},
+                                             {PlayMode::kPingPong, "ping_pong"}};
+
+template <typename E, size_t N>
+std::string_view NameOf(const EnumName<E> (&table)[N], E value) {
+  for (const EnumName<E>& e : table) {
+    if (e.value == value) return e.name;
+  }
+  assert(false && "enum value missing from its name table");
+  return table[0].name;
+}
+
+// "a, b or c".
+template <typename E, size_t N>
+std::string Choices(const EnumName<E> (&table)[N]) {
+  std::string s;
+  for (size_t i = 0; i < N; ++i) {
+    if (i > 0) s += i + 1 == N ? " or " : ", ";
+    s += table[i].name;
+  }
+  return s;
+}
+
+// A JSON pointer reference token: "~" -> "~0", "/" -> "~1" (RFC 6901).
+std::string PointerToken(std::string_view key) {
+  std::string s;
+  s.reserve(key.size());
+  for (char c : key) {
+    if (c == '~') {
+      s += "~0";
+    } else if (c == '/') {
+      s += "~1";
+    } else {
+      s += c;
+    }
+  }
+  return s;
+}
+
+std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+
+// ---------------------------------------------------------------------------
+// 2. JsonWriter
+
+// Strict UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF), as
+// the JSON parser demands when the file is read back.
+bool IsValidUtf8(std::string_view s) {
+  size_t i = 0;
+  const size_t n = s.size();
+  while (i < n) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int extra = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the first continuation byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      extra = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      extra = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      extra = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (i + extra >= n) return false;  // truncated sequence
+    for (int k = 1; k <= extra; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return false;
+    }
+    i += 1 + extra;
+  }
+  return true;
+}
+
+// Appends s as a JSON string literal. Bytes of invalid UTF-8 become U+FFFD so
+// the text stays parseable (the writer reports them as an issue first).
+void AppendQuoted(std::string& out, std::string_view s) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  const bool valid = IsValidUtf8(s);
+  out += '"';
+  size_t plain = 0;  // start of the run of bytes that need no escaping
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c != '"' && c != '\\' && (c < 0x80 || valid)) continue;
+    out.append(s.data() + plain, i - plain);
+    plain = i + 1;
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      default:
+        if (c < 0x20) {
+          out += "\\u00";
+          out += kHex[c >> 4];
+          out += kHex[c & 15];
+        } else {
+          out += "\xEF\xBF\xBD";  // a byte of invalid UTF-8
+        }
+    }
+  }
+  out.append(s.data() + plain, s.size() - plain);
+  out += '"';
+}
+
+// Appends the shortest text that reads back as exactly `v` (finite). The
+// reader parses numbers as double and rounds to float, so the shortest float
+// text is kept only when that double rounding gives v back; otherwise the
+// exact double value of v is written (17 digits), which always does. -0 is
+// written "-0.0" because a JSON parser reads "-0" as the integer 0.
+void AppendFloat(std::string& out, float v) {
+  if (v == 0.0f) {
+    out += std::signbit(v) ? "-0.0" : "0";
+    return;
+  }
+  char buf[64];
+  auto result = std::to_chars(buf, buf + sizeof(buf), v);
+  double back = 0.0;
+  std::from_chars(buf, result.ptr, back);
+  if (static_cast<float>(back) != v) {
+    result = std::to_chars(buf, buf + sizeof(buf), static_cast<double>(v));
+  }
+  out.append(buf, result.ptr);
+}
+
+enum class Layout { kBlock, kInline };
+
+// Streams pretty-printed JSON: block containers put each member on its own
+// line (indented two spaces per level), inline containers and everything
+// inside them stay on one line. Also notes the first value that would not
+// read back exactly (a non-finite float, invalid UTF-8) with its JSON pointer.
+class JsonWriter {
+ public:
+  explicit JsonWriter(std::string& out) : out_(out) {}
+
+  void BeginObject(Layout layout = Layout::kBlock) {
+    BeforeValue();
+    Push(false, layout);
+    out_ += '{';
+  }
+  void EndObject() { Pop('}'); }
+  void BeginArray(Layout layout = Layout::kBlock) {
+    BeforeValue();
+    Push(true, layout);
+    out_ += '[';
+  }
+  void EndArray() { Pop(']'); }
+
+  // Starts an object member; the next value written is its value.
+  void Key(std::string_view key) {
+    Frame& f = stack_.back();
+    assert(!f.array);
+    Separate(f);
+    f.key = key;
+    AppendQuoted(out_, key);
+    out_ += ": ";
+  }
+
+  void Float(float v) {
+    BeforeValue();
+    if (std::isfinite(v)) {
+      AppendFloat(out_, v);
+    } else {
+      Note(std::isnan(v) ? "is NaN, not a number a file can hold" : "is infinite");
+      out_ += "null";
+    }
+  }
+  void Int(long long v) {
+    BeforeValue();
+    out_ += std::to_string(v);
+  }
+  void Bool(bool v) {
+    BeforeValue();
+    out_ += v ? "true" : "false";
+  }
+  void String(std::string_view s) {
+    BeforeValue();
+    if (!IsValidUtf8(s)) Note("is not valid UTF-8 text");
+    AppendQuoted(out_, s);
+  }
+
+  // Convenience: "key": value.
+  void Field(std::string_view key, float v) {
+    Key(key);
+    Float(v);
+  }
+  void Field(std::string_view key, int v) {
+    Key(key);
+    Int(v);
+  }
+  void Field(std::string_view key, bool v) {
+    Key(key);
+    Bool(v);
+  }
+  void Field(std::string_view key, std::string_view v) {
+    Key(key);
+    String(v);
+  }
+  void Field(std::string_view key, const std::string& v) {
+    Key(key);
+    String(v);
+  }
+  void Field(std::string_view key, const char* v) {
+    Key(key);
+    String(v);
+  }
+  void Floats(std::string_view key, std::initializer_list<float> values) {
+    Key(key);
+    BeginArray(Layout::kInline);
+    for (float v : values) Float(v);
+    EndArray();
+  }
+
+  // "<pointer> <problem>" for the first value that would not read back, or "".
+  const std::string& issue() const { return issue_; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    bool inline_layout = false;
+    size_t count = 0;       // members / elements started so far
+    std::string_view key;  // the current member's key (objects)
+  };
+
+  void Push(bool array, Layout layout) {
+    const bool in = layout == Layout::kInline || (!stack_.empty() && stack_.back().inline_layout);
+    stack_.push_back({array, in, 0, {}});
+  }
+  void Pop(char close) {
+    const Frame f = stack_.back();
+    stack_.pop_back();
+    if (f.count > 0 && !f.inline_layout) NewLine(stack_.size());
+    out_ += close;
+  }
+  void Separate(Frame& f) {
+    if (f.count > 0) out_ += ',';
+    if (f.inline_layout) {
+      if (f.count > 0) out_ += ' ';
+    } else {
+      NewLine(stack_.size());
+    }
+    ++f.count;
+  }
+  void BeforeValue() {
+    if (!stack_.empty() && stack_.back().array) Separate(stack_.back());
+  }
+  void NewLine(size_t depth) {
+    out_ += '\n';
+    out_.append(2 * depth, ' ');
+  }
+  void Note(std::string_view problem) {
+    if (!issue_.empty()) return;
+    for (const Frame& f : stack_) {
+      issue_ += '/';
+      issue_ += f.array ? std::to_string(f.count - 1) : PointerToken(f.key);
+    }
+    issue_ += ' ';
+    issue_ += problem;
+  }
+
+  std::string& out_;
+  std::vector<Frame> stack_;
+  std::string issue_;
+};
+
+// ---------------------------------------------------------------------------
+// 3. Project -> JSON
+
+void WriteVec2(JsonWriter& w, std::string_view key, const glm::vec2& v) {
+  w.Floats(key, {v.x, v.y});
+}
+void WriteVec3(JsonWriter& w, std::string_view key, const glm::vec3& v) {
+  w.Floats(key, {v.x, v.y, v.z});
+}
+// Quaternions as [x, y, z, w], as glTF stores them.
+void WriteQuat(JsonWriter& w, std::string_view key, const glm::quat& q) {
+  w.Floats(key, {q.x, q.y, q.z, q.w});
+}
+
+void WriteSkeleton(JsonWriter& w, const Skeleton& skeleton) {
+  // Each joint lists its DOFs in global-index order. AddJoint gives a joint's
+  // DOFs consecutive indices in list order, joint after joint, so reading the
+  // joints back in order reproduces every DOF index.
+  std::vector<std::vector<int>> dofs_of(skeleton.JointCount());
+  for (int d = 0; d < skeleton.DofCount(); ++d) {
+    const int j = skeleton.dof(d).joint;
+    if (j >= 0 && j < skeleton.JointCount()) dofs_of[j].push_back(d);
+  }
+  w.BeginObject();
+  w.Key("joints");
+  w.BeginArray();
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    const Joint& joint = skeleton.joint(j);
+    w.BeginObject();
+    w.Field("name", joint.name);
+    w.Field("parent", joint.parent);
+    WriteVec3(w, "rest_translation", joint.rest_translation);
+    WriteQuat(w, "rest_rotation", joint.rest_rotation);
+    w.Field("order", NameOf(kRotationOrders, joint.order));
+    w.Key("dofs");
+    w.BeginArray();
+    for (int d : dofs_of[j]) {
+      const Dof& dof = skeleton.dof(d);
+      w.BeginObject(Layout::kInline);
+      w.Field("name", dof.name);
+      w.Field("kind", NameOf(kDofKinds, dof.kind));
+      w.Field("min", dof.min);
+      w.Field("max", dof.max);
+      w.Field("default", dof.default_value);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+}
+
+void WriteScene(JsonWriter& w, const Scene& scene) {
+  w.BeginObject();
+  w.Key("nodes");
+  w.BeginArray();
+  for (const Node& n : scene.nodes) {
+    w.BeginObject();
+    w.Field("name", n.name);
+    w.Field("parent", n.parent);
+    w.Field("kind", NameOf(kNodeKinds, n.kind));
+    w.Field("payload", n.payload);
+    WriteVec3(w, "position", n.position);
+    WriteQuat(w, "rotation", n.rotation);
+    WriteVec3(w, "scale", n.scale);
+    WriteVec3(w, "pivot", n.pivot);
+    w.Field("visible", n.visible);
+    w.EndObject();
+  }
+  w.EndArray();
+
+  w.Key("characters");
+  w.BeginArray();
+  for (const Character& c : scene.characters) {
+    w.BeginObject();
+    w.Field("name", c.name);
+    w.Field("node", c.node);
+    w.Key("skeleton");
+    WriteSkeleton(w, c.skeleton);
+    w.EndObject();
+  }
+  w.EndArray();
+
+  w.Key("props");
+  w.BeginArray();
+  for (const Prop& p : scene.props) {
+    w.BeginObject();
+    w.Field("name", p.name);
+    w.Field("node", p.node);
+    w.Field("kind", NameOf(kPropKinds, p.kind));
+    WriteVec3(w, "size", p.size);
+    w.EndObject();
+  }
+  w.EndArray();
+
+  w.Key("cameras");
+  w.BeginArray();
+  for (const Camera& c : scene.cameras) {
+    w.BeginObject();
+    w.Field("name", c.name);
+    w.Field("node", c.node);
+    w.Field("fov_y", c.fov_y);
+    w.Field("near_plane", c.near_plane);
+    w.Field("far_plane", c.far_plane);
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+}
+
+void WriteClip(JsonWriter& w, const Clip& clip) {
+  w.BeginObject();
+  w.Field("name", clip.name);
+  w.Field("character", clip.character);
+  w.Field("duration", clip.duration);
+  w.Field("frame_rate", clip.frame_rate);
+  w.Field("loop", clip.loop);
+  w.Key("channels");
+  w.BeginArray();
+  for (const Channel& ch : clip.channels) {
+    w.BeginObject();
+    w.Field("target", ch.target);
+    w.Field("kind", NameOf(kChannelKinds, ch.kind));
+    w.Field("extrapolation", NameOf(kExtrapolations, ch.curve.extrapolation()));
+    w.Key("keys");
+    w.BeginArray();
+    for (const Key& k : ch.curve.keys()) {
+      // Every field is written, whatever the interpolation, so that a key
+      // reads back equal (Key::operator== compares them all).
+      w.BeginObject(Layout::kInline);
+      w.Field("time", k.time);
+      w.Field("value", k.value);
+      w.Field("interpolation", NameOf(kInterpolations, k.interpolation));
+      w.Field("easing", EasingName(k.easing));
+      w.Field("left_type", NameOf(kHandleTypes, k.left_type));
+      WriteVec2(w, "left_handle", k.left_handle);
+      w.Field("right_type", NameOf(kHandleTypes, k.right_type));
+      WriteVec2(w, "right_handle", k.right_handle);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+}
+
+void WriteTimeline(JsonWriter& w, const Timeline& tl) {
+  w.BeginObject();
+  w.Field("start", tl.start);
+  w.Field("end", tl.end);
+  w.Field("frame_rate", tl.frame_rate);
+  w.Field("mode", NameOf(kPlayModes, tl.mode));
+  w.Key("tracks");
+  w.BeginArray();
+  for (const Track& track : tl.tracks) {
+    w.BeginObject();
+    w.Field("name", track.name);
+    w.Field("character", track.character);
+    w.Field("weight", track.weight);
+    w.Field("mute", track.mute);
+    w.Key("strips");
+    w.BeginArray();
+    for (const ClipStrip& s : track.strips) {
+      w.BeginObject();
+      w.Field("clip", s.clip);
+      w.Field("start", s.start);
+      w.Field("offset", s.offset);
+      w.Field("length", s.length);
+      w.Field("speed", s.speed);
+      w.Field("blend_in", s.blend_in);
+      w.Field("blend_out", s.blend_out);
+      w.Field("loop_clip", s.loop_clip);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+}
+
+// The file text, and in `issue` the first value that would not read back.
+std::string WriteProject(const Project& project, std::string* issue) {
+  // Reserving the whole text up front saves the copies of a growing string:
+  // a key line is about 240 bytes, everything else is small beside the keys.
+  size_t items = 64 + project.scene.nodes.size() + project.timeline.tracks.size();
+  for (const Character& c : project.scene.characters) {
+    items += static_cast<size_t>(c.skeleton.JointCount() + c.skeleton.DofCount());
+  }
+  for (const Clip& clip : project.clips) {
+    items += clip.channels.size();
+    for (const Channel& ch : clip.channels) items += static_cast<size_t>(ch.curve.KeyCount());
+  }
+  for (const Track& t : project.timeline.tracks) items += t.strips.size();
+  std::string out;
+  out.reserve(items * 256);
+  JsonWriter w(out);
+  w.BeginObject();
+  w.Field("format", kFormatTag);
+  w.Field("version", kProjectFormatVersion);
+  w.Field("name", project.name);
+  w.Key("scene");
+  WriteScene(w, project.scene);
+  w.Key("clips");
+  w.BeginArray();
+  for (const Clip& clip : project.clips) WriteClip(w, clip);
+  w.EndArray();
+  w.Key("timeline");
+  WriteTimeline(w, project.timeline);
+  w.EndObject();
+  out += '\n';
+  if (issue != nullptr) *issue = w.issue();
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// 4. JsonReader
+
+using Json = nlohmann::json;
+
+// A value in the document and its JSON pointer ("" is the root). A null
+// `json` stands for a value that could not be reached (an error was noted).
+struct At {
+  const Json* json = nullptr;
+  std::string path;
+};
+
+std::string Describe(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned:
+    case Json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+std::string NumberText(const Json& j) {
+  if (j.is_number_float()) {
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%.9g", j.get<double>());
+    return buf;
+  }
+  return j.dump();
+}
+
+// Typed reads that check the JSON type, record the first error as
+// "<source> <pointer>: <problem>", and return a default value once an error
+// has been recorded (so callers read on and check ok() where it matters:
+// before using a count, an index, or building a structure).
+class JsonReader {
+ public:
+  explicit JsonReader(std::string source) : source_(std::move(source)) {}
+
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+
+  void Fail(const std::string& path, std::string_view problem) {
+    if (!ok()) return;
+    error_ = source_;
+    if (!path.empty()) {
+      error_ += ' ';
+      error_ += path;
+    }
+    error_ += ": ";
+    error_ += problem;
+  }
+
+  // Checks that v is an object and has no fields outside `fields`.
+  bool Object(const At& v, std::initializer_list<std::string_view> fields) {
+    if (!ok() || v.json == nullptr) return false;
+    if (!v.json->is_object()) {
+      Fail(v.path, "expected an object, got " + Describe(*v.json));
+      return false;
+    }
+    for (const auto& item : v.json->items()) {
+      if (std::find(fields.begin(), fields.end(), item.key()) == fields.end()) {
+        std::string known;
+        for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
+        Fail(v.path + "/" + PointerToken(item.key()), "unknown field (expected " + known + ")");
+        return false;
+      }
+    }
+    return true;
+  }
+
+  At Field(const At& object, std::string_view key) {
+    if (!ok() || object.json == nullptr || !object.json->is_object()) return {};
+    std::string path = object.path + "/" + PointerToken(key);
+    const auto it = object.json->find(key);
+    if (it == object.json->end()) {
+      Fail(path, "required field is missing");
+      return {};
+    }
+    return {&*it, std::move(path)};
+  }
+
+  // Checks that v is an array of at most max_count elements; its size, or 0.
+  size_t Array(const At& v, size_t max_count, std::string_view what) {
+    if (!ok() || v.json == nullptr) return 0;
+    if (!v.json->is_array()) {
+      Fail(v.path, "expected an array, got " + Describe(*v.json));
+      return 0;
+    }
+    const size_t n = v.json->size();
+    if (n > max_count) {
+      Fail(v.path, std::to_string(n) + " entries exceed the limit of " + std::to_string(max_count) +
+                       " " + std::string(what));
+      return 0;
+    }
+    return n;
+  }
+
+  At Element(const At& array, size_t i) {
+    if (!ok() || array.json == nullptr || !array.json->is_array() || i >= array.json->size()) return {};
+    return {&(*array.json)[i], array.path + "/" + std::to_string(i)};
+  }
+
+  float Float(const At& v) {
+    if (!ok() || v.json == nullptr) return 0.0f;
+    if (!v.json->is_number()) {
+      Fail(v.path, "expected a number, got " + Describe(*v.json));
+      return 0.0f;
+    }
+    const double d = v.json->get<double>();
+    if (!(std::abs(d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+      Fail(v.path, "the number " + NumberText(*v.json) + " is outside the range of a 32-bit float");
+      return 0.0f;
+    }
+    return static_cast<float>(d);
+  }
+
+  int Int(const At& v) {
+    if (!ok() || v.json == nullptr) return 0;
+    if (!v.json->is_number()) {
+      Fail(v.path, "expected an integer, got " + Describe(*v.json));
+      return 0;
+    }
+    if (!v.json->is_number_integer()) {
+      Fail(v.path, "expected an integer, got " + NumberText(*v.json));
+      return 0;
+    }
+    const bool fits = v.json->is_number_unsigned()
+                          ? v.json->get<uint64_t>() <= uint64_t{std::numeric_limits<int>::max()}
+                          : (v.json->get<int64_t>() >= std::numeric_limits<int>::min() &&
+                             v.json->get<int64_t>() <= std::numeric_limits<int>::max());
+    if (!fits) {
+      Fail(v.path, "the integer " + v.json->dump() + " is out of range");
+      return 0;
+    }
+    return static_cast<int>(v.json->get<int64_t>());
+  }
+
+  // An integer that must lie in [lo, hi]; `rule` explains the range.
+  int Index(const At& v, int lo, int hi, const std::string& rule) {
+    const int x = Int(v);
+    if (ok() && v.json != nullptr && (x < lo || x > hi)) {
+      Fail(v.path, std::to_string(x) + " is out of range; " + rule);
+    }
+    return x;
+  }
+
+  bool Bool(const At& v) {
+    if (!ok() || v.json == nullptr) return false;
+    if (!v.json->is_boolean()) {
+      Fail(v.path, "expected true or false, got " + Describe(*v.json));
+      return false;
+    }
+    return v.json->get<bool>();
+  }
+
+  std::string String(const At& v) {
+    if (!ok() || v.json == nullptr) return {};
+    if (!v.json->is_string()) {
+      Fail(v.path, "expected a string, got " + Describe(*v.json));
+      return {};
+    }
+    return v.json->get<std::string>();
+  }
+
+  template <typename E, size_t N>
+  E Enum(const At& v, const EnumName<E> (&table)[N], std::string_view what) {
+    const std::string s = String(v);
+    if (!ok() || v.json == nullptr) return table[0].value;
+    for (const EnumName<E>& e : table) {
+      if (e.name == s) return e.value;
+    }
+    Fail(v.path, "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
+    return table[0].value;
+  }
+
+  // An array of exactly n numbers.
+  void Floats(const At& v, float* out, size_t n) {
+    if (!ok() || v.json == nullptr) return;
+    if (!v.json->is_array() || v.json->size() != n) {
+      Fail(v.path, "expected an array of " + std::to_string(n) + " numbers, got " +
+                       (v.json->is_array() ? "an array of " + std::to_string(v.json->size())
+                                           : Describe(*v.json)));
+      return;
+    }
+    for (size_t i = 0; i < n; ++i) out[i] = Float(Element(v, i));
+  }
+  glm::vec2 Vec2(const At& v) {
+    float f[2] = {0, 0};
+    Floats(v, f, 2);
+    return {f[0], f[1]};
+  }
+  glm::vec3 Vec3(const At& v) {
+    float f[3] = {0, 0, 0};
+    Floats(v, f, 3);
+    return {f[0], f[1], f[2]};
+  }
+  glm::quat Quat(const At& v) {  // [x, y, z, w]
+    float f[4] = {0, 0, 0, 1};
+    Floats(v, f, 4);
+    return glm::quat(f[3], f[0], f[1], f[2]);
+  }
+
+  // Shorthands for a field of an object.
+  float FloatAt(const At& o, std::string_view key) { return Float(Field(o, key)); }
+  bool BoolAt(const At& o, std::string_view key) { return Bool(Field(o, key)); }
+  std::string StringAt(const At& o, std::string_view key) { return String(Field(o, key)); }
+  glm::vec3 Vec3At(const At& o, std::string_view key) { return Vec3(Field(o, key)); }
+  glm::quat QuatAt(const At& o, std::string_view key) { return Quat(Field(o, key)); }
+
+ private:
+  std::string source_;
+  std::string error_;
+};
+
+// ---------------------------------------------------------------------------
+// 5. JSON -> Project
+
+std::string EarlierRange(const char* what, size_t i) {
+  return "must be an earlier " + std::string(what) + " (0.." + std::to_string(i - 1) + ")";
+}
+
+// A node index held by a character, prop or camera: [0, node_count).
+int ReadNodeRef(JsonReader& r, const At& owner, size_t node_count) {
+  const std::string rule = node_count == 0 ? "the scene has no nodes"
+                                           : "must name a node (0.." +
+                                                 std::to_string(node_count - 1) + ")";
+  return r.Index(r.Field(owner, "node"), 0, static_cast<int>(node_count) - 1, rule);
+}
+
+void ReadSkeleton(JsonReader& r, const At& v, Skeleton& skeleton) {
+  if (!r.Object(v, {"joints"})) return;
+  const At joints = r.Field(v, "joints");
+  const size_t n = r.Array(joints, kMaxJoints, "joints per skeleton");
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    const At j = r.Element(joints, i);
+    if (!r.Object(j, {"name", "parent", "rest_translation", "rest_rotation", "order", "dofs"})) return;
+    std::string name = r.StringAt(j, "name");
+    // AddJoint takes the parent on trust; Validate would catch a bad one
+    // later, but only here can the message point into the file.
+    const int parent =
+        i == 0 ? r.Index(r.Field(j, "parent"), -1, -1, "the first joint is the root; its parent must be -1")
+               : r.Index(r.Field(j, "parent"), 0, static_cast<int>(i) - 1,
+                         "a joint's parent " + EarlierRange("joint", i) + "; only joint 0 is a root");
+    const glm::vec3 t = r.Vec3At(j, "rest_translation");
+    const glm::quat q = r.QuatAt(j, "rest_rotation");
+    const RotationOrder order = r.Enum(r.Field(j, "order"), kRotationOrders, "rotation order");
+
+    const At dofs = r.Field(j, "dofs");
+    const size_t m = r.Array(dofs, kMaxDofsPerJoint, "DOFs per joint");
+    std::vector<DofSpec> specs(m);
+    std::vector<std::string> dof_names(m);
+    bool seen[6] = {};
+    for (size_t k = 0; k < m && r.ok(); ++k) {
+      const At d = r.Element(dofs, k);
+      if (!r.Object(d, {"name", "kind", "min", "max", "default"})) return;
+      dof_names[k] = r.StringAt(d, "name");
+      const At kind_at = r.Field(d, "kind");
+      specs[k].kind = r.Enum(kind_at, kDofKinds, "DOF kind");
+      if (r.ok() && seen[static_cast<int>(specs[k].kind)]) {
+        r.Fail(kind_at.path, "the joint already has a DOF of kind " +
+                                 std::string(NameOf(kDofKinds, specs[k].kind)) +
+                                 " (each kind at most once)");
+      }
+      seen[static_cast<int>(specs[k].kind)] = true;
+      specs[k].min = r.FloatAt(d, "min");
+      specs[k].max = r.FloatAt(d, "max");
+      specs[k].default_value = r.FloatAt(d, "default");
+    }
+    if (!r.ok()) return;
+    const int first_dof = skeleton.DofCount();
+    skeleton.AddJoint(std::move(name), parent, t, q, order, specs);
+    // AddJoint names DOFs "<joint>.<kind>"; the file keeps names as they were.
+    for (size_t k = 0; k < m; ++k) {
+      skeleton.mutable_dof(first_dof + static_cast<int>(k)).name = std::move(dof_names[k]);
+    }
+  }
+}
+
+void ReadScene(JsonReader& r, const At& v, Scene& scene) {
+  if (!r.Object(v, {"nodes", "characters", "props", "cameras"})) return;
+
+  const At nodes = r.Field(v, "nodes");
+  const size_t node_count = r.Array(nodes, kMaxSceneObjects, "nodes");
+  scene.nodes.reserve(node_count);
+  for (size_t i = 0; i < node_count && r.ok(); ++i) {
+    const At e = r.Element(nodes, i);
+    if (!r.Object(e, {"name", "parent", "kind", "payload", "position", "rotation", "scale", "pivot",
+                      "visible"})) {
+      return;
+    }
+    Node n;
+    n.name = r.StringAt(e, "name");
+    n.parent = r.Index(r.Field(e, "parent"), -1, static_cast<int>(i) - 1,
+                       i == 0 ? std::string("the first node's parent must be -1 (top level)")
+                              : "a node's parent must be -1 (top level) or an earlier node (0.." +
+                                    std::to_string(i - 1) + ")");
+    n.kind = r.Enum(r.Field(e, "kind"), kNodeKinds, "node kind");
+    n.payload = r.Int(r.Field(e, "payload"));  // checked below, once the payload counts are known
+    n.position = r.Vec3At(e, "position");
+    n.rotation = r.QuatAt(e, "rotation");
+    n.scale = r.Vec3At(e, "scale");
+    n.pivot = r.Vec3At(e, "pivot");
+    n.visible = r.BoolAt(e, "visible");
+    scene.nodes.push_back(std::move(n));
+  }
+
+  const At characters = r.Field(v, "characters");
+  const size_t character_count = r.Array(characters, kMaxSceneObjects, "characters");
+  scene.characters.reserve(character_count);
+  for (size_t i = 0; i < character_count && r.ok(); ++i) {
+    const At e = r.Element(characters, i);
+    if (!r.Object(e, {"name", "node", "skeleton"})) return;
+    Character c;
+    c.name = r.StringAt(e, "name");
+    c.node = ReadNodeRef(r, e, node_count);
+    ReadSkeleton(r, r.Field(e, "skeleton"), c.skeleton);
+    scene.characters.push_back(std::move(c));
+  }
+
+  const At props = r.Field(v, "props");
+  const size_t prop_count = r.Array(props, kMaxSceneObjects, "props");
+  scene.props.reserve(prop_count);
+  for (size_t i = 0; i < prop_count && r.ok(); ++i) {
+    const At e = r.Element(props, i);
+    if (!r.Object(e, {"name", "node", "kind", "size"})) return;
+    Prop p;
+    p.name = r.StringAt(e, "name");
+    p.node = ReadNodeRef(r, e, node_count);
+    p.kind = r.Enum(r.Field(e, "kind"), kPropKinds, "prop kind");
+    p.size = r.Vec3At(e, "size");
+    scene.props.push_back(std::move(p));
+  }
+
+  const At cameras = r.Field(v, "cameras");
+  const size_t camera_count = r.Array(cameras, kMaxSceneObjects, "cameras");
+  scene.cameras.reserve(camera_count);
+  for (size_t i = 0; i < camera_count && r.ok(); ++i) {
+    const At e = r.Element(cameras, i);
+    if (!r.Object(e, {"name", "node", "fov_y", "near_plane", "far_plane"})) return;
+    Camera c;
+    c.name = r.StringAt(e, "name");
+    c.node = ReadNodeRef(r, e, node_count);
+    c.fov_y = r.FloatAt(e, "fov_y");
+    c.near_plane = r.FloatAt(e, "near_plane");
+    c.far_plane = r.FloatAt(e, "far_plane");
+    scene.cameras.push_back(std::move(c));
+  }
+
+  // Payload indices, now that every payload list has been read.
+  for (size_t i = 0; i < scene.nodes.size() && r.ok(); ++i) {
+    const Node& n = scene.nodes[i];
+    const std::string path = nodes.path + "/" + std::to_string(i) + "/payload";
+    size_t count = 0;
+    const char* what = "";
+    switch (n.kind) {
+      case NodeKind::kGroup:
+        if (n.payload != -1) {
+          r.Fail(path, std::to_string(n.payload) + " is out of range; a group node has no payload (-1)");
+        }
+        continue;
+      case NodeKind::kCharacter: count = scene.characters.size(), what = "character"; break;
+      case NodeKind::kProp: count = scene.props.size(), what = "prop"; break;
+      case NodeKind::kCamera: count = scene.cameras.size(), what = "camera"; break;
+    }
+    if (n.payload < 0 || static_cast<size_t>(n.payload) >= count) {
+      r.Fail(path, std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
+                       (count == 0 ? "must name a " + std::string(what) + ", and the scene has none"
+                                   : "must name a " + std::string(what) + " (0.." +
+                                         std::to_string(count - 1) + ")"));
+    }
+  }
+}
+
+void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
+  if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
+  channel.target = r.StringAt(v, "target");
+  channel.kind = r.Enum(r.Field(v, "kind"), kChannelKinds, "channel kind");
+  const Extrapolation extrapolation =
+      r.Enum(r.Field(v, "extrapolation"), kExtrapolations, "extrapolation");
+  const At keys_at = r.Field(v, "keys");
+  const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
+  std::vector<Key> keys;
+  keys.reserve(n);
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    const At e = r.Element(keys_at, i);
+    if (!r.Object(e, {"time", "value", "interpolation", "easing", "left_type", "left_handle",
+                      "right_type", "right_handle"})) {
+      return;
+    }
+    Key k;
+    const At time_at = r.Field(e, "time");
+    k.time = r.Float(time_at);
+    if (r.ok() && i > 0 && !(k.time > keys.back().time)) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "time %.9g is not after the previous key's %.9g",
+                    static_cast<double>(k.time), static_cast<double>(keys.back().time));
+      r.Fail(time_at.path, std::string(buf) + "; keys must have strictly increasing times");
+    }
+    k.value = r.FloatAt(e, "value");
+    k.interpolation = r.Enum(r.Field(e, "interpolation"), kInterpolations, "interpolation");
+    const At easing_at = r.Field(e, "easing");
+    const std::string easing = r.String(easing_at);
+    if (r.ok()) {
+      if (const std::optional<Easing> parsed = ParseEasing(easing)) {
+        k.easing = *parsed;
+      } else {
+        r.Fail(easing_at.path, "unknown easing \"" + easing +
+                                   "\" (expected a family and a mode, such as \"quad.in_out\")");
+      }
+    }
+    k.left_type = r.Enum(r.Field(e, "left_type"), kHandleTypes, "handle type");
+    k.left_handle = r.Vec2(r.Field(e, "left_handle"));
+    k.right_type = r.Enum(r.Field(e, "right_type"), kHandleTypes, "handle type");
+    k.right_handle = r.Vec2(r.Field(e, "right_handle"));
+    keys.push_back(k);
+  }
+  if (!r.ok()) return;
+  // The curve recalculates handles, which every in-memory curve has already
+  // had done (RecalculateHandles is idempotent), so saved handles come back
+  // exactly; hand-edited ones are normalised the way the editor would.
+  channel.curve = Curve(std::move(keys));
+  channel.curve.set_extrapolation(extrapolation);
+  if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
+    r.Fail(keys_at.path, "keys too close in time merged into one (" + std::to_string(n) + " keys became " +
+                             std::to_string(channel.curve.KeyCount()) +
+                             "); keys must lie more than 1e-6 s apart");
+  }
+}
+
+void ReadClip(JsonReader& r, const At& v, Clip& clip) {
+  if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "channels"})) return;
+  clip.name = r.StringAt(v, "name");
+  clip.character = r.StringAt(v, "character");
+  clip.duration = r.FloatAt(v, "duration");
+  clip.frame_rate = r.FloatAt(v, "frame_rate");
+  clip.loop = r.BoolAt(v, "loop");
+  const At channels = r.Field(v, "channels");
+  const size_t n = r.Array(channels, kMaxChannels, "channels per clip");
+  clip.channels.resize(n);
+  for (size_t i = 0; i < n && r.ok(); ++i) ReadChannel(r, r.Element(channels, i), clip.channels[i]);
+}
+
+void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
+  if (!r.Object(v, {"start", "end", "frame_rate", "mode", "tracks"})) return;
+  tl.start = r.FloatAt(v, "start");
+  tl.end = r.FloatAt(v, "end");
+  tl.frame_rate = r.FloatAt(v, "frame_rate");
+  tl.mode = r.Enum(r.Field(v, "mode"), kPlayModes, "play mode");
+  const At tracks = r.Field(v, "tracks");
+  const size_t n = r.Array(tracks, kMaxTracks, "tracks");
+  tl.tracks.resize(n);
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    const At e = r.Element(tracks, i);
+    if (!r.Object(e, {"name", "character", "weight", "mute", "strips"})) return;
+    Track& track = tl.tracks[i];
+    track.name = r.StringAt(e, "name");
+    track.character = r.StringAt(e, "character");
+    track.weight = r.FloatAt(e, "weight");
+    track.mute = r.BoolAt(e, "mute");
+    const At strips = r.Field(e, "strips");
+    const size_t m = r.Array(strips, kMaxStrips, "strips per track");
+    track.strips.resize(m);
+    for (size_t k = 0; k < m && r.ok(); ++k) {
+      const At s = r.Element(strips, k);
+      if (!r.Object(s, {"clip", "start", "offset", "length", "speed", "blend_in", "blend_out",
+                        "loop_clip"})) {
+        return;
+      }
+      ClipStrip& strip = track.strips[k];
+      strip.clip = r.StringAt(s, "clip");
+      strip.start = r.FloatAt(s, "start");
+      strip.offset = r.FloatAt(s, "offset");
+      strip.length = r.FloatAt(s, "length");
+      strip.speed = r.FloatAt(s, "speed");
+      strip.blend_in = r.FloatAt(s, "blend_in");
+      strip.blend_out = r.FloatAt(s, "blend_out");
+      strip.loop_clip = r.BoolAt(s, "loop_clip");
+    }
+  }
+}
+
+// Format version 1. A later version adds a reader for itself and migrates
+// older documents up to it here.
+void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
+  if (!r.Object(root, {"format", "version", "name", "scene", "clips", "timeline"})) return;
+  project.name = r.StringAt(root, "name");
+  ReadScene(r, r.Field(root, "scene"), project.scene);
+  const At clips = r.Field(root, "clips");
+  const size_t n = r.Array(clips, kMaxClips, "clips");
+  project.clips.resize(n);
+  for (size_t i = 0; i < n && r.ok(); ++i) ReadClip(r, r.Element(clips, i), project.clips[i]);
+  ReadTimeline(r, r.Field(root, "timeline"), project.timeline);
+}
+
+// "<source> line L, column C (byte B): not valid JSON: <reason>".
+std::string DescribeParseError(const std::string& source, std::string_view text,
+                               const Json::parse_error& e) {
+  // e.byte counts characters read, so the offending character is at e.byte - 1.
+  const size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+  size_t line = 1, line_start = 0;
+  for (size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') ++line, line_start = i + 1;
+  }
+  std::string reason = e.what();
+  if (const size_t at = reason.find("parse error"); at != std::string::npos) {
+    if (const size_t colon = reason.find(": ", at); colon != std::string::npos) {
+      reason = reason.substr(colon + 2);
+    }
+  }
+  std::string message = source + " line " + std::to_string(line) + ", column " +
+                        std::to_string(offset - line_start + 1) + " (byte " + std::to_string(offset) +
+                        "): not valid JSON: " + reason;
+  if (e.byte > text.size()) message += " (the file ends early; it may be truncated)";
+  return message;
+}
+
+Expected<Project> ParseProject(std::string_view text, const std::string& source) {
+  if (text.size() > kMaxProjectFileBytes) {
+    return Status::Error(source + ": " + std::to_string(text.size()) +
+                         " bytes exceed the limit of 1 GiB for a project");
+  }
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    return Status::Error(source + ": the file is empty; it is not a Kinevo project");
+  }
+  Json doc;
+  try {
+    doc = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
+    return Status::Error(DescribeParseError(source, text, e));
+  } catch (const Json::exception& e) {  // e.g. a number too large for a double
+    return Status::Error(source + ": not valid JSON: " + e.what());
+  } catch (const std::bad_alloc&) {
+    return Status::Error(source + ": not enough memory to read the file");
+  }
+
+  JsonReader r(source);
+  const At root{&doc, ""};
+  if (!doc.is_object()) {
+    return Status::Error(source + ": expected a JSON object at the top level, got " +
+                         Describe(doc) + "; this is not a Kinevo project file");
+  }
+  // The format tag and the version come first: a file of another kind or of
+  // a newer version must be refused for that reason, not for its fields.
+  const auto format_it = doc.find("format");
+  if (format_it == doc.end()) {
+    return Status::Error(source + " /format: required field is missing; this is not a Kinevo project file");
+  }
+  if (!format_it->is_string() || format_it->get_ref<const std::string&>() != kFormatTag) {
+    return Status::Error(source + " /format: expected \"" + std::string(kFormatTag) + "\", got " +
+                         (format_it->is_string() ? "\"" + format_it->get<std::string>() + "\""
+                                                 : Describe(*format_it)) +
+                         "; this is not a Kinevo project file");
+  }
+  const int version = r.Int(r.Field(root, "version"));
+  if (!r.ok()) return Status::Error(r.error());
+  if (version > kProjectFormatVersion) {
+    return Status::Error(source + " /version: file format version " + std::to_string(version) +
+                         " is newer than this Kinevo (reads up to " +
+                         std::to_string(kProjectFormatVersion) + ")");
+  }
+  if (version < 1) {
+    return Status::Error(source + " /version: file format version " + std::to_string(version) +
+                         " is not valid (versions start at 1)");
+  }
+
+  Project project;
+  ReadProjectV1(r, root, project);
+  if (!r.ok()) return Status::Error(r.error());
+  if (Status s = project.Validate(); !s) return Status::Error(source + ": " + s.message());
+  return project;
+}
+
+// ---------------------------------------------------------------------------
+// 6. Files
+
+std::string DirectoryOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string TempPathFor(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+Status CloseAndRemove(int fd, const std::string& file, Status status) {
+  if (fd >= 0) ::close(fd);
+  ::unlink(file.c_str());
+  return status;
+}
+
+// Creates `file` afresh (removing a stray one first), writes `bytes`, fsyncs
+// and closes it. `mode`, when >= 0, replaces the permissions (so a saved
+// project keeps the mode of the file it replaces). `what` starts messages.
+Status WriteNewFile(const std::string& file, std::string_view bytes, int mode, const std::string& what) {
+  // A stray temp file can only be ours by pid reuse after a crash; O_EXCL
+  // below then makes sure we write a file we created.
+  ::unlink(file.c_str());
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const int e = errno;
+    return Status::Error(what + ": cannot create " + file + ": " + ErrnoText(e));
+  }
+  if (mode >= 0) (void)::fchmod(fd, static_cast<mode_t>(mode));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const size_t chunk = std::min<size_t>(bytes.size() - done, size_t{1} << 24);
+    const ssize_t n = ::write(fd, bytes.data() + done, chunk);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      return CloseAndRemove(fd, file, Status::Error(what + ": cannot write " + file + ": " + ErrnoText(e)));
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int e = errno;
+    return CloseAndRemove(fd, file, Status::Error(what + ": cannot flush " + file + " to disk: " + ErrnoText(e)));
+  }
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(file.c_str());
+    return Status::Error(what + ": cannot write " + file + ": " + ErrnoText(e));
+  }
+  return Status::Ok();
+}
+
+// Makes "<path>.bak" a copy of the current <path> without ever removing
+// <path>: a hard link when the file system has them (instant), else a copy;
+// either goes to "<path>.tmp.bak.<pid>" first and is renamed over the old
+// backup.
+Status KeepBackup(const std::string& path, const std::string& what) {
+  const std::string backup = BackupPathFor(path);
+  const std::string temp = path + ".tmp.bak." + std::to_string(::getpid());
+  ::unlink(temp.c_str());
+  if (::link(path.c_str(), temp.c_str()) != 0) {
+    const int e = errno;
+    if (e != EPERM && e != EXDEV && e != ENOTSUP && e != EOPNOTSUPP && e != EMLINK && e != ENOSYS) {
+      return Status::Error(what + ": cannot keep the previous version as " + backup + ": " + ErrnoText(e));
+    }
+    Expected<std::string> old = ReadFile(path, std::numeric_limits<size_t>::max());
+    if (!old) return Status::Error(what + ": cannot keep the previous version: " + old.message());
+    if (Status s = WriteNewFile(temp, *old, -1, what); !s) return s;
+  }
+  if (::rename(temp.c_str(), backup.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(temp.c_str());
+    return Status::Error(what + ": cannot keep the previous version as " + backup + ": " + ErrnoText(e));
+  }
+  return Status::Ok();
+}
+
+Status SyncDirectory(const std::string& dir, const std::string& what) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    return Status::Error(what + ": cannot open directory " + dir + " to flush it: " + ErrnoText(e));
+  }
+  int e = 0;
+  if (::fsync(fd) != 0) e = errno;
+  ::close(fd);
+  // Some file systems cannot fsync a directory (EINVAL); the rename is then
+  // as durable as they make it.
+  if (e != 0 && e != EINVAL && e != ENOTSUP && e != EOPNOTSUPP) {
+    return Status::Error(what + ": cannot flush directory " + dir + " to disk: " + ErrnoText(e));
+  }
+  return Status::Ok();
+}
+
+bool AllDigits(std::string_view s) {
+  return !s.empty() && s.size() <= 9 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Removes "<name>.tmp.<pid>" and "<name>.tmp.bak.<pid>" files left beside
+// `path` by processes that no longer exist (a save killed midway). Temp files
+// of live processes (a concurrent save) are left alone. Best effort.
+void RemoveStaleTempFiles(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string base = p.filename().string();
+  const std::string prefixes[] = {base + ".tmp.", base + ".tmp.bak."};
+  std::error_code ec;
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    for (const std::string& prefix : prefixes) {
+      if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string_view pid_text = std::string_view(name).substr(prefix.size());
+      if (!AllDigits(pid_text)) continue;
+      const int pid = std::stoi(std::string(pid_text));
+      if (pid == ::getpid() || pid <= 0) continue;
+      if (::kill(pid, 0) != 0 && errno == ESRCH) {
+        std::error_code ignored;
+        fs::remove(it->path(), ignored);
+      }
+    }
+  }
+}
+
+// The project text, or an error when a value would not read back.
+Expected<std::string> SerializeForSave(const Project& project, const std::string& path) {
+  std::string issue;
+  std::string text = WriteProject(project, &issue);
+  if (!issue.empty()) return Status::Error("cannot save " + path + ": " + issue);
+  // A file that fails validation could not be opened again, so it is not
+  // written at all.
+  if (Status s = project.Validate(); !s) {
+    return Status::Error("cannot save " + path + ": the project is invalid: " + s.message());
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string ProjectToJson(const Project& project) { return WriteProject(project, nullptr); }
+
+Expected<Project> ProjectFromJson(std::string_view json, std::string_view source_name) {
+  return ParseProject(json, source_name.empty() ? std::string("<project>") : std::string(source_name));
+}
+
+std::string BackupPathFor(const std::string& path) { return path + ".bak"; }
+std::string RecoveryPathFor(const std::string& path) {
+  constexpr std::string_view kExtension = ".kinevo";
+  const bool has_extension = path.size() > kExtension.size() &&
+                             path.compare(path.size() - kExtension.size(), kExtension.size(), kExtension) == 0;
+  return (has_extension ? path.substr(0, path.size() - kExtension.size()) : path) + ".recovery.kinevo";
+}
+
+Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool keep_backup) {
+  const std::string what = "cannot save " + path;
+  if (path.empty() || path.back() == '/') return Status::Error("cannot save \"" + path + "\": not a file name");
+  struct stat st {};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) return Status::Error(what + ": it is a directory");
+
+  const std::string temp = TempPathFor(path);
+  if (Status s = WriteNewFile(temp, bytes, exists ? static_cast<int>(st.st_mode & 07777) : -1, what); !s) {
+    return s;
+  }
+  if (keep_backup && exists && S_ISREG(st.st_mode)) {
+    if (Status s = KeepBackup(path, what); !s) {
+      ::unlink(temp.c_str());
+      return s;
+    }
+  }
+  // The one step that switches versions: rename replaces <path> atomically,
+  // so <path> holds the old bytes or the new ones at every moment.
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(temp.c_str());
+    return Status::Error(what + ": cannot rename " + temp + " onto it: " + ErrnoText(e));
+  }
+  Status synced = SyncDirectory(DirectoryOf(path), what);
+  RemoveStaleTempFiles(path);
+  return synced;
+}
+
+Expected<std::string> ReadFile(const std::string& path, size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    return Status::Error("cannot open " + path + ": " + ErrnoText(e));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    return Status::Error("cannot read " + path + ": " + ErrnoText(e));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    return Status::Error("cannot read " + path + ": it is a directory");
+  }
+  const auto too_large = [&](uint64_t size) {
+    return Status::Error("cannot read " + path + ": the file is " + std::to_string(size) +
+                         " bytes, over the limit of " + std::to_string(max_bytes) + " bytes");
+  };
+  if (S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    return too_large(static_cast<uint64_t>(st.st_size));
+  }
+  std::string data;
+  if (S_ISREG(st.st_mode)) data.reserve(static_cast<size_t>(st.st_size));
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof(buf));
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      return Status::Error("cannot read " + path + ": " + ErrnoText(e));
+    }
+    // The file may grow while it is read (or be a pipe): the limit holds for
+    // what is actually read, too.
+    if (data.size() + static_cast<size_t>(n) > max_bytes) {
+      ::close(fd);
+      return too_large(data.size() + static_cast<size_t>(n));
+    }
+    data.append(buf, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return data;
+}
+
+Status SaveProject(const Project& project, const std::string& path) {
+  Expected<std::string> text = SerializeForSave(project, path);
+  if (!text) return text.status();
+  return WriteFileAtomic(path, *text, /*keep_backup=*/true);
+}
+
+Status SaveRecovery(const Project& project, const std::string& path) {
+  const std::string recovery = RecoveryPathFor(path);
+  Expected<std::string> text = SerializeForSave(project, recovery);
+  if (!text) return text.status();
+  return WriteFileAtomic(recovery, *text, /*keep_backup=*/false);
+}
+
+Expected<Project> LoadProject(const std::string& path) {
+  Expected<std::string> bytes = ReadFile(path, kMaxProjectFileBytes);
+  if (!bytes) return bytes.status();
+  return ParseProject(*bytes, path);
+}
+
+}  // namespace kinevo::core

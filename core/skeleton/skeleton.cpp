@@ -1,0 +1,315 @@
+// Skeleton building, validation and forward kinematics.
+//
+// FK per joint (parents first):
+//   local  = T(rest_translation + t) * R(rest_rotation * q_k(c) * q_j(b) * q_i(a))
+//   global = global[parent] * local
+// where (i, j, k) are the joint's Euler axes in application order and a, b, c
+// its rotational DOF values (0 for a locked axis). The hot path multiplies
+// single-axis quaternions in closed form (one sincosf per DOF), converts the
+// quaternion to a 3x3 matrix once, and composes affine 3x4 blocks.
+#include "core/skeleton/skeleton.h"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace kinevo::core {
+namespace {
+
+constexpr std::array<std::array<int, 3>, 6> kOrderAxes = {{
+    {0, 1, 2},  // XYZ
+    {0, 2, 1},  // XZY
+    {1, 0, 2},  // YXZ
+    {1, 2, 0},  // YZX
+    {2, 0, 1},  // ZXY
+    {2, 1, 0},  // ZYX
+}};
+
+// r * (cos(angle/2), sin(angle/2) * e_axis).
+inline glm::quat MulAxis(const glm::quat& r, int axis, float angle) {
+  float s, c;
+  ::sincosf(0.5f * angle, &s, &c);
+  switch (axis) {
+    case 0:
+      return glm::quat(r.w * c - r.x * s, r.w * s + r.x * c, r.y * c + r.z * s, r.z * c - r.y * s);
+    case 1:
+      return glm::quat(r.w * c - r.y * s, r.x * c - r.z * s, r.w * s + r.y * c, r.z * c + r.x * s);
+    default:
+      return glm::quat(r.w * c - r.z * s, r.x * c + r.y * s, r.y * c - r.x * s, r.w * s + r.z * c);
+  }
+}
+
+inline glm::quat LocalRotation(const Joint& joint, const float* q) {
+  const std::array<int, 3>& axes = kOrderAxes[static_cast<int>(joint.order)];
+  glm::quat r = joint.rest_rotation;
+  // q = rest * q_k * q_j * q_i: multiply on the right, outermost axis first.
+  for (int step = 2; step >= 0; --step) {
+    const int axis = axes[step];
+    const int d = joint.rotation_dof[axis];
+    if (d >= 0) r = MulAxis(r, axis, q[d]);
+  }
+  return r;
+}
+
+inline glm::vec3 LocalTranslation(const Joint& joint, const float* q) {
+  glm::vec3 t = joint.rest_translation;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int d = joint.translation_dof[axis];
+    if (d >= 0) t[axis] += q[d];
+  }
+  return t;
+}
+
+std::string Quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+std::string JointLabel(const Joint& joint, int index) {
+  return "joint " + std::to_string(index) + " " + Quoted(joint.name);
+}
+
+std::string DofLabel(const Dof& dof, int index) {
+  return "DOF " + std::to_string(index) + " " + Quoted(dof.name);
+}
+
+std::string Num(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", static_cast<double>(v));
+  return buf;
+}
+
+}  // namespace
+
+const char* DofKindSuffix(DofKind kind) {
+  switch (kind) {
+    case DofKind::kRotateX:
+      return "rx";
+    case DofKind::kRotateY:
+      return "ry";
+    case DofKind::kRotateZ:
+      return "rz";
+    case DofKind::kTranslateX:
+      return "tx";
+    case DofKind::kTranslateY:
+      return "ty";
+    case DofKind::kTranslateZ:
+      return "tz";
+  }
+  return "rx";
+}
+
+bool IsRotation(DofKind kind) {
+  return kind == DofKind::kRotateX || kind == DofKind::kRotateY || kind == DofKind::kRotateZ;
+}
+
+int DofAxis(DofKind kind) {
+  switch (kind) {
+    case DofKind::kRotateX:
+    case DofKind::kTranslateX:
+      return 0;
+    case DofKind::kRotateY:
+    case DofKind::kTranslateY:
+      return 1;
+    case DofKind::kRotateZ:
+    case DofKind::kTranslateZ:
+      return 2;
+  }
+  return 0;
+}
+
+int Skeleton::AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
+                       const glm::quat& rest_rotation, RotationOrder order,
+                       std::initializer_list<DofSpec> dofs) {
+  return AddJoint(std::move(name), parent, rest_translation, rest_rotation, order,
+                  std::vector<DofSpec>(dofs));
+}
+
+int Skeleton::AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
+                       const glm::quat& rest_rotation, RotationOrder order,
+                       const std::vector<DofSpec>& dofs) {
+  const int index = JointCount();
+  Joint joint;
+  joint.name = std::move(name);
+  joint.parent = parent;
+  joint.rest_translation = rest_translation;
+  joint.rest_rotation = rest_rotation;
+  joint.order = order;
+  for (const DofSpec& spec : dofs) {
+    Dof dof;
+    dof.name = joint.name + "." + DofKindSuffix(spec.kind);
+    dof.joint = index;
+    dof.kind = spec.kind;
+    dof.min = spec.min;
+    dof.max = spec.max;
+    dof.default_value = spec.default_value;
+    // A repeated kind overwrites the slot; Validate() reports it by name.
+    auto& slot = IsRotation(spec.kind) ? joint.rotation_dof : joint.translation_dof;
+    slot[DofAxis(spec.kind)] = DofCount();
+    dofs_.push_back(std::move(dof));
+  }
+  joints_.push_back(std::move(joint));
+  return index;
+}
+
+Status Skeleton::Validate() const {
+  if (joints_.empty()) return Status::Error("skeleton has no joints; add at least a root joint");
+  for (int i = 0; i < JointCount(); ++i) {
+    const Joint& joint = joints_[i];
+    if (joint.name.empty()) {
+      return Status::Error("joint " + std::to_string(i) + " has an empty name");
+    }
+    for (int other = 0; other < i; ++other) {
+      if (joints_[other].name == joint.name) {
+        return Status::Error(JointLabel(joint, i) + ": name already used by joint " +
+                             std::to_string(other));
+      }
+    }
+    if (i == 0 && joint.parent != -1) {
+      return Status::Error(JointLabel(joint, i) +
+                           ": the first joint must be the root (parent -1), got parent " +
+                           std::to_string(joint.parent));
+    }
+    if (i > 0 && (joint.parent < 0 || joint.parent >= i)) {
+      return Status::Error(JointLabel(joint, i) + ": parent " + std::to_string(joint.parent) +
+                           " must be an earlier joint (0.." + std::to_string(i - 1) +
+                           "); only joint 0 may be a root");
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!std::isfinite(joint.rest_translation[axis])) {
+        return Status::Error(JointLabel(joint, i) + ": rest translation is not finite");
+      }
+    }
+    const float n = glm::length(joint.rest_rotation);
+    if (!std::isfinite(n) || std::abs(n - 1.0f) > 1e-3f) {
+      return Status::Error(JointLabel(joint, i) +
+                           ": rest rotation is not a unit quaternion (length " + Num(n) + ")");
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int pass = 0; pass < 2; ++pass) {
+        const int d = pass == 0 ? joint.rotation_dof[axis] : joint.translation_dof[axis];
+        if (d == -1) continue;
+        if (d < 0 || d >= DofCount() || dofs_[d].joint != i || DofAxis(dofs_[d].kind) != axis ||
+            IsRotation(dofs_[d].kind) != (pass == 0)) {
+          return Status::Error(JointLabel(joint, i) + ": DOF slot " +
+                               (pass == 0 ? std::string("r") : std::string("t")) + "xyz"[axis] +
+                               " points at DOF " + std::to_string(d) +
+                               ", which does not belong to this joint and axis");
+        }
+      }
+    }
+  }
+  for (int d = 0; d < DofCount(); ++d) {
+    const Dof& dof = dofs_[d];
+    if (dof.joint < 0 || dof.joint >= JointCount()) {
+      return Status::Error(DofLabel(dof, d) + ": joint index " + std::to_string(dof.joint) +
+                           " is out of range");
+    }
+    const Joint& joint = joints_[dof.joint];
+    for (int other = d + 1; other < DofCount(); ++other) {
+      if (dofs_[other].joint == dof.joint && dofs_[other].kind == dof.kind) {
+        return Status::Error(JointLabel(joint, dof.joint) + " has DOF kind '" +
+                             DofKindSuffix(dof.kind) + "' twice (DOFs " + std::to_string(d) +
+                             " and " + std::to_string(other) +
+                             "); a joint may have each DOF kind at most once");
+      }
+    }
+    for (int other = 0; other < d; ++other) {
+      if (dofs_[other].name == dof.name) {
+        return Status::Error(DofLabel(dof, d) + ": name already used by DOF " +
+                             std::to_string(other));
+      }
+    }
+    const auto& slot = IsRotation(dof.kind) ? joint.rotation_dof : joint.translation_dof;
+    if (slot[DofAxis(dof.kind)] != d) {
+      return Status::Error(DofLabel(dof, d) + ": " + JointLabel(joint, dof.joint) +
+                           " does not list it (a joint may have each DOF kind at most once)");
+    }
+    if (!std::isfinite(dof.min) || !std::isfinite(dof.max) || !std::isfinite(dof.default_value)) {
+      return Status::Error(DofLabel(dof, d) + ": limits and default must be finite numbers");
+    }
+    if (dof.min > dof.max) {
+      return Status::Error(DofLabel(dof, d) + ": min " + Num(dof.min) + " is greater than max " +
+                           Num(dof.max));
+    }
+    if (dof.default_value < dof.min || dof.default_value > dof.max) {
+      return Status::Error(DofLabel(dof, d) + ": default " + Num(dof.default_value) +
+                           " lies outside its limits [" + Num(dof.min) + ", " + Num(dof.max) + "]");
+    }
+  }
+  return Status::Ok();
+}
+
+int Skeleton::FindJoint(std::string_view name) const {
+  for (int i = 0; i < JointCount(); ++i) {
+    if (joints_[i].name == name) return i;
+  }
+  return -1;
+}
+
+int Skeleton::FindDof(std::string_view name) const {
+  for (int i = 0; i < DofCount(); ++i) {
+    if (dofs_[i].name == name) return i;
+  }
+  return -1;
+}
+
+std::vector<int> Skeleton::Children(int joint) const {
+  std::vector<int> out;
+  for (int i = 0; i < JointCount(); ++i) {
+    if (joints_[i].parent == joint && i != joint) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<float> Skeleton::DefaultPose() const {
+  std::vector<float> q(dofs_.size());
+  for (size_t i = 0; i < dofs_.size(); ++i) q[i] = dofs_[i].default_value;
+  return q;
+}
+
+Transform Skeleton::LocalTransform(int joint, std::span<const float> q) const {
+  assert(joint >= 0 && joint < JointCount());
+  assert(q.size() >= dofs_.size());
+  const Joint& j = joints_[joint];
+  Transform t;
+  t.translation = LocalTranslation(j, q.data());
+  t.rotation = LocalRotation(j, q.data());
+  return t;
+}
+
+void Skeleton::Forward(std::span<const float> q, std::span<glm::mat4> global) const {
+  assert(q.size() >= dofs_.size());
+  assert(global.size() >= joints_.size());
+  const float* qd = q.data();
+  glm::mat4* g = global.data();
+  const size_t n = joints_.size();
+  for (size_t index = 0; index < n; ++index) {
+    const Joint& joint = joints_[index];
+    const glm::mat3 r = glm::mat3_cast(LocalRotation(joint, qd));
+    const glm::vec3 t = LocalTranslation(joint, qd);
+    glm::mat4& out = g[index];
+    if (joint.parent < 0) {
+      out[0] = glm::vec4(r[0], 0.0f);
+      out[1] = glm::vec4(r[1], 0.0f);
+      out[2] = glm::vec4(r[2], 0.0f);
+      out[3] = glm::vec4(t, 1.0f);
+    } else {
+      // Affine product: the parent's columns have w = 0 (axes) and w = 1
+      // (origin), so the bottom row stays (0, 0, 0, 1) without extra work.
+      const glm::mat4& p = g[joint.parent];
+      out[0] = p[0] * r[0][0] + p[1] * r[0][1] + p[2] * r[0][2];
+      out[1] = p[0] * r[1][0] + p[1] * r[1][1] + p[2] * r[1][2];
+      out[2] = p[0] * r[2][0] + p[1] * r[2][1] + p[2] * r[2][2];
+      out[3] = p[0] * t.x + p[1] * t.y + p[2] * t.z + p[3];
+    }
+  }
+}
+
+std::vector<glm::mat4> Skeleton::Forward(std::span<const float> q) const {
+  std::vector<glm::mat4> global(joints_.size());
+  Forward(q, global);
+  return global;
+}
+
+}  // namespace kinevo::core

@@ -1,0 +1,88 @@
+// From genome to fitness: the evaluation pipeline of one generation (sample
+// the genes at the clip's frames, FK every frame, sum the weighted terms).
+//
+// MotionProblem holds what every evaluation shares, read-only: the skeleton,
+// the base clip (baked once: DOFs that are not evolved, and environment
+// channels, come from it) and the fitness terms. CandidateBaker is one
+// thread's workspace: its buffers are sized once, so baking a genome
+// allocates nothing per frame (only one small key array per gene). A
+// MotionEvaluator wraps a baker for GeneticAlgorithm.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/base/status.h"
+#include "core/clip/clip.h"
+#include "core/skeleton/skeleton.h"
+#include "evolve/fitness/candidate.h"
+#include "evolve/fitness/fitness_term.h"
+#include "evolve/ga/ga.h"
+
+namespace kinevo::evolve {
+
+class MotionProblem {
+ public:
+  // Validates the skeleton, the base clip against it and every term; bakes
+  // the base clip. Errors name the clip or the term.
+  static core::Expected<std::shared_ptr<const MotionProblem>> Make(core::Skeleton skeleton,
+                                                                   core::Clip base,
+                                                                   WeightedSum fitness);
+
+  const core::Skeleton& skeleton() const { return skeleton_; }
+  const core::Clip& base() const { return base_; }
+  const core::BakedClip& base_motion() const { return base_motion_; }
+  const WeightedSum& fitness() const { return fitness_; }
+
+  // Checks that a genome's genes name distinct DOFs of the skeleton.
+  core::Status CheckGenome(const Genome& genome) const;
+
+ private:
+  MotionProblem(core::Skeleton skeleton, core::Clip base, core::BakedClip base_motion,
+                WeightedSum fitness);
+
+  core::Skeleton skeleton_;
+  core::Clip base_;
+  core::BakedClip base_motion_;
+  WeightedSum fitness_;
+};
+
+class CandidateBaker {
+ public:
+  explicit CandidateBaker(std::shared_ptr<const MotionProblem> problem);
+  // The candidate points into the baker's own buffers: not copyable or movable.
+  CandidateBaker(const CandidateBaker&) = delete;
+  CandidateBaker& operator=(const CandidateBaker&) = delete;
+
+  // Bakes the genome over the base motion and runs FK on every frame. The
+  // result points into this baker and stays valid until the next Bake. The
+  // genome must pass problem.CheckGenome (asserted). Equal, to float
+  // rounding, to core::Bake(BuildClip(base, genome)) followed by FK.
+  const Candidate& Bake(const Genome& genome, uint64_t id);
+
+  const MotionProblem& problem() const { return *problem_; }
+
+ private:
+  std::shared_ptr<const MotionProblem> problem_;
+  core::BakedClip motion_;          // the candidate's samples (sized like the base)
+  std::vector<glm::mat4> globals_;  // frame_count * joint_count
+  std::vector<float> times_;        // the frame times, computed once
+  Candidate candidate_;
+};
+
+class MotionEvaluator : public Evaluator {
+ public:
+  explicit MotionEvaluator(std::shared_ptr<const MotionProblem> problem)
+      : baker_(std::move(problem)) {}
+  double Evaluate(const Genome& genome, uint64_t id) override {
+    return baker_.problem().fitness().Evaluate(baker_.Bake(genome, id));
+  }
+
+ private:
+  CandidateBaker baker_;
+};
+
+// The factory GeneticAlgorithm calls once per thread.
+EvaluatorFactory MakeEvaluatorFactory(std::shared_ptr<const MotionProblem> problem);
+
+}  // namespace kinevo::evolve

@@ -1,0 +1,341 @@
+#include "learn/mlp/mlp.h"
+
+#include <cassert>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/project/project_io.h"
+#include "learn/base/random.h"
+#include "learn/io/json_cursor.h"
+
+namespace kinevo::learn {
+
+// --- TrainingSet ---
+
+void TrainingSet::Append(const TrainingSet& other) {
+  if (other.size() == 0) return;
+  if (size() == 0) {
+    *this = other;
+    return;
+  }
+  assert(other.inputs.rows() == inputs.rows() && other.targets.rows() == targets.rows());
+  const Eigen::Index n = inputs.cols();
+  inputs.conservativeResize(Eigen::NoChange, n + other.inputs.cols());
+  targets.conservativeResize(Eigen::NoChange, n + other.targets.cols());
+  inputs.rightCols(other.inputs.cols()) = other.inputs;
+  targets.rightCols(other.targets.cols()) = other.targets;
+}
+
+TrainingSet TrainingSet::Subset(const std::vector<int>& columns) const {
+  TrainingSet out;
+  out.inputs.resize(inputs.rows(), static_cast<Eigen::Index>(columns.size()));
+  out.targets.resize(targets.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (size_t j = 0; j < columns.size(); ++j) {
+    out.inputs.col(static_cast<Eigen::Index>(j)) = inputs.col(columns[j]);
+    out.targets.col(static_cast<Eigen::Index>(j)) = targets.col(columns[j]);
+  }
+  return out;
+}
+
+// --- Mlp ---
+
+Mlp::Mlp(int inputs, int hidden, int outputs)
+    : w1_(Eigen::MatrixXd::Zero(hidden, inputs)),
+      b1_(Eigen::VectorXd::Zero(hidden)),
+      w2_(Eigen::MatrixXd::Zero(outputs, hidden)),
+      b2_(Eigen::VectorXd::Zero(outputs)) {
+  assert(inputs >= 1 && hidden >= 1 && outputs >= 1);
+}
+
+int Mlp::ParameterCount() const {
+  return static_cast<int>(w1_.size() + b1_.size() + w2_.size() + b2_.size());
+}
+
+double Mlp::NguyenWidrowBeta() const {
+  if (input_count() == 0) return 0.0;
+  return 0.7 * std::pow(static_cast<double>(hidden_count()), 1.0 / input_count());
+}
+
+void Mlp::InitializeNguyenWidrow(uint64_t seed) {
+  Random random(seed);
+  const double beta = NguyenWidrowBeta();
+  for (Eigen::Index h = 0; h < w1_.rows(); ++h) {
+    double norm = 0.0;
+    // A zero vector has no direction; redraw (probability ~0).
+    while (norm < 1e-12) {
+      for (Eigen::Index i = 0; i < w1_.cols(); ++i) w1_(h, i) = random.Uniform(-1.0, 1.0);
+      norm = w1_.row(h).norm();
+    }
+    w1_.row(h) *= beta / norm;
+  }
+  for (Eigen::Index h = 0; h < b1_.size(); ++h) b1_(h) = random.Uniform(-beta, beta);
+  for (Eigen::Index k = 0; k < w2_.size(); ++k) w2_.data()[k] = random.Uniform(-0.5, 0.5);
+  for (Eigen::Index o = 0; o < b2_.size(); ++o) b2_(o) = random.Uniform(-0.5, 0.5);
+}
+
+Eigen::VectorXd Mlp::Forward(const Eigen::VectorXd& x) const {
+  assert(x.size() == input_count());
+  const Eigen::VectorXd h = (w1_ * x + b1_).array().tanh().matrix();
+  return (w2_ * h + b2_).array().tanh().matrix();
+}
+
+Eigen::MatrixXd Mlp::ForwardBatch(const Eigen::MatrixXd& inputs) const {
+  assert(inputs.rows() == input_count());
+  Eigen::MatrixXd h = w1_ * inputs;
+  h.colwise() += b1_;
+  h = h.array().tanh().matrix();
+  Eigen::MatrixXd y = w2_ * h;
+  y.colwise() += b2_;
+  return y.array().tanh().matrix();
+}
+
+double Mlp::Error(const TrainingSet& set) const {
+  if (set.size() == 0) return 0.0;
+  return 0.5 * (ForwardBatch(set.inputs) - set.targets).squaredNorm();
+}
+
+double Mlp::MeanSquaredError(const TrainingSet& set) const {
+  if (set.size() == 0 || output_count() == 0) return 0.0;
+  return 2.0 * Error(set) / (static_cast<double>(set.size()) * output_count());
+}
+
+double Mlp::Gradient(const TrainingSet& set, Eigen::VectorXd* gradient) const {
+  assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());
+  const int hn = hidden_count(), in = input_count(), on = output_count();
+  gradient->setZero(ParameterCount());
+  if (set.size() == 0) return 0.0;
+
+  Eigen::MatrixXd h = w1_ * set.inputs;
+  h.colwise() += b1_;
+  h = h.array().tanh().matrix();
+  Eigen::MatrixXd y = w2_ * h;
+  y.colwise() += b2_;
+  y = y.array().tanh().matrix();
+  const Eigen::MatrixXd r = y - set.targets;
+
+  // dE/da (output pre-activation) = r (1 - y^2); dE/dz (hidden) = (W2^T
+  // delta_out)(1 - h^2); weight gradients are the deltas times the layer
+  // inputs, summed over samples by the matrix products.
+  const Eigen::MatrixXd delta_out = (r.array() * (1.0 - y.array().square())).matrix();
+  const Eigen::MatrixXd delta_hidden =
+      ((w2_.transpose() * delta_out).array() * (1.0 - h.array().square())).matrix();
+
+  double* g = gradient->data();
+  Eigen::Map<Eigen::MatrixXd>(g, hn, in) = delta_hidden * set.inputs.transpose();
+  g += static_cast<ptrdiff_t>(hn) * in;
+  Eigen::Map<Eigen::VectorXd>(g, hn) = delta_hidden.rowwise().sum();
+  g += hn;
+  Eigen::Map<Eigen::MatrixXd>(g, on, hn) = delta_out * h.transpose();
+  g += static_cast<ptrdiff_t>(on) * hn;
+  Eigen::Map<Eigen::VectorXd>(g, on) = delta_out.rowwise().sum();
+  return 0.5 * r.squaredNorm();
+}
+
+double Mlp::Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
+                     Eigen::VectorXd* residuals) const {
+  assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());
+  const int hn = hidden_count(), in = input_count(), on = output_count();
+  const int n = set.size();
+  // Built transposed (one contiguous column per residual), then transposed
+  // once: the per-residual writes stay sequential in memory.
+  Eigen::MatrixXd jt(ParameterCount(), static_cast<Eigen::Index>(n) * on);
+  residuals->resize(static_cast<Eigen::Index>(n) * on);
+  const ptrdiff_t off_b1 = static_cast<ptrdiff_t>(hn) * in;
+  const ptrdiff_t off_w2 = off_b1 + hn;
+  const ptrdiff_t off_b2 = off_w2 + static_cast<ptrdiff_t>(on) * hn;
+
+  Eigen::VectorXd h(hn), y(on), dh(hn), g(hn);
+  for (int j = 0; j < n; ++j) {
+    const auto x = set.inputs.col(j);
+    h = (w1_ * x + b1_).array().tanh().matrix();
+    y = (w2_ * h + b2_).array().tanh().matrix();
+    dh = (1.0 - h.array().square()).matrix();
+    for (int o = 0; o < on; ++o) {
+      const Eigen::Index row = static_cast<Eigen::Index>(j) * on + o;
+      (*residuals)(row) = y(o) - set.targets(o, j);
+      const double d = 1.0 - y(o) * y(o);  // dy_o / da_o
+      double* col = jt.col(row).data();
+      // dy_o / dz_h = d W2(o, h) (1 - h_h^2); dy_o / dW1(h, i) = that times x_i.
+      g = d * (w2_.row(o).transpose().array() * dh.array()).matrix();
+      Eigen::Map<Eigen::MatrixXd>(col, hn, in) = g * x.transpose();
+      Eigen::Map<Eigen::VectorXd>(col + off_b1, hn) = g;
+      // dy_o / dW2(o', h) = d h_h when o' == o, else 0 (column-major O x H).
+      Eigen::Map<Eigen::MatrixXd> w2_block(col + off_w2, on, hn);
+      w2_block.setZero();
+      w2_block.row(o) = d * h.transpose();
+      Eigen::Map<Eigen::VectorXd> b2_block(col + off_b2, on);
+      b2_block.setZero();
+      b2_block(o) = d;
+    }
+  }
+  *jacobian = jt.transpose();
+  return 0.5 * residuals->squaredNorm();
+}
+
+Eigen::VectorXd Mlp::Parameters() const {
+  Eigen::VectorXd p(ParameterCount());
+  double* d = p.data();
+  d = std::copy(w1_.data(), w1_.data() + w1_.size(), d);
+  d = std::copy(b1_.data(), b1_.data() + b1_.size(), d);
+  d = std::copy(w2_.data(), w2_.data() + w2_.size(), d);
+  std::copy(b2_.data(), b2_.data() + b2_.size(), d);
+  return p;
+}
+
+void Mlp::SetParameters(const Eigen::VectorXd& p) {
+  assert(p.size() == ParameterCount());
+  const double* s = p.data();
+  std::copy(s, s + w1_.size(), w1_.data());
+  s += w1_.size();
+  std::copy(s, s + b1_.size(), b1_.data());
+  s += b1_.size();
+  std::copy(s, s + w2_.size(), w2_.data());
+  s += w2_.size();
+  std::copy(s, s + b2_.size(), b2_.data());
+}
+
+bool Mlp::operator==(const Mlp& other) const {
+  return w1_.rows() == other.w1_.rows() && w1_.cols() == other.w1_.cols() &&
+         w2_.rows() == other.w2_.rows() && w1_ == other.w1_ && b1_ == other.b1_ &&
+         w2_ == other.w2_ && b2_ == other.b2_;
+}
+
+// --- JSON ---
+
+namespace {
+
+nlohmann::json MatrixToJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+nlohmann::json VectorToJson(const Eigen::VectorXd& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+core::Status ReadVector(const JsonCursor& parent, std::string_view key, Eigen::Index size,
+                        Eigen::VectorXd* out) {
+  auto array = parent.Member(key);
+  if (!array.ok()) return array.status();
+  if (core::Status s = array->ExpectArray(); !s.ok()) return s;
+  if (static_cast<Eigen::Index>(array->size()) != size) {
+    return array->Error("expected " + std::to_string(size) + " numbers, got " +
+                        std::to_string(array->size()));
+  }
+  out->resize(size);
+  for (Eigen::Index i = 0; i < size; ++i) {
+    auto v = array->Element(static_cast<size_t>(i)).Number();
+    if (!v.ok()) return v.status();
+    (*out)(i) = *v;
+  }
+  return core::Status::Ok();
+}
+
+core::Status ReadMatrix(const JsonCursor& parent, std::string_view key, Eigen::Index rows,
+                        Eigen::Index cols, Eigen::MatrixXd* out) {
+  auto array = parent.Member(key);
+  if (!array.ok()) return array.status();
+  if (core::Status s = array->ExpectArray(); !s.ok()) return s;
+  if (static_cast<Eigen::Index>(array->size()) != rows) {
+    return array->Error("expected " + std::to_string(rows) + " rows, got " +
+                        std::to_string(array->size()));
+  }
+  out->resize(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const JsonCursor row = array->Element(static_cast<size_t>(r));
+    if (core::Status s = row.ExpectArray(); !s.ok()) return s;
+    if (static_cast<Eigen::Index>(row.size()) != cols) {
+      return row.Error("expected " + std::to_string(cols) + " numbers, got " +
+                       std::to_string(row.size()));
+    }
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      auto v = row.Element(static_cast<size_t>(c)).Number();
+      if (!v.ok()) return v.status();
+      (*out)(r, c) = *v;
+    }
+  }
+  return core::Status::Ok();
+}
+
+}  // namespace
+
+nlohmann::json MlpToJson(const Mlp& net) {
+  nlohmann::json j;
+  j["format"] = "kinevo-mlp";
+  j["version"] = kMlpFormatVersion;
+  j["activation"] = "tanh";
+  j["inputs"] = net.input_count();
+  j["hidden"] = net.hidden_count();
+  j["outputs"] = net.output_count();
+  j["hidden_weights"] = MatrixToJson(net.hidden_weights());
+  j["hidden_biases"] = VectorToJson(net.hidden_biases());
+  j["output_weights"] = MatrixToJson(net.output_weights());
+  j["output_biases"] = VectorToJson(net.output_biases());
+  return j;
+}
+
+core::Expected<Mlp> MlpFromJson(const nlohmann::json& value, std::string_view source,
+                                std::string_view path) {
+  const JsonCursor root(value, std::string(source), std::string(path));
+  if (core::Status s = root.ExpectObject(); !s.ok()) return s;
+  auto format = root.StringAt("format");
+  if (!format.ok()) return format.status();
+  if (*format != "kinevo-mlp") {
+    return root.Member("format")->Error("expected \"kinevo-mlp\", got \"" + *format + "\"");
+  }
+  auto version = root.IntegerAt("version", 1, INT32_MAX);
+  if (!version.ok()) return version.status();
+  if (*version > kMlpFormatVersion) {
+    return root.Member("version")->Error(
+        "the model was written by a newer Kinevo (format version " + std::to_string(*version) +
+        "; this build reads up to " + std::to_string(kMlpFormatVersion) + ")");
+  }
+  auto activation = root.StringAt("activation");
+  if (!activation.ok()) return activation.status();
+  if (*activation != "tanh") {
+    return root.Member("activation")->Error("expected \"tanh\", got \"" + *activation + "\"");
+  }
+  constexpr int64_t kMaxUnits = 1 << 20;
+  auto inputs = root.IntegerAt("inputs", 1, kMaxUnits);
+  if (!inputs.ok()) return inputs.status();
+  auto hidden = root.IntegerAt("hidden", 1, kMaxUnits);
+  if (!hidden.ok()) return hidden.status();
+  auto outputs = root.IntegerAt("outputs", 1, kMaxUnits);
+  if (!outputs.ok()) return outputs.status();
+
+  Eigen::MatrixXd w1, w2;
+  Eigen::VectorXd b1, b2;
+  if (core::Status s = ReadMatrix(root, "hidden_weights", *hidden, *inputs, &w1); !s.ok()) return s;
+  if (core::Status s = ReadVector(root, "hidden_biases", *hidden, &b1); !s.ok()) return s;
+  if (core::Status s = ReadMatrix(root, "output_weights", *outputs, *hidden, &w2); !s.ok()) return s;
+  if (core::Status s = ReadVector(root, "output_biases", *outputs, &b2); !s.ok()) return s;
+
+  Mlp net(static_cast<int>(*inputs), static_cast<int>(*hidden), static_cast<int>(*outputs));
+  Eigen::VectorXd p(net.ParameterCount());
+  p << Eigen::Map<const Eigen::VectorXd>(w1.data(), w1.size()), b1,
+      Eigen::Map<const Eigen::VectorXd>(w2.data(), w2.size()), b2;
+  net.SetParameters(p);
+  return net;
+}
+
+core::Status SaveMlp(const Mlp& net, const std::string& file) {
+  return core::WriteFileAtomic(file, MlpToJson(net).dump(1) + "\n", /*keep_backup=*/true);
+}
+
+core::Expected<Mlp> LoadMlp(const std::string& file) {
+  auto text = core::ReadFile(file);
+  if (!text.ok()) return text.status();
+  auto json = ParseJson(*text, file);
+  if (!json.ok()) return json.status();
+  return MlpFromJson(*json, file, "");
+}
+
+}  // namespace kinevo::learn

@@ -1,0 +1,260 @@
+#include "learn/mlp/training.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "learn/base/random.h"
+
+namespace kinevo::learn {
+
+const char* TrainingAlgorithmName(TrainingAlgorithm algorithm) {
+  switch (algorithm) {
+    case TrainingAlgorithm::kLevenbergMarquardt: return "levenberg_marquardt";
+    case TrainingAlgorithm::kGradientDescentMomentum: return "gradient_descent_momentum";
+  }
+  return "unknown";
+}
+
+core::Expected<TrainingAlgorithm> ParseTrainingAlgorithm(std::string_view name) {
+  if (name == "levenberg_marquardt") return TrainingAlgorithm::kLevenbergMarquardt;
+  if (name == "gradient_descent_momentum") return TrainingAlgorithm::kGradientDescentMomentum;
+  return core::Status::Error("unknown training algorithm \"" + std::string(name) +
+                             "\" (expected levenberg_marquardt or gradient_descent_momentum)");
+}
+
+const char* StopReasonName(StopReason reason) {
+  switch (reason) {
+    case StopReason::kGoalReached: return "goal reached";
+    case StopReason::kMaxEpochs: return "maximum epochs";
+    case StopReason::kValidationStop: return "validation error stopped improving";
+    case StopReason::kMuLimit: return "no step lowers the error (mu at its limit)";
+    case StopReason::kMinGradient: return "gradient below its minimum";
+    case StopReason::kCancelled: return "cancelled";
+    case StopReason::kDiverged: return "diverged (the error became infinite; lower the learning rate)";
+  }
+  return "unknown";
+}
+
+core::Status TrainingOptions::Validate() const {
+  auto fail = [](const std::string& what) { return core::Status::Error("training options " + what); };
+  if (max_epochs < 1) return fail("max_epochs: expected >= 1");
+  if (!(goal_mse >= 0.0)) return fail("goal_mse: expected >= 0");
+  if (!(min_gradient >= 0.0)) return fail("min_gradient: expected >= 0");
+  if (algorithm == TrainingAlgorithm::kGradientDescentMomentum) {
+    if (!(learning_rate > 0.0) || !std::isfinite(learning_rate)) {
+      return fail("learning_rate: expected > 0");
+    }
+    if (!(momentum >= 0.0 && momentum < 1.0)) return fail("momentum: expected in [0, 1)");
+  } else {
+    if (!(mu > 0.0)) return fail("mu: expected > 0");
+    if (!(mu_increase_factor > 1.0)) return fail("mu_increase_factor: expected > 1");
+    if (!(mu_decrease_factor > 1.0)) return fail("mu_decrease_factor: expected > 1");
+    if (!(mu_max > mu)) return fail("mu_max: expected > mu");
+    if (max_lm_parameters < 1) return fail("max_lm_parameters: expected >= 1");
+  }
+  if (!(validation_fraction >= 0.0 && validation_fraction < 1.0)) {
+    return fail("validation_fraction: expected in [0, 1)");
+  }
+  if (max_validation_failures < 1) return fail("max_validation_failures: expected >= 1");
+  return core::Status::Ok();
+}
+
+namespace {
+
+// One algorithm's state across epochs.
+struct LevenbergMarquardtState {
+  double mu = 0.0;
+};
+
+enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
+
+StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
+                                    const TrainingOptions& options,
+                                    LevenbergMarquardtState* state) {
+  Eigen::MatrixXd jacobian;
+  Eigen::VectorXd residuals;
+  const double error = net->Jacobian(train, &jacobian, &residuals);
+  const Eigen::VectorXd gradient = jacobian.transpose() * residuals;  // dE/dp
+  if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
+
+  // J^T J as a plain product: Eigen's GEMM is about twice as fast here as
+  // its symmetric rank update, although it computes both triangles.
+  Eigen::MatrixXd normal;
+  normal.noalias() = jacobian.transpose() * jacobian;
+  const Eigen::VectorXd p = net->Parameters();
+
+  while (true) {
+    Eigen::MatrixXd damped = normal;
+    damped.diagonal().array() += state->mu;
+    // J^T J + mu I is positive definite for mu > 0: Cholesky applies.
+    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky(damped);
+    if (cholesky.info() == Eigen::Success) {
+      const Eigen::VectorXd delta = cholesky.solve(-gradient);
+      net->SetParameters(p + delta);
+      const double trial = net->Error(train);
+      if (std::isfinite(trial) && trial < error) {
+        state->mu = std::max(state->mu / options.mu_decrease_factor, 1e-20);
+        return StepOutcome::kStepped;
+      }
+    }
+    state->mu *= options.mu_increase_factor;
+    if (state->mu > options.mu_max) {
+      net->SetParameters(p);
+      return StepOutcome::kMuLimit;
+    }
+  }
+}
+
+StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train,
+                                 const TrainingOptions& options, Eigen::VectorXd* velocity) {
+  Eigen::VectorXd gradient;
+  net->Gradient(train, &gradient);
+  if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
+  *velocity = options.momentum * *velocity - options.learning_rate * gradient;
+  net->SetParameters(net->Parameters() + *velocity);
+  return StepOutcome::kStepped;
+}
+
+core::Status CheckSet(const Mlp& net, const TrainingSet& set) {
+  if (set.size() == 0) return core::Status::Error("training set: no samples");
+  if (set.inputs.rows() != net.input_count()) {
+    return core::Status::Error("training set: samples have " + std::to_string(set.inputs.rows()) +
+                               " inputs, the network expects " +
+                               std::to_string(net.input_count()));
+  }
+  if (set.targets.rows() != net.output_count()) {
+    return core::Status::Error("training set: targets have " +
+                               std::to_string(set.targets.rows()) +
+                               " outputs, the network has " + std::to_string(net.output_count()));
+  }
+  if (set.targets.cols() != set.inputs.cols()) {
+    return core::Status::Error("training set: " + std::to_string(set.inputs.cols()) +
+                               " inputs but " + std::to_string(set.targets.cols()) + " targets");
+  }
+  if (!set.inputs.allFinite() || !set.targets.allFinite()) {
+    return core::Status::Error("training set: contains a NaN or infinite value");
+  }
+  return core::Status::Ok();
+}
+
+}  // namespace
+
+core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
+                                     const TrainingOptions& options) {
+  if (core::Status s = options.Validate(); !s.ok()) return s;
+  if (core::Status s = CheckSet(*net, set); !s.ok()) return s;
+  if (options.algorithm == TrainingAlgorithm::kLevenbergMarquardt &&
+      net->ParameterCount() > options.max_lm_parameters) {
+    return core::Status::Error(
+        "training: the network has " + std::to_string(net->ParameterCount()) +
+        " parameters, above Levenberg-Marquardt's limit of " +
+        std::to_string(options.max_lm_parameters) +
+        " (J^T J grows with its square); use fewer hidden units or gradient descent");
+  }
+
+  // The validation split: a seeded shuffle of the sample indices.
+  TrainingSet train, validation;
+  const bool split = options.validation_fraction > 0.0;
+  if (split) {
+    const int n = set.size();
+    if (n < 2) {
+      return core::Status::Error("training: a validation split needs at least 2 samples, got " +
+                                 std::to_string(n));
+    }
+    int validation_count = static_cast<int>(std::lround(options.validation_fraction * n));
+    validation_count = std::clamp(validation_count, 1, n - 1);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    Random random(options.split_seed);
+    random.Shuffle(&order);
+    std::vector<int> train_columns(order.begin() + validation_count, order.end());
+    std::vector<int> validation_columns(order.begin(), order.begin() + validation_count);
+    std::sort(train_columns.begin(), train_columns.end());
+    std::sort(validation_columns.begin(), validation_columns.end());
+    train = set.Subset(train_columns);
+    validation = set.Subset(validation_columns);
+  }
+  const TrainingSet& fit = split ? train : set;
+
+  TrainingResult result;
+  double train_mse = net->MeanSquaredError(fit);
+  double best_validation = split ? net->MeanSquaredError(validation) : 0.0;
+  Eigen::VectorXd best_parameters = net->Parameters();
+  int failures = 0;
+  LevenbergMarquardtState lm{options.mu};
+  Eigen::VectorXd velocity = Eigen::VectorXd::Zero(net->ParameterCount());
+
+  result.reason = StopReason::kMaxEpochs;
+  if (train_mse <= options.goal_mse) {
+    result.reason = StopReason::kGoalReached;
+  } else {
+    for (int epoch = 1; epoch <= options.max_epochs; ++epoch) {
+      const Eigen::VectorXd before = net->Parameters();
+      const StepOutcome outcome =
+          options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
+              ? LevenbergMarquardtEpoch(net, fit, options, &lm)
+              : GradientDescentEpoch(net, fit, options, &velocity);
+      if (outcome == StepOutcome::kMuLimit) {
+        result.reason = StopReason::kMuLimit;
+        break;
+      }
+      if (outcome == StepOutcome::kMinGradient) {
+        result.reason = StopReason::kMinGradient;
+        break;
+      }
+      const double stepped_mse = net->MeanSquaredError(fit);
+      if (!std::isfinite(stepped_mse)) {
+        net->SetParameters(before);
+        result.reason = StopReason::kDiverged;
+        break;
+      }
+      result.epochs = epoch;
+      train_mse = stepped_mse;
+
+      EpochReport report;
+      report.epoch = epoch;
+      report.train_mse = train_mse;
+      report.mu = options.algorithm == TrainingAlgorithm::kLevenbergMarquardt ? lm.mu : 0.0;
+      bool stop_validation = false;
+      if (split) {
+        report.validation_mse = net->MeanSquaredError(validation);
+        if (report.validation_mse < best_validation) {
+          best_validation = report.validation_mse;
+          best_parameters = net->Parameters();
+          result.best_epoch = epoch;
+          failures = 0;
+        } else if (++failures >= options.max_validation_failures) {
+          stop_validation = true;
+        }
+      }
+      if (options.on_epoch && !options.on_epoch(report)) {
+        result.reason = StopReason::kCancelled;
+        break;
+      }
+      if (stop_validation) {
+        result.reason = StopReason::kValidationStop;
+        break;
+      }
+      if (train_mse <= options.goal_mse) {
+        result.reason = StopReason::kGoalReached;
+        break;
+      }
+    }
+  }
+
+  if (split) {
+    // Early stopping keeps the weights that generalised best.
+    net->SetParameters(best_parameters);
+    result.train_mse = net->MeanSquaredError(fit);
+    result.validation_mse = best_validation;
+  } else {
+    result.best_epoch = result.epochs;
+    result.train_mse = train_mse;
+  }
+  return result;
+}
+
+}  // namespace kinevo::learn

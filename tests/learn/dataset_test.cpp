@@ -1,0 +1,162 @@
+#include "learn/classifier/dataset.h"
+
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace kinevo::learn {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "kinevo_dataset_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+nlohmann::json SmallDataset() {
+  return nlohmann::json::parse(R"({
+    "format": "kinevo-motion-dataset",
+    "version": 1,
+    "sections": [{"name": "legs", "dofs": [0, 1]}, {"name": "arms", "dofs": [2]}],
+    "examples": [
+      {"label": "walk", "name": "w1", "frame_rate": 24,
+       "frames": [[0.0, 0.5, 1.0], [0.1, 0.4, 1.0], [0.2, 0.3, 1.0]]},
+      {"label": "wave", "frames": [[0, 0, 0, 7], [1, 1, 1, 7]], "dof_count": 3,
+       "section_labels": {"legs": "walk"}}
+    ]
+  })");
+}
+
+TEST(Dataset, ParsesInlineExamples) {
+  auto dataset = DatasetFromJson(SmallDataset(), "d.json", "");
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  ASSERT_EQ(dataset->examples.size(), 2u);
+  ASSERT_EQ(dataset->sections.size(), 2u);
+  EXPECT_EQ(dataset->sections[1].name, "arms");
+  const LabelledMotion& walk = dataset->examples[0];
+  EXPECT_EQ(walk.label, "walk");
+  EXPECT_EQ(walk.name, "w1");
+  EXPECT_EQ(walk.clip.frame_count, 3);
+  EXPECT_EQ(walk.clip.channel_count, 3);
+  EXPECT_EQ(walk.clip.dof_count, 3);
+  EXPECT_EQ(walk.clip.frame_rate, 24.0f);
+  EXPECT_FLOAT_EQ(walk.clip.at(2, 0), 0.2f);
+  EXPECT_FLOAT_EQ(walk.clip.at(1, 1), 0.4f);
+  const LabelledMotion& wave = dataset->examples[1];
+  EXPECT_EQ(wave.clip.dof_count, 3);
+  EXPECT_EQ(wave.clip.channel_count, 4);
+  EXPECT_EQ(wave.clip.environment_names.size(), 1u);
+  EXPECT_EQ(wave.clip.frame_rate, 30.0f);  // the default
+  EXPECT_EQ(wave.section_labels.at("legs"), "walk");
+}
+
+TEST(Dataset, LabelsAreTheStandardOnesThenUserLabelsInOrderOfUse) {
+  auto dataset = DatasetFromJson(SmallDataset(), "d.json", "");
+  ASSERT_TRUE(dataset.ok());
+  const std::vector<std::string> labels = DatasetLabels(*dataset);
+  EXPECT_EQ(labels, (std::vector<std::string>{"walk", "run", "kick", "punch", "jump", "wave"}));
+  nlohmann::json j = SmallDataset();
+  j["labels"] = {"wave", "walk"};
+  auto fixed = DatasetFromJson(j, "d.json", "");
+  ASSERT_TRUE(fixed.ok()) << fixed.message();
+  EXPECT_EQ(DatasetLabels(*fixed), (std::vector<std::string>{"wave", "walk"}));
+}
+
+struct BadDatasetCase {
+  const char* name;
+  std::function<void(nlohmann::json&)> damage;
+  const char* message;
+};
+
+class BadDataset : public ::testing::TestWithParam<BadDatasetCase> {};
+
+TEST_P(BadDataset, FailsWithTheJsonPath) {
+  nlohmann::json j = SmallDataset();
+  GetParam().damage(j);
+  auto dataset = DatasetFromJson(j, "d.json", "");
+  ASSERT_FALSE(dataset.ok());
+  EXPECT_EQ(dataset.message(), GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Damaged, BadDataset,
+    ::testing::Values(
+        BadDatasetCase{"ShortFrame", [](nlohmann::json& j) { j["examples"][0]["frames"][2].erase(1); },
+                       "d.json /examples/0/frames/2: expected 3 values (as in frame 0), got 2"},
+        BadDatasetCase{"StringValue",
+                       [](nlohmann::json& j) { j["examples"][1]["frames"][1][3] = "seven"; },
+                       "d.json /examples/1/frames/1/3: expected a number, got a string"},
+        BadDatasetCase{"NoLabel", [](nlohmann::json& j) { j["examples"][0].erase("label"); },
+                       "d.json /examples/0: missing member \"label\""},
+        BadDatasetCase{"NoMotion", [](nlohmann::json& j) { j["examples"][0].erase("frames"); },
+                       "d.json /examples/0: missing the motion: give \"project\" + \"clip\" or "
+                       "inline \"frames\""},
+        BadDatasetCase{"BothMotions",
+                       [](nlohmann::json& j) {
+                         j["examples"][0]["project"] = "demo.kinevo";
+                         j["examples"][0]["clip"] = "walk";
+                       },
+                       "d.json /examples/0: give either \"project\" + \"clip\" or inline "
+                       "\"frames\", not both"},
+        BadDatasetCase{"SectionBeyondChannels",
+                       [](nlohmann::json& j) { j["sections"][1]["dofs"] = {5}; },
+                       "d.json /examples/0: section \"arms\" uses DOF 5 but this motion has 3 "
+                       "channels"},
+        BadDatasetCase{"UnknownSectionOverride",
+                       [](nlohmann::json& j) {
+                         j["examples"][1]["section_labels"] = {{"tail", "walk"}};
+                       },
+                       "d.json /examples/1/section_labels: names unknown section \"tail\""},
+        BadDatasetCase{"LabelNotListed", [](nlohmann::json& j) { j["labels"] = {"walk", "run"}; },
+                       "d.json /examples/1/label: label \"wave\" is not in the dataset's \"labels\""},
+        BadDatasetCase{"DofCountTooLarge",
+                       [](nlohmann::json& j) { j["examples"][1]["dof_count"] = 9; },
+                       "d.json /examples/1/dof_count: expected an integer in [1, 4], got 9"},
+        BadDatasetCase{"WrongFormat", [](nlohmann::json& j) { j["format"] = "kinevo-mlp"; },
+                       "d.json /format: expected \"kinevo-motion-dataset\", got \"kinevo-mlp\""},
+        BadDatasetCase{"NewerVersion", [](nlohmann::json& j) { j["version"] = 3; },
+                       "d.json /version: the dataset was written by a newer Kinevo (format "
+                       "version 3; this build reads up to 1)"},
+        BadDatasetCase{"DuplicateSection",
+                       [](nlohmann::json& j) { j["sections"][1]["name"] = "legs"; },
+                       "d.json /sections/1/name: section \"legs\" is defined twice"}),
+    [](const ::testing::TestParamInfo<BadDatasetCase>& info) { return info.param.name; });
+
+TEST(Dataset, MissingProjectNamesTheExample) {
+  nlohmann::json j = SmallDataset();
+  j["examples"][0].erase("frames");
+  j["examples"][0]["project"] = "no_such_dir/none.kinevo";
+  j["examples"][0]["clip"] = "walk";
+  auto dataset = DatasetFromJson(j, "d.json", "");
+  ASSERT_FALSE(dataset.ok());
+  EXPECT_EQ(dataset.message().rfind("d.json /examples/0/project: cannot load the project: ", 0), 0u)
+      << dataset.message();
+}
+
+TEST(Dataset, SaveThenLoadKeepsEveryExample) {
+  auto dataset = DatasetFromJson(SmallDataset(), "d.json", "");
+  ASSERT_TRUE(dataset.ok());
+  const std::string path = TempPath("roundtrip.json");
+  ASSERT_TRUE(SaveDataset(*dataset, path).ok());
+  auto loaded = LoadDataset(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  ASSERT_EQ(loaded->examples.size(), 2u);
+  EXPECT_EQ(loaded->sections, dataset->sections);
+  for (size_t i = 0; i < 2; ++i) {
+    const LabelledMotion& a = dataset->examples[i];
+    const LabelledMotion& b = loaded->examples[i];
+    EXPECT_EQ(a.label, b.label);
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.section_labels, b.section_labels);
+    EXPECT_EQ(a.clip.values, b.clip.values);
+    EXPECT_EQ(a.clip.dof_count, b.clip.dof_count);
+    EXPECT_EQ(a.clip.frame_rate, b.clip.frame_rate);
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::learn
