@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   # window, math, glTF, images
   libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev
+  # OpenImageIO's CMake config insists on /usr/bin/iconvert, which ships in the tools package
+  openimageio-tools
   # Vulkan: loader, headers, shader compiler, software driver (lavapipe), tools
   libvulkan-dev vulkan-validationlayers glslc mesa-vulkan-drivers vulkan-tools
   # Dear ImGui 1.86 (its GLFW/Vulkan backends ship as sources in the doc folder)
