@@ -76,7 +76,9 @@ void PrintCommandUsage(const Subcommand& c, std::FILE* to) {
   }
 }
 
-bool IsHelpFlag(std::string_view a) { return a == "--help" || a == "-h"; }
+bool IsHelpFlag(std::string_view a) {
+  return a == "--help" || a == "-h";
+}
 
 // A usage error: the message, then how to get help; exit code 1.
 int UsageError(const Subcommand& c, const std::string& message) {
@@ -98,8 +100,8 @@ int RunHelp(Args args) {
   }
   const Subcommand* c = FindSubcommand(args[0]);
   if (c == nullptr) {
-    std::fprintf(stderr, "kinevo-cli help: unknown command '%.*s'\n", static_cast<int>(args[0].size()),
-                 args[0].data());
+    std::fprintf(stderr, "kinevo-cli help: unknown command '%.*s'\n",
+                 static_cast<int>(args[0].size()), args[0].data());
     PrintUsage(stderr);
     return 1;
   }
@@ -128,12 +130,12 @@ void PrintClip(const Project& project, const Clip& clip) {
   }
   std::string line = "  " + clip.name;
   if (!clip.character.empty()) line += " (" + clip.character + ")";
-  line += ": " + Format("%.3f s", clip.duration) + " at " + Format("%g fps", clip.frame_rate) + ", " +
-          Plural(static_cast<size_t>(clip.FrameCount()), "frame", "frames");
+  line += ": " + Format("%.3f s", clip.duration) + " at " + Format("%g fps", clip.frame_rate) +
+          ", " + Plural(static_cast<size_t>(clip.FrameCount()), "frame", "frames");
   if (clip.loop) line += ", loops";
   line += ", " + Plural(clip.channels.size(), "channel", "channels") + " (" +
-          std::to_string(dof_channels) + " DOF, " + std::to_string(env_channels) + " environment), " +
-          Plural(keys, "key", "keys");
+          std::to_string(dof_channels) + " DOF, " + std::to_string(env_channels) +
+          " environment), " + Plural(keys, "key", "keys");
   if (const auto* skeleton = project.SkeletonFor(clip); skeleton != nullptr) {
     line += "; animates " + std::to_string(dof_channels) + " of " +
             std::to_string(skeleton->DofCount()) + " DOFs";
@@ -180,8 +182,8 @@ void PrintProject(const Project& p, const std::string& path) {
     for (const auto& s : track.strips) {
       strips += (strips.empty() ? "" : ", ") + s.clip + Format(" @%.2f s", s.start);
     }
-    std::printf("  track %s (%s): weight %g%s, %s%s%s\n", track.name.c_str(), track.character.c_str(),
-                track.weight, track.mute ? ", muted" : "",
+    std::printf("  track %s (%s): weight %g%s, %s%s%s\n", track.name.c_str(),
+                track.character.c_str(), track.weight, track.mute ? ", muted" : "",
                 Plural(track.strips.size(), "strip", "strips").c_str(), strips.empty() ? "" : ": ",
                 strips.c_str());
   }
@@ -194,8 +196,9 @@ int RunInfo(Args args) {
     return 0;
   }
   if (args.size() != 1) {
-    return UsageError(self, args.empty() ? "missing PROJECT" : "expected one PROJECT, got " +
-                                                                   std::to_string(args.size()) + " arguments");
+    return UsageError(self, args.empty() ? "missing PROJECT"
+                                         : "expected one PROJECT, got " +
+                                               std::to_string(args.size()) + " arguments");
   }
   const std::string path(args[0]);
   Expected<Project> project = kinevo::core::LoadProject(path);

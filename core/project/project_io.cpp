@@ -93,9 +93,8 @@ constexpr EnumName<Extrapolation> kExtrapolations[] = {{Extrapolation::kConstant
                                                        {Extrapolation::kCycle, "cycle"}};
 constexpr EnumName<ChannelKind> kChannelKinds[] = {{ChannelKind::kDof, "dof"},
                                                    {ChannelKind::kEnvironment, "environment"}};
-constexpr EnumName<PlayMode> kPlayModes[] = {{PlayMode::kOnce, "once"},
-                                             {PlayMode::kLoop, "loop"},
-                                             {PlayMode::kPingPong, "ping_pong"}};
+constexpr EnumName<PlayMode> kPlayModes[] = {
+    {PlayMode::kOnce, "once"}, {PlayMode::kLoop, "loop"}, {PlayMode::kPingPong, "ping_pong"}};
 
 template <typename E, size_t N>
 std::string_view NameOf(const EnumName<E> (&table)[N], E value) {
@@ -133,7 +132,9 @@ std::string PointerToken(std::string_view key) {
   return s;
 }
 
-std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+std::string ErrnoText(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
 
 // ---------------------------------------------------------------------------
 // 2. JsonWriter
@@ -187,13 +188,27 @@ void AppendQuoted(std::string& out, std::string_view s) {
     out.append(s.data() + plain, i - plain);
     plain = i + 1;
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
       default:
         if (c < 0x20) {
           out += "\\u00";
@@ -323,7 +338,7 @@ class JsonWriter {
   struct Frame {
     bool array = false;
     bool inline_layout = false;
-    size_t count = 0;       // members / elements started so far
+    size_t count = 0;      // members / elements started so far
     std::string_view key;  // the current member's key (objects)
   };
 
@@ -599,15 +614,22 @@ struct At {
 
 std::string Describe(const Json& j) {
   switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::object: return "an object";
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::boolean:
+      return "a boolean";
+    case Json::value_t::string:
+      return "a string";
+    case Json::value_t::array:
+      return "an array";
+    case Json::value_t::object:
+      return "an object";
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case Json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 
@@ -688,7 +710,8 @@ class JsonReader {
   }
 
   At Element(const At& array, size_t i) {
-    if (!ok() || array.json == nullptr || !array.json->is_array() || i >= array.json->size()) return {};
+    if (!ok() || array.json == nullptr || !array.json->is_array() || i >= array.json->size())
+      return {};
     return {&(*array.json)[i], array.path + "/" + std::to_string(i)};
   }
 
@@ -761,7 +784,8 @@ class JsonReader {
     for (const EnumName<E>& e : table) {
       if (e.name == s) return e.value;
     }
-    Fail(v.path, "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
+    Fail(v.path,
+         "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
     return table[0].value;
   }
 
@@ -813,9 +837,9 @@ std::string EarlierRange(const char* what, size_t i) {
 
 // A node index held by a character, prop or camera: [0, node_count).
 int ReadNodeRef(JsonReader& r, const At& owner, size_t node_count) {
-  const std::string rule = node_count == 0 ? "the scene has no nodes"
-                                           : "must name a node (0.." +
-                                                 std::to_string(node_count - 1) + ")";
+  const std::string rule = node_count == 0
+                               ? "the scene has no nodes"
+                               : "must name a node (0.." + std::to_string(node_count - 1) + ")";
   return r.Index(r.Field(owner, "node"), 0, static_cast<int>(node_count) - 1, rule);
 }
 
@@ -825,14 +849,17 @@ void ReadSkeleton(JsonReader& r, const At& v, Skeleton& skeleton) {
   const size_t n = r.Array(joints, kMaxJoints, "joints per skeleton");
   for (size_t i = 0; i < n && r.ok(); ++i) {
     const At j = r.Element(joints, i);
-    if (!r.Object(j, {"name", "parent", "rest_translation", "rest_rotation", "order", "dofs"})) return;
+    if (!r.Object(j, {"name", "parent", "rest_translation", "rest_rotation", "order", "dofs"}))
+      return;
     std::string name = r.StringAt(j, "name");
     // AddJoint takes the parent on trust; Validate would catch a bad one
     // later, but only here can the message point into the file.
     const int parent =
-        i == 0 ? r.Index(r.Field(j, "parent"), -1, -1, "the first joint is the root; its parent must be -1")
-               : r.Index(r.Field(j, "parent"), 0, static_cast<int>(i) - 1,
-                         "a joint's parent " + EarlierRange("joint", i) + "; only joint 0 is a root");
+        i == 0
+            ? r.Index(r.Field(j, "parent"), -1, -1,
+                      "the first joint is the root; its parent must be -1")
+            : r.Index(r.Field(j, "parent"), 0, static_cast<int>(i) - 1,
+                      "a joint's parent " + EarlierRange("joint", i) + "; only joint 0 is a root");
     const glm::vec3 t = r.Vec3At(j, "rest_translation");
     const glm::quat q = r.QuatAt(j, "rest_rotation");
     const RotationOrder order = r.Enum(r.Field(j, "order"), kRotationOrders, "rotation order");
@@ -947,12 +974,19 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
     switch (n.kind) {
       case NodeKind::kGroup:
         if (n.payload != -1) {
-          r.Fail(path, std::to_string(n.payload) + " is out of range; a group node has no payload (-1)");
+          r.Fail(path,
+                 std::to_string(n.payload) + " is out of range; a group node has no payload (-1)");
         }
         continue;
-      case NodeKind::kCharacter: count = scene.characters.size(), what = "character"; break;
-      case NodeKind::kProp: count = scene.props.size(), what = "prop"; break;
-      case NodeKind::kCamera: count = scene.cameras.size(), what = "camera"; break;
+      case NodeKind::kCharacter:
+        count = scene.characters.size(), what = "character";
+        break;
+      case NodeKind::kProp:
+        count = scene.props.size(), what = "prop";
+        break;
+      case NodeKind::kCamera:
+        count = scene.cameras.size(), what = "camera";
+        break;
     }
     if (n.payload < 0 || static_cast<size_t>(n.payload) >= count) {
       r.Fail(path, std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
@@ -1013,8 +1047,8 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   channel.curve = Curve(std::move(keys));
   channel.curve.set_extrapolation(extrapolation);
   if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
-    r.Fail(keys_at.path, "keys too close in time merged into one (" + std::to_string(n) + " keys became " +
-                             std::to_string(channel.curve.KeyCount()) +
+    r.Fail(keys_at.path, "keys too close in time merged into one (" + std::to_string(n) +
+                             " keys became " + std::to_string(channel.curve.KeyCount()) +
                              "); keys must lie more than 1e-6 s apart");
   }
 }
@@ -1100,8 +1134,8 @@ std::string DescribeParseError(const std::string& source, std::string_view text,
     }
   }
   std::string message = source + " line " + std::to_string(line) + ", column " +
-                        std::to_string(offset - line_start + 1) + " (byte " + std::to_string(offset) +
-                        "): not valid JSON: " + reason;
+                        std::to_string(offset - line_start + 1) + " (byte " +
+                        std::to_string(offset) + "): not valid JSON: " + reason;
   if (e.byte > text.size()) message += " (the file ends early; it may be truncated)";
   return message;
 }
@@ -1135,7 +1169,8 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
   // a newer version must be refused for that reason, not for its fields.
   const auto format_it = doc.find("format");
   if (format_it == doc.end()) {
-    return Status::Error(source + " /format: required field is missing; this is not a Kinevo project file");
+    return Status::Error(source +
+                         " /format: required field is missing; this is not a Kinevo project file");
   }
   if (!format_it->is_string() || format_it->get_ref<const std::string&>() != kFormatTag) {
     return Status::Error(source + " /format: expected \"" + std::string(kFormatTag) + "\", got " +
@@ -1185,7 +1220,8 @@ Status CloseAndRemove(int fd, const std::string& file, Status status) {
 // Creates `file` afresh (removing a stray one first), writes `bytes`, fsyncs
 // and closes it. `mode`, when >= 0, replaces the permissions (so a saved
 // project keeps the mode of the file it replaces). `what` starts messages.
-Status WriteNewFile(const std::string& file, std::string_view bytes, int mode, const std::string& what) {
+Status WriteNewFile(const std::string& file, std::string_view bytes, int mode,
+                    const std::string& what) {
   // A stray temp file can only be ours by pid reuse after a crash; O_EXCL
   // below then makes sure we write a file we created.
   ::unlink(file.c_str());
@@ -1202,13 +1238,15 @@ Status WriteNewFile(const std::string& file, std::string_view bytes, int mode, c
     if (n < 0) {
       if (errno == EINTR) continue;
       const int e = errno;
-      return CloseAndRemove(fd, file, Status::Error(what + ": cannot write " + file + ": " + ErrnoText(e)));
+      return CloseAndRemove(fd, file,
+                            Status::Error(what + ": cannot write " + file + ": " + ErrnoText(e)));
     }
     done += static_cast<size_t>(n);
   }
   if (::fsync(fd) != 0) {
     const int e = errno;
-    return CloseAndRemove(fd, file, Status::Error(what + ": cannot flush " + file + " to disk: " + ErrnoText(e)));
+    return CloseAndRemove(
+        fd, file, Status::Error(what + ": cannot flush " + file + " to disk: " + ErrnoText(e)));
   }
   if (::close(fd) != 0) {
     const int e = errno;
@@ -1229,7 +1267,8 @@ Status KeepBackup(const std::string& path, const std::string& what) {
   if (::link(path.c_str(), temp.c_str()) != 0) {
     const int e = errno;
     if (e != EPERM && e != EXDEV && e != ENOTSUP && e != EOPNOTSUPP && e != EMLINK && e != ENOSYS) {
-      return Status::Error(what + ": cannot keep the previous version as " + backup + ": " + ErrnoText(e));
+      return Status::Error(what + ": cannot keep the previous version as " + backup + ": " +
+                           ErrnoText(e));
     }
     Expected<std::string> old = ReadFile(path, std::numeric_limits<size_t>::max());
     if (!old) return Status::Error(what + ": cannot keep the previous version: " + old.message());
@@ -1238,7 +1277,8 @@ Status KeepBackup(const std::string& path, const std::string& what) {
   if (::rename(temp.c_str(), backup.c_str()) != 0) {
     const int e = errno;
     ::unlink(temp.c_str());
-    return Status::Error(what + ": cannot keep the previous version as " + backup + ": " + ErrnoText(e));
+    return Status::Error(what + ": cannot keep the previous version as " + backup + ": " +
+                         ErrnoText(e));
   }
   return Status::Ok();
 }
@@ -1307,29 +1347,39 @@ Expected<std::string> SerializeForSave(const Project& project, const std::string
 
 }  // namespace
 
-std::string ProjectToJson(const Project& project) { return WriteProject(project, nullptr); }
-
-Expected<Project> ProjectFromJson(std::string_view json, std::string_view source_name) {
-  return ParseProject(json, source_name.empty() ? std::string("<project>") : std::string(source_name));
+std::string ProjectToJson(const Project& project) {
+  return WriteProject(project, nullptr);
 }
 
-std::string BackupPathFor(const std::string& path) { return path + ".bak"; }
+Expected<Project> ProjectFromJson(std::string_view json, std::string_view source_name) {
+  return ParseProject(json,
+                      source_name.empty() ? std::string("<project>") : std::string(source_name));
+}
+
+std::string BackupPathFor(const std::string& path) {
+  return path + ".bak";
+}
 std::string RecoveryPathFor(const std::string& path) {
   constexpr std::string_view kExtension = ".kinevo";
-  const bool has_extension = path.size() > kExtension.size() &&
-                             path.compare(path.size() - kExtension.size(), kExtension.size(), kExtension) == 0;
-  return (has_extension ? path.substr(0, path.size() - kExtension.size()) : path) + ".recovery.kinevo";
+  const bool has_extension =
+      path.size() > kExtension.size() &&
+      path.compare(path.size() - kExtension.size(), kExtension.size(), kExtension) == 0;
+  return (has_extension ? path.substr(0, path.size() - kExtension.size()) : path) +
+         ".recovery.kinevo";
 }
 
 Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool keep_backup) {
   const std::string what = "cannot save " + path;
-  if (path.empty() || path.back() == '/') return Status::Error("cannot save \"" + path + "\": not a file name");
+  if (path.empty() || path.back() == '/')
+    return Status::Error("cannot save \"" + path + "\": not a file name");
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) return Status::Error(what + ": it is a directory");
 
   const std::string temp = TempPathFor(path);
-  if (Status s = WriteNewFile(temp, bytes, exists ? static_cast<int>(st.st_mode & 07777) : -1, what); !s) {
+  if (Status s =
+          WriteNewFile(temp, bytes, exists ? static_cast<int>(st.st_mode & 07777) : -1, what);
+      !s) {
     return s;
   }
   if (keep_backup && exists && S_ISREG(st.st_mode)) {

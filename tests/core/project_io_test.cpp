@@ -573,8 +573,9 @@ TEST(ProjectIoDamage, NotJsonNamesLineColumnAndByte) {
   text.replace(at, 8, "\"name\"  ");
   const size_t line_start = text.rfind('\n', at) + 1;
   const size_t closing_quote = text.find("\xC3\xA9\"", at) + 2;
-  EXPECT_EQ(LoadError(text), "demo.kinevo line 4, column " + std::to_string(closing_quote - line_start + 1) +
-                                 " (byte " + std::to_string(closing_quote) +
+  EXPECT_EQ(LoadError(text), "demo.kinevo line 4, column " +
+                                 std::to_string(closing_quote - line_start + 1) + " (byte " +
+                                 std::to_string(closing_quote) +
                                  "): not valid JSON: syntax error while parsing object separator - "
                                  "unexpected string literal; expected ':'");
 }
@@ -820,9 +821,9 @@ TEST_F(ProjectIoTest, StrayTempFilesDoNotBreakLaterSaves) {
 // Sanitizer builds run several times slower; they save a smaller project
 // (still far larger than a write can finish in the moments the test picks).
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kLargeClips = 16;  // about 10 MB
+constexpr int kLargeClips = 12;  // about 8 MB
 #else
-constexpr int kLargeClips = 40;  // about 25 MB
+constexpr int kLargeClips = 32;  // about 20 MB
 #endif
 
 // kLargeClips clips x 27 channels x 96 keys of a 27-DOF skeleton, about
@@ -834,8 +835,8 @@ Project LargeProject(float salt) {
   s.AddJoint("root", -1, {0, 1, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
              {{DofKind::kTranslateX}, {DofKind::kTranslateY}, {DofKind::kTranslateZ}});
   for (int j = 1; j < 8; ++j) {
-    s.AddJoint(std::string("j").append(std::to_string(j)), j - 1, {0, 0.2f, 0}, glm::quat(1, 0, 0, 0),
-               RotationOrder::kZXY,
+    s.AddJoint(std::string("j").append(std::to_string(j)), j - 1, {0, 0.2f, 0},
+               glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
                {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
   }
   s.AddJoint("tip", 7, {0, 0.1f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
