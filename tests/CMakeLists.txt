@@ -36,3 +36,37 @@ endif()
 add_test(NAME tools.include_rules
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/include_rules.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.include_rules PROPERTIES LABELS tools)
+
+# The editor: unit tests of its scene geometry; a screenshot under Xvfb,
+# checked for size, content and the selection colour where the selected joint
+# projects; a scripted session.
+if(TARGET kinevo_ui AND TARGET kinevo)
+  kinevo_add_tests(ui "kinevo_core;kinevo_ui")
+  add_executable(ui_screenshot_check ui/screenshot_check.cpp)
+  target_link_libraries(ui_screenshot_check PRIVATE kinevo_ui)
+  add_test(NAME ui.screenshot
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_screenshots
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
+  set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 300)
+  # A scripted session in the real window: keying, undo/redo, save/reload.
+  add_test(NAME ui.script
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/keying.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_script
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/script_test.cmake)
+  set_tests_properties(ui.script PROPERTIES LABELS ui TIMEOUT 300)
+endif()
+
+# kinevo-cli evolve end to end: a tiny GA run on the demo project whose output
+# must load and hold the evolved clips; a bad config must name its JSON path.
+if(TARGET kinevo-cli AND TARGET kinevo_evolve)
+  add_test(NAME tools.evolve_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/evolve_cli.sh $<TARGET_FILE:kinevo-cli>
+                   ${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/evolve/tiny_evolve.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli)
+  set_tests_properties(tools.evolve_cli PROPERTIES LABELS tools TIMEOUT 120)
+endif()

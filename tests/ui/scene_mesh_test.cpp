@@ -1,0 +1,81 @@
+// The editor's CPU-side scene geometry and camera math (no window needed).
+#include "ui/scene_mesh.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace kinevo::ui {
+namespace {
+
+core::Project TwoJointProject() {
+  core::Skeleton sk;
+  int root = sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                         {core::DofSpec{core::DofKind::kRotateZ, -1.0f, 1.0f, 0.0f}});
+  sk.AddJoint("tip", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ, {});
+  core::Project p;
+  p.scene.AddCharacter("arm", std::move(sk));
+  return p;
+}
+
+TEST(OrbitCamera, TargetProjectsToViewportCentre) {
+  OrbitCamera cam;
+  cam.target = {1.0f, 2.0f, 3.0f};
+  cam.distance = 4.0f;
+  EXPECT_NEAR(glm::length(cam.Eye() - cam.target), 4.0f, 1e-5f);
+  glm::mat4 vp = cam.Projection(2.0f) * cam.View();
+  glm::vec2 px;
+  ASSERT_TRUE(ProjectToViewport(vp, cam.target, {100, 50}, {800, 400}, &px));
+  EXPECT_NEAR(px.x, 500.0f, 1e-3f);
+  EXPECT_NEAR(px.y, 250.0f, 1e-3f);
+  // A point above the target lands above the centre (Vulkan y points down).
+  ASSERT_TRUE(ProjectToViewport(vp, cam.target + glm::vec3(0, 0.5f, 0), {100, 50}, {800, 400}, &px));
+  EXPECT_LT(px.y, 250.0f);
+  // Behind the camera there is no projection.
+  EXPECT_FALSE(ProjectToViewport(vp, cam.Eye() + (cam.Eye() - cam.target), {0, 0}, {800, 400}, &px));
+}
+
+TEST(OrbitCamera, ZoomIsGeometricAndClamped) {
+  OrbitCamera cam;
+  cam.distance = 10.0f;
+  cam.Zoom(1.0f);
+  EXPECT_NEAR(cam.distance, 8.8f, 1e-4f);
+  cam.Zoom(-1.0f);
+  EXPECT_NEAR(cam.distance, 10.0f, 1e-4f);
+  cam.Zoom(1000.0f);
+  EXPECT_FLOAT_EQ(cam.distance, 0.2f);
+  cam.Orbit(0.0f, 1e6f);
+  EXPECT_FLOAT_EQ(cam.pitch, 1.5f);
+}
+
+TEST(SceneGeometry, JointsFollowForwardKinematicsAndSelectionIsOrange) {
+  core::Project p = TwoJointProject();
+  std::vector<std::vector<float>> poses = {{1.5707964f / 2.0f}};  // root.rz = 45 degrees
+  SceneGeometry g = BuildSceneGeometry(p, poses, Selection{0, 1});
+  ASSERT_EQ(g.joints.size(), 2u);
+  EXPECT_NEAR(g.joints[0].world.y, 1.0f, 1e-5f);
+  // tip = root + Rz(45 deg) * (1, 0, 0)
+  EXPECT_NEAR(g.joints[1].world.x, std::sqrt(0.5f), 1e-5f);
+  EXPECT_NEAR(g.joints[1].world.y, 1.0f + std::sqrt(0.5f), 1e-5f);
+  int orange = 0;
+  for (const Vertex& v : g.triangles) orange += v.color == kSelectionColor;
+  EXPECT_EQ(orange, 8 * 12 * 6);  // exactly one selected sphere: 8 rings x 12 segments x 2 triangles
+  // 41 lines each way, 2 vertices each.
+  EXPECT_EQ(g.lines.size(), 41u * 2u * 2u);
+
+  SceneGeometry none = BuildSceneGeometry(p, poses, Selection{});
+  orange = 0;
+  for (const Vertex& v : none.triangles) orange += v.color == kSelectionColor;
+  EXPECT_EQ(orange, 0);
+}
+
+TEST(SceneGeometry, PoseOfTheWrongSizeDrawsNoCharacter) {
+  core::Project p = TwoJointProject();
+  std::vector<std::vector<float>> poses = {{0.0f, 0.0f, 0.0f}};
+  SceneGeometry g = BuildSceneGeometry(p, poses, Selection{});
+  EXPECT_TRUE(g.joints.empty());
+  EXPECT_TRUE(g.triangles.empty());
+}
+
+}  // namespace
+}  // namespace kinevo::ui

@@ -1,0 +1,54 @@
+# kinevo_ui: the editor's window, Vulkan renderer and Dear ImGui panels. Only
+# this module and app/ may include ImGui, Vulkan or GLFW headers (DESIGN §2).
+# The module is optional: without ImGui, GLFW, Vulkan or glslc it is skipped.
+find_package(PkgConfig)
+find_package(glfw3 QUIET)
+find_package(Vulkan QUIET)
+find_program(KINEVO_GLSLC glslc)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IMGUI QUIET imgui)
+  # pkg-config, not OpenImageIOConfig.cmake: Debian's config names an opencv
+  # include directory that need not exist.
+  pkg_check_modules(OIIO QUIET OpenImageIO)
+endif()
+set(KINEVO_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+if(NOT (IMGUI_FOUND AND glfw3_FOUND AND Vulkan_FOUND AND OIIO_FOUND AND KINEVO_GLSLC
+        AND EXISTS ${KINEVO_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp))
+  message(STATUS "kinevo_ui: ImGui, GLFW, Vulkan, OpenImageIO or glslc missing; the editor is not built")
+  return()
+endif()
+
+# Shaders compile to SPIR-V as a list of numbers that the renderer #includes,
+# so the executable needs no shader files at run time.
+set(shader_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(shader_outputs)
+foreach(shader scene.vert scene.frag)
+  set(out ${shader_dir}/${shader}.inc)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_dir}
+    COMMAND ${KINEVO_GLSLC} -mfmt=num -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader}
+    COMMENT "glslc ${shader}")
+  list(APPEND shader_outputs ${out})
+endforeach()
+
+# The ImGui backends ship as sources in the Debian package; they are compiled
+# from there (not copied) with warnings off since they are not our code.
+set(backend_sources ${KINEVO_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+                    ${KINEVO_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
+set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
+
+add_library(kinevo_ui STATIC
+  editor.cpp
+  renderer.cpp
+  scene_mesh.cpp
+  ${backend_sources}
+  ${shader_outputs})
+target_include_directories(kinevo_ui PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDE_DIRS} ${OIIO_INCLUDE_DIRS}
+                           /usr/include/imgui/backends
+                           PRIVATE ${shader_dir})
+target_link_libraries(kinevo_ui PUBLIC kinevo_core glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
+                      ${IMGUI_LINK_LIBRARIES})
+# Vulkan create-info structs are initialised as {sType} and filled field by
+# field; the remaining members are zero on purpose.
+target_compile_options(kinevo_ui PRIVATE -Wno-missing-field-initializers)

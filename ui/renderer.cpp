@@ -1,0 +1,671 @@
+#include "ui/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "imgui.h"
+#include "imgui_impl_vulkan.h"
+
+namespace kinevo::ui {
+namespace {
+
+const uint32_t kSceneVert[] = {
+#include "scene.vert.inc"
+};
+const uint32_t kSceneFrag[] = {
+#include "scene.frag.inc"
+};
+
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+struct PushConstants {
+  glm::mat4 view_proj;
+  glm::vec4 eye;
+};
+
+core::Status VkError(const char* what, VkResult r) {
+  return core::Status::Error(std::string("Vulkan: ") + what + " failed (VkResult " +
+                             std::to_string(static_cast<int>(r)) + ")");
+}
+
+#define KINEVO_VK(call, what)                       \
+  do {                                              \
+    VkResult r_ = (call);                           \
+    if (r_ != VK_SUCCESS) return VkError(what, r_); \
+  } while (0)
+
+void CheckImGuiVk(VkResult) {}
+
+}  // namespace
+
+static bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPropertyFlags flags,
+                           uint32_t* index) {
+  VkPhysicalDeviceMemoryProperties props;
+  vkGetPhysicalDeviceMemoryProperties(physical, &props);
+  for (uint32_t i = 0; i < props.memoryTypeCount; ++i) {
+    if ((bits & (1u << i)) && (props.memoryTypes[i].propertyFlags & flags) == flags) {
+      *index = i;
+      return true;
+    }
+  }
+  return false;
+}
+
+static core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, size_t size,
+                                 VkBufferUsageFlags usage, VkBuffer* buffer, VkDeviceMemory* memory) {
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  KINEVO_VK(vkCreateBuffer(device, &info, nullptr, buffer), "vkCreateBuffer");
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(device, *buffer, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  if (!FindMemoryType(physical, req.memoryTypeBits,
+                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                      &alloc.memoryTypeIndex)) {
+    return core::Status::Error("Vulkan: no host-visible coherent memory type");
+  }
+  KINEVO_VK(vkAllocateMemory(device, &alloc, nullptr, memory), "vkAllocateMemory");
+  KINEVO_VK(vkBindBufferMemory(device, *buffer, *memory, 0), "vkBindBufferMemory");
+  return core::Status::Ok();
+}
+
+Renderer::~Renderer() {
+  if (device_ == VK_NULL_HANDLE) {
+    if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+    return;
+  }
+  vkDeviceWaitIdle(device_);
+  if (imgui_ready_) ImGui_ImplVulkan_Shutdown();
+  DestroySwapchain();
+  if (vertex_buffer_) {
+    vkDestroyBuffer(device_, vertex_buffer_, nullptr);
+    vkFreeMemory(device_, vertex_memory_, nullptr);
+  }
+  if (readback_buffer_) {
+    vkDestroyBuffer(device_, readback_buffer_, nullptr);
+    vkFreeMemory(device_, readback_memory_, nullptr);
+  }
+  vkDestroyPipeline(device_, triangle_pipeline_, nullptr);
+  vkDestroyPipeline(device_, line_pipeline_, nullptr);
+  vkDestroyPipelineLayout(device_, layout_, nullptr);
+  vkDestroyRenderPass(device_, render_pass_, nullptr);
+  vkDestroyDescriptorPool(device_, imgui_pool_, nullptr);
+  vkDestroySemaphore(device_, image_available_, nullptr);
+  vkDestroySemaphore(device_, render_finished_, nullptr);
+  vkDestroyFence(device_, fence_, nullptr);
+  vkDestroyCommandPool(device_, command_pool_, nullptr);
+  vkDestroyDevice(device_, nullptr);
+  vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  vkDestroyInstance(instance_, nullptr);
+}
+
+core::Status Renderer::Init(GLFWwindow* window) {
+  window_ = window;
+  uint32_t ext_count = 0;
+  const char** exts = glfwGetRequiredInstanceExtensions(&ext_count);
+  if (exts == nullptr) return core::Status::Error("GLFW: Vulkan is not available on this display");
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "Kinevo";
+  app.apiVersion = VK_API_VERSION_1_1;
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  ici.enabledExtensionCount = ext_count;
+  ici.ppEnabledExtensionNames = exts;
+  KINEVO_VK(vkCreateInstance(&ici, nullptr, &instance_), "vkCreateInstance");
+  KINEVO_VK(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_), "glfwCreateWindowSurface");
+
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance_, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance_, &count, devices.data());
+  // Prefer a real GPU; lavapipe (a CPU device) is the fallback.
+  int best_score = -1;
+  for (VkPhysicalDevice d : devices) {
+    uint32_t qcount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(d, &qcount, nullptr);
+    std::vector<VkQueueFamilyProperties> qprops(qcount);
+    vkGetPhysicalDeviceQueueFamilyProperties(d, &qcount, qprops.data());
+    for (uint32_t q = 0; q < qcount; ++q) {
+      VkBool32 present = VK_FALSE;
+      vkGetPhysicalDeviceSurfaceSupportKHR(d, q, surface_, &present);
+      if (!(qprops[q].queueFlags & VK_QUEUE_GRAPHICS_BIT) || !present) continue;
+      VkPhysicalDeviceProperties props;
+      vkGetPhysicalDeviceProperties(d, &props);
+      int score = props.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU     ? 3
+                  : props.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 2
+                                                                               : 1;
+      if (score > best_score) {
+        best_score = score;
+        physical_ = d;
+        queue_family_ = q;
+        device_name_ = props.deviceName;
+      }
+      break;
+    }
+  }
+  if (physical_ == VK_NULL_HANDLE) {
+    return core::Status::Error("Vulkan: no device can present to the window (install mesa-vulkan-drivers for lavapipe)");
+  }
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = queue_family_;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &priority;
+  const char* device_exts[] = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  dci.enabledExtensionCount = 1;
+  dci.ppEnabledExtensionNames = device_exts;
+  KINEVO_VK(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queue_family_;
+  KINEVO_VK(vkCreateCommandPool(device_, &pci, nullptr, &command_pool_), "vkCreateCommandPool");
+  VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  cai.commandPool = command_pool_;
+  cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  cai.commandBufferCount = 1;
+  KINEVO_VK(vkAllocateCommandBuffers(device_, &cai, &command_buffer_), "vkAllocateCommandBuffers");
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  KINEVO_VK(vkCreateFence(device_, &fci, nullptr, &fence_), "vkCreateFence");
+  VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &image_available_), "vkCreateSemaphore");
+  KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &render_finished_), "vkCreateSemaphore");
+
+  // Surface format: BGRA or RGBA UNORM (the UI colours are authored in sRGB
+  // already, as ImGui expects).
+  uint32_t fcount = 0;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, nullptr);
+  std::vector<VkSurfaceFormatKHR> formats(fcount);
+  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, formats.data());
+  if (formats.empty()) return core::Status::Error("Vulkan: the surface has no formats");
+  color_format_ = formats[0].format;
+  for (const VkSurfaceFormatKHR& f : formats) {
+    if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) {
+      color_format_ = f.format;
+      break;
+    }
+  }
+
+  std::array<VkAttachmentDescription, 2> att{};
+  att[0].format = color_format_;
+  att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  att[0].finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  att[1].format = kDepthFormat;
+  att[1].samples = VK_SAMPLE_COUNT_1_BIT;
+  att[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  att[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[1].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &color_ref;
+  sub.pDepthStencilAttachment = &depth_ref;
+  VkSubpassDependency dep{};
+  dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+  dep.dstSubpass = 0;
+  dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+  dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+  dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rpi.attachmentCount = static_cast<uint32_t>(att.size());
+  rpi.pAttachments = att.data();
+  rpi.subpassCount = 1;
+  rpi.pSubpasses = &sub;
+  rpi.dependencyCount = 1;
+  rpi.pDependencies = &dep;
+  KINEVO_VK(vkCreateRenderPass(device_, &rpi, nullptr, &render_pass_), "vkCreateRenderPass");
+
+  if (core::Status s = CreatePipelines(); !s) return s;
+  return CreateSwapchain();
+}
+
+core::Status Renderer::CreatePipelines() {
+  auto make_module = [&](const uint32_t* code, size_t bytes, VkShaderModule* m) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = bytes;
+    info.pCode = code;
+    return vkCreateShaderModule(device_, &info, nullptr, m);
+  };
+  VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE;
+  KINEVO_VK(make_module(kSceneVert, sizeof(kSceneVert), &vert), "vkCreateShaderModule");
+  KINEVO_VK(make_module(kSceneFrag, sizeof(kSceneFrag), &frag), "vkCreateShaderModule");
+
+  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(PushConstants)};
+  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &push;
+  KINEVO_VK(vkCreatePipelineLayout(device_, &lci, nullptr, &layout_), "vkCreatePipelineLayout");
+
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vert;
+  stages[0].pName = "main";
+  stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = frag;
+  stages[1].pName = "main";
+  VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attrs[3] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, position))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, normal))},
+      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, color))}};
+  VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vin.vertexBindingDescriptionCount = 1;
+  vin.pVertexBindingDescriptions = &binding;
+  vin.vertexAttributeDescriptionCount = 3;
+  vin.pVertexAttributeDescriptions = attrs;
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  vp.viewportCount = 1;
+  vp.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.cullMode = VK_CULL_MODE_NONE;  // generated meshes mix windings; the cost is negligible
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  rs.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.blendEnable = VK_TRUE;
+  blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+  blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+  blend.colorBlendOp = VK_BLEND_OP_ADD;
+  blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+  blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+  blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  blend.colorWriteMask = 0xF;
+  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb.attachmentCount = 1;
+  cb.pAttachments = &blend;
+  VkDynamicState dyn_states[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dyn.dynamicStateCount = 2;
+  dyn.pDynamicStates = dyn_states;
+  VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  gpi.stageCount = 2;
+  gpi.pStages = stages;
+  gpi.pVertexInputState = &vin;
+  gpi.pInputAssemblyState = &ia;
+  gpi.pViewportState = &vp;
+  gpi.pRasterizationState = &rs;
+  gpi.pMultisampleState = &ms;
+  gpi.pDepthStencilState = &ds;
+  gpi.pColorBlendState = &cb;
+  gpi.pDynamicState = &dyn;
+  gpi.layout = layout_;
+  gpi.renderPass = render_pass_;
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkResult r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &triangle_pipeline_);
+  if (r == VK_SUCCESS) {
+    ia.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    ds.depthWriteEnable = VK_FALSE;  // the grid never hides what is drawn after it
+    r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &line_pipeline_);
+  }
+  vkDestroyShaderModule(device_, vert, nullptr);
+  vkDestroyShaderModule(device_, frag, nullptr);
+  if (r != VK_SUCCESS) return VkError("vkCreateGraphicsPipelines", r);
+  return core::Status::Ok();
+}
+
+core::Status Renderer::CreateSwapchain() {
+  VkSurfaceCapabilitiesKHR caps;
+  KINEVO_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical_, surface_, &caps),
+            "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (caps.currentExtent.width != 0xFFFFFFFFu) {
+    extent_ = caps.currentExtent;
+  } else {
+    extent_.width = std::clamp(static_cast<uint32_t>(fw), caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent_.height = std::clamp(static_cast<uint32_t>(fh), caps.minImageExtent.height, caps.maxImageExtent.height);
+  }
+  if (extent_.width == 0 || extent_.height == 0) return core::Status::Ok();  // minimised
+  min_image_count_ = std::max(2u, caps.minImageCount);
+  uint32_t image_count = caps.minImageCount + 1;
+  if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
+  VkSwapchainCreateInfoKHR sci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+  sci.surface = surface_;
+  sci.minImageCount = image_count;
+  sci.imageFormat = color_format_;
+  sci.imageColorSpace = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
+  sci.imageExtent = extent_;
+  sci.imageArrayLayers = 1;
+  // TRANSFER_SRC lets the screenshot read the presented image back.
+  sci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                   (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  can_capture_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+  sci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  sci.preTransform = caps.currentTransform;
+  sci.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  sci.presentMode = VK_PRESENT_MODE_FIFO_KHR;
+  sci.clipped = VK_TRUE;
+  KINEVO_VK(vkCreateSwapchainKHR(device_, &sci, nullptr, &swapchain_), "vkCreateSwapchainKHR");
+  uint32_t n = 0;
+  vkGetSwapchainImagesKHR(device_, swapchain_, &n, nullptr);
+  images_.resize(n);
+  vkGetSwapchainImagesKHR(device_, swapchain_, &n, images_.data());
+
+  VkImageCreateInfo dii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  dii.imageType = VK_IMAGE_TYPE_2D;
+  dii.format = kDepthFormat;
+  dii.extent = {extent_.width, extent_.height, 1};
+  dii.mipLevels = 1;
+  dii.arrayLayers = 1;
+  dii.samples = VK_SAMPLE_COUNT_1_BIT;
+  dii.tiling = VK_IMAGE_TILING_OPTIMAL;
+  dii.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+  KINEVO_VK(vkCreateImage(device_, &dii, nullptr, &depth_image_), "vkCreateImage");
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device_, depth_image_, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  if (!FindMemoryType(physical_, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                      &alloc.memoryTypeIndex) &&
+      !FindMemoryType(physical_, req.memoryTypeBits, 0, &alloc.memoryTypeIndex)) {
+    return core::Status::Error("Vulkan: no memory type for the depth buffer");
+  }
+  KINEVO_VK(vkAllocateMemory(device_, &alloc, nullptr, &depth_memory_), "vkAllocateMemory");
+  KINEVO_VK(vkBindImageMemory(device_, depth_image_, depth_memory_, 0), "vkBindImageMemory");
+  VkImageViewCreateInfo dvi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  dvi.image = depth_image_;
+  dvi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  dvi.format = kDepthFormat;
+  dvi.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  KINEVO_VK(vkCreateImageView(device_, &dvi, nullptr, &depth_view_), "vkCreateImageView");
+
+  views_.resize(n);
+  framebuffers_.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = images_[i];
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = color_format_;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    KINEVO_VK(vkCreateImageView(device_, &vi, nullptr, &views_[i]), "vkCreateImageView");
+    VkImageView attachments[2] = {views_[i], depth_view_};
+    VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    fbi.renderPass = render_pass_;
+    fbi.attachmentCount = 2;
+    fbi.pAttachments = attachments;
+    fbi.width = extent_.width;
+    fbi.height = extent_.height;
+    fbi.layers = 1;
+    KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[i]), "vkCreateFramebuffer");
+  }
+  if (imgui_ready_) ImGui_ImplVulkan_SetMinImageCount(min_image_count_);
+  return core::Status::Ok();
+}
+
+void Renderer::DestroySwapchain() {
+  for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(device_, f, nullptr);
+  for (VkImageView v : views_) vkDestroyImageView(device_, v, nullptr);
+  framebuffers_.clear();
+  views_.clear();
+  images_.clear();
+  if (depth_view_) vkDestroyImageView(device_, depth_view_, nullptr);
+  if (depth_image_) vkDestroyImage(device_, depth_image_, nullptr);
+  if (depth_memory_) vkFreeMemory(device_, depth_memory_, nullptr);
+  depth_view_ = VK_NULL_HANDLE;
+  depth_image_ = VK_NULL_HANDLE;
+  depth_memory_ = VK_NULL_HANDLE;
+  if (swapchain_) vkDestroySwapchainKHR(device_, swapchain_, nullptr);
+  swapchain_ = VK_NULL_HANDLE;
+}
+
+core::Status Renderer::InitImGui() {
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
+  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  dpi.maxSets = 16;
+  dpi.poolSizeCount = 1;
+  dpi.pPoolSizes = sizes;
+  KINEVO_VK(vkCreateDescriptorPool(device_, &dpi, nullptr, &imgui_pool_), "vkCreateDescriptorPool");
+  ImGui_ImplVulkan_InitInfo info{};
+  info.Instance = instance_;
+  info.PhysicalDevice = physical_;
+  info.Device = device_;
+  info.QueueFamily = queue_family_;
+  info.Queue = queue_;
+  info.DescriptorPool = imgui_pool_;
+  info.Subpass = 0;
+  info.MinImageCount = min_image_count_;
+  info.ImageCount = std::max<uint32_t>(min_image_count_, static_cast<uint32_t>(images_.size()));
+  info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+  info.CheckVkResultFn = CheckImGuiVk;
+  if (!ImGui_ImplVulkan_Init(&info, render_pass_)) return core::Status::Error("ImGui: Vulkan backend init failed");
+  imgui_ready_ = true;
+
+  KINEVO_VK(vkResetCommandBuffer(command_buffer_, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  KINEVO_VK(vkBeginCommandBuffer(command_buffer_, &begin), "vkBeginCommandBuffer");
+  ImGui_ImplVulkan_CreateFontsTexture(command_buffer_);
+  KINEVO_VK(vkEndCommandBuffer(command_buffer_), "vkEndCommandBuffer");
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &command_buffer_;
+  KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE), "vkQueueSubmit");
+  vkDeviceWaitIdle(device_);
+  ImGui_ImplVulkan_DestroyFontUploadObjects();
+  return core::Status::Ok();
+}
+
+core::Status Renderer::EnsureVertexCapacity(size_t bytes) {
+  if (bytes <= vertex_capacity_) return core::Status::Ok();
+  if (vertex_buffer_) {
+    vkDestroyBuffer(device_, vertex_buffer_, nullptr);
+    vkFreeMemory(device_, vertex_memory_, nullptr);
+  }
+  size_t capacity = std::max<size_t>(bytes * 2, 1 << 20);
+  if (core::Status s = CreateBuffer(physical_, device_, capacity, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                    &vertex_buffer_, &vertex_memory_); !s) {
+    return s;
+  }
+  KINEVO_VK(vkMapMemory(device_, vertex_memory_, 0, capacity, 0, &vertex_mapped_), "vkMapMemory");
+  vertex_capacity_ = capacity;
+  return core::Status::Ok();
+}
+
+void Renderer::WaitIdle() {
+  if (device_) vkDeviceWaitIdle(device_);
+}
+
+core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
+                                 const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
+                                 Rgba8Image* capture) {
+  KINEVO_VK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (fw == 0 || fh == 0) return core::Status::Ok();
+  if (swapchain_ == VK_NULL_HANDLE || static_cast<uint32_t>(fw) != extent_.width ||
+      static_cast<uint32_t>(fh) != extent_.height) {
+    vkDeviceWaitIdle(device_);
+    DestroySwapchain();
+    if (core::Status s = CreateSwapchain(); !s) return s;
+    if (swapchain_ == VK_NULL_HANDLE) return core::Status::Ok();
+  }
+  uint32_t index = 0;
+  VkResult acquired = vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, image_available_,
+                                            VK_NULL_HANDLE, &index);
+  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+    vkDeviceWaitIdle(device_);
+    DestroySwapchain();
+    return CreateSwapchain();
+  }
+  if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR) return VkError("vkAcquireNextImageKHR", acquired);
+  if (capture != nullptr && !can_capture_) {
+    return core::Status::Error("Vulkan: this surface cannot be read back (no TRANSFER_SRC usage); screenshots are unavailable");
+  }
+  KINEVO_VK(vkResetFences(device_, 1, &fence_), "vkResetFences");
+
+  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
+  const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
+  if (core::Status s = EnsureVertexCapacity(tri_bytes + line_bytes); !s) return s;
+  if (tri_bytes + line_bytes > 0) {
+    std::memcpy(vertex_mapped_, geometry.lines.data(), line_bytes);
+    std::memcpy(static_cast<char*>(vertex_mapped_) + line_bytes, geometry.triangles.data(), tri_bytes);
+  }
+
+  const size_t capture_bytes = static_cast<size_t>(extent_.width) * extent_.height * 4;
+  if (capture != nullptr && capture_bytes > readback_capacity_) {
+    if (readback_buffer_) {
+      vkDestroyBuffer(device_, readback_buffer_, nullptr);
+      vkFreeMemory(device_, readback_memory_, nullptr);
+    }
+    if (core::Status s = CreateBuffer(physical_, device_, capture_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                      &readback_buffer_, &readback_memory_); !s) {
+      return s;
+    }
+    readback_capacity_ = capture_bytes;
+  }
+
+  VkCommandBuffer cmd = command_buffer_;
+  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  VkClearValue clears[2];
+  clears[0].color = {{0.114f, 0.118f, 0.129f, 1.0f}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rp.renderPass = render_pass_;
+  rp.framebuffer = framebuffers_[index];
+  rp.renderArea = {{0, 0}, extent_};
+  rp.clearValueCount = 2;
+  rp.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
+
+  float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
+  float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
+  float x1 = std::clamp(rect.x + rect.width, x0, static_cast<float>(extent_.width));
+  float y1 = std::clamp(rect.y + rect.height, y0, static_cast<float>(extent_.height));
+  if (x1 - x0 >= 1.0f && y1 - y0 >= 1.0f) {
+    // A slightly lighter backdrop distinguishes the viewport from panel gaps.
+    VkClearAttachment clear_view{};
+    clear_view.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+    clear_view.colorAttachment = 0;
+    clear_view.clearValue.color = {{0.2f, 0.205f, 0.22f, 1.0f}};
+    VkClearRect clear_rect{};
+    clear_rect.rect = {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
+                       {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
+    clear_rect.layerCount = 1;
+    vkCmdClearAttachments(cmd, 1, &clear_view, 1, &clear_rect);
+
+    VkViewport viewport{x0, y0, x1 - x0, y1 - y0, 0.0f, 1.0f};
+    VkRect2D scissor = clear_rect.rect;
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    PushConstants pc{view_proj, glm::vec4(eye, 1.0f)};
+    VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer_, &offset);
+    if (!geometry.lines.empty()) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(pc), &pc);
+      vkCmdDraw(cmd, static_cast<uint32_t>(geometry.lines.size()), 1, 0, 0);
+    }
+    if (!geometry.triangles.empty()) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(pc), &pc);
+      vkCmdDraw(cmd, static_cast<uint32_t>(geometry.triangles.size()), 1,
+                static_cast<uint32_t>(geometry.lines.size()), 0);
+    }
+  }
+  if (ui != nullptr && imgui_ready_) ImGui_ImplVulkan_RenderDrawData(ui, cmd);
+  vkCmdEndRenderPass(cmd);
+
+  if (capture != nullptr) {
+    VkImageMemoryBarrier to_src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    to_src.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    to_src.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    to_src.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    to_src.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    to_src.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    to_src.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    to_src.image = images_[index];
+    to_src.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         0, 0, nullptr, 0, nullptr, 1, &to_src);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_buffer_, 1,
+                           &region);
+    VkImageMemoryBarrier to_present = to_src;
+    to_present.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    to_present.dstAccessMask = 0;
+    to_present.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    to_present.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
+                         nullptr, 0, nullptr, 1, &to_present);
+  }
+  KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+
+  VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.waitSemaphoreCount = 1;
+  submit.pWaitSemaphores = &image_available_;
+  submit.pWaitDstStageMask = &wait_stage;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  submit.signalSemaphoreCount = 1;
+  submit.pSignalSemaphores = &render_finished_;
+  KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
+  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  present.waitSemaphoreCount = 1;
+  present.pWaitSemaphores = &render_finished_;
+  present.swapchainCount = 1;
+  present.pSwapchains = &swapchain_;
+  present.pImageIndices = &index;
+  VkResult presented = vkQueuePresentKHR(queue_, &present);
+  if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR && presented != VK_ERROR_OUT_OF_DATE_KHR) {
+    return VkError("vkQueuePresentKHR", presented);
+  }
+
+  if (capture != nullptr) {
+    KINEVO_VK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    void* data = nullptr;
+    KINEVO_VK(vkMapMemory(device_, readback_memory_, 0, capture_bytes, 0, &data), "vkMapMemory");
+    capture->width = static_cast<int>(extent_.width);
+    capture->height = static_cast<int>(extent_.height);
+    capture->pixels.resize(capture_bytes);
+    const uint8_t* src = static_cast<const uint8_t*>(data);
+    const bool bgra = color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
+    for (size_t i = 0; i < capture_bytes; i += 4) {
+      capture->pixels[i + 0] = src[i + (bgra ? 2 : 0)];
+      capture->pixels[i + 1] = src[i + 1];
+      capture->pixels[i + 2] = src[i + (bgra ? 0 : 2)];
+      capture->pixels[i + 3] = 255;
+    }
+    vkUnmapMemory(device_, readback_memory_);
+  }
+  return core::Status::Ok();
+}
+
+}  // namespace kinevo::ui

@@ -1,0 +1,190 @@
+#include "ui/scene_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace kinevo::ui {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+void AddTriangle(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b,
+                 const glm::vec3& c, const glm::vec3& n, const glm::vec4& color) {
+  out.push_back({a, n, color});
+  out.push_back({b, n, color});
+  out.push_back({c, n, color});
+}
+
+void AddSphere(std::vector<Vertex>& out, const glm::vec3& center, float r, const glm::vec4& color) {
+  constexpr int kRings = 8;
+  constexpr int kSegments = 12;
+  auto point = [&](int ring, int seg) {
+    float th = kPi * ring / kRings;
+    float ph = 2.0f * kPi * seg / kSegments;
+    return glm::vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+  };
+  for (int i = 0; i < kRings; ++i) {
+    for (int j = 0; j < kSegments; ++j) {
+      glm::vec3 p00 = point(i, j), p01 = point(i, j + 1), p10 = point(i + 1, j),
+                p11 = point(i + 1, j + 1);
+      out.push_back({center + r * p00, p00, color});
+      out.push_back({center + r * p01, p01, color});
+      out.push_back({center + r * p11, p11, color});
+      out.push_back({center + r * p00, p00, color});
+      out.push_back({center + r * p11, p11, color});
+      out.push_back({center + r * p10, p10, color});
+    }
+  }
+}
+
+// A limb from a to b: a tapered 10-sided tube, smooth-shaded, which with the
+// joint spheres at both ends reads as a capsule.
+void AddLimb(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b, float ra, float rb,
+             const glm::vec4& color) {
+  glm::vec3 axis = b - a;
+  float len = glm::length(axis);
+  if (len < 1e-5f) return;
+  glm::vec3 d = axis / len;
+  glm::vec3 helper = std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  glm::vec3 u = glm::normalize(glm::cross(d, helper));
+  glm::vec3 v = glm::cross(d, u);
+  constexpr int kSides = 10;
+  for (int i = 0; i < kSides; ++i) {
+    float t0 = 2.0f * kPi * i / kSides, t1 = 2.0f * kPi * (i + 1) / kSides;
+    glm::vec3 n0 = std::cos(t0) * u + std::sin(t0) * v;
+    glm::vec3 n1 = std::cos(t1) * u + std::sin(t1) * v;
+    glm::vec3 a0 = a + ra * n0, a1 = a + ra * n1, b0 = b + rb * n0, b1 = b + rb * n1;
+    out.push_back({a0, n0, color});
+    out.push_back({b0, n0, color});
+    out.push_back({b1, n1, color});
+    out.push_back({a0, n0, color});
+    out.push_back({b1, n1, color});
+    out.push_back({a1, n1, color});
+  }
+}
+
+void AddBox(std::vector<Vertex>& out, const glm::mat4& model, const glm::vec3& half,
+            const glm::vec4& color) {
+  static constexpr int kFaces[6][4] = {{1, 5, 7, 3}, {4, 0, 2, 6}, {2, 3, 7, 6},
+                                       {4, 5, 1, 0}, {5, 4, 6, 7}, {0, 1, 3, 2}};
+  static const glm::vec3 kNormals[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  glm::vec3 corners[8];
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 c((i & 1) ? half.x : -half.x, (i & 2) ? half.y : -half.y, (i & 4) ? half.z : -half.z);
+    corners[i] = glm::vec3(model * glm::vec4(c, 1.0f));
+  }
+  glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+  for (int f = 0; f < 6; ++f) {
+    glm::vec3 n = glm::normalize(normal_matrix * kNormals[f]);
+    const int* q = kFaces[f];
+    AddTriangle(out, corners[q[0]], corners[q[1]], corners[q[2]], n, color);
+    AddTriangle(out, corners[q[0]], corners[q[2]], corners[q[3]], n, color);
+  }
+}
+
+void AddLine(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b, const glm::vec4& c) {
+  out.push_back({a, glm::vec3(0.0f), c});
+  out.push_back({b, glm::vec3(0.0f), c});
+}
+
+}  // namespace
+
+SceneGeometry BuildSceneGeometry(const core::Project& project,
+                                 std::span<const std::vector<float>> poses, Selection selection) {
+  SceneGeometry g;
+  // Ground grid: 0.5 m cells over 20 m, brighter every metre, red x and blue z axes.
+  constexpr int kHalfCells = 20;
+  constexpr float kCell = 0.5f;
+  const float extent = kHalfCells * kCell;
+  for (int i = -kHalfCells; i <= kHalfCells; ++i) {
+    float p = i * kCell;
+    glm::vec4 c = (i % 2 == 0) ? glm::vec4(0.36f, 0.36f, 0.38f, 1.0f)
+                               : glm::vec4(0.27f, 0.27f, 0.29f, 1.0f);
+    glm::vec4 cx = i == 0 ? glm::vec4(0.75f, 0.25f, 0.28f, 1.0f) : c;
+    glm::vec4 cz = i == 0 ? glm::vec4(0.3f, 0.45f, 0.8f, 1.0f) : c;
+    AddLine(g.lines, {-extent, 0, p}, {extent, 0, p}, cx);
+    AddLine(g.lines, {p, 0, -extent}, {p, 0, extent}, cz);
+  }
+
+  const core::Scene& scene = project.scene;
+  std::vector<glm::mat4> world = scene.WorldMatrices();
+  static const glm::vec4 kCharacterColors[] = {{0.62f, 0.68f, 0.76f, 1.0f},
+                                               {0.55f, 0.72f, 0.58f, 1.0f},
+                                               {0.76f, 0.66f, 0.55f, 1.0f}};
+  for (size_t c = 0; c < scene.characters.size() && c < poses.size(); ++c) {
+    const core::Character& ch = scene.characters[c];
+    if (ch.node < 0 || !scene.nodes[ch.node].visible) continue;
+    const core::Skeleton& sk = ch.skeleton;
+    if (static_cast<int>(poses[c].size()) != sk.DofCount()) continue;
+    std::vector<glm::mat4> global = sk.Forward(poses[c]);
+    const glm::mat4& base = world[ch.node];
+    std::vector<glm::vec3> pos(global.size());
+    for (size_t j = 0; j < global.size(); ++j) pos[j] = glm::vec3(base * global[j][3]);
+    glm::vec4 body = kCharacterColors[c % 3];
+    for (int j = 0; j < sk.JointCount(); ++j) {
+      bool selected = selection.character == static_cast<int>(c) && selection.joint == j;
+      int parent = sk.joint(j).parent;
+      if (parent >= 0) {
+        bool parent_selected = selection.character == static_cast<int>(c) && selection.joint == parent;
+        glm::vec4 limb = parent_selected ? glm::mix(body, kSelectionColor, 0.55f) : body;
+        AddLimb(g.triangles, pos[parent], pos[j], 0.042f, 0.03f, limb);
+      }
+      glm::vec4 jc = selected ? kSelectionColor : glm::vec4(0.86f, 0.86f, 0.9f, 1.0f);
+      AddSphere(g.triangles, pos[j], selected ? 0.055f : 0.034f, jc);
+      g.joints.push_back({static_cast<int>(c), j, pos[j]});
+    }
+  }
+  for (const core::Prop& prop : scene.props) {
+    if (prop.node < 0 || !scene.nodes[prop.node].visible) continue;
+    const glm::mat4& m = world[prop.node];
+    if (prop.kind == core::PropKind::kTarget) {
+      glm::vec3 center(m[3]);
+      AddSphere(g.triangles, center, std::max(prop.size.x, 0.02f), {0.85f, 0.3f, 0.35f, 1.0f});
+      AddLine(g.lines, center, {center.x, 0.0f, center.z}, {0.85f, 0.3f, 0.35f, 1.0f});
+    } else {
+      AddBox(g.triangles, m, prop.size * 0.5f, {0.7f, 0.55f, 0.35f, 1.0f});
+    }
+  }
+  return g;
+}
+
+glm::vec3 OrbitCamera::Eye() const {
+  glm::vec3 dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  return target + distance * dir;
+}
+
+glm::mat4 OrbitCamera::View() const { return glm::lookAt(Eye(), target, glm::vec3(0, 1, 0)); }
+
+glm::mat4 OrbitCamera::Projection(float aspect) const {
+  glm::mat4 p = glm::perspectiveRH_ZO(fov_y, std::max(aspect, 1e-3f), 0.05f, 200.0f);
+  p[1][1] *= -1.0f;
+  return p;
+}
+
+void OrbitCamera::Orbit(float dx, float dy) {
+  yaw -= dx * 0.008f;
+  pitch = std::clamp(pitch + dy * 0.008f, -1.5f, 1.5f);
+}
+
+void OrbitCamera::Pan(float dx, float dy, float viewport_height) {
+  glm::mat4 inv = glm::inverse(View());
+  glm::vec3 right(inv[0]), up(inv[1]);
+  float metres_per_pixel = 2.0f * distance * std::tan(fov_y * 0.5f) / std::max(viewport_height, 1.0f);
+  target += (-dx * right + dy * up) * metres_per_pixel;
+}
+
+void OrbitCamera::Zoom(float steps) { distance = std::clamp(distance * std::pow(0.88f, steps), 0.2f, 100.0f); }
+
+bool ProjectToViewport(const glm::mat4& view_proj, const glm::vec3& world, const glm::vec2& origin,
+                       const glm::vec2& size, glm::vec2* pixel) {
+  glm::vec4 clip = view_proj * glm::vec4(world, 1.0f);
+  if (clip.w <= 1e-6f) return false;
+  glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);  // y already points down (Vulkan)
+  *pixel = origin + (ndc * 0.5f + 0.5f) * size;
+  return true;
+}
+
+}  // namespace kinevo::ui

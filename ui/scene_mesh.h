@@ -1,0 +1,67 @@
+#pragma once
+
+// Triangle and line geometry of a scene at one pose, built on the CPU each
+// frame (a few thousand vertices) so the renderer stays a single pipeline and
+// never needs per-character GPU state.
+
+#include <span>
+#include <vector>
+
+#include "core/math/transform.h"
+#include "core/project/project.h"
+
+namespace kinevo::ui {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;  // zero for unlit lines
+  glm::vec4 color;
+};
+
+struct JointMarker {
+  int character = -1;
+  int joint = -1;
+  glm::vec3 world{0.0f};
+};
+
+struct SceneGeometry {
+  std::vector<Vertex> triangles;
+  std::vector<Vertex> lines;
+  std::vector<JointMarker> joints;
+};
+
+struct Selection {
+  int character = -1;
+  int joint = -1;
+  bool operator==(const Selection&) const = default;
+};
+
+inline constexpr glm::vec4 kSelectionColor{1.0f, 0.55f, 0.1f, 1.0f};
+
+// poses[c] holds the DOF values of scene.characters[c].
+SceneGeometry BuildSceneGeometry(const core::Project& project,
+                                 std::span<const std::vector<float>> poses, Selection selection);
+
+// Blender-like orbit camera around a target; y is up.
+struct OrbitCamera {
+  glm::vec3 target{0.7f, 0.8f, 0.3f};
+  float yaw = 0.5f;      // radians about +y, 0 looks along -z
+  float pitch = 0.22f;  // radians above the horizon
+  float distance = 3.9f;
+  float fov_y = 0.75f;
+
+  glm::vec3 Eye() const;
+  glm::mat4 View() const;
+  // Vulkan clip space: y down, depth in [0, 1].
+  glm::mat4 Projection(float aspect) const;
+  void Orbit(float dx_pixels, float dy_pixels);
+  void Pan(float dx_pixels, float dy_pixels, float viewport_height);
+  void Zoom(float wheel_steps);
+};
+
+// Pixel position of a world point inside a viewport rectangle; false when
+// behind the camera.
+bool ProjectToViewport(const glm::mat4& view_proj, const glm::vec3& world, const glm::vec2& origin,
+                       const glm::vec2& size, glm::vec2* pixel);
+
+}  // namespace kinevo::ui
