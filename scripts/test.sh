@@ -18,7 +18,10 @@ configure build/release -DCMAKE_BUILD_TYPE=Release
 cmake --build build/release -j "$jobs"
 
 echo "== ASan + UBSan build"
-configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON -DKINEVO_BUILD_BENCH=OFF
+# The editor (Vulkan driver, X11) is left out of the sanitizer tree: lavapipe
+# and libX11 allocations it cannot free would drown real reports.
+configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON -DKINEVO_BUILD_BENCH=OFF \
+  -DKINEVO_BUILD_EDITOR=OFF
 cmake --build build/asan -j "$jobs"
 
 status=0

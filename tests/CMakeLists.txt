@@ -62,11 +62,13 @@ endif()
 
 # kinevo-cli evolve end to end: a tiny GA run on the demo project whose output
 # must load and hold the evolved clips; a bad config must name its JSON path.
-if(TARGET kinevo-cli AND TARGET kinevo_evolve)
+if(TARGET kinevo-cli AND TARGET kinevo_evolve AND TARGET kinevo_learn)
+  add_executable(make_classifier tools/make_classifier.cpp)
+  target_link_libraries(make_classifier PRIVATE kinevo_core kinevo_learn)
   add_test(NAME tools.evolve_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/evolve_cli.sh $<TARGET_FILE:kinevo-cli>
                    ${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/evolve/tiny_evolve.json
-                   ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli)
+                   ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli $<TARGET_FILE:make_classifier>)
   set_tests_properties(tools.evolve_cli PROPERTIES LABELS tools TIMEOUT 120)
 endif()

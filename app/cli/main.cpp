@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "app/cli/evolve_command.h"
+#include "app/cli/evolve_experiments_command.h"
 #include "core/project/project_io.h"
 
 namespace {
@@ -42,6 +44,23 @@ constexpr Subcommand kSubcommands[] = {
      "props, cameras and timeline tracks. Exits 1 with the reason if the file\n"
      "cannot be loaded.",
      RunInfo},
+    {"evolve", "PROJECT --config FILE -o OUT", "evolve motions with the genetic algorithm",
+     "Runs the genetic algorithm described by the JSON config FILE (character,\n"
+     "base clip, example clips and their interesting DOFs, population, GA\n"
+     "variant, selection, rates, seed, weighted fitness terms, including a\n"
+     "classifier constraint with a learn/ model file; see\n"
+     "docs/EVOLUTION.md) on PROJECT, prints generation, best and mean fitness\n"
+     "per generation, and writes OUT: PROJECT plus the best candidates as\n"
+     "keyed clips evolved_1, evolved_2, ...",
+     kinevo::app::RunEvolveCommand},
+    {"evolve-experiments", "[--out FILE] [OPTIONS]",
+     "rerun the paper's two evolution experiments",
+     "Kicks at a raised box and a walk past a box on the floor, on the demo's\n"
+     "walker and humanoid, over N seeds (default 20, population 30, 30\n"
+     "generations); writes success rates and fitness curves as Markdown\n"
+     "(default docs/EVOLUTION_RESULTS.md). Options: --seeds N, --population N,\n"
+     "--generations N, --project PROJECT (default assets/demo/demo.kinevo).",
+     kinevo::app::RunEvolveExperimentsCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };
 

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# End-to-end check of `kinevo-cli evolve`: a tiny run on the demo project must
+# exit 0, print one progress row per generation, and write a project that
+# `kinevo-cli info` loads and that holds the evolved clips; a config with a
+# bad value must fail naming the file and the JSON path.
+# With MAKE_CLASSIFIER (tests/tools/make_classifier.cpp) it also trains a
+# small classifier and evolves with a "must be a kick" constraint.
+# usage: evolve_cli.sh KINEVO_CLI DEMO_PROJECT CONFIG OUT_DIR [MAKE_CLASSIFIER]
+set -u
+cli=$1 demo=$2 config=$3 out=$4 make_classifier=${5:-}
+mkdir -p "$out"
+fail() { echo "FAIL: $*"; exit 1; }
+
+log=$("$cli" evolve "$demo" --config "$config" -o "$out/best.kinevo") || fail "evolve exited $?: $log"
+echo "$log"
+# Generations 0..3, each a row "generation best mean".
+rows=$(echo "$log" | grep -cE '^ +[0-3] +[-0-9.e+]+ +[-0-9.e+]+$')
+[ "$rows" -eq 4 ] || fail "expected 4 progress rows, got $rows"
+
+info=$("$cli" info "$out/best.kinevo") || fail "info could not load the output: $info"
+echo "$info" | grep -q '^  evolved_1 (walker): 1.200 s' || fail "no evolved_1 clip: $info"
+echo "$info" | grep -q '^  evolved_2 (walker)' || fail "no evolved_2 clip: $info"
+echo "$info" | grep -q '^clips: 12$' || fail "expected 12 clips: $info"
+
+# A bad config: the error names the file and the JSON path.
+sed 's/"tournament_size": 2/"tournament_size": "two"/' "$config" > "$out/bad.json"
+if err=$("$cli" evolve "$demo" --config "$out/bad.json" -o "$out/bad.kinevo" 2>&1); then
+  fail "a bad config was accepted"
+fi
+echo "$err" | grep -q 'bad.json /selection/tournament_size: expected an integer' ||
+  fail "unexpected error text: $err"
+[ ! -e "$out/bad.kinevo" ] || fail "a bad config still wrote a project"
+
+if [ -n "$make_classifier" ]; then
+  "$make_classifier" "$demo" "$out/walker_model.json" || fail "could not train the classifier"
+  # The model path is relative to the config file.
+  term='{"term": "classifier", "weight": 0.5, "model": "walker_model.json", "label": "kick", "mode": "must_be"},'
+  sed "s|\"fitness\": \[|\"fitness\": [ $term|" "$config" > "$out/classifier.json"
+  log=$("$cli" evolve "$demo" --config "$out/classifier.json" -o "$out/classified.kinevo" 2>&1) ||
+    fail "evolve with a classifier exited $?: $log"
+  "$cli" info "$out/classified.kinevo" | grep -q '^  evolved_1 (walker)' || fail "no evolved_1 clip"
+  sed 's|"label": "kick"|"label": "kik"|' "$out/classifier.json" > "$out/bad_label.json"
+  if err=$("$cli" evolve "$demo" --config "$out/bad_label.json" -o "$out/bad.kinevo" 2>&1); then
+    fail "an unknown class was accepted"
+  fi
+  echo "$err" | grep -q 'bad_label.json /fitness/0: .*walker_model.json has no class "kik"' ||
+    fail "unexpected error text: $err"
+fi
+echo "ok"
