@@ -25,7 +25,10 @@ build/asan/build.ninja:
 build-asan: deps build/asan/build.ninja
 	cmake --build build/asan -j $(JOBS)
 
-run: build
+# Builds only the executables, so the first `make run` does not wait for the
+# test suite and benchmarks to compile.
+run: deps build/release/build.ninja
+	cmake --build build/release -j $(JOBS) --target kinevo-cli $$(cmake --build build/release --target help | grep -q '^kinevo:' && echo kinevo)
 	@bash scripts/run.sh $(DEMO)
 
 test: deps
