@@ -72,9 +72,8 @@ core::Status MirrorMap::Validate(int dof_count) const {
     }
     if (partner[p] != d) {
       return core::Status::Error("mirror map partner/" + std::to_string(d) + ": DOF " +
-                                 std::to_string(d) + " mirrors to " + std::to_string(p) +
-                                 " but " + std::to_string(p) + " mirrors to " +
-                                 std::to_string(partner[p]));
+                                 std::to_string(d) + " mirrors to " + std::to_string(p) + " but " +
+                                 std::to_string(p) + " mirrors to " + std::to_string(partner[p]));
     }
     if (sign[d] != 1.0f && sign[d] != -1.0f) {
       return core::Status::Error("mirror map sign/" + std::to_string(d) + ": expected 1 or -1");
@@ -143,8 +142,8 @@ core::Expected<std::vector<LabelledMotion>> Augment(std::span<const LabelledMoti
       for (int k = 0; k < options.variants_per_example; ++k) {
         const LabelledMotion base = b == 0 ? example : out[mirror_index];
         const double warp = random.Uniform(-options.max_time_warp, options.max_time_warp);
-        const double factor = random.Uniform(1.0 - options.max_amplitude_change,
-                                             1.0 + options.max_amplitude_change);
+        const double factor =
+            random.Uniform(1.0 - options.max_amplitude_change, 1.0 + options.max_amplitude_change);
         const uint64_t noise_seed = random.Below(UINT64_MAX);
         LabelledMotion v;
         v.clip = AddNoise(ScaleAmplitude(TimeWarp(base.clip, warp), factor), options.noise_sigma,

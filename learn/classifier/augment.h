@@ -59,10 +59,10 @@ struct MirrorMap {
 core::Expected<core::BakedClip> Mirror(const core::BakedClip& clip, const MirrorMap& map);
 
 struct AugmentOptions {
-  int variants_per_example = 4;     // random variants of each base example, >= 0
-  double max_time_warp = 0.3;       // amount uniform in [-max, max], < 1
+  int variants_per_example = 4;       // random variants of each base example, >= 0
+  double max_time_warp = 0.3;         // amount uniform in [-max, max], < 1
   double max_amplitude_change = 0.2;  // factor uniform in [1 - max, 1 + max], in [0, 1)
-  double noise_sigma = 0.01;        // >= 0
+  double noise_sigma = 0.01;          // >= 0
   // When set, the mirror image of each example is added too and is itself
   // a base for random variants.
   bool mirror = false;

@@ -139,8 +139,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
       auto label = labels.Element(c).String();
       if (!label.ok()) return label.status();
       if (label->empty()) return labels.Element(c).Error("the label is empty");
-      if (std::find(dataset.labels.begin(), dataset.labels.end(), *label) !=
-          dataset.labels.end()) {
+      if (std::find(dataset.labels.begin(), dataset.labels.end(), *label) != dataset.labels.end()) {
         return labels.Element(c).Error("label \"" + *label + "\" is listed twice");
       }
       dataset.labels.push_back(*label);
@@ -181,9 +180,9 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
     const bool by_reference = item.Has("project");
     const bool by_value = item.Has("frames");
     if (by_reference == by_value) {
-      return item.Error(by_reference
-                            ? "give either \"project\" + \"clip\" or inline \"frames\", not both"
-                            : "missing the motion: give \"project\" + \"clip\" or inline \"frames\"");
+      return item.Error(
+          by_reference ? "give either \"project\" + \"clip\" or inline \"frames\", not both"
+                       : "missing the motion: give \"project\" + \"clip\" or inline \"frames\"");
     }
     core::Status read = by_reference ? ReadProjectExample(item, base_dir, &cache, &example)
                                      : ReadInlineExample(item, &example);
@@ -209,8 +208,8 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
         for (int dof : section.dofs) {
           if (dof >= example.clip.channel_count) {
             return item.Error("section \"" + section.name + "\" uses DOF " + std::to_string(dof) +
-                              " but this motion has " +
-                              std::to_string(example.clip.channel_count) + " channels");
+                              " but this motion has " + std::to_string(example.clip.channel_count) +
+                              " channels");
           }
         }
       }
@@ -218,8 +217,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
         bool found = false;
         for (const Section& s : dataset.sections) found |= s.name == section;
         if (!found) {
-          return item.Member("section_labels")
-              ->Error("names unknown section \"" + section + "\"");
+          return item.Member("section_labels")->Error("names unknown section \"" + section + "\"");
         }
       }
     }

@@ -17,8 +17,10 @@ namespace kinevo::learn {
 
 const char* ProbabilityModeName(ProbabilityMode mode) {
   switch (mode) {
-    case ProbabilityMode::kNormalised: return "normalised";
-    case ProbabilityMode::kSoftmax: return "softmax";
+    case ProbabilityMode::kNormalised:
+      return "normalised";
+    case ProbabilityMode::kSoftmax:
+      return "softmax";
   }
   return "unknown";
 }
@@ -109,10 +111,10 @@ core::Status MotionClassifier::CheckClip(const core::BakedClip& clip,
   if (clip.frame_count < 1) return core::Status::Error(prefix + "the clip has no frames");
   if (clip.channel_count < 1 ||
       clip.values.size() != static_cast<size_t>(clip.frame_count) * clip.channel_count) {
-    return core::Status::Error(prefix + "the clip holds " + std::to_string(clip.values.size()) +
-                               " values, expected frames x channels = " +
-                               std::to_string(clip.frame_count) + " x " +
-                               std::to_string(clip.channel_count));
+    return core::Status::Error(
+        prefix + "the clip holds " + std::to_string(clip.values.size()) +
+        " values, expected frames x channels = " + std::to_string(clip.frame_count) + " x " +
+        std::to_string(clip.channel_count));
   }
   for (const Section& section : config_.sections) {
     for (int dof : section.dofs) {
@@ -246,8 +248,8 @@ core::Expected<ClassifierTrainingReport> MotionClassifier::Train(
     next.section_networks_.assign(s_count, {});
     for (int s = 0; s < s_count; ++s) {
       next.scaling_[s] = FeatureScaling::Fit(features[s]);
-      next.section_networks_[s] = Mlp(static_cast<int>(features[s].rows()),
-                                      config_.section_hidden_units, c_count);
+      next.section_networks_[s] =
+          Mlp(static_cast<int>(features[s].rows()), config_.section_hidden_units, c_count);
     }
     next.motion_network_ = Mlp(s_count * c_count, config_.motion_hidden_units, c_count);
   }
@@ -273,7 +275,12 @@ core::Expected<ClassifierTrainingReport> MotionClassifier::Train(
                                          1000u * static_cast<uint64_t>(attempt));
       }
       auto result = learn::Train(&candidate, set, network_options);
-      if (!result.ok()) return core::Status::Error("network "" + name + "": " + result.message());
+      if (!result.ok())
+        return core::Status::Error(
+            "network "
+            " + name + "
+            ": " +
+            result.message());
       if (result->reason == StopReason::kCancelled) {
         report.networks.emplace_back(name, *result);
         report.cancelled = true;
@@ -559,9 +566,9 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     return root.Member("probability_mode")
         ->Error("expected \"normalised\" or \"softmax\", got \"" + *mode + "\"");
   }
-  for (auto [key, field] : {std::pair{"softmax_sharpness", &config.softmax_sharpness},
-                            std::pair{"target_on", &config.target_on},
-                            std::pair{"target_off", &config.target_off}}) {
+  for (auto [key, field] :
+       {std::pair{"softmax_sharpness", &config.softmax_sharpness},
+        std::pair{"target_on", &config.target_on}, std::pair{"target_off", &config.target_off}}) {
     auto v = root.NumberAt(key);
     if (!v.ok()) return v.status();
     *field = *v;
@@ -590,7 +597,8 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     auto scaling_cursor = section.Member("scaling");
     if (!scaling_cursor.ok()) return scaling_cursor.status();
     FeatureScaling scaling;
-    if (core::Status st = ReadDoubles(*scaling_cursor, "center", inputs, &scaling.center); !st.ok()) {
+    if (core::Status st = ReadDoubles(*scaling_cursor, "center", inputs, &scaling.center);
+        !st.ok()) {
       return st;
     }
     if (core::Status st = ReadDoubles(*scaling_cursor, "scale", inputs, &scaling.scale); !st.ok()) {
@@ -603,10 +611,11 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     classifier.scaling_.push_back(std::move(scaling));
     classifier.section_networks_.push_back(std::move(net).value());
   }
-  auto motion = ReadNetwork(root, "motion_network", static_cast<int>(config.sections.size()) * c_count,
-                            config.motion_hidden_units, c_count,
-                            std::to_string(config.sections.size()) + " sections x " +
-                                std::to_string(c_count) + " labels");
+  auto motion =
+      ReadNetwork(root, "motion_network", static_cast<int>(config.sections.size()) * c_count,
+                  config.motion_hidden_units, c_count,
+                  std::to_string(config.sections.size()) + " sections x " +
+                      std::to_string(c_count) + " labels");
   if (!motion.ok()) return motion.status();
   classifier.motion_network_ = std::move(motion).value();
   classifier.trained_ = true;

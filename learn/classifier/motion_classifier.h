@@ -138,8 +138,8 @@ struct ClassifierTrainingOptions {
   // current weights (pass the old examples together with the new ones).
   bool reinitialise = true;
   // Called after every epoch of every network ("left_leg", ..., "motion";
-  // epochs count from 1 again in each attempt); return false to cancel. A cancelled training leaves the classifier as it
-  // was.
+  // epochs count from 1 again in each attempt); return false to cancel. A cancelled training leaves
+  // the classifier as it was.
   std::function<bool(std::string_view network, const EpochReport&)> on_epoch;
 };
 
@@ -193,9 +193,9 @@ class MotionClassifier {
   core::Status CheckClip(const core::BakedClip& clip, std::string_view where) const;
 
   ClassifierConfig config_;
-  std::vector<FeatureScaling> scaling_;      // one per section
-  std::vector<Mlp> section_networks_;        // one per section
-  Mlp motion_network_;                       // inputs: S * labels outputs
+  std::vector<FeatureScaling> scaling_;  // one per section
+  std::vector<Mlp> section_networks_;    // one per section
+  Mlp motion_network_;                   // inputs: S * labels outputs
   bool trained_ = false;
 };
 

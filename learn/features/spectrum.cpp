@@ -11,7 +11,9 @@ namespace kinevo::learn {
 
 namespace {
 
-bool IsPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
+bool IsPowerOfTwo(int n) {
+  return n > 0 && (n & (n - 1)) == 0;
+}
 
 // std::complex<float> is layout-compatible with float[2] (the standard
 // guarantees it), and so with kiss_fft_cpx {r, i}.
@@ -21,8 +23,9 @@ static_assert(sizeof(std::complex<float>) == sizeof(kiss_fft_cpx));
 
 core::Status SpectrumOptions::Validate() const {
   if (!IsPowerOfTwo(sample_count) || sample_count < 2 || sample_count > 65536) {
-    return core::Status::Error("spectrum sample_count: expected a power of two in [2, 65536], got " +
-                               std::to_string(sample_count));
+    return core::Status::Error(
+        "spectrum sample_count: expected a power of two in [2, 65536], got " +
+        std::to_string(sample_count));
   }
   const int max_bins = sample_count / 2 + 1;
   if (bin_count < 1 || bin_count > max_bins) {
@@ -31,8 +34,7 @@ core::Status SpectrumOptions::Validate() const {
                                std::to_string(bin_count));
   }
   if (!real && !imaginary && !magnitude) {
-    return core::Status::Error(
-        "spectrum parts: enable at least one of real, imaginary, magnitude");
+    return core::Status::Error("spectrum parts: enable at least one of real, imaginary, magnitude");
   }
   return core::Status::Ok();
 }
@@ -114,7 +116,9 @@ SpectrumTransform& SpectrumTransform::operator=(SpectrumTransform&& other) noexc
   return *this;
 }
 
-SpectrumTransform::~SpectrumTransform() { kiss_fftr_free(plan_); }
+SpectrumTransform::~SpectrumTransform() {
+  kiss_fftr_free(plan_);
+}
 
 void SpectrumTransform::Transform(std::span<const float> samples,
                                   std::span<std::complex<float>> spectrum) {
@@ -172,7 +176,11 @@ core::Status ValidateSections(std::span<const Section> sections, int channel_cou
     if (section.dofs.empty()) return core::Status::Error(where + ": lists no DOFs");
     for (size_t d = 0; d < section.dofs.size(); ++d) {
       const int dof = section.dofs[d];
-      if (dof < 0 || dof >= channel_count) {
+      if (dof < 0) {
+        return core::Status::Error(where + " dofs/" + std::to_string(d) + ": DOF index " +
+                                   std::to_string(dof) + " is negative");
+      }
+      if (dof >= channel_count) {
         return core::Status::Error(where + " dofs/" + std::to_string(d) + ": DOF index " +
                                    std::to_string(dof) + " is outside the clip's " +
                                    std::to_string(channel_count) + " channels");

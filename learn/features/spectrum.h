@@ -115,8 +115,8 @@ class SpectrumTransform {
 
 // A group of limbs whose spectra are concatenated into one input vector.
 struct Section {
-  std::string name;        // "left_leg", "spine_head", ... unique in a classifier
-  std::vector<int> dofs;   // channel indices into a BakedClip (DOF indices of its skeleton)
+  std::string name;       // "left_leg", "spine_head", ... unique in a classifier
+  std::vector<int> dofs;  // channel indices into a BakedClip (DOF indices of its skeleton)
 
   bool operator==(const Section&) const = default;
 };

@@ -25,16 +25,24 @@ std::string EscapePointerToken(std::string_view key) {
 
 std::string JsonTypeName(const nlohmann::json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    case nlohmann::json::value_t::binary: return "binary data";
-    case nlohmann::json::value_t::discarded: return "a discarded value";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    case nlohmann::json::value_t::binary:
+      return "binary data";
+    case nlohmann::json::value_t::discarded:
+      return "a discarded value";
   }
   return "an unknown value";
 }
@@ -89,8 +97,9 @@ core::Expected<double> JsonCursor::Number() const {
 
 core::Expected<int64_t> JsonCursor::Integer(int64_t min, int64_t max) const {
   if (!value_->is_number_integer()) {
-    return Error("expected an integer, got " +
-                 (value_->is_number() ? std::string("a fractional number") : JsonTypeName(*value_)));
+    return Error("expected an integer, got " + (value_->is_number()
+                                                    ? std::string("a fractional number")
+                                                    : JsonTypeName(*value_)));
   }
   int64_t v = 0;
   if (value_->is_number_unsigned()) {

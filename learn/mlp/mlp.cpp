@@ -1,5 +1,6 @@
 #include "learn/mlp/mlp.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -173,6 +174,86 @@ double Mlp::Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
   return 0.5 * residuals->squaredNorm();
 }
 
+double Mlp::GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj,
+                        Eigen::VectorXd* gradient) const {
+  assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());
+  const Eigen::Index hn = hidden_count(), in = input_count(), on = output_count();
+  const Eigen::Index xn = in + 1, hx = hn + 1;  // with the bias input 1
+  const Eigen::Index p_count = ParameterCount();
+  const Eigen::Index hidden_params = hn * xn;  // W1 then b1 = the H x (I+1) matrix [W1 b1]
+  const double error = Gradient(set, gradient);
+  jtj->setZero(p_count, p_count);
+  const int n = set.size();
+  if (n == 0) return error;
+
+  Eigen::MatrixXd h = w1_ * set.inputs;
+  h.colwise() += b1_;
+  h = h.array().tanh().matrix();
+  Eigen::MatrixXd y = w2_ * h;
+  y.colwise() += b2_;
+  y = y.array().tanh().matrix();
+  const Eigen::MatrixXd d = (1.0 - y.array().square()).matrix();   // dy/da, O x n
+  const Eigen::MatrixXd dh = (1.0 - h.array().square()).matrix();  // dh/dz, H x n
+
+  // W1 block, in chunks of samples to bound memory: M = X2 G2^T with
+  // X2(:, j) = vec(x~ x~^T) and G2(:, j) = vec(G_j); then
+  // A[h + i H, h' + i' H] = M[i + i' (I+1), h + h' H].
+  constexpr int kChunk = 64;
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(xn * xn, hn * hn);
+  Eigen::MatrixXd x2(xn * xn, kChunk), g2(hn * hn, kChunk);
+  Eigen::VectorXd xt(xn);
+  Eigen::MatrixXd b(on, hn);
+  for (int start = 0; start < n; start += kChunk) {
+    const int count = std::min(kChunk, n - start);
+    for (int c = 0; c < count; ++c) {
+      const int j = start + c;
+      xt.head(in) = set.inputs.col(j);
+      xt(in) = 1.0;
+      Eigen::Map<Eigen::MatrixXd>(x2.col(c).data(), xn, xn) = xt * xt.transpose();
+      // g_o = d_o (W2(o, :)^T .* dh), so G = B^T B with B = diag(d) W2 diag(dh).
+      b = (d.col(j).asDiagonal() * w2_) * dh.col(j).asDiagonal();
+      Eigen::Map<Eigen::MatrixXd>(g2.col(c).data(), hn, hn) = b.transpose() * b;
+    }
+    m.noalias() += x2.leftCols(count) * g2.leftCols(count).transpose();
+  }
+  for (Eigen::Index i2 = 0; i2 < xn; ++i2) {
+    for (Eigen::Index i = 0; i < xn; ++i) {
+      const auto row = m.row(i + i2 * xn);
+      jtj->block(i * hn, i2 * hn, hn, hn) =
+          Eigen::Map<const Eigen::MatrixXd, 0, Eigen::InnerStride<>>(
+              row.data(), hn, hn, Eigen::InnerStride<>(m.rows()));
+    }
+  }
+
+  // Output rows touch only output o's weights [W2(o, :) b2(o)], at
+  // hidden_params + o + k O for k in [0, H]: per output o, the W2 block is
+  // V_o V_o^T and the cross block U_o V_o^T, with V_o(:, j) = d_o h~_j and
+  // U_o(:, j) = x~_j (x) g_o.
+  Eigen::MatrixXd v(hx, n), u(hidden_params, n);
+  for (Eigen::Index o = 0; o < on; ++o) {
+    for (int j = 0; j < n; ++j) {
+      v.col(j).head(hn) = d(o, j) * h.col(j);
+      v(hn, j) = d(o, j);
+      const Eigen::VectorXd g = d(o, j) * (w2_.row(o).transpose().array() * dh.col(j).array());
+      for (Eigen::Index i = 0; i < xn; ++i) {
+        const double xi = i < in ? set.inputs(i, j) : 1.0;
+        u.col(j).segment(i * hn, hn) = xi * g;
+      }
+    }
+    const Eigen::MatrixXd vv = v * v.transpose();
+    const Eigen::MatrixXd uv = u * v.transpose();
+    for (Eigen::Index k = 0; k < hx; ++k) {
+      const Eigen::Index col = hidden_params + o + k * on;
+      jtj->col(col).head(hidden_params) = uv.col(k);
+      jtj->row(col).head(hidden_params) = uv.col(k).transpose();
+      for (Eigen::Index k2 = 0; k2 < hx; ++k2) {
+        (*jtj)(hidden_params + o + k2 * on, col) = vv(k2, k);
+      }
+    }
+  }
+  return error;
+}
+
 Eigen::VectorXd Mlp::Parameters() const {
   Eigen::VectorXd p(ParameterCount());
   double* d = p.data();
@@ -315,7 +396,8 @@ core::Expected<Mlp> MlpFromJson(const nlohmann::json& value, std::string_view so
   Eigen::VectorXd b1, b2;
   if (core::Status s = ReadMatrix(root, "hidden_weights", *hidden, *inputs, &w1); !s.ok()) return s;
   if (core::Status s = ReadVector(root, "hidden_biases", *hidden, &b1); !s.ok()) return s;
-  if (core::Status s = ReadMatrix(root, "output_weights", *outputs, *hidden, &w2); !s.ok()) return s;
+  if (core::Status s = ReadMatrix(root, "output_weights", *outputs, *hidden, &w2); !s.ok())
+    return s;
   if (core::Status s = ReadVector(root, "output_biases", *outputs, &b2); !s.ok()) return s;
 
   Mlp net(static_cast<int>(*inputs), static_cast<int>(*hidden), static_cast<int>(*outputs));

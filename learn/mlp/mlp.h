@@ -85,6 +85,14 @@ class Mlp {
   double Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
                   Eigen::VectorXd* residuals) const;
 
+  // The Gauss-Newton matrix J^T J of the residuals (P x P) and the gradient
+  // J^T r = dE/dp, without forming J. Returns E. Same result as Jacobian()
+  // then J^T J, but exploits the layer structure: a residual's W1 part is
+  // x~ (x) g (x~ = [x; 1], g = dy_o/dz) and its W2 part touches only output
+  // o, so the W1 block is sum_j (x~ x~^T) (x) G_j with G_j = sum_o g g^T —
+  // one product of (I+1)^2 x n by n x H^2 instead of n O rows of P^2.
+  double GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj, Eigen::VectorXd* gradient) const;
+
   Eigen::VectorXd Parameters() const;
   // p.size() must be ParameterCount().
   void SetParameters(const Eigen::VectorXd& p);

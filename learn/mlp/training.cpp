@@ -12,8 +12,10 @@ namespace kinevo::learn {
 
 const char* TrainingAlgorithmName(TrainingAlgorithm algorithm) {
   switch (algorithm) {
-    case TrainingAlgorithm::kLevenbergMarquardt: return "levenberg_marquardt";
-    case TrainingAlgorithm::kGradientDescentMomentum: return "gradient_descent_momentum";
+    case TrainingAlgorithm::kLevenbergMarquardt:
+      return "levenberg_marquardt";
+    case TrainingAlgorithm::kGradientDescentMomentum:
+      return "gradient_descent_momentum";
   }
   return "unknown";
 }
@@ -27,19 +29,28 @@ core::Expected<TrainingAlgorithm> ParseTrainingAlgorithm(std::string_view name) 
 
 const char* StopReasonName(StopReason reason) {
   switch (reason) {
-    case StopReason::kGoalReached: return "goal reached";
-    case StopReason::kMaxEpochs: return "maximum epochs";
-    case StopReason::kValidationStop: return "validation error stopped improving";
-    case StopReason::kMuLimit: return "no step lowers the error (mu at its limit)";
-    case StopReason::kMinGradient: return "gradient below its minimum";
-    case StopReason::kCancelled: return "cancelled";
-    case StopReason::kDiverged: return "diverged (the error became infinite; lower the learning rate)";
+    case StopReason::kGoalReached:
+      return "goal reached";
+    case StopReason::kMaxEpochs:
+      return "maximum epochs";
+    case StopReason::kValidationStop:
+      return "validation error stopped improving";
+    case StopReason::kMuLimit:
+      return "no step lowers the error (mu at its limit)";
+    case StopReason::kMinGradient:
+      return "gradient below its minimum";
+    case StopReason::kCancelled:
+      return "cancelled";
+    case StopReason::kDiverged:
+      return "diverged (the error became infinite; lower the learning rate)";
   }
   return "unknown";
 }
 
 core::Status TrainingOptions::Validate() const {
-  auto fail = [](const std::string& what) { return core::Status::Error("training options " + what); };
+  auto fail = [](const std::string& what) {
+    return core::Status::Error("training options " + what);
+  };
   if (max_epochs < 1) return fail("max_epochs: expected >= 1");
   if (!(goal_mse >= 0.0)) return fail("goal_mse: expected >= 0");
   if (!(min_gradient >= 0.0)) return fail("min_gradient: expected >= 0");
@@ -64,9 +75,16 @@ core::Status TrainingOptions::Validate() const {
 
 namespace {
 
-// One algorithm's state across epochs.
+// Levenberg-Marquardt's damping and its P x P buffers, kept across epochs:
+// reallocating them for every trial step costs more than the solve on small
+// networks (and much more under AddressSanitizer).
 struct LevenbergMarquardtState {
   double mu = 0.0;
+  Eigen::MatrixXd normal;    // J^T J
+  Eigen::MatrixXd damped;    // J^T J + mu I
+  Eigen::VectorXd gradient;  // J^T r = dE/dp
+  Eigen::VectorXd start, delta;
+  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky;
 };
 
 enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
@@ -74,26 +92,18 @@ enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
 StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
                                     const TrainingOptions& options,
                                     LevenbergMarquardtState* state) {
-  Eigen::MatrixXd jacobian;
-  Eigen::VectorXd residuals;
-  const double error = net->Jacobian(train, &jacobian, &residuals);
-  const Eigen::VectorXd gradient = jacobian.transpose() * residuals;  // dE/dp
-  if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
-
-  // J^T J as a plain product: Eigen's GEMM is about twice as fast here as
-  // its symmetric rank update, although it computes both triangles.
-  Eigen::MatrixXd normal;
-  normal.noalias() = jacobian.transpose() * jacobian;
-  const Eigen::VectorXd p = net->Parameters();
+  const double error = net->GaussNewton(train, &state->normal, &state->gradient);
+  if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
+  state->start = net->Parameters();
 
   while (true) {
-    Eigen::MatrixXd damped = normal;
-    damped.diagonal().array() += state->mu;
+    state->damped = state->normal;
+    state->damped.diagonal().array() += state->mu;
     // J^T J + mu I is positive definite for mu > 0: Cholesky applies.
-    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky(damped);
-    if (cholesky.info() == Eigen::Success) {
-      const Eigen::VectorXd delta = cholesky.solve(-gradient);
-      net->SetParameters(p + delta);
+    state->cholesky.compute(state->damped);
+    if (state->cholesky.info() == Eigen::Success) {
+      state->delta = state->cholesky.solve(-state->gradient);
+      net->SetParameters(state->start + state->delta);
       const double trial = net->Error(train);
       if (std::isfinite(trial) && trial < error) {
         state->mu = std::max(state->mu / options.mu_decrease_factor, 1e-20);
@@ -102,14 +112,14 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
     }
     state->mu *= options.mu_increase_factor;
     if (state->mu > options.mu_max) {
-      net->SetParameters(p);
+      net->SetParameters(state->start);
       return StepOutcome::kMuLimit;
     }
   }
 }
 
-StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train,
-                                 const TrainingOptions& options, Eigen::VectorXd* velocity) {
+StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train, const TrainingOptions& options,
+                                 Eigen::VectorXd* velocity) {
   Eigen::VectorXd gradient;
   net->Gradient(train, &gradient);
   if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
@@ -122,12 +132,10 @@ core::Status CheckSet(const Mlp& net, const TrainingSet& set) {
   if (set.size() == 0) return core::Status::Error("training set: no samples");
   if (set.inputs.rows() != net.input_count()) {
     return core::Status::Error("training set: samples have " + std::to_string(set.inputs.rows()) +
-                               " inputs, the network expects " +
-                               std::to_string(net.input_count()));
+                               " inputs, the network expects " + std::to_string(net.input_count()));
   }
   if (set.targets.rows() != net.output_count()) {
-    return core::Status::Error("training set: targets have " +
-                               std::to_string(set.targets.rows()) +
+    return core::Status::Error("training set: targets have " + std::to_string(set.targets.rows()) +
                                " outputs, the network has " + std::to_string(net.output_count()));
   }
   if (set.targets.cols() != set.inputs.cols()) {
@@ -184,7 +192,8 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   double best_validation = split ? net->MeanSquaredError(validation) : 0.0;
   Eigen::VectorXd best_parameters = net->Parameters();
   int failures = 0;
-  LevenbergMarquardtState lm{options.mu};
+  LevenbergMarquardtState lm;
+  lm.mu = options.mu;
   Eigen::VectorXd velocity = Eigen::VectorXd::Zero(net->ParameterCount());
 
   result.reason = StopReason::kMaxEpochs;
@@ -193,10 +202,9 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   } else {
     for (int epoch = 1; epoch <= options.max_epochs; ++epoch) {
       const Eigen::VectorXd before = net->Parameters();
-      const StepOutcome outcome =
-          options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
-              ? LevenbergMarquardtEpoch(net, fit, options, &lm)
-              : GradientDescentEpoch(net, fit, options, &velocity);
+      const StepOutcome outcome = options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
+                                      ? LevenbergMarquardtEpoch(net, fit, options, &lm)
+                                      : GradientDescentEpoch(net, fit, options, &velocity);
       if (outcome == StepOutcome::kMuLimit) {
         result.reason = StopReason::kMuLimit;
         break;

@@ -36,10 +36,10 @@ const char* TrainingAlgorithmName(TrainingAlgorithm algorithm);
 core::Expected<TrainingAlgorithm> ParseTrainingAlgorithm(std::string_view name);
 
 struct EpochReport {
-  int epoch = 0;                 // 1-based
-  double train_mse = 0.0;        // after this epoch's update, on the training part
+  int epoch = 0;           // 1-based
+  double train_mse = 0.0;  // after this epoch's update, on the training part
   double validation_mse = std::numeric_limits<double>::quiet_NaN();  // NaN without a split
-  double mu = 0.0;               // LM damping after the epoch (0 for gradient descent)
+  double mu = 0.0;  // LM damping after the epoch (0 for gradient descent)
 };
 
 // Called after every epoch; return false to stop training (cancellation).
@@ -48,20 +48,22 @@ using EpochCallback = std::function<bool(const EpochReport&)>;
 
 struct TrainingOptions {
   TrainingAlgorithm algorithm = TrainingAlgorithm::kLevenbergMarquardt;
-  int max_epochs = 200;     // >= 1
-  double goal_mse = 0.0;    // stop once the training MSE is <= goal_mse
-  double min_gradient = 1e-12;  // stop when |dE/dp| falls below this
+  int max_epochs = 200;   // >= 1
+  double goal_mse = 0.0;  // stop once the training MSE is <= goal_mse
+  // Stop when |dE/dp| falls below this (MATLAB trainlm's min_grad): the fit
+  // is as good as it gets, and LM would only raise mu to its limit.
+  double min_gradient = 1e-7;
 
   // Gradient descent with momentum.
   double learning_rate = 0.01;  // > 0, applied to the summed gradient
   double momentum = 0.9;        // in [0, 1)
 
   // Levenberg-Marquardt.
-  double mu = 1e-3;                 // initial damping, > 0
+  double mu = 1e-3;                  // initial damping, > 0
   double mu_increase_factor = 10.0;  // > 1
   double mu_decrease_factor = 10.0;  // > 1
-  double mu_max = 1e10;             // stop when mu would exceed it
-  int max_lm_parameters = 5000;     // refuse larger networks (J^T J is P x P doubles)
+  double mu_max = 1e10;              // stop when mu would exceed it
+  int max_lm_parameters = 5000;      // refuse larger networks (J^T J is P x P doubles)
 
   // Early stopping: this fraction of the samples (chosen with split_seed) is
   // held out; training stops after max_validation_failures consecutive epochs
@@ -83,14 +85,14 @@ enum class StopReason {
   kValidationStop,  // early stopping
   kMuLimit,         // LM could not find a step that lowers the error
   kMinGradient,
-  kCancelled,       // the callback returned false
-  kDiverged,        // the error overflowed; the last finite weights are kept
+  kCancelled,  // the callback returned false
+  kDiverged,   // the error overflowed; the last finite weights are kept
 };
 const char* StopReasonName(StopReason reason);
 
 struct TrainingResult {
-  int epochs = 0;       // epochs run
-  int best_epoch = 0;   // epoch whose weights the network holds (0 = the initial weights)
+  int epochs = 0;      // epochs run
+  int best_epoch = 0;  // epoch whose weights the network holds (0 = the initial weights)
   double train_mse = 0.0;
   double validation_mse = std::numeric_limits<double>::quiet_NaN();
   StopReason reason = StopReason::kMaxEpochs;

@@ -158,7 +158,8 @@ TEST(Augment, MakesMirrorsAndVariantsWithLabelsAndNames) {
   // Seeded.
   auto again = Augment(examples, options);
   ASSERT_TRUE(again.ok());
-  for (size_t i = 0; i < out->size(); ++i) EXPECT_EQ((*out)[i].clip.values, (*again)[i].clip.values);
+  for (size_t i = 0; i < out->size(); ++i)
+    EXPECT_EQ((*out)[i].clip.values, (*again)[i].clip.values);
 }
 
 TEST(Augment, RejectsBadOptions) {

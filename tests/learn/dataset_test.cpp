@@ -1,8 +1,10 @@
 #include "learn/classifier/dataset.h"
 
+#include "core/project/project_io.h"
+
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -85,7 +87,8 @@ TEST_P(BadDataset, FailsWithTheJsonPath) {
 INSTANTIATE_TEST_SUITE_P(
     Damaged, BadDataset,
     ::testing::Values(
-        BadDatasetCase{"ShortFrame", [](nlohmann::json& j) { j["examples"][0]["frames"][2].erase(1); },
+        BadDatasetCase{"ShortFrame",
+                       [](nlohmann::json& j) { j["examples"][0]["frames"][2].erase(1); },
                        "d.json /examples/0/frames/2: expected 3 values (as in frame 0), got 2"},
         BadDatasetCase{"StringValue",
                        [](nlohmann::json& j) { j["examples"][1]["frames"][1][3] = "seven"; },
@@ -111,8 +114,12 @@ INSTANTIATE_TEST_SUITE_P(
                          j["examples"][1]["section_labels"] = {{"tail", "walk"}};
                        },
                        "d.json /examples/1/section_labels: names unknown section \"tail\""},
-        BadDatasetCase{"LabelNotListed", [](nlohmann::json& j) { j["labels"] = {"walk", "run"}; },
-                       "d.json /examples/1/label: label \"wave\" is not in the dataset's \"labels\""},
+        BadDatasetCase{
+            "LabelNotListed",
+            [](nlohmann::json& j) {
+              j["labels"] = {"walk", "run"};
+            },
+            "d.json /examples/1/label: label \"wave\" is not in the dataset's \"labels\""},
         BadDatasetCase{"DofCountTooLarge",
                        [](nlohmann::json& j) { j["examples"][1]["dof_count"] = 9; },
                        "d.json /examples/1/dof_count: expected an integer in [1, 4], got 9"},
@@ -135,6 +142,51 @@ TEST(Dataset, MissingProjectNamesTheExample) {
   ASSERT_FALSE(dataset.ok());
   EXPECT_EQ(dataset.message().rfind("d.json /examples/0/project: cannot load the project: ", 0), 0u)
       << dataset.message();
+}
+
+TEST(Dataset, ReadsClipsFromAProjectRelativeToTheDatasetFile) {
+  // A one-joint character with 2 DOFs and a 1 s clip at 10 fps keying only
+  // the second DOF linearly from 0 to 1.
+  core::Skeleton skeleton;
+  skeleton.AddJoint("hip", -1, glm::vec3(0.0f), glm::quat(1, 0, 0, 0), core::RotationOrder::kXYZ,
+                    {core::DofSpec{core::DofKind::kRotateX, -1, 1, 0.25f},
+                     core::DofSpec{core::DofKind::kRotateY, -1, 1, 0}});
+  ASSERT_TRUE(skeleton.Validate().ok());
+  core::Project project;
+  project.scene.AddCharacter("walker", skeleton);
+  core::Clip clip;
+  clip.name = "swing";
+  clip.character = "walker";
+  clip.duration = 1.0f;
+  clip.frame_rate = 10.0f;
+  clip.GetOrAddChannel("hip.ry").curve =
+      core::Curve({core::MakeKey(0.0f, 0.0f, core::Interpolation::kLinear),
+                   core::MakeKey(1.0f, 1.0f, core::Interpolation::kLinear)});
+  project.clips.push_back(clip);
+  const std::filesystem::path dir = std::filesystem::path(TempPath("projects")) / "sub";
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(core::SaveProject(project, (dir / "walker.kinevo").string()).ok());
+
+  const std::string dataset_path = TempPath("with_project.json");
+  std::ofstream(dataset_path) << R"({"format": "kinevo-motion-dataset", "version": 1,
+    "examples": [{"label": "walk", "project": "projects/sub/walker.kinevo", "clip": "swing"}]})";
+  auto dataset = LoadDataset(dataset_path);
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  ASSERT_EQ(dataset->examples.size(), 1u);
+  const LabelledMotion& m = dataset->examples[0];
+  EXPECT_EQ(m.name, "swing");
+  EXPECT_EQ(m.clip.frame_count, 11);
+  EXPECT_EQ(m.clip.dof_count, 2);
+  EXPECT_FLOAT_EQ(m.clip.at(4, 0), 0.25f);  // the unanimated DOF holds its default
+  EXPECT_NEAR(m.clip.at(4, 1), 0.4f, 1e-6f);
+
+  std::ofstream(dataset_path) << R"({"format": "kinevo-motion-dataset", "version": 1,
+    "examples": [{"label": "walk", "project": "projects/sub/walker.kinevo", "clip": "run"}]})";
+  auto missing = LoadDataset(dataset_path);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find(" /examples/0/clip: project "), std::string::npos)
+      << missing.message();
+  EXPECT_NE(missing.message().find("has no clip \"run\""), std::string::npos) << missing.message();
 }
 
 TEST(Dataset, SaveThenLoadKeepsEveryExample) {

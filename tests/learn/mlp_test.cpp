@@ -92,9 +92,9 @@ TEST(Mlp, ForwardIsTanhOfTanh) {
 }
 
 TEST(Mlp, NguyenWidrowBetaIsPointSevenTimesHToTheOneOverI) {
-  EXPECT_NEAR(Mlp(2, 4, 1).NguyenWidrowBeta(), 1.4, 1e-15);          // 0.7 * 4^(1/2)
-  EXPECT_NEAR(Mlp(3, 8, 1).NguyenWidrowBeta(), 1.4, 1e-15);          // 0.7 * 8^(1/3)
-  EXPECT_NEAR(Mlp(1, 5, 2).NguyenWidrowBeta(), 3.5, 1e-15);          // 0.7 * 5
+  EXPECT_NEAR(Mlp(2, 4, 1).NguyenWidrowBeta(), 1.4, 1e-15);  // 0.7 * 4^(1/2)
+  EXPECT_NEAR(Mlp(3, 8, 1).NguyenWidrowBeta(), 1.4, 1e-15);  // 0.7 * 8^(1/3)
+  EXPECT_NEAR(Mlp(1, 5, 2).NguyenWidrowBeta(), 3.5, 1e-15);  // 0.7 * 5
   EXPECT_NEAR(Mlp(40, 10, 5).NguyenWidrowBeta(), 0.7 * std::pow(10.0, 1.0 / 40.0), 1e-15);
 }
 
@@ -197,6 +197,25 @@ TEST(Mlp, JacobianMatchesCentralDifferencesAndGivesTheGradient) {
             << "row " << j * 2 + o << " parameter " << k;
       }
     }
+  }
+}
+
+TEST(Mlp, StructuredGaussNewtonEqualsJacobianTransposeJacobian) {
+  // Shapes where the sample chunking (64) splits the set unevenly.
+  for (auto [i, h, o, n] :
+       {std::tuple{3, 4, 2, 5}, std::tuple{7, 5, 3, 150}, std::tuple{1, 2, 1, 1}}) {
+    Mlp net(i, h, o);
+    net.InitializeNguyenWidrow(static_cast<uint64_t>(n));
+    const TrainingSet set = RandomSet(i, o, n, static_cast<unsigned>(i + h));
+    Eigen::MatrixXd jacobian, jtj;
+    Eigen::VectorXd residuals, jtr, gradient;
+    net.Jacobian(set, &jacobian, &residuals);
+    const double error = net.GaussNewton(set, &jtj, &jtr);
+    net.Gradient(set, &gradient);
+    const Eigen::MatrixXd dense = jacobian.transpose() * jacobian;
+    EXPECT_NEAR(error, net.Error(set), 1e-14);
+    EXPECT_LE((jtj - dense).norm(), 1e-12 * dense.norm()) << i << " " << h << " " << o << " " << n;
+    EXPECT_LE((jtr - gradient).norm(), 1e-14 * (1.0 + gradient.norm()));
   }
 }
 
@@ -452,12 +471,14 @@ class DamagedMlpFile : public ::testing::Test {
 };
 
 TEST_F(DamagedMlpFile, StringInsteadOfWeightNamesTheJsonPath) {
-  const std::string message = LoadDamaged([](nlohmann::json& j) { j["hidden_weights"][1][0] = "x"; });
+  const std::string message =
+      LoadDamaged([](nlohmann::json& j) { j["hidden_weights"][1][0] = "x"; });
   EXPECT_EQ(message, path_ + " /hidden_weights/1/0: expected a number, got a string");
 }
 
 TEST_F(DamagedMlpFile, ShortRowNamesTheRow) {
-  const std::string message = LoadDamaged([](nlohmann::json& j) { j["output_weights"][0].erase(2); });
+  const std::string message =
+      LoadDamaged([](nlohmann::json& j) { j["output_weights"][0].erase(2); });
   EXPECT_EQ(message, path_ + " /output_weights/0: expected 3 numbers, got 2");
 }
 

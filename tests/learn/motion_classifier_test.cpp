@@ -250,8 +250,9 @@ TEST(ClassifierFile, DamagedModelsNameTheJsonPath) {
 
   j = ConstantModel({0, 0, 0}, {0, 0, 0}, "normalised");
   j["spectrum"]["sample_count"] = 12;
-  EXPECT_EQ(ClassifierFromJson(j, "m.json").message(),
-            "m.json /spectrum: spectrum sample_count: expected a power of two in [2, 65536], got 12");
+  EXPECT_EQ(
+      ClassifierFromJson(j, "m.json").message(),
+      "m.json /spectrum: spectrum sample_count: expected a power of two in [2, 65536], got 12");
 
   j = ConstantModel({0, 0, 0}, {0, 0, 0}, "normalised");
   j["version"] = 2;
@@ -391,7 +392,8 @@ TEST(ClassifierTraining, SameSeedTrainsTheSameClassifier) {
   SyntheticMotions source(8);
   const std::vector<LabelledMotion> examples = source.Set(4);
   ClassifierTrainingOptions options = FastTraining();
-  options.network.max_epochs = 10;
+  options.network.max_epochs = 5;
+  options.attempts = 2;
   auto a = MotionClassifier::Create(WalkerConfig());
   auto b = MotionClassifier::Create(WalkerConfig());
   auto c = MotionClassifier::Create(WalkerConfig());

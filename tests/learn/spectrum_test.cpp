@@ -35,7 +35,8 @@ TEST(SpectrumOptions, RejectsSampleCountThatIsNotAPowerOfTwo) {
   options.sample_count = 48;
   const core::Status status = options.Validate();
   ASSERT_FALSE(status.ok());
-  EXPECT_EQ(status.message(), "spectrum sample_count: expected a power of two in [2, 65536], got 48");
+  EXPECT_EQ(status.message(),
+            "spectrum sample_count: expected a power of two in [2, 65536], got 48");
   EXPECT_FALSE(SpectrumTransform::Create(options).ok());
 }
 
@@ -235,6 +236,10 @@ TEST(Sections, ValidationNamesTheProblem) {
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(status.message(),
             "section 0 \"arm\" dofs/1: DOF index 9 is outside the clip's 4 channels");
+
+  sections = {{"arm", {-1}}};
+  EXPECT_EQ(ValidateSections(sections, 4).message(),
+            "section 0 \"arm\" dofs/0: DOF index -1 is negative");
 
   sections = {{"", {0}}};
   EXPECT_FALSE(ValidateSections(sections, 4).ok());

@@ -23,7 +23,9 @@ namespace kinevo::learn::testing {
 inline constexpr int kWalkerDofs = 10;
 
 inline std::vector<Section> WalkerSections() {
-  return {{"left_leg", {0, 1, 2}}, {"right_leg", {3, 4, 5}}, {"left_arm", {6, 7}},
+  return {{"left_leg", {0, 1, 2}},
+          {"right_leg", {3, 4, 5}},
+          {"left_arm", {6, 7}},
           {"right_arm", {8, 9}}};
 }
 
@@ -40,7 +42,7 @@ class SyntheticMotions {
     clip.frame_rate = 30.0f;
     clip.values.assign(static_cast<size_t>(frames) * kWalkerDofs, 0.0f);
     const double pi = std::numbers::pi;
-    const double a = Uniform(0.8, 1.2);       // amplitude jitter
+    const double a = Uniform(0.8, 1.2);         // amplitude jitter
     const double phase = Uniform(0.0, 2 * pi);  // where in the cycle the clip starts
     const double centre = Uniform(0.35, 0.65);  // timing of one-off actions
     const double width = Uniform(0.08, 0.14);
@@ -111,7 +113,9 @@ class SyntheticMotions {
   }
 
  private:
-  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
 
   std::mt19937 rng_;
