@@ -178,7 +178,10 @@ TEST(BvhImport, CmuWalkPlaysAtTheFileRateInMetres) {
   // CMU units (0.0254 / 0.45 m): the first frame's hips height 17.759173.
   EXPECT_NEAR(Value(*r, "Hips.ty", 0), 17.759173f * 0.0254f / 0.45f, 1e-5f);
   EXPECT_NEAR(Value(*r, "Hips.rz", 0), -3.144128f * kDeg, 1e-6f);
-  EXPECT_NEAR(Value(*r, "LHipJoint.rx", 0), -0.564972f * kDeg, 1e-6f);
+  // LHipJoint lists Zrotation Yrotation Xrotation: -7.069395 -0.564972 -1.329200.
+  EXPECT_NEAR(Value(*r, "LHipJoint.rz", 0), -7.069395f * kDeg, 1e-6f);
+  EXPECT_NEAR(Value(*r, "LHipJoint.ry", 0), -0.564972f * kDeg, 1e-6f);
+  EXPECT_NEAR(Value(*r, "LHipJoint.rx", 0), -1.329200f * kDeg, 1e-6f);
   // The feet stand near the ground at rest height ~ 1 m for the hips.
   const std::vector<glm::mat4> g = s.Forward(s.DefaultPose());
   const int foot = s.FindJoint("LeftFoot");
@@ -213,8 +216,9 @@ TEST(BvhImport, CmuJumpRotationsNeverJump) {
     for (int k = 1; k < ch.curve.KeyCount(); ++k) {
       worst = std::max(worst, std::abs(ch.curve.key(k).value - ch.curve.key(k - 1).value));
     }
-    // 1/120 s apart: a human joint turns far less than 90 degrees.
-    EXPECT_LT(worst, 90.0f * kDeg) << ch.target;
+    // No 2 pi wraps and no Euler flips (a + pi, pi - b, c + pi) between
+    // frames 1/120 s apart; near gimbal lock an angle may still swing fast.
+    EXPECT_LT(worst, 0.9f * kPi) << ch.target;
   }
 }
 

@@ -275,6 +275,9 @@ Status ReadAccessor(const Ctx& c, int index, const std::string& where, int compo
   if (index < 0 || static_cast<size_t>(index) >= accessors.size()) {
     return c.At(where, "accessor " + std::to_string(index) + " does not exist");
   }
+  if (auto it = c.src.unusable_accessors.find(static_cast<size_t>(index)); it != c.src.unusable_accessors.end()) {
+    return Status::Error(it->second);
+  }
   const tinygltf::Accessor& a = accessors[index];
   const std::string ap = Idx("accessors", index);
   const int comps = ComponentCount(a.type);
@@ -428,8 +431,10 @@ Status ReadSampler(const Ctx& c, int anim, int index, Path path, Sampler* out) {
   if (Status st = ReadAccessor(c, s.input, sp + "/input", 1, false, &out->times, &n); !st.ok()) return st;
   for (size_t i = 0; i < n; ++i) {
     if (out->times[i] < 0.0f) return c.At(Idx("accessors", s.input), "key times must not be negative");
-    if (i > 0 && out->times[i] <= out->times[i - 1]) {
-      return c.At(Idx("accessors", s.input), "key times must increase strictly (key " + std::to_string(i) + ")");
+    // The spec asks for strictly increasing times; equal ones (an accessor
+    // without data is all zeros) are read as an instant jump.
+    if (i > 0 && out->times[i] < out->times[i - 1]) {
+      return c.At(Idx("accessors", s.input), "key times must not decrease (key " + std::to_string(i) + ")");
     }
   }
   if (out->times.back() > 86400.0f) return c.At(Idx("accessors", s.input), "animation longer than a day");
@@ -478,7 +483,10 @@ std::vector<Rig> BuildRigs(const Ctx& c, const std::vector<int>& parent, const s
     children[i].assign(kids.begin(), kids.end());
   }
   std::vector<Rig> rigs;
-  for (auto& [top, joints] : by_top) {
+  for (auto& entry : by_top) {
+    // Named references, not structured bindings: lambdas below capture them.
+    const int top = entry.first;
+    std::set<int>& joints = entry.second;
     auto nearest_joint_ancestor = [&](int node) {
       for (int p = parent[node]; p >= 0; p = parent[p]) {
         if (joints.count(p)) return p;
@@ -626,7 +634,14 @@ Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& par
   }
   out->animation = anim;
   const tinygltf::Animation& a = c.model.animations[anim];
-  out->name = a.name.empty() ? "animation_" + std::to_string(anim) : a.name;
+  if (a.name.empty()) {
+    // Unnamed: after the file ("CesiumMan"), numbered when there are several.
+    std::string stem = c.src.name.substr(0, c.src.name.find_last_of('.'));
+    if (stem.empty()) stem = "animation";
+    out->name = c.model.animations.size() == 1 ? stem : stem + "_" + std::to_string(anim);
+  } else {
+    out->name = a.name;
+  }
   float duration = 0.0f;
   for (const Sampler* s : all) duration = std::max(duration, s->times.back());
   float rate = 0.0f;

@@ -105,6 +105,7 @@ bool HasScheme(std::string_view uri) {
 
 struct DataUri {
   std::string mime;
+  bool base64 = false;      // else the payload is percent-encoded bytes (RFC 2397)
   std::string_view payload;
 };
 
@@ -114,8 +115,8 @@ bool ParseDataUri(std::string_view uri, DataUri* out) {
   if (comma == std::string_view::npos) return false;
   std::string_view header = uri.substr(5, comma - 5);
   constexpr std::string_view kBase64 = ";base64";
-  if (header.size() < kBase64.size() || header.substr(header.size() - kBase64.size()) != kBase64) return false;
-  out->mime = std::string(header.substr(0, header.size() - kBase64.size()));
+  out->base64 = header.size() >= kBase64.size() && header.substr(header.size() - kBase64.size()) == kBase64;
+  out->mime = std::string(out->base64 ? header.substr(0, header.size() - kBase64.size()) : header);
   out->payload = uri.substr(comma + 1);
   return true;
 }
@@ -274,9 +275,14 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
     const uint32_t version = U32(bytes, 4);
     if (version != 2) return err.File("GLB version " + std::to_string(version) + " is not supported (only 2)");
     const uint32_t length = U32(bytes, 8);
-    if (length != bytes.size()) {
+    if (length > bytes.size() || length < 12) {
       return err.File("GLB header says " + std::to_string(length) + " bytes but the file has " +
                       std::to_string(bytes.size()));
+    }
+    if (length < bytes.size()) {
+      src.warnings.push_back(err.File(std::to_string(bytes.size() - length) + " bytes after the GLB's end are ignored")
+                                 .message());
+      bytes = bytes.substr(0, length);
     }
     size_t at = 12;
     int chunk = 0;
@@ -350,7 +356,10 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
   if (auto mv = asset->find("minVersion"); mv != asset->end()) {
     if (!mv->is_string()) return err.At("/asset/minVersion", "expected a string");
     const std::string v = mv->get<std::string>();
-    if (v != "2.0") return err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads glTF 2.0");
+    if (v.rfind("2.", 0) != 0) return err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads glTF 2.x");
+    if (v != "2.0") {
+      src.warnings.push_back(err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads it as 2.0").message());
+    }
   }
   for (const char* key : {"nodes", "skins", "animations", "accessors", "bufferViews", "buffers", "images", "scenes"}) {
     if (Status s = CheckArrayOfObjects(doc, key, limits, err); !s.ok()) return s;
@@ -378,7 +387,12 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       auto uri_it = b.find("uri");
       if (uri_it == b.end()) {
         if (!src.glb || i != 0) {
-          return err.At(path, "has no uri; only the first buffer of a GLB file may live in its BIN chunk");
+          // Legal (a placeholder); only reading from it is an error.
+          src.available[i] = 0;
+          src.unavailable_reason[i] =
+              err.At(path, "has no uri, so its data is not in the file (only a GLB's first buffer uses the BIN chunk)")
+                  .message();
+          continue;
         }
         if (!has_bin) return err.At(path, "refers to the GLB's BIN chunk, but the file has none");
         if (byte_length > bin_chunk.size()) {
@@ -392,10 +406,22 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       const std::string uri = uri_it->get<std::string>();
       DataUri data;
       if (uri.rfind("data:", 0) == 0) {
-        if (!ParseDataUri(uri, &data)) return err.At(path + "/uri", "malformed data URI (expected data:MIME;base64,...)");
+        if (!ParseDataUri(uri, &data)) return err.At(path + "/uri", "malformed data URI (expected data:MIME[;base64],...)");
         if (data.mime != "application/octet-stream" && data.mime != "application/gltf-buffer") {
           return err.At(path + "/uri", "data URI has MIME type '" + data.mime +
                                            "'; a buffer must be application/octet-stream or application/gltf-buffer");
+        }
+        if (!data.base64) {
+          std::string bytes_out;
+          if (data.payload.size() > 3 * byte_length + 3 || !PercentDecode(data.payload, &bytes_out)) {
+            return err.At(path + "/uri", "data URI is not valid percent-encoded data");
+          }
+          if (bytes_out.size() != byte_length) {
+            return err.At(path + "/byteLength", std::to_string(byte_length) + " bytes declared, but the data URI holds " +
+                                                    std::to_string(bytes_out.size()));
+          }
+          src.buffers[i].assign(bytes_out.begin(), bytes_out.end());
+          continue;
         }
         // Check the size before decoding anything (tinygltf issue #416).
         const size_t decoded = Base64DecodedSize(data.payload);
@@ -480,9 +506,12 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       if (Status s = int_field(a, "count", path, 1, int64_t{1} << 40, true, &count); !s.ok()) return s;
       auto type = a.find("type");
       static const char* kTypes[] = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
-      if (type == a.end() || !type->is_string() ||
-          std::none_of(std::begin(kTypes), std::end(kTypes), [&](const char* t) { return *type == t; })) {
-        return err.At(path + "/type", "expected one of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4");
+      if (type == a.end() || !type->is_string()) return err.At(path + "/type", "missing or not a string");
+      if (std::none_of(std::begin(kTypes), std::end(kTypes), [&](const char* t) { return *type == t; })) {
+        // Unknown types are legal to carry (the validator warns); only reading one fails.
+        src.unusable_accessors.emplace(
+            i, err.At(path + "/type", "'" + type->get<std::string>() +
+                                          "' is not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4").message());
       }
     }
   }
@@ -498,7 +527,9 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       const std::string uri = uri_it->get<std::string>();
       if (uri.rfind("data:", 0) == 0) {
         DataUri data;
-        if (!ParseDataUri(uri, &data) || data.payload.size() % 4 != 0) return err.At(path, "malformed data URI");
+        if (!ParseDataUri(uri, &data) || (data.base64 && data.payload.size() % 4 != 0)) {
+          return err.At(path, "malformed data URI");
+        }
         continue;
       }
       if (HasScheme(uri)) continue;
@@ -513,6 +544,7 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
     if (auto it = doc.find(key); it != doc.end()) t[key] = *it;
   }
   if (t.contains("asset")) t["asset"] = {{"version", "2.0"}};
+  for (const auto& [index, reason] : src.unusable_accessors) t["accessors"][index]["type"] = "SCALAR";
   Json placeholders = Json::array();
   for (size_t i = 0; i < src.buffers.size(); ++i) {
     placeholders.push_back({{"byteLength", 1}, {"uri", "kinevo-buffer-" + std::to_string(i) + ".bin"}});

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,9 @@ struct GltfSource {
   std::vector<std::vector<uint8_t>> buffers;
   std::vector<char> available;
   std::vector<std::string> unavailable_reason;
+  // Accessors that may be carried but not read (an unknown type), by index,
+  // with the message to give when something reads one.
+  std::map<size_t, std::string> unusable_accessors;
   std::string tinygltf_json;  // the sanitised JSON for tinygltf (see above)
   std::vector<std::string> warnings;
 };

@@ -187,14 +187,22 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
     if (glm::length(dt) > 1e-6f && glm::length(ds) > 1e-6f) align[j] = RotationBetween(dt, ds);
   }
 
-  // 5. Root motion scale.
+  // 5. Root motion: the source root's displacement from its first frame
+  // (captures' rest poses often float at the origin while the motion stands
+  // on the floor, so the first frame is taken as standing at rest height),
+  // scaled by the ratio of the roots' rest heights above their lowest joints.
   const int troot = 0;
   const int sroot = src_of[troot] >= 0 ? src_of[troot] : 0;
   float height_ratio = 1.0f;
   if (options.scale_root_motion) {
-    const float hs = pos(s_rest[sroot]).y, ht = pos(t_rest[troot]).y;
+    float t_low = INFINITY, s_low = INFINITY;
+    for (const glm::mat4& m : t_rest) t_low = std::min(t_low, m[3].y);
+    for (const glm::mat4& m : s_rest) s_low = std::min(s_low, m[3].y);
+    const float hs = pos(s_rest[sroot]).y - s_low, ht = pos(t_rest[troot]).y - t_low;
     if (hs > 1e-4f && ht > 1e-4f) height_ratio = ht / hs;
   }
+  glm::vec3 s_start(0.0f);
+  if (baked->frame_count > 0) s_start = pos(source.Forward(baked->Pose(0))[sroot]);
 
   const int frames = baked->frame_count;
   std::vector<float> times(frames);
@@ -240,7 +248,7 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
     }
     // Root translation.
     const Joint& root = target.joint(troot);
-    const glm::vec3 disp = facing * (pos(s_global[sroot]) - pos(s_rest[sroot])) * height_ratio;
+    const glm::vec3 disp = facing * (pos(s_global[sroot]) - s_start) * height_ratio;
     for (int axis = 0; axis < 3; ++axis) {
       const int d = root.translation_dof[axis];
       if (d < 0) continue;

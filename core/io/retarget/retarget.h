@@ -16,8 +16,10 @@
 //   4. DOFs: the joint's local rotation (relative to its parent as actually
 //      reached) is expressed in its Euler order nearest to the previous frame
 //      (continuous), locked axes are dropped and values clamped to the limits.
-//   5. The root's translation follows the source root's displacement from its
-//      rest, through C, scaled by the ratio of the roots' rest heights.
+//   5. The root moves as the source root does from its first frame (through
+//      C), scaled by the ratio of the roots' rest heights above their lowest
+//      joints: the first frame is taken to stand at the target's rest height
+//      (captures' rest poses often float at the origin).
 // Both skeletons are taken as Y up; foot contact is not enforced (no IK).
 #pragma once
 

@@ -1,0 +1,197 @@
+// Retargeting BVH captures onto a humanoid by joint-name maps: the default
+// map for CMU / Mixamo names, user JSON maps, and the transfer itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/bvh/bvh_import.h"
+#include "core/io/retarget/retarget.h"
+
+namespace kinevo::core {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+const std::string kData = KINEVO_TEST_DATA_DIR;
+
+// A humanoid with the bundled one's names and proportions (arms hanging, Y
+// up, facing +Z, left = +X), three rotations on every joint.
+Skeleton Humanoid() {
+  Skeleton s;
+  const std::vector<DofSpec> rot = {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}};
+  std::vector<DofSpec> root = {{DofKind::kTranslateX, -100, 100, 0}, {DofKind::kTranslateY, -100, 100, 0},
+                               {DofKind::kTranslateZ, -100, 100, 0}};
+  root.insert(root.end(), rot.begin(), rot.end());
+  const glm::quat id(1, 0, 0, 0);
+  const int hips = s.AddJoint("hips", -1, {0, 0.98f, 0}, id, RotationOrder::kZXY, root);
+  const int spine = s.AddJoint("spine", hips, {0, 0.10f, 0}, id, RotationOrder::kZXY, rot);
+  const int chest = s.AddJoint("chest", spine, {0, 0.17f, 0}, id, RotationOrder::kZXY, rot);
+  const int neck = s.AddJoint("neck", chest, {0, 0.24f, 0}, id, RotationOrder::kZXY, rot);
+  const int head = s.AddJoint("head", neck, {0, 0.10f, 0.01f}, id, RotationOrder::kZXY, rot);
+  s.AddJoint("head_top", head, {0, 0.16f, 0}, id, RotationOrder::kXYZ, {});
+  for (float side : {1.0f, -1.0f}) {
+    const std::string p = side > 0 ? "l_" : "r_";
+    const int sh = s.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id, RotationOrder::kYZX, rot);
+    const int ua = s.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
+    const int el = s.AddJoint(p + "elbow", ua, {0, -0.31f, 0}, id, RotationOrder::kYZX, rot);
+    const int wr = s.AddJoint(p + "wrist", el, {0, -0.26f, 0}, id, RotationOrder::kYZX, rot);
+    s.AddJoint(p + "hand_tip", wr, {0, -0.19f, 0}, id, RotationOrder::kXYZ, {});
+  }
+  for (float side : {1.0f, -1.0f}) {
+    const std::string p = side > 0 ? "l_" : "r_";
+    const int th = s.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id, RotationOrder::kYZX, rot);
+    const int kn = s.AddJoint(p + "knee", th, {0, -0.44f, 0}, id, RotationOrder::kYZX, rot);
+    const int an = s.AddJoint(p + "ankle", kn, {0, -0.43f, 0}, id, RotationOrder::kYZX, rot);
+    const int toe = s.AddJoint(p + "toe", an, {0, -0.06f, 0.13f}, id, RotationOrder::kYZX, rot);
+    s.AddJoint(p + "toe_tip", toe, {0, -0.02f, 0.07f}, id, RotationOrder::kXYZ, {});
+  }
+  EXPECT_TRUE(s.Validate().ok()) << s.Validate().message();
+  return s;
+}
+
+TEST(BvhRetarget, DefaultMapCoversCmuCgspeedNames) {
+  Expected<ImportResult> r = ImportBvh(kData + "/bvh/cmu/cmu_02_01_walk.bvh");
+  ASSERT_TRUE(r.ok()) << r.message();
+  const JointMap map = DefaultJointMap(r->characters[0].skeleton, Humanoid());
+  const JointMap expected = {
+      {"hips", "Hips"},          {"spine", "LowerBack"},     {"chest", "Spine1"},       {"neck", "Neck"},
+      {"head", "Head"},          {"l_shoulder", "LeftShoulder"}, {"l_upper_arm", "LeftArm"}, {"l_elbow", "LeftForeArm"},
+      {"l_wrist", "LeftHand"},   {"l_thigh", "LeftUpLeg"},   {"l_knee", "LeftLeg"},     {"l_ankle", "LeftFoot"},
+      {"l_toe", "LeftToeBase"},  {"r_shoulder", "RightShoulder"}, {"r_upper_arm", "RightArm"}, {"r_elbow", "RightForeArm"},
+      {"r_wrist", "RightHand"},  {"r_thigh", "RightUpLeg"},  {"r_knee", "RightLeg"},    {"r_ankle", "RightFoot"},
+      {"r_toe", "RightToeBase"}};
+  EXPECT_EQ(map, expected);
+}
+
+TEST(BvhRetarget, DefaultMapReadsCmuMaxNamesWhereLeftShoulderIsTheUpperArm) {
+  Expected<ImportResult> r = ImportBvh(kData + "/bvh/cmu/cmu-max_131_01_start_walk_stop.bvh");
+  ASSERT_TRUE(r.ok()) << r.message();
+  const JointMap map = DefaultJointMap(r->characters[0].skeleton, Humanoid());
+  EXPECT_EQ(map.at("l_upper_arm"), "LeftShoulder");
+  EXPECT_EQ(map.at("l_shoulder"), "LeftCollar");
+  EXPECT_EQ(map.at("l_elbow"), "LeftElbow");
+  EXPECT_EQ(map.at("l_thigh"), "LeftHip");
+  EXPECT_EQ(map.at("r_knee"), "RightKnee");
+  EXPECT_EQ(map.at("spine"), "lowerback");
+  EXPECT_EQ(map.at("chest"), "Chest2");
+  EXPECT_EQ(map.size(), 21u);
+}
+
+TEST(BvhRetarget, DefaultMapStripsMixamoPrefixes) {
+  Skeleton m;
+  const glm::quat id(1, 0, 0, 0);
+  int p = m.AddJoint("mixamorig:Hips", -1, {0, 1, 0}, id, RotationOrder::kXYZ, {});
+  for (const char* n : {"mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2", "mixamorig:Neck", "mixamorig:Head"}) {
+    p = m.AddJoint(n, p, {0, 0.1f, 0}, id, RotationOrder::kXYZ, {});
+  }
+  m.AddJoint("mixamorig:LeftUpLeg", 0, {0.1f, 0, 0}, id, RotationOrder::kXYZ, {});
+  const JointMap map = DefaultJointMap(m, Humanoid());
+  EXPECT_EQ(map.at("hips"), "mixamorig:Hips");
+  EXPECT_EQ(map.at("spine"), "mixamorig:Spine");
+  EXPECT_EQ(map.at("chest"), "mixamorig:Spine2");
+  EXPECT_EQ(map.at("head"), "mixamorig:Head");
+  EXPECT_EQ(map.at("l_thigh"), "mixamorig:LeftUpLeg");
+  EXPECT_EQ(map.count("l_knee"), 0u);
+}
+
+TEST(BvhRetarget, UserJsonMapsAreCheckedWithPaths) {
+  Expected<JointMap> ok = ParseJointMap(R"({"hips": "pelvis", "l_knee": "LKnee"})", "map.json");
+  ASSERT_TRUE(ok.ok());
+  EXPECT_EQ(ok->at("l_knee"), "LKnee");
+  Expected<JointMap> bad = ParseJointMap(R"({"hips": "pelvis", "l_knee": 3})", "map.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.message(), "map.json /l_knee: expected the source joint's name as a string");
+  EXPECT_FALSE(ParseJointMap("[1, 2]", "map.json").ok());
+  Expected<JointMap> syntax = ParseJointMap("{\"hips\": ", "map.json");
+  ASSERT_FALSE(syntax.ok());
+  EXPECT_NE(syntax.message().find("map.json: invalid JSON at byte"), std::string::npos);
+  // A map naming a joint that does not exist is refused by RetargetClip.
+  const Skeleton h = Humanoid();
+  Clip c;
+  c.name = "x";
+  c.character = "h";
+  Expected<Clip> r = RetargetClip(c, h, h, "h", {{"hips", "nope"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("'nope'"), std::string::npos);
+}
+
+TEST(BvhRetarget, OntoItselfReproducesTheMotion) {
+  const Skeleton h = Humanoid();
+  Clip clip;
+  clip.name = "wave";
+  clip.character = "h";
+  clip.duration = 1.0f;
+  clip.frame_rate = 30.0f;
+  auto add = [&](const std::string& dof, float a, float b) {
+    Channel ch;
+    ch.target = dof;
+    ch.curve = Curve({MakeKey(0, a), MakeKey(0.5f, b), MakeKey(1.0f, a)});
+    clip.channels.push_back(ch);
+  };
+  add("hips.tz", 0.0f, 0.4f);
+  add("hips.ry", 0.0f, 0.8f);
+  add("l_upper_arm.rz", 0.2f, 1.4f);
+  add("l_upper_arm.rx", 0.0f, -0.5f);
+  add("l_elbow.rx", 0.0f, -1.2f);
+  add("r_thigh.rx", 0.1f, -0.7f);
+  add("r_knee.rx", 0.0f, 1.1f);
+  add("spine.rx", 0.0f, 0.3f);
+  JointMap identity;
+  for (const Joint& j : h.Joints()) {
+    if (j.rotation_dof[0] >= 0) identity[j.name] = j.name;
+  }
+  Expected<Clip> r = RetargetClip(clip, h, h, "h", identity);
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_TRUE(ValidateClip(*r, h).ok());
+  Expected<BakedClip> a = Bake(clip, h);
+  Expected<BakedClip> b = Bake(*r, h);
+  ASSERT_TRUE(a.ok() && b.ok());
+  for (int f = 0; f < a->frame_count; ++f) {
+    const std::vector<glm::mat4> ga = h.Forward(a->Pose(f));
+    const std::vector<glm::mat4> gb = h.Forward(b->Pose(f));
+    for (int j = 0; j < h.JointCount(); ++j) {
+      EXPECT_LT(glm::length(glm::vec3(ga[j][3]) - glm::vec3(gb[j][3])), 1e-4f) << f << " " << h.joint(j).name;
+    }
+  }
+}
+
+TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
+  Expected<ImportResult> r = ImportBvh(kData + "/bvh/cmu/cmu_02_01_walk.bvh");
+  ASSERT_TRUE(r.ok()) << r.message();
+  const Skeleton& src = r->characters[0].skeleton;
+  const Skeleton h = Humanoid();
+  Expected<Clip> out = RetargetClip(r->clips[0], src, h, "humanoid", DefaultJointMap(src, h));
+  ASSERT_TRUE(out.ok()) << out.message();
+  ASSERT_TRUE(ValidateClip(*out, h).ok()) << ValidateClip(*out, h).message();
+  EXPECT_EQ(out->frame_rate, 120.0f);
+  EXPECT_EQ(out->FrameCount(), 343);
+  Expected<BakedClip> b = Bake(*out, h);
+  Expected<BakedClip> s = Bake(r->clips[0], src);
+  ASSERT_TRUE(b.ok() && s.ok());
+  const int knee = h.FindDof("l_knee.rx");
+  float knee_lo = 1e9f, knee_hi = -1e9f;
+  for (int f = 0; f < b->frame_count; ++f) {
+    knee_lo = std::min(knee_lo, b->at(f, knee));
+    knee_hi = std::max(knee_hi, b->at(f, knee));
+    const std::vector<glm::mat4> g = h.Forward(b->Pose(f));
+    // The hips stay at walking height; the feet stay below the knees.
+    EXPECT_GT(g[0][3].y, 0.75f) << f;
+    EXPECT_LT(g[0][3].y, 1.15f) << f;
+    EXPECT_LT(g[h.FindJoint("l_ankle")][3].y, g[h.FindJoint("l_knee")][3].y) << f;
+  }
+  EXPECT_GT(knee_hi - knee_lo, 30.0f * kPi / 180.0f);  // the knee bends through the stride
+  // The humanoid travels as far as the capture's hips, scaled by hip height.
+  const std::vector<glm::mat4> s0 = src.Forward(s->Pose(0)), s1 = src.Forward(s->Pose(s->frame_count - 1));
+  const std::vector<glm::mat4> t0 = h.Forward(b->Pose(0)), t1 = h.Forward(b->Pose(b->frame_count - 1));
+  auto ground = [](const glm::mat4& a, const glm::mat4& c) {
+    return glm::length(glm::vec2(c[3].x - a[3].x, c[3].z - a[3].z));
+  };
+  const std::vector<glm::mat4> rest = src.Forward(src.DefaultPose());
+  float lowest = 0.0f;
+  for (const glm::mat4& m : rest) lowest = std::min(lowest, m[3].y);
+  const float ratio = 0.98f / (rest[0][3].y - lowest);
+  EXPECT_NEAR(ground(t0[0], t1[0]), ground(s0[0], s1[0]) * ratio, 1e-3f);
+  EXPECT_GT(ground(t0[0], t1[0]), 1.0f);
+}
+
+}  // namespace
+}  // namespace kinevo::core
