@@ -30,13 +30,20 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+  echo "install-deps: all ${#packages[@]} Debian packages present"
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Test tools from the npm registry (test use only): the Khronos glTF validator,
+# pinned by tests/tools/package-lock.json.
+here=$(cd "$(dirname "$0")" && pwd)
+if [ ! -f "$here/../tests/tools/node_modules/gltf-validator/index.js" ]; then
+  echo "install-deps: npm ci in tests/tools (gltf-validator)"
+  npm ci --prefix "$here/../tests/tools" --no-audit --no-fund --loglevel=error
+fi

@@ -72,3 +72,11 @@ if(TARGET kinevo-cli AND TARGET kinevo_evolve AND TARGET kinevo_learn)
                    ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli $<TARGET_FILE:make_classifier>)
   set_tests_properties(tools.evolve_cli PROPERTIES LABELS tools TIMEOUT 120)
 endif()
+
+# Every demo clip exported by kinevo-cli passes the Khronos glTF validator
+# (npm gltf-validator, installed by scripts/install-deps.sh), and a CMU
+# capture imports retargeted onto the humanoid.
+add_test(NAME tools.export_validate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/export_validate.sh
+                 $<TARGET_FILE:kinevo-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export_validate)
+set_tests_properties(tools.export_validate PROPERTIES LABELS tools)

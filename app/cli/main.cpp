@@ -15,6 +15,7 @@
 
 #include "app/cli/evolve_command.h"
 #include "app/cli/evolve_experiments_command.h"
+#include "app/cli/io_commands.h"
 #include "core/project/project_io.h"
 
 namespace {
@@ -61,6 +62,23 @@ constexpr Subcommand kSubcommands[] = {
      "(default docs/EVOLUTION_RESULTS.md). Options: --seeds N, --population N,\n"
      "--generations N, --project PROJECT (default assets/demo/demo.kinevo).",
      kinevo::app::RunEvolveExperimentsCommand},
+    {"export", "PROJECT (--clip NAME ... | --all) -o FILE.glb|FILE.gltf",
+     "export clips to glTF 2.0",
+     "Writes the clips' characters as a skinned figure and one glTF animation per\n"
+     "clip. Curves glTF cannot express exactly are resampled at the clip's rate and\n"
+     "reduced within a tolerance. Options:\n"
+     "  --tolerance-deg X   largest rotation error (default 0.1)\n"
+     "  --tolerance-mm Y    largest translation error (default 0.1)\n"
+     "  --embed             .gltf only: embed the buffer instead of FILE.bin\n"
+     "  --no-mesh           nodes, skin and animations only",
+     kinevo::app::RunExportCommand},
+    {"import", "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json]] -o OUT.kinevo",
+     "import glTF / GLB skins and animations, or a BVH capture",
+     "Adds the file's characters and clips to PROJECT (or to a new project) and\n"
+     "saves the result to OUT. With --retarget, the clips are retargeted onto the\n"
+     "project's CHARACTER by joint name (the default CMU / Mixamo map, or MAP.json:\n"
+     "{\"target joint\": \"source joint\"}) instead of adding the source skeleton.",
+     kinevo::app::RunImportCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };
 

@@ -1,0 +1,202 @@
+#include "app/cli/io_commands.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/io/bvh/bvh_import.h"
+#include "core/io/gltf/gltf_export.h"
+#include "core/io/gltf/gltf_import.h"
+#include "core/io/retarget/retarget.h"
+#include "core/project/project_io.h"
+
+namespace kinevo::app {
+namespace {
+
+using Args = std::span<const std::string_view>;
+
+int Fail(const char* command, const std::string& message) {
+  std::fprintf(stderr, "kinevo-cli %s: %s\n", command, message.c_str());
+  return 1;
+}
+
+bool EndsWith(std::string_view s, std::string_view suffix) {
+  if (s.size() < suffix.size()) return false;
+  for (size_t i = 0; i < suffix.size(); ++i) {
+    char c = s[s.size() - suffix.size() + i];
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    if (c != suffix[i]) return false;
+  }
+  return true;
+}
+
+// Parses a positive number option value; false (with a message) otherwise.
+bool ParsePositive(std::string_view text, double& out) {
+  const std::string s(text);
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0' && out > 0.0;
+}
+
+std::string UniqueName(std::string base, const auto& taken) {
+  if (!taken(base)) return base;
+  for (int n = 2;; ++n) {
+    std::string candidate = base + " (" + std::to_string(n) + ")";
+    if (!taken(candidate)) return candidate;
+  }
+}
+
+}  // namespace
+
+void AddImported(core::ImportResult imported, core::Project& project) {
+  for (core::ImportedCharacter& c : imported.characters) {
+    const std::string name = UniqueName(c.name, [&](const std::string& n) {
+      return project.scene.FindCharacter(n) >= 0 || project.scene.FindNode(n) >= 0;
+    });
+    for (core::Clip& clip : imported.clips) {
+      if (clip.character == c.name) clip.character = name;
+    }
+    project.scene.AddCharacter(name, std::move(c.skeleton));
+  }
+  for (core::Clip& clip : imported.clips) {
+    clip.name = UniqueName(clip.name, [&](const std::string& n) { return project.FindClip(n) >= 0; });
+    project.clips.push_back(std::move(clip));
+  }
+}
+
+int RunExportCommand(Args args) {
+  std::string project_path, out;
+  core::GltfExportOptions options;
+  bool all = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--clip" && has_value) {
+      options.clips.emplace_back(args[++i]);
+    } else if (a == "--all") {
+      all = true;
+    } else if ((a == "-o" || a == "--output") && has_value) {
+      out = args[++i];
+    } else if (a == "--embed") {
+      options.embed_buffers = true;
+    } else if (a == "--no-mesh") {
+      options.generate_mesh = false;
+    } else if (a == "--tolerance-deg" && has_value) {
+      double v = 0;
+      if (!ParsePositive(args[++i], v)) return Fail("export", "--tolerance-deg needs a positive number");
+      options.rotation_tolerance = static_cast<float>(v * 3.14159265358979 / 180.0);
+    } else if (a == "--tolerance-mm" && has_value) {
+      double v = 0;
+      if (!ParsePositive(args[++i], v)) return Fail("export", "--tolerance-mm needs a positive number");
+      options.translation_tolerance = static_cast<float>(v / 1000.0);
+    } else if (!a.empty() && a[0] != '-' && project_path.empty()) {
+      project_path = a;
+    } else {
+      return Fail("export", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help export')");
+    }
+  }
+  if (project_path.empty()) return Fail("export", "missing PROJECT");
+  if (out.empty()) return Fail("export", "missing -o FILE.glb or -o FILE.gltf");
+  if (!EndsWith(out, ".glb") && !EndsWith(out, ".gltf")) {
+    return Fail("export", "'" + out + "': the output must end in .glb or .gltf");
+  }
+  if (all == !options.clips.empty()) {
+    return Fail("export", "give either --all or one or more --clip NAME");
+  }
+  auto project = core::LoadProject(project_path);
+  if (!project.ok()) return Fail("export", project.message());
+  for (const std::string& name : options.clips) {
+    if (project->FindClip(name) < 0) {
+      return Fail("export", project_path + ": no clip named '" + name + "'");
+    }
+  }
+  core::GltfExportStats stats;
+  if (core::Status s = core::ExportGltf(*project, options, out, &stats); !s.ok()) {
+    return Fail("export", s.message());
+  }
+  std::printf("exported %d animation%s, %d channels (%d step, %d linear, %d resampled), %lld keys to %s\n",
+              stats.animations, stats.animations == 1 ? "" : "s", stats.channels,
+              stats.step_channels, stats.linear_channels, stats.resampled_channels, stats.keys,
+              out.c_str());
+  std::printf("largest error: %.4f deg, %.4f mm\n", stats.max_rotation_error * 180.0 / 3.14159265358979,
+              stats.max_translation_error * 1000.0);
+  return 0;
+}
+
+int RunImportCommand(Args args) {
+  std::string input, into, out, retarget, map_path;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--into" && has_value) {
+      into = args[++i];
+    } else if ((a == "-o" || a == "--output") && has_value) {
+      out = args[++i];
+    } else if (a == "--retarget" && has_value) {
+      retarget = args[++i];
+    } else if (a == "--map" && has_value) {
+      map_path = args[++i];
+    } else if (!a.empty() && a[0] != '-' && input.empty()) {
+      input = a;
+    } else {
+      return Fail("import", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help import')");
+    }
+  }
+  if (input.empty()) return Fail("import", "missing FILE (.gltf, .glb or .bvh)");
+  if (out.empty()) return Fail("import", "missing -o OUT.kinevo");
+  if (!map_path.empty() && retarget.empty()) return Fail("import", "--map needs --retarget CHARACTER");
+
+  core::Expected<core::ImportResult> imported =
+      EndsWith(input, ".bvh") ? core::ImportBvh(input)
+      : (EndsWith(input, ".gltf") || EndsWith(input, ".glb"))
+          ? core::ImportGltf(input)
+          : core::Expected<core::ImportResult>(core::Status::Error(
+                input + ": unknown file type (expected .gltf, .glb or .bvh)"));
+  if (!imported.ok()) return Fail("import", imported.message());
+  for (const std::string& w : imported->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+
+  core::Project project;
+  if (!into.empty()) {
+    auto loaded = core::LoadProject(into);
+    if (!loaded.ok()) return Fail("import", loaded.message());
+    project = std::move(loaded).value();
+  }
+
+  if (!retarget.empty()) {
+    const int target = project.scene.FindCharacter(retarget);
+    if (target < 0) {
+      return Fail("import", (into.empty() ? std::string("the new project") : into) +
+                                ": no character named '" + retarget + "' to retarget onto");
+    }
+    const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
+    core::Expected<core::JointMap> user_map = core::JointMap{};
+    if (!map_path.empty()) {
+      user_map = core::LoadJointMap(map_path);
+      if (!user_map.ok()) return Fail("import", user_map.message());
+    }
+    std::vector<core::Clip> retargeted;
+    for (const core::Clip& clip : imported->clips) {
+      const int source = imported->FindCharacter(clip.character);
+      const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
+      const core::JointMap map =
+          map_path.empty() ? core::DefaultJointMap(source_skeleton, target_skeleton) : *user_map;
+      auto r = core::RetargetClip(clip, source_skeleton, target_skeleton, retarget, map);
+      if (!r.ok()) return Fail("import", input + ": " + r.message());
+      retargeted.push_back(std::move(r).value());
+    }
+    core::ImportResult only_clips;
+    only_clips.clips = std::move(retargeted);
+    AddImported(std::move(only_clips), project);
+  } else {
+    AddImported(std::move(imported).value(), project);
+  }
+
+  if (core::Status s = core::SaveProject(project, out); !s.ok()) return Fail("import", s.message());
+  std::printf("imported %s into %s: %zu character%s, %zu clip%s\n", input.c_str(), out.c_str(),
+              project.scene.characters.size(), project.scene.characters.size() == 1 ? "" : "s",
+              project.clips.size(), project.clips.size() == 1 ? "" : "s");
+  return 0;
+}
+
+}  // namespace kinevo::app
