@@ -1,6 +1,8 @@
 // glTF export: document structure, key plans (STEP / LINEAR / resampled),
 // tolerances, the GLB container and files on disk. Round trips through the
 // importer are in gltf_roundtrip_test.cpp.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -259,7 +261,7 @@ TEST(GltfExport, GlbContainerIsAlignedAndSelfConsistent) {
 }
 
 TEST(GltfExport, WritesGltfWithBinBesideAndEmbedded) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kinevo_gltf_export_test";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("kinevo_gltf_export_test_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const Project p = TestProject();

@@ -3,6 +3,8 @@
 // (and the JSON path); the suite's clean assets load; and crafted files for
 // each guard (huge data-URI allocation, ../ and directory URIs, GLB chunk
 // lengths, nesting, cycles, accessor ranges) are refused with the exact place.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -147,7 +149,7 @@ TEST(GltfGuard, ImageUrisAreCheckedThoughImagesAreNotRead) {
 }
 
 TEST(GltfGuard, UrisMayNotLeaveTheFolderOrNameADirectory) {
-  const fs::path dir = fs::temp_directory_path() / "kinevo_gltf_guard_test";
+  const fs::path dir = fs::temp_directory_path() / ("kinevo_gltf_guard_test_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "asset" / "sub");
   {

@@ -9,12 +9,13 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>  // getpid: one temp folder per test process
 
 namespace kinevo::learn {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "kinevo_dataset_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_dataset_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

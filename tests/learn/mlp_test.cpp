@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>  // getpid: one temp folder per test process
 
 #include "learn/mlp/training.h"
 
@@ -54,7 +55,7 @@ TrainingSet RandomSet(int inputs, int outputs, int count, unsigned seed) {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "kinevo_mlp_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_mlp_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

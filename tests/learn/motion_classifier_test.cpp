@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>  // getpid: one temp folder per test process
 
 #include "synthetic_motions.h"
 
@@ -34,7 +35,7 @@ ClassifierTrainingOptions FastTraining() {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "kinevo_classifier_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_classifier_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
