@@ -440,30 +440,6 @@ core::Expected<ConfusionMatrix> Evaluate(const MotionClassifier& classifier,
 
 namespace {
 
-nlohmann::json DoublesToJson(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
-
-core::Status ReadDoubles(const JsonCursor& parent, std::string_view key, Eigen::Index size,
-                         Eigen::VectorXd* out) {
-  auto array = parent.Member(key);
-  if (!array.ok()) return array.status();
-  if (core::Status s = array->ExpectArray(); !s.ok()) return s;
-  if (static_cast<Eigen::Index>(array->size()) != size) {
-    return array->Error("expected " + std::to_string(size) + " numbers, got " +
-                        std::to_string(array->size()));
-  }
-  out->resize(size);
-  for (Eigen::Index i = 0; i < size; ++i) {
-    auto v = array->Element(static_cast<size_t>(i)).Number();
-    if (!v.ok()) return v.status();
-    (*out)(i) = *v;
-  }
-  return core::Status::Ok();
-}
-
 // The network at `key` must have the given shape.
 core::Expected<Mlp> ReadNetwork(const JsonCursor& parent, std::string_view key, int inputs,
                                 int hidden, int outputs, const std::string& what_inputs) {
@@ -507,8 +483,8 @@ nlohmann::json ClassifierToJson(const MotionClassifier& classifier) {
   if (classifier.trained()) {
     for (size_t s = 0; s < config.sections.size(); ++s) {
       const FeatureScaling& scaling = classifier.section_scaling(static_cast<int>(s));
-      sections[s]["scaling"] = {{"center", DoublesToJson(scaling.center)},
-                                {"scale", DoublesToJson(scaling.scale)}};
+      sections[s]["scaling"] = {{"center", VectorToJson(scaling.center)},
+                                {"scale", VectorToJson(scaling.scale)}};
       sections[s]["network"] = MlpToJson(classifier.section_network(static_cast<int>(s)));
     }
     j["motion_network"] = MlpToJson(classifier.motion_network());
@@ -597,11 +573,11 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     auto scaling_cursor = section.Member("scaling");
     if (!scaling_cursor.ok()) return scaling_cursor.status();
     FeatureScaling scaling;
-    if (core::Status st = ReadDoubles(*scaling_cursor, "center", inputs, &scaling.center);
+    if (core::Status st = ReadVector(*scaling_cursor, "center", inputs, &scaling.center);
         !st.ok()) {
       return st;
     }
-    if (core::Status st = ReadDoubles(*scaling_cursor, "scale", inputs, &scaling.scale); !st.ok()) {
+    if (core::Status st = ReadVector(*scaling_cursor, "scale", inputs, &scaling.scale); !st.ok()) {
       return st;
     }
     auto net = ReadNetwork(section, "network", inputs, config.section_hidden_units, c_count,

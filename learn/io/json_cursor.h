@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "core/base/status.h"
@@ -62,5 +63,12 @@ std::string JsonTypeName(const nlohmann::json& value);
 // Parses text without exceptions; the error names the source and the byte
 // offset nlohmann reports.
 core::Expected<nlohmann::json> ParseJson(std::string_view text, std::string_view source);
+
+// An Eigen vector as a JSON array of numbers (model and classifier files).
+nlohmann::json VectorToJson(const Eigen::VectorXd& v);
+// Reads parent[key] as an array of exactly `size` numbers into *out; errors
+// name the JSON path ("... /hidden_biases: expected 8 numbers, got 7").
+core::Status ReadVector(const JsonCursor& parent, std::string_view key, Eigen::Index size,
+                        Eigen::VectorXd* out);
 
 }  // namespace kinevo::learn
