@@ -38,10 +38,10 @@ set(backend_sources ${KINEVO_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
                     ${KINEVO_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
 set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
+# Every .cpp under ui/ (panels/, script/, ...) belongs to the library.
+file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(kinevo_ui STATIC
-  editor.cpp
-  renderer.cpp
-  scene_mesh.cpp
+  ${ui_sources}
   ${backend_sources}
   ${shader_outputs})
 target_include_directories(kinevo_ui PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDE_DIRS} ${OIIO_INCLUDE_DIRS}

@@ -1,8 +1,11 @@
 #include "ui/renderer.h"
 
 #include <algorithm>
-#include <array>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+
+#include <glm/gtc/packing.hpp>
 
 #include "imgui.h"
 #include "imgui_impl_vulkan.h"
@@ -18,6 +21,11 @@ const uint32_t kSceneFrag[] = {
 };
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+// Half floats keep the offscreen image's precision for EXR; 8-bit is the
+// fallback where the device cannot blend into them.
+constexpr VkFormat kOffscreenFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkClearColorValue kPanelClear = {{0.114f, 0.118f, 0.129f, 1.0f}};
+constexpr VkClearColorValue kViewportClear = {{0.2f, 0.205f, 0.22f, 1.0f}};
 
 struct PushConstants {
   glm::mat4 view_proj;
@@ -37,10 +45,8 @@ core::Status VkError(const char* what, VkResult r) {
 
 void CheckImGuiVk(VkResult) {}
 
-}  // namespace
-
-static bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPropertyFlags flags,
-                           uint32_t* index) {
+bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPropertyFlags flags,
+                    uint32_t* index) {
   VkPhysicalDeviceMemoryProperties props;
   vkGetPhysicalDeviceMemoryProperties(physical, &props);
   for (uint32_t i = 0; i < props.memoryTypeCount; ++i) {
@@ -52,8 +58,11 @@ static bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPro
   return false;
 }
 
-static core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, size_t size,
-                                 VkBufferUsageFlags usage, VkBuffer* buffer, VkDeviceMemory* memory) {
+// A host-visible, coherent buffer (cached too when `cached` and available,
+// for read-back).
+core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, size_t size,
+                          VkBufferUsageFlags usage, bool cached, VkBuffer* buffer,
+                          VkDeviceMemory* memory) {
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
@@ -63,9 +72,12 @@ static core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, siz
   vkGetBufferMemoryRequirements(device, *buffer, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
-  if (!FindMemoryType(physical, req.memoryTypeBits,
-                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-                      &alloc.memoryTypeIndex)) {
+  const VkMemoryPropertyFlags host =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  if (!(cached && FindMemoryType(physical, req.memoryTypeBits,
+                                 host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT,
+                                 &alloc.memoryTypeIndex)) &&
+      !FindMemoryType(physical, req.memoryTypeBits, host, &alloc.memoryTypeIndex)) {
     return core::Status::Error("Vulkan: no host-visible coherent memory type");
   }
   KINEVO_VK(vkAllocateMemory(device, &alloc, nullptr, memory), "vkAllocateMemory");
@@ -73,17 +85,87 @@ static core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, siz
   return core::Status::Ok();
 }
 
+core::Status CreateImage(VkPhysicalDevice physical, VkDevice device, VkFormat format,
+                         VkExtent2D extent, VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                         VkImage* image, VkDeviceMemory* memory, VkImageView* view) {
+  VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ii.imageType = VK_IMAGE_TYPE_2D;
+  ii.format = format;
+  ii.extent = {extent.width, extent.height, 1};
+  ii.mipLevels = 1;
+  ii.arrayLayers = 1;
+  ii.samples = VK_SAMPLE_COUNT_1_BIT;
+  ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ii.usage = usage;
+  KINEVO_VK(vkCreateImage(device, &ii, nullptr, image), "vkCreateImage");
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device, *image, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  if (!FindMemoryType(physical, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                      &alloc.memoryTypeIndex) &&
+      !FindMemoryType(physical, req.memoryTypeBits, 0, &alloc.memoryTypeIndex)) {
+    return core::Status::Error("Vulkan: no memory type for a render target");
+  }
+  KINEVO_VK(vkAllocateMemory(device, &alloc, nullptr, memory), "vkAllocateMemory");
+  KINEVO_VK(vkBindImageMemory(device, *image, *memory, 0), "vkBindImageMemory");
+  VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  vi.image = *image;
+  vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  vi.format = format;
+  vi.subresourceRange = {aspect, 0, 1, 0, 1};
+  KINEVO_VK(vkCreateImageView(device, &vi, nullptr, view), "vkCreateImageView");
+  return core::Status::Ok();
+}
+
+// Present mode by preference: MAILBOX (never blocks, never tears), then
+// IMMEDIATE, then FIFO (always available). KINEVO_PRESENT_MODE=fifo|mailbox|
+// immediate forces one where the surface offers it.
+VkPresentModeKHR ChoosePresentMode(VkPhysicalDevice physical, VkSurfaceKHR surface) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &n, nullptr);
+  std::vector<VkPresentModeKHR> modes(n);
+  vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &n, modes.data());
+  auto offered = [&](VkPresentModeKHR m) {
+    return std::find(modes.begin(), modes.end(), m) != modes.end();
+  };
+  if (const char* forced = std::getenv("KINEVO_PRESENT_MODE")) {
+    const std::string f = forced;
+    VkPresentModeKHR m = f == "mailbox"     ? VK_PRESENT_MODE_MAILBOX_KHR
+                         : f == "immediate" ? VK_PRESENT_MODE_IMMEDIATE_KHR
+                                            : VK_PRESENT_MODE_FIFO_KHR;
+    if (offered(m)) return m;
+  }
+  for (VkPresentModeKHR m : {VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR}) {
+    if (offered(m)) return m;
+  }
+  return VK_PRESENT_MODE_FIFO_KHR;
+}
+
+}  // namespace
+
+float LinearFromDisplay(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
 Renderer::~Renderer() {
   if (device_ == VK_NULL_HANDLE) {
+    if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
     if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
     return;
   }
   vkDeviceWaitIdle(device_);
   if (imgui_ready_) ImGui_ImplVulkan_Shutdown();
   DestroySwapchain();
-  if (vertex_buffer_) {
-    vkDestroyBuffer(device_, vertex_buffer_, nullptr);
-    vkFreeMemory(device_, vertex_memory_, nullptr);
+  for (FrameSlot& f : frames_) {
+    if (f.vertex_buffer) {
+      vkDestroyBuffer(device_, f.vertex_buffer, nullptr);
+      vkFreeMemory(device_, f.vertex_memory, nullptr);
+    }
+    vkDestroySemaphore(device_, f.image_available, nullptr);
+    vkDestroySemaphore(device_, f.render_finished, nullptr);
+    vkDestroyFence(device_, f.fence, nullptr);
   }
   if (readback_buffer_) {
     vkDestroyBuffer(device_, readback_buffer_, nullptr);
@@ -94,20 +176,31 @@ Renderer::~Renderer() {
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyRenderPass(device_, render_pass_, nullptr);
   vkDestroyDescriptorPool(device_, imgui_pool_, nullptr);
-  vkDestroySemaphore(device_, image_available_, nullptr);
-  vkDestroySemaphore(device_, render_finished_, nullptr);
-  vkDestroyFence(device_, fence_, nullptr);
   vkDestroyCommandPool(device_, command_pool_, nullptr);
   vkDestroyDevice(device_, nullptr);
-  vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
   vkDestroyInstance(instance_, nullptr);
 }
 
-core::Status Renderer::Init(GLFWwindow* window) {
-  window_ = window;
+std::string Renderer::PresentModeName() const {
+  if (offscreen_) return "offscreen";
+  switch (present_mode_) {
+    case VK_PRESENT_MODE_MAILBOX_KHR:
+      return "mailbox";
+    case VK_PRESENT_MODE_IMMEDIATE_KHR:
+      return "immediate";
+    default:
+      return "fifo";
+  }
+}
+
+core::Status Renderer::CreateInstance(bool for_window) {
   uint32_t ext_count = 0;
-  const char** exts = glfwGetRequiredInstanceExtensions(&ext_count);
-  if (exts == nullptr) return core::Status::Error("GLFW: Vulkan is not available on this display");
+  const char** exts = nullptr;
+  if (for_window) {
+    exts = glfwGetRequiredInstanceExtensions(&ext_count);
+    if (exts == nullptr) return core::Status::Error("GLFW: Vulkan is not available on this display");
+  }
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "Kinevo";
   app.apiVersion = VK_API_VERSION_1_1;
@@ -115,9 +208,15 @@ core::Status Renderer::Init(GLFWwindow* window) {
   ici.pApplicationInfo = &app;
   ici.enabledExtensionCount = ext_count;
   ici.ppEnabledExtensionNames = exts;
-  KINEVO_VK(vkCreateInstance(&ici, nullptr, &instance_), "vkCreateInstance");
-  KINEVO_VK(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_), "glfwCreateWindowSurface");
+  VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
+  if (r != VK_SUCCESS) {
+    return core::Status::Error("Vulkan: vkCreateInstance failed (VkResult " + std::to_string(r) +
+                               "); is a Vulkan driver installed (mesa-vulkan-drivers for lavapipe)?");
+  }
+  return core::Status::Ok();
+}
 
+core::Status Renderer::PickDevice() {
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(instance_, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);
@@ -130,8 +229,8 @@ core::Status Renderer::Init(GLFWwindow* window) {
     std::vector<VkQueueFamilyProperties> qprops(qcount);
     vkGetPhysicalDeviceQueueFamilyProperties(d, &qcount, qprops.data());
     for (uint32_t q = 0; q < qcount; ++q) {
-      VkBool32 present = VK_FALSE;
-      vkGetPhysicalDeviceSurfaceSupportKHR(d, q, surface_, &present);
+      VkBool32 present = VK_TRUE;
+      if (surface_ != VK_NULL_HANDLE) vkGetPhysicalDeviceSurfaceSupportKHR(d, q, surface_, &present);
       if (!(qprops[q].queueFlags & VK_QUEUE_GRAPHICS_BIT) || !present) continue;
       VkPhysicalDeviceProperties props;
       vkGetPhysicalDeviceProperties(d, &props);
@@ -148,8 +247,15 @@ core::Status Renderer::Init(GLFWwindow* window) {
     }
   }
   if (physical_ == VK_NULL_HANDLE) {
-    return core::Status::Error("Vulkan: no device can present to the window (install mesa-vulkan-drivers for lavapipe)");
+    return core::Status::Error(
+        surface_ != VK_NULL_HANDLE
+            ? "Vulkan: no device can present to the window (install mesa-vulkan-drivers for lavapipe)"
+            : "Vulkan: no device with a graphics queue (install mesa-vulkan-drivers for lavapipe)");
   }
+  return core::Status::Ok();
+}
+
+core::Status Renderer::CreateDeviceAndFrames(bool swapchain) {
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   qci.queueFamilyIndex = queue_family_;
@@ -159,7 +265,7 @@ core::Status Renderer::Init(GLFWwindow* window) {
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
-  dci.enabledExtensionCount = 1;
+  dci.enabledExtensionCount = swapchain ? 1 : 0;
   dci.ppEnabledExtensionNames = device_exts;
   KINEVO_VK(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
@@ -168,33 +274,23 @@ core::Status Renderer::Init(GLFWwindow* window) {
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = queue_family_;
   KINEVO_VK(vkCreateCommandPool(device_, &pci, nullptr, &command_pool_), "vkCreateCommandPool");
-  VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  cai.commandPool = command_pool_;
-  cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  cai.commandBufferCount = 1;
-  KINEVO_VK(vkAllocateCommandBuffers(device_, &cai, &command_buffer_), "vkAllocateCommandBuffers");
-  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  KINEVO_VK(vkCreateFence(device_, &fci, nullptr, &fence_), "vkCreateFence");
-  VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &image_available_), "vkCreateSemaphore");
-  KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &render_finished_), "vkCreateSemaphore");
-
-  // Surface format: BGRA or RGBA UNORM (the UI colours are authored in sRGB
-  // already, as ImGui expects).
-  uint32_t fcount = 0;
-  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, nullptr);
-  std::vector<VkSurfaceFormatKHR> formats(fcount);
-  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, formats.data());
-  if (formats.empty()) return core::Status::Error("Vulkan: the surface has no formats");
-  color_format_ = formats[0].format;
-  for (const VkSurfaceFormatKHR& f : formats) {
-    if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) {
-      color_format_ = f.format;
-      break;
-    }
+  for (FrameSlot& f : frames_) {
+    VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cai.commandPool = command_pool_;
+    cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cai.commandBufferCount = 1;
+    KINEVO_VK(vkAllocateCommandBuffers(device_, &cai, &f.command_buffer), "vkAllocateCommandBuffers");
+    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+    KINEVO_VK(vkCreateFence(device_, &fci, nullptr, &f.fence), "vkCreateFence");
+    VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &f.image_available), "vkCreateSemaphore");
+    KINEVO_VK(vkCreateSemaphore(device_, &sci, nullptr, &f.render_finished), "vkCreateSemaphore");
   }
+  return core::Status::Ok();
+}
 
+core::Status Renderer::CreateRenderPass(VkImageLayout color_final_layout) {
   std::array<VkAttachmentDescription, 2> att{};
   att[0].format = color_format_;
   att[0].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -203,7 +299,7 @@ core::Status Renderer::Init(GLFWwindow* window) {
   att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  att[0].finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  att[0].finalLayout = color_final_layout;
   att[1].format = kDepthFormat;
   att[1].samples = VK_SAMPLE_COUNT_1_BIT;
   att[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
@@ -222,9 +318,12 @@ core::Status Renderer::Init(GLFWwindow* window) {
   VkSubpassDependency dep{};
   dep.srcSubpass = VK_SUBPASS_EXTERNAL;
   dep.dstSubpass = 0;
-  dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-  dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-  dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  dep.srcStageMask =
+      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+  dep.dstStageMask =
+      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+  dep.dstAccessMask =
+      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
   rpi.attachmentCount = static_cast<uint32_t>(att.size());
   rpi.pAttachments = att.data();
@@ -233,9 +332,55 @@ core::Status Renderer::Init(GLFWwindow* window) {
   rpi.dependencyCount = 1;
   rpi.pDependencies = &dep;
   KINEVO_VK(vkCreateRenderPass(device_, &rpi, nullptr, &render_pass_), "vkCreateRenderPass");
+  return core::Status::Ok();
+}
 
+core::Status Renderer::Init(GLFWwindow* window) {
+  window_ = window;
+  if (core::Status s = CreateInstance(true); !s) return s;
+  KINEVO_VK(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_), "glfwCreateWindowSurface");
+  if (core::Status s = PickDevice(); !s) return s;
+  if (core::Status s = CreateDeviceAndFrames(true); !s) return s;
+
+  // Surface format: BGRA or RGBA UNORM (the UI colours are authored in sRGB
+  // already, as ImGui expects).
+  uint32_t fcount = 0;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, nullptr);
+  std::vector<VkSurfaceFormatKHR> formats(fcount);
+  vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &fcount, formats.data());
+  if (formats.empty()) return core::Status::Error("Vulkan: the surface has no formats");
+  color_format_ = formats[0].format;
+  for (const VkSurfaceFormatKHR& f : formats) {
+    if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) {
+      color_format_ = f.format;
+      break;
+    }
+  }
+  present_mode_ = ChoosePresentMode(physical_, surface_);
+  if (core::Status s = CreateRenderPass(VK_IMAGE_LAYOUT_PRESENT_SRC_KHR); !s) return s;
   if (core::Status s = CreatePipelines(); !s) return s;
   return CreateSwapchain();
+}
+
+core::Status Renderer::InitOffscreen(int width, int height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+    return core::Status::Error("offscreen size " + std::to_string(width) + "x" +
+                               std::to_string(height) + " is out of range (1 to 16384)");
+  }
+  offscreen_ = true;
+  extent_ = {static_cast<uint32_t>(width), static_cast<uint32_t>(height)};
+  if (core::Status s = CreateInstance(false); !s) return s;
+  if (core::Status s = PickDevice(); !s) return s;
+  if (core::Status s = CreateDeviceAndFrames(false); !s) return s;
+  VkFormatProperties fp;
+  vkGetPhysicalDeviceFormatProperties(physical_, kOffscreenFormat, &fp);
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
+                                    VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+  color_format_ = (fp.optimalTilingFeatures & need) == need ? kOffscreenFormat
+                                                            : VK_FORMAT_R8G8B8A8_UNORM;
+  if (core::Status s = CreateRenderPass(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL); !s) return s;
+  if (core::Status s = CreatePipelines(); !s) return s;
+  return CreateOffscreenTarget();
 }
 
 core::Status Renderer::CreatePipelines() {
@@ -332,6 +477,36 @@ core::Status Renderer::CreatePipelines() {
   return core::Status::Ok();
 }
 
+core::Status Renderer::CreateDepth() {
+  return CreateImage(physical_, device_, kDepthFormat, extent_,
+                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                     &depth_image_, &depth_memory_, &depth_view_);
+}
+
+core::Status Renderer::CreateOffscreenTarget() {
+  if (core::Status s = CreateDepth(); !s) return s;
+  views_.resize(1);
+  if (core::Status s = CreateImage(
+          physical_, device_, color_format_, extent_,
+          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+          VK_IMAGE_ASPECT_COLOR_BIT, &offscreen_image_, &offscreen_memory_, &views_[0]);
+      !s) {
+    return s;
+  }
+  images_ = {offscreen_image_};
+  VkImageView attachments[2] = {views_[0], depth_view_};
+  VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fbi.renderPass = render_pass_;
+  fbi.attachmentCount = 2;
+  fbi.pAttachments = attachments;
+  fbi.width = extent_.width;
+  fbi.height = extent_.height;
+  fbi.layers = 1;
+  framebuffers_.resize(1);
+  KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[0]), "vkCreateFramebuffer");
+  return core::Status::Ok();
+}
+
 core::Status Renderer::CreateSwapchain() {
   VkSurfaceCapabilitiesKHR caps;
   KINEVO_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical_, surface_, &caps),
@@ -346,7 +521,8 @@ core::Status Renderer::CreateSwapchain() {
   }
   if (extent_.width == 0 || extent_.height == 0) return core::Status::Ok();  // minimised
   min_image_count_ = std::max(2u, caps.minImageCount);
-  uint32_t image_count = caps.minImageCount + 1;
+  // One image more than the frames in flight, so acquiring rarely waits.
+  uint32_t image_count = std::max<uint32_t>(caps.minImageCount + 1, kFramesInFlight + 1);
   if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
   VkSwapchainCreateInfoKHR sci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
   sci.surface = surface_;
@@ -362,7 +538,7 @@ core::Status Renderer::CreateSwapchain() {
   sci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   sci.preTransform = caps.currentTransform;
   sci.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-  sci.presentMode = VK_PRESENT_MODE_FIFO_KHR;
+  sci.presentMode = present_mode_;
   sci.clipped = VK_TRUE;
   KINEVO_VK(vkCreateSwapchainKHR(device_, &sci, nullptr, &swapchain_), "vkCreateSwapchainKHR");
   uint32_t n = 0;
@@ -370,34 +546,7 @@ core::Status Renderer::CreateSwapchain() {
   images_.resize(n);
   vkGetSwapchainImagesKHR(device_, swapchain_, &n, images_.data());
 
-  VkImageCreateInfo dii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  dii.imageType = VK_IMAGE_TYPE_2D;
-  dii.format = kDepthFormat;
-  dii.extent = {extent_.width, extent_.height, 1};
-  dii.mipLevels = 1;
-  dii.arrayLayers = 1;
-  dii.samples = VK_SAMPLE_COUNT_1_BIT;
-  dii.tiling = VK_IMAGE_TILING_OPTIMAL;
-  dii.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-  KINEVO_VK(vkCreateImage(device_, &dii, nullptr, &depth_image_), "vkCreateImage");
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device_, depth_image_, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  if (!FindMemoryType(physical_, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
-                      &alloc.memoryTypeIndex) &&
-      !FindMemoryType(physical_, req.memoryTypeBits, 0, &alloc.memoryTypeIndex)) {
-    return core::Status::Error("Vulkan: no memory type for the depth buffer");
-  }
-  KINEVO_VK(vkAllocateMemory(device_, &alloc, nullptr, &depth_memory_), "vkAllocateMemory");
-  KINEVO_VK(vkBindImageMemory(device_, depth_image_, depth_memory_, 0), "vkBindImageMemory");
-  VkImageViewCreateInfo dvi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  dvi.image = depth_image_;
-  dvi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  dvi.format = kDepthFormat;
-  dvi.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  KINEVO_VK(vkCreateImageView(device_, &dvi, nullptr, &depth_view_), "vkCreateImageView");
-
+  if (core::Status s = CreateDepth(); !s) return s;
   views_.resize(n);
   framebuffers_.resize(n);
   for (uint32_t i = 0; i < n; ++i) {
@@ -433,11 +582,16 @@ void Renderer::DestroySwapchain() {
   depth_view_ = VK_NULL_HANDLE;
   depth_image_ = VK_NULL_HANDLE;
   depth_memory_ = VK_NULL_HANDLE;
+  if (offscreen_image_) vkDestroyImage(device_, offscreen_image_, nullptr);
+  if (offscreen_memory_) vkFreeMemory(device_, offscreen_memory_, nullptr);
+  offscreen_image_ = VK_NULL_HANDLE;
+  offscreen_memory_ = VK_NULL_HANDLE;
   if (swapchain_) vkDestroySwapchainKHR(device_, swapchain_, nullptr);
   swapchain_ = VK_NULL_HANDLE;
 }
 
 core::Status Renderer::InitImGui() {
+  if (offscreen_) return core::Status::Error("ImGui needs a window; this renderer is offscreen");
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
@@ -454,40 +608,66 @@ core::Status Renderer::InitImGui() {
   info.DescriptorPool = imgui_pool_;
   info.Subpass = 0;
   info.MinImageCount = min_image_count_;
-  info.ImageCount = std::max<uint32_t>(min_image_count_, static_cast<uint32_t>(images_.size()));
+  // The backend rotates its vertex buffers over ImageCount frames; that must
+  // cover every frame in flight.
+  info.ImageCount = std::max<uint32_t>({min_image_count_, static_cast<uint32_t>(images_.size()),
+                                        static_cast<uint32_t>(kFramesInFlight)});
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = CheckImGuiVk;
   if (!ImGui_ImplVulkan_Init(&info, render_pass_)) return core::Status::Error("ImGui: Vulkan backend init failed");
   imgui_ready_ = true;
 
-  KINEVO_VK(vkResetCommandBuffer(command_buffer_, 0), "vkResetCommandBuffer");
+  VkCommandBuffer cmd = frames_[0].command_buffer;
+  vkDeviceWaitIdle(device_);
+  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  KINEVO_VK(vkBeginCommandBuffer(command_buffer_, &begin), "vkBeginCommandBuffer");
-  ImGui_ImplVulkan_CreateFontsTexture(command_buffer_);
-  KINEVO_VK(vkEndCommandBuffer(command_buffer_), "vkEndCommandBuffer");
+  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  ImGui_ImplVulkan_CreateFontsTexture(cmd);
+  KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &command_buffer_;
+  submit.pCommandBuffers = &cmd;
   KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE), "vkQueueSubmit");
   vkDeviceWaitIdle(device_);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
   return core::Status::Ok();
 }
 
-core::Status Renderer::EnsureVertexCapacity(size_t bytes) {
-  if (bytes <= vertex_capacity_) return core::Status::Ok();
-  if (vertex_buffer_) {
-    vkDestroyBuffer(device_, vertex_buffer_, nullptr);
-    vkFreeMemory(device_, vertex_memory_, nullptr);
+core::Status Renderer::EnsureVertexCapacity(FrameSlot& slot, size_t bytes) {
+  if (bytes <= slot.vertex_capacity) return core::Status::Ok();
+  if (slot.vertex_buffer) {
+    vkDestroyBuffer(device_, slot.vertex_buffer, nullptr);
+    vkFreeMemory(device_, slot.vertex_memory, nullptr);
+    slot.vertex_buffer = VK_NULL_HANDLE;
+    slot.vertex_capacity = 0;
   }
   size_t capacity = std::max<size_t>(bytes * 2, 1 << 20);
   if (core::Status s = CreateBuffer(physical_, device_, capacity, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                    &vertex_buffer_, &vertex_memory_); !s) {
+                                    false, &slot.vertex_buffer, &slot.vertex_memory);
+      !s) {
     return s;
   }
-  KINEVO_VK(vkMapMemory(device_, vertex_memory_, 0, capacity, 0, &vertex_mapped_), "vkMapMemory");
-  vertex_capacity_ = capacity;
+  KINEVO_VK(vkMapMemory(device_, slot.vertex_memory, 0, capacity, 0, &slot.vertex_mapped), "vkMapMemory");
+  slot.vertex_capacity = capacity;
+  return core::Status::Ok();
+}
+
+core::Status Renderer::EnsureReadback(size_t bytes) {
+  if (bytes <= readback_capacity_) return core::Status::Ok();
+  if (readback_buffer_) {
+    vkDestroyBuffer(device_, readback_buffer_, nullptr);
+    vkFreeMemory(device_, readback_memory_, nullptr);
+    readback_buffer_ = VK_NULL_HANDLE;
+    readback_capacity_ = 0;
+  }
+  if (core::Status s = CreateBuffer(physical_, device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                                    &readback_buffer_, &readback_memory_);
+      !s) {
+    return s;
+  }
+  KINEVO_VK(vkMapMemory(device_, readback_memory_, 0, bytes, 0, &readback_mapped_), "vkMapMemory");
+  readback_capacity_ = bytes;
   return core::Status::Ok();
 }
 
@@ -495,10 +675,102 @@ void Renderer::WaitIdle() {
   if (device_) vkDeviceWaitIdle(device_);
 }
 
+core::Status Renderer::RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
+                                   const glm::mat4& view_proj, const glm::vec3& eye,
+                                   const ViewportRect& rect) {
+  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
+  const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
+  if (core::Status s = EnsureVertexCapacity(slot, tri_bytes + line_bytes); !s) return s;
+  if (line_bytes > 0) std::memcpy(slot.vertex_mapped, geometry.lines.data(), line_bytes);
+  if (tri_bytes > 0) {
+    std::memcpy(static_cast<char*>(slot.vertex_mapped) + line_bytes, geometry.triangles.data(),
+                tri_bytes);
+  }
+  VkCommandBuffer cmd = slot.command_buffer;
+  float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
+  float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
+  float x1 = std::clamp(rect.x + rect.width, x0, static_cast<float>(extent_.width));
+  float y1 = std::clamp(rect.y + rect.height, y0, static_cast<float>(extent_.height));
+  if (x1 - x0 < 1.0f || y1 - y0 < 1.0f) return core::Status::Ok();
+  VkRect2D area = {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
+                   {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
+  if (!offscreen_) {
+    // A slightly lighter backdrop distinguishes the viewport from panel gaps
+    // (offscreen, the whole image is cleared to it).
+    VkClearAttachment clear_view{};
+    clear_view.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+    clear_view.colorAttachment = 0;
+    clear_view.clearValue.color = kViewportClear;
+    VkClearRect clear_rect{};
+    clear_rect.rect = area;
+    clear_rect.layerCount = 1;
+    vkCmdClearAttachments(cmd, 1, &clear_view, 1, &clear_rect);
+  }
+  VkViewport viewport{x0, y0, x1 - x0, y1 - y0, 0.0f, 1.0f};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+  PushConstants pc{view_proj, glm::vec4(eye, 1.0f)};
+  VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &slot.vertex_buffer, &offset);
+  // Triangles first so the depth test rejects the grid fragments they hide
+  // before those are shaded; the grid never writes depth.
+  if (!geometry.triangles.empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(pc), &pc);
+    vkCmdDraw(cmd, static_cast<uint32_t>(geometry.triangles.size()), 1,
+              static_cast<uint32_t>(geometry.lines.size()), 0);
+  }
+  if (!geometry.lines.empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(pc), &pc);
+    vkCmdDraw(cmd, static_cast<uint32_t>(geometry.lines.size()), 1, 0, 0);
+  }
+  return core::Status::Ok();
+}
+
+void Renderer::RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout) {
+  VkImageMemoryBarrier to_src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  to_src.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  to_src.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  to_src.oldLayout = layout;
+  to_src.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  to_src.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  to_src.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  to_src.image = image;
+  to_src.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &to_src);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {extent_.width, extent_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_buffer_, 1,
+                         &region);
+  VkBufferMemoryBarrier to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+  to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  to_host.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  to_host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  to_host.buffer = readback_buffer_;
+  to_host.size = VK_WHOLE_SIZE;
+  VkImageMemoryBarrier back = to_src;
+  back.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  back.dstAccessMask = 0;
+  back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  back.newLayout = layout;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
+                       nullptr, 1, &to_host, layout == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL ? 0 : 1,
+                       &back);
+}
+
 core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                                  const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                                  Rgba8Image* capture) {
-  KINEVO_VK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  if (offscreen_) return core::Status::Error("DrawFrame needs a window; use RenderOffscreen");
+  FrameSlot& slot = frames_[frame_index_];
+  KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw == 0 || fh == 0) return core::Status::Ok();
@@ -510,7 +782,7 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
     if (swapchain_ == VK_NULL_HANDLE) return core::Status::Ok();
   }
   uint32_t index = 0;
-  VkResult acquired = vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, image_available_,
+  VkResult acquired = vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, slot.image_available,
                                             VK_NULL_HANDLE, &index);
   if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
     vkDeviceWaitIdle(device_);
@@ -521,36 +793,20 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   if (capture != nullptr && !can_capture_) {
     return core::Status::Error("Vulkan: this surface cannot be read back (no TRANSFER_SRC usage); screenshots are unavailable");
   }
-  KINEVO_VK(vkResetFences(device_, 1, &fence_), "vkResetFences");
-
-  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
-  const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
-  if (core::Status s = EnsureVertexCapacity(tri_bytes + line_bytes); !s) return s;
-  if (tri_bytes + line_bytes > 0) {
-    std::memcpy(vertex_mapped_, geometry.lines.data(), line_bytes);
-    std::memcpy(static_cast<char*>(vertex_mapped_) + line_bytes, geometry.triangles.data(), tri_bytes);
-  }
+  KINEVO_VK(vkResetFences(device_, 1, &slot.fence), "vkResetFences");
 
   const size_t capture_bytes = static_cast<size_t>(extent_.width) * extent_.height * 4;
-  if (capture != nullptr && capture_bytes > readback_capacity_) {
-    if (readback_buffer_) {
-      vkDestroyBuffer(device_, readback_buffer_, nullptr);
-      vkFreeMemory(device_, readback_memory_, nullptr);
-    }
-    if (core::Status s = CreateBuffer(physical_, device_, capture_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                      &readback_buffer_, &readback_memory_); !s) {
-      return s;
-    }
-    readback_capacity_ = capture_bytes;
+  if (capture != nullptr) {
+    if (core::Status s = EnsureReadback(capture_bytes); !s) return s;
   }
 
-  VkCommandBuffer cmd = command_buffer_;
+  VkCommandBuffer cmd = slot.command_buffer;
   KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
   VkClearValue clears[2];
-  clears[0].color = {{0.114f, 0.118f, 0.129f, 1.0f}};
+  clears[0].color = kPanelClear;
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderPass = render_pass_;
@@ -559,103 +815,40 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   rp.clearValueCount = 2;
   rp.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
-
-  float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
-  float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
-  float x1 = std::clamp(rect.x + rect.width, x0, static_cast<float>(extent_.width));
-  float y1 = std::clamp(rect.y + rect.height, y0, static_cast<float>(extent_.height));
-  if (x1 - x0 >= 1.0f && y1 - y0 >= 1.0f) {
-    // A slightly lighter backdrop distinguishes the viewport from panel gaps.
-    VkClearAttachment clear_view{};
-    clear_view.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
-    clear_view.colorAttachment = 0;
-    clear_view.clearValue.color = {{0.2f, 0.205f, 0.22f, 1.0f}};
-    VkClearRect clear_rect{};
-    clear_rect.rect = {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
-                       {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
-    clear_rect.layerCount = 1;
-    vkCmdClearAttachments(cmd, 1, &clear_view, 1, &clear_rect);
-
-    VkViewport viewport{x0, y0, x1 - x0, y1 - y0, 0.0f, 1.0f};
-    VkRect2D scissor = clear_rect.rect;
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    PushConstants pc{view_proj, glm::vec4(eye, 1.0f)};
-    VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer_, &offset);
-    if (!geometry.lines.empty()) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
-      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                         sizeof(pc), &pc);
-      vkCmdDraw(cmd, static_cast<uint32_t>(geometry.lines.size()), 1, 0, 0);
-    }
-    if (!geometry.triangles.empty()) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
-      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                         sizeof(pc), &pc);
-      vkCmdDraw(cmd, static_cast<uint32_t>(geometry.triangles.size()), 1,
-                static_cast<uint32_t>(geometry.lines.size()), 0);
-    }
-  }
+  if (core::Status s = RecordScene(slot, geometry, view_proj, eye, rect); !s) return s;
   if (ui != nullptr && imgui_ready_) ImGui_ImplVulkan_RenderDrawData(ui, cmd);
   vkCmdEndRenderPass(cmd);
-
-  if (capture != nullptr) {
-    VkImageMemoryBarrier to_src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    to_src.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    to_src.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    to_src.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    to_src.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    to_src.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_src.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_src.image = images_[index];
-    to_src.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         0, 0, nullptr, 0, nullptr, 1, &to_src);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImageToBuffer(cmd, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_buffer_, 1,
-                           &region);
-    VkImageMemoryBarrier to_present = to_src;
-    to_present.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    to_present.dstAccessMask = 0;
-    to_present.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    to_present.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
-                         nullptr, 0, nullptr, 1, &to_present);
-  }
+  if (capture != nullptr) RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
   KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
 
   VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.waitSemaphoreCount = 1;
-  submit.pWaitSemaphores = &image_available_;
+  submit.pWaitSemaphores = &slot.image_available;
   submit.pWaitDstStageMask = &wait_stage;
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cmd;
   submit.signalSemaphoreCount = 1;
-  submit.pSignalSemaphores = &render_finished_;
-  KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
+  submit.pSignalSemaphores = &slot.render_finished;
+  KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, slot.fence), "vkQueueSubmit");
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &render_finished_;
+  present.pWaitSemaphores = &slot.render_finished;
   present.swapchainCount = 1;
   present.pSwapchains = &swapchain_;
   present.pImageIndices = &index;
   VkResult presented = vkQueuePresentKHR(queue_, &present);
+  frame_index_ = (frame_index_ + 1) % kFramesInFlight;
   if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR && presented != VK_ERROR_OUT_OF_DATE_KHR) {
     return VkError("vkQueuePresentKHR", presented);
   }
 
   if (capture != nullptr) {
-    KINEVO_VK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    void* data = nullptr;
-    KINEVO_VK(vkMapMemory(device_, readback_memory_, 0, capture_bytes, 0, &data), "vkMapMemory");
+    KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     capture->width = static_cast<int>(extent_.width);
     capture->height = static_cast<int>(extent_.height);
     capture->pixels.resize(capture_bytes);
-    const uint8_t* src = static_cast<const uint8_t*>(data);
+    const uint8_t* src = static_cast<const uint8_t*>(readback_mapped_);
     const bool bgra = color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
     for (size_t i = 0; i < capture_bytes; i += 4) {
       capture->pixels[i + 0] = src[i + (bgra ? 2 : 0)];
@@ -663,7 +856,57 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
       capture->pixels[i + 2] = src[i + (bgra ? 0 : 2)];
       capture->pixels[i + 3] = 255;
     }
-    vkUnmapMemory(device_, readback_memory_);
+  }
+  return core::Status::Ok();
+}
+
+core::Status Renderer::RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,
+                                       const glm::vec3& eye, RgbaFloatImage* out) {
+  if (!offscreen_) return core::Status::Error("RenderOffscreen needs InitOffscreen");
+  FrameSlot& slot = frames_[0];
+  KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  KINEVO_VK(vkResetFences(device_, 1, &slot.fence), "vkResetFences");
+  const bool half = color_format_ == kOffscreenFormat;
+  const size_t texel = half ? 8 : 4;
+  const size_t count = static_cast<size_t>(extent_.width) * extent_.height;
+  if (core::Status s = EnsureReadback(count * texel); !s) return s;
+
+  VkCommandBuffer cmd = slot.command_buffer;
+  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  VkClearValue clears[2];
+  clears[0].color = kViewportClear;
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rp.renderPass = render_pass_;
+  rp.framebuffer = framebuffers_[0];
+  rp.renderArea = {{0, 0}, extent_};
+  rp.clearValueCount = 2;
+  rp.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
+  const ViewportRect whole{0.0f, 0.0f, static_cast<float>(extent_.width),
+                           static_cast<float>(extent_.height)};
+  if (core::Status s = RecordScene(slot, geometry, view_proj, eye, whole); !s) return s;
+  vkCmdEndRenderPass(cmd);
+  RecordCopyToReadback(cmd, offscreen_image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, slot.fence), "vkQueueSubmit");
+  KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+
+  out->width = static_cast<int>(extent_.width);
+  out->height = static_cast<int>(extent_.height);
+  out->pixels.resize(count * 4);
+  if (half) {
+    const uint16_t* src = static_cast<const uint16_t*>(readback_mapped_);
+    for (size_t i = 0; i < count * 4; ++i) out->pixels[i] = glm::unpackHalf1x16(src[i]);
+  } else {
+    const uint8_t* src = static_cast<const uint8_t*>(readback_mapped_);
+    for (size_t i = 0; i < count * 4; ++i) out->pixels[i] = src[i] / 255.0f;
   }
   return core::Status::Ok();
 }

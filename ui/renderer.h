@@ -1,9 +1,12 @@
 #pragma once
 
-// The editor's Vulkan renderer: one window surface, a swapchain with a depth
-// buffer, the scene pipeline (triangles + lines) and Dear ImGui on top in the
-// same render pass. Lavapipe runs this same code where there is no GPU.
+// The editor's Vulkan renderer: the scene pipeline (triangles + lines) and
+// Dear ImGui on top in the same render pass, drawn either to a window's
+// swapchain or, with no window or display at all, to an offscreen colour +
+// depth image that is read back (kinevo-cli render). Lavapipe runs this same
+// code where there is no GPU.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +28,17 @@ struct Rgba8Image {
   std::vector<uint8_t> pixels;  // RGBA, rows top to bottom
 };
 
+// Offscreen read-back: RGBA floats, rows top to bottom. The values are the
+// shader's output, which is display-referred (sRGB-encoded, as the window
+// shows it); LinearFromDisplay converts for linear formats such as EXR.
+struct RgbaFloatImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> pixels;
+};
+
+float LinearFromDisplay(float encoded);  // the sRGB transfer function, inverted
+
 struct ViewportRect {
   float x = 0, y = 0, width = 1, height = 1;  // framebuffer pixels
 };
@@ -36,25 +50,67 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   ~Renderer();
 
+  // Window mode: a swapchain on the window's surface.
   core::Status Init(GLFWwindow* window);
-  // Initialises the ImGui Vulkan backend against this renderer's render pass.
+  // Offscreen mode: no window, surface or display; renders width x height
+  // frames with RenderOffscreen. Needs only a Vulkan device with a graphics
+  // queue (lavapipe headless is enough).
+  core::Status InitOffscreen(int width, int height);
+  // Initialises the ImGui Vulkan backend against this renderer's render pass
+  // (window mode).
   core::Status InitImGui();
   std::string DeviceName() const { return device_name_; }
+  // "mailbox", "immediate" or "fifo": the swapchain's present mode.
+  std::string PresentModeName() const;
 
   // Renders the scene into `rect` and the ImGui draw data over everything,
   // then presents. With `capture`, the presented image is also read back.
+  // Up to kFramesInFlight frames are queued, so the CPU builds the next frame
+  // while the previous one rasterises.
   core::Status DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                          const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                          Rgba8Image* capture);
+  // Offscreen mode: renders the scene over the whole image, waits for it and
+  // reads it back into `out`.
+  core::Status RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,
+                               const glm::vec3& eye, RgbaFloatImage* out);
   void WaitIdle();
 
+  static constexpr int kFramesInFlight = 2;
+
  private:
+  struct FrameSlot {
+    VkCommandBuffer command_buffer = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    VkSemaphore image_available = VK_NULL_HANDLE;
+    VkSemaphore render_finished = VK_NULL_HANDLE;
+    // Persistently mapped, host-coherent; grows and never shrinks.
+    VkBuffer vertex_buffer = VK_NULL_HANDLE;
+    VkDeviceMemory vertex_memory = VK_NULL_HANDLE;
+    void* vertex_mapped = nullptr;
+    size_t vertex_capacity = 0;
+  };
+
+  core::Status CreateInstance(bool for_window);
+  core::Status PickDevice();
+  core::Status CreateDeviceAndFrames(bool swapchain);
+  core::Status CreateRenderPass(VkImageLayout color_final_layout);
+  core::Status CreatePipelines();
+  core::Status CreateDepth();
   core::Status CreateSwapchain();
   void DestroySwapchain();
-  core::Status CreatePipelines();
-  core::Status EnsureVertexCapacity(size_t bytes);
+  core::Status CreateOffscreenTarget();
+  core::Status EnsureVertexCapacity(FrameSlot& slot, size_t bytes);
+  core::Status EnsureReadback(size_t bytes);
+  // Copies the geometry into the slot's buffer and records the scene draws
+  // into `rect` (render pass already begun).
+  core::Status RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
+                           const glm::mat4& view_proj, const glm::vec3& eye,
+                           const ViewportRect& rect);
+  void RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout);
 
   GLFWwindow* window_ = nullptr;
+  bool offscreen_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
@@ -64,6 +120,7 @@ class Renderer {
   std::string device_name_;
 
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  VkPresentModeKHR present_mode_ = VK_PRESENT_MODE_FIFO_KHR;
   VkFormat color_format_ = VK_FORMAT_B8G8R8A8_UNORM;
   VkExtent2D extent_{0, 0};
   std::vector<VkImage> images_;
@@ -75,6 +132,10 @@ class Renderer {
   uint32_t min_image_count_ = 2;
   bool can_capture_ = false;
 
+  // Offscreen mode's colour target (framebuffers_[0] renders into it).
+  VkImage offscreen_image_ = VK_NULL_HANDLE;
+  VkDeviceMemory offscreen_memory_ = VK_NULL_HANDLE;
+
   VkRenderPass render_pass_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline triangle_pipeline_ = VK_NULL_HANDLE;
@@ -83,18 +144,12 @@ class Renderer {
   bool imgui_ready_ = false;
 
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer command_buffer_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  VkSemaphore image_available_ = VK_NULL_HANDLE;
-  VkSemaphore render_finished_ = VK_NULL_HANDLE;
-
-  VkBuffer vertex_buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory vertex_memory_ = VK_NULL_HANDLE;
-  void* vertex_mapped_ = nullptr;
-  size_t vertex_capacity_ = 0;
+  std::array<FrameSlot, kFramesInFlight> frames_{};
+  uint32_t frame_index_ = 0;
 
   VkBuffer readback_buffer_ = VK_NULL_HANDLE;
   VkDeviceMemory readback_memory_ = VK_NULL_HANDLE;
+  void* readback_mapped_ = nullptr;
   size_t readback_capacity_ = 0;
 };
 

@@ -178,6 +178,30 @@ void OrbitCamera::Pan(float dx, float dy, float viewport_height) {
 
 void OrbitCamera::Zoom(float steps) { distance = std::clamp(distance * std::pow(0.88f, steps), 0.2f, 100.0f); }
 
+OrbitCamera FrameBounds(glm::vec3 lo, glm::vec3 hi, float aspect, OrbitCamera base, float margin) {
+  if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) return base;
+  OrbitCamera cam = base;
+  cam.target = 0.5f * (lo + hi);
+  cam.distance = 1.0f;
+  const glm::vec3 back = cam.Eye() - cam.target;  // unit vector towards the eye
+  const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
+  const glm::vec3 up = glm::cross(back, right);
+  const float keep = std::clamp(1.0f - margin, 0.05f, 1.0f);
+  const float tan_y = std::tan(cam.fov_y * 0.5f) * keep;
+  const float tan_x = std::tan(cam.fov_y * 0.5f) * std::max(aspect, 1e-3f) * keep;
+  // A corner at (x, y) across and z towards the eye from the target is in view
+  // when |x| <= (d - z) tan_x and |y| <= (d - z) tan_y; take the largest d.
+  float distance = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 p((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    p -= cam.target;
+    const float x = glm::dot(p, right), y = glm::dot(p, up), z = glm::dot(p, back);
+    distance = std::max({distance, z + std::abs(x) / tan_x, z + std::abs(y) / tan_y, z + 0.2f});
+  }
+  cam.distance = std::max(distance, 0.2f);
+  return cam;
+}
+
 bool ProjectToViewport(const glm::mat4& view_proj, const glm::vec3& world, const glm::vec2& origin,
                        const glm::vec2& size, glm::vec2* pixel) {
   glm::vec4 clip = view_proj * glm::vec4(world, 1.0f);

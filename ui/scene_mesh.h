@@ -59,6 +59,14 @@ struct OrbitCamera {
   void Zoom(float wheel_steps);
 };
 
+// Automatic framing (View > Frame all, Home, kinevo-cli render): `base`'s
+// yaw, pitch and field of view, aimed at the centre of the box [lo, hi] and
+// backed off just far enough that all eight corners lie inside the view of
+// the given aspect, leaving `margin` of the half-width and half-height free
+// on every side. An empty box (lo > hi on any axis) returns `base` unchanged.
+OrbitCamera FrameBounds(glm::vec3 lo, glm::vec3 hi, float aspect, OrbitCamera base,
+                        float margin = 0.08f);
+
 // Pixel position of a world point inside a viewport rectangle; false when
 // behind the camera.
 bool ProjectToViewport(const glm::mat4& view_proj, const glm::vec3& world, const glm::vec2& origin,

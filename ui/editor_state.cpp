@@ -1,0 +1,284 @@
+#include "ui/editor_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/project/project_io.h"
+
+namespace kinevo::ui {
+
+void EditorState::SetProject(core::Project p, std::string from_path) {
+  project = std::move(p);
+  path = std::move(from_path);
+  undo.Clear();
+  saved_revision = undo.revision();
+  current_clip = -1;
+  selection = {};
+  selected_keys.clear();
+  overrides.clear();
+  time = TimeStart();
+  EvaluatePoses();
+}
+
+bool EditorState::Open(const std::string& file) {
+  core::Expected<core::Project> p = core::LoadProject(file);
+  if (!p) {
+    LogError("Open failed: " + p.message());
+    return false;
+  }
+  SetProject(std::move(p).value(), file);
+  Log("Opened " + file);
+  return true;
+}
+
+bool EditorState::Save(const std::string& file) {
+  core::Status s = core::SaveProject(project, file);
+  if (!s) {
+    LogError("Save failed: " + s.message());
+    return false;
+  }
+  path = file;
+  saved_revision = undo.revision();
+  Log("Saved " + file);
+  return true;
+}
+
+void EditorState::Log(std::string message) {
+  status = message;
+  log.push_back({std::move(message), false});
+  if (log.size() > 500) log.pop_front();
+}
+
+void EditorState::LogError(std::string message) {
+  status = message;
+  log.push_back({std::move(message), true});
+  if (log.size() > 500) log.pop_front();
+}
+
+bool EditorState::SelectJointByName(const std::string& name) {
+  for (size_t c = 0; c < project.scene.characters.size(); ++c) {
+    int j = project.scene.characters[c].skeleton.FindJoint(name);
+    if (j >= 0) {
+      selection = {static_cast<int>(c), j};
+      scroll_to_selection = true;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool EditorState::SelectClipByName(const std::string& name) {
+  int c = project.FindClip(name);
+  if (c < 0) return false;
+  SwitchClip(c);
+  return true;
+}
+
+void EditorState::SwitchClip(int clip) {
+  if (clip != current_clip) selected_keys.clear();
+  current_clip = clip;
+  overrides.clear();
+  time = std::clamp(time, TimeStart(), TimeEnd());
+}
+
+std::vector<int> EditorState::SelectedDofs() const {
+  std::vector<int> dofs;
+  if (selection.character < 0) return dofs;
+  const core::Joint& j =
+      project.scene.characters[selection.character].skeleton.joint(selection.joint);
+  for (int d : j.translation_dof) {
+    if (d >= 0) dofs.push_back(d);
+  }
+  for (int d : j.rotation_dof) {
+    if (d >= 0) dofs.push_back(d);
+  }
+  return dofs;
+}
+
+void EditorState::ValidateKeySelection() {
+  const core::Clip* clip = CurrentClip();
+  if (clip == nullptr) {
+    selected_keys.clear();
+    return;
+  }
+  std::erase_if(selected_keys, [&](const core::KeyRef& r) {
+    return r.channel < 0 || r.channel >= static_cast<int>(clip->channels.size()) || r.key < 0 ||
+           r.key >= static_cast<int>(clip->channels[r.channel].curve.keys().size());
+  });
+}
+
+const core::Clip* EditorState::CurrentClip() const {
+  return current_clip >= 0 && current_clip < static_cast<int>(project.clips.size())
+             ? &project.clips[current_clip]
+             : nullptr;
+}
+float EditorState::TimeStart() const {
+  return CurrentClip() ? 0.0f : project.timeline.start;
+}
+float EditorState::TimeEnd() const {
+  return CurrentClip() ? CurrentClip()->duration : project.timeline.end;
+}
+float EditorState::FrameRate() const {
+  return CurrentClip() ? CurrentClip()->frame_rate : project.timeline.frame_rate;
+}
+int EditorState::Frame() const {
+  return static_cast<int>(std::lround((time - TimeStart()) * FrameRate()));
+}
+int EditorState::FrameCount() const {
+  return std::max(1, static_cast<int>(std::lround((TimeEnd() - TimeStart()) * FrameRate())));
+}
+float EditorState::SnapTime(float t) const {
+  return TimeStart() + std::round((t - TimeStart()) * FrameRate()) / FrameRate();
+}
+
+void EditorState::Advance(float dt) {
+  float t = time + dt;
+  const float start = TimeStart(), end = TimeEnd();
+  if (t > end) {
+    if (loop) {
+      t = start + std::fmod(t - start, std::max(end - start, 1e-3f));
+    } else {
+      t = end;
+      playing = false;
+    }
+  }
+  ChangeTime(t);
+}
+
+void EditorState::ChangeTime(float t) {
+  t = std::clamp(t, TimeStart(), TimeEnd());
+  if (t != time) overrides.clear();  // unkeyed edits last until the frame changes, as in Blender
+  time = t;
+}
+
+void EditorState::EvaluatePoses() {
+  const auto& chars = project.scene.characters;
+  poses.resize(chars.size());
+  for (size_t c = 0; c < chars.size(); ++c) {
+    const core::Skeleton& sk = chars[c].skeleton;
+    poses[c] = sk.DefaultPose();
+    const core::Clip* clip = CurrentClip();
+    if (clip != nullptr && clip->character == chars[c].name) {
+      std::vector<int> map = core::ResolveDofChannels(*clip, sk);
+      core::SamplePose(*clip, map, sk, time, poses[c]);
+    } else {
+      core::EvaluateTimeline(project.timeline, project.clips, chars[c].name, sk, time, poses[c]);
+    }
+    for (const auto& [key, value] : overrides) {
+      if (key.first == static_cast<int>(c) && key.second < sk.DofCount()) {
+        poses[c][key.second] = value;
+      }
+    }
+  }
+}
+
+bool EditorState::Execute(std::unique_ptr<core::Command> command, bool merge) {
+  std::string label = command->Label();
+  core::Status s = undo.Execute(project, std::move(command), merge);
+  ValidateKeySelection();
+  if (!s) {
+    LogError(s.message());
+    return false;
+  }
+  Log(label);
+  return true;
+}
+
+void EditorState::Undo() {
+  std::string label = undo.UndoLabel();
+  // Unkeyed edits are dropped: after an undo the view shows the project.
+  overrides.clear();
+  if (undo.Undo(project)) Log("Undo " + label);
+  ValidateKeySelection();
+}
+
+void EditorState::Redo() {
+  std::string label = undo.RedoLabel();
+  overrides.clear();
+  if (undo.Redo(project)) Log("Redo " + label);
+  ValidateKeySelection();
+}
+
+int EditorState::KeyClip() {
+  const core::Clip* clip = CurrentClip();
+  if (selection.character < 0) return -1;
+  const std::string& name = project.scene.characters[selection.character].name;
+  if (clip == nullptr || clip->character != name) {
+    LogError("Choose a clip of '" + name + "' in the timeline panel to insert keys");
+    return -1;
+  }
+  return current_clip;
+}
+
+bool EditorState::HasKeyAt(int dof) const {
+  const core::Clip* clip = CurrentClip();
+  if (clip == nullptr || selection.character < 0) return false;
+  const core::Skeleton& sk = project.scene.characters[selection.character].skeleton;
+  int ch = clip->FindChannel(sk.dof(dof).name);
+  if (ch < 0) return false;
+  for (const core::Key& k : clip->channels[ch].curve.keys()) {
+    if (std::abs(k.time - time) < 0.5f / FrameRate()) return true;
+  }
+  return false;
+}
+
+namespace {
+
+std::unique_ptr<core::Command> KeyCommand(const EditorState& s, int clip, int dof) {
+  const core::Skeleton& sk = s.project.scene.characters[s.selection.character].skeleton;
+  core::Key key = core::MakeKey(s.SnapTime(s.time), s.poses[s.selection.character][dof]);
+  return core::InsertKeyCommand(clip, sk.dof(dof).name, core::ChannelKind::kDof, key);
+}
+
+}  // namespace
+
+void EditorState::KeyDof(int dof) {
+  int clip = KeyClip();
+  if (clip < 0) return;
+  EvaluatePoses();
+  Execute(KeyCommand(*this, clip, dof));
+  overrides.erase({selection.character, dof});
+}
+
+void EditorState::KeySelectedJoint() {
+  if (selection.character < 0) {
+    LogError("Select a joint to insert keys");
+    return;
+  }
+  int clip = KeyClip();
+  if (clip < 0) return;
+  EvaluatePoses();
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (int d : SelectedDofs()) commands.push_back(KeyCommand(*this, clip, d));
+  if (commands.empty()) return;
+  const std::string& joint =
+      project.scene.characters[selection.character].skeleton.joint(selection.joint).name;
+  Execute(core::MacroCommand("Insert keys on " + joint, std::move(commands)));
+  for (int d : SelectedDofs()) overrides.erase({selection.character, d});
+}
+
+void EditorState::DeleteKeysAtFrame() {
+  const core::Clip* clip = CurrentClip();
+  if (clip == nullptr || selection.character < 0) return;
+  const core::Skeleton& sk = project.scene.characters[selection.character].skeleton;
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (int d : SelectedDofs()) {
+    int ch = clip->FindChannel(sk.dof(d).name);
+    if (ch < 0) continue;
+    const auto& keys = clip->channels[ch].curve.keys();
+    for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
+      if (std::abs(keys[k].time - time) < 0.5f / FrameRate()) {
+        commands.push_back(core::RemoveKeyCommand(current_clip, ch, k));
+        break;
+      }
+    }
+  }
+  if (commands.empty()) {
+    LogError("No keys at this frame on " + sk.joint(selection.joint).name);
+    return;
+  }
+  Execute(
+      core::MacroCommand("Delete keys on " + sk.joint(selection.joint).name, std::move(commands)));
+}
+
+}  // namespace kinevo::ui

@@ -1,0 +1,139 @@
+#pragma once
+
+// The editor's shared state: the open project and its undo stack, what is
+// selected, the playhead and the unkeyed pose edits. Every panel reads it each
+// frame and changes the project only through Execute() (core commands), so
+// every edit is undoable. Panels keep their own interaction state (a drag in
+// progress, a zoom) in their own classes; what two panels must agree on (the
+// selected joint, the selected keys, the current clip) lives here.
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/base/status.h"
+#include "core/command/command.h"
+#include "core/project/project.h"
+#include "ui/scene_mesh.h"
+
+namespace kinevo::ui {
+
+inline constexpr float kRadToDeg = 57.29577951308232f;
+
+// Screen rectangles of the fixed layout, in ImGui (window) pixels. Computed
+// once per frame by the editor before any panel draws.
+struct EditorLayout {
+  float menu_h = 20, status_h = 24, left_w = 240, right_w = 300, timeline_h = 180;
+  glm::vec2 view_pos{0, 0}, view_size{1, 1};
+};
+
+struct LogLine {
+  std::string text;
+  bool error = false;
+};
+
+// Preferences that persist between runs (see ui/preferences.h for the file).
+struct EditorPreferences {
+  float autosave_seconds = 60.0f;  // 0 turns autosave off
+  int undo_depth = 1000;
+  float ui_scale = 1.0f;
+  std::vector<std::string> recent;  // most recent first, at most 10
+};
+
+class EditorState {
+ public:
+  // ---- the document ---------------------------------------------------------
+  core::Project project;
+  std::string path;  // where the project was loaded from or saved to; "" if never
+  core::UndoStack undo;
+  uint64_t saved_revision = 0;  // undo.revision() at the last save or load
+
+  // ---- what the animator is looking at --------------------------------------
+  int current_clip = -1;  // index into project.clips; -1 shows the whole timeline
+  float time = 0.0f;      // playhead, seconds, within [TimeStart(), TimeEnd()]
+  bool playing = false;
+  bool loop = true;
+  Selection selection;               // the selected joint, if any
+  bool scroll_to_selection = false;  // the outliner scrolls to it once
+  // Keys selected in the dope sheet / curve editor, in the current clip.
+  // Indices are (channel, key); ValidateKeySelection() drops stale ones after
+  // every edit, undo and redo.
+  std::vector<core::KeyRef> selected_keys;
+  // Unkeyed pose edits (character, dof) → value, as Blender's: they last
+  // until the frame changes, an undo, or a key is inserted.
+  std::map<std::pair<int, int>, float> overrides;
+  std::vector<std::vector<float>> poses;  // poses[c]: DOF values of character c now
+  OrbitCamera camera;
+  int curve_dof = -1;        // the DOF last touched in the inspector
+  bool show_curves = false;  // select the Curves tab on the next frame
+
+  // ---- messages and frame -----------------------------------------------------
+  std::deque<LogLine> log;
+  std::string status = "Ready";
+  std::deque<float> frame_ms;  // the last 120 frame times
+  EditorLayout layout;
+  EditorPreferences preferences;
+  std::string device_name;
+  bool quit_requested = false;
+  // Named screen points (ImGui pixels) published by panels while drawing
+  // this frame, for UI scripts: "joint:l_knee", "curve.key:3", "menu:File".
+  // Cleared at the start of every frame.
+  std::map<std::string, glm::vec2> anchors;
+
+  // ---- document operations ---------------------------------------------------
+  // Replaces the project (after Open or New): clears undo, selection, edits.
+  void SetProject(core::Project p, std::string from_path);
+  // Loads `file`; on failure logs the error (naming the file and place) and
+  // keeps the current project.
+  bool Open(const std::string& file);
+  // Atomic save (core::SaveProject); on success the project is clean.
+  bool Save(const std::string& file);
+  bool Dirty() const { return undo.revision() != saved_revision; }
+
+  void Log(std::string message);
+  void LogError(std::string message);
+
+  // ---- selection -------------------------------------------------------------
+  bool SelectJointByName(const std::string& name);
+  bool SelectClipByName(const std::string& name);
+  void SwitchClip(int clip);
+  // The selected joint's DOFs, translations first; empty without a selection.
+  std::vector<int> SelectedDofs() const;
+  void ValidateKeySelection();
+
+  // ---- time --------------------------------------------------------------------
+  const core::Clip* CurrentClip() const;
+  float TimeStart() const;
+  float TimeEnd() const;
+  float FrameRate() const;
+  int Frame() const;
+  int FrameCount() const;
+  float SnapTime(float t) const;
+  // Moves the playhead by dt, looping or stopping at the end.
+  void Advance(float dt);
+  // Sets the playhead (clamped); a new frame drops the unkeyed edits.
+  void ChangeTime(float t);
+  // Fills poses from the current clip (or the timeline) and the overrides.
+  void EvaluatePoses();
+
+  // ---- edits (all through core commands) ---------------------------------------
+  // Runs the command on the undo stack; logs its label or its error.
+  // `merge` folds it into the previous step (continuous drags).
+  bool Execute(std::unique_ptr<core::Command> command, bool merge = false);
+  void Undo();
+  void Redo();
+  // The clip keys go into: the current clip when it animates the selected
+  // character; otherwise -1 after logging what to do.
+  int KeyClip();
+  bool HasKeyAt(int dof) const;
+  void KeyDof(int dof);
+  void KeySelectedJoint();
+  // Deletes the keys at the current frame on the selected joint's DOFs.
+  void DeleteKeysAtFrame();
+};
+
+}  // namespace kinevo::ui
