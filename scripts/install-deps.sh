@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
+  # toolchain (clang and libclang-rt-14-dev also give tests/fuzz libFuzzer, ASan and UBSan)
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   # window, math, glTF, images
   libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev
@@ -17,7 +17,7 @@ packages=(
   # linear algebra, FFT, JSON
   libeigen3-dev libkissfft-dev nlohmann-json3-dev
   # tests and benchmarks, and the peers benchmarks compare against
-  libgtest-dev libgmock-dev libbenchmark-dev libga-dev libfftw3-dev libfann-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libga-dev libfftw3-dev libfann-dev libassimp-dev
   # running the editor without a display
   xvfb xauth
   # glTF validator (npm package) runs on Node.js (its package brings npm)

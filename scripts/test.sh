@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: a Release build (unit tests, tool tests) and the unit
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer. Prints
-# CTest's summary for each and exits non-zero on any failure.
+# The whole test suite: a Release build (unit tests, tool tests), the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then the
+# glTF / GLB / BVH / project-file fuzzers for a fixed time each
+# (tests/fuzz/run_fuzzers.sh, FUZZ_SECONDS). Prints CTest's summary for each
+# and exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
@@ -32,6 +34,9 @@ echo "== Tests (ASan + UBSan)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow || status=1
+
+echo "== Fuzzing (libFuzzer + ASan + UBSan, ${FUZZ_SECONDS:-20} s per target)"
+JOBS=$jobs tests/fuzz/run_fuzzers.sh || status=1
 
 if [ $status -eq 0 ]; then echo "test.sh: all suites passed"; else echo "test.sh: FAILURES above"; fi
 exit $status

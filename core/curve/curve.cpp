@@ -39,6 +39,14 @@ bool IsAuto(HandleType type) {
 // Stable sort, then drop keys that share a time with the next one (the later
 // key in the input wins, as repeated InsertKey would do).
 void SortAndMerge(std::vector<Key>& keys) {
+  // Already strictly increasing by more than kSameTime (every importer's and
+  // the exporter's output): nothing to sort or merge, and no copies of a
+  // capture's keys to allocate. NaN times fail the test and take the full path.
+  bool increasing = true;
+  for (size_t i = 1; i < keys.size() && increasing; ++i) {
+    increasing = keys[i].time - keys[i - 1].time > kSameTime;
+  }
+  if (increasing) return;
   // NaN times (bad input, which ValidateClip reports) sort last instead of
   // breaking the comparator's strict weak order.
   std::stable_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
@@ -356,6 +364,14 @@ void Curve::RecalculateHandles() {
     if (i < n - 1) ClampHandleTime(p, keys_[i + 1].time, 1.0f, k.right_handle);
   }
 
+  // Solvers are only read for bezier segments; a curve without any (a BVH
+  // capture: one linear key per frame) keeps none, which saves 88 bytes per
+  // key to allocate and fill.
+  if (std::none_of(keys_.begin(), keys_.end() - 1,
+                   [](const Key& k) { return k.interpolation == Interpolation::kBezier; })) {
+    segments_.clear();
+    return;
+  }
   segments_.resize(static_cast<size_t>(n - 1));
   for (int i = 0; i + 1 < n; ++i) {
     segments_[i] = BezierSolver::Make(Position(keys_[i]), keys_[i].right_handle,

@@ -319,6 +319,61 @@ TEST(KeyReduction, SlerpReductionRespectsTheAngle) {
   }
 }
 
+// The reduction steps the slerp angle along a uniform grid; samples off the
+// grid (a clip whose duration ends between frames, uneven capture times) must
+// be checked at their true times.
+TEST(KeyReduction, SlerpReductionRespectsTheAngleOnAnUnevenGrid) {
+  std::vector<float> t;
+  std::vector<glm::quat> q;
+  for (int i = 0; i <= 90; ++i) {
+    t.push_back((i + 0.4f * std::sin(0.7f * i)) / 60.0f);
+    q.push_back(glm::angleAxis(t.back() * 5.0f, glm::vec3(0, 1, 0)) *
+                glm::angleAxis(0.4f * std::sin(9.0f * t.back()), glm::vec3(1, 0, 0)));
+  }
+  t.back() = t[t.size() - 2] + 0.3f / 60.0f;  // a shortened last frame
+  const float tol = 0.1f * kDeg;
+  const std::vector<int> kept = ReduceSlerpSamples(t, q, tol);
+  ASSERT_GE(kept.size(), 3u);
+  EXPECT_LT(kept.size(), 91u);
+  for (size_t s = 0; s + 1 < kept.size(); ++s) {
+    for (int i = kept[s]; i <= kept[s + 1]; ++i) {
+      const float u = (t[i] - t[kept[s]]) / (t[kept[s + 1]] - t[kept[s]]);
+      const glm::quat r = GltfSlerp(q[kept[s]], q[kept[s + 1]], u);
+      const float angle = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(r, q[i]))));
+      EXPECT_LE(angle, tol * 1.001f) << i;
+    }
+  }
+}
+
+TEST(KeyReduction, SamplesMarkedKeepAreKeptAndSplitTheRuns) {
+  std::vector<float> t, v;
+  std::vector<char> keep(101, 0);
+  for (int i = 0; i <= 100; ++i) {
+    t.push_back(i * 0.01f);
+    v.push_back(3.0f * t.back());  // one straight run
+  }
+  keep[17] = keep[60] = 1;
+  EXPECT_EQ(ReduceScalarSamples(t, v, 1e-5f, keep), (std::vector<int>{0, 17, 60, 100}));
+}
+
+TEST(KeyReduction, SlerpSegmentMatchesGltfSlerpBitForBit) {
+  const glm::quat a = glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 0.5f)));
+  const glm::quat b =
+      -glm::angleAxis(1.9f, glm::normalize(glm::vec3(-0.2f, 1, 0.7f)));  // other hemisphere
+  const glm::quat c =
+      glm::normalize(a + glm::quat(0, 1e-7f, 0, 0));  // nearly equal: the lerp branch
+  for (const auto& [p, r] : {std::pair{a, b}, std::pair{a, c}}) {
+    const GltfSlerpSegment segment(p, r);
+    for (float u : {0.0f, 0.125f, 0.5f, 0.77f, 1.0f}) {
+      const glm::quat x = segment.At(u), y = GltfSlerp(p, r, u);
+      EXPECT_EQ(x.x, y.x);
+      EXPECT_EQ(x.y, y.y);
+      EXPECT_EQ(x.z, y.z);
+      EXPECT_EQ(x.w, y.w);
+    }
+  }
+}
+
 TEST(KeyReduction, CubicSplineMatchesHermiteAtEndsAndTangents) {
   EXPECT_FLOAT_EQ(GltfCubicSpline(1.0f, 5.0f, -3.0f, 2.0f, 0.5f, 0.0f), 1.0f);
   EXPECT_FLOAT_EQ(GltfCubicSpline(1.0f, 5.0f, -3.0f, 2.0f, 0.5f, 1.0f), 2.0f);

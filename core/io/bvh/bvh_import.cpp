@@ -365,11 +365,17 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   clip.duration = frame_count > 1 ? static_cast<float>(frame_count - 1) / rate : 1.0f / rate;
   std::vector<float> times(frame_count);
   for (long long f = 0; f < frame_count; ++f) times[f] = static_cast<float>(static_cast<double>(f) / rate);  // as Bake samples
-  std::vector<std::vector<Key>> keys(total_channels);
-  for (auto& k : keys) k.reserve(frame_count);
+  clip.channels.reserve(total_channels);
+  // Per joint: the continuous Euler angles of every frame first, then each
+  // channel's keys written in place (a capture has frames x channels keys, so
+  // this loop is most of the import).
+  std::vector<glm::vec3> angles(frame_count);
+  const Key proto = MakeKey(0.0f, 0.0f, Interpolation::kLinear);
   for (size_t j = 0; j < joints.size(); ++j) {
     const std::vector<BvhChannel>& chans = joints[j].channels;
+    if (chans.empty()) continue;
     const Joint& joint = sk.joint(static_cast<int>(j));
+    const float* first = values.data() + first_channel[j];
     int rot_index[3] = {-1, -1, -1};  // channel offset of each rotation axis
     int rot_count = 0;
     for (size_t k = 0; k < chans.size(); ++k) {
@@ -378,40 +384,49 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
         ++rot_count;
       }
     }
-    glm::vec3 prev(0.0f);
-    for (long long f = 0; f < frame_count; ++f) {
-      const float* row = values.data() + static_cast<size_t>(f) * total_channels + first_channel[j];
-      glm::vec3 angles(0.0f);
-      for (int axis = 0; axis < 3; ++axis) {
-        if (rot_index[axis] >= 0) angles[axis] = row[rot_index[axis]] * kDegToRad;
-      }
-      if (f > 0) {
-        bool jump = false;
-        for (int axis = 0; axis < 3; ++axis) jump |= std::abs(angles[axis] - prev[axis]) > 0.5f * kPi;
-        if (jump) {
-          // Same rotation, nearest to the previous frame: removes 2*pi wraps
-          // and the (a + pi, pi - b, c + pi) flip of three-axis joints.
-          angles = rot_count == 3 ? QuatToEulerNear(joint.order, EulerToQuat(joint.order, angles), prev)
-                                  : glm::vec3(UnwrapAngle(angles.x, prev.x), UnwrapAngle(angles.y, prev.y),
-                                              UnwrapAngle(angles.z, prev.z));
+    if (rot_count > 0) {
+      glm::vec3 prev(0.0f);
+      for (long long f = 0; f < frame_count; ++f) {
+        const float* row = first + static_cast<size_t>(f) * total_channels;
+        glm::vec3 a(0.0f);
+        for (int axis = 0; axis < 3; ++axis) {
+          if (rot_index[axis] >= 0) a[axis] = row[rot_index[axis]] * kDegToRad;
         }
-      }
-      prev = angles;
-      for (size_t k = 0; k < chans.size(); ++k) {
-        const float v = chans[k].rotation ? angles[chans[k].axis] : row[k] * scale;
-        keys[first_channel[j] + k].push_back(MakeKey(times[f], v, Interpolation::kLinear));
+        if (f > 0) {
+          bool jump = false;
+          for (int axis = 0; axis < 3; ++axis) jump |= std::abs(a[axis] - prev[axis]) > 0.5f * kPi;
+          if (jump) {
+            // Same rotation, nearest to the previous frame: removes 2*pi wraps
+            // and the (a + pi, pi - b, c + pi) flip of three-axis joints.
+            a = rot_count == 3 ? QuatToEulerNear(joint.order, EulerToQuat(joint.order, a), prev)
+                               : glm::vec3(UnwrapAngle(a.x, prev.x), UnwrapAngle(a.y, prev.y),
+                                           UnwrapAngle(a.z, prev.z));
+          }
+        }
+        prev = a;
+        angles[f] = a;
       }
     }
     for (size_t k = 0; k < chans.size(); ++k) {
-      const int d = chans[k].rotation ? joint.rotation_dof[chans[k].axis] : joint.translation_dof[chans[k].axis];
+      const bool rotation = chans[k].rotation;
+      const int axis = chans[k].axis;
+      const int d = rotation ? joint.rotation_dof[axis] : joint.translation_dof[axis];
       Dof& dof = sk.mutable_dof(d);
-      for (const Key& key : keys[first_channel[j] + k]) {
-        dof.min = std::min(dof.min, key.value);
-        dof.max = std::max(dof.max, key.value);
+      std::vector<Key> keys;
+      keys.reserve(static_cast<size_t>(frame_count));
+      for (long long f = 0; f < frame_count; ++f) {
+        const float v =
+            rotation ? angles[f][axis] : first[static_cast<size_t>(f) * total_channels + k] * scale;
+        Key& key = keys.emplace_back(proto);
+        key.time = times[f];
+        key.value = v;
+        key.left_handle = key.right_handle = glm::vec2(times[f], v);
+        dof.min = std::min(dof.min, v);
+        dof.max = std::max(dof.max, v);
       }
       Channel ch;
       ch.target = dof.name;
-      ch.curve = Curve(std::move(keys[first_channel[j] + k]));
+      ch.curve = Curve(std::move(keys));
       clip.channels.push_back(std::move(ch));
     }
   }

@@ -10,6 +10,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <set>
@@ -343,23 +344,70 @@ class ChannelBuilder {
     keys.path = path;
     keys.plan = ChannelKeys::Plan::kResampled;
     double err = 0.0;
-    // Each round keeps the frames the DOF-space check rejected; the last round
-    // keeps every frame, which reproduces the samples exactly.
-    for (int round = 0; round < 8; ++round) {
-      if (round == 7) std::fill(keep.begin(), keep.end(), 1);
-      const std::vector<int> kept =
+    // Each round keeps the frames the DOF-space check rejected: the segments
+    // that hold one are reduced again between their ends (the others stay);
+    // the last round keeps every frame, which reproduces the samples exactly.
+    // A frame's error depends only on the key segment around it, so after the
+    // first round only the frames of segments that changed are decoded again:
+    // later rounds cost what they touch, not the whole channel.
+    auto reduce = [&](int a, int b) {  // kept frames in [a, b], absolute
+      const size_t len = static_cast<size_t>(b - a + 1);
+      const std::span<const float> times = std::span<const float>(frames_.times).subspan(a, len);
+      const std::span<const char> k = std::span<const char>(keep).subspan(a, len);
+      std::vector<int> out =
           path == ChannelPath::kRotation
-              ? ReduceSlerpSamples(frames_.times, quats, options_.rotation_tolerance, keep)
-              : ReduceLinearSamples(frames_.times, points, options_.translation_tolerance, keep);
+              ? ReduceSlerpSamples(times, std::span<const glm::quat>(quats).subspan(a, len),
+                                   options_.rotation_tolerance, k)
+              : ReduceLinearSamples(times, std::span<const glm::vec3>(points).subspan(a, len),
+                                    options_.translation_tolerance, k);
+      for (int& i : out) i += a;
+      return out;
+    };
+    std::vector<double> frame_err(n, 0.0);
+    std::vector<int> next_kept(n, -1);  // next_kept[a] = b: (a, b) was a segment of the last round
+    std::vector<int> last_kept;
+    std::vector<int> bad;
+    for (int round = 0; round < 8; ++round) {
+      std::vector<int> kept;
+      if (round == 0) {
+        kept = reduce(0, n - 1);
+      } else if (round == 7) {
+        kept.resize(n);
+        for (int f = 0; f < n; ++f) kept[f] = f;
+      } else {
+        for (int f : bad) keep[f] = 1;
+        kept.push_back(0);
+        size_t next_bad = 0;
+        for (size_t i = 0; i + 1 < last_kept.size(); ++i) {
+          const int a = last_kept[i], b = last_kept[i + 1];
+          while (next_bad < bad.size() && bad[next_bad] <= a) ++next_bad;
+          if (next_bad < bad.size() && bad[next_bad] < b) {
+            const std::vector<int> sub = reduce(a, b);
+            kept.insert(kept.end(), sub.begin() + 1, sub.end());
+          } else {
+            kept.push_back(b);
+          }
+        }
+      }
       keys.times.clear();
       keys.values.clear();
       for (int f : kept) {
         keys.times.push_back(frames_.times[f]);
         keys.values.push_back(samples[f]);
       }
-      const std::vector<int> bad = Violations(joint, keys, &err);
+      if (round == 0) {
+        FrameErrors(joint, keys, 0, n, 0, frame_err.data());
+      } else {
+        for (size_t i = 0; i + 1 < kept.size(); ++i) {
+          if (next_kept[kept[i]] != kept[i + 1])
+            FrameErrors(joint, keys, kept[i], kept[i + 1], i, frame_err.data());
+        }
+      }
+      for (size_t i = 0; i + 1 < last_kept.size(); ++i) next_kept[last_kept[i]] = -1;
+      for (size_t i = 0; i + 1 < kept.size(); ++i) next_kept[kept[i]] = kept[i + 1];
+      last_kept = std::move(kept);
+      bad = Collect(path, frame_err, &err);
       if (bad.empty()) break;
-      for (int f : bad) keep[f] = 1;
     }
     stats->frames += n;
     Record(keys, path, err, stats);
@@ -391,16 +439,36 @@ class ChannelBuilder {
   // does, back into the joint's DOFs) misses the clip by more than the
   // tolerance. `max_error` receives the largest DOF error.
   std::vector<int> Violations(int joint, const ChannelKeys& keys, double* max_error) const {
+    std::vector<double> err(frames_.times.size());
+    FrameErrors(joint, keys, 0, static_cast<int>(err.size()), 0, err.data());
+    return Collect(keys.path, err, max_error);
+  }
+
+  std::vector<int> Collect(ChannelPath path, const std::vector<double>& err,
+                           double* max_error) const {
+    const float tol = path == ChannelPath::kRotation ? options_.rotation_tolerance
+                                                     : options_.translation_tolerance;
     std::vector<int> bad;
+    double worst = 0.0;
+    for (size_t f = 0; f < err.size(); ++f) {
+      worst = std::max(worst, err[f]);
+      if (err[f] > tol) bad.push_back(static_cast<int>(f));
+    }
+    *max_error = worst;
+    return bad;
+  }
+
+  // err[f] for frames f in [f0, f1): the largest DOF error at frame f of
+  // decoding `keys`. `seg` is a key segment that starts at or before frame f0.
+  void FrameErrors(int joint, const ChannelKeys& keys, int f0, int f1, size_t seg,
+                   double* err) const {
     const Joint& j = skeleton_.joint(joint);
     const glm::quat rest_inv = glm::inverse(glm::normalize(j.rest_rotation));
-    const int n = static_cast<int>(frames_.times.size());
     const bool rotation = keys.path == ChannelPath::kRotation;
-    const float tol = rotation ? options_.rotation_tolerance : options_.translation_tolerance;
     const auto& slots = rotation ? j.rotation_dof : j.translation_dof;
-    double worst = 0.0;
-    size_t seg = 0;
-    for (int f = 0; f < n; ++f) {
+    size_t slerp_seg = SIZE_MAX;  // the segment `slerp` was set up for
+    GltfSlerpSegment slerp(glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0));
+    for (int f = f0; f < f1; ++f) {
       const float t = frames_.times[f];
       while (seg + 1 < keys.times.size() && keys.times[seg + 1] <= t) ++seg;
       glm::vec4 v;
@@ -413,7 +481,11 @@ class ChannelBuilder {
       } else {
         const float u = (t - keys.times[seg]) / (keys.times[seg + 1] - keys.times[seg]);
         if (rotation) {
-          const glm::quat q = GltfSlerp(ToQuat(keys.values[seg]), ToQuat(keys.values[seg + 1]), u);
+          if (slerp_seg != seg) {
+            slerp = GltfSlerpSegment(ToQuat(keys.values[seg]), ToQuat(keys.values[seg + 1]));
+            slerp_seg = seg;
+          }
+          const glm::quat q = slerp.At(u);
           v = {q.x, q.y, q.z, q.w};
         } else {
           v = keys.values[seg] + (keys.values[seg + 1] - keys.values[seg]) * u;
@@ -434,11 +506,8 @@ class ChannelBuilder {
       for (int axis = 0; axis < 3; ++axis) {
         if (slots[axis] >= 0) e = std::max(e, std::abs(static_cast<double>(decoded[axis]) - original[axis]));
       }
-      worst = std::max(worst, e);
-      if (e > tol) bad.push_back(f);
+      err[f] = e;
     }
-    *max_error = worst;
-    return bad;
   }
 
   const Skeleton& skeleton_;
