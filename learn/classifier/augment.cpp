@@ -1,5 +1,6 @@
 #include "learn/classifier/augment.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -105,8 +106,31 @@ core::Status AugmentOptions::Validate() const {
     return core::Status::Error("augment max_amplitude_change: expected in [0, 1)");
   }
   if (!(noise_sigma >= 0.0)) return core::Status::Error("augment noise_sigma: expected >= 0");
+  if (!(still_probability >= 0.0 && still_probability <= 1.0)) {
+    return core::Status::Error("augment still_probability: expected in [0, 1]");
+  }
+  if (still_probability > 0.0 && still_groups.empty()) {
+    return core::Status::Error("augment still_probability: needs the DOF groups to hold still");
+  }
   return core::Status::Ok();
 }
+
+namespace {
+
+// Sets each DOF of `dofs` (those the clip has) to its mean over the clip.
+void HoldStill(const std::vector<int>& dofs, core::BakedClip* clip) {
+  for (int d : dofs) {
+    if (d < 0 || d >= clip->dof_count) continue;
+    double sum = 0.0;
+    for (int f = 0; f < clip->frame_count; ++f) sum += clip->at(f, d);
+    const float mean = static_cast<float>(sum / std::max(clip->frame_count, 1));
+    for (int f = 0; f < clip->frame_count; ++f) {
+      clip->values[static_cast<size_t>(f) * clip->channel_count + d] = mean;
+    }
+  }
+}
+
+}  // namespace
 
 core::Expected<std::vector<LabelledMotion>> Augment(std::span<const LabelledMotion> examples,
                                                     const AugmentOptions& options) {
@@ -151,6 +175,12 @@ core::Expected<std::vector<LabelledMotion>> Augment(std::span<const LabelledMoti
         v.label = base.label;
         v.section_labels = base.section_labels;
         v.name = base.name + "~variant" + std::to_string(k);
+        if (options.still_probability > 0.0 &&
+            random.Uniform(0.0, 1.0) < options.still_probability) {
+          const size_t g = random.Below(options.still_groups.size());
+          HoldStill(options.still_groups[g], &v.clip);
+          v.name += "~still" + std::to_string(g);
+        }
         out.push_back(std::move(v));
       }
     }

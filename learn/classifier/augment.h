@@ -68,6 +68,16 @@ struct AugmentOptions {
   bool mirror = false;
   MirrorMap mirror_map;
   uint64_t seed = 1;
+  // With this probability a random variant holds one group of DOFs (one of
+  // still_groups, in practice the classifier's sections) still at its mean
+  // over the clip, keeping the label: a kick is still a kick when the arms
+  // do not move. It teaches the whole-motion network not to lean on any one
+  // section, which is what a character with fewer moving parts (the walker's
+  // motions on the humanoid) or a capture with a stiff torso needs.
+  // 0 (the default) draws no extra random numbers, so variants stay as
+  // they were without it.
+  double still_probability = 0.0;  // in [0, 1]
+  std::vector<std::vector<int>> still_groups;
 
   core::Status Validate() const;
 };

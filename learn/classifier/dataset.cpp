@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/retarget/retarget.h"
 #include "core/project/project_io.h"
+#include "learn/classifier/motion_source.h"
 #include "learn/io/feature_json.h"
 #include "learn/io/json_cursor.h"
 
@@ -28,27 +30,67 @@ std::vector<std::string> DatasetLabels(const MotionDataset& dataset) {
 
 namespace {
 
-// Projects referenced by several examples are loaded once.
-using ProjectCache = std::map<std::string, std::unique_ptr<core::Project>>;
+// What reading one example needs: the dataset's directory and character,
+// and the files several examples share (each project, capture and joint map
+// is read once; a capture's long take is retargeted once and then cut).
+struct ReadContext {
+  std::string base_dir;
+  const MotionDataset* dataset = nullptr;  // character, skeleton
+  std::map<std::string, std::unique_ptr<core::Project>> projects;
+  std::map<std::string, std::vector<NamedMotion>> captures;
+  std::map<std::string, core::JointMap> maps;
 
-core::Status ReadProjectExample(const JsonCursor& item, const std::string& base_dir,
-                                ProjectCache* cache, LabelledMotion* example) {
+  std::string Resolve(const std::string& file) const {
+    std::filesystem::path path(file);
+    if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+    return path.lexically_normal().string();
+  }
+};
+
+core::Expected<const core::Project*> ProjectAt(const JsonCursor& item, ReadContext* context) {
   auto project_path = item.StringAt("project");
   if (!project_path.ok()) return project_path.status();
-  auto clip_name = item.StringAt("clip");
-  if (!clip_name.ok()) return clip_name.status();
-  std::filesystem::path path(*project_path);
-  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-  const std::string key = path.lexically_normal().string();
-  auto it = cache->find(key);
-  if (it == cache->end()) {
+  const std::string key = context->Resolve(*project_path);
+  auto it = context->projects.find(key);
+  if (it == context->projects.end()) {
     auto project = core::LoadProject(key);
     if (!project.ok()) {
       return item.Member("project")->Error("cannot load the project: " + project.message());
     }
-    it = cache->emplace(key, std::make_unique<core::Project>(std::move(project).value())).first;
+    it = context->projects.emplace(key, std::make_unique<core::Project>(std::move(project).value()))
+             .first;
   }
-  const core::Project& project = *it->second;
+  return it->second.get();
+}
+
+// The optional "start" / "end" window (seconds) of an example.
+core::Status ApplyWindow(const JsonCursor& item, core::BakedClip* clip) {
+  if (!item.Has("start") && !item.Has("end")) return core::Status::Ok();
+  double start = 0.0, end = -1.0;
+  if (item.Has("start")) {
+    auto v = item.NumberAt("start");
+    if (!v.ok()) return v.status();
+    start = *v;
+  }
+  if (item.Has("end")) {
+    auto v = item.NumberAt("end");
+    if (!v.ok()) return v.status();
+    end = *v;
+  }
+  auto window = CutWindow(*clip, start, end);
+  if (!window.ok()) return item.Error(window.message());
+  *clip = std::move(window).value();
+  return core::Status::Ok();
+}
+
+core::Status ReadProjectExample(const JsonCursor& item, ReadContext* context,
+                                LabelledMotion* example) {
+  auto project_or = ProjectAt(item, context);
+  if (!project_or.ok()) return project_or.status();
+  const std::string key = context->Resolve(*item.StringAt("project"));
+  auto clip_name = item.StringAt("clip");
+  if (!clip_name.ok()) return clip_name.status();
+  const core::Project& project = **project_or;
   const int clip_index = project.FindClip(*clip_name);
   if (clip_index < 0) {
     return item.Member("clip")->Error("project " + key + " has no clip \"" + *clip_name + "\"");
@@ -59,10 +101,230 @@ core::Status ReadProjectExample(const JsonCursor& item, const std::string& base_
     return item.Member("clip")->Error("clip \"" + *clip_name + "\" names character \"" +
                                       clip.character + "\", which the project does not have");
   }
-  auto baked = core::Bake(clip, *skeleton);
+  const MotionDataset& dataset = *context->dataset;
+  core::Expected<core::BakedClip> baked = core::Status::Error("");
+  if (dataset.character.empty() || clip.character == dataset.character) {
+    if (!dataset.character.empty() && skeleton->DofCount() != dataset.skeleton.DofCount()) {
+      return item.Member("clip")->Error("character \"" + clip.character + "\" of " + key + " has " +
+                                        std::to_string(skeleton->DofCount()) +
+                                        " DOFs, the dataset's character has " +
+                                        std::to_string(dataset.skeleton.DofCount()));
+    }
+    baked = core::Bake(clip, *skeleton);
+  } else {
+    // Another character's clip (the walker's walk for a humanoid dataset):
+    // retargeted by joint name like a capture.
+    auto retargeted = core::RetargetClip(clip, *skeleton, dataset.skeleton, dataset.character,
+                                         JointMapByName(*skeleton, dataset.skeleton));
+    if (!retargeted.ok()) {
+      return item.Member("clip")->Error("cannot retarget \"" + *clip_name + "\" onto " +
+                                        dataset.character + ": " + retargeted.message());
+    }
+    baked = core::Bake(*retargeted, dataset.skeleton);
+  }
   if (!baked.ok()) return item.Member("clip")->Error(baked.message());
   example->clip = std::move(baked).value();
   if (example->name.empty()) example->name = *clip_name;
+  return ApplyWindow(item, &example->clip);
+}
+
+// {"bvh": FILE} or {"gltf": FILE, "clip": NAME (default: the first)},
+// optional "map": a joint-map file; retargeted onto the dataset's character.
+core::Status ReadCaptureExample(const JsonCursor& item, std::string_view kind, ReadContext* context,
+                                LabelledMotion* example) {
+  const MotionDataset& dataset = *context->dataset;
+  auto file = item.StringAt(kind);
+  if (!file.ok()) return file.status();
+  if (dataset.character.empty()) {
+    return item.Member(kind)->Error(
+        "a capture needs the dataset's \"character\" to be retargeted onto");
+  }
+  const std::string path = context->Resolve(*file);
+  core::JointMap map;
+  if (item.Has("map")) {
+    auto map_file = item.StringAt("map");
+    if (!map_file.ok()) return map_file.status();
+    const std::string map_path = context->Resolve(*map_file);
+    auto it = context->maps.find(map_path);
+    if (it == context->maps.end()) {
+      auto loaded = core::LoadJointMap(map_path);
+      if (!loaded.ok()) return item.Member("map")->Error(loaded.message());
+      it = context->maps.emplace(map_path, std::move(loaded).value()).first;
+    }
+    map = it->second;
+  }
+  const std::string key = path + "|" + (item.Has("map") ? *item.StringAt("map") : "");
+  auto it = context->captures.find(key);
+  if (it == context->captures.end()) {
+    auto motions = LoadCaptureMotions(path, dataset.skeleton, dataset.character, map);
+    if (!motions.ok()) return item.Member(kind)->Error(motions.message());
+    it = context->captures.emplace(key, std::move(motions).value()).first;
+  }
+  const std::vector<NamedMotion>& motions = it->second;
+  const NamedMotion* chosen = &motions.front();
+  if (item.Has("clip")) {
+    auto clip_name = item.StringAt("clip");
+    if (!clip_name.ok()) return clip_name.status();
+    chosen = nullptr;
+    for (const NamedMotion& m : motions) {
+      if (m.name == *clip_name) chosen = &m;
+    }
+    if (chosen == nullptr) {
+      return item.Member("clip")->Error(path + " has no animation \"" + *clip_name + "\"");
+    }
+  }
+  example->clip = chosen->clip;
+  if (example->name.empty()) example->name = chosen->name;
+  return ApplyWindow(item, &example->clip);
+}
+
+// "mirror": true — the example's left/right mirror image (a left kick from
+// a right one), by the character's DOF names.
+core::Status MirrorExample(const JsonCursor& item, const MotionDataset& dataset,
+                           LabelledMotion* example) {
+  if (dataset.character.empty()) {
+    return item.Member("mirror")->Error("mirroring needs the dataset's \"character\"");
+  }
+  std::vector<std::string> names;
+  for (const Section& s : dataset.sections) names.push_back(s.name);
+  const MirrorMap map = MirrorMapFromNames(dataset.skeleton, names);
+  auto mirrored = Mirror(example->clip, map);
+  if (!mirrored.ok()) return item.Member("mirror")->Error(mirrored.message());
+  example->clip = std::move(mirrored).value();
+  std::map<std::string, std::string> labels;
+  for (const auto& [section, label] : example->section_labels) {
+    std::string other = section;
+    for (const auto& [a, b] : map.section_pairs) {
+      if (section == a) other = b;
+      if (section == b) other = a;
+    }
+    labels[other] = label;
+  }
+  example->section_labels = std::move(labels);
+  example->name += "~mirror";
+  return core::Status::Ok();
+}
+
+// "character": {"project": FILE, "name": NAME}.
+core::Status ReadCharacter(const JsonCursor& root, ReadContext* context, MotionDataset* dataset) {
+  const JsonCursor item = *root.Member("character");
+  if (core::Status s = item.ExpectObject(); !s.ok()) return s;
+  auto project = ProjectAt(item, context);
+  if (!project.ok()) return project.status();
+  auto name = item.StringAt("name");
+  if (!name.ok()) return name.status();
+  const int c = (*project)->scene.FindCharacter(*name);
+  if (c < 0) {
+    return item.Member("name")->Error("the project has no character \"" + *name + "\"");
+  }
+  dataset->character = *name;
+  dataset->character_project = context->Resolve(*item.StringAt("project"));
+  dataset->skeleton = (*project)->scene.characters[static_cast<size_t>(c)].skeleton;
+  return core::Status::Ok();
+}
+
+// "sections": [{"name", "dofs": [index or DOF name, ...]} or {"name",
+// "joints": [joint name, ...]}]; names need the dataset's character.
+core::Expected<std::vector<Section>> ReadSections(const JsonCursor& cursor,
+                                                  const MotionDataset& dataset) {
+  if (core::Status s = cursor.ExpectArray(); !s.ok()) return s;
+  std::vector<Section> sections;
+  const bool named = !dataset.character.empty();
+  for (size_t i = 0; i < cursor.size(); ++i) {
+    const JsonCursor item = cursor.Element(i);
+    if (core::Status s = item.ExpectObject(); !s.ok()) return s;
+    Section section;
+    auto name = item.StringAt("name");
+    if (!name.ok()) return name.status();
+    if (name->empty()) return item.Member("name")->Error("the section name is empty");
+    for (const Section& other : sections) {
+      if (other.name == *name) {
+        return item.Member("name")->Error("section \"" + *name + "\" is defined twice");
+      }
+    }
+    section.name = *name;
+    const bool by_joint = item.Has("joints");
+    auto list = item.Member(by_joint ? "joints" : "dofs");
+    if (!list.ok()) return list.status();
+    if (core::Status s = list->ExpectArray(); !s.ok()) return s;
+    if (list->size() == 0) return list->Error("a section needs at least one DOF");
+    for (size_t d = 0; d < list->size(); ++d) {
+      const JsonCursor entry = list->Element(d);
+      if (!by_joint && entry.value().is_number()) {
+        auto dof = entry.Integer(0, 1 << 20);
+        if (!dof.ok()) return dof.status();
+        section.dofs.push_back(static_cast<int>(*dof));
+        continue;
+      }
+      auto entry_name = entry.String();
+      if (!entry_name.ok()) return entry_name.status();
+      if (!named) {
+        return entry.Error("a DOF or joint given by name needs the dataset's \"character\"");
+      }
+      if (by_joint) {
+        const int joint = dataset.skeleton.FindJoint(*entry_name);
+        if (joint < 0) {
+          return entry.Error(dataset.character + " has no joint \"" + *entry_name + "\"");
+        }
+        for (int dof = 0; dof < dataset.skeleton.DofCount(); ++dof) {
+          if (dataset.skeleton.dof(dof).joint == joint) section.dofs.push_back(dof);
+        }
+      } else {
+        const int dof = dataset.skeleton.FindDof(*entry_name);
+        if (dof < 0) return entry.Error(dataset.character + " has no DOF \"" + *entry_name + "\"");
+        section.dofs.push_back(dof);
+      }
+    }
+    if (section.dofs.empty()) return list->Error("the joints have no DOFs");
+    sections.push_back(std::move(section));
+  }
+  return sections;
+}
+
+core::Status ReadAugment(const JsonCursor& item, MotionDataset* dataset) {
+  if (core::Status s = item.ExpectObject(); !s.ok()) return s;
+  AugmentOptions& a = dataset->augment;
+  if (item.Has("variants_per_example")) {
+    auto v = item.IntegerAt("variants_per_example", 0, 1000);
+    if (!v.ok()) return v.status();
+    a.variants_per_example = static_cast<int>(*v);
+  }
+  for (auto [key, field] : {std::pair{"max_time_warp", &a.max_time_warp},
+                            std::pair{"max_amplitude_change", &a.max_amplitude_change},
+                            std::pair{"noise_sigma", &a.noise_sigma},
+                            std::pair{"still_probability", &a.still_probability}}) {
+    if (!item.Has(key)) continue;
+    auto v = item.NumberAt(key);
+    if (!v.ok()) return v.status();
+    *field = *v;
+  }
+  if (item.Has("seed")) {
+    auto v = item.IntegerAt("seed", 0, INT64_MAX);
+    if (!v.ok()) return v.status();
+    a.seed = static_cast<uint64_t>(*v);
+  }
+  if (item.Has("mirror")) {
+    auto v = item.Member("mirror")->Bool();
+    if (!v.ok()) return v.status();
+    a.mirror = *v;
+  }
+  if (a.mirror) {
+    if (dataset->character.empty()) {
+      return item.Member("mirror")->Error("mirroring needs the dataset's \"character\"");
+    }
+    std::vector<std::string> names;
+    for (const Section& s : dataset->sections) names.push_back(s.name);
+    a.mirror_map = MirrorMapFromNames(dataset->skeleton, names);
+  }
+  if (a.still_probability > 0.0) {
+    if (dataset->sections.empty()) {
+      return item.Member("still_probability")
+          ->Error("holding a section still needs the dataset's \"sections\"");
+    }
+    for (const Section& s : dataset->sections) a.still_groups.push_back(s.dofs);
+  }
+  if (core::Status s = a.Validate(); !s.ok()) return item.Error(s.message());
+  dataset->has_augment = true;
   return core::Status::Ok();
 }
 
@@ -145,16 +407,30 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
       dataset.labels.push_back(*label);
     }
   }
+  ReadContext context;
+  context.base_dir = base_dir;
+  context.dataset = &dataset;
+  if (root.Has("character")) {
+    if (core::Status s = ReadCharacter(root, &context, &dataset); !s.ok()) return s;
+  }
   if (root.Has("sections")) {
-    auto sections = SectionsFromJson(*root.Member("sections"));
+    auto sections = ReadSections(*root.Member("sections"), dataset);
     if (!sections.ok()) return sections.status();
     dataset.sections = std::move(sections).value();
+  }
+  if (root.Has("spectrum")) {
+    auto spectrum = SpectrumOptionsFromJson(*root.Member("spectrum"));
+    if (!spectrum.ok()) return spectrum.status();
+    dataset.spectrum = *spectrum;
+    dataset.has_spectrum = true;
+  }
+  if (root.Has("augment")) {
+    if (core::Status s = ReadAugment(*root.Member("augment"), &dataset); !s.ok()) return s;
   }
 
   auto examples = root.Member("examples");
   if (!examples.ok()) return examples.status();
   if (core::Status s = examples->ExpectArray(); !s.ok()) return s;
-  ProjectCache cache;
   for (size_t i = 0; i < examples->size(); ++i) {
     const JsonCursor item = examples->Element(i);
     if (core::Status s = item.ExpectObject(); !s.ok()) return s;
@@ -177,16 +453,40 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
         example.section_labels[it.key()] = *section_label;
       }
     }
-    const bool by_reference = item.Has("project");
-    const bool by_value = item.Has("frames");
-    if (by_reference == by_value) {
-      return item.Error(
-          by_reference ? "give either \"project\" + \"clip\" or inline \"frames\", not both"
-                       : "missing the motion: give \"project\" + \"clip\" or inline \"frames\"");
+    bool test = false;
+    if (item.Has("split")) {
+      auto split = item.StringAt("split");
+      if (!split.ok()) return split.status();
+      if (*split != "train" && *split != "test") {
+        return item.Member("split")->Error("expected \"train\" or \"test\", got \"" + *split +
+                                           "\"");
+      }
+      test = *split == "test";
     }
-    core::Status read = by_reference ? ReadProjectExample(item, base_dir, &cache, &example)
-                                     : ReadInlineExample(item, &example);
+    const char* kSources[] = {"project", "bvh", "gltf", "frames"};
+    std::vector<std::string> given;
+    for (const char* key : kSources) {
+      if (item.Has(key)) given.push_back(key);
+    }
+    if (given.size() != 1) {
+      return item.Error(given.empty() ? "missing the motion: give \"project\" + \"clip\", \"bvh\", "
+                                        "\"gltf\" or inline \"frames\""
+                                      : "give one motion source (\"project\" + \"clip\", \"bvh\", "
+                                        "\"gltf\" or inline \"frames\"), not \"" +
+                                            given[0] + "\" and \"" + given[1] + "\"");
+    }
+    core::Status read = given[0] == "project" ? ReadProjectExample(item, &context, &example)
+                        : given[0] == "frames"
+                            ? ReadInlineExample(item, &example)
+                            : ReadCaptureExample(item, given[0], &context, &example);
     if (!read.ok()) return read;
+    if (item.Has("mirror")) {
+      auto mirror = item.Member("mirror")->Bool();
+      if (!mirror.ok()) return mirror.status();
+      if (*mirror) {
+        if (core::Status s = MirrorExample(item, dataset, &example); !s.ok()) return s;
+      }
+    }
     if (!dataset.labels.empty()) {
       auto known = [&](const std::string& l) {
         return std::find(dataset.labels.begin(), dataset.labels.end(), l) != dataset.labels.end();
@@ -221,7 +521,18 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
         }
       }
     }
-    dataset.examples.push_back(std::move(example));
+    int variants = -1;
+    if (item.Has("variants")) {
+      auto v = item.IntegerAt("variants", 0, 1000);
+      if (!v.ok()) return v.status();
+      variants = static_cast<int>(*v);
+    }
+    if (test) {
+      dataset.test_examples.push_back(std::move(example));
+    } else {
+      dataset.examples.push_back(std::move(example));
+      dataset.variants.push_back(variants);
+    }
   }
   return dataset;
 }
@@ -239,10 +550,37 @@ nlohmann::json DatasetToJson(const MotionDataset& dataset) {
   j["format"] = "kinevo-motion-dataset";
   j["version"] = kDatasetFormatVersion;
   if (!dataset.labels.empty()) j["labels"] = dataset.labels;
+  if (!dataset.character.empty()) {
+    j["character"] = {{"project", dataset.character_project}, {"name", dataset.character}};
+  }
   if (!dataset.sections.empty()) j["sections"] = SectionsToJson(dataset.sections);
+  if (dataset.has_spectrum) j["spectrum"] = SpectrumOptionsToJson(dataset.spectrum);
+  if (dataset.has_augment) {
+    const AugmentOptions& a = dataset.augment;
+    j["augment"] = {{"variants_per_example", a.variants_per_example},
+                    {"max_time_warp", a.max_time_warp},
+                    {"max_amplitude_change", a.max_amplitude_change},
+                    {"noise_sigma", a.noise_sigma},
+                    {"still_probability", a.still_probability},
+                    {"mirror", a.mirror},
+                    {"seed", a.seed}};
+  }
   nlohmann::json examples = nlohmann::json::array();
-  for (const LabelledMotion& example : dataset.examples) {
+  std::vector<std::pair<const LabelledMotion*, bool>> all;
+  for (const LabelledMotion& example : dataset.examples) all.emplace_back(&example, false);
+  size_t train_index = 0;
+  for (const LabelledMotion& example : dataset.test_examples) all.emplace_back(&example, true);
+  for (const auto& [pointer, test] : all) {
+    const LabelledMotion& example = *pointer;
     nlohmann::json e;
+    if (test) {
+      e["split"] = "test";
+    } else {
+      if (train_index < dataset.variants.size() && dataset.variants[train_index] >= 0) {
+        e["variants"] = dataset.variants[train_index];
+      }
+      ++train_index;
+    }
     e["label"] = example.label;
     if (!example.name.empty()) e["name"] = example.name;
     if (!example.section_labels.empty()) e["section_labels"] = example.section_labels;
@@ -261,6 +599,24 @@ nlohmann::json DatasetToJson(const MotionDataset& dataset) {
   }
   j["examples"] = std::move(examples);
   return j;
+}
+
+core::Expected<std::vector<LabelledMotion>> TrainingExamples(const MotionDataset& dataset) {
+  std::vector<LabelledMotion> examples = dataset.examples;
+  if (!dataset.has_augment) return examples;
+  for (size_t k = 0; k < dataset.examples.size(); ++k) {
+    AugmentOptions options = dataset.augment;
+    options.seed = dataset.augment.seed + k;
+    if (k < dataset.variants.size() && dataset.variants[k] >= 0) {
+      options.variants_per_example = dataset.variants[k];
+    }
+    auto variants = Augment(std::span(&dataset.examples[k], 1), options);
+    if (!variants.ok()) {
+      return core::Status::Error("example " + dataset.examples[k].name + ": " + variants.message());
+    }
+    for (LabelledMotion& v : *variants) examples.push_back(std::move(v));
+  }
+  return examples;
 }
 
 core::Status SaveDataset(const MotionDataset& dataset, const std::string& file) {

@@ -96,8 +96,8 @@ core::Expected<MotionClassifier> MotionClassifier::Create(ClassifierConfig confi
 bool MotionClassifier::operator==(const MotionClassifier& other) const {
   const ClassifierConfig& a = config_;
   const ClassifierConfig& b = other.config_;
-  return a.spectrum == b.spectrum && a.sections == b.sections && a.labels == b.labels &&
-         a.section_hidden_units == b.section_hidden_units &&
+  return a.spectrum == b.spectrum && a.sections == b.sections && a.character == b.character &&
+         a.labels == b.labels && a.section_hidden_units == b.section_hidden_units &&
          a.motion_hidden_units == b.motion_hidden_units &&
          a.probability_mode == b.probability_mode && a.softmax_sharpness == b.softmax_sharpness &&
          a.target_on == b.target_on && a.target_off == b.target_off && trained_ == other.trained_ &&
@@ -471,6 +471,7 @@ nlohmann::json ClassifierToJson(const MotionClassifier& classifier) {
   j["format"] = "kinevo-motion-classifier";
   j["version"] = kClassifierFormatVersion;
   j["labels"] = config.labels;
+  if (!config.character.empty()) j["character"] = config.character;
   j["spectrum"] = SpectrumOptionsToJson(config.spectrum);
   j["section_hidden_units"] = config.section_hidden_units;
   j["motion_hidden_units"] = config.motion_hidden_units;
@@ -520,6 +521,11 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     auto label = labels->Element(c).String();
     if (!label.ok()) return label.status();
     config.labels.push_back(*label);
+  }
+  if (root.Has("character")) {
+    auto character = root.StringAt("character");
+    if (!character.ok()) return character.status();
+    config.character = *character;
   }
   auto spectrum_cursor = root.Member("spectrum");
   if (!spectrum_cursor.ok()) return spectrum_cursor.status();

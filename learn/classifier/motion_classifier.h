@@ -58,6 +58,10 @@ struct ClassifierConfig {
   SpectrumOptions spectrum;
   // At least one; names unique. DOF indices address BakedClip channels.
   std::vector<Section> sections;
+  // The character whose skeleton the DOF indices refer to ("humanoid"), so
+  // a tool can retarget a capture onto it before classifying; "" when
+  // unknown. Informative: the classifier itself only reads indices.
+  std::string character;
   // The classes, at least 2, unique and non-empty; output c of every network
   // stands for labels[c].
   std::vector<std::string> labels = {kStandardLabels.begin(), kStandardLabels.end()};

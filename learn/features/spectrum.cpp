@@ -33,6 +33,12 @@ core::Status SpectrumOptions::Validate() const {
                                " (N/2 + 1 for N = " + std::to_string(sample_count) + "), got " +
                                std::to_string(bin_count));
   }
+  if (first_bin < 0 || first_bin + bin_count > max_bins) {
+    return core::Status::Error("spectrum first_bin: expected 0 .. " +
+                               std::to_string(max_bins - bin_count) +
+                               " (first_bin + bin_count <= " + std::to_string(max_bins) +
+                               "), got " + std::to_string(first_bin));
+  }
   if (!real && !imaginary && !magnitude) {
     return core::Status::Error("spectrum parts: enable at least one of real, imaginary, magnitude");
   }
@@ -132,16 +138,17 @@ void SpectrumTransform::ExtractFromTime(std::span<float> out) {
   assert(out.size() == static_cast<size_t>(FeaturesPerDof()));
   Transform(time_, frequency_);
   const int k_count = options_.bin_count;
+  const std::complex<float>* bins = frequency_.data() + options_.first_bin;
   const float scale = options_.normalise ? 1.0f / static_cast<float>(options_.sample_count) : 1.0f;
   size_t o = 0;
   if (options_.real) {
-    for (int r = 0; r < k_count; ++r) out[o++] = frequency_[r].real() * scale;
+    for (int r = 0; r < k_count; ++r) out[o++] = bins[r].real() * scale;
   }
   if (options_.imaginary) {
-    for (int r = 0; r < k_count; ++r) out[o++] = frequency_[r].imag() * scale;
+    for (int r = 0; r < k_count; ++r) out[o++] = bins[r].imag() * scale;
   }
   if (options_.magnitude) {
-    for (int r = 0; r < k_count; ++r) out[o++] = std::abs(frequency_[r]) * scale;
+    for (int r = 0; r < k_count; ++r) out[o++] = std::abs(bins[r]) * scale;
   }
 }
 

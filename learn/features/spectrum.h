@@ -33,6 +33,11 @@ struct SpectrumOptions {
   int sample_count = 64;
   // K: bins kept per curve, 1 <= K <= N/2 + 1 (bin 0 is the mean times N).
   int bin_count = 8;
+  // The first bin kept: bins first_bin .. first_bin + K - 1 enter the
+  // features, first_bin + K <= N/2 + 1. 1 drops the mean X_0, i.e. the
+  // curve's offset: what differs between two skeletons' rest poses (a
+  // capture retargeted from another rig) rather than between motions.
+  int first_bin = 0;
   // Which parts of each kept bin enter the features. Per DOF the layout is
   // Re X_0..X_{K-1}, then Im X_0..X_{K-1}, then |X_0|..|X_{K-1}| (each block
   // only when enabled). Note Im X_0 is always 0. At least one must be set.

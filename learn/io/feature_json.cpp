@@ -8,6 +8,7 @@ nlohmann::json SpectrumOptionsToJson(const SpectrumOptions& options) {
   nlohmann::json j;
   j["sample_count"] = options.sample_count;
   j["bin_count"] = options.bin_count;
+  if (options.first_bin != 0) j["first_bin"] = options.first_bin;
   j["real"] = options.real;
   j["imaginary"] = options.imaginary;
   j["magnitude"] = options.magnitude;
@@ -18,10 +19,11 @@ nlohmann::json SpectrumOptionsToJson(const SpectrumOptions& options) {
 core::Expected<SpectrumOptions> SpectrumOptionsFromJson(const JsonCursor& cursor) {
   if (core::Status s = cursor.ExpectObject(); !s.ok()) return s;
   SpectrumOptions options;
-  for (auto [key, field] : {std::pair{"sample_count", &options.sample_count},
-                            std::pair{"bin_count", &options.bin_count}}) {
+  for (auto [key, field] :
+       {std::pair{"sample_count", &options.sample_count},
+        std::pair{"bin_count", &options.bin_count}, std::pair{"first_bin", &options.first_bin}}) {
     if (!cursor.Has(key)) continue;
-    auto v = cursor.IntegerAt(key, 1, 65536);
+    auto v = cursor.IntegerAt(key, key == std::string_view("first_bin") ? 0 : 1, 65536);
     if (!v.ok()) return v.status();
     *field = static_cast<int>(*v);
   }

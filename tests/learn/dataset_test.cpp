@@ -15,7 +15,8 @@ namespace kinevo::learn {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_dataset_test_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("kinevo_dataset_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
@@ -97,15 +98,38 @@ INSTANTIATE_TEST_SUITE_P(
         BadDatasetCase{"NoLabel", [](nlohmann::json& j) { j["examples"][0].erase("label"); },
                        "d.json /examples/0: missing member \"label\""},
         BadDatasetCase{"NoMotion", [](nlohmann::json& j) { j["examples"][0].erase("frames"); },
-                       "d.json /examples/0: missing the motion: give \"project\" + \"clip\" or "
-                       "inline \"frames\""},
+                       "d.json /examples/0: missing the motion: give \"project\" + \"clip\", "
+                       "\"bvh\", \"gltf\" or inline \"frames\""},
         BadDatasetCase{"BothMotions",
                        [](nlohmann::json& j) {
                          j["examples"][0]["project"] = "demo.kinevo";
                          j["examples"][0]["clip"] = "walk";
                        },
-                       "d.json /examples/0: give either \"project\" + \"clip\" or inline "
-                       "\"frames\", not both"},
+                       "d.json /examples/0: give one motion source (\"project\" + \"clip\", "
+                       "\"bvh\", \"gltf\" or inline \"frames\"), not \"project\" and "
+                       "\"frames\""},
+        BadDatasetCase{"CaptureWithoutCharacter",
+                       [](nlohmann::json& j) {
+                         j["examples"][0].erase("frames");
+                         j["examples"][0]["bvh"] = "walk.bvh";
+                       },
+                       "d.json /examples/0/bvh: a capture needs the dataset's \"character\" to "
+                       "be retargeted onto"},
+        BadDatasetCase{"DofNameWithoutCharacter",
+                       [](nlohmann::json& j) { j["sections"][1]["dofs"] = {"l_knee.rx"}; },
+                       "d.json /sections/1/dofs/0: a DOF or joint given by name needs the "
+                       "dataset's \"character\""},
+        BadDatasetCase{"UnknownSplit", [](nlohmann::json& j) { j["examples"][0]["split"] = "dev"; },
+                       "d.json /examples/0/split: expected \"train\" or \"test\", got \"dev\""},
+        BadDatasetCase{"MirrorWithoutCharacter",
+                       [](nlohmann::json& j) { j["examples"][0]["mirror"] = true; },
+                       "d.json /examples/0/mirror: mirroring needs the dataset's \"character\""},
+        BadDatasetCase{"FirstBinTooLarge",
+                       [](nlohmann::json& j) {
+                         j["spectrum"] = {{"bin_count", 8}, {"first_bin", 30}};
+                       },
+                       "d.json /spectrum: spectrum first_bin: expected 0 .. 25 (first_bin + "
+                       "bin_count <= 33), got 30"},
         BadDatasetCase{"SectionBeyondChannels",
                        [](nlohmann::json& j) { j["sections"][1]["dofs"] = {5}; },
                        "d.json /examples/0: section \"arms\" uses DOF 5 but this motion has 3 "

@@ -1,0 +1,429 @@
+#include "app/cli/train_command.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "assets/characters/classifier_sections.h"
+#include "assets/characters/humanoid.h"
+#include "assets/characters/walker.h"
+#include "core/io/retarget/retarget.h"
+#include "core/project/project_io.h"
+#include "learn/classifier/dataset.h"
+#include "learn/classifier/motion_classifier.h"
+#include "learn/classifier/motion_source.h"
+
+namespace kinevo::app {
+
+namespace {
+
+using Args = std::span<const std::string_view>;
+
+int Fail(const char* command, const std::string& message) {
+  std::fprintf(stderr, "kinevo-cli %s: %s\n", command, message.c_str());
+  return 1;
+}
+
+bool ParseInt(std::string_view text, long long min, long long max, long long* out) {
+  long long v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || v < min || v > max) return false;
+  *out = v;
+  return true;
+}
+
+bool ParseDouble(std::string_view text, double* out) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+// "real", "imaginary", "magnitude", or a '+'-joined combination.
+bool ParseFeatures(std::string_view text, learn::SpectrumOptions* spectrum) {
+  spectrum->real = spectrum->imaginary = spectrum->magnitude = false;
+  while (!text.empty()) {
+    const size_t plus = text.find('+');
+    const std::string_view part = text.substr(0, plus);
+    if (part == "real") {
+      spectrum->real = true;
+    } else if (part == "imaginary") {
+      spectrum->imaginary = true;
+    } else if (part == "magnitude") {
+      spectrum->magnitude = true;
+    } else {
+      return false;
+    }
+    text = plus == std::string_view::npos ? std::string_view() : text.substr(plus + 1);
+  }
+  return spectrum->real || spectrum->imaginary || spectrum->magnitude;
+}
+
+// The dataset's sections, or the bundled character's (ClassifierSections).
+core::Expected<std::vector<learn::Section>> SectionsFor(const learn::MotionDataset& dataset,
+                                                        const std::string& dataset_path) {
+  if (!dataset.sections.empty()) return dataset.sections;
+  if (dataset.character.empty()) {
+    return core::Status::Error(dataset_path +
+                               ": gives neither \"sections\" nor a \"character\" whose sections "
+                               "Kinevo knows");
+  }
+  std::vector<learn::Section> sections;
+  for (const assets::SectionDofNames& named : assets::ClassifierSections(dataset.character)) {
+    learn::Section section{named.name, {}};
+    for (const std::string& dof : named.dofs) {
+      const int d = dataset.skeleton.FindDof(dof);
+      if (d < 0) {
+        return core::Status::Error(dataset_path + " /character: character \"" + dataset.character +
+                                   "\" has no DOF \"" + dof + "\" of the bundled " +
+                                   dataset.character + "'s sections");
+      }
+      section.dofs.push_back(d);
+    }
+    sections.push_back(std::move(section));
+  }
+  if (sections.empty()) {
+    return core::Status::Error(dataset_path + ": character \"" + dataset.character +
+                               "\" is not a bundled character (humanoid, walker): list its "
+                               "\"sections\" in the dataset");
+  }
+  return sections;
+}
+
+std::string Probabilities(const std::vector<std::string>& labels, const std::vector<double>& p) {
+  std::string out;
+  for (size_t c = 0; c < labels.size(); ++c) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%s%s %.3f", c == 0 ? "" : "  ", labels[c].c_str(), p[c]);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace
+
+int RunTrainCommand(Args args) {
+  constexpr const char* kSelf = "train";
+  std::string dataset_path, out_path;
+  learn::ClassifierConfig config;
+  learn::ClassifierTrainingOptions options;
+  options.network.max_epochs = 100;
+  options.network.validation_fraction = 0.2;
+  bool augment = true;
+  bool quiet = false;
+  // Spectrum options given on the command line override the dataset's.
+  std::string_view features;
+  int samples = -1, bins = -1, first_bin = -1;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const bool has_value = i + 1 < args.size();
+    auto value = [&]() { return args[++i]; };
+    long long n = 0;
+    double x = 0;
+    if ((a == "-o" || a == "--output") && has_value) {
+      out_path = std::string(value());
+    } else if (a == "--algorithm" && has_value) {
+      const std::string_view v = value();
+      const std::string name = v == "lm"   ? "levenberg_marquardt"
+                               : v == "gd" ? "gradient_descent_momentum"
+                                           : std::string(v);
+      auto algorithm = learn::ParseTrainingAlgorithm(name);
+      if (!algorithm.ok()) return Fail(kSelf, "--algorithm: " + algorithm.message());
+      options.network.algorithm = *algorithm;
+    } else if ((a == "--hidden" || a == "--motion-hidden") && has_value) {
+      if (!ParseInt(value(), 1, 4096, &n))
+        return Fail(kSelf, std::string(a) + ": expected 1..4096");
+      (a == "--hidden" ? config.section_hidden_units : config.motion_hidden_units) =
+          static_cast<int>(n);
+    } else if (a == "--seed" && has_value) {
+      if (!ParseInt(value(), 0, INT64_MAX, &n))
+        return Fail(kSelf, "--seed: expected an integer >= 0");
+      options.seed = static_cast<uint64_t>(n);
+      options.network.split_seed = static_cast<uint64_t>(n);
+    } else if (a == "--epochs" && has_value) {
+      if (!ParseInt(value(), 1, 1000000, &n)) return Fail(kSelf, "--epochs: expected 1..1000000");
+      options.network.max_epochs = static_cast<int>(n);
+    } else if (a == "--attempts" && has_value) {
+      if (!ParseInt(value(), 1, 100, &n)) return Fail(kSelf, "--attempts: expected 1..100");
+      options.attempts = static_cast<int>(n);
+    } else if (a == "--validation" && has_value) {
+      if (!ParseDouble(value(), &x) || x < 0 || x >= 1) {
+        return Fail(kSelf, "--validation: expected a fraction in [0, 1)");
+      }
+      options.network.validation_fraction = x;
+    } else if (a == "--learning-rate" && has_value) {
+      if (!ParseDouble(value(), &x) || x <= 0) return Fail(kSelf, "--learning-rate: expected > 0");
+      options.network.learning_rate = x;
+    } else if (a == "--momentum" && has_value) {
+      if (!ParseDouble(value(), &x) || x < 0 || x >= 1) {
+        return Fail(kSelf, "--momentum: expected a number in [0, 1)");
+      }
+      options.network.momentum = x;
+    } else if (a == "--features" && has_value) {
+      features = value();
+      if (learn::SpectrumOptions probe; !ParseFeatures(features, &probe)) {
+        return Fail(kSelf, "--features: expected real, imaginary, magnitude or a '+' combination");
+      }
+    } else if ((a == "--samples" || a == "--bins") && has_value) {
+      if (!ParseInt(value(), 1, 65536, &n))
+        return Fail(kSelf, std::string(a) + ": expected 1..65536");
+      (a == "--samples" ? samples : bins) = static_cast<int>(n);
+    } else if (a == "--first-bin" && has_value) {
+      if (!ParseInt(value(), 0, 65536, &n)) return Fail(kSelf, "--first-bin: expected 0..65536");
+      first_bin = static_cast<int>(n);
+    } else if (a == "--no-augment") {
+      augment = false;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] != '-' && dataset_path.empty()) {
+      dataset_path = std::string(a);
+    } else {
+      return Fail(kSelf,
+                  "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help train')");
+    }
+  }
+  if (dataset_path.empty() || out_path.empty()) {
+    return Fail(kSelf, "needs DATASET and -o MODEL (see 'kinevo-cli help train')");
+  }
+
+  auto dataset = learn::LoadDataset(dataset_path);
+  if (!dataset.ok()) return Fail(kSelf, dataset.message());
+  auto sections = SectionsFor(*dataset, dataset_path);
+  if (!sections.ok()) return Fail(kSelf, sections.message());
+  config.sections = std::move(sections).value();
+  if (dataset->has_spectrum) config.spectrum = dataset->spectrum;
+  if (!features.empty()) ParseFeatures(features, &config.spectrum);
+  if (samples > 0) config.spectrum.sample_count = samples;
+  if (bins > 0) config.spectrum.bin_count = bins;
+  if (first_bin >= 0) config.spectrum.first_bin = first_bin;
+  config.labels = learn::DatasetLabels(*dataset);
+  config.character = dataset->character;
+  if (core::Status s = config.Validate(); !s.ok()) return Fail(kSelf, s.message());
+  if (!augment) dataset->has_augment = false;
+  auto examples = learn::TrainingExamples(*dataset);
+  if (!examples.ok()) return Fail(kSelf, dataset_path + " /augment: " + examples.message());
+  if (examples->empty()) return Fail(kSelf, dataset_path + ": has no training examples");
+
+  auto classifier = learn::MotionClassifier::Create(config);
+  if (!classifier.ok()) return Fail(kSelf, classifier.message());
+  std::printf(
+      "training on %zu motions (%zu in the file, %zu augmented), %zu held out; %zu "
+      "sections, %zu labels, %s\n",
+      examples->size(), dataset->examples.size(), examples->size() - dataset->examples.size(),
+      dataset->test_examples.size(), config.sections.size(), config.labels.size(),
+      learn::TrainingAlgorithmName(options.network.algorithm));
+  if (!quiet)
+    std::printf("%-12s %7s %7s %14s %14s %10s\n", "network", "attempt", "epoch", "train_mse",
+                "validation_mse", "mu");
+  std::string last_network;
+  int attempt = 0;
+  options.on_epoch = [&](std::string_view network, const learn::EpochReport& r) {
+    if (network != last_network) attempt = 0;
+    if (r.epoch == 1) ++attempt;
+    last_network = std::string(network);
+    if (!quiet) {
+      std::printf("%-12.*s %7d %7d %14.6g %14.6g %10.3g\n", static_cast<int>(network.size()),
+                  network.data(), attempt, r.epoch, r.train_mse, r.validation_mse, r.mu);
+      std::fflush(stdout);
+    }
+    return true;
+  };
+  auto report = classifier->Train(*examples, options);
+  if (!report.ok()) return Fail(kSelf, report.message());
+  for (const auto& [network, result] : report->networks) {
+    std::printf("%s: %d epochs, kept epoch %d, train MSE %.6g, validation MSE %.6g (%s)\n",
+                network.c_str(), result.epochs, result.best_epoch, result.train_mse,
+                result.validation_mse, learn::StopReasonName(result.reason));
+  }
+  auto on_training = learn::Evaluate(*classifier, *examples);
+  if (!on_training.ok()) return Fail(kSelf, on_training.message());
+  std::printf("training accuracy %d/%d = %.1f %%\n", on_training->correct(), on_training->total(),
+              100.0 * on_training->accuracy());
+  if (!dataset->test_examples.empty()) {
+    auto held_out = learn::Evaluate(*classifier, dataset->test_examples);
+    if (!held_out.ok()) return Fail(kSelf, held_out.message());
+    std::printf("held-out confusion matrix (%d motions):\n%s", held_out->total(),
+                held_out->ToText().c_str());
+    std::printf("held-out accuracy %d/%d = %.1f %%\n", held_out->correct(), held_out->total(),
+                100.0 * held_out->accuracy());
+    for (const learn::LabelledMotion& example : dataset->test_examples) {
+      auto result = classifier->Classify(example.clip);
+      if (result.ok() && result->label != example.label) {
+        std::printf("  missed %s: %s recognised as %s (p = %.3f)\n", example.name.c_str(),
+                    example.label.c_str(), result->label.c_str(),
+                    result->probabilities[static_cast<size_t>(result->best)]);
+      }
+    }
+  }
+  if (core::Status s = learn::SaveClassifier(*classifier, out_path); !s.ok()) {
+    return Fail(kSelf, s.message());
+  }
+  std::printf("wrote %s\n", out_path.c_str());
+  return 0;
+}
+
+namespace {
+
+struct Target {
+  std::string name;
+  core::Skeleton skeleton;
+};
+
+// The skeleton captures are retargeted onto: --character PROJECT:NAME, else
+// the model's bundled character.
+core::Expected<Target> TargetFor(const learn::MotionClassifier& classifier,
+                                 const std::string& character_option) {
+  if (!character_option.empty()) {
+    const size_t colon = character_option.rfind(':');
+    if (colon == std::string::npos) {
+      return core::Status::Error("--character: expected PROJECT:NAME, got \"" + character_option +
+                                 "\"");
+    }
+    const std::string path = character_option.substr(0, colon);
+    const std::string name = character_option.substr(colon + 1);
+    auto project = core::LoadProject(path);
+    if (!project.ok()) return project.status();
+    const int c = project->scene.FindCharacter(name);
+    if (c < 0) return core::Status::Error(path + ": has no character \"" + name + "\"");
+    return Target{name, project->scene.characters[static_cast<size_t>(c)].skeleton};
+  }
+  const std::string& name = classifier.config().character;
+  if (name == assets::kHumanoidName) return Target{name, assets::MakeHumanoid()};
+  if (name == assets::kWalkerName) return Target{name, assets::MakeWalker()};
+  return core::Status::Error(
+      name.empty() ? "the model does not say which character it reads: pass --character "
+                     "PROJECT:NAME"
+                   : "the model reads character \"" + name +
+                         "\", which is not bundled: pass --character PROJECT:NAME");
+}
+
+// A CLIP argument as baked motions on the target skeleton.
+core::Expected<std::vector<learn::NamedMotion>> MotionsOf(const std::string& argument,
+                                                          const Target& target,
+                                                          const core::JointMap& map) {
+  std::string path = argument, clip_name;
+  const size_t kinevo = argument.rfind(".kinevo:");
+  if (kinevo != std::string::npos) {
+    path = argument.substr(0, kinevo + 7);
+    clip_name = argument.substr(kinevo + 8);
+  }
+  if (!path.ends_with(".kinevo"))
+    return learn::LoadCaptureMotions(path, target.skeleton, target.name, map);
+  auto project = core::LoadProject(path);
+  if (!project.ok()) return project.status();
+  std::vector<learn::NamedMotion> motions;
+  for (const core::Clip& clip : project->clips) {
+    if (!clip_name.empty() && clip.name != clip_name) continue;
+    const core::Skeleton* skeleton = project->SkeletonFor(clip);
+    if (skeleton == nullptr) {
+      return core::Status::Error(path + ": clip \"" + clip.name + "\" names character \"" +
+                                 clip.character + "\", which the project does not have");
+    }
+    core::Expected<core::BakedClip> baked = core::Status::Error("");
+    if (clip.character == target.name && skeleton->DofCount() == target.skeleton.DofCount()) {
+      baked = core::Bake(clip, *skeleton);
+    } else {
+      auto retargeted =
+          core::RetargetClip(clip, *skeleton, target.skeleton, target.name,
+                             map.empty() ? learn::JointMapByName(*skeleton, target.skeleton) : map);
+      if (!retargeted.ok()) {
+        return core::Status::Error(path + ": cannot retarget clip \"" + clip.name + "\" onto " +
+                                   target.name + ": " + retargeted.message());
+      }
+      baked = core::Bake(*retargeted, target.skeleton);
+    }
+    if (!baked.ok())
+      return core::Status::Error(path + ": clip \"" + clip.name + "\": " + baked.message());
+    motions.push_back({path + ":" + clip.name, std::move(baked).value()});
+  }
+  if (motions.empty()) {
+    return core::Status::Error(
+        path + (clip_name.empty() ? ": has no clips" : ": has no clip \"" + clip_name + "\""));
+  }
+  return motions;
+}
+
+}  // namespace
+
+int RunClassifyCommand(Args args) {
+  constexpr const char* kSelf = "classify";
+  std::string model_path, character, map_path;
+  std::vector<std::string> clips;
+  double start = 0.0, end = -1.0;
+  bool windowed = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--character" && has_value) {
+      character = std::string(args[++i]);
+    } else if (a == "--map" && has_value) {
+      map_path = std::string(args[++i]);
+    } else if ((a == "--start" || a == "--end") && has_value) {
+      double x = 0;
+      if (!ParseDouble(args[++i], &x) || x < 0) {
+        return Fail(kSelf, std::string(a) + ": expected seconds >= 0");
+      }
+      (a == "--start" ? start : end) = x;
+      windowed = true;
+    } else if (!a.empty() && a[0] != '-') {
+      (model_path.empty() ? model_path : clips.emplace_back()) = std::string(a);
+    } else {
+      return Fail(kSelf,
+                  "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help classify')");
+    }
+  }
+  if (model_path.empty() || clips.empty()) {
+    return Fail(kSelf, "needs MODEL and at least one CLIP (see 'kinevo-cli help classify')");
+  }
+  auto classifier = learn::LoadClassifier(model_path);
+  if (!classifier.ok()) return Fail(kSelf, classifier.message());
+  if (!classifier->trained()) return Fail(kSelf, model_path + ": the model is not trained");
+  auto target = TargetFor(*classifier, character);
+  if (!target.ok()) return Fail(kSelf, target.message());
+  core::JointMap map;
+  if (!map_path.empty()) {
+    auto loaded = core::LoadJointMap(map_path);
+    if (!loaded.ok()) return Fail(kSelf, loaded.message());
+    map = std::move(loaded).value();
+  }
+  const std::vector<std::string>& labels = classifier->labels();
+  for (const std::string& argument : clips) {
+    auto motions = MotionsOf(argument, *target, map);
+    if (!motions.ok()) return Fail(kSelf, motions.message());
+    for (learn::NamedMotion& motion : *motions) {
+      std::string name =
+          motion.name == std::filesystem::path(argument).stem().string() ? argument : motion.name;
+      if (windowed) {
+        auto window = learn::CutWindow(motion.clip, start, end);
+        if (!window.ok()) return Fail(kSelf, name + ": " + window.message());
+        motion.clip = std::move(window).value();
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), " [%.3f s to ", start);
+        name += buf;
+        if (end < 0) {
+          name += "the end]";
+        } else {
+          std::snprintf(buf, sizeof(buf), "%.3f s]", end);
+          name += buf;
+        }
+      }
+      auto result = classifier->Classify(motion.clip);
+      if (!result.ok()) return Fail(kSelf, name + ": " + result.message());
+      std::printf("%s: %s  (%s)\n", name.c_str(), result->label.c_str(),
+                  Probabilities(labels, result->probabilities).c_str());
+      for (const learn::SectionClassification& s : result->sections) {
+        std::printf("  %-12s %-8s (%s)\n", s.section.c_str(),
+                    labels[static_cast<size_t>(s.best)].c_str(),
+                    Probabilities(labels, s.probabilities).c_str());
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace kinevo::app
