@@ -1,6 +1,9 @@
 # Google Benchmark programs, one per *_bench.cpp. Run with `make bench`.
 find_package(benchmark REQUIRED)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(NOT TARGET kinevo_ui)
+  list(FILTER benches EXCLUDE REGEX "editor_frame_bench")  # needs the editor
+endif()
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -33,4 +36,34 @@ if(TARGET kinevo_learn)
     pkg_check_modules(KINEVO_FANN REQUIRED IMPORTED_TARGET fann)
     target_link_libraries(mlp_bench PRIVATE kinevo_learn PkgConfig::KINEVO_FANN)
   endif()
+endif()
+
+# io_bench: reads the CMU capture from tests/data; Assimp (libassimp-dev) is
+# the peer for BVH import when installed.
+if(TARGET io_bench)
+  target_compile_definitions(io_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  find_package(assimp QUIET)
+  if(assimp_FOUND)
+    target_link_libraries(io_bench PRIVATE assimp::assimp)
+    target_compile_definitions(io_bench PRIVATE KINEVO_HAVE_ASSIMP)
+  else()
+    message(STATUS "Assimp (libassimp-dev) not found: io_bench runs without its BVH peer")
+  endif()
+endif()
+
+# editor_frame_bench: the editor's frame time beside Dear ImGui's own
+# example_glfw_vulkan, compiled from the Debian package's examples/ (not
+# copied) with main renamed and glfwWindowShouldClose redirected to the
+# bench's frame-timing shim; IMGUI_UNLIMITED_FRAME_RATE: no vsync wait.
+if(TARGET editor_frame_bench)
+  add_library(imgui_example_glfw_vulkan OBJECT
+              /usr/share/doc/libimgui-dev/examples/example_glfw_vulkan/main.cpp)
+  target_compile_definitions(imgui_example_glfw_vulkan PRIVATE main=ImGuiExampleMain
+                             glfwWindowShouldClose=KinevoExampleWindowShouldClose
+                             IMGUI_UNLIMITED_FRAME_RATE)
+  target_compile_options(imgui_example_glfw_vulkan PRIVATE -w)
+  target_link_libraries(imgui_example_glfw_vulkan PRIVATE kinevo_ui)
+  target_link_libraries(editor_frame_bench PRIVATE kinevo_ui imgui_example_glfw_vulkan
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(editor_frame_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

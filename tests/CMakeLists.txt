@@ -16,8 +16,15 @@ function(kinevo_add_tests module libs)
       KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
       KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       KINEVO_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${module})
+    # *_slow_test.cpp: one ctest entry for the whole file, also labelled
+    # `slow`, which the sanitizer run skips.
+    if(name MATCHES "_slow_test$")
+      add_test(NAME ${module}.${name} COMMAND ${target})
+      set_tests_properties(${module}.${name} PROPERTIES LABELS "${module};slow" TIMEOUT 600)
+    else()
+      gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                           PROPERTIES LABELS ${module})
+    endif()
   endforeach()
 endfunction()
 
@@ -58,6 +65,48 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_script
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/script_test.cmake)
   set_tests_properties(ui.script PROPERTIES LABELS ui TIMEOUT 300)
+  # Files: the file dialog, import / export, Save changes?, Open Recent, and
+  # crash recovery (a SIGKILLed session, then Recover / Discard).
+  add_test(NAME ui.files
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DBVH=${KINEVO_TEST_DATA_DIR}/bvh/cmu/cmu_02_01_walk.bvh
+                   -DSCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/ui
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_files
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/files_test.cmake)
+  set_tests_properties(ui.files PROPERTIES LABELS ui TIMEOUT 400)
+  # The curve editor driven by clicks and keys: easing, undo/redo, drag, save/reopen.
+  add_test(NAME ui.easing
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/easing.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_easing
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/easing_test.cmake)
+  set_tests_properties(ui.easing PROPERTIES LABELS ui TIMEOUT 300)
+  # The viewport's rotate gizmo and IK drag, driven through published anchors.
+  add_test(NAME ui.gizmo
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/gizmo.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_gizmo
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/gizmo_script.cmake)
+  set_tests_properties(ui.gizmo PROPERTIES LABELS ui TIMEOUT 300)
+  # The dope sheet driven by clicks and drags: box-select, move, copy / paste, delete, undo.
+  add_test(NAME ui.dope_sheet
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/dope_sheet.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_dope_sheet
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/dope_sheet_script.cmake)
+  set_tests_properties(ui.dope_sheet PROPERTIES LABELS ui TIMEOUT 300)
+endif()
+
+# kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.
+if(TARGET kinevo_ui AND TARGET kinevo-cli)
+  add_test(NAME ui.render_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/render_cli_test.sh $<TARGET_FILE:kinevo-cli>
+                   ${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo ${CMAKE_CURRENT_BINARY_DIR}/render_cli)
+  set_tests_properties(ui.render_cli PROPERTIES LABELS ui TIMEOUT 120)
 endif()
 
 # kinevo-cli evolve end to end: a tiny GA run on the demo project whose output
@@ -71,6 +120,11 @@ if(TARGET kinevo-cli AND TARGET kinevo_evolve AND TARGET kinevo_learn)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/evolve/tiny_evolve.json
                    ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli $<TARGET_FILE:make_classifier>)
   set_tests_properties(tools.evolve_cli PROPERTIES LABELS tools TIMEOUT 120)
+  # kinevo-cli train / classify end to end on the bundled dataset.
+  add_test(NAME tools.train_classify_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_classify_cli.sh $<TARGET_FILE:kinevo-cli>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/train_classify_cli)
+  set_tests_properties(tools.train_classify_cli PROPERTIES LABELS "tools;slow" TIMEOUT 300)
 endif()
 
 # Every demo clip exported by kinevo-cli passes the Khronos glTF validator

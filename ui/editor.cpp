@@ -44,6 +44,8 @@ struct Options {
   std::string script;
   bool play = false;
   std::string frame_stats;
+  std::string preferences;         // --preferences FILE ("" : the default place)
+  float autosave_seconds = -1.0f;  // --autosave-seconds S (negative: the preference)
 };
 
 bool ParseOptions(int argc, char** argv, Options* o, std::string* error) {
@@ -92,6 +94,18 @@ bool ParseOptions(int argc, char** argv, Options* o, std::string* error) {
       const char* v = value("--frame-stats");
       if (!v) return false;
       o->frame_stats = v;
+    } else if (a == "--preferences") {
+      const char* v = value("--preferences");
+      if (!v) return false;
+      o->preferences = v;
+    } else if (a == "--autosave-seconds") {
+      const char* v = value("--autosave-seconds");
+      if (!v) return false;
+      o->autosave_seconds = static_cast<float>(std::atof(v));
+      if (!(o->autosave_seconds > 0.0f)) {
+        *error = "--autosave-seconds expects a positive number, got '" + std::string(v) + "'";
+        return false;
+      }
     } else if (a == "--play") {
       o->play = true;
     } else if (a == "--curves") {
@@ -118,6 +132,7 @@ class Editor {
     state_.device_name = renderer->DeviceName();
   }
   EditorState& state() { return state_; }
+  MenuBar& menu_bar() { return menu_bar_; }
 
   core::Status Frame(float dt, UiScript* script, Rgba8Image* capture, glm::vec2* selected_pixel) {
     if (state_.playing) state_.Advance(dt);
@@ -130,6 +145,7 @@ class Editor {
     state_.EvaluatePoses();
     HandleShortcuts();
     menu_bar_.Draw(state_);
+    menu_bar_.Tick(state_, ImGui::GetTime());
     outliner_.Draw(state_);
     inspector_.Draw(state_);
     timeline_.Draw(state_);
@@ -141,6 +157,7 @@ class Editor {
     const glm::mat4 view_proj = state_.camera.Projection(aspect) * state_.camera.View();
     viewport_.HandleInput(state_, geometry, view_proj);
     viewport_.DrawOverlay(state_, geometry, view_proj, selected_pixel);
+    menu_bar_.DrawModals(state_);  // last: see MenuBar::DrawModals
     ImGui::Render();
 
     ImGuiIO& io = ImGui::GetIO();
@@ -164,6 +181,9 @@ class Editor {
     l.left_w = std::round(std::clamp(w * 0.19f, 200.0f, 300.0f));
     l.right_w = std::round(std::clamp(w * 0.23f, 240.0f, 360.0f));
     l.timeline_h = std::round(std::clamp(h * 0.26f, 150.0f, 260.0f));
+    if (l.timeline_user_h > 0) {
+      l.timeline_h = std::round(std::clamp(l.timeline_user_h, 120.0f, h * 0.75f));
+    }
     l.view_pos = {l.left_w, l.menu_h};
     l.view_size = {std::max(w - l.left_w - l.right_w, 1.0f),
                    std::max(h - l.menu_h - l.timeline_h - l.status_h, 1.0f)};
@@ -172,27 +192,31 @@ class Editor {
   // Blender's keys where they apply.
   void HandleShortcuts() {
     ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return;
+    if (io.WantTextInput || menu_bar_.ModalOpen()) return;
     EditorState& s = state_;
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
     if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) s.playing = !s.playing;
     if (ImGui::IsKeyPressed(GLFW_KEY_I, false) && !ctrl) s.KeySelectedJoint();
-    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) {
+    if ((ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) &&
+        !s.keys_panel_hovered) {
       s.DeleteKeysAtFrame();
     }
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) shift ? s.Redo() : s.Undo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-      if (shift || s.path.empty()) {
-        menu_bar_.RequestSaveAs(s);
-      } else {
-        s.Save(s.path);
-      }
+      shift ? menu_bar_.RequestSaveAs(s) : menu_bar_.RequestSave(s);
     }
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) menu_bar_.RequestNew(s);
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) menu_bar_.RequestOpen(s);
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) s.quit_requested = true;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_I, false)) menu_bar_.RequestImport(s);
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_E, false) && !s.curve_editor_hovered) {
+      menu_bar_.RequestExport(s);  // over the curve editor Ctrl+E is its easing menu
+    }
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) menu_bar_.RequestQuit(s);
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) s.ChangeTime(s.time - 1.0f / s.FrameRate());
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) s.ChangeTime(s.time + 1.0f / s.FrameRate());
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) s.camera = OrbitCamera{};
+    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false) && !s.curve_editor_hovered) {
+      s.frame_all_requested = true;  // over the curve editor Home frames its curves
+    }
   }
 
   void DrawStatusBar() {
@@ -293,7 +317,8 @@ int RunEditor(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: kinevo [PROJECT.kinevo] [--screenshot OUT.png] [--frames N] [--time T]\n"
                  "              [--select JOINT] [--clip NAME] [--size WxH] [--curves]\n"
-                 "              [--script FILE] [--play] [--frame-stats OUT.json]\n");
+                 "              [--script FILE] [--play] [--frame-stats OUT.json]\n"
+                 "              [--preferences FILE] [--autosave-seconds S]\n");
     return error.empty() ? 0 : 2;
   }
   core::Project project;
@@ -347,6 +372,14 @@ int RunEditor(int argc, char** argv) {
       Editor editor(&renderer);
       EditorState& state = editor.state();
       state.SetProject(std::move(project), options.project);
+      // Files: preferences, Open Recent, and the recovery offer after a crash.
+      // Automated runs (script, screenshot, frame stats) leave the user's
+      // preferences file alone unless they name one.
+      const bool automated =
+          !options.script.empty() || !options.screenshot.empty() || !options.frame_stats.empty();
+      editor.menu_bar().Init(state, options.preferences, automated && options.preferences.empty());
+      editor.menu_bar().SetAutosaveOverride(options.autosave_seconds);
+      editor.menu_bar().ProjectOpened(state);
       if (!options.clip.empty() && !state.SelectClipByName(options.clip)) {
         std::fprintf(stderr, "kinevo: the project has no clip '%s'\n", options.clip.c_str());
         exit_code = 2;
@@ -365,8 +398,13 @@ int RunEditor(int argc, char** argv) {
       std::vector<float> frame_ms;
       int frame = 0;
       auto last = std::chrono::steady_clock::now();
-      while (exit_code == 0 && !glfwWindowShouldClose(window) && !state.quit_requested) {
+      while (exit_code == 0 && !state.quit_requested) {
         glfwPollEvents();
+        if (glfwWindowShouldClose(window)) {
+          // The window's close button asks about unsaved changes like Quit.
+          glfwSetWindowShouldClose(window, GLFW_FALSE);
+          editor.menu_bar().RequestQuit(state);
+        }
         auto now = std::chrono::steady_clock::now();
         float dt = std::chrono::duration<float>(now - last).count();
         last = now;
@@ -414,6 +452,7 @@ int RunEditor(int argc, char** argv) {
         std::fprintf(stderr, "kinevo: cannot write '%s'\n", options.frame_stats.c_str());
         exit_code = 1;
       }
+      editor.menu_bar().Shutdown(state);
       renderer.WaitIdle();
     }
     ImGui_ImplGlfw_Shutdown();

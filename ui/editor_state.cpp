@@ -14,6 +14,8 @@ void EditorState::SetProject(core::Project p, std::string from_path) {
   saved_revision = undo.revision();
   current_clip = -1;
   selection = {};
+  selected_node = -1;
+  frame_all_requested = true;
   selected_keys.clear();
   overrides.clear();
   time = TimeStart();

@@ -28,6 +28,9 @@ inline constexpr float kRadToDeg = 57.29577951308232f;
 // once per frame by the editor before any panel draws.
 struct EditorLayout {
   float menu_h = 20, status_h = 24, left_w = 240, right_w = 300, timeline_h = 180;
+  // > 0 once the animator dragged the timeline panel's top edge: its height
+  // from then on (ComputeLayout clamps it to the window).
+  float timeline_user_h = 0;
   glm::vec2 view_pos{0, 0}, view_size{1, 1};
 };
 
@@ -68,8 +71,24 @@ class EditorState {
   std::map<std::pair<int, int>, float> overrides;
   std::vector<std::vector<float>> poses;  // poses[c]: DOF values of character c now
   OrbitCamera camera;
+  // Set by Home, View > Frame all and opening a project; the viewport then
+  // fits the camera to every character over the whole time range and clears
+  // it. frame_selected_requested (F, numpad period) frames the selection.
+  bool frame_all_requested = true;
+  bool frame_selected_requested = false;
+  // A prop's node picked in the viewport (-1: none); the inspector edits its
+  // transform. A selected joint takes precedence.
+  int selected_node = -1;
   int curve_dof = -1;        // the DOF last touched in the inspector
   bool show_curves = false;  // select the Curves tab on the next frame
+  // Set while drawing by a key panel under the mouse (dope sheet, track
+  // view); cleared by the timeline panel each frame. The global Delete / X
+  // leaves the keys to that panel, which deletes its selection instead.
+  bool keys_panel_hovered = false;
+  // The mouse was over the curve editor last frame: Home, T, Ctrl+E and A
+  // belong to it then (Blender's keys act on the area under the mouse), so the
+  // global shortcuts skip Home and Ctrl+E.
+  bool curve_editor_hovered = false;
 
   // ---- messages and frame -----------------------------------------------------
   std::deque<LogLine> log;
@@ -83,6 +102,12 @@ class EditorState {
   // this frame, for UI scripts: "joint:l_knee", "curve.key:3", "menu:File".
   // Cleared at the start of every frame.
   std::map<std::string, glm::vec2> anchors;
+  // ---- files (ui/panels/menu_bar.h) ----
+  // The recovery file offered at startup while "Recover unsaved changes?" is
+  // up, "" otherwise. A UI script answers it by setting recovery_answer
+  // (1: Recover, -1: Discard); the menu bar acts on it in the next frame.
+  std::string recovery_offer;
+  int recovery_answer = 0;
 
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.

@@ -125,8 +125,8 @@ core::Status ValidateRenderRequest(const core::Project& project, const RenderReq
                                " and the range must be A-B with A <= B");
   }
   if (project.scene.FindCharacter(clip.character) < 0) {
-    return core::Status::Error("--clip " + clip.name + ": the clip's character '" +
-                               clip.character + "' is not in the scene");
+    return core::Status::Error("--clip " + clip.name + ": the clip's character '" + clip.character +
+                               "' is not in the scene");
   }
   if (request.width < 16 || request.height < 16 || request.width > 16384 ||
       request.height > 16384) {
@@ -188,8 +188,9 @@ core::Status WriteRenderedImage(const RgbaFloatImage& image, const std::string& 
   return core::Status::Ok();
 }
 
-core::Status RenderClipFrames(const core::Project& project, const RenderRequest& request,
-                              const std::function<void(int frame, const std::string& path)>& on_frame) {
+core::Status RenderClipFrames(
+    const core::Project& project, const RenderRequest& request,
+    const std::function<void(int frame, const std::string& path)>& on_frame) {
   if (core::Status s = ValidateRenderRequest(project, request); !s) return s;
   const core::Clip& clip = project.clips[project.FindClip(request.clip)];
 

@@ -17,9 +17,9 @@
 namespace kinevo::ui {
 
 struct RenderRequest {
-  std::string clip;      // a clip of the project
-  int first_frame = 0;   // inclusive, 0 .. clip.FrameCount() - 1
-  int last_frame = 0;    // inclusive, >= first_frame
+  std::string clip;     // a clip of the project
+  int first_frame = 0;  // inclusive, 0 .. clip.FrameCount() - 1
+  int last_frame = 0;   // inclusive, >= first_frame
   // Output path; a run of '#' is replaced by the zero-padded frame number
   // ("out/frame_####.png" -> "out/frame_0007.png"). The extension picks the
   // format: .png (8-bit sRGB RGB) or .exr (half-float linear RGB).
@@ -60,8 +60,9 @@ core::Status ValidateRenderRequest(const core::Project& project, const RenderReq
 
 // Renders and writes frames first..last. `on_frame` (optional) is called after
 // each file is written. Creates the output directory when it is missing.
-core::Status RenderClipFrames(const core::Project& project, const RenderRequest& request,
-                              const std::function<void(int frame, const std::string& path)>& on_frame = {});
+core::Status RenderClipFrames(
+    const core::Project& project, const RenderRequest& request,
+    const std::function<void(int frame, const std::string& path)>& on_frame = {});
 
 // Writes an offscreen image: PNG as 8-bit RGB of the display values, EXR as
 // half-float RGB converted to linear light.

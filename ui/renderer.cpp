@@ -74,9 +74,9 @@ core::Status CreateBuffer(VkPhysicalDevice physical, VkDevice device, size_t siz
   alloc.allocationSize = req.size;
   const VkMemoryPropertyFlags host =
       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  if (!(cached && FindMemoryType(physical, req.memoryTypeBits,
-                                 host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT,
-                                 &alloc.memoryTypeIndex)) &&
+  if (!(cached &&
+        FindMemoryType(physical, req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT,
+                       &alloc.memoryTypeIndex)) &&
       !FindMemoryType(physical, req.memoryTypeBits, host, &alloc.memoryTypeIndex)) {
     return core::Status::Error("Vulkan: no host-visible coherent memory type");
   }
@@ -199,7 +199,8 @@ core::Status Renderer::CreateInstance(bool for_window) {
   const char** exts = nullptr;
   if (for_window) {
     exts = glfwGetRequiredInstanceExtensions(&ext_count);
-    if (exts == nullptr) return core::Status::Error("GLFW: Vulkan is not available on this display");
+    if (exts == nullptr)
+      return core::Status::Error("GLFW: Vulkan is not available on this display");
   }
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "Kinevo";
@@ -210,8 +211,9 @@ core::Status Renderer::CreateInstance(bool for_window) {
   ici.ppEnabledExtensionNames = exts;
   VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
   if (r != VK_SUCCESS) {
-    return core::Status::Error("Vulkan: vkCreateInstance failed (VkResult " + std::to_string(r) +
-                               "); is a Vulkan driver installed (mesa-vulkan-drivers for lavapipe)?");
+    return core::Status::Error(
+        "Vulkan: vkCreateInstance failed (VkResult " + std::to_string(r) +
+        "); is a Vulkan driver installed (mesa-vulkan-drivers for lavapipe)?");
   }
   return core::Status::Ok();
 }
@@ -230,7 +232,8 @@ core::Status Renderer::PickDevice() {
     vkGetPhysicalDeviceQueueFamilyProperties(d, &qcount, qprops.data());
     for (uint32_t q = 0; q < qcount; ++q) {
       VkBool32 present = VK_TRUE;
-      if (surface_ != VK_NULL_HANDLE) vkGetPhysicalDeviceSurfaceSupportKHR(d, q, surface_, &present);
+      if (surface_ != VK_NULL_HANDLE)
+        vkGetPhysicalDeviceSurfaceSupportKHR(d, q, surface_, &present);
       if (!(qprops[q].queueFlags & VK_QUEUE_GRAPHICS_BIT) || !present) continue;
       VkPhysicalDeviceProperties props;
       vkGetPhysicalDeviceProperties(d, &props);
@@ -249,7 +252,8 @@ core::Status Renderer::PickDevice() {
   if (physical_ == VK_NULL_HANDLE) {
     return core::Status::Error(
         surface_ != VK_NULL_HANDLE
-            ? "Vulkan: no device can present to the window (install mesa-vulkan-drivers for lavapipe)"
+            ? "Vulkan: no device can present to the window (install mesa-vulkan-drivers for "
+              "lavapipe)"
             : "Vulkan: no device with a graphics queue (install mesa-vulkan-drivers for lavapipe)");
   }
   return core::Status::Ok();
@@ -279,7 +283,8 @@ core::Status Renderer::CreateDeviceAndFrames(bool swapchain) {
     cai.commandPool = command_pool_;
     cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     cai.commandBufferCount = 1;
-    KINEVO_VK(vkAllocateCommandBuffers(device_, &cai, &f.command_buffer), "vkAllocateCommandBuffers");
+    KINEVO_VK(vkAllocateCommandBuffers(device_, &cai, &f.command_buffer),
+              "vkAllocateCommandBuffers");
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
     KINEVO_VK(vkCreateFence(device_, &fci, nullptr, &f.fence), "vkCreateFence");
@@ -338,7 +343,8 @@ core::Status Renderer::CreateRenderPass(VkImageLayout color_final_layout) {
 core::Status Renderer::Init(GLFWwindow* window) {
   window_ = window;
   if (core::Status s = CreateInstance(true); !s) return s;
-  KINEVO_VK(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_), "glfwCreateWindowSurface");
+  KINEVO_VK(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_),
+            "glfwCreateWindowSurface");
   if (core::Status s = PickDevice(); !s) return s;
   if (core::Status s = CreateDeviceAndFrames(true); !s) return s;
 
@@ -374,10 +380,10 @@ core::Status Renderer::InitOffscreen(int width, int height) {
   if (core::Status s = CreateDeviceAndFrames(false); !s) return s;
   VkFormatProperties fp;
   vkGetPhysicalDeviceFormatProperties(physical_, kOffscreenFormat, &fp);
-  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
-                                    VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
-  color_format_ = (fp.optimalTilingFeatures & need) == need ? kOffscreenFormat
-                                                            : VK_FORMAT_R8G8B8A8_UNORM;
+  const VkFormatFeatureFlags need =
+      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+  color_format_ =
+      (fp.optimalTilingFeatures & need) == need ? kOffscreenFormat : VK_FORMAT_R8G8B8A8_UNORM;
   if (core::Status s = CreateRenderPass(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL); !s) return s;
   if (core::Status s = CreatePipelines(); !s) return s;
   return CreateOffscreenTarget();
@@ -415,23 +421,31 @@ core::Status Renderer::CreatePipelines() {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, normal))},
       {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, static_cast<uint32_t>(offsetof(Vertex, color))}};
-  VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineVertexInputStateCreateInfo vin{
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vin.vertexBindingDescriptionCount = 1;
   vin.pVertexBindingDescriptions = &binding;
   vin.vertexAttributeDescriptionCount = 3;
   vin.pVertexAttributeDescriptions = attrs;
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo ia{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   vp.viewportCount = 1;
   vp.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo rs{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = VK_CULL_MODE_NONE;  // generated meshes mix windings; the cost is negligible
+  // Closed meshes, counter-clockwise from outside (SceneGeometry): back faces
+  // are culled at setup, half the triangles lavapipe would rasterise. The
+  // projection's y flip and Vulkan's y-down framebuffer cancel, so the
+  // winding is still counter-clockwise there.
+  rs.cullMode = VK_CULL_MODE_BACK_BIT;
   rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo ds{
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
@@ -465,10 +479,12 @@ core::Status Renderer::CreatePipelines() {
   gpi.layout = layout_;
   gpi.renderPass = render_pass_;
   ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkResult r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &triangle_pipeline_);
+  VkResult r =
+      vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &triangle_pipeline_);
   if (r == VK_SUCCESS) {
     ia.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
     ds.depthWriteEnable = VK_FALSE;  // the grid never hides what is drawn after it
+    rs.cullMode = VK_CULL_MODE_NONE;
     r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &line_pipeline_);
   }
   vkDestroyShaderModule(device_, vert, nullptr);
@@ -486,10 +502,10 @@ core::Status Renderer::CreateDepth() {
 core::Status Renderer::CreateOffscreenTarget() {
   if (core::Status s = CreateDepth(); !s) return s;
   views_.resize(1);
-  if (core::Status s = CreateImage(
-          physical_, device_, color_format_, extent_,
-          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-          VK_IMAGE_ASPECT_COLOR_BIT, &offscreen_image_, &offscreen_memory_, &views_[0]);
+  if (core::Status s =
+          CreateImage(physical_, device_, color_format_, extent_,
+                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                      VK_IMAGE_ASPECT_COLOR_BIT, &offscreen_image_, &offscreen_memory_, &views_[0]);
       !s) {
     return s;
   }
@@ -516,8 +532,10 @@ core::Status Renderer::CreateSwapchain() {
   if (caps.currentExtent.width != 0xFFFFFFFFu) {
     extent_ = caps.currentExtent;
   } else {
-    extent_.width = std::clamp(static_cast<uint32_t>(fw), caps.minImageExtent.width, caps.maxImageExtent.width);
-    extent_.height = std::clamp(static_cast<uint32_t>(fh), caps.minImageExtent.height, caps.maxImageExtent.height);
+    extent_.width =
+        std::clamp(static_cast<uint32_t>(fw), caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent_.height = std::clamp(static_cast<uint32_t>(fh), caps.minImageExtent.height,
+                                caps.maxImageExtent.height);
   }
   if (extent_.width == 0 || extent_.height == 0) return core::Status::Ok();  // minimised
   min_image_count_ = std::max(2u, caps.minImageCount);
@@ -564,7 +582,8 @@ core::Status Renderer::CreateSwapchain() {
     fbi.width = extent_.width;
     fbi.height = extent_.height;
     fbi.layers = 1;
-    KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[i]), "vkCreateFramebuffer");
+    KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[i]),
+              "vkCreateFramebuffer");
   }
   if (imgui_ready_) ImGui_ImplVulkan_SetMinImageCount(min_image_count_);
   return core::Status::Ok();
@@ -614,7 +633,8 @@ core::Status Renderer::InitImGui() {
                                         static_cast<uint32_t>(kFramesInFlight)});
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = CheckImGuiVk;
-  if (!ImGui_ImplVulkan_Init(&info, render_pass_)) return core::Status::Error("ImGui: Vulkan backend init failed");
+  if (!ImGui_ImplVulkan_Init(&info, render_pass_))
+    return core::Status::Error("ImGui: Vulkan backend init failed");
   imgui_ready_ = true;
 
   VkCommandBuffer cmd = frames_[0].command_buffer;
@@ -643,12 +663,15 @@ core::Status Renderer::EnsureVertexCapacity(FrameSlot& slot, size_t bytes) {
     slot.vertex_capacity = 0;
   }
   size_t capacity = std::max<size_t>(bytes * 2, 1 << 20);
-  if (core::Status s = CreateBuffer(physical_, device_, capacity, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                    false, &slot.vertex_buffer, &slot.vertex_memory);
+  if (core::Status s =
+          CreateBuffer(physical_, device_, capacity,
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, false,
+                       &slot.vertex_buffer, &slot.vertex_memory);
       !s) {
     return s;
   }
-  KINEVO_VK(vkMapMemory(device_, slot.vertex_memory, 0, capacity, 0, &slot.vertex_mapped), "vkMapMemory");
+  KINEVO_VK(vkMapMemory(device_, slot.vertex_memory, 0, capacity, 0, &slot.vertex_mapped),
+            "vkMapMemory");
   slot.vertex_capacity = capacity;
   return core::Status::Ok();
 }
@@ -661,8 +684,8 @@ core::Status Renderer::EnsureReadback(size_t bytes) {
     readback_buffer_ = VK_NULL_HANDLE;
     readback_capacity_ = 0;
   }
-  if (core::Status s = CreateBuffer(physical_, device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
-                                    &readback_buffer_, &readback_memory_);
+  if (core::Status s = CreateBuffer(physical_, device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    true, &readback_buffer_, &readback_memory_);
       !s) {
     return s;
   }
@@ -678,14 +701,17 @@ void Renderer::WaitIdle() {
 core::Status Renderer::RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
                                    const glm::mat4& view_proj, const glm::vec3& eye,
                                    const ViewportRect& rect) {
-  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
+  // One persistently mapped buffer per frame slot: lines, then triangle
+  // vertices, then triangle indices.
   const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
-  if (core::Status s = EnsureVertexCapacity(slot, tri_bytes + line_bytes); !s) return s;
-  if (line_bytes > 0) std::memcpy(slot.vertex_mapped, geometry.lines.data(), line_bytes);
-  if (tri_bytes > 0) {
-    std::memcpy(static_cast<char*>(slot.vertex_mapped) + line_bytes, geometry.triangles.data(),
-                tri_bytes);
-  }
+  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
+  const size_t index_offset = line_bytes + tri_bytes;
+  const size_t index_bytes = geometry.indices.size() * sizeof(uint32_t);
+  if (core::Status s = EnsureVertexCapacity(slot, index_offset + index_bytes); !s) return s;
+  char* mapped = static_cast<char*>(slot.vertex_mapped);
+  if (line_bytes > 0) std::memcpy(mapped, geometry.lines.data(), line_bytes);
+  if (tri_bytes > 0) std::memcpy(mapped + line_bytes, geometry.triangles.data(), tri_bytes);
+  if (index_bytes > 0) std::memcpy(mapped + index_offset, geometry.indices.data(), index_bytes);
   VkCommandBuffer cmd = slot.command_buffer;
   float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
   float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
@@ -714,12 +740,13 @@ core::Status Renderer::RecordScene(FrameSlot& slot, const SceneGeometry& geometr
   vkCmdBindVertexBuffers(cmd, 0, 1, &slot.vertex_buffer, &offset);
   // Triangles first so the depth test rejects the grid fragments they hide
   // before those are shaded; the grid never writes depth.
-  if (!geometry.triangles.empty()) {
+  if (!geometry.indices.empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(pc), &pc);
-    vkCmdDraw(cmd, static_cast<uint32_t>(geometry.triangles.size()), 1,
-              static_cast<uint32_t>(geometry.lines.size()), 0);
+    vkCmdBindIndexBuffer(cmd, slot.vertex_buffer, index_offset, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, static_cast<uint32_t>(geometry.indices.size()), 1, 0,
+                     static_cast<int32_t>(geometry.lines.size()), 0);
   }
   if (!geometry.lines.empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
@@ -789,9 +816,12 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
     DestroySwapchain();
     return CreateSwapchain();
   }
-  if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR) return VkError("vkAcquireNextImageKHR", acquired);
+  if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR)
+    return VkError("vkAcquireNextImageKHR", acquired);
   if (capture != nullptr && !can_capture_) {
-    return core::Status::Error("Vulkan: this surface cannot be read back (no TRANSFER_SRC usage); screenshots are unavailable");
+    return core::Status::Error(
+        "Vulkan: this surface cannot be read back (no TRANSFER_SRC usage); screenshots are "
+        "unavailable");
   }
   KINEVO_VK(vkResetFences(device_, 1, &slot.fence), "vkResetFences");
 
@@ -807,6 +837,13 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
   VkClearValue clears[2];
   clears[0].color = kPanelClear;
+  if (imgui_ready_) {
+    // A theme whose WindowBg is fully transparent gets its colour from this
+    // clear instead: ImGui then emits no background quads, and lavapipe no
+    // longer blends ~60% of the window every frame (see docs/PERFORMANCE.md).
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    if (bg.w == 0.0f) clears[0].color = {{bg.x, bg.y, bg.z, 1.0f}};
+  }
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderPass = render_pass_;
@@ -818,7 +855,8 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   if (core::Status s = RecordScene(slot, geometry, view_proj, eye, rect); !s) return s;
   if (ui != nullptr && imgui_ready_) ImGui_ImplVulkan_RenderDrawData(ui, cmd);
   vkCmdEndRenderPass(cmd);
-  if (capture != nullptr) RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+  if (capture != nullptr)
+    RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
   KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
 
   VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -839,7 +877,8 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   present.pImageIndices = &index;
   VkResult presented = vkQueuePresentKHR(queue_, &present);
   frame_index_ = (frame_index_ + 1) % kFramesInFlight;
-  if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR && presented != VK_ERROR_OUT_OF_DATE_KHR) {
+  if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR &&
+      presented != VK_ERROR_OUT_OF_DATE_KHR) {
     return VkError("vkQueuePresentKHR", presented);
   }
 
@@ -849,7 +888,8 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
     capture->height = static_cast<int>(extent_.height);
     capture->pixels.resize(capture_bytes);
     const uint8_t* src = static_cast<const uint8_t*>(readback_mapped_);
-    const bool bgra = color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
+    const bool bgra =
+        color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
     for (size_t i = 0; i < capture_bytes; i += 4) {
       capture->pixels[i + 0] = src[i + (bgra ? 2 : 0)];
       capture->pixels[i + 1] = src[i + 1];

@@ -64,9 +64,10 @@ class Renderer {
   std::string PresentModeName() const;
 
   // Renders the scene into `rect` and the ImGui draw data over everything,
-  // then presents. With `capture`, the presented image is also read back.
-  // Up to kFramesInFlight frames are queued, so the CPU builds the next frame
-  // while the previous one rasterises.
+  // then presents. The window is cleared to the panel colour, or to the ImGui
+  // style's WindowBg colour when its alpha is 0 (then panels cost no fill). With `capture`, the
+  // presented image is also read back. Up to kFramesInFlight frames are queued, so the CPU builds
+  // the next frame while the previous one rasterises.
   core::Status DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                          const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                          Rgba8Image* capture);

@@ -1,6 +1,7 @@
 #include "ui/scene_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,38 +11,57 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-void AddTriangle(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b,
-                 const glm::vec3& c, const glm::vec3& n, const glm::vec4& color) {
-  out.push_back({a, n, color});
-  out.push_back({b, n, color});
-  out.push_back({c, n, color});
+// Appends a vertex and returns its index.
+uint32_t Push(SceneGeometry& g, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color) {
+  g.triangles.push_back({p, n, color});
+  return static_cast<uint32_t>(g.triangles.size() - 1);
 }
 
-void AddSphere(std::vector<Vertex>& out, const glm::vec3& center, float r, const glm::vec4& color) {
-  constexpr int kRings = 8;
-  constexpr int kSegments = 12;
-  auto point = [&](int ring, int seg) {
-    float th = kPi * ring / kRings;
-    float ph = 2.0f * kPi * seg / kSegments;
-    return glm::vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-  };
-  for (int i = 0; i < kRings; ++i) {
-    for (int j = 0; j < kSegments; ++j) {
-      glm::vec3 p00 = point(i, j), p01 = point(i, j + 1), p10 = point(i + 1, j),
-                p11 = point(i + 1, j + 1);
-      out.push_back({center + r * p00, p00, color});
-      out.push_back({center + r * p01, p01, color});
-      out.push_back({center + r * p11, p11, color});
-      out.push_back({center + r * p00, p00, color});
-      out.push_back({center + r * p11, p11, color});
-      out.push_back({center + r * p10, p10, color});
+void Tri(SceneGeometry& g, uint32_t a, uint32_t b, uint32_t c) {
+  g.indices.push_back(a);
+  g.indices.push_back(b);
+  g.indices.push_back(c);
+}
+
+// Joint spheres are a few pixels across: 6 x 10 facets (100 triangles) look
+// as round as 8 x 12 did there at half the triangles lavapipe must set up.
+constexpr int kSphereRings = 6;
+constexpr int kSphereSegments = 10;
+
+// The unit sphere's points, computed once: every joint of every frame reuses
+// them instead of calling sin/cos.
+const std::vector<glm::vec3>& UnitSphere() {
+  static const std::vector<glm::vec3> points = [] {
+    std::vector<glm::vec3> p;
+    for (int i = 0; i <= kSphereRings; ++i) {
+      for (int j = 0; j <= kSphereSegments; ++j) {
+        float th = kPi * i / kSphereRings;
+        float ph = 2.0f * kPi * j / kSphereSegments;
+        p.emplace_back(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      }
+    }
+    return p;
+  }();
+  return points;
+}
+
+void AddSphere(SceneGeometry& g, const glm::vec3& center, float r, const glm::vec4& color) {
+  const uint32_t base = static_cast<uint32_t>(g.triangles.size());
+  for (const glm::vec3& p : UnitSphere()) g.triangles.push_back({center + r * p, p, color});
+  constexpr uint32_t kRow = kSphereSegments + 1;
+  for (uint32_t i = 0; i < kSphereRings; ++i) {
+    for (uint32_t j = 0; j < kSphereSegments; ++j) {
+      const uint32_t p00 = base + i * kRow + j, p01 = p00 + 1, p10 = p00 + kRow, p11 = p10 + 1;
+      // The pole rows collapse to a point: skip their degenerate halves.
+      if (i != 0) Tri(g, p00, p01, p11);
+      if (i != kSphereRings - 1) Tri(g, p00, p11, p10);
     }
   }
 }
 
 // A limb from a to b: a tapered 10-sided tube, smooth-shaded, which with the
 // joint spheres at both ends reads as a capsule.
-void AddLimb(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b, float ra, float rb,
+void AddLimb(SceneGeometry& g, const glm::vec3& a, const glm::vec3& b, float ra, float rb,
              const glm::vec4& color) {
   glm::vec3 axis = b - a;
   float len = glm::length(axis);
@@ -51,21 +71,29 @@ void AddLimb(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b, f
   glm::vec3 u = glm::normalize(glm::cross(d, helper));
   glm::vec3 v = glm::cross(d, u);
   constexpr int kSides = 10;
+  static const std::array<glm::vec2, kSides> kCircle = [] {
+    std::array<glm::vec2, kSides> c{};
+    for (int i = 0; i < kSides; ++i) {
+      const float t = 2.0f * kPi * i / kSides;
+      c[i] = {std::cos(t), std::sin(t)};
+    }
+    return c;
+  }();
+  const uint32_t base = static_cast<uint32_t>(g.triangles.size());
   for (int i = 0; i < kSides; ++i) {
-    float t0 = 2.0f * kPi * i / kSides, t1 = 2.0f * kPi * (i + 1) / kSides;
-    glm::vec3 n0 = std::cos(t0) * u + std::sin(t0) * v;
-    glm::vec3 n1 = std::cos(t1) * u + std::sin(t1) * v;
-    glm::vec3 a0 = a + ra * n0, a1 = a + ra * n1, b0 = b + rb * n0, b1 = b + rb * n1;
-    out.push_back({a0, n0, color});
-    out.push_back({b0, n0, color});
-    out.push_back({b1, n1, color});
-    out.push_back({a0, n0, color});
-    out.push_back({b1, n1, color});
-    out.push_back({a1, n1, color});
+    const glm::vec3 n = kCircle[i].x * u + kCircle[i].y * v;
+    g.triangles.push_back({a + ra * n, n, color});
+    g.triangles.push_back({b + rb * n, n, color});
+  }
+  for (uint32_t i = 0; i < kSides; ++i) {
+    const uint32_t a0 = base + 2 * i, b0 = a0 + 1;
+    const uint32_t a1 = base + 2 * ((i + 1) % kSides), b1 = a1 + 1;
+    Tri(g, a0, b1, b0);
+    Tri(g, a0, a1, b1);
   }
 }
 
-void AddBox(std::vector<Vertex>& out, const glm::mat4& model, const glm::vec3& half,
+void AddBox(SceneGeometry& g, const glm::mat4& model, const glm::vec3& half,
             const glm::vec4& color) {
   static constexpr int kFaces[6][4] = {{1, 5, 7, 3}, {4, 0, 2, 6}, {2, 3, 7, 6},
                                        {4, 5, 1, 0}, {5, 4, 6, 7}, {0, 1, 3, 2}};
@@ -80,8 +108,10 @@ void AddBox(std::vector<Vertex>& out, const glm::mat4& model, const glm::vec3& h
   for (int f = 0; f < 6; ++f) {
     glm::vec3 n = glm::normalize(normal_matrix * kNormals[f]);
     const int* q = kFaces[f];
-    AddTriangle(out, corners[q[0]], corners[q[1]], corners[q[2]], n, color);
-    AddTriangle(out, corners[q[0]], corners[q[2]], corners[q[3]], n, color);
+    uint32_t v[4];
+    for (int k = 0; k < 4; ++k) v[k] = Push(g, corners[q[k]], n, color);
+    Tri(g, v[0], v[2], v[1]);
+    Tri(g, v[0], v[3], v[2]);
   }
 }
 
@@ -95,14 +125,25 @@ void AddLine(std::vector<Vertex>& out, const glm::vec3& a, const glm::vec3& b, c
 SceneGeometry BuildSceneGeometry(const core::Project& project,
                                  std::span<const std::vector<float>> poses, Selection selection) {
   SceneGeometry g;
+  BuildSceneGeometry(project, poses, selection, &g);
+  return g;
+}
+
+void BuildSceneGeometry(const core::Project& project, std::span<const std::vector<float>> poses,
+                        Selection selection, SceneGeometry* out) {
+  SceneGeometry& g = *out;
+  g.triangles.clear();
+  g.indices.clear();
+  g.lines.clear();
+  g.joints.clear();
   // Ground grid: 0.5 m cells over 20 m, brighter every metre, red x and blue z axes.
   constexpr int kHalfCells = 20;
   constexpr float kCell = 0.5f;
   const float extent = kHalfCells * kCell;
   for (int i = -kHalfCells; i <= kHalfCells; ++i) {
     float p = i * kCell;
-    glm::vec4 c = (i % 2 == 0) ? glm::vec4(0.36f, 0.36f, 0.38f, 1.0f)
-                               : glm::vec4(0.27f, 0.27f, 0.29f, 1.0f);
+    glm::vec4 c =
+        (i % 2 == 0) ? glm::vec4(0.36f, 0.36f, 0.38f, 1.0f) : glm::vec4(0.27f, 0.27f, 0.29f, 1.0f);
     glm::vec4 cx = i == 0 ? glm::vec4(0.75f, 0.25f, 0.28f, 1.0f) : c;
     glm::vec4 cz = i == 0 ? glm::vec4(0.3f, 0.45f, 0.8f, 1.0f) : c;
     AddLine(g.lines, {-extent, 0, p}, {extent, 0, p}, cx);
@@ -111,9 +152,8 @@ SceneGeometry BuildSceneGeometry(const core::Project& project,
 
   const core::Scene& scene = project.scene;
   std::vector<glm::mat4> world = scene.WorldMatrices();
-  static const glm::vec4 kCharacterColors[] = {{0.62f, 0.68f, 0.76f, 1.0f},
-                                               {0.55f, 0.72f, 0.58f, 1.0f},
-                                               {0.76f, 0.66f, 0.55f, 1.0f}};
+  static const glm::vec4 kCharacterColors[] = {
+      {0.62f, 0.68f, 0.76f, 1.0f}, {0.55f, 0.72f, 0.58f, 1.0f}, {0.76f, 0.66f, 0.55f, 1.0f}};
   for (size_t c = 0; c < scene.characters.size() && c < poses.size(); ++c) {
     const core::Character& ch = scene.characters[c];
     if (ch.node < 0 || !scene.nodes[ch.node].visible) continue;
@@ -128,12 +168,13 @@ SceneGeometry BuildSceneGeometry(const core::Project& project,
       bool selected = selection.character == static_cast<int>(c) && selection.joint == j;
       int parent = sk.joint(j).parent;
       if (parent >= 0) {
-        bool parent_selected = selection.character == static_cast<int>(c) && selection.joint == parent;
+        bool parent_selected =
+            selection.character == static_cast<int>(c) && selection.joint == parent;
         glm::vec4 limb = parent_selected ? glm::mix(body, kSelectionColor, 0.55f) : body;
-        AddLimb(g.triangles, pos[parent], pos[j], 0.042f, 0.03f, limb);
+        AddLimb(g, pos[parent], pos[j], 0.042f, 0.03f, limb);
       }
       glm::vec4 jc = selected ? kSelectionColor : glm::vec4(0.86f, 0.86f, 0.9f, 1.0f);
-      AddSphere(g.triangles, pos[j], selected ? 0.055f : 0.034f, jc);
+      AddSphere(g, pos[j], selected ? 0.055f : 0.034f, jc);
       g.joints.push_back({static_cast<int>(c), j, pos[j]});
     }
   }
@@ -142,13 +183,12 @@ SceneGeometry BuildSceneGeometry(const core::Project& project,
     const glm::mat4& m = world[prop.node];
     if (prop.kind == core::PropKind::kTarget) {
       glm::vec3 center(m[3]);
-      AddSphere(g.triangles, center, std::max(prop.size.x, 0.02f), {0.85f, 0.3f, 0.35f, 1.0f});
+      AddSphere(g, center, std::max(prop.size.x, 0.02f), {0.85f, 0.3f, 0.35f, 1.0f});
       AddLine(g.lines, center, {center.x, 0.0f, center.z}, {0.85f, 0.3f, 0.35f, 1.0f});
     } else {
-      AddBox(g.triangles, m, prop.size * 0.5f, {0.7f, 0.55f, 0.35f, 1.0f});
+      AddBox(g, m, prop.size * 0.5f, {0.7f, 0.55f, 0.35f, 1.0f});
     }
   }
-  return g;
 }
 
 glm::vec3 OrbitCamera::Eye() const {
@@ -156,7 +196,9 @@ glm::vec3 OrbitCamera::Eye() const {
   return target + distance * dir;
 }
 
-glm::mat4 OrbitCamera::View() const { return glm::lookAt(Eye(), target, glm::vec3(0, 1, 0)); }
+glm::mat4 OrbitCamera::View() const {
+  return glm::lookAt(Eye(), target, glm::vec3(0, 1, 0));
+}
 
 glm::mat4 OrbitCamera::Projection(float aspect) const {
   glm::mat4 p = glm::perspectiveRH_ZO(fov_y, std::max(aspect, 1e-3f), 0.05f, 200.0f);
@@ -172,11 +214,14 @@ void OrbitCamera::Orbit(float dx, float dy) {
 void OrbitCamera::Pan(float dx, float dy, float viewport_height) {
   glm::mat4 inv = glm::inverse(View());
   glm::vec3 right(inv[0]), up(inv[1]);
-  float metres_per_pixel = 2.0f * distance * std::tan(fov_y * 0.5f) / std::max(viewport_height, 1.0f);
+  float metres_per_pixel =
+      2.0f * distance * std::tan(fov_y * 0.5f) / std::max(viewport_height, 1.0f);
   target += (-dx * right + dy * up) * metres_per_pixel;
 }
 
-void OrbitCamera::Zoom(float steps) { distance = std::clamp(distance * std::pow(0.88f, steps), 0.2f, 100.0f); }
+void OrbitCamera::Zoom(float steps) {
+  distance = std::clamp(distance * std::pow(0.88f, steps), 0.2f, 100.0f);
+}
 
 OrbitCamera FrameBounds(glm::vec3 lo, glm::vec3 hi, float aspect, OrbitCamera base, float margin) {
   if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) return base;

@@ -25,8 +25,14 @@ struct JointMarker {
 };
 
 struct SceneGeometry {
+  // Indexed triangle list: shared vertices keep the count (and so the
+  // per-frame build, upload and vertex shading) about five times lower than
+  // an unindexed list.
   std::vector<Vertex> triangles;
-  std::vector<Vertex> lines;
+  // 3 per triangle, into `triangles`; counter-clockwise seen from outside
+  // (the renderer culls back faces).
+  std::vector<uint32_t> indices;
+  std::vector<Vertex> lines;  // pairs of vertices
   std::vector<JointMarker> joints;
 };
 
@@ -41,11 +47,15 @@ inline constexpr glm::vec4 kSelectionColor{1.0f, 0.55f, 0.1f, 1.0f};
 // poses[c] holds the DOF values of scene.characters[c].
 SceneGeometry BuildSceneGeometry(const core::Project& project,
                                  std::span<const std::vector<float>> poses, Selection selection);
+// The same into `out`, reusing its vectors' capacity: per frame, the editor
+// then allocates nothing once the first frame has sized them.
+void BuildSceneGeometry(const core::Project& project, std::span<const std::vector<float>> poses,
+                        Selection selection, SceneGeometry* out);
 
 // Blender-like orbit camera around a target; y is up.
 struct OrbitCamera {
   glm::vec3 target{0.7f, 0.8f, 0.3f};
-  float yaw = 0.5f;      // radians about +y, 0 looks along -z
+  float yaw = 0.5f;     // radians about +y, 0 looks along -z
   float pitch = 0.22f;  // radians above the horizon
   float distance = 3.9f;
   float fov_y = 0.75f;

@@ -16,6 +16,10 @@
 #include "app/cli/evolve_command.h"
 #include "app/cli/evolve_experiments_command.h"
 #include "app/cli/io_commands.h"
+#ifdef KINEVO_HAVE_UI
+#include "app/cli/render_command.h"
+#endif
+#include "app/cli/train_command.h"
 #include "core/project/project_io.h"
 
 namespace {
@@ -79,6 +83,46 @@ constexpr Subcommand kSubcommands[] = {
      "project's CHARACTER by joint name (the default CMU / Mixamo map, or MAP.json:\n"
      "{\"target joint\": \"source joint\"}) instead of adding the source skeleton.",
      kinevo::app::RunImportCommand},
+#ifdef KINEVO_HAVE_UI
+    {"render", "PROJECT --clip NAME --frames A-B -o out/frame_####.png|.exr",
+     "render a clip to PNG or EXR frames, headless",
+     "Draws frames A to B (inclusive; default the whole clip) of the clip with the\n"
+     "editor's Vulkan renderer offscreen (no window or display; lavapipe works) and\n"
+     "writes one image per frame: #### becomes the zero-padded frame number, .png\n"
+     "writes 8-bit sRGB, .exr half-float linear RGB. Missing directories are created.\n"
+     "Options:\n"
+     "  --size WxH       image size (default 1280x720)\n"
+     "  --camera NAME    a scene camera; default: an automatic camera framing the\n"
+     "                   clip's character over the whole frame range\n"
+     "See docs/RENDERING.md.",
+     kinevo::app::RunRenderCommand},
+#endif
+    {"train", "DATASET -o MODEL [OPTIONS]", "train the motion classifier on a labelled dataset",
+     "Loads the labelled dataset (docs/LEARNING.md §5), adds its augmented variants,\n"
+     "trains one network per section and the whole-motion network, printing the MSE\n"
+     "of every epoch, prints the held-out confusion matrix of its \"split\": \"test\"\n"
+     "examples and writes MODEL. Options:\n"
+     "  --algorithm lm|gd     Levenberg-Marquardt (default) or gradient descent + momentum\n"
+     "  --hidden N            hidden units of each section network (default 8)\n"
+     "  --motion-hidden N     hidden units of the whole-motion network (default 8)\n"
+     "  --epochs N            at most N epochs per network (default 100)\n"
+     "  --validation F        early-stopping split, a fraction in [0, 1) (default 0.2)\n"
+     "  --seed N              initialisation and split seed (default 1)\n"
+     "  --attempts N          fresh starts per network, the best kept (default 3)\n"
+     "  --learning-rate X, --momentum M   gradient descent settings\n"
+     "  --features real|imaginary|magnitude[+...]   spectrum parts (default real)\n"
+     "  --samples N, --bins K  resampled length (default 64), bins kept (default 8)\n"
+     "  --no-augment          ignore the dataset's \"augment\" settings\n"
+     "  --quiet               no per-epoch rows",
+     kinevo::app::RunTrainCommand},
+    {"classify", "MODEL CLIP... [--character PROJECT:NAME] [--start S] [--end S]",
+     "recognise motions with a trained classifier",
+     "Prints each CLIP's whole-motion label and the probability of every label, then\n"
+     "each section's. CLIP is a BVH or glTF file (retargeted onto the model's\n"
+     "character by the default joint map, or --map MAP.json), PROJECT.kinevo:CLIP,\n"
+     "or PROJECT.kinevo (all its clips). --start / --end cut a window (seconds).\n"
+     "--character PROJECT:NAME gives the skeleton when the model's is not bundled.",
+     kinevo::app::RunClassifyCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };
 

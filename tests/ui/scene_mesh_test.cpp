@@ -29,10 +29,12 @@ TEST(OrbitCamera, TargetProjectsToViewportCentre) {
   EXPECT_NEAR(px.x, 500.0f, 1e-3f);
   EXPECT_NEAR(px.y, 250.0f, 1e-3f);
   // A point above the target lands above the centre (Vulkan y points down).
-  ASSERT_TRUE(ProjectToViewport(vp, cam.target + glm::vec3(0, 0.5f, 0), {100, 50}, {800, 400}, &px));
+  ASSERT_TRUE(
+      ProjectToViewport(vp, cam.target + glm::vec3(0, 0.5f, 0), {100, 50}, {800, 400}, &px));
   EXPECT_LT(px.y, 250.0f);
   // Behind the camera there is no projection.
-  EXPECT_FALSE(ProjectToViewport(vp, cam.Eye() + (cam.Eye() - cam.target), {0, 0}, {800, 400}, &px));
+  EXPECT_FALSE(
+      ProjectToViewport(vp, cam.Eye() + (cam.Eye() - cam.target), {0, 0}, {800, 400}, &px));
 }
 
 TEST(OrbitCamera, ZoomIsGeometricAndClamped) {
@@ -59,7 +61,11 @@ TEST(SceneGeometry, JointsFollowForwardKinematicsAndSelectionIsOrange) {
   EXPECT_NEAR(g.joints[1].world.y, 1.0f + std::sqrt(0.5f), 1e-5f);
   int orange = 0;
   for (const Vertex& v : g.triangles) orange += v.color == kSelectionColor;
-  EXPECT_EQ(orange, 8 * 12 * 6);  // exactly one selected sphere: 8 rings x 12 segments x 2 triangles
+  // Exactly one selected sphere: (6 + 1) rings x (10 + 1) segments of shared vertices.
+  EXPECT_EQ(orange, 7 * 11);
+  // An indexed list: whole triangles, every index names a vertex.
+  ASSERT_EQ(g.indices.size() % 3, 0u);
+  for (uint32_t i : g.indices) ASSERT_LT(i, g.triangles.size());
   // 41 lines each way, 2 vertices each.
   EXPECT_EQ(g.lines.size(), 41u * 2u * 2u);
 

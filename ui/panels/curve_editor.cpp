@@ -1,121 +1,1107 @@
 #include "ui/panels/curve_editor.h"
 
+// Section index: 1. geometry (plain functions); 2. shape plots and items;
+// 3. the panel: channels, key strip, graph, input, popups.
+
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <map>
+
+#include <GLFW/glfw3.h>
 
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
 
-int CurveEditor::CurveDof(const EditorState& s) const {
-  std::vector<int> dofs = s.SelectedDofs();
-  if (dofs.empty()) return -1;
-  return std::find(dofs.begin(), dofs.end(), s.curve_dof) != dofs.end() ? s.curve_dof
-                                                                        : dofs.front();
+// ---------------------------------------------------------------------------
+// 1. Geometry
+
+glm::vec2 CurveView::ToScreen(float t, float v) const {
+  return {lo.x + (t - t0) / (t1 - t0) * (hi.x - lo.x), hi.y - (v - v0) / (v1 - v0) * (hi.y - lo.y)};
+}
+
+glm::vec2 CurveView::FromScreen(glm::vec2 p) const {
+  return {t0 + (p.x - lo.x) / (hi.x - lo.x) * (t1 - t0),
+          v0 + (hi.y - p.y) / (hi.y - lo.y) * (v1 - v0)};
+}
+
+void CurveView::ZoomTime(float factor, float about_x) {
+  const float t = FromScreen({about_x, lo.y}).x;
+  t0 = t - (t - t0) / factor;
+  t1 = t + (t1 - t) / factor;
+}
+
+void CurveView::ZoomValue(float factor, float about_y) {
+  const float v = FromScreen({lo.x, about_y}).y;
+  v0 = v - (v - v0) / factor;
+  v1 = v + (v1 - v) / factor;
+}
+
+void CurveView::Pan(glm::vec2 pixels) {
+  const float dt = pixels.x / PixelsPerSecond(), dv = pixels.y / PixelsPerValue();
+  t0 -= dt;
+  t1 -= dt;
+  v0 += dv;
+  v1 += dv;
+}
+
+CurveRange FitCurves(std::span<const ShownCurve> curves, float t0, float t1, float value) {
+  float tmin = 1e30f, tmax = -1e30f;
+  for (const ShownCurve& c : curves) {
+    if (c.curve == nullptr || c.curve->empty()) continue;
+    tmin = std::min(tmin, c.curve->StartTime());
+    tmax = std::max(tmax, c.curve->EndTime());
+  }
+  CurveRange r;
+  if (tmax - tmin > 1e-4f) {
+    const float pad = 0.08f * (tmax - tmin);
+    r.t0 = tmin - pad;
+    r.t1 = tmax + pad;
+  } else {
+    r.t0 = t0;
+    r.t1 = std::max(t1, t0 + 1e-2f);
+  }
+  float lo = 1e30f, hi = -1e30f;
+  for (const ShownCurve& c : curves) {
+    if (c.curve == nullptr || c.curve->empty()) continue;
+    for (const core::Key& k : c.curve->keys()) {
+      lo = std::min(lo, k.value * c.scale);
+      hi = std::max(hi, k.value * c.scale);
+    }
+    // Between the keys: bezier overshoot, back / elastic easings.
+    const float a = c.curve->StartTime(), b = c.curve->EndTime();
+    for (int i = 0; i <= 128 && b > a; ++i) {
+      const float v = c.curve->Evaluate(a + (b - a) * i / 128.0f) * c.scale;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (lo > hi) lo = hi = value;
+  if (hi - lo < 1e-4f) {
+    r.v0 = lo - 1.0f;
+    r.v1 = hi + 1.0f;
+  } else {
+    const float pad = 0.08f * (hi - lo);
+    r.v0 = lo - pad;
+    r.v1 = hi + pad;
+  }
+  return r;
+}
+
+double NiceStep(double min_step) {
+  if (!(min_step > 0.0)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(min_step)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= min_step * (1.0 - 1e-9)) return m * p;
+  }
+  return 10.0 * p;
+}
+
+namespace {
+
+// A handle matters (and is drawn) when its segment is a bezier one: the left
+// handle shapes the segment arriving from the previous key.
+bool HandleShown(const core::Curve& c, int k, bool left) {
+  if (left) return k > 0 && c.key(k - 1).interpolation == core::Interpolation::kBezier;
+  return k + 1 < c.KeyCount() && c.key(k).interpolation == core::Interpolation::kBezier;
+}
+
+bool Contains(std::span<const core::KeyRef> refs, core::KeyRef r) {
+  return std::find(refs.begin(), refs.end(), r) != refs.end();
+}
+
+float Distance2(glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 d = a - b;
+  return d.x * d.x + d.y * d.y;
+}
+
+}  // namespace
+
+CurveHit HitTest(const CurveView& view, std::span<const ShownCurve> curves,
+                 std::span<const core::KeyRef> with_handles, glm::vec2 p, float radius) {
+  CurveHit best;
+  float best_d2 = radius * radius;
+  auto consider = [&](glm::vec2 q, CurvePart part, core::KeyRef ref) {
+    const float d2 = Distance2(p, q);
+    const bool handle = part != CurvePart::kKey;
+    if (d2 < best_d2 || (d2 == best_d2 && handle && best.part == CurvePart::kKey)) {
+      best_d2 = d2;
+      best = {part, ref};
+    }
+  };
+  for (const ShownCurve& c : curves) {
+    if (c.curve == nullptr) continue;
+    for (int k = 0; k < c.curve->KeyCount(); ++k) {
+      const core::Key& key = c.curve->key(k);
+      const core::KeyRef ref{c.channel, k};
+      consider(view.ToScreen(key.time, key.value * c.scale), CurvePart::kKey, ref);
+      if (!Contains(with_handles, ref)) continue;
+      if (HandleShown(*c.curve, k, true)) {
+        consider(view.ToScreen(key.left_handle.x, key.left_handle.y * c.scale),
+                 CurvePart::kLeftHandle, ref);
+      }
+      if (HandleShown(*c.curve, k, false)) {
+        consider(view.ToScreen(key.right_handle.x, key.right_handle.y * c.scale),
+                 CurvePart::kRightHandle, ref);
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<core::KeyRef> KeysInBox(const CurveView& view, std::span<const ShownCurve> curves,
+                                    glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 lo(std::min(a.x, b.x), std::min(a.y, b.y));
+  const glm::vec2 hi(std::max(a.x, b.x), std::max(a.y, b.y));
+  std::vector<core::KeyRef> out;
+  for (const ShownCurve& c : curves) {
+    if (c.curve == nullptr) continue;
+    for (int k = 0; k < c.curve->KeyCount(); ++k) {
+      const glm::vec2 q = view.ToScreen(c.curve->key(k).time, c.curve->key(k).value * c.scale);
+      if (q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y) out.push_back({c.channel, k});
+    }
+  }
+  return out;
+}
+
+core::Key DragHandle(const core::Curve& curve, int key, bool left, glm::vec2 position) {
+  core::Curve copy = curve;
+  copy.MoveHandle(key, left, position);
+  return copy.key(key);
+}
+
+core::Curve MovedCurve(const core::Curve& curve, const std::vector<int>& indices, float dt,
+                       float dv) {
+  std::vector<core::Key> still, moved;
+  for (int i = 0; i < curve.KeyCount(); ++i) {
+    core::Key k = curve.key(i);
+    if (std::find(indices.begin(), indices.end(), i) == indices.end()) {
+      still.push_back(k);
+      continue;
+    }
+    k.time += dt;
+    k.value += dv;
+    k.left_handle += glm::vec2(dt, dv);
+    k.right_handle += glm::vec2(dt, dv);
+    moved.push_back(k);
+  }
+  core::Curve result(std::move(still));
+  for (const core::Key& k : moved) result.InsertKey(k);
+  result.set_extrapolation(curve.extrapolation());
+  return result;
+}
+
+int MovedKeyIndex(const core::Curve& moved, float original_time, float dt) {
+  const float t = original_time + dt;
+  int best = -1;
+  float best_d = 1e-4f;
+  for (int i = 0; i < moved.KeyCount(); ++i) {
+    const float d = std::abs(moved.key(i).time - t);
+    if (d <= best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::unique_ptr<core::Command> SetInterpolationCommand(const core::Clip& clip, int clip_index,
+                                                       std::span<const core::KeyRef> keys,
+                                                       core::Interpolation interpolation,
+                                                       core::Easing easing) {
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (const core::KeyRef& r : keys) {
+    if (r.channel < 0 || r.channel >= static_cast<int>(clip.channels.size())) continue;
+    const core::Curve& c = clip.channels[r.channel].curve;
+    if (r.key < 0 || r.key >= c.KeyCount()) continue;
+    core::Key k = c.key(r.key);
+    const bool same = k.interpolation == interpolation &&
+                      (interpolation != core::Interpolation::kEasing || k.easing == easing);
+    if (same) continue;
+    k.interpolation = interpolation;
+    if (interpolation == core::Interpolation::kEasing) k.easing = easing;
+    commands.push_back(core::SetKeyCommand(clip_index, r.channel, r.key, k));
+  }
+  if (commands.empty()) return nullptr;
+  std::string label = interpolation == core::Interpolation::kEasing
+                          ? "Set easing " + core::EasingName(easing)
+                          : std::string("Set interpolation ") + InterpolationName(interpolation);
+  return core::MacroCommand(std::move(label), std::move(commands));
+}
+
+std::vector<float> EasingSamples(core::Easing easing, int n) {
+  std::vector<float> out(n);
+  for (int i = 0; i < n; ++i) out[i] = core::Ease(easing, i / static_cast<float>(n - 1));
+  return out;
+}
+
+std::vector<float> InterpolationSamples(core::Interpolation interpolation, int n) {
+  std::vector<float> out(n);
+  for (int i = 0; i < n; ++i) {
+    const float u = i / static_cast<float>(n - 1);
+    switch (interpolation) {
+      case core::Interpolation::kConstant:
+        out[i] = u < 1.0f ? 0.0f : 1.0f;
+        break;
+      case core::Interpolation::kLinear:
+        out[i] = u;
+        break;
+      case core::Interpolation::kBezier:
+      case core::Interpolation::kEasing:
+        out[i] = u * u * (3.0f - 2.0f * u);  // what auto-clamped handles give between two keys
+        break;
+    }
+  }
+  return out;
+}
+
+const char* InterpolationName(core::Interpolation interpolation) {
+  switch (interpolation) {
+    case core::Interpolation::kConstant:
+      return "constant";
+    case core::Interpolation::kLinear:
+      return "linear";
+    case core::Interpolation::kBezier:
+      return "bezier";
+    case core::Interpolation::kEasing:
+      return "easing";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------
+// 2. Shape plots and menu items
+
+namespace {
+
+constexpr ImU32 kSelectedKey = IM_COL32(255, 170, 60, 255);
+constexpr ImU32 kKeyColour = IM_COL32(230, 230, 236, 255);
+constexpr ImU32 kPlotLine = IM_COL32(120, 180, 255, 255);
+
+// Plots samples of a shape over [0, 1] into the box; the 0 and 1 levels are
+// faint lines so overshoot (back, elastic) reads at a glance.
+void DrawShape(ImDrawList* dl, ImVec2 lo, ImVec2 hi, const std::vector<float>& y, ImU32 colour,
+               float thickness = 1.5f) {
+  float ymin = 0.0f, ymax = 1.0f;
+  for (float v : y) {
+    ymin = std::min(ymin, v);
+    ymax = std::max(ymax, v);
+  }
+  const float pad = 2.0f;
+  auto at = [&](float u, float v) {
+    return ImVec2(lo.x + pad + u * (hi.x - lo.x - 2 * pad),
+                  hi.y - pad - (v - ymin) / (ymax - ymin) * (hi.y - lo.y - 2 * pad));
+  };
+  dl->AddRectFilled(lo, hi, IM_COL32(22, 23, 26, 255), 2.0f);
+  dl->AddLine(at(0, 0), at(1, 0), IM_COL32(60, 62, 70, 255));
+  dl->AddLine(at(0, 1), at(1, 1), IM_COL32(60, 62, 70, 255));
+  std::vector<ImVec2> pts;
+  for (size_t i = 0; i < y.size(); ++i) pts.push_back(at(i / float(y.size() - 1), y[i]));
+  dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, 0, thickness);
+}
+
+void ShapeTooltip(const std::string& name, const std::vector<float>& y, const char* note) {
+  ImGui::BeginTooltip();
+  ImGui::TextUnformatted(name.c_str());
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(150, 100));
+  DrawShape(ImGui::GetWindowDrawList(), p, ImVec2(p.x + 150, p.y + 100), y, kPlotLine, 2.0f);
+  if (note != nullptr) ImGui::TextDisabled("%s", note);
+  ImGui::EndTooltip();
+}
+
+// A menu row: the label, then a small plot of the shape; a larger one on hover.
+bool ShapeItem(EditorState& s, const char* label, const std::string& anchor,
+               const std::vector<float>& shape, bool selected, const char* note = nullptr) {
+  const float h = ImGui::GetTextLineHeight() + 4.0f;
+  bool clicked = ImGui::Selectable(label, selected, 0, ImVec2(150, h));
+  PublishItemAnchor(s, anchor);
+  const bool hovered = ImGui::IsItemHovered();
+  const ImVec2 hi = ImGui::GetItemRectMax();
+  DrawShape(ImGui::GetWindowDrawList(), ImVec2(hi.x - 44, hi.y - h + 1), ImVec2(hi.x - 2, hi.y - 1),
+            shape, kPlotLine, 1.2f);
+  if (hovered) ShapeTooltip(label, shape, note);
+  return clicked;
+}
+
+// "quad.in_out" -> "Quad in-out".
+std::string Title(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = c == '_' ? '-' : c == '.' ? ' ' : c;
+  if (!out.empty()) out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
+  return out;
+}
+
+ImU32 DofColour(core::DofKind kind) {
+  switch (kind) {
+    case core::DofKind::kRotateX:
+      return IM_COL32(236, 96, 96, 255);
+    case core::DofKind::kRotateY:
+      return IM_COL32(132, 206, 92, 255);
+    case core::DofKind::kRotateZ:
+      return IM_COL32(96, 150, 246, 255);
+    case core::DofKind::kTranslateX:
+      return IM_COL32(246, 160, 130, 255);
+    case core::DofKind::kTranslateY:
+      return IM_COL32(190, 232, 140, 255);
+    case core::DofKind::kTranslateZ:
+      return IM_COL32(140, 196, 250, 255);
+  }
+  return IM_COL32(200, 200, 200, 255);
+}
+
+ImU32 Dim(ImU32 c, int alpha) {
+  return (c & 0x00FFFFFFu) | (static_cast<ImU32>(alpha) << 24);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// 3. The panel
+
+std::vector<CurveEditor::Channel> CurveEditor::Channels(const EditorState& s) const {
+  std::vector<Channel> out;
+  const core::Clip* clip = s.CurrentClip();
+  if (s.selection.character < 0) return out;
+  const core::Skeleton& sk = s.project.scene.characters[s.selection.character].skeleton;
+  for (int d : s.SelectedDofs()) {
+    Channel c;
+    c.dof = d;
+    c.name = sk.dof(d).name;
+    c.colour = DofColour(sk.dof(d).kind);
+    c.visible = hidden_.count(c.name) == 0;
+    c.shown.scale = core::IsRotation(sk.dof(d).kind) ? kRadToDeg : 1.0f;
+    c.shown.channel = clip ? clip->FindChannel(c.name) : -1;
+    if (c.shown.channel >= 0) c.shown.curve = &clip->channels[c.shown.channel].curve;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<core::KeyRef> CurveEditor::Movable(const EditorState& s,
+                                               const std::vector<Channel>& channels) const {
+  std::vector<core::KeyRef> out;
+  for (const core::KeyRef& r : s.selected_keys) {
+    for (const Channel& c : channels) {
+      if (c.visible && c.shown.curve != nullptr && c.shown.channel == r.channel) out.push_back(r);
+    }
+  }
+  return out;
+}
+
+const core::Curve* CurveEditor::Preview(int channel) const {
+  for (const auto& [ch, curve] : preview_) {
+    if (ch == channel) return &curve;
+  }
+  return nullptr;
 }
 
 void CurveEditor::Draw(EditorState& s) {
-  ImGuiIO& io = ImGui::GetIO();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 end(origin.x + avail.x, origin.y + avail.y);
   dl->AddRectFilled(origin, end, IM_COL32(30, 31, 34, 255));
-  const core::Clip* clip = s.CurrentClip();
-  const int dof = CurveDof(s);
-  if (clip == nullptr || dof < 0) {
+  // Switching tabs needs a click outside this area, so the flag is false by
+  // the time the editor stops being drawn.
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  s.curve_editor_hovered = ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows |
+                                                  ImGuiHoveredFlags_AllowWhenBlockedByActiveItem) &&
+                           m.x >= origin.x && m.y >= origin.y && m.x < end.x && m.y < end.y;
+  // Delete / X are this editor's (its selected keys) while it is hovered.
+  if (s.curve_editor_hovered) s.keys_panel_hovered = true;
+  if (s.CurrentClip() == nullptr || s.selection.character < 0) {
     dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(140, 140, 148, 255),
-                "Select a joint and pick a clip to edit its curves.");
+                s.CurrentClip() == nullptr ? "Pick a clip in the list above to edit its curves."
+                                           : "Select a joint to edit its curves.");
+    drag_ = Drag::kNone;
+    preview_.clear();
     return;
   }
-  const float t0 = s.TimeStart(), t1 = s.TimeEnd();
-  const core::Skeleton& sk = s.project.scene.characters[s.selection.character].skeleton;
-  const core::Dof& d = sk.dof(dof);
-  const int channel = clip->FindChannel(d.name);
-  const float scale = core::IsRotation(d.kind) ? kRadToDeg : 1.0f;
-  const core::Curve* curve = channel >= 0 ? &clip->channels[channel].curve : nullptr;
-  // Value range: the keys, handles and samples, padded; at least 10 units.
-  float lo = 1e30f, hi = -1e30f;
-  auto grow = [&](float v) {
-    lo = std::min(lo, v * scale);
-    hi = std::max(hi, v * scale);
-  };
-  grow(s.poses[s.selection.character][dof]);
-  if (curve) {
-    for (const core::Key& k : curve->keys()) grow(k.value);
-    for (int i = 0; i <= 64; ++i) grow(curve->Evaluate(t0 + (t1 - t0) * i / 64.0f));
-  }
-  if (hi - lo < 10.0f * (scale > 1.0f ? 1.0f : 0.01f)) {
-    float mid = 0.5f * (hi + lo), half = scale > 1.0f ? 5.0f : 0.05f;
-    lo = mid - half;
-    hi = mid + half;
-  }
-  const float pad = 0.12f * (hi - lo);
-  lo -= pad;
-  hi += pad;
-  const float x0 = origin.x + 56, x1 = end.x - 10, y0 = origin.y + 8, y1 = end.y - 8;
-  auto tx = [&](float t) { return x0 + (t - t0) / std::max(t1 - t0, 1e-3f) * (x1 - x0); };
-  auto vy = [&](float v) { return y1 - (v * scale - lo) / (hi - lo) * (y1 - y0); };
-  for (int i = 0; i <= 4; ++i) {
-    float v = lo + (hi - lo) * i / 4.0f;
-    float y = y1 - (y1 - y0) * i / 4.0f;
-    dl->AddLine(ImVec2(x0, y), ImVec2(x1, y), IM_COL32(46, 47, 52, 255));
-    char buf[24];
-    std::snprintf(buf, sizeof(buf), scale > 1.0f ? "%.0f°" : "%.2f", v);
-    dl->AddText(ImVec2(origin.x + 6, y - 8), IM_COL32(130, 130, 138, 255), buf);
-  }
-  dl->AddText(ImVec2(x0 + 6, y0), IM_COL32(200, 200, 206, 255), d.name.c_str());
-  if (curve != nullptr && !curve->keys().empty()) {
-    std::vector<ImVec2> pts;
-    for (int i = 0; i <= 200; ++i) {
-      float t = t0 + (t1 - t0) * i / 200.0f;
-      pts.push_back(ImVec2(tx(t), vy(curve->Evaluate(t))));
+  std::vector<Channel> channels = Channels(s);
+  const float list_w = 150.0f, strip_w = 196.0f;
+  DrawChannelList(s, channels, origin, ImVec2(list_w, avail.y));
+  DrawGraph(s, channels, ImVec2(origin.x + list_w, origin.y),
+            ImVec2(std::max(avail.x - list_w - strip_w, 40.0f), avail.y));
+  DrawKeyStrip(s, channels, ImVec2(end.x - strip_w, origin.y), ImVec2(strip_w, avail.y));
+  DrawPopups(s);
+}
+
+void CurveEditor::DrawChannelList(EditorState& s, std::vector<Channel>& channels, ImVec2 pos,
+                                  ImVec2 size) {
+  ImGui::SetCursorScreenPos(ImVec2(pos.x + 4, pos.y + 2));
+  ImGui::BeginChild("##curve_channels", ImVec2(size.x - 6, size.y - 4), false);
+  if (ImGui::SmallButton("Frame all")) {
+    std::vector<ShownCurve> shown;
+    for (const Channel& c : channels) {
+      if (c.visible && c.shown.curve) shown.push_back(c.shown);
     }
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(110, 170, 255, 255), 0,
-                    2.0f);
-    const auto& keys = curve->keys();
-    int hovered = -1;
-    const ImVec2 drag(io.MousePos.x - drag_start_.x, io.MousePos.y - drag_start_.y);
-    for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
-      ImVec2 p(tx(keys[k].time), vy(keys[k].value));
-      if (drag_key_ == k) p = ImVec2(p.x + drag.x, p.y + drag.y);
-      if (keys[k].interpolation == core::Interpolation::kBezier) {
-        for (glm::vec2 h : {keys[k].left_handle, keys[k].right_handle}) {
-          ImVec2 hp(tx(h.x), vy(h.y));
-          if (drag_key_ == k) hp = ImVec2(hp.x + drag.x, hp.y + drag.y);
-          dl->AddLine(p, hp, IM_COL32(120, 120, 128, 200));
-          dl->AddCircleFilled(hp, 2.5f, IM_COL32(170, 170, 178, 255));
+    FrameAll(s, shown);
+  }
+  PublishItemAnchor(s, "curve.frame_all");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit every visible curve (Home)");
+  for (Channel& c : channels) {
+    ImGui::PushID(c.dof);
+    // The visibility toggle is a swatch in the curve's colour, hollow when hidden.
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetTextLineHeight();
+    if (ImGui::InvisibleButton("##vis", ImVec2(h, h))) {
+      if (c.visible) {
+        hidden_.insert(c.name);
+      } else {
+        hidden_.erase(c.name);
+      }
+      c.visible = !c.visible;
+    }
+    PublishItemAnchor(s, "curve.visible:" + c.name);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(c.visible ? "Hide this curve" : "Show this curve");
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (c.visible) {
+      dl->AddRectFilled(ImVec2(p.x + 2, p.y + 2), ImVec2(p.x + h - 2, p.y + h - 2), c.colour, 2.0f);
+    } else {
+      dl->AddRect(ImVec2(p.x + 2, p.y + 2), ImVec2(p.x + h - 2, p.y + h - 2), c.colour, 2.0f);
+    }
+    ImGui::SameLine();
+    std::string label = c.name + (c.shown.curve ? "" : "  (no keys)");
+    if (ImGui::Selectable(label.c_str(), s.curve_dof == c.dof)) s.curve_dof = c.dof;
+    PublishItemAnchor(s, "curve.channel:" + c.name);
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+}
+
+void CurveEditor::FrameAll(EditorState& s, std::span<const ShownCurve> shown) {
+  float value = 0.0f;
+  if (s.curve_dof >= 0 && s.selection.character >= 0 &&
+      s.curve_dof < static_cast<int>(s.poses[s.selection.character].size())) {
+    value = s.poses[s.selection.character][s.curve_dof];
+  }
+  const CurveRange r = FitCurves(shown, s.TimeStart(), s.TimeEnd(), value);
+  // Plus room for the key diamonds: 8 px at each edge.
+  const float w = std::max(view_.hi.x - view_.lo.x - 16.0f, 8.0f);
+  const float h = std::max(view_.hi.y - view_.lo.y - 16.0f, 8.0f);
+  const float mt = 8.0f * (r.t1 - r.t0) / w, mv = 8.0f * (r.v1 - r.v0) / h;
+  view_.t0 = r.t0 - mt;
+  view_.t1 = r.t1 + mt;
+  view_.v0 = r.v0 - mv;
+  view_.v1 = r.v1 + mv;
+  fitted_ = true;
+  user_view_ = false;
+}
+
+void CurveEditor::DrawRulers(EditorState& s, ImDrawList* dl) const {
+  const CurveView& v = view_;
+  const ImU32 grid = IM_COL32(44, 45, 50, 255), text = IM_COL32(128, 128, 136, 255);
+  // Frames: labels at least 44 px apart, never less than a frame.
+  const float fps = s.FrameRate();
+  const double fstep = std::max(1.0, NiceStep(44.0 * fps / v.PixelsPerSecond()));
+  const double f0 = std::ceil((v.t0 - s.TimeStart()) * fps / fstep) * fstep;
+  for (double f = f0; s.TimeStart() + f / fps <= v.t1; f += fstep) {
+    const float x = v.ToScreen(s.TimeStart() + static_cast<float>(f / fps), 0).x;
+    dl->AddLine(ImVec2(x, v.lo.y), ImVec2(x, v.hi.y), grid);
+    char buf[16];
+    std::snprintf(buf, sizeof(buf), "%.0f", std::abs(f) < 0.5 ? 0.0 : f);
+    dl->AddText(ImVec2(x + 2, v.lo.y - 15), text, buf);
+    // For scripts: `drag @curve.key:... @curve.frame:25` moves a key to frame 25.
+    PublishAnchor(s, "curve.frame:" + std::string(buf), ImVec2(x, 0.5f * (v.lo.y + v.hi.y)));
+  }
+  // Values: lines at least 20 px apart.
+  const double vstep = NiceStep(20.0 / v.PixelsPerValue());
+  const int decimals = vstep >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(vstep) - 1e-9));
+  for (double y = std::ceil(v.v0 / vstep) * vstep; y <= v.v1; y += vstep) {
+    const float py = v.ToScreen(0, static_cast<float>(y)).y;
+    const bool zero = std::abs(y) < vstep * 1e-3;
+    dl->AddLine(ImVec2(v.lo.x, py), ImVec2(v.hi.x, py), zero ? IM_COL32(62, 63, 70, 255) : grid);
+    char buf[24];
+    std::snprintf(buf, sizeof(buf), "%.*f", decimals, zero ? 0.0 : y);
+    const ImVec2 sz = ImGui::CalcTextSize(buf);
+    dl->AddText(ImVec2(v.lo.x - sz.x - 5, py - sz.y * 0.5f), text, buf);
+  }
+}
+
+void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels, ImVec2 pos,
+                            ImVec2 size) {
+  ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const core::Clip& clip = *s.CurrentClip();
+  view_.lo = {pos.x + 46.0f, pos.y + 18.0f};
+  view_.hi = {pos.x + size.x - 6.0f, pos.y + size.y - 4.0f};
+  if (view_.hi.y - view_.lo.y < 8.0f || view_.hi.x - view_.lo.x < 8.0f) return;
+
+  // What is visible, with a drag in progress shown live.
+  std::vector<ShownCurve> shown;
+  size_t key_count = 0;
+  for (const Channel& c : channels) {
+    if (!c.visible || c.shown.curve == nullptr) continue;
+    ShownCurve sc = c.shown;
+    if (const core::Curve* p = Preview(c.shown.channel)) sc.curve = p;
+    shown.push_back(sc);
+    key_count += sc.curve->keys().size();
+  }
+  const std::string fit_for = std::to_string(s.current_clip) + ":" +
+                              std::to_string(s.selection.character) + ":" +
+                              std::to_string(s.selection.joint);
+  if (drag_ == Drag::kNone &&
+      (!fitted_ || fit_for != fit_for_ || (!user_view_ && key_count != fit_keys_))) {
+    FrameAll(s, shown);
+    fit_for_ = fit_for;
+    fit_keys_ = key_count;
+  }
+
+  DrawRulers(s, dl);
+  dl->PushClipRect(ImVec2(view_.lo.x, view_.lo.y), ImVec2(view_.hi.x, view_.hi.y), true);
+  // Outside the clip's range is shaded, as Blender shades outside the scene range.
+  const float cs = view_.ToScreen(s.TimeStart(), 0).x, ce = view_.ToScreen(s.TimeEnd(), 0).x;
+  const ImU32 shade = IM_COL32(0, 0, 0, 70);
+  if (cs > view_.lo.x)
+    dl->AddRectFilled(ImVec2(view_.lo.x, view_.lo.y), ImVec2(cs, view_.hi.y), shade);
+  if (ce < view_.hi.x)
+    dl->AddRectFilled(ImVec2(ce, view_.lo.y), ImVec2(view_.hi.x, view_.hi.y), shade);
+
+  // The active curve: the DOF last touched in the inspector or picked here.
+  int active_channel = -1;
+  for (const Channel& c : channels) {
+    if (c.dof == s.curve_dof && c.visible) active_channel = c.shown.channel;
+  }
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const CurveHit hover = HitTest(view_, shown, s.selected_keys, mouse, 6.0f);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Channel& c : channels) {
+      if (!c.visible || c.shown.curve == nullptr) continue;
+      const bool active = c.shown.channel == active_channel;
+      if (active != (pass == 1)) continue;
+      const core::Curve* curve = Preview(c.shown.channel);
+      if (curve == nullptr) curve = c.shown.curve;
+      std::vector<ImVec2> pts;
+      for (float x = view_.lo.x; x <= view_.hi.x + 2.0f; x += 2.0f) {
+        const float t = view_.FromScreen({x, 0}).x;
+        const glm::vec2 p = view_.ToScreen(t, curve->Evaluate(t) * c.shown.scale);
+        pts.push_back(ImVec2(p.x, std::clamp(p.y, view_.lo.y - 4000.0f, view_.hi.y + 4000.0f)));
+      }
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()),
+                      active || active_channel < 0 ? c.colour : Dim(c.colour, 150), 0,
+                      active ? 2.2f : 1.5f);
+      for (int k = 0; k < curve->KeyCount(); ++k) {
+        const core::Key& key = curve->key(k);
+        const core::KeyRef ref{c.shown.channel, k};
+        const bool selected = Contains(s.selected_keys, ref);
+        const glm::vec2 p = view_.ToScreen(key.time, key.value * c.shown.scale);
+        const ImVec2 ip(p.x, p.y);
+        if (selected) {
+          for (bool left : {true, false}) {
+            if (!HandleShown(*curve, k, left)) continue;
+            const glm::vec2 h = left ? key.left_handle : key.right_handle;
+            const glm::vec2 hp = view_.ToScreen(h.x, h.y * c.shown.scale);
+            const bool hot = hover.ref == ref && hover.part == (left ? CurvePart::kLeftHandle
+                                                                     : CurvePart::kRightHandle);
+            dl->AddLine(ip, ImVec2(hp.x, hp.y), IM_COL32(200, 150, 90, 220), 1.2f);
+            dl->AddCircleFilled(ImVec2(hp.x, hp.y), hot ? 4.5f : 3.5f,
+                                hot ? IM_COL32(255, 220, 160, 255) : IM_COL32(235, 180, 110, 255));
+            PublishAnchor(s,
+                          std::string(left ? "curve.handle.left:" : "curve.handle.right:") +
+                              c.name + ":" + std::to_string(k),
+                          ImVec2(hp.x, hp.y));
+          }
+        }
+        const bool hot = hover.part == CurvePart::kKey && hover.ref == ref;
+        const float r = hot ? 5.0f : 4.0f;
+        // Keys are diamonds, as in Blender; selected ones orange.
+        dl->AddQuadFilled(ImVec2(ip.x, ip.y - r - 1), ImVec2(ip.x + r + 1, ip.y),
+                          ImVec2(ip.x, ip.y + r + 1), ImVec2(ip.x - r - 1, ip.y),
+                          IM_COL32(20, 20, 22, 255));
+        dl->AddQuadFilled(ImVec2(ip.x, ip.y - r), ImVec2(ip.x + r, ip.y), ImVec2(ip.x, ip.y + r),
+                          ImVec2(ip.x - r, ip.y), selected ? kSelectedKey : kKeyColour);
+        PublishAnchor(s, "curve.key:" + c.name + ":" + std::to_string(k), ip);
+        if (k + 1 < curve->KeyCount()) {
+          // A point on the curve halfway to the next key, for pixel checks.
+          const float tm = 0.5f * (key.time + curve->key(k + 1).time);
+          const glm::vec2 pm = view_.ToScreen(tm, curve->Evaluate(tm) * c.shown.scale);
+          PublishAnchor(s, "curve.mid:" + c.name + ":" + std::to_string(k), ImVec2(pm.x, pm.y));
         }
       }
-      PublishAnchor(s, "curve.key:" + std::to_string(k), p);
-      float dx = io.MousePos.x - p.x, dy = io.MousePos.y - p.y;
-      if (dx * dx + dy * dy < 36.0f) hovered = k;
-      dl->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4),
-                        hovered == k || drag_key_ == k ? IM_COL32(255, 170, 60, 255)
-                                                       : IM_COL32(235, 235, 240, 255));
     }
-    ImGui::SetCursorScreenPos(origin);
-    ImGui::InvisibleButton("curve", ImVec2(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f)));
-    if (ImGui::IsItemActivated() && hovered >= 0) {
-      drag_key_ = hovered;
-      drag_start_ = io.MousePos;
-    }
-    if (drag_key_ >= 0 && ImGui::IsItemDeactivated()) {
-      float dt = (io.MousePos.x - drag_start_.x) / (x1 - x0) * (t1 - t0);
-      float dv = -(io.MousePos.y - drag_start_.y) / (y1 - y0) * (hi - lo) / scale;
-      dt = std::round(dt * s.FrameRate()) / s.FrameRate();
-      if (dt != 0.0f || dv != 0.0f) {
-        s.Execute(
-            core::MoveKeysCommand(s.current_clip, {core::KeyRef{channel, drag_key_}}, dt, dv));
-      }
-      drag_key_ = -1;
-    }
-  } else {
-    dl->AddText(ImVec2(x0 + 6, y0 + 20), IM_COL32(140, 140, 148, 255),
-                "No keys yet: press I to key this joint.");
   }
-  float px = tx(s.time);
-  dl->AddLine(ImVec2(px, origin.y), ImVec2(px, end.y), IM_COL32(90, 150, 255, 160), 1.5f);
+  // The playhead.
+  const float px = view_.ToScreen(s.time, 0).x;
+  dl->AddLine(ImVec2(px, view_.lo.y), ImVec2(px, view_.hi.y), IM_COL32(90, 150, 255, 170), 1.5f);
+  if (drag_ == Drag::kBox) {
+    const ImVec2 a = press_, b = io.MousePos;
+    dl->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
+                      ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(120, 160, 230, 40));
+    dl->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
+                ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(150, 185, 245, 200));
+  }
+  if (key_count == 0) {
+    dl->AddText(ImVec2(view_.lo.x + 8, view_.lo.y + 6), IM_COL32(150, 150, 158, 255),
+                channels.empty() ? "This joint has no degrees of freedom: select another."
+                                 : "No keys yet: press I to key this joint.");
+  }
+  dl->PopClipRect();
+  // The frame ruler's strip is part of the graph too (wheel and pan there).
+  ImGui::SetCursorScreenPos(ImVec2(view_.lo.x, pos.y));
+  ImGui::InvisibleButton("##curve_graph", ImVec2(view_.hi.x - view_.lo.x, view_.hi.y - pos.y),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  PublishAnchor(s, "curve.graph",
+                ImVec2(0.5f * (view_.lo.x + view_.hi.x), 0.5f * (view_.lo.y + view_.hi.y)));
+  const bool graph_hovered = ImGui::IsItemHovered();
+  HandleGraphInput(s, channels, shown, graph_hovered);
+  DrawFeedback(s, channels, hover, graph_hovered);
+  (void)clip;
+}
+
+void CurveEditor::DrawFeedback(EditorState& s, const std::vector<Channel>& channels,
+                               const CurveHit& hover, bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  const Channel* ch = nullptr;
+  for (const Channel& c : channels) {
+    if (c.shown.curve != nullptr && c.shown.channel == hover.ref.channel) ch = &c;
+  }
+  if (drag_ == Drag::kKeys) {
+    // What the drag does, beside the cursor (Blender shows it in the header).
+    const float fps = s.FrameRate();
+    const float frames = std::round((io.MousePos.x - press_.x) / view_.PixelsPerSecond() * fps);
+    const float dv = -(io.MousePos.y - press_.y) / view_.PixelsPerValue();
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%+.0f frames  %+.2f", frames, dv);
+    ImGui::GetWindowDrawList()->AddText(ImVec2(io.MousePos.x + 14, io.MousePos.y - 18),
+                                        IM_COL32(240, 240, 244, 255), buf);
+    return;
+  }
+  // A tooltip for a key the pointer rests on (after 0.6 s, so it never hides a click).
+  const bool on_key = hovered && drag_ == Drag::kNone && hover.part == CurvePart::kKey && ch;
+  if (!on_key || !(hover.ref == hover_ref_)) {
+    hover_ref_ = on_key ? hover.ref : core::KeyRef{-1, -1};
+    hover_since_ = ImGui::GetTime();
+    return;
+  }
+  if (ImGui::GetTime() - hover_since_ < 0.6) return;
+  const core::Key& k = ch->shown.curve->key(hover.ref.key);
+  std::string interp = k.interpolation == core::Interpolation::kEasing
+                           ? core::EasingName(k.easing)
+                           : InterpolationName(k.interpolation);
+  ImGui::SetTooltip("%s  key %d\nframe %.0f   %.2f%s\n%s", ch->name.c_str(), hover.ref.key + 1,
+                    (k.time - s.TimeStart()) * s.FrameRate(), k.value * ch->shown.scale,
+                    ch->shown.scale > 1.0f ? "°" : " m", interp.c_str());
+}
+
+void CurveEditor::HandleGraphInput(EditorState& s, const std::vector<Channel>& channels,
+                                   std::span<const ShownCurve> shown, bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const core::Clip& clip = *s.CurrentClip();
+  auto dof_of_channel = [&](int channel) {
+    for (const Channel& c : channels) {
+      if (c.shown.channel == channel) return c.dof;
+    }
+    return -1;
+  };
+  auto scale_of_channel = [&](int channel) {
+    for (const Channel& c : channels) {
+      if (c.shown.channel == channel) return c.shown.scale;
+    }
+    return 1.0f;
+  };
+
+  if (hovered && drag_ == Drag::kNone) {
+    const CurveHit hit = HitTest(view_, shown, s.selected_keys, mouse, 6.0f);
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      press_ = io.MousePos;
+      extend_ = io.KeyShift;
+      grabbed_ = hit;
+      if (hit.part == CurvePart::kLeftHandle || hit.part == CurvePart::kRightHandle) {
+        drag_ = Drag::kHandle;
+        active_ = hit.ref;
+      } else if (hit.part == CurvePart::kKey) {
+        const bool was = Contains(s.selected_keys, hit.ref);
+        if (extend_ && was) {
+          std::erase(s.selected_keys, hit.ref);
+        } else if (extend_) {
+          s.selected_keys.push_back(hit.ref);
+        } else if (!was) {
+          s.selected_keys = {hit.ref};
+        }
+        active_ = hit.ref;
+        if (int d = dof_of_channel(hit.ref.channel); d >= 0) s.curve_dof = d;
+        drag_ = Contains(s.selected_keys, hit.ref) ? Drag::kPendingKeys : Drag::kNone;
+      } else {
+        drag_ = Drag::kBox;
+      }
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+      drag_ = Drag::kPan;
+      last_ = io.MousePos;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      if (hit.part != CurvePart::kNone && !Contains(s.selected_keys, hit.ref)) {
+        s.selected_keys = {hit.ref};
+        active_ = hit.ref;
+      }
+      open_context_ = true;
+    }
+    if (io.MouseWheel != 0.0f) {
+      const float factor = std::pow(1.2f, io.MouseWheel);
+      if (io.KeyCtrl) {
+        view_.ZoomValue(factor, mouse.y);
+      } else {
+        view_.ZoomTime(factor, mouse.x);
+      }
+      user_view_ = true;
+    }
+  }
+
+  switch (drag_) {
+    case Drag::kNone:
+      break;
+    case Drag::kPan:
+      view_.Pan({io.MousePos.x - last_.x, io.MousePos.y - last_.y});
+      last_ = io.MousePos;
+      user_view_ = true;
+      if (!io.MouseDown[ImGuiMouseButton_Middle]) drag_ = Drag::kNone;
+      break;
+    case Drag::kPendingKeys:
+      if (Distance2(mouse, {press_.x, press_.y}) > 9.0f) drag_ = Drag::kKeys;
+      [[fallthrough]];
+    case Drag::kKeys:
+    case Drag::kHandle: {
+      preview_.clear();
+      if (drag_ == Drag::kKeys) {
+        const float fps = s.FrameRate();
+        const float dt = std::round((mouse.x - press_.x) / view_.PixelsPerSecond() * fps) / fps;
+        const float dv = -(mouse.y - press_.y) / view_.PixelsPerValue();
+        std::map<int, std::vector<int>> by_channel;
+        for (const core::KeyRef& r : Movable(s, channels)) by_channel[r.channel].push_back(r.key);
+        for (const auto& [ch, indices] : by_channel) {
+          preview_.emplace_back(
+              ch, MovedCurve(clip.channels[ch].curve, indices, dt, dv / scale_of_channel(ch)));
+        }
+      } else if (drag_ == Drag::kHandle) {
+        const glm::vec2 tv = view_.FromScreen(mouse);
+        const int ch = grabbed_.ref.channel;
+        core::Curve c = clip.channels[ch].curve;
+        c.SetKey(grabbed_.ref.key,
+                 DragHandle(c, grabbed_.ref.key, grabbed_.part == CurvePart::kLeftHandle,
+                            {tv.x, tv.y / scale_of_channel(ch)}));
+        preview_.emplace_back(ch, std::move(c));
+      }
+      if (!io.MouseDown[ImGuiMouseButton_Left]) FinishDrag(s, channels);
+      break;
+    }
+    case Drag::kBox:
+      if (!io.MouseDown[ImGuiMouseButton_Left]) FinishDrag(s, channels);
+      break;
+  }
+}
+
+void CurveEditor::FinishDrag(EditorState& s, const std::vector<Channel>& channels) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const core::Clip& clip = *s.CurrentClip();
+  auto scale_of_channel = [&](int channel) {
+    for (const Channel& c : channels) {
+      if (c.shown.channel == channel) return c.shown.scale;
+    }
+    return 1.0f;
+  };
+  const Drag drag = drag_;
+  drag_ = Drag::kNone;
+  preview_.clear();
+  if (drag == Drag::kPendingKeys) {
+    // A click on a selected key without moving selects just that key.
+    if (!extend_) s.selected_keys = {grabbed_.ref};
+  } else if (drag == Drag::kKeys) {
+    const float fps = s.FrameRate();
+    const float dt = std::round((mouse.x - press_.x) / view_.PixelsPerSecond() * fps) / fps;
+    const float dv = -(mouse.y - press_.y) / view_.PixelsPerValue();
+    if (dt == 0.0f && dv == 0.0f) return;
+    // Rotations (degrees on screen) and translations (metres) move by
+    // different stored amounts: one MoveKeysCommand per scale, one undo step.
+    std::map<float, std::vector<core::KeyRef>> by_scale;
+    std::vector<std::pair<core::KeyRef, float>> times;
+    for (const core::KeyRef& r : Movable(s, channels)) {
+      by_scale[scale_of_channel(r.channel)].push_back(r);
+      times.emplace_back(r, clip.channels[r.channel].curve.key(r.key).time);
+    }
+    std::vector<std::unique_ptr<core::Command>> commands;
+    for (auto& [scale, refs] : by_scale) {
+      commands.push_back(core::MoveKeysCommand(s.current_clip, refs, dt, dv / scale));
+    }
+    std::unique_ptr<core::Command> command =
+        commands.size() == 1 ? std::move(commands.front())
+                             : core::MacroCommand("Move Keys", std::move(commands));
+    if (!s.Execute(std::move(command))) return;
+    // Keys may have re-sorted: follow them to their new indices.
+    const core::Clip& after = *s.CurrentClip();
+    std::vector<core::KeyRef> moved;
+    for (const core::KeyRef& r : s.selected_keys) {
+      if (std::find_if(times.begin(), times.end(), [&](const auto& m) { return m.first == r; }) ==
+          times.end()) {
+        moved.push_back(r);  // selected elsewhere (a hidden curve): untouched
+      }
+    }
+    for (const auto& [r, t] : times) {
+      const int k = MovedKeyIndex(after.channels[r.channel].curve, t, dt);
+      if (k < 0) continue;
+      if (r == active_) active_ = {r.channel, k};
+      moved.push_back({r.channel, k});
+    }
+    s.selected_keys = std::move(moved);
+  } else if (drag == Drag::kHandle) {
+    const glm::vec2 tv = view_.FromScreen(mouse);
+    const int ch = grabbed_.ref.channel;
+    if (Distance2(mouse, {press_.x, press_.y}) < 1.0f) return;
+    const core::Curve& c = clip.channels[ch].curve;
+    s.Execute(
+        core::SetKeyCommand(s.current_clip, ch, grabbed_.ref.key,
+                            DragHandle(c, grabbed_.ref.key, grabbed_.part == CurvePart::kLeftHandle,
+                                       {tv.x, tv.y / scale_of_channel(ch)})));
+  } else if (drag == Drag::kBox) {
+    std::vector<ShownCurve> shown;
+    for (const Channel& c : channels) {
+      if (c.visible && c.shown.curve) shown.push_back(c.shown);
+    }
+    std::vector<core::KeyRef> in = KeysInBox(view_, shown, {press_.x, press_.y}, mouse);
+    if (!extend_) s.selected_keys.clear();
+    for (const core::KeyRef& r : in) {
+      if (!Contains(s.selected_keys, r)) s.selected_keys.push_back(r);
+    }
+    if (!in.empty()) active_ = in.back();
+  }
+}
+
+void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& channels, ImVec2 pos,
+                               ImVec2 size) {
+  const core::Clip& clip = *s.CurrentClip();
+  if (!Contains(s.selected_keys, active_)) {
+    active_ = s.selected_keys.empty() ? core::KeyRef{-1, -1} : s.selected_keys.back();
+  }
+  ImGui::SetCursorScreenPos(ImVec2(pos.x + 6, pos.y + 2));
+  ImGui::BeginChild("##curve_key", ImVec2(size.x - 8, size.y - 4), false);
+  const Channel* ch = nullptr;
+  for (const Channel& c : channels) {
+    if (active_.channel >= 0 && c.shown.channel == active_.channel) ch = &c;
+  }
+  if (ch == nullptr || active_.key >= ch->shown.curve->KeyCount()) {
+    ImGui::TextDisabled("No key selected");
+    ImGui::TextDisabled("Click a key; Shift-click or");
+    ImGui::TextDisabled("drag a box for more.");
+    ImGui::EndChild();
+    return;
+  }
+  const core::Key& key = clip.channels[active_.channel].curve.key(active_.key);
+  const int n = static_cast<int>(s.selected_keys.size());
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(ch->colour), "%s", ch->name.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled(n > 1 ? "key %d  (+%d)" : "key %d", active_.key + 1, n - 1);
+  ImGui::Text("frame %.0f   %.2f%s", (key.time - s.TimeStart()) * s.FrameRate(),
+              key.value * ch->shown.scale, ch->shown.scale > 1.0f ? "°" : " m");
+  ImGui::SetNextItemWidth(110);
+  const char* names[] = {"Constant", "Linear", "Bezier", "Easing"};
+  if (ImGui::BeginCombo("##interp", names[static_cast<int>(key.interpolation)])) {
+    for (int i = 0; i < 4; ++i) {
+      const auto interp = static_cast<core::Interpolation>(i);
+      std::vector<float> shape = interp == core::Interpolation::kEasing
+                                     ? EasingSamples(key.easing, 32)
+                                     : InterpolationSamples(interp, 32);
+      if (ShapeItem(s, names[i], std::string("strip.interp:") + InterpolationName(interp), shape,
+                    key.interpolation == interp)) {
+        core::Easing e = key.easing;
+        if (interp == core::Interpolation::kEasing && e.family == core::EasingFamily::kLinear) {
+          e = {core::EasingFamily::kQuad, core::EasingMode::kInOut};
+        }
+        ApplyInterpolation(s, interp, e);
+      }
+    }
+    ImGui::EndCombo();
+  }
+  PublishItemAnchor(s, "strip.interp");
+  ImGui::SameLine();
+  ImGui::TextDisabled("T");
+  // The easing: a button with its plot; opens the grid of all 33 (Ctrl+E).
+  const bool eased = key.interpolation == core::Interpolation::kEasing;
+  std::string label = eased ? Title(core::EasingName(key.easing)) : std::string("Easing...");
+  if (ImGui::Button((label + "##easing").c_str(), ImVec2(110, 0))) open_easing_ = true;
+  PublishItemAnchor(s, "strip.easing");
+  if (eased) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    ImGui::SameLine();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(40, hi.y - lo.y));
+    DrawShape(ImGui::GetWindowDrawList(), p, ImVec2(p.x + 40, p.y + hi.y - lo.y),
+              EasingSamples(key.easing, 32), kPlotLine, 1.2f);
+  } else {
+    ImGui::SameLine();
+    ImGui::TextDisabled("Ctrl+E");
+  }
+  ImGui::EndChild();
+}
+
+void CurveEditor::ApplyInterpolation(EditorState& s, core::Interpolation interpolation,
+                                     core::Easing easing) {
+  const core::Clip* clip = s.CurrentClip();
+  if (clip == nullptr) return;
+  if (s.selected_keys.empty()) {
+    s.LogError("Select keys in the curve editor first");
+    return;
+  }
+  std::unique_ptr<core::Command> c =
+      SetInterpolationCommand(*clip, s.current_clip, s.selected_keys, interpolation, easing);
+  if (c) s.Execute(std::move(c));
+}
+
+void CurveEditor::DeleteSelected(EditorState& s) {
+  if (s.selected_keys.empty()) return;
+  // Highest index first, so the earlier removals do not shift the later.
+  std::vector<core::KeyRef> refs = s.selected_keys;
+  std::sort(refs.begin(), refs.end(), [](const core::KeyRef& a, const core::KeyRef& b) {
+    return a.channel != b.channel ? a.channel < b.channel : a.key > b.key;
+  });
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (const core::KeyRef& r : refs) {
+    commands.push_back(core::RemoveKeyCommand(s.current_clip, r.channel, r.key));
+  }
+  s.selected_keys.clear();
+  s.Execute(core::MacroCommand("Delete keys", std::move(commands)));
+}
+
+void CurveEditor::DrawPopups(EditorState& s) {
+  ImGuiIO& io = ImGui::GetIO();
+  const core::Clip* clip = s.CurrentClip();
+  // Keys over the curve editor, as Blender's Graph Editor (its own area).
+  const bool over = s.curve_editor_hovered && !io.WantTextInput &&
+                    !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+  if (over) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_T, false) && !io.KeyCtrl) open_interp_ = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_E, false) && io.KeyCtrl) open_easing_ = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) fitted_ = false;  // refit this frame
+    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) {
+      DeleteSelected(s);
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_A, false) && clip != nullptr) {
+      s.selected_keys.clear();
+      if (!io.KeyAlt) {
+        for (const Channel& c : Channels(s)) {
+          if (!c.visible || c.shown.curve == nullptr) continue;
+          for (int k = 0; k < c.shown.curve->KeyCount(); ++k) {
+            s.selected_keys.push_back({c.shown.channel, k});
+          }
+        }
+      }
+    }
+  }
+  if (open_interp_) ImGui::OpenPopup("##curve_interp");
+  if (open_easing_) ImGui::OpenPopup("##curve_easing");
+  if (open_context_) ImGui::OpenPopup("##curve_context");
+  open_interp_ = open_easing_ = open_context_ = false;
+  if (clip == nullptr) return;
+
+  const core::Key* key = nullptr;
+  if (active_.channel >= 0 && active_.channel < static_cast<int>(clip->channels.size()) &&
+      active_.key < clip->channels[active_.channel].curve.KeyCount()) {
+    key = &clip->channels[active_.channel].curve.key(active_.key);
+  }
+  const core::EasingMode mode = key && key->interpolation == core::Interpolation::kEasing
+                                    ? key->easing.mode
+                                    : core::EasingMode::kInOut;
+  // Blender's T menu: the interpolation modes, then the easing families.
+  auto interpolation_menu = [&]() {
+    ImGui::TextDisabled("Interpolation");
+    for (core::Interpolation i : {core::Interpolation::kConstant, core::Interpolation::kLinear,
+                                  core::Interpolation::kBezier}) {
+      std::string label = Title(InterpolationName(i));
+      if (ShapeItem(s, label.c_str(), std::string("menu.interp:") + InterpolationName(i),
+                    InterpolationSamples(i, 32), key && key->interpolation == i)) {
+        ApplyInterpolation(s, i, {});
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    ImGui::Separator();
+    ImGui::TextDisabled("Easing (%s)", Title(core::EasingModeName(mode)).c_str());
+    for (int f = 1; f <= static_cast<int>(core::EasingFamily::kBounce); ++f) {
+      const core::Easing e{static_cast<core::EasingFamily>(f), mode};
+      std::string family(core::EasingFamilyName(e.family));
+      std::string label = Title(family);
+      if (ShapeItem(
+              s, label.c_str(), "menu.interp:" + family, EasingSamples(e, 32),
+              key && key->interpolation == core::Interpolation::kEasing && key->easing == e)) {
+        ApplyInterpolation(s, core::Interpolation::kEasing, e);
+        ImGui::CloseCurrentPopup();
+      }
+    }
+  };
+  // All 33 easings: a row per family, a column per mode, each cell a plot.
+  auto easing_grid = [&]() {
+    ImGui::TextDisabled("Easing  (hover for a larger plot)");
+    if (!ImGui::BeginTable("##easings", 4, ImGuiTableFlags_SizingFixedFit)) return;
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    for (const char* m : {"In", "Out", "In-out"}) {
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", m);
+    }
+    for (int f = 0; f <= static_cast<int>(core::EasingFamily::kBounce); ++f) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(
+          Title(core::EasingFamilyName(static_cast<core::EasingFamily>(f))).c_str());
+      for (int m = 0; m < 3; ++m) {
+        ImGui::TableNextColumn();
+        const core::Easing e{static_cast<core::EasingFamily>(f), static_cast<core::EasingMode>(m)};
+        const std::string name = core::EasingName(e);
+        const bool current =
+            key && key->interpolation == core::Interpolation::kEasing && key->easing == e;
+        ImGui::PushID(name.c_str());
+        const bool clicked = ImGui::Selectable("##e", current, 0, ImVec2(50, 22));
+        PublishItemAnchor(s, "menu.easing:" + name);
+        const bool hovered = ImGui::IsItemHovered();
+        const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+        DrawShape(ImGui::GetWindowDrawList(), ImVec2(lo.x + 2, lo.y + 1),
+                  ImVec2(hi.x - 2, hi.y - 1), EasingSamples(e, 28),
+                  current ? kSelectedKey : kPlotLine, 1.3f);
+        if (hovered) {
+          char note[48];
+          std::snprintf(note, sizeof(note), "deviation from linear %.3f", core::EasingDeviation(e));
+          ShapeTooltip(name, EasingSamples(e, 64), note);
+        }
+        if (clicked) {
+          ApplyInterpolation(s, core::Interpolation::kEasing, e);
+          ImGui::CloseCurrentPopup();
+        }
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndTable();
+  };
+  if (ImGui::BeginPopup("##curve_interp")) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    interpolation_menu();
+    ImGui::EndPopup();
+  }
+  if (ImGui::BeginPopup("##curve_easing")) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    easing_grid();
+    ImGui::EndPopup();
+  }
+  if (ImGui::BeginPopup("##curve_context")) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    const int n = static_cast<int>(s.selected_keys.size());
+    ImGui::TextDisabled(n == 1 ? "1 key" : "%d keys", n);
+    if (ImGui::BeginMenu("Interpolation          T")) {
+      interpolation_menu();
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu.context:interpolation");
+    if (ImGui::BeginMenu("Easing            Ctrl+E")) {
+      easing_grid();
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu.context:easing");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Frame all", "Home")) fitted_ = false;
+    if (ImGui::MenuItem("Delete keys", "X", false, n > 0)) DeleteSelected(s);
+    ImGui::EndPopup();
+  }
 }
 
 }  // namespace kinevo::ui

@@ -1,15 +1,35 @@
 #pragma once
 
 // Inspector: the selected joint's DOF sliders (within their limits) with a
-// key button each, and the current clip's properties.
+// key button each, "Key chain" for an end effector's IK chain, the selected
+// prop's (or the character's) node transform, and the current clip's
+// properties. Every edit goes through a core command.
 
+#include <vector>
+
+#include "core/math/transform.h"
 #include "ui/editor_state.h"
 
 namespace kinevo::ui {
 
+// Inserts keys at the current frame on every DOF of every joint of the IK
+// chain that dragging `effector` moves (EffectorChain, ui/gizmo.h), as one
+// undo step, and drops their unkeyed edits. Logs what to do when the current
+// clip does not animate the character.
+void KeyChain(EditorState& s, int character, int effector);
+
 class Inspector {
  public:
   void Draw(EditorState& s);
+
+ private:
+  void DrawNodeTransform(EditorState& s, int node);
+
+  // The node transform being dragged merges into one undo step; a new drag
+  // (a field activated again) starts a new step.
+  bool drag_has_command_ = false;
+  int euler_node_ = -1;
+  glm::vec3 euler_degrees_{0.0f};  // the rotation as shown, kept so it does not flip
 };
 
 }  // namespace kinevo::ui

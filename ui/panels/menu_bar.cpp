@@ -1,26 +1,421 @@
 #include "ui/panels/menu_bar.h"
 
-#include <cstdio>
+// Section index: New / Import / Export (window-free); MenuBar: startup and
+// preferences, the actions and "Save changes?", the menus, the dialogs.
 
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <system_error>
+
+#include "assets/characters/humanoid.h"
+#include "core/io/bvh/bvh_import.h"
+#include "core/io/gltf/gltf_import.h"
+#include "core/io/retarget/retarget.h"
+#include "core/project/project_io.h"
 #include "ui/panels/panel.h"
+#include "ui/preferences.h"
 
 namespace kinevo::ui {
+namespace fs = std::filesystem;
+namespace {
 
+std::string UniqueName(const std::string& base, const std::set<std::string>& taken) {
+  if (!taken.count(base)) return base;
+  for (int n = 2;; ++n) {
+    std::string candidate = base + " (" + std::to_string(n) + ")";
+    if (!taken.count(candidate)) return candidate;
+  }
+}
+
+std::string FileName(const std::string& path) {
+  return fs::path(path).filename().string();
+}
+
+// Adds an imported character (node + skeleton). Undo restores the scene as it
+// was, which is exact because nothing else changes the scene in between.
+class AddCharacterCommand : public core::Command {
+ public:
+  AddCharacterCommand(std::string name, core::Skeleton skeleton)
+      : name_(std::move(name)), skeleton_(std::move(skeleton)) {}
+  core::Status Apply(core::Project& project) override {
+    if (project.scene.FindCharacter(name_) >= 0 || project.scene.FindNode(name_) >= 0) {
+      return core::Status::Error("Add character: the scene already has a '" + name_ + "'");
+    }
+    before_ = project.scene;
+    // Beside the others (1.5 m apart along +X, as in the demo), not inside them.
+    const float x = 1.5f * static_cast<float>(project.scene.characters.size());
+    const int c = project.scene.AddCharacter(name_, skeleton_);
+    project.scene.nodes[project.scene.characters[c].node].position.x = x;
+    return core::Status::Ok();
+  }
+  void Revert(core::Project& project) override { project.scene = before_; }
+  std::string Label() const override { return "Add character " + name_; }
+
+ private:
+  std::string name_;
+  core::Skeleton skeleton_;
+  core::Scene before_;
+};
+
+void CenterNextWindow() {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+}
+
+}  // namespace
+
+// ---- New / Import / Export ------------------------------------------------------
+
+core::Project NewProject() {
+  core::Project p;
+  p.name = "untitled";
+  p.scene.AddCharacter(assets::kHumanoidName, assets::MakeHumanoid());
+  core::Clip clip;
+  clip.name = "action";
+  clip.character = assets::kHumanoidName;
+  clip.duration = 2.0f;
+  clip.frame_rate = 30.0f;
+  p.clips.push_back(std::move(clip));
+  p.timeline.end = 2.0f;
+  return p;
+}
+
+core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
+    const core::Project& project, const std::string& file, const std::string& onto_character,
+    std::vector<std::string>* warnings) {
+  const std::vector<std::string> bvh = {".bvh"}, gltf = {".gltf", ".glb"};
+  core::Expected<core::ImportResult> imported =
+      HasExtension(file, bvh) ? core::ImportBvh(file)
+      : HasExtension(file, gltf)
+          ? core::ImportGltf(file)
+          : core::Expected<core::ImportResult>(
+                core::Status::Error(file + ": unknown file type (expected .gltf, .glb or .bvh)"));
+  if (!imported) return imported.status();
+  if (warnings != nullptr) {
+    warnings->insert(warnings->end(), imported->warnings.begin(), imported->warnings.end());
+  }
+  if (imported->clips.empty()) return core::Status::Error(file + ": the file holds no animation");
+
+  std::set<std::string> clip_names;
+  for (const core::Clip& c : project.clips) clip_names.insert(c.name);
+  std::vector<std::unique_ptr<core::Command>> commands;
+  std::string what;
+  if (!onto_character.empty()) {
+    const int target = project.scene.FindCharacter(onto_character);
+    if (target < 0) {
+      return core::Status::Error("Import " + FileName(file) + ": the project has no character '" +
+                                 onto_character + "' to retarget onto");
+    }
+    const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
+    for (const core::Clip& clip : imported->clips) {
+      const int source = imported->FindCharacter(clip.character);
+      if (source < 0)
+        return core::Status::Error(file + ": clip '" + clip.name + "' has no skeleton");
+      const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
+      core::Expected<core::Clip> r =
+          core::RetargetClip(clip, source_skeleton, target_skeleton, onto_character,
+                             core::DefaultJointMap(source_skeleton, target_skeleton));
+      if (!r) return core::Status::Error(file + ": " + r.message());
+      core::Clip c = std::move(r).value();
+      c.name = UniqueName(c.name, clip_names);
+      clip_names.insert(c.name);
+      commands.push_back(core::AddClipCommand(std::move(c)));
+    }
+    what = " onto " + onto_character;
+  } else {
+    std::set<std::string> names;
+    for (const core::Character& c : project.scene.characters) names.insert(c.name);
+    for (const core::Node& n : project.scene.nodes) names.insert(n.name);
+    std::map<std::string, std::string> renamed;
+    for (core::ImportedCharacter& c : imported->characters) {
+      const std::string name = UniqueName(c.name, names);
+      names.insert(name);
+      renamed[c.name] = name;
+      commands.push_back(std::make_unique<AddCharacterCommand>(name, std::move(c.skeleton)));
+    }
+    for (core::Clip& clip : imported->clips) {
+      clip.character = renamed[clip.character];
+      clip.name = UniqueName(clip.name, clip_names);
+      clip_names.insert(clip.name);
+      commands.push_back(core::AddClipCommand(std::move(clip)));
+    }
+  }
+  const size_t clips = imported->clips.size();
+  return core::MacroCommand("Import " + FileName(file) + " (" + std::to_string(clips) +
+                                (clips == 1 ? " clip" : " clips") + what + ")",
+                            std::move(commands));
+}
+
+core::Status ExportClips(const core::Project& project, const std::string& file,
+                         const std::string& clip, core::GltfExportStats* stats) {
+  if (!HasExtension(file, FileDialogExtensions(FileDialogMode::kExport))) {
+    return core::Status::Error(file + ": export writes .glb or .gltf");
+  }
+  if (project.clips.empty()) return core::Status::Error("Export: the project has no clips");
+  core::GltfExportOptions options;
+  if (!clip.empty()) {
+    if (project.FindClip(clip) < 0)
+      return core::Status::Error("Export: no clip named '" + clip + "'");
+    options.clips.push_back(clip);
+  }
+  return core::ExportGltf(project, options, file, stats);
+}
+
+// ---- MenuBar: startup and preferences ----------------------------------------------
+
+void MenuBar::Init(EditorState& s, const std::string& preferences_path, bool read_only) {
+  preferences_path_ = preferences_path.empty() ? DefaultPreferencesPath() : preferences_path;
+  preferences_read_only_ = read_only;
+  autosave_.SetUntitledFolder(
+      preferences_path_.empty() ? "" : fs::path(preferences_path_).parent_path().string());
+  if (!preferences_path_.empty()) {
+    core::Expected<EditorPreferences> p = LoadPreferences(preferences_path_);
+    if (p) {
+      s.preferences = std::move(p).value();
+    } else {
+      s.LogError("Preferences: " + p.message() + "; using the defaults");
+    }
+  }
+  if (s.undo.size() == 0) AfterNewDocument(s);
+}
+
+void MenuBar::SavePreferencesNow(EditorState& s) {
+  if (preferences_path_.empty() || preferences_read_only_) return;
+  if (core::Status st = SavePreferences(s.preferences, preferences_path_); !st) {
+    s.LogError("Preferences: " + st.message());
+  }
+}
+
+void MenuBar::Remember(EditorState& s, const std::string& path) {
+  std::error_code ec;
+  const fs::path abs = fs::absolute(path, ec);
+  AddRecentFile(s.preferences, (ec ? fs::path(path) : abs).lexically_normal().string());
+  SavePreferencesNow(s);
+}
+
+// A new document (New, Open, Recover): the undo depth preference applies from
+// here, with an empty history, so nothing is lost by replacing the stack.
+void MenuBar::AfterNewDocument(EditorState& s) {
+  s.undo = core::UndoStack(static_cast<size_t>(s.preferences.undo_depth));
+  s.saved_revision = s.undo.revision();
+}
+
+void MenuBar::ProjectOpened(EditorState& s) {
+  if (!s.path.empty()) Remember(s, s.path);
+  OfferRecovery(s);
+}
+
+void MenuBar::OfferRecovery(EditorState& s) {
+  recovery_ = FindRecovery(s.path, autosave_.untitled_folder());
+  if (!recovery_) return;
+  recovery_for_ = s.path;
+  s.recovery_offer = recovery_->recovery_path;
+  s.recovery_answer = 0;
+  ask_recovery_ = true;
+}
+
+void MenuBar::AnswerRecovery(EditorState& s, bool recover) {
+  const RecoveryOffer offer = *recovery_;
+  recovery_.reset();
+  s.recovery_offer.clear();
+  s.recovery_answer = 0;
+  if (!recover) {
+    std::error_code ec;
+    fs::remove(offer.recovery_path, ec);
+    s.Log("Discarded the autosave " + offer.recovery_path);
+    return;
+  }
+  core::Expected<core::Project> p = core::LoadProject(offer.recovery_path);
+  if (!p) {
+    // The file stays: it may be the only copy of the work.
+    s.LogError("Recover failed: " + p.message());
+    return;
+  }
+  s.SetProject(std::move(p).value(), recovery_for_);
+  AfterNewDocument(s);
+  // Not saved anywhere yet: dirty until the animator saves.
+  s.saved_revision = std::numeric_limits<uint64_t>::max();
+  autosave_.Adopt(offer.recovery_path);
+  s.Log("Recovered the changes autosaved at " + FormatLocalTime(offer.written) +
+        "; save to keep them");
+}
+
+void MenuBar::Tick(EditorState& s, double now) {
+  if (recovery_) return;  // the offered file is not ours to touch until answered
+  autosave_.Tick(s, now);
+}
+
+void MenuBar::Shutdown(EditorState& s) {
+  autosave_.Wait();
+  if (!s.Dirty()) autosave_.Discard(s);
+}
+
+bool MenuBar::ModalOpen() const {
+  return dialog_.IsOpen() || ask_unsaved_ || unsaved_open_ || recovery_.has_value();
+}
+
+std::string MenuBar::StartFolder(const EditorState& s) const {
+  if (!s.path.empty()) return fs::path(s.path).parent_path().string();
+  if (!s.preferences.recent.empty())
+    return fs::path(s.preferences.recent[0]).parent_path().string();
+  return "";
+}
+
+// ---- MenuBar: actions and "Save changes?" ------------------------------------------------
+
+void MenuBar::Guard(EditorState& s, Pending action, std::string path) {
+  pending_ = action;
+  pending_path_ = std::move(path);
+  if (s.Dirty()) {
+    ask_unsaved_ = true;
+  } else {
+    Perform(s);
+  }
+}
+
+void MenuBar::Perform(EditorState& s) {
+  const Pending action = pending_;
+  pending_ = Pending::kNone;
+  switch (action) {
+    case Pending::kNone:
+      break;
+    case Pending::kNew:
+      autosave_.Discard(s);
+      s.SetProject(NewProject(), "");
+      AfterNewDocument(s);
+      s.SwitchClip(0);
+      s.Log("New project: the humanoid and an empty clip 'action'");
+      break;
+    case Pending::kOpenDialog:
+      dialog_kind_ = Dialog::kOpen;
+      dialog_.Open(FileDialogMode::kOpen, "Open a project", StartFolder(s));
+      break;
+    case Pending::kOpenFile:
+      OpenFile(s, pending_path_);
+      break;
+    case Pending::kQuit:
+      s.quit_requested = true;
+      break;
+  }
+}
+
+bool MenuBar::OpenFile(EditorState& s, const std::string& path) {
+  autosave_.Wait();
+  if (!s.Open(path)) return false;
+  AfterNewDocument(s);
+  Remember(s, path);
+  OfferRecovery(s);
+  return true;
+}
+
+bool MenuBar::SaveFile(EditorState& s, const std::string& path) {
+  if (!s.Save(path)) return false;
+  Remember(s, path);
+  return true;
+}
+
+void MenuBar::RequestNew(EditorState& s) {
+  Guard(s, Pending::kNew);
+}
 void MenuBar::RequestOpen(EditorState& s) {
-  OpenPathPopup(s, false);
+  Guard(s, Pending::kOpenDialog);
 }
+void MenuBar::RequestOpenFile(EditorState& s, const std::string& path) {
+  Guard(s, Pending::kOpenFile, path);
+}
+void MenuBar::RequestQuit(EditorState& s) {
+  Guard(s, Pending::kQuit);
+}
+
+void MenuBar::RequestSave(EditorState& s) {
+  if (s.path.empty()) {
+    RequestSaveAs(s);
+  } else {
+    SaveFile(s, s.path);
+  }
+}
+
 void MenuBar::RequestSaveAs(EditorState& s) {
-  OpenPathPopup(s, true);
+  dialog_kind_ = Dialog::kSaveAs;
+  const std::string name = s.path.empty() ? s.project.name + ".kinevo" : FileName(s.path);
+  dialog_.Open(FileDialogMode::kSave, "Save the project as", StartFolder(s), name);
 }
+
+void MenuBar::RequestImport(EditorState& s) {
+  const auto& chars = s.project.scene.characters;
+  import_target_ = static_cast<int>(chars.size());
+  for (size_t i = 0; i < chars.size(); ++i) {
+    if (chars[i].name == assets::kHumanoidName ||
+        import_target_ == static_cast<int>(chars.size())) {
+      import_target_ = static_cast<int>(i);
+      if (chars[i].name == assets::kHumanoidName) break;
+    }
+  }
+  dialog_kind_ = Dialog::kImport;
+  dialog_.Open(FileDialogMode::kImport, "Import motion (glTF, GLB or BVH)", StartFolder(s), "",
+               [this, &s]() {
+                 const auto& c = s.project.scene.characters;
+                 const int n = static_cast<int>(c.size());
+                 import_target_ = std::min(import_target_, n);
+                 const std::string current = import_target_ < n
+                                                 ? "Retarget onto '" + c[import_target_].name + "'"
+                                                 : std::string("Add as new characters");
+                 ImGui::AlignTextToFramePadding();
+                 ImGui::TextUnformatted("Character");
+                 ImGui::SameLine(80);
+                 ImGui::SetNextItemWidth(260);
+                 const bool combo = ImGui::BeginCombo("##character", current.c_str());
+                 PublishItemAnchor(s, "import:character");
+                 if (combo) {
+                   for (int i = 0; i <= n; ++i) {
+                     const std::string label =
+                         i < n ? "Retarget onto '" + c[i].name + "'" : "Add as new characters";
+                     if (ImGui::Selectable(label.c_str(), i == import_target_)) import_target_ = i;
+                   }
+                   ImGui::EndCombo();
+                 }
+                 ImGui::SameLine();
+                 ImGui::TextDisabled(import_target_ < n ? "joints matched by name (CMU, Mixamo)"
+                                                        : "with the file's own skeletons");
+               });
+}
+
+void MenuBar::RequestExport(EditorState& s) {
+  if (s.project.clips.empty()) {
+    s.LogError("Export: the project has no clips");
+    return;
+  }
+  const core::Clip* clip = s.CurrentClip();
+  export_all_ = clip == nullptr;
+  dialog_kind_ = Dialog::kExport;
+  const std::string name = (clip ? clip->name : s.project.name) + ".glb";
+  dialog_.Open(FileDialogMode::kExport, "Export to glTF", StartFolder(s), name, [this, &s]() {
+    const core::Clip* c = s.CurrentClip();
+    if (c == nullptr) export_all_ = true;
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Export");
+    ImGui::SameLine(80);
+    ImGui::BeginDisabled(c == nullptr);
+    const std::string one = c ? "Clip '" + c->name + "'" : std::string("Clip (none chosen)");
+    if (ImGui::RadioButton(one.c_str(), !export_all_)) export_all_ = false;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    const std::string all = "All " + std::to_string(s.project.clips.size()) + " clips";
+    if (ImGui::RadioButton(all.c_str(), export_all_)) export_all_ = true;
+    ImGui::SameLine();
+    ImGui::TextDisabled(".glb: one file; .gltf: with a .bin beside it");
+  });
+}
+
+// ---- MenuBar: the menus -------------------------------------------------------------
 
 void MenuBar::Draw(EditorState& s) {
+  ImGui::GetIO().FontGlobalScale = s.preferences.ui_scale;
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("Open...", "Ctrl+O")) RequestOpen(s);
-      if (ImGui::MenuItem("Save", "Ctrl+S", false, !s.path.empty())) s.Save(s.path);
-      if (ImGui::MenuItem("Save As...")) RequestSaveAs(s);
-      ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit_requested = true;
+      DrawFileMenu(s);
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:File");
@@ -28,57 +423,286 @@ void MenuBar::Draw(EditorState& s) {
       std::string undo = "Undo " + s.undo.UndoLabel(), redo = "Redo " + s.undo.RedoLabel();
       if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, s.undo.CanUndo())) s.Undo();
       if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, s.undo.CanRedo())) s.Redo();
+      ImGui::Separator();
+      if (ImGui::MenuItem("Preferences...")) preferences_open_ = true;
+      PublishItemAnchor(s, "edit:preferences");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Edit");
     if (ImGui::BeginMenu("View")) {
-      if (ImGui::MenuItem("Frame scene", "Home")) s.camera = OrbitCamera{};
+      if (ImGui::MenuItem("Frame all", "Home")) s.frame_all_requested = true;
+      if (ImGui::MenuItem("Frame selected", "F", false,
+                          s.selection.character >= 0 || s.selected_node >= 0)) {
+        s.frame_selected_requested = true;
+      }
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:View");
-    std::string title =
-        s.project.name + (s.path.empty() ? "" : "  —  " + s.path) + (s.Dirty() ? "  *" : "");
+    std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
+                        (s.Dirty() ? "  *" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() * 0.5f - ImGui::CalcTextSize(title.c_str()).x * 0.5f);
     ImGui::TextDisabled("%s", title.c_str());
+    if (s.Dirty() && ImGui::IsItemHovered()) ImGui::SetTooltip("Unsaved changes");
     ImGui::EndMainMenuBar();
   }
-  DrawPopups(s);
 }
 
-void MenuBar::OpenPathPopup(EditorState& s, bool save_as) {
-  popup_save_as_ = save_as;
-  std::snprintf(path_buffer_, sizeof(path_buffer_), "%s", s.path.c_str());
-  popup_error_.clear();
-  open_popup_ = true;
+void MenuBar::DrawModals(EditorState& s) {
+  DrawPreferences(s);  // a plain window: before the modals (see the header)
+  if (s.recovery_answer != 0 && recovery_) AnswerRecovery(s, s.recovery_answer > 0);
+  DrawRecoveryQuestion(s);
+  DrawUnsavedQuestion(s);
+  DrawDialog(s);
 }
 
-void MenuBar::DrawPopups(EditorState& s) {
-  if (open_popup_) {
-    ImGui::OpenPopup("Path");
-    open_popup_ = false;
+void MenuBar::DrawFileMenu(EditorState& s) {
+  if (ImGui::MenuItem("New", "Ctrl+N")) RequestNew(s);
+  PublishItemAnchor(s, "file:new");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The humanoid and an empty clip");
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) RequestOpen(s);
+  PublishItemAnchor(s, "file:open");
+  const bool recent = ImGui::BeginMenu("Open Recent", !s.preferences.recent.empty());
+  PublishItemAnchor(s, "file:recent");
+  if (recent) {
+    DrawRecentMenu(s);
+    ImGui::EndMenu();
   }
-  if (ImGui::BeginPopupModal("Path", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted(popup_save_as_ ? "Save the project as (.kinevo):"
-                                          : "Open a project (.kinevo):");
-    ImGui::SetNextItemWidth(480);
-    bool enter = ImGui::InputText("##path", path_buffer_, sizeof(path_buffer_),
-                                  ImGuiInputTextFlags_EnterReturnsTrue);
-    if (!popup_error_.empty()) {
-      ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", popup_error_.c_str());
+  ImGui::Separator();
+  if (ImGui::MenuItem("Save", "Ctrl+S")) RequestSave(s);
+  PublishItemAnchor(s, "file:save");
+  if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) RequestSaveAs(s);
+  PublishItemAnchor(s, "file:save_as");
+  ImGui::Separator();
+  if (ImGui::MenuItem("Import...", "Ctrl+I")) RequestImport(s);
+  PublishItemAnchor(s, "file:import");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("glTF / GLB / BVH motion, as new clips");
+  if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.project.clips.empty())) RequestExport(s);
+  PublishItemAnchor(s, "file:export");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The current clip or all clips to .glb / .gltf");
+  ImGui::Separator();
+  if (ImGui::MenuItem("Quit", "Ctrl+Q")) RequestQuit(s);
+  PublishItemAnchor(s, "file:quit");
+}
+
+void MenuBar::DrawRecentMenu(EditorState& s) {
+  std::string open;
+  for (size_t i = 0; i < s.preferences.recent.size(); ++i) {
+    const std::string& path = s.preferences.recent[i];
+    std::error_code ec;
+    const bool exists = fs::is_regular_file(path, ec);
+    const fs::path p(path);
+    ImGui::PushID(static_cast<int>(i));
+    // The folder shows dimmed where a shortcut would, so equal names differ.
+    if (ImGui::MenuItem(p.filename().c_str(), p.parent_path().c_str(), false, exists)) open = path;
+    PublishItemAnchor(s, "recent:" + std::to_string(i));
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+      ImGui::SetTooltip(exists ? "%s" : "%s\nnot found: moved or deleted", path.c_str());
     }
-    if (ImGui::Button(popup_save_as_ ? "Save" : "Open") || enter) {
-      std::string p = path_buffer_;
-      bool ok = popup_save_as_ ? s.Save(p) : s.Open(p);
-      if (ok) {
-        ImGui::CloseCurrentPopup();
-      } else {
-        popup_error_ = s.status;
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Clear Recent")) {
+    s.preferences.recent.clear();
+    SavePreferencesNow(s);
+  }
+  if (!open.empty()) RequestOpenFile(s, open);
+}
+
+// ---- MenuBar: the dialogs ------------------------------------------------------------
+
+void MenuBar::DrawDialog(EditorState& s) {
+  if (!dialog_.Draw(s)) {
+    if (!dialog_.IsOpen() && dialog_kind_ == Dialog::kSaveAs) pending_ = Pending::kNone;
+    if (!dialog_.IsOpen()) dialog_kind_ = Dialog::kNone;
+    return;
+  }
+  const std::string path = dialog_.path();
+  const Dialog kind = dialog_kind_;
+  dialog_kind_ = Dialog::kNone;
+  auto refuse = [&](const std::string& message) {
+    // Keep the dialog up with the reason, as well as in the log.
+    dialog_kind_ = kind;
+    dialog_.SetError(message);
+    dialog_.Reopen();
+  };
+  switch (kind) {
+    case Dialog::kNone:
+      break;
+    case Dialog::kOpen:
+      if (!OpenFile(s, path)) refuse(s.status);
+      break;
+    case Dialog::kSaveAs:
+      if (!SaveFile(s, path)) {
+        refuse(s.status);
+      } else if (pending_ != Pending::kNone) {
+        Perform(s);  // the Save of "Save changes?" for an untitled project
       }
+      break;
+    case Dialog::kImport: {
+      const auto& chars = s.project.scene.characters;
+      const std::string onto =
+          import_target_ < static_cast<int>(chars.size()) ? chars[import_target_].name : "";
+      std::vector<std::string> warnings;
+      core::Expected<std::unique_ptr<core::Command>> command =
+          BuildImportCommand(s.project, path, onto, &warnings);
+      for (const std::string& w : warnings) s.log.push_back({"Import warning: " + w, false});
+      if (!command) {
+        s.LogError("Import failed: " + command.message());
+        refuse(command.message());
+        break;
+      }
+      const int first_new = static_cast<int>(s.project.clips.size());
+      if (!s.Execute(std::move(command).value())) {
+        refuse(s.status);
+        break;
+      }
+      if (first_new < static_cast<int>(s.project.clips.size())) s.SwitchClip(first_new);
+      break;
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
+    case Dialog::kExport: {
+      const core::Clip* clip = s.CurrentClip();
+      const std::string name = export_all_ || clip == nullptr ? "" : clip->name;
+      core::GltfExportStats stats;
+      if (core::Status st = ExportClips(s.project, path, name, &stats); !st) {
+        s.LogError("Export failed: " + st.message());
+        refuse(st.message());
+        break;
+      }
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "Exported %d animation%s, %lld keys to %s (largest error %.3f°)",
+                    stats.animations, stats.animations == 1 ? "" : "s", stats.keys,
+                    FileName(path).c_str(), stats.max_rotation_error * 57.29577951308232);
+      s.Log(text);
+      break;
+    }
   }
+}
+
+void MenuBar::DrawUnsavedQuestion(EditorState& s) {
+  const char* id = "Unsaved changes";
+  if (ask_unsaved_) {
+    ImGui::OpenPopup(id);
+    ask_unsaved_ = false;
+    unsaved_open_ = true;
+  }
+  CenterNextWindow();
+  if (!ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    unsaved_open_ = false;
+    return;
+  }
+  const std::string name = s.path.empty() ? s.project.name : FileName(s.path);
+  const char* before = pending_ == Pending::kQuit  ? "quitting"
+                       : pending_ == Pending::kNew ? "starting a new project"
+                                                   : "opening another project";
+  ImGui::Text("Save the changes to %s before %s?", name.c_str(), before);
+  ImGui::TextDisabled("Unsaved changes are lost if you don't save them.");
+  ImGui::Spacing();
+  bool close = false;
+  if (ImGui::Button("Save", ImVec2(100, 0)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false)) {
+    close = true;
+    if (s.path.empty()) {
+      RequestSaveAs(s);  // pending_ runs once it is saved
+    } else if (SaveFile(s, s.path)) {
+      Perform(s);
+    } else {
+      pending_ = Pending::kNone;
+    }
+  }
+  PublishItemAnchor(s, "unsaved:save");
+  ImGui::SameLine();
+  if (ImGui::Button("Don't save", ImVec2(100, 0))) {
+    close = true;
+    autosave_.Discard(s);
+    Perform(s);
+  }
+  PublishItemAnchor(s, "unsaved:discard");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(100, 0)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    close = true;
+    pending_ = Pending::kNone;
+  }
+  PublishItemAnchor(s, "unsaved:cancel");
+  if (close) {
+    unsaved_open_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void MenuBar::DrawRecoveryQuestion(EditorState& s) {
+  const char* id = "Recover unsaved changes?";
+  if (ask_recovery_) {
+    ImGui::OpenPopup(id);
+    ask_recovery_ = false;
+  }
+  if (!recovery_) return;
+  CenterNextWindow();
+  if (!ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const std::string when = FormatLocalTime(recovery_->written);
+  ImGui::Text("Recover unsaved changes from %s?", when.c_str());
+  ImGui::TextDisabled(
+      "%s was autosaved after it was last saved: the editor was closed",
+      recovery_for_.empty() ? "An untitled project" : FileName(recovery_for_).c_str());
+  ImGui::TextDisabled("without saving, probably by a crash. Autosave: %s",
+                      recovery_->recovery_path.c_str());
+  ImGui::Spacing();
+  int answer = 0;
+  if (ImGui::Button("Recover", ImVec2(110, 0))) answer = 1;
+  PublishItemAnchor(s, "recovery:recover");
+  ImGui::SameLine();
+  if (ImGui::Button("Discard", ImVec2(110, 0))) answer = -1;
+  PublishItemAnchor(s, "recovery:discard");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Deletes the autosave and keeps the saved file");
+  if (answer != 0) {
+    ImGui::CloseCurrentPopup();
+    AnswerRecovery(s, answer > 0);
+  }
+  ImGui::EndPopup();
+}
+
+void MenuBar::DrawPreferences(EditorState& s) {
+  if (!preferences_open_) return;
+  CenterNextWindow();
+  if (!ImGui::Begin("Preferences", &preferences_open_,
+                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  EditorPreferences& p = s.preferences;
+  bool changed = false;
+  ImGui::SetNextItemWidth(160);
+  ImGui::DragFloat("Autosave every", &p.autosave_seconds, 1.0f, 0.0f, kMaxAutosaveSeconds,
+                   p.autosave_seconds > 0.0f ? "%.0f s" : "off", ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Seconds of unsaved work between autosaves; 0 is off");
+  ImGui::SetNextItemWidth(160);
+  ImGui::DragInt("Undo steps", &p.undo_depth, 10.0f, kMinUndoDepth, kMaxUndoDepth, "%d",
+                 ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Applies from the next project opened or created");
+  ImGui::SetNextItemWidth(160);
+  ImGui::SliderFloat("UI scale", &p.ui_scale, kMinUiScale, kMaxUiScale, "%.2f",
+                     ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::BeginDisabled(p.recent.empty());
+  if (ImGui::Button("Clear recent files")) {
+    p.recent.clear();
+    changed = true;
+  }
+  ImGui::EndDisabled();
+  ImGui::Separator();
+  if (preferences_path_.empty()) {
+    ImGui::TextDisabled("Not saved: neither XDG_CONFIG_HOME nor HOME is set");
+  } else {
+    ImGui::TextDisabled("%s%s", preferences_path_.c_str(),
+                        preferences_read_only_ ? "  (not written in this automated run)" : "");
+  }
+  if (changed) SavePreferencesNow(s);
+  ImGui::End();
 }
 
 }  // namespace kinevo::ui

@@ -36,8 +36,55 @@ void TimelinePanel::DrawTransport(EditorState& s) {
   if (ImGui::InputInt("##frame", &frame, 0, 0)) {
     s.ChangeTime(s.TimeStart() + frame / s.FrameRate());
   }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Current frame (Left / Right step)");
   ImGui::SameLine();
-  ImGui::Text("/ %d   %.2f s   %.0f fps", s.FrameCount(), s.time, s.FrameRate());
+  ImGui::Text("/ %d   %.2f s", s.FrameCount(), s.time);
+  ImGui::SameLine();
+  DrawFrameRate(s);
+}
+
+void TimelinePanel::DrawFrameRate(EditorState& s) {
+  // The clip's (or, without one, the timeline's) frame rate; a drag is one
+  // undo step. Keys keep their times in seconds, as in Blender.
+  float rate = s.FrameRate();
+  ImGui::SetNextItemWidth(70);
+  if (ImGui::DragFloat("##rate", &rate, 0.1f, 1.0f, 240.0f, "%.0f fps",
+                       ImGuiSliderFlags_AlwaysClamp) &&
+      rate != s.FrameRate()) {
+    const bool merge = !ImGui::IsItemActivated();
+    if (const core::Clip* clip = s.CurrentClip()) {
+      s.Execute(core::SetClipPropertiesCommand(s.current_clip, clip->name, clip->duration, rate,
+                                               clip->loop),
+                merge);
+    } else {
+      const core::Timeline& tl = s.project.timeline;
+      s.Execute(core::SetTimelineRangeCommand(tl.start, tl.end, rate, tl.mode), merge);
+    }
+  }
+  PublishItemAnchor(s, "timeline.fps");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(s.CurrentClip()
+                          ? "Frame rate of the clip (drag or double-click to type)"
+                          : "Frame rate of the timeline (drag or double-click to type)");
+  }
+}
+
+void TimelinePanel::DrawSplitter(EditorState& s) {
+  // The panel's top edge (its title bar's top rows) drags its height, as a
+  // dock splitter does; the editor keeps the height in layout.timeline_user_h.
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 wp = ImGui::GetWindowPos();
+  const ImVec2 lo(wp.x, wp.y), hi(wp.x + ImGui::GetWindowWidth(), wp.y + 5.0f);
+  const bool hover = ImGui::IsMouseHoveringRect(lo, hi, false) && ImGui::IsWindowHovered();
+  if (hover && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) resizing_ = true;
+  if (resizing_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) resizing_ = false;
+  if (hover || resizing_) {
+    ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+    ImGui::GetForegroundDrawList()->AddLine(ImVec2(lo.x, lo.y + 1), ImVec2(hi.x, lo.y + 1),
+                                            IM_COL32(90, 140, 250, 255), 2.0f);
+  }
+  if (resizing_) s.layout.timeline_user_h = io.DisplaySize.y - s.layout.status_h - io.MousePos.y;
+  PublishAnchor(s, "timeline.splitter", ImVec2(0.5f * (lo.x + hi.x), lo.y + 2.0f));
 }
 
 void TimelinePanel::DrawLog(EditorState& s) {
@@ -54,13 +101,16 @@ void TimelinePanel::DrawLog(EditorState& s) {
 void TimelinePanel::Draw(EditorState& s) {
   const EditorLayout& l = s.layout;
   ImGuiIO& io = ImGui::GetIO();
+  s.keys_panel_hovered = false;  // the dope sheet / track view set it again while drawing
   BeginPanel("Timeline", {l.left_w, io.DisplaySize.y - l.timeline_h - l.status_h},
              {io.DisplaySize.x - l.left_w, l.timeline_h});
+  DrawSplitter(s);
   DrawTransport(s);
   if (ImGui::BeginTabBar("##views")) {
     // Each tab publishes its anchor right after BeginTabItem, while the tab
     // button is the last item.
-    bool open = ImGui::BeginTabItem("Dope sheet");
+    // The same tab shows the clip's keys, or the tracks without a clip.
+    bool open = ImGui::BeginTabItem(s.CurrentClip() ? "Dope sheet###dope" : "Tracks###dope");
     PublishItemAnchor(s, "tab:Dope sheet");
     if (open) {
       dope_sheet_.Draw(s);

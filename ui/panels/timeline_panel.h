@@ -1,7 +1,7 @@
 #pragma once
 
-// The bottom panel: transport (play, step, loop, clip, frame) and the tabs
-// Dope sheet, Curves and Log.
+// The bottom panel: transport (play, step, loop, clip, frame, frame rate) and
+// the tabs Dope sheet (Tracks without a current clip), Curves and Log.
 
 #include "ui/editor_state.h"
 #include "ui/panels/curve_editor.h"
@@ -18,10 +18,13 @@ class TimelinePanel {
 
  private:
   void DrawTransport(EditorState& s);
+  void DrawFrameRate(EditorState& s);
+  void DrawSplitter(EditorState& s);
   void DrawLog(EditorState& s);
 
   DopeSheet dope_sheet_;
   CurveEditor curve_editor_;
+  bool resizing_ = false;  // dragging the panel's top edge
 };
 
 }  // namespace kinevo::ui

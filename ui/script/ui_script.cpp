@@ -1,11 +1,130 @@
 #include "ui/script/ui_script.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <GLFW/glfw3.h>
+#include <OpenImageIO/imageio.h>
+
+#include "core/curve/curve.h"
 
 namespace kinevo::ui {
+
+namespace {
+
+int NamedKey(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  if (name.size() >= 2 && name[0] == 'f') {
+    char* end = nullptr;
+    const long n = std::strtol(name.c_str() + 1, &end, 10);
+    if (*end == '\0' && n >= 1 && n <= 12) return GLFW_KEY_F1 + static_cast<int>(n) - 1;
+  }
+  static const std::map<std::string, int> kNames = {{"home", GLFW_KEY_HOME},
+                                                    {"end", GLFW_KEY_END},
+                                                    {"delete", GLFW_KEY_DELETE},
+                                                    {"del", GLFW_KEY_DELETE},
+                                                    {"backspace", GLFW_KEY_BACKSPACE},
+                                                    {"escape", GLFW_KEY_ESCAPE},
+                                                    {"esc", GLFW_KEY_ESCAPE},
+                                                    {"enter", GLFW_KEY_ENTER},
+                                                    {"return", GLFW_KEY_ENTER},
+                                                    {"space", GLFW_KEY_SPACE},
+                                                    {"tab", GLFW_KEY_TAB},
+                                                    {"left", GLFW_KEY_LEFT},
+                                                    {"right", GLFW_KEY_RIGHT},
+                                                    {"up", GLFW_KEY_UP},
+                                                    {"down", GLFW_KEY_DOWN},
+                                                    {"pageup", GLFW_KEY_PAGE_UP},
+                                                    {"pagedown", GLFW_KEY_PAGE_DOWN},
+                                                    {"insert", GLFW_KEY_INSERT}};
+  auto it = kNames.find(name);
+  return it == kNames.end() ? -1 : it->second;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "left" / "right" / "middle" -> ImGui button index; -1 otherwise.
+int ButtonIndex(const std::string& name) {
+  if (name == "left") return 0;
+  if (name == "right") return 1;
+  if (name == "middle") return 2;
+  return -1;
+}
+
+}  // namespace
+
+core::Status ParseKeyChord(const std::string& text, KeyChord* chord, bool modifiers_only) {
+  *chord = {};
+  std::string rest = Lower(text);
+  while (!rest.empty()) {
+    const size_t plus = rest.find('+', 1);
+    const std::string part = rest.substr(0, plus);
+    rest = plus == std::string::npos ? "" : rest.substr(plus + 1);
+    if (part == "ctrl" || part == "control") {
+      chord->ctrl = true;
+    } else if (part == "shift") {
+      chord->shift = true;
+    } else if (part == "alt") {
+      chord->alt = true;
+    } else if (chord->key >= 0 || !rest.empty() || modifiers_only) {
+      return core::Status::Error("'" + text + "': '" + part +
+                                 (modifiers_only
+                                      ? "' is not a modifier (ctrl, shift, alt)"
+                                      : "' must be the last part, after ctrl / shift / alt"));
+    } else {
+      chord->key = NamedKey(part);
+      if (chord->key < 0) {
+        return core::Status::Error("'" + text + "': unknown key '" + part +
+                                   "' (a-z, 0-9, f1-f12, home, end, delete, backspace, escape, "
+                                   "enter, space, tab, left, right, up, down, pageup, pagedown)");
+      }
+    }
+  }
+  if (chord->key < 0 && !modifiers_only) return core::Status::Error("'" + text + "' names no key");
+  return core::Status::Ok();
+}
+
+std::vector<std::string> NearAnchors(const std::map<std::string, glm::vec2>& anchors,
+                                     const std::string& name, size_t count) {
+  std::vector<std::pair<std::pair<long, size_t>, std::string>> scored;
+  for (const auto& [a, p] : anchors) {
+    (void)p;
+    size_t prefix = 0;
+    while (prefix < a.size() && prefix < name.size() && a[prefix] == name[prefix]) ++prefix;
+    scored.push_back({{-static_cast<long>(prefix), EditDistance(a, name)}, a});
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<std::string> out;
+  for (size_t i = 0; i < scored.size() && i < count; ++i) out.push_back(scored[i].second);
+  return out;
+}
 
 core::Status UiScript::Load(const std::string& file) {
   std::ifstream in(file);
@@ -18,13 +137,83 @@ core::Status UiScript::Load(const std::string& file) {
 }
 
 core::Status UiScript::Step(EditorState& s, std::string* screenshot) {
-  if (Done()) return core::Status::Ok();
-  const std::string& line = lines_[next_++];
-  return RunLine(s, line, screenshot);
+  has_current_ = false;
+  if (pending_.empty()) {
+    if (next_ >= lines_.size()) return core::Status::Ok();
+    const std::string& line = lines_[next_++];
+    core::Status st = RunLine(s, line, screenshot);
+    if (!st || pending_.empty()) return st;
+  }
+  // An input command in progress: this frame's input. Anchors resolve now,
+  // from the frame just drawn, so a click follows a menu that moved.
+  current_ = pending_.front();
+  pending_.pop_front();
+  if (!current_.anchor.empty()) {
+    if (core::Status st = ResolveAnchor(s, current_.anchor, &current_.mouse); !st) {
+      pending_.clear();
+      return st;
+    }
+  }
+  if (current_.move) mouse_ = current_.mouse;
+  has_current_ = true;
+  return core::Status::Ok();
 }
 
 void UiScript::ApplyInput(ImGuiIO& io) {
-  (void)io;
+  if (held_key_ >= 0) io.KeysDown[held_key_] = false;
+  held_key_ = -1;
+  const KeyChord none;
+  const KeyChord& chord = has_current_ ? current_.key : none;
+  if (chord.ctrl || chord.shift || chord.alt || chord.key >= 0) owns_keys_ = true;
+  if (owns_keys_) {
+    io.KeysDown[GLFW_KEY_LEFT_CONTROL] = io.KeyCtrl = chord.ctrl;
+    io.KeysDown[GLFW_KEY_LEFT_SHIFT] = io.KeyShift = chord.shift;
+    io.KeysDown[GLFW_KEY_LEFT_ALT] = io.KeyAlt = chord.alt;
+    if (chord.key >= 0) {
+      io.KeysDown[chord.key] = true;
+      held_key_ = chord.key;
+    }
+  }
+  if (owns_mouse_) {
+    io.MousePos = ImVec2(mouse_.x, mouse_.y);
+    for (int b = 0; b < 3; ++b) io.MouseDown[b] = has_current_ && current_.buttons[b];
+  }
+  if (has_current_) io.MouseWheel += current_.wheel;
+  has_current_ = false;
+}
+
+core::Status UiScript::ResolveAnchor(const EditorState& s, const std::string& name,
+                                     glm::vec2* p) const {
+  auto it = s.anchors.find(name);
+  if (it != s.anchors.end()) {
+    *p = it->second;
+    return core::Status::Ok();
+  }
+  std::string near;
+  for (const std::string& a : NearAnchors(s.anchors, name)) near += (near.empty() ? "" : ", ") + a;
+  return core::Status::Error(
+      "no anchor '" + name + "' on screen" +
+      (near.empty() ? std::string(" (none published)") : " (nearest: " + near + ")"));
+}
+
+core::Status UiScript::ReadPoint(const EditorState& s, std::istream& in, glm::vec2* p,
+                                 std::string* anchor) const {
+  std::string a;
+  if (!(in >> a)) return core::Status::Error("needs a point: X Y or @anchor");
+  if (a[0] == '@') {
+    if (anchor) *anchor = a.substr(1);
+    return ResolveAnchor(s, a.substr(1), p);
+  }
+  std::string b;
+  char* end = nullptr;
+  p->x = std::strtof(a.c_str(), &end);
+  if (end == a.c_str() || *end != '\0')
+    return core::Status::Error("'" + a + "' is not X Y or @anchor");
+  if (!(in >> b)) return core::Status::Error("'" + a + "' needs a Y after it");
+  p->y = std::strtof(b.c_str(), &end);
+  if (end == b.c_str() || *end != '\0') return core::Status::Error("'" + b + "' is not a number");
+  if (anchor) anchor->clear();
+  return core::Status::Ok();
 }
 
 core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::string* screenshot) {
@@ -107,6 +296,7 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
   } else if (cmd == "screenshot") {
     if (!(st = need(a, "a path"))) return st;
     *screenshot = a;
+    last_screenshot_ = a;
   } else if (cmd == "assert_keys") {
     if (!(st = need(a, "a DOF name")) || !(st = need(b, "a count")) || !(st = number(b, &v)) ||
         !(st = dof_of(a, &dof))) {
@@ -134,6 +324,243 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     if (std::abs(actual - v) > tol) {
       return core::Status::Error("assert_value " + a + ": " + std::to_string(actual) +
                                  ", expected " + b);
+    }
+  } else if (cmd == "sleep") {  // files (helper E): wait real time, e.g. past an autosave
+    if (!(st = need(a, "seconds")) || !(st = number(a, &v))) return st;
+    std::this_thread::sleep_for(std::chrono::duration<float>(std::clamp(v, 0.0f, 30.0f)));
+  } else if (cmd == "crash") {  // files: die like a crash (no cleanup) to test recovery
+    std::raise(SIGKILL);
+  } else if (cmd == "recovery") {  // files: answer "Recover unsaved changes?"
+    if (!(st = need(a, "recover or discard"))) return st;
+    if (s.recovery_offer.empty()) return core::Status::Error("no recovery is offered");
+    if (a != "recover" && a != "discard") return core::Status::Error("recovery recover|discard");
+    s.recovery_answer = a == "recover" ? 1 : -1;
+  } else if (cmd == "assert_dirty") {  // files: 1 with unsaved changes, 0 without
+    if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
+    if (s.Dirty() != (v != 0.0f)) {
+      return core::Status::Error(std::string("assert_dirty: the project is ") +
+                                 (s.Dirty() ? "dirty" : "clean"));
+    }
+  } else if (cmd == "click" || cmd == "move") {
+    InputFrame f;
+    if (!(st = ReadPoint(s, in, &f.mouse, &f.anchor))) {
+      return core::Status::Error("'" + cmd + "' " + st.message());
+    }
+    int button = 0;
+    for (std::string t; in >> t;) {
+      if (cmd == "click" && ButtonIndex(t) >= 0) {
+        button = ButtonIndex(t);
+      } else if (!(st = ParseKeyChord(t, &f.key, true))) {
+        return st;
+      }
+    }
+    // Hover first, then press and release where the pointer is.
+    f.move = true;
+    owns_mouse_ = true;
+    pending_.push_back(f);
+    if (cmd == "click") {
+      f.buttons[button] = true;
+      pending_.push_back(f);
+      f.buttons[button] = false;
+      pending_.push_back(f);
+    }
+  } else if (cmd == "drag") {
+    // drag A B, or drag A by DX DY (B relative to A).
+    glm::vec2 from, to;
+    st = ReadPoint(s, in, &from, nullptr);
+    std::streampos mark = in.tellg();
+    std::string by;
+    if (st && in >> by && by == "by") {
+      std::string dx, dy;
+      glm::vec2 d;
+      if (!(st = need(dx, "DX DY after 'by'")) || !(st = need(dy, "DX DY after 'by'")) ||
+          !(st = number(dx, &d.x)) || !(st = number(dy, &d.y))) {
+        return st;
+      }
+      to = from + d;
+    } else if (st) {
+      in.clear();
+      in.seekg(mark);
+      st = ReadPoint(s, in, &to, nullptr);
+    }
+    if (!st) {
+      return core::Status::Error("'drag' " + st.message() +
+                                 " (drag A B|by DX DY [FRAMES] [BUTTON] [MODS])");
+    }
+    int frames = 10, button = 0;
+    InputFrame f;
+    for (std::string t; in >> t;) {
+      if (ButtonIndex(t) >= 0) {
+        button = ButtonIndex(t);
+      } else if (std::isdigit(static_cast<unsigned char>(t[0]))) {
+        if (!(st = number(t, &v))) return st;
+        frames = std::max(1, static_cast<int>(v));
+      } else if (!(st = ParseKeyChord(t, &f.key, true))) {
+        return st;
+      }
+    }
+    owns_mouse_ = true;
+    f.move = true;
+    f.mouse = from;
+    pending_.push_back(f);
+    f.buttons[button] = true;
+    pending_.push_back(f);
+    for (int i = 1; i <= frames; ++i) {
+      f.mouse = from + (to - from) * (static_cast<float>(i) / frames);
+      pending_.push_back(f);
+    }
+    f.buttons[button] = false;
+    pending_.push_back(f);
+  } else if (cmd == "press") {
+    InputFrame f;
+    if (!(st = need(a, "a key, e.g. t, home, ctrl+z, shift+ctrl+z")) ||
+        !(st = ParseKeyChord(a, &f.key))) {
+      return st;
+    }
+    pending_.push_back(f);
+    pending_.push_back(InputFrame{});  // released on the next frame
+  } else if (cmd == "wheel") {
+    InputFrame f;
+    if (!(st = need(a, "a step count (positive zooms in)")) || !(st = number(a, &f.wheel))) {
+      return st;
+    }
+    if (in >> b && !(st = ParseKeyChord(b, &f.key, true))) return st;
+    owns_mouse_ = true;
+    pending_.push_back(f);
+  } else if (cmd == "wait") {
+    if (!(st = need(a, "a frame count")) || !(st = number(a, &v))) return st;
+    for (int i = 0; i < static_cast<int>(v); ++i) pending_.push_back(InputFrame{});
+  } else if (cmd == "assert_interpolation" || cmd == "assert_easing") {
+    std::string name;
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
+        !(st = number(b, &v)) || !(st = need(name, "an expected name")) ||
+        !(st = dof_of(a, &dof))) {
+      return st;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    const int k = static_cast<int>(v);
+    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
+      return core::Status::Error(cmd + " " + a + ": no key " + b + " (the channel has " +
+                                 std::to_string(ch < 0 ? 0 : clip->channels[ch].curve.KeyCount()) +
+                                 " keys)");
+    }
+    const core::Key& key = clip->channels[ch].curve.key(k);
+    static const char* kNames[] = {"constant", "linear", "bezier", "easing"};
+    const std::string actual =
+        cmd == "assert_interpolation" || key.interpolation != core::Interpolation::kEasing
+            ? kNames[static_cast<int>(key.interpolation)]
+            : core::EasingName(key.easing);
+    std::string expected = name;
+    if (cmd == "assert_easing") {
+      std::optional<core::Easing> e = core::ParseEasing(name);
+      if (!e) return core::Status::Error("assert_easing: '" + name + "' is not an easing name");
+      expected = core::EasingName(*e);
+    }
+    if (actual != expected) {
+      return core::Status::Error(cmd + " " + a + " " + b + ": " + actual + ", expected " +
+                                 expected);
+    }
+  } else if (cmd == "assert_key_frame") {
+    std::string f;
+    float frame = 0.0f;
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
+        !(st = number(b, &v)) || !(st = need(f, "a frame")) || !(st = number(f, &frame)) ||
+        !(st = dof_of(a, &dof))) {
+      return st;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    const int k = static_cast<int>(v);
+    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
+      return core::Status::Error("assert_key_frame " + a + ": no key " + b);
+    }
+    const float actual = (clip->channels[ch].curve.key(k).time - s.TimeStart()) * s.FrameRate();
+    if (std::abs(actual - frame) > 0.01f) {
+      return core::Status::Error("assert_key_frame " + a + " " + b + ": frame " +
+                                 std::to_string(actual) + ", expected " + f);
+    }
+  } else if (cmd == "assert_handles") {
+    // Both handle types of a key, as the project file names them.
+    std::string type;
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
+        !(st = number(b, &v)) || !(st = need(type, "free|aligned|vector|auto|auto_clamped")) ||
+        !(st = dof_of(a, &dof))) {
+      return st;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    const int k = static_cast<int>(v);
+    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
+      return core::Status::Error("assert_handles " + a + ": no key " + b);
+    }
+    static const char* kTypes[] = {"free", "aligned", "vector", "auto", "auto_clamped"};
+    const core::Key& key = clip->channels[ch].curve.key(k);
+    const std::string left = kTypes[static_cast<int>(key.left_type)];
+    const std::string right = kTypes[static_cast<int>(key.right_type)];
+    if (left != type || right != type) {
+      return core::Status::Error("assert_handles " + a + " " + b + ": " + left + " / " + right +
+                                 ", expected " + type);
+    }
+  } else if (cmd == "assert_selected_keys") {
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    if (static_cast<int>(s.selected_keys.size()) != static_cast<int>(v)) {
+      return core::Status::Error("assert_selected_keys: " + std::to_string(s.selected_keys.size()) +
+                                 " keys selected, expected " + a);
+    }
+  } else if (cmd == "assert_anchor") {
+    glm::vec2 p;
+    if (!(st = need(a, "an anchor name")) ||
+        !(st = ResolveAnchor(s, a[0] == '@' ? a.substr(1) : a, &p))) {
+      return st;
+    }
+  } else if (cmd == "assert_pixel") {
+    // In the last screenshot: some pixel within RADIUS of the point has the
+    // colour within TOL on every channel.
+    glm::vec2 p;
+    if (!(st = ReadPoint(s, in, &p, nullptr)))
+      return core::Status::Error("'assert_pixel' " + st.message());
+    float rgb[3], tol = 0.0f, radius = 0.0f;
+    for (float* f : {&rgb[0], &rgb[1], &rgb[2], &tol}) {
+      if (!(st = need(a, "R G B TOL")) || !(st = number(a, f))) return st;
+    }
+    if (in >> a && !(st = number(a, &radius))) return st;
+    if (last_screenshot_.empty())
+      return core::Status::Error("assert_pixel: no screenshot taken yet");
+    auto image = OIIO::ImageInput::open(last_screenshot_);
+    if (!image) return core::Status::Error("assert_pixel: cannot read '" + last_screenshot_ + "'");
+    const OIIO::ImageSpec spec = image->spec();
+    std::vector<unsigned char> px(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+    if (spec.nchannels < 3 ||
+        !image->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data())) {
+      return core::Status::Error("assert_pixel: cannot read the pixels of '" + last_screenshot_ +
+                                 "'");
+    }
+    float best = 1e9f;
+    unsigned char found[3] = {0, 0, 0};
+    const int r = static_cast<int>(radius);
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const int x = static_cast<int>(std::lround(p.x)) + dx,
+                  y = static_cast<int>(std::lround(p.y)) + dy;
+        if (dx * dx + dy * dy > r * r || x < 0 || y < 0 || x >= spec.width || y >= spec.height)
+          continue;
+        const unsigned char* c = &px[(static_cast<size_t>(y) * spec.width + x) * spec.nchannels];
+        float d = 0.0f;
+        for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(c[i] - rgb[i]));
+        if (d < best) {
+          best = d;
+          std::copy(c, c + 3, found);
+        }
+      }
+    }
+    if (best > tol) {
+      return core::Status::Error("assert_pixel at " + std::to_string(static_cast<int>(p.x)) + "," +
+                                 std::to_string(static_cast<int>(p.y)) + ": closest colour " +
+                                 std::to_string(found[0]) + " " + std::to_string(found[1]) + " " +
+                                 std::to_string(found[2]) + " is " +
+                                 std::to_string(static_cast<int>(best)) + " off (tolerance " +
+                                 std::to_string(static_cast<int>(tol)) + ")");
     }
   } else {
     return core::Status::Error("unknown command '" + cmd + "'");

@@ -1,0 +1,169 @@
+// The editor's frame time with the demo project open and playing, at
+// 1280x720, beside Dear ImGui's own example_glfw_vulkan (compiled from the
+// Debian package's examples/, not copied: see bench/CMakeLists.txt) in the same
+// window size. Both run in a real window, so run this under Xvfb
+// (scripts/bench.sh does). Rounds alternate kinevo / example so that a change
+// of machine load hits both alike.
+//
+// Counters: median_ms, p95_ms, median_fps over every frame of the run (the
+// first frame, which includes start-up, excluded). KINEVO_BENCH_FRAMES sets
+// the frames per run (default 600).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "ui/editor.h"
+
+// The example's main(), renamed by -Dmain=ImGuiExampleMain.
+int ImGuiExampleMain(int, char**);
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int FramesPerRun() {
+  const char* v = std::getenv("KINEVO_BENCH_FRAMES");
+  return v != nullptr && std::atoi(v) > 10 ? std::atoi(v) : 600;
+}
+
+// The example's loop calls glfwWindowShouldClose once per frame; the bench
+// build redirects that call here (-DglfwWindowShouldClose=...), which records
+// the wall time between calls and ends the loop after the wanted frames.
+struct ExampleShim {
+  int target = 0;
+  int calls = 0;
+  Clock::time_point last;
+  std::vector<float> frame_ms;
+} g_shim;
+
+struct Stats {
+  float median = 0, p95 = 0;
+};
+
+Stats Summarise(std::vector<float> ms) {
+  Stats s;
+  if (ms.empty()) return s;
+  std::sort(ms.begin(), ms.end());
+  s.median = ms[ms.size() / 2];
+  s.p95 = ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(ms.size())))];
+  return s;
+}
+
+std::vector<float> g_kinevo_all, g_example_all;
+
+void Report(benchmark::State& state, const std::vector<float>& ms) {
+  const Stats s = Summarise(ms);
+  state.counters["median_ms"] = s.median;
+  state.counters["p95_ms"] = s.p95;
+  state.counters["median_fps"] = s.median > 0 ? 1000.0 / s.median : 0.0;
+  state.counters["frames"] = static_cast<double>(ms.size());
+}
+
+void BM_KinevoEditor(benchmark::State& state) {
+  const std::string stats = (std::filesystem::temp_directory_path() /
+                             ("kinevo_frame_stats_" + std::to_string(getpid()) + ".json"))
+                                .string();
+  const std::string project = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+  const std::string frames = std::to_string(FramesPerRun() + 1);
+  std::vector<float> ms;
+  for (auto _ : state) {
+    std::vector<std::string> args = {"kinevo",   project, "--play",        "--size", "1280x720",
+                                     "--frames", frames,  "--frame-stats", stats};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (kinevo::ui::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
+      state.SkipWithError("kinevo::ui::RunEditor failed (is there a display? run under xvfb-run)");
+      return;
+    }
+    std::ifstream in(stats);
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.contains("frame_ms")) {
+      state.SkipWithError("the editor wrote no --frame-stats JSON");
+      return;
+    }
+    ms = j["frame_ms"].get<std::vector<float>>();
+    if (!ms.empty()) ms.erase(ms.begin());  // start-up
+  }
+  std::filesystem::remove(stats);
+  g_kinevo_all.insert(g_kinevo_all.end(), ms.begin(), ms.end());
+  Report(state, ms);
+}
+
+void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {
+  for (auto _ : state) {
+    g_shim = ExampleShim{};
+    g_shim.target = FramesPerRun() + 1;
+    char name[] = "example_glfw_vulkan";
+    char* argv[] = {name, nullptr};
+    // The example saves imgui.ini in the working directory: keep it out of
+    // the source tree.
+    const std::filesystem::path cwd = std::filesystem::current_path();
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / ("kinevo_example_" + std::to_string(getpid()));
+    std::filesystem::create_directories(scratch);
+    std::filesystem::current_path(scratch);
+    const int rc = ImGuiExampleMain(1, argv);
+    std::filesystem::current_path(cwd);
+    std::filesystem::remove_all(scratch);
+    if (rc != 0) {
+      state.SkipWithError("example_glfw_vulkan failed (is there a display? run under xvfb-run)");
+      return;
+    }
+  }
+  std::vector<float> ms = g_shim.frame_ms;
+  if (!ms.empty()) ms.erase(ms.begin());
+  g_example_all.insert(g_example_all.end(), ms.begin(), ms.end());
+  Report(state, ms);
+}
+
+}  // namespace
+
+extern "C" int KinevoExampleWindowShouldClose(GLFWwindow* window) {
+  const Clock::time_point now = Clock::now();
+  if (g_shim.calls > 0) {
+    g_shim.frame_ms.push_back(std::chrono::duration<float, std::milli>(now - g_shim.last).count());
+  }
+  g_shim.last = now;
+  ++g_shim.calls;
+  return g_shim.calls > g_shim.target || glfwWindowShouldClose(window);
+}
+
+int main(int argc, char** argv) {
+  for (int round = 0; round < 3; ++round) {
+    benchmark::RegisterBenchmark("BM_KinevoEditor", BM_KinevoEditor)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_ImGuiExampleGlfwVulkan", BM_ImGuiExampleGlfwVulkan)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  const Stats k = Summarise(g_kinevo_all), e = Summarise(g_example_all);
+  if (k.median > 0 && e.median > 0) {
+    std::printf(
+        "all rounds: kinevo median %.2f ms (%.1f FPS), p95 %.2f ms; example_glfw_vulkan median "
+        "%.2f ms (%.1f FPS), p95 %.2f ms; kinevo/example median ratio %.2f\n",
+        k.median, 1000.0 / k.median, k.p95, e.median, 1000.0 / e.median, e.p95,
+        k.median / e.median);
+  }
+  return 0;
+}

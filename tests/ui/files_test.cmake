@@ -1,0 +1,67 @@
+# ui.files: the editor's file handling in the real window under Xvfb.
+#   1. tests/ui/files.script: import a BVH through the file dialog, export,
+#      Save As with the replace question, "Save changes?" on New, Open Recent,
+#      the Open dialog's folders; then the files it must have written.
+#   2. Crash recovery: crash.script keys a DOF and is SIGKILLed after an
+#      autosave (--autosave-seconds 0.2); the next start offers the autosave
+#      and recover.script recovers and saves it; after a second crash
+#      discard.script discards it. The recovery file must exist after each
+#      crash and be gone after the save and the discard.
+# Variables: KINEVO, PROJECT, BVH, SCRIPTS (tests/ui), OUT_DIR.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR}/takes)
+file(COPY_FILE ${PROJECT} ${OUT_DIR}/walk.kinevo)
+file(COPY_FILE ${BVH} ${OUT_DIR}/walk02.bvh)
+set(prefs ${OUT_DIR}/config/preferences.json)
+
+function(run_editor script expect_success)
+  execute_process(
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${KINEVO} walk.kinevo --script ${SCRIPTS}/${script}
+            --preferences ${prefs} ${ARGN}
+    WORKING_DIRECTORY ${OUT_DIR}
+    OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 120)
+  if(expect_success AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "${script} failed (${rc}):\n${out}\n${err}")
+  endif()
+  if(NOT expect_success AND rc EQUAL 0)
+    message(FATAL_ERROR "${script} should have been killed, but exited 0:\n${out}\n${err}")
+  endif()
+endfunction()
+
+run_editor(files.script TRUE)
+foreach(f walk02.glb walk.kinevo.bak import_dialog.png replace.png save_changes.png recent.png)
+  if(NOT EXISTS ${OUT_DIR}/${f})
+    message(FATAL_ERROR "files.script did not produce ${f}")
+  endif()
+endforeach()
+file(READ ${prefs} prefs_text)
+if(NOT prefs_text MATCHES "\"recent\": \\[\n +\"[^\"]*/walk.kinevo\"")
+  message(FATAL_ERROR "walk.kinevo is not first in Open Recent:\n${prefs_text}")
+endif()
+file(READ ${OUT_DIR}/walk.kinevo saved)
+if(NOT saved MATCHES "\"walk02\"")
+  message(FATAL_ERROR "the saved project lacks the imported clip walk02")
+endif()
+
+set(recovery ${OUT_DIR}/walk.recovery.kinevo)
+run_editor(crash.script FALSE --autosave-seconds 0.2)
+if(NOT EXISTS ${recovery})
+  message(FATAL_ERROR "no autosave ${recovery} after the crash")
+endif()
+run_editor(recover.script TRUE)
+if(EXISTS ${recovery})
+  message(FATAL_ERROR "the autosave outlived the save after recovering")
+endif()
+if(NOT EXISTS ${OUT_DIR}/recover_offer.png)
+  message(FATAL_ERROR "recover.script did not take its screenshot")
+endif()
+
+run_editor(crash.script FALSE --autosave-seconds 0.2)
+if(NOT EXISTS ${recovery})
+  message(FATAL_ERROR "no autosave ${recovery} after the second crash")
+endif()
+run_editor(discard.script TRUE)
+if(EXISTS ${recovery})
+  message(FATAL_ERROR "Discard left the autosave ${recovery}")
+endif()

@@ -1,0 +1,434 @@
+#include "ui/edit/key_edits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace kinevo::ui {
+namespace {
+
+// Curve::InsertKey's "same time" tolerance: a key found within it is the key
+// that was inserted (or replaced) there.
+constexpr float kSameTime = 1e-6f;
+
+bool OnFrame(float t, float rate) {
+  const double f = static_cast<double>(t) * rate;
+  return std::abs(f - std::round(f)) < 1e-3;
+}
+
+// The time of frame n, computed as EditorState::SnapTime computes it, so a
+// key snapped here lands on the very float a key inserted at frame n has.
+float FrameTime(double n, float rate) {
+  return static_cast<float>(n) / rate;
+}
+
+// t + dt, frame-exact when both lie on frames of `rate` (> 0).
+float ShiftTime(float t, float dt, float rate) {
+  if (rate > 0.0f && OnFrame(t, rate) && OnFrame(dt, rate)) {
+    return FrameTime(
+        std::round(static_cast<double>(t) * rate) + std::round(static_cast<double>(dt) * rate),
+        rate);
+  }
+  return t + dt;
+}
+
+int FindKeyAt(const core::Curve& curve, float t) {
+  for (int i = 0; i < curve.KeyCount(); ++i) {
+    if (std::abs(curve.key(i).time - t) <= kSameTime) return i;
+  }
+  return -1;
+}
+
+// The selection grouped by channel, each channel's key indices sorted and
+// distinct; refs outside the clip are dropped.
+std::map<int, std::vector<int>> ByChannel(const core::Clip& clip,
+                                          std::span<const core::KeyRef> keys) {
+  std::map<int, std::vector<int>> out;
+  for (const core::KeyRef& r : keys) {
+    if (r.channel < 0 || r.channel >= static_cast<int>(clip.channels.size())) continue;
+    if (r.key < 0 || r.key >= clip.channels[r.channel].curve.KeyCount()) continue;
+    out[r.channel].push_back(r.key);
+  }
+  for (auto& [channel, list] : out) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return out;
+}
+
+const char* DofLabel(core::DofKind kind) {
+  switch (kind) {
+    case core::DofKind::kRotateX:
+      return "X Rotation";
+    case core::DofKind::kRotateY:
+      return "Y Rotation";
+    case core::DofKind::kRotateZ:
+      return "Z Rotation";
+    case core::DofKind::kTranslateX:
+      return "X Location";
+    case core::DofKind::kTranslateY:
+      return "Y Location";
+    case core::DofKind::kTranslateZ:
+      return "Z Location";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<DopeRow> BuildDopeRows(const core::Clip& clip, const core::Skeleton* skeleton,
+                                   const std::set<std::string>& collapsed, int always_joint) {
+  std::vector<DopeRow> rows;
+  const int channel_count = static_cast<int>(clip.channels.size());
+  // DOF index → channel, and the channels that are not DOFs of the skeleton.
+  std::map<int, int> dof_channel;
+  std::vector<int> orphans, environment, dof_channels;
+  for (int c = 0; c < channel_count; ++c) {
+    const core::Channel& ch = clip.channels[c];
+    if (ch.kind == core::ChannelKind::kEnvironment) {
+      environment.push_back(c);
+      continue;
+    }
+    dof_channels.push_back(c);
+    const int d = skeleton ? skeleton->FindDof(ch.target) : -1;
+    if (d >= 0) {
+      dof_channel[d] = c;
+    } else {
+      orphans.push_back(c);
+    }
+  }
+
+  DopeRow character;
+  character.kind = DopeRowKind::kCharacter;
+  character.label = clip.character.empty() ? clip.name : clip.character;
+  character.id = character.label;
+  character.channels = dof_channels;
+  character.collapsed = collapsed.count(character.id) > 0;
+  const bool show_joints = !character.collapsed;
+  if (!dof_channels.empty() || always_joint >= 0 || environment.empty()) {
+    rows.push_back(character);
+  }
+
+  if (show_joints && skeleton != nullptr) {
+    for (int j = 0; j < skeleton->JointCount(); ++j) {
+      const core::Joint& joint = skeleton->joint(j);
+      std::vector<int> dofs;
+      for (int d : joint.translation_dof) {
+        if (d >= 0) dofs.push_back(d);
+      }
+      for (int d : joint.rotation_dof) {
+        if (d >= 0) dofs.push_back(d);
+      }
+      DopeRow jr;
+      jr.kind = DopeRowKind::kJoint;
+      jr.label = jr.id = joint.name;
+      jr.depth = 1;
+      jr.joint = j;
+      for (int d : dofs) {
+        auto it = dof_channel.find(d);
+        if (it != dof_channel.end()) jr.channels.push_back(it->second);
+      }
+      if (jr.channels.empty() && j != always_joint) continue;
+      jr.collapsed = collapsed.count(jr.id) > 0;
+      rows.push_back(jr);
+      if (jr.collapsed) continue;
+      for (int d : dofs) {
+        auto it = dof_channel.find(d);
+        if (it == dof_channel.end() && j != always_joint) continue;
+        DopeRow dr;
+        dr.kind = DopeRowKind::kDof;
+        dr.label = DofLabel(skeleton->dof(d).kind);
+        dr.id = skeleton->dof(d).name;
+        dr.depth = 2;
+        dr.joint = j;
+        dr.dof = d;
+        if (it != dof_channel.end()) {
+          dr.channel = it->second;
+          dr.channels = {it->second};
+        }
+        rows.push_back(dr);
+      }
+    }
+  }
+  if (show_joints) {
+    for (int c : orphans) {
+      DopeRow dr;
+      dr.kind = DopeRowKind::kDof;
+      dr.label = dr.id = clip.channels[c].target;
+      dr.depth = 1;
+      dr.channel = c;
+      dr.channels = {c};
+      rows.push_back(dr);
+    }
+  }
+
+  if (!environment.empty()) {
+    DopeRow env;
+    env.kind = DopeRowKind::kEnvironment;
+    env.label = "Environment";
+    env.id = "env";
+    env.channels = environment;
+    env.collapsed = collapsed.count(env.id) > 0;
+    rows.push_back(env);
+    if (!env.collapsed) {
+      for (int c : environment) {
+        DopeRow cr;
+        cr.kind = DopeRowKind::kChannel;
+        cr.label = cr.id = clip.channels[c].target;
+        cr.depth = 1;
+        cr.channel = c;
+        cr.channels = {c};
+        rows.push_back(cr);
+      }
+    }
+  }
+  return rows;
+}
+
+std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float frame_rate) {
+  struct Item {
+    float time;
+    core::KeyRef ref;
+  };
+  std::vector<Item> items;
+  for (int c : row.channels) {
+    if (c < 0 || c >= static_cast<int>(clip.channels.size())) continue;
+    const auto& keys = clip.channels[c].curve.keys();
+    for (int k = 0; k < static_cast<int>(keys.size()); ++k) items.push_back({keys[k].time, {c, k}});
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.time < b.time; });
+  std::vector<RowKey> out;
+  const float half_frame = 0.5f / std::max(frame_rate, 1e-3f);
+  for (const Item& it : items) {
+    if (out.empty() || it.time - out.back().time >= half_frame) out.push_back({it.time, {}});
+    out.back().keys.push_back(it.ref);
+  }
+  return out;
+}
+
+void SelectAdd(std::vector<core::KeyRef>& selection, std::span<const core::KeyRef> keys) {
+  for (const core::KeyRef& r : keys) {
+    if (std::find(selection.begin(), selection.end(), r) == selection.end()) selection.push_back(r);
+  }
+}
+
+void SelectRemove(std::vector<core::KeyRef>& selection, std::span<const core::KeyRef> keys) {
+  std::erase_if(selection, [&](const core::KeyRef& r) {
+    return std::find(keys.begin(), keys.end(), r) != keys.end();
+  });
+}
+
+bool AllSelected(std::span<const core::KeyRef> selection, std::span<const core::KeyRef> keys) {
+  if (keys.empty()) return false;
+  return std::all_of(keys.begin(), keys.end(), [&](const core::KeyRef& r) {
+    return std::find(selection.begin(), selection.end(), r) != selection.end();
+  });
+}
+
+bool AnySelected(std::span<const core::KeyRef> selection, std::span<const core::KeyRef> keys) {
+  return std::any_of(keys.begin(), keys.end(), [&](const core::KeyRef& r) {
+    return std::find(selection.begin(), selection.end(), r) != selection.end();
+  });
+}
+
+std::vector<core::KeyRef> AllKeys(const core::Clip& clip) {
+  std::vector<core::KeyRef> out;
+  for (int c = 0; c < static_cast<int>(clip.channels.size()); ++c) {
+    for (int k = 0; k < clip.channels[c].curve.KeyCount(); ++k) out.push_back({c, k});
+  }
+  return out;
+}
+
+std::vector<core::KeyRef> KeysInBox(const core::Clip& clip, std::span<const DopeRow> rows,
+                                    int row_begin, int row_end, float t0, float t1) {
+  if (t1 < t0) std::swap(t0, t1);
+  if (row_end < row_begin) std::swap(row_begin, row_end);
+  row_begin = std::max(row_begin, 0);
+  row_end = std::min(row_end, static_cast<int>(rows.size()));
+  std::vector<core::KeyRef> out;
+  for (int r = row_begin; r < row_end; ++r) {
+    for (int c : rows[r].channels) {
+      if (c < 0 || c >= static_cast<int>(clip.channels.size())) continue;
+      const auto& keys = clip.channels[c].curve.keys();
+      for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
+        if (keys[k].time >= t0 && keys[k].time <= t1) {
+          const core::KeyRef ref{c, k};
+          if (std::find(out.begin(), out.end(), ref) == out.end()) out.push_back(ref);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+float TimeTransform::Apply(float t) const {
+  if (scale == 1.0f) return snap_rate > 0.0f ? ShiftTime(t, offset, snap_rate) : t + offset;
+  const float x = pivot + (t - pivot) * scale + offset;
+  if (snap_rate > 0.0f) return FrameTime(std::round(static_cast<double>(x) * snap_rate), snap_rate);
+  return x;
+}
+
+KeyEdit TransformKeys(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> keys,
+                      const TimeTransform& transform, const std::string& label) {
+  KeyEdit edit;
+  if (!(transform.scale > 0.0f) || !std::isfinite(transform.scale) ||
+      !std::isfinite(transform.offset) || !std::isfinite(transform.pivot)) {
+    edit.error = label + ": the scale must be a number > 0";
+    return edit;
+  }
+  const std::map<int, std::vector<int>> by_channel = ByChannel(clip, keys);
+  if (by_channel.empty()) {
+    edit.error = label + ": no keys selected";
+    return edit;
+  }
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (const auto& [channel, indices] : by_channel) {
+    const core::Curve& curve = clip.channels[channel].curve;
+    std::vector<core::Key> still, moved;
+    for (int i = 0; i < curve.KeyCount(); ++i) {
+      core::Key k = curve.key(i);
+      if (!std::binary_search(indices.begin(), indices.end(), i)) {
+        still.push_back(k);
+        continue;
+      }
+      const float t = transform.Apply(k.time);
+      k.left_handle.x = t + (k.left_handle.x - k.time) * transform.scale;
+      k.right_handle.x = t + (k.right_handle.x - k.time) * transform.scale;
+      k.time = t;
+      moved.push_back(k);
+    }
+    core::Curve result(std::move(still));
+    // In time order, so where moved keys meet the latest one is inserted last and wins.
+    for (const core::Key& k : moved) result.InsertKey(k);
+    result.set_extrapolation(curve.extrapolation());
+    for (const core::Key& k : moved) {
+      const int i = FindKeyAt(result, k.time);
+      const core::KeyRef ref{channel, i};
+      if (i >= 0 &&
+          std::find(edit.selection.begin(), edit.selection.end(), ref) == edit.selection.end()) {
+        edit.selection.push_back(ref);
+      }
+    }
+    commands.push_back(core::SetCurveCommand(clip_index, channel, std::move(result)));
+  }
+  edit.command = core::MacroCommand(label, std::move(commands));
+  return edit;
+}
+
+KeyEdit DeleteKeys(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> keys) {
+  KeyEdit edit;
+  const std::map<int, std::vector<int>> by_channel = ByChannel(clip, keys);
+  if (by_channel.empty()) {
+    edit.error = "Delete keys: no keys selected";
+    return edit;
+  }
+  int count = 0;
+  std::vector<std::unique_ptr<core::Command>> commands;
+  for (const auto& [channel, indices] : by_channel) {
+    core::Curve curve = clip.channels[channel].curve;
+    // Back to front, so the indices still to remove stay valid.
+    for (auto it = indices.rbegin(); it != indices.rend(); ++it) curve.RemoveKey(*it);
+    count += static_cast<int>(indices.size());
+    commands.push_back(core::SetCurveCommand(clip_index, channel, std::move(curve)));
+  }
+  edit.command = core::MacroCommand(
+      "Delete " + std::to_string(count) + (count == 1 ? " key" : " keys"), std::move(commands));
+  return edit;
+}
+
+int KeyClipboard::KeyCount() const {
+  int n = 0;
+  for (const Channel& c : channels) n += static_cast<int>(c.keys.size());
+  return n;
+}
+
+KeyClipboard CopyKeys(const core::Clip& clip, std::span<const core::KeyRef> keys) {
+  KeyClipboard board;
+  board.character = clip.character;
+  const std::map<int, std::vector<int>> by_channel = ByChannel(clip, keys);
+  float base = INFINITY;
+  for (const auto& [channel, indices] : by_channel) {
+    base = std::min(base, clip.channels[channel].curve.key(indices.front()).time);
+  }
+  for (const auto& [channel, indices] : by_channel) {
+    const core::Channel& ch = clip.channels[channel];
+    KeyClipboard::Channel out{ch.target, ch.kind, {}};
+    for (int i : indices) {
+      core::Key k = ch.curve.key(i);
+      k.time -= base;
+      k.left_handle.x -= base;
+      k.right_handle.x -= base;
+      out.keys.push_back(k);
+    }
+    board.channels.push_back(std::move(out));
+  }
+  return board;
+}
+
+KeyEdit PasteKeys(const core::Project& project, int clip_index, const KeyClipboard& clipboard,
+                  float time, float snap_rate) {
+  KeyEdit edit;
+  if (clip_index < 0 || clip_index >= static_cast<int>(project.clips.size())) {
+    edit.error = "Paste keys: pick a clip to paste into";
+    return edit;
+  }
+  if (clipboard.empty()) {
+    edit.error = "Paste keys: nothing copied (Ctrl+C copies the selected keys)";
+    return edit;
+  }
+  const core::Clip& clip = project.clips[clip_index];
+  const core::Skeleton* skeleton = project.SkeletonFor(clip);
+  std::vector<std::string> skipped;
+  std::vector<std::unique_ptr<core::Command>> commands;
+  int next_new_channel = static_cast<int>(clip.channels.size());
+  int count = 0;
+  for (const KeyClipboard::Channel& ch : clipboard.channels) {
+    if (ch.kind == core::ChannelKind::kDof &&
+        (skeleton == nullptr || skeleton->FindDof(ch.target) < 0)) {
+      skipped.push_back(ch.target);
+      continue;
+    }
+    std::vector<core::Key> shifted;
+    for (core::Key k : ch.keys) {
+      const float t = ShiftTime(time, k.time, snap_rate);
+      k.left_handle.x += t - k.time;
+      k.right_handle.x += t - k.time;
+      k.time = t;
+      shifted.push_back(k);
+    }
+    const int existing = clip.FindChannel(ch.target, ch.kind);
+    core::Curve result = existing >= 0 ? clip.channels[existing].curve : core::Curve{};
+    for (const core::Key& k : shifted) result.InsertKey(k);
+    int channel = existing;
+    if (existing >= 0) {
+      commands.push_back(core::SetCurveCommand(clip_index, existing, result));
+    } else {
+      // InsertKeyCommand creates the channel (appended) with the first key.
+      channel = next_new_channel++;
+      for (const core::Key& k : shifted) {
+        commands.push_back(core::InsertKeyCommand(clip_index, ch.target, ch.kind, k));
+      }
+    }
+    for (const core::Key& k : shifted) {
+      const core::KeyRef ref{channel, FindKeyAt(result, k.time)};
+      if (std::find(edit.selection.begin(), edit.selection.end(), ref) == edit.selection.end()) {
+        edit.selection.push_back(ref);
+      }
+    }
+    count += static_cast<int>(shifted.size());
+  }
+  if (!skipped.empty()) {
+    edit.error = "Paste keys: '" + clip.character + "' has no ";
+    for (size_t i = 0; i < skipped.size(); ++i) {
+      edit.error += (i ? ", " : "") + skipped[i];
+    }
+    edit.error += skipped.size() == 1 ? " (skipped)" : " (skipped them)";
+  }
+  if (commands.empty()) return edit;
+  edit.command = core::MacroCommand(
+      "Paste " + std::to_string(count) + (count == 1 ? " key" : " keys"), std::move(commands));
+  return edit;
+}
+
+}  // namespace kinevo::ui
