@@ -8,33 +8,21 @@
 #      discard.script discards it. The recovery file must exist after each
 #      crash and be gone after the save and the discard.
 # Variables: KINEVO, PROJECT, BVH, SCRIPTS (tests/ui), OUT_DIR.
-find_program(XVFB_RUN xvfb-run REQUIRED)
+include(${CMAKE_CURRENT_LIST_DIR}/session.cmake)
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR}/takes)
 file(COPY_FILE ${PROJECT} ${OUT_DIR}/walk.kinevo)
 file(COPY_FILE ${BVH} ${OUT_DIR}/walk02.bvh)
+set(PROJECT walk.kinevo)  # the sessions work on the copy
 set(prefs ${OUT_DIR}/config/preferences.json)
 
-function(run_editor script expect_success)
-  execute_process(
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${KINEVO} walk.kinevo --script ${SCRIPTS}/${script}
-            --preferences ${prefs} ${ARGN}
-    WORKING_DIRECTORY ${OUT_DIR}
-    OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 120)
-  if(expect_success AND NOT rc EQUAL 0)
-    message(FATAL_ERROR "${script} failed (${rc}):\n${out}\n${err}")
-  endif()
-  if(NOT expect_success AND rc EQUAL 0)
-    message(FATAL_ERROR "${script} should have been killed, but exited 0:\n${out}\n${err}")
-  endif()
+# run_editor(SCRIPT PASS|FAIL [ARGS...]): FAIL for the sessions that SIGKILL themselves.
+function(run_editor script expect)
+  kinevo_session(${SCRIPTS}/${script} ${expect} --preferences ${prefs} ${ARGN})
 endfunction()
 
-run_editor(files.script TRUE)
-foreach(f walk02.glb walk.kinevo.bak import_dialog.png replace.png save_changes.png recent.png)
-  if(NOT EXISTS ${OUT_DIR}/${f})
-    message(FATAL_ERROR "files.script did not produce ${f}")
-  endif()
-endforeach()
+run_editor(files.script PASS)
+kinevo_expect_files(walk02.glb walk.kinevo.bak import_dialog.png replace.png save_changes.png recent.png)
 file(READ ${prefs} prefs_text)
 if(NOT prefs_text MATCHES "\"recent\": \\[\n +\"[^\"]*/walk.kinevo\"")
   message(FATAL_ERROR "walk.kinevo is not first in Open Recent:\n${prefs_text}")
@@ -45,11 +33,11 @@ if(NOT saved MATCHES "\"walk02\"")
 endif()
 
 set(recovery ${OUT_DIR}/walk.recovery.kinevo)
-run_editor(crash.script FALSE --autosave-seconds 0.2)
+run_editor(crash.script FAIL --autosave-seconds 0.2)
 if(NOT EXISTS ${recovery})
   message(FATAL_ERROR "no autosave ${recovery} after the crash")
 endif()
-run_editor(recover.script TRUE)
+run_editor(recover.script PASS)
 if(EXISTS ${recovery})
   message(FATAL_ERROR "the autosave outlived the save after recovering")
 endif()
@@ -57,11 +45,11 @@ if(NOT EXISTS ${OUT_DIR}/recover_offer.png)
   message(FATAL_ERROR "recover.script did not take its screenshot")
 endif()
 
-run_editor(crash.script FALSE --autosave-seconds 0.2)
+run_editor(crash.script FAIL --autosave-seconds 0.2)
 if(NOT EXISTS ${recovery})
   message(FATAL_ERROR "no autosave ${recovery} after the second crash")
 endif()
-run_editor(discard.script TRUE)
+run_editor(discard.script PASS)
 if(EXISTS ${recovery})
   message(FATAL_ERROR "Discard left the autosave ${recovery}")
 endif()
