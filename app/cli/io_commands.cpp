@@ -9,27 +9,11 @@
 #include "core/io/gltf/gltf_export.h"
 #include "core/io/gltf/gltf_import.h"
 #include "core/io/retarget/retarget.h"
+#include "app/cli/cli_args.h"
 #include "core/project/project_io.h"
 
 namespace kinevo::app {
 namespace {
-
-using Args = std::span<const std::string_view>;
-
-int Fail(const char* command, const std::string& message) {
-  std::fprintf(stderr, "kinevo-cli %s: %s\n", command, message.c_str());
-  return 1;
-}
-
-bool EndsWith(std::string_view s, std::string_view suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (size_t i = 0; i < suffix.size(); ++i) {
-    char c = s[s.size() - suffix.size() + i];
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    if (c != suffix[i]) return false;
-  }
-  return true;
-}
 
 // Parses a positive number option value; false (with a message) otherwise.
 bool ParsePositive(std::string_view text, double& out) {

@@ -4,18 +4,12 @@
 #include <cstdio>
 #include <string>
 
+#include "app/cli/cli_args.h"
 #include "core/project/project_io.h"
 #include "ui/offscreen.h"
 
 namespace kinevo::app {
 namespace {
-
-using Args = std::span<const std::string_view>;
-
-int Fail(const std::string& message) {
-  std::fprintf(stderr, "kinevo-cli render: %s\n", message.c_str());
-  return 1;
-}
 
 // "A-B" or a single frame "A"; non-negative integers.
 bool ParseFrames(std::string_view s, int* first, int* last) {
@@ -53,7 +47,7 @@ int RunRenderCommand(Args args) {
     } else if (a == "--frames" && has_value) {
       const std::string_view v = args[++i];
       if (!ParseFrames(v, &request.first_frame, &request.last_frame)) {
-        return Fail("--frames '" + std::string(v) + "': expected A-B (e.g. 0-30) or one frame");
+        return Fail("render", "--frames '" + std::string(v) + "': expected A-B (e.g. 0-30) or one frame");
       }
       have_frames = true;
     } else if ((a == "-o" || a == "--output") && has_value) {
@@ -61,21 +55,21 @@ int RunRenderCommand(Args args) {
     } else if (a == "--size" && has_value) {
       const std::string_view v = args[++i];
       if (!ParseSize(v, &request.width, &request.height)) {
-        return Fail("--size '" + std::string(v) + "': expected WxH (e.g. 1280x720)");
+        return Fail("render", "--size '" + std::string(v) + "': expected WxH (e.g. 1280x720)");
       }
     } else if (a == "--camera" && has_value) {
       request.camera = args[++i];
     } else if (!a.empty() && a[0] != '-' && project_path.empty()) {
       project_path = a;
     } else {
-      return Fail("unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help render')");
+      return Fail("render", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help render')");
     }
   }
-  if (project_path.empty()) return Fail("missing PROJECT");
-  if (request.clip.empty()) return Fail("missing --clip NAME");
-  if (request.output.empty()) return Fail("missing -o OUT (e.g. -o out/frame_####.png)");
+  if (project_path.empty()) return Fail("render", "missing PROJECT");
+  if (request.clip.empty()) return Fail("render", "missing --clip NAME");
+  if (request.output.empty()) return Fail("render", "missing -o OUT (e.g. -o out/frame_####.png)");
   auto project = core::LoadProject(project_path);
-  if (!project.ok()) return Fail(project.message());
+  if (!project.ok()) return Fail("render", project.message());
   if (!have_frames) {
     // The whole clip.
     const int ci = project->FindClip(request.clip);
@@ -83,7 +77,7 @@ int RunRenderCommand(Args args) {
     request.last_frame = ci >= 0 ? project->clips[ci].FrameCount() - 1 : 0;
   }
   if (core::Status s = ui::ValidateRenderRequest(*project, request); !s) {
-    return Fail(project_path + ": " + s.message());
+    return Fail("render", project_path + ": " + s.message());
   }
   const auto start = std::chrono::steady_clock::now();
   int written = 0;
@@ -91,7 +85,7 @@ int RunRenderCommand(Args args) {
     std::printf("frame %d -> %s\n", frame, path.c_str());
     ++written;
   });
-  if (!s) return Fail(s.message());
+  if (!s) return Fail("render", s.message());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("rendered %d frame%s of '%s' at %dx%d in %.2f s\n", written, written == 1 ? "" : "s",

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/cli_args.h"
 #include "assets/characters/classifier_sections.h"
 #include "assets/characters/humanoid.h"
 #include "assets/characters/walker.h"
@@ -19,30 +20,6 @@
 namespace kinevo::app {
 
 namespace {
-
-using Args = std::span<const std::string_view>;
-
-int Fail(const char* command, const std::string& message) {
-  std::fprintf(stderr, "kinevo-cli %s: %s\n", command, message.c_str());
-  return 1;
-}
-
-bool ParseInt(std::string_view text, long long min, long long max, long long* out) {
-  long long v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || v < min || v > max) return false;
-  *out = v;
-  return true;
-}
-
-bool ParseDouble(std::string_view text, double* out) {
-  const std::string s(text);
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
 
 // "real", "imaginary", "magnitude", or a '+'-joined combination.
 bool ParseFeatures(std::string_view text, learn::SpectrumOptions* spectrum) {
