@@ -41,13 +41,6 @@ const char* kTiny =
     "0.5 0.2 0 90 0 0 0 0 30\n"
     "1 0.4 0 179 0 0 0 0 60\n";
 
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 float Value(const ImportResult& r, const std::string& dof, int frame) {
   const Clip& clip = r.clips[0];
   const int c = clip.FindChannel(dof);

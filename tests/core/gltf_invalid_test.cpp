@@ -76,7 +76,10 @@ TEST(GltfInvalid, EveryFileHasItsRecordedOutcome) {
     Expected<ImportResult> r = ImportGltf(entry.path().string());
     ASSERT_TRUE(expected.count(rel)) << rel << " is not in KINEVO_EXPECTED.tsv";
     EXPECT_EQ(r.ok() ? "load" : "refuse", expected[rel]) << rel << ": " << r.message();
-    if (!r.ok()) EXPECT_NE(r.message().find(entry.path().filename().string()), std::string::npos) << r.message();
+    if (!r.ok()) {
+      EXPECT_NE(r.message().find(entry.path().filename().string()), std::string::npos)
+          << r.message();
+    }
   }
   EXPECT_EQ(files, static_cast<int>(expected.size()));
 }
