@@ -12,6 +12,7 @@ function(kinevo_add_tests module libs)
     set(target ${module}_${name})
     add_executable(${target} ${src})
     target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
     target_compile_definitions(${target} PRIVATE
       KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
       KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

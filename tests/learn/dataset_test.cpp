@@ -9,16 +9,14 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>  // getpid: one temp folder per test process
+
+#include "support/temp_dir.h"
 
 namespace kinevo::learn {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("kinevo_dataset_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return (kinevo::testing::TestTempDir("kinevo_dataset_test") / name).string();
 }
 
 nlohmann::json SmallDataset() {

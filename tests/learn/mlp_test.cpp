@@ -12,9 +12,10 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>  // getpid: one temp folder per test process
 
 #include "learn/mlp/training.h"
+
+#include "support/temp_dir.h"
 
 namespace kinevo::learn {
 namespace {
@@ -55,9 +56,7 @@ TrainingSet RandomSet(int inputs, int outputs, int count, unsigned seed) {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_mlp_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return (kinevo::testing::TestTempDir("kinevo_mlp_test") / name).string();
 }
 
 // --- shape and initialisation ---

@@ -8,9 +8,10 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>  // getpid: one temp folder per test process
 
 #include "synthetic_motions.h"
+
+#include "support/temp_dir.h"
 
 namespace kinevo::learn {
 namespace {
@@ -35,9 +36,7 @@ ClassifierTrainingOptions FastTraining() {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("kinevo_classifier_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return (kinevo::testing::TestTempDir("kinevo_classifier_test") / name).string();
 }
 
 // One classifier trained on 20 synthetic motions per label, shared by the
