@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc)
 DEMO ?= assets/demo/demo.kinevo
 CMAKE_FLAGS ?=
 
-.PHONY: run test deps build build-asan bench demo format clean
+.PHONY: run test deps build build-asan bench demo variants format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -39,6 +39,9 @@ bench: build
 
 demo: build
 	build/release/assets/kinevo-make-demo $(DEMO)
+
+variants: build
+	build/release/assets/kinevo-make-demo --variants tests/data/learn/humanoid_variants.kinevo
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -15,6 +15,11 @@ namespace kinevo::assets {
 
 core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character,
                     const std::string& clip_name) {
+  return MakeJump(skeleton, character, clip_name, JumpVariant{});
+}
+
+core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const JumpVariant& variant) {
   const BipedRig rig = MakeBipedRig(skeleton);
   const bool full = rig.root_rotates;  // the humanoid: pelvis, spine, elbows
   ClipBuilder clip(clip_name, character, skeleton, kJumpDuration, /*loop=*/false);
@@ -59,8 +64,11 @@ core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character
   // falls back from it (quad in) in sqrt(2 h / g). The speed is continuous
   // at take-off.
   constexpr float kGravity = 9.81f;
-  const RootPose crouch = full ? RootPose{0.0f, -0.27f, -0.11f, 0.42f, 0.0f, 0.0f}
-                               : RootPose{0.0f, -0.20f, -0.04f, 0.0f, 0.0f, 0.0f};
+  const float depth = variant.height_scale;
+  const RootPose crouch =
+      full ? RootPose{0.0f, -0.27f * depth, -0.11f * depth, 0.42f * depth, 0.0f, 0.0f}
+           : RootPose{0.0f, -0.20f * depth, -0.04f * depth, 0.0f, 0.0f, 0.0f};
+  const float arm = variant.arm_scale;
   const float crouch_time = 0.25f, takeoff_time = 0.50f;
   const float takeoff_height = 0.05f, touch_height = 0.03f;
   const float takeoff_speed = 2.0f * (takeoff_height - crouch.ty) / (takeoff_time - crouch_time);
@@ -77,21 +85,21 @@ core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character
 
   // Crouch.
   KeyLowerBody(clip, rig, crouch_time, crouch, flat, flat, push);
-  arms(crouch_time, 0.85f, 0.15f, -0.30f, push);
+  arms(crouch_time, 0.85f * arm, 0.15f, -0.30f, push);
   torso(crouch_time, 0.12f, -0.35f, push);
 
   // Take-off: on the toes, legs straight, arms up.
   const RootPose takeoff{0.0f, takeoff_height, -0.02f, full ? 0.08f : 0.0f, 0.0f, 0.0f};
   const FootTarget toes = FootTarget::Ball(rig.left.heel.x, 0.75f);
   KeyLowerBody(clip, rig, takeoff_time, takeoff, toes, toes, rise);
-  arms(takeoff_time, -2.40f, 0.20f, -0.25f, {});
+  arms(takeoff_time, -2.40f * arm, 0.20f, -0.25f, {});
   torso(takeoff_time, 0.02f, -0.05f, {});
 
   // Apex: tucked.
   const RootPose apex{0.0f, apex_height, 0.0f, full ? 0.12f : 0.0f, 0.0f, 0.0f};
   KeyRoot(clip, rig, apex_time, apex, fall);
-  air_legs(apex_time, apex.rx, -0.98f, 1.50f, 0.35f, {});
-  arms(apex_time, -2.20f, 0.20f, -0.40f, {});
+  air_legs(apex_time, apex.rx, -0.98f * variant.tuck, 1.50f * variant.tuck, 0.35f, {});
+  arms(apex_time, -2.20f * arm, 0.20f, -0.40f, {});
   torso(apex_time, 0.15f, -0.10f, {});
 
   // Reaching down for the ground (legs only: the root stays ballistic).
@@ -101,14 +109,16 @@ core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character
   const RootPose touch{0.0f, touch_height, 0.02f, full ? 0.10f : 0.0f, 0.0f, 0.0f};
   const FootTarget balls = FootTarget::Ball(rig.left.heel.x, 0.45f);
   KeyLowerBody(clip, rig, touch_time, touch, balls, balls, rise);
-  arms(touch_time, -1.20f, 0.20f, -0.35f, rise);
+  arms(touch_time, -1.20f * arm, 0.20f, -0.35f, rise);
   torso(touch_time, 0.05f, -0.05f, rise);
 
   // Absorb.
-  const RootPose absorb = full ? RootPose{0.0f, -0.22f, -0.08f, 0.35f, 0.0f, 0.0f}
-                               : RootPose{0.0f, -0.17f, -0.03f, 0.0f, 0.0f, 0.0f};
+  // A lower jump lands slower: the absorption is as much shallower as the crouch.
+  const RootPose absorb =
+      full ? RootPose{0.0f, -0.22f * depth, -0.08f * depth, 0.35f * depth, 0.0f, 0.0f}
+           : RootPose{0.0f, -0.17f * depth, -0.03f * depth, 0.0f, 0.0f, 0.0f};
   KeyLowerBody(clip, rig, absorb_time, absorb, flat, flat, ease);
-  arms(absorb_time, -0.50f, 0.15f, -0.50f, ease);
+  arms(absorb_time, -0.50f * arm, 0.15f, -0.50f, ease);
   torso(absorb_time, 0.10f, -0.25f, ease);
 
   // Recover.

@@ -37,6 +37,11 @@ void KeyTorso(ClipBuilder& clip, float t, float spine_rx, float chest_rx, float 
 
 core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character,
                     const std::string& clip_name) {
+  return MakeKick(skeleton, character, clip_name, KickVariant{});
+}
+
+core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const KickVariant& variant) {
   const BipedRig rig = MakeBipedRig(skeleton);
   ClipBuilder clip(clip_name, character, skeleton, kKickDuration, /*loop=*/false);
   const FootTarget planted = FootTarget::Flat(rig.left.heel.x);  // the rest stance
@@ -73,14 +78,15 @@ core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character
   // Chamber: the knee comes up folded. The segment leaving it snaps.
   const RootPose chamber{0.07f, -0.05f, 0.0f, -0.05f, 0.05f, 0.0f};
   support(0.48f, chamber, snap);
-  kick_leg(0.48f, chamber, -1.50f, 2.00f, 0.30f, 0.20f, snap);
+  kick_leg(0.48f, chamber, -1.50f - 0.5f * variant.height, 2.00f * variant.chamber, 0.30f, 0.20f,
+           snap);
   KeyArms(clip, 0.48f, {-0.70f, 0.45f, -1.20f, 0.20f, -0.35f, -1.30f}, snap);
   KeyTorso(clip, 0.48f, -0.05f, 0.0f, 0.05f, snap);
 
   // Strike: the leg straight out above the hips, toes pointed; the arms
   // counter-balance (left forward, right back).
   const RootPose strike{0.07f, -0.03f, 0.0f, -0.28f, 0.12f, 0.0f};
-  const float strike_thigh = rig.root_rotates ? -1.83f : -1.75f;
+  const float strike_thigh = (rig.root_rotates ? -1.83f : -1.75f) - variant.height;
   support(0.60f, strike);
   kick_leg(0.60f, strike, strike_thigh, 0.05f, 0.75f, 0.30f);
   KeyArms(clip, 0.60f, {-0.90f, 0.60f, -0.90f, 0.60f, -0.50f, -0.70f});
@@ -96,7 +102,7 @@ core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character
   // Re-chamber: the knee folds back, the body comes upright.
   const RootPose recoil{0.065f, -0.05f, 0.0f, -0.08f, 0.05f, 0.0f};
   support(0.86f, recoil);
-  kick_leg(0.86f, recoil, -1.25f, 1.80f, 0.35f, 0.10f);
+  kick_leg(0.86f, recoil, -1.25f - 0.5f * variant.height, 1.80f * variant.chamber, 0.35f, 0.10f);
   KeyArms(clip, 0.86f, {-0.55f, 0.35f, -1.50f, -0.20f, -0.30f, -1.50f});
   KeyTorso(clip, 0.86f, 0.0f, 0.0f, 0.05f);
 
@@ -123,7 +129,7 @@ core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character
     PinFoot(clip, rig, rig.left, keys[i], keys[i + 1], planted, planted);
   }
   PinFoot(clip, rig, rig.right, 1.02f, kKickDuration, planted, planted);
-  return clip.Build();
+  return variant.left ? MirrorClip(clip.Build()) : clip.Build();
 }
 
 }  // namespace kinevo::assets

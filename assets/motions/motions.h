@@ -41,10 +41,61 @@ core::Clip MakePunch(const core::Skeleton& skeleton, const std::string& characte
 core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character,
                     const std::string& clip_name);
 
+// Variants of the example motions: the same key poses with different
+// parameters. The default-constructed variant gives exactly
+// the clip of the Make* function above; the variants are the held-out test
+// motions of the classifier (docs/LEARNING.md §7), never part of the demo.
+struct GaitVariant {
+  float cycle_scale = 1.0f;   // the cycle's duration, as a multiple of the gait's
+  float stride_scale = 1.0f;  // the step length (and the feet's reach), as a multiple
+  float arm_scale = 1.0f;     // the arms' swing, as a multiple
+};
+struct KickVariant {
+  float height = 0.0f;   // radians added to the thigh's raise at the strike (< 0: lower)
+  float chamber = 1.0f;  // the knee's fold in the chamber, as a multiple
+  bool left = false;     // kick with the left leg (the whole motion mirrored)
+};
+enum class PunchKind {
+  kCross,  // the straight right of MakePunch: hips, spine and chest whip round
+  kJab,    // straight and short: the arm alone, little body turn, the heel stays down
+  kHook,   // the upper arm raised sideways to shoulder height, the elbow at 90 degrees,
+           // the body turning further
+};
+struct PunchVariant {
+  PunchKind kind = PunchKind::kCross;
+  bool left = false;  // punch with the left arm (the whole motion mirrored)
+};
+struct JumpVariant {
+  float height_scale = 1.0f;  // the crouch's depth (so the take-off speed and the apex)
+  float tuck = 1.0f;          // the legs' fold at the apex, as a multiple
+  float arm_scale = 1.0f;     // the arms' swing back and up, as a multiple
+};
+
+core::Clip MakeWalk(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const GaitVariant& variant);
+core::Clip MakeRun(const core::Skeleton& skeleton, const std::string& character,
+                   const std::string& clip_name, const GaitVariant& variant);
+core::Clip MakeKick(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const KickVariant& variant);
+core::Clip MakePunch(const core::Skeleton& skeleton, const std::string& character,
+                     const std::string& clip_name, const PunchVariant& variant);
+core::Clip MakeJump(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const JumpVariant& variant);
+
+// The clip's mirror image through the character's sagittal plane: l_ and r_
+// DOFs exchange curves, and the sideways quantities (.ry, .rz, .tx) change
+// sign.
+core::Clip MirrorClip(const core::Clip& clip);
+
 // "walk", "run", "kick", "punch", "jump" for the character named kHumanoidName.
 std::vector<core::Clip> HumanoidClips();
 // "walker_walk", "walker_run", "walker_kick", "walker_punch", "walker_jump"
 // for the character named kWalkerName.
 std::vector<core::Clip> WalkerClips();
+// The humanoid's variants (kHumanoidName), each named by its base motion:
+// walk_long_stride, walk_short_quick, run_jog, run_sprint, kick_low,
+// kick_high, kick_left, punch_jab_left, punch_hook, punch_hook_left, jump_hop,
+// jump_tuck.
+std::vector<core::Clip> HumanoidVariantClips();
 
 }  // namespace kinevo::assets

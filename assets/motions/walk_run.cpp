@@ -7,6 +7,18 @@ namespace {
 
 using F = FootTarget;
 
+// A variant's arm swing and the reach of the feet in the air (the planted
+// feet follow the stance positions, already scaled); 1 leaves the values exact.
+void ApplyVariant(GaitSpec& g, const GaitVariant& v) {
+  for (GaitPose& p : g.poses) {
+    p.arm_swing *= v.arm_scale;
+    p.arm_swing_other *= v.arm_scale;
+    for (FootTarget* foot : {&p.lead, &p.trail}) {
+      if (foot->contact == FootTarget::Contact::kAir) foot->z *= v.stride_scale;
+    }
+  }
+}
+
 // Walk: four poses per step. The left foot strikes at 0.27 m ahead (heel
 // first, toes up 17 degrees); the ground then carries it back at kWalkSpeed:
 // flat at "down", under the hips at "passing", heel peeling off at "up",
@@ -15,14 +27,15 @@ using F = FootTarget;
 // forward for the next strike. The hips are lowest at "down" (the leg takes
 // the weight) and highest at "up": twice per cycle. The pelvis turns the
 // reaching leg forward, lists toward the swing side, sways over the stance foot.
-GaitSpec WalkSpec() {
-  const float step_length = kWalkSpeed * kWalkCycle * 0.5f;
-  const float carry = step_length / 4.0f;  // ground travel between two poses
-  const float strike = 0.27f;              // heel z at contact
+GaitSpec WalkSpec(const GaitVariant& v) {
+  const float cycle = kWalkCycle * v.cycle_scale;
+  const float step_length = kWalkSpeed * kWalkCycle * 0.5f * v.stride_scale;
+  const float carry = step_length / 4.0f;       // ground travel between two poses
+  const float strike = 0.27f * v.stride_scale;  // heel z at contact
   auto stance = [&](int pose) { return strike - carry * pose; };
   GaitSpec g;
   g.name = "walk";
-  g.cycle = kWalkCycle;
+  g.cycle = cycle;
   g.arm_abduction = 0.1f;
   g.spine_lean = -0.02f;
   g.chest_lean = 0.0f;
@@ -38,6 +51,7 @@ GaitSpec WalkSpec() {
     {0.75f, F::Ball(stance(3), 0.08f),  F::Air(0.24f, 0.13f, -0.20f), {0.012f, -0.008f, 0.0f, 0.04f,  0.045f, 0.01f}, -0.18f,  0.12f, -0.45f, -0.30f},  // up
   };
   // clang-format on
+  ApplyVariant(g, v);
   return g;
 }
 
@@ -50,13 +64,13 @@ GaitSpec WalkSpec() {
 // elbows hold 90 degrees and the arms pump against the thighs: an arm is
 // furthest back as its leg reaches for contact, furthest forward as that leg
 // pushes off behind.
-GaitSpec RunSpec() {
-  const float strike = 0.22f;
+GaitSpec RunSpec(const GaitVariant& v) {
+  const float strike = 0.22f * v.stride_scale;
   const float step = kRunCycle * 0.5f;
-  auto stance = [&](float phase) { return strike - kRunSpeed * step * phase; };
+  auto stance = [&](float phase) { return strike - kRunSpeed * step * v.stride_scale * phase; };
   GaitSpec g;
   g.name = "run";
-  g.cycle = kRunCycle;
+  g.cycle = kRunCycle * v.cycle_scale;
   g.arm_abduction = 0.15f;
   g.spine_lean = 0.04f;
   g.chest_lean = 0.02f;
@@ -74,6 +88,7 @@ GaitSpec RunSpec() {
     {0.86f, F::Air(-0.52f, 0.26f, 0.95f),   F::Air(0.30f, 0.15f, -0.15f),    {0.000f, -0.020f, 0.0f, 0.110f,  0.09f, 0.00f}, -0.65f,  0.60f, -1.80f, -1.32f},  // flight
   };
   // clang-format on
+  ApplyVariant(g, v);
   return g;
 }
 
@@ -81,14 +96,24 @@ GaitSpec RunSpec() {
 
 core::Clip MakeWalk(const core::Skeleton& skeleton, const std::string& character,
                     const std::string& clip_name) {
-  GaitSpec spec = WalkSpec();
+  return MakeWalk(skeleton, character, clip_name, GaitVariant{});
+}
+
+core::Clip MakeRun(const core::Skeleton& skeleton, const std::string& character,
+                   const std::string& clip_name) {
+  return MakeRun(skeleton, character, clip_name, GaitVariant{});
+}
+
+core::Clip MakeWalk(const core::Skeleton& skeleton, const std::string& character,
+                    const std::string& clip_name, const GaitVariant& variant) {
+  GaitSpec spec = WalkSpec(variant);
   spec.name = clip_name;
   return MakeGaitClip(spec, skeleton, character);
 }
 
 core::Clip MakeRun(const core::Skeleton& skeleton, const std::string& character,
-                   const std::string& clip_name) {
-  GaitSpec spec = RunSpec();
+                   const std::string& clip_name, const GaitVariant& variant) {
+  GaitSpec spec = RunSpec(variant);
   spec.name = clip_name;
   return MakeGaitClip(spec, skeleton, character);
 }

@@ -1,19 +1,24 @@
 // kinevo-make-demo OUT.kinevo: writes the bundled demo project (characters,
 // example motions, timeline) built by assets/demo/demo_project.cpp, after
 // validating it. `make demo` runs it onto assets/demo/demo.kinevo.
+// kinevo-make-demo --variants OUT.kinevo writes the classifier's held-out
+// motions instead (assets/demo/variant_project.cpp; `make variants`).
 #include <cstdio>
 #include <string>
 
 #include "assets/demo/demo_project.h"
+#include "assets/demo/variant_project.h"
 #include "core/project/project_io.h"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: kinevo-make-demo OUT.kinevo\n");
+  const bool variants = argc == 3 && std::string(argv[1]) == "--variants";
+  if (argc != 2 && !variants) {
+    std::fprintf(stderr, "usage: kinevo-make-demo [--variants] OUT.kinevo\n");
     return 2;
   }
-  const std::string path = argv[1];
-  const kinevo::core::Project project = kinevo::assets::MakeDemoProject();
+  const std::string path = argv[argc - 1];
+  const kinevo::core::Project project =
+      variants ? kinevo::assets::MakeVariantProject() : kinevo::assets::MakeDemoProject();
   if (const kinevo::core::Status valid = project.Validate(); !valid.ok()) {
     std::fprintf(stderr, "kinevo-make-demo: the demo project is invalid: %s\n",
                  valid.message().c_str());

@@ -2,8 +2,9 @@
 # End-to-end check of `kinevo-cli train` and `kinevo-cli classify`: a small
 # model trained on the bundled dataset must print one progress row per epoch
 # and the held-out confusion matrix, and then recognise a held-out window of a
-# real capture (the last gait cycle of CMU 02_01) as a walk and a held-out
-# jump as a jump; a damaged dataset must fail naming the file and JSON path.
+# real capture (the last gait cycle of CMU 02_01) as a walk, a held-out
+# jump as a jump and a held-out keyed variant (the hook) as a punch; a damaged
+# dataset must fail naming the file and JSON path.
 # usage: train_classify_cli.sh KINEVO_CLI SOURCE_DIR OUT_DIR
 set -u
 cli=$1 src=$2 out=$3
@@ -18,7 +19,7 @@ echo "$log"
 # Rows "network attempt epoch train_mse validation_mse mu".
 rows=$(echo "$log" | grep -cE '^left_leg +1 +[0-9]+ +[-0-9.e+]+ +[-0-9.e+a-z]+ +[-0-9.e+]+$')
 [ "$rows" -ge 2 ] || fail "expected per-epoch rows for left_leg, got $rows"
-echo "$log" | grep -q '^held-out confusion matrix (6 motions):$' || fail "no confusion matrix"
+echo "$log" | grep -q '^held-out confusion matrix (18 motions):$' || fail "no confusion matrix"
 echo "$log" | grep -q '^held-out accuracy ' || fail "no held-out accuracy"
 [ -s "$out/model.json" ] || fail "no model written"
 
@@ -35,6 +36,12 @@ log=$("$cli" classify "$out/model.json" "$cmu/cgspeed_01_01_forward_jumps.bvh" -
 echo "$log"
 echo "$log" | grep -qE '\]: jump  \(' || fail "the held-out jump was not recognised as a jump"
 
+# A held-out variant of the humanoid's punch, by project and clip name.
+log=$("$cli" classify "$out/model.json" "$src/tests/data/learn/humanoid_variants.kinevo:punch_hook") ||
+  fail "classify of a variant clip exited $?: $log"
+echo "$log" | grep -qE 'humanoid_variants.kinevo:punch_hook: punch  \(' ||
+  fail "the held-out hook was not a punch: $log"
+
 # A project clip by name: the humanoid's keyed kick (a training motion).
 log=$("$cli" classify "$out/model.json" "$src/assets/demo/demo.kinevo:kick") ||
   fail "classify of a project clip exited $?: $log"
@@ -43,6 +50,7 @@ echo "$log" | grep -qE 'demo.kinevo:kick: kick  \(' || fail "the demo kick was n
 # A damaged dataset: the error names the file and the JSON path.
 sed 's/"start": 0.3,/"start": "soon",/' "$dataset" > "$out/bad.json"
 sed -i "s|\.\./\.\./\.\./assets|$src/assets|g; s|\.\./bvh|$src/tests/data/bvh|g" "$out/bad.json"
+sed -i "s|\"humanoid_variants.kinevo\"|\"$src/tests/data/learn/humanoid_variants.kinevo\"|" "$out/bad.json"
 if err=$("$cli" train "$out/bad.json" -o "$out/bad_model.json" 2>&1); then
   fail "a bad dataset was accepted"
 fi
