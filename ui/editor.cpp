@@ -151,7 +151,9 @@ class Editor {
     timeline_.Draw(state_);
     DrawStatusBar();
 
-    SceneGeometry geometry = BuildSceneGeometry(state_.project, state_.poses, state_.selection);
+    // Rebuilt into the same vectors every frame: no per-frame allocation.
+    SceneGeometry& geometry = geometry_;
+    BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
     const EditorLayout& l = state_.layout;
     const float aspect = l.view_size.x / std::max(l.view_size.y, 1.0f);
     const glm::mat4 view_proj = state_.camera.Projection(aspect) * state_.camera.View();
@@ -241,6 +243,7 @@ class Editor {
   }
 
   Renderer* renderer_;
+  SceneGeometry geometry_;
   EditorState state_;
   MenuBar menu_bar_;
   Outliner outliner_;
@@ -261,7 +264,11 @@ void ApplyTheme() {
   s.WindowPadding = ImVec2(8, 6);
   s.IndentSpacing = 13.0f;
   ImVec4* c = s.Colors;
-  c[ImGuiCol_WindowBg] = ImVec4(0.155f, 0.16f, 0.172f, 1.0f);
+  // Alpha 0: ImGui emits no panel background quads (about 60% of the window,
+  // blended by lavapipe every frame); Renderer::DrawFrame clears the window to
+  // this colour instead. Windows that float over the viewport set their own
+  // alpha (SetNextWindowBgAlpha).
+  c[ImGuiCol_WindowBg] = ImVec4(0.155f, 0.16f, 0.172f, 0.0f);
   c[ImGuiCol_PopupBg] = ImVec4(0.13f, 0.135f, 0.145f, 0.98f);
   c[ImGuiCol_MenuBarBg] = ImVec4(0.12f, 0.125f, 0.135f, 1.0f);
   c[ImGuiCol_TitleBg] = ImVec4(0.12f, 0.125f, 0.135f, 1.0f);

@@ -36,6 +36,18 @@ ImU32 RowBackground(const DopeRow& row, int index) {
   }
 }
 
+// `top` blended over the opaque `bottom` as the GPU's alpha blend does: one opaque
+// rectangle instead of two for lavapipe to shade.
+ImU32 Over(ImU32 top, ImU32 bottom) {
+  const unsigned a = (top >> IM_COL32_A_SHIFT) & 0xFF;
+  auto mix = [&](int shift) {
+    const unsigned t = (top >> shift) & 0xFF, b = (bottom >> shift) & 0xFF;
+    // Each term rounded on its own, as lavapipe's 8-bit blend does (so the pixels match).
+    return ((t * a + 127) / 255 + (b * (255 - a) + 127) / 255) << shift;
+  };
+  return mix(IM_COL32_R_SHIFT) | mix(IM_COL32_G_SHIFT) | mix(IM_COL32_B_SHIFT) | IM_COL32_A_MASK;
+}
+
 void Diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
   dl->AddQuadFilled(ImVec2(c.x, c.y - r - 1), ImVec2(c.x + r + 1, c.y), ImVec2(c.x, c.y + r + 1),
                     ImVec2(c.x - r - 1, c.y), outline);
@@ -169,7 +181,7 @@ void DopeSheet::Draw(EditorState& s) {
   const int shown_joint = s.selection.character == character ? s.selection.joint : -1;
   rows = BuildDopeRows(clip, skeleton, collapsed_, shown_joint);
   if (only_selected_ && shown_joint >= 0) KeepSelectedJoint(rows, shown_joint);
-  dl->AddRectFilled(origin, end, IM_COL32(36, 37, 40, 255));
+  DrawBackground(dl, rows.size(), origin, keys_lo, end);
   DrawHeader(s, rows, ImVec2(origin.x, keys_lo.y), ImVec2(keys_lo.x, end.y));
   DrawKeys(s, clip, rows, keys_lo, keys_hi);
   DrawRuler(dl, axis_, ImVec2(keys_lo.x, origin.y), ImVec2(keys_hi.x, keys_lo.y), range_t0,
@@ -217,6 +229,27 @@ void DopeSheet::Draw(EditorState& s) {
   }
 }
 
+void DopeSheet::DrawBackground(ImDrawList* dl, size_t row_count, ImVec2 origin, ImVec2 keys_lo,
+                               ImVec2 end) const {
+  // Every row paints an opaque background over the header and the key area, and the ruler
+  // its own: the panel's background is only seen in the corner above the header and below
+  // the last row, so only those parts are drawn (lavapipe shades every covered pixel, and
+  // this rectangle was the timeline's largest). The parts reach 1 px under the rows so no
+  // pixel row between them is left out whatever the rounding.
+  const ImU32 bg = IM_COL32(36, 37, 40, 255);
+  const float rows_top = std::max(keys_lo.y, rows_y0_);
+  const float rows_bottom = std::min(end.y, rows_y0_ + row_count * row_h_);
+  if (rows_bottom <= rows_top) {
+    dl->AddRectFilled(origin, end, bg);
+    return;
+  }
+  dl->AddRectFilled(origin, ImVec2(keys_lo.x, keys_lo.y + 1.0f), bg);
+  if (rows_top > keys_lo.y) {
+    dl->AddRectFilled(ImVec2(origin.x, keys_lo.y), ImVec2(end.x, rows_top + 1.0f), bg);
+  }
+  if (rows_bottom < end.y) dl->AddRectFilled(ImVec2(origin.x, rows_bottom - 1.0f), end, bg);
+}
+
 int DopeSheet::RowAt(float y) const {
   if (y < rows_y0_ + scroll_) return -1;  // above the first visible row: the ruler
   const int r = static_cast<int>(std::floor((y - rows_y0_) / row_h_));
@@ -236,9 +269,10 @@ void DopeSheet::DrawHeader(EditorState& s, const std::vector<DopeRow>& rows, ImV
     const float y = rows_y0_ + r * row_h_;
     if (y + row_h_ < lo.y || y > hi.y) continue;
     const ImVec2 a(lo.x, y), b(hi.x, y + row_h_);
-    dl->AddRectFilled(a, b, RowBackground(row, static_cast<int>(r)));
     const bool selected_joint = mine && row.joint == s.selection.joint && row.joint >= 0;
-    if (selected_joint) dl->AddRectFilled(a, b, IM_COL32(70, 110, 190, 70));
+    const ImU32 background = RowBackground(row, static_cast<int>(r));
+    dl->AddRectFilled(a, b,
+                      selected_joint ? Over(IM_COL32(70, 110, 190, 70), background) : background);
     if (ImGui::IsMouseHoveringRect(a, b) && ImGui::IsWindowHovered()) {
       dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 14));
     }
@@ -297,11 +331,11 @@ void DopeSheet::DrawKeys(EditorState& s, const core::Clip& clip, const std::vect
     const float y = rows_y0_ + r * row_h_;
     if (y + row_h_ < lo.y || y > hi.y) continue;
     const DopeRow& row = rows[r];
+    const ImU32 background = RowBackground(row, static_cast<int>(r));
     dl->AddRectFilled(ImVec2(lo.x, y), ImVec2(hi.x, y + row_h_),
-                      RowBackground(row, static_cast<int>(r)));
-    if (mine && row.joint == s.selection.joint && row.joint >= 0) {
-      dl->AddRectFilled(ImVec2(lo.x, y), ImVec2(hi.x, y + row_h_), IM_COL32(70, 110, 190, 34));
-    }
+                      mine && row.joint == s.selection.joint && row.joint >= 0
+                          ? Over(IM_COL32(70, 110, 190, 34), background)
+                          : background);
   }
   const float content_end = std::min(rows_y0_ + rows.size() * row_h_, hi.y);
   DrawFrameGrid(dl, axis_, lo.y, content_end, s.TimeStart(), s.TimeEnd());

@@ -44,6 +44,8 @@ class DopeSheet {
  private:
   enum class Drag { kNone, kScrub, kBox, kPendingMove, kMove, kScale };
 
+  void DrawBackground(ImDrawList* dl, size_t row_count, ImVec2 origin, ImVec2 keys_lo,
+                      ImVec2 end) const;
   void DrawHeader(EditorState& s, const std::vector<DopeRow>& rows, ImVec2 lo, ImVec2 hi);
   void DrawKeys(EditorState& s, const core::Clip& clip, const std::vector<DopeRow>& rows, ImVec2 lo,
                 ImVec2 hi);

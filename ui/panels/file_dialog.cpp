@@ -285,7 +285,9 @@ bool FileDialog::Draw(EditorState& s) {
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
   bool accepted = false;
-  ImGui::PushStyleColor(ImGuiCol_PopupBg, ImGui::GetStyleColorVec4(ImGuiCol_WindowBg));
+  ImVec4 panel_bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+  panel_bg.w = 1.0f;  // the theme's WindowBg is transparent (see ApplyTheme); the dialog is not
+  ImGui::PushStyleColor(ImGuiCol_PopupBg, panel_bg);
   const bool visible =
       ImGui::BeginPopupModal(id.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings);
   ImGui::PopStyleColor();

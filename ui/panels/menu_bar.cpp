@@ -666,6 +666,7 @@ void MenuBar::DrawRecoveryQuestion(EditorState& s) {
 void MenuBar::DrawPreferences(EditorState& s) {
   if (!preferences_open_) return;
   CenterNextWindow();
+  ImGui::SetNextWindowBgAlpha(1.0f);  // the theme's WindowBg is transparent (see ApplyTheme)
   if (!ImGui::Begin("Preferences", &preferences_open_,
                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
     ImGui::End();

@@ -25,9 +25,17 @@ void VisibleFrames(const TimeAxis& axis, float start, int* first, int* last) {
 }  // namespace
 
 void DrawRuler(ImDrawList* dl, const TimeAxis& axis, ImVec2 lo, ImVec2 hi, float start, float end) {
-  dl->AddRectFilled(lo, hi, IM_COL32(40, 41, 45, 255));
+  // The clip's range is lighter; the three parts tile the ruler instead of the range being
+  // painted over a full background (less for lavapipe to shade).
+  const ImU32 outside = IM_COL32(40, 41, 45, 255);
   const float xs = std::max(axis.ToX(start), lo.x), xe = std::min(axis.ToX(end), hi.x);
-  if (xe > xs) dl->AddRectFilled(ImVec2(xs, lo.y), ImVec2(xe, hi.y), IM_COL32(50, 52, 57, 255));
+  if (xe > xs) {
+    if (xs > lo.x) dl->AddRectFilled(lo, ImVec2(xs, hi.y), outside);
+    dl->AddRectFilled(ImVec2(xs, lo.y), ImVec2(xe, hi.y), IM_COL32(50, 52, 57, 255));
+    if (xe < hi.x) dl->AddRectFilled(ImVec2(xe, lo.y), hi, outside);
+  } else {
+    dl->AddRectFilled(lo, hi, outside);
+  }
   dl->AddLine(ImVec2(lo.x, hi.y - 1), ImVec2(hi.x, hi.y - 1), IM_COL32(22, 22, 25, 255));
   const int step = RulerStep(axis);
   const bool every_frame = axis.PixelsPerFrame() >= 4.0f;
