@@ -80,12 +80,12 @@ float Autosave::Interval(const EditorState& s) const {
 }
 
 void Autosave::Wait() {
-  if (worker_.joinable()) worker_.join();
+  job_.Wait();
 }
 
 void Autosave::Collect(EditorState& s) {
-  if (!pending_ || !done_.load(std::memory_order_acquire)) return;
-  if (worker_.joinable()) worker_.join();
+  if (!pending_ || !job_.Finished()) return;
+  job_.Wait();
   pending_ = false;
   if (result_) {
     written_ = in_flight_;
@@ -122,11 +122,8 @@ void Autosave::Tick(EditorState& s, double now) {
   autosaved_revision_ = s.undo.revision();
   since_ = now;
   in_flight_ = core::RecoveryPathFor(base);
-  done_.store(false, std::memory_order_relaxed);
-  pending_ = true;
-  worker_ = std::thread([this, project = s.project, base]() {
+  pending_ = job_.Start([this, project = s.project, base](const std::atomic<bool>&) {
     result_ = core::SaveRecovery(project, base);
-    done_.store(true, std::memory_order_release);
   });
 }
 

@@ -22,8 +22,8 @@
 #include <ctime>
 #include <optional>
 #include <string>
-#include <thread>
 
+#include "core/base/background_job.h"
 #include "core/base/status.h"
 #include "ui/editor_state.h"
 
@@ -96,13 +96,10 @@ class Autosave {
   double since_ = 0.0;
   bool started_ = false;
   std::string written_;
-  // One write at a time: worker_ runs SaveRecovery on a copy of the project
-  // and sets done_ last, after result_ and in_flight_ are final. A single
-  // background write has no place in core::ThreadPool (its loops block the
-  // caller), so it owns this one thread.
-  std::thread worker_;
+  // One write at a time: job_ runs SaveRecovery on a copy of the project;
+  // result_ and in_flight_ are read only once job_ has finished.
+  core::BackgroundJob job_;
   bool pending_ = false;  // a write was started and not yet collected
-  std::atomic<bool> done_{false};
   core::Status result_;
   std::string in_flight_;
 };
