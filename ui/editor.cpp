@@ -385,7 +385,11 @@ int RunEditor(int argc, char** argv) {
       const bool automated =
           !options.script.empty() || !options.screenshot.empty() || !options.frame_stats.empty();
       editor.menu_bar().Init(state, options.preferences, automated && options.preferences.empty());
-      editor.menu_bar().SetAutosaveOverride(options.autosave_seconds);
+      // Automated runs do not autosave unless asked to (--autosave-seconds):
+      // a long scripted session on a real project must not leave a recovery
+      // file beside it for the next interactive start to offer.
+      editor.menu_bar().SetAutosaveOverride(
+          automated && options.autosave_seconds < 0.0f ? 0.0f : options.autosave_seconds);
       editor.menu_bar().ProjectOpened(state);
       if (!options.clip.empty() && !state.SelectClipByName(options.clip)) {
         std::fprintf(stderr, "kinevo: the project has no clip '%s'\n", options.clip.c_str());
