@@ -5,8 +5,8 @@
 namespace kinevo::app {
 
 ClassifierTerm::ClassifierTerm(std::shared_ptr<const learn::MotionClassifier> classifier,
-                               std::string label, Mode mode, std::string section,
-                               int label_index, int section_index)
+                               std::string label, Mode mode, std::string section, int label_index,
+                               int section_index)
     : ClassConstraintTerm(std::move(label), mode),
       classifier_(std::move(classifier)),
       section_(std::move(section)),
@@ -62,8 +62,7 @@ double ClassifierTerm::ClassProbability(const evolve::Candidate& candidate) cons
   const std::vector<double>& p =
       section_index_ < 0 ? c->probabilities
                          : c->sections[static_cast<size_t>(section_index_)].probabilities;
-  return static_cast<size_t>(label_index_) < p.size() ? p[static_cast<size_t>(label_index_)]
-                                                      : 0.0;
+  return static_cast<size_t>(label_index_) < p.size() ? p[static_cast<size_t>(label_index_)] : 0.0;
 }
 
 }  // namespace kinevo::app

@@ -74,7 +74,8 @@ class Reader {
   Status Bool(const json& obj, const std::string& path, const char* key, bool* out) const {
     if (!obj.contains(key)) return Status::Ok();
     const json& v = obj[key];
-    if (!v.is_boolean()) return Fail(path + "/" + key, "expected true or false, got " + TypeName(v));
+    if (!v.is_boolean())
+      return Fail(path + "/" + key, "expected true or false, got " + TypeName(v));
     *out = v.get<bool>();
     return Status::Ok();
   }
@@ -114,8 +115,8 @@ class Reader {
     if (*out < 0) return Fail(path, "no DOF \"" + v.get<std::string>() + "\" in the character");
     return Status::Ok();
   }
-  Status DofList(const json& obj, const std::string& path, const char* key,
-                 const core::Skeleton& s, std::vector<int>* out) const {
+  Status DofList(const json& obj, const std::string& path, const char* key, const core::Skeleton& s,
+                 std::vector<int>* out) const {
     if (!obj.contains(key)) return Status::Ok();
     const json& v = obj[key];
     const std::string p = path + "/" + key;
@@ -155,16 +156,14 @@ class Reader {
   std::string source_;
 };
 
-#define KINEVO_TRY(expr)              \
-  do {                                \
+#define KINEVO_TRY(expr)                            \
+  do {                                              \
     if (Status st_ = (expr); !st_.ok()) return st_; \
   } while (0)
 
-Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(const Reader& r, const json& v,
-                                                              const std::string& path,
-                                                              const core::Skeleton& s,
-                                                              std::span<const int> evolved,
-                                                              const std::filesystem::path& config_dir) {
+Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
+    const Reader& r, const json& v, const std::string& path, const core::Skeleton& s,
+    std::span<const int> evolved, const std::filesystem::path& config_dir) {
   std::string kind;
   KINEVO_TRY(r.String(v, path, "term", &kind, true));
   const glm::vec3 default_up{0.0f, 1.0f, 0.0f};
@@ -192,8 +191,8 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(const Reader& r, c
     } else if (agg == "final") {
       a = A::kFinal;
     } else if (agg != "mean") {
-      return r.Fail(path + "/aggregate", "expected \"mean\", \"min\" or \"final\", got \"" + agg +
-                                             "\"");
+      return r.Fail(path + "/aggregate",
+                    "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
     }
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::TargetDistanceTerm>(e, target, a));
@@ -262,8 +261,8 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(const Reader& r, c
     KINEVO_TRY(r.String(v, path, "mode", &mode, false));
     KINEVO_TRY(r.String(v, path, "section", &section, false));
     if (mode != "must_be" && mode != "must_not_be") {
-      return r.Fail(path + "/mode", "expected \"must_be\" or \"must_not_be\", got \"" + mode +
-                                        "\"");
+      return r.Fail(path + "/mode",
+                    "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
     }
     // A relative model path is relative to the config file.
     std::filesystem::path model_path(model);
@@ -306,8 +305,8 @@ Status ReadGa(const Reader& r, const json& c, evolve::GaConfig* ga) {
       return r.Fail("/selection/method",
                     "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
     }
-    KINEVO_TRY(r.Int(sel, "/selection", "tournament_size", &ga->selection.tournament_size, 1,
-                     1000));
+    KINEVO_TRY(
+        r.Int(sel, "/selection", "tournament_size", &ga->selection.tournament_size, 1, 1000));
     KINEVO_TRY(r.Number(sel, "/selection", "rank_pressure", &ga->selection.rank_pressure, 1, 2));
   }
   KINEVO_TRY(r.Number(c, "", "crossover_probability", &ga->crossover_probability, 0, 1));
@@ -319,7 +318,8 @@ Status ReadGa(const Reader& r, const json& c, evolve::GaConfig* ga) {
     KINEVO_TRY(r.Keys(m, "/mutation",
                       {"point_probability", "value_sigma", "time_sigma", "pin_endpoints",
                        "insert_probability", "remove_probability"}));
-    KINEVO_TRY(r.Number(m, "/mutation", "point_probability", &ga->mutation.point_probability, 0, 1));
+    KINEVO_TRY(
+        r.Number(m, "/mutation", "point_probability", &ga->mutation.point_probability, 0, 1));
     KINEVO_TRY(r.Number(m, "/mutation", "value_sigma", &ga->mutation.value_sigma, 0, 10));
     KINEVO_TRY(r.Number(m, "/mutation", "time_sigma", &ga->mutation.time_sigma, 0, 1));
     KINEVO_TRY(r.Bool(m, "/mutation", "pin_endpoints", &ga->mutation.pin_endpoints));
@@ -345,15 +345,31 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   const Reader r(source);
   KINEVO_TRY(r.Object(c, ""));
   KINEVO_TRY(r.Keys(c, "",
-                    {"character", "base_clip", "examples", "evolved_dofs", "max_points",
-                     "population", "generations", "variant", "selection",
-                     "crossover_probability", "curve_crossover_probability", "mutation",
-                     "elitism", "replacement_fraction", "seed", "threads", "keep", "name_prefix",
-                     "root_motion", "fitness"}));
+                    {"character",
+                     "base_clip",
+                     "examples",
+                     "evolved_dofs",
+                     "max_points",
+                     "population",
+                     "generations",
+                     "variant",
+                     "selection",
+                     "crossover_probability",
+                     "curve_crossover_probability",
+                     "mutation",
+                     "elitism",
+                     "replacement_fraction",
+                     "seed",
+                     "threads",
+                     "keep",
+                     "name_prefix",
+                     "root_motion",
+                     "fitness"}));
   EvolveSetup setup;
   KINEVO_TRY(r.String(c, "", "character", &setup.character, true));
   const int ci = project.scene.FindCharacter(setup.character);
-  if (ci < 0) return r.Fail("/character", "no character \"" + setup.character + "\" in the project");
+  if (ci < 0)
+    return r.Fail("/character", "no character \"" + setup.character + "\" in the project");
   const core::Skeleton& skeleton = project.scene.characters[static_cast<size_t>(ci)].skeleton;
 
   std::string base_name;
@@ -434,8 +450,8 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   KINEVO_TRY(r.Int(c, "", "generations", &setup.generations, 0, 1000000));
   KINEVO_TRY(ReadGa(r, c, &setup.ga));
   if (setup.ga.elitism >= population) {
-    return r.Fail("/elitism", "must be smaller than the population (" +
-                                  std::to_string(population) + ")");
+    return r.Fail("/elitism",
+                  "must be smaller than the population (" + std::to_string(population) + ")");
   }
   KINEVO_TRY(r.Int(c, "", "keep", &setup.keep, 1, population));
   KINEVO_TRY(r.String(c, "", "name_prefix", &setup.name_prefix, false));
@@ -472,8 +488,7 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
 
 Expected<std::vector<evolve::Individual>> RunEvolveSetup(const EvolveSetup& setup,
                                                          const GenerationHook& hook) {
-  evolve::GeneticAlgorithm ga(setup.ga, setup.limits,
-                              evolve::MakeEvaluatorFactory(setup.problem));
+  evolve::GeneticAlgorithm ga(setup.ga, setup.limits, evolve::MakeEvaluatorFactory(setup.problem));
   KINEVO_TRY(ga.Initialize(setup.initial));
   if (hook) hook(ga.Stats(), ga);
   ga.Run(setup.generations, [&](const evolve::GenerationStats& stats) {
@@ -494,8 +509,8 @@ Status AddEvolvedClips(const EvolveSetup& setup, std::span<const evolve::Individ
                        core::Project& project) {
   const size_t n = std::min(sorted.size(), static_cast<size_t>(setup.keep));
   for (size_t k = 0; k < n; ++k) {
-    auto clip = evolve::BuildClip(setup.problem->base(), sorted[k].genome,
-                                  setup.problem->skeleton());
+    auto clip =
+        evolve::BuildClip(setup.problem->base(), sorted[k].genome, setup.problem->skeleton());
     if (!clip.ok()) return Status::Error(clip.message());
     clip->name = setup.name_prefix + "_" + std::to_string(k + 1);
     clip->character = setup.character;
@@ -569,8 +584,8 @@ int RunEvolveCommand(std::span<const std::string_view> args) {
     std::fprintf(stderr, "kinevo-cli evolve: %s\n", st.message().c_str());
     return 1;
   }
-  std::printf("wrote %s with %d evolved clip(s) \"%s_1\".. (best fitness %.6g)\n",
-              out_path.c_str(), std::min<int>(setup->keep, static_cast<int>(sorted->size())),
+  std::printf("wrote %s with %d evolved clip(s) \"%s_1\".. (best fitness %.6g)\n", out_path.c_str(),
+              std::min<int>(setup->keep, static_cast<int>(sorted->size())),
               setup->name_prefix.c_str(), sorted->front().fitness);
   return 0;
 }

@@ -30,7 +30,7 @@ struct EvolveSetup {
   std::vector<evolve::Genome> initial;
   evolve::GaConfig ga;
   int generations = 30;
-  int keep = 1;                      // best candidates written as clips
+  int keep = 1;  // best candidates written as clips
   std::string name_prefix = "evolved";
 };
 
@@ -50,8 +50,8 @@ core::Expected<std::vector<evolve::Individual>> RunEvolveSetup(const EvolveSetup
 
 // Adds the best `setup.keep` individuals to the project as keyed clips
 // "<prefix>_1", "<prefix>_2", ... (an existing clip of that name is replaced).
-core::Status AddEvolvedClips(const EvolveSetup& setup,
-                             std::span<const evolve::Individual> sorted, core::Project& project);
+core::Status AddEvolvedClips(const EvolveSetup& setup, std::span<const evolve::Individual> sorted,
+                             core::Project& project);
 
 // The subcommand: kinevo-cli evolve PROJECT --config FILE -o OUT.
 int RunEvolveCommand(std::span<const std::string_view> args);

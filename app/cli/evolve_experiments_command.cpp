@@ -55,7 +55,9 @@ core::Expected<Fk> RunFk(const core::Clip& clip, const core::Skeleton& s) {
   return fk;
 }
 
-json Vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+json Vec(const glm::vec3& v) {
+  return json::array({v.x, v.y, v.z});
+}
 
 // One experiment on one character: its config (seed filled per run) and how
 // to tell success from the best individual's motion.
@@ -131,22 +133,26 @@ core::Expected<Experiment> KickExperiment(const core::Project& p, const std::str
       Names(s, {(side + "thigh.rx").c_str(), (side + "thigh.rz").c_str(),
                 (side + "knee.rx").c_str(), (side + "ankle.rx").c_str(), "hips.rx", "spine.rx"});
   json box = {{"center", Vec(e.box.center)}, {"size", Vec(e.box.size)}};
-  e.config = {
-      {"character", character},
-      {"base_clip", kick},
-      {"examples", json::array({{{"clip", kick}, {"dofs", dofs}}, {{"clip", other}, {"dofs", dofs}}})},
-      {"population", o.population},
-      {"generations", o.generations},
-      {"selection", {{"method", "tournament"}, {"tournament_size", 2}}},
-      {"mutation", {{"point_probability", 0.3}, {"value_sigma", 0.08}}},
-      {"elitism", 1},
-      {"threads", 2},
-      {"fitness",
-       json::array({{{"term", "box_hits"}, {"weight", 1.0},
-                     {"joints", json::array({side + "toe_tip", side + "ankle"})}, {"box", box}},
-                    {{"term", "target_distance"}, {"weight", 0.5}, {"joint", side + "toe_tip"},
-                     {"target", Vec(e.box.center)}, {"aggregate", "min"}},
-                    {{"term", "jerk"}, {"weight", 1e-5}}})}};
+  e.config = {{"character", character},
+              {"base_clip", kick},
+              {"examples",
+               json::array({{{"clip", kick}, {"dofs", dofs}}, {{"clip", other}, {"dofs", dofs}}})},
+              {"population", o.population},
+              {"generations", o.generations},
+              {"selection", {{"method", "tournament"}, {"tournament_size", 2}}},
+              {"mutation", {{"point_probability", 0.3}, {"value_sigma", 0.08}}},
+              {"elitism", 1},
+              {"threads", 2},
+              {"fitness", json::array({{{"term", "box_hits"},
+                                        {"weight", 1.0},
+                                        {"joints", json::array({side + "toe_tip", side + "ankle"})},
+                                        {"box", box}},
+                                       {{"term", "target_distance"},
+                                        {"weight", 0.5},
+                                        {"joint", side + "toe_tip"},
+                                        {"target", Vec(e.box.center)},
+                                        {"aggregate", "min"}},
+                                       {{"term", "jerk"}, {"weight", 1e-5}}})}};
   e.baseline = 0.0;
   return e;
 }
@@ -171,10 +177,9 @@ core::Expected<Experiment> WalkExperiment(const core::Project& p, const std::str
   // travel, at about the speed its stance foot slides back (a stance of
   // ~55 % of the cycle covers the stride).
   const float rate = forward * (zmax - zmin) / (0.55f * clip.duration);
-  json config = {
-      {"character", character},
-      {"base_clip", walk},
-      {"root_motion", json::array({{{"dof", "hips.tz"}, {"rate", rate}}})}};
+  json config = {{"character", character},
+                 {"base_clip", walk},
+                 {"root_motion", json::array({{{"dof", "hips.tz"}, {"rate", rate}}})}};
   Experiment e;
   e.title = "walk past a box on the floor";
   e.character = character;
@@ -220,11 +225,13 @@ core::Expected<Experiment> WalkExperiment(const core::Project& p, const std::str
   // Contact is in metre-seconds (small numbers): weighted up. The final toe
   // position target keeps the stride (the foot must still land past the box).
   glm::vec3 land = e.box.center + glm::vec3(0.0f, -e.box.center.y, forward * 0.15f);
-  config["fitness"] = json::array(
-      {{{"term", "box_avoidance"}, {"weight", 200.0}, {"box", box}},
-       {{"term", "target_distance"}, {"weight", 0.5}, {"joint", "r_toe_tip"},
-        {"target", Vec(land)}, {"aggregate", "min"}},
-       {{"term", "jerk"}, {"weight", 1e-5}}});
+  config["fitness"] = json::array({{{"term", "box_avoidance"}, {"weight", 200.0}, {"box", box}},
+                                   {{"term", "target_distance"},
+                                    {"weight", 0.5},
+                                    {"joint", "r_toe_tip"},
+                                    {"target", Vec(land)},
+                                    {"aggregate", "min"}},
+                                   {{"term", "jerk"}, {"weight", 1e-5}}});
   e.config = std::move(config);
   return e;
 }
@@ -291,15 +298,15 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
           // The base clip's own curves, as genes.
           std::vector<int> dofs;
           for (const evolve::Gene& g : setup->initial.front().genes) dofs.push_back(g.dof);
-          const evolve::Genome base_genome = evolve::GenomeFromClip(
-              setup->problem->base(), setup->problem->skeleton(), dofs, setup->limits[0].max_points);
+          const evolve::Genome base_genome =
+              evolve::GenomeFromClip(setup->problem->base(), setup->problem->skeleton(), dofs,
+                                     setup->limits[0].max_points);
           base_success = Succeeded(*exp, *setup->problem, base_genome) ? 1 : 0;
           setups << "- **" << exp->title << ", " << character << "**: box centre ("
-                 << Fmt("%.2f", exp->box.center.x) << ", " << Fmt("%.2f", exp->box.center.y)
-                 << ", " << Fmt("%.2f", exp->box.center.z) << ") m, size "
-                 << Fmt("%.2f", exp->box.size.x) << " x " << Fmt("%.2f", exp->box.size.y)
-                 << " x " << Fmt("%.2f", exp->box.size.z) << " m; "
-                 << setup->limits.size() << " evolved DOFs; the original motion "
+                 << Fmt("%.2f", exp->box.center.x) << ", " << Fmt("%.2f", exp->box.center.y) << ", "
+                 << Fmt("%.2f", exp->box.center.z) << ") m, size " << Fmt("%.2f", exp->box.size.x)
+                 << " x " << Fmt("%.2f", exp->box.size.y) << " x " << Fmt("%.2f", exp->box.size.z)
+                 << " m; " << setup->limits.size() << " evolved DOFs; the original motion "
                  << (base_success ? "already succeeds" : "fails") << ".\n";
         }
         RunRecord rec;
@@ -329,9 +336,9 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
         }
       }
       const int n = static_cast<int>(runs.size());
-      table << "| " << exp->title << " | " << character << " | " << s0 << " / " << n << " | " << s5 << " / " << n << " ("
-            << Fmt("%.0f", 100.0 * s5 / n) << " %) | " << s30 << " / " << n << " ("
-            << Fmt("%.0f", 100.0 * s30 / n) << " %) | " << Fmt("%.3f", mean[0]) << " / "
+      table << "| " << exp->title << " | " << character << " | " << s0 << " / " << n << " | " << s5
+            << " / " << n << " (" << Fmt("%.0f", 100.0 * s5 / n) << " %) | " << s30 << " / " << n
+            << " (" << Fmt("%.0f", 100.0 * s30 / n) << " %) | " << Fmt("%.3f", mean[0]) << " / "
             << Fmt("%.3f", mean[5]) << " / " << Fmt("%.3f", mean.back()) << " |\n";
       // An ASCII plot of the mean best fitness per generation.
       const double lo = *std::min_element(mean.begin(), mean.end());
@@ -339,13 +346,14 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
       curves << "\n**" << exp->title << ", " << character
              << "** — mean over seeds of the best fitness per generation\n\n```\n";
       for (size_t g = 0; g < mean.size(); ++g) {
-        const int w = hi > lo ? static_cast<int>(std::lround(50.0 * (mean[g] - lo) / (hi - lo))) : 0;
+        const int w =
+            hi > lo ? static_cast<int>(std::lround(50.0 * (mean[g] - lo) / (hi - lo))) : 0;
         curves << Fmt("%3.0f ", static_cast<double>(g)) << Fmt("%9.4f ", mean[g])
                << std::string(static_cast<size_t>(w), '#') << "\n";
       }
       curves << "```\n";
-      std::printf("%s, %s: success %d/%d after 5, %d/%d after %d generations\n",
-                  exp->title.c_str(), character.c_str(), s5, n, s30, n, o.generations);
+      std::printf("%s, %s: success %d/%d after 5, %d/%d after %d generations\n", exp->title.c_str(),
+                  character.c_str(), s5, n, s30, n, o.generations);
       std::fflush(stdout);
     }
   }
@@ -353,9 +361,9 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream md;
   md << "# Evolution results: the paper's two experiments\n\n"
-     << "Generated by `kinevo-cli evolve-experiments --out " << o.out << "` on "
-     << o.project << " (" << o.seeds << " seeds per experiment and character, population "
-     << o.population << ", " << o.generations << " generations, simple GA with elitism 1, "
+     << "Generated by `kinevo-cli evolve-experiments --out " << o.out << "` on " << o.project
+     << " (" << o.seeds << " seeds per experiment and character, population " << o.population
+     << ", " << o.generations << " generations, simple GA with elitism 1, "
      << "tournament selection of 2; " << Fmt("%.0f", seconds)
      << " s in total on a loaded 2-core machine). A documentation artefact; not part of the "
         "test suite.\n\n"
@@ -380,7 +388,8 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
         "kick\" / \"must be a walk\") is not used in these runs (the demo ships no trained model; "
         "kinevo-cli evolve accepts one as a classifier term).\n\n"
      << setups.str() << "\n## Success rates\n\n"
-     << table.str() << "\n## Fitness curves\n" << curves.str();
+     << table.str() << "\n## Fitness curves\n"
+     << curves.str();
   auto st = core::WriteFileAtomic(o.out, md.str(), /*keep_backup=*/false);
   if (!st.ok()) {
     std::fprintf(stderr, "kinevo-cli evolve-experiments: %s\n", st.message().c_str());

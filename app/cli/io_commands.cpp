@@ -44,7 +44,8 @@ void AddImported(core::ImportResult imported, core::Project& project) {
     project.scene.AddCharacter(name, std::move(c.skeleton));
   }
   for (core::Clip& clip : imported.clips) {
-    clip.name = UniqueName(clip.name, [&](const std::string& n) { return project.FindClip(n) >= 0; });
+    clip.name =
+        UniqueName(clip.name, [&](const std::string& n) { return project.FindClip(n) >= 0; });
     project.clips.push_back(std::move(clip));
   }
 }
@@ -68,16 +69,19 @@ int RunExportCommand(Args args) {
       options.generate_mesh = false;
     } else if (a == "--tolerance-deg" && has_value) {
       double v = 0;
-      if (!ParsePositive(args[++i], v)) return Fail("export", "--tolerance-deg needs a positive number");
+      if (!ParsePositive(args[++i], v))
+        return Fail("export", "--tolerance-deg needs a positive number");
       options.rotation_tolerance = static_cast<float>(v * 3.14159265358979 / 180.0);
     } else if (a == "--tolerance-mm" && has_value) {
       double v = 0;
-      if (!ParsePositive(args[++i], v)) return Fail("export", "--tolerance-mm needs a positive number");
+      if (!ParsePositive(args[++i], v))
+        return Fail("export", "--tolerance-mm needs a positive number");
       options.translation_tolerance = static_cast<float>(v / 1000.0);
     } else if (!a.empty() && a[0] != '-' && project_path.empty()) {
       project_path = a;
     } else {
-      return Fail("export", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help export')");
+      return Fail("export",
+                  "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help export')");
     }
   }
   if (project_path.empty()) return Fail("export", "missing PROJECT");
@@ -99,11 +103,12 @@ int RunExportCommand(Args args) {
   if (core::Status s = core::ExportGltf(*project, options, out, &stats); !s.ok()) {
     return Fail("export", s.message());
   }
-  std::printf("exported %d animation%s, %d channels (%d step, %d linear, %d resampled), %lld keys to %s\n",
-              stats.animations, stats.animations == 1 ? "" : "s", stats.channels,
-              stats.step_channels, stats.linear_channels, stats.resampled_channels, stats.keys,
-              out.c_str());
-  std::printf("largest error: %.4f deg, %.4f mm\n", stats.max_rotation_error * 180.0 / 3.14159265358979,
+  std::printf(
+      "exported %d animation%s, %d channels (%d step, %d linear, %d resampled), %lld keys to %s\n",
+      stats.animations, stats.animations == 1 ? "" : "s", stats.channels, stats.step_channels,
+      stats.linear_channels, stats.resampled_channels, stats.keys, out.c_str());
+  std::printf("largest error: %.4f deg, %.4f mm\n",
+              stats.max_rotation_error * 180.0 / 3.14159265358979,
               stats.max_translation_error * 1000.0);
   return 0;
 }
@@ -124,19 +129,21 @@ int RunImportCommand(Args args) {
     } else if (!a.empty() && a[0] != '-' && input.empty()) {
       input = a;
     } else {
-      return Fail("import", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help import')");
+      return Fail("import",
+                  "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help import')");
     }
   }
   if (input.empty()) return Fail("import", "missing FILE (.gltf, .glb or .bvh)");
   if (out.empty()) return Fail("import", "missing -o OUT.kinevo");
-  if (!map_path.empty() && retarget.empty()) return Fail("import", "--map needs --retarget CHARACTER");
+  if (!map_path.empty() && retarget.empty())
+    return Fail("import", "--map needs --retarget CHARACTER");
 
   core::Expected<core::ImportResult> imported =
       EndsWith(input, ".bvh") ? core::ImportBvh(input)
       : (EndsWith(input, ".gltf") || EndsWith(input, ".glb"))
           ? core::ImportGltf(input)
-          : core::Expected<core::ImportResult>(core::Status::Error(
-                input + ": unknown file type (expected .gltf, .glb or .bvh)"));
+          : core::Expected<core::ImportResult>(
+                core::Status::Error(input + ": unknown file type (expected .gltf, .glb or .bvh)"));
   if (!imported.ok()) return Fail("import", imported.message());
   for (const std::string& w : imported->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 

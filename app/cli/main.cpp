@@ -58,8 +58,7 @@ constexpr Subcommand kSubcommands[] = {
      "per generation, and writes OUT: PROJECT plus the best candidates as\n"
      "keyed clips evolved_1, evolved_2, ...",
      kinevo::app::RunEvolveCommand},
-    {"evolve-experiments", "[--out FILE] [OPTIONS]",
-     "rerun the paper's two evolution experiments",
+    {"evolve-experiments", "[--out FILE] [OPTIONS]", "rerun the paper's two evolution experiments",
      "Kicks at a raised box and a walk past a box on the floor, on the demo's\n"
      "walker and humanoid, over N seeds (default 20, population 30, 30\n"
      "generations); writes success rates and fitness curves as Markdown\n"

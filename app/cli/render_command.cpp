@@ -47,7 +47,8 @@ int RunRenderCommand(Args args) {
     } else if (a == "--frames" && has_value) {
       const std::string_view v = args[++i];
       if (!ParseFrames(v, &request.first_frame, &request.last_frame)) {
-        return Fail("render", "--frames '" + std::string(v) + "': expected A-B (e.g. 0-30) or one frame");
+        return Fail("render",
+                    "--frames '" + std::string(v) + "': expected A-B (e.g. 0-30) or one frame");
       }
       have_frames = true;
     } else if ((a == "-o" || a == "--output") && has_value) {
@@ -62,7 +63,8 @@ int RunRenderCommand(Args args) {
     } else if (!a.empty() && a[0] != '-' && project_path.empty()) {
       project_path = a;
     } else {
-      return Fail("render", "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help render')");
+      return Fail("render",
+                  "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help render')");
     }
   }
   if (project_path.empty()) return Fail("render", "missing PROJECT");

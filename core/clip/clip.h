@@ -64,10 +64,13 @@ struct BakedClip {
   std::vector<float> values;  // frame_count * channel_count
 
   std::span<const float> Frame(int f) const {
-    return {values.data() + static_cast<size_t>(f) * channel_count, static_cast<size_t>(channel_count)};
+    return {values.data() + static_cast<size_t>(f) * channel_count,
+            static_cast<size_t>(channel_count)};
   }
   std::span<const float> Pose(int f) const { return Frame(f).first(dof_count); }
-  float at(int frame, int channel) const { return values[static_cast<size_t>(frame) * channel_count + channel]; }
+  float at(int frame, int channel) const {
+    return values[static_cast<size_t>(frame) * channel_count + channel];
+  }
 };
 
 // Samples every channel at frames t_f = min(f / frame_rate, duration) with

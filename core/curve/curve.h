@@ -32,10 +32,10 @@ enum class HandleType { kFree, kAligned, kVector, kAuto, kAutoClamped };
 enum class Extrapolation { kConstant, kLinear, kCycle };
 
 struct Key {
-  float time = 0.0f;   // seconds
-  float value = 0.0f;  // radians, metres, or the channel's unit
+  float time = 0.0f;                                     // seconds
+  float value = 0.0f;                                    // radians, metres, or the channel's unit
   Interpolation interpolation = Interpolation::kBezier;  // of the segment leaving this key
-  Easing easing{};     // used when interpolation == kEasing
+  Easing easing{};                                       // used when interpolation == kEasing
   HandleType left_type = HandleType::kAutoClamped;
   HandleType right_type = HandleType::kAutoClamped;
   glm::vec2 left_handle{0.0f};   // absolute (time, value); left_handle.x <= time

@@ -9,7 +9,19 @@
 
 namespace kinevo::core {
 
-enum class EasingFamily { kLinear, kSine, kQuad, kCubic, kQuart, kQuint, kExpo, kCirc, kBack, kElastic, kBounce };
+enum class EasingFamily {
+  kLinear,
+  kSine,
+  kQuad,
+  kCubic,
+  kQuart,
+  kQuint,
+  kExpo,
+  kCirc,
+  kBack,
+  kElastic,
+  kBounce
+};
 enum class EasingMode { kIn, kOut, kInOut };
 
 struct Easing {
@@ -32,7 +44,7 @@ Easing EasingAt(int index);  // index in [0, kEasingCount)
 // EasingName / ParseEasing.
 std::string_view EasingFamilyName(EasingFamily family);
 std::string_view EasingModeName(EasingMode mode);
-std::string EasingName(Easing easing);                   // e.g. "quad.in_out"
+std::string EasingName(Easing easing);                     // e.g. "quad.in_out"
 std::optional<Easing> ParseEasing(std::string_view name);  // inverse of EasingName
 
 // The deviation of the procedural-animation thesis (Kiss, §5.2):

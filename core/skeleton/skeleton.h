@@ -31,8 +31,8 @@ bool IsRotation(DofKind kind);
 int DofAxis(DofKind kind);
 
 struct Dof {
-  std::string name;            // "<joint>.<suffix>", e.g. "l_knee.rx"; unique in the skeleton
-  int joint = -1;              // index of the joint this DOF moves
+  std::string name;  // "<joint>.<suffix>", e.g. "l_knee.rx"; unique in the skeleton
+  int joint = -1;    // index of the joint this DOF moves
   DofKind kind = DofKind::kRotateX;
   float min = -3.14159265f;    // lower limit (radians or metres); min <= max
   float max = 3.14159265f;     // upper limit
@@ -44,9 +44,9 @@ struct Dof {
 struct Joint {
   std::string name;  // unique in the skeleton
   int parent = -1;   // index of the parent joint, -1 for the root; always < own index
-  glm::vec3 rest_translation{0.0f};               // offset from the parent, metres
+  glm::vec3 rest_translation{0.0f};                 // offset from the parent, metres
   glm::quat rest_rotation{1.0f, 0.0f, 0.0f, 0.0f};  // orientation at rest, relative to the parent
-  RotationOrder order = RotationOrder::kXYZ;      // order the rotational DOFs apply in
+  RotationOrder order = RotationOrder::kXYZ;        // order the rotational DOFs apply in
   // Global DOF index of the rotation about X, Y, Z (-1 when that axis is locked).
   std::array<int, 3> rotation_dof{-1, -1, -1};
   // Global DOF index of the translation along X, Y, Z (-1 when locked); root only in practice.

@@ -99,7 +99,8 @@ TEST(BvhImport, ForwardKinematicsMatchesTheBvhMatrices) {
 }
 
 TEST(BvhImport, WrapsAreRemovedSoCurvesStayContinuous) {
-  const std::string text = std::string(kTiny).replace(std::string(kTiny).find("1 0.4 0 179"), 11, "1 0.4 0 -179");
+  const std::string text =
+      std::string(kTiny).replace(std::string(kTiny).find("1 0.4 0 179"), 11, "1 0.4 0 -179");
   BvhImportOptions options;
   options.scale = 1.0f;
   Expected<ImportResult> r = ImportBvhFromText(text, "wrap.bvh", options);
@@ -146,15 +147,19 @@ TEST(BvhImport, ErrorsNameTheFileAndLine) {
 
   r = ImportBvhFromText("HIERARCHY\nROOT a\n{\n OFFSET 0 0\n", "walk.bvh");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.message().find("file ends where an OFFSET number was expected"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("file ends where an OFFSET number was expected"), std::string::npos)
+      << r.message();
 
-  r = ImportBvhFromText(std::string(kTiny).replace(std::string(kTiny).find("Frames: 3"), 9, "Frames: 99999999999"), "walk.bvh");
+  r = ImportBvhFromText(
+      std::string(kTiny).replace(std::string(kTiny).find("Frames: 3"), 9, "Frames: 99999999999"),
+      "walk.bvh");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("walk.bvh line 17:"), std::string::npos) << r.message();
 
   r = ImportBvhFromText("", "empty.bvh");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.message().find("empty.bvh line 1: expected HIERARCHY"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("empty.bvh line 1: expected HIERARCHY"), std::string::npos)
+      << r.message();
 }
 
 TEST(BvhImport, CmuWalkPlaysAtTheFileRateInMetres) {

@@ -18,7 +18,8 @@ const std::string kData = KINEVO_TEST_DATA_DIR;
 Skeleton Humanoid() {
   Skeleton s;
   const std::vector<DofSpec> rot = {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}};
-  std::vector<DofSpec> root = {{DofKind::kTranslateX, -100, 100, 0}, {DofKind::kTranslateY, -100, 100, 0},
+  std::vector<DofSpec> root = {{DofKind::kTranslateX, -100, 100, 0},
+                               {DofKind::kTranslateY, -100, 100, 0},
                                {DofKind::kTranslateZ, -100, 100, 0}};
   root.insert(root.end(), rot.begin(), rot.end());
   const glm::quat id(1, 0, 0, 0);
@@ -30,15 +31,18 @@ Skeleton Humanoid() {
   s.AddJoint("head_top", head, {0, 0.16f, 0}, id, RotationOrder::kXYZ, {});
   for (float side : {1.0f, -1.0f}) {
     const std::string p = side > 0 ? "l_" : "r_";
-    const int sh = s.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id, RotationOrder::kYZX, rot);
-    const int ua = s.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
+    const int sh =
+        s.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id, RotationOrder::kYZX, rot);
+    const int ua =
+        s.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
     const int el = s.AddJoint(p + "elbow", ua, {0, -0.31f, 0}, id, RotationOrder::kYZX, rot);
     const int wr = s.AddJoint(p + "wrist", el, {0, -0.26f, 0}, id, RotationOrder::kYZX, rot);
     s.AddJoint(p + "hand_tip", wr, {0, -0.19f, 0}, id, RotationOrder::kXYZ, {});
   }
   for (float side : {1.0f, -1.0f}) {
     const std::string p = side > 0 ? "l_" : "r_";
-    const int th = s.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id, RotationOrder::kYZX, rot);
+    const int th =
+        s.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id, RotationOrder::kYZX, rot);
     const int kn = s.AddJoint(p + "knee", th, {0, -0.44f, 0}, id, RotationOrder::kYZX, rot);
     const int an = s.AddJoint(p + "ankle", kn, {0, -0.43f, 0}, id, RotationOrder::kYZX, rot);
     const int toe = s.AddJoint(p + "toe", an, {0, -0.06f, 0.13f}, id, RotationOrder::kYZX, rot);
@@ -52,13 +56,27 @@ TEST(BvhRetarget, DefaultMapCoversCmuCgspeedNames) {
   Expected<ImportResult> r = ImportBvh(kData + "/bvh/cmu/cmu_02_01_walk.bvh");
   ASSERT_TRUE(r.ok()) << r.message();
   const JointMap map = DefaultJointMap(r->characters[0].skeleton, Humanoid());
-  const JointMap expected = {
-      {"hips", "Hips"},          {"spine", "LowerBack"},     {"chest", "Spine1"},       {"neck", "Neck"},
-      {"head", "Head"},          {"l_shoulder", "LeftShoulder"}, {"l_upper_arm", "LeftArm"}, {"l_elbow", "LeftForeArm"},
-      {"l_wrist", "LeftHand"},   {"l_thigh", "LeftUpLeg"},   {"l_knee", "LeftLeg"},     {"l_ankle", "LeftFoot"},
-      {"l_toe", "LeftToeBase"},  {"r_shoulder", "RightShoulder"}, {"r_upper_arm", "RightArm"}, {"r_elbow", "RightForeArm"},
-      {"r_wrist", "RightHand"},  {"r_thigh", "RightUpLeg"},  {"r_knee", "RightLeg"},    {"r_ankle", "RightFoot"},
-      {"r_toe", "RightToeBase"}};
+  const JointMap expected = {{"hips", "Hips"},
+                             {"spine", "LowerBack"},
+                             {"chest", "Spine1"},
+                             {"neck", "Neck"},
+                             {"head", "Head"},
+                             {"l_shoulder", "LeftShoulder"},
+                             {"l_upper_arm", "LeftArm"},
+                             {"l_elbow", "LeftForeArm"},
+                             {"l_wrist", "LeftHand"},
+                             {"l_thigh", "LeftUpLeg"},
+                             {"l_knee", "LeftLeg"},
+                             {"l_ankle", "LeftFoot"},
+                             {"l_toe", "LeftToeBase"},
+                             {"r_shoulder", "RightShoulder"},
+                             {"r_upper_arm", "RightArm"},
+                             {"r_elbow", "RightForeArm"},
+                             {"r_wrist", "RightHand"},
+                             {"r_thigh", "RightUpLeg"},
+                             {"r_knee", "RightLeg"},
+                             {"r_ankle", "RightFoot"},
+                             {"r_toe", "RightToeBase"}};
   EXPECT_EQ(map, expected);
 }
 
@@ -80,7 +98,8 @@ TEST(BvhRetarget, DefaultMapStripsMixamoPrefixes) {
   Skeleton m;
   const glm::quat id(1, 0, 0, 0);
   int p = m.AddJoint("mixamorig:Hips", -1, {0, 1, 0}, id, RotationOrder::kXYZ, {});
-  for (const char* n : {"mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2", "mixamorig:Neck", "mixamorig:Head"}) {
+  for (const char* n : {"mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2", "mixamorig:Neck",
+                        "mixamorig:Head"}) {
     p = m.AddJoint(n, p, {0, 0.1f, 0}, id, RotationOrder::kXYZ, {});
   }
   m.AddJoint("mixamorig:LeftUpLeg", 0, {0.1f, 0, 0}, id, RotationOrder::kXYZ, {});
@@ -149,7 +168,8 @@ TEST(BvhRetarget, OntoItselfReproducesTheMotion) {
     const std::vector<glm::mat4> ga = h.Forward(a->Pose(f));
     const std::vector<glm::mat4> gb = h.Forward(b->Pose(f));
     for (int j = 0; j < h.JointCount(); ++j) {
-      EXPECT_LT(glm::length(glm::vec3(ga[j][3]) - glm::vec3(gb[j][3])), 1e-4f) << f << " " << h.joint(j).name;
+      EXPECT_LT(glm::length(glm::vec3(ga[j][3]) - glm::vec3(gb[j][3])), 1e-4f)
+          << f << " " << h.joint(j).name;
     }
   }
 }
@@ -180,8 +200,10 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
   }
   EXPECT_GT(knee_hi - knee_lo, 30.0f * kPi / 180.0f);  // the knee bends through the stride
   // The humanoid travels as far as the capture's hips, scaled by hip height.
-  const std::vector<glm::mat4> s0 = src.Forward(s->Pose(0)), s1 = src.Forward(s->Pose(s->frame_count - 1));
-  const std::vector<glm::mat4> t0 = h.Forward(b->Pose(0)), t1 = h.Forward(b->Pose(b->frame_count - 1));
+  const std::vector<glm::mat4> s0 = src.Forward(s->Pose(0)),
+                               s1 = src.Forward(s->Pose(s->frame_count - 1));
+  const std::vector<glm::mat4> t0 = h.Forward(b->Pose(0)),
+                               t1 = h.Forward(b->Pose(b->frame_count - 1));
   auto ground = [](const glm::mat4& a, const glm::mat4& c) {
     return glm::length(glm::vec2(c[3].x - a[3].x, c[3].z - a[3].z));
   };

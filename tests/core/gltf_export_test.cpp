@@ -24,10 +24,15 @@ constexpr float kDeg = kPi / 180.0f;
 Skeleton TestSkeleton() {
   Skeleton s;
   s.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-             {{DofKind::kTranslateX, -10, 10, 0}, {DofKind::kTranslateY, -10, 10, 0}, {DofKind::kTranslateZ, -10, 10, 0},
-              {DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
-  s.AddJoint("spine", 0, {0.0f, 0.2f, 0.0f}, glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 0))),
-             RotationOrder::kXYZ, {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+             {{DofKind::kTranslateX, -10, 10, 0},
+              {DofKind::kTranslateY, -10, 10, 0},
+              {DofKind::kTranslateZ, -10, 10, 0},
+              {DofKind::kRotateX},
+              {DofKind::kRotateY},
+              {DofKind::kRotateZ}});
+  s.AddJoint("spine", 0, {0.0f, 0.2f, 0.0f},
+             glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 0))), RotationOrder::kXYZ,
+             {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
   s.AddJoint("arm", 1, {0.2f, 0.3f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
              {{DofKind::kRotateZ, -3.0f, 3.0f, 0.25f}});
   s.AddJoint("hand", 2, {0.3f, 0.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
@@ -76,18 +81,23 @@ Project TestProject() {
     c.character = "dummy";
     c.duration = 1.5f;
     c.frame_rate = 60.0f;
-    c.channels.push_back(MakeChannel("spine.rx", {MakeEasedKey(0.0f, 0.0f, {EasingFamily::kBounce, EasingMode::kOut}),
-                                                  MakeKey(1.5f, 1.2f, Interpolation::kLinear)}));
-    c.channels.push_back(MakeChannel("spine.ry", {MakeKey(0.0f, -0.4f), MakeKey(0.7f, 0.6f), MakeKey(1.5f, 0.1f)}));
-    c.channels.push_back(MakeChannel("hips.rz", {MakeEasedKey(0.0f, 0.0f, {EasingFamily::kElastic, EasingMode::kOut}),
-                                                 MakeKey(1.5f, 0.5f, Interpolation::kLinear)}));
+    c.channels.push_back(MakeChannel(
+        "spine.rx", {MakeEasedKey(0.0f, 0.0f, {EasingFamily::kBounce, EasingMode::kOut}),
+                     MakeKey(1.5f, 1.2f, Interpolation::kLinear)}));
+    c.channels.push_back(
+        MakeChannel("spine.ry", {MakeKey(0.0f, -0.4f), MakeKey(0.7f, 0.6f), MakeKey(1.5f, 0.1f)}));
+    c.channels.push_back(MakeChannel(
+        "hips.rz", {MakeEasedKey(0.0f, 0.0f, {EasingFamily::kElastic, EasingMode::kOut}),
+                    MakeKey(1.5f, 0.5f, Interpolation::kLinear)}));
     p.clips.push_back(c);
   }
   EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
   return p;
 }
 
-Json Parse(const GltfDocument& doc) { return Json::parse(doc.json); }
+Json Parse(const GltfDocument& doc) {
+  return Json::parse(doc.json);
+}
 
 const Json& Animation(const Json& j, const std::string& name) {
   for (const Json& a : j["animations"]) {
@@ -101,14 +111,17 @@ const Json& Animation(const Json& j, const std::string& name) {
 // The sampler of the channel that targets node `node` along `path`.
 const Json& SamplerFor(const Json& anim, int node, const std::string& path) {
   for (const Json& c : anim["channels"]) {
-    if (c["target"]["node"] == node && c["target"]["path"] == path) return anim["samplers"][c["sampler"].get<int>()];
+    if (c["target"]["node"] == node && c["target"]["path"] == path)
+      return anim["samplers"][c["sampler"].get<int>()];
   }
   static const Json kNone;
   ADD_FAILURE() << "no channel for node " << node << " " << path;
   return kNone;
 }
 
-int Count(const Json& j, int accessor) { return j["accessors"][accessor]["count"].get<int>(); }
+int Count(const Json& j, int accessor) {
+  return j["accessors"][accessor]["count"].get<int>();
+}
 
 TEST(GltfExport, WritesNodesSkinMeshAndOneAnimationPerClip) {
   const Project p = TestProject();
@@ -261,7 +274,8 @@ TEST(GltfExport, GlbContainerIsAlignedAndSelfConsistent) {
 }
 
 TEST(GltfExport, WritesGltfWithBinBesideAndEmbedded) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("kinevo_gltf_export_test_" + std::to_string(getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("kinevo_gltf_export_test_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const Project p = TestProject();
@@ -270,14 +284,17 @@ TEST(GltfExport, WritesGltfWithBinBesideAndEmbedded) {
   std::ifstream in(dir / "my clip.gltf");
   const Json j = Json::parse(in);
   EXPECT_EQ(j["buffers"][0]["uri"], "my%20clip.bin");
-  EXPECT_EQ(std::filesystem::file_size(dir / "my clip.bin"), j["buffers"][0]["byteLength"].get<size_t>());
+  EXPECT_EQ(std::filesystem::file_size(dir / "my clip.bin"),
+            j["buffers"][0]["byteLength"].get<size_t>());
 
   GltfExportOptions embed;
   embed.embed_buffers = true;
   ASSERT_TRUE(ExportGltf(p, embed, (dir / "embedded.gltf").string()).ok());
   std::ifstream in2(dir / "embedded.gltf");
   const Json e = Json::parse(in2);
-  EXPECT_EQ(e["buffers"][0]["uri"].get<std::string>().rfind("data:application/octet-stream;base64,", 0), 0u);
+  EXPECT_EQ(
+      e["buffers"][0]["uri"].get<std::string>().rfind("data:application/octet-stream;base64,", 0),
+      0u);
   EXPECT_FALSE(std::filesystem::exists(dir / "embedded.bin"));
 
   GltfExportStats stats;

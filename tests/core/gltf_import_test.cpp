@@ -28,7 +28,8 @@ std::string Read(const std::string& path) {
 
 // ---- An independent reference: tinygltf's model, evaluated by the book.
 
-bool AcceptImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+bool AcceptImages(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                  const unsigned char*, int, void*) {
   return true;
 }
 
@@ -41,7 +42,8 @@ struct Reference {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&AcceptImages, nullptr);
     std::string err, warn;
-    EXPECT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+    EXPECT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                            reinterpret_cast<const unsigned char*>(bytes.data()),
                                             static_cast<unsigned>(bytes.size())))
         << err;
     parent.assign(model.nodes.size(), -1);
@@ -59,7 +61,9 @@ struct Reference {
     std::vector<float> out(a.count * n);
     const size_t stride = v.byteStride ? v.byteStride : n * 4;
     for (size_t i = 0; i < a.count; ++i) {
-      std::memcpy(&out[i * n], model.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset + i * stride, n * 4);
+      std::memcpy(&out[i * n],
+                  model.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset + i * stride,
+                  n * 4);
     }
     return cache.emplace(accessor, std::move(out)).first->second;
   }
@@ -121,7 +125,8 @@ struct Reference {
         glm::dvec3 tr(0), sc(1);
         glm::dquat r(1, 0, 0, 0);
         if (n.translation.size() == 3) tr = {n.translation[0], n.translation[1], n.translation[2]};
-        if (n.rotation.size() == 4) r = glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
+        if (n.rotation.size() == 4)
+          r = glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
         if (n.scale.size() == 3) sc = {n.scale[0], n.scale[1], n.scale[2]};
         if (anim >= 0) {
           for (const auto& ch : model.animations[anim].channels) {
@@ -139,7 +144,8 @@ struct Reference {
             }
           }
         }
-        local = glm::translate(glm::dmat4(1.0), tr) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), sc);
+        local = glm::translate(glm::dmat4(1.0), tr) * glm::mat4_cast(r) *
+                glm::scale(glm::dmat4(1.0), sc);
       }
       world[i] = parent[i] >= 0 ? get(parent[i]) * local : local;
       done[i] = 1;
@@ -156,7 +162,8 @@ struct Reference {
     }
     if (name.rfind("node_", 0) == 0) {
       const int i = std::stoi(name.substr(5));
-      if (i >= 0 && i < static_cast<int>(model.nodes.size()) && model.nodes[i].name.empty()) return i;
+      if (i >= 0 && i < static_cast<int>(model.nodes.size()) && model.nodes[i].name.empty())
+        return i;
     }
     return -1;
   }
@@ -165,8 +172,8 @@ struct Reference {
 // Compares the imported character's joints (matched to nodes by name) with
 // the reference at the times given: positions within `tol` metres,
 // orientations within `angle` radians (scale removed).
-void ExpectJointsMatch(const Reference& ref, const ImportedCharacter& ch, const Clip* clip, int anim,
-                       const std::vector<double>& times, double tol, double angle) {
+void ExpectJointsMatch(const Reference& ref, const ImportedCharacter& ch, const Clip* clip,
+                       int anim, const std::vector<double>& times, double tol, double angle) {
   angle = std::max(angle, 2e-3);  // float32 FK: finer angles are not resolvable
   const Skeleton& s = ch.skeleton;
   const std::vector<int> dof_channel = clip ? ResolveDofChannels(*clip, s) : std::vector<int>{};
@@ -179,7 +186,8 @@ void ExpectJointsMatch(const Reference& ref, const ImportedCharacter& ch, const 
       const int node = ref.Node(s.joint(j).name);
       ASSERT_GE(node, 0) << s.joint(j).name;
       const glm::dvec3 p(w[node][3]);
-      EXPECT_LT(glm::length(p - glm::dvec3(glm::vec3(g[j][3]))), tol) << s.joint(j).name << " t=" << t;
+      EXPECT_LT(glm::length(p - glm::dvec3(glm::vec3(g[j][3]))), tol)
+          << s.joint(j).name << " t=" << t;
       glm::dmat3 r(w[node]);
       for (int k = 0; k < 3; ++k) r[k] = glm::normalize(r[k]);
       const glm::dquat qr = glm::quat_cast(r);
@@ -222,7 +230,8 @@ TEST(GltfImport, CesiumManSkinBecomesOneCharacterAndItsClip) {
   EXPECT_TRUE(ValidateClip(r->clips[0], r->characters[0].skeleton).ok());
   const Reference ref(path);
   ExpectJointsMatch(ref, r->characters[0], nullptr, -1, {0.0}, 1e-5, 1e-4);
-  ExpectJointsMatch(ref, r->characters[0], &r->clips[0], 0, KeyAndFrameTimes(ref, 0, r->clips[0]), 1e-4, 1e-4);
+  ExpectJointsMatch(ref, r->characters[0], &r->clips[0], 0, KeyAndFrameTimes(ref, 0, r->clips[0]),
+                    1e-4, 1e-4);
 }
 
 TEST(GltfImport, FoxHasThreeSeparateClips) {
@@ -239,7 +248,8 @@ TEST(GltfImport, FoxHasThreeSeparateClips) {
   // Fox is in centimetres: 0.05 mm in model units.
   ExpectJointsMatch(ref, r->characters[0], nullptr, -1, {0.0}, 1e-3, 1e-4);
   for (int a = 0; a < 3; ++a) {
-    ExpectJointsMatch(ref, r->characters[0], &r->clips[a], a, KeyAndFrameTimes(ref, a, r->clips[a]), 1e-3, 1e-3);
+    ExpectJointsMatch(ref, r->characters[0], &r->clips[a], a, KeyAndFrameTimes(ref, a, r->clips[a]),
+                      1e-3, 1e-3);
   }
 }
 
@@ -250,7 +260,8 @@ TEST(GltfImport, InterpolationTestEvaluatesStepLinearAndCubicSpline) {
   EXPECT_EQ(r->clips.size(), 9u);
   // Scale is not representable: one warning per scale animation.
   int scale_warnings = 0;
-  for (const std::string& w : r->warnings) scale_warnings += w.find("scale animation") != std::string::npos;
+  for (const std::string& w : r->warnings)
+    scale_warnings += w.find("scale animation") != std::string::npos;
   EXPECT_EQ(scale_warnings, 3);
   const Reference ref(path);
   for (size_t a = 0; a < ref.model.animations.size(); ++a) {
@@ -261,11 +272,12 @@ TEST(GltfImport, InterpolationTestEvaluatesStepLinearAndCubicSpline) {
     const int c = r->FindCharacter(clip->character);
     ASSERT_GE(c, 0);
     // Key times, midpoints, and quarter points between keys.
-    ExpectJointsMatch(ref, r->characters[c], clip, static_cast<int>(a), KeyAndFrameTimes(ref, static_cast<int>(a), *clip),
-                      1e-4, 1e-4);
+    ExpectJointsMatch(ref, r->characters[c], clip, static_cast<int>(a),
+                      KeyAndFrameTimes(ref, static_cast<int>(a), *clip), 1e-4, 1e-4);
     if (name.rfind("Step", 0) == 0) {
       for (const Channel& ch : clip->channels) {
-        for (const Key& k : ch.curve.keys()) EXPECT_EQ(k.interpolation, Interpolation::kConstant) << name;
+        for (const Key& k : ch.curve.keys())
+          EXPECT_EQ(k.interpolation, Interpolation::kConstant) << name;
       }
     }
   }
@@ -279,7 +291,8 @@ TEST(GltfImport, RiggedSimpleGltfWithExternalBin) {
   EXPECT_EQ(r->characters[0].skeleton.JointCount(), 2);
   ASSERT_EQ(r->clips.size(), 1u);
   const Reference ref(kData + "/RiggedSimple/glTF-Binary/RiggedSimple.glb");
-  ExpectJointsMatch(ref, r->characters[0], &r->clips[0], 0, KeyAndFrameTimes(ref, 0, r->clips[0]), 1e-4, 1e-4);
+  ExpectJointsMatch(ref, r->characters[0], &r->clips[0], 0, KeyAndFrameTimes(ref, 0, r->clips[0]),
+                    1e-4, 1e-4);
 }
 
 TEST(GltfImport, RiggedFigureSimpleSkinAndBoxAnimatedImport) {
@@ -288,7 +301,8 @@ TEST(GltfImport, RiggedFigureSimpleSkinAndBoxAnimatedImport) {
   EXPECT_EQ(figure->characters[0].skeleton.JointCount(), 19);
   EXPECT_EQ(figure->clips.size(), 1u);
   const Reference ref(kData + "/RiggedFigure/glTF-Binary/RiggedFigure.glb");
-  ExpectJointsMatch(ref, figure->characters[0], &figure->clips[0], 0, KeyAndFrameTimes(ref, 0, figure->clips[0]), 1e-4, 1e-4);
+  ExpectJointsMatch(ref, figure->characters[0], &figure->clips[0], 0,
+                    KeyAndFrameTimes(ref, 0, figure->clips[0]), 1e-4, 1e-4);
 
   Expected<ImportResult> skin = ImportGltf(kData + "/SimpleSkin/glTF-Embedded/SimpleSkin.gltf");
   ASSERT_TRUE(skin.ok()) << skin.message();
@@ -305,7 +319,8 @@ TEST(GltfImport, RiggedFigureSimpleSkinAndBoxAnimatedImport) {
   ASSERT_EQ(box->characters.size(), 1u);
   ASSERT_EQ(box->clips.size(), 1u);
   const Reference bref(kData + "/BoxAnimated/glTF-Binary/BoxAnimated.glb");
-  ExpectJointsMatch(bref, box->characters[0], &box->clips[0], 0, KeyAndFrameTimes(bref, 0, box->clips[0]), 1e-4, 1e-4);
+  ExpectJointsMatch(bref, box->characters[0], &box->clips[0], 0,
+                    KeyAndFrameTimes(bref, 0, box->clips[0]), 1e-4, 1e-4);
 }
 
 TEST(GltfImport, FrameRateIsInferredFromKeyTimes) {

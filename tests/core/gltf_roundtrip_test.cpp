@@ -28,10 +28,15 @@ Channel MakeChannel(const std::string& target, std::vector<Key> keys) {
 Skeleton Rig() {
   Skeleton s;
   s.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-             {{DofKind::kTranslateX, -10, 10, 0}, {DofKind::kTranslateY, -10, 10, 0}, {DofKind::kTranslateZ, -10, 10, 0},
-              {DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
-  s.AddJoint("spine", 0, {0.0f, 0.15f, 0.02f}, glm::angleAxis(0.2f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))),
-             RotationOrder::kYXZ, {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+             {{DofKind::kTranslateX, -10, 10, 0},
+              {DofKind::kTranslateY, -10, 10, 0},
+              {DofKind::kTranslateZ, -10, 10, 0},
+              {DofKind::kRotateX},
+              {DofKind::kRotateY},
+              {DofKind::kRotateZ}});
+  s.AddJoint("spine", 0, {0.0f, 0.15f, 0.02f},
+             glm::angleAxis(0.2f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))), RotationOrder::kYXZ,
+             {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
   s.AddJoint("l_thigh", 0, {0.1f, -0.05f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
              {{DofKind::kRotateX, -2, 2, 0}, {DofKind::kRotateZ, -1, 1, 0.1f}});
   s.AddJoint("l_knee", 2, {0.0f, -0.42f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
@@ -51,15 +56,25 @@ Project RigProject() {
   walk.duration = 1.2f;
   walk.frame_rate = 30.0f;
   walk.loop = true;
-  walk.channels.push_back(MakeChannel("hips.tz", {MakeKey(0, 0, Interpolation::kLinear), MakeKey(1.2f, 1.5f, Interpolation::kLinear)}));
-  walk.channels.push_back(MakeChannel("hips.ty", {MakeKey(0, 0), MakeKey(0.3f, 0.04f), MakeKey(0.6f, 0), MakeKey(0.9f, 0.04f), MakeKey(1.2f, 0)}));
-  walk.channels.push_back(MakeChannel("hips.ry", {MakeKey(0, -0.2f), MakeKey(0.6f, 0.2f), MakeKey(1.2f, -0.2f)}));
-  walk.channels.push_back(MakeChannel("hips.rx", {MakeKey(0, 0.05f), MakeKey(0.6f, -0.05f), MakeKey(1.2f, 0.05f)}));
-  walk.channels.push_back(MakeChannel("l_thigh.rx", {MakeKey(0, -0.6f), MakeKey(0.6f, 0.5f), MakeKey(1.2f, -0.6f)}));
-  walk.channels.push_back(MakeChannel("l_thigh.rz", {MakeKey(0, 0.1f), MakeKey(0.6f, 0.2f), MakeKey(1.2f, 0.1f)}));
-  walk.channels.push_back(MakeChannel("l_knee.rx", {MakeKey(0, 0.1f), MakeKey(0.3f, 1.2f), MakeKey(0.8f, 0.05f), MakeKey(1.2f, 0.1f)}));
-  walk.channels.push_back(MakeChannel("spine.rz", {MakeKey(0, 0.1f), MakeKey(0.6f, -0.1f), MakeKey(1.2f, 0.1f)}));
-  walk.channels.push_back(MakeChannel("spine.rx", {MakeKey(0, 0.3f, Interpolation::kConstant), MakeKey(0.5f, 0.1f, Interpolation::kConstant)}));
+  walk.channels.push_back(MakeChannel("hips.tz", {MakeKey(0, 0, Interpolation::kLinear),
+                                                  MakeKey(1.2f, 1.5f, Interpolation::kLinear)}));
+  walk.channels.push_back(
+      MakeChannel("hips.ty", {MakeKey(0, 0), MakeKey(0.3f, 0.04f), MakeKey(0.6f, 0),
+                              MakeKey(0.9f, 0.04f), MakeKey(1.2f, 0)}));
+  walk.channels.push_back(
+      MakeChannel("hips.ry", {MakeKey(0, -0.2f), MakeKey(0.6f, 0.2f), MakeKey(1.2f, -0.2f)}));
+  walk.channels.push_back(
+      MakeChannel("hips.rx", {MakeKey(0, 0.05f), MakeKey(0.6f, -0.05f), MakeKey(1.2f, 0.05f)}));
+  walk.channels.push_back(
+      MakeChannel("l_thigh.rx", {MakeKey(0, -0.6f), MakeKey(0.6f, 0.5f), MakeKey(1.2f, -0.6f)}));
+  walk.channels.push_back(
+      MakeChannel("l_thigh.rz", {MakeKey(0, 0.1f), MakeKey(0.6f, 0.2f), MakeKey(1.2f, 0.1f)}));
+  walk.channels.push_back(MakeChannel("l_knee.rx", {MakeKey(0, 0.1f), MakeKey(0.3f, 1.2f),
+                                                    MakeKey(0.8f, 0.05f), MakeKey(1.2f, 0.1f)}));
+  walk.channels.push_back(
+      MakeChannel("spine.rz", {MakeKey(0, 0.1f), MakeKey(0.6f, -0.1f), MakeKey(1.2f, 0.1f)}));
+  walk.channels.push_back(MakeChannel("spine.rx", {MakeKey(0, 0.3f, Interpolation::kConstant),
+                                                   MakeKey(0.5f, 0.1f, Interpolation::kConstant)}));
   p.clips.push_back(walk);
 
   Clip ease;
@@ -67,11 +82,20 @@ Project RigProject() {
   ease.character = "rig";
   ease.duration = 2.0f;
   ease.frame_rate = 60.0f;
-  ease.channels.push_back(MakeChannel("l_knee.rx", {MakeEasedKey(0, 0, {EasingFamily::kBounce, EasingMode::kOut}), MakeKey(1.0f, 2.0f, Interpolation::kLinear),
-                                                    MakeEasedKey(1.0f + 1e-3f, 2.0f, {EasingFamily::kElastic, EasingMode::kInOut}), MakeKey(2.0f, 0.5f)}));
-  ease.channels.push_back(MakeChannel("spine.ry", {MakeEasedKey(0, -1.0f, {EasingFamily::kBack, EasingMode::kInOut}), MakeKey(2.0f, 1.0f)}));
-  ease.channels.push_back(MakeChannel("spine.rx", {MakeEasedKey(0, 0.4f, {EasingFamily::kElastic, EasingMode::kOut}), MakeKey(2.0f, -0.3f)}));
-  ease.channels.push_back(MakeChannel("hips.ty", {MakeEasedKey(0, 0.0f, {EasingFamily::kBounce, EasingMode::kIn}), MakeKey(2.0f, 0.3f)}));
+  ease.channels.push_back(MakeChannel(
+      "l_knee.rx", {MakeEasedKey(0, 0, {EasingFamily::kBounce, EasingMode::kOut}),
+                    MakeKey(1.0f, 2.0f, Interpolation::kLinear),
+                    MakeEasedKey(1.0f + 1e-3f, 2.0f, {EasingFamily::kElastic, EasingMode::kInOut}),
+                    MakeKey(2.0f, 0.5f)}));
+  ease.channels.push_back(MakeChannel(
+      "spine.ry",
+      {MakeEasedKey(0, -1.0f, {EasingFamily::kBack, EasingMode::kInOut}), MakeKey(2.0f, 1.0f)}));
+  ease.channels.push_back(MakeChannel(
+      "spine.rx",
+      {MakeEasedKey(0, 0.4f, {EasingFamily::kElastic, EasingMode::kOut}), MakeKey(2.0f, -0.3f)}));
+  ease.channels.push_back(MakeChannel(
+      "hips.ty",
+      {MakeEasedKey(0, 0.0f, {EasingFamily::kBounce, EasingMode::kIn}), MakeKey(2.0f, 0.3f)}));
   p.clips.push_back(ease);
 
   Clip spin;  // a fast full turn: quaternions wrap, Euler curves must not
@@ -79,7 +103,9 @@ Project RigProject() {
   spin.character = "rig";
   spin.duration = 1.0f;
   spin.frame_rate = 24.0f;
-  spin.channels.push_back(MakeChannel("hips.ry", {MakeKey(0, 0, Interpolation::kLinear), MakeKey(1.0f, 4.0f * kPi, Interpolation::kLinear)}));
+  spin.channels.push_back(MakeChannel(
+      "hips.ry",
+      {MakeKey(0, 0, Interpolation::kLinear), MakeKey(1.0f, 4.0f * kPi, Interpolation::kLinear)}));
   spin.channels.push_back(MakeChannel("spine.rx", {MakeKey(0, 0), MakeKey(1.0f, 2.5f)}));
   p.clips.push_back(spin);
   EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
@@ -97,8 +123,10 @@ void ExpectSameMotion(const Project& original, const ImportResult& imported) {
     EXPECT_EQ(a.joint(j).name, b.joint(j).name);
     EXPECT_EQ(a.joint(j).parent, b.joint(j).parent);
     EXPECT_EQ(a.joint(j).order, b.joint(j).order);
-    EXPECT_NEAR(glm::length(a.joint(j).rest_translation - b.joint(j).rest_translation), 0.0f, 1e-6f);
-    EXPECT_NEAR(std::abs(glm::dot(a.joint(j).rest_rotation, b.joint(j).rest_rotation)), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(a.joint(j).rest_translation - b.joint(j).rest_translation), 0.0f,
+                1e-6f);
+    EXPECT_NEAR(std::abs(glm::dot(a.joint(j).rest_rotation, b.joint(j).rest_rotation)), 1.0f,
+                1e-6f);
   }
   for (int d = 0; d < a.DofCount(); ++d) {
     EXPECT_EQ(a.dof(d).name, b.dof(d).name);
@@ -133,7 +161,8 @@ void ExpectSameMotion(const Project& original, const ImportResult& imported) {
         }
       }
     }
-    ::testing::Test::RecordProperty(ca.name + "_max_rotation_error_deg", std::to_string(worst_rot * 180 / kPi));
+    ::testing::Test::RecordProperty(ca.name + "_max_rotation_error_deg",
+                                    std::to_string(worst_rot * 180 / kPi));
   }
 }
 
@@ -171,7 +200,8 @@ TEST(GltfRoundTrip, SpinStaysContinuousAfterImport) {
   const int ry = s.FindDof("hips.ry");
   // Two full turns come back as a curve from 0 to 4 pi, never wrapped.
   EXPECT_NEAR(b->at(b->frame_count - 1, ry), 4.0f * kPi, 1e-3f);
-  for (int f = 1; f < b->frame_count; ++f) EXPECT_LT(std::abs(b->at(f, ry) - b->at(f - 1, ry)), 1.0f) << f;
+  for (int f = 1; f < b->frame_count; ++f)
+    EXPECT_LT(std::abs(b->at(f, ry) - b->at(f - 1, ry)), 1.0f) << f;
 }
 
 TEST(GltfRoundTrip, GenericImportWithoutExtrasReproducesTheJointTransforms) {
@@ -198,15 +228,19 @@ TEST(GltfRoundTrip, GenericImportWithoutExtrasReproducesTheJointTransforms) {
     const std::vector<int> dof_channel = ResolveDofChannels(r->clips[c], b);
     std::vector<float> qb(b.DofCount());
     for (int f = 0; f < ba->frame_count; ++f) {
-      const float t = std::min(static_cast<float>(f / static_cast<double>(p.clips[c].frame_rate)), p.clips[c].duration);
+      const float t = std::min(static_cast<float>(f / static_cast<double>(p.clips[c].frame_rate)),
+                               p.clips[c].duration);
       SamplePose(r->clips[c], dof_channel, b, t, qb);
       const std::vector<glm::mat4> ga = a.Forward(ba->Pose(f));
       const std::vector<glm::mat4> gb = b.Forward(qb);
       for (int j = 0; j < a.JointCount(); ++j) {
         // Each joint may carry the export's 0.1 degree: a few mm at the foot.
-        EXPECT_LT(glm::length(glm::vec3(ga[j][3]) - glm::vec3(gb[j][3])), 5e-3f) << p.clips[c].name << " " << f << " " << j;
-        const glm::quat qa = glm::quat_cast(glm::mat3(ga[j])), qb = glm::quat_cast(glm::mat3(gb[j]));
-        EXPECT_GT(std::abs(glm::dot(qa, qb)), std::cos(0.5 * 2 * kRotTol * 5)) << p.clips[c].name << " " << f << " " << j;
+        EXPECT_LT(glm::length(glm::vec3(ga[j][3]) - glm::vec3(gb[j][3])), 5e-3f)
+            << p.clips[c].name << " " << f << " " << j;
+        const glm::quat qa = glm::quat_cast(glm::mat3(ga[j])),
+                        qb = glm::quat_cast(glm::mat3(gb[j]));
+        EXPECT_GT(std::abs(glm::dot(qa, qb)), std::cos(0.5 * 2 * kRotTol * 5))
+            << p.clips[c].name << " " << f << " " << j;
       }
     }
   }

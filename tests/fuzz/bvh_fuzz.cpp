@@ -8,8 +8,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   kinevo::core::BvhImportOptions options;
   options.max_values = 1 << 20;
-  auto r = kinevo::core::ImportBvhFromText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh",
-                                           options);
+  auto r = kinevo::core::ImportBvhFromText(
+      std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh", options);
   (void)r.ok();
   return 0;
 }

@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.limits.max_buffer_bytes = size_t{1} << 20;
   options.limits.max_accessor_elements = size_t{1} << 16;
   options.limits.max_samples = size_t{1} << 18;
-  auto r = kinevo::core::ImportGltfFromMemory(std::string_view(reinterpret_cast<const char*>(data), size),
-                                              "fuzz.gltf", options);
+  auto r = kinevo::core::ImportGltfFromMemory(
+      std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.gltf", options);
   (void)r.ok();
   return 0;
 }

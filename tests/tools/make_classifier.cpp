@@ -45,8 +45,10 @@ int main(int argc, char** argv) {
     }
     for (double scale : {0.9, 1.0, 1.1}) {
       examples.push_back({learn::ScaleAmplitude(baked.value(), scale), label, {}, label});
-      examples.push_back(
-          {learn::AddNoise(baked.value(), 0.01, static_cast<uint64_t>(scale * 100)), label, {}, label});
+      examples.push_back({learn::AddNoise(baked.value(), 0.01, static_cast<uint64_t>(scale * 100)),
+                          label,
+                          {},
+                          label});
     }
   }
   auto classifier = learn::MotionClassifier::Create(config);

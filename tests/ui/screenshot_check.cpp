@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   }
   const std::string path = argv[1];
   const int want_w = std::atoi(argv[2]), want_h = std::atoi(argv[3]);
-  const float x = static_cast<float>(std::atof(argv[4])), y = static_cast<float>(std::atof(argv[5]));
+  const float x = static_cast<float>(std::atof(argv[4])),
+              y = static_cast<float>(std::atof(argv[5]));
   const bool absent = argc > 6 && std::string(argv[6]) == "--absent";
 
   auto in = OIIO::ImageInput::open(path);
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
   }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width != want_w || spec.height != want_h) {
-    std::fprintf(stderr, "FAIL: size %dx%d, expected %dx%d\n", spec.width, spec.height, want_w, want_h);
+    std::fprintf(stderr, "FAIL: size %dx%d, expected %dx%d\n", spec.width, spec.height, want_w,
+                 want_h);
     return 1;
   }
   const int channels = spec.nchannels;
@@ -61,7 +63,8 @@ int main(int argc, char** argv) {
     colours.insert(px[i] | (px[i + 1] << 8) | (px[i + 2] << 16));
   }
   if (colours.size() < 64) {
-    std::fprintf(stderr, "FAIL: only %zu distinct colours; the image is (nearly) uniform\n", colours.size());
+    std::fprintf(stderr, "FAIL: only %zu distinct colours; the image is (nearly) uniform\n",
+                 colours.size());
     return 1;
   }
 
@@ -69,15 +72,19 @@ int main(int argc, char** argv) {
   int orange = 0;
   for (int dy = -kRadius; dy <= kRadius; ++dy) {
     for (int dx = -kRadius; dx <= kRadius; ++dx) {
-      const int cx = static_cast<int>(std::lround(x)) + dx, cy = static_cast<int>(std::lround(y)) + dy;
-      if (cx < 0 || cy < 0 || cx >= spec.width || cy >= spec.height || dx * dx + dy * dy > kRadius * kRadius) continue;
+      const int cx = static_cast<int>(std::lround(x)) + dx,
+                cy = static_cast<int>(std::lround(y)) + dy;
+      if (cx < 0 || cy < 0 || cx >= spec.width || cy >= spec.height ||
+          dx * dx + dy * dy > kRadius * kRadius)
+        continue;
       if (IsSelectionOrange(&px[(static_cast<size_t>(cy) * spec.width + cx) * channels])) ++orange;
     }
   }
-  std::printf("%zu colours, %d selection-coloured pixels within %d px of (%.1f, %.1f)\n", colours.size(), orange,
-              kRadius, x, y);
+  std::printf("%zu colours, %d selection-coloured pixels within %d px of (%.1f, %.1f)\n",
+              colours.size(), orange, kRadius, x, y);
   if (!absent && orange < 20) {
-    std::fprintf(stderr, "FAIL: the selection colour is missing where the selected joint projects\n");
+    std::fprintf(stderr,
+                 "FAIL: the selection colour is missing where the selected joint projects\n");
     return 1;
   }
   if (absent && orange > 0) {

@@ -68,7 +68,9 @@ class Lexer {
   int line() const { return token_line_; }
 
  private:
-  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+  static bool IsSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+  }
   void SkipSpace() {
     while (pos_ < text_.size() && IsSpace(text_[pos_])) {
       if (text_[pos_] == '\n') ++line_;
@@ -157,8 +159,10 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   };
   auto expect_float = [&](float* v, const char* what) -> Status {
     const std::string_view t = lex.Next();
-    if (t.empty()) return error(lex.line(), std::string("file ends where ") + what + " was expected");
-    if (!ParseFloat(t, v)) return error(lex.line(), std::string("expected ") + what + ", got '" + std::string(t) + "'");
+    if (t.empty())
+      return error(lex.line(), std::string("file ends where ") + what + " was expected");
+    if (!ParseFloat(t, v))
+      return error(lex.line(), std::string("expected ") + what + ", got '" + std::string(t) + "'");
     return Status::Ok();
   };
 
@@ -177,7 +181,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
       if (tok == "ROOT" && !joints.empty()) {
         return error(lex.line(), "a second ROOT; Kinevo reads BVH files with one skeleton");
       }
-      if (tok != "ROOT" && stack.empty()) return error(lex.line(), "'" + std::string(tok) + "' outside any joint");
+      if (tok != "ROOT" && stack.empty())
+        return error(lex.line(), "'" + std::string(tok) + "' outside any joint");
       if (static_cast<int>(joints.size()) >= options.max_joints) {
         return error(lex.line(), "more than " + std::to_string(options.max_joints) + " joints");
       }
@@ -186,7 +191,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
       if (tok == "End") {
         const std::string_view site = lex.Next();
         if (site != "Site") return error(lex.line(), "expected 'End Site'");
-        if (joints[stack.back()].end_site) return error(lex.line(), "an End Site cannot have children");
+        if (joints[stack.back()].end_site)
+          return error(lex.line(), "an End Site cannot have children");
         j.end_site = true;
         j.name = joints[stack.back()].name + "_end";
       } else {
@@ -209,28 +215,34 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
     } else if (tok == "OFFSET") {
       if (pending || stack.empty()) return error(lex.line(), "OFFSET outside a joint's braces");
       for (int k = 0; k < 3; ++k) {
-        if (Status s = expect_float(&joints[stack.back()].offset[k], "an OFFSET number"); !s.ok()) return s;
+        if (Status s = expect_float(&joints[stack.back()].offset[k], "an OFFSET number"); !s.ok())
+          return s;
       }
     } else if (tok == "CHANNELS") {
       if (pending || stack.empty()) return error(lex.line(), "CHANNELS outside a joint's braces");
       BvhJoint& j = joints[stack.back()];
       if (j.end_site) return error(lex.line(), "an End Site has no channels");
-      if (!j.channels.empty()) return error(lex.line(), "joint '" + j.name + "' has a second CHANNELS line");
+      if (!j.channels.empty())
+        return error(lex.line(), "joint '" + j.name + "' has a second CHANNELS line");
       const std::string_view count_tok = lex.Next();
       int count = -1;
       const auto r = std::from_chars(count_tok.data(), count_tok.data() + count_tok.size(), count);
-      if (r.ec != std::errc() || r.ptr != count_tok.data() + count_tok.size() || count < 0 || count > 6) {
-        return error(lex.line(), "expected a channel count 0..6, got '" + std::string(count_tok) + "'");
+      if (r.ec != std::errc() || r.ptr != count_tok.data() + count_tok.size() || count < 0 ||
+          count > 6) {
+        return error(lex.line(),
+                     "expected a channel count 0..6, got '" + std::string(count_tok) + "'");
       }
       std::set<std::pair<bool, int>> seen;
       for (int k = 0; k < count; ++k) {
         const std::string_view ct = lex.Next();
         const auto ch = ParseChannel(ct);
         if (!ch) {
-          return error(lex.line(), "expected a channel name (Xposition ... Zrotation), got '" + std::string(ct) + "'");
+          return error(lex.line(), "expected a channel name (Xposition ... Zrotation), got '" +
+                                       std::string(ct) + "'");
         }
         if (!seen.insert({ch->rotation, ch->axis}).second) {
-          return error(lex.line(), "channel '" + std::string(ct) + "' listed twice for joint '" + j.name + "'");
+          return error(lex.line(),
+                       "channel '" + std::string(ct) + "' listed twice for joint '" + j.name + "'");
         }
         j.channels.push_back(*ch);
       }
@@ -244,27 +256,33 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   }
 
   // --- MOTION
-  if (tok != "MOTION") return error(lex.line(), "expected MOTION after the hierarchy, got '" + std::string(tok) + "'");
+  if (tok != "MOTION")
+    return error(lex.line(), "expected MOTION after the hierarchy, got '" + std::string(tok) + "'");
   tok = lex.Next();
   if (tok != "Frames:") return error(lex.line(), "expected 'Frames:'");
   const std::string_view frames_tok = lex.Next();
   long long frame_count = -1;
   {
-    const auto r = std::from_chars(frames_tok.data(), frames_tok.data() + frames_tok.size(), frame_count);
+    const auto r =
+        std::from_chars(frames_tok.data(), frames_tok.data() + frames_tok.size(), frame_count);
     if (r.ec != std::errc() || r.ptr != frames_tok.data() + frames_tok.size() || frame_count < 1) {
-      return error(lex.line(), "expected a frame count >= 1, got '" + std::string(frames_tok) + "'");
+      return error(lex.line(),
+                   "expected a frame count >= 1, got '" + std::string(frames_tok) + "'");
     }
   }
   if (frame_count * std::max(1, total_channels) > options.max_values) {
-    return error(lex.line(), std::to_string(frame_count) + " frames of " + std::to_string(total_channels) +
-                                 " channels exceed the limit of " + std::to_string(options.max_values) + " values");
+    return error(lex.line(), std::to_string(frame_count) + " frames of " +
+                                 std::to_string(total_channels) + " channels exceed the limit of " +
+                                 std::to_string(options.max_values) + " values");
   }
   // Every frame needs at least one character per value: a cheap bound that
   // stops a huge "Frames:" from reserving memory the file cannot fill.
   if (total_channels > 0 && frame_count > static_cast<long long>(text.size())) {
-    return error(lex.line(), "'Frames: " + std::to_string(frame_count) + "' is more than the file can hold");
+    return error(lex.line(),
+                 "'Frames: " + std::to_string(frame_count) + "' is more than the file can hold");
   }
-  if (lex.Next() != "Frame" || lex.Next() != "Time:") return error(lex.line(), "expected 'Frame Time:'");
+  if (lex.Next() != "Frame" || lex.Next() != "Time:")
+    return error(lex.line(), "expected 'Frame Time:'");
   float frame_time = 0.0f;
   if (Status s = expect_float(&frame_time, "the frame time in seconds"); !s.ok()) return s;
   if (!(frame_time > 0.0f) || frame_time > 60.0f) {
@@ -277,7 +295,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
     std::string_view line;
     int line_no = 0;
     if (!lex.NextLine(&line, &line_no)) {
-      return error(lex.line(), "file ends after " + std::to_string(f) + " of " + std::to_string(frame_count) + " frames");
+      return error(lex.line(), "file ends after " + std::to_string(f) + " of " +
+                                   std::to_string(frame_count) + " frames");
     }
     int got = 0;
     size_t i = 0;
@@ -290,14 +309,16 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
       const std::string_view number = line.substr(i, j - i);
       if (got < total_channels) {
         if (!ParseFloat(number, &row[got])) {
-          return error(line_no, "value " + std::to_string(got + 1) + " '" + std::string(number) + "' is not a number");
+          return error(line_no, "value " + std::to_string(got + 1) + " '" + std::string(number) +
+                                    "' is not a number");
         }
       }
       ++got;
       i = j;
     }
     if (got != total_channels) {
-      return error(line_no, "expected " + std::to_string(total_channels) + " channel values, got " + std::to_string(got));
+      return error(line_no, "expected " + std::to_string(total_channels) + " channel values, got " +
+                                std::to_string(got));
     }
   }
   ImportResult result;
@@ -305,8 +326,9 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
     std::string_view extra;
     int extra_line = 0;
     if (lex.NextLine(&extra, &extra_line)) {
-      result.warnings.push_back(file + " line " + std::to_string(extra_line) + ": text after the last of " +
-                                std::to_string(frame_count) + " frames is ignored");
+      result.warnings.push_back(file + " line " + std::to_string(extra_line) +
+                                ": text after the last of " + std::to_string(frame_count) +
+                                " frames is ignored");
     }
   }
 
@@ -314,7 +336,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   std::vector<glm::vec3> rest_pos(joints.size());
   float lo = INFINITY, hi = -INFINITY;
   for (size_t j = 0; j < joints.size(); ++j) {
-    rest_pos[j] = joints[j].offset + (joints[j].parent >= 0 ? rest_pos[joints[j].parent] : glm::vec3(0.0f));
+    rest_pos[j] =
+        joints[j].offset + (joints[j].parent >= 0 ? rest_pos[joints[j].parent] : glm::vec3(0.0f));
     lo = std::min(lo, rest_pos[j].y);
     hi = std::max(hi, rest_pos[j].y);
   }
@@ -364,7 +387,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   clip.frame_rate = rate;
   clip.duration = frame_count > 1 ? static_cast<float>(frame_count - 1) / rate : 1.0f / rate;
   std::vector<float> times(frame_count);
-  for (long long f = 0; f < frame_count; ++f) times[f] = static_cast<float>(static_cast<double>(f) / rate);  // as Bake samples
+  for (long long f = 0; f < frame_count; ++f)
+    times[f] = static_cast<float>(static_cast<double>(f) / rate);  // as Bake samples
   clip.channels.reserve(total_channels);
   // Per joint: the continuous Euler angles of every frame first, then each
   // channel's keys written in place (a capture has frames x channels keys, so

@@ -94,7 +94,8 @@ FigureMesh BuildFigureMesh(const Skeleton& skeleton, std::span<const glm::mat4> 
     const glm::vec3 o(bind[j][3]);
     std::array<glm::vec3, 8> c;
     for (int i = 0; i < 8; ++i) {
-      c[i] = o + ((i & 1) ? h : -h) * axes[0] + ((i & 2) ? h : -h) * axes[1] + ((i & 4) ? h : -h) * axes[2];
+      c[i] = o + ((i & 1) ? h : -h) * axes[0] + ((i & 2) ? h : -h) * axes[1] +
+             ((i & 4) ? h : -h) * axes[2];
     }
     AddBox(c, static_cast<uint16_t>(j), &mesh);
   }

@@ -50,14 +50,16 @@ class BinWriter {
 
   int AddAccessor(int view, int component_type, size_t count, const char* type, Json min = nullptr,
                   Json max = nullptr) {
-    Json a = {{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
+    Json a = {
+        {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
     if (!min.is_null()) a["min"] = std::move(min);
     if (!max.is_null()) a["max"] = std::move(max);
     accessors_.push_back(std::move(a));
     return static_cast<int>(accessors_.size()) - 1;
   }
 
-  int AddFloats(std::span<const float> values, const char* type, int components, int target, bool min_max) {
+  int AddFloats(std::span<const float> values, const char* type, int components, int target,
+                bool min_max) {
     const int view = AddView(values.data(), values.size_bytes(), target);
     Json min = nullptr, max = nullptr;
     if (min_max) {
@@ -73,7 +75,8 @@ class BinWriter {
         max.push_back(hi);
       }
     }
-    return AddAccessor(view, kFloat, values.size() / components, type, std::move(min), std::move(max));
+    return AddAccessor(view, kFloat, values.size() / components, type, std::move(min),
+                       std::move(max));
   }
 
   // Animation inputs are shared between channels with identical key times.
@@ -99,8 +102,12 @@ class BinWriter {
   std::map<std::vector<float>, int> time_accessors_;
 };
 
-Json QuatJson(const glm::quat& q) { return Json::array({q.x, q.y, q.z, q.w}); }
-Json Vec3Json(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+Json QuatJson(const glm::quat& q) {
+  return Json::array({q.x, q.y, q.z, q.w});
+}
+Json Vec3Json(const glm::vec3& v) {
+  return Json::array({v.x, v.y, v.z});
+}
 
 // ---------------------------------------------------------------------------
 // 2. Curve shape analysis
@@ -117,7 +124,9 @@ struct CurveShape {
   std::vector<float> jump_times;   // key times where a step lands on a new value
 };
 
-bool SameValue(float a, float b) { return a == b; }
+bool SameValue(float a, float b) {
+  return a == b;
+}
 
 CurveShape AnalyseCurve(const Curve& curve, float duration) {
   CurveShape s;
@@ -143,11 +152,14 @@ CurveShape AnalyseCurve(const Curve& curve, float duration) {
         linear = k0.easing.family == EasingFamily::kLinear;
         break;
       case Interpolation::kBezier: {
-        const glm::dvec2 p0(k0.time, k0.value), p1(k0.right_handle), p2(k1.left_handle), p3(k1.time, k1.value);
+        const glm::dvec2 p0(k0.time, k0.value), p1(k0.right_handle), p2(k1.left_handle),
+            p3(k1.time, k1.value);
         flat = equal && p1.y == k0.value && p2.y == k0.value;
         const glm::dvec2 d = p3 - p0;
         const double scale = glm::dot(d, d);
-        auto cross = [&](const glm::dvec2& p) { return std::abs(d.x * (p.y - p0.y) - d.y * (p.x - p0.x)); };
+        auto cross = [&](const glm::dvec2& p) {
+          return std::abs(d.x * (p.y - p0.y) - d.y * (p.x - p0.x));
+        };
         linear = cross(p1) <= 1e-9 * scale && cross(p2) <= 1e-9 * scale;
         break;
       }
@@ -199,11 +211,16 @@ class ChannelBuilder {
  public:
   ChannelBuilder(const Skeleton& skeleton, const Clip& clip, const std::vector<int>& dof_channel,
                  const ClipFrames& frames, const GltfExportOptions& options)
-      : skeleton_(skeleton), clip_(clip), dof_channel_(dof_channel), frames_(frames), options_(options) {
+      : skeleton_(skeleton),
+        clip_(clip),
+        dof_channel_(dof_channel),
+        frames_(frames),
+        options_(options) {
     pose_.resize(skeleton.DofCount());
     channel_of_dof_.assign(skeleton.DofCount(), -1);
     for (size_t c = 0; c < dof_channel.size(); ++c) {
-      if (dof_channel[c] >= 0 && !clip.channels[c].curve.empty()) channel_of_dof_[dof_channel[c]] = static_cast<int>(c);
+      if (dof_channel[c] >= 0 && !clip.channels[c].curve.empty())
+        channel_of_dof_[dof_channel[c]] = static_cast<int>(c);
     }
   }
 
@@ -221,9 +238,12 @@ class ChannelBuilder {
         moving_dof = d;
       }
     }
-    const bool all_constant = std::all_of(moving.begin(), moving.end(), [](const CurveShape& s) { return s.piecewise_constant; });
-    const bool all_linear = std::all_of(moving.begin(), moving.end(), [](const CurveShape& s) { return s.piecewise_linear; });
-    const bool exact_linear = all_linear && (path == ChannelPath::kTranslation || moving.size() <= 1);
+    const bool all_constant = std::all_of(moving.begin(), moving.end(),
+                                          [](const CurveShape& s) { return s.piecewise_constant; });
+    const bool all_linear = std::all_of(moving.begin(), moving.end(),
+                                        [](const CurveShape& s) { return s.piecewise_linear; });
+    const bool exact_linear =
+        all_linear && (path == ChannelPath::kTranslation || moving.size() <= 1);
 
     ChannelKeys keys;
     keys.path = path;
@@ -254,7 +274,8 @@ class ChannelBuilder {
   }
 
   // `moving_dof`: the one DOF that moves in a LINEAR rotation channel (-1 if none).
-  ChannelKeys ExactKeys(int joint, ChannelPath path, const std::vector<CurveShape>& moving, bool step, int moving_dof) {
+  ChannelKeys ExactKeys(int joint, ChannelPath path, const std::vector<CurveShape>& moving,
+                        bool step, int moving_dof) {
     const float duration = clip_.duration;
     std::set<float> times = {0.0f, duration};
     std::set<float> jumps;
@@ -303,8 +324,9 @@ class ChannelBuilder {
           for (int p = 1; p < pieces; ++p) {
             float tp = keys.times[i - 1] + (keys.times[i] - keys.times[i - 1]) * p / pieces;
             // On the frame grid when possible, so importers infer the rate.
-            const float on_frame = static_cast<float>(std::round(tp * static_cast<double>(clip_.frame_rate)) /
-                                                      static_cast<double>(clip_.frame_rate));
+            const float on_frame =
+                static_cast<float>(std::round(tp * static_cast<double>(clip_.frame_rate)) /
+                                   static_cast<double>(clip_.frame_rate));
             if (on_frame > split_t.back() && on_frame < keys.times[i]) tp = on_frame;
             if (tp > split_t.back() && tp < keys.times[i]) {
               split_t.push_back(tp);
@@ -325,7 +347,8 @@ class ChannelBuilder {
   ChannelKeys Resampled(int joint, ChannelPath path, GltfExportStats* stats) {
     const int n = static_cast<int>(frames_.times.size());
     std::vector<glm::vec4> samples(n);
-    for (int f = 0; f < n; ++f) samples[f] = FromTransform(skeleton_.LocalTransform(joint, frames_.Pose(f)), path);
+    for (int f = 0; f < n; ++f)
+      samples[f] = FromTransform(skeleton_.LocalTransform(joint, frames_.Pose(f)), path);
     std::vector<glm::quat> quats;
     std::vector<glm::vec3> points;
     if (path == ChannelPath::kRotation) {
@@ -416,13 +439,20 @@ class ChannelBuilder {
 
   void Record(const ChannelKeys& keys, ChannelPath path, double err, GltfExportStats* stats) {
     switch (keys.plan) {
-      case ChannelKeys::Plan::kStep: ++stats->step_channels; break;
-      case ChannelKeys::Plan::kLinear: ++stats->linear_channels; break;
-      case ChannelKeys::Plan::kResampled: ++stats->resampled_channels; break;
+      case ChannelKeys::Plan::kStep:
+        ++stats->step_channels;
+        break;
+      case ChannelKeys::Plan::kLinear:
+        ++stats->linear_channels;
+        break;
+      case ChannelKeys::Plan::kResampled:
+        ++stats->resampled_channels;
+        break;
     }
     ++stats->channels;
     stats->keys += static_cast<long long>(keys.times.size());
-    double& max_err = path == ChannelPath::kRotation ? stats->max_rotation_error : stats->max_translation_error;
+    double& max_err =
+        path == ChannelPath::kRotation ? stats->max_rotation_error : stats->max_translation_error;
     max_err = std::max(max_err, err);
   }
 
@@ -504,7 +534,8 @@ class ChannelBuilder {
       }
       double e = 0.0;
       for (int axis = 0; axis < 3; ++axis) {
-        if (slots[axis] >= 0) e = std::max(e, std::abs(static_cast<double>(decoded[axis]) - original[axis]));
+        if (slots[axis] >= 0)
+          e = std::max(e, std::abs(static_cast<double>(decoded[axis]) - original[axis]));
       }
       err[f] = e;
     }
@@ -522,7 +553,9 @@ class ChannelBuilder {
 // ---------------------------------------------------------------------------
 // 4. Document assembly
 
-Json DofKindJson(DofKind kind) { return DofKindSuffix(kind); }
+Json DofKindJson(DofKind kind) {
+  return DofKindSuffix(kind);
+}
 
 struct CharacterNodes {
   int first_node = 0;  // node index of joint 0; joint j is first_node + j
@@ -549,7 +582,10 @@ int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin,
     for (int d = 0; d < skeleton.DofCount(); ++d) {
       const Dof& dof = skeleton.dof(d);
       if (dof.joint != j) continue;
-      dofs.push_back({{"kind", DofKindJson(dof.kind)}, {"min", dof.min}, {"max", dof.max}, {"default", dof.default_value}});
+      dofs.push_back({{"kind", DofKindJson(dof.kind)},
+                      {"min", dof.min},
+                      {"max", dof.max},
+                      {"default", dof.default_value}});
     }
     node["extras"] = {{"kinevo",
                        {{"order", std::string(RotationOrderName(joint.order))},
@@ -574,11 +610,12 @@ int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin,
   Json joints = Json::array();
   for (int j = 0; j < skeleton.JointCount(); ++j) joints.push_back(first + j);
   const int skin = static_cast<int>((*doc)["skins"].size());
-  (*doc)["skins"].push_back({{"name", character.name},
-                             {"inverseBindMatrices", ibm_accessor},
-                             {"skeleton", first},
-                             {"joints", std::move(joints)},
-                             {"extras", {{"kinevo", {{"character", character.name}, {"version", 1}}}}}});
+  (*doc)["skins"].push_back(
+      {{"name", character.name},
+       {"inverseBindMatrices", ibm_accessor},
+       {"skeleton", first},
+       {"joints", std::move(joints)},
+       {"extras", {{"kinevo", {{"character", character.name}, {"version", 1}}}}}});
   (*doc)["scenes"][0]["nodes"].push_back(first);
 
   if (generate_mesh) {
@@ -601,37 +638,41 @@ int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin,
     if (skeleton.JointCount() <= 256) {
       std::vector<uint8_t> jnt(vcount * 4, 0);
       for (size_t v = 0; v < vcount; ++v) jnt[v * 4] = static_cast<uint8_t>(mesh.joints[v]);
-      attributes["JOINTS_0"] =
-          bin->AddAccessor(bin->AddView(jnt.data(), jnt.size(), kArrayBuffer), kUnsignedByte, vcount, "VEC4");
+      attributes["JOINTS_0"] = bin->AddAccessor(bin->AddView(jnt.data(), jnt.size(), kArrayBuffer),
+                                                kUnsignedByte, vcount, "VEC4");
     } else {
       std::vector<uint16_t> jnt(vcount * 4, 0);
       for (size_t v = 0; v < vcount; ++v) jnt[v * 4] = mesh.joints[v];
-      attributes["JOINTS_0"] = bin->AddAccessor(bin->AddView(jnt.data(), jnt.size() * 2, kArrayBuffer),
-                                                kUnsignedShort, vcount, "VEC4");
+      attributes["JOINTS_0"] = bin->AddAccessor(
+          bin->AddView(jnt.data(), jnt.size() * 2, kArrayBuffer), kUnsignedShort, vcount, "VEC4");
     }
     attributes["WEIGHTS_0"] = bin->AddFloats(wts, "VEC4", 4, kArrayBuffer, false);
     int indices;
     if (vcount <= 65535) {
       std::vector<uint16_t> idx(mesh.indices.begin(), mesh.indices.end());
-      indices = bin->AddAccessor(bin->AddView(idx.data(), idx.size() * 2, kElementArrayBuffer), kUnsignedShort,
-                                 idx.size(), "SCALAR");
+      indices = bin->AddAccessor(bin->AddView(idx.data(), idx.size() * 2, kElementArrayBuffer),
+                                 kUnsignedShort, idx.size(), "SCALAR");
     } else {
-      indices = bin->AddAccessor(bin->AddView(mesh.indices.data(), mesh.indices.size() * 4, kElementArrayBuffer),
-                                 kUnsignedInt, mesh.indices.size(), "SCALAR");
+      indices = bin->AddAccessor(
+          bin->AddView(mesh.indices.data(), mesh.indices.size() * 4, kElementArrayBuffer),
+          kUnsignedInt, mesh.indices.size(), "SCALAR");
     }
     const int mesh_index = static_cast<int>((*doc)["meshes"].size());
-    (*doc)["meshes"].push_back(
-        {{"name", character.name + "_figure"},
-         {"primitives", Json::array({{{"attributes", std::move(attributes)}, {"indices", indices}, {"material", 0}}})}});
+    (*doc)["meshes"].push_back({{"name", character.name + "_figure"},
+                                {"primitives", Json::array({{{"attributes", std::move(attributes)},
+                                                             {"indices", indices},
+                                                             {"material", 0}}})}});
     const int mesh_node = static_cast<int>((*doc)["nodes"].size());
-    (*doc)["nodes"].push_back({{"name", character.name + "_figure"}, {"mesh", mesh_index}, {"skin", skin}});
+    (*doc)["nodes"].push_back(
+        {{"name", character.name + "_figure"}, {"mesh", mesh_index}, {"skin", skin}});
     (*doc)["scenes"][0]["nodes"].push_back(mesh_node);
   }
   return first;
 }
 
-Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node, const GltfExportOptions& options,
-                    BinWriter* bin, Json* doc, GltfExportStats* stats) {
+Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
+                    const GltfExportOptions& options, BinWriter* bin, Json* doc,
+                    GltfExportStats* stats) {
   if (!(clip.duration > 0.0f) || !(clip.frame_rate > 0.0f) || !std::isfinite(clip.duration) ||
       !std::isfinite(clip.frame_rate)) {
     return Status::Error("clip '" + clip.name + "': duration and frame rate must be positive");
@@ -644,8 +685,9 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node, 
   frames.poses.resize(static_cast<size_t>(n) * frames.dof_count);
   float last = -1.0f;
   for (int f = 0; f < n; ++f) {
-    const float t = std::min(static_cast<float>(f / static_cast<double>(clip.frame_rate)), clip.duration);  // as Bake
-    if (t <= last) continue;  // guards a float tie at the very end
+    const float t = std::min(static_cast<float>(f / static_cast<double>(clip.frame_rate)),
+                             clip.duration);  // as Bake
+    if (t <= last) continue;                  // guards a float tie at the very end
     last = t;
     frames.times.push_back(t);
   }
@@ -669,9 +711,12 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node, 
     const int input = bin->AddTimes(keys.times);
     const int output = bin->AddFloats(out, comps == 4 ? "VEC4" : "VEC3", comps, 0, false);
     const int sampler = static_cast<int>(samplers.size());
-    samplers.push_back({{"input", input}, {"interpolation", keys.step ? "STEP" : "LINEAR"}, {"output", output}});
+    samplers.push_back(
+        {{"input", input}, {"interpolation", keys.step ? "STEP" : "LINEAR"}, {"output", output}});
     channels.push_back({{"sampler", sampler},
-                        {"target", {{"node", first_node + joint}, {"path", path == ChannelPath::kRotation ? "rotation" : "translation"}}}});
+                        {"target",
+                         {{"node", first_node + joint},
+                          {"path", path == ChannelPath::kRotation ? "rotation" : "translation"}}}});
   };
   for (int j = 0; j < skeleton.JointCount(); ++j) {
     const Joint& joint = skeleton.joint(j);
@@ -700,12 +745,14 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node, 
 // 5. Files
 
 std::string Base64(std::string_view bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
+    const uint32_t v =
+        (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
     out += kAlphabet[(v >> 18) & 63];
     out += kAlphabet[(v >> 12) & 63];
     out += kAlphabet[(v >> 6) & 63];
@@ -749,8 +796,8 @@ void PutU32(std::string* s, uint32_t v) {
 
 }  // namespace
 
-Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions& options, const std::string& bin_uri,
-                                 bool embed) {
+Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions& options,
+                                 const std::string& bin_uri, bool embed) {
   if (!(options.rotation_tolerance > 0.0f) || !(options.translation_tolerance > 0.0f)) {
     return Status::Error("glTF export: tolerances must be positive");
   }
@@ -760,7 +807,9 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   } else {
     for (const std::string& name : options.clips) {
       const int i = project.FindClip(name);
-      if (i < 0) return Status::Error("glTF export: project '" + project.name + "' has no clip named '" + name + "'");
+      if (i < 0)
+        return Status::Error("glTF export: project '" + project.name + "' has no clip named '" +
+                             name + "'");
       clips.push_back(&project.clips[i]);
     }
   }
@@ -769,15 +818,18 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   for (const Clip* clip : clips) {
     const int c = project.scene.FindCharacter(clip->character);
     if (c < 0) {
-      return Status::Error("glTF export: clip '" + clip->name + "' animates character '" + clip->character +
-                           "', which the scene does not have");
+      return Status::Error("glTF export: clip '" + clip->name + "' animates character '" +
+                           clip->character + "', which the scene does not have");
     }
-    if (std::find(characters.begin(), characters.end(), c) == characters.end()) characters.push_back(c);
+    if (std::find(characters.begin(), characters.end(), c) == characters.end())
+      characters.push_back(c);
   }
   if (clips.empty()) {
-    for (int c = 0; c < static_cast<int>(project.scene.characters.size()); ++c) characters.push_back(c);
+    for (int c = 0; c < static_cast<int>(project.scene.characters.size()); ++c)
+      characters.push_back(c);
   }
-  if (characters.empty()) return Status::Error("glTF export: project '" + project.name + "' has no character to export");
+  if (characters.empty())
+    return Status::Error("glTF export: project '" + project.name + "' has no character to export");
   std::sort(characters.begin(), characters.end());
 
   Json doc;
@@ -801,7 +853,8 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   for (const Clip* clip : clips) {
     const int c = project.scene.FindCharacter(clip->character);
     const Skeleton& skeleton = project.scene.characters[c].skeleton;
-    if (Status s = AddAnimation(*clip, skeleton, first_node[c], options, &bin, &doc, &out.stats); !s.ok()) {
+    if (Status s = AddAnimation(*clip, skeleton, first_node[c], options, &bin, &doc, &out.stats);
+        !s.ok()) {
       return Status::Error("glTF export: " + s.message());
     }
   }
@@ -865,7 +918,8 @@ Status ExportGltf(const Project& project, const GltfExportOptions& options, cons
   const std::string stem = file.substr(0, dot);
   const std::string bin_name = stem + ".bin";
   const bool external = !glb && !options.embed_buffers;
-  Expected<GltfDocument> doc = BuildGltf(project, options, external ? UriEncode(bin_name) : "", !glb);
+  Expected<GltfDocument> doc =
+      BuildGltf(project, options, external ? UriEncode(bin_name) : "", !glb);
   if (!doc.ok()) return Status::Error(path + ": " + doc.message());
   if (stats) *stats = doc->stats;
   if (glb) return WriteFileAtomic(path, PackGlb(*doc), false);

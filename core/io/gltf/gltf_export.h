@@ -55,12 +55,12 @@ struct GltfExportOptions {
 struct GltfExportStats {
   int animations = 0;
   int channels = 0;
-  int step_channels = 0;       // written exactly with STEP keys
-  int linear_channels = 0;     // written exactly with LINEAR keys at curve keys
-  int resampled_channels = 0;  // sampled at the frame rate and reduced
-  long long keys = 0;          // keyframes written over all channels
-  long long frames = 0;        // frames that resampled channels would have without reduction
-  double max_rotation_error = 0.0;     // radians, largest DOF error at any frame
+  int step_channels = 0;            // written exactly with STEP keys
+  int linear_channels = 0;          // written exactly with LINEAR keys at curve keys
+  int resampled_channels = 0;       // sampled at the frame rate and reduced
+  long long keys = 0;               // keyframes written over all channels
+  long long frames = 0;             // frames that resampled channels would have without reduction
+  double max_rotation_error = 0.0;  // radians, largest DOF error at any frame
   double max_translation_error = 0.0;  // metres
 };
 

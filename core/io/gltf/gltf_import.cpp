@@ -38,10 +38,14 @@ struct Ctx {
   Status At(const std::string& path, const std::string& what) const {
     return Status::Error(src.name + " " + path + ": " + what);
   }
-  std::string Warn(const std::string& path, const std::string& what) const { return src.name + " " + path + ": " + what; }
+  std::string Warn(const std::string& path, const std::string& what) const {
+    return src.name + " " + path + ": " + what;
+  }
 };
 
-std::string Idx(const char* array, size_t i) { return std::string("/") + array + "/" + std::to_string(i); }
+std::string Idx(const char* array, size_t i) {
+  return std::string("/") + array + "/" + std::to_string(i);
+}
 
 // ---------------------------------------------------------------------------
 // 1. tinygltf
@@ -49,8 +53,11 @@ std::string Idx(const char* array, size_t i) { return std::string("/") + array +
 bool PlaceholderExists(const std::string& path, void*) {
   return path.find("kinevo-buffer-") != std::string::npos;
 }
-std::string PlaceholderExpand(const std::string& path, void*) { return path; }
-bool PlaceholderRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+std::string PlaceholderExpand(const std::string& path, void*) {
+  return path;
+}
+bool PlaceholderRead(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void*) {
   if (path.find("kinevo-buffer-") == std::string::npos) {
     if (err) *err = "no such file";
     return false;
@@ -58,11 +65,13 @@ bool PlaceholderRead(std::vector<unsigned char>* out, std::string* err, const st
   out->assign(1, 0);  // the real bytes live in GltfSource::buffers
   return true;
 }
-bool PlaceholderWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+bool PlaceholderWrite(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                      void*) {
   if (err) *err = "writing is not allowed";
   return false;
 }
-bool NoImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+bool NoImages(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+              const unsigned char*, int, void*) {
   return true;
 }
 
@@ -77,14 +86,16 @@ Status ParseWithTinygltf(const GltfSource& src, tinygltf::Model* model) {
   loader.SetFsCallbacks(fs);
   loader.SetImageLoader(&NoImages, nullptr);
   std::string err, warn;
-  const bool ok = loader.LoadASCIIFromString(model, &err, &warn, src.tinygltf_json.data(),
-                                             static_cast<unsigned int>(src.tinygltf_json.size()), "");
+  const bool ok =
+      loader.LoadASCIIFromString(model, &err, &warn, src.tinygltf_json.data(),
+                                 static_cast<unsigned int>(src.tinygltf_json.size()), "");
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     for (char& c : err) {
       if (c == '\n') c = ';';
     }
-    return Status::Error(src.name + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
+    return Status::Error(src.name + ": " +
+                         (err.empty() ? std::string("not a valid glTF file") : err));
   }
   return Status::Ok();
 }
@@ -125,14 +136,15 @@ Status CheckNodes(const Ctx& c, std::vector<int>* parent, std::vector<NodeRest>*
       if (ch < 0 || ch >= n) return c.At(cp, "node " + std::to_string(ch) + " does not exist");
       if (ch == i) return c.At(cp, "a node cannot be its own child");
       if ((*parent)[ch] >= 0) {
-        return c.At(cp, "node " + std::to_string(ch) + " already has parent " + std::to_string((*parent)[ch]) +
-                            "; glTF nodes form trees");
+        return c.At(cp, "node " + std::to_string(ch) + " already has parent " +
+                            std::to_string((*parent)[ch]) + "; glTF nodes form trees");
       }
       (*parent)[ch] = i;
     }
     NodeRest& r = (*rest)[i];
     if (!node.matrix.empty()) {
-      if (node.matrix.size() != 16 || !AllFinite(node.matrix)) return c.At(path + "/matrix", "expected 16 finite numbers");
+      if (node.matrix.size() != 16 || !AllFinite(node.matrix))
+        return c.At(path + "/matrix", "expected 16 finite numbers");
       glm::dmat4 m;
       for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = node.matrix[k];
       glm::dvec3 skew;
@@ -158,7 +170,8 @@ Status CheckNodes(const Ctx& c, std::vector<int>* parent, std::vector<NodeRest>*
         r.r /= len;
       }
       if (!node.scale.empty()) {
-        if (node.scale.size() != 3 || !AllFinite(node.scale)) return c.At(path + "/scale", "expected 3 finite numbers");
+        if (node.scale.size() != 3 || !AllFinite(node.scale))
+          return c.At(path + "/scale", "expected 3 finite numbers");
         r.s = {node.scale[0], node.scale[1], node.scale[2]};
       }
     }
@@ -179,26 +192,38 @@ Status CheckNodes(const Ctx& c, std::vector<int>* parent, std::vector<NodeRest>*
 
 int ComponentCount(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 int ComponentSize(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -233,13 +258,14 @@ float ReadComponent(const uint8_t* p, int component_type, bool normalized) {
       std::memcpy(&u, p, 4);
       return static_cast<float>(u);
     }
-    default: return 0.0f;
+    default:
+      return 0.0f;
   }
 }
 
 // Bytes [offset, offset + length) of a buffer view, all checked.
-Status ViewBytes(const Ctx& c, int view_index, const std::string& where, const uint8_t** data, size_t* length,
-                 size_t* stride) {
+Status ViewBytes(const Ctx& c, int view_index, const std::string& where, const uint8_t** data,
+                 size_t* length, size_t* stride) {
   const auto& views = c.model.bufferViews;
   if (view_index < 0 || static_cast<size_t>(view_index) >= views.size()) {
     return c.At(where, "buffer view " + std::to_string(view_index) + " does not exist");
@@ -253,9 +279,9 @@ Status ViewBytes(const Ctx& c, int view_index, const std::string& where, const u
   const std::vector<uint8_t>& buf = c.src.buffers[v.buffer];
   if (v.byteLength == 0) return c.At(vp + "/byteLength", "must be at least 1");
   if (v.byteOffset > buf.size() || v.byteLength > buf.size() - v.byteOffset) {
-    return c.At(vp, "bytes " + std::to_string(v.byteOffset) + ".." + std::to_string(v.byteOffset + v.byteLength) +
-                        " lie outside buffer " + std::to_string(v.buffer) + " (" + std::to_string(buf.size()) +
-                        " bytes)");
+    return c.At(vp, "bytes " + std::to_string(v.byteOffset) + ".." +
+                        std::to_string(v.byteOffset + v.byteLength) + " lie outside buffer " +
+                        std::to_string(v.buffer) + " (" + std::to_string(buf.size()) + " bytes)");
   }
   if (v.byteStride != 0 && (v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4 != 0)) {
     return c.At(vp + "/byteStride", "must be a multiple of 4 in [4, 252]");
@@ -269,28 +295,33 @@ Status ViewBytes(const Ctx& c, int view_index, const std::string& where, const u
 // Reads accessor `index` as floats (count * components values). `components`
 // is what the caller needs; `normalized_ok` admits normalised integer types
 // (rotations in glTF may be stored so).
-Status ReadAccessor(const Ctx& c, int index, const std::string& where, int components, bool normalized_ok,
-                    std::vector<float>* out, size_t* count_out) {
+Status ReadAccessor(const Ctx& c, int index, const std::string& where, int components,
+                    bool normalized_ok, std::vector<float>* out, size_t* count_out) {
   const auto& accessors = c.model.accessors;
   if (index < 0 || static_cast<size_t>(index) >= accessors.size()) {
     return c.At(where, "accessor " + std::to_string(index) + " does not exist");
   }
-  if (auto it = c.src.unusable_accessors.find(static_cast<size_t>(index)); it != c.src.unusable_accessors.end()) {
+  if (auto it = c.src.unusable_accessors.find(static_cast<size_t>(index));
+      it != c.src.unusable_accessors.end()) {
     return Status::Error(it->second);
   }
   const tinygltf::Accessor& a = accessors[index];
   const std::string ap = Idx("accessors", index);
   const int comps = ComponentCount(a.type);
   if (comps != components) {
-    return c.At(ap + "/type", "has " + std::to_string(comps) + " components per element; " + where + " needs " +
-                                  std::to_string(components));
+    return c.At(ap + "/type", "has " + std::to_string(comps) + " components per element; " + where +
+                                  " needs " + std::to_string(components));
   }
   const int csize = ComponentSize(a.componentType);
-  if (csize == 0) return c.At(ap + "/componentType", std::to_string(a.componentType) + " is not a glTF component type");
+  if (csize == 0)
+    return c.At(ap + "/componentType",
+                std::to_string(a.componentType) + " is not a glTF component type");
   const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  if (!is_float && !(normalized_ok && a.normalized && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
-    return c.At(ap + "/componentType", "animation data must be float" +
-                                           std::string(normalized_ok ? " or normalized (u)int8/(u)int16" : ""));
+  if (!is_float &&
+      !(normalized_ok && a.normalized && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    return c.At(ap + "/componentType",
+                "animation data must be float" +
+                    std::string(normalized_ok ? " or normalized (u)int8/(u)int16" : ""));
   }
   if (a.count < 1) return c.At(ap + "/count", "must be at least 1");
   if (a.count > c.options.limits.max_accessor_elements) {
@@ -302,26 +333,30 @@ Status ReadAccessor(const Ctx& c, int index, const std::string& where, int compo
   if (a.bufferView >= 0) {
     const uint8_t* data;
     size_t length, stride;
-    if (Status s = ViewBytes(c, a.bufferView, ap + "/bufferView", &data, &length, &stride); !s.ok()) return s;
+    if (Status s = ViewBytes(c, a.bufferView, ap + "/bufferView", &data, &length, &stride); !s.ok())
+      return s;
     if (stride == 0) stride = elem;
     if (stride < elem) return c.At(ap, "byteStride is smaller than one element");
-    if (a.byteOffset % csize != 0) return c.At(ap + "/byteOffset", "is not a multiple of the component size");
+    if (a.byteOffset % csize != 0)
+      return c.At(ap + "/byteOffset", "is not a multiple of the component size");
     // Last element ends at byteOffset + stride * (count - 1) + elem.
     if (a.byteOffset > length || (a.count - 1) > (length - a.byteOffset) / stride ||
         stride * (a.count - 1) + elem > length - a.byteOffset) {
-      return c.At(ap, std::to_string(a.count) + " elements starting at byte " + std::to_string(a.byteOffset) +
-                          " do not fit in buffer view " + std::to_string(a.bufferView) + " (" + std::to_string(length) +
-                          " bytes)");
+      return c.At(ap, std::to_string(a.count) + " elements starting at byte " +
+                          std::to_string(a.byteOffset) + " do not fit in buffer view " +
+                          std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)");
     }
     for (size_t i = 0; i < a.count; ++i) {
       const uint8_t* p = data + a.byteOffset + i * stride;
-      for (int k = 0; k < comps; ++k) (*out)[i * comps + k] = ReadComponent(p + k * csize, a.componentType, a.normalized);
+      for (int k = 0; k < comps; ++k)
+        (*out)[i * comps + k] = ReadComponent(p + k * csize, a.componentType, a.normalized);
     }
   }
   if (a.sparse.isSparse) {
     const std::string sp = ap + "/sparse";
     const int n = a.sparse.count;
-    if (n < 1 || static_cast<size_t>(n) > a.count) return c.At(sp + "/count", "must be in [1, accessor count]");
+    if (n < 1 || static_cast<size_t>(n) > a.count)
+      return c.At(sp + "/count", "must be in [1, accessor count]");
     const int isize = ComponentSize(a.sparse.indices.componentType);
     if (isize == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
         a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
@@ -330,22 +365,34 @@ Status ReadAccessor(const Ctx& c, int index, const std::string& where, int compo
     }
     const uint8_t *idata, *vdata;
     size_t ilen, vlen, istride, vstride;
-    if (Status s = ViewBytes(c, a.sparse.indices.bufferView, sp + "/indices/bufferView", &idata, &ilen, &istride); !s.ok()) return s;
-    if (Status s = ViewBytes(c, a.sparse.values.bufferView, sp + "/values/bufferView", &vdata, &vlen, &vstride); !s.ok()) return s;
-    if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0) return c.At(sp, "negative byteOffset");
+    if (Status s = ViewBytes(c, a.sparse.indices.bufferView, sp + "/indices/bufferView", &idata,
+                             &ilen, &istride);
+        !s.ok())
+      return s;
+    if (Status s = ViewBytes(c, a.sparse.values.bufferView, sp + "/values/bufferView", &vdata,
+                             &vlen, &vstride);
+        !s.ok())
+      return s;
+    if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
+      return c.At(sp, "negative byteOffset");
     const size_t ioff = static_cast<size_t>(a.sparse.indices.byteOffset);
     const size_t voff = static_cast<size_t>(a.sparse.values.byteOffset);
-    if (ioff > ilen || static_cast<size_t>(n) > (ilen - ioff) / isize) return c.At(sp + "/indices", "does not fit in its buffer view");
-    if (voff > vlen || static_cast<size_t>(n) > (vlen - voff) / elem) return c.At(sp + "/values", "does not fit in its buffer view");
+    if (ioff > ilen || static_cast<size_t>(n) > (ilen - ioff) / isize)
+      return c.At(sp + "/indices", "does not fit in its buffer view");
+    if (voff > vlen || static_cast<size_t>(n) > (vlen - voff) / elem)
+      return c.At(sp + "/values", "does not fit in its buffer view");
     int64_t previous = -1;
     for (int k = 0; k < n; ++k) {
-      const int64_t target = static_cast<int64_t>(ReadComponent(idata + ioff + k * isize, a.sparse.indices.componentType, false));
+      const int64_t target = static_cast<int64_t>(
+          ReadComponent(idata + ioff + k * isize, a.sparse.indices.componentType, false));
       if (target <= previous || static_cast<size_t>(target) >= a.count) {
-        return c.At(sp + "/indices", "indices must increase strictly and stay below the accessor count");
+        return c.At(sp + "/indices",
+                    "indices must increase strictly and stay below the accessor count");
       }
       previous = target;
       for (int q = 0; q < comps; ++q) {
-        (*out)[target * comps + q] = ReadComponent(vdata + voff + k * elem + q * csize, a.componentType, a.normalized);
+        (*out)[target * comps + q] =
+            ReadComponent(vdata + voff + k * elem + q * csize, a.componentType, a.normalized);
       }
     }
   }
@@ -386,7 +433,8 @@ struct Sampler {
     while (k + 1 < n && times[k + 1] <= t) {
       ++k;
       if (k > *cursor + 8) {  // far jump: bisect instead of walking
-        k = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+        k = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) -
+            1;
         break;
       }
     }
@@ -397,12 +445,14 @@ struct Sampler {
     if (mode == Interp::kLinear) {
       const glm::vec4 a = Value(k), b = Value(k + 1);
       if (rotation) {
-        const glm::quat q = GltfSlerp(glm::quat(a.w, a.x, a.y, a.z), glm::quat(b.w, b.x, b.y, b.z), u);
+        const glm::quat q =
+            GltfSlerp(glm::quat(a.w, a.x, a.y, a.z), glm::quat(b.w, b.x, b.y, b.z), u);
         return {q.x, q.y, q.z, q.w};
       }
       return a + (b - a) * u;
     }
-    const glm::vec4 v0 = Element(k, 1), b0 = Element(k, 2), a1 = Element(k + 1, 0), v1 = Element(k + 1, 1);
+    const glm::vec4 v0 = Element(k, 1), b0 = Element(k, 2), a1 = Element(k + 1, 0),
+                    v1 = Element(k + 1, 1);
     glm::vec4 r;
     for (int i = 0; i < 4; ++i) r[i] = GltfCubicSpline(v0[i], b0[i], a1[i], v1[i], dt, u);
     if (rotation) {
@@ -423,34 +473,44 @@ Status ReadSampler(const Ctx& c, int anim, int index, Path path, Sampler* out) {
   } else if (s.interpolation == "CUBICSPLINE") {
     out->mode = Interp::kCubic;
   } else {
-    return c.At(sp + "/interpolation", "'" + s.interpolation + "' is not STEP, LINEAR or CUBICSPLINE");
+    return c.At(sp + "/interpolation",
+                "'" + s.interpolation + "' is not STEP, LINEAR or CUBICSPLINE");
   }
   out->rotation = path == Path::kRotation;
   out->comps = out->rotation ? 4 : 3;
   size_t n = 0, m = 0;
-  if (Status st = ReadAccessor(c, s.input, sp + "/input", 1, false, &out->times, &n); !st.ok()) return st;
+  if (Status st = ReadAccessor(c, s.input, sp + "/input", 1, false, &out->times, &n); !st.ok())
+    return st;
   for (size_t i = 0; i < n; ++i) {
-    if (out->times[i] < 0.0f) return c.At(Idx("accessors", s.input), "key times must not be negative");
+    if (out->times[i] < 0.0f)
+      return c.At(Idx("accessors", s.input), "key times must not be negative");
     // The spec asks for strictly increasing times; equal ones (an accessor
     // without data is all zeros) are read as an instant jump.
     if (i > 0 && out->times[i] < out->times[i - 1]) {
-      return c.At(Idx("accessors", s.input), "key times must not decrease (key " + std::to_string(i) + ")");
+      return c.At(Idx("accessors", s.input),
+                  "key times must not decrease (key " + std::to_string(i) + ")");
     }
   }
-  if (out->times.back() > 86400.0f) return c.At(Idx("accessors", s.input), "animation longer than a day");
-  if (Status st = ReadAccessor(c, s.output, sp + "/output", out->comps, out->rotation, &out->values, &m); !st.ok()) {
+  if (out->times.back() > 86400.0f)
+    return c.At(Idx("accessors", s.input), "animation longer than a day");
+  if (Status st =
+          ReadAccessor(c, s.output, sp + "/output", out->comps, out->rotation, &out->values, &m);
+      !st.ok()) {
     return st;
   }
   const size_t expected = out->mode == Interp::kCubic ? 3 * n : n;
   if (m != expected) {
-    return c.At(sp + "/output", "has " + std::to_string(m) + " elements; " + std::to_string(n) + " keys with " +
-                                    s.interpolation + " need " + std::to_string(expected));
+    return c.At(sp + "/output", "has " + std::to_string(m) + " elements; " + std::to_string(n) +
+                                    " keys with " + s.interpolation + " need " +
+                                    std::to_string(expected));
   }
   if (out->rotation && out->mode != Interp::kCubic) {
     for (size_t i = 0; i < n; ++i) {
       glm::vec4 q = out->Value(i);
       const float len = glm::length(q);
-      if (!(len > 1e-6f)) return c.At(Idx("accessors", s.output), "rotation key " + std::to_string(i) + " is a zero quaternion");
+      if (!(len > 1e-6f))
+        return c.At(Idx("accessors", s.output),
+                    "rotation key " + std::to_string(i) + " is a zero quaternion");
       q /= len;
       std::memcpy(out->values.data() + i * 4, &q[0], sizeof(float) * 4);
     }
@@ -473,7 +533,8 @@ int TopOf(const std::vector<int>& parent, int node) {
   return node;
 }
 
-std::vector<Rig> BuildRigs(const Ctx& c, const std::vector<int>& parent, const std::set<int>& joint_set_in) {
+std::vector<Rig> BuildRigs(const Ctx& c, const std::vector<int>& parent,
+                           const std::set<int>& joint_set_in) {
   const int n = static_cast<int>(parent.size());
   std::map<int, std::set<int>> by_top;
   for (int j : joint_set_in) by_top[TopOf(parent, j)].insert(j);
@@ -538,7 +599,8 @@ std::vector<Rig> BuildRigs(const Ctx& c, const std::vector<int>& parent, const s
         rig.joint_nodes.push_back(node);
         rig.joint_parent.push_back(pj < 0 ? -1 : position[pj]);
       }
-      for (auto it = children[node].rbegin(); it != children[node].rend(); ++it) stack.push_back(*it);
+      for (auto it = children[node].rbegin(); it != children[node].rend(); ++it)
+        stack.push_back(*it);
     }
     // Keep only ancestors of joints in `needed` (parents first order holds).
     std::set<int> keep;
@@ -565,10 +627,10 @@ struct ChannelRef {
 struct SampledAnimation {
   int animation = -1;
   std::vector<float> times;
-  std::vector<glm::quat> rotation;    // times.size() * joints
+  std::vector<glm::quat> rotation;  // times.size() * joints
   std::vector<glm::vec3> translation;
-  std::vector<char> joint_animated;   // some channel influences the joint
-  std::vector<char> joint_step;       // all influencing channels are STEP
+  std::vector<char> joint_animated;  // some channel influences the joint
+  std::vector<char> joint_step;      // all influencing channels are STEP
   std::vector<std::vector<float>> step_times;
   float frame_rate = 30.0f;
   float duration = 0.0f;
@@ -586,7 +648,9 @@ NormalisedGlobal Normalise(const glm::dmat4& m, bool* mirrored) {
   // Gram-Schmidt: removes scale and shear, keeps the orientation.
   x = glm::length(x) > 0 ? glm::normalize(x) : glm::dvec3(1, 0, 0);
   y = y - x * glm::dot(x, y);
-  y = glm::length(y) > 1e-12 ? glm::normalize(y) : glm::normalize(glm::cross(glm::dvec3(0, 0, 1), x) + glm::dvec3(1e-9));
+  y = glm::length(y) > 1e-12
+          ? glm::normalize(y)
+          : glm::normalize(glm::cross(glm::dvec3(0, 0, 1), x) + glm::dvec3(1e-9));
   glm::dvec3 zc = glm::cross(x, y);
   if (glm::dot(zc, z) < 0.0) *mirrored = true;
   const glm::dmat3 r(x, y, zc);
@@ -623,13 +687,15 @@ const Json* KinevoExtras(const Json& doc, const char* array, size_t index) {
   return &*k;
 }
 
-Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& parent, const std::vector<NodeRest>& rest,
-                       int anim, std::vector<ChannelRef>& channels, SampledAnimation* out, bool* mirrored) {
+Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& parent,
+                       const std::vector<NodeRest>& rest, int anim,
+                       std::vector<ChannelRef>& channels, SampledAnimation* out, bool* mirrored) {
   const int joints = static_cast<int>(rig.joint_nodes.size());
   std::map<int, std::array<const Sampler*, 3>> by_node;  // path -> sampler
   std::vector<const Sampler*> all;
   for (ChannelRef& ch : channels) {
-    by_node[c.model.animations[anim].channels[ch.channel].target_node][static_cast<int>(ch.path)] = &ch.sampler;
+    by_node[c.model.animations[anim].channels[ch.channel].target_node][static_cast<int>(ch.path)] =
+        &ch.sampler;
     all.push_back(&ch.sampler);
   }
   out->animation = anim;
@@ -645,14 +711,16 @@ Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& par
   float duration = 0.0f;
   for (const Sampler* s : all) duration = std::max(duration, s->times.back());
   float rate = 0.0f;
-  if (const Json* ex = c.options.use_kinevo_extras ? KinevoExtras(c.src.doc, "animations", anim) : nullptr) {
+  if (const Json* ex =
+          c.options.use_kinevo_extras ? KinevoExtras(c.src.doc, "animations", anim) : nullptr) {
     auto num = [&](const char* key) -> std::optional<double> {
       auto it = ex->find(key);
       if (it == ex->end() || !it->is_number()) return std::nullopt;
       return it->get<double>();
     };
     if (auto r = num("frame_rate"); r && *r > 0 && *r <= 10000) rate = static_cast<float>(*r);
-    if (auto d = num("duration"); d && *d > 0 && *d <= 86400) duration = std::max(duration, static_cast<float>(*d));
+    if (auto d = num("duration"); d && *d > 0 && *d <= 86400)
+      duration = std::max(duration, static_cast<float>(*d));
     if (auto l = ex->find("loop"); l != ex->end() && l->is_boolean()) out->loop = l->get<bool>();
   }
   if (rate <= 0.0f) rate = InferFrameRate(all, c.options.frame_rate);
@@ -662,12 +730,15 @@ Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& par
 
   // Sample times: the frame grid (as Clip::Bake samples) and every key time.
   const double frame_count = std::floor(static_cast<double>(duration) * rate + 0.5) + 1.0;
-  if (frame_count * std::max<size_t>(1, rig.needed.size()) > static_cast<double>(c.options.limits.max_samples)) {
-    return c.At(Idx("animations", anim), "too long to sample (" + std::to_string(static_cast<long long>(frame_count)) +
-                                             " frames of " + std::to_string(rig.needed.size()) + " nodes)");
+  if (frame_count * std::max<size_t>(1, rig.needed.size()) >
+      static_cast<double>(c.options.limits.max_samples)) {
+    return c.At(Idx("animations", anim),
+                "too long to sample (" + std::to_string(static_cast<long long>(frame_count)) +
+                    " frames of " + std::to_string(rig.needed.size()) + " nodes)");
   }
   std::vector<float> times;
-  for (int f = 0; f < static_cast<int>(frame_count); ++f) times.push_back(std::min(static_cast<float>(f / static_cast<double>(rate)), duration));
+  for (int f = 0; f < static_cast<int>(frame_count); ++f)
+    times.push_back(std::min(static_cast<float>(f / static_cast<double>(rate)), duration));
   for (const Sampler* s : all) times.insert(times.end(), s->times.begin(), s->times.end());
   std::sort(times.begin(), times.end());
   std::vector<float> unique;
@@ -796,7 +867,8 @@ std::optional<JointSpec> JointFromExtras(const Json& k) {
     if (!dk) return std::nullopt;
     DofSpec s;
     s.kind = *dk;
-    for (auto [key, field] : {std::pair{"min", &s.min}, std::pair{"max", &s.max}, std::pair{"default", &s.default_value}}) {
+    for (auto [key, field] : {std::pair{"min", &s.min}, std::pair{"max", &s.max},
+                              std::pair{"default", &s.default_value}}) {
       auto it = d.find(key);
       if (it == d.end() || !it->is_number()) return std::nullopt;
       *field = it->get<float>();
@@ -817,7 +889,9 @@ std::string UniqueName(std::string base, std::set<std::string>* used) {
 }
 
 bool HasTranslationDof(const JointSpec& s, int axis) {
-  return std::any_of(s.dofs.begin(), s.dofs.end(), [&](const DofSpec& d) { return !IsRotation(d.kind) && DofAxis(d.kind) == axis; });
+  return std::any_of(s.dofs.begin(), s.dofs.end(), [&](const DofSpec& d) {
+    return !IsRotation(d.kind) && DofAxis(d.kind) == axis;
+  });
 }
 
 Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& options) {
@@ -839,8 +913,10 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     for (size_t k = 0; k < model.skins[si].joints.size(); ++k) {
       const int j = model.skins[si].joints[k];
       const std::string path = Idx("skins", si) + "/joints/" + std::to_string(k);
-      if (j < 0 || j >= node_count) return c.At(path, "node " + std::to_string(j) + " does not exist");
-      if (!seen.insert(j).second) return c.At(path, "node " + std::to_string(j) + " is listed twice");
+      if (j < 0 || j >= node_count)
+        return c.At(path, "node " + std::to_string(j) + " does not exist");
+      if (!seen.insert(j).second)
+        return c.At(path, "node " + std::to_string(j) + " is listed twice");
       joint_set.insert(j);
     }
   }
@@ -864,13 +940,17 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         return c.At(path + "/sampler", "sampler " + std::to_string(ch.sampler) + " does not exist");
       }
       if (ch.target_node < 0) {
-        if (Status s = unsupported_item(path + "/target", "has no node (an extension's target)"); !s.ok()) return s;
+        if (Status s = unsupported_item(path + "/target", "has no node (an extension's target)");
+            !s.ok())
+          return s;
         continue;
       }
       if (ch.target_node >= node_count) {
-        return c.At(path + "/target/node", "node " + std::to_string(ch.target_node) + " does not exist");
+        return c.At(path + "/target/node",
+                    "node " + std::to_string(ch.target_node) + " does not exist");
       }
-      const std::string node_label = "node " + std::to_string(ch.target_node) + " '" + model.nodes[ch.target_node].name + "'";
+      const std::string node_label =
+          "node " + std::to_string(ch.target_node) + " '" + model.nodes[ch.target_node].name + "'";
       if (ch.target_path == "weights") {
         if (Status s = unsupported_item(path, "morph target weights animation of " + node_label +
                                                   " is not supported (Kinevo animates skeletons)");
@@ -887,31 +967,37 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
       } else if (ch.target_path == "scale") {
         p = Path::kScale;
       } else {
-        if (Status s = unsupported_item(path + "/target/path", "'" + ch.target_path + "' is not a supported path"); !s.ok()) {
+        if (Status s = unsupported_item(path + "/target/path",
+                                        "'" + ch.target_path + "' is not a supported path");
+            !s.ok()) {
           return s;
         }
         continue;
       }
       if (!targets.insert({ch.target_node, ch.target_path}).second) {
-        result.warnings.push_back(c.Warn(path, "animates the " + ch.target_path + " of " + node_label +
-                                                   " a second time; only the first channel is used"));
+        result.warnings.push_back(
+            c.Warn(path, "animates the " + ch.target_path + " of " + node_label +
+                             " a second time; only the first channel is used"));
         continue;
       }
       ChannelRef ref;
       ref.channel = static_cast<int>(ci);
       ref.path = p;
-      if (Status s = ReadSampler(c, static_cast<int>(ai), ch.sampler, p, &ref.sampler); !s.ok()) return s;
+      if (Status s = ReadSampler(c, static_cast<int>(ai), ch.sampler, p, &ref.sampler); !s.ok())
+        return s;
       if (p == Path::kScale) {
         // Scale folds into child translations but never into the joint itself.
         const glm::dvec3 rs = rest[ch.target_node].s;
         double dev = 0.0;
         for (size_t k = 0; k < ref.sampler.values.size() / 3; ++k) {
-          for (int q = 0; q < 3; ++q) dev = std::max(dev, std::abs(ref.sampler.values[k * 3 + q] / rs[q] - 1.0));
+          for (int q = 0; q < 3; ++q)
+            dev = std::max(dev, std::abs(ref.sampler.values[k * 3 + q] / rs[q] - 1.0));
         }
         if (dev > 1e-3) {
-          if (Status s = unsupported_item(path, "scale animation of " + node_label +
-                                                    " cannot be represented (joints do not scale); positions of its "
-                                                    "children are kept where they have translation DOFs");
+          if (Status s = unsupported_item(
+                  path, "scale animation of " + node_label +
+                            " cannot be represented (joints do not scale); positions of its "
+                            "children are kept where they have translation DOFs");
               !s.ok()) {
             return s;
           }
@@ -926,7 +1012,8 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     if (!unsupported.empty()) {
       return Status::Error(src.name + ": nothing Kinevo can import; " + unsupported.front());
     }
-    result.warnings.push_back(src.name + ": no skin and no animated node, so there is nothing to import");
+    result.warnings.push_back(src.name +
+                              ": no skin and no animated node, so there is nothing to import");
     return result;
   }
 
@@ -940,12 +1027,15 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     for (size_t si = 0; si < model.skins.size() && name.empty(); ++si) {
       const auto& sj = model.skins[si].joints;
       const bool covers = std::any_of(sj.begin(), sj.end(), [&](int j) {
-        return std::find(rig.joint_nodes.begin(), rig.joint_nodes.end(), j) != rig.joint_nodes.end();
+        return std::find(rig.joint_nodes.begin(), rig.joint_nodes.end(), j) !=
+               rig.joint_nodes.end();
       });
       if (!covers) continue;
       name = model.skins[si].name;
-      if (const Json* ex = options.use_kinevo_extras ? KinevoExtras(src.doc, "skins", si) : nullptr) {
-        if (auto it = ex->find("character"); it != ex->end() && it->is_string()) name = it->get<std::string>();
+      if (const Json* ex =
+              options.use_kinevo_extras ? KinevoExtras(src.doc, "skins", si) : nullptr) {
+        if (auto it = ex->find("character"); it != ex->end() && it->is_string())
+          name = it->get<std::string>();
       }
     }
     if (name.empty()) name = model.nodes[rig.joint_nodes[0]].name;
@@ -972,8 +1062,9 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         r = glm::conjugate(p.r) * r;
         t = glm::conjugate(p.r) * (t - p.t);
       }
-      specs[j].name = UniqueName(model.nodes[node].name.empty() ? "node_" + std::to_string(node) : model.nodes[node].name,
-                                 &joint_names);
+      specs[j].name = UniqueName(
+          model.nodes[node].name.empty() ? "node_" + std::to_string(node) : model.nodes[node].name,
+          &joint_names);
       specs[j].rest_t = glm::vec3(t);
       specs[j].rest_r = glm::normalize(glm::quat(r));
       specs[j].order = options.order;
@@ -999,11 +1090,15 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
       std::vector<ChannelRef> mine;
       for (ChannelRef& ch : anim_channels[ai]) {
         const int node = model.animations[ai].channels[ch.channel].target_node;
-        if (std::find(rig.needed.begin(), rig.needed.end(), node) != rig.needed.end()) mine.push_back(ch);
+        if (std::find(rig.needed.begin(), rig.needed.end(), node) != rig.needed.end())
+          mine.push_back(ch);
       }
       if (mine.empty()) continue;
       SampledAnimation s;
-      if (Status st = SampleAnimation(c, rig, parent, rest, static_cast<int>(ai), mine, &s, &mirrored); !st.ok()) return st;
+      if (Status st =
+              SampleAnimation(c, rig, parent, rest, static_cast<int>(ai), mine, &s, &mirrored);
+          !st.ok())
+        return st;
       sampled.push_back(std::move(s));
     }
 
@@ -1011,11 +1106,14 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
       // Generic DOFs: three rotations everywhere; translations on the root and
       // on joints whose translation really moves.
       for (int j = 0; j < joints; ++j) {
-        specs[j].dofs = {DofSpec{DofKind::kRotateX}, DofSpec{DofKind::kRotateY}, DofSpec{DofKind::kRotateZ}};
+        specs[j].dofs = {DofSpec{DofKind::kRotateX}, DofSpec{DofKind::kRotateY},
+                         DofSpec{DofKind::kRotateZ}};
         bool moves = rig.joint_parent[j] < 0;
         for (const SampledAnimation& s : sampled) {
           for (size_t si = 0; !moves && si < s.times.size(); ++si) {
-            if (glm::length(s.translation[si * joints + j] - specs[j].rest_t) > options.translation_threshold) moves = true;
+            if (glm::length(s.translation[si * joints + j] - specs[j].rest_t) >
+                options.translation_threshold)
+              moves = true;
           }
         }
         if (moves) {
@@ -1031,10 +1129,12 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
           for (size_t si = 0; !warned && si < s.times.size(); ++si) {
             const glm::vec3 d = s.translation[si * joints + j] - specs[j].rest_t;
             for (int axis = 0; axis < 3 && !warned; ++axis) {
-              if (!HasTranslationDof(specs[j], axis) && std::abs(d[axis]) > options.translation_threshold) {
-                result.warnings.push_back(c.Warn(Idx("animations", s.animation),
-                                                 "moves joint '" + specs[j].name +
-                                                     "' along an axis it has no translation DOF for; ignored"));
+              if (!HasTranslationDof(specs[j], axis) &&
+                  std::abs(d[axis]) > options.translation_threshold) {
+                result.warnings.push_back(
+                    c.Warn(Idx("animations", s.animation),
+                           "moves joint '" + specs[j].name +
+                               "' along an axis it has no translation DOF for; ignored"));
                 warned = true;
               }
             }
@@ -1044,7 +1144,8 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     }
     for (int j = 0; j < joints; ++j) {
       const int p = rig.joint_parent[j];
-      character.skeleton.AddJoint(specs[j].name, p, specs[j].rest_t, specs[j].rest_r, specs[j].order, specs[j].dofs);
+      character.skeleton.AddJoint(specs[j].name, p, specs[j].rest_t, specs[j].rest_r,
+                                  specs[j].order, specs[j].dofs);
     }
 
     // Clips.
@@ -1066,7 +1167,8 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         std::vector<glm::vec3> euler(n);
         glm::vec3 prev(0.0f);
         for (int axis = 0; axis < 3; ++axis) {
-          if (joint.rotation_dof[axis] >= 0) prev[axis] = sk.dof(joint.rotation_dof[axis]).default_value;
+          if (joint.rotation_dof[axis] >= 0)
+            prev[axis] = sk.dof(joint.rotation_dof[axis]).default_value;
         }
         for (size_t si = 0; si < n; ++si) {
           prev = QuatToEulerNear(joint.order, rest_inv * s.rotation[si * joints + j], prev);
@@ -1077,7 +1179,9 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
             const int d = pass == 0 ? joint.rotation_dof[axis] : joint.translation_dof[axis];
             if (d < 0) continue;
             for (size_t si = 0; si < n; ++si) {
-              values[si] = pass == 0 ? euler[si][axis] : s.translation[si * joints + j][axis] - joint.rest_translation[axis];
+              values[si] =
+                  pass == 0 ? euler[si][axis]
+                            : s.translation[si * joints + j][axis] - joint.rest_translation[axis];
               lo[d] = std::min(lo[d], values[si]);
               hi[d] = std::max(hi[d], values[si]);
             }
@@ -1094,9 +1198,11 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
                 if (t <= s.duration) add_at(t);
               }
             } else {
-              const std::vector<int> kept = ReduceScalarSamples(s.times, values, kLosslessTolerance);
+              const std::vector<int> kept =
+                  ReduceScalarSamples(s.times, values, kLosslessTolerance);
               keys.reserve(kept.size());
-              for (int k : kept) keys.push_back(MakeKey(s.times[k], values[k], Interpolation::kLinear));
+              for (int k : kept)
+                keys.push_back(MakeKey(s.times[k], values[k], Interpolation::kLinear));
             }
             Channel ch;
             ch.target = sk.dof(d).name;
@@ -1121,12 +1227,16 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         }
       }
     }
-    if (Status s = sk.Validate(); !s.ok()) return Status::Error(src.name + ": imported skeleton '" + character.name + "': " + s.message());
+    if (Status s = sk.Validate(); !s.ok())
+      return Status::Error(src.name + ": imported skeleton '" + character.name +
+                           "': " + s.message());
     result.characters.push_back(std::move(character));
   }
   if (mirrored) {
-    result.warnings.push_back(src.name + ": some node transforms mirror (negative scale); joints keep the rotation "
-                                         "and lose the mirroring");
+    result.warnings.push_back(
+        src.name +
+        ": some node transforms mirror (negative scale); joints keep the rotation "
+        "and lose the mirroring");
   }
   if (result.clips.empty() && !unsupported.empty() && model.skins.empty()) {
     return Status::Error(src.name + ": nothing Kinevo can import; " + unsupported.front());

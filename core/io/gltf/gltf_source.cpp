@@ -18,7 +18,8 @@ constexpr uint32_t kChunkJson = 0x4E4F534Au;
 constexpr uint32_t kChunkBin = 0x004E4942u;
 
 uint32_t U32(std::string_view b, size_t at) {
-  return static_cast<uint32_t>(static_cast<uint8_t>(b[at])) | (static_cast<uint32_t>(static_cast<uint8_t>(b[at + 1])) << 8) |
+  return static_cast<uint32_t>(static_cast<uint8_t>(b[at])) |
+         (static_cast<uint32_t>(static_cast<uint8_t>(b[at + 1])) << 8) |
          (static_cast<uint32_t>(static_cast<uint8_t>(b[at + 2])) << 16) |
          (static_cast<uint32_t>(static_cast<uint8_t>(b[at + 3])) << 24);
 }
@@ -105,7 +106,7 @@ bool HasScheme(std::string_view uri) {
 
 struct DataUri {
   std::string mime;
-  bool base64 = false;      // else the payload is percent-encoded bytes (RFC 2397)
+  bool base64 = false;  // else the payload is percent-encoded bytes (RFC 2397)
   std::string_view payload;
 };
 
@@ -115,7 +116,8 @@ bool ParseDataUri(std::string_view uri, DataUri* out) {
   if (comma == std::string_view::npos) return false;
   std::string_view header = uri.substr(5, comma - 5);
   constexpr std::string_view kBase64 = ";base64";
-  out->base64 = header.size() >= kBase64.size() && header.substr(header.size() - kBase64.size()) == kBase64;
+  out->base64 =
+      header.size() >= kBase64.size() && header.substr(header.size() - kBase64.size()) == kBase64;
   out->mime = std::string(out->base64 ? header.substr(0, header.size() - kBase64.size()) : header);
   out->payload = uri.substr(comma + 1);
   return true;
@@ -130,41 +132,49 @@ size_t Base64DecodedSize(std::string_view payload) {
 
 // Checks a relative URI reference for a local file: decodable, relative, and
 // staying inside the asset's folder. Fills the decoded relative path.
-Status CheckRelativeUri(const std::string& uri, const std::string& path, const Errors& err, std::string* decoded) {
-  if (!PercentDecode(uri, decoded)) return err.At(path, "'" + uri + "' is not a valid URI (bad percent-encoding)");
+Status CheckRelativeUri(const std::string& uri, const std::string& path, const Errors& err,
+                        std::string* decoded) {
+  if (!PercentDecode(uri, decoded))
+    return err.At(path, "'" + uri + "' is not a valid URI (bad percent-encoding)");
   if (decoded->empty()) return err.At(path, "empty URI");
   if (decoded->find('\0') != std::string::npos) return err.At(path, "URI contains a NUL character");
   if ((*decoded)[0] == '/' || (*decoded)[0] == '\\') {
-    return err.At(path, "'" + uri + "' is an absolute path; Kinevo reads only files inside the asset's folder");
+    return err.At(
+        path,
+        "'" + uri + "' is an absolute path; Kinevo reads only files inside the asset's folder");
   }
   size_t start = 0;
   while (start <= decoded->size()) {
     size_t end = decoded->find_first_of("/\\", start);
     if (end == std::string::npos) end = decoded->size();
     if (decoded->compare(start, end - start, "..") == 0) {
-      return err.At(path, "'" + uri + "' leaves the asset's folder (..); Kinevo reads only files inside it");
+      return err.At(
+          path, "'" + uri + "' leaves the asset's folder (..); Kinevo reads only files inside it");
     }
     start = end + 1;
   }
-  if (decoded->back() == '/' || decoded->back() == '\\') return err.At(path, "'" + uri + "' names a directory");
+  if (decoded->back() == '/' || decoded->back() == '\\')
+    return err.At(path, "'" + uri + "' names a directory");
   return Status::Ok();
 }
 
-Status LoadExternal(const std::string& base_dir, const std::string& rel, const std::string& uri, uint64_t byte_length,
-                    const std::string& path, const Errors& err, std::vector<uint8_t>* out,
-                    std::vector<std::string>* warnings) {
+Status LoadExternal(const std::string& base_dir, const std::string& rel, const std::string& uri,
+                    uint64_t byte_length, const std::string& path, const Errors& err,
+                    std::vector<uint8_t>* out, std::vector<std::string>* warnings) {
   const std::string full = base_dir.empty() ? rel : base_dir + "/" + rel;
   struct stat st {};
-  if (::stat(full.c_str(), &st) != 0) return err.At(path, "file '" + uri + "' not found beside the asset");
+  if (::stat(full.c_str(), &st) != 0)
+    return err.At(path, "file '" + uri + "' not found beside the asset");
   if (S_ISDIR(st.st_mode)) return err.At(path, "'" + uri + "' names a directory, not a file");
   if (!S_ISREG(st.st_mode)) return err.At(path, "'" + uri + "' is not a regular file");
   const uint64_t size = static_cast<uint64_t>(st.st_size);
   if (size < byte_length) {
-    return err.At(path, "'" + uri + "' has " + std::to_string(size) + " bytes but byteLength says " +
-                            std::to_string(byte_length));
+    return err.At(path, "'" + uri + "' has " + std::to_string(size) +
+                            " bytes but byteLength says " + std::to_string(byte_length));
   }
   if (size > byte_length) {
-    warnings->push_back(err.At(path, "'" + uri + "' has " + std::to_string(size) + " bytes, more than byteLength " +
+    warnings->push_back(err.At(path, "'" + uri + "' has " + std::to_string(size) +
+                                         " bytes, more than byteLength " +
                                          std::to_string(byte_length) + "; the rest is ignored")
                             .message());
   }
@@ -172,11 +182,13 @@ Status LoadExternal(const std::string& base_dir, const std::string& rel, const s
   if (!in) return err.At(path, "cannot open '" + uri + "'");
   out->resize(byte_length);
   in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(byte_length));
-  if (static_cast<uint64_t>(in.gcount()) != byte_length) return err.At(path, "cannot read '" + uri + "'");
+  if (static_cast<uint64_t>(in.gcount()) != byte_length)
+    return err.At(path, "cannot read '" + uri + "'");
   return Status::Ok();
 }
 
-Status CheckArrayOfObjects(const Json& doc, const char* key, const GltfLimits& limits, const Errors& err) {
+Status CheckArrayOfObjects(const Json& doc, const char* key, const GltfLimits& limits,
+                           const Errors& err) {
   auto it = doc.find(key);
   if (it == doc.end()) return Status::Ok();
   const std::string path = std::string("/") + key;
@@ -253,8 +265,8 @@ bool DecodeBase64(std::string_view in, std::vector<uint8_t>* out) {
   return true;
 }
 
-Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& name, const std::string& base_dir,
-                                    const GltfLimits& limits) {
+Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& name,
+                                    const std::string& base_dir, const GltfLimits& limits) {
   const Errors err(name);
   GltfSource src;
   src.name = name;
@@ -271,29 +283,33 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
   bool has_bin = false;
   if (bytes.size() >= 4 && U32(bytes, 0) == kGlbMagic) {
     src.glb = true;
-    if (bytes.size() < 12) return err.File("GLB header is truncated (" + std::to_string(bytes.size()) + " of 12 bytes)");
+    if (bytes.size() < 12)
+      return err.File("GLB header is truncated (" + std::to_string(bytes.size()) + " of 12 bytes)");
     const uint32_t version = U32(bytes, 4);
-    if (version != 2) return err.File("GLB version " + std::to_string(version) + " is not supported (only 2)");
+    if (version != 2)
+      return err.File("GLB version " + std::to_string(version) + " is not supported (only 2)");
     const uint32_t length = U32(bytes, 8);
     if (length > bytes.size() || length < 12) {
       return err.File("GLB header says " + std::to_string(length) + " bytes but the file has " +
                       std::to_string(bytes.size()));
     }
     if (length < bytes.size()) {
-      src.warnings.push_back(err.File(std::to_string(bytes.size() - length) + " bytes after the GLB's end are ignored")
-                                 .message());
+      src.warnings.push_back(
+          err.File(std::to_string(bytes.size() - length) + " bytes after the GLB's end are ignored")
+              .message());
       bytes = bytes.substr(0, length);
     }
     size_t at = 12;
     int chunk = 0;
     bool has_json = false;
     while (at < bytes.size()) {
-      if (bytes.size() - at < 8) return err.File("GLB chunk " + std::to_string(chunk) + " header is truncated");
+      if (bytes.size() - at < 8)
+        return err.File("GLB chunk " + std::to_string(chunk) + " header is truncated");
       const uint32_t chunk_length = U32(bytes, at);
       const uint32_t chunk_type = U32(bytes, at + 4);
       if (chunk_length > bytes.size() - at - 8) {
-        return err.File("GLB chunk " + std::to_string(chunk) + " claims " + std::to_string(chunk_length) +
-                        " bytes, more than the file holds");
+        return err.File("GLB chunk " + std::to_string(chunk) + " claims " +
+                        std::to_string(chunk_length) + " bytes, more than the file holds");
       }
       const std::string_view data = bytes.substr(at + 8, chunk_length);
       if (chunk == 0) {
@@ -303,7 +319,8 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       } else if (chunk_type == kChunkJson) {
         return err.File("GLB has a second JSON chunk (chunk " + std::to_string(chunk) + ")");
       } else if (chunk_type == kChunkBin) {
-        if (has_bin) return err.File("GLB has a second BIN chunk (chunk " + std::to_string(chunk) + ")");
+        if (has_bin)
+          return err.File("GLB has a second BIN chunk (chunk " + std::to_string(chunk) + ")");
         if (chunk != 1) return err.File("GLB's BIN chunk must directly follow the JSON chunk");
         bin_chunk = data;
         has_bin = true;
@@ -318,11 +335,11 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
 
   // --- JSON.
   if (json_text.size() > limits.max_json_bytes) {
-    return err.File("JSON has " + std::to_string(json_text.size()) + " bytes, more than the limit of " +
-                    std::to_string(limits.max_json_bytes));
+    return err.File("JSON has " + std::to_string(json_text.size()) +
+                    " bytes, more than the limit of " + std::to_string(limits.max_json_bytes));
   }
-  if (json_text.size() >= 3 && static_cast<uint8_t>(json_text[0]) == 0xEF && static_cast<uint8_t>(json_text[1]) == 0xBB &&
-      static_cast<uint8_t>(json_text[2]) == 0xBF) {
+  if (json_text.size() >= 3 && static_cast<uint8_t>(json_text[0]) == 0xEF &&
+      static_cast<uint8_t>(json_text[1]) == 0xBB && static_cast<uint8_t>(json_text[2]) == 0xBF) {
     return err.File("JSON starts with a byte order mark, which glTF forbids");
   }
   if (JsonDepth(json_text, limits.max_json_depth) > limits.max_json_depth) {
@@ -340,9 +357,11 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
 
   // --- asset.
   auto asset = doc.find("asset");
-  if (asset == doc.end() || !asset->is_object()) return err.At("/asset", "missing; every glTF file must have one");
+  if (asset == doc.end() || !asset->is_object())
+    return err.At("/asset", "missing; every glTF file must have one");
   auto version = asset->find("version");
-  if (version == asset->end() || !version->is_string()) return err.At("/asset/version", "missing or not a string");
+  if (version == asset->end() || !version->is_string())
+    return err.At("/asset/version", "missing or not a string");
   {
     const std::string v = version->get<std::string>();
     const size_t dot = v.find('.');
@@ -351,17 +370,21 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       if (i != dot && !std::isdigit(static_cast<unsigned char>(v[i]))) well_formed = false;
     }
     if (!well_formed) return err.At("/asset/version", "'" + v + "' is not a version like \"2.0\"");
-    if (v.substr(0, dot) != "2") return err.At("/asset/version", "glTF " + v + " is not supported; Kinevo reads glTF 2.x");
+    if (v.substr(0, dot) != "2")
+      return err.At("/asset/version", "glTF " + v + " is not supported; Kinevo reads glTF 2.x");
   }
   if (auto mv = asset->find("minVersion"); mv != asset->end()) {
     if (!mv->is_string()) return err.At("/asset/minVersion", "expected a string");
     const std::string v = mv->get<std::string>();
-    if (v.rfind("2.", 0) != 0) return err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads glTF 2.x");
+    if (v.rfind("2.", 0) != 0)
+      return err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads glTF 2.x");
     if (v != "2.0") {
-      src.warnings.push_back(err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads it as 2.0").message());
+      src.warnings.push_back(
+          err.At("/asset/minVersion", "requires glTF " + v + "; Kinevo reads it as 2.0").message());
     }
   }
-  for (const char* key : {"nodes", "skins", "animations", "accessors", "bufferViews", "buffers", "images", "scenes"}) {
+  for (const char* key : {"nodes", "skins", "animations", "accessors", "bufferViews", "buffers",
+                          "images", "scenes"}) {
     if (Status s = CheckArrayOfObjects(doc, key, limits, err); !s.ok()) return s;
   }
 
@@ -377,11 +400,13 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       const std::string path = "/buffers/" + std::to_string(i);
       auto bl = b.find("byteLength");
       if (bl == b.end()) return err.At(path + "/byteLength", "missing");
-      if (!IsIntegral(*bl) || AsInt(*bl) < 1) return err.At(path + "/byteLength", "must be an integer >= 1");
+      if (!IsIntegral(*bl) || AsInt(*bl) < 1)
+        return err.At(path + "/byteLength", "must be an integer >= 1");
       const uint64_t byte_length = static_cast<uint64_t>(AsInt(*bl));
       if (byte_length > limits.max_buffer_bytes || total + byte_length > limits.max_buffer_bytes) {
-        return err.At(path + "/byteLength", std::to_string(byte_length) + " bytes exceed the limit of " +
-                                                std::to_string(limits.max_buffer_bytes) + " for all buffers");
+        return err.At(path + "/byteLength",
+                      std::to_string(byte_length) + " bytes exceed the limit of " +
+                          std::to_string(limits.max_buffer_bytes) + " for all buffers");
       }
       total += byte_length;
       auto uri_it = b.find("uri");
@@ -389,35 +414,43 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
         if (!src.glb || i != 0) {
           // Legal (a placeholder); only reading from it is an error.
           src.available[i] = 0;
-          src.unavailable_reason[i] =
-              err.At(path, "has no uri, so its data is not in the file (only a GLB's first buffer uses the BIN chunk)")
-                  .message();
+          src.unavailable_reason[i] = err.At(path,
+                                             "has no uri, so its data is not in the file (only a "
+                                             "GLB's first buffer uses the BIN chunk)")
+                                          .message();
           continue;
         }
         if (!has_bin) return err.At(path, "refers to the GLB's BIN chunk, but the file has none");
         if (byte_length > bin_chunk.size()) {
-          return err.At(path + "/byteLength", std::to_string(byte_length) + " bytes, but the BIN chunk holds only " +
+          return err.At(path + "/byteLength", std::to_string(byte_length) +
+                                                  " bytes, but the BIN chunk holds only " +
                                                   std::to_string(bin_chunk.size()));
         }
-        src.buffers[i].assign(bin_chunk.begin(), bin_chunk.begin() + static_cast<ptrdiff_t>(byte_length));
+        src.buffers[i].assign(bin_chunk.begin(),
+                              bin_chunk.begin() + static_cast<ptrdiff_t>(byte_length));
         continue;
       }
       if (!uri_it->is_string()) return err.At(path + "/uri", "expected a string");
       const std::string uri = uri_it->get<std::string>();
       DataUri data;
       if (uri.rfind("data:", 0) == 0) {
-        if (!ParseDataUri(uri, &data)) return err.At(path + "/uri", "malformed data URI (expected data:MIME[;base64],...)");
+        if (!ParseDataUri(uri, &data))
+          return err.At(path + "/uri", "malformed data URI (expected data:MIME[;base64],...)");
         if (data.mime != "application/octet-stream" && data.mime != "application/gltf-buffer") {
-          return err.At(path + "/uri", "data URI has MIME type '" + data.mime +
-                                           "'; a buffer must be application/octet-stream or application/gltf-buffer");
+          return err.At(
+              path + "/uri",
+              "data URI has MIME type '" + data.mime +
+                  "'; a buffer must be application/octet-stream or application/gltf-buffer");
         }
         if (!data.base64) {
           std::string bytes_out;
-          if (data.payload.size() > 3 * byte_length + 3 || !PercentDecode(data.payload, &bytes_out)) {
+          if (data.payload.size() > 3 * byte_length + 3 ||
+              !PercentDecode(data.payload, &bytes_out)) {
             return err.At(path + "/uri", "data URI is not valid percent-encoded data");
           }
           if (bytes_out.size() != byte_length) {
-            return err.At(path + "/byteLength", std::to_string(byte_length) + " bytes declared, but the data URI holds " +
+            return err.At(path + "/byteLength", std::to_string(byte_length) +
+                                                    " bytes declared, but the data URI holds " +
                                                     std::to_string(bytes_out.size()));
           }
           src.buffers[i].assign(bytes_out.begin(), bytes_out.end());
@@ -426,16 +459,21 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
         // Check the size before decoding anything (tinygltf issue #416).
         const size_t decoded = Base64DecodedSize(data.payload);
         if (data.payload.size() % 4 != 0 || decoded != byte_length) {
-          return err.At(path + "/byteLength", std::to_string(byte_length) + " bytes declared, but the data URI holds " +
+          return err.At(path + "/byteLength", std::to_string(byte_length) +
+                                                  " bytes declared, but the data URI holds " +
                                                   std::to_string(decoded));
         }
-        if (!DecodeBase64(data.payload, &src.buffers[i])) return err.At(path + "/uri", "data URI is not valid base64");
+        if (!DecodeBase64(data.payload, &src.buffers[i]))
+          return err.At(path + "/uri", "data URI is not valid base64");
         continue;
       }
       if (HasScheme(uri)) {
         src.available[i] = 0;
-        src.unavailable_reason[i] = err.At(path + "/uri", "'" + uri + "' is not a local file; Kinevo reads only files "
-                                                          "beside the asset").message();
+        src.unavailable_reason[i] =
+            err.At(path + "/uri", "'" + uri +
+                                      "' is not a local file; Kinevo reads only files "
+                                      "beside the asset")
+                .message();
         src.warnings.push_back(src.unavailable_reason[i]);
         continue;
       }
@@ -443,10 +481,13 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       if (Status s = CheckRelativeUri(uri, path + "/uri", err, &rel); !s.ok()) return s;
       if (base_dir.empty()) {
         src.available[i] = 0;
-        src.unavailable_reason[i] = err.At(path + "/uri", "external file '" + uri + "' cannot be read from memory").message();
+        src.unavailable_reason[i] =
+            err.At(path + "/uri", "external file '" + uri + "' cannot be read from memory")
+                .message();
         continue;
       }
-      if (Status s = LoadExternal(base_dir, rel, uri, byte_length, path + "/uri", err, &src.buffers[i], &src.warnings);
+      if (Status s = LoadExternal(base_dir, rel, uri, byte_length, path + "/uri", err,
+                                  &src.buffers[i], &src.warnings);
           !s.ok()) {
         return s;
       }
@@ -458,20 +499,22 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
 
   // --- buffer views and accessors: types and ranges, before tinygltf reads
   // them (it checks few of them, and without JSON paths).
-  auto int_field = [&](const Json& o, const char* key, const std::string& path, int64_t min, int64_t max,
-                       bool required, int64_t* out) -> Status {
+  auto int_field = [&](const Json& o, const char* key, const std::string& path, int64_t min,
+                       int64_t max, bool required, int64_t* out) -> Status {
     auto it = o.find(key);
     if (it == o.end()) {
       if (required) return err.At(path + "/" + key, "missing");
       return Status::Ok();
     }
     if (!IsIntegral(*it) || AsInt(*it) < min || AsInt(*it) > max) {
-      return err.At(path + "/" + key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      return err.At(path + "/" + key, "expected an integer in [" + std::to_string(min) + ", " +
+                                          std::to_string(max) + "]");
     }
     *out = AsInt(*it);
     return Status::Ok();
   };
-  const int64_t buffer_count = doc.contains("buffers") ? static_cast<int64_t>(doc.at("buffers").size()) : 0;
+  const int64_t buffer_count =
+      doc.contains("buffers") ? static_cast<int64_t>(doc.at("buffers").size()) : 0;
   int64_t view_count = 0;
   if (auto views = doc.find("bufferViews"); views != doc.end()) {
     view_count = static_cast<int64_t>(views->size());
@@ -480,14 +523,18 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       const std::string path = "/bufferViews/" + std::to_string(i);
       int64_t buffer = -1, offset = 0, length = 0, stride = 0;
       if (buffer_count == 0) return err.At(path + "/buffer", "the file has no buffers");
-      if (Status s = int_field(v, "buffer", path, 0, buffer_count - 1, true, &buffer); !s.ok()) return s;
-      if (Status s = int_field(v, "byteOffset", path, 0, int64_t{1} << 40, false, &offset); !s.ok()) return s;
-      if (Status s = int_field(v, "byteLength", path, 1, int64_t{1} << 40, true, &length); !s.ok()) return s;
+      if (Status s = int_field(v, "buffer", path, 0, buffer_count - 1, true, &buffer); !s.ok())
+        return s;
+      if (Status s = int_field(v, "byteOffset", path, 0, int64_t{1} << 40, false, &offset); !s.ok())
+        return s;
+      if (Status s = int_field(v, "byteLength", path, 1, int64_t{1} << 40, true, &length); !s.ok())
+        return s;
       if (Status s = int_field(v, "byteStride", path, 4, 252, false, &stride); !s.ok()) return s;
       const int64_t size = AsInt(doc.at("buffers").at(buffer).at("byteLength"));
       if (offset + length > size) {
-        return err.At(path, "bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
-                                " lie outside buffer " + std::to_string(buffer) + " (" + std::to_string(size) + " bytes)");
+        return err.At(path, "bytes " + std::to_string(offset) + ".." +
+                                std::to_string(offset + length) + " lie outside buffer " +
+                                std::to_string(buffer) + " (" + std::to_string(size) + " bytes)");
       }
     }
   }
@@ -498,20 +545,28 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
       int64_t view = -1, offset = 0, component = 0, count = 0;
       if (a.contains("bufferView")) {
         if (view_count == 0) return err.At(path + "/bufferView", "the file has no buffer views");
-        if (Status s = int_field(a, "bufferView", path, 0, view_count - 1, true, &view); !s.ok()) return s;
+        if (Status s = int_field(a, "bufferView", path, 0, view_count - 1, true, &view); !s.ok())
+          return s;
       }
-      if (Status s = int_field(a, "byteOffset", path, 0, int64_t{1} << 40, false, &offset); !s.ok()) return s;
-      if (Status s = int_field(a, "componentType", path, 5120, 5126, true, &component); !s.ok()) return s;
-      if (component == 5124) return err.At(path + "/componentType", "5124 (signed int) is not allowed in glTF 2.0");
-      if (Status s = int_field(a, "count", path, 1, int64_t{1} << 40, true, &count); !s.ok()) return s;
+      if (Status s = int_field(a, "byteOffset", path, 0, int64_t{1} << 40, false, &offset); !s.ok())
+        return s;
+      if (Status s = int_field(a, "componentType", path, 5120, 5126, true, &component); !s.ok())
+        return s;
+      if (component == 5124)
+        return err.At(path + "/componentType", "5124 (signed int) is not allowed in glTF 2.0");
+      if (Status s = int_field(a, "count", path, 1, int64_t{1} << 40, true, &count); !s.ok())
+        return s;
       auto type = a.find("type");
       static const char* kTypes[] = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
-      if (type == a.end() || !type->is_string()) return err.At(path + "/type", "missing or not a string");
-      if (std::none_of(std::begin(kTypes), std::end(kTypes), [&](const char* t) { return *type == t; })) {
+      if (type == a.end() || !type->is_string())
+        return err.At(path + "/type", "missing or not a string");
+      if (std::none_of(std::begin(kTypes), std::end(kTypes),
+                       [&](const char* t) { return *type == t; })) {
         // Unknown types are legal to carry (the validator warns); only reading one fails.
         src.unusable_accessors.emplace(
             i, err.At(path + "/type", "'" + type->get<std::string>() +
-                                          "' is not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4").message());
+                                          "' is not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4")
+                   .message());
       }
     }
   }
@@ -540,14 +595,17 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
 
   // --- the JSON tinygltf parses.
   Json t = Json::object();
-  for (const char* key : {"asset", "nodes", "skins", "animations", "accessors", "bufferViews", "scenes", "scene"}) {
+  for (const char* key :
+       {"asset", "nodes", "skins", "animations", "accessors", "bufferViews", "scenes", "scene"}) {
     if (auto it = doc.find(key); it != doc.end()) t[key] = *it;
   }
   if (t.contains("asset")) t["asset"] = {{"version", "2.0"}};
-  for (const auto& [index, reason] : src.unusable_accessors) t["accessors"][index]["type"] = "SCALAR";
+  for (const auto& [index, reason] : src.unusable_accessors)
+    t["accessors"][index]["type"] = "SCALAR";
   Json placeholders = Json::array();
   for (size_t i = 0; i < src.buffers.size(); ++i) {
-    placeholders.push_back({{"byteLength", 1}, {"uri", "kinevo-buffer-" + std::to_string(i) + ".bin"}});
+    placeholders.push_back(
+        {{"byteLength", 1}, {"uri", "kinevo-buffer-" + std::to_string(i) + ".bin"}});
   }
   if (!placeholders.empty()) t["buffers"] = std::move(placeholders);
   StripFreeForm(&t);

@@ -62,8 +62,8 @@ struct GltfSource {
 // `bytes` is the whole file; `name` prefixes messages; external buffers are
 // resolved in `base_dir` (empty: in-memory input, external buffers are
 // unavailable).
-Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& name, const std::string& base_dir,
-                                    const GltfLimits& limits);
+Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& name,
+                                    const std::string& base_dir, const GltfLimits& limits);
 
 // Percent-decodes a URI reference; nullopt-like failure returns false and
 // leaves `out` unspecified.

@@ -67,8 +67,9 @@ double Param(std::span<const float> times, int a, int b, int k) {
 
 }  // namespace
 
-std::vector<int> ReduceLinearSamples(std::span<const float> times, std::span<const glm::vec3> values,
-                                     float tolerance, std::span<const char> keep) {
+std::vector<int> ReduceLinearSamples(std::span<const float> times,
+                                     std::span<const glm::vec3> values, float tolerance,
+                                     std::span<const char> keep) {
   assert(times.size() == values.size());
   const double tol2 = static_cast<double>(tolerance) * tolerance;
   auto fits = [&](int a, int b) {

@@ -24,8 +24,9 @@ namespace kinevo::core {
 // Indices (increasing) of the samples to keep. `times` strictly increasing,
 // same size as `values`; `keep` empty or same size (non-zero = must keep).
 // Tolerance: Euclidean distance for vec3, absolute difference for scalars.
-std::vector<int> ReduceLinearSamples(std::span<const float> times, std::span<const glm::vec3> values,
-                                     float tolerance, std::span<const char> keep = {});
+std::vector<int> ReduceLinearSamples(std::span<const float> times,
+                                     std::span<const glm::vec3> values, float tolerance,
+                                     std::span<const char> keep = {});
 std::vector<int> ReduceScalarSamples(std::span<const float> times, std::span<const float> values,
                                      float tolerance, std::span<const char> keep = {});
 // Rotations: the tolerance is the angle (radians) between the slerp

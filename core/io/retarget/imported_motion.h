@@ -13,7 +13,7 @@
 namespace kinevo::core {
 
 struct ImportedCharacter {
-  std::string name;  // unique among the result's characters; clips refer to it
+  std::string name;   // unique among the result's characters; clips refer to it
   Skeleton skeleton;  // validated
 };
 

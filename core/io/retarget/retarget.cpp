@@ -44,12 +44,17 @@ const std::vector<Candidates>& DefaultCandidates() {
     };
     for (const std::string ch : {"l", "r"}) {
       const std::string s = ch == "l" ? "left" : "right";
-      list.push_back({ch + "_upper_arm", {s + "arm", s + "uparm", "upperarm_" + ch, s + "upperarm", s + "shoulder"}});
-      list.push_back({ch + "_shoulder", {s + "collar", s + "shoulder", "clavicle_" + ch, s + "clavicle"}});
-      list.push_back({ch + "_elbow", {s + "forearm", s + "elbow", "lowerarm_" + ch, s + "lowerarm"}});
+      list.push_back({ch + "_upper_arm",
+                      {s + "arm", s + "uparm", "upperarm_" + ch, s + "upperarm", s + "shoulder"}});
+      list.push_back(
+          {ch + "_shoulder", {s + "collar", s + "shoulder", "clavicle_" + ch, s + "clavicle"}});
+      list.push_back(
+          {ch + "_elbow", {s + "forearm", s + "elbow", "lowerarm_" + ch, s + "lowerarm"}});
       list.push_back({ch + "_wrist", {s + "hand", s + "wrist", "hand_" + ch}});
-      list.push_back({ch + "_thigh", {s + "upleg", s + "hip", "thigh_" + ch, s + "thigh", s + "upperleg"}});
-      list.push_back({ch + "_knee", {s + "leg", s + "knee", "calf_" + ch, s + "shin", s + "lowerleg"}});
+      list.push_back(
+          {ch + "_thigh", {s + "upleg", s + "hip", "thigh_" + ch, s + "thigh", s + "upperleg"}});
+      list.push_back(
+          {ch + "_knee", {s + "leg", s + "knee", "calf_" + ch, s + "shin", s + "lowerleg"}});
       list.push_back({ch + "_ankle", {s + "foot", s + "ankle", "foot_" + ch}});
       list.push_back({ch + "_toe", {s + "toebase", s + "toe", "ball_" + ch, s + "toes"}});
     }
@@ -104,11 +109,13 @@ Expected<JointMap> ParseJointMap(std::string_view json, const std::string& name)
   } catch (const nlohmann::json::parse_error& e) {
     return Status::Error(name + ": invalid JSON at byte " + std::to_string(e.byte));
   }
-  if (!doc.is_object()) return Status::Error(name + " /: expected an object {\"target joint\": \"source joint\"}");
+  if (!doc.is_object())
+    return Status::Error(name + " /: expected an object {\"target joint\": \"source joint\"}");
   JointMap map;
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (!it.value().is_string()) {
-      return Status::Error(name + " /" + it.key() + ": expected the source joint's name as a string");
+      return Status::Error(name + " /" + it.key() +
+                           ": expected the source joint's name as a string");
     }
     map[it.key()] = it.value().get<std::string>();
   }
@@ -132,7 +139,9 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
     const int tj = target.FindJoint(t);
     if (tj < 0) return Status::Error("retarget: the target skeleton has no joint '" + t + "'");
     const int sj = source.FindJoint(s);
-    if (sj < 0) return Status::Error("retarget: the source skeleton has no joint '" + s + "' (mapped to '" + t + "')");
+    if (sj < 0)
+      return Status::Error("retarget: the source skeleton has no joint '" + s + "' (mapped to '" +
+                           t + "')");
     src_of[tj] = sj;
     ++mapped;
   }
@@ -155,7 +164,8 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
       ls.y = lt.y = 0.0f;
       if (glm::length(ls) > 1e-6f && glm::length(lt) > 1e-6f) {
         // The turn about +Y taking ls onto lt: try both signs of the angle.
-        const float angle = std::acos(std::clamp(glm::dot(glm::normalize(ls), glm::normalize(lt)), -1.0f, 1.0f));
+        const float angle =
+            std::acos(std::clamp(glm::dot(glm::normalize(ls), glm::normalize(lt)), -1.0f, 1.0f));
         const glm::quat a = glm::angleAxis(angle, glm::vec3(0, 1, 0));
         const glm::quat b = glm::angleAxis(-angle, glm::vec3(0, 1, 0));
         facing = glm::dot(a * ls, lt) >= glm::dot(b * ls, lt) ? a : b;
@@ -206,7 +216,9 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
 
   const int frames = baked->frame_count;
   std::vector<float> times(frames);
-  for (int f = 0; f < frames; ++f) times[f] = std::min(static_cast<float>(f / static_cast<double>(source_clip.frame_rate)), source_clip.duration);
+  for (int f = 0; f < frames; ++f)
+    times[f] = std::min(static_cast<float>(f / static_cast<double>(source_clip.frame_rate)),
+                        source_clip.duration);
   std::vector<std::vector<float>> dof_values(target.DofCount(), std::vector<float>(frames, 0.0f));
   std::vector<char> dof_used(target.DofCount(), 0);
   std::vector<glm::mat4> s_global(source.JointCount());
@@ -215,24 +227,28 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
   for (int j = 0; j < tn; ++j) {
     const Joint& joint = target.joint(j);
     for (int axis = 0; axis < 3; ++axis) {
-      if (joint.rotation_dof[axis] >= 0) prev[j][axis] = target.dof(joint.rotation_dof[axis]).default_value;
+      if (joint.rotation_dof[axis] >= 0)
+        prev[j][axis] = target.dof(joint.rotation_dof[axis]).default_value;
     }
   }
   for (int f = 0; f < frames; ++f) {
     source.Forward(baked->Pose(f), s_global);
     for (int j = 0; j < tn; ++j) {
       const Joint& joint = target.joint(j);
-      const glm::quat parent_reached = joint.parent >= 0 ? reached[joint.parent] : glm::quat(1, 0, 0, 0);
+      const glm::quat parent_reached =
+          joint.parent >= 0 ? reached[joint.parent] : glm::quat(1, 0, 0, 0);
       const Transform rest_local = target.LocalTransform(j, t_rest_pose);
       if (src_of[j] < 0) {
         reached[j] = parent_reached * rest_local.rotation;
         continue;
       }
       const int s = src_of[j];
-      const glm::quat delta = facing * RotationOf(s_global[s]) * glm::inverse(RotationOf(s_rest[s])) * facing_inv;
+      const glm::quat delta =
+          facing * RotationOf(s_global[s]) * glm::inverse(RotationOf(s_rest[s])) * facing_inv;
       const glm::quat wanted = delta * align[j] * RotationOf(t_rest[j]);
       const glm::quat local = glm::inverse(parent_reached) * wanted;
-      glm::vec3 e = QuatToEulerNear(joint.order, glm::inverse(joint.rest_rotation) * local, prev[j]);
+      glm::vec3 e =
+          QuatToEulerNear(joint.order, glm::inverse(joint.rest_rotation) * local, prev[j]);
       prev[j] = e;
       for (int axis = 0; axis < 3; ++axis) {
         const int d = joint.rotation_dof[axis];

@@ -50,9 +50,9 @@ Expected<JointMap> ParseJointMap(std::string_view json, const std::string& name)
 Expected<JointMap> LoadJointMap(const std::string& path);
 
 struct RetargetOptions {
-  bool align_facing = true;     // step 1
-  bool align_rest = true;       // step 2
-  bool clamp_to_limits = true;  // step 4
+  bool align_facing = true;       // step 1
+  bool align_rest = true;         // step 2
+  bool clamp_to_limits = true;    // step 4
   bool scale_root_motion = true;  // step 5's height ratio (else 1)
 };
 
