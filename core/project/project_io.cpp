@@ -37,6 +37,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/curve/curve_names.h"
+
 namespace kinevo::core {
 namespace {
 
@@ -57,12 +59,6 @@ constexpr size_t kMaxKeys = 10'000'000;   // per channel
 constexpr size_t kMaxTracks = 10'000;
 constexpr size_t kMaxStrips = 1'000'000;  // per track
 
-template <typename E>
-struct EnumName {
-  E value;
-  std::string_view name;
-};
-
 constexpr EnumName<NodeKind> kNodeKinds[] = {{NodeKind::kGroup, "group"},
                                              {NodeKind::kCharacter, "character"},
                                              {NodeKind::kProp, "prop"},
@@ -79,18 +75,10 @@ constexpr EnumName<DofKind> kDofKinds[] = {
 constexpr EnumName<RotationOrder> kRotationOrders[] = {
     {RotationOrder::kXYZ, "XYZ"}, {RotationOrder::kXZY, "XZY"}, {RotationOrder::kYXZ, "YXZ"},
     {RotationOrder::kYZX, "YZX"}, {RotationOrder::kZXY, "ZXY"}, {RotationOrder::kZYX, "ZYX"}};
-constexpr EnumName<Interpolation> kInterpolations[] = {{Interpolation::kConstant, "constant"},
-                                                       {Interpolation::kLinear, "linear"},
-                                                       {Interpolation::kBezier, "bezier"},
-                                                       {Interpolation::kEasing, "easing"}};
-constexpr EnumName<HandleType> kHandleTypes[] = {{HandleType::kFree, "free"},
-                                                 {HandleType::kAligned, "aligned"},
-                                                 {HandleType::kVector, "vector"},
-                                                 {HandleType::kAuto, "auto"},
-                                                 {HandleType::kAutoClamped, "auto_clamped"}};
-constexpr EnumName<Extrapolation> kExtrapolations[] = {{Extrapolation::kConstant, "constant"},
-                                                       {Extrapolation::kLinear, "linear"},
-                                                       {Extrapolation::kCycle, "cycle"}};
+// The curve enums' names are shared with the editor (core/curve/curve_names.h).
+constexpr const auto& kInterpolations = kInterpolationNames;
+constexpr const auto& kHandleTypes = kHandleTypeNames;
+constexpr const auto& kExtrapolations = kExtrapolationNames;
 constexpr EnumName<ChannelKind> kChannelKinds[] = {{ChannelKind::kDof, "dof"},
                                                    {ChannelKind::kEnvironment, "environment"}};
 constexpr EnumName<PlayMode> kPlayModes[] = {
@@ -1465,6 +1453,10 @@ Expected<Project> LoadProject(const std::string& path) {
   Expected<std::string> bytes = ReadFile(path, kMaxProjectFileBytes);
   if (!bytes) return bytes.status();
   return ParseProject(*bytes, path);
+}
+
+std::string_view PropKindName(PropKind kind) {
+  return NameOf(kPropKinds, kind);
 }
 
 }  // namespace kinevo::core

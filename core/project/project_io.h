@@ -31,6 +31,10 @@ inline constexpr size_t kMaxProjectFileBytes = size_t{1} << 30;
 // curve key per line, floats in their shortest exact text; layout in
 // docs/FILE_FORMAT.md). Deterministic: equal projects give equal bytes. A
 // non-finite number is written as null (SaveProject refuses those first).
+// The name project files give a prop kind ("box", "barrier"); the editor
+// shows the same words.
+std::string_view PropKindName(PropKind kind);
+
 std::string ProjectToJson(const Project& project);
 // Parses JSON text, checks every field (type, enum, index, structure) and
 // runs Project::Validate. `source_name` prefixes error messages (a file name).
