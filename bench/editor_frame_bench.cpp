@@ -62,7 +62,7 @@ Stats Summarise(std::vector<float> ms) {
   return s;
 }
 
-std::vector<float> g_kinevo_all, g_example_all;
+std::vector<float> g_kinevo_all, g_kinevo_swapchain_all, g_example_all;
 
 void Report(benchmark::State& state, const std::vector<float>& ms) {
   const Stats s = Summarise(ms);
@@ -72,7 +72,15 @@ void Report(benchmark::State& state, const std::vector<float>& ms) {
   state.counters["frames"] = static_cast<double>(ms.size());
 }
 
-void BM_KinevoEditor(benchmark::State& state) {
+// One editor run per iteration. `present` ("" or "swapchain") is passed as
+// KINEVO_PRESENT: the default on lavapipe presents through X11 shared memory,
+// "swapchain" through Vulkan's swapchain as ImGui's example does.
+void RunKinevo(benchmark::State& state, const char* present, std::vector<float>* all) {
+  if (*present != 0) {
+    setenv("KINEVO_PRESENT", present, 1);
+  } else {
+    unsetenv("KINEVO_PRESENT");
+  }
   const std::string stats = (std::filesystem::temp_directory_path() /
                              ("kinevo_frame_stats_" + std::to_string(getpid()) + ".json"))
                                 .string();
@@ -99,8 +107,17 @@ void BM_KinevoEditor(benchmark::State& state) {
     if (!ms.empty()) ms.erase(ms.begin());  // start-up
   }
   std::filesystem::remove(stats);
-  g_kinevo_all.insert(g_kinevo_all.end(), ms.begin(), ms.end());
+  unsetenv("KINEVO_PRESENT");
+  all->insert(all->end(), ms.begin(), ms.end());
   Report(state, ms);
+}
+
+void BM_KinevoEditor(benchmark::State& state) {
+  RunKinevo(state, "", &g_kinevo_all);
+}
+
+void BM_KinevoEditorSwapchain(benchmark::State& state) {
+  RunKinevo(state, "swapchain", &g_kinevo_swapchain_all);
 }
 
 void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {
@@ -148,6 +165,10 @@ int main(int argc, char** argv) {
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_KinevoEditorSwapchain", BM_KinevoEditorSwapchain)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark("BM_ImGuiExampleGlfwVulkan", BM_ImGuiExampleGlfwVulkan)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
@@ -157,13 +178,16 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  const Stats k = Summarise(g_kinevo_all), e = Summarise(g_example_all);
-  if (k.median > 0 && e.median > 0) {
+  const Stats k = Summarise(g_kinevo_all), ks = Summarise(g_kinevo_swapchain_all),
+              e = Summarise(g_example_all);
+  auto line = [&e](const char* name, const Stats& s) {
+    if (s.median <= 0 || e.median <= 0) return;
     std::printf(
-        "all rounds: kinevo median %.2f ms (%.1f FPS), p95 %.2f ms; example_glfw_vulkan median "
-        "%.2f ms (%.1f FPS), p95 %.2f ms; kinevo/example median ratio %.2f\n",
-        k.median, 1000.0 / k.median, k.p95, e.median, 1000.0 / e.median, e.p95,
-        k.median / e.median);
-  }
+        "all rounds: %s median %.2f ms (%.1f FPS), p95 %.2f ms; ratio to the example %.2f\n", name,
+        s.median, 1000.0 / s.median, s.p95, s.median / e.median);
+  };
+  line("kinevo (default presentation)", k);
+  line("kinevo (KINEVO_PRESENT=swapchain)", ks);
+  line("example_glfw_vulkan", e);
   return 0;
 }

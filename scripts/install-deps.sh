@@ -6,8 +6,9 @@ set -euo pipefail
 packages=(
   # toolchain (clang and libclang-rt-14-dev also give tests/fuzz libFuzzer, ASan and UBSan)
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
-  # window, math, glTF, images
-  libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev
+  # window, math, glTF, images; Xlib + XShm (+ Xrandr for glfw3native.h): a CPU Vulkan
+  # device presents through MIT-SHM
+  libglfw3-dev libx11-dev libxext-dev libxrandr-dev libglm-dev libtinygltf-dev libopenimageio-dev
   # OpenImageIO's CMake config insists on /usr/bin/iconvert, which ships in the tools package
   openimageio-tools
   # Vulkan: loader, headers, shader compiler, software driver (lavapipe), tools

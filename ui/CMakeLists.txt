@@ -4,6 +4,7 @@
 find_package(PkgConfig)
 find_package(glfw3 QUIET)
 find_package(Vulkan QUIET)
+find_package(X11 QUIET)
 find_program(KINEVO_GLSLC glslc)
 if(PkgConfig_FOUND)
   pkg_check_modules(IMGUI QUIET imgui)
@@ -13,8 +14,9 @@ if(PkgConfig_FOUND)
 endif()
 set(KINEVO_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
 if(NOT (IMGUI_FOUND AND glfw3_FOUND AND Vulkan_FOUND AND OIIO_FOUND AND KINEVO_GLSLC
+        AND X11_FOUND AND X11_Xext_FOUND
         AND EXISTS ${KINEVO_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp))
-  message(STATUS "kinevo_ui: ImGui, GLFW, Vulkan, OpenImageIO or glslc missing; the editor is not built")
+  message(STATUS "kinevo_ui: ImGui, GLFW, Vulkan, OpenImageIO, Xlib/Xext or glslc missing; the editor is not built")
   return()
 endif()
 
@@ -49,7 +51,13 @@ target_include_directories(kinevo_ui PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUD
                            PRIVATE ${shader_dir})
 # kinevo_assets: File > New starts from the bundled humanoid.
 target_link_libraries(kinevo_ui PUBLIC kinevo_core kinevo_assets glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
-                      ${IMGUI_LINK_LIBRARIES})
+                      ${IMGUI_LINK_LIBRARIES} X11::X11 X11::Xext)
 # Vulkan create-info structs are initialised as {sType} and filled field by
 # field; the remaining members are zero on purpose.
 target_compile_options(kinevo_ui PRIVATE -Wno-missing-field-initializers)
+# Sanitizer builds: every program linking kinevo_ui keeps the libraries it
+# loads at run time (the Vulkan driver) mapped, so LeakSanitizer still scans
+# their globals; see tests/sanitizers/keep_libraries_loaded.cpp.
+if(KINEVO_SANITIZE)
+  target_sources(kinevo_ui INTERFACE ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_libraries_loaded.cpp)
+endif()

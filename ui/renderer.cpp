@@ -1,6 +1,7 @@
 #include "ui/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,7 @@
 
 #include "imgui.h"
 #include "imgui_impl_vulkan.h"
+#include "ui/x11_shm_present.h"
 
 namespace kinevo::ui {
 namespace {
@@ -149,6 +151,8 @@ float LinearFromDisplay(float v) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
+Renderer::Renderer() = default;
+
 Renderer::~Renderer() {
   if (device_ == VK_NULL_HANDLE) {
     if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
@@ -157,6 +161,7 @@ Renderer::~Renderer() {
   }
   vkDeviceWaitIdle(device_);
   if (imgui_ready_) ImGui_ImplVulkan_Shutdown();
+  if (shm_) DestroyShmTargets();
   DestroySwapchain();
   for (FrameSlot& f : frames_) {
     if (f.vertex_buffer) {
@@ -184,6 +189,7 @@ Renderer::~Renderer() {
 
 std::string Renderer::PresentModeName() const {
   if (offscreen_) return "offscreen";
+  if (shm_) return "x11-shm";
   switch (present_mode_) {
     case VK_PRESENT_MODE_MAILBOX_KHR:
       return "mailbox";
@@ -363,6 +369,33 @@ core::Status Renderer::Init(GLFWwindow* window) {
     }
   }
   present_mode_ = ChoosePresentMode(physical_, surface_);
+
+  // A CPU device draws into host memory anyway: hand finished frames to the
+  // X server through shared memory rather than the swapchain's socket copy
+  // (ui/x11_shm_present.h). KINEVO_PRESENT=swapchain keeps the swapchain,
+  // KINEVO_PRESENT=shm asks for shared memory with any device.
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  const char* forced = std::getenv("KINEVO_PRESENT");
+  const std::string present = forced != nullptr ? forced : "";
+  if (present == "shm" ||
+      (present != "swapchain" && props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU)) {
+    std::string why_not;
+    shm_ = X11ShmPresenter::Create(window_, &why_not);
+    if (!shm_) present_note_ = "X11 shared-memory presentation unavailable: " + why_not;
+  }
+  if (shm_) {
+    color_format_ = shm_->pixel_order() == X11ShmPresenter::PixelOrder::kBgra
+                        ? VK_FORMAT_B8G8R8A8_UNORM
+                        : VK_FORMAT_R8G8B8A8_UNORM;
+    if (core::Status s = CreateRenderPass(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL); !s) return s;
+    if (core::Status s = CreatePipelines(); !s) return s;
+    min_image_count_ = kFramesInFlight;
+    // Presenting here waits for the rasterisation; deferred to the next
+    // frame's start, the CPU builds that frame meanwhile.
+    defer_present_ = true;
+    return CreateShmTargets();
+  }
   if (core::Status s = CreateRenderPass(VK_IMAGE_LAYOUT_PRESENT_SRC_KHR); !s) return s;
   if (core::Status s = CreatePipelines(); !s) return s;
   return CreateSwapchain();
@@ -499,6 +532,19 @@ core::Status Renderer::CreateDepth() {
                      &depth_image_, &depth_memory_, &depth_view_);
 }
 
+core::Status Renderer::CreateFramebuffer(VkImageView color, VkFramebuffer* out) {
+  VkImageView attachments[2] = {color, depth_view_};
+  VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fbi.renderPass = render_pass_;
+  fbi.attachmentCount = 2;
+  fbi.pAttachments = attachments;
+  fbi.width = extent_.width;
+  fbi.height = extent_.height;
+  fbi.layers = 1;
+  KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, out), "vkCreateFramebuffer");
+  return core::Status::Ok();
+}
+
 core::Status Renderer::CreateOffscreenTarget() {
   if (core::Status s = CreateDepth(); !s) return s;
   views_.resize(1);
@@ -510,16 +556,8 @@ core::Status Renderer::CreateOffscreenTarget() {
     return s;
   }
   images_ = {offscreen_image_};
-  VkImageView attachments[2] = {views_[0], depth_view_};
-  VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fbi.renderPass = render_pass_;
-  fbi.attachmentCount = 2;
-  fbi.pAttachments = attachments;
-  fbi.width = extent_.width;
-  fbi.height = extent_.height;
-  fbi.layers = 1;
   framebuffers_.resize(1);
-  KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[0]), "vkCreateFramebuffer");
+  if (core::Status s = CreateFramebuffer(views_[0], &framebuffers_[0]); !s) return s;
   return core::Status::Ok();
 }
 
@@ -574,16 +612,7 @@ core::Status Renderer::CreateSwapchain() {
     vi.format = color_format_;
     vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     KINEVO_VK(vkCreateImageView(device_, &vi, nullptr, &views_[i]), "vkCreateImageView");
-    VkImageView attachments[2] = {views_[i], depth_view_};
-    VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    fbi.renderPass = render_pass_;
-    fbi.attachmentCount = 2;
-    fbi.pAttachments = attachments;
-    fbi.width = extent_.width;
-    fbi.height = extent_.height;
-    fbi.layers = 1;
-    KINEVO_VK(vkCreateFramebuffer(device_, &fbi, nullptr, &framebuffers_[i]),
-              "vkCreateFramebuffer");
+    if (core::Status s = CreateFramebuffer(views_[i], &framebuffers_[i]); !s) return s;
   }
   if (imgui_ready_) ImGui_ImplVulkan_SetMinImageCount(min_image_count_);
   return core::Status::Ok();
@@ -607,6 +636,59 @@ void Renderer::DestroySwapchain() {
   offscreen_memory_ = VK_NULL_HANDLE;
   if (swapchain_) vkDestroySwapchainKHR(device_, swapchain_, nullptr);
   swapchain_ = VK_NULL_HANDLE;
+}
+
+core::Status Renderer::CreateShmTargets() {
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  extent_ = {static_cast<uint32_t>(std::max(fw, 0)), static_cast<uint32_t>(std::max(fh, 0))};
+  if (extent_.width == 0 || extent_.height == 0) return core::Status::Ok();  // minimised
+  if (core::Status s = CreateDepth(); !s) return s;
+  const size_t bytes = static_cast<size_t>(extent_.width) * extent_.height * 4;
+  images_.assign(kFramesInFlight, VK_NULL_HANDLE);
+  views_.assign(kFramesInFlight, VK_NULL_HANDLE);
+  framebuffers_.assign(kFramesInFlight, VK_NULL_HANDLE);
+  for (int k = 0; k < kFramesInFlight; ++k) {
+    FrameSlot& slot = frames_[k];
+    if (core::Status s =
+            CreateImage(physical_, device_, color_format_, extent_,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_ASPECT_COLOR_BIT, &images_[k], &slot.color_memory, &views_[k]);
+        !s) {
+      return s;
+    }
+    if (core::Status s = CreateFramebuffer(views_[k], &framebuffers_[k]); !s) return s;
+    if (core::Status s = CreateBuffer(physical_, device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                      true, &slot.frame_buffer, &slot.frame_memory);
+        !s) {
+      return s;
+    }
+    KINEVO_VK(vkMapMemory(device_, slot.frame_memory, 0, bytes, 0, &slot.frame_mapped),
+              "vkMapMemory");
+  }
+  can_capture_ = true;
+  return shm_->Resize(static_cast<int>(extent_.width), static_cast<int>(extent_.height),
+                      kFramesInFlight);
+}
+
+void Renderer::DestroyShmTargets() {
+  for (FrameSlot& slot : frames_) {
+    if (slot.frame_buffer) vkDestroyBuffer(device_, slot.frame_buffer, nullptr);
+    if (slot.frame_memory) vkFreeMemory(device_, slot.frame_memory, nullptr);
+    slot.frame_buffer = VK_NULL_HANDLE;
+    slot.frame_memory = VK_NULL_HANDLE;
+    slot.frame_mapped = nullptr;
+  }
+  for (VkImage image : images_) {
+    if (image) vkDestroyImage(device_, image, nullptr);
+  }
+  for (FrameSlot& slot : frames_) {
+    if (slot.color_memory) vkFreeMemory(device_, slot.color_memory, nullptr);
+    slot.color_memory = VK_NULL_HANDLE;
+  }
+  // Framebuffers, views and depth go the swapchain's way; images_ were ours.
+  images_.clear();
+  DestroySwapchain();
 }
 
 core::Status Renderer::InitImGui() {
@@ -694,8 +776,44 @@ core::Status Renderer::EnsureReadback(size_t bytes) {
   return core::Status::Ok();
 }
 
+core::Status Renderer::PresentPending() {
+  if (!pending_.valid) return core::Status::Ok();
+  pending_.valid = false;
+  {
+    const auto t = std::chrono::steady_clock::now();
+    KINEVO_VK(vkWaitForFences(device_, 1, &pending_.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    timings_.raster_ms =
+        std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t).count();
+  }
+  if (shm_) {
+    // The slot's pixels are in host memory; the X server copies them out of
+    // the shared buffer while the next frame is built and rasterised.
+    const int k = static_cast<int>(pending_.image);
+    shm_->WaitForServer(k);
+    std::memcpy(shm_->buffer(k), frames_[k].frame_mapped, shm_->buffer_bytes());
+    shm_->Put(k);
+    return core::Status::Ok();
+  }
+  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  present.waitSemaphoreCount = 1;
+  present.pWaitSemaphores = &pending_.render_finished;
+  present.swapchainCount = 1;
+  present.pSwapchains = &swapchain_;
+  present.pImageIndices = &pending_.image;
+  VkResult presented = vkQueuePresentKHR(queue_, &present);
+  if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR &&
+      presented != VK_ERROR_OUT_OF_DATE_KHR) {
+    return VkError("vkQueuePresentKHR", presented);
+  }
+  return core::Status::Ok();
+}
+
 void Renderer::WaitIdle() {
-  if (device_) vkDeviceWaitIdle(device_);
+  if (!device_) return;
+  // The last frame was submitted but not yet shown; a failed present at
+  // shutdown has nothing left to report to.
+  (void)PresentPending();
+  vkDeviceWaitIdle(device_);
 }
 
 core::Status Renderer::RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
@@ -757,7 +875,8 @@ core::Status Renderer::RecordScene(FrameSlot& slot, const SceneGeometry& geometr
   return core::Status::Ok();
 }
 
-void Renderer::RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout) {
+void Renderer::RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout,
+                                    VkBuffer buffer) {
   VkImageMemoryBarrier to_src{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   to_src.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   to_src.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
@@ -772,14 +891,13 @@ void Renderer::RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageL
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent_.width, extent_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_buffer_, 1,
-                         &region);
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
   VkBufferMemoryBarrier to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
   to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
   to_host.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   to_host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  to_host.buffer = readback_buffer_;
+  to_host.buffer = buffer;
   to_host.size = VK_WHOLE_SIZE;
   VkImageMemoryBarrier back = to_src;
   back.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
@@ -797,27 +915,53 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
                                  Rgba8Image* capture) {
   if (offscreen_) return core::Status::Error("DrawFrame needs a window; use RenderOffscreen");
   FrameSlot& slot = frames_[frame_index_];
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<float, std::milli>(Clock::now() - t).count();
+  };
+  timings_ = FrameTimings{};
+  // Shared-memory presentation shows the previous frame only now, after the
+  // CPU built this one: showing it waits for its rasterisation.
+  Clock::time_point t = Clock::now();
+  if (core::Status s = PresentPending(); !s) return s;
+  timings_.present_ms = ms_since(t);
+  t = Clock::now();
   KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  timings_.wait_ms = ms_since(t);
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw == 0 || fh == 0) return core::Status::Ok();
-  if (swapchain_ == VK_NULL_HANDLE || static_cast<uint32_t>(fw) != extent_.width ||
-      static_cast<uint32_t>(fh) != extent_.height) {
-    vkDeviceWaitIdle(device_);
-    DestroySwapchain();
-    if (core::Status s = CreateSwapchain(); !s) return s;
-    if (swapchain_ == VK_NULL_HANDLE) return core::Status::Ok();
-  }
+  const bool resized =
+      static_cast<uint32_t>(fw) != extent_.width || static_cast<uint32_t>(fh) != extent_.height;
   uint32_t index = 0;
-  VkResult acquired = vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, slot.image_available,
-                                            VK_NULL_HANDLE, &index);
-  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
-    vkDeviceWaitIdle(device_);
-    DestroySwapchain();
-    return CreateSwapchain();
+  t = Clock::now();
+  if (shm_) {
+    if (resized || images_.empty()) {
+      vkDeviceWaitIdle(device_);
+      DestroyShmTargets();
+      if (core::Status s = CreateShmTargets(); !s) return s;
+      if (images_.empty()) return core::Status::Ok();
+    }
+    index = frame_index_;  // each slot renders into its own image
+  } else {
+    if (swapchain_ == VK_NULL_HANDLE || resized) {
+      vkDeviceWaitIdle(device_);
+      DestroySwapchain();
+      if (core::Status s = CreateSwapchain(); !s) return s;
+      if (swapchain_ == VK_NULL_HANDLE) return core::Status::Ok();
+    }
+    VkResult acquired = vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, slot.image_available,
+                                              VK_NULL_HANDLE, &index);
+    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+      vkDeviceWaitIdle(device_);
+      DestroySwapchain();
+      return CreateSwapchain();
+    }
+    if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR)
+      return VkError("vkAcquireNextImageKHR", acquired);
   }
-  if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR)
-    return VkError("vkAcquireNextImageKHR", acquired);
+  timings_.acquire_ms = ms_since(t);
+  t = Clock::now();
   if (capture != nullptr && !can_capture_) {
     return core::Status::Error(
         "Vulkan: this surface cannot be read back (no TRANSFER_SRC usage); screenshots are "
@@ -826,7 +970,7 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   KINEVO_VK(vkResetFences(device_, 1, &slot.fence), "vkResetFences");
 
   const size_t capture_bytes = static_cast<size_t>(extent_.width) * extent_.height * 4;
-  if (capture != nullptr) {
+  if (capture != nullptr && !shm_) {
     if (core::Status s = EnsureReadback(capture_bytes); !s) return s;
   }
 
@@ -855,49 +999,57 @@ core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4&
   if (core::Status s = RecordScene(slot, geometry, view_proj, eye, rect); !s) return s;
   if (ui != nullptr && imgui_ready_) ImGui_ImplVulkan_RenderDrawData(ui, cmd);
   vkCmdEndRenderPass(cmd);
-  if (capture != nullptr)
-    RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+  if (shm_) {
+    RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         slot.frame_buffer);
+  } else if (capture != nullptr) {
+    RecordCopyToReadback(cmd, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, readback_buffer_);
+  }
   KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
 
   VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.waitSemaphoreCount = 1;
-  submit.pWaitSemaphores = &slot.image_available;
-  submit.pWaitDstStageMask = &wait_stage;
+  if (!shm_) {
+    submit.waitSemaphoreCount = 1;
+    submit.pWaitSemaphores = &slot.image_available;
+    submit.pWaitDstStageMask = &wait_stage;
+    submit.signalSemaphoreCount = 1;
+    submit.pSignalSemaphores = &slot.render_finished;
+  }
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cmd;
-  submit.signalSemaphoreCount = 1;
-  submit.pSignalSemaphores = &slot.render_finished;
+  timings_.record_ms = ms_since(t);
+  t = Clock::now();
   KINEVO_VK(vkQueueSubmit(queue_, 1, &submit, slot.fence), "vkQueueSubmit");
-  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-  present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &slot.render_finished;
-  present.swapchainCount = 1;
-  present.pSwapchains = &swapchain_;
-  present.pImageIndices = &index;
-  VkResult presented = vkQueuePresentKHR(queue_, &present);
+  timings_.submit_ms = ms_since(t);
+  pending_ = PendingPresent{true, index, slot.render_finished, slot.fence};
   frame_index_ = (frame_index_ + 1) % kFramesInFlight;
-  if (presented != VK_SUCCESS && presented != VK_SUBOPTIMAL_KHR &&
-      presented != VK_ERROR_OUT_OF_DATE_KHR) {
-    return VkError("vkQueuePresentKHR", presented);
-  }
+  if (defer_present_ && capture == nullptr) return core::Status::Ok();
+  t = Clock::now();
+  if (core::Status s = PresentPending(); !s) return s;
+  timings_.present_ms += ms_since(t);
 
   if (capture != nullptr) {
     KINEVO_VK(vkWaitForFences(device_, 1, &slot.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    capture->width = static_cast<int>(extent_.width);
-    capture->height = static_cast<int>(extent_.height);
-    capture->pixels.resize(capture_bytes);
-    const uint8_t* src = static_cast<const uint8_t*>(readback_mapped_);
-    const bool bgra =
-        color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
-    for (size_t i = 0; i < capture_bytes; i += 4) {
-      capture->pixels[i + 0] = src[i + (bgra ? 2 : 0)];
-      capture->pixels[i + 1] = src[i + 1];
-      capture->pixels[i + 2] = src[i + (bgra ? 0 : 2)];
-      capture->pixels[i + 3] = 255;
-    }
+    ReadCapture(shm_ ? slot.frame_mapped : readback_mapped_, capture);
   }
   return core::Status::Ok();
+}
+
+void Renderer::ReadCapture(const void* pixels, Rgba8Image* capture) const {
+  const size_t bytes = static_cast<size_t>(extent_.width) * extent_.height * 4;
+  capture->width = static_cast<int>(extent_.width);
+  capture->height = static_cast<int>(extent_.height);
+  capture->pixels.resize(bytes);
+  const uint8_t* src = static_cast<const uint8_t*>(pixels);
+  const bool bgra =
+      color_format_ == VK_FORMAT_B8G8R8A8_UNORM || color_format_ == VK_FORMAT_B8G8R8A8_SRGB;
+  for (size_t i = 0; i < bytes; i += 4) {
+    capture->pixels[i + 0] = src[i + (bgra ? 2 : 0)];
+    capture->pixels[i + 1] = src[i + 1];
+    capture->pixels[i + 2] = src[i + (bgra ? 0 : 2)];
+    capture->pixels[i + 3] = 255;
+  }
 }
 
 core::Status Renderer::RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,
@@ -930,7 +1082,8 @@ core::Status Renderer::RenderOffscreen(const SceneGeometry& geometry, const glm:
                            static_cast<float>(extent_.height)};
   if (core::Status s = RecordScene(slot, geometry, view_proj, eye, whole); !s) return s;
   vkCmdEndRenderPass(cmd);
-  RecordCopyToReadback(cmd, offscreen_image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  RecordCopyToReadback(cmd, offscreen_image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                       readback_buffer_);
   KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,13 +40,24 @@ struct RgbaFloatImage {
 
 float LinearFromDisplay(float encoded);  // the sRGB transfer function, inverted
 
+// Where the last DrawFrame spent its wall time, in milliseconds (for
+// --frame-stats and the frame-time bench): presenting (raster_ms of it spent
+// waiting for the frame's rasterisation; with the swapchain on lavapipe the
+// present also copies the image to the X server), waiting for the frame
+// slot's fence, acquiring the image, recording and submitting.
+struct FrameTimings {
+  float wait_ms = 0, acquire_ms = 0, record_ms = 0, submit_ms = 0, present_ms = 0, raster_ms = 0;
+};
+
 struct ViewportRect {
   float x = 0, y = 0, width = 1, height = 1;  // framebuffer pixels
 };
 
+class X11ShmPresenter;
+
 class Renderer {
  public:
-  Renderer() = default;
+  Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
   ~Renderer();
@@ -60,14 +72,20 @@ class Renderer {
   // (window mode).
   core::Status InitImGui();
   std::string DeviceName() const { return device_name_; }
-  // "mailbox", "immediate" or "fifo": the swapchain's present mode.
+  // How frames reach the window: "x11-shm" (a CPU device drawing into an X11
+  // window, see ui/x11_shm_present.h), else the swapchain's present mode
+  // "mailbox", "immediate" or "fifo"; "offscreen" without a window.
   std::string PresentModeName() const;
+  // Why the X11 shared-memory path is not used, when it was considered and
+  // refused ("" otherwise); the editor logs it.
+  const std::string& present_note() const { return present_note_; }
 
   // Renders the scene into `rect` and the ImGui draw data over everything,
-  // then presents. The window is cleared to the panel colour, or to the ImGui
-  // style's WindowBg colour when its alpha is 0 (then panels cost no fill). With `capture`, the
-  // presented image is also read back. Up to kFramesInFlight frames are queued, so the CPU builds
-  // the next frame while the previous one rasterises.
+  // then presents: through the swapchain at once, through X11 shared memory
+  // at the start of the next call (WaitIdle shows the last frame). The window is cleared to the
+  // panel colour, or to the ImGui style's WindowBg colour when its alpha is 0 (then panels cost no
+  // fill). With `capture`, the presented image is also read back. Up to kFramesInFlight frames are
+  // queued, so the CPU builds the next frame while the previous one rasterises.
   core::Status DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                          const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                          Rgba8Image* capture);
@@ -76,6 +94,7 @@ class Renderer {
   core::Status RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,
                                const glm::vec3& eye, RgbaFloatImage* out);
   void WaitIdle();
+  const FrameTimings& last_timings() const { return timings_; }
 
   static constexpr int kFramesInFlight = 2;
 
@@ -90,14 +109,28 @@ class Renderer {
     VkDeviceMemory vertex_memory = VK_NULL_HANDLE;
     void* vertex_mapped = nullptr;
     size_t vertex_capacity = 0;
+    // X11 shared-memory presentation only: the slot's colour target
+    // (images_/views_/framebuffers_[slot]) and the host buffer it is copied
+    // into for the X server.
+    VkDeviceMemory color_memory = VK_NULL_HANDLE;
+    VkBuffer frame_buffer = VK_NULL_HANDLE;
+    VkDeviceMemory frame_memory = VK_NULL_HANDLE;
+    void* frame_mapped = nullptr;
   };
 
+  core::Status PresentPending();
+  core::Status CreateShmTargets();
+  void DestroyShmTargets();
+  // Reads the slot's finished frame (host memory) into `capture`.
+  void ReadCapture(const void* pixels, Rgba8Image* capture) const;
   core::Status CreateInstance(bool for_window);
   core::Status PickDevice();
   core::Status CreateDeviceAndFrames(bool swapchain);
   core::Status CreateRenderPass(VkImageLayout color_final_layout);
   core::Status CreatePipelines();
   core::Status CreateDepth();
+  // A framebuffer of `color` and the depth image at extent_.
+  core::Status CreateFramebuffer(VkImageView color, VkFramebuffer* out);
   core::Status CreateSwapchain();
   void DestroySwapchain();
   core::Status CreateOffscreenTarget();
@@ -108,7 +141,8 @@ class Renderer {
   core::Status RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
                            const glm::mat4& view_proj, const glm::vec3& eye,
                            const ViewportRect& rect);
-  void RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout);
+  void RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout,
+                            VkBuffer buffer);
 
   GLFWwindow* window_ = nullptr;
   bool offscreen_ = false;
@@ -147,6 +181,19 @@ class Renderer {
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   std::array<FrameSlot, kFramesInFlight> frames_{};
   uint32_t frame_index_ = 0;
+  FrameTimings timings_;
+  // The frame submitted last. The swapchain presents it at once; X11 shared
+  // memory at the start of the next DrawFrame (at once for a capture).
+  struct PendingPresent {
+    bool valid = false;
+    uint32_t image = 0;
+    VkSemaphore render_finished = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+  };
+  PendingPresent pending_;
+  bool defer_present_ = false;
+  std::unique_ptr<X11ShmPresenter> shm_;  // set: frames go to the window through MIT-SHM
+  std::string present_note_;
 
   VkBuffer readback_buffer_ = VK_NULL_HANDLE;
   VkDeviceMemory readback_memory_ = VK_NULL_HANDLE;

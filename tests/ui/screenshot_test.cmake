@@ -1,7 +1,9 @@
 # ui.screenshot: runs `kinevo --screenshot` under Xvfb on the demo project with
 # a joint selected, then checks the PNG (size, not uniform, selection colour at
 # the joint's projection); then again with no selection as a negative control.
-# Variables: KINEVO, CHECK, PROJECT, OUT_DIR.
+# Variables: KINEVO, CHECK, PROJECT, OUT_DIR; EXPECT_PRESENT (optional): a
+# regex the editor's "present MODE" line must match, so a run meant for one
+# presentation path fails if it silently took the other.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 file(MAKE_DIRECTORY ${OUT_DIR})
 
@@ -17,6 +19,9 @@ function(run_shot out select_args result_var)
     message(FATAL_ERROR "unexpected kinevo output:\n${stdout}\n${stderr}")
   endif()
   set(${result_var} "${CMAKE_MATCH_1};${CMAKE_MATCH_2};${CMAKE_MATCH_3};${CMAKE_MATCH_4}" PARENT_SCOPE)
+  if(DEFINED EXPECT_PRESENT AND NOT stdout MATCHES "present (${EXPECT_PRESENT})\n")
+    message(FATAL_ERROR "expected presentation '${EXPECT_PRESENT}', the editor said:\n${stdout}")
+  endif()
 endfunction()
 
 run_shot(${OUT_DIR}/selected.png "--select;l_elbow" shot)
