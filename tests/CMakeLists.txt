@@ -55,9 +55,28 @@ if(TARGET kinevo_ui AND TARGET kinevo)
   add_test(NAME ui.screenshot
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
                    -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
-                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_screenshots
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_screenshots -DEXPECT_PRESENT=x11-shm
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
   set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 300)
+  # The same screenshot through the Vulkan swapchain: on lavapipe the editor
+  # presents through X11 shared memory by default, so the swapchain path
+  # (every GPU's) is kept under test here.
+  add_test(NAME ui.screenshot_swapchain
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_screenshots_swapchain
+                   "-DEXPECT_PRESENT=mailbox|immediate|fifo"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
+  set_tests_properties(ui.screenshot_swapchain PROPERTIES LABELS ui TIMEOUT 300
+                       ENVIRONMENT KINEVO_PRESENT=swapchain)
+  # The X11 shared-memory presenter against Xvfb: what it puts is what the
+  # server shows.
+  find_program(KINEVO_XVFB_RUN xvfb-run REQUIRED)
+  add_executable(ui_x11_shm_present_check ui/x11_shm_present_check.cpp)
+  target_link_libraries(ui_x11_shm_present_check PRIVATE kinevo_ui GTest::gtest GTest::gtest_main)
+  add_test(NAME ui.x11_shm_present
+           COMMAND ${KINEVO_XVFB_RUN} -a -s "-screen 0 320x240x24" $<TARGET_FILE:ui_x11_shm_present_check>)
+  set_tests_properties(ui.x11_shm_present PROPERTIES LABELS ui TIMEOUT 120)
   # A scripted session in the real window: keying, undo/redo, save/reload.
   add_test(NAME ui.script
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
@@ -84,6 +103,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_easing
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/easing_test.cmake)
   set_tests_properties(ui.easing PROPERTIES LABELS ui TIMEOUT 300)
+  # The inspector's Key section and handle types (V): typed frame / value, undo, save/reopen.
+  add_test(NAME ui.key_properties
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/key_properties.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_key_properties
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/key_properties_test.cmake)
+  set_tests_properties(ui.key_properties PROPERTIES LABELS ui TIMEOUT 300)
   # The viewport's rotate gizmo and IK drag, driven through published anchors.
   add_test(NAME ui.gizmo
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
@@ -100,6 +127,22 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_dope_sheet
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/dope_sheet_script.cmake)
   set_tests_properties(ui.dope_sheet PROPERTIES LABELS ui TIMEOUT 300)
+  # The start screen (no project on the command line) and outliner selection.
+  add_test(NAME ui.start_screen
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DDEMO=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/start_screen.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_start_screen
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/start_screen_test.cmake)
+  set_tests_properties(ui.start_screen PROPERTIES LABELS ui TIMEOUT 300)
+  # Render > Render Animation... and F12: the dialog by clicks, the background job, the frames.
+  add_test(NAME ui.render
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/render.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_render
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/render_test.cmake)
+  set_tests_properties(ui.render PROPERTIES LABELS ui TIMEOUT 300)
 endif()
 
 # kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.

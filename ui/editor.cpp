@@ -17,11 +17,14 @@
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_vulkan.h"
 #include "ui/editor_state.h"
+#include "ui/frame_pacing.h"
 #include "ui/image_file.h"
+#include "ui/preferences.h"
 #include "ui/panels/inspector.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/outliner.h"
 #include "ui/panels/panel.h"
+#include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
 #include "ui/panels/viewport.h"
 #include "ui/renderer.h"
@@ -46,6 +49,7 @@ struct Options {
   std::string frame_stats;
   std::string preferences;         // --preferences FILE ("" : the default place)
   float autosave_seconds = -1.0f;  // --autosave-seconds S (negative: the preference)
+  bool start_screen = false;       // --start-screen: show it even in an automated run
 };
 
 bool ParseOptions(int argc, char** argv, Options* o, std::string* error) {
@@ -106,6 +110,8 @@ bool ParseOptions(int argc, char** argv, Options* o, std::string* error) {
         *error = "--autosave-seconds expects a positive number, got '" + std::string(v) + "'";
         return false;
       }
+    } else if (a == "--start-screen") {
+      o->start_screen = true;
     } else if (a == "--play") {
       o->play = true;
     } else if (a == "--curves") {
@@ -133,8 +139,13 @@ class Editor {
   }
   EditorState& state() { return state_; }
   MenuBar& menu_bar() { return menu_bar_; }
+  StartScreen& start_screen() { return start_screen_; }
+  // Wall time of the last Frame() before it handed the frame to the renderer:
+  // input, panels, scene geometry, ImGui::Render.
+  float build_ms() const { return build_ms_; }
 
   core::Status Frame(float dt, UiScript* script, Rgba8Image* capture, glm::vec2* selected_pixel) {
+    const auto build_start = std::chrono::steady_clock::now();
     if (state_.playing) state_.Advance(dt);
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -159,13 +170,17 @@ class Editor {
     const glm::mat4 view_proj = state_.camera.Projection(aspect) * state_.camera.View();
     viewport_.HandleInput(state_, geometry, view_proj);
     viewport_.DrawOverlay(state_, geometry, view_proj, selected_pixel);
-    menu_bar_.DrawModals(state_);  // last: see MenuBar::DrawModals
+    start_screen_.Draw(state_, menu_bar_);  // before the modals: see StartScreen::Draw
+    menu_bar_.DrawModals(state_);           // last: see MenuBar::DrawModals
     ImGui::Render();
 
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 fb = io.DisplayFramebufferScale;
     ViewportRect rect{l.view_pos.x * fb.x, l.view_pos.y * fb.y, l.view_size.x * fb.x,
                       l.view_size.y * fb.y};
+    build_ms_ =
+        std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - build_start)
+            .count();
     core::Status s = renderer_->DrawFrame(geometry, view_proj, state_.camera.Eye(), rect,
                                           ImGui::GetDrawData(), capture);
     state_.frame_ms.push_back(dt * 1000.0f);
@@ -194,7 +209,7 @@ class Editor {
   // Blender's keys where they apply.
   void HandleShortcuts() {
     ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || menu_bar_.ModalOpen()) return;
+    if (io.WantTextInput || menu_bar_.ModalOpen() || start_screen_.IsOpen()) return;
     EditorState& s = state_;
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
     if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) s.playing = !s.playing;
@@ -214,6 +229,9 @@ class Editor {
       menu_bar_.RequestExport(s);  // over the curve editor Ctrl+E is its easing menu
     }
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) menu_bar_.RequestQuit(s);
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) {  // Render (ui/panels/render_dialog.h)
+      ctrl ? menu_bar_.render().OpenDialog(s) : menu_bar_.render().RenderImage(s);
+    }
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) s.ChangeTime(s.time - 1.0f / s.FrameRate());
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) s.ChangeTime(s.time + 1.0f / s.FrameRate());
     if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false) && !s.curve_editor_hovered) {
@@ -244,9 +262,11 @@ class Editor {
 
   Renderer* renderer_;
   SceneGeometry geometry_;
+  float build_ms_ = 0.0f;
   EditorState state_;
   MenuBar menu_bar_;
   Outliner outliner_;
+  StartScreen start_screen_;
   Inspector inspector_;
   TimelinePanel timeline_;
   Viewport viewport_;
@@ -306,11 +326,38 @@ void GlfwError(int code, const char* message) {
 }
 
 // Writes the per-frame wall times of a --frame-stats run as JSON.
-bool WriteFrameStats(const std::string& path, const std::vector<float>& frame_ms) {
+// Per-frame wall times for --frame-stats: the whole frame and its phases.
+struct FrameStats {
+  std::vector<float> frame_ms, build_ms, wait_ms, acquire_ms, record_ms, submit_ms, present_ms,
+      raster_ms;
+  void Add(float build, const FrameTimings& t) {
+    build_ms.push_back(build);
+    wait_ms.push_back(t.wait_ms);
+    acquire_ms.push_back(t.acquire_ms);
+    record_ms.push_back(t.record_ms);
+    submit_ms.push_back(t.submit_ms);
+    present_ms.push_back(t.present_ms);
+    raster_ms.push_back(t.raster_ms);
+  }
+};
+
+bool WriteFrameStats(const std::string& path, const FrameStats& stats) {
   std::ofstream out(path);
-  out << "{\"frame_ms\": [";
-  for (size_t i = 0; i < frame_ms.size(); ++i) out << (i ? ", " : "") << frame_ms[i];
-  out << "]}\n";
+  auto array = [&out](const char* name, const std::vector<float>& v, bool last) {
+    out << "\"" << name << "\": [";
+    for (size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+    out << (last ? "]" : "],\n ");
+  };
+  out << "{";
+  array("frame_ms", stats.frame_ms, false);
+  array("build_ms", stats.build_ms, false);
+  array("wait_ms", stats.wait_ms, false);
+  array("acquire_ms", stats.acquire_ms, false);
+  array("record_ms", stats.record_ms, false);
+  array("submit_ms", stats.submit_ms, false);
+  array("present_ms", stats.present_ms, false);
+  array("raster_ms", stats.raster_ms, true);
+  out << "}\n";
   return static_cast<bool>(out);
 }
 
@@ -325,7 +372,7 @@ int RunEditor(int argc, char** argv) {
                  "usage: kinevo [PROJECT.kinevo] [--screenshot OUT.png] [--frames N] [--time T]\n"
                  "              [--select JOINT] [--clip NAME] [--size WxH] [--curves]\n"
                  "              [--script FILE] [--play] [--frame-stats OUT.json]\n"
-                 "              [--preferences FILE] [--autosave-seconds S]\n");
+                 "              [--preferences FILE] [--autosave-seconds S] [--start-screen]\n");
     return error.empty() ? 0 : 2;
   }
   core::Project project;
@@ -391,6 +438,20 @@ int RunEditor(int argc, char** argv) {
       editor.menu_bar().SetAutosaveOverride(
           automated && options.autosave_seconds < 0.0f ? 0.0f : options.autosave_seconds);
       editor.menu_bar().ProjectOpened(state);
+      state.Log("Vulkan on " + renderer.DeviceName() + ", presenting with " +
+                renderer.PresentModeName());
+      if (!renderer.present_note().empty()) state.Log(renderer.present_note());
+      // Tests check which presentation path a run took.
+      if (automated) std::printf("present %s\n", renderer.PresentModeName().c_str());
+      // The start screen: without a project on the command line, unless a
+      // recovery is offered or the run is automated (--start-screen asks).
+      editor.start_screen().Init(
+          options.preferences.empty() ? DefaultPreferencesPath() : options.preferences,
+          automated && options.preferences.empty());
+      if (options.project.empty() && state.recovery_offer.empty() &&
+          (options.start_screen || (!automated && state.preferences.show_start_screen))) {
+        editor.start_screen().Open(state);
+      }
       if (!options.clip.empty() && !state.SelectClipByName(options.clip)) {
         std::fprintf(stderr, "kinevo: the project has no clip '%s'\n", options.clip.c_str());
         exit_code = 2;
@@ -406,11 +467,24 @@ int RunEditor(int argc, char** argv) {
       const bool screenshot = !options.screenshot.empty();
       const bool stats = !options.frame_stats.empty();
       const bool scripted = !options.script.empty();
-      std::vector<float> frame_ms;
+      FrameStats frame_stats;
       int frame = 0;
       auto last = std::chrono::steady_clock::now();
+      const bool automated_frames = screenshot || stats || scripted;
+      FramePacer pacer;
       while (exit_code == 0 && !state.quit_requested) {
-        glfwPollEvents();
+        const bool busy = automated_frames || state.playing || ImGui::IsAnyMouseDown();
+        const double timeout = pacer.WaitSeconds(busy);
+        if (timeout > 0.0) {
+          const auto before = std::chrono::steady_clock::now();
+          glfwWaitEventsTimeout(timeout);
+          pacer.AfterWait(
+              timeout,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count());
+        } else {
+          glfwPollEvents();
+          pacer.AfterWait(0.0, 0.0);
+        }
         if (glfwWindowShouldClose(window)) {
           // The window's close button asks about unsaved changes like Quit.
           glfwSetWindowShouldClose(window, GLFW_FALSE);
@@ -419,7 +493,7 @@ int RunEditor(int argc, char** argv) {
         auto now = std::chrono::steady_clock::now();
         float dt = std::chrono::duration<float>(now - last).count();
         last = now;
-        if (frame > 0) frame_ms.push_back(dt * 1000.0f);
+        if (frame > 0) frame_stats.frame_ms.push_back(dt * 1000.0f);
         if (stats && frame >= options.frames) break;
         std::string script_shot;
         if (scripted) {
@@ -444,6 +518,7 @@ int RunEditor(int argc, char** argv) {
           exit_code = 1;
           break;
         }
+        if (stats) frame_stats.Add(editor.build_ms(), renderer.last_timings());
         ++frame;
         if (capture_now) {
           const std::string& out = script_shot.empty() ? options.screenshot : script_shot;
@@ -459,7 +534,7 @@ int RunEditor(int argc, char** argv) {
           if (script_shot.empty() || exit_code != 0) break;
         }
       }
-      if (stats && exit_code == 0 && !WriteFrameStats(options.frame_stats, frame_ms)) {
+      if (stats && exit_code == 0 && !WriteFrameStats(options.frame_stats, frame_stats)) {
         std::fprintf(stderr, "kinevo: cannot write '%s'\n", options.frame_stats.c_str());
         exit_code = 1;
       }

@@ -45,6 +45,9 @@ struct EditorPreferences {
   int undo_depth = 1000;
   float ui_scale = 1.0f;
   std::vector<std::string> recent;  // most recent first, at most 10
+  // The start screen (ui/panels/start_screen.h) opens when kinevo starts
+  // without a project; its "Don't show at start" clears this.
+  bool show_start_screen = true;
 };
 
 class EditorState {
@@ -108,6 +111,10 @@ class EditorState {
   // (1: Recover, -1: Discard); the menu bar acts on it in the next frame.
   std::string recovery_offer;
   int recovery_answer = 0;
+  // Set by the `start_screen` script command: the start screen opens on the
+  // next frame even in a scripted run (ui/panels/start_screen.h).
+  bool start_screen_requested = false;
+  bool start_screen_open = false;  // kept up to date by the start screen, for scripts
 
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.

@@ -25,6 +25,34 @@ std::string LowerExtension(const std::string& path) {
   return ext;
 }
 
+std::filesystem::path OutputDirectory(const std::string& output) {
+  std::filesystem::path dir = std::filesystem::path(output).parent_path();
+  return dir.empty() ? std::filesystem::path(".") : dir;
+}
+
+// The output directory exists and is writable, or can be created: the
+// nearest existing path above it is a writable folder.
+core::Status CheckOutputDirectory(const std::string& output) {
+  const std::filesystem::path dir = OutputDirectory(output);
+  std::error_code ec;
+  std::filesystem::path existing = dir;
+  while (!std::filesystem::exists(existing, ec) && existing.has_relative_path() &&
+         existing.has_parent_path() && existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  if (!std::filesystem::exists(existing, ec)) existing = ".";  // a relative path's first part
+  if (!std::filesystem::is_directory(existing, ec)) {
+    return core::Status::Error("-o " + output + ": cannot create the output directory '" +
+                               dir.string() + "': '" + existing.string() + "' is not a folder");
+  }
+  if (::access(existing.c_str(), W_OK) != 0) {
+    return core::Status::Error(
+        "-o " + output + ": the output directory '" + dir.string() + "' is not writable" +
+        (existing == dir ? std::string() : " ('" + existing.string() + "' is read-only)"));
+  }
+  return core::Status::Ok();
+}
+
 float FrameTime(const core::Clip& clip, int frame) {
   return std::min(static_cast<float>(frame) / clip.frame_rate, clip.duration);
 }
@@ -33,6 +61,12 @@ RenderCamera CameraFor(const core::Project& project, const RenderRequest& reques
                        const core::Clip& clip) {
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
   RenderCamera rc;
+  if (request.view_camera) {
+    rc.eye = request.view_camera->Eye();
+    rc.view = request.view_camera->View();
+    rc.projection = request.view_camera->Projection(aspect);
+    return rc;
+  }
   const core::Scene& scene = project.scene;
   for (const core::Camera& cam : scene.cameras) {
     if (request.camera.empty() || cam.name != request.camera) continue;
@@ -155,7 +189,7 @@ core::Status ValidateRenderRequest(const core::Project& project, const RenderReq
                                ": several frames need a run of '#' for the frame number "
                                "(e.g. out/frame_####.png)");
   }
-  return core::Status::Ok();
+  return CheckOutputDirectory(request.output);
 }
 
 core::Status WriteRenderedImage(const RgbaFloatImage& image, const std::string& path) {
@@ -190,12 +224,13 @@ core::Status WriteRenderedImage(const RgbaFloatImage& image, const std::string& 
 
 core::Status RenderClipFrames(
     const core::Project& project, const RenderRequest& request,
-    const std::function<void(int frame, const std::string& path)>& on_frame) {
+    const std::function<void(int frame, const std::string& path)>& on_frame,
+    const std::atomic<bool>* stop) {
   if (core::Status s = ValidateRenderRequest(project, request); !s) return s;
   const core::Clip& clip = project.clips[project.FindClip(request.clip)];
+  if (stop != nullptr && stop->load(std::memory_order_relaxed)) return core::Status::Ok();
 
-  std::filesystem::path dir = std::filesystem::path(request.output).parent_path();
-  if (dir.empty()) dir = ".";
+  const std::filesystem::path dir = OutputDirectory(request.output);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -213,6 +248,7 @@ core::Status RenderClipFrames(
   const glm::mat4 view_proj = cam.projection * cam.view;
   RgbaFloatImage image;
   for (int f = request.first_frame; f <= request.last_frame; ++f) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
     const std::vector<std::vector<float>> poses = PosesAt(project, clip, FrameTime(clip, f));
     const SceneGeometry geometry = BuildSceneGeometry(project, poses, Selection{});
     if (core::Status s = renderer.RenderOffscreen(geometry, view_proj, cam.eye, &image); !s) {

@@ -4,7 +4,9 @@
 // editor's own Vulkan renderer in offscreen mode — no window, surface or
 // display — so a frame looks as the viewport shows it.
 
+#include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +31,9 @@ struct RenderRequest {
   // A scene camera by name; empty: an automatic camera that frames the clip's
   // character over the whole frame range (FrameBounds).
   std::string camera;
+  // The editor's viewport camera (Render menu): when set it is used instead
+  // of `camera`, with its field of view and the image's aspect.
+  std::optional<OrbitCamera> view_camera;
 };
 
 // The camera a render uses: view and projection for the image's aspect.
@@ -54,15 +59,23 @@ std::vector<std::vector<float>> PosesAt(const core::Project& project, const core
                                         float t);
 
 // Checks the request against the project (clip, frame range, size, camera,
-// output extension and directory) without rendering; the message names the
-// offending argument and value.
+// output extension and directory) without rendering or creating anything;
+// the message names the offending argument and value. The output directory
+// passes when it exists and is writable, or when the nearest existing folder
+// above it is writable (RenderClipFrames creates the rest).
 core::Status ValidateRenderRequest(const core::Project& project, const RenderRequest& request);
 
-// Renders and writes frames first..last. `on_frame` (optional) is called after
-// each file is written. Creates the output directory when it is missing.
+// The one frame loop of kinevo-cli render and the editor's Render menu.
+// Renders and writes frames first..last with an offscreen renderer of its
+// own (safe on a worker thread: it shares no Vulkan object with the
+// editor's window renderer). `on_frame` (optional) is called after each file
+// is written. Creates the output directory when it is missing. With `stop`,
+// the loop checks it before each frame and returns Ok early once it is true
+// (the caller knows it cancelled; the files written so far stay).
 core::Status RenderClipFrames(
     const core::Project& project, const RenderRequest& request,
-    const std::function<void(int frame, const std::string& path)>& on_frame = {});
+    const std::function<void(int frame, const std::string& path)>& on_frame = {},
+    const std::atomic<bool>* stop = nullptr);
 
 // Writes an offscreen image: PNG as 8-bit RGB of the display values, EXR as
 // half-float RGB converted to linear light.

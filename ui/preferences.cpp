@@ -37,6 +37,7 @@ std::string PreferencesToJson(const EditorPreferences& p) {
   j["undo_depth"] = p.undo_depth;
   j["ui_scale"] = p.ui_scale;
   j["recent"] = p.recent;
+  j["show_start_screen"] = p.show_start_screen;
   return j.dump(2) + "\n";
 }
 
@@ -100,6 +101,11 @@ core::Expected<EditorPreferences> PreferencesFromJson(std::string_view json,
         p.recent.push_back(v[i].get<std::string>());
       }
     }
+  }
+  if (j.contains("show_start_screen")) {
+    const auto& v = j["show_start_screen"];
+    if (!v.is_boolean()) return fail("show_start_screen", "expected true or false");
+    p.show_start_screen = v.get<bool>();
   }
   return p;
 }

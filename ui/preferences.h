@@ -5,7 +5,12 @@
 // ~/.config/kinevo/preferences.json when XDG_CONFIG_HOME is unset or empty.
 //
 //   {"version": 1, "autosave_seconds": 60, "undo_depth": 1000,
-//    "ui_scale": 1.0, "recent": ["/home/me/walk.kinevo", ...]}
+//    "ui_scale": 1.0, "recent": ["/home/me/walk.kinevo", ...],
+//    "show_start_screen": true}
+//
+// Fields added later (show_start_screen) keep the version at 1: an older
+// file without them loads with their defaults, and an older editor ignores
+// them.
 //
 // Saving is atomic (core::WriteFileAtomic) and keeps the previous file as
 // preferences.json.bak, so a damaged file the editor reported is still there

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+// Vulkan first: a file that included <GLFW/glfw3.h> before this header
+// (without GLFW_INCLUDE_VULKAN) still gets the Vulkan types.
+#include <vulkan/vulkan.h>
 #define GLFW_INCLUDE_NONE
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>

@@ -1,9 +1,12 @@
-// Dope sheet editing logic (ui/edit/key_edits.h, ui/edit/live_edit.h): rows,
-// selection, and the move / scale / delete / paste commands, each checked
+// Dope sheet and key-property editing logic (ui/edit/key_edits.h,
+// ui/edit/live_edit.h): rows, selection, the move / scale / delete / paste
+// commands and the active key's frame / value / handle edits, each checked
 // against the project values and undone back to the exact previous project.
 #include "ui/edit/key_edits.h"
 
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "ui/edit/live_edit.h"
 #include "ui/editor_state.h"
@@ -294,6 +297,151 @@ TEST(LiveEdit, AnUndoMidDragIsNotUndoneAgain) {
   EXPECT_EQ(s.project, after_delete);
   drag.Finish(s);
   EXPECT_TRUE(s.project.clips[0].channels[2].curve.empty());
+}
+
+// ---- the active key's properties -------------------------------------------------
+
+constexpr float kDeg = static_cast<float>(180.0 / std::numbers::pi);
+
+TEST(KeyProperties, DisplayScaleIsDegreesForRotationsOnly) {
+  const core::Project p = ArmProject();
+  EXPECT_FLOAT_EQ(ChannelDisplayScale(p, p.clips[0], 0), kDeg);  // root.rz
+  EXPECT_FLOAT_EQ(ChannelDisplayScale(p, p.clips[0], 2), 1.0f);  // box.height
+  EXPECT_FLOAT_EQ(ChannelDisplayScale(p, p.clips[0], 7), 1.0f);  // no such channel
+}
+
+TEST(KeyProperties, AFrameOccupiedByAnotherKeyIsRefused) {
+  const core::Project p = ArmProject();
+  const std::vector<core::KeyRef> sel = {{0, 1}};
+  KeyEdit e = SetKeyFrame(p.clips[0], 0, sel, {0, 1}, 20);
+  EXPECT_EQ(e.command, nullptr);
+  EXPECT_EQ(e.error,
+            "Key frame: root.rz already has a key at frame 20 (key 3); move or delete that key "
+            "first");
+  // Its own frame is not "occupied": nothing to do, no error.
+  e = SetKeyFrame(p.clips[0], 0, sel, {0, 1}, 10);
+  EXPECT_EQ(e.command, nullptr);
+  EXPECT_EQ(e.error, "");
+  EXPECT_EQ(SetKeyFrame(p.clips[0], 0, sel, {0, 9}, 3).error, "Key frame: no key selected");
+}
+
+TEST(KeyProperties, TypingAFrameMovesTheKeyWithItsHandlesAndTheSelectionFollows) {
+  core::Project p = ArmProject();
+  // Give key 1 free handles so their offsets are the animator's, not recomputed.
+  {
+    core::Curve& c = p.clips[0].channels[0].curve;
+    core::Key k = c.key(1);
+    k.left_type = k.right_type = core::HandleType::kFree;
+    k.left_handle = {F(8), 0.9f};
+    k.right_handle = {F(13), 1.2f};
+    c.SetKey(1, k);
+  }
+  // root.rz keys 1 (active) and 2 selected, elbow.ry key 0 too.
+  const std::vector<core::KeyRef> sel = {{0, 2}, {1, 0}, {0, 1}};
+  KeyEdit e = SetKeyFrame(p.clips[0], 0, sel, {0, 1}, 25);
+  ASSERT_NE(e.command, nullptr) << e.error;
+  // Key 1 passes key 2 (frame 20): it is now key 2, and the old key 2 is key 1.
+  EXPECT_EQ(e.selection, (std::vector<core::KeyRef>{{0, 1}, {1, 0}, {0, 2}}));
+  EXPECT_EQ(e.command->Label(), "Move root.rz key 2 to frame 25");
+  core::Project after = RunAndUndo(p, std::move(e));
+  const core::Curve& c = after.clips[0].channels[0].curve;
+  EXPECT_EQ(Times(c), (std::vector<float>{F(0), F(20), F(25)}));
+  EXPECT_FLOAT_EQ(c.key(2).value, 1.0f);
+  EXPECT_NEAR(c.key(2).left_handle.x - c.key(2).time, F(8) - F(10), 1e-6f);
+  EXPECT_NEAR(c.key(2).right_handle.x - c.key(2).time, F(13) - F(10), 1e-6f);
+  EXPECT_FLOAT_EQ(c.key(2).right_handle.y, 1.2f);
+}
+
+TEST(KeyProperties, ATypedValueAppliesToEverySelectedKeyOfTheSameUnit) {
+  core::Project p = ArmProject();
+  // root.rz key 1 (active, degrees), elbow.ry key 1 (degrees), box.height key 0 (metres).
+  const std::vector<core::KeyRef> sel = {{1, 1}, {2, 0}, {0, 1}};
+  KeyEdit e = SetKeyValue(p, 0, sel, {0, 1}, 45.0f);
+  ASSERT_NE(e.command, nullptr) << e.error;
+  EXPECT_EQ(e.command->Label(), "Set value of 2 keys");
+  EXPECT_EQ(e.error, "Key value: 1 key in metres left alone (another unit)");
+  core::Project after = RunAndUndo(p, std::move(e));
+  EXPECT_FLOAT_EQ(after.clips[0].channels[0].curve.key(1).value, 45.0f / kDeg);
+  EXPECT_FLOAT_EQ(after.clips[0].channels[1].curve.key(1).value, 45.0f / kDeg);
+  EXPECT_FLOAT_EQ(after.clips[0].channels[2].curve.key(0).value, 0.3f);
+  // Untouched keys stay as they were.
+  EXPECT_FLOAT_EQ(after.clips[0].channels[0].curve.key(0).value, 0.0f);
+  // A metre key typed alone takes the value in metres.
+  KeyEdit m = SetKeyValue(p, 0, std::vector<core::KeyRef>{{2, 0}}, {2, 0}, 0.75f);
+  EXPECT_EQ(m.command->Label(), "Set value of box.height key 1");
+  after = RunAndUndo(p, std::move(m));
+  EXPECT_FLOAT_EQ(after.clips[0].channels[2].curve.key(0).value, 0.75f);
+  EXPECT_EQ(SetKeyValue(p, 0, sel, {0, 1}, NAN).error, "Key value: not a number");
+}
+
+TEST(KeyProperties, VectorHandlesPointAThirdOfTheWayToTheNeighbours) {
+  core::Project p = ArmProject();
+  const std::vector<core::KeyRef> sel = {{0, 1}};
+  KeyEdit e = SetKeyHandleType(p.clips[0], 0, sel, HandleSide::kBoth, core::HandleType::kVector);
+  ASSERT_NE(e.command, nullptr);
+  EXPECT_EQ(e.command->Label(), "Set handle type Vector");
+  core::Project after = RunAndUndo(p, std::move(e));
+  const core::Key& k = after.clips[0].channels[0].curve.key(1);  // frame 10, value 1
+  EXPECT_EQ(k.left_type, core::HandleType::kVector);
+  EXPECT_EQ(k.right_type, core::HandleType::kVector);
+  // Toward key 0 (frame 0, 0) and key 2 (frame 20, 0.5).
+  EXPECT_NEAR(k.left_handle.x, F(10) - F(10) / 3.0f, 1e-6f);
+  EXPECT_NEAR(k.left_handle.y, 1.0f - 1.0f / 3.0f, 1e-6f);
+  EXPECT_NEAR(k.right_handle.x, F(10) + F(10) / 3.0f, 1e-6f);
+  EXPECT_NEAR(k.right_handle.y, 1.0f - 0.5f / 3.0f, 1e-6f);
+  // The same type again changes nothing.
+  KeyEdit again =
+      SetKeyHandleType(after.clips[0], 0, sel, HandleSide::kLeft, core::HandleType::kVector);
+  EXPECT_EQ(again.command, nullptr);
+  EXPECT_EQ(again.error, "");
+}
+
+TEST(KeyProperties, AutoHandlesFollowTheNeighboursWhereAutoClampedStayFlat) {
+  core::Project p = ArmProject();
+  // Key 1 of root.rz is a peak (0, 1, 0.5): auto-clamped handles are flat.
+  EXPECT_FLOAT_EQ(p.clips[0].channels[0].curve.key(1).right_handle.y, 1.0f);
+  // Two keys, one per channel, one undo step.
+  const std::vector<core::KeyRef> sel = {{0, 1}, {1, 0}};
+  KeyEdit e = SetKeyHandleType(p.clips[0], 0, sel, HandleSide::kBoth, core::HandleType::kAuto);
+  ASSERT_NE(e.command, nullptr);
+  EXPECT_EQ(e.command->Label(), "Set handle type Auto (2 keys)");
+  core::Project after = RunAndUndo(p, std::move(e));
+  const core::Key& k = after.clips[0].channels[0].curve.key(1);
+  EXPECT_EQ(k.left_type, core::HandleType::kAuto);
+  EXPECT_EQ(k.right_type, core::HandleType::kAuto);
+  // Auto: slope = mean of the slopes to the neighbours, (3 + -1.5) / 2 per second.
+  EXPECT_NEAR(k.right_handle.y, 1.0f + F(10) / 3.0f * 0.75f, 1e-5f);
+  EXPECT_NEAR(k.left_handle.y, 1.0f - F(10) / 3.0f * 0.75f, 1e-5f);
+  EXPECT_EQ(after.clips[0].channels[1].curve.key(0).right_type, core::HandleType::kAuto);
+  // One side only: the key's other side still clamps it (as in Blender).
+  after = RunAndUndo(p, SetKeyHandleType(p.clips[0], 0, std::vector<core::KeyRef>{{0, 1}},
+                                         HandleSide::kRight, core::HandleType::kAuto));
+  EXPECT_EQ(after.clips[0].channels[0].curve.key(1).left_type, core::HandleType::kAutoClamped);
+  EXPECT_FLOAT_EQ(after.clips[0].channels[0].curve.key(1).right_handle.y, 1.0f);
+}
+
+TEST(KeyProperties, ComputedHandlesAreRefusedFreeOnesMoveAndUndoExactly) {
+  core::Project p = ArmProject();
+  KeyEdit refused = SetKeyHandle(p, 0, {0, 1}, true, -2.0f, 50.0f);
+  EXPECT_EQ(refused.command, nullptr);
+  EXPECT_EQ(refused.error,
+            "Handle: the left handle of root.rz key 2 is Auto Clamped (placed by the curve); set "
+            "its type to Free or Aligned to edit it");
+  // Free both, then move the left handle to 2 frames before the key at 50 degrees.
+  p = RunAndUndo(p, SetKeyHandleType(p.clips[0], 0, std::vector<core::KeyRef>{{0, 1}},
+                                     HandleSide::kBoth, core::HandleType::kFree));
+  const core::Key before = p.clips[0].channels[0].curve.key(1);
+  KeyEdit e = SetKeyHandle(p, 0, {0, 1}, true, -2.0f, 50.0f);
+  ASSERT_NE(e.command, nullptr) << e.error;
+  EXPECT_EQ(e.command->Label(), "Move the left handle of root.rz key 2");
+  core::Project after = RunAndUndo(p, std::move(e));
+  const core::Key& k = after.clips[0].channels[0].curve.key(1);
+  EXPECT_NEAR(k.left_handle.x, F(8), 1e-6f);
+  EXPECT_NEAR(k.left_handle.y, 50.0f / kDeg, 1e-6f);
+  EXPECT_EQ(k.right_handle, before.right_handle);  // free: the partner stays
+  // A positive offset on the left is clamped onto the key's time.
+  after = RunAndUndo(p, SetKeyHandle(p, 0, {0, 1}, true, 3.0f, 50.0f));
+  EXPECT_NEAR(after.clips[0].channels[0].curve.key(1).left_handle.x, F(10), 1e-6f);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/project/project_io.h"
 
@@ -64,6 +65,38 @@ TEST(PreferencesJson, MissingFieldsKeepTheirDefaults) {
   EXPECT_EQ(p->autosave_seconds, 60.0f);
   EXPECT_EQ(p->undo_depth, 1000);
   EXPECT_TRUE(p->recent.empty());
+}
+
+TEST(PreferencesJson, StartScreenFlagRoundTrips) {
+  EditorPreferences p;
+  p.show_start_screen = false;
+  auto back = PreferencesFromJson(PreferencesToJson(p), "p.json");
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_FALSE(back->show_start_screen);
+  p.show_start_screen = true;
+  back = PreferencesFromJson(PreferencesToJson(p), "p.json");
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_TRUE(back->show_start_screen);
+}
+
+// A file written before the start screen existed has no show_start_screen:
+// it loads, every other field kept, and the start screen shows.
+TEST(PreferencesJson, AFileWithoutTheStartScreenFlagShowsIt) {
+  auto p = PreferencesFromJson(
+      R"({"version": 1, "autosave_seconds": 30, "undo_depth": 500, "ui_scale": 1.25,
+          "recent": ["/a/walk.kinevo"]})",
+      "old.json");
+  ASSERT_TRUE(p.ok()) << p.message();
+  EXPECT_TRUE(p->show_start_screen);
+  EXPECT_EQ(p->autosave_seconds, 30.0f);
+  EXPECT_EQ(p->undo_depth, 500);
+  EXPECT_EQ(p->recent, std::vector<std::string>{"/a/walk.kinevo"});
+}
+
+TEST(PreferencesJson, AStartScreenFlagThatIsNotABoolNamesItsPath) {
+  auto p = PreferencesFromJson(R"({"show_start_screen": 0})", "p.json");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.message(), "p.json /show_start_screen: expected true or false");
 }
 
 TEST(PreferencesJson, NotJsonIsRefusedNamingTheFile) {

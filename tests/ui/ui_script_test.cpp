@@ -235,6 +235,51 @@ TEST_F(UiScriptTest, AssertsInterpolationEasingKeyFramesAndSelection) {
   EXPECT_EQ(st.message(), "assert_selected_keys: 1 keys selected, expected 2");
 }
 
+TEST_F(UiScriptTest, TypeQueuesItsTextAsCharactersForOneFrame) {
+  ASSERT_TRUE(Run("type -25.5 deg"));
+  ASSERT_EQ(script.pending().size(), 2u);  // the text, then a frame to let it land
+  EXPECT_EQ(script.pending().front().text, "-25.5 deg");
+  Frame();
+  ASSERT_EQ(io.InputQueueCharacters.Size, 9);
+  EXPECT_EQ(io.InputQueueCharacters[0], '-');
+  EXPECT_EQ(io.InputQueueCharacters[8], 'g');
+  EXPECT_FALSE(Run("type"));
+}
+
+TEST_F(UiScriptTest, AssertsKeyValuesHandleTypesHandlesAndTheLog) {
+  EXPECT_TRUE(Run("assert_key_value root.rz 1 57.2958"));  // 1 rad, in degrees
+  core::Status st = Run("assert_key_value root.rz 1 50");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.message(), "assert_key_value root.rz 1: 57.295780, expected 50");
+  EXPECT_TRUE(Run("assert_key_value root.rz 1 50 8"));  // within the tolerance
+  EXPECT_TRUE(Run("assert_handles root.rz 0 auto_clamped"));
+  EXPECT_TRUE(Run("assert_handle_type root.rz 0 right auto_clamped"));
+  st = Run("assert_handle_type root.rz 0 left vector");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.message(),
+            "assert_handle_type root.rz 0: auto_clamped / auto_clamped, expected left vector");
+  st = Run("assert_handle_type root.rz 0 up free");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.message(), "assert_handle_type: 'up' is not left or right");
+  EXPECT_FALSE(Run("assert_handles root.rz 0 smooth"));
+  st = Run("assert_key_value root.rz 7 0");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.message(), "assert_key_value root.rz: no key 7 (the channel has 2 keys)");
+  // The handle as stored, read back in frames from the key and degrees.
+  const core::Key& k = s.project.clips[0].channels[0].curve.key(1);
+  const float frames = (k.right_handle.x - k.time) * s.FrameRate();
+  EXPECT_TRUE(Run("assert_handle root.rz 1 right " + std::to_string(frames) + " " +
+                  std::to_string(k.right_handle.y * kRadToDeg)));
+  EXPECT_FALSE(Run("assert_handle root.rz 1 right " + std::to_string(frames + 1.0f) + " 0"));
+  s.Log("Key frame: root.rz already has a key at frame 15");
+  EXPECT_TRUE(Run("assert_log already has a key at frame 15"));
+  st = Run("assert_log nothing like this");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.message(),
+            "assert_log: no recent log line contains 'nothing like this' (last: 'Key frame: "
+            "root.rz already has a key at frame 15')");
+}
+
 TEST_F(UiScriptTest, MalformedLinesFailWithAMessage) {
   EXPECT_FALSE(Run("click"));
   EXPECT_FALSE(Run("click 10"));

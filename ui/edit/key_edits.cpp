@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <numbers>
 
 namespace kinevo::ui {
 namespace {
@@ -429,6 +431,257 @@ KeyEdit PasteKeys(const core::Project& project, int clip_index, const KeyClipboa
   edit.command = core::MacroCommand(
       "Paste " + std::to_string(count) + (count == 1 ? " key" : " keys"), std::move(commands));
   return edit;
+}
+
+// ---- the active key's properties -------------------------------------------------
+
+namespace {
+
+bool ValidRef(const core::Clip& clip, core::KeyRef r) {
+  return r.channel >= 0 && r.channel < static_cast<int>(clip.channels.size()) && r.key >= 0 &&
+         r.key < clip.channels[r.channel].curve.KeyCount();
+}
+
+// "l_elbow.ry key 2" (1-based, as the editor shows keys).
+std::string KeyName(const core::Clip& clip, core::KeyRef r) {
+  return clip.channels[r.channel].target + " key " + std::to_string(r.key + 1);
+}
+
+std::string CountKeys(int n) {
+  return std::to_string(n) + (n == 1 ? " key" : " keys");
+}
+
+// Applies `edit` to each listed key (times unchanged, so indices stay put),
+// one SetCurveCommand per touched channel, all in one MacroCommand named
+// `label`. Null when `edit` changed nothing.
+std::unique_ptr<core::Command> EditKeys(const core::Clip& clip, int clip_index,
+                                        const std::map<int, std::vector<int>>& by_channel,
+                                        const std::function<bool(core::Key&)>& edit,
+                                        const std::string& label, int* changed) {
+  std::vector<std::unique_ptr<core::Command>> commands;
+  *changed = 0;
+  for (const auto& [channel, indices] : by_channel) {
+    core::Curve curve = clip.channels[channel].curve;
+    bool touched = false;
+    for (int i : indices) {
+      core::Key k = curve.key(i);
+      if (!edit(k)) continue;
+      curve.SetKey(i, k);
+      touched = true;
+      ++*changed;
+    }
+    if (touched) commands.push_back(core::SetCurveCommand(clip_index, channel, std::move(curve)));
+  }
+  if (commands.empty()) return nullptr;
+  return core::MacroCommand(label, std::move(commands));
+}
+
+}  // namespace
+
+float ChannelDisplayScale(const core::Project& project, const core::Clip& clip, int channel) {
+  if (channel < 0 || channel >= static_cast<int>(clip.channels.size())) return 1.0f;
+  const core::Channel& ch = clip.channels[channel];
+  if (ch.kind != core::ChannelKind::kDof) return 1.0f;
+  const core::Skeleton* sk = project.SkeletonFor(clip);
+  const int dof = sk ? sk->FindDof(ch.target) : -1;
+  if (dof < 0 || !core::IsRotation(sk->dof(dof).kind)) return 1.0f;
+  return static_cast<float>(180.0 / std::numbers::pi);
+}
+
+KeyEdit SetKeyFrame(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> selection,
+                    core::KeyRef active, int frame) {
+  KeyEdit edit;
+  if (!ValidRef(clip, active)) {
+    edit.error = "Key frame: no key selected";
+    return edit;
+  }
+  const float rate = clip.frame_rate;
+  if (!(rate > 0.0f)) {
+    edit.error = "Key frame: the clip '" + clip.name + "' has no frame rate";
+    return edit;
+  }
+  const core::Curve& curve = clip.channels[active.channel].curve;
+  const float t = FrameTime(frame, rate);
+  for (int i = 0; i < curve.KeyCount(); ++i) {
+    if (i == active.key) continue;
+    if (std::abs(static_cast<double>(curve.key(i).time) * rate - frame) < 0.5) {
+      edit.error = "Key frame: " + clip.channels[active.channel].target +
+                   " already has a key at frame " + std::to_string(frame) + " (key " +
+                   std::to_string(i + 1) + "); move or delete that key first";
+      return edit;
+    }
+  }
+  core::Key k = curve.key(active.key);
+  if (k.time == t) return edit;  // already there: nothing to do
+  const float dt = t - k.time;
+  k.time = t;
+  k.left_handle.x += dt;
+  k.right_handle.x += dt;
+  // Where every key of the channel lands, by its time before the move.
+  core::Curve moved = curve;
+  const int new_index = moved.SetKey(active.key, k);
+  for (const core::KeyRef& r : selection) {
+    if (r == active || !ValidRef(clip, r)) continue;
+    if (r.channel != active.channel) {
+      edit.selection.push_back(r);
+      continue;
+    }
+    const int i = FindKeyAt(moved, curve.key(r.key).time);
+    if (i >= 0) edit.selection.push_back({r.channel, i});
+  }
+  edit.selection.push_back({active.channel, new_index});
+  std::vector<std::unique_ptr<core::Command>> commands;
+  commands.push_back(core::SetKeyCommand(clip_index, active.channel, active.key, k));
+  edit.command = core::MacroCommand(
+      "Move " + KeyName(clip, active) + " to frame " + std::to_string(frame), std::move(commands));
+  return edit;
+}
+
+KeyEdit SetKeyValue(const core::Project& project, int clip_index,
+                    std::span<const core::KeyRef> keys, core::KeyRef active, float display_value) {
+  KeyEdit edit;
+  if (clip_index < 0 || clip_index >= static_cast<int>(project.clips.size())) {
+    edit.error = "Key value: no clip";
+    return edit;
+  }
+  const core::Clip& clip = project.clips[clip_index];
+  if (!ValidRef(clip, active)) {
+    edit.error = "Key value: no key selected";
+    return edit;
+  }
+  if (!std::isfinite(display_value)) {
+    edit.error = "Key value: not a number";
+    return edit;
+  }
+  const float scale = ChannelDisplayScale(project, clip, active.channel);
+  const float value = display_value / scale;
+  std::vector<core::KeyRef> same_unit;
+  int other_unit = 0;
+  for (const core::KeyRef& r : keys) {
+    if (!ValidRef(clip, r)) continue;
+    if (ChannelDisplayScale(project, clip, r.channel) == scale) {
+      same_unit.push_back(r);
+    } else {
+      ++other_unit;
+    }
+  }
+  if (std::find(same_unit.begin(), same_unit.end(), active) == same_unit.end()) {
+    same_unit.push_back(active);
+  }
+  const std::map<int, std::vector<int>> by_channel = ByChannel(clip, same_unit);
+  int count = 0;
+  for (const auto& [channel, indices] : by_channel) count += static_cast<int>(indices.size());
+  const std::string label =
+      count == 1 ? "Set value of " + KeyName(clip, active) : "Set value of " + CountKeys(count);
+  int changed = 0;
+  edit.command = EditKeys(
+      clip, clip_index, by_channel,
+      [&](core::Key& k) {
+        if (k.value == value) return false;
+        const float dv = value - k.value;
+        k.value = value;
+        k.left_handle.y += dv;
+        k.right_handle.y += dv;
+        return true;
+      },
+      label, &changed);
+  edit.selection.assign(keys.begin(), keys.end());
+  if (other_unit > 0) {
+    edit.error = "Key value: " + CountKeys(other_unit) + " in " +
+                 (scale == 1.0f ? "degrees" : "metres") + " left alone (another unit)";
+  }
+  return edit;
+}
+
+KeyEdit SetKeyHandleType(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> keys,
+                         HandleSide side, core::HandleType type) {
+  KeyEdit edit;
+  const std::map<int, std::vector<int>> by_channel = ByChannel(clip, keys);
+  if (by_channel.empty()) {
+    edit.error = "Handle type: no keys selected";
+    return edit;
+  }
+  const bool left = side != HandleSide::kRight, right = side != HandleSide::kLeft;
+  int count = 0;
+  for (const auto& [channel, indices] : by_channel) count += static_cast<int>(indices.size());
+  std::string label = std::string(side == HandleSide::kLeft    ? "Set left handles to "
+                                  : side == HandleSide::kRight ? "Set right handles to "
+                                                               : "Set handle type ") +
+                      HandleTypeLabel(type);
+  if (count > 1) label += " (" + CountKeys(count) + ")";
+  int changed = 0;
+  edit.command = EditKeys(
+      clip, clip_index, by_channel,
+      [&](core::Key& k) {
+        const bool change = (left && k.left_type != type) || (right && k.right_type != type);
+        if (left) k.left_type = type;
+        if (right) k.right_type = type;
+        return change;
+      },
+      label, &changed);
+  edit.selection.assign(keys.begin(), keys.end());
+  return edit;
+}
+
+KeyEdit SetKeyHandle(const core::Project& project, int clip_index, core::KeyRef key, bool left,
+                     float frame_offset, float display_value) {
+  KeyEdit edit;
+  if (clip_index < 0 || clip_index >= static_cast<int>(project.clips.size())) {
+    edit.error = "Handle: no clip";
+    return edit;
+  }
+  const core::Clip& clip = project.clips[clip_index];
+  if (!ValidRef(clip, key)) {
+    edit.error = "Handle: no key selected";
+    return edit;
+  }
+  if (!std::isfinite(frame_offset) || !std::isfinite(display_value) || !(clip.frame_rate > 0.0f)) {
+    edit.error = "Handle: not a number";
+    return edit;
+  }
+  const core::Curve& curve = clip.channels[key.channel].curve;
+  const core::Key& k = curve.key(key.key);
+  const core::HandleType type = left ? k.left_type : k.right_type;
+  if (HandleTypeComputed(type)) {
+    edit.error = std::string("Handle: the ") + (left ? "left" : "right") + " handle of " +
+                 KeyName(clip, key) + " is " + HandleTypeLabel(type) +
+                 " (placed by the curve); set its type to Free or Aligned to edit it";
+    return edit;
+  }
+  const float offset = left ? std::min(frame_offset, 0.0f) : std::max(frame_offset, 0.0f);
+  const glm::vec2 position(k.time + offset / clip.frame_rate,
+                           display_value / ChannelDisplayScale(project, clip, key.channel));
+  core::Curve moved = curve;
+  moved.MoveHandle(key.key, left, position);
+  if (moved.key(key.key) == k) return edit;  // nothing changes
+  std::vector<std::unique_ptr<core::Command>> commands;
+  commands.push_back(core::SetKeyCommand(clip_index, key.channel, key.key, moved.key(key.key)));
+  edit.command = core::MacroCommand(
+      std::string("Move the ") + (left ? "left" : "right") + " handle of " + KeyName(clip, key),
+      std::move(commands));
+  edit.selection = {key};
+  return edit;
+}
+
+const char* HandleTypeLabel(core::HandleType type) {
+  switch (type) {
+    case core::HandleType::kFree:
+      return "Free";
+    case core::HandleType::kAligned:
+      return "Aligned";
+    case core::HandleType::kVector:
+      return "Vector";
+    case core::HandleType::kAuto:
+      return "Auto";
+    case core::HandleType::kAutoClamped:
+      return "Auto Clamped";
+  }
+  return "?";
+}
+
+bool HandleTypeComputed(core::HandleType type) {
+  return type == core::HandleType::kVector || type == core::HandleType::kAuto ||
+         type == core::HandleType::kAutoClamped;
 }
 
 }  // namespace kinevo::ui

@@ -1,9 +1,11 @@
 #pragma once
 
-// Dope sheet editing as plain functions on core types, so every rule is
-// unit-tested without a window (tests/ui/key_edits_test.cpp): which rows the
-// dope sheet shows for a clip, which keys a row (or a box) holds, and the
-// commands that move, scale, delete and paste keys. Every edit comes back as
+// Dope sheet and key-property editing as plain functions on core types, so
+// every rule is unit-tested without a window (tests/ui/key_edits_test.cpp):
+// which rows the dope sheet shows for a clip, which keys a row (or a box)
+// holds, the commands that move, scale, delete and paste keys, and those that
+// set the active key's frame, value, handles and handle types (the
+// inspector's Key section, ui/panels/key_properties.h). Every edit comes back as
 // ONE command (a MacroCommand of SetCurveCommand per touched channel) plus the
 // key selection that addresses the same keys after it, because moving keys
 // re-sorts them and their indices change.
@@ -133,5 +135,51 @@ KeyClipboard CopyKeys(const core::Clip& clip, std::span<const core::KeyRef> keys
 // whole frames from the earliest land exactly on frames.
 KeyEdit PasteKeys(const core::Project& project, int clip_index, const KeyClipboard& clipboard,
                   float time, float snap_rate);
+
+// ---- the active key's properties -------------------------------------------------
+// Values are typed and shown in display units: degrees for rotational DOF
+// channels, metres (or the channel's own unit) otherwise. Frames count from
+// the clip's start: frame n is time n / frame_rate, the very float a key
+// inserted at frame n has.
+
+// Display units per stored unit for a channel of `clip`: 180/pi for a channel
+// driving a rotational DOF of the clip's character, 1 otherwise.
+float ChannelDisplayScale(const core::Project& project, const core::Clip& clip, int channel);
+
+// Moves key `active` to `frame`; its handles keep their offsets. Refused
+// (null command, `error` saying why) when another key of the channel sits on
+// that frame (within half a frame), as Blender refuses to stack keys. The
+// other keys of `selection` are followed to their new indices; `active` comes
+// back last (it stays the active key).
+KeyEdit SetKeyFrame(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> selection,
+                    core::KeyRef active, int frame);
+
+// Sets the value of `keys` to `display_value` (display units of `active`'s
+// channel) in one undo step; handles move with their key. Keys whose channel
+// has another unit (a translation while the active key is a rotation) are
+// left alone and named in `error` (the edit still runs for the rest).
+KeyEdit SetKeyValue(const core::Project& project, int clip_index,
+                    std::span<const core::KeyRef> keys, core::KeyRef active, float display_value);
+
+enum class HandleSide { kLeft, kRight, kBoth };
+// Sets the handle type of `keys` (one side or both) in one undo step; the
+// curve then resolves the handles as core::Curve::RecalculateHandles does
+// (vector: a third toward the neighbour; auto / auto clamped: smooth).
+// Null command, empty error when every key already has that type.
+KeyEdit SetKeyHandleType(const core::Clip& clip, int clip_index, std::span<const core::KeyRef> keys,
+                         HandleSide side, core::HandleType type);
+
+// Moves the left (or right) handle of `key` to `frame_offset` frames from the
+// key (<= 0 on the left, >= 0 on the right; clamped so) and `display_value`,
+// as dragging it does (core::Curve::MoveHandle: an aligned partner turns to
+// stay collinear). Refused for vector and auto handles, which the curve
+// computes: the error says to choose Free or Aligned first.
+KeyEdit SetKeyHandle(const core::Project& project, int clip_index, core::KeyRef key, bool left,
+                     float frame_offset, float display_value);
+
+// "Free", "Aligned", "Vector", "Auto", "Auto Clamped": how menus show a type.
+const char* HandleTypeLabel(core::HandleType type);
+// Handles of this type are placed by the curve, not by the animator.
+bool HandleTypeComputed(core::HandleType type);
 
 }  // namespace kinevo::ui

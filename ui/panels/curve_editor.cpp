@@ -11,6 +11,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "core/curve/curve_names.h"
+#include "ui/edit/key_edits.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -225,9 +227,10 @@ std::unique_ptr<core::Command> SetInterpolationCommand(const core::Clip& clip, i
     commands.push_back(core::SetKeyCommand(clip_index, r.channel, r.key, k));
   }
   if (commands.empty()) return nullptr;
-  std::string label = interpolation == core::Interpolation::kEasing
-                          ? "Set easing " + core::EasingName(easing)
-                          : std::string("Set interpolation ") + InterpolationName(interpolation);
+  std::string label =
+      interpolation == core::Interpolation::kEasing
+          ? "Set easing " + core::EasingName(easing)
+          : std::string("Set interpolation ") + ui::InterpolationName(interpolation);
   return core::MacroCommand(std::move(label), std::move(commands));
 }
 
@@ -258,17 +261,7 @@ std::vector<float> InterpolationSamples(core::Interpolation interpolation, int n
 }
 
 const char* InterpolationName(core::Interpolation interpolation) {
-  switch (interpolation) {
-    case core::Interpolation::kConstant:
-      return "constant";
-    case core::Interpolation::kLinear:
-      return "linear";
-    case core::Interpolation::kBezier:
-      return "bezier";
-    case core::Interpolation::kEasing:
-      return "easing";
-  }
-  return "?";
+  return core::InterpolationName(interpolation).data();  // a literal: NUL-terminated
 }
 
 // ---------------------------------------------------------------------------
@@ -682,7 +675,7 @@ void CurveEditor::DrawFeedback(EditorState& s, const std::vector<Channel>& chann
   const core::Key& k = ch->shown.curve->key(hover.ref.key);
   std::string interp = k.interpolation == core::Interpolation::kEasing
                            ? core::EasingName(k.easing)
-                           : InterpolationName(k.interpolation);
+                           : ui::InterpolationName(k.interpolation);
   ImGui::SetTooltip("%s  key %d\nframe %.0f   %.2f%s\n%s", ch->name.c_str(), hover.ref.key + 1,
                     (k.time - s.TimeStart()) * s.FrameRate(), k.value * ch->shown.scale,
                     ch->shown.scale > 1.0f ? "°" : " m", interp.c_str());
@@ -904,8 +897,8 @@ void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& chann
       std::vector<float> shape = interp == core::Interpolation::kEasing
                                      ? EasingSamples(key.easing, 32)
                                      : InterpolationSamples(interp, 32);
-      if (ShapeItem(s, names[i], std::string("strip.interp:") + InterpolationName(interp), shape,
-                    key.interpolation == interp)) {
+      if (ShapeItem(s, names[i], std::string("strip.interp:") + ui::InterpolationName(interp),
+                    shape, key.interpolation == interp)) {
         core::Easing e = key.easing;
         if (interp == core::Interpolation::kEasing && e.family == core::EasingFamily::kLinear) {
           e = {core::EasingFamily::kQuad, core::EasingMode::kInOut};
@@ -950,6 +943,21 @@ void CurveEditor::ApplyInterpolation(EditorState& s, core::Interpolation interpo
   if (c) s.Execute(std::move(c));
 }
 
+void CurveEditor::ApplyHandleType(EditorState& s, core::HandleType type) {
+  const core::Clip* clip = s.CurrentClip();
+  if (clip == nullptr) return;
+  if (s.selected_keys.empty()) {
+    s.LogError("Select keys in the curve editor first");
+    return;
+  }
+  KeyEdit e = SetKeyHandleType(*clip, s.current_clip, s.selected_keys, HandleSide::kBoth, type);
+  if (e.command) {
+    s.Execute(std::move(e.command));
+  } else if (!e.error.empty()) {
+    s.LogError(e.error);
+  }
+}
+
 void CurveEditor::DeleteSelected(EditorState& s) {
   if (s.selected_keys.empty()) return;
   // Highest index first, so the earlier removals do not shift the later.
@@ -974,6 +982,7 @@ void CurveEditor::DrawPopups(EditorState& s) {
   if (over) {
     if (ImGui::IsKeyPressed(GLFW_KEY_T, false) && !io.KeyCtrl) open_interp_ = true;
     if (ImGui::IsKeyPressed(GLFW_KEY_E, false) && io.KeyCtrl) open_easing_ = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_V, false) && !io.KeyCtrl) open_handles_ = true;
     if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) fitted_ = false;  // refit this frame
     if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) {
       DeleteSelected(s);
@@ -992,8 +1001,9 @@ void CurveEditor::DrawPopups(EditorState& s) {
   }
   if (open_interp_) ImGui::OpenPopup("##curve_interp");
   if (open_easing_) ImGui::OpenPopup("##curve_easing");
+  if (open_handles_) ImGui::OpenPopup("##curve_handles");
   if (open_context_) ImGui::OpenPopup("##curve_context");
-  open_interp_ = open_easing_ = open_context_ = false;
+  open_interp_ = open_easing_ = open_handles_ = open_context_ = false;
   if (clip == nullptr) return;
 
   const core::Key* key = nullptr;
@@ -1009,8 +1019,8 @@ void CurveEditor::DrawPopups(EditorState& s) {
     ImGui::TextDisabled("Interpolation");
     for (core::Interpolation i : {core::Interpolation::kConstant, core::Interpolation::kLinear,
                                   core::Interpolation::kBezier}) {
-      std::string label = Title(InterpolationName(i));
-      if (ShapeItem(s, label.c_str(), std::string("menu.interp:") + InterpolationName(i),
+      std::string label = Title(ui::InterpolationName(i));
+      if (ShapeItem(s, label.c_str(), std::string("menu.interp:") + ui::InterpolationName(i),
                     InterpolationSamples(i, 32), key && key->interpolation == i)) {
         ApplyInterpolation(s, i, {});
         ImGui::CloseCurrentPopup();
@@ -1073,6 +1083,33 @@ void CurveEditor::DrawPopups(EditorState& s) {
     }
     ImGui::EndTable();
   };
+  // Blender's V menu: both handles of every selected key; vector and auto
+  // types are resolved by the curve (core::Curve::RecalculateHandles).
+  auto handle_menu = [&]() {
+    ImGui::TextDisabled("Handle type");
+    for (core::HandleType t :
+         {core::HandleType::kFree, core::HandleType::kAligned, core::HandleType::kVector,
+          core::HandleType::kAuto, core::HandleType::kAutoClamped}) {
+      const bool current = key && key->left_type == t && key->right_type == t;
+      if (ImGui::MenuItem(HandleTypeLabel(t), nullptr, current, !s.selected_keys.empty())) {
+        ApplyHandleType(s, t);
+        ImGui::CloseCurrentPopup();
+      }
+      PublishItemAnchor(s, "menu.handle:" + std::string(core::HandleTypeName(t)));
+      if (ImGui::IsItemHovered()) {
+        static constexpr const char* kWhat[] = {
+            "Handles move independently", "Handles stay in line through the key",
+            "Each handle points a third of the way to its neighbour key",
+            "Smooth, from the neighbours", "Smooth, flat at peaks: never overshoots the keys"};
+        ImGui::SetTooltip("%s", kWhat[static_cast<int>(t)]);
+      }
+    }
+  };
+  if (ImGui::BeginPopup("##curve_handles")) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    handle_menu();
+    ImGui::EndPopup();
+  }
   if (ImGui::BeginPopup("##curve_interp")) {
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
     interpolation_menu();
@@ -1097,6 +1134,11 @@ void CurveEditor::DrawPopups(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu.context:easing");
+    if (ImGui::BeginMenu("Handle type            V")) {
+      handle_menu();
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu.context:handles");
     ImGui::Separator();
     if (ImGui::MenuItem("Frame all", "Home")) fitted_ = false;
     if (ImGui::MenuItem("Delete keys", "X", false, n > 0)) DeleteSelected(s);

@@ -8,8 +8,9 @@
 // the bezier handles of selected keys — each drag is one undo step, executed on
 // release while the curves show the result live. Interpolation and easing per
 // key from the right-click menu, T, Ctrl+E or the key strip, each choice with a
-// plot of its shape. Home / "Frame all" fits the visible curves; the wheel
-// zooms time (Ctrl+wheel: values), middle-drag pans.
+// plot of its shape; handle types from the right-click menu or V. Home /
+// "Frame all" fits the visible curves; the wheel zooms time (Ctrl+wheel:
+// values), middle-drag pans.
 //
 // The geometry (view transform, fitting, hit tests, edits as keys) is in plain
 // functions below so tests/ui/curve_editor_test.cpp can check it without a
@@ -112,7 +113,7 @@ std::unique_ptr<core::Command> SetInterpolationCommand(const core::Clip& clip, i
 std::vector<float> EasingSamples(core::Easing easing, int n);
 std::vector<float> InterpolationSamples(core::Interpolation interpolation, int n);
 
-// "constant", "linear", "bezier", "easing".
+// "constant", "linear", "bezier", "easing" (core/curve/curve_names.h).
 const char* InterpolationName(core::Interpolation interpolation);
 
 // ---- the panel -------------------------------------------------------------------
@@ -143,9 +144,11 @@ class CurveEditor {
   // The drag's offset beside the cursor, or a tooltip for the key under it.
   void DrawFeedback(EditorState& s, const std::vector<Channel>& channels, const CurveHit& hover,
                     bool hovered);
-  // The popups: T (interpolation), Ctrl+E (easing), right click (both).
+  // The popups: T (interpolation), Ctrl+E (easing), V (handle type), right click (all three).
   void DrawPopups(EditorState& s);
   void ApplyInterpolation(EditorState& s, core::Interpolation interpolation, core::Easing easing);
+  // Both handles of every selected key (V), one undo step.
+  void ApplyHandleType(EditorState& s, core::HandleType type);
   void FrameAll(EditorState& s, std::span<const ShownCurve> shown);
   // Deletes the selected keys (one undo step).
   void DeleteSelected(EditorState& s);
@@ -171,7 +174,7 @@ class CurveEditor {
   std::vector<std::pair<int, core::Curve>> preview_;  // (channel, curve) while dragging
   core::KeyRef hover_ref_{-1, -1};                    // the key under the pointer, and since when
   double hover_since_ = 0.0;
-  bool open_interp_ = false, open_easing_ = false, open_context_ = false;
+  bool open_interp_ = false, open_easing_ = false, open_handles_ = false, open_context_ = false;
 };
 
 }  // namespace kinevo::ui

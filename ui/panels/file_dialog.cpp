@@ -61,7 +61,10 @@ const std::vector<std::string>& FileDialogExtensions(FileDialogMode mode) {
   static const std::vector<std::string> kProject = {".kinevo"};
   static const std::vector<std::string> kImport = {".gltf", ".glb", ".bvh"};
   static const std::vector<std::string> kExport = {".glb", ".gltf"};
+  static const std::vector<std::string> kRender = {".png", ".exr"};
   switch (mode) {
+    case FileDialogMode::kRender:
+      return kRender;
     case FileDialogMode::kImport:
       return kImport;
     case FileDialogMode::kExport:
@@ -74,7 +77,8 @@ const std::vector<std::string>& FileDialogExtensions(FileDialogMode mode) {
 }
 
 bool WritesFile(FileDialogMode mode) {
-  return mode == FileDialogMode::kSave || mode == FileDialogMode::kExport;
+  return mode == FileDialogMode::kSave || mode == FileDialogMode::kExport ||
+         mode == FileDialogMode::kRender;
 }
 
 bool HasExtension(std::string_view name, const std::vector<std::string>& extensions) {
@@ -383,7 +387,7 @@ bool FileDialog::Draw(EditorState& s) {
     ImGui::TextDisabled("%s", folder_.c_str());
   }
 
-  const char* verbs[] = {"Open", "Save", "Import", "Export"};
+  const char* verbs[] = {"Open", "Save", "Import", "Export", "Choose"};  // by FileDialogMode
   const char* verb = confirm_overwrite_.empty() ? verbs[static_cast<int>(mode_)] : "Replace";
   ImGui::SetCursorPosX(ImGui::GetWindowWidth() - 180);
   if (ImGui::Button(verb, ImVec2(80, 0))) accepted = Accept();

@@ -23,10 +23,17 @@
 
 namespace kinevo::ui {
 
-enum class FileDialogMode { kOpen, kSave, kImport, kExport };
+enum class FileDialogMode {
+  kOpen,
+  kSave,
+  kImport,
+  kExport,
+  kRender,  // Render > Render Animation's Browse...: an image (sequence) to write
+};
 
 // Lower-case extensions with the dot, the first one the default for writing:
-// .kinevo (Open, Save), .gltf .glb .bvh (Import), .glb .gltf (Export).
+// .kinevo (Open, Save), .gltf .glb .bvh (Import), .glb .gltf (Export),
+// .png .exr (Render).
 const std::vector<std::string>& FileDialogExtensions(FileDialogMode mode);
 // Save and Export write a file; Open and Import read one.
 bool WritesFile(FileDialogMode mode);

@@ -4,27 +4,12 @@
 #include <string>
 
 #include "core/math/euler.h"
+#include "core/project/project_io.h"
 #include "ui/gizmo.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
 namespace {
-
-const char* PropKindName(core::PropKind kind) {
-  switch (kind) {
-    case core::PropKind::kBox:
-      return "box";
-    case core::PropKind::kTarget:
-      return "target";
-    case core::PropKind::kDoor:
-      return "door";
-    case core::PropKind::kBarrier:
-      return "barrier";
-    case core::PropKind::kBridge:
-      return "bridge";
-  }
-  return "prop";
-}
 
 std::vector<int> JointDofs(const core::Joint& j) {
   std::vector<int> dofs;
@@ -191,8 +176,8 @@ void Inspector::Draw(EditorState& s) {
     for (const core::Prop& p : scene.props) {
       if (p.node != s.selected_node) continue;
       ImGui::SameLine();
-      ImGui::TextDisabled("%s, %.2f x %.2f x %.2f m", PropKindName(p.kind), p.size.x, p.size.y,
-                          p.size.z);
+      ImGui::TextDisabled("%s, %.2f x %.2f x %.2f m", core::PropKindName(p.kind).data(), p.size.x,
+                          p.size.y, p.size.z);
     }
     ImGui::Separator();
     DrawNodeTransform(s, s.selected_node);
@@ -208,6 +193,8 @@ void Inspector::Draw(EditorState& s) {
       }
     }
   }
+  // The active key's properties, when keys are selected (ui/panels/key_properties.h).
+  key_properties_.Draw(s);
   ImGui::Spacing();
   if (const core::Clip* clip = s.CurrentClip()) {
     ImGui::Separator();

@@ -9,6 +9,7 @@
 
 #include "core/math/transform.h"
 #include "ui/editor_state.h"
+#include "ui/panels/key_properties.h"
 
 namespace kinevo::ui {
 
@@ -24,6 +25,8 @@ class Inspector {
 
  private:
   void DrawNodeTransform(EditorState& s, int node);
+
+  KeyProperties key_properties_;  // the Key section below the DOF sliders
 
   // The node transform being dragged merges into one undo step; a new drag
   // (a field activated again) starts a new step.

@@ -253,7 +253,8 @@ void MenuBar::Shutdown(EditorState& s) {
 }
 
 bool MenuBar::ModalOpen() const {
-  return dialog_.IsOpen() || ask_unsaved_ || unsaved_open_ || recovery_.has_value();
+  return dialog_.IsOpen() || ask_unsaved_ || unsaved_open_ || recovery_.has_value() ||
+         render_.ModalOpen();
 }
 
 std::string MenuBar::StartFolder(const EditorState& s) const {
@@ -438,6 +439,11 @@ void MenuBar::Draw(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:View");
+    if (ImGui::BeginMenu("Render")) {
+      render_.DrawMenu(s);
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu:Render");
     std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
                         (s.Dirty() ? "  *" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() * 0.5f - ImGui::CalcTextSize(title.c_str()).x * 0.5f);
@@ -449,10 +455,12 @@ void MenuBar::Draw(EditorState& s) {
 
 void MenuBar::DrawModals(EditorState& s) {
   DrawPreferences(s);  // a plain window: before the modals (see the header)
+  render_.Draw(s);     // plain windows too
   if (s.recovery_answer != 0 && recovery_) AnswerRecovery(s, s.recovery_answer > 0);
   DrawRecoveryQuestion(s);
   DrawUnsavedQuestion(s);
   DrawDialog(s);
+  render_.DrawModals(s);
 }
 
 void MenuBar::DrawFileMenu(EditorState& s) {

@@ -18,6 +18,7 @@
 #include "ui/autosave.h"
 #include "ui/editor_state.h"
 #include "ui/panels/file_dialog.h"
+#include "ui/panels/render_dialog.h"
 
 namespace kinevo::ui {
 
@@ -81,6 +82,8 @@ class MenuBar {
   void Shutdown(EditorState& s);
 
   Autosave& autosave() { return autosave_; }
+  // The Render menu, its dialog and the render job (ui/panels/render_dialog.h).
+  RenderDialog& render() { return render_; }
 
  private:
   enum class Pending { kNone, kNew, kOpenDialog, kOpenFile, kQuit };
@@ -107,6 +110,7 @@ class MenuBar {
   std::string preferences_path_;
   bool preferences_read_only_ = false;
   Autosave autosave_;
+  RenderDialog render_;
   FileDialog dialog_;
   Dialog dialog_kind_ = Dialog::kNone;
   Pending pending_ = Pending::kNone;

@@ -1,29 +1,364 @@
 #include "ui/panels/outliner.h"
 
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/project/project_io.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
+namespace {
 
-void Outliner::JointTree(EditorState& s, int c, int j) {
-  const core::Skeleton& sk = s.project.scene.characters[c].skeleton;
-  std::vector<int> children = sk.Children(j);
-  ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth |
-                             ImGuiTreeNodeFlags_DefaultOpen;
-  if (children.empty()) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
-  if (s.selection == Selection{c, j}) flags |= ImGuiTreeNodeFlags_Selected;
-  ImGui::PushID(j);
-  bool open = ImGui::TreeNodeEx("joint", flags, "%s", sk.joint(j).name.c_str());
-  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) s.selection = {c, j};
-  PublishItemAnchor(s, "outliner:" + s.project.scene.characters[c].name + "/" + sk.joint(j).name);
-  if (s.selection == Selection{c, j} && s.scroll_to_selection) {
-    ImGui::SetScrollHereY();
-    s.scroll_to_selection = false;
+bool ValidNode(const core::Scene& scene, int node) {
+  return node >= 0 && node < static_cast<int>(scene.nodes.size());
+}
+bool ValidCharacter(const core::Scene& scene, int c) {
+  return c >= 0 && c < static_cast<int>(scene.characters.size());
+}
+
+void AddJointRows(const core::Skeleton& sk, int character, int joint, int depth,
+                  std::vector<OutlinerRow>* rows) {
+  const size_t index = rows->size();
+  OutlinerRow row;
+  row.kind = OutlinerRowKind::kJoint;
+  row.depth = depth;
+  row.character = character;
+  row.joint = joint;
+  rows->push_back(row);
+  for (int child : sk.Children(joint)) AddJointRows(sk, character, child, depth + 1, rows);
+  (*rows)[index].end = static_cast<int>(rows->size());
+}
+
+void AddNodeRows(const core::Scene& scene, const std::vector<std::vector<int>>& children, int node,
+                 int depth, std::vector<OutlinerRow>* rows) {
+  const core::Node& n = scene.nodes[node];
+  const size_t index = rows->size();
+  OutlinerRow row;
+  row.depth = depth;
+  row.node = node;
+  switch (n.kind) {
+    case core::NodeKind::kGroup:
+      row.kind = OutlinerRowKind::kGroup;
+      break;
+    case core::NodeKind::kCharacter:
+      row.kind = OutlinerRowKind::kCharacter;
+      if (ValidCharacter(scene, n.payload)) row.character = n.payload;
+      break;
+    case core::NodeKind::kProp:
+      row.kind = OutlinerRowKind::kProp;
+      row.payload = n.payload;
+      break;
+    case core::NodeKind::kCamera:
+      row.kind = OutlinerRowKind::kCamera;
+      row.payload = n.payload;
+      break;
   }
-  if (open && !children.empty()) {
-    for (int child : children) JointTree(s, c, child);
-    ImGui::TreePop();
+  rows->push_back(row);
+  for (int child : children[node]) AddNodeRows(scene, children, child, depth + 1, rows);
+  if (row.character >= 0) {
+    const core::Skeleton& sk = scene.characters[row.character].skeleton;
+    for (int j = 0; j < sk.JointCount(); ++j) {
+      if (sk.joint(j).parent < 0) AddJointRows(sk, row.character, j, depth + 1, rows);
+    }
   }
-  ImGui::PopID();
+  (*rows)[index].end = static_cast<int>(rows->size());
+}
+
+void Mix(uint64_t* h, uint64_t v) {
+  // FNV-1a over the value's 8 bytes.
+  for (int i = 0; i < 8; ++i) {
+    *h ^= (v >> (8 * i)) & 0xffu;
+    *h *= 1099511628211ull;
+  }
+}
+
+}  // namespace
+
+std::vector<OutlinerRow> BuildOutlinerRows(const core::Scene& scene) {
+  const int n = static_cast<int>(scene.nodes.size());
+  // Parents precede children in a valid scene; a parent index that does not
+  // (or is out of range) would make a cycle, so that node goes to the top.
+  std::vector<std::vector<int>> children(n);
+  std::vector<int> top;
+  for (int i = 0; i < n; ++i) {
+    const int p = scene.nodes[i].parent;
+    if (p >= 0 && p < i) {
+      children[p].push_back(i);
+    } else {
+      top.push_back(i);
+    }
+  }
+  std::vector<OutlinerRow> rows;
+  for (int i : top) AddNodeRows(scene, children, i, 0, &rows);
+  // A character without a node of its own would otherwise not be listed.
+  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
+    const int node = scene.characters[c].node;
+    if (ValidNode(scene, node) && scene.nodes[node].kind == core::NodeKind::kCharacter &&
+        scene.nodes[node].payload == c) {
+      continue;
+    }
+    const size_t index = rows.size();
+    OutlinerRow row;
+    row.kind = OutlinerRowKind::kCharacter;
+    row.character = c;
+    rows.push_back(row);
+    const core::Skeleton& sk = scene.characters[c].skeleton;
+    for (int j = 0; j < sk.JointCount(); ++j) {
+      if (sk.joint(j).parent < 0) AddJointRows(sk, c, j, 1, &rows);
+    }
+    rows[index].end = static_cast<int>(rows.size());
+  }
+  return rows;
+}
+
+uint64_t OutlinerSignature(const core::Scene& scene) {
+  uint64_t h = 14695981039346656037ull;
+  Mix(&h, scene.nodes.size());
+  for (const core::Node& n : scene.nodes) {
+    Mix(&h, static_cast<uint64_t>(n.parent));
+    Mix(&h, static_cast<uint64_t>(n.kind));
+    Mix(&h, static_cast<uint64_t>(n.payload));
+  }
+  Mix(&h, scene.characters.size());
+  for (const core::Character& c : scene.characters) {
+    Mix(&h, static_cast<uint64_t>(c.node));
+    Mix(&h, static_cast<uint64_t>(c.skeleton.JointCount()));
+    for (const core::Joint& j : c.skeleton.Joints()) Mix(&h, static_cast<uint64_t>(j.parent));
+  }
+  return h;
+}
+
+std::string OutlinerLabel(const core::Scene& scene, const OutlinerRow& row) {
+  if (row.kind == OutlinerRowKind::kJoint) {
+    return scene.characters[row.character].skeleton.joint(row.joint).name;
+  }
+  if (ValidNode(scene, row.node)) return scene.nodes[row.node].name;
+  if (ValidCharacter(scene, row.character)) return scene.characters[row.character].name;
+  return "?";
+}
+
+std::string OutlinerTooltip(const core::Scene& scene, const OutlinerRow& row) {
+  char buf[256];
+  std::string text;
+  switch (row.kind) {
+    case OutlinerRowKind::kGroup: {
+      int n = 0;
+      for (const core::Node& node : scene.nodes) n += node.parent == row.node ? 1 : 0;
+      std::snprintf(buf, sizeof(buf), "Group node: %d child node%s", n, n == 1 ? "" : "s");
+      text = buf;
+      break;
+    }
+    case OutlinerRowKind::kCharacter: {
+      const core::Skeleton& sk = scene.characters[row.character].skeleton;
+      std::snprintf(buf, sizeof(buf), "Character: %d joints, %d DOFs", sk.JointCount(),
+                    sk.DofCount());
+      text = buf;
+      break;
+    }
+    case OutlinerRowKind::kJoint: {
+      const core::Skeleton& sk = scene.characters[row.character].skeleton;
+      const core::Joint& j = sk.joint(row.joint);
+      std::string dofs;
+      int count = 0;
+      for (const std::array<int, 3>* axes : {&j.translation_dof, &j.rotation_dof}) {
+        for (int d : *axes) {
+          if (d < 0) continue;
+          const std::string& name = sk.dof(d).name;
+          const size_t dot = name.rfind('.');
+          dofs += (count++ ? ", " : "") + (dot == std::string::npos ? name : name.substr(dot + 1));
+        }
+      }
+      text =
+          "Joint of " + scene.characters[row.character].name + ": " +
+          (count == 0 ? std::string("no DOFs (fixed)")
+                      : std::to_string(count) + (count == 1 ? " DOF (" : " DOFs (") + dofs + ")");
+      break;
+    }
+    case OutlinerRowKind::kProp: {
+      if (row.payload < 0 || row.payload >= static_cast<int>(scene.props.size())) {
+        text = "Prop";
+        break;
+      }
+      const core::Prop& p = scene.props[row.payload];
+      if (p.kind == core::PropKind::kTarget) {
+        std::snprintf(buf, sizeof(buf), "Prop: target, radius %.2f m", p.size.x);
+      } else {
+        std::snprintf(buf, sizeof(buf), "Prop: %s, %.2f x %.2f x %.2f m",
+                      core::PropKindName(p.kind).data(), p.size.x, p.size.y, p.size.z);
+      }
+      text = buf;
+      break;
+    }
+    case OutlinerRowKind::kCamera: {
+      if (row.payload < 0 || row.payload >= static_cast<int>(scene.cameras.size())) {
+        text = "Camera";
+        break;
+      }
+      std::snprintf(buf, sizeof(buf), "Camera: vertical field of view %.0f deg",
+                    scene.cameras[row.payload].fov_y * kRadToDeg);
+      text = buf;
+      break;
+    }
+  }
+  if (ValidNode(scene, row.node) && !scene.nodes[row.node].visible) text += " (hidden)";
+  return text;
+}
+
+std::string OutlinerAnchor(const core::Scene& scene, const OutlinerRow& row) {
+  if (row.kind == OutlinerRowKind::kJoint) {
+    return "outliner:" + scene.characters[row.character].name + "/" +
+           scene.characters[row.character].skeleton.joint(row.joint).name;
+  }
+  return "outliner:" + OutlinerLabel(scene, row);
+}
+
+bool OutlinerRowSelected(const EditorState& s, const OutlinerRow& row) {
+  if (row.kind == OutlinerRowKind::kJoint)
+    return s.selection == Selection{row.character, row.joint};
+  return s.selection.character < 0 && row.node >= 0 && s.selected_node == row.node;
+}
+
+void SelectOutlinerRow(EditorState& s, const OutlinerRow& row) {
+  if (row.kind == OutlinerRowKind::kJoint) {
+    s.selection = {row.character, row.joint};
+    s.selected_node = -1;
+  } else {
+    s.selection = {};
+    s.selected_node = row.node;
+  }
+}
+
+int SelectedOutlinerRow(const EditorState& s, const std::vector<OutlinerRow>& rows) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (OutlinerRowSelected(s, rows[i])) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<int> OutlinerAncestors(const std::vector<OutlinerRow>& rows, int i) {
+  std::vector<int> out;
+  // In pre-order the rows before i whose subtree extends past i hold it.
+  for (int k = 0; k < i && k < static_cast<int>(rows.size()); ++k) {
+    if (rows[k].end > i) out.push_back(k);
+  }
+  return out;
+}
+
+// ---- the panel ---------------------------------------------------------------------
+
+void Outliner::DrawContextMenu(EditorState& s, const OutlinerRow& row, int index) {
+  const std::string label = OutlinerLabel(s.project.scene, row);
+  ImGui::TextDisabled("%s", label.c_str());
+  ImGui::Separator();
+  if (ImGui::MenuItem("Frame selected", "F")) {
+    SelectOutlinerRow(s, row);
+    s.frame_selected_requested = true;
+  }
+  PublishItemAnchor(s, "outliner.menu:frame");
+  if (row.kind == OutlinerRowKind::kJoint) {
+    if (ImGui::MenuItem("Insert keys", "I")) {
+      SelectOutlinerRow(s, row);
+      s.KeySelectedJoint();
+    }
+    PublishItemAnchor(s, "outliner.menu:key");
+  }
+  if (row.kind == OutlinerRowKind::kCharacter && row.end > index + 1) {
+    if (ImGui::MenuItem("Expand all joints")) {
+      open_first_ = index + 1;
+      open_end_ = row.end;
+      open_value_ = true;
+    }
+    PublishItemAnchor(s, "outliner.menu:expand");
+    if (ImGui::MenuItem("Collapse all joints")) {
+      open_first_ = index + 1;
+      open_end_ = row.end;
+      open_value_ = false;
+    }
+    PublishItemAnchor(s, "outliner.menu:collapse");
+  }
+}
+
+void Outliner::DrawRows(EditorState& s, int first, int last) {
+  const core::Scene& scene = s.project.scene;
+  for (int i = first; i < last; i = std::max(rows_[i].end, i + 1)) {
+    const OutlinerRow& row = rows_[i];
+    const bool leaf = row.end <= i + 1;
+    const bool selected = OutlinerRowSelected(s, row);
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (row.kind != OutlinerRowKind::kCharacter) flags |= ImGuiTreeNodeFlags_DefaultOpen;
+    if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+    if (selected) flags |= ImGuiTreeNodeFlags_Selected;
+    if (row.kind == OutlinerRowKind::kCharacter) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    if (i >= apply_first_ && i < apply_end_ && !leaf) ImGui::SetNextItemOpen(apply_value_);
+    if (!reveal_.empty() && std::binary_search(reveal_.begin(), reveal_.end(), i)) {
+      ImGui::SetNextItemOpen(true);
+    }
+    // Joint and node rows can be siblings (a character's child nodes and its
+    // root joint): keep their IDs apart.
+    ImGui::PushID(row.kind == OutlinerRowKind::kJoint ? -(row.joint + 1) : row.node);
+    const std::string label = OutlinerLabel(scene, row);
+    const unsigned int id = ImGui::GetID("row");
+    const bool open = ImGui::TreeNodeEx("row", flags, "%s", label.c_str());
+    const bool toggled = ImGui::IsItemToggledOpen();
+    const bool hovered = ImGui::IsItemHovered();
+    PublishItemAnchor(s, OutlinerAnchor(scene, row));
+    if (selected && scroll_pending_) {
+      if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.5f);
+      scroll_pending_ = false;
+    }
+    if (!toggled && (ImGui::IsItemClicked(ImGuiMouseButton_Left) ||
+                     ImGui::IsItemClicked(ImGuiMouseButton_Right))) {
+      if (!OutlinerRowSelected(s, row) && row.kind != OutlinerRowKind::kJoint) {
+        s.Log("Selected " + label);
+      }
+      SelectOutlinerRow(s, row);
+    }
+    if (hovered && !toggled && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+      s.frame_selected_requested = true;
+    }
+    if (ImGui::BeginPopupContextItem("context")) {
+      DrawContextMenu(s, row, i);
+      ImGui::EndPopup();
+    }
+    // The kind after the name, dimmed, as Blender's outliner shows data.
+    const char* detail = nullptr;
+    char dof_text[32];
+    if (row.kind == OutlinerRowKind::kProp && row.payload >= 0 &&
+        row.payload < static_cast<int>(scene.props.size())) {
+      detail = core::PropKindName(scene.props[row.payload].kind).data();
+    } else if (row.kind == OutlinerRowKind::kCharacter) {
+      std::snprintf(dof_text, sizeof(dof_text), "%d DOF",
+                    scene.characters[row.character].skeleton.DofCount());
+      detail = dof_text;
+    } else if (row.kind == OutlinerRowKind::kCamera) {
+      detail = "camera";
+    } else if (row.kind == OutlinerRowKind::kGroup) {
+      detail = "group";
+    }
+    // A prop named after its kind ("box") needs no tag; the tooltip has it.
+    if (detail != nullptr && label != detail) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", detail);
+    }
+    // Tooltips after a short rest on the row, so moving through the list
+    // does not flash one per row.
+    if (hovered) {
+      if (hovered_id_ != id) {
+        hovered_id_ = id;
+        hover_since_ = ImGui::GetTime();
+      } else if (ImGui::GetTime() - hover_since_ > 0.4 && !ImGui::IsPopupOpen("context")) {
+        ImGui::SetTooltip("%s", OutlinerTooltip(scene, row).c_str());
+      }
+      any_hovered_ = true;
+    }
+    if (open && !leaf) {
+      DrawRows(s, i + 1, row.end);
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
 }
 
 void Outliner::Draw(EditorState& s) {
@@ -31,27 +366,46 @@ void Outliner::Draw(EditorState& s) {
   ImGuiIO& io = ImGui::GetIO();
   BeginPanel("Outliner", {0, l.menu_h}, {l.left_w, io.DisplaySize.y - l.menu_h - l.status_h});
   const core::Scene& scene = s.project.scene;
-  for (size_t c = 0; c < scene.characters.size(); ++c) {
-    const core::Character& ch = scene.characters[c];
-    ImGui::PushID(static_cast<int>(c));
-    ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-    if (ImGui::TreeNodeEx("character", ImGuiTreeNodeFlags_SpanAvailWidth, "%s  (%d DOF)",
-                          ch.name.c_str(), ch.skeleton.DofCount())) {
-      for (int j = 0; j < ch.skeleton.JointCount(); ++j) {
-        if (ch.skeleton.joint(j).parent < 0) JointTree(s, static_cast<int>(c), j);
-      }
-      ImGui::TreePop();
+  const uint64_t signature = OutlinerSignature(scene);
+  if (!built_ || signature != signature_) {
+    rows_ = BuildOutlinerRows(scene);
+    signature_ = signature;
+    built_ = true;
+    open_first_ = open_end_ = -1;
+  }
+  apply_first_ = open_first_;
+  apply_end_ = open_end_;
+  apply_value_ = open_value_;
+  open_first_ = open_end_ = -1;
+  // A selection made elsewhere (the viewport, --select, a script): open the
+  // way to it and scroll it into view.
+  const bool changed = !(s.selection == last_selection_) || s.selected_node != last_node_;
+  reveal_.clear();
+  if (changed || s.scroll_to_selection) {
+    const int selected = SelectedOutlinerRow(s, rows_);
+    if (selected >= 0) {
+      reveal_ = OutlinerAncestors(rows_, selected);
+      scroll_pending_ = true;
     }
-    ImGui::PopID();
+    s.scroll_to_selection = false;
   }
-  if (!scene.props.empty() && ImGui::TreeNodeEx("Props", ImGuiTreeNodeFlags_DefaultOpen)) {
-    for (const core::Prop& p : scene.props) ImGui::BulletText("%s", p.name.c_str());
-    ImGui::TreePop();
+  if (rows_.empty()) {
+    ImGui::TextDisabled("The scene is empty.");
+    ImGui::TextDisabled("File > New or File > Open...");
   }
-  if (!scene.cameras.empty() && ImGui::TreeNodeEx("Cameras", ImGuiTreeNodeFlags_DefaultOpen)) {
-    for (const core::Camera& cam : scene.cameras) ImGui::BulletText("%s", cam.name.c_str());
-    ImGui::TreePop();
+  any_hovered_ = false;
+  DrawRows(s, 0, static_cast<int>(rows_.size()));
+  if (!any_hovered_) hovered_id_ = 0;
+  scroll_pending_ = false;
+  // F over the outliner frames the selection, as over the viewport.
+  if (ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows) && !io.WantTextInput &&
+      !io.KeyCtrl && !io.KeyAlt &&
+      (ImGui::IsKeyPressed(GLFW_KEY_F, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_DECIMAL, false)) &&
+      (s.selection.character >= 0 || s.selected_node >= 0)) {
+    s.frame_selected_requested = true;
   }
+  last_selection_ = s.selection;
+  last_node_ = s.selected_node;
   ImGui::End();
 }
 

@@ -18,6 +18,15 @@
 namespace kinevo::ui {
 namespace {
 
+// The character whose placement node is `node`, or -1.
+int CharacterOfNode(const core::Scene& scene, int node) {
+  if (node < 0) return -1;
+  for (size_t c = 0; c < scene.characters.size(); ++c) {
+    if (scene.characters[c].node == node) return static_cast<int>(c);
+  }
+  return -1;
+}
+
 constexpr float kPi = 3.14159265f;
 constexpr float kPickPixels = 14.0f;   // joint picking radius
 constexpr float kRingPixels = 104.0f;  // gizmo diameter on screen
@@ -152,6 +161,17 @@ void Viewport::ApplyFraming(EditorState& s) {
         joints.push_back(sk.joint(s.selection.joint).parent);
       for (int j : joints) {
         const glm::vec3 p(world * global[j][3]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    } else if (const int owner = CharacterOfNode(scene, s.selected_node);
+               owner >= 0 && owner < static_cast<int>(s.poses.size())) {
+      // A character's own node (picked in the outliner): the whole figure in
+      // its current pose.
+      const core::Skeleton& sk = scene.characters[owner].skeleton;
+      const glm::mat4 world = CharacterWorld(scene, owner);
+      for (const glm::mat4& g : sk.Forward(s.poses[owner])) {
+        const glm::vec3 p(world * g[3]);
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
       }

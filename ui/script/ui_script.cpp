@@ -2,7 +2,9 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -15,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/curve/curve.h"
+#include "core/curve/curve_names.h"
 
 namespace kinevo::ui {
 
@@ -138,6 +141,20 @@ core::Status UiScript::Load(const std::string& file) {
 
 core::Status UiScript::Step(EditorState& s, std::string* screenshot) {
   has_current_ = false;
+  if (!wait_anchor_.empty()) {
+    if (s.anchors.count(wait_anchor_) != 0) {
+      wait_anchor_.clear();
+      return core::Status::Ok();
+    }
+    if (std::chrono::steady_clock::now() < wait_deadline_) return core::Status::Ok();
+    glm::vec2 p;
+    const std::string name = wait_anchor_;
+    wait_anchor_.clear();
+    char seconds[32];
+    std::snprintf(seconds, sizeof(seconds), "%g", wait_seconds_);
+    return core::Status::Error("wait_anchor: still waiting after " + std::string(seconds) + " s; " +
+                               ResolveAnchor(s, name, &p).message());
+  }
   if (pending_.empty()) {
     if (next_ >= lines_.size()) return core::Status::Ok();
     const std::string& line = lines_[next_++];
@@ -177,6 +194,9 @@ void UiScript::ApplyInput(ImGuiIO& io) {
   if (owns_mouse_) {
     io.MousePos = ImVec2(mouse_.x, mouse_.y);
     for (int b = 0; b < 3; ++b) io.MouseDown[b] = has_current_ && current_.buttons[b];
+  }
+  if (has_current_) {
+    for (char c : current_.text) io.AddInputCharacter(static_cast<unsigned char>(c));
   }
   if (has_current_) io.MouseWheel += current_.wheel;
   has_current_ = false;
@@ -244,6 +264,25 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
   core::Status st;
   float v = 0.0f;
   int dof = -1;
+  // Reads `DOF K` into a, b and dof: key K (0-based) of DOF's curve in the
+  // current clip, for the assert_* commands on one key.
+  auto key_of = [&](const core::Key** key) {
+    core::Status r;
+    if (!(r = need(a, "a DOF name")) || !(r = need(b, "a key index (0-based)")) ||
+        !(r = number(b, &v)) || !(r = dof_of(a, &dof))) {
+      return r;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    const int count = ch < 0 ? 0 : clip->channels[ch].curve.KeyCount();
+    const int k = static_cast<int>(v);
+    if (k < 0 || k >= count) {
+      return core::Status::Error(cmd + " " + a + ": no key " + b + " (the channel has " +
+                                 std::to_string(count) + " keys)");
+    }
+    *key = &clip->channels[ch].curve.key(k);
+    return core::Status::Ok();
+  };
   if (cmd == "select") {
     if (!(st = need(a, "a joint name"))) return st;
     if (!s.SelectJointByName(a)) return core::Status::Error("no joint '" + a + "'");
@@ -411,6 +450,75 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     }
     f.buttons[button] = false;
     pending_.push_back(f);
+  } else if (cmd == "drag_press") {
+    // Drag A to B with the left button, press KEY (or `right`: the right
+    // button) while it is still held, then release: Esc / right-click
+    // cancelling a drag (tests/ui/gizmo.script).
+    glm::vec2 from, to;
+    if (!(st = ReadPoint(s, in, &from, nullptr)) || !(st = ReadPoint(s, in, &to, nullptr))) {
+      return core::Status::Error("'drag_press' " + st.message() + " (drag_press A B KEY [FRAMES])");
+    }
+    InputFrame f, interrupt;
+    if (!(st = need(a, "a key or `right` after A B"))) return st;
+    if (a == "right") {
+      interrupt.buttons[1] = true;
+    } else if (!(st = ParseKeyChord(a, &interrupt.key))) {
+      return st;
+    }
+    int frames = 10;
+    if (in >> b) {
+      if (!(st = number(b, &v))) return st;
+      frames = std::max(1, static_cast<int>(v));
+    }
+    owns_mouse_ = f.move = interrupt.move = true;
+    f.mouse = from;
+    pending_.push_back(f);
+    f.buttons[0] = true;
+    for (int i = 0; i <= frames; ++i) {
+      f.mouse = from + (to - from) * (static_cast<float>(i) / frames);
+      pending_.push_back(f);
+    }
+    interrupt.mouse = to;
+    interrupt.buttons[0] = true;
+    pending_.push_back(interrupt);
+    pending_.push_back(f);  // the key / right button goes up, the left stays down
+    f.buttons[0] = false;
+    pending_.push_back(f);
+  } else if (cmd == "assert_undo") {  // the undo stack holds N steps (undo and redo)
+    if (!(st = need(a, "a step count")) || !(st = number(a, &v))) return st;
+    if (s.undo.size() != static_cast<size_t>(v)) {
+      return core::Status::Error("assert_undo: " + std::to_string(s.undo.size()) +
+                                 " steps, expected " + a);
+    }
+  } else if (cmd == "start_screen") {  // show the start screen (ui/panels/start_screen.h)
+    s.start_screen_requested = true;
+  } else if (cmd == "assert_start_screen") {  // 1: the start screen is up, 0: it is not
+    if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
+    if (s.start_screen_open != (v != 0.0f)) {
+      return core::Status::Error(std::string("assert_start_screen: the start screen is ") +
+                                 (s.start_screen_open ? "open" : "closed"));
+    }
+  } else if (cmd == "assert_joints") {  // N joints over every character of the scene
+    if (!(st = need(a, "a joint count")) || !(st = number(a, &v))) return st;
+    int n = 0;
+    for (const core::Character& c : s.project.scene.characters) n += c.skeleton.JointCount();
+    if (n != static_cast<int>(v)) {
+      return core::Status::Error("assert_joints: " + std::to_string(n) + " joints, expected " + a);
+    }
+  } else if (cmd == "assert_selected") {  // the selected JOINT, CHARACTER/JOINT or NODE; - for none
+    if (!(st = need(a, "a joint or node name, or -"))) return st;
+    const core::Scene& scene = s.project.scene;
+    std::string selected = "-";
+    if (s.selection.character >= 0) {
+      const core::Character& c = scene.characters[s.selection.character];
+      selected = c.skeleton.joint(s.selection.joint).name;
+      if (a.find('/') != std::string::npos) selected = c.name + "/" + selected;
+    } else if (s.selected_node >= 0 && s.selected_node < static_cast<int>(scene.nodes.size())) {
+      selected = scene.nodes[s.selected_node].name;
+    }
+    if (selected != a) {
+      return core::Status::Error("assert_selected: " + selected + " is selected, expected " + a);
+    }
   } else if (cmd == "press") {
     InputFrame f;
     if (!(st = need(a, "a key, e.g. t, home, ctrl+z, shift+ctrl+z")) ||
@@ -427,30 +535,39 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     if (in >> b && !(st = ParseKeyChord(b, &f.key, true))) return st;
     owns_mouse_ = true;
     pending_.push_back(f);
+  } else if (cmd == "wait_anchor") {  // render dialog (H2): wait for a background job's result
+    if (!(st = need(a, "an anchor name")) || !(st = need(b, "a timeout in seconds")) ||
+        !(st = number(b, &v))) {
+      return st;
+    }
+    if (!(v > 0.0f)) return core::Status::Error("wait_anchor: the timeout must be positive");
+    wait_anchor_ = a[0] == '@' ? a.substr(1) : a;
+    wait_seconds_ = std::min(v, 600.0f);
+    wait_deadline_ = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(wait_seconds_));
+  } else if (cmd == "use_image") {  // render dialog (H2): assert_pixel reads this file next
+    if (!(st = need(a, "a PNG path"))) return st;
+    if (!std::filesystem::exists(a)) return core::Status::Error("use_image: no file '" + a + "'");
+    last_screenshot_ = a;
   } else if (cmd == "wait") {
     if (!(st = need(a, "a frame count")) || !(st = number(a, &v))) return st;
     for (int i = 0; i < static_cast<int>(v); ++i) pending_.push_back(InputFrame{});
+  } else if (cmd == "type") {
+    // The rest of the line, as typed characters, into the focused text field.
+    InputFrame f;
+    std::getline(in >> std::ws, f.text);
+    if (f.text.empty()) return core::Status::Error("'type' needs text, e.g. type 25");
+    pending_.push_back(f);
+    pending_.push_back(InputFrame{});
   } else if (cmd == "assert_interpolation" || cmd == "assert_easing") {
     std::string name;
-    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
-        !(st = number(b, &v)) || !(st = need(name, "an expected name")) ||
-        !(st = dof_of(a, &dof))) {
-      return st;
-    }
-    const core::Clip* clip = s.CurrentClip();
-    const int ch = clip ? clip->FindChannel(a) : -1;
-    const int k = static_cast<int>(v);
-    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
-      return core::Status::Error(cmd + " " + a + ": no key " + b + " (the channel has " +
-                                 std::to_string(ch < 0 ? 0 : clip->channels[ch].curve.KeyCount()) +
-                                 " keys)");
-    }
-    const core::Key& key = clip->channels[ch].curve.key(k);
-    static const char* kNames[] = {"constant", "linear", "bezier", "easing"};
+    const core::Key* key = nullptr;
+    if (!(st = key_of(&key)) || !(st = need(name, "an expected name"))) return st;
     const std::string actual =
-        cmd == "assert_interpolation" || key.interpolation != core::Interpolation::kEasing
-            ? kNames[static_cast<int>(key.interpolation)]
-            : core::EasingName(key.easing);
+        cmd == "assert_interpolation" || key->interpolation != core::Interpolation::kEasing
+            ? std::string(core::InterpolationName(key->interpolation))
+            : core::EasingName(key->easing);
     std::string expected = name;
     if (cmd == "assert_easing") {
       std::optional<core::Easing> e = core::ParseEasing(name);
@@ -464,44 +581,88 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
   } else if (cmd == "assert_key_frame") {
     std::string f;
     float frame = 0.0f;
-    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
-        !(st = number(b, &v)) || !(st = need(f, "a frame")) || !(st = number(f, &frame)) ||
-        !(st = dof_of(a, &dof))) {
+    const core::Key* key = nullptr;
+    if (!(st = key_of(&key)) || !(st = need(f, "a frame")) || !(st = number(f, &frame))) {
       return st;
     }
-    const core::Clip* clip = s.CurrentClip();
-    const int ch = clip ? clip->FindChannel(a) : -1;
-    const int k = static_cast<int>(v);
-    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
-      return core::Status::Error("assert_key_frame " + a + ": no key " + b);
-    }
-    const float actual = (clip->channels[ch].curve.key(k).time - s.TimeStart()) * s.FrameRate();
+    const float actual = (key->time - s.TimeStart()) * s.FrameRate();
     if (std::abs(actual - frame) > 0.01f) {
       return core::Status::Error("assert_key_frame " + a + " " + b + ": frame " +
                                  std::to_string(actual) + ", expected " + f);
     }
-  } else if (cmd == "assert_handles") {
-    // Both handle types of a key, as the project file names them.
-    std::string type;
-    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a key index (0-based)")) ||
-        !(st = number(b, &v)) || !(st = need(type, "free|aligned|vector|auto|auto_clamped")) ||
-        !(st = dof_of(a, &dof))) {
+  } else if (cmd == "assert_key_value") {
+    // In display units: degrees for rotations, metres for translations.
+    std::string t;
+    float expected = 0.0f, tol = 0.01f;
+    const core::Key* key = nullptr;
+    if (!(st = key_of(&key)) || !(st = need(t, "a value")) || !(st = number(t, &expected))) {
       return st;
     }
-    const core::Clip* clip = s.CurrentClip();
-    const int ch = clip ? clip->FindChannel(a) : -1;
-    const int k = static_cast<int>(v);
-    if (ch < 0 || k < 0 || k >= clip->channels[ch].curve.KeyCount()) {
-      return core::Status::Error("assert_handles " + a + ": no key " + b);
+    std::string tol_text;
+    if (in >> tol_text && !(st = number(tol_text, &tol))) return st;
+    const core::Dof& d = s.project.scene.characters[s.selection.character].skeleton.dof(dof);
+    const float actual = key->value * (core::IsRotation(d.kind) ? kRadToDeg : 1.0f);
+    if (std::abs(actual - expected) > tol) {
+      return core::Status::Error("assert_key_value " + a + " " + b + ": " + std::to_string(actual) +
+                                 ", expected " + t);
     }
-    static const char* kTypes[] = {"free", "aligned", "vector", "auto", "auto_clamped"};
-    const core::Key& key = clip->channels[ch].curve.key(k);
-    const std::string left = kTypes[static_cast<int>(key.left_type)];
-    const std::string right = kTypes[static_cast<int>(key.right_type)];
-    if (left != type || right != type) {
-      return core::Status::Error("assert_handles " + a + " " + b + ": " + left + " / " + right +
-                                 ", expected " + type);
+  } else if (cmd == "assert_handles" || cmd == "assert_handle_type") {
+    // assert_handles DOF K TYPE: both handles; assert_handle_type DOF K left|right TYPE.
+    std::string side = "both", type;
+    const core::Key* key = nullptr;
+    if (!(st = key_of(&key))) return st;
+    if (cmd == "assert_handle_type" && !(st = need(side, "left or right"))) return st;
+    if (side != "left" && side != "right" && side != "both") {
+      return core::Status::Error(cmd + ": '" + side + "' is not left or right");
     }
+    if (!(st = need(type, "free|aligned|vector|auto|auto_clamped"))) return st;
+    if (!core::ParseHandleType(type)) {
+      return core::Status::Error(cmd + ": '" + type + "' is not a handle type (free, aligned, " +
+                                 "vector, auto, auto_clamped)");
+    }
+    const std::string left(core::HandleTypeName(key->left_type));
+    const std::string right(core::HandleTypeName(key->right_type));
+    const bool ok = (side == "right" || left == type) && (side == "left" || right == type);
+    if (!ok) {
+      return core::Status::Error(cmd + " " + a + " " + b + ": " + left + " / " + right +
+                                 ", expected " + (side == "both" ? "" : side + " ") + type);
+    }
+  } else if (cmd == "assert_handle") {
+    // assert_handle DOF K left|right DFRAMES VALUE [TOL]: the handle's frame
+    // offset from its key and its value (degrees / metres), as the inspector shows them.
+    std::string side, df, hv;
+    float frames = 0.0f, value = 0.0f, tol = 0.01f;
+    const core::Key* key = nullptr;
+    if (!(st = key_of(&key)) || !(st = need(side, "left or right")) ||
+        !(st = need(df, "a frame offset")) || !(st = number(df, &frames)) ||
+        !(st = need(hv, "a value")) || !(st = number(hv, &value))) {
+      return st;
+    }
+    if (side != "left" && side != "right") {
+      return core::Status::Error("assert_handle: '" + side + "' is not left or right");
+    }
+    std::string tol_text;
+    if (in >> tol_text && !(st = number(tol_text, &tol))) return st;
+    const core::Dof& d = s.project.scene.characters[s.selection.character].skeleton.dof(dof);
+    const glm::vec2 h = side == "left" ? key->left_handle : key->right_handle;
+    const float actual_frames = (h.x - key->time) * s.FrameRate();
+    const float actual_value = h.y * (core::IsRotation(d.kind) ? kRadToDeg : 1.0f);
+    if (std::abs(actual_frames - frames) > tol || std::abs(actual_value - value) > tol) {
+      return core::Status::Error("assert_handle " + a + " " + b + " " + side + ": " +
+                                 std::to_string(actual_frames) + " frames, " +
+                                 std::to_string(actual_value) + ", expected " + df + " " + hv);
+    }
+  } else if (cmd == "assert_log") {
+    // One of the last 5 log lines contains the rest of the line.
+    std::string text;
+    std::getline(in >> std::ws, text);
+    if (text.empty()) return core::Status::Error("'assert_log' needs text");
+    const size_t from = s.log.size() > 5 ? s.log.size() - 5 : 0;
+    for (size_t i = from; i < s.log.size(); ++i) {
+      if (s.log[i].text.find(text) != std::string::npos) return core::Status::Ok();
+    }
+    return core::Status::Error("assert_log: no recent log line contains '" + text + "' (last: '" +
+                               (s.log.empty() ? "" : s.log.back().text) + "')");
   } else if (cmd == "assert_selected_keys") {
     if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
     if (static_cast<int>(s.selected_keys.size()) != static_cast<int>(v)) {

@@ -13,6 +13,7 @@
 // point a panel published while drawing the previous frame (EditorState::anchors).
 
 #include <array>
+#include <chrono>
 #include <deque>
 #include <istream>
 #include <map>
@@ -52,11 +53,12 @@ class UiScript {
     std::array<bool, 3> buttons{};  // left, right, middle held
     KeyChord key;                   // a key held this frame (key -1: modifiers only)
     float wheel = 0.0f;
+    std::string text;  // characters typed this frame (into the focused text field)
   };
 
   // Reads the script; an unreadable file is an error naming it.
   core::Status Load(const std::string& file);
-  bool Done() const { return next_ >= lines_.size() && pending_.empty(); }
+  bool Done() const { return next_ >= lines_.size() && pending_.empty() && wait_anchor_.empty(); }
   // 1-based number of the line run last, for error messages.
   size_t LineNumber() const { return next_; }
   const std::string& file() const { return file_; }
@@ -95,6 +97,11 @@ class UiScript {
   int held_key_ = -1;  // released on the next ApplyInput
   glm::vec2 mouse_{0, 0};
   std::string last_screenshot_;
+  // `wait_anchor NAME SECONDS`: Step lets frames pass until the anchor is on
+  // screen, failing at the deadline (a background job that never finishes).
+  std::string wait_anchor_;
+  double wait_seconds_ = 0.0;
+  std::chrono::steady_clock::time_point wait_deadline_;
 };
 
 }  // namespace kinevo::ui
