@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: a Release build (unit tests, tool tests), the unit
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then the
+# The whole test suite: a Release build (unit tests, tool tests, editor
+# sessions), every test not labelled `slow` again under AddressSanitizer +
+# UndefinedBehaviorSanitizer with leak checking, then the
 # glTF / GLB / BVH / project-file fuzzers for a fixed time each
 # (tests/fuzz/run_fuzzers.sh, FUZZ_SECONDS). Prints CTest's summary for each
 # and exits non-zero on any failure.
@@ -10,7 +11,16 @@ jobs=${JOBS:-$(nproc)}
 
 configure() {  # configure DIR ARGS...
   local dir=$1; shift
-  [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja "$@" > "$dir.configure.log" 2>&1 \
+  # An existing tree is configured again when one of the -DNAME=VALUE options
+  # differs from its cache (e.g. a build/asan made before the editor joined it).
+  local stale=0 arg
+  [ -f "$dir/build.ninja" ] || stale=1
+  for arg in "$@"; do
+    [[ $arg == -D*=* ]] || continue
+    arg=${arg#-D}
+    grep -q "^${arg%%=*}:[A-Z]*=${arg#*=}\$" "$dir/CMakeCache.txt" 2> /dev/null || stale=1
+  done
+  [ $stale -eq 0 ] || cmake -S . -B "$dir" -G Ninja "$@" > "$dir.configure.log" 2>&1 \
     || { cat "$dir.configure.log"; exit 1; }
 }
 mkdir -p build
@@ -20,10 +30,10 @@ configure build/release -DCMAKE_BUILD_TYPE=Release
 cmake --build build/release -j "$jobs"
 
 echo "== ASan + UBSan build"
-# The editor (Vulkan driver, X11) is left out of the sanitizer tree: lavapipe
-# and libX11 allocations it cannot free would drown real reports.
+# The editor is in the sanitizer tree too: its unit tests, the offscreen
+# renderer on lavapipe and the Xvfb sessions run under ASan + UBSan.
 configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON -DKINEVO_BUILD_BENCH=OFF \
-  -DKINEVO_BUILD_EDITOR=OFF
+  -DKINEVO_BUILD_EDITOR=ON
 cmake --build build/asan -j "$jobs"
 
 status=0

@@ -12,6 +12,11 @@ function(kinevo_session script expect)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${KINEVO} ${PROJECT} --script ${script} ${ARGN}
     WORKING_DIRECTORY ${OUT_DIR}
     OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 200)
+  # In the ASan + UBSan tree a sanitizer report fails the test even when the
+  # session is expected to exit non-zero.
+  if(err MATCHES "ERROR: (Address|Leak)Sanitizer|runtime error: ")
+    message(FATAL_ERROR "sanitizer report in the session ${script}:\n${out}\n${err}")
+  endif()
   if(expect STREQUAL "PASS" AND NOT rc EQUAL 0)
     message(FATAL_ERROR "the session ${script} failed (${rc}):\n${out}\n${err}")
   endif()
