@@ -16,6 +16,20 @@
 namespace kinevo::ui {
 namespace {
 
+// Executes a key edit as one undo step and selects the keys it produced; a
+// refused edit (no command) logs why, and a partial one logs what it skipped.
+void ApplyKeyEdit(EditorState& s, KeyEdit e) {
+  if (e.command == nullptr) {
+    s.LogError(e.error);
+    return;
+  }
+  if (s.Execute(std::move(e.command))) {
+    s.selected_keys = e.selection;
+    s.ValidateKeySelection();
+    if (!e.error.empty()) s.LogError(e.error);
+  }
+}
+
 constexpr float kLabelWidth = 200.0f;
 constexpr float kIndent = 14.0f;
 constexpr float kDragThreshold = 3.0f;
@@ -696,17 +710,8 @@ void DopeSheet::Copy(EditorState& s, const core::Clip& clip) {
 }
 
 void DopeSheet::Paste(EditorState& s) {
-  KeyEdit e = PasteKeys(s.project, s.current_clip, clipboard_, s.SnapTime(s.time),
-                        snap_ ? s.FrameRate() : 0.0f);
-  if (e.command == nullptr) {
-    s.LogError(e.error);
-    return;
-  }
-  if (s.Execute(std::move(e.command))) {
-    s.selected_keys = e.selection;
-    s.ValidateKeySelection();
-    if (!e.error.empty()) s.LogError(e.error);
-  }
+  ApplyKeyEdit(s, PasteKeys(s.project, s.current_clip, clipboard_, s.SnapTime(s.time),
+                            snap_ ? s.FrameRate() : 0.0f));
 }
 
 void DopeSheet::Delete(EditorState& s, const core::Clip& clip) {
@@ -728,26 +733,15 @@ void DopeSheet::Duplicate(EditorState& s, const core::Clip& clip) {
     return;
   }
   KeyClipboard board = CopyKeys(clip, s.selected_keys);
-  KeyEdit e =
-      PasteKeys(s.project, s.current_clip, board, s.SnapTime(s.time), snap_ ? s.FrameRate() : 0.0f);
-  if (e.command && s.Execute(std::move(e.command))) {
-    s.selected_keys = e.selection;
-    s.ValidateKeySelection();
-  }
+  ApplyKeyEdit(s, PasteKeys(s.project, s.current_clip, board, s.SnapTime(s.time),
+                            snap_ ? s.FrameRate() : 0.0f));
 }
 
 void DopeSheet::ApplyScale(EditorState& s, float factor) {
-  KeyEdit e = TransformKeys(
-      s.project.clips[s.current_clip], s.current_clip, s.selected_keys,
-      TimeTransform{s.SnapTime(s.time), factor, 0.0f, snap_ ? s.FrameRate() : 0.0f}, "Scale keys");
-  if (e.command == nullptr) {
-    s.LogError(e.error);
-    return;
-  }
-  if (s.Execute(std::move(e.command))) {
-    s.selected_keys = e.selection;
-    s.ValidateKeySelection();
-  }
+  ApplyKeyEdit(s, TransformKeys(
+                      s.project.clips[s.current_clip], s.current_clip, s.selected_keys,
+                      TimeTransform{s.SnapTime(s.time), factor, 0.0f, snap_ ? s.FrameRate() : 0.0f},
+                      "Scale keys"));
 }
 
 }  // namespace kinevo::ui
