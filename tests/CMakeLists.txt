@@ -1,12 +1,14 @@
 # One GoogleTest executable per *_test.cpp, grouped by module folder, so a
-# test file names its behaviour and builds on its own.
+# test file names its behaviour and builds on its own. Tests mirror the source
+# tree (tests/core/curve/curve_test.cpp tests core/curve/curve.cpp), so the
+# files of a module are found in its subfolders too.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(KINEVO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(kinevo_add_tests module libs)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)
     set(target ${module}_${name})
