@@ -156,6 +156,17 @@ TEST(BvhImport, ErrorsNameTheFileAndLine) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("walk.bvh line 17:"), std::string::npos) << r.message();
 
+  // A frame count whose product with the channel count overflows 64 bits
+  // (found by bvh_fuzz): refused by the limit, computed without overflow.
+  r = ImportBvhFromText(std::string(kTiny).replace(std::string(kTiny).find("Frames: 3"), 9,
+                                                   "Frames: 000002000000000000000000"),
+                        "walk.bvh");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("walk.bvh line 17: 2000000000000000000 frames of 9 channels exceed "
+                             "the limit of 200000000 values"),
+            std::string::npos)
+      << r.message();
+
   r = ImportBvhFromText("", "empty.bvh");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("empty.bvh line 1: expected HIERARCHY"), std::string::npos)

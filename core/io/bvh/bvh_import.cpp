@@ -270,7 +270,9 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
                    "expected a frame count >= 1, got '" + std::string(frames_tok) + "'");
     }
   }
-  if (frame_count * std::max(1, total_channels) > options.max_values) {
+  // Bound before multiplying: frame_count can be as large as long long holds
+  // ("Frames: 000002000000000000000000"), so frames x channels may not fit.
+  if (frame_count > options.max_values / std::max(1, total_channels)) {
     return error(lex.line(), std::to_string(frame_count) + " frames of " +
                                  std::to_string(total_channels) + " channels exceed the limit of " +
                                  std::to_string(options.max_values) + " values");
