@@ -90,7 +90,7 @@ void GeneticAlgorithm::Breed(int count, std::vector<Individual>& out) {
   const uint64_t g = static_cast<uint64_t>(generation_) + 1;  // the generation being bred
 
   for (int m = 0; 2 * m < count; ++m) {
-    Rng rng = Rng::Stream(config_.seed, g, static_cast<uint64_t>(m));
+    core::Rng rng = core::Rng::Stream(config_.seed, g, static_cast<uint64_t>(m));
     const Genome& a = population_[static_cast<size_t>(selector.Draw(rng))].genome;
     const Genome& b = population_[static_cast<size_t>(selector.Draw(rng))].genome;
     Individual c1, c2;

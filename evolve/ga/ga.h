@@ -13,7 +13,7 @@
 //     goes before an incumbent). The best fitness never decreases.
 //
 // Determinism: breeding pair m of generation g draws from its own stream
-// Rng::Stream(seed, g, m), and fitness depends on the genome (and id) only,
+// core::Rng::Stream(seed, g, m), and fitness depends on the genome (and id) only,
 // so the same seed and initial population give the same populations whatever
 // the number of threads. Evaluation runs on a core::ThreadPool, one Evaluator
 // per thread.

@@ -6,7 +6,7 @@
 
 namespace kinevo::evolve {
 
-int DrawCut(int gene_count, Rng& rng) {
+int DrawCut(int gene_count, core::Rng& rng) {
   assert(gene_count >= 2);
   return rng.UniformInt(1, gene_count - 1);
 }
@@ -27,7 +27,7 @@ void SinglePointCrossover(const Genome& a, const Genome& b, int cut, Genome* chi
   }
 }
 
-float DrawCutTime(Rng& rng) {
+float DrawCutTime(core::Rng& rng) {
   return static_cast<float>(rng.Uniform(kMinTimeGap, 1.0 - kMinTimeGap));
 }
 

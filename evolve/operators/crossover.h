@@ -7,13 +7,13 @@
 // a cut time and parent B's from it on.
 #pragma once
 
-#include "evolve/base/random.h"
+#include "core/base/random.h"
 #include "evolve/genome/genome.h"
 
 namespace kinevo::evolve {
 
 // A cut drawn uniformly from [1, gene_count - 1]; gene_count >= 2.
-int DrawCut(int gene_count, Rng& rng);
+int DrawCut(int gene_count, core::Rng& rng);
 
 // child_ab = A[0..cut) + B[cut..n), child_ba = B[0..cut) + A[cut..n). Both
 // parents have the same number of genes n, and 0 <= cut <= n (0 and n give
@@ -22,7 +22,7 @@ void SinglePointCrossover(const Genome& a, const Genome& b, int cut, Genome* chi
                           Genome* child_ba);
 
 // A cut time drawn uniformly from (kMinTimeGap, 1 - kMinTimeGap).
-float DrawCutTime(Rng& rng);
+float DrawCutTime(core::Rng& rng);
 
 // The gene made of a's points with time < cut_time followed by b's points
 // with time >= cut_time (the DOF index is a's). Points of b closer than

@@ -9,7 +9,7 @@ namespace {
 
 // Inserts a point inside a segment wide enough to hold one (>= 2 gaps), at a
 // uniform time in it, on the linear interpolant.
-bool InsertPoint(Gene& gene, Rng& rng) {
+bool InsertPoint(Gene& gene, core::Rng& rng) {
   std::vector<ControlPoint>& pts = gene.points;
   int wide = 0;
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
@@ -32,7 +32,7 @@ bool InsertPoint(Gene& gene, Rng& rng) {
 
 }  // namespace
 
-int MutateGene(Gene& gene, const GeneLimits& limits, const MutationConfig& config, Rng& rng) {
+int MutateGene(Gene& gene, const GeneLimits& limits, const MutationConfig& config, core::Rng& rng) {
   assert(!gene.points.empty());
   int changes = 0;
   std::vector<ControlPoint>& pts = gene.points;
@@ -71,7 +71,7 @@ int MutateGene(Gene& gene, const GeneLimits& limits, const MutationConfig& confi
 }
 
 int MutateGenome(Genome& genome, std::span<const GeneLimits> limits, const MutationConfig& config,
-                 Rng& rng) {
+                 core::Rng& rng) {
   assert(limits.size() == genome.genes.size());
   int changes = 0;
   for (size_t s = 0; s < genome.genes.size(); ++s) {

@@ -14,7 +14,7 @@
 
 #include <span>
 
-#include "evolve/base/random.h"
+#include "core/base/random.h"
 #include "evolve/genome/genome.h"
 
 namespace kinevo::evolve {
@@ -31,11 +31,11 @@ struct MutationConfig {
 // Mutates one well-formed gene in place; it stays well-formed and within
 // `limits`. Returns the number of control points perturbed, inserted or
 // removed (0: the gene is unchanged).
-int MutateGene(Gene& gene, const GeneLimits& limits, const MutationConfig& config, Rng& rng);
+int MutateGene(Gene& gene, const GeneLimits& limits, const MutationConfig& config, core::Rng& rng);
 
 // Mutates every gene of the genome; limits[s] bounds gene s (limits.size()
 // equals the gene count). Returns the total of MutateGene's counts.
 int MutateGenome(Genome& genome, std::span<const GeneLimits> limits, const MutationConfig& config,
-                 Rng& rng);
+                 core::Rng& rng);
 
 }  // namespace kinevo::evolve

@@ -92,7 +92,7 @@ bool Selector::Beats(int i, int j) const {
   return fi > fj || (fi == fj && i < j);
 }
 
-int Selector::Draw(Rng& rng) const {
+int Selector::Draw(core::Rng& rng) const {
   const int n = size();
   assert(n > 0);
   if (config_.method == SelectionMethod::kTournament) {

@@ -20,7 +20,7 @@
 #include <span>
 #include <vector>
 
-#include "evolve/base/random.h"
+#include "core/base/random.h"
 
 namespace kinevo::evolve {
 
@@ -40,7 +40,7 @@ class Selector {
 
   int size() const { return static_cast<int>(fitness_.size()); }
   // The index of one selected individual; size() > 0.
-  int Draw(Rng& rng) const;
+  int Draw(core::Rng& rng) const;
   // The exact probability that Draw returns i (the formulas above).
   double Probability(int i) const;
 

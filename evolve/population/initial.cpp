@@ -5,7 +5,7 @@
 #include <limits>
 #include <set>
 
-#include "evolve/base/random.h"
+#include "core/base/random.h"
 
 namespace kinevo::evolve {
 
@@ -77,7 +77,7 @@ std::vector<Genome> InitialPopulation(const SlotChoices& choices,
   if (product >= want && product != kSaturated) {
     // Floyd's algorithm: `want` distinct indices of [0, product), each draw
     // O(log n); sorted afterwards so the population keeps product order.
-    Rng rng = Rng::Stream(config.seed, kSamplingStream);
+    core::Rng rng = core::Rng::Stream(config.seed, kSamplingStream);
     std::set<uint64_t> picked;
     for (uint64_t j = product - want; j < product; ++j) {
       const uint64_t t = rng.Below(j + 1);
@@ -89,7 +89,7 @@ std::vector<Genome> InitialPopulation(const SlotChoices& choices,
   if (product == kSaturated) {
     // Beyond 2^64 combinations: draw digit vectors directly; a repeat is
     // astronomically unlikely but is still rejected.
-    Rng rng = Rng::Stream(config.seed, kSamplingStream);
+    core::Rng rng = core::Rng::Stream(config.seed, kSamplingStream);
     std::set<std::vector<uint64_t>> picked;
     while (picked.size() < want) {
       std::vector<uint64_t> digits(choices.size());
@@ -103,7 +103,7 @@ std::vector<Genome> InitialPopulation(const SlotChoices& choices,
   for (uint64_t i = 0; i < product; ++i) population.push_back(ProductElement(choices, i));
   for (uint64_t j = 0; population.size() < want; ++j) {
     const Genome& source = population[static_cast<size_t>(j % product)];
-    Rng rng = Rng::Stream(config.seed, kMutantStream, j);
+    core::Rng rng = core::Rng::Stream(config.seed, kMutantStream, j);
     Genome mutant = source;
     // A mutant must differ from its source, or it would only duplicate it;
     // a few more draws of the same stream make sure (unless the mutation

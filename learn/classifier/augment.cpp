@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "learn/base/random.h"
+#include "core/base/random.h"
 
 namespace kinevo::learn {
 
@@ -45,12 +45,12 @@ core::BakedClip ScaleAmplitude(const core::BakedClip& clip, double factor) {
 
 core::BakedClip AddNoise(const core::BakedClip& clip, double sigma, uint64_t seed) {
   core::BakedClip out = clip;
-  Random random(seed);
+  core::Rng rng(seed);
   const int dofs = std::min(clip.dof_count, clip.channel_count);
   for (int f = 0; f < clip.frame_count; ++f) {
     for (int c = 0; c < dofs; ++c) {
       out.values[static_cast<size_t>(f) * clip.channel_count + c] +=
-          static_cast<float>(sigma * random.Normal());
+          static_cast<float>(sigma * rng.Normal());
     }
   }
   return out;
@@ -135,7 +135,7 @@ void HoldStill(const std::vector<int>& dofs, core::BakedClip* clip) {
 core::Expected<std::vector<LabelledMotion>> Augment(std::span<const LabelledMotion> examples,
                                                     const AugmentOptions& options) {
   if (core::Status s = options.Validate(); !s.ok()) return s;
-  Random random(options.seed);
+  core::Rng rng(options.seed);
   std::vector<LabelledMotion> out;
   for (size_t i = 0; i < examples.size(); ++i) {
     const LabelledMotion& example = examples[i];
@@ -165,19 +165,18 @@ core::Expected<std::vector<LabelledMotion>> Augment(std::span<const LabelledMoti
     for (int b = 0; b < base_count; ++b) {
       for (int k = 0; k < options.variants_per_example; ++k) {
         const LabelledMotion base = b == 0 ? example : out[mirror_index];
-        const double warp = random.Uniform(-options.max_time_warp, options.max_time_warp);
+        const double warp = rng.Uniform(-options.max_time_warp, options.max_time_warp);
         const double factor =
-            random.Uniform(1.0 - options.max_amplitude_change, 1.0 + options.max_amplitude_change);
-        const uint64_t noise_seed = random.Below(UINT64_MAX);
+            rng.Uniform(1.0 - options.max_amplitude_change, 1.0 + options.max_amplitude_change);
+        const uint64_t noise_seed = rng.Below(UINT64_MAX);
         LabelledMotion v;
         v.clip = AddNoise(ScaleAmplitude(TimeWarp(base.clip, warp), factor), options.noise_sigma,
                           noise_seed);
         v.label = base.label;
         v.section_labels = base.section_labels;
         v.name = base.name + "~variant" + std::to_string(k);
-        if (options.still_probability > 0.0 &&
-            random.Uniform(0.0, 1.0) < options.still_probability) {
-          const size_t g = random.Below(options.still_groups.size());
+        if (options.still_probability > 0.0 && rng.Uniform(0.0, 1.0) < options.still_probability) {
+          const size_t g = rng.Below(options.still_groups.size());
           HoldStill(options.still_groups[g], &v.clip);
           v.name += "~still" + std::to_string(g);
         }

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/project/project_io.h"
-#include "learn/base/random.h"
+#include "core/base/random.h"
 #include "learn/io/json_cursor.h"
 
 namespace kinevo::learn {
@@ -59,20 +59,20 @@ double Mlp::NguyenWidrowBeta() const {
 }
 
 void Mlp::InitializeNguyenWidrow(uint64_t seed) {
-  Random random(seed);
+  core::Rng rng(seed);
   const double beta = NguyenWidrowBeta();
   for (Eigen::Index h = 0; h < w1_.rows(); ++h) {
     double norm = 0.0;
     // A zero vector has no direction; redraw (probability ~0).
     while (norm < 1e-12) {
-      for (Eigen::Index i = 0; i < w1_.cols(); ++i) w1_(h, i) = random.Uniform(-1.0, 1.0);
+      for (Eigen::Index i = 0; i < w1_.cols(); ++i) w1_(h, i) = rng.Uniform(-1.0, 1.0);
       norm = w1_.row(h).norm();
     }
     w1_.row(h) *= beta / norm;
   }
-  for (Eigen::Index h = 0; h < b1_.size(); ++h) b1_(h) = random.Uniform(-beta, beta);
-  for (Eigen::Index k = 0; k < w2_.size(); ++k) w2_.data()[k] = random.Uniform(-0.5, 0.5);
-  for (Eigen::Index o = 0; o < b2_.size(); ++o) b2_(o) = random.Uniform(-0.5, 0.5);
+  for (Eigen::Index h = 0; h < b1_.size(); ++h) b1_(h) = rng.Uniform(-beta, beta);
+  for (Eigen::Index k = 0; k < w2_.size(); ++k) w2_.data()[k] = rng.Uniform(-0.5, 0.5);
+  for (Eigen::Index o = 0; o < b2_.size(); ++o) b2_(o) = rng.Uniform(-0.5, 0.5);
 }
 
 Eigen::VectorXd Mlp::Forward(const Eigen::VectorXd& x) const {

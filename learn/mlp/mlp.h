@@ -63,8 +63,8 @@ class Mlp {
   // beta = 0.7 H^(1/I); hidden biases are uniform in [-beta, beta], so the
   // units' active regions (where tanh is near linear) spread evenly over the
   // input cube. Output weights and biases are uniform in [-0.5, 0.5], as in
-  // the paper. Deterministic for a seed on every platform (mt19937_64 with
-  // our own uniform mapping, not std::uniform_real_distribution).
+  // the paper. Deterministic for a seed on every platform (core::Rng: its
+  // mappings are ours, not std::uniform_real_distribution's).
   void InitializeNguyenWidrow(uint64_t seed);
   // beta = 0.7 H^(1/I) for this network's shape.
   double NguyenWidrowBeta() const;

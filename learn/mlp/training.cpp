@@ -6,7 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "learn/base/random.h"
+#include "core/base/random.h"
 
 namespace kinevo::learn {
 
@@ -176,8 +176,8 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
     validation_count = std::clamp(validation_count, 1, n - 1);
     std::vector<int> order(n);
     for (int i = 0; i < n; ++i) order[i] = i;
-    Random random(options.split_seed);
-    random.Shuffle(&order);
+    core::Rng rng(options.split_seed);
+    rng.Shuffle(&order);
     std::vector<int> train_columns(order.begin() + validation_count, order.end());
     std::vector<int> validation_columns(order.begin(), order.begin() + validation_count);
     std::sort(train_columns.begin(), train_columns.end());

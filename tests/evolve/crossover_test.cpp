@@ -34,7 +34,7 @@ TEST(Crossover, CutGivesAPrefixOfAAndASuffixOfB) {
 TEST(Crossover, CutIsUniformOverOneToNMinusOne) {
   const int n = 5;
   std::vector<int> count(n + 1, 0);
-  Rng rng(9);
+  core::Rng rng(9);
   const int draws = 40000;
   for (int i = 0; i < draws; ++i) ++count[DrawCut(n, rng)];
   EXPECT_EQ(count[0], 0);
@@ -43,7 +43,7 @@ TEST(Crossover, CutIsUniformOverOneToNMinusOne) {
 }
 
 TEST(Crossover, TwoGenesAlwaysCutInTheMiddle) {
-  Rng rng(1);
+  core::Rng rng(1);
   for (int i = 0; i < 100; ++i) EXPECT_EQ(DrawCut(2, rng), 1);
 }
 
@@ -67,7 +67,7 @@ TEST(Crossover, CurveCrossoverDropsPointsNearTheCutToRespectTheMaximum) {
 }
 
 TEST(Crossover, CurveCrossoverKeepsTimesStrictlyIncreasing) {
-  Rng rng(3);
+  core::Rng rng(3);
   const Gene a{0, {{0.0f, 0.0f}, {0.25f, 1.0f}, {0.5f, 0.0f}, {0.75f, 1.0f}, {1.0f, 0.0f}}};
   const Gene b{0, {{0.0f, 1.0f}, {0.2f, 0.0f}, {0.5004f, 1.0f}, {1.0f, 1.0f}}};
   for (int i = 0; i < 1000; ++i) {

@@ -44,7 +44,7 @@ std::vector<GeneLimits> ToyLimits() {
 }
 
 std::vector<Genome> RandomPopulation(int n, uint64_t seed) {
-  Rng rng(seed);
+  core::Rng rng(seed);
   std::vector<Genome> pop(static_cast<size_t>(n));
   for (Genome& g : pop) {
     for (int s = 0; s < kGenes; ++s) {

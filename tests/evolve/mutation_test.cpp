@@ -26,7 +26,7 @@ TEST(Mutation, TenThousandMutationsStayInBoundsAndOrdered) {
   config.insert_probability = 0.3;
   config.remove_probability = 0.3;
   Gene gene = MakeGene();
-  Rng rng(42);
+  core::Rng rng(42);
   int min_count = 100, max_count = 0, at_min = 0, at_max = 0;
   for (int i = 0; i < 10000; ++i) {
     MutateGene(gene, limits, config, rng);
@@ -58,7 +58,7 @@ TEST(Mutation, UnpinnedEndpointsStayInsideTheUnitInterval) {
   config.time_sigma = 0.5;
   config.pin_endpoints = false;
   Gene gene = MakeGene();
-  Rng rng(7);
+  core::Rng rng(7);
   bool first_moved = false;
   for (int i = 0; i < 10000; ++i) {
     MutateGene(gene, limits, config, rng);
@@ -76,7 +76,7 @@ TEST(Mutation, ValueNoiseIsScaledByTheDofRange) {
   config.point_probability = 1.0;
   config.value_sigma = 0.01;
   config.time_sigma = 0.0;
-  Rng rng(11);
+  core::Rng rng(11);
   double sum = 0.0, sum2 = 0.0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
@@ -99,7 +99,7 @@ TEST(Mutation, ZeroProbabilityLeavesTheGeneUnchanged) {
   config.point_probability = 0.0;
   Gene gene = MakeGene();
   const Gene before = gene;
-  Rng rng(1);
+  core::Rng rng(1);
   EXPECT_EQ(MutateGene(gene, limits, config, rng), 0);
   EXPECT_EQ(gene, before);
 }
@@ -111,7 +111,7 @@ TEST(Mutation, GenomeMutationTouchesEveryGene) {
   const Genome before = genome;
   MutationConfig config;
   config.point_probability = 1.0;
-  Rng rng(5);
+  core::Rng rng(5);
   EXPECT_EQ(MutateGenome(genome, limits, config, rng), 15);
   for (int s = 0; s < 3; ++s) EXPECT_NE(genome.genes[s], before.genes[s]);
 }

@@ -68,7 +68,7 @@ TEST(Ranking, RankingAloneDrivesEvolution) {
   config.threads = 2;
   const std::vector<GeneLimits> limits(3, GeneLimits{-1.0f, 1.0f, 8});
   GeneticAlgorithm ga(config, limits, [&] { return std::make_unique<RankingEvaluator>(&ranking); });
-  Rng rng(1);
+  core::Rng rng(1);
   std::vector<Genome> initial(20);
   for (Genome& g : initial) {
     for (int s = 0; s < 3; ++s) {

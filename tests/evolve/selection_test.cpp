@@ -14,7 +14,7 @@ namespace {
 constexpr int kDraws = 100000;
 
 std::vector<double> Measure(const Selector& selector, uint64_t seed) {
-  Rng rng(seed);
+  core::Rng rng(seed);
   std::vector<double> freq(static_cast<size_t>(selector.size()), 0.0);
   for (int i = 0; i < kDraws; ++i) freq[static_cast<size_t>(selector.Draw(rng))] += 1.0;
   for (double& f : freq) f /= kDraws;
@@ -92,7 +92,7 @@ TEST(Selection, SingleIndividualIsAlwaysDrawn) {
   for (SelectionMethod m :
        {SelectionMethod::kRoulette, SelectionMethod::kTournament, SelectionMethod::kRank}) {
     Selector s({.method = m}, f);
-    Rng rng(3);
+    core::Rng rng(3);
     EXPECT_EQ(s.Draw(rng), 0);
     EXPECT_DOUBLE_EQ(s.Probability(0), 1.0);
   }

@@ -1,18 +1,25 @@
-// Rng: the seeded random stream every random process of evolve/ draws from.
+// Rng: the one seeded random generator of Kinevo. Every random process
+// (evolution's operators, learn's initialisation, splits and augmentation)
+// draws from it; there is no second engine (STYLE: one implementation of
+// seeded randomness).
 //
 // xoshiro256** (Blackman & Vigna) seeded through SplitMix64. It is written
 // out here rather than taken from <random> because the standard
-// distributions (normal_distribution in particular) differ between library
-// implementations, and evolution must give the same result for a seed on
+// distributions (normal_distribution in particular) and std::shuffle differ
+// between library implementations, and a seed must give the same result on
 // every build. Streams are cheap to create, so the GA derives one per
 // (generation, genome index) from the run's seed: results then do not depend
 // on which thread handles which genome.
 #pragma once
 
+#include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
-namespace kinevo::evolve {
+namespace kinevo::core {
 
 // One step of SplitMix64: a bijective mix of a 64-bit word.
 constexpr uint64_t SplitMix64(uint64_t& state) {
@@ -65,6 +72,7 @@ class Rng {
 
   // Uniform integer in [0, n), unbiased (Lemire's multiply-and-reject). n > 0.
   uint64_t Below(uint64_t n) {
+    assert(n > 0);
     Uint128 m = static_cast<Uint128>(Next()) * n;
     uint64_t low = static_cast<uint64_t>(m);
     if (low < n) {
@@ -103,6 +111,16 @@ class Rng {
     return u * k;
   }
 
+  // Puts *v in a uniformly random order (Fisher-Yates, drawing with Below()),
+  // the same order for a seed on every standard library, unlike std::shuffle.
+  template <typename T>
+  void Shuffle(std::vector<T>* v) {
+    for (size_t i = v->size(); i > 1; --i) {
+      const size_t j = static_cast<size_t>(Below(i));
+      std::swap((*v)[i - 1], (*v)[j]);
+    }
+  }
+
  private:
   static constexpr uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
@@ -111,4 +129,4 @@ class Rng {
   bool has_spare_ = false;
 };
 
-}  // namespace kinevo::evolve
+}  // namespace kinevo::core
