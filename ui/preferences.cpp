@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 #include "nlohmann/json.hpp"
 
 namespace kinevo::ui {

@@ -1,11 +1,8 @@
 // Reading and writing .kinevo project files: versioned JSON.
 //
-// Saving is atomic: the JSON is written to "<path>.tmp.<pid>", flushed and
-// fsync'ed, the existing file (if any) becomes "<path>.bak" (hard-linked, or
-// copied where the file system has no hard links, so <path> itself is never
-// absent), then the temp file is renamed onto <path> and the directory
-// fsync'ed. A crash at any point leaves either the old file or the new one at
-// <path>, never a torn file.
+// Saving is atomic (core/base/atomic_file.h): a crash at any point leaves
+// either the old file or the new one at <path>, never a torn file, and the
+// previous version is kept as "<path>.bak".
 //
 // Loading never touches the caller's project: it returns a new Project or an
 // error whose message names the file and the JSON path ("demo.kinevo
@@ -16,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/base/atomic_file.h"  // WriteFileAtomic, ReadFile, BackupPathFor
 #include "core/base/status.h"
 #include "core/project/project.h"
 
@@ -41,30 +39,20 @@ std::string ProjectToJson(const Project& project);
 Expected<Project> ProjectFromJson(std::string_view json, std::string_view source_name);
 
 // Writes the project atomically and keeps the previous file as
-// BackupPathFor(path). Refuses (writing nothing) a project that could not be
-// loaded back: one that fails Project::Validate, or holds a non-finite number
-// or text that is not UTF-8; the message names the JSON path of the value.
-// Also removes temp files beside `path` left by saves that were killed.
+// BackupPathFor(path) (core/base/atomic_file.h). Refuses (writing nothing) a project that could not
+// be loaded back: one that fails Project::Validate, or holds a non-finite number or text that is
+// not UTF-8; the message names the JSON path of the value. Also removes temp files beside `path`
+// left by saves that were killed.
 Status SaveProject(const Project& project, const std::string& path);
 // Reads and validates a project file (at most kMaxProjectFileBytes). Every
 // error message names `path` and, for bad content, the JSON path or the line.
 Expected<Project> LoadProject(const std::string& path);
 
-// "<path>.bak": the previous version, kept by SaveProject.
-std::string BackupPathFor(const std::string& path);
 // The autosave of the project saved at `path`: "demo.kinevo" ->
 // "demo.recovery.kinevo" (other names get ".recovery.kinevo" appended).
 std::string RecoveryPathFor(const std::string& path);
 // Autosave: writes the project to RecoveryPathFor(path) atomically, without a
 // backup, leaving `path` and its backup alone. Load it with LoadProject.
 Status SaveRecovery(const Project& project, const std::string& path);
-
-// Writes bytes to path atomically (temp file, fsync, rename), keeping the
-// previous file as "<path>.bak" when keep_backup is set. The temp file is
-// named by process id, so one process must not save the same path from two
-// threads at once (the editor's autosave writes the recovery path instead).
-Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool keep_backup);
-// Reads a whole file; refuses files larger than max_bytes with a message.
-Expected<std::string> ReadFile(const std::string& path, size_t max_bytes = size_t{1} << 30);
 
 }  // namespace kinevo::core

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/retarget/retarget.h"
+#include "core/base/atomic_file.h"
 #include "core/project/project_io.h"
 #include "learn/classifier/motion_source.h"
 #include "learn/io/feature_json.h"

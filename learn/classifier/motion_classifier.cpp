@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 #include "learn/io/feature_json.h"
 #include "learn/io/json_cursor.h"
 

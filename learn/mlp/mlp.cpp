@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 #include "core/base/random.h"
 #include "learn/io/json_cursor.h"
 

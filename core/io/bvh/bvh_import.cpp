@@ -6,7 +6,7 @@
 #include <optional>
 #include <set>
 
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 
 namespace kinevo::core {
 namespace {

@@ -19,7 +19,7 @@
 
 #include "core/io/gltf/figure_mesh.h"
 #include "core/io/gltf/key_reduction.h"
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 
 namespace kinevo::core {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/gltf/key_reduction.h"
-#include "core/project/project_io.h"
+#include "core/base/atomic_file.h"
 
 namespace kinevo::core {
 namespace {
