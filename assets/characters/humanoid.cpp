@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "core/skeleton/skeleton_builder.h"
+
 namespace kinevo::assets {
 namespace {
 
@@ -19,7 +21,7 @@ DofSpec Dof(DofKind kind, float min, float max) {
 // One arm. `side` is +1 for the left (+X), -1 for the right; limits of the
 // DOFs whose positive direction flips with the side (rz, and ry at the
 // clavicle) are mirrored.
-void AddArm(core::Skeleton& s, int chest, const std::string& p, float side) {
+void AddArm(core::SkeletonBuilder& s, int chest, const std::string& p, float side) {
   auto mirrored = [side](DofKind kind, float min_left, float max_left) {
     return side > 0 ? Dof(kind, min_left, max_left) : Dof(kind, -max_left, -min_left);
   };
@@ -45,7 +47,7 @@ void AddArm(core::Skeleton& s, int chest, const std::string& p, float side) {
   s.AddJoint(p + "hand_tip", wrist, {0.0f, -0.19f, 0.0f}, kNoRotation, RotationOrder::kXYZ, {});
 }
 
-void AddLeg(core::Skeleton& s, int hips, const std::string& p, float side) {
+void AddLeg(core::SkeletonBuilder& s, int hips, const std::string& p, float side) {
   auto mirrored = [side](DofKind kind, float min_left, float max_left) {
     return side > 0 ? Dof(kind, min_left, max_left) : Dof(kind, -max_left, -min_left);
   };
@@ -73,7 +75,7 @@ void AddLeg(core::Skeleton& s, int hips, const std::string& p, float side) {
 }  // namespace
 
 core::Skeleton MakeHumanoid() {
-  core::Skeleton s;
+  core::SkeletonBuilder s;
   // The root's heading (ry) applies last so that a turn never tilts the body.
   const int hips =
       s.AddJoint("hips", -1, {0.0f, 0.98f, 0.0f}, kNoRotation, RotationOrder::kZXY,
@@ -101,7 +103,7 @@ core::Skeleton MakeHumanoid() {
   AddArm(s, chest, "r_", -1.0f);
   AddLeg(s, hips, "l_", 1.0f);
   AddLeg(s, hips, "r_", -1.0f);
-  return s;
+  return s.Build().value();  // a fixed, tested skeleton: valid by construction
 }
 
 std::vector<Section> HumanoidSections() {

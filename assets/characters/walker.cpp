@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "core/skeleton/skeleton_builder.h"
+
 namespace kinevo::assets {
 namespace {
 
@@ -15,7 +17,7 @@ DofSpec Hinge(float min, float max) {
   return DofSpec{DofKind::kRotateX, min, max, 0.0f};
 }
 
-void AddLeg(core::Skeleton& s, int hips, const std::string& p, float side) {
+void AddLeg(core::SkeletonBuilder& s, int hips, const std::string& p, float side) {
   const int thigh = s.AddJoint(p + "thigh", hips, {side * 0.10f, 0.0f, 0.0f}, kNoRotation,
                                RotationOrder::kXYZ, {Hinge(-2.1f, 0.5f)});
   const int knee = s.AddJoint(p + "knee", thigh, {0.0f, -0.44f, 0.0f}, kNoRotation,
@@ -29,7 +31,7 @@ void AddLeg(core::Skeleton& s, int hips, const std::string& p, float side) {
 }  // namespace
 
 core::Skeleton MakeWalker() {
-  core::Skeleton s;
+  core::SkeletonBuilder s;
   const int hips = s.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
                               {DofSpec{DofKind::kTranslateY, -0.95f, 3.0f, 0.0f},
                                DofSpec{DofKind::kTranslateZ, -20.0f, 20.0f, 0.0f}});
@@ -45,7 +47,7 @@ core::Skeleton MakeWalker() {
   }
   AddLeg(s, hips, "l_", 1.0f);
   AddLeg(s, hips, "r_", -1.0f);
-  return s;
+  return s.Build().value();  // a fixed, tested skeleton: valid by construction
 }
 
 std::vector<Section> WalkerSections() {

@@ -1,10 +1,13 @@
 #include "core/command/command.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <utility>
+
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 
@@ -638,19 +641,21 @@ class SetDofDefault final : public Command {
                                   std::to_string(dof_) + " (it has " +
                                   Count(static_cast<size_t>(skeleton.DofCount()), "DOF") + ")"));
     }
-    Dof& dof = skeleton.mutable_dof(dof_);
+    const Dof& dof = skeleton.dof(dof_);
     if (!(value_ >= dof.min && value_ <= dof.max)) {
       return Failed(kAction, Status::Error("value " + Num(value_) + " lies outside the limits [" +
                                            Num(dof.min) + ", " + Num(dof.max) + "] of DOF '" +
                                            dof.name + "'"));
     }
     old_ = dof.default_value;
-    dof.default_value = value_;
-    return Status::Ok();
+    return SetDefault(skeleton, value_);
   }
 
   void Revert(Project& p) override {
-    p.scene.characters[character_].skeleton.mutable_dof(dof_).default_value = old_;
+    // The old default was valid before Apply, so rebuilding cannot fail.
+    Status s = SetDefault(p.scene.characters[character_].skeleton, old_);
+    assert(s.ok());
+    (void)s;
   }
 
   std::string Label() const override { return "Set Rest Value"; }
@@ -663,6 +668,16 @@ class SetDofDefault final : public Command {
   }
 
  private:
+  // A Skeleton is read-only: the edit rebuilds it with one default changed.
+  Status SetDefault(Skeleton& skeleton, float value) const {
+    SkeletonBuilder builder(skeleton);
+    builder.SetDofDefault(dof_, value);
+    Expected<Skeleton> built = builder.Build();
+    if (!built.ok()) return built.status();
+    skeleton = std::move(built).value();
+    return Status::Ok();
+  }
+
   int character_;
   int dof_;
   float value_;

@@ -38,6 +38,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/curve/curve_names.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -831,8 +832,12 @@ int ReadNodeRef(JsonReader& r, const At& owner, size_t node_count) {
   return r.Index(r.Field(owner, "node"), 0, static_cast<int>(node_count) - 1, rule);
 }
 
-void ReadSkeleton(JsonReader& r, const At& v, Skeleton& skeleton) {
+// `label` names the character as Scene::Validate does ("character 0 'hero'"),
+// so a skeleton the builder refuses reads as it did when the scene check
+// found it.
+void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton& skeleton) {
   if (!r.Object(v, {"joints"})) return;
+  SkeletonBuilder builder;
   const At joints = r.Field(v, "joints");
   const size_t n = r.Array(joints, kMaxJoints, "joints per skeleton");
   for (size_t i = 0; i < n && r.ok(); ++i) {
@@ -840,7 +845,7 @@ void ReadSkeleton(JsonReader& r, const At& v, Skeleton& skeleton) {
     if (!r.Object(j, {"name", "parent", "rest_translation", "rest_rotation", "order", "dofs"}))
       return;
     std::string name = r.StringAt(j, "name");
-    // AddJoint takes the parent on trust; Validate would catch a bad one
+    // AddJoint takes the parent on trust; Build would catch a bad one
     // later, but only here can the message point into the file.
     const int parent =
         i == 0
@@ -874,13 +879,20 @@ void ReadSkeleton(JsonReader& r, const At& v, Skeleton& skeleton) {
       specs[k].default_value = r.FloatAt(d, "default");
     }
     if (!r.ok()) return;
-    const int first_dof = skeleton.DofCount();
-    skeleton.AddJoint(std::move(name), parent, t, q, order, specs);
+    const int first_dof = builder.DofCount();
+    builder.AddJoint(std::move(name), parent, t, q, order, specs);
     // AddJoint names DOFs "<joint>.<kind>"; the file keeps names as they were.
     for (size_t k = 0; k < m; ++k) {
-      skeleton.mutable_dof(first_dof + static_cast<int>(k)).name = std::move(dof_names[k]);
+      builder.SetDofName(first_dof + static_cast<int>(k), std::move(dof_names[k]));
     }
   }
+  if (!r.ok()) return;
+  Expected<Skeleton> built = builder.Build();
+  if (!built.ok()) {
+    r.Fail("", label + " skeleton: " + built.message());
+    return;
+  }
+  skeleton = std::move(built).value();
 }
 
 void ReadScene(JsonReader& r, const At& v, Scene& scene) {
@@ -920,7 +932,8 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
     Character c;
     c.name = r.StringAt(e, "name");
     c.node = ReadNodeRef(r, e, node_count);
-    ReadSkeleton(r, r.Field(e, "skeleton"), c.skeleton);
+    ReadSkeleton(r, r.Field(e, "skeleton"), "character " + std::to_string(i) + " '" + c.name + "'",
+                 c.skeleton);
     scene.characters.push_back(std::move(c));
   }
 

@@ -1,4 +1,5 @@
-// Skeleton building, validation and forward kinematics.
+// Skeleton queries and forward kinematics (building and validation live in
+// skeleton_builder.cpp).
 //
 // FK per joint (parents first):
 //   local  = T(rest_translation + t) * R(rest_rotation * q_k(c) * q_j(b) * q_i(a))
@@ -11,8 +12,6 @@
 
 #include <cassert>
 #include <cmath>
-#include <cstdio>
-#include <string>
 
 namespace kinevo::core {
 namespace {
@@ -61,24 +60,6 @@ inline glm::vec3 LocalTranslation(const Joint& joint, const float* q) {
   return t;
 }
 
-std::string Quoted(const std::string& s) {
-  return "'" + s + "'";
-}
-
-std::string JointLabel(const Joint& joint, int index) {
-  return "joint " + std::to_string(index) + " " + Quoted(joint.name);
-}
-
-std::string DofLabel(const Dof& dof, int index) {
-  return "DOF " + std::to_string(index) + " " + Quoted(dof.name);
-}
-
-std::string Num(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", static_cast<double>(v));
-  return buf;
-}
-
 }  // namespace
 
 const char* DofKindSuffix(DofKind kind) {
@@ -118,125 +99,8 @@ int DofAxis(DofKind kind) {
   return 0;
 }
 
-int Skeleton::AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
-                       const glm::quat& rest_rotation, RotationOrder order,
-                       std::initializer_list<DofSpec> dofs) {
-  return AddJoint(std::move(name), parent, rest_translation, rest_rotation, order,
-                  std::vector<DofSpec>(dofs));
-}
-
-int Skeleton::AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
-                       const glm::quat& rest_rotation, RotationOrder order,
-                       const std::vector<DofSpec>& dofs) {
-  const int index = JointCount();
-  Joint joint;
-  joint.name = std::move(name);
-  joint.parent = parent;
-  joint.rest_translation = rest_translation;
-  joint.rest_rotation = rest_rotation;
-  joint.order = order;
-  for (const DofSpec& spec : dofs) {
-    Dof dof;
-    dof.name = joint.name + "." + DofKindSuffix(spec.kind);
-    dof.joint = index;
-    dof.kind = spec.kind;
-    dof.min = spec.min;
-    dof.max = spec.max;
-    dof.default_value = spec.default_value;
-    // A repeated kind overwrites the slot; Validate() reports it by name.
-    auto& slot = IsRotation(spec.kind) ? joint.rotation_dof : joint.translation_dof;
-    slot[DofAxis(spec.kind)] = DofCount();
-    dofs_.push_back(std::move(dof));
-  }
-  joints_.push_back(std::move(joint));
-  return index;
-}
-
 Status Skeleton::Validate() const {
   if (joints_.empty()) return Status::Error("skeleton has no joints; add at least a root joint");
-  for (int i = 0; i < JointCount(); ++i) {
-    const Joint& joint = joints_[i];
-    if (joint.name.empty()) {
-      return Status::Error("joint " + std::to_string(i) + " has an empty name");
-    }
-    for (int other = 0; other < i; ++other) {
-      if (joints_[other].name == joint.name) {
-        return Status::Error(JointLabel(joint, i) + ": name already used by joint " +
-                             std::to_string(other));
-      }
-    }
-    if (i == 0 && joint.parent != -1) {
-      return Status::Error(JointLabel(joint, i) +
-                           ": the first joint must be the root (parent -1), got parent " +
-                           std::to_string(joint.parent));
-    }
-    if (i > 0 && (joint.parent < 0 || joint.parent >= i)) {
-      return Status::Error(JointLabel(joint, i) + ": parent " + std::to_string(joint.parent) +
-                           " must be an earlier joint (0.." + std::to_string(i - 1) +
-                           "); only joint 0 may be a root");
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!std::isfinite(joint.rest_translation[axis])) {
-        return Status::Error(JointLabel(joint, i) + ": rest translation is not finite");
-      }
-    }
-    const float n = glm::length(joint.rest_rotation);
-    if (!std::isfinite(n) || std::abs(n - 1.0f) > 1e-3f) {
-      return Status::Error(JointLabel(joint, i) +
-                           ": rest rotation is not a unit quaternion (length " + Num(n) + ")");
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int pass = 0; pass < 2; ++pass) {
-        const int d = pass == 0 ? joint.rotation_dof[axis] : joint.translation_dof[axis];
-        if (d == -1) continue;
-        if (d < 0 || d >= DofCount() || dofs_[d].joint != i || DofAxis(dofs_[d].kind) != axis ||
-            IsRotation(dofs_[d].kind) != (pass == 0)) {
-          return Status::Error(JointLabel(joint, i) + ": DOF slot " +
-                               (pass == 0 ? std::string("r") : std::string("t")) + "xyz"[axis] +
-                               " points at DOF " + std::to_string(d) +
-                               ", which does not belong to this joint and axis");
-        }
-      }
-    }
-  }
-  for (int d = 0; d < DofCount(); ++d) {
-    const Dof& dof = dofs_[d];
-    if (dof.joint < 0 || dof.joint >= JointCount()) {
-      return Status::Error(DofLabel(dof, d) + ": joint index " + std::to_string(dof.joint) +
-                           " is out of range");
-    }
-    const Joint& joint = joints_[dof.joint];
-    for (int other = d + 1; other < DofCount(); ++other) {
-      if (dofs_[other].joint == dof.joint && dofs_[other].kind == dof.kind) {
-        return Status::Error(JointLabel(joint, dof.joint) + " has DOF kind '" +
-                             DofKindSuffix(dof.kind) + "' twice (DOFs " + std::to_string(d) +
-                             " and " + std::to_string(other) +
-                             "); a joint may have each DOF kind at most once");
-      }
-    }
-    for (int other = 0; other < d; ++other) {
-      if (dofs_[other].name == dof.name) {
-        return Status::Error(DofLabel(dof, d) + ": name already used by DOF " +
-                             std::to_string(other));
-      }
-    }
-    const auto& slot = IsRotation(dof.kind) ? joint.rotation_dof : joint.translation_dof;
-    if (slot[DofAxis(dof.kind)] != d) {
-      return Status::Error(DofLabel(dof, d) + ": " + JointLabel(joint, dof.joint) +
-                           " does not list it (a joint may have each DOF kind at most once)");
-    }
-    if (!std::isfinite(dof.min) || !std::isfinite(dof.max) || !std::isfinite(dof.default_value)) {
-      return Status::Error(DofLabel(dof, d) + ": limits and default must be finite numbers");
-    }
-    if (dof.min > dof.max) {
-      return Status::Error(DofLabel(dof, d) + ": min " + Num(dof.min) + " is greater than max " +
-                           Num(dof.max));
-    }
-    if (dof.default_value < dof.min || dof.default_value > dof.max) {
-      return Status::Error(DofLabel(dof, d) + ": default " + Num(dof.default_value) +
-                           " lies outside its limits [" + Num(dof.min) + ", " + Num(dof.max) + "]");
-    }
-  }
   return Status::Ok();
 }
 

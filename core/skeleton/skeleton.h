@@ -9,11 +9,15 @@
 //
 // Joints are stored parents-first (a joint's parent index is always smaller
 // than its own), so one forward pass computes every global transform.
+//
+// A Skeleton is made by SkeletonBuilder (core/skeleton/skeleton_builder.h),
+// which validates once; afterwards it is read-only.
 #pragma once
 
 #include <array>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/status.h"
@@ -53,32 +57,24 @@ struct Joint {
   std::array<int, 3> translation_dof{-1, -1, -1};
 };
 
-// Describes one DOF when building a skeleton.
-struct DofSpec {
-  DofKind kind = DofKind::kRotateX;
-  float min = -3.14159265f;
-  float max = 3.14159265f;
-  float default_value = 0.0f;
-};
+class SkeletonBuilder;
 
+// The runtime skeleton: read-only once made. Only SkeletonBuilder::Build()
+// makes a non-empty one, after validating it, so code that holds a Skeleton
+// (FK, IK, sampling, the GA and MoGen inner loops) may assume every name is
+// unique, parents precede children, and every DOF's default lies within its
+// limits. To change limits, defaults or the rest pose, start a builder from
+// the skeleton (SkeletonBuilder(skeleton)) and build a new one.
 class Skeleton {
  public:
+  // The empty skeleton ("no joints"), for containers that need a default;
+  // it is the only invalid value a Skeleton can hold, and Validate() says so.
   Skeleton() = default;
 
-  // Appends a joint and its DOFs; returns the new joint's index. `parent` must
-  // be an existing joint or -1 (only for the first joint). DOF names are made
-  // from the joint name and the kind. Call Validate() once building is done.
-  int AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
-               const glm::quat& rest_rotation, RotationOrder order,
-               std::initializer_list<DofSpec> dofs);
-  // Same, from a vector (for loaders).
-  int AddJoint(std::string name, int parent, const glm::vec3& rest_translation,
-               const glm::quat& rest_rotation, RotationOrder order,
-               const std::vector<DofSpec>& dofs);
-
-  // Checks names are unique and non-empty, parents precede children, limits
-  // are ordered and defaults lie within them. Error text names the joint/DOF.
+  // Ok for every built skeleton; fails only for the default-constructed empty
+  // one ("skeleton has no joints; add at least a root joint"). O(1).
   Status Validate() const;
+  bool empty() const { return joints_.empty(); }
 
   int JointCount() const { return static_cast<int>(joints_.size()); }
   int DofCount() const { return static_cast<int>(dofs_.size()); }
@@ -86,10 +82,6 @@ class Skeleton {
   const std::vector<Dof>& Dofs() const { return dofs_; }
   const Joint& joint(int i) const { return joints_[i]; }
   const Dof& dof(int i) const { return dofs_[i]; }
-  // Mutable access for editors (limits, defaults, rest pose). Changing the
-  // structure (parents, DOF kinds) is not allowed through these.
-  Joint& mutable_joint(int i) { return joints_[i]; }
-  Dof& mutable_dof(int i) { return dofs_[i]; }
 
   // Index by name, -1 if absent. O(n).
   int FindJoint(std::string_view name) const;
@@ -109,6 +101,10 @@ class Skeleton {
   std::vector<glm::mat4> Forward(std::span<const float> q) const;
 
  private:
+  friend class SkeletonBuilder;
+  Skeleton(std::vector<Joint> joints, std::vector<Dof> dofs)
+      : joints_(std::move(joints)), dofs_(std::move(dofs)) {}
+
   std::vector<Joint> joints_;
   std::vector<Dof> dofs_;
 };

@@ -6,6 +6,7 @@
 
 #include "core/io/bvh/bvh_import.h"
 #include "core/io/retarget/retarget.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -16,38 +17,44 @@ const std::string kData = KINEVO_TEST_DATA_DIR;
 // A humanoid with the bundled one's names and proportions (arms hanging, Y
 // up, facing +Z, left = +X), three rotations on every joint.
 Skeleton Humanoid() {
-  Skeleton s;
+  SkeletonBuilder s_builder;
   const std::vector<DofSpec> rot = {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}};
   std::vector<DofSpec> root = {{DofKind::kTranslateX, -100, 100, 0},
                                {DofKind::kTranslateY, -100, 100, 0},
                                {DofKind::kTranslateZ, -100, 100, 0}};
   root.insert(root.end(), rot.begin(), rot.end());
   const glm::quat id(1, 0, 0, 0);
-  const int hips = s.AddJoint("hips", -1, {0, 0.98f, 0}, id, RotationOrder::kZXY, root);
-  const int spine = s.AddJoint("spine", hips, {0, 0.10f, 0}, id, RotationOrder::kZXY, rot);
-  const int chest = s.AddJoint("chest", spine, {0, 0.17f, 0}, id, RotationOrder::kZXY, rot);
-  const int neck = s.AddJoint("neck", chest, {0, 0.24f, 0}, id, RotationOrder::kZXY, rot);
-  const int head = s.AddJoint("head", neck, {0, 0.10f, 0.01f}, id, RotationOrder::kZXY, rot);
-  s.AddJoint("head_top", head, {0, 0.16f, 0}, id, RotationOrder::kXYZ, {});
+  const int hips = s_builder.AddJoint("hips", -1, {0, 0.98f, 0}, id, RotationOrder::kZXY, root);
+  const int spine = s_builder.AddJoint("spine", hips, {0, 0.10f, 0}, id, RotationOrder::kZXY, rot);
+  const int chest = s_builder.AddJoint("chest", spine, {0, 0.17f, 0}, id, RotationOrder::kZXY, rot);
+  const int neck = s_builder.AddJoint("neck", chest, {0, 0.24f, 0}, id, RotationOrder::kZXY, rot);
+  const int head =
+      s_builder.AddJoint("head", neck, {0, 0.10f, 0.01f}, id, RotationOrder::kZXY, rot);
+  s_builder.AddJoint("head_top", head, {0, 0.16f, 0}, id, RotationOrder::kXYZ, {});
   for (float side : {1.0f, -1.0f}) {
     const std::string p = side > 0 ? "l_" : "r_";
-    const int sh =
-        s.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id, RotationOrder::kYZX, rot);
+    const int sh = s_builder.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id,
+                                      RotationOrder::kYZX, rot);
     const int ua =
-        s.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
-    const int el = s.AddJoint(p + "elbow", ua, {0, -0.31f, 0}, id, RotationOrder::kYZX, rot);
-    const int wr = s.AddJoint(p + "wrist", el, {0, -0.26f, 0}, id, RotationOrder::kYZX, rot);
-    s.AddJoint(p + "hand_tip", wr, {0, -0.19f, 0}, id, RotationOrder::kXYZ, {});
+        s_builder.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
+    const int el =
+        s_builder.AddJoint(p + "elbow", ua, {0, -0.31f, 0}, id, RotationOrder::kYZX, rot);
+    const int wr =
+        s_builder.AddJoint(p + "wrist", el, {0, -0.26f, 0}, id, RotationOrder::kYZX, rot);
+    s_builder.AddJoint(p + "hand_tip", wr, {0, -0.19f, 0}, id, RotationOrder::kXYZ, {});
   }
   for (float side : {1.0f, -1.0f}) {
     const std::string p = side > 0 ? "l_" : "r_";
-    const int th =
-        s.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id, RotationOrder::kYZX, rot);
-    const int kn = s.AddJoint(p + "knee", th, {0, -0.44f, 0}, id, RotationOrder::kYZX, rot);
-    const int an = s.AddJoint(p + "ankle", kn, {0, -0.43f, 0}, id, RotationOrder::kYZX, rot);
-    const int toe = s.AddJoint(p + "toe", an, {0, -0.06f, 0.13f}, id, RotationOrder::kYZX, rot);
-    s.AddJoint(p + "toe_tip", toe, {0, -0.02f, 0.07f}, id, RotationOrder::kXYZ, {});
+    const int th = s_builder.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id,
+                                      RotationOrder::kYZX, rot);
+    const int kn = s_builder.AddJoint(p + "knee", th, {0, -0.44f, 0}, id, RotationOrder::kYZX, rot);
+    const int an =
+        s_builder.AddJoint(p + "ankle", kn, {0, -0.43f, 0}, id, RotationOrder::kYZX, rot);
+    const int toe =
+        s_builder.AddJoint(p + "toe", an, {0, -0.06f, 0.13f}, id, RotationOrder::kYZX, rot);
+    s_builder.AddJoint(p + "toe_tip", toe, {0, -0.02f, 0.07f}, id, RotationOrder::kXYZ, {});
   }
+  Skeleton s = s_builder.Build().value();
   EXPECT_TRUE(s.Validate().ok()) << s.Validate().message();
   return s;
 }
@@ -95,14 +102,15 @@ TEST(BvhRetarget, DefaultMapReadsCmuMaxNamesWhereLeftShoulderIsTheUpperArm) {
 }
 
 TEST(BvhRetarget, DefaultMapStripsMixamoPrefixes) {
-  Skeleton m;
+  SkeletonBuilder m_builder;
   const glm::quat id(1, 0, 0, 0);
-  int p = m.AddJoint("mixamorig:Hips", -1, {0, 1, 0}, id, RotationOrder::kXYZ, {});
+  int p = m_builder.AddJoint("mixamorig:Hips", -1, {0, 1, 0}, id, RotationOrder::kXYZ, {});
   for (const char* n : {"mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2", "mixamorig:Neck",
                         "mixamorig:Head"}) {
-    p = m.AddJoint(n, p, {0, 0.1f, 0}, id, RotationOrder::kXYZ, {});
+    p = m_builder.AddJoint(n, p, {0, 0.1f, 0}, id, RotationOrder::kXYZ, {});
   }
-  m.AddJoint("mixamorig:LeftUpLeg", 0, {0.1f, 0, 0}, id, RotationOrder::kXYZ, {});
+  m_builder.AddJoint("mixamorig:LeftUpLeg", 0, {0.1f, 0, 0}, id, RotationOrder::kXYZ, {});
+  Skeleton m = m_builder.Build().value();
   const JointMap map = DefaultJointMap(m, Humanoid());
   EXPECT_EQ(map.at("hips"), "mixamorig:Hips");
   EXPECT_EQ(map.at("spine"), "mixamorig:Spine");

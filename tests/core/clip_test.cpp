@@ -2,6 +2,7 @@
 // frame-major layout (DOFs in skeleton order with defaults, then environment
 // channels in clip order).
 #include "core/clip/clip.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 #include <limits>
@@ -14,19 +15,20 @@ namespace {
 
 // hips: tx ty tz rx ry rz (DOFs 0-5), l_knee: rx (6), spine: ry (7).
 Skeleton TestSkeleton() {
-  Skeleton s;
+  SkeletonBuilder s_builder;
   const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
-  s.AddJoint("hips", -1, {0.0f, 0.9f, 0.0f}, identity, RotationOrder::kXYZ,
-             {{DofKind::kTranslateX, -10, 10, 0.0f},
-              {DofKind::kTranslateY, -10, 10, 0.9f},
-              {DofKind::kTranslateZ, -10, 10, 0.0f},
-              {DofKind::kRotateX, -3, 3, 0.0f},
-              {DofKind::kRotateY, -3, 3, 0.0f},
-              {DofKind::kRotateZ, -3, 3, 0.3f}});
-  s.AddJoint("l_knee", 0, {0.1f, -0.45f, 0.0f}, identity, RotationOrder::kXYZ,
-             {{DofKind::kRotateX, -1.0f, 2.0f, 0.1f}});
-  s.AddJoint("spine", 0, {0.0f, 0.1f, 0.0f}, identity, RotationOrder::kXYZ,
-             {{DofKind::kRotateY, -1.0f, 1.0f, -0.2f}});
+  s_builder.AddJoint("hips", -1, {0.0f, 0.9f, 0.0f}, identity, RotationOrder::kXYZ,
+                     {{DofKind::kTranslateX, -10, 10, 0.0f},
+                      {DofKind::kTranslateY, -10, 10, 0.9f},
+                      {DofKind::kTranslateZ, -10, 10, 0.0f},
+                      {DofKind::kRotateX, -3, 3, 0.0f},
+                      {DofKind::kRotateY, -3, 3, 0.0f},
+                      {DofKind::kRotateZ, -3, 3, 0.3f}});
+  s_builder.AddJoint("l_knee", 0, {0.1f, -0.45f, 0.0f}, identity, RotationOrder::kXYZ,
+                     {{DofKind::kRotateX, -1.0f, 2.0f, 0.1f}});
+  s_builder.AddJoint("spine", 0, {0.0f, 0.1f, 0.0f}, identity, RotationOrder::kXYZ,
+                     {{DofKind::kRotateY, -1.0f, 1.0f, -0.2f}});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 
@@ -90,9 +92,10 @@ TEST(Clip, FindAndAddChannelsPerKind) {
 // Validation: invalid inputs first, each asserting its message.
 
 TEST(ValidateClip, UnknownDofNamesTheClipChannelAndCharacter) {
-  Skeleton hips_only;
-  hips_only.AddJoint("hips", -1, {0, 0, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-                     {{DofKind::kRotateX}});
+  SkeletonBuilder hips_only_builder;
+  hips_only_builder.AddJoint("hips", -1, {0, 0, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                             {{DofKind::kRotateX}});
+  Skeleton hips_only = hips_only_builder.Build().value();
   Clip clip;
   clip.name = "walk";
   clip.character = "humanoid";

@@ -3,6 +3,7 @@
 // nothing, merging, maximum depth, and 10,000 seeded random edit / undo /
 // redo steps checked against snapshots after every step.
 #include "core/command/command.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cstdio>
 #include <functional>
@@ -17,21 +18,24 @@ constexpr glm::quat kNoRotation{1.0f, 0.0f, 0.0f, 0.0f};
 
 // hero: hips.tx hips.ty hips.ry knee.rx (DOFs 0..3); walker: leg.rx leg.rz.
 Skeleton HeroSkeleton() {
-  Skeleton s;
-  const int hips = s.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
-                              {DofSpec{DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
-                               DofSpec{DofKind::kTranslateY, -2.0f, 2.0f, 0.0f},
-                               DofSpec{DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
-  s.AddJoint("knee", hips, {0.0f, -0.5f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
-             {DofSpec{DofKind::kRotateX, -0.1f, 2.5f, 0.0f}});
+  SkeletonBuilder s_builder;
+  const int hips =
+      s_builder.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
+                         {DofSpec{DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
+                          DofSpec{DofKind::kTranslateY, -2.0f, 2.0f, 0.0f},
+                          DofSpec{DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
+  s_builder.AddJoint("knee", hips, {0.0f, -0.5f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
+                     {DofSpec{DofKind::kRotateX, -0.1f, 2.5f, 0.0f}});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 
 Skeleton WalkerSkeleton() {
-  Skeleton s;
-  s.AddJoint("leg", -1, glm::vec3(0.0f), kNoRotation, RotationOrder::kZYX,
-             {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f},
-              DofSpec{DofKind::kRotateZ, -1.0f, 1.0f, 0.5f}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("leg", -1, glm::vec3(0.0f), kNoRotation, RotationOrder::kZYX,
+                     {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f},
+                      DofSpec{DofKind::kRotateZ, -1.0f, 1.0f, 0.5f}});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 

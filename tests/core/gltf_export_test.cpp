@@ -13,6 +13,7 @@
 
 #include "core/io/gltf/gltf_export.h"
 #include "core/io/gltf/key_reduction.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -22,20 +23,21 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kDeg = kPi / 180.0f;
 
 Skeleton TestSkeleton() {
-  Skeleton s;
-  s.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-             {{DofKind::kTranslateX, -10, 10, 0},
-              {DofKind::kTranslateY, -10, 10, 0},
-              {DofKind::kTranslateZ, -10, 10, 0},
-              {DofKind::kRotateX},
-              {DofKind::kRotateY},
-              {DofKind::kRotateZ}});
-  s.AddJoint("spine", 0, {0.0f, 0.2f, 0.0f},
-             glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 0))), RotationOrder::kXYZ,
-             {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
-  s.AddJoint("arm", 1, {0.2f, 0.3f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
-             {{DofKind::kRotateZ, -3.0f, 3.0f, 0.25f}});
-  s.AddJoint("hand", 2, {0.3f, 0.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
+                     {{DofKind::kTranslateX, -10, 10, 0},
+                      {DofKind::kTranslateY, -10, 10, 0},
+                      {DofKind::kTranslateZ, -10, 10, 0},
+                      {DofKind::kRotateX},
+                      {DofKind::kRotateY},
+                      {DofKind::kRotateZ}});
+  s_builder.AddJoint("spine", 0, {0.0f, 0.2f, 0.0f},
+                     glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 0))), RotationOrder::kXYZ,
+                     {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+  s_builder.AddJoint("arm", 1, {0.2f, 0.3f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
+                     {{DofKind::kRotateZ, -3.0f, 3.0f, 0.25f}});
+  s_builder.AddJoint("hand", 2, {0.3f, 0.0f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   EXPECT_TRUE(s.Validate().ok());
   return s;
 }

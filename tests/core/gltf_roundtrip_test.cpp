@@ -7,6 +7,7 @@
 
 #include "core/io/gltf/gltf_export.h"
 #include "core/io/gltf/gltf_import.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -26,22 +27,25 @@ Channel MakeChannel(const std::string& target, std::vector<Key> keys) {
 // 3-DOF joint with a rest rotation, 1- and 2-DOF joints, a DOF whose default
 // is not zero, and an end joint without DOFs.
 Skeleton Rig() {
-  Skeleton s;
-  s.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-             {{DofKind::kTranslateX, -10, 10, 0},
-              {DofKind::kTranslateY, -10, 10, 0},
-              {DofKind::kTranslateZ, -10, 10, 0},
-              {DofKind::kRotateX},
-              {DofKind::kRotateY},
-              {DofKind::kRotateZ}});
-  s.AddJoint("spine", 0, {0.0f, 0.15f, 0.02f},
-             glm::angleAxis(0.2f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))), RotationOrder::kYXZ,
-             {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
-  s.AddJoint("l_thigh", 0, {0.1f, -0.05f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
-             {{DofKind::kRotateX, -2, 2, 0}, {DofKind::kRotateZ, -1, 1, 0.1f}});
-  s.AddJoint("l_knee", 2, {0.0f, -0.42f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-             {{DofKind::kRotateX, 0, 2.6f, 0}});
-  s.AddJoint("l_foot", 3, {0.0f, -0.42f, 0.05f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
+                     {{DofKind::kTranslateX, -10, 10, 0},
+                      {DofKind::kTranslateY, -10, 10, 0},
+                      {DofKind::kTranslateZ, -10, 10, 0},
+                      {DofKind::kRotateX},
+                      {DofKind::kRotateY},
+                      {DofKind::kRotateZ}});
+  s_builder.AddJoint("spine", 0, {0.0f, 0.15f, 0.02f},
+                     glm::angleAxis(0.2f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))),
+                     RotationOrder::kYXZ,
+                     {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+  s_builder.AddJoint("l_thigh", 0, {0.1f, -0.05f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kYZX,
+                     {{DofKind::kRotateX, -2, 2, 0}, {DofKind::kRotateZ, -1, 1, 0.1f}});
+  s_builder.AddJoint("l_knee", 2, {0.0f, -0.42f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                     {{DofKind::kRotateX, 0, 2.6f, 0}});
+  s_builder.AddJoint("l_foot", 3, {0.0f, -0.42f, 0.05f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                     {});
+  Skeleton s = s_builder.Build().value();
   EXPECT_TRUE(s.Validate().ok());
   return s;
 }

@@ -2,6 +2,7 @@
 // every DOF within its limits, touch only the chain's DOFs, and stretch toward
 // unreachable targets.
 #include "core/skeleton/ik.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ struct Body {
 
 Body MakeBody() {
   Body b;
-  Skeleton& s = b.skeleton;
+  SkeletonBuilder s;
   b.torso = s.AddJoint("torso", -1, {0, 1.2f, 0}, kNoRotation, RotationOrder::kXYZ,
                        {{DofKind::kTranslateX, -5, 5, 0},
                         {DofKind::kTranslateY, -5, 5, 0},
@@ -56,6 +57,7 @@ Body MakeBody() {
   b.toe = s.AddJoint("toe", b.ankle, {0, -0.08f, 0.15f}, kNoRotation, RotationOrder::kXYZ, {});
   b.head = s.AddJoint("head", b.torso, {0, 0.45f, 0}, kNoRotation, RotationOrder::kXYZ,
                       {{DofKind::kRotateX, -0.8f, 0.8f, 0}, {DofKind::kRotateY, -1.2f, 1.2f, 0}});
+  b.skeleton = s.Build().value();
   return b;
 }
 
@@ -220,12 +222,15 @@ TEST(IkFabrik, ReachesRandomTargetsWithTheLeg) {
 // solution for target (1, 1, 0) is shoulder 0, elbow +90 deg (elbow at
 // (1, 0, 0)).
 TEST(Ik, PlanarTwoLinkArmFindsTheUniqueSolution) {
-  Skeleton s;
-  const int shoulder = s.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                                  {{DofKind::kRotateZ, -kPi, kPi, 0.3f}});
-  const int elbow = s.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                               {{DofKind::kRotateZ, 0.0f, kPi, 0.2f}});
-  const int hand = s.AddJoint("hand", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  const int shoulder =
+      s_builder.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
+                         {{DofKind::kRotateZ, -kPi, kPi, 0.3f}});
+  const int elbow = s_builder.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation,
+                                       RotationOrder::kXYZ, {{DofKind::kRotateZ, 0.0f, kPi, 0.2f}});
+  const int hand =
+      s_builder.AddJoint("hand", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   ASSERT_TRUE(s.Validate().ok());
   const std::vector<int> chain = IkChain(s, shoulder, hand).value();
   IkOptions options;
@@ -248,13 +253,14 @@ struct FreeLeg {
 
 FreeLeg MakeFreeLeg() {
   FreeLeg leg;
-  Skeleton& s = leg.skeleton;
+  SkeletonBuilder s;
   const int hip = s.AddJoint("hip", -1, {0, 1, 0}, kNoRotation, RotationOrder::kXYZ,
                              {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
   const int knee = s.AddJoint("knee", hip, {0, -0.5f, 0}, kNoRotation, RotationOrder::kXYZ,
                               {{DofKind::kRotateX, -2.6f, 2.6f, 0}});
   const int ankle = s.AddJoint("ankle", knee, {0, -0.4f, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  leg.chain = IkChain(s, hip, ankle).value();
+  leg.skeleton = s.Build().value();
+  leg.chain = IkChain(leg.skeleton, hip, ankle).value();
   return leg;
 }
 
@@ -361,12 +367,15 @@ TEST(Ik, OutOfLimitChainDofsAreClampedAndOthersKept) {
 TEST(Ik, TextbookCcdAndFabrikWithoutPolishOrRestartsStillConverge) {
   // Pure CCD / FABRIK (no least-squares polish, no restarts) on the planar
   // two-link arm: linear convergence, but it gets there.
-  Skeleton s;
-  const int shoulder = s.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                                  {{DofKind::kRotateZ, -kPi, kPi, 0.3f}});
-  const int elbow = s.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                               {{DofKind::kRotateZ, 0.0f, kPi, 0.2f}});
-  const int hand = s.AddJoint("hand", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  const int shoulder =
+      s_builder.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
+                         {{DofKind::kRotateZ, -kPi, kPi, 0.3f}});
+  const int elbow = s_builder.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation,
+                                       RotationOrder::kXYZ, {{DofKind::kRotateZ, 0.0f, kPi, 0.2f}});
+  const int hand =
+      s_builder.AddJoint("hand", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   const std::vector<int> chain = IkChain(s, shoulder, hand).value();
   IkOptions options;
   options.polish = false;

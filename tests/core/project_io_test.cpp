@@ -3,6 +3,7 @@
 // are atomic (a save killed midway leaves the old or the new file, never a
 // torn one), and the previous version is kept as a backup.
 #include "core/project/project_io.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -93,32 +94,39 @@ Project RichProject() {
   Project p;
   p.name = "rich \"demo\" \xC3\xA9";  // quotes and UTF-8 survive
 
-  Skeleton hero;
+  SkeletonBuilder hero_builder;
   const float pi = 3.14159265f;
-  hero.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, Rotation(0.1f, {0, 1, 0}), RotationOrder::kZXY,
-                {{DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
-                 {DofKind::kTranslateY, -1.0f, 2.0f, 0.0f},
-                 {DofKind::kTranslateZ, -5.0f, 5.0f, 0.0f},
-                 {DofKind::kRotateX, -pi, pi, 0.0f},
-                 {DofKind::kRotateY, -pi, pi, 0.25f},
-                 {DofKind::kRotateZ, -pi, pi, 0.0f}});
-  hero.AddJoint("spine", 0, {0.0f, 0.1f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-                {{DofKind::kRotateX, -0.5f, 0.8f, 0.0f}, {DofKind::kRotateZ, -0.3f, 0.3f, 0.1f}});
-  hero.AddJoint("l_knee", 0, {0.1f, -0.45f, 0.0f}, Rotation(-0.2f, {1, 0, 0}), RotationOrder::kYXZ,
-                {{DofKind::kRotateX, 0.0f, 2.5f, 0.0f}});
-  hero.AddJoint("l_elbow", 1, {0.3f, 0.4f, -0.05f}, Rotation(0.7f, {0.2f, 1, 0.3f}),
-                RotationOrder::kYZX,
-                {{DofKind::kRotateY, -2.0f, 0.1f, -0.5f},
-                 {DofKind::kRotateZ, -1.0f, 1.0f, 0.0f},
-                 {DofKind::kRotateX, -0.1f, 2.6f, 1.0f / 3.0f}});
-  hero.AddJoint("head_end", 1, {0.0f, 0.6f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kZYX, {});
-  hero.mutable_dof(hero.FindDof("spine.rx")).name = "spine.bend";
+  hero_builder.AddJoint("hips", -1, {0.0f, 0.95f, 0.0f}, Rotation(0.1f, {0, 1, 0}),
+                        RotationOrder::kZXY,
+                        {{DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
+                         {DofKind::kTranslateY, -1.0f, 2.0f, 0.0f},
+                         {DofKind::kTranslateZ, -5.0f, 5.0f, 0.0f},
+                         {DofKind::kRotateX, -pi, pi, 0.0f},
+                         {DofKind::kRotateY, -pi, pi, 0.25f},
+                         {DofKind::kRotateZ, -pi, pi, 0.0f}});
+  hero_builder.AddJoint(
+      "spine", 0, {0.0f, 0.1f, 0.0f}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+      {{DofKind::kRotateX, -0.5f, 0.8f, 0.0f}, {DofKind::kRotateZ, -0.3f, 0.3f, 0.1f}});
+  hero_builder.AddJoint("l_knee", 0, {0.1f, -0.45f, 0.0f}, Rotation(-0.2f, {1, 0, 0}),
+                        RotationOrder::kYXZ, {{DofKind::kRotateX, 0.0f, 2.5f, 0.0f}});
+  hero_builder.AddJoint("l_elbow", 1, {0.3f, 0.4f, -0.05f}, Rotation(0.7f, {0.2f, 1, 0.3f}),
+                        RotationOrder::kYZX,
+                        {{DofKind::kRotateY, -2.0f, 0.1f, -0.5f},
+                         {DofKind::kRotateZ, -1.0f, 1.0f, 0.0f},
+                         {DofKind::kRotateX, -0.1f, 2.6f, 1.0f / 3.0f}});
+  hero_builder.AddJoint("head_end", 1, {0.0f, 0.6f, 0.0f}, glm::quat(1, 0, 0, 0),
+                        RotationOrder::kZYX, {});
+  Skeleton hero = hero_builder.Build().value();
+  hero_builder.SetDofName(hero.FindDof("spine.rx"), "spine.bend");
+  hero = hero_builder.Build().value();
 
-  Skeleton walker;
-  walker.AddJoint("pelvis", -1, {0, 0.5f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXZY,
-                  {{DofKind::kTranslateY, -0.5f, 0.5f, 0.0f}, {DofKind::kRotateY, -pi, pi, 0.0f}});
-  walker.AddJoint("leg", 0, {0, -0.25f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-                  {{DofKind::kRotateX, -1.2f, 1.2f, 0.0f}});
+  SkeletonBuilder walker_builder;
+  walker_builder.AddJoint(
+      "pelvis", -1, {0, 0.5f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXZY,
+      {{DofKind::kTranslateY, -0.5f, 0.5f, 0.0f}, {DofKind::kRotateY, -pi, pi, 0.0f}});
+  walker_builder.AddJoint("leg", 0, {0, -0.25f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
+                          {{DofKind::kRotateX, -1.2f, 1.2f, 0.0f}});
+  Skeleton walker = walker_builder.Build().value();
 
   Node stage;
   stage.name = "stage";
@@ -745,7 +753,11 @@ TEST_F(ProjectIoTest, SaveRefusesValuesThatWouldNotLoadBack) {
   EXPECT_EQ(s.message(), "cannot save " + path + ": /clips/1/duration is infinite");
 
   Project bytes = good;
-  bytes.scene.characters[1].skeleton.mutable_joint(1).name = "leg\xC0\xAF";  // overlong '/'
+  {
+    SkeletonBuilder builder(bytes.scene.characters[1].skeleton);
+    builder.SetJointName(1, "leg\xC0\xAF");  // overlong '/'
+    bytes.scene.characters[1].skeleton = builder.Build().value();
+  }
   s = SaveProject(bytes, path);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(),
@@ -831,16 +843,17 @@ constexpr int kLargeClips = 32;  // about 20 MB
 Project LargeProject(float salt) {
   Project p;
   p.name = "large " + std::to_string(salt);
-  Skeleton s;
-  s.AddJoint("root", -1, {0, 1, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-             {{DofKind::kTranslateX}, {DofKind::kTranslateY}, {DofKind::kTranslateZ}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("root", -1, {0, 1, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                     {{DofKind::kTranslateX}, {DofKind::kTranslateY}, {DofKind::kTranslateZ}});
   for (int j = 1; j < 8; ++j) {
-    s.AddJoint(std::string("j").append(std::to_string(j)), j - 1, {0, 0.2f, 0},
-               glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
-               {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+    s_builder.AddJoint(std::string("j").append(std::to_string(j)), j - 1, {0, 0.2f, 0},
+                       glm::quat(1, 0, 0, 0), RotationOrder::kZXY,
+                       {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
   }
-  s.AddJoint("tip", 7, {0, 0.1f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-             {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+  s_builder.AddJoint("tip", 7, {0, 0.1f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                     {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+  Skeleton s = s_builder.Build().value();
   p.scene.AddCharacter("big", s);
   std::mt19937 rng(static_cast<uint32_t>(salt * 1000));
   std::uniform_real_distribution<float> value(-1.0f, 1.0f);

@@ -1,6 +1,7 @@
 // Project: clip lookup, the skeleton a clip addresses, validation messages,
 // and exact equality that sees every field (what the undo tests rely on).
 #include "core/project/project.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 #include <functional>
@@ -13,13 +14,23 @@ namespace {
 constexpr glm::quat kNoRotation{1.0f, 0.0f, 0.0f, 0.0f};
 
 Skeleton HeroSkeleton() {
-  Skeleton s;
-  const int hips = s.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
-                              {DofSpec{DofKind::kTranslateY, -2.0f, 2.0f, 0.0f},
-                               DofSpec{DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
-  s.AddJoint("knee", hips, {0.0f, -0.5f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
-             {DofSpec{DofKind::kRotateX, -0.1f, 2.5f, 0.0f}});
+  SkeletonBuilder s_builder;
+  const int hips =
+      s_builder.AddJoint("hips", -1, {0.0f, 1.0f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
+                         {DofSpec{DofKind::kTranslateY, -2.0f, 2.0f, 0.0f},
+                          DofSpec{DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
+  s_builder.AddJoint("knee", hips, {0.0f, -0.5f, 0.0f}, kNoRotation, RotationOrder::kXYZ,
+                     {DofSpec{DofKind::kRotateX, -0.1f, 2.5f, 0.0f}});
+  Skeleton s = s_builder.Build().value();
   return s;
+}
+
+// A Skeleton is read-only: an edit rebuilds the hero's through a builder.
+template <typename Edit>
+void EditSkeleton(Project& p, Edit edit) {
+  SkeletonBuilder builder(p.scene.characters[0].skeleton);
+  edit(builder);
+  p.scene.characters[0].skeleton = builder.Build().value();
 }
 
 Project MakeProject() {
@@ -171,28 +182,42 @@ TEST(ProjectEquality, EveryFieldCounts) {
       {"character node", [](Project& p) { p.scene.characters[0].node = 2; }},
       {"joint rest translation",
        [](Project& p) {
-         p.scene.characters[0].skeleton.mutable_joint(1).rest_translation.y = -0.4f;
+         EditSkeleton(p, [](SkeletonBuilder& b) {
+           b.SetRestTransform(1,
+                              {b.joint(1).rest_translation.x, -0.4f, b.joint(1).rest_translation.z},
+                              b.joint(1).rest_rotation);
+         });
        }},
       {"joint rest rotation",
        [](Project& p) {
-         p.scene.characters[0].skeleton.mutable_joint(0).rest_rotation =
-             glm::quat(0.0f, 1.0f, 0.0f, 0.0f);
+         EditSkeleton(p, [](SkeletonBuilder& b) {
+           b.SetRestTransform(0, b.joint(0).rest_translation, glm::quat(0.0f, 1.0f, 0.0f, 0.0f));
+         });
        }},
       {"joint order",
        [](Project& p) {
-         p.scene.characters[0].skeleton.mutable_joint(1).order = RotationOrder::kZYX;
+         EditSkeleton(p, [](SkeletonBuilder& b) { b.SetRotationOrder(1, RotationOrder::kZYX); });
        }},
       {"joint name",
-       [](Project& p) { p.scene.characters[0].skeleton.mutable_joint(1).name = "k"; }},
-      {"dof min", [](Project& p) { p.scene.characters[0].skeleton.mutable_dof(2).min = -0.2f; }},
-      {"dof max", [](Project& p) { p.scene.characters[0].skeleton.mutable_dof(2).max = 2.0f; }},
+       [](Project& p) { EditSkeleton(p, [](SkeletonBuilder& b) { b.SetJointName(1, "k"); }); }},
+      {"dof min",
+       [](Project& p) {
+         EditSkeleton(p, [](SkeletonBuilder& b) { b.SetDofLimits(2, -0.2f, b.dof(2).max); });
+       }},
+      {"dof max",
+       [](Project& p) {
+         EditSkeleton(p, [](SkeletonBuilder& b) { b.SetDofLimits(2, b.dof(2).min, 2.0f); });
+       }},
       {"dof default",
-       [](Project& p) { p.scene.characters[0].skeleton.mutable_dof(1).default_value = 0.1f; }},
-      {"dof name", [](Project& p) { p.scene.characters[0].skeleton.mutable_dof(0).name = "x"; }},
+       [](Project& p) { EditSkeleton(p, [](SkeletonBuilder& b) { b.SetDofDefault(1, 0.1f); }); }},
+      {"dof name",
+       [](Project& p) { EditSkeleton(p, [](SkeletonBuilder& b) { b.SetDofName(0, "x"); }); }},
       {"extra joint",
        [](Project& p) {
-         p.scene.characters[0].skeleton.AddJoint("ankle", 1, glm::vec3(0.0f), kNoRotation,
-                                                 RotationOrder::kXYZ, std::vector<DofSpec>{});
+         EditSkeleton(p, [](SkeletonBuilder& b) {
+           b.AddJoint("ankle", 1, glm::vec3(0.0f), kNoRotation, RotationOrder::kXYZ,
+                      std::vector<DofSpec>{});
+         });
        }},
       {"prop size", [](Project& p) { p.scene.props[0].size.x = 0.6f; }},
       {"prop kind", [](Project& p) { p.scene.props[0].kind = PropKind::kTarget; }},

@@ -2,6 +2,7 @@
 // hierarchy (checked against hand-computed points), the Add* helpers, lookups
 // and validation messages.
 #include "core/scene/scene.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 
@@ -25,9 +26,10 @@ void ExpectVec(const glm::vec3& actual, const glm::vec3& expected) {
 }
 
 Skeleton OneJointSkeleton() {
-  Skeleton s;
-  s.AddJoint("root", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ,
-             {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("root", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
+                     RotationOrder::kXYZ, {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f}});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 
@@ -235,8 +237,10 @@ TEST(SceneValidate, DuplicateCharacterName) {
 
 TEST(SceneValidate, InvalidSkeletonIsNamed) {
   Scene scene = ValidScene();
-  scene.characters[0].skeleton.mutable_dof(0).default_value = 5.0f;  // outside [-1, 1]
-  ExpectError(scene, "character 0 'hero' skeleton: ");
+  // A built skeleton is always valid; the empty default is the one invalid value.
+  scene.characters[0].skeleton = Skeleton();
+  ExpectError(scene,
+              "character 0 'hero' skeleton: skeleton has no joints; add at least a root joint");
 }
 
 TEST(SceneValidate, NegativePropSize) {

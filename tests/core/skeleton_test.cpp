@@ -1,6 +1,7 @@
-// Skeleton: building, validation (error texts name the joint/DOF) and forward
-// kinematics against hand-computed poses.
+// Skeleton: DOF numbering, queries and forward kinematics against
+// hand-computed poses.
 #include "core/skeleton/skeleton.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 #include <random>
@@ -26,14 +27,15 @@ glm::vec3 Position(const glm::mat4& m) {
 
 // Three unit links in the XY plane, each joint bending about Z.
 Skeleton PlanarArm() {
-  Skeleton s;
-  const int shoulder = s.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                                  {{DofKind::kRotateZ}});
-  const int elbow = s.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                               {{DofKind::kRotateZ}});
-  const int wrist = s.AddJoint("wrist", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-                               {{DofKind::kRotateZ}});
-  s.AddJoint("tip", wrist, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  const int shoulder = s_builder.AddJoint("shoulder", -1, {0, 0, 0}, kNoRotation,
+                                          RotationOrder::kXYZ, {{DofKind::kRotateZ}});
+  const int elbow = s_builder.AddJoint("elbow", shoulder, {1, 0, 0}, kNoRotation,
+                                       RotationOrder::kXYZ, {{DofKind::kRotateZ}});
+  const int wrist = s_builder.AddJoint("wrist", elbow, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ,
+                                       {{DofKind::kRotateZ}});
+  s_builder.AddJoint("tip", wrist, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 
@@ -53,17 +55,19 @@ TEST(DofKind, SuffixAxisAndKind) {
 }
 
 TEST(Skeleton, AddJointNumbersDofsGlobally) {
-  Skeleton s;
-  const int hips = s.AddJoint("hips", -1, {0, 1, 0}, kNoRotation, RotationOrder::kZXY,
-                              {{DofKind::kTranslateX, -5, 5, 0},
-                               {DofKind::kTranslateY, -5, 5, 1},
-                               {DofKind::kTranslateZ, -5, 5, 0},
-                               {DofKind::kRotateZ},
-                               {DofKind::kRotateX},
-                               {DofKind::kRotateY}});
-  const int knee = s.AddJoint("knee", hips, {0, -0.5f, 0}, kNoRotation, RotationOrder::kXYZ,
-                              {{DofKind::kRotateX, 0.0f, 2.5f, 0.1f}});
-  const int other = s.AddJoint("other", hips, {0.2f, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  const int hips = s_builder.AddJoint("hips", -1, {0, 1, 0}, kNoRotation, RotationOrder::kZXY,
+                                      {{DofKind::kTranslateX, -5, 5, 0},
+                                       {DofKind::kTranslateY, -5, 5, 1},
+                                       {DofKind::kTranslateZ, -5, 5, 0},
+                                       {DofKind::kRotateZ},
+                                       {DofKind::kRotateX},
+                                       {DofKind::kRotateY}});
+  const int knee = s_builder.AddJoint("knee", hips, {0, -0.5f, 0}, kNoRotation, RotationOrder::kXYZ,
+                                      {{DofKind::kRotateX, 0.0f, 2.5f, 0.1f}});
+  const int other =
+      s_builder.AddJoint("other", hips, {0.2f, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   ASSERT_TRUE(s.Validate().ok()) << s.Validate().message();
   EXPECT_EQ(hips, 0);
   EXPECT_EQ(knee, 1);
@@ -87,85 +91,11 @@ TEST(Skeleton, AddJointNumbersDofsGlobally) {
   EXPECT_EQ(s.DefaultPose(), (std::vector<float>{0, 1, 0, 0, 0, 0, 0.1f}));
 }
 
-TEST(SkeletonValidate, EmptySkeleton) {
+// Building and its error texts: tests/core/skeleton/skeleton_builder_test.cpp.
+TEST(SkeletonValidate, EmptySkeletonIsTheOnlyInvalidOne) {
   const Status st = Skeleton().Validate();
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.message(), "skeleton has no joints; add at least a root joint");
-}
-
-TEST(SkeletonValidate, EmptyJointName) {
-  Skeleton s = PlanarArm();
-  s.mutable_joint(2).name = "";
-  EXPECT_EQ(s.Validate().message(), "joint 2 has an empty name");
-}
-
-TEST(SkeletonValidate, DuplicateJointName) {
-  Skeleton s = PlanarArm();
-  s.AddJoint("elbow", 3, {1, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  EXPECT_EQ(s.Validate().message(), "joint 4 'elbow': name already used by joint 1");
-}
-
-TEST(SkeletonValidate, SecondRoot) {
-  Skeleton s = PlanarArm();
-  s.AddJoint("floating", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  EXPECT_EQ(s.Validate().message(),
-            "joint 4 'floating': parent -1 must be an earlier joint (0..3); only joint 0 may be a "
-            "root");
-}
-
-TEST(SkeletonValidate, ParentAfterChild) {
-  Skeleton s = PlanarArm();
-  s.AddJoint("ahead", 7, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  EXPECT_EQ(
-      s.Validate().message(),
-      "joint 4 'ahead': parent 7 must be an earlier joint (0..3); only joint 0 may be a root");
-}
-
-TEST(SkeletonValidate, FirstJointMustBeRoot) {
-  Skeleton s;
-  s.AddJoint("orphan", 0, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  EXPECT_EQ(s.Validate().message(),
-            "joint 0 'orphan': the first joint must be the root (parent -1), got parent 0");
-}
-
-TEST(SkeletonValidate, LimitsOutOfOrder) {
-  Skeleton s;
-  s.AddJoint("root", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ, {});
-  s.AddJoint("arm", 0, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-             {{DofKind::kRotateX}, {DofKind::kRotateZ, 1.0f, -1.0f, 0.0f}});
-  EXPECT_EQ(s.Validate().message(), "DOF 1 'arm.rz': min 1 is greater than max -1");
-}
-
-TEST(SkeletonValidate, DefaultOutsideLimits) {
-  Skeleton s;
-  s.AddJoint("knee", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-             {{DofKind::kRotateX, 0.0f, 2.5f, -0.25f}});
-  EXPECT_EQ(s.Validate().message(),
-            "DOF 0 'knee.rx': default -0.25 lies outside its limits [0, 2.5]");
-}
-
-TEST(SkeletonValidate, RepeatedDofKind) {
-  Skeleton s;
-  s.AddJoint("neck", -1, {0, 0, 0}, kNoRotation, RotationOrder::kXYZ,
-             {{DofKind::kRotateY}, {DofKind::kRotateY}});
-  EXPECT_EQ(s.Validate().message(),
-            "joint 0 'neck' has DOF kind 'ry' twice (DOFs 0 and 1); a joint may have each DOF kind "
-            "at most once");
-}
-
-TEST(SkeletonValidate, NonUnitRestRotation) {
-  Skeleton s;
-  s.AddJoint("hips", -1, {0, 0, 0}, glm::quat(2.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ, {});
-  EXPECT_EQ(s.Validate().message(),
-            "joint 0 'hips': rest rotation is not a unit quaternion (length 2)");
-}
-
-TEST(SkeletonValidate, EditedLimitsAreChecked) {
-  Skeleton s = PlanarArm();
-  ASSERT_TRUE(s.Validate().ok());
-  s.mutable_dof(2).min = 0.5f;
-  EXPECT_EQ(s.Validate().message(),
-            "DOF 2 'wrist.rz': default 0 lies outside its limits [0.5, 3.14159]");
 }
 
 TEST(Forward, PlanarArmAtRestIsAStraightLine) {
@@ -202,15 +132,16 @@ TEST(Forward, PlanarArmWithNinetyDegreeBends) {
 }
 
 TEST(Forward, RootTranslationAndRotation) {
-  Skeleton s;
-  s.AddJoint("hips", -1, {0, 1, 0}, kNoRotation, RotationOrder::kXYZ,
-             {{DofKind::kTranslateX, -10, 10, 0},
-              {DofKind::kTranslateY, -10, 10, 0},
-              {DofKind::kTranslateZ, -10, 10, 0},
-              {DofKind::kRotateX},
-              {DofKind::kRotateY},
-              {DofKind::kRotateZ}});
-  s.AddJoint("head", 0, {0, 0, 1}, kNoRotation, RotationOrder::kXYZ, {});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("hips", -1, {0, 1, 0}, kNoRotation, RotationOrder::kXYZ,
+                     {{DofKind::kTranslateX, -10, 10, 0},
+                      {DofKind::kTranslateY, -10, 10, 0},
+                      {DofKind::kTranslateZ, -10, 10, 0},
+                      {DofKind::kRotateX},
+                      {DofKind::kRotateY},
+                      {DofKind::kRotateZ}});
+  s_builder.AddJoint("head", 0, {0, 0, 1}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   ASSERT_TRUE(s.Validate().ok());
   // Translation adds to the rest offset: (1, 1 + 2, 3). Rx(90) turns the
   // child's (0,0,1) offset to (0,-1,0).
@@ -233,11 +164,12 @@ TEST(Forward, RootTranslationAndRotation) {
 }
 
 TEST(Forward, DofsApplyOnTopOfTheRestRotation) {
-  Skeleton s;
+  SkeletonBuilder s_builder;
   // Rest Rz(90), DOF rx: local rotation = Rz(90) * Rx(a).
-  s.AddJoint("root", -1, {0, 0, 0}, glm::angleAxis(kHalfPi, glm::vec3(0, 0, 1)),
-             RotationOrder::kXYZ, {{DofKind::kRotateX}});
-  s.AddJoint("child", 0, {0, 0, 1}, kNoRotation, RotationOrder::kXYZ, {});
+  s_builder.AddJoint("root", -1, {0, 0, 0}, glm::angleAxis(kHalfPi, glm::vec3(0, 0, 1)),
+                     RotationOrder::kXYZ, {{DofKind::kRotateX}});
+  s_builder.AddJoint("child", 0, {0, 0, 1}, kNoRotation, RotationOrder::kXYZ, {});
+  Skeleton s = s_builder.Build().value();
   ASSERT_TRUE(s.Validate().ok());
   const std::vector<float> q = {kHalfPi};
   const std::vector<glm::mat4> g = s.Forward(q);
@@ -248,9 +180,10 @@ TEST(Forward, DofsApplyOnTopOfTheRestRotation) {
 
 TEST(Forward, EveryEulerOrderMatchesEulerToQuat) {
   for (RotationOrder order : kAllRotationOrders) {
-    Skeleton s;
-    s.AddJoint("ball", -1, {0.5f, 0, 0}, kNoRotation, order,
-               {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+    SkeletonBuilder s_builder;
+    s_builder.AddJoint("ball", -1, {0.5f, 0, 0}, kNoRotation, order,
+                       {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+    Skeleton s = s_builder.Build().value();
     const std::vector<float> q = {0.4f, -1.1f, 2.2f};
     const glm::mat4 g = s.Forward(q)[0];
     const glm::mat3 expected = glm::mat3_cast(EulerToQuat(order, {0.4f, -1.1f, 2.2f}));
@@ -264,24 +197,25 @@ TEST(Forward, AgreesWithComposedLocalTransformsOnARandomTree) {
   // the fast FK must equal composing LocalTransform matrices.
   std::mt19937 rng(42);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  Skeleton s;
-  s.AddJoint("j0", -1, {0, 1, 0}, kNoRotation, RotationOrder::kYXZ,
-             {{DofKind::kTranslateX, -9, 9, 0},
-              {DofKind::kTranslateY, -9, 9, 0},
-              {DofKind::kTranslateZ, -9, 9, 0},
-              {DofKind::kRotateX},
-              {DofKind::kRotateY},
-              {DofKind::kRotateZ}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("j0", -1, {0, 1, 0}, kNoRotation, RotationOrder::kYXZ,
+                     {{DofKind::kTranslateX, -9, 9, 0},
+                      {DofKind::kTranslateY, -9, 9, 0},
+                      {DofKind::kTranslateZ, -9, 9, 0},
+                      {DofKind::kRotateX},
+                      {DofKind::kRotateY},
+                      {DofKind::kRotateZ}});
   for (int j = 1; j < 20; ++j) {
     std::uniform_int_distribution<int> parent(0, j - 1);
     std::vector<DofSpec> dofs;
     if (j % 2 == 0) dofs.push_back({DofKind::kRotateX});
     if (j % 3 != 0) dofs.push_back({DofKind::kRotateY});
     if (j % 5 != 1) dofs.push_back({DofKind::kRotateZ});
-    s.AddJoint("j" + std::to_string(j), parent(rng), {u(rng), u(rng), u(rng)},
-               glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng))), kAllRotationOrders[j % 6],
-               dofs);
+    s_builder.AddJoint("j" + std::to_string(j), parent(rng), {u(rng), u(rng), u(rng)},
+                       glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng))),
+                       kAllRotationOrders[j % 6], dofs);
   }
+  Skeleton s = s_builder.Build().value();
   ASSERT_TRUE(s.Validate().ok()) << s.Validate().message();
   std::vector<float> q(s.DofCount());
   for (float& v : q) v = 3.0f * u(rng);
@@ -298,9 +232,10 @@ TEST(Forward, AgreesWithComposedLocalTransformsOnARandomTree) {
 }
 
 TEST(LocalTransform, AddsTranslationDofsAndComposesRotation) {
-  Skeleton s;
-  s.AddJoint("root", -1, {1, 2, 3}, kNoRotation, RotationOrder::kZYX,
-             {{DofKind::kTranslateY, -5, 5, 0}, {DofKind::kRotateZ}, {DofKind::kRotateX}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("root", -1, {1, 2, 3}, kNoRotation, RotationOrder::kZYX,
+                     {{DofKind::kTranslateY, -5, 5, 0}, {DofKind::kRotateZ}, {DofKind::kRotateX}});
+  Skeleton s = s_builder.Build().value();
   const std::vector<float> q = {0.5f, 0.3f, -0.7f};
   const Transform t = s.LocalTransform(0, q);
   ExpectVecNear(t.translation, {1, 2.5f, 3}, 0.0f);

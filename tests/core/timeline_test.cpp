@@ -2,6 +2,7 @@
 // weights and clip times, and the blended evaluation of parallel tracks, all
 // against hand-computed values.
 #include "core/timeline/timeline.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 #include <random>
@@ -233,10 +234,12 @@ TEST(ValidateStrip, NamesTheField) {
 
 // Two DOFs: a.rx (default 0.25) and a.ry (default -1).
 Skeleton TwoDofSkeleton() {
-  Skeleton s;
-  s.AddJoint("a", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ,
-             {DofSpec{DofKind::kRotateX, -10.0f, 10.0f, 0.25f},
-              DofSpec{DofKind::kRotateY, -10.0f, 10.0f, -1.0f}});
+  SkeletonBuilder s_builder;
+  s_builder.AddJoint("a", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
+                     RotationOrder::kXYZ,
+                     {DofSpec{DofKind::kRotateX, -10.0f, 10.0f, 0.25f},
+                      DofSpec{DofKind::kRotateY, -10.0f, 10.0f, -1.0f}});
+  Skeleton s = s_builder.Build().value();
   return s;
 }
 

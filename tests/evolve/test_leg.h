@@ -11,6 +11,7 @@
 #include "core/clip/clip.h"
 #include "core/skeleton/skeleton.h"
 #include "evolve/fitness/candidate.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::evolve::testing {
 
@@ -24,7 +25,7 @@ struct Leg {
 
 inline Leg MakeLeg() {
   Leg leg;
-  core::Skeleton& s = leg.skeleton;
+  core::SkeletonBuilder s;
   const glm::quat id(1.0f, 0.0f, 0.0f, 0.0f);
   s.AddJoint("hip", -1, {0.0f, 1.0f, 0.0f}, id, core::RotationOrder::kXYZ,
              {{core::DofKind::kTranslateZ, -5.0f, 5.0f, 0.0f},
@@ -33,10 +34,11 @@ inline Leg MakeLeg() {
   s.AddJoint("knee", 0, {0.0f, -0.5f, 0.0f}, id, core::RotationOrder::kXYZ,
              {{core::DofKind::kRotateX, 0.0f, 2.5f, 0.0f}});
   s.AddJoint("ankle", 1, {0.0f, -0.5f, 0.0f}, id, core::RotationOrder::kXYZ, {});
-  leg.tz = s.FindDof("hip.tz");
-  leg.ty = s.FindDof("hip.ty");
-  leg.hip_rx = s.FindDof("hip.rx");
-  leg.knee_rx = s.FindDof("knee.rx");
+  leg.skeleton = s.Build().value();
+  leg.tz = leg.skeleton.FindDof("hip.tz");
+  leg.ty = leg.skeleton.FindDof("hip.ty");
+  leg.hip_rx = leg.skeleton.FindDof("hip.rx");
+  leg.knee_rx = leg.skeleton.FindDof("knee.rx");
   return leg;
 }
 

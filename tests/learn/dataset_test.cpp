@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/temp_dir.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::learn {
 namespace {
@@ -170,10 +171,12 @@ TEST(Dataset, MissingProjectNamesTheExample) {
 TEST(Dataset, ReadsClipsFromAProjectRelativeToTheDatasetFile) {
   // A one-joint character with 2 DOFs and a 1 s clip at 10 fps keying only
   // the second DOF linearly from 0 to 1.
-  core::Skeleton skeleton;
-  skeleton.AddJoint("hip", -1, glm::vec3(0.0f), glm::quat(1, 0, 0, 0), core::RotationOrder::kXYZ,
-                    {core::DofSpec{core::DofKind::kRotateX, -1, 1, 0.25f},
-                     core::DofSpec{core::DofKind::kRotateY, -1, 1, 0}});
+  core::SkeletonBuilder skeleton_builder;
+  skeleton_builder.AddJoint("hip", -1, glm::vec3(0.0f), glm::quat(1, 0, 0, 0),
+                            core::RotationOrder::kXYZ,
+                            {core::DofSpec{core::DofKind::kRotateX, -1, 1, 0.25f},
+                             core::DofSpec{core::DofKind::kRotateY, -1, 1, 0}});
+  core::Skeleton skeleton = skeleton_builder.Build().value();
   ASSERT_TRUE(skeleton.Validate().ok());
   core::Project project;
   project.scene.AddCharacter("walker", skeleton);

@@ -9,23 +9,25 @@
 
 #include "learn/classifier/augment.h"
 #include "learn/features/spectrum.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::learn {
 namespace {
 
 // hips (ty, ry), l_knee (rx, rz), r_knee (rx, rz).
 core::Skeleton TwoLegs() {
-  core::Skeleton s;
-  const int hips =
-      s.AddJoint("hips", -1, glm::vec3(0.0f), glm::quat(1, 0, 0, 0), core::RotationOrder::kXYZ,
-                 {core::DofSpec{core::DofKind::kTranslateY, -1, 1, 0},
-                  core::DofSpec{core::DofKind::kRotateY, -1, 1, 0}});
+  core::SkeletonBuilder s_builder;
+  const int hips = s_builder.AddJoint("hips", -1, glm::vec3(0.0f), glm::quat(1, 0, 0, 0),
+                                      core::RotationOrder::kXYZ,
+                                      {core::DofSpec{core::DofKind::kTranslateY, -1, 1, 0},
+                                       core::DofSpec{core::DofKind::kRotateY, -1, 1, 0}});
   for (const char* side : {"l_knee", "r_knee"}) {
-    s.AddJoint(side, hips, glm::vec3(0.0f, -0.5f, 0.0f), glm::quat(1, 0, 0, 0),
-               core::RotationOrder::kXYZ,
-               {core::DofSpec{core::DofKind::kRotateX, -1, 1, 0},
-                core::DofSpec{core::DofKind::kRotateZ, -1, 1, 0}});
+    s_builder.AddJoint(side, hips, glm::vec3(0.0f, -0.5f, 0.0f), glm::quat(1, 0, 0, 0),
+                       core::RotationOrder::kXYZ,
+                       {core::DofSpec{core::DofKind::kRotateX, -1, 1, 0},
+                        core::DofSpec{core::DofKind::kRotateZ, -1, 1, 0}});
   }
+  core::Skeleton s = s_builder.Build().value();
   return s;
 }
 

@@ -14,6 +14,7 @@
 #include "core/clip/clip.h"
 #include "ui/camera_framing.h"
 #include "ui/scene_mesh.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::ui {
 namespace {
@@ -27,28 +28,29 @@ constexpr float kPi = 3.14159265f;
 // A shoulder with three Euler DOFs (ZYX, tilted rest), an elbow hinge and a
 // wrist with two DOFs, a hand tip; plus a second arm so the chest branches.
 core::Skeleton Arm() {
-  core::Skeleton s;
+  core::SkeletonBuilder s_builder;
   const int chest =
-      s.AddJoint("chest", -1, {0, 1.4f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-                 {DofSpec{DofKind::kRotateY, -1.0f, 1.0f, 0.0f}});
+      s_builder.AddJoint("chest", -1, {0, 1.4f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                         {DofSpec{DofKind::kRotateY, -1.0f, 1.0f, 0.0f}});
   for (const char* side : {"l_", "r_"}) {
     const float x = side[0] == 'l' ? 1.0f : -1.0f;
-    const int shoulder = s.AddJoint(std::string(side) + "upper_arm", chest, {x * 0.2f, 0, 0},
-                                    glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))),
-                                    RotationOrder::kZYX,
-                                    {DofSpec{DofKind::kRotateX, -2.0f, 2.0f, 0.0f},
-                                     DofSpec{DofKind::kRotateY, -1.5f, 1.5f, 0.0f},
-                                     DofSpec{DofKind::kRotateZ, -2.5f, 2.5f, 0.0f}});
-    const int elbow =
-        s.AddJoint(std::string(side) + "elbow", shoulder, {0, -0.3f, 0}, glm::quat(1, 0, 0, 0),
-                   RotationOrder::kXYZ, {DofSpec{DofKind::kRotateX, -2.4f, 0.0f, 0.0f}});
-    const int wrist = s.AddJoint(std::string(side) + "wrist", elbow, {0, -0.26f, 0},
-                                 glm::quat(1, 0, 0, 0), RotationOrder::kYXZ,
-                                 {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f},
-                                  DofSpec{DofKind::kRotateZ, -0.5f, 0.5f, 0.0f}});
-    s.AddJoint(std::string(side) + "hand_tip", wrist, {0, -0.18f, 0}, glm::quat(1, 0, 0, 0),
-               RotationOrder::kXYZ, {});
+    const int shoulder = s_builder.AddJoint(
+        std::string(side) + "upper_arm", chest, {x * 0.2f, 0, 0},
+        glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 0.5f, 0.2f))), RotationOrder::kZYX,
+        {DofSpec{DofKind::kRotateX, -2.0f, 2.0f, 0.0f},
+         DofSpec{DofKind::kRotateY, -1.5f, 1.5f, 0.0f},
+         DofSpec{DofKind::kRotateZ, -2.5f, 2.5f, 0.0f}});
+    const int elbow = s_builder.AddJoint(std::string(side) + "elbow", shoulder, {0, -0.3f, 0},
+                                         glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                                         {DofSpec{DofKind::kRotateX, -2.4f, 0.0f, 0.0f}});
+    const int wrist = s_builder.AddJoint(std::string(side) + "wrist", elbow, {0, -0.26f, 0},
+                                         glm::quat(1, 0, 0, 0), RotationOrder::kYXZ,
+                                         {DofSpec{DofKind::kRotateX, -1.0f, 1.0f, 0.0f},
+                                          DofSpec{DofKind::kRotateZ, -0.5f, 0.5f, 0.0f}});
+    s_builder.AddJoint(std::string(side) + "hand_tip", wrist, {0, -0.18f, 0}, glm::quat(1, 0, 0, 0),
+                       RotationOrder::kXYZ, {});
   }
+  core::Skeleton s = s_builder.Build().value();
   EXPECT_TRUE(s.Validate());
   return s;
 }
@@ -310,11 +312,13 @@ TEST(IkDrag, ViewPlanePointUnprojectsTheCursor) {
 
 TEST(FrameAll, KeepsAJumpingCharacterInViewOverTheWholeClip) {
   core::Project p;
-  core::Skeleton sk;
-  const int hips = sk.AddJoint("hips", -1, {0, 1.0f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
-                               {DofSpec{DofKind::kTranslateY, -1.0f, 3.0f, 0.0f}});
-  sk.AddJoint("head", hips, {0, 0.7f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
-  sk.AddJoint("foot", hips, {0, -0.95f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  core::SkeletonBuilder sk_builder;
+  const int hips =
+      sk_builder.AddJoint("hips", -1, {0, 1.0f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                          {DofSpec{DofKind::kTranslateY, -1.0f, 3.0f, 0.0f}});
+  sk_builder.AddJoint("head", hips, {0, 0.7f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  sk_builder.AddJoint("foot", hips, {0, -0.95f, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ, {});
+  core::Skeleton sk = sk_builder.Build().value();
   p.scene.AddCharacter("jumper", std::move(sk));
   core::Clip clip;
   clip.name = "jump";

@@ -10,6 +10,7 @@
 
 #include "ui/edit/live_edit.h"
 #include "ui/editor_state.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::ui {
 namespace {
@@ -23,15 +24,16 @@ float F(int frame) {
 // and a clip animating root.rz (frames 0, 10, 20), elbow.ry (0, 20) and the
 // environment channel box.height (5).
 core::Project ArmProject() {
-  core::Skeleton sk;
-  int root = sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
-                         {core::DofSpec{core::DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
-                          core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
-  int elbow = sk.AddJoint("elbow", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
-                          {core::DofSpec{core::DofKind::kRotateY, -3.0f, 3.0f, 0.0f},
-                           core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
-  sk.AddJoint("hand", elbow, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
-              {core::DofSpec{core::DofKind::kRotateX, -3.0f, 3.0f, 0.0f}});
+  core::SkeletonBuilder sk_builder;
+  int root = sk_builder.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                                 {core::DofSpec{core::DofKind::kTranslateX, -5.0f, 5.0f, 0.0f},
+                                  core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  int elbow = sk_builder.AddJoint("elbow", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                                  {core::DofSpec{core::DofKind::kRotateY, -3.0f, 3.0f, 0.0f},
+                                   core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  sk_builder.AddJoint("hand", elbow, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                      {core::DofSpec{core::DofKind::kRotateX, -3.0f, 3.0f, 0.0f}});
+  core::Skeleton sk = sk_builder.Build().value();
   core::Project p;
   p.scene.AddCharacter("arm", std::move(sk));
   core::Clip clip;

@@ -3,6 +3,7 @@
 // selection of joints and nodes, the ancestors opened to reveal a row, and
 // the signature that tells the panel when to rebuild.
 #include "ui/panels/outliner.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <gtest/gtest.h>
 
@@ -14,17 +15,19 @@ namespace {
 
 // hips -> spine -> head, hips -> leg: four joints, 5 DOFs on hips+spine+leg.
 core::Skeleton SmallSkeleton() {
-  core::Skeleton sk;
+  core::SkeletonBuilder sk_builder;
   const glm::quat id(1, 0, 0, 0);
-  const int hips = sk.AddJoint("hips", -1, glm::vec3(0, 1, 0), id, core::RotationOrder::kXYZ,
-                               {{core::DofKind::kTranslateY, -1.0f, 1.0f, 0.0f},
-                                {core::DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
-  const int spine = sk.AddJoint(
+  const int hips =
+      sk_builder.AddJoint("hips", -1, glm::vec3(0, 1, 0), id, core::RotationOrder::kXYZ,
+                          {{core::DofKind::kTranslateY, -1.0f, 1.0f, 0.0f},
+                           {core::DofKind::kRotateY, -3.0f, 3.0f, 0.0f}});
+  const int spine = sk_builder.AddJoint(
       "spine", hips, glm::vec3(0, 0.2f, 0), id, core::RotationOrder::kXYZ,
       {{core::DofKind::kRotateX, -1.0f, 1.0f, 0.0f}, {core::DofKind::kRotateZ, -1.0f, 1.0f, 0.0f}});
-  sk.AddJoint("head", spine, glm::vec3(0, 0.4f, 0), id, core::RotationOrder::kXYZ, {});
-  sk.AddJoint("leg", hips, glm::vec3(0.1f, -0.1f, 0), id, core::RotationOrder::kXYZ,
-              {{core::DofKind::kRotateX, -2.0f, 2.0f, 0.0f}});
+  sk_builder.AddJoint("head", spine, glm::vec3(0, 0.4f, 0), id, core::RotationOrder::kXYZ, {});
+  sk_builder.AddJoint("leg", hips, glm::vec3(0.1f, -0.1f, 0), id, core::RotationOrder::kXYZ,
+                      {{core::DofKind::kRotateX, -2.0f, 2.0f, 0.0f}});
+  core::Skeleton sk = sk_builder.Build().value();
   return sk;
 }
 
@@ -197,8 +200,9 @@ TEST(OutlinerSignature, ChangesWithTheTreeNotWithTransforms) {
 TEST(OutlinerSignature, ChangesWhenACharactersJointsChange) {
   core::Scene scene = SmallScene();
   const uint64_t before = OutlinerSignature(scene);
-  scene.characters[0].skeleton.AddJoint("tail", 0, glm::vec3(0), glm::quat(1, 0, 0, 0),
-                                        core::RotationOrder::kXYZ, {});
+  core::SkeletonBuilder builder(scene.characters[0].skeleton);
+  builder.AddJoint("tail", 0, glm::vec3(0), glm::quat(1, 0, 0, 0), core::RotationOrder::kXYZ, {});
+  scene.characters[0].skeleton = builder.Build().value();
   EXPECT_NE(OutlinerSignature(scene), before);
 }
 

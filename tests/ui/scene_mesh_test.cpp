@@ -1,5 +1,6 @@
 // The editor's CPU-side scene geometry and camera math (no window needed).
 #include "ui/scene_mesh.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <cmath>
 
@@ -9,10 +10,11 @@ namespace kinevo::ui {
 namespace {
 
 core::Project TwoJointProject() {
-  core::Skeleton sk;
-  int root = sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
-                         {core::DofSpec{core::DofKind::kRotateZ, -1.0f, 1.0f, 0.0f}});
-  sk.AddJoint("tip", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ, {});
+  core::SkeletonBuilder sk_builder;
+  int root = sk_builder.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                                 {core::DofSpec{core::DofKind::kRotateZ, -1.0f, 1.0f, 0.0f}});
+  sk_builder.AddJoint("tip", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ, {});
+  core::Skeleton sk = sk_builder.Build().value();
   core::Project p;
   p.scene.AddCharacter("arm", std::move(sk));
   return p;

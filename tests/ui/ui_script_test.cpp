@@ -2,6 +2,7 @@
 // anchor look-up with near names, the frames a click / drag / press / wheel /
 // wait queues and what ApplyInput puts into ImGui's IO, and the assertions.
 #include "ui/script/ui_script.h"
+#include "core/skeleton/skeleton_builder.h"
 
 #include <unistd.h>  // getpid: one temp folder per test process
 
@@ -18,9 +19,10 @@ namespace fs = std::filesystem;
 
 // A one-joint character "arm" (root.rz) and a clip "c" with two keys on it.
 core::Project ArmProject() {
-  core::Skeleton sk;
-  sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
-              {core::DofSpec{core::DofKind::kRotateZ, -2.0f, 2.0f, 0.0f}});
+  core::SkeletonBuilder sk_builder;
+  sk_builder.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                      {core::DofSpec{core::DofKind::kRotateZ, -2.0f, 2.0f, 0.0f}});
+  core::Skeleton sk = sk_builder.Build().value();
   core::Project p;
   p.scene.AddCharacter("arm", std::move(sk));
   core::Clip clip;

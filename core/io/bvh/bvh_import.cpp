@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/project/project_io.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -350,7 +351,7 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
   // --- Skeleton.
   ImportedCharacter character;
   character.name = Stem(name);
-  Skeleton& sk = character.skeleton;
+  SkeletonBuilder sk;
   std::vector<int> first_channel(joints.size());
   {
     int c = 0;
@@ -435,7 +436,8 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
       const bool rotation = chans[k].rotation;
       const int axis = chans[k].axis;
       const int d = rotation ? joint.rotation_dof[axis] : joint.translation_dof[axis];
-      Dof& dof = sk.mutable_dof(d);
+      const Dof& dof = sk.dof(d);
+      float min = dof.min, max = dof.max;
       std::vector<Key> keys;
       keys.reserve(static_cast<size_t>(frame_count));
       for (long long f = 0; f < frame_count; ++f) {
@@ -445,16 +447,19 @@ Expected<ImportResult> ImportBvhFromText(std::string_view text, const std::strin
         key.time = times[f];
         key.value = v;
         key.left_handle = key.right_handle = glm::vec2(times[f], v);
-        dof.min = std::min(dof.min, v);
-        dof.max = std::max(dof.max, v);
+        min = std::min(min, v);
+        max = std::max(max, v);
       }
+      sk.SetDofLimits(d, min, max);
       Channel ch;
       ch.target = dof.name;
       ch.curve = Curve(std::move(keys));
       clip.channels.push_back(std::move(ch));
     }
   }
-  if (Status s = sk.Validate(); !s.ok()) return Status::Error(file + ": " + s.message());
+  Expected<Skeleton> built = sk.Build();
+  if (!built.ok()) return Status::Error(file + ": " + built.message());
+  character.skeleton = std::move(built).value();
   result.characters.push_back(std::move(character));
   result.clips.push_back(std::move(clip));
   return result;

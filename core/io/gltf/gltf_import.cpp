@@ -19,6 +19,7 @@
 #include "core/io/gltf/key_reduction.h"
 #include "core/io/gltf/tiny_gltf_config.h"
 #include "core/project/project_io.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -1142,14 +1143,14 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         }
       }
     }
+    SkeletonBuilder sk;
     for (int j = 0; j < joints; ++j) {
       const int p = rig.joint_parent[j];
-      character.skeleton.AddJoint(specs[j].name, p, specs[j].rest_t, specs[j].rest_r,
-                                  specs[j].order, specs[j].dofs);
+      sk.AddJoint(specs[j].name, p, specs[j].rest_t, specs[j].rest_r, specs[j].order,
+                  specs[j].dofs);
     }
 
     // Clips.
-    Skeleton& sk = character.skeleton;
     std::vector<float> lo(sk.DofCount(), INFINITY), hi(sk.DofCount(), -INFINITY);
     for (const SampledAnimation& s : sampled) {
       Clip clip;
@@ -1217,19 +1218,16 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     if (!exact) {
       // Limits wide enough for the imported motion (rotations at least +-pi).
       for (int d = 0; d < sk.DofCount(); ++d) {
-        Dof& dof = sk.mutable_dof(d);
-        if (IsRotation(dof.kind)) {
-          dof.min = std::min(-kPi, std::isfinite(lo[d]) ? lo[d] : 0.0f);
-          dof.max = std::max(kPi, std::isfinite(hi[d]) ? hi[d] : 0.0f);
-        } else {
-          dof.min = std::min(-1000.0f, std::isfinite(lo[d]) ? lo[d] : 0.0f);
-          dof.max = std::max(1000.0f, std::isfinite(hi[d]) ? hi[d] : 0.0f);
-        }
+        const float reach = IsRotation(sk.dof(d).kind) ? kPi : 1000.0f;
+        sk.SetDofLimits(d, std::min(-reach, std::isfinite(lo[d]) ? lo[d] : 0.0f),
+                        std::max(reach, std::isfinite(hi[d]) ? hi[d] : 0.0f));
       }
     }
-    if (Status s = sk.Validate(); !s.ok())
+    Expected<Skeleton> built = sk.Build();
+    if (!built.ok())
       return Status::Error(src.name + ": imported skeleton '" + character.name +
-                           "': " + s.message());
+                           "': " + built.message());
+    character.skeleton = std::move(built).value();
     result.characters.push_back(std::move(character));
   }
   if (mirrored) {
