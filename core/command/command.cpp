@@ -6,6 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "core/curve/key_move.h"
+
 namespace kinevo::core {
 
 // ---- UndoStack ----------------------------------------------------------
@@ -325,9 +327,9 @@ class SetCurve final : public CurveEdit {
   Curve curve_;
 };
 
-class MoveKeys final : public Command {
+class MoveKeyEdit final : public Command {
  public:
-  MoveKeys(int clip, std::vector<KeyRef> keys, float dt, float dv)
+  MoveKeyEdit(int clip, std::vector<KeyRef> keys, float dt, float dv)
       : clip_(clip), keys_(std::move(keys)), dt_(dt), dv_(dv) {}
 
   Status Apply(Project& p) override {
@@ -356,8 +358,11 @@ class MoveKeys final : public Command {
     after_.clear();
     for (auto& [channel, indices] : by_channel) {
       Curve& curve = p.clips[clip_].channels[channel].curve;
+      // The one key-move rule (core/curve/key_move.h); the indices were checked above.
+      Expected<Curve> moved = MoveKeys(curve, indices, dt_, dv_);
+      assert(moved.ok());
       before_.emplace_back(channel, curve);
-      curve = Moved(curve, indices);
+      curve = std::move(moved).value();
       after_.emplace_back(channel, curve);
     }
     applied_ = true;
@@ -371,7 +376,7 @@ class MoveKeys final : public Command {
   std::string Label() const override { return "Move Keys"; }
 
   bool MergeWith(const Command& next) override {
-    const auto* move = dynamic_cast<const MoveKeys*>(&next);
+    const auto* move = dynamic_cast<const MoveKeyEdit*>(&next);
     if (move == nullptr || move->clip_ != clip_ || move->keys_ != keys_) return false;
     after_ = move->after_;
     dt_ += move->dt_;
@@ -380,31 +385,6 @@ class MoveKeys final : public Command {
   }
 
  private:
-  // The curve with keys `indices` shifted by (dt, dv), handles included. A
-  // moved key landing on an unmoved key's time replaces it (as Blender
-  // merges overlapping keys when a drag ends).
-  Curve Moved(const Curve& curve, const std::vector<int>& indices) const {
-    std::vector<Key> still;
-    std::vector<Key> moved;
-    for (int i = 0; i < curve.KeyCount(); ++i) {
-      Key k = curve.key(i);
-      if (std::find(indices.begin(), indices.end(), i) == indices.end()) {
-        still.push_back(k);
-        continue;
-      }
-      const glm::vec2 d(dt_, dv_);
-      k.time += dt_;
-      k.value += dv_;
-      k.left_handle += d;
-      k.right_handle += d;
-      moved.push_back(k);
-    }
-    Curve result(std::move(still));
-    for (const Key& k : moved) result.InsertKey(k);
-    result.set_extrapolation(curve.extrapolation());
-    return result;
-  }
-
   int clip_;
   std::vector<KeyRef> keys_;
   float dt_;
@@ -968,7 +948,7 @@ std::unique_ptr<Command> RemoveKeyCommand(int clip, int channel, int key_index) 
   return std::make_unique<RemoveKey>(clip, channel, key_index);
 }
 std::unique_ptr<Command> MoveKeysCommand(int clip, std::vector<KeyRef> keys, float dt, float dv) {
-  return std::make_unique<MoveKeys>(clip, std::move(keys), dt, dv);
+  return std::make_unique<MoveKeyEdit>(clip, std::move(keys), dt, dv);
 }
 std::unique_ptr<Command> SetCurveCommand(int clip, int channel, Curve curve) {
   return std::make_unique<SetCurve>(clip, channel, std::move(curve));

@@ -1,10 +1,13 @@
 #include "ui/edit/key_edits.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <numbers>
+
+#include "core/curve/key_move.h"
 
 namespace kinevo::ui {
 namespace {
@@ -287,23 +290,20 @@ KeyEdit TransformKeys(const core::Clip& clip, int clip_index, std::span<const co
   std::vector<std::unique_ptr<core::Command>> commands;
   for (const auto& [channel, indices] : by_channel) {
     const core::Curve& curve = clip.channels[channel].curve;
-    std::vector<core::Key> still, moved;
-    for (int i = 0; i < curve.KeyCount(); ++i) {
-      core::Key k = curve.key(i);
-      if (!std::binary_search(indices.begin(), indices.end(), i)) {
-        still.push_back(k);
-        continue;
-      }
+    std::vector<core::Key> moved;
+    // The one key-move rule (core/curve/key_move.h): in time order, so where
+    // moved keys meet the latest one is inserted last and wins.
+    core::Expected<core::Curve> applied = core::MoveKeys(curve, indices, [&](const core::Key& key) {
+      core::Key k = key;
       const float t = transform.Apply(k.time);
       k.left_handle.x = t + (k.left_handle.x - k.time) * transform.scale;
       k.right_handle.x = t + (k.right_handle.x - k.time) * transform.scale;
       k.time = t;
       moved.push_back(k);
-    }
-    core::Curve result(std::move(still));
-    // In time order, so where moved keys meet the latest one is inserted last and wins.
-    for (const core::Key& k : moved) result.InsertKey(k);
-    result.set_extrapolation(curve.extrapolation());
+      return k;
+    });
+    assert(applied.ok());  // ByChannel lists existing keys, each once
+    const core::Curve result = std::move(applied).value();
     for (const core::Key& k : moved) {
       const int i = FindKeyAt(result, k.time);
       const core::KeyRef ref{channel, i};

@@ -12,6 +12,7 @@
 #include <GLFW/glfw3.h>
 
 #include "core/curve/curve_names.h"
+#include "core/curve/key_move.h"
 #include "ui/edit/key_edits.h"
 #include "ui/panels/panel.h"
 
@@ -176,23 +177,10 @@ core::Key DragHandle(const core::Curve& curve, int key, bool left, glm::vec2 pos
 
 core::Curve MovedCurve(const core::Curve& curve, const std::vector<int>& indices, float dt,
                        float dv) {
-  std::vector<core::Key> still, moved;
-  for (int i = 0; i < curve.KeyCount(); ++i) {
-    core::Key k = curve.key(i);
-    if (std::find(indices.begin(), indices.end(), i) == indices.end()) {
-      still.push_back(k);
-      continue;
-    }
-    k.time += dt;
-    k.value += dv;
-    k.left_handle += glm::vec2(dt, dv);
-    k.right_handle += glm::vec2(dt, dv);
-    moved.push_back(k);
-  }
-  core::Curve result(std::move(still));
-  for (const core::Key& k : moved) result.InsertKey(k);
-  result.set_extrapolation(curve.extrapolation());
-  return result;
+  // A drag never lists a key twice or out of range; a non-finite offset (a
+  // degenerate view) shows the curve unmoved.
+  core::Expected<core::Curve> moved = core::MoveKeys(curve, indices, dt, dv);
+  return moved.ok() ? std::move(moved).value() : curve;
 }
 
 int MovedKeyIndex(const core::Curve& moved, float original_time, float dt) {
