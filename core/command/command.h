@@ -5,6 +5,11 @@
 // A command stores what it needs to undo itself when it is first applied.
 // Apply() may fail (bad index, name clash); a failed command changes nothing
 // and is not pushed.
+//
+// This is the one public header of core/command. The stack and MacroCommand
+// are in command.cpp; the commands by what they edit in key_commands.cpp,
+// clip_commands.cpp, scene_commands.cpp and timeline_commands.cpp; the checks
+// and message pieces they share in command_checks.h (private).
 #pragma once
 
 #include <memory>

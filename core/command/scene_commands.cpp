@@ -1,0 +1,132 @@
+// Scene commands: a node's transform, a DOF's rest value.
+
+#include "core/command/command.h"
+
+#include <utility>
+
+#include "core/command/command_checks.h"
+
+namespace kinevo::core {
+namespace {
+
+using namespace command_detail;
+
+class SetNodeTransform final : public Command {
+ public:
+  SetNodeTransform(int node, glm::vec3 position, glm::quat rotation, glm::vec3 scale)
+      : node_(node), position_(position), rotation_(rotation), scale_(scale) {}
+
+  Status Apply(Project& p) override {
+    constexpr const char* kAction = "Transform";
+    const auto& nodes = p.scene.nodes;
+    if (node_ < 0 || node_ >= static_cast<int>(nodes.size())) {
+      return Failed(kAction, Status::Error("node " + std::to_string(node_) +
+                                           " does not exist (the scene has " +
+                                           Count(nodes.size(), "node") + ")"));
+    }
+    const bool finite = Finite(position_) && Finite(scale_) && Finite(rotation_.w) &&
+                        Finite(rotation_.x) && Finite(rotation_.y) && Finite(rotation_.z);
+    if (!finite) return Failed(kAction, Status::Error("the transform is not finite"));
+    if (std::abs(glm::length(rotation_) - 1.0f) > 1e-3f) {
+      return Failed(kAction, Status::Error("the rotation is not a unit quaternion"));
+    }
+    Node& n = p.scene.nodes[node_];
+    old_position_ = n.position;
+    old_rotation_ = n.rotation;
+    old_scale_ = n.scale;
+    n.position = position_;
+    n.rotation = rotation_;
+    n.scale = scale_;
+    return Status::Ok();
+  }
+
+  void Revert(Project& p) override {
+    Node& n = p.scene.nodes[node_];
+    n.position = old_position_;
+    n.rotation = old_rotation_;
+    n.scale = old_scale_;
+  }
+
+  std::string Label() const override { return "Transform"; }
+
+  bool MergeWith(const Command& next) override {
+    const auto* n = dynamic_cast<const SetNodeTransform*>(&next);
+    if (n == nullptr || n->node_ != node_) return false;
+    position_ = n->position_;
+    rotation_ = n->rotation_;
+    scale_ = n->scale_;
+    return true;
+  }
+
+ private:
+  int node_;
+  glm::vec3 position_;
+  glm::quat rotation_;
+  glm::vec3 scale_;
+  glm::vec3 old_position_{0.0f};
+  glm::quat old_rotation_{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 old_scale_{1.0f};
+};
+
+class SetDofDefault final : public Command {
+ public:
+  SetDofDefault(int character, int dof, float value)
+      : character_(character), dof_(dof), value_(value) {}
+
+  Status Apply(Project& p) override {
+    constexpr const char* kAction = "Set rest value";
+    const auto& characters = p.scene.characters;
+    if (character_ < 0 || character_ >= static_cast<int>(characters.size())) {
+      return Failed(kAction, Status::Error("character " + std::to_string(character_) +
+                                           " does not exist (the scene has " +
+                                           Count(characters.size(), "character") + ")"));
+    }
+    Skeleton& skeleton = p.scene.characters[character_].skeleton;
+    if (dof_ < 0 || dof_ >= skeleton.DofCount()) {
+      return Failed(kAction,
+                    Status::Error("character '" + characters[character_].name + "' has no DOF " +
+                                  std::to_string(dof_) + " (it has " +
+                                  Count(static_cast<size_t>(skeleton.DofCount()), "DOF") + ")"));
+    }
+    Dof& dof = skeleton.mutable_dof(dof_);
+    if (!(value_ >= dof.min && value_ <= dof.max)) {
+      return Failed(kAction, Status::Error("value " + Num(value_) + " lies outside the limits [" +
+                                           Num(dof.min) + ", " + Num(dof.max) + "] of DOF '" +
+                                           dof.name + "'"));
+    }
+    old_ = dof.default_value;
+    dof.default_value = value_;
+    return Status::Ok();
+  }
+
+  void Revert(Project& p) override {
+    p.scene.characters[character_].skeleton.mutable_dof(dof_).default_value = old_;
+  }
+
+  std::string Label() const override { return "Set Rest Value"; }
+
+  bool MergeWith(const Command& next) override {
+    const auto* n = dynamic_cast<const SetDofDefault*>(&next);
+    if (n == nullptr || n->character_ != character_ || n->dof_ != dof_) return false;
+    value_ = n->value_;
+    return true;
+  }
+
+ private:
+  int character_;
+  int dof_;
+  float value_;
+  float old_ = 0.0f;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> SetNodeTransformCommand(int node, glm::vec3 position, glm::quat rotation,
+                                                 glm::vec3 scale) {
+  return std::make_unique<SetNodeTransform>(node, position, rotation, scale);
+}
+std::unique_ptr<Command> SetDofDefaultCommand(int character, int dof, float value) {
+  return std::make_unique<SetDofDefault>(character, dof, value);
+}
+
+}  // namespace kinevo::core
