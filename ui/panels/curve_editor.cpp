@@ -1,7 +1,9 @@
 #include "ui/panels/curve_editor.h"
 
-// Section index: 1. geometry (plain functions); 2. shape plots and items;
-// 3. the panel: channels, key strip, graph, input, popups.
+// Section index: 1. colours and names; 2. the panel: channels, key
+// strip, graph, input, popups. The headless geometry, drags and interpolation
+// edits it draws with are in ui/edit/curve_geometry, curve_drag and
+// interpolation_edits; the shape plots of its menus in ui/panels/shape_plot.
 
 #include <algorithm>
 #include <cctype>
@@ -12,300 +14,19 @@
 #include <GLFW/glfw3.h>
 
 #include "core/curve/curve_names.h"
-#include "core/curve/key_move.h"
 #include "ui/edit/key_edits.h"
 #include "ui/panels/panel.h"
+#include "ui/panels/shape_plot.h"
 
 namespace kinevo::ui {
 
 // ---------------------------------------------------------------------------
-// 1. Geometry
-
-glm::vec2 CurveView::ToScreen(float t, float v) const {
-  return {lo.x + (t - t0) / (t1 - t0) * (hi.x - lo.x), hi.y - (v - v0) / (v1 - v0) * (hi.y - lo.y)};
-}
-
-glm::vec2 CurveView::FromScreen(glm::vec2 p) const {
-  return {t0 + (p.x - lo.x) / (hi.x - lo.x) * (t1 - t0),
-          v0 + (hi.y - p.y) / (hi.y - lo.y) * (v1 - v0)};
-}
-
-void CurveView::ZoomTime(float factor, float about_x) {
-  const float t = FromScreen({about_x, lo.y}).x;
-  t0 = t - (t - t0) / factor;
-  t1 = t + (t1 - t) / factor;
-}
-
-void CurveView::ZoomValue(float factor, float about_y) {
-  const float v = FromScreen({lo.x, about_y}).y;
-  v0 = v - (v - v0) / factor;
-  v1 = v + (v1 - v) / factor;
-}
-
-void CurveView::Pan(glm::vec2 pixels) {
-  const float dt = pixels.x / PixelsPerSecond(), dv = pixels.y / PixelsPerValue();
-  t0 -= dt;
-  t1 -= dt;
-  v0 += dv;
-  v1 += dv;
-}
-
-CurveRange FitCurves(std::span<const ShownCurve> curves, float t0, float t1, float value) {
-  float tmin = 1e30f, tmax = -1e30f;
-  for (const ShownCurve& c : curves) {
-    if (c.curve == nullptr || c.curve->empty()) continue;
-    tmin = std::min(tmin, c.curve->StartTime());
-    tmax = std::max(tmax, c.curve->EndTime());
-  }
-  CurveRange r;
-  if (tmax - tmin > 1e-4f) {
-    const float pad = 0.08f * (tmax - tmin);
-    r.t0 = tmin - pad;
-    r.t1 = tmax + pad;
-  } else {
-    r.t0 = t0;
-    r.t1 = std::max(t1, t0 + 1e-2f);
-  }
-  float lo = 1e30f, hi = -1e30f;
-  for (const ShownCurve& c : curves) {
-    if (c.curve == nullptr || c.curve->empty()) continue;
-    for (const core::Key& k : c.curve->keys()) {
-      lo = std::min(lo, k.value * c.scale);
-      hi = std::max(hi, k.value * c.scale);
-    }
-    // Between the keys: bezier overshoot, back / elastic easings.
-    const float a = c.curve->StartTime(), b = c.curve->EndTime();
-    for (int i = 0; i <= 128 && b > a; ++i) {
-      const float v = c.curve->Evaluate(a + (b - a) * i / 128.0f) * c.scale;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  if (lo > hi) lo = hi = value;
-  if (hi - lo < 1e-4f) {
-    r.v0 = lo - 1.0f;
-    r.v1 = hi + 1.0f;
-  } else {
-    const float pad = 0.08f * (hi - lo);
-    r.v0 = lo - pad;
-    r.v1 = hi + pad;
-  }
-  return r;
-}
-
-double NiceStep(double min_step) {
-  if (!(min_step > 0.0)) return 1.0;
-  const double p = std::pow(10.0, std::floor(std::log10(min_step)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= min_step * (1.0 - 1e-9)) return m * p;
-  }
-  return 10.0 * p;
-}
-
-namespace {
-
-// A handle matters (and is drawn) when its segment is a bezier one: the left
-// handle shapes the segment arriving from the previous key.
-bool HandleShown(const core::Curve& c, int k, bool left) {
-  if (left) return k > 0 && c.key(k - 1).interpolation == core::Interpolation::kBezier;
-  return k + 1 < c.KeyCount() && c.key(k).interpolation == core::Interpolation::kBezier;
-}
-
-bool Contains(std::span<const core::KeyRef> refs, core::KeyRef r) {
-  return std::find(refs.begin(), refs.end(), r) != refs.end();
-}
-
-float Distance2(glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 d = a - b;
-  return d.x * d.x + d.y * d.y;
-}
-
-}  // namespace
-
-CurveHit HitTest(const CurveView& view, std::span<const ShownCurve> curves,
-                 std::span<const core::KeyRef> with_handles, glm::vec2 p, float radius) {
-  CurveHit best;
-  float best_d2 = radius * radius;
-  auto consider = [&](glm::vec2 q, CurvePart part, core::KeyRef ref) {
-    const float d2 = Distance2(p, q);
-    const bool handle = part != CurvePart::kKey;
-    if (d2 < best_d2 || (d2 == best_d2 && handle && best.part == CurvePart::kKey)) {
-      best_d2 = d2;
-      best = {part, ref};
-    }
-  };
-  for (const ShownCurve& c : curves) {
-    if (c.curve == nullptr) continue;
-    for (int k = 0; k < c.curve->KeyCount(); ++k) {
-      const core::Key& key = c.curve->key(k);
-      const core::KeyRef ref{c.channel, k};
-      consider(view.ToScreen(key.time, key.value * c.scale), CurvePart::kKey, ref);
-      if (!Contains(with_handles, ref)) continue;
-      if (HandleShown(*c.curve, k, true)) {
-        consider(view.ToScreen(key.left_handle.x, key.left_handle.y * c.scale),
-                 CurvePart::kLeftHandle, ref);
-      }
-      if (HandleShown(*c.curve, k, false)) {
-        consider(view.ToScreen(key.right_handle.x, key.right_handle.y * c.scale),
-                 CurvePart::kRightHandle, ref);
-      }
-    }
-  }
-  return best;
-}
-
-std::vector<core::KeyRef> KeysInBox(const CurveView& view, std::span<const ShownCurve> curves,
-                                    glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 lo(std::min(a.x, b.x), std::min(a.y, b.y));
-  const glm::vec2 hi(std::max(a.x, b.x), std::max(a.y, b.y));
-  std::vector<core::KeyRef> out;
-  for (const ShownCurve& c : curves) {
-    if (c.curve == nullptr) continue;
-    for (int k = 0; k < c.curve->KeyCount(); ++k) {
-      const glm::vec2 q = view.ToScreen(c.curve->key(k).time, c.curve->key(k).value * c.scale);
-      if (q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y) out.push_back({c.channel, k});
-    }
-  }
-  return out;
-}
-
-core::Key DragHandle(const core::Curve& curve, int key, bool left, glm::vec2 position) {
-  core::Curve copy = curve;
-  copy.MoveHandle(key, left, position);
-  return copy.key(key);
-}
-
-core::Curve MovedCurve(const core::Curve& curve, const std::vector<int>& indices, float dt,
-                       float dv) {
-  // A drag never lists a key twice or out of range; a non-finite offset (a
-  // degenerate view) shows the curve unmoved.
-  core::Expected<core::Curve> moved = core::MoveKeys(curve, indices, dt, dv);
-  return moved.ok() ? std::move(moved).value() : curve;
-}
-
-int MovedKeyIndex(const core::Curve& moved, float original_time, float dt) {
-  const float t = original_time + dt;
-  int best = -1;
-  float best_d = 1e-4f;
-  for (int i = 0; i < moved.KeyCount(); ++i) {
-    const float d = std::abs(moved.key(i).time - t);
-    if (d <= best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
-std::unique_ptr<core::Command> SetInterpolationCommand(const core::Clip& clip, int clip_index,
-                                                       std::span<const core::KeyRef> keys,
-                                                       core::Interpolation interpolation,
-                                                       core::Easing easing) {
-  std::vector<std::unique_ptr<core::Command>> commands;
-  for (const core::KeyRef& r : keys) {
-    if (r.channel < 0 || r.channel >= static_cast<int>(clip.channels.size())) continue;
-    const core::Curve& c = clip.channels[r.channel].curve;
-    if (r.key < 0 || r.key >= c.KeyCount()) continue;
-    core::Key k = c.key(r.key);
-    const bool same = k.interpolation == interpolation &&
-                      (interpolation != core::Interpolation::kEasing || k.easing == easing);
-    if (same) continue;
-    k.interpolation = interpolation;
-    if (interpolation == core::Interpolation::kEasing) k.easing = easing;
-    commands.push_back(core::SetKeyCommand(clip_index, r.channel, r.key, k));
-  }
-  if (commands.empty()) return nullptr;
-  std::string label =
-      interpolation == core::Interpolation::kEasing
-          ? "Set easing " + core::EasingName(easing)
-          : std::string("Set interpolation ") + ui::InterpolationName(interpolation);
-  return core::MacroCommand(std::move(label), std::move(commands));
-}
-
-std::vector<float> EasingSamples(core::Easing easing, int n) {
-  std::vector<float> out(n);
-  for (int i = 0; i < n; ++i) out[i] = core::Ease(easing, i / static_cast<float>(n - 1));
-  return out;
-}
-
-std::vector<float> InterpolationSamples(core::Interpolation interpolation, int n) {
-  std::vector<float> out(n);
-  for (int i = 0; i < n; ++i) {
-    const float u = i / static_cast<float>(n - 1);
-    switch (interpolation) {
-      case core::Interpolation::kConstant:
-        out[i] = u < 1.0f ? 0.0f : 1.0f;
-        break;
-      case core::Interpolation::kLinear:
-        out[i] = u;
-        break;
-      case core::Interpolation::kBezier:
-      case core::Interpolation::kEasing:
-        out[i] = u * u * (3.0f - 2.0f * u);  // what auto-clamped handles give between two keys
-        break;
-    }
-  }
-  return out;
-}
-
-const char* InterpolationName(core::Interpolation interpolation) {
-  return core::InterpolationName(interpolation).data();  // a literal: NUL-terminated
-}
-
-// ---------------------------------------------------------------------------
-// 2. Shape plots and menu items
+// 1. Colours and names
 
 namespace {
 
 constexpr ImU32 kSelectedKey = IM_COL32(255, 170, 60, 255);
 constexpr ImU32 kKeyColour = IM_COL32(230, 230, 236, 255);
-constexpr ImU32 kPlotLine = IM_COL32(120, 180, 255, 255);
-
-// Plots samples of a shape over [0, 1] into the box; the 0 and 1 levels are
-// faint lines so overshoot (back, elastic) reads at a glance.
-void DrawShape(ImDrawList* dl, ImVec2 lo, ImVec2 hi, const std::vector<float>& y, ImU32 colour,
-               float thickness = 1.5f) {
-  float ymin = 0.0f, ymax = 1.0f;
-  for (float v : y) {
-    ymin = std::min(ymin, v);
-    ymax = std::max(ymax, v);
-  }
-  const float pad = 2.0f;
-  auto at = [&](float u, float v) {
-    return ImVec2(lo.x + pad + u * (hi.x - lo.x - 2 * pad),
-                  hi.y - pad - (v - ymin) / (ymax - ymin) * (hi.y - lo.y - 2 * pad));
-  };
-  dl->AddRectFilled(lo, hi, IM_COL32(22, 23, 26, 255), 2.0f);
-  dl->AddLine(at(0, 0), at(1, 0), IM_COL32(60, 62, 70, 255));
-  dl->AddLine(at(0, 1), at(1, 1), IM_COL32(60, 62, 70, 255));
-  std::vector<ImVec2> pts;
-  for (size_t i = 0; i < y.size(); ++i) pts.push_back(at(i / float(y.size() - 1), y[i]));
-  dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, 0, thickness);
-}
-
-void ShapeTooltip(const std::string& name, const std::vector<float>& y, const char* note) {
-  ImGui::BeginTooltip();
-  ImGui::TextUnformatted(name.c_str());
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::Dummy(ImVec2(150, 100));
-  DrawShape(ImGui::GetWindowDrawList(), p, ImVec2(p.x + 150, p.y + 100), y, kPlotLine, 2.0f);
-  if (note != nullptr) ImGui::TextDisabled("%s", note);
-  ImGui::EndTooltip();
-}
-
-// A menu row: the label, then a small plot of the shape; a larger one on hover.
-bool ShapeItem(EditorState& s, const char* label, const std::string& anchor,
-               const std::vector<float>& shape, bool selected, const char* note = nullptr) {
-  const float h = ImGui::GetTextLineHeight() + 4.0f;
-  bool clicked = ImGui::Selectable(label, selected, 0, ImVec2(150, h));
-  PublishItemAnchor(s, anchor);
-  const bool hovered = ImGui::IsItemHovered();
-  const ImVec2 hi = ImGui::GetItemRectMax();
-  DrawShape(ImGui::GetWindowDrawList(), ImVec2(hi.x - 44, hi.y - h + 1), ImVec2(hi.x - 2, hi.y - 1),
-            shape, kPlotLine, 1.2f);
-  if (hovered) ShapeTooltip(label, shape, note);
-  return clicked;
-}
 
 // "quad.in_out" -> "Quad in-out".
 std::string Title(std::string_view s) {
@@ -340,7 +61,7 @@ ImU32 Dim(ImU32 c, int alpha) {
 }  // namespace
 
 // ---------------------------------------------------------------------------
-// 3. The panel
+// 2. The panel
 
 std::vector<CurveEditor::Channel> CurveEditor::Channels(const EditorState& s) const {
   std::vector<Channel> out;
@@ -372,11 +93,10 @@ std::vector<core::KeyRef> CurveEditor::Movable(const EditorState& s,
   return out;
 }
 
-const core::Curve* CurveEditor::Preview(int channel) const {
-  for (const auto& [ch, curve] : preview_) {
-    if (ch == channel) return &curve;
-  }
-  return nullptr;
+std::vector<ShownCurve> CurveEditor::Scales(const std::vector<Channel>& channels) {
+  std::vector<ShownCurve> out;
+  for (const Channel& c : channels) out.push_back(c.shown);
+  return out;
 }
 
 void CurveEditor::Draw(EditorState& s) {
@@ -397,8 +117,7 @@ void CurveEditor::Draw(EditorState& s) {
     dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(140, 140, 148, 255),
                 s.CurrentClip() == nullptr ? "Pick a clip in the list above to edit its curves."
                                            : "Select a joint to edit its curves.");
-    drag_ = Drag::kNone;
-    preview_.clear();
+    drag_.Reset();
     return;
   }
   std::vector<Channel> channels = Channels(s);
@@ -518,14 +237,14 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
   for (const Channel& c : channels) {
     if (!c.visible || c.shown.curve == nullptr) continue;
     ShownCurve sc = c.shown;
-    if (const core::Curve* p = Preview(c.shown.channel)) sc.curve = p;
+    if (const core::Curve* p = drag_.Preview(c.shown.channel)) sc.curve = p;
     shown.push_back(sc);
     key_count += sc.curve->keys().size();
   }
   const std::string fit_for = std::to_string(s.current_clip) + ":" +
                               std::to_string(s.selection.character) + ":" +
                               std::to_string(s.selection.joint);
-  if (drag_ == Drag::kNone &&
+  if (drag_.kind == CurveDrag::Kind::kNone &&
       (!fitted_ || fit_for != fit_for_ || (!user_view_ && key_count != fit_keys_))) {
     FrameAll(s, shown);
     fit_for_ = fit_for;
@@ -554,7 +273,7 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
       if (!c.visible || c.shown.curve == nullptr) continue;
       const bool active = c.shown.channel == active_channel;
       if (active != (pass == 1)) continue;
-      const core::Curve* curve = Preview(c.shown.channel);
+      const core::Curve* curve = drag_.Preview(c.shown.channel);
       if (curve == nullptr) curve = c.shown.curve;
       std::vector<ImVec2> pts;
       for (float x = view_.lo.x; x <= view_.hi.x + 2.0f; x += 2.0f) {
@@ -568,7 +287,7 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
       for (int k = 0; k < curve->KeyCount(); ++k) {
         const core::Key& key = curve->key(k);
         const core::KeyRef ref{c.shown.channel, k};
-        const bool selected = Contains(s.selected_keys, ref);
+        const bool selected = ContainsKey(s.selected_keys, ref);
         const glm::vec2 p = view_.ToScreen(key.time, key.value * c.shown.scale);
         const ImVec2 ip(p.x, p.y);
         if (selected) {
@@ -608,8 +327,8 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
   // The playhead.
   const float px = view_.ToScreen(s.time, 0).x;
   dl->AddLine(ImVec2(px, view_.lo.y), ImVec2(px, view_.hi.y), IM_COL32(90, 150, 255, 170), 1.5f);
-  if (drag_ == Drag::kBox) {
-    const ImVec2 a = press_, b = io.MousePos;
+  if (drag_.kind == CurveDrag::Kind::kBox) {
+    const ImVec2 a(drag_.press.x, drag_.press.y), b = io.MousePos;
     dl->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
                       ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(120, 160, 230, 40));
     dl->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
@@ -641,11 +360,12 @@ void CurveEditor::DrawFeedback(EditorState& s, const std::vector<Channel>& chann
   for (const Channel& c : channels) {
     if (c.shown.curve != nullptr && c.shown.channel == hover.ref.channel) ch = &c;
   }
-  if (drag_ == Drag::kKeys) {
+  if (drag_.kind == CurveDrag::Kind::kKeys) {
     // What the drag does, beside the cursor (Blender shows it in the header).
     const float fps = s.FrameRate();
-    const float frames = std::round((io.MousePos.x - press_.x) / view_.PixelsPerSecond() * fps);
-    const float dv = -(io.MousePos.y - press_.y) / view_.PixelsPerValue();
+    const float frames =
+        std::round((io.MousePos.x - drag_.press.x) / view_.PixelsPerSecond() * fps);
+    const float dv = -(io.MousePos.y - drag_.press.y) / view_.PixelsPerValue();
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%+.0f frames  %+.2f", frames, dv);
     ImGui::GetWindowDrawList()->AddText(ImVec2(io.MousePos.x + 14, io.MousePos.y - 18),
@@ -653,7 +373,8 @@ void CurveEditor::DrawFeedback(EditorState& s, const std::vector<Channel>& chann
     return;
   }
   // A tooltip for a key the pointer rests on (after 0.6 s, so it never hides a click).
-  const bool on_key = hovered && drag_ == Drag::kNone && hover.part == CurvePart::kKey && ch;
+  const bool on_key =
+      hovered && drag_.kind == CurveDrag::Kind::kNone && hover.part == CurvePart::kKey && ch;
   if (!on_key || !(hover.ref == hover_ref_)) {
     hover_ref_ = on_key ? hover.ref : core::KeyRef{-1, -1};
     hover_since_ = ImGui::GetTime();
@@ -680,42 +401,37 @@ void CurveEditor::HandleGraphInput(EditorState& s, const std::vector<Channel>& c
     }
     return -1;
   };
-  auto scale_of_channel = [&](int channel) {
-    for (const Channel& c : channels) {
-      if (c.shown.channel == channel) return c.shown.scale;
-    }
-    return 1.0f;
-  };
+  using Kind = CurveDrag::Kind;
 
-  if (hovered && drag_ == Drag::kNone) {
+  if (hovered && drag_.kind == Kind::kNone) {
     const CurveHit hit = HitTest(view_, shown, s.selected_keys, mouse, 6.0f);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      press_ = io.MousePos;
-      extend_ = io.KeyShift;
-      grabbed_ = hit;
+      drag_.press = mouse;
+      drag_.extend = io.KeyShift;
+      drag_.grabbed = hit;
       if (hit.part == CurvePart::kLeftHandle || hit.part == CurvePart::kRightHandle) {
-        drag_ = Drag::kHandle;
+        drag_.kind = Kind::kHandle;
         active_ = hit.ref;
       } else if (hit.part == CurvePart::kKey) {
-        const bool was = Contains(s.selected_keys, hit.ref);
-        if (extend_ && was) {
+        const bool was = ContainsKey(s.selected_keys, hit.ref);
+        if (drag_.extend && was) {
           std::erase(s.selected_keys, hit.ref);
-        } else if (extend_) {
+        } else if (drag_.extend) {
           s.selected_keys.push_back(hit.ref);
         } else if (!was) {
           s.selected_keys = {hit.ref};
         }
         active_ = hit.ref;
         if (int d = dof_of_channel(hit.ref.channel); d >= 0) s.curve_dof = d;
-        drag_ = Contains(s.selected_keys, hit.ref) ? Drag::kPendingKeys : Drag::kNone;
+        drag_.kind = ContainsKey(s.selected_keys, hit.ref) ? Kind::kPendingKeys : Kind::kNone;
       } else {
-        drag_ = Drag::kBox;
+        drag_.kind = Kind::kBox;
       }
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-      drag_ = Drag::kPan;
-      last_ = io.MousePos;
+      drag_.kind = Kind::kPan;
+      drag_.last = mouse;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
-      if (hit.part != CurvePart::kNone && !Contains(s.selected_keys, hit.ref)) {
+      if (hit.part != CurvePart::kNone && !ContainsKey(s.selected_keys, hit.ref)) {
         s.selected_keys = {hit.ref};
         active_ = hit.ref;
       }
@@ -732,44 +448,25 @@ void CurveEditor::HandleGraphInput(EditorState& s, const std::vector<Channel>& c
     }
   }
 
-  switch (drag_) {
-    case Drag::kNone:
+  switch (drag_.kind) {
+    case Kind::kNone:
       break;
-    case Drag::kPan:
-      view_.Pan({io.MousePos.x - last_.x, io.MousePos.y - last_.y});
-      last_ = io.MousePos;
+    case Kind::kPan:
+      view_.Pan(mouse - drag_.last);
+      drag_.last = mouse;
       user_view_ = true;
-      if (!io.MouseDown[ImGuiMouseButton_Middle]) drag_ = Drag::kNone;
+      if (!io.MouseDown[ImGuiMouseButton_Middle]) drag_.kind = Kind::kNone;
       break;
-    case Drag::kPendingKeys:
-      if (Distance2(mouse, {press_.x, press_.y}) > 9.0f) drag_ = Drag::kKeys;
+    case Kind::kPendingKeys:
+      if (PastClickSlop(drag_.press, mouse)) drag_.kind = Kind::kKeys;
       [[fallthrough]];
-    case Drag::kKeys:
-    case Drag::kHandle: {
-      preview_.clear();
-      if (drag_ == Drag::kKeys) {
-        const float fps = s.FrameRate();
-        const float dt = std::round((mouse.x - press_.x) / view_.PixelsPerSecond() * fps) / fps;
-        const float dv = -(mouse.y - press_.y) / view_.PixelsPerValue();
-        std::map<int, std::vector<int>> by_channel;
-        for (const core::KeyRef& r : Movable(s, channels)) by_channel[r.channel].push_back(r.key);
-        for (const auto& [ch, indices] : by_channel) {
-          preview_.emplace_back(
-              ch, MovedCurve(clip.channels[ch].curve, indices, dt, dv / scale_of_channel(ch)));
-        }
-      } else if (drag_ == Drag::kHandle) {
-        const glm::vec2 tv = view_.FromScreen(mouse);
-        const int ch = grabbed_.ref.channel;
-        core::Curve c = clip.channels[ch].curve;
-        c.SetKey(grabbed_.ref.key,
-                 DragHandle(c, grabbed_.ref.key, grabbed_.part == CurvePart::kLeftHandle,
-                            {tv.x, tv.y / scale_of_channel(ch)}));
-        preview_.emplace_back(ch, std::move(c));
-      }
+    case Kind::kKeys:
+    case Kind::kHandle:
+      UpdateDragPreview(drag_, clip, Movable(s, channels), Scales(channels), view_, mouse,
+                        s.FrameRate());
       if (!io.MouseDown[ImGuiMouseButton_Left]) FinishDrag(s, channels);
       break;
-    }
-    case Drag::kBox:
+    case Kind::kBox:
       if (!io.MouseDown[ImGuiMouseButton_Left]) FinishDrag(s, channels);
       break;
   }
@@ -779,73 +476,31 @@ void CurveEditor::FinishDrag(EditorState& s, const std::vector<Channel>& channel
   ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const core::Clip& clip = *s.CurrentClip();
-  auto scale_of_channel = [&](int channel) {
-    for (const Channel& c : channels) {
-      if (c.shown.channel == channel) return c.shown.scale;
-    }
-    return 1.0f;
-  };
-  const Drag drag = drag_;
-  drag_ = Drag::kNone;
-  preview_.clear();
-  if (drag == Drag::kPendingKeys) {
+  const CurveDrag drag = std::move(drag_);
+  drag_.Reset();
+  using Kind = CurveDrag::Kind;
+  if (drag.kind == Kind::kPendingKeys) {
     // A click on a selected key without moving selects just that key.
-    if (!extend_) s.selected_keys = {grabbed_.ref};
-  } else if (drag == Drag::kKeys) {
-    const float fps = s.FrameRate();
-    const float dt = std::round((mouse.x - press_.x) / view_.PixelsPerSecond() * fps) / fps;
-    const float dv = -(mouse.y - press_.y) / view_.PixelsPerValue();
-    if (dt == 0.0f && dv == 0.0f) return;
-    // Rotations (degrees on screen) and translations (metres) move by
-    // different stored amounts: one MoveKeysCommand per scale, one undo step.
-    std::map<float, std::vector<core::KeyRef>> by_scale;
-    std::vector<std::pair<core::KeyRef, float>> times;
-    for (const core::KeyRef& r : Movable(s, channels)) {
-      by_scale[scale_of_channel(r.channel)].push_back(r);
-      times.emplace_back(r, clip.channels[r.channel].curve.key(r.key).time);
-    }
-    std::vector<std::unique_ptr<core::Command>> commands;
-    for (auto& [scale, refs] : by_scale) {
-      commands.push_back(core::MoveKeysCommand(s.current_clip, refs, dt, dv / scale));
-    }
-    std::unique_ptr<core::Command> command =
-        commands.size() == 1 ? std::move(commands.front())
-                             : core::MacroCommand("Move Keys", std::move(commands));
-    if (!s.Execute(std::move(command))) return;
+    if (!drag.extend) s.selected_keys = {drag.grabbed.ref};
+  } else if (drag.kind == Kind::kKeys) {
+    KeyDrop drop = DropKeys(clip, s.current_clip, Movable(s, channels), Scales(channels),
+                            KeyDragOffset(view_, drag.press, mouse, s.FrameRate()));
+    if (drop.command == nullptr || !s.Execute(std::move(drop.command))) return;
     // Keys may have re-sorted: follow them to their new indices.
-    const core::Clip& after = *s.CurrentClip();
-    std::vector<core::KeyRef> moved;
-    for (const core::KeyRef& r : s.selected_keys) {
-      if (std::find_if(times.begin(), times.end(), [&](const auto& m) { return m.first == r; }) ==
-          times.end()) {
-        moved.push_back(r);  // selected elsewhere (a hidden curve): untouched
-      }
+    s.selected_keys = FollowDroppedKeys(*s.CurrentClip(), s.selected_keys, drop, active_);
+  } else if (drag.kind == Kind::kHandle) {
+    if (auto command = DropHandle(drag, clip, s.current_clip, Scales(channels), view_, mouse)) {
+      s.Execute(std::move(command));
     }
-    for (const auto& [r, t] : times) {
-      const int k = MovedKeyIndex(after.channels[r.channel].curve, t, dt);
-      if (k < 0) continue;
-      if (r == active_) active_ = {r.channel, k};
-      moved.push_back({r.channel, k});
-    }
-    s.selected_keys = std::move(moved);
-  } else if (drag == Drag::kHandle) {
-    const glm::vec2 tv = view_.FromScreen(mouse);
-    const int ch = grabbed_.ref.channel;
-    if (Distance2(mouse, {press_.x, press_.y}) < 1.0f) return;
-    const core::Curve& c = clip.channels[ch].curve;
-    s.Execute(
-        core::SetKeyCommand(s.current_clip, ch, grabbed_.ref.key,
-                            DragHandle(c, grabbed_.ref.key, grabbed_.part == CurvePart::kLeftHandle,
-                                       {tv.x, tv.y / scale_of_channel(ch)})));
-  } else if (drag == Drag::kBox) {
+  } else if (drag.kind == Kind::kBox) {
     std::vector<ShownCurve> shown;
     for (const Channel& c : channels) {
       if (c.visible && c.shown.curve) shown.push_back(c.shown);
     }
-    std::vector<core::KeyRef> in = KeysInBox(view_, shown, {press_.x, press_.y}, mouse);
-    if (!extend_) s.selected_keys.clear();
+    std::vector<core::KeyRef> in = KeysInBox(view_, shown, drag.press, mouse);
+    if (!drag.extend) s.selected_keys.clear();
     for (const core::KeyRef& r : in) {
-      if (!Contains(s.selected_keys, r)) s.selected_keys.push_back(r);
+      if (!ContainsKey(s.selected_keys, r)) s.selected_keys.push_back(r);
     }
     if (!in.empty()) active_ = in.back();
   }
@@ -854,7 +509,7 @@ void CurveEditor::FinishDrag(EditorState& s, const std::vector<Channel>& channel
 void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& channels, ImVec2 pos,
                                ImVec2 size) {
   const core::Clip& clip = *s.CurrentClip();
-  if (!Contains(s.selected_keys, active_)) {
+  if (!ContainsKey(s.selected_keys, active_)) {
     active_ = s.selected_keys.empty() ? core::KeyRef{-1, -1} : s.selected_keys.back();
   }
   ImGui::SetCursorScreenPos(ImVec2(pos.x + 6, pos.y + 2));
