@@ -1,0 +1,268 @@
+// The pose pipeline (ui/pose/pose_pipeline.h): invalid settings first, then
+// each stage winning over the one before, the hold completer, the fixed step
+// and the bounded history. Links core and the headless editor code only.
+#include "ui/pose/pose_pipeline.h"
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace kinevo::ui {
+namespace {
+
+constexpr double kStep = 0.1;  // a step the tests can count in
+
+// A character "arm": root (tx, rz) and elbow (ry, rz). The one place these
+// tests build a skeleton.
+core::Skeleton Arm() {
+  core::Skeleton sk;
+  const int root = sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                               {core::DofSpec{core::DofKind::kTranslateX, -5.0f, 5.0f, 0.25f},
+                                core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  sk.AddJoint("elbow", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+              {core::DofSpec{core::DofKind::kRotateY, -3.0f, 3.0f, 0.1f},
+               core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  return sk;
+}
+
+// Animates root.rz and elbow.ry; root.tx and elbow.rz stay at their defaults.
+core::Clip Wave() {
+  core::Clip clip;
+  clip.name = "wave";
+  clip.character = "arm";
+  clip.duration = 2.0f;
+  clip.frame_rate = 30.0f;
+  clip.channels.push_back({"root.rz", core::ChannelKind::kDof,
+                           core::Curve({core::MakeKey(0.0f, 0.0f), core::MakeKey(1.0f, 1.0f),
+                                        core::MakeKey(2.0f, 0.5f)})});
+  clip.channels.push_back({"elbow.ry", core::ChannelKind::kDof,
+                           core::Curve({core::MakeKey(0.0f, 0.2f), core::MakeKey(2.0f, -0.2f)})});
+  return clip;
+}
+
+PoseSource Playing(const core::Clip& clip) {
+  PoseSource source;
+  source.clip = &clip;
+  return source;
+}
+
+PosePipeline Pipeline(int history = 64) {
+  core::Expected<PosePipeline> p = PosePipeline::Create({kStep, history});
+  EXPECT_TRUE(p.ok()) << p.message();
+  return std::move(p).value();
+}
+
+int Dof(const core::Skeleton& sk, const char* name) {
+  const int d = sk.FindDof(name);
+  EXPECT_GE(d, 0) << name;
+  return d;
+}
+
+TEST(PosePipeline, RejectsAStepThatIsNotAPositiveNumber) {
+  for (double step : {0.0, -0.1, static_cast<double>(NAN), static_cast<double>(INFINITY)}) {
+    const core::Expected<PosePipeline> p = PosePipeline::Create({step, 8});
+    ASSERT_FALSE(p.ok()) << step;
+  }
+  EXPECT_EQ(PosePipeline::Create({0.0, 8}).message(),
+            "Pose pipeline: the step 0 s must be a number > 0");
+}
+
+TEST(PosePipeline, RejectsAnEmptyHistory) {
+  const core::Expected<PosePipeline> p = PosePipeline::Create({kStep, 0});
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.message(), "Pose pipeline: the history must keep at least 1 step (got 0)");
+}
+
+TEST(PosePipeline, IgnoresDofsOutsideTheSkeleton) {
+  const core::Skeleton sk = Arm();
+  PosePipeline p = Pipeline();
+  PoseInputs in;
+  in.overrides = {{-1, 9.0f}, {sk.DofCount(), 9.0f}};
+  in.driven = {{sk.DofCount() + 3, 9.0f}};
+  const PoseResult& r = p.Evaluate(sk, PoseSource{}, in, 0.0f);
+  EXPECT_EQ(r.pose, sk.DefaultPose());
+  for (PoseStage st : r.stage) EXPECT_EQ(st, PoseStage::kDefault);
+}
+
+TEST(PosePipeline, MatchesSamplePoseForAClip) {
+  const core::Skeleton sk = Arm();
+  const core::Clip clip = Wave();
+  const std::vector<int> map = core::ResolveDofChannels(clip, sk);
+  PosePipeline p = Pipeline();
+  const PoseSource source = Playing(clip);
+  // Between steps and on them, forwards and back: always today's evaluation.
+  for (float t : {0.0f, 0.37f, 0.5f, 1.0f, 1.93f, 0.2f, 2.0f}) {
+    std::vector<float> expected = sk.DefaultPose();
+    core::SamplePose(clip, map, sk, t, expected);
+    const PoseResult& r = p.Evaluate(sk, source, {}, t);
+    ASSERT_EQ(r.pose, expected) << "t = " << t;
+  }
+  const PoseResult& r = p.Evaluate(sk, source, {}, 0.5f);
+  EXPECT_EQ(r.stage[Dof(sk, "root.rz")], PoseStage::kSource);
+  EXPECT_EQ(r.stage[Dof(sk, "elbow.ry")], PoseStage::kSource);
+  EXPECT_EQ(r.stage[Dof(sk, "root.tx")], PoseStage::kDefault);
+  EXPECT_EQ(r.pose[Dof(sk, "root.tx")], 0.25f);
+}
+
+TEST(PosePipeline, MatchesTheTimelineWithoutAClip) {
+  const core::Skeleton sk = Arm();
+  const std::vector<core::Clip> clips = {Wave()};
+  core::Timeline timeline;
+  core::Track track;
+  track.name = "arm";
+  track.character = "arm";
+  core::ClipStrip strip;
+  strip.clip = "wave";
+  strip.start = 1.0f;
+  strip.length = 2.0f;
+  track.strips.push_back(strip);
+  timeline.tracks.push_back(track);
+  PoseSource source;
+  source.timeline = &timeline;
+  source.clips = clips;
+  source.character = "arm";
+  PosePipeline p = Pipeline();
+  for (float t : {0.5f, 1.25f, 2.9f}) {
+    std::vector<float> expected = sk.DefaultPose();
+    core::EvaluateTimeline(timeline, clips, "arm", sk, t, expected);
+    const PoseResult& r = p.Evaluate(sk, source, {}, t);
+    ASSERT_EQ(r.pose, expected) << "t = " << t;
+    // Before the strip nothing plays: the defaults set every DOF.
+    EXPECT_EQ(r.stage[Dof(sk, "root.rz")], t < 1.0f ? PoseStage::kDefault : PoseStage::kSource);
+  }
+}
+
+TEST(PosePipeline, AnOverrideWinsOverTheClip) {
+  const core::Skeleton sk = Arm();
+  const core::Clip clip = Wave();
+  const PoseSource source = Playing(clip);
+  PosePipeline p = Pipeline();
+  const int rz = Dof(sk, "root.rz");
+  PoseInputs in;
+  in.overrides = {{rz, -0.75f}};
+  const PoseResult& r = p.Evaluate(sk, source, in, 1.0f);
+  EXPECT_EQ(r.pose[rz], -0.75f);
+  EXPECT_EQ(r.stage[rz], PoseStage::kOverride);
+  EXPECT_EQ(r.stage[Dof(sk, "elbow.ry")], PoseStage::kSource);
+}
+
+TEST(PosePipeline, ADrivenDofWinsOverAnOverride) {
+  const core::Skeleton sk = Arm();
+  const core::Clip clip = Wave();
+  const PoseSource source = Playing(clip);
+  PosePipeline p = Pipeline();
+  const int rz = Dof(sk, "root.rz");
+  PoseInputs in;
+  in.overrides = {{rz, -0.75f}};
+  in.driven = {{rz, 0.6f}};
+  const PoseResult& r = p.Evaluate(sk, source, in, 1.0f);
+  EXPECT_EQ(r.pose[rz], 0.6f);
+  EXPECT_EQ(r.stage[rz], PoseStage::kDriven);
+  EXPECT_EQ(r.stage[Dof(sk, "elbow.ry")], PoseStage::kSource);
+  EXPECT_STREQ(PoseStageName(r.stage[rz]), "driven");
+}
+
+TEST(PosePipeline, TheHoldCompleterKeepsAReleasedDofAtItsLastDrivenValue) {
+  const core::Skeleton sk = Arm();
+  const core::Clip clip = Wave();
+  const PoseSource source = Playing(clip);
+  PosePipeline p = Pipeline();
+  const int rz = Dof(sk, "root.rz");
+  PoseInputs driving;
+  for (int i = 0; i <= 10; ++i) {
+    const float t = static_cast<float>(i) * 0.05f;
+    driving.driven = {{rz, 0.1f + t}};
+    p.Evaluate(sk, source, driving, t);
+  }
+  const float last = driving.driven[0].second;
+  // Released: the clip would say 0.55 at t = 0.55 and 0.9 at 0.9.
+  for (float t : {0.55f, 0.62f, 0.9f, 1.3f}) {
+    const PoseResult& r = p.Evaluate(sk, source, {}, t);
+    EXPECT_FLOAT_EQ(r.pose[rz], last) << "t = " << t;
+    EXPECT_EQ(r.stage[rz], PoseStage::kCompleted);
+    EXPECT_EQ(r.stage[Dof(sk, "elbow.ry")], PoseStage::kSource);
+  }
+  EXPECT_EQ(p.released()[rz], 1);
+  // Driving it again takes it back from the completer.
+  driving.driven = {{rz, -0.3f}};
+  const PoseResult& again = p.Evaluate(sk, source, driving, 1.4f);
+  EXPECT_EQ(again.pose[rz], -0.3f);
+  EXPECT_EQ(again.stage[rz], PoseStage::kDriven);
+  // A scrub back restarts the history: nothing is released any more.
+  const PoseResult& back = p.Evaluate(sk, source, {}, 0.2f);
+  EXPECT_EQ(back.stage[rz], PoseStage::kSource);
+}
+
+// Sets every released DOF to its step's time, so interpolation shows.
+class StepTimeCompleter final : public PoseCompleter {
+ public:
+  void Complete(std::span<const PoseStep>, std::span<const uint8_t>,
+                std::span<const uint8_t> released, double time,
+                std::span<float> pose) const override {
+    for (size_t d = 0; d < released.size(); ++d) {
+      if (released[d]) pose[d] = static_cast<float>(time);
+    }
+  }
+};
+
+TEST(PosePipeline, BetweenStepsACompletedDofInterpolatesLinearly) {
+  const core::Skeleton sk = Arm();
+  PosePipeline p = Pipeline();
+  p.set_completer(std::make_shared<StepTimeCompleter>());
+  const int rz = Dof(sk, "root.rz");
+  PoseInputs driving;
+  driving.driven = {{rz, 5.0f}};
+  p.Evaluate(sk, PoseSource{}, driving, 0.0f);
+  p.Evaluate(sk, PoseSource{}, driving, 0.1f);
+  // Released from step 2 (t = 0.2) on; between steps 3 and 4 the value runs
+  // linearly from 0.3 to 0.4.
+  for (float t : {0.3f, 0.325f, 0.35f, 0.39f}) {
+    const PoseResult& r = p.Evaluate(sk, PoseSource{}, {}, t);
+    EXPECT_NEAR(r.pose[rz], t, 1e-5f) << "t = " << t;
+    EXPECT_EQ(r.stage[rz], PoseStage::kCompleted);
+  }
+  // The committed steps hold the completer's values at the step times.
+  ASSERT_GE(p.history().size(), 2u);
+  EXPECT_NEAR(p.history().back().time, 0.3, 1e-9);
+  EXPECT_NEAR(p.history().back().pose[rz], 0.3f, 1e-6f);
+}
+
+TEST(PosePipeline, TheHistoryIsABoundedRingOfTheLatestSteps) {
+  const core::Skeleton sk = Arm();
+  PosePipeline p = Pipeline(/*history=*/5);
+  for (int i = 0; i <= 40; ++i) {
+    p.Evaluate(sk, PoseSource{}, {}, static_cast<float>(i * 0.05));
+    ASSERT_LE(p.history().size(), 5u);
+  }
+  ASSERT_EQ(p.history().size(), 5u);
+  // t = 2.0 is step 20: the ring holds steps 16..20, a step apart.
+  for (size_t i = 0; i < 5; ++i) EXPECT_NEAR(p.history()[i].time, 1.6 + 0.1 * i, 1e-9);
+}
+
+TEST(PosePipeline, TheSameCallsGiveTheSamePoses) {
+  const core::Skeleton sk = Arm();
+  const core::Clip clip = Wave();
+  const PoseSource source = Playing(clip);
+  auto run = [&](uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> dt(0.0f, 0.25f), value(-1.0f, 1.0f);
+    PosePipeline p = Pipeline(8);
+    std::vector<float> out;
+    float t = 0.0f;
+    for (int i = 0; i < 200; ++i) {
+      t += dt(rng);
+      PoseInputs in;
+      if (rng() % 3 == 0) in.driven = {{static_cast<int>(rng() % 4), value(rng)}};
+      const PoseResult& r = p.Evaluate(sk, source, in, std::fmod(t, 2.0f));
+      out.insert(out.end(), r.pose.begin(), r.pose.end());
+    }
+    return out;
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+}
+
+}  // namespace
+}  // namespace kinevo::ui
