@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(Kinevo VERSION 0.1.0 LANGUAGES C CXX)
 
 # Kinevo: desktop animation authoring. One library target per module; the
-# dependency direction is app -> ui -> (evolve | learn) -> core (DESIGN §2).
+# dependency direction is app -> ui -> session -> (evolve | learn) -> core
+# (DESIGN §2).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -36,6 +37,10 @@ foreach(module learn evolve)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The session layer: above evolve and learn, below ui and app.
+if(TARGET kinevo_evolve AND TARGET kinevo_learn)
+  add_subdirectory(session)
+endif()
 if(KINEVO_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

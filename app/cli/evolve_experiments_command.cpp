@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/evolve_command.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
 #include "evolve/genome/genome_clip.h"
+#include "session/evolution/evolution_session.h"
 
 namespace kinevo::app {
 namespace {
@@ -289,7 +289,7 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         json config = exp->config;
         config["seed"] = seed;
-        auto setup = MakeEvolveSetup(project.value(), config, "<" + exp->title + ">");
+        auto setup = session::MakeEvolveSetup(project.value(), config, "<" + exp->title + ">");
         if (!setup.ok()) {
           std::fprintf(stderr, "kinevo-cli evolve-experiments: %s\n", setup.message().c_str());
           return 1;
@@ -310,19 +310,22 @@ int RunEvolveExperimentsCommand(std::span<const std::string_view> args) {
                  << (base_success ? "already succeeds" : "fails") << ".\n";
         }
         RunRecord rec;
-        auto sorted = RunEvolveSetup(setup.value(), [&](const evolve::GenerationStats& st,
-                                                        const evolve::GeneticAlgorithm& ga) {
+        session::EvolutionSession evolution(std::move(setup).value());
+        const evolve::MotionProblem& problem = *evolution.setup().problem;
+        auto record = [&](const evolve::GenerationStats& st) {
+          const evolve::Genome& best = evolution.ga().Best().genome;
           rec.best.push_back(st.best);
-          if (st.generation == 0) rec.success0 = Succeeded(*exp, *setup->problem, ga.Best().genome);
-          if (st.generation == 5) rec.success5 = Succeeded(*exp, *setup->problem, ga.Best().genome);
-          if (st.generation == o.generations) {
-            rec.success30 = Succeeded(*exp, *setup->problem, ga.Best().genome);
-          }
-        });
-        if (!sorted.ok()) {
-          std::fprintf(stderr, "kinevo-cli evolve-experiments: %s\n", sorted.message().c_str());
+          if (st.generation == 0) rec.success0 = Succeeded(*exp, problem, best);
+          if (st.generation == 5) rec.success5 = Succeeded(*exp, problem, best);
+          if (st.generation == o.generations) rec.success30 = Succeeded(*exp, problem, best);
+          return true;
+        };
+        if (core::Status st = evolution.Start(); !st.ok()) {
+          std::fprintf(stderr, "kinevo-cli evolve-experiments: %s\n", st.message().c_str());
           return 1;
         }
+        record(evolution.Stats());
+        evolution.Run(record);
         runs.push_back(std::move(rec));
       }
       int s0 = 0, s5 = 0, s30 = 0;

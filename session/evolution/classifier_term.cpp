@@ -1,26 +1,35 @@
-#include "app/cli/classifier_term.h"
+#include "session/evolution/classifier_term.h"
 
 #include "learn/classifier/motion_classifier.h"
 
-namespace kinevo::app {
+namespace kinevo::session {
 
 ClassifierTerm::ClassifierTerm(std::shared_ptr<const learn::MotionClassifier> classifier,
-                               std::string label, Mode mode, std::string section, int label_index,
-                               int section_index)
+                               std::string model_file, std::string label, Mode mode,
+                               std::string section, int label_index, int section_index)
     : ClassConstraintTerm(std::move(label), mode),
       classifier_(std::move(classifier)),
+      model_file_(std::move(model_file)),
       section_(std::move(section)),
       label_index_(label_index),
       section_index_(section_index) {}
 
 core::Expected<std::shared_ptr<const ClassifierTerm>> ClassifierTerm::Load(
-    const std::string& model_file, const std::string& label, Mode mode,
-    const std::string& section) {
+    const std::string& model_file, const std::string& label, Mode mode, const std::string& section,
+    const std::string& character, const core::Skeleton& skeleton) {
   auto loaded = learn::LoadClassifier(model_file);
   if (!loaded.ok()) return core::Status::Error(loaded.message());
   auto classifier = std::make_shared<const learn::MotionClassifier>(std::move(loaded.value()));
   if (!classifier->trained()) {
     return core::Status::Error(model_file + ": the classifier is not trained");
+  }
+  // A model that names its character must read that one: its DOF indices
+  // mean nothing on another skeleton, even one with enough DOFs.
+  const std::string& trained_for = classifier->config().character;
+  if (!trained_for.empty() && trained_for != character) {
+    return core::Status::Error(model_file + ": the classifier was trained for character \"" +
+                               trained_for + "\", but the evolved character is \"" + character +
+                               "\"");
   }
   const int label_index = classifier->config().LabelIndex(label);
   if (label_index < 0) {
@@ -39,17 +48,24 @@ core::Expected<std::shared_ptr<const ClassifierTerm>> ClassifierTerm::Load(
       return core::Status::Error(model_file + " has no section \"" + section + "\"");
     }
   }
-  return std::make_shared<const ClassifierTerm>(std::move(classifier), label, mode, section,
-                                                label_index, section_index);
+  auto term = std::make_shared<const ClassifierTerm>(std::move(classifier), model_file, label, mode,
+                                                     section, label_index, section_index);
+  if (core::Status st = term->Validate(skeleton); !st.ok()) return st;
+  return term;
 }
 
 core::Status ClassifierTerm::Validate(const core::Skeleton& skeleton) const {
   for (const learn::Section& s : classifier_->config().sections) {
     for (int d : s.dofs) {
       if (d < 0 || d >= skeleton.DofCount()) {
-        return core::Status::Error("the classifier's section \"" + s.name + "\" reads DOF " +
-                                   std::to_string(d) + ", but the character has " +
-                                   std::to_string(skeleton.DofCount()) + " DOFs");
+        const std::string& trained_for = classifier_->config().character;
+        return core::Status::Error(
+            model_file_ + ": the classifier's section \"" + s.name + "\" reads DOF " +
+            std::to_string(d) + ", but the character has " + std::to_string(skeleton.DofCount()) +
+            " DOFs (the model was trained for " +
+            (trained_for.empty() ? std::string("an unnamed character")
+                                 : "character \"" + trained_for + "\"") +
+            ")");
       }
     }
   }
@@ -65,4 +81,4 @@ double ClassifierTerm::ClassProbability(const evolve::Candidate& candidate) cons
   return static_cast<size_t>(label_index_) < p.size() ? p[static_cast<size_t>(label_index_)] : 0.0;
 }
 
-}  // namespace kinevo::app
+}  // namespace kinevo::session

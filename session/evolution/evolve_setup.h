@@ -1,0 +1,50 @@
+// What an evolution run needs, read once and validated: from the JSON config
+// of `kinevo-cli evolve` (layout in docs/EVOLUTION.md, "The evolve command")
+// or filled by a panel. EvolutionSession (evolution_session.h) runs it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/base/status.h"
+#include "core/project/project.h"
+#include "evolve/fitness/motion_evaluator.h"
+#include "evolve/ga/ga.h"
+
+namespace kinevo::session {
+
+// A config turned into everything a run needs. A panel may fill one itself
+// (evolve::MotionProblem::Make, evolve::GeneLimitsFor, evolve::InitialPopulation);
+// EvolutionSession::Validate checks it before anything runs.
+struct EvolveSetup {
+  // The evolved character's name in the project; kept clips animate it.
+  std::string character;
+  // The skeleton, the base motion (DOFs that are not evolved) and the
+  // fitness; never null in a valid setup.
+  std::shared_ptr<const evolve::MotionProblem> problem;
+  // limits[s] bounds gene slot s of every genome; one per evolved DOF.
+  std::vector<evolve::GeneLimits> limits;
+  // Generation 0: at least 2 genomes, each valid against `limits`.
+  std::vector<evolve::Genome> initial;
+  evolve::GaConfig ga;
+  int generations = 30;                 // >= 0; EvolutionSession::Run steps this many
+  int keep = 1;                         // the best `keep` candidates the CLI writes as clips, >= 1
+  std::string name_prefix = "evolved";  // kept clips are "<prefix>_1", "<prefix>_2", ...
+};
+
+// Reads a config (already parsed JSON) against a project. Errors name
+// `source` (the config file) and the JSON path of the bad value:
+// "evolve.json /selection/tournament_size: expected an integer, got string".
+// A relative classifier model path is relative to `source`'s folder.
+core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
+                                            const nlohmann::json& config,
+                                            const std::string& source);
+
+// Reads and parses the config file `path` (at most 16 MiB), then
+// MakeEvolveSetup. Errors name the file ("PATH: not valid JSON").
+core::Expected<EvolveSetup> LoadEvolveSetup(const core::Project& project, const std::string& path);
+
+}  // namespace kinevo::session
