@@ -49,8 +49,9 @@ add_library(kinevo_ui STATIC
 target_include_directories(kinevo_ui PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDE_DIRS} ${OIIO_INCLUDE_DIRS}
                            /usr/include/imgui/backends
                            PRIVATE ${shader_dir})
-# kinevo_assets: File > New starts from the bundled humanoid.
-target_link_libraries(kinevo_ui PUBLIC kinevo_core kinevo_assets glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
+# kinevo_assets: File > New starts from the bundled humanoid. kinevo_session:
+# File > Import is its undoable import command.
+target_link_libraries(kinevo_ui PUBLIC kinevo_core kinevo_assets kinevo_session glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
                       ${IMGUI_LINK_LIBRARIES} X11::X11 X11::Xext)
 # Vulkan create-info structs are initialised as {sType} and filled field by
 # field; the remaining members are zero on purpose.

@@ -5,12 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/io/bvh/bvh_import.h"
-#include "core/io/gltf/gltf_export.h"
-#include "core/io/gltf/gltf_import.h"
-#include "core/io/retarget/retarget.h"
 #include "app/cli/cli_args.h"
+#include "core/io/gltf/gltf_export.h"
+#include "core/io/retarget/retarget.h"
 #include "core/project/project_io.h"
+#include "session/import/import_command.h"
 
 namespace kinevo::app {
 namespace {
@@ -23,32 +22,7 @@ bool ParsePositive(std::string_view text, double& out) {
   return end != s.c_str() && *end == '\0' && out > 0.0;
 }
 
-std::string UniqueName(std::string base, const auto& taken) {
-  if (!taken(base)) return base;
-  for (int n = 2;; ++n) {
-    std::string candidate = base + " (" + std::to_string(n) + ")";
-    if (!taken(candidate)) return candidate;
-  }
-}
-
 }  // namespace
-
-void AddImported(core::ImportResult imported, core::Project& project) {
-  for (core::ImportedCharacter& c : imported.characters) {
-    const std::string name = UniqueName(c.name, [&](const std::string& n) {
-      return project.scene.FindCharacter(n) >= 0 || project.scene.FindNode(n) >= 0;
-    });
-    for (core::Clip& clip : imported.clips) {
-      if (clip.character == c.name) clip.character = name;
-    }
-    project.scene.AddCharacter(name, std::move(c.skeleton));
-  }
-  for (core::Clip& clip : imported.clips) {
-    clip.name =
-        UniqueName(clip.name, [&](const std::string& n) { return project.FindClip(n) >= 0; });
-    project.clips.push_back(std::move(clip));
-  }
-}
 
 int RunExportCommand(Args args) {
   std::string project_path, out;
@@ -138,50 +112,32 @@ int RunImportCommand(Args args) {
   if (!map_path.empty() && retarget.empty())
     return Fail("import", "--map needs --retarget CHARACTER");
 
-  core::Expected<core::ImportResult> imported =
-      EndsWith(input, ".bvh") ? core::ImportBvh(input)
-      : (EndsWith(input, ".gltf") || EndsWith(input, ".glb"))
-          ? core::ImportGltf(input)
-          : core::Expected<core::ImportResult>(
-                core::Status::Error(input + ": unknown file type (expected .gltf, .glb or .bvh)"));
-  if (!imported.ok()) return Fail("import", imported.message());
-  for (const std::string& w : imported->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-
   core::Project project;
   if (!into.empty()) {
     auto loaded = core::LoadProject(into);
     if (!loaded.ok()) return Fail("import", loaded.message());
     project = std::move(loaded).value();
   }
-
+  session::ImportOptions options;
+  // A bare skeleton (a file without animation) still imports as a character.
+  options.require_animation = false;
   if (!retarget.empty()) {
-    const int target = project.scene.FindCharacter(retarget);
-    if (target < 0) {
+    if (project.scene.FindCharacter(retarget) < 0) {
       return Fail("import", (into.empty() ? std::string("the new project") : into) +
                                 ": no character named '" + retarget + "' to retarget onto");
     }
-    const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
-    core::Expected<core::JointMap> user_map = core::JointMap{};
+    options.onto_character = retarget;
     if (!map_path.empty()) {
-      user_map = core::LoadJointMap(map_path);
+      auto user_map = core::LoadJointMap(map_path);
       if (!user_map.ok()) return Fail("import", user_map.message());
+      options.joint_map = std::move(user_map).value();
     }
-    std::vector<core::Clip> retargeted;
-    for (const core::Clip& clip : imported->clips) {
-      const int source = imported->FindCharacter(clip.character);
-      const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
-      const core::JointMap map =
-          map_path.empty() ? core::DefaultJointMap(source_skeleton, target_skeleton) : *user_map;
-      auto r = core::RetargetClip(clip, source_skeleton, target_skeleton, retarget, map);
-      if (!r.ok()) return Fail("import", input + ": " + r.message());
-      retargeted.push_back(std::move(r).value());
-    }
-    core::ImportResult only_clips;
-    only_clips.clips = std::move(retargeted);
-    AddImported(std::move(only_clips), project);
-  } else {
-    AddImported(std::move(imported).value(), project);
   }
+  std::vector<std::string> warnings;
+  auto command = session::BuildImportCommand(project, input, options, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (!command.ok()) return Fail("import", command.message());
+  if (core::Status s = command.value()->Apply(project); !s.ok()) return Fail("import", s.message());
 
   if (core::Status s = core::SaveProject(project, out); !s.ok()) return Fail("import", s.message());
   std::printf("imported %s into %s: %zu character%s, %zu clip%s\n", input.c_str(), out.c_str(),

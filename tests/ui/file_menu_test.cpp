@@ -1,6 +1,6 @@
-// File > New, Import and Export without a window: the new project, imports
-// as one undoable step (BVH retargeted onto the humanoid, glTF as new
-// characters), unique names, errors naming the file, and glTF export.
+// File > New and Export without a window: the new project and glTF export.
+// File > Import is session::BuildImportCommand, tested in
+// tests/session/import/import_command_test.cpp.
 #include <gtest/gtest.h>
 #include <unistd.h>  // getpid: one temp folder per test process
 
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/io/gltf/gltf_import.h"
+#include "session/import/import_command.h"
 #include "ui/panels/menu_bar.h"
 
 namespace kinevo::ui {
@@ -17,7 +18,6 @@ namespace fs = std::filesystem;
 
 const std::string kData = KINEVO_TEST_DATA_DIR;
 const std::string kWalkBvh = kData + "/bvh/cmu/cmu_02_01_walk.bvh";
-const std::string kFoxGlb = kData + "/gltf/Fox/glTF-Binary/Fox.glb";
 
 TEST(NewProject, HoldsTheHumanoidAndAnEmptyClip) {
   core::Project p = NewProject();
@@ -31,77 +31,6 @@ TEST(NewProject, HoldsTheHumanoidAndAnEmptyClip) {
   EXPECT_TRUE(p.clips[0].channels.empty());
 }
 
-TEST(Import, ABvhIsRetargetedOntoTheHumanoidInOneUndoStep) {
-  core::Project p = NewProject();
-  const core::Project before = p;
-  auto command = BuildImportCommand(p, kWalkBvh, "humanoid");
-  ASSERT_TRUE(command.ok()) << command.message();
-  EXPECT_EQ((*command)->Label(), "Import cmu_02_01_walk.bvh (1 clip onto humanoid)");
-  core::UndoStack undo;
-  ASSERT_TRUE(undo.Execute(p, std::move(command).value()).ok());
-  ASSERT_EQ(p.clips.size(), 2u);
-  const core::Clip& clip = p.clips[1];
-  EXPECT_EQ(clip.character, "humanoid");
-  EXPECT_GT(clip.channels.size(), 20u);
-  EXPECT_GT(clip.duration, 1.0f);
-  EXPECT_EQ(p.scene.characters.size(), 1u);
-  EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
-  ASSERT_TRUE(undo.Undo(p));
-  EXPECT_TRUE(p == before);
-}
-
-TEST(Import, ImportingTwiceGivesUniqueClipNames) {
-  core::Project p = NewProject();
-  core::UndoStack undo;
-  for (int i = 0; i < 2; ++i) {
-    auto command = BuildImportCommand(p, kWalkBvh, "humanoid");
-    ASSERT_TRUE(command.ok()) << command.message();
-    ASSERT_TRUE(undo.Execute(p, std::move(command).value()).ok());
-  }
-  ASSERT_EQ(p.clips.size(), 3u);
-  EXPECT_EQ(p.clips[2].name, p.clips[1].name + " (2)");
-}
-
-TEST(Import, AGlbAddsItsCharacterAndEveryClipUndoably) {
-  core::Project p = NewProject();
-  const core::Project before = p;
-  auto command = BuildImportCommand(p, kFoxGlb, "");
-  ASSERT_TRUE(command.ok()) << command.message();
-  core::UndoStack undo;
-  ASSERT_TRUE(undo.Execute(p, std::move(command).value()).ok());
-  EXPECT_EQ(p.scene.characters.size(), 2u);
-  ASSERT_EQ(p.clips.size(), 4u);  // "action" and the fox's three
-  EXPECT_EQ(p.clips[1].character, p.scene.characters[1].name);
-  // Placed beside the humanoid, not inside it.
-  EXPECT_EQ(p.scene.nodes[p.scene.characters[1].node].position.x, 1.5f);
-  EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
-  const core::Project after = p;
-  ASSERT_TRUE(undo.Undo(p));
-  EXPECT_TRUE(p == before);
-  ASSERT_TRUE(undo.Redo(p));
-  EXPECT_TRUE(p == after);
-}
-
-TEST(Import, AnUnknownTypeIsRefusedNamingTheFile) {
-  auto command = BuildImportCommand(NewProject(), "/tmp/walk.fbx", "humanoid");
-  ASSERT_FALSE(command.ok());
-  EXPECT_EQ(command.message(), "/tmp/walk.fbx: unknown file type (expected .gltf, .glb or .bvh)");
-}
-
-TEST(Import, AMissingFileIsRefusedNamingIt) {
-  auto command = BuildImportCommand(NewProject(), "/nonexistent/walk.bvh", "humanoid");
-  ASSERT_FALSE(command.ok());
-  EXPECT_NE(command.message().find("/nonexistent/walk.bvh"), std::string::npos)
-      << command.message();
-}
-
-TEST(Import, AMissingTargetCharacterIsRefused) {
-  auto command = BuildImportCommand(NewProject(), kWalkBvh, "robot");
-  ASSERT_FALSE(command.ok());
-  EXPECT_EQ(command.message(),
-            "Import cmu_02_01_walk.bvh: the project has no character 'robot' to retarget onto");
-}
-
 class ExportTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -109,7 +38,9 @@ class ExportTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     project_ = NewProject();
-    auto command = BuildImportCommand(project_, kWalkBvh, "humanoid");
+    session::ImportOptions onto_humanoid;
+    onto_humanoid.onto_character = "humanoid";
+    auto command = session::BuildImportCommand(project_, kWalkBvh, onto_humanoid);
     ASSERT_TRUE(command.ok()) << command.message();
     core::UndoStack undo;
     ASSERT_TRUE(undo.Execute(project_, std::move(command).value()).ok());

@@ -1,19 +1,17 @@
 #include "ui/panels/menu_bar.h"
 
-// Section index: New / Import / Export (window-free); MenuBar: startup and
-// preferences, the actions and "Save changes?", the menus, the dialogs.
+// Section index: New / Export (window-free; Import is session::BuildImportCommand);
+// MenuBar: startup and preferences, the actions and "Save changes?", the
+// menus, the dialogs.
 
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <set>
 #include <system_error>
 
 #include "assets/characters/humanoid.h"
-#include "core/io/bvh/bvh_import.h"
-#include "core/io/gltf/gltf_import.h"
-#include "core/io/retarget/retarget.h"
 #include "core/project/project_io.h"
+#include "session/import/import_command.h"
 #include "ui/panels/panel.h"
 #include "ui/preferences.h"
 
@@ -21,43 +19,9 @@ namespace kinevo::ui {
 namespace fs = std::filesystem;
 namespace {
 
-std::string UniqueName(const std::string& base, const std::set<std::string>& taken) {
-  if (!taken.count(base)) return base;
-  for (int n = 2;; ++n) {
-    std::string candidate = base + " (" + std::to_string(n) + ")";
-    if (!taken.count(candidate)) return candidate;
-  }
-}
-
 std::string FileName(const std::string& path) {
   return fs::path(path).filename().string();
 }
-
-// Adds an imported character (node + skeleton). Undo restores the scene as it
-// was, which is exact because nothing else changes the scene in between.
-class AddCharacterCommand : public core::Command {
- public:
-  AddCharacterCommand(std::string name, core::Skeleton skeleton)
-      : name_(std::move(name)), skeleton_(std::move(skeleton)) {}
-  core::Status Apply(core::Project& project) override {
-    if (project.scene.FindCharacter(name_) >= 0 || project.scene.FindNode(name_) >= 0) {
-      return core::Status::Error("Add character: the scene already has a '" + name_ + "'");
-    }
-    before_ = project.scene;
-    // Beside the others (1.5 m apart along +X, as in the demo), not inside them.
-    const float x = 1.5f * static_cast<float>(project.scene.characters.size());
-    const int c = project.scene.AddCharacter(name_, skeleton_);
-    project.scene.nodes[project.scene.characters[c].node].position.x = x;
-    return core::Status::Ok();
-  }
-  void Revert(core::Project& project) override { project.scene = before_; }
-  std::string Label() const override { return "Add character " + name_; }
-
- private:
-  std::string name_;
-  core::Skeleton skeleton_;
-  core::Scene before_;
-};
 
 void CenterNextWindow() {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
@@ -66,7 +30,7 @@ void CenterNextWindow() {
 
 }  // namespace
 
-// ---- New / Import / Export ------------------------------------------------------
+// ---- New / Export ----------------------------------------------------------------
 
 core::Project NewProject() {
   core::Project p;
@@ -80,72 +44,6 @@ core::Project NewProject() {
   p.clips.push_back(std::move(clip));
   p.timeline.end = 2.0f;
   return p;
-}
-
-core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
-    const core::Project& project, const std::string& file, const std::string& onto_character,
-    std::vector<std::string>* warnings) {
-  const std::vector<std::string> bvh = {".bvh"}, gltf = {".gltf", ".glb"};
-  core::Expected<core::ImportResult> imported =
-      HasExtension(file, bvh) ? core::ImportBvh(file)
-      : HasExtension(file, gltf)
-          ? core::ImportGltf(file)
-          : core::Expected<core::ImportResult>(
-                core::Status::Error(file + ": unknown file type (expected .gltf, .glb or .bvh)"));
-  if (!imported) return imported.status();
-  if (warnings != nullptr) {
-    warnings->insert(warnings->end(), imported->warnings.begin(), imported->warnings.end());
-  }
-  if (imported->clips.empty()) return core::Status::Error(file + ": the file holds no animation");
-
-  std::set<std::string> clip_names;
-  for (const core::Clip& c : project.clips) clip_names.insert(c.name);
-  std::vector<std::unique_ptr<core::Command>> commands;
-  std::string what;
-  if (!onto_character.empty()) {
-    const int target = project.scene.FindCharacter(onto_character);
-    if (target < 0) {
-      return core::Status::Error("Import " + FileName(file) + ": the project has no character '" +
-                                 onto_character + "' to retarget onto");
-    }
-    const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
-    for (const core::Clip& clip : imported->clips) {
-      const int source = imported->FindCharacter(clip.character);
-      if (source < 0)
-        return core::Status::Error(file + ": clip '" + clip.name + "' has no skeleton");
-      const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
-      core::Expected<core::Clip> r =
-          core::RetargetClip(clip, source_skeleton, target_skeleton, onto_character,
-                             core::DefaultJointMap(source_skeleton, target_skeleton));
-      if (!r) return core::Status::Error(file + ": " + r.message());
-      core::Clip c = std::move(r).value();
-      c.name = UniqueName(c.name, clip_names);
-      clip_names.insert(c.name);
-      commands.push_back(core::AddClipCommand(std::move(c)));
-    }
-    what = " onto " + onto_character;
-  } else {
-    std::set<std::string> names;
-    for (const core::Character& c : project.scene.characters) names.insert(c.name);
-    for (const core::Node& n : project.scene.nodes) names.insert(n.name);
-    std::map<std::string, std::string> renamed;
-    for (core::ImportedCharacter& c : imported->characters) {
-      const std::string name = UniqueName(c.name, names);
-      names.insert(name);
-      renamed[c.name] = name;
-      commands.push_back(std::make_unique<AddCharacterCommand>(name, std::move(c.skeleton)));
-    }
-    for (core::Clip& clip : imported->clips) {
-      clip.character = renamed[clip.character];
-      clip.name = UniqueName(clip.name, clip_names);
-      clip_names.insert(clip.name);
-      commands.push_back(core::AddClipCommand(std::move(clip)));
-    }
-  }
-  const size_t clips = imported->clips.size();
-  return core::MacroCommand("Import " + FileName(file) + " (" + std::to_string(clips) +
-                                (clips == 1 ? " clip" : " clips") + what + ")",
-                            std::move(commands));
 }
 
 core::Status ExportClips(const core::Project& project, const std::string& file,
@@ -548,11 +446,13 @@ void MenuBar::DrawDialog(EditorState& s) {
       break;
     case Dialog::kImport: {
       const auto& chars = s.project.scene.characters;
-      const std::string onto =
-          import_target_ < static_cast<int>(chars.size()) ? chars[import_target_].name : "";
+      session::ImportOptions options;
+      if (import_target_ < static_cast<int>(chars.size())) {
+        options.onto_character = chars[import_target_].name;
+      }
       std::vector<std::string> warnings;
       core::Expected<std::unique_ptr<core::Command>> command =
-          BuildImportCommand(s.project, path, onto, &warnings);
+          session::BuildImportCommand(s.project, path, options, &warnings);
       for (const std::string& w : warnings) s.log.push_back({"Import warning: " + w, false});
       if (!command) {
         s.LogError("Import failed: " + command.message());

@@ -27,16 +27,8 @@ namespace kinevo::ui {
 // at once.
 core::Project NewProject();
 
-// File > Import as one undoable step. Imports `file` (.gltf / .glb / .bvh by
-// extension) and, with `onto_character` naming a character of `project`,
-// retargets every clip onto it with core::DefaultJointMap; with
-// `onto_character` empty, adds the file's characters too. Clip and character
-// names are made unique (" (2)"). The macro command holds one
-// AddClipCommand per clip. `warnings` receives the importer's notes.
-// Errors name the file and the place in it.
-core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
-    const core::Project& project, const std::string& file, const std::string& onto_character,
-    std::vector<std::string>* warnings = nullptr);
+// File > Import is session::BuildImportCommand (session/import/), shared
+// with `kinevo-cli import`.
 // File > Export: `clip` by name, or every clip when it is empty, to a .glb /
 // .gltf file (core::ExportGltf with its default tolerances).
 core::Status ExportClips(const core::Project& project, const std::string& file,

@@ -1,0 +1,127 @@
+#include "session/import/import_command.h"
+
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/io/bvh/bvh_import.h"
+#include "core/io/gltf/gltf_import.h"
+#include "session/import/unique_name.h"
+
+namespace kinevo::session {
+namespace {
+
+class AddCharacter : public core::Command {
+ public:
+  AddCharacter(std::string name, core::Skeleton skeleton)
+      : name_(std::move(name)), skeleton_(std::move(skeleton)) {}
+  core::Status Apply(core::Project& project) override {
+    if (project.scene.FindCharacter(name_) >= 0 || project.scene.FindNode(name_) >= 0) {
+      return core::Status::Error("Add character: the scene already has a '" + name_ + "'");
+    }
+    before_ = project.scene;
+    const float x = 1.5f * static_cast<float>(project.scene.characters.size());
+    const int c = project.scene.AddCharacter(name_, skeleton_);
+    project.scene.nodes[project.scene.characters[c].node].position.x = x;
+    return core::Status::Ok();
+  }
+  void Revert(core::Project& project) override { project.scene = before_; }
+  std::string Label() const override { return "Add character " + name_; }
+
+ private:
+  std::string name_;
+  core::Skeleton skeleton_;
+  core::Scene before_;
+};
+
+// Whether `file` ends in `extension` (lower case), ignoring case in `file`.
+bool HasExtension(const std::string& file, const std::string& extension) {
+  if (file.size() <= extension.size()) return false;
+  const size_t start = file.size() - extension.size();
+  for (size_t i = 0; i < extension.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(file[start + i])) != extension[i]) return false;
+  }
+  return true;
+}
+
+std::string FileName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+}  // namespace
+
+std::unique_ptr<core::Command> AddCharacterCommand(std::string name, core::Skeleton skeleton) {
+  return std::make_unique<AddCharacter>(std::move(name), std::move(skeleton));
+}
+
+core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
+    const core::Project& project, const std::string& file, const ImportOptions& options,
+    std::vector<std::string>* warnings) {
+  core::Expected<core::ImportResult> imported =
+      HasExtension(file, ".bvh") ? core::ImportBvh(file)
+      : HasExtension(file, ".gltf") || HasExtension(file, ".glb")
+          ? core::ImportGltf(file)
+          : core::Expected<core::ImportResult>(
+                core::Status::Error(file + ": unknown file type (expected .gltf, .glb or .bvh)"));
+  if (!imported) return imported.status();
+  if (warnings != nullptr) {
+    warnings->insert(warnings->end(), imported->warnings.begin(), imported->warnings.end());
+  }
+  if (options.require_animation && imported->clips.empty()) {
+    return core::Status::Error(file + ": the file holds no animation");
+  }
+
+  std::set<std::string> clip_names;
+  for (const core::Clip& c : project.clips) clip_names.insert(c.name);
+  std::vector<std::unique_ptr<core::Command>> commands;
+  std::string what;
+  const std::string& onto = options.onto_character;
+  if (!onto.empty()) {
+    const int target = project.scene.FindCharacter(onto);
+    if (target < 0) {
+      return core::Status::Error("Import " + FileName(file) + ": the project has no character '" +
+                                 onto + "' to retarget onto");
+    }
+    const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
+    for (const core::Clip& clip : imported->clips) {
+      const int source = imported->FindCharacter(clip.character);
+      if (source < 0)
+        return core::Status::Error(file + ": clip '" + clip.name + "' has no skeleton");
+      const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
+      core::Expected<core::Clip> r = core::RetargetClip(
+          clip, source_skeleton, target_skeleton, onto,
+          options.joint_map.empty() ? core::DefaultJointMap(source_skeleton, target_skeleton)
+                                    : options.joint_map);
+      if (!r) return core::Status::Error(file + ": " + r.message());
+      core::Clip c = std::move(r).value();
+      c.name = UniqueName(c.name, clip_names);
+      clip_names.insert(c.name);
+      commands.push_back(core::AddClipCommand(std::move(c)));
+    }
+    what = " onto " + onto;
+  } else {
+    std::set<std::string> names;
+    for (const core::Character& c : project.scene.characters) names.insert(c.name);
+    for (const core::Node& n : project.scene.nodes) names.insert(n.name);
+    std::map<std::string, std::string> renamed;
+    for (core::ImportedCharacter& c : imported->characters) {
+      const std::string name = UniqueName(c.name, names);
+      names.insert(name);
+      renamed[c.name] = name;
+      commands.push_back(AddCharacterCommand(name, std::move(c.skeleton)));
+    }
+    for (core::Clip& clip : imported->clips) {
+      clip.character = renamed[clip.character];
+      clip.name = UniqueName(clip.name, clip_names);
+      clip_names.insert(clip.name);
+      commands.push_back(core::AddClipCommand(std::move(clip)));
+    }
+  }
+  const size_t clips = imported->clips.size();
+  return core::MacroCommand("Import " + FileName(file) + " (" + std::to_string(clips) +
+                                (clips == 1 ? " clip" : " clips") + what + ")",
+                            std::move(commands));
+}
+
+}  // namespace kinevo::session

@@ -1,0 +1,55 @@
+// Import as one undoable command, shared by File > Import in the editor and
+// `kinevo-cli import` (which applies the command to the project, then saves):
+// a glTF / GLB / BVH file's clips, retargeted onto a character of the
+// project or added with the file's own characters.
+//
+// It lives in the session layer, not in core, because it is a user's
+// operation that joins several core parts (the importers, retargeting, the
+// command stack) the way both front ends must agree on.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/status.h"
+#include "core/command/command.h"
+#include "core/io/retarget/retarget.h"
+#include "core/project/project.h"
+#include "core/skeleton/skeleton.h"
+
+namespace kinevo::session {
+
+struct ImportOptions {
+  // A character of the project that every clip is retargeted onto; empty:
+  // the file's characters are added as new characters with their clips.
+  std::string onto_character;
+  // With onto_character: source joint -> target joint. Empty: each clip's
+  // core::DefaultJointMap(source skeleton, target skeleton).
+  core::JointMap joint_map;
+  // Whether a file without animation is an error ("the file holds no
+  // animation"). The editor has nothing to add then; the CLI may import a
+  // bare skeleton as a character.
+  bool require_animation = true;
+};
+
+// Imports `file` (.gltf / .glb / .bvh by extension, any case) against
+// `project` without changing it. Clip, character and node names are made
+// unique (UniqueName: " (2)"); clips follow their character's new name; a
+// new character stands 1.5 m along +X beside the previous ones. The macro
+// command, labelled "Import FILE (N clips[ onto CHARACTER])", holds one
+// AddCharacterCommand per character and one core::AddClipCommand per clip:
+// one undo step. `warnings` receives the importer's notes. Errors name the
+// file and the place in it.
+core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
+    const core::Project& project, const std::string& file, const ImportOptions& options,
+    std::vector<std::string>* warnings = nullptr);
+
+// Adds a character (a top-level node + `skeleton`) named `name`, 1.5 m along
+// +X per character already in the scene (as in the demo: beside the others,
+// not inside them). Apply fails when a character or node already has the
+// name. Undo restores the scene as it was, which is exact because nothing
+// else changes the scene in between on an undo stack.
+std::unique_ptr<core::Command> AddCharacterCommand(std::string name, core::Skeleton skeleton);
+
+}  // namespace kinevo::session
