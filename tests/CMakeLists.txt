@@ -41,6 +41,9 @@ endif()
 if(TARGET kinevo_evolve)
   kinevo_add_tests(evolve "kinevo_core;kinevo_evolve")
 endif()
+if(TARGET kinevo_session)
+  kinevo_add_tests(session "kinevo_core;kinevo_assets;kinevo_evolve;kinevo_learn;kinevo_session")
+endif()
 
 # The module include rules of DESIGN §2.
 add_test(NAME tools.include_rules

@@ -24,8 +24,8 @@ struct ImportOptions {
   // A character of the project that every clip is retargeted onto; empty:
   // the file's characters are added as new characters with their clips.
   std::string onto_character;
-  // With onto_character: source joint -> target joint. Empty: each clip's
-  // core::DefaultJointMap(source skeleton, target skeleton).
+  // With onto_character: target joint -> source joint (core::LoadJointMap).
+  // Empty: each clip's core::DefaultJointMap(source skeleton, target skeleton).
   core::JointMap joint_map;
   // Whether a file without animation is an error ("the file holds no
   // animation"). The editor has nothing to add then; the CLI may import a
