@@ -8,14 +8,12 @@
 #include <vector>
 
 #include "app/cli/cli_args.h"
-#include "assets/characters/classifier_sections.h"
-#include "assets/characters/humanoid.h"
-#include "assets/characters/walker.h"
 #include "core/io/retarget/retarget.h"
 #include "core/project/project_io.h"
 #include "learn/classifier/dataset.h"
 #include "learn/classifier/motion_classifier.h"
 #include "learn/classifier/motion_source.h"
+#include "session/learning/classifier_setup.h"
 
 namespace kinevo::app {
 
@@ -39,37 +37,6 @@ bool ParseFeatures(std::string_view text, learn::SpectrumOptions* spectrum) {
     text = plus == std::string_view::npos ? std::string_view() : text.substr(plus + 1);
   }
   return spectrum->real || spectrum->imaginary || spectrum->magnitude;
-}
-
-// The dataset's sections, or the bundled character's (ClassifierSections).
-core::Expected<std::vector<learn::Section>> SectionsFor(const learn::MotionDataset& dataset,
-                                                        const std::string& dataset_path) {
-  if (!dataset.sections.empty()) return dataset.sections;
-  if (dataset.character.empty()) {
-    return core::Status::Error(dataset_path +
-                               ": gives neither \"sections\" nor a \"character\" whose sections "
-                               "Kinevo knows");
-  }
-  std::vector<learn::Section> sections;
-  for (const assets::SectionDofNames& named : assets::ClassifierSections(dataset.character)) {
-    learn::Section section{named.name, {}};
-    for (const std::string& dof : named.dofs) {
-      const int d = dataset.skeleton.FindDof(dof);
-      if (d < 0) {
-        return core::Status::Error(dataset_path + " /character: character \"" + dataset.character +
-                                   "\" has no DOF \"" + dof + "\" of the bundled " +
-                                   dataset.character + "'s sections");
-      }
-      section.dofs.push_back(d);
-    }
-    sections.push_back(std::move(section));
-  }
-  if (sections.empty()) {
-    return core::Status::Error(dataset_path + ": character \"" + dataset.character +
-                               "\" is not a bundled character (humanoid, walker): list its "
-                               "\"sections\" in the dataset");
-  }
-  return sections;
 }
 
 std::string Probabilities(const std::vector<std::string>& labels, const std::vector<double>& p) {
@@ -170,21 +137,18 @@ int RunTrainCommand(Args args) {
 
   auto dataset = learn::LoadDataset(dataset_path);
   if (!dataset.ok()) return Fail(kSelf, dataset.message());
-  auto sections = SectionsFor(*dataset, dataset_path);
-  if (!sections.ok()) return Fail(kSelf, sections.message());
-  config.sections = std::move(sections).value();
-  if (dataset->has_spectrum) config.spectrum = dataset->spectrum;
-  if (!features.empty()) ParseFeatures(features, &config.spectrum);
-  if (samples > 0) config.spectrum.sample_count = samples;
-  if (bins > 0) config.spectrum.bin_count = bins;
-  if (first_bin >= 0) config.spectrum.first_bin = first_bin;
-  config.labels = learn::DatasetLabels(*dataset);
-  config.character = dataset->character;
-  if (core::Status s = config.Validate(); !s.ok()) return Fail(kSelf, s.message());
-  if (!augment) dataset->has_augment = false;
-  auto examples = learn::TrainingExamples(*dataset);
-  if (!examples.ok()) return Fail(kSelf, dataset_path + " /augment: " + examples.message());
-  if (examples->empty()) return Fail(kSelf, dataset_path + ": has no training examples");
+  session::SpectrumOverride spectrum;
+  if (!features.empty()) {
+    spectrum.features.emplace();
+    ParseFeatures(features, &*spectrum.features);
+  }
+  spectrum.sample_count = samples;
+  spectrum.bin_count = bins;
+  spectrum.first_bin = first_bin;
+  auto setup = session::MakeTrainingSetup(*dataset, dataset_path, config, spectrum, augment);
+  if (!setup.ok()) return Fail(kSelf, setup.message());
+  config = std::move(setup->config);
+  const std::vector<learn::LabelledMotion>* examples = &setup->examples;
 
   auto classifier = learn::MotionClassifier::Create(config);
   if (!classifier.ok()) return Fail(kSelf, classifier.message());
@@ -246,15 +210,10 @@ int RunTrainCommand(Args args) {
 
 namespace {
 
-struct Target {
-  std::string name;
-  core::Skeleton skeleton;
-};
-
 // The skeleton captures are retargeted onto: --character PROJECT:NAME, else
 // the model's bundled character.
-core::Expected<Target> TargetFor(const learn::MotionClassifier& classifier,
-                                 const std::string& character_option) {
+core::Expected<session::ClassifierTarget> TargetFor(const learn::MotionClassifier& classifier,
+                                                    const std::string& character_option) {
   if (!character_option.empty()) {
     const size_t colon = character_option.rfind(':');
     if (colon == std::string::npos) {
@@ -265,64 +224,12 @@ core::Expected<Target> TargetFor(const learn::MotionClassifier& classifier,
     const std::string name = character_option.substr(colon + 1);
     auto project = core::LoadProject(path);
     if (!project.ok()) return project.status();
-    const int c = project->scene.FindCharacter(name);
-    if (c < 0) return core::Status::Error(path + ": has no character \"" + name + "\"");
-    return Target{name, project->scene.characters[static_cast<size_t>(c)].skeleton};
+    return session::ProjectTarget(*project, path, name);
   }
-  const std::string& name = classifier.config().character;
-  if (name == assets::kHumanoidName) return Target{name, assets::MakeHumanoid()};
-  if (name == assets::kWalkerName) return Target{name, assets::MakeWalker()};
-  return core::Status::Error(
-      name.empty() ? "the model does not say which character it reads: pass --character "
-                     "PROJECT:NAME"
-                   : "the model reads character \"" + name +
-                         "\", which is not bundled: pass --character PROJECT:NAME");
-}
-
-// A CLIP argument as baked motions on the target skeleton.
-core::Expected<std::vector<learn::NamedMotion>> MotionsOf(const std::string& argument,
-                                                          const Target& target,
-                                                          const core::JointMap& map) {
-  std::string path = argument, clip_name;
-  const size_t kinevo = argument.rfind(".kinevo:");
-  if (kinevo != std::string::npos) {
-    path = argument.substr(0, kinevo + 7);
-    clip_name = argument.substr(kinevo + 8);
-  }
-  if (!path.ends_with(".kinevo"))
-    return learn::LoadCaptureMotions(path, target.skeleton, target.name, map);
-  auto project = core::LoadProject(path);
-  if (!project.ok()) return project.status();
-  std::vector<learn::NamedMotion> motions;
-  for (const core::Clip& clip : project->clips) {
-    if (!clip_name.empty() && clip.name != clip_name) continue;
-    const core::Skeleton* skeleton = project->SkeletonFor(clip);
-    if (skeleton == nullptr) {
-      return core::Status::Error(path + ": clip \"" + clip.name + "\" names character \"" +
-                                 clip.character + "\", which the project does not have");
-    }
-    core::Expected<core::BakedClip> baked = core::Status::Error("");
-    if (clip.character == target.name && skeleton->DofCount() == target.skeleton.DofCount()) {
-      baked = core::Bake(clip, *skeleton);
-    } else {
-      auto retargeted =
-          core::RetargetClip(clip, *skeleton, target.skeleton, target.name,
-                             map.empty() ? learn::JointMapByName(*skeleton, target.skeleton) : map);
-      if (!retargeted.ok()) {
-        return core::Status::Error(path + ": cannot retarget clip \"" + clip.name + "\" onto " +
-                                   target.name + ": " + retargeted.message());
-      }
-      baked = core::Bake(*retargeted, target.skeleton);
-    }
-    if (!baked.ok())
-      return core::Status::Error(path + ": clip \"" + clip.name + "\": " + baked.message());
-    motions.push_back({path + ":" + clip.name, std::move(baked).value()});
-  }
-  if (motions.empty()) {
-    return core::Status::Error(
-        path + (clip_name.empty() ? ": has no clips" : ": has no clip \"" + clip_name + "\""));
-  }
-  return motions;
+  auto bundled = session::BundledTarget(classifier);
+  if (!bundled.ok())
+    return core::Status::Error(bundled.message() + ": pass --character PROJECT:NAME");
+  return bundled;
 }
 
 }  // namespace
@@ -370,7 +277,7 @@ int RunClassifyCommand(Args args) {
   }
   const std::vector<std::string>& labels = classifier->labels();
   for (const std::string& argument : clips) {
-    auto motions = MotionsOf(argument, *target, map);
+    auto motions = session::LoadMotions(argument, *target, map);
     if (!motions.ok()) return Fail(kSelf, motions.message());
     for (learn::NamedMotion& motion : *motions) {
       std::string name =

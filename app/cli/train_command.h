@@ -1,7 +1,8 @@
 // `kinevo-cli train DATASET -o MODEL` and `kinevo-cli classify MODEL CLIP...`:
 // learn/'s motion classifier from the command line (docs/LEARNING.md §8).
-// app/ is where a dataset's character meets the bundled characters'
-// sections (assets/characters/classifier_sections.h).
+// The training setup and the retarget-or-bake rule are the session layer's
+// (session/learning/classifier_setup.h), which the editor uses too; this
+// file parses arguments and prints.
 #pragma once
 
 #include <span>
