@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Checks the module include rules of DESIGN §2:
 #   core/   includes nothing of ui/, evolve/, learn/, app/, ImGui or Vulkan;
-#   evolve/ and learn/ never include each other, nor ui/ or app/;
+#   evolve/ and learn/ never include each other, nor session/, ui/ or app/;
+#   session/ (the layer that plugs learn into evolve) includes core, assets,
+#   evolve and learn, never ui/, app/, ImGui, GLFW or Vulkan;
 #   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers.
 # Prints every violation as file:line and exits 1 if there is any.
 set -u
@@ -24,9 +26,11 @@ check() {  # check DIR REGEX WHY
 
 gfx='imgui|vulkan/|GLFW/|backends/imgui'
 check core "ui/|evolve/|learn/|app/|$gfx" "core/ must not include ui, evolve, learn, app, ImGui or Vulkan"
-check evolve "learn/|ui/|app/|$gfx" "evolve/ must not include learn, ui, app, ImGui or Vulkan"
-check learn "evolve/|ui/|app/|$gfx" "learn/ must not include evolve, ui, app, ImGui or Vulkan"
-check assets "ui/|evolve/|learn/|app/|$gfx" "assets/ code must build on core alone"
+check core "session/" "core/ must not include session"
+check evolve "learn/|session/|ui/|app/|$gfx" "evolve/ must not include learn, session, ui, app, ImGui or Vulkan"
+check learn "evolve/|session/|ui/|app/|$gfx" "learn/ must not include evolve, session, ui, app, ImGui or Vulkan"
+check session "ui/|app/|$gfx" "session/ must not include ui, app, ImGui, GLFW or Vulkan"
+check assets "ui/|evolve/|learn/|session/|app/|$gfx" "assets/ code must build on core alone"
 
 # The checker must itself catch a violation: run it on a planted file.
 if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
@@ -35,6 +39,15 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   printf '#include "learn/mogen/mogen.h"\n' > "$tmp/core/bad.cpp"
   if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
     echo "include_rules.sh self-test failed: a planted core -> learn include was not reported"
+    status=1
+  fi
+  rm -rf "$tmp"
+  # The session layer sits below ui/: a planted session -> ui include too.
+  tmp=$(mktemp -d)
+  mkdir -p "$tmp/session/evolution"
+  printf '#include "ui/panels/menu_bar.h"\n' > "$tmp/session/evolution/bad.cpp"
+  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
+    echo "include_rules.sh self-test failed: a planted session -> ui include was not reported"
     status=1
   fi
   rm -rf "$tmp"
