@@ -1,7 +1,10 @@
 #include "session/evolution/evolve_setup.h"
 
 // Section index: Reader (values with their JSON path), MakeTerm (the fitness
-// term factory), ReadGa (the GA settings), MakeEvolveSetup, LoadEvolveSetup.
+// term factory), ReadGa (the GA settings); settings -> setup (the checks
+// shared with the JSON reader, the root-motion ramp, MakeEvolveSetup from
+// EvolveSettings); JSON -> settings (MakeEvolveSetup from JSON,
+// LoadEvolveSetup).
 
 #include <algorithm>
 #include <cmath>
@@ -343,6 +346,141 @@ Status ReadGa(const Reader& r, const json& c, evolve::GaConfig* ga) {
 
 }  // namespace
 
+// ---- Settings -> setup: the checks a panel's settings need too ----------------
+
+namespace {
+
+// "" when `name` is a clip of the project animating `character`, else what
+// is wrong (the JSON reader prefixes the path, the builder its own name).
+std::string ClipProblem(const core::Project& project, const std::string& name,
+                        const std::string& character, const core::Clip** out) {
+  const int i = project.FindClip(name);
+  if (i < 0) return "no clip \"" + name + "\" in the project";
+  *out = &project.clips[static_cast<size_t>(i)];
+  if ((*out)->character != character) {
+    return "clip \"" + name + "\" animates \"" + (*out)->character + "\", not \"" + character +
+           "\"";
+  }
+  return "";
+}
+
+std::string CharacterProblem(const core::Project& project, const std::string& character) {
+  return project.scene.FindCharacter(character) < 0
+             ? "no character \"" + character + "\" in the project"
+             : "";
+}
+
+std::string ElitismProblem(int elitism, int population) {
+  return elitism >= population
+             ? "must be smaller than the population (" + std::to_string(population) + ")"
+             : "";
+}
+
+// Root motion: replaces a DOF's base curve by a ramp rate * t, so an
+// in-place cycle can travel (the walk-past-a-box experiment).
+void ApplyRootMotion(const core::Skeleton& skeleton, const EvolveSettings::RootMotion& rm,
+                     core::Clip& base) {
+  const std::string& dof_name = skeleton.Dofs()[static_cast<size_t>(rm.dof)].name;
+  auto it = std::find_if(base.channels.begin(), base.channels.end(), [&](const auto& ch) {
+    return ch.kind == core::ChannelKind::kDof && ch.target == dof_name;
+  });
+  if (it == base.channels.end()) {
+    base.channels.push_back({dof_name, core::ChannelKind::kDof, {}});
+    it = base.channels.end() - 1;
+  }
+  it->curve.Clear();
+  it->curve.set_extrapolation(core::Extrapolation::kLinear);
+  it->curve.InsertKey(core::MakeKey(0.0f, 0.0f, core::Interpolation::kLinear));
+  it->curve.InsertKey(core::MakeKey(base.duration, static_cast<float>(rm.rate) * base.duration,
+                                    core::Interpolation::kLinear));
+}
+
+}  // namespace
+
+std::vector<int> EvolvedDofs(const EvolveSettings& settings) {
+  if (!settings.evolved_dofs.empty()) return settings.evolved_dofs;
+  std::vector<int> evolved;
+  for (const EvolveSettings::Example& e : settings.examples) {
+    for (int d : e.dofs) {
+      if (std::find(evolved.begin(), evolved.end(), d) == evolved.end()) evolved.push_back(d);
+    }
+  }
+  return evolved;
+}
+
+Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
+                                      const EvolveSettings& settings) {
+  auto fail = [](const std::string& what) { return Status::Error("evolution settings: " + what); };
+  if (std::string w = CharacterProblem(project, settings.character); !w.empty()) return fail(w);
+  const core::Skeleton& skeleton =
+      project.scene.characters[static_cast<size_t>(project.scene.FindCharacter(settings.character))]
+          .skeleton;
+  auto dof_problem = [&](int d) {
+    return d < 0 || d >= skeleton.DofCount()
+               ? "DOF " + std::to_string(d) + " is not a DOF of \"" + settings.character + "\""
+               : std::string();
+  };
+  const core::Clip* base_ptr = nullptr;
+  if (std::string w = ClipProblem(project, settings.base_clip, settings.character, &base_ptr);
+      !w.empty()) {
+    return fail("base clip: " + w);
+  }
+  core::Clip base = *base_ptr;
+  for (const EvolveSettings::RootMotion& rm : settings.root_motion) {
+    if (std::string w = dof_problem(rm.dof); !w.empty()) return fail("root motion: " + w);
+    ApplyRootMotion(skeleton, rm, base);
+  }
+  if (settings.max_points < 2) return fail("max_points must be >= 2");
+  if (settings.examples.empty()) return fail("no example motion");
+  std::vector<evolve::ExampleMotion> examples;
+  for (const EvolveSettings::Example& e : settings.examples) {
+    evolve::ExampleMotion ex;
+    if (std::string w = ClipProblem(project, e.clip, settings.character, &ex.clip); !w.empty()) {
+      return fail("example: " + w);
+    }
+    for (int d : e.dofs) {
+      if (std::string w = dof_problem(d); !w.empty())
+        return fail("example \"" + e.clip + "\": " + w);
+    }
+    ex.interesting_dofs = e.dofs;
+    examples.push_back(std::move(ex));
+  }
+  const std::vector<int> evolved = EvolvedDofs(settings);
+  for (int d : evolved) {
+    if (std::string w = dof_problem(d); !w.empty()) return fail("evolved DOFs: " + w);
+  }
+  if (evolved.empty()) return fail("no DOF is marked interesting");
+  if (settings.population < 2) return fail("the population must be >= 2");
+  if (std::string w = ElitismProblem(settings.ga.elitism, settings.population); !w.empty()) {
+    return fail("elitism " + w);
+  }
+  if (settings.keep < 1 || settings.keep > settings.population) {
+    return fail("keep must be in [1, the population]");
+  }
+  if (settings.name_prefix.empty()) return fail("the clip name prefix must not be empty");
+  if (settings.fitness.empty()) return fail("no fitness term");
+
+  EvolveSetup setup;
+  setup.character = settings.character;
+  setup.ga = settings.ga;
+  setup.generations = settings.generations;
+  setup.keep = settings.keep;
+  setup.name_prefix = settings.name_prefix;
+  setup.limits = evolve::GeneLimitsFor(skeleton, evolved, settings.max_points);
+  const evolve::SlotChoices choices =
+      evolve::MakeSlotChoices(skeleton, base, examples, evolved, settings.max_points);
+  evolve::InitialPopulationConfig init;
+  init.size = settings.population;
+  init.seed = setup.ga.seed;
+  setup.initial = evolve::InitialPopulation(choices, setup.limits, init);
+  auto problem = evolve::MotionProblem::Make(skeleton, std::move(base), settings.fitness);
+  if (!problem.ok()) return problem.status();
+  setup.problem = std::move(problem.value());
+  return setup;
+}
+
+// ---- JSON -> settings ------------------------------------------------------------
+
 Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& c,
                                       const std::string& source) {
   const Reader r(source);
@@ -368,32 +506,22 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
                      "name_prefix",
                      "root_motion",
                      "fitness"}));
-  EvolveSetup setup;
-  KINEVO_TRY(r.String(c, "", "character", &setup.character, true));
-  const int ci = project.scene.FindCharacter(setup.character);
-  if (ci < 0)
-    return r.Fail("/character", "no character \"" + setup.character + "\" in the project");
-  const core::Skeleton& skeleton = project.scene.characters[static_cast<size_t>(ci)].skeleton;
-
-  std::string base_name;
-  KINEVO_TRY(r.String(c, "", "base_clip", &base_name, true));
-  auto clip_of = [&](const std::string& name, const std::string& path,
-                     const core::Clip** out) -> Status {
-    const int i = project.FindClip(name);
-    if (i < 0) return r.Fail(path, "no clip \"" + name + "\" in the project");
-    *out = &project.clips[static_cast<size_t>(i)];
-    if ((*out)->character != setup.character) {
-      return r.Fail(path, "clip \"" + name + "\" animates \"" + (*out)->character + "\", not \"" +
-                              setup.character + "\"");
-    }
-    return Status::Ok();
+  EvolveSettings settings;
+  KINEVO_TRY(r.String(c, "", "character", &settings.character, true));
+  if (std::string w = CharacterProblem(project, settings.character); !w.empty()) {
+    return r.Fail("/character", w);
+  }
+  const core::Skeleton& skeleton =
+      project.scene.characters[static_cast<size_t>(project.scene.FindCharacter(settings.character))]
+          .skeleton;
+  auto clip_of = [&](const std::string& name, const std::string& path) -> Status {
+    const core::Clip* clip = nullptr;
+    const std::string w = ClipProblem(project, name, settings.character, &clip);
+    return w.empty() ? Status::Ok() : r.Fail(path, w);
   };
-  const core::Clip* base_ptr = nullptr;
-  KINEVO_TRY(clip_of(base_name, "/base_clip", &base_ptr));
-  core::Clip base = *base_ptr;
+  KINEVO_TRY(r.String(c, "", "base_clip", &settings.base_clip, true));
+  KINEVO_TRY(clip_of(settings.base_clip, "/base_clip"));
 
-  // Root motion: replaces a DOF's base curve by a ramp rate * t, so an
-  // in-place cycle can travel (the walk-past-a-box experiment).
   if (c.contains("root_motion")) {
     const json& rm = c["root_motion"];
     if (!rm.is_array()) return r.Fail("/root_motion", "expected an array");
@@ -402,91 +530,64 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
       KINEVO_TRY(r.Object(rm[i], p));
       KINEVO_TRY(r.Keys(rm[i], p, {"dof", "rate"}));
       if (!rm[i].contains("dof")) return r.Fail(p, "missing \"dof\"");
-      int d = -1;
-      KINEVO_TRY(r.Dof(rm[i]["dof"], p + "/dof", skeleton, &d));
-      double rate = 0;
-      KINEVO_TRY(r.Number(rm[i], p, "rate", &rate));
-      const std::string& dof_name = skeleton.Dofs()[static_cast<size_t>(d)].name;
-      auto it = std::find_if(base.channels.begin(), base.channels.end(), [&](const auto& ch) {
-        return ch.kind == core::ChannelKind::kDof && ch.target == dof_name;
-      });
-      if (it == base.channels.end()) {
-        base.channels.push_back({dof_name, core::ChannelKind::kDof, {}});
-        it = base.channels.end() - 1;
-      }
-      it->curve.Clear();
-      it->curve.set_extrapolation(core::Extrapolation::kLinear);
-      it->curve.InsertKey(core::MakeKey(0.0f, 0.0f, core::Interpolation::kLinear));
-      it->curve.InsertKey(core::MakeKey(base.duration, static_cast<float>(rate) * base.duration,
-                                        core::Interpolation::kLinear));
+      EvolveSettings::RootMotion ramp;
+      KINEVO_TRY(r.Dof(rm[i]["dof"], p + "/dof", skeleton, &ramp.dof));
+      KINEVO_TRY(r.Number(rm[i], p, "rate", &ramp.rate));
+      settings.root_motion.push_back(ramp);
     }
   }
 
-  int max_points = 8;
-  KINEVO_TRY(r.Int(c, "", "max_points", &max_points, 2, 1000));
+  KINEVO_TRY(r.Int(c, "", "max_points", &settings.max_points, 2, 1000));
   if (!c.contains("examples") || !c["examples"].is_array() || c["examples"].empty()) {
     return r.Fail("/examples", "expected a non-empty array of {\"clip\", \"dofs\"}");
   }
-  std::vector<evolve::ExampleMotion> examples;
-  std::vector<int> evolved;
   for (size_t i = 0; i < c["examples"].size(); ++i) {
     const json& e = c["examples"][i];
     const std::string p = "/examples/" + std::to_string(i);
     KINEVO_TRY(r.Object(e, p));
     KINEVO_TRY(r.Keys(e, p, {"clip", "dofs"}));
-    std::string name;
-    KINEVO_TRY(r.String(e, p, "clip", &name, true));
-    evolve::ExampleMotion ex;
-    KINEVO_TRY(clip_of(name, p + "/clip", &ex.clip));
+    EvolveSettings::Example ex;
+    KINEVO_TRY(r.String(e, p, "clip", &ex.clip, true));
+    KINEVO_TRY(clip_of(ex.clip, p + "/clip"));
     if (!e.contains("dofs")) return r.Fail(p, "missing \"dofs\"");
-    KINEVO_TRY(r.DofList(e, p, "dofs", skeleton, &ex.interesting_dofs));
-    for (int d : ex.interesting_dofs) {
-      if (std::find(evolved.begin(), evolved.end(), d) == evolved.end()) evolved.push_back(d);
-    }
-    examples.push_back(std::move(ex));
+    KINEVO_TRY(r.DofList(e, p, "dofs", skeleton, &ex.dofs));
+    settings.examples.push_back(std::move(ex));
   }
-  if (c.contains("evolved_dofs")) KINEVO_TRY(r.DofList(c, "", "evolved_dofs", skeleton, &evolved));
+  if (c.contains("evolved_dofs")) {
+    KINEVO_TRY(r.DofList(c, "", "evolved_dofs", skeleton, &settings.evolved_dofs));
+  }
+  const std::vector<int> evolved = EvolvedDofs(settings);
   if (evolved.empty()) return r.Fail("/examples", "no DOF is marked interesting");
 
-  int population = 20;
-  KINEVO_TRY(r.Int(c, "", "population", &population, 2, 1000000));
-  KINEVO_TRY(r.Int(c, "", "generations", &setup.generations, 0, 1000000));
-  KINEVO_TRY(ReadGa(r, c, &setup.ga));
-  if (setup.ga.elitism >= population) {
-    return r.Fail("/elitism",
-                  "must be smaller than the population (" + std::to_string(population) + ")");
+  KINEVO_TRY(r.Int(c, "", "population", &settings.population, 2, 1000000));
+  KINEVO_TRY(r.Int(c, "", "generations", &settings.generations, 0, 1000000));
+  KINEVO_TRY(ReadGa(r, c, &settings.ga));
+  if (std::string w = ElitismProblem(settings.ga.elitism, settings.population); !w.empty()) {
+    return r.Fail("/elitism", w);
   }
-  KINEVO_TRY(r.Int(c, "", "keep", &setup.keep, 1, population));
-  KINEVO_TRY(r.String(c, "", "name_prefix", &setup.name_prefix, false));
-  if (setup.name_prefix.empty()) return r.Fail("/name_prefix", "must not be empty");
+  KINEVO_TRY(r.Int(c, "", "keep", &settings.keep, 1, settings.population));
+  KINEVO_TRY(r.String(c, "", "name_prefix", &settings.name_prefix, false));
+  if (settings.name_prefix.empty()) return r.Fail("/name_prefix", "must not be empty");
 
   if (!c.contains("fitness") || !c["fitness"].is_array() || c["fitness"].empty()) {
     return r.Fail("/fitness", "expected a non-empty array of terms");
   }
-  evolve::WeightedSum fitness;
   for (size_t i = 0; i < c["fitness"].size(); ++i) {
     const json& t = c["fitness"][i];
     const std::string p = "/fitness/" + std::to_string(i);
     KINEVO_TRY(r.Object(t, p));
     double weight = 1.0;
     KINEVO_TRY(r.Number(t, p, "weight", &weight));
-    auto term = MakeTerm(r, t, p, setup.character, skeleton, evolved,
+    auto term = MakeTerm(r, t, p, settings.character, skeleton, evolved,
                          std::filesystem::path(source).parent_path());
     if (!term.ok()) return core::Status::Error(term.message());
-    fitness.Add(std::move(term.value()), weight);
+    settings.fitness.Add(std::move(term.value()), weight);
   }
 
-  setup.limits = evolve::GeneLimitsFor(skeleton, evolved, max_points);
-  const evolve::SlotChoices choices =
-      evolve::MakeSlotChoices(skeleton, base, examples, evolved, max_points);
-  evolve::InitialPopulationConfig init;
-  init.size = population;
-  init.seed = setup.ga.seed;
-  setup.initial = evolve::InitialPopulation(choices, setup.limits, init);
-
-  auto problem = evolve::MotionProblem::Make(skeleton, std::move(base), std::move(fitness));
-  if (!problem.ok()) return r.Fail("", problem.message());
-  setup.problem = std::move(problem.value());
+  // Everything the builder checks was checked above with its JSON path; what
+  // is left is the problem's own validation (a term against the skeleton).
+  auto setup = MakeEvolveSetup(project, settings);
+  if (!setup.ok()) return r.Fail("", setup.message());
   return setup;
 }
 

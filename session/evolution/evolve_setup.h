@@ -35,7 +35,47 @@ struct EvolveSetup {
   std::string name_prefix = "evolved";  // kept clips are "<prefix>_1", "<prefix>_2", ...
 };
 
-// Reads a config (already parsed JSON) against a project. Errors name
+// What a panel fills (and the JSON config is read into): names of the
+// project's character and clips, DOF indices of that character's skeleton.
+struct EvolveSettings {
+  std::string character;  // a character of the project
+  std::string base_clip;  // a clip of `character`: the DOFs that are not evolved
+  struct Example {
+    std::string clip;       // a clip of `character`
+    std::vector<int> dofs;  // the DOF curves marked interesting in it
+  };
+  std::vector<Example> examples;  // at least one
+  // The genome's slots, in order; empty: every example's DOFs in order of
+  // first mention (EvolvedDofs).
+  std::vector<int> evolved_dofs;
+  // Replaces the base curve of `dof` by the ramp rate * t (units per second),
+  // so an in-place cycle travels.
+  struct RootMotion {
+    int dof = -1;
+    double rate = 0.0;
+  };
+  std::vector<RootMotion> root_motion;
+  int max_points = 8;    // control points per gene, >= 2
+  int population = 20;   // >= 2
+  int generations = 30;  // >= 0
+  evolve::GaConfig ga;   // elitism < population
+  int keep = 1;          // in [1, population]
+  std::string name_prefix = "evolved";
+  evolve::WeightedSum fitness;  // at least one term
+};
+
+// The evolved DOFs of `settings`: evolved_dofs, or the examples' union.
+std::vector<int> EvolvedDofs(const EvolveSettings& settings);
+
+// Builds the setup a panel's settings describe: the base motion with its
+// root-motion ramps, the gene limits, the Cartesian-product initial
+// population (seeded by ga.seed) and the motion problem. Errors start
+// "evolution settings: " and say which value is wrong.
+core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
+                                            const EvolveSettings& settings);
+
+// Reads a config (already parsed JSON) against a project into EvolveSettings,
+// then builds it as above. Errors name
 // `source` (the config file) and the JSON path of the bad value:
 // "evolve.json /selection/tournament_size: expected an integer, got string".
 // A relative classifier model path is relative to `source`'s folder.

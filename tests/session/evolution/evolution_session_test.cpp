@@ -10,6 +10,7 @@
 
 #include "core/command/command.h"
 #include "core/project/project_io.h"
+#include "evolve/fitness/terms.h"
 
 namespace kinevo::session {
 namespace {
@@ -128,13 +129,75 @@ TEST_F(EvolutionSessionTest, ValidateRefusesASetupAPanelLeftIncomplete) {
   EXPECT_FALSE(no_problem.started());
 }
 
-// ---- Valid runs.
-
 std::vector<std::pair<uint64_t, double>> Ranking(const std::vector<evolve::Individual>& sorted) {
   std::vector<std::pair<uint64_t, double>> out;
   for (const evolve::Individual& i : sorted) out.emplace_back(i.id, i.fitness);
   return out;
 }
+
+// What a panel fills: the tiny config's settings, the terms built by hand.
+EvolveSettings TinySettings(const core::Project& project) {
+  const core::Skeleton& walker =
+      project.scene.characters[project.scene.FindCharacter("walker")].skeleton;
+  const std::vector<int> dofs = {walker.FindDof("r_thigh.rx"), walker.FindDof("r_knee.rx")};
+  EvolveSettings s;
+  s.character = "walker";
+  s.base_clip = "walker_kick";
+  s.examples = {{"walker_kick", dofs}, {"walker_jump", dofs}};
+  s.max_points = 6;
+  s.population = 6;
+  s.generations = 3;
+  s.ga.selection.tournament_size = 2;
+  s.ga.mutation.point_probability = 0.3;
+  s.ga.mutation.value_sigma = 0.05;
+  s.ga.elitism = 1;
+  s.ga.seed = 7;
+  s.ga.threads = 1;
+  s.keep = 2;
+  s.fitness.Add(
+      std::make_shared<evolve::MaxHeightTerm>(evolve::EffectorPoint{walker.FindJoint("r_toe_tip")},
+                                              glm::vec3(0.0f, 1.0f, 0.0f)),
+      1.0);
+  s.fitness.Add(std::make_shared<evolve::JerkTerm>(dofs), 0.00001);
+  return s;
+}
+
+TEST_F(EvolutionSessionTest, PanelSettingsWithAWrongValueAreRefused) {
+  EvolveSettings s = TinySettings(project_);
+  s.base_clip = "walk";  // the humanoid's
+  EXPECT_EQ(MakeEvolveSetup(project_, s).status().message(),
+            "evolution settings: base clip: clip \"walk\" animates \"humanoid\", not \"walker\"");
+  s = TinySettings(project_);
+  s.examples[1].dofs.push_back(10);
+  EXPECT_EQ(MakeEvolveSetup(project_, s).status().message(),
+            "evolution settings: example \"walker_jump\": DOF 10 is not a DOF of \"walker\"");
+  s = TinySettings(project_);
+  s.ga.elitism = 6;
+  EXPECT_EQ(MakeEvolveSetup(project_, s).status().message(),
+            "evolution settings: elitism must be smaller than the population (6)");
+  s = TinySettings(project_);
+  s.fitness = {};
+  EXPECT_EQ(MakeEvolveSetup(project_, s).status().message(), "evolution settings: no fitness term");
+}
+
+TEST_F(EvolutionSessionTest, PanelSettingsEvolveAsTheSameConfigDoes) {
+  json c = TinyConfig();
+  c["threads"] = 1;
+  c["fitness"] = json::parse(R"([
+      {"term": "max_height", "weight": 1.0, "joint": "r_toe_tip"},
+      {"term": "jerk", "weight": 0.00001, "dofs": ["r_thigh.rx", "r_knee.rx"]}])");
+  auto from_panel = MakeEvolveSetup(project_, TinySettings(project_));
+  ASSERT_TRUE(from_panel.ok()) << from_panel.message();
+  EvolutionSession panel(std::move(from_panel).value()), config(Setup(c));
+  ASSERT_TRUE(panel.Start().ok());
+  ASSERT_TRUE(config.Start().ok());
+  EXPECT_EQ(Ranking(panel.SortedPopulation()), Ranking(config.SortedPopulation()));
+  panel.Run();
+  config.Run();
+  EXPECT_EQ(Ranking(panel.SortedPopulation()), Ranking(config.SortedPopulation()));
+}
+
+// ---- Valid runs.
 
 TEST_F(EvolutionSessionTest, TheSameSeedGivesTheSamePopulation) {
   EvolutionSession a(Setup(TinyConfig())), b(Setup(TinyConfig()));
