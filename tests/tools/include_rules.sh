@@ -32,25 +32,22 @@ check learn "evolve/|session/|ui/|app/|$gfx" "learn/ must not include evolve, se
 check session "ui/|app/|$gfx" "session/ must not include ui, app, ImGui, GLFW or Vulkan"
 check assets "ui/|evolve/|learn/|session/|app/|$gfx" "assets/ code must build on core alone"
 
-# The checker must itself catch a violation: run it on a planted file.
+# The checker must itself catch a violation: run it on planted files.
+selftest() {  # selftest FILE INCLUDE WHAT
+  local tmp
+  tmp=$(mktemp -d)
+  mkdir -p "$tmp/$(dirname "$1")"
+  printf '#include "%s"\n' "$2" > "$tmp/$1"
+  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
+    echo "include_rules.sh self-test failed: a planted $3 include was not reported"
+    status=1
+  fi
+  rm -rf "$tmp"
+}
 if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
-  tmp=$(mktemp -d)
-  mkdir -p "$tmp/core"
-  printf '#include "learn/mogen/mogen.h"\n' > "$tmp/core/bad.cpp"
-  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
-    echo "include_rules.sh self-test failed: a planted core -> learn include was not reported"
-    status=1
-  fi
-  rm -rf "$tmp"
-  # The session layer sits below ui/: a planted session -> ui include too.
-  tmp=$(mktemp -d)
-  mkdir -p "$tmp/session/evolution"
-  printf '#include "ui/panels/menu_bar.h"\n' > "$tmp/session/evolution/bad.cpp"
-  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
-    echo "include_rules.sh self-test failed: a planted session -> ui include was not reported"
-    status=1
-  fi
-  rm -rf "$tmp"
+  selftest core/bad.cpp learn/mogen/mogen.h "core -> learn"
+  # The session layer sits below ui/.
+  selftest session/evolution/bad.cpp ui/panels/menu_bar.h "session -> ui"
 fi
 
 [ $status -eq 0 ] && echo "include rules: ok"

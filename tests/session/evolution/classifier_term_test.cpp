@@ -4,7 +4,6 @@
 #include "session/evolution/classifier_term.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>  // getpid: one temp folder per test process
 
 #include <filesystem>
 #include <string>
@@ -12,6 +11,7 @@
 #include "core/project/project_io.h"
 #include "learn/classifier/motion_classifier.h"
 #include "session/evolution/evolve_setup.h"
+#include "support/temp_dir.h"
 
 namespace kinevo::session {
 namespace {
@@ -24,15 +24,12 @@ const std::string kDemo = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.ki
 class ClassifierTermTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("kinevo_classifier_term_test_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::TestTempDir("kinevo_classifier_term_test");
     auto loaded = core::LoadProject(kDemo);
     ASSERT_TRUE(loaded.ok()) << loaded.message();
     project_ = std::move(loaded).value();
     walker_ = &project_.scene.characters[project_.scene.FindCharacter("walker")].skeleton;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // A small classifier over three leg DOFs of `trained_on` ("walker" or
   // "humanoid"), trained a few epochs on the demo's kick and jump of that

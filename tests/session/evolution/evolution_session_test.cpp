@@ -11,6 +11,7 @@
 #include "core/command/command.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
+#include "support/undo_redo.h"
 
 namespace kinevo::session {
 namespace {
@@ -273,12 +274,7 @@ TEST_F(EvolutionSessionTest, KeepAddsClipsInOneUndoStepWithUniqueNames) {
   EXPECT_EQ(first.character, "walker");
   EXPECT_FLOAT_EQ(first.duration, 1.2f);
   EXPECT_TRUE(project_.Validate().ok()) << project_.Validate().message();
-  const core::Project after = project_;
-
-  ASSERT_TRUE(undo.Undo(project_));
-  EXPECT_TRUE(project_ == before);
-  ASSERT_TRUE(undo.Redo(project_));
-  EXPECT_TRUE(project_ == after);
+  EXPECT_TRUE(testing::UndoAndRedoRestore(undo, project_, before));
 }
 
 TEST_F(EvolutionSessionTest, KeepingNothingIsRefused) {
