@@ -7,27 +7,38 @@ include(GoogleTest)
 
 set(KINEVO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# kinevo_add_test(MODULE SRC LIBS): one test executable MODULE_NAME.
+function(kinevo_add_test module src libs)
+  get_filename_component(name ${src} NAME_WE)
+  set(target ${module}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
+  target_compile_definitions(${target} PRIVATE
+    KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
+    KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KINEVO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # *_slow_test.cpp: one ctest entry for the whole file, also labelled
+  # `slow`, which the sanitizer run skips.
+  if(name MATCHES "_slow_test$")
+    add_test(NAME ${module}.${name} COMMAND ${target})
+    set_tests_properties(${module}.${name} PROPERTIES LABELS "${module};slow" TIMEOUT 600)
+  else()
+    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${module})
+  endif()
+endfunction()
+
+# kinevo_add_tests(MODULE LIBS [EXCLUDE FILE...]): every *_test.cpp under
+# tests/MODULE/ except the named files (paths relative to tests/MODULE/).
 function(kinevo_add_tests module libs)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "EXCLUDE")
   file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  foreach(skip ${arg_EXCLUDE})
+    list(REMOVE_ITEM tests ${CMAKE_CURRENT_SOURCE_DIR}/${module}/${skip})
+  endforeach()
   foreach(src ${tests})
-    get_filename_component(name ${src} NAME_WE)
-    set(target ${module}_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
-    target_compile_definitions(${target} PRIVATE
-      KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
-      KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      KINEVO_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    # *_slow_test.cpp: one ctest entry for the whole file, also labelled
-    # `slow`, which the sanitizer run skips.
-    if(name MATCHES "_slow_test$")
-      add_test(NAME ${module}.${name} COMMAND ${target})
-      set_tests_properties(${module}.${name} PROPERTIES LABELS "${module};slow" TIMEOUT 600)
-    else()
-      gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
-                           PROPERTIES LABELS ${module})
-    endif()
+    kinevo_add_test(${module} ${src} "${libs}")
   endforeach()
 endfunction()
 
@@ -50,8 +61,17 @@ set_tests_properties(tools.include_rules PROPERTIES LABELS tools)
 # The editor: unit tests of its scene geometry; a screenshot under Xvfb,
 # checked for size, content and the selection colour where the selected joint
 # projects; a scripted session.
+# The headless editor (kinevo_editor): built and run wherever core is, also
+# in scripts/test.sh's stage without the window stack (label `editor`).
+# tests/ui/key_edits_test.cpp tests headless ui/edit/ code; it is linked here
+# and belongs under tests/editor/edit/ once its owner moves it.
+if(TARGET kinevo_editor)
+  kinevo_add_tests(editor "kinevo_core;kinevo_editor")
+  kinevo_add_test(editor ${CMAKE_CURRENT_SOURCE_DIR}/ui/key_edits_test.cpp "kinevo_core;kinevo_editor")
+endif()
+
 if(TARGET kinevo_ui AND TARGET kinevo)
-  kinevo_add_tests(ui "kinevo_core;kinevo_ui")
+  kinevo_add_tests(ui "kinevo_core;kinevo_ui" EXCLUDE key_edits_test.cpp)
   add_executable(ui_screenshot_check ui/screenshot_check.cpp)
   target_link_libraries(ui_screenshot_check PRIVATE kinevo_ui)
   add_test(NAME ui.screenshot

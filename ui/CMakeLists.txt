@@ -1,6 +1,40 @@
-# kinevo_ui: the editor's window, Vulkan renderer and Dear ImGui panels. Only
-# this module and app/ may include ImGui, Vulkan or GLFW headers (DESIGN §2).
-# The module is optional: without ImGui, GLFW, Vulkan or glslc it is skipped.
+# The editor in two libraries (docs/EDITOR.md):
+#   kinevo_editor  headless: editor state, edits, pose pipeline, gizmo math,
+#                  scene mesh, camera framing, autosave policy, preferences,
+#                  frame pacing and the keymap. Needs core and JSON only, so it
+#                  builds and is tested wherever core builds.
+#   kinevo_ui      the window: Dear ImGui panels, the Vulkan renderer, the
+#                  GLFW backend, X11 shared-memory present, offscreen capture,
+#                  image files (OIIO) and UI scripts. Only this module and app/
+#                  may include ImGui, Vulkan or GLFW headers (DESIGN §2). It is
+#                  skipped when that stack is missing or KINEVO_BUILD_WINDOW is
+#                  OFF.
+
+# Headless files stay where callers already include them from (ui/*.h); the
+# folders edit/, pose/ and input/ are headless as a whole, so new files there
+# join the library without a CMake edit.
+set(editor_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/autosave.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/camera_framing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/editor_state.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gizmo.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/preferences.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.cpp)
+file(GLOB editor_folder_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/edit/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pose/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cpp)
+list(APPEND editor_sources ${editor_folder_sources})
+add_library(kinevo_editor STATIC ${editor_sources})
+target_include_directories(kinevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinevo_editor PUBLIC kinevo_core nlohmann_json::nlohmann_json)
+
+option(KINEVO_BUILD_WINDOW "Build the editor's window (kinevo_ui, kinevo); OFF: only the headless kinevo_editor" ON)
+if(NOT KINEVO_BUILD_WINDOW)
+  message(STATUS "kinevo_ui: KINEVO_BUILD_WINDOW is OFF; only the headless kinevo_editor is built")
+  return()
+endif()
+
 find_package(PkgConfig)
 find_package(glfw3 QUIET)
 find_package(Vulkan QUIET)
@@ -40,8 +74,10 @@ set(backend_sources ${KINEVO_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
                     ${KINEVO_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
 set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
-# Every .cpp under ui/ (panels/, script/, ...) belongs to the library.
+# Every other .cpp under ui/ (panels/, script/, backend/, render/, ...) is
+# window-side.
 file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM ui_sources ${editor_sources})
 add_library(kinevo_ui STATIC
   ${ui_sources}
   ${backend_sources}
@@ -50,7 +86,7 @@ target_include_directories(kinevo_ui PUBLIC ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUD
                            /usr/include/imgui/backends
                            PRIVATE ${shader_dir})
 # kinevo_assets: File > New starts from the bundled humanoid.
-target_link_libraries(kinevo_ui PUBLIC kinevo_core kinevo_assets glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
+target_link_libraries(kinevo_ui PUBLIC kinevo_editor kinevo_core kinevo_assets glfw Vulkan::Vulkan ${OIIO_LINK_LIBRARIES}
                       ${IMGUI_LINK_LIBRARIES} X11::X11 X11::Xext)
 # Vulkan create-info structs are initialised as {sType} and filled field by
 # field; the remaining members are zero on purpose.
