@@ -8,8 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
+
+#include "ui/backend/key_input.h"
 
 namespace kinevo::ui {
 namespace {
@@ -57,21 +58,21 @@ struct UiScriptTest : ::testing::Test {
 TEST(ParseKeyChord, ReadsModifiersAndAKey) {
   KeyChord c;
   ASSERT_TRUE(ParseKeyChord("ctrl+z", &c));
-  EXPECT_EQ(c.key, GLFW_KEY_Z);
+  EXPECT_EQ(c.key, Key::kZ);
   EXPECT_TRUE(c.ctrl);
   EXPECT_FALSE(c.shift);
   ASSERT_TRUE(ParseKeyChord("shift+ctrl+z", &c));
   EXPECT_TRUE(c.ctrl && c.shift && !c.alt);
   ASSERT_TRUE(ParseKeyChord("Home", &c));
-  EXPECT_EQ(c.key, GLFW_KEY_HOME);
+  EXPECT_EQ(c.key, Key::kHome);
   ASSERT_TRUE(ParseKeyChord("t", &c));
-  EXPECT_EQ(c.key, GLFW_KEY_T);
+  EXPECT_EQ(c.key, Key::kT);
   ASSERT_TRUE(ParseKeyChord("alt+f5", &c));
-  EXPECT_EQ(c.key, GLFW_KEY_F5);
+  EXPECT_EQ(c.key, Key::kF5);
   EXPECT_TRUE(c.alt);
   ASSERT_TRUE(ParseKeyChord("shift", &c, /*modifiers_only=*/true));
   EXPECT_TRUE(c.shift);
-  EXPECT_EQ(c.key, -1);
+  EXPECT_EQ(c.key, Key::kNone);
 }
 
 TEST(ParseKeyChord, RejectsUnknownKeysAndMisplacedParts) {
@@ -127,7 +128,7 @@ TEST_F(UiScriptTest, ClickOnAnAnchorWithAModifier) {
   EXPECT_EQ(io.MousePos.x, 300.0f);
   EXPECT_TRUE(io.MouseDown[0]);
   EXPECT_TRUE(io.KeyShift);
-  EXPECT_TRUE(io.KeysDown[GLFW_KEY_LEFT_SHIFT]);
+  EXPECT_TRUE(io.KeysDown[ImGuiKeyIndex(Key::kLeftShift)]);
 }
 
 TEST_F(UiScriptTest, AnUnknownAnchorNamesTheNearestOnes) {
@@ -175,12 +176,12 @@ TEST_F(UiScriptTest, PressHoldsTheKeyForOneFrameWithItsModifiers) {
   ASSERT_TRUE(Run("press shift+ctrl+z"));
   ASSERT_EQ(script.pending().size(), 2u);
   Frame();
-  EXPECT_TRUE(io.KeysDown[GLFW_KEY_Z]);
+  EXPECT_TRUE(io.KeysDown[ImGuiKeyIndex(Key::kZ)]);
   EXPECT_TRUE(io.KeyCtrl);
   EXPECT_TRUE(io.KeyShift);
   EXPECT_FALSE(io.KeyAlt);
   Frame();
-  EXPECT_FALSE(io.KeysDown[GLFW_KEY_Z]);
+  EXPECT_FALSE(io.KeysDown[ImGuiKeyIndex(Key::kZ)]);
   EXPECT_FALSE(io.KeyCtrl);
   EXPECT_FALSE(io.KeyShift);
 }

@@ -7,10 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui/backend/key_input.h"
 #include "ui/panels/panel.h"
-
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 
 namespace kinevo::ui {
 namespace {
@@ -117,8 +115,8 @@ void ClipTracks::Draw(EditorState& s) {
 
   // Delete / X removes the selected strip while the view is hovered.
   if (over_panel && !io.WantTextInput && !dragging_ &&
-      (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) &&
-      selected_track_ >= 0 && selected_track_ < track_count && selected_strip_ >= 0 &&
+      (KeyPressed(Key::kDelete, false) || KeyPressed(Key::kX, false)) && selected_track_ >= 0 &&
+      selected_track_ < track_count && selected_strip_ >= 0 &&
       selected_strip_ < static_cast<int>(tl.tracks[selected_track_].strips.size())) {
     s.Execute(core::RemoveStripCommand(selected_track_, selected_strip_));
     selected_strip_ = -1;
@@ -464,7 +462,7 @@ void ClipTracks::HandleInput(EditorState& s, ImVec2 lo, bool hovered) {
       const int now = FindStrip(s.project.timeline.tracks[drag_.track], drag_applied_);
       if (now >= 0) selected_strip_ = now;
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    if (KeyPressed(Key::kEscape, false)) {
       live_.Cancel(s);
       dragging_ = false;
       selected_strip_ = drag_.strip;

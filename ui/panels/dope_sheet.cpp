@@ -8,10 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui/backend/key_input.h"
 #include "ui/panels/panel.h"
-
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 
 namespace kinevo::ui {
 namespace {
@@ -235,7 +233,7 @@ void DopeSheet::Draw(EditorState& s) {
     ImGui::SetNextItemWidth(120);
     ImGui::InputFloat("Factor", &scale_field_, 0.1f, 0.5f, "%.3f");
     scale_field_ = std::clamp(scale_field_, 0.01f, 100.0f);
-    if (ImGui::Button("Apply") || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
+    if (ImGui::Button("Apply") || KeyPressed(Key::kEnter, false)) {
       ApplyScale(s, scale_field_);
       ImGui::CloseCurrentPopup();
     }
@@ -518,11 +516,10 @@ void DopeSheet::HandleKeyArea(EditorState& s, const core::Clip& clip,
     }
     s.status = "Scale keys " + std::to_string(factor).substr(0, 4) + " about frame " +
                std::to_string(s.Frame()) + ": click to apply, Esc to cancel";
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || KeyPressed(Key::kEnter)) {
       live_.Finish(s);
       drag_ = Drag::kNone;
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
-               ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || KeyPressed(Key::kEscape)) {
       live_.Cancel(s);
       s.selected_keys = drag_keys_;
       s.Log("Scale cancelled");
@@ -634,7 +631,7 @@ void DopeSheet::HandleKeyArea(EditorState& s, const core::Clip& clip,
 void DopeSheet::HandleShortcuts(EditorState& s, const core::Clip& clip) {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-  if (drag_ == Drag::kMove && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+  if (drag_ == Drag::kMove && KeyPressed(Key::kEscape, false)) {
     live_.Cancel(s);
     s.selected_keys = drag_keys_;
     drag_ = Drag::kNone;
@@ -643,20 +640,20 @@ void DopeSheet::HandleShortcuts(EditorState& s, const core::Clip& clip) {
   }
   if (drag_ != Drag::kNone) return;
   const bool ctrl = io.KeyCtrl, alt = io.KeyAlt;
-  if (ImGui::IsKeyPressed(GLFW_KEY_A, false) && !ctrl) {
+  if (KeyPressed(Key::kA, false) && !ctrl) {
     if (alt) {
       s.selected_keys.clear();
     } else {
       s.selected_keys = AllKeys(clip);
     }
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) {
+  if (KeyPressed(Key::kDelete, false) || KeyPressed(Key::kX, false)) {
     Delete(s, clip);
   }
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_C, false)) Copy(s, clip);
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_V, false)) Paste(s);
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_D, false)) Duplicate(s, clip);
-  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+  if (ctrl && KeyPressed(Key::kC, false)) Copy(s, clip);
+  if (ctrl && KeyPressed(Key::kV, false)) Paste(s);
+  if (ctrl && KeyPressed(Key::kD, false)) Duplicate(s, clip);
+  if (!ctrl && KeyPressed(Key::kS, false)) {
     if (s.selected_keys.empty()) {
       s.LogError("Scale keys: select keys first (click, Shift-click or drag a box)");
     } else {
@@ -667,7 +664,7 @@ void DopeSheet::HandleShortcuts(EditorState& s, const core::Clip& clip) {
       applied_scale_ = 1.0f;
     }
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) {
+  if (KeyPressed(Key::kHome, false)) {
     view_t0_ = s.TimeStart();
     view_t1_ = std::max(s.TimeEnd(), s.TimeStart() + 1e-2f);
   }

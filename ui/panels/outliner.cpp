@@ -1,11 +1,10 @@
 #include "ui/panels/outliner.h"
 
-#include <GLFW/glfw3.h>
-
 #include <algorithm>
 #include <cstdio>
 
 #include "core/project/project_io.h"
+#include "ui/backend/key_input.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -400,7 +399,7 @@ void Outliner::Draw(EditorState& s) {
   // F over the outliner frames the selection, as over the viewport.
   if (ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows) && !io.WantTextInput &&
       !io.KeyCtrl && !io.KeyAlt &&
-      (ImGui::IsKeyPressed(GLFW_KEY_F, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_DECIMAL, false)) &&
+      (KeyPressed(Key::kF, false) || KeyPressed(Key::kKeypadDecimal, false)) &&
       (s.selection.character >= 0 || s.selected_node >= 0)) {
     s.frame_selected_requested = true;
   }

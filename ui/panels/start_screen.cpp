@@ -7,10 +7,9 @@
 
 #include "imgui.h"
 #include "ui/panels/menu_bar.h"
+#include "ui/backend/key_input.h"
 #include "ui/panels/panel.h"
 #include "ui/preferences.h"
-// After menu_bar.h: it may bring GLFW in with Vulkan (ui/renderer.h).
-#include <GLFW/glfw3.h>
 
 namespace kinevo::ui {
 namespace fs = std::filesystem;
@@ -273,12 +272,12 @@ void StartScreen::Draw(EditorState& s, MenuBar& menu) {
   ImGui::End();
 
   // The shortcuts it shows work here too (the editor's are off while it is up).
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) action = Action::kNew;
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) action = Action::kOpen;
+  if (io.KeyCtrl && KeyPressed(Key::kN, false)) action = Action::kNew;
+  if (io.KeyCtrl && KeyPressed(Key::kO, false)) action = Action::kOpen;
   const bool clicked_outside = frames_open_ > 1 && !inside &&
                                (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
                                 ImGui::IsMouseClicked(ImGuiMouseButton_Right));
-  if (action != Action::kNone || clicked_outside || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+  if (action != Action::kNone || clicked_outside || KeyPressed(Key::kEscape, false)) {
     Close(s);
   }
   switch (action) {

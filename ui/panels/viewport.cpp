@@ -3,8 +3,6 @@
 // Section index: helpers; framing; input (tools, camera, picking, drags);
 // overlay (text, axes, toolbar, rings, IK).
 
-#include <GLFW/glfw3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +11,7 @@
 
 #include "imgui.h"
 #include "ui/camera_framing.h"
+#include "ui/backend/key_input.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -299,23 +298,23 @@ void Viewport::HandleInput(EditorState& s, const SceneGeometry& geometry,
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const bool hovered = MouseInViewport(s) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
                        !ImGui::IsAnyItemActive();
-  if ((ring_drag_.active || ik_drag_.active) && (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) ||
-                                                 ImGui::IsMouseClicked(ImGuiMouseButton_Right))) {
+  if ((ring_drag_.active || ik_drag_.active) &&
+      (KeyPressed(Key::kEscape, false) || ImGui::IsMouseClicked(ImGuiMouseButton_Right))) {
     CancelDrag(s);
   }
   const bool dragging = ring_drag_.active || ik_drag_.active;
 
   // Panel keys, Blender's: R rotate, G grab (IK), F / numpad . frame selected.
   if (hovered && !io.WantTextInput && !dragging && !io.KeyCtrl && !io.KeyAlt) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) {
+    if (KeyPressed(Key::kR, false)) {
       tool_ = ViewportTool::kRotate;
       s.Log("Rotate: drag a ring of the selected joint (Esc or right click cancels)");
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) {
+    if (KeyPressed(Key::kG, false)) {
       tool_ = ViewportTool::kIk;
       s.Log("IK: drag a hand, foot or tip (Esc or right click cancels)");
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_DECIMAL, false)) {
+    if (KeyPressed(Key::kF, false) || KeyPressed(Key::kKeypadDecimal, false)) {
       s.frame_selected_requested = true;
     }
   }

@@ -13,45 +13,15 @@
 #include <csignal>
 #include <thread>
 
-#include <GLFW/glfw3.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/curve/curve.h"
 #include "core/curve/curve_names.h"
+#include "ui/backend/key_input.h"
 
 namespace kinevo::ui {
 
 namespace {
-
-int NamedKey(const std::string& name) {
-  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
-  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
-  if (name.size() >= 2 && name[0] == 'f') {
-    char* end = nullptr;
-    const long n = std::strtol(name.c_str() + 1, &end, 10);
-    if (*end == '\0' && n >= 1 && n <= 12) return GLFW_KEY_F1 + static_cast<int>(n) - 1;
-  }
-  static const std::map<std::string, int> kNames = {{"home", GLFW_KEY_HOME},
-                                                    {"end", GLFW_KEY_END},
-                                                    {"delete", GLFW_KEY_DELETE},
-                                                    {"del", GLFW_KEY_DELETE},
-                                                    {"backspace", GLFW_KEY_BACKSPACE},
-                                                    {"escape", GLFW_KEY_ESCAPE},
-                                                    {"esc", GLFW_KEY_ESCAPE},
-                                                    {"enter", GLFW_KEY_ENTER},
-                                                    {"return", GLFW_KEY_ENTER},
-                                                    {"space", GLFW_KEY_SPACE},
-                                                    {"tab", GLFW_KEY_TAB},
-                                                    {"left", GLFW_KEY_LEFT},
-                                                    {"right", GLFW_KEY_RIGHT},
-                                                    {"up", GLFW_KEY_UP},
-                                                    {"down", GLFW_KEY_DOWN},
-                                                    {"pageup", GLFW_KEY_PAGE_UP},
-                                                    {"pagedown", GLFW_KEY_PAGE_DOWN},
-                                                    {"insert", GLFW_KEY_INSERT}};
-  auto it = kNames.find(name);
-  return it == kNames.end() ? -1 : it->second;
-}
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -96,21 +66,23 @@ core::Status ParseKeyChord(const std::string& text, KeyChord* chord, bool modifi
       chord->shift = true;
     } else if (part == "alt") {
       chord->alt = true;
-    } else if (chord->key >= 0 || !rest.empty() || modifiers_only) {
+    } else if (chord->key != Key::kNone || !rest.empty() || modifiers_only) {
       return core::Status::Error("'" + text + "': '" + part +
                                  (modifiers_only
                                       ? "' is not a modifier (ctrl, shift, alt)"
                                       : "' must be the last part, after ctrl / shift / alt"));
     } else {
-      chord->key = NamedKey(part);
-      if (chord->key < 0) {
+      const std::optional<Key> key = KeyFromScriptName(part);
+      if (key) chord->key = *key;
+      if (!key) {
         return core::Status::Error("'" + text + "': unknown key '" + part +
                                    "' (a-z, 0-9, f1-f12, home, end, delete, backspace, escape, "
                                    "enter, space, tab, left, right, up, down, pageup, pagedown)");
       }
     }
   }
-  if (chord->key < 0 && !modifiers_only) return core::Status::Error("'" + text + "' names no key");
+  if (chord->key == Key::kNone && !modifiers_only)
+    return core::Status::Error("'" + text + "' names no key");
   return core::Status::Ok();
 }
 
@@ -181,14 +153,14 @@ void UiScript::ApplyInput(ImGuiIO& io) {
   held_key_ = -1;
   const KeyChord none;
   const KeyChord& chord = has_current_ ? current_.key : none;
-  if (chord.ctrl || chord.shift || chord.alt || chord.key >= 0) owns_keys_ = true;
+  if (chord.ctrl || chord.shift || chord.alt || chord.key != Key::kNone) owns_keys_ = true;
   if (owns_keys_) {
-    io.KeysDown[GLFW_KEY_LEFT_CONTROL] = io.KeyCtrl = chord.ctrl;
-    io.KeysDown[GLFW_KEY_LEFT_SHIFT] = io.KeyShift = chord.shift;
-    io.KeysDown[GLFW_KEY_LEFT_ALT] = io.KeyAlt = chord.alt;
-    if (chord.key >= 0) {
-      io.KeysDown[chord.key] = true;
-      held_key_ = chord.key;
+    io.KeysDown[ImGuiKeyIndex(Key::kLeftCtrl)] = io.KeyCtrl = chord.ctrl;
+    io.KeysDown[ImGuiKeyIndex(Key::kLeftShift)] = io.KeyShift = chord.shift;
+    io.KeysDown[ImGuiKeyIndex(Key::kLeftAlt)] = io.KeyAlt = chord.alt;
+    if (chord.key != Key::kNone) {
+      held_key_ = ImGuiKeyIndex(chord.key);
+      io.KeysDown[held_key_] = true;
     }
   }
   if (owns_mouse_) {

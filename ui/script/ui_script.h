@@ -25,17 +25,18 @@
 #include "core/base/status.h"
 #include "imgui.h"
 #include "ui/editor_state.h"
+#include "ui/input/keys.h"
 
 namespace kinevo::ui {
 
 // A key with modifiers, as written in scripts: "ctrl+z", "shift+ctrl+z",
-// "home", "t", "f5". `key` is a GLFW_KEY_* code.
+// "home", "t", "f5".
 struct KeyChord {
-  int key = -1;
+  Key key = Key::kNone;
   bool ctrl = false, shift = false, alt = false;
 };
 // Parses a chord; with `modifiers_only`, a chord of modifiers alone ("shift",
-// "ctrl+alt") is accepted and key stays -1.
+// "ctrl+alt") is accepted and key stays Key::kNone.
 core::Status ParseKeyChord(const std::string& text, KeyChord* chord, bool modifiers_only = false);
 
 // The anchors whose names are closest to `name` (shared prefix, then edit
@@ -51,7 +52,7 @@ class UiScript {
     glm::vec2 mouse{0, 0};
     std::string anchor;  // when set, the mouse goes to this anchor (resolved when handed out)
     std::array<bool, 3> buttons{};  // left, right, middle held
-    KeyChord key;                   // a key held this frame (key -1: modifiers only)
+    KeyChord key;                   // a key held this frame (Key::kNone: modifiers only)
     float wheel = 0.0f;
     std::string text;  // characters typed this frame (into the focused text field)
   };
