@@ -12,7 +12,13 @@ if(TARGET kinevo_ui)
   target_link_libraries(kinevo-cli PRIVATE kinevo_ui)
   target_compile_definitions(kinevo-cli PRIVATE KINEVO_HAVE_UI)
 endif()
+# The editor: run_editor.cpp wires the GLFW backend and the Vulkan renderer
+# to ui's Editor and owns the main loop; it is a library so that
+# bench/editor_frame_bench.cpp runs the same loop.
 if(TARGET kinevo_ui)
+  add_library(kinevo_editor_main STATIC editor/run_editor.cpp)
+  target_include_directories(kinevo_editor_main PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(kinevo_editor_main PUBLIC kinevo_ui)
   add_executable(kinevo editor/main.cpp)
-  target_link_libraries(kinevo PRIVATE kinevo_ui)
+  target_link_libraries(kinevo PRIVATE kinevo_editor_main)
 endif()

@@ -63,7 +63,7 @@ if(TARGET editor_frame_bench)
                              IMGUI_UNLIMITED_FRAME_RATE)
   target_compile_options(imgui_example_glfw_vulkan PRIVATE -w)
   target_link_libraries(imgui_example_glfw_vulkan PRIVATE kinevo_ui)
-  target_link_libraries(editor_frame_bench PRIVATE kinevo_ui imgui_example_glfw_vulkan
+  target_link_libraries(editor_frame_bench PRIVATE kinevo_editor_main imgui_example_glfw_vulkan
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(editor_frame_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -25,7 +25,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "ui/editor.h"
+#include "app/editor/run_editor.h"
 
 // The example's main(), renamed by -Dmain=ImGuiExampleMain.
 int ImGuiExampleMain(int, char**);
@@ -93,8 +93,8 @@ void RunKinevo(benchmark::State& state, const char* present, std::vector<float>*
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (kinevo::ui::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
-      state.SkipWithError("kinevo::ui::RunEditor failed (is there a display? run under xvfb-run)");
+    if (kinevo::app::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
+      state.SkipWithError("kinevo::app::RunEditor failed (is there a display? run under xvfb-run)");
       return;
     }
     std::ifstream in(stats);

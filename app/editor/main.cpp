@@ -1,6 +1,6 @@
-// kinevo: the editor. Everything lives in kinevo_ui; see docs/EDITOR.md.
-#include "ui/editor.h"
+// kinevo: the editor. The loop is in run_editor.cpp; see docs/EDITOR.md.
+#include "app/editor/run_editor.h"
 
 int main(int argc, char** argv) {
-  return kinevo::ui::RunEditor(argc, argv);
+  return kinevo::app::RunEditor(argc, argv);
 }
