@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: a Release build (unit tests, tool tests, editor
-# sessions), every test not labelled `slow` again under AddressSanitizer +
+# sessions), the headless editor's tests in a tree without GLFW and Vulkan,
+# every test not labelled `slow` again under AddressSanitizer +
 # UndefinedBehaviorSanitizer with leak checking, then the
 # glTF / GLB / BVH / project-file fuzzers for a fixed time each
 # (tests/fuzz/run_fuzzers.sh, FUZZ_SECONDS). Prints CTest's summary for each
@@ -36,7 +37,22 @@ configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEVO_SANITIZE=ON -DKI
   -DKINEVO_BUILD_EDITOR=ON
 cmake --build build/asan -j "$jobs"
 
+echo "== Headless editor (no window stack)"
+# kinevo_editor must build and pass its tests where GLFW and Vulkan are
+# missing: a tree that cannot find them builds only the editor's tests.
+configure build/headless -DCMAKE_BUILD_TYPE=Release -DKINEVO_BUILD_BENCH=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON
+if grep -q "^kinevo:" <(ninja -C build/headless -t targets all 2> /dev/null); then
+  echo "test.sh: build/headless has the kinevo editor although GLFW and Vulkan are disabled"
+  exit 1
+fi
+headless_tests=$(ninja -C build/headless -t targets all | sed -n 's/^\(editor_[a-z0-9_]*_test\):.*/\1/p')
+cmake --build build/headless -j "$jobs" --target $headless_tests
+
 status=0
+echo "== Tests (headless editor)"
+ctest --test-dir build/headless --output-on-failure -j "$jobs" -L editor || status=1
+
 echo "== Tests (Release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs" || status=1
 
