@@ -2,7 +2,7 @@
 
 // The Kinevo editor's window content: the shared EditorState and the panels,
 // one ImGui frame at a time. It owns no window and no loop: a main loop
-// (app/editor/) opens the platform window (ui/backend/glfw_window.h) and the
+// (app/editor/) opens the platform window (a backend in ui/backend/) and the
 // Renderer, creates the ImGui context, and then, every frame, lets the
 // backend start its ImGui frame and calls Editor::Frame.
 

@@ -2,19 +2,27 @@
 # Checks the module include rules of DESIGN §2:
 #   core/   includes nothing of ui/, evolve/, learn/, app/, ImGui or Vulkan;
 #   evolve/ and learn/ never include each other, nor ui/ or app/;
-#   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers.
+#   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers;
+#   the headless editor (kinevo_editor: ui/edit, ui/pose, ui/input and the
+#   files listed in $editor_files) and its tests include no ImGui, GLFW,
+#   Vulkan, OpenImageIO or X11 header and no window-side ui header;
+#   panels and the editor's frame name no GLFW (keys go through
+#   ui/backend/key_input.h).
 # Prints every violation as file:line and exits 1 if there is any.
 set -u
 root=${1:-.}
 cd "$root" || exit 2
 status=0
 
-check() {  # check DIR REGEX WHY
-  local dir=$1 regex=$2 why=$3
-  [ -d "$dir" ] || return 0
+check() {  # check DIR|FILE... REGEX WHY: the paths' #includes must not match REGEX
+  local args=("$@")
+  local regex=${args[-2]} why=${args[-1]}
+  local paths=() p
+  for p in "${args[@]:0:${#args[@]}-2}"; do [ -e "$p" ] && paths+=("$p"); done
+  [ ${#paths[@]} -gt 0 ] || return 0
   local hits
   hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
-         "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($regex)" "$dir")
+         "^[[:space:]]*#[[:space:]]*include[[:space:]]*[<\"]($regex)" "${paths[@]}")
   if [ -n "$hits" ]; then
     echo "include rule broken: $why"
     echo "$hits"
@@ -28,16 +36,52 @@ check evolve "learn/|ui/|app/|$gfx" "evolve/ must not include learn, ui, app, Im
 check learn "evolve/|ui/|app/|$gfx" "learn/ must not include evolve, ui, app, ImGui or Vulkan"
 check assets "ui/|evolve/|learn/|app/|$gfx" "assets/ code must build on core alone"
 
-# The checker must itself catch a violation: run it on a planted file.
-if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
-  tmp=$(mktemp -d)
-  mkdir -p "$tmp/core"
-  printf '#include "learn/mogen/mogen.h"\n' > "$tmp/core/bad.cpp"
-  if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
-    echo "include_rules.sh self-test failed: a planted core -> learn include was not reported"
+# The headless editor library (ui/CMakeLists.txt lists the same files).
+editor_files=(ui/edit ui/pose ui/input ui/frame_pacing.h tests/editor)
+for f in autosave camera_framing editor_state gizmo preferences scene_mesh; do
+  editor_files+=("ui/$f.h" "ui/$f.cpp")
+done
+window_ui='ui/(panels|backend|render|script)/|ui/(editor|renderer|offscreen|image_file|x11_shm_present)\.h'
+check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
+  "the headless editor (kinevo_editor) must not include ImGui, GLFW, Vulkan, OpenImageIO, X11 or window-side ui headers"
+
+# Panels and the editor's frame ask for keys by Kinevo's names, never GLFW's.
+# curve_editor.cpp: a temporary exception, its GLFW_KEY uses are converted
+# when the curve editor's split (issue 10) is merged.
+no_glfw() {  # no_glfw FILE...: no mention of GLFW at all
+  local hits
+  hits=$(grep -nHi 'glfw' "$@" 2> /dev/null)
+  if [ -n "$hits" ]; then
+    echo "include rule broken: panels and ui/editor.* must not name GLFW (use ui/backend/key_input.h)"
+    echo "$hits"
     status=1
   fi
-  rm -rf "$tmp"
+}
+panel_files=()
+for f in ui/panels/*.h ui/panels/*.cpp ui/editor.h ui/editor.cpp; do
+  [ -e "$f" ] || continue
+  [ "$f" = ui/panels/curve_editor.cpp ] && continue  # temporary exception, see above
+  panel_files+=("$f")
+done
+[ ${#panel_files[@]} -eq 0 ] || no_glfw "${panel_files[@]}"
+
+# The checker must itself catch a violation: run it on each planted file.
+if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
+  plant() {  # plant FILE LINE WHAT
+    local tmp
+    tmp=$(mktemp -d)
+    mkdir -p "$tmp/$(dirname "$1")"
+    printf '%s\n' "$2" > "$tmp/$1"
+    if KINEVO_INCLUDE_RULES_SELFTEST=1 bash "$0" "$tmp" > /dev/null; then
+      echo "include_rules.sh self-test failed: a planted $3 was not reported"
+      status=1
+    fi
+    rm -rf "$tmp"
+  }
+  plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
+  plant ui/edit/bad.cpp '#include "imgui.h"' "headless editor -> ImGui include"
+  plant ui/gizmo.cpp '#include "ui/panels/panel.h"' "headless editor -> panel include"
+  plant ui/panels/bad.cpp 'bool x = ImGui::IsKeyPressed(GLFW_KEY_A);' "GLFW key in a panel"
 fi
 
 [ $status -eq 0 ] && echo "include rules: ok"
