@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include <GLFW/glfw3.h>
 

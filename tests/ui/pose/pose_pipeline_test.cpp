@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/project/project_io.h"
+#include "ui/editor_state.h"
+
 namespace kinevo::ui {
 namespace {
 
@@ -193,6 +196,37 @@ TEST(PosePipeline, TheHoldCompleterKeepsAReleasedDofAtItsLastDrivenValue) {
   // A scrub back restarts the history: nothing is released any more.
   const PoseResult& back = p.Evaluate(sk, source, {}, 0.2f);
   EXPECT_EQ(back.stage[rz], PoseStage::kSource);
+}
+
+TEST(PosePipeline, ReproducesTheEditorsPosesOnTheDemoProject) {
+  core::Expected<core::Project> project =
+      core::LoadProject(std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo");
+  ASSERT_TRUE(project.ok()) << project.message();
+  EditorState s;
+  s.SetProject(std::move(project).value(), "");
+  const auto& chars = s.project.scene.characters;
+  ASSERT_FALSE(chars.empty());
+  ASSERT_FALSE(s.project.clips.empty());
+  std::vector<PosePipeline> pipelines(chars.size());
+  int compared = 0;
+  // The timeline, then each clip; an override on DOF 1 of character 0 half the time.
+  for (int clip = -1; clip < static_cast<int>(s.project.clips.size()); ++clip) {
+    s.current_clip = clip;
+    for (int i = 0; i < 12; ++i) {
+      s.time = s.TimeStart() + (s.TimeEnd() - s.TimeStart()) * static_cast<float>(i) / 11.0f;
+      s.overrides.clear();
+      if (i % 2 == 1) s.overrides[{0, 1}] = 0.3f;
+      s.EvaluatePoses();
+      for (int c = 0; c < static_cast<int>(chars.size()); ++c) {
+        const PoseResult& r =
+            pipelines[c].Evaluate(chars[c].skeleton, SourceFor(s.project, s.CurrentClip(), c),
+                                  {OverridesFor(s.overrides, c), {}}, s.time);
+        ASSERT_EQ(r.pose, s.poses[c]) << "clip " << clip << " t " << s.time << " character " << c;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 12);
 }
 
 // Sets every released DOF to its step's time, so interpolation shows.
