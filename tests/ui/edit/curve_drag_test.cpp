@@ -9,18 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/curve_view.h"
+
 namespace kinevo::ui {
 namespace {
 
 CurveView View() {
-  CurveView v;
-  v.lo = {100, 50};
-  v.hi = {500, 250};
-  v.t0 = 0.0f;
-  v.t1 = 2.0f;  // 200 px per second
-  v.v0 = -10.0f;
-  v.v1 = 10.0f;  // 10 px per display unit
-  return v;
+  return testing::TestCurveView();
 }
 
 TEST(CurveDrag, WithoutAPreviewShowsNoCurve) {
