@@ -190,15 +190,7 @@ core::Expected<Experiment> WalkExperiment(const core::Project& p, const std::str
   // that the original swing clips.
   {
     core::Clip moving = clip;
-    for (auto& ch : moving.channels) {
-      if (ch.target == "hips.tz") {
-        ch.curve.Clear();
-        ch.curve.set_extrapolation(core::Extrapolation::kLinear);
-        ch.curve.InsertKey(core::MakeKey(0.0f, 0.0f, core::Interpolation::kLinear));
-        ch.curve.InsertKey(
-            core::MakeKey(clip.duration, rate * clip.duration, core::Interpolation::kLinear));
-      }
-    }
+    session::ApplyRootMotion(s, {s.FindDof("hips.tz"), rate}, moving);
     auto mfk = RunFk(moving, s);
     if (!mfk.ok()) return core::Status::Error(mfk.message());
     int frame = 0;

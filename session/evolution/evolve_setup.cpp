@@ -376,8 +376,8 @@ std::string ElitismProblem(int elitism, int population) {
              : "";
 }
 
-// Root motion: replaces a DOF's base curve by a ramp rate * t, so an
-// in-place cycle can travel (the walk-past-a-box experiment).
+}  // namespace
+
 void ApplyRootMotion(const core::Skeleton& skeleton, const EvolveSettings::RootMotion& rm,
                      core::Clip& base) {
   const std::string& dof_name = skeleton.Dofs()[static_cast<size_t>(rm.dof)].name;
@@ -394,8 +394,6 @@ void ApplyRootMotion(const core::Skeleton& skeleton, const EvolveSettings::RootM
   it->curve.InsertKey(core::MakeKey(base.duration, static_cast<float>(rm.rate) * base.duration,
                                     core::Interpolation::kLinear));
 }
-
-}  // namespace
 
 std::vector<int> EvolvedDofs(const EvolveSettings& settings) {
   if (!settings.evolved_dofs.empty()) return settings.evolved_dofs;

@@ -64,6 +64,13 @@ struct EvolveSettings {
   evolve::WeightedSum fitness;  // at least one term
 };
 
+// Replaces the curve of DOF `rm.dof` of `skeleton` in `base` (adding the
+// channel when absent) by the ramp rm.rate * t, linear and extrapolated
+// linearly, so an in-place cycle travels (the walk-past-a-box experiment).
+// `rm.dof` must be a DOF of `skeleton`.
+void ApplyRootMotion(const core::Skeleton& skeleton, const EvolveSettings::RootMotion& rm,
+                     core::Clip& base);
+
 // The evolved DOFs of `settings`: evolved_dofs, or the examples' union.
 std::vector<int> EvolvedDofs(const EvolveSettings& settings);
 
