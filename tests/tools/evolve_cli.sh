@@ -2,9 +2,11 @@
 # End-to-end check of `kinevo-cli evolve`: a tiny run on the demo project must
 # exit 0, print one progress row per generation, and write a project that
 # `kinevo-cli info` loads and that holds the evolved clips; a config with a
-# bad value must fail naming the file and the JSON path.
+# bad value must fail naming the file and the JSON path; evolving into a
+# project that holds evolved clips keeps them.
 # With MAKE_CLASSIFIER (tests/tools/make_classifier.cpp) it also trains a
-# small classifier and evolves with a "must be a kick" constraint.
+# small classifier and evolves with a "must be a kick" constraint, and checks
+# that a model of another character is refused.
 # usage: evolve_cli.sh KINEVO_CLI DEMO_PROJECT CONFIG OUT_DIR [MAKE_CLASSIFIER]
 set -u
 cli=$1 demo=$2 config=$3 out=$4 make_classifier=${5:-}
@@ -31,6 +33,14 @@ echo "$err" | grep -q 'bad.json /selection/tournament_size: expected an integer'
   fail "unexpected error text: $err"
 [ ! -e "$out/bad.kinevo" ] || fail "a bad config still wrote a project"
 
+# Evolving again into the output keeps its evolved clips: the new ones get
+# unique names (the session's keep is an added clip, never a replacement).
+log=$("$cli" evolve "$out/best.kinevo" --config "$config" -o "$out/again.kinevo") ||
+  fail "evolve into its own output exited $?: $log"
+info=$("$cli" info "$out/again.kinevo") || fail "info could not load the output: $info"
+echo "$info" | grep -q '^  evolved_1 (2) (walker): 1.200 s' || fail "no evolved_1 (2) clip: $info"
+echo "$info" | grep -q '^clips: 14$' || fail "expected 14 clips: $info"
+
 if [ -n "$make_classifier" ]; then
   "$make_classifier" "$demo" "$out/walker_model.json" || fail "could not train the classifier"
   # The model path is relative to the config file.
@@ -44,6 +54,15 @@ if [ -n "$make_classifier" ]; then
     fail "an unknown class was accepted"
   fi
   echo "$err" | grep -q 'bad_label.json /fitness/0: .*walker_model.json has no class "kik"' ||
+    fail "unexpected error text: $err"
+  # A model that says it reads another character is refused, naming both.
+  sed 's|^ "format": "kinevo-motion-classifier",| "format": "kinevo-motion-classifier", "character": "humanoid",|' \
+    "$out/walker_model.json" > "$out/humanoid_model.json"
+  sed 's|walker_model.json|humanoid_model.json|' "$out/classifier.json" > "$out/other_character.json"
+  if err=$("$cli" evolve "$demo" --config "$out/other_character.json" -o "$out/bad.kinevo" 2>&1); then
+    fail "a model of another character was accepted"
+  fi
+  echo "$err" | grep -q 'other_character.json /fitness/0: .*humanoid_model.json: the classifier was trained for character "humanoid", but the evolved character is "walker"' ||
     fail "unexpected error text: $err"
 fi
 echo "ok"
