@@ -59,17 +59,36 @@ core::Status EvolutionSession::Start() {
       setup_.ga, setup_.limits, evolve::MakeEvaluatorFactory(setup_.problem));
   if (core::Status st = ga->Initialize(setup_.initial); !st.ok()) return st;
   ga_ = std::move(ga);
+  Publish();
   return core::Status::Ok();
 }
 
 evolve::GenerationStats EvolutionSession::Step() {
   ga_->Step();
+  Publish();
   return ga_->Stats();
 }
 
 int EvolutionSession::Run(const evolve::ProgressCallback& progress) {
   const int remaining = std::max(0, setup_.generations - ga_->generation());
-  return ga_->Run(remaining, progress).generations;
+  return ga_
+      ->Run(remaining,
+            [&](const evolve::GenerationStats& stats) {
+              Publish();
+              return progress ? progress(stats) : true;
+            })
+      .generations;
+}
+
+void EvolutionSession::Publish() {
+  EvolutionProgress progress{ga_->Stats(), SortedPopulation()};
+  std::lock_guard<std::mutex> lock(latest_->mutex);
+  latest_->progress = std::move(progress);
+}
+
+EvolutionProgress EvolutionSession::Latest() const {
+  std::lock_guard<std::mutex> lock(latest_->mutex);
+  return latest_->progress;
 }
 
 void EvolutionSession::RequestCancel() {

@@ -7,12 +7,14 @@
 // Contract: deterministic for setup.ga.seed whatever the thread count;
 // stepping generation by generation gives the same population as Run().
 // Step() and Run() block; a front end that must stay responsive calls them
-// on a worker thread and reads the results between steps (RequestCancel is
-// the one call that is safe from another thread while Run is going).
+// on a worker thread and, each frame, reads Latest() (a copy published
+// after every generation) and may call RequestCancel(): those two are the
+// calls that are safe from another thread while Step or Run is going.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -23,6 +25,12 @@
 #include "session/evolution/evolve_setup.h"
 
 namespace kinevo::session {
+
+// What a panel shows of a generation.
+struct EvolutionProgress {
+  evolve::GenerationStats stats;               // of the generation below
+  std::vector<evolve::Individual> best_first;  // its population, best first
+};
 
 class EvolutionSession {
  public:
@@ -50,6 +58,9 @@ class EvolutionSession {
   int Run(const evolve::ProgressCallback& progress = {});
   // Thread-safe: Run stops after the generation in progress.
   void RequestCancel();
+  // Thread-safe: the last generation published by Start, Step or Run (empty
+  // before Start).
+  EvolutionProgress Latest() const;
 
   int generation() const;
   evolve::GenerationStats Stats() const;
@@ -69,8 +80,17 @@ class EvolutionSession {
       const core::Project& project, std::span<const evolve::Individual> chosen) const;
 
  private:
+  // Copies the GA's current generation into latest_, on the stepping thread.
+  void Publish();
+
+  struct Published {
+    mutable std::mutex mutex;
+    EvolutionProgress progress;
+  };
+
   EvolveSetup setup_;
   std::unique_ptr<evolve::GeneticAlgorithm> ga_;
+  std::unique_ptr<Published> latest_ = std::make_unique<Published>();
 };
 
 // Orders `population` best first, as SortedPopulation does.

@@ -242,6 +242,26 @@ TEST_F(EvolutionSessionTest, TheSortedPopulationIsBestFirst) {
   EXPECT_EQ(sorted.front().fitness, s.ga().Best().fitness);
 }
 
+TEST_F(EvolutionSessionTest, LatestIsPublishedAfterEveryGeneration) {
+  EvolutionSession s(Setup(TinyConfig()));
+  EXPECT_TRUE(s.Latest().best_first.empty());
+  ASSERT_TRUE(s.Start().ok());
+  EXPECT_EQ(s.Latest().stats.generation, 0);
+  EXPECT_EQ(Ranking(s.Latest().best_first), Ranking(s.SortedPopulation()));
+  s.Step();
+  EXPECT_EQ(s.Latest().stats.generation, 1);
+  std::vector<int> seen;
+  s.Run([&](const evolve::GenerationStats& st) {
+    // Published before the callback: what a panel reads is this generation.
+    EXPECT_EQ(s.Latest().stats.generation, st.generation);
+    EXPECT_EQ(Ranking(s.Latest().best_first), Ranking(s.SortedPopulation()));
+    seen.push_back(st.generation);
+    return true;
+  });
+  EXPECT_EQ(seen, (std::vector<int>{2, 3}));
+  EXPECT_EQ(s.Latest().stats.best, s.SortedPopulation().front().fitness);
+}
+
 TEST_F(EvolutionSessionTest, ACancelledRunStopsEarly) {
   EvolutionSession s(Setup(TinyConfig()));
   ASSERT_TRUE(s.Start().ok());
