@@ -1,6 +1,7 @@
 // What an evolution run needs, read once and validated: from the JSON config
 // of `kinevo-cli evolve` (layout in docs/EVOLUTION.md, "The evolve command")
-// or filled by a panel. EvolutionSession (evolution_session.h) runs it.
+// or from the EvolveSettings a panel fills. EvolutionSession
+// (evolution_session.h) runs it.
 #pragma once
 
 #include <memory>
@@ -16,9 +17,9 @@
 
 namespace kinevo::session {
 
-// A config turned into everything a run needs. A panel may fill one itself
-// (evolve::MotionProblem::Make, evolve::GeneLimitsFor, evolve::InitialPopulation);
-// EvolutionSession::Validate checks it before anything runs.
+// Settings turned into everything a run needs: made by MakeEvolveSetup
+// below (from EvolveSettings or a JSON config); a caller that builds one by
+// hand has EvolutionSession::Validate check it before anything runs.
 struct EvolveSetup {
   // The evolved character's name in the project; kept clips animate it.
   std::string character;
