@@ -101,7 +101,7 @@ struct Editor::Impl {
     ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput || menu_bar_.ModalOpen() || start_screen_.IsOpen()) return;
     EditorState& s = state_;
-    auto pressed = [this](Action a) { return ActionPressed(keymap_, a); };
+    auto pressed = [&s](Action a) { return ActionPressed(s.keymap, a); };
     if (pressed(Action::kPlayPause)) s.playing = !s.playing;
     if (pressed(Action::kInsertKey)) s.KeySelectedJoint();
     if (pressed(Action::kDeleteKeys) && !s.keys_panel_hovered) s.DeleteKeysAtFrame();
@@ -148,7 +148,6 @@ struct Editor::Impl {
   }
 
   Renderer* renderer_;
-  const Keymap keymap_ = Keymap::Default();
   SceneGeometry geometry_;
   float build_ms_ = 0.0f;
   EditorState state_;

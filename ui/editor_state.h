@@ -18,6 +18,7 @@
 #include "core/base/status.h"
 #include "core/command/command.h"
 #include "core/project/project.h"
+#include "ui/input/keymap.h"
 #include "ui/scene_mesh.h"
 
 namespace kinevo::ui {
@@ -101,6 +102,8 @@ class EditorState {
   EditorPreferences preferences;
   std::string device_name;
   bool quit_requested = false;
+  // The global shortcuts: the editor dispatches them, menus show them.
+  Keymap keymap = Keymap::Default();
   // Named screen points (ImGui pixels) published by panels while drawing
   // this frame, for UI scripts: "joint:l_knee", "curve.key:3", "menu:File".
   // Cleared at the start of every frame.

@@ -83,6 +83,11 @@ Chord Keymap::ChordFor(Action action) const {
   return {};
 }
 
+std::string Keymap::Label(Action action) const {
+  const Chord chord = ChordFor(action);
+  return chord.key == Key::kNone ? std::string() : ChordName(chord);
+}
+
 const char* ActionName(Action action) {
   switch (action) {
     case Action::kPlayPause:

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 
 #include "core/base/status.h"
 #include "ui/input/keys.h"
@@ -63,6 +64,8 @@ class Keymap {
   const Shortcut* Find(const Chord& chord) const;
   // The first chord bound to `action` (menus show it); Key::kNone if unbound.
   Chord ChordFor(Action action) const;
+  // ChordName(ChordFor(action)) for a menu item's shortcut text; "" if unbound.
+  std::string Label(Action action) const;
 
   std::span<const Shortcut> shortcuts() const { return shortcuts_; }
 

@@ -422,8 +422,12 @@ void MenuBar::Draw(EditorState& s) {
     PublishItemAnchor(s, "menu:File");
     if (ImGui::BeginMenu("Edit")) {
       std::string undo = "Undo " + s.undo.UndoLabel(), redo = "Redo " + s.undo.RedoLabel();
-      if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, s.undo.CanUndo())) s.Undo();
-      if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, s.undo.CanRedo())) s.Redo();
+      if (ImGui::MenuItem(undo.c_str(), s.keymap.Label(Action::kUndo).c_str(), false,
+                          s.undo.CanUndo()))
+        s.Undo();
+      if (ImGui::MenuItem(redo.c_str(), s.keymap.Label(Action::kRedo).c_str(), false,
+                          s.undo.CanRedo()))
+        s.Redo();
       ImGui::Separator();
       if (ImGui::MenuItem("Preferences...")) preferences_open_ = true;
       PublishItemAnchor(s, "edit:preferences");
@@ -464,10 +468,10 @@ void MenuBar::DrawModals(EditorState& s) {
 }
 
 void MenuBar::DrawFileMenu(EditorState& s) {
-  if (ImGui::MenuItem("New", "Ctrl+N")) RequestNew(s);
+  if (ImGui::MenuItem("New", s.keymap.Label(Action::kNew).c_str())) RequestNew(s);
   PublishItemAnchor(s, "file:new");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The humanoid and an empty clip");
-  if (ImGui::MenuItem("Open...", "Ctrl+O")) RequestOpen(s);
+  if (ImGui::MenuItem("Open...", s.keymap.Label(Action::kOpen).c_str())) RequestOpen(s);
   PublishItemAnchor(s, "file:open");
   const bool recent = ImGui::BeginMenu("Open Recent", !s.preferences.recent.empty());
   PublishItemAnchor(s, "file:recent");
@@ -476,19 +480,21 @@ void MenuBar::DrawFileMenu(EditorState& s) {
     ImGui::EndMenu();
   }
   ImGui::Separator();
-  if (ImGui::MenuItem("Save", "Ctrl+S")) RequestSave(s);
+  if (ImGui::MenuItem("Save", s.keymap.Label(Action::kSave).c_str())) RequestSave(s);
   PublishItemAnchor(s, "file:save");
-  if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) RequestSaveAs(s);
+  if (ImGui::MenuItem("Save As...", s.keymap.Label(Action::kSaveAs).c_str())) RequestSaveAs(s);
   PublishItemAnchor(s, "file:save_as");
   ImGui::Separator();
   if (ImGui::MenuItem("Import...", "Ctrl+I")) RequestImport(s);
   PublishItemAnchor(s, "file:import");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("glTF / GLB / BVH motion, as new clips");
-  if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.project.clips.empty())) RequestExport(s);
+  if (ImGui::MenuItem("Export...", s.keymap.Label(Action::kExport).c_str(), false,
+                      !s.project.clips.empty()))
+    RequestExport(s);
   PublishItemAnchor(s, "file:export");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The current clip or all clips to .glb / .gltf");
   ImGui::Separator();
-  if (ImGui::MenuItem("Quit", "Ctrl+Q")) RequestQuit(s);
+  if (ImGui::MenuItem("Quit", s.keymap.Label(Action::kQuit).c_str())) RequestQuit(s);
   PublishItemAnchor(s, "file:quit");
 }
 

@@ -294,14 +294,16 @@ core::Expected<ImagePreview> LoadImagePreview(const std::string& path, int max_w
 
 void RenderDialog::DrawMenu(EditorState& s) {
   const bool running = job_.Running();
-  if (ImGui::MenuItem("Render Image", "F12", false, s.CurrentClip() != nullptr && !running)) {
+  if (ImGui::MenuItem("Render Image", s.keymap.Label(Action::kRenderImage).c_str(), false,
+                      s.CurrentClip() != nullptr && !running)) {
     RenderImage(s);
   }
   PublishItemAnchor(s, "render:image");
   if (ImGui::IsItemHovered() && s.CurrentClip() == nullptr) {
     ImGui::SetTooltip("Renders the current frame of a clip: choose a clip first");
   }
-  if (ImGui::MenuItem("Render Animation...", "Ctrl+F12")) OpenDialog(s);
+  if (ImGui::MenuItem("Render Animation...", s.keymap.Label(Action::kRenderAnimation).c_str()))
+    OpenDialog(s);
   PublishItemAnchor(s, "render:animation");
   if (ImGui::MenuItem("View Last Render", nullptr, false, !last_path_.empty() || running)) {
     ViewLastRender(s);

@@ -197,11 +197,14 @@ void StartScreen::Draw(EditorState& s, MenuBar& menu) {
     }
     return pressed;
   };
-  if (entry("New project", "Ctrl+N", "start:new",
+  const std::string new_label = s.keymap.Label(ui::Action::kNew);
+  const std::string open_label = s.keymap.Label(ui::Action::kOpen);
+  if (entry("New project", new_label.c_str(), "start:new",
             "The bundled humanoid and an empty 2 s clip \"action\", ready to key")) {
     action = Action::kNew;
   }
-  if (entry("Open...", "Ctrl+O", "start:open", "Open a .kinevo project")) action = Action::kOpen;
+  if (entry("Open...", open_label.c_str(), "start:open", "Open a .kinevo project"))
+    action = Action::kOpen;
   if (!demo_.empty()) {
     ImGui::Spacing();
     if (entry("Open the demo project", nullptr, "start:demo",

@@ -80,6 +80,16 @@ TEST(KeymapTest, ChordNamesReadAsInMenus) {
   EXPECT_EQ(ChordName({Key::kPageDown, kModNone}), "Page Down");
 }
 
+TEST(KeymapTest, LabelIsEmptyForAnUnboundAction) {
+  const std::array<Shortcut, 1> table = {{{Action::kUndo, {Key::kZ, kModCtrl}}}};
+  const Keymap keymap(table);
+  EXPECT_EQ(keymap.Label(Action::kRedo), "");
+  EXPECT_EQ(keymap.ChordFor(Action::kRedo).key, Key::kNone);
+  EXPECT_EQ(keymap.Label(Action::kUndo), "Ctrl+Z");
+  EXPECT_EQ(Keymap::Default().Label(Action::kQuit), "Ctrl+Q");
+  EXPECT_EQ(Keymap::Default().Label(Action::kRenderImage), "F12");
+}
+
 TEST(KeysTest, ScriptNamesMapToKeys) {
   EXPECT_EQ(KeyFromScriptName(""), std::nullopt);
   EXPECT_EQ(KeyFromScriptName("f13"), std::nullopt);
