@@ -317,10 +317,7 @@ core::Status Renderer::Impl::InitImGui() {
 
   VkCommandBuffer cmd = frames_[0].command_buffer;
   vkDeviceWaitIdle(device_);
-  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  if (core::Status s = BeginOneTimeCommands(cmd); !s) return s;
   ImGui_ImplVulkan_CreateFontsTexture(cmd);
   KINEVO_VK(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};

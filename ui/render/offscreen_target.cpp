@@ -117,10 +117,7 @@ core::Status Renderer::Impl::RenderOffscreen(const SceneGeometry& geometry,
   if (core::Status s = EnsureReadback(count * texel); !s) return s;
 
   VkCommandBuffer cmd = slot.command_buffer;
-  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  if (core::Status s = BeginOneTimeCommands(cmd); !s) return s;
   VkClearValue clears[2];
   clears[0].color = kViewportClear;
   clears[1].depthStencil = {1.0f, 0};

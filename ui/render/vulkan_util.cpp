@@ -14,6 +14,14 @@ core::Status VkError(const char* what, VkResult r) {
 
 void CheckImGuiVk(VkResult) {}
 
+core::Status BeginOneTimeCommands(VkCommandBuffer cmd) {
+  KINEVO_VK(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  KINEVO_VK(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  return core::Status::Ok();
+}
+
 bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPropertyFlags flags,
                     uint32_t* index) {
   VkPhysicalDeviceMemoryProperties props;

@@ -41,6 +41,9 @@ core::Status VkError(const char* what, VkResult r);
 // the renderer's own checks, so it ignores them.
 void CheckImGuiVk(VkResult);
 
+// Resets `cmd` and begins recording it for a single submission.
+core::Status BeginOneTimeCommands(VkCommandBuffer cmd);
+
 // The first memory type in `bits` with all of `flags`.
 bool FindMemoryType(VkPhysicalDevice physical, uint32_t bits, VkMemoryPropertyFlags flags,
                     uint32_t* index);
