@@ -18,6 +18,7 @@ set(editor_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/camera_framing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/editor_state.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gizmo.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/outliner_rows.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/preferences.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.cpp)
 file(GLOB editor_folder_sources CONFIGURE_DEPENDS

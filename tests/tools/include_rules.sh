@@ -38,7 +38,7 @@ check assets "ui/|evolve/|learn/|app/|$gfx" "assets/ code must build on core alo
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
 editor_files=(ui/edit ui/pose ui/input ui/frame_pacing.h tests/editor)
-for f in autosave camera_framing editor_state gizmo preferences scene_mesh; do
+for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done
 window_ui='ui/(panels|backend|render|script)/|ui/(editor|renderer|offscreen|image_file|x11_shm_present)\.h'

@@ -2,7 +2,7 @@
 // onto their joints, props, cameras, groups), labels, tooltips and anchors,
 // selection of joints and nodes, the ancestors opened to reveal a row, and
 // the signature that tells the panel when to rebuild.
-#include "ui/panels/outliner.h"
+#include "ui/outliner_rows.h"
 
 #include <gtest/gtest.h>
 
