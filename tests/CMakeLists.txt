@@ -66,15 +66,12 @@ set_tests_properties(tools.include_rules PROPERTIES LABELS tools)
 # projects; a scripted session.
 # The headless editor (kinevo_editor): built and run wherever core is, also
 # in scripts/test.sh's stage without the window stack (label `editor`).
-# tests/ui/key_edits_test.cpp tests headless ui/edit/ code; it is linked here
-# and belongs under tests/editor/edit/ once its owner moves it.
 if(TARGET kinevo_editor)
   kinevo_add_tests(editor "kinevo_core;kinevo_editor")
-  kinevo_add_test(editor ${CMAKE_CURRENT_SOURCE_DIR}/ui/key_edits_test.cpp "kinevo_core;kinevo_editor")
 endif()
 
 if(TARGET kinevo_ui AND TARGET kinevo)
-  kinevo_add_tests(ui "kinevo_core;kinevo_ui" EXCLUDE key_edits_test.cpp)
+  kinevo_add_tests(ui "kinevo_core;kinevo_ui")
   add_executable(ui_screenshot_check ui/screenshot_check.cpp)
   target_link_libraries(ui_screenshot_check PRIVATE kinevo_ui)
   add_test(NAME ui.screenshot

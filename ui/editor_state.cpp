@@ -156,21 +156,16 @@ void EditorState::ChangeTime(float t) {
 void EditorState::EvaluatePoses() {
   const auto& chars = project.scene.characters;
   poses.resize(chars.size());
+  pose_stages.resize(chars.size());
+  pose_pipelines.resize(chars.size());
+  const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
-    const core::Skeleton& sk = chars[c].skeleton;
-    poses[c] = sk.DefaultPose();
-    const core::Clip* clip = CurrentClip();
-    if (clip != nullptr && clip->character == chars[c].name) {
-      std::vector<int> map = core::ResolveDofChannels(*clip, sk);
-      core::SamplePose(*clip, map, sk, time, poses[c]);
-    } else {
-      core::EvaluateTimeline(project.timeline, project.clips, chars[c].name, sk, time, poses[c]);
-    }
-    for (const auto& [key, value] : overrides) {
-      if (key.first == static_cast<int>(c) && key.second < sk.DofCount()) {
-        poses[c][key.second] = value;
-      }
-    }
+    const int character = static_cast<int>(c);
+    const PoseResult& r = pose_pipelines[c].Evaluate(
+        chars[c].skeleton, SourceFor(project, clip, character),
+        {OverridesFor(overrides, character), {}}, time);
+    poses[c] = r.pose;
+    pose_stages[c] = r.stage;
   }
 }
 

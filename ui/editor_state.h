@@ -19,6 +19,7 @@
 #include "core/command/command.h"
 #include "core/project/project.h"
 #include "ui/input/keymap.h"
+#include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
 
 namespace kinevo::ui {
@@ -74,6 +75,12 @@ class EditorState {
   // until the frame changes, an undo, or a key is inserted.
   std::map<std::pair<int, int>, float> overrides;
   std::vector<std::vector<float>> poses;  // poses[c]: DOF values of character c now
+  // pose_stages[c][d]: which stage of character c's pose pipeline set DOF d
+  // (source, override, driven, completed; docs/POSE_PIPELINE.md).
+  std::vector<std::vector<PoseStage>> pose_stages;
+  // One pose pipeline per character: what EvaluatePoses shows goes through it,
+  // so driven and completed DOFs (MoGen) plug in here.
+  std::vector<PosePipeline> pose_pipelines;
   OrbitCamera camera;
   // Set by Home, View > Frame all and opening a project; the viewport then
   // fits the camera to every character over the whole time range and clears
@@ -152,7 +159,8 @@ class EditorState {
   void Advance(float dt);
   // Sets the playhead (clamped); a new frame drops the unkeyed edits.
   void ChangeTime(float t);
-  // Fills poses from the current clip (or the timeline) and the overrides.
+  // Fills poses (and pose_stages) through each character's pose pipeline:
+  // the current clip (or the timeline), then the overrides.
   void EvaluatePoses();
 
   // ---- edits (all through core commands) ---------------------------------------

@@ -50,8 +50,6 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
   "the headless editor (kinevo_editor) must not include ImGui, GLFW, Vulkan, OpenImageIO, X11 or window-side ui headers"
 
 # Panels and the editor's frame ask for keys by Kinevo's names, never GLFW's.
-# curve_editor.cpp: a temporary exception, its GLFW_KEY uses are converted
-# when the curve editor's split (issue 10) is merged.
 no_glfw() {  # no_glfw FILE...: no mention of GLFW at all
   local hits
   hits=$(grep -nHi 'glfw' "$@" 2> /dev/null)
@@ -64,7 +62,6 @@ no_glfw() {  # no_glfw FILE...: no mention of GLFW at all
 panel_files=()
 for f in ui/panels/*.h ui/panels/*.cpp ui/editor.h ui/editor.cpp; do
   [ -e "$f" ] || continue
-  [ "$f" = ui/panels/curve_editor.cpp ] && continue  # temporary exception, see above
   panel_files+=("$f")
 done
 [ ${#panel_files[@]} -eq 0 ] || no_glfw "${panel_files[@]}"

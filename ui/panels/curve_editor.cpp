@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include <GLFW/glfw3.h>
+#include "ui/backend/key_input.h"
 
 #include "core/curve/curve_names.h"
 #include "ui/edit/key_edits.h"
@@ -622,14 +622,14 @@ void CurveEditor::DrawPopups(EditorState& s) {
   const bool over = s.curve_editor_hovered && !io.WantTextInput &&
                     !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
   if (over) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_T, false) && !io.KeyCtrl) open_interp_ = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_E, false) && io.KeyCtrl) open_easing_ = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_V, false) && !io.KeyCtrl) open_handles_ = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) fitted_ = false;  // refit this frame
-    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false) || ImGui::IsKeyPressed(GLFW_KEY_X, false)) {
+    if (KeyPressed(Key::kT, false) && !io.KeyCtrl) open_interp_ = true;
+    if (KeyPressed(Key::kE, false) && io.KeyCtrl) open_easing_ = true;
+    if (KeyPressed(Key::kV, false) && !io.KeyCtrl) open_handles_ = true;
+    if (KeyPressed(Key::kHome, false)) fitted_ = false;  // refit this frame
+    if (KeyPressed(Key::kDelete, false) || KeyPressed(Key::kX, false)) {
       DeleteSelected(s);
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_A, false) && clip != nullptr) {
+    if (KeyPressed(Key::kA, false) && clip != nullptr) {
       s.selected_keys.clear();
       if (!io.KeyAlt) {
         for (const Channel& c : Channels(s)) {
@@ -748,22 +748,22 @@ void CurveEditor::DrawPopups(EditorState& s) {
     }
   };
   if (ImGui::BeginPopup("##curve_handles")) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    if (KeyPressed(Key::kEscape, false)) ImGui::CloseCurrentPopup();
     handle_menu();
     ImGui::EndPopup();
   }
   if (ImGui::BeginPopup("##curve_interp")) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    if (KeyPressed(Key::kEscape, false)) ImGui::CloseCurrentPopup();
     interpolation_menu();
     ImGui::EndPopup();
   }
   if (ImGui::BeginPopup("##curve_easing")) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    if (KeyPressed(Key::kEscape, false)) ImGui::CloseCurrentPopup();
     easing_grid();
     ImGui::EndPopup();
   }
   if (ImGui::BeginPopup("##curve_context")) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    if (KeyPressed(Key::kEscape, false)) ImGui::CloseCurrentPopup();
     const int n = static_cast<int>(s.selected_keys.size());
     ImGui::TextDisabled(n == 1 ? "1 key" : "%d keys", n);
     if (ImGui::BeginMenu("Interpolation          T")) {

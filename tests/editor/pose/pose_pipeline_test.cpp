@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "core/project/project_io.h"
+#include "core/skeleton/skeleton_builder.h"
+#include "core/timeline/timeline.h"
 #include "ui/editor_state.h"
 
 namespace kinevo::ui {
@@ -20,14 +22,16 @@ constexpr double kStep = 0.1;  // a step the tests can count in
 // A character "arm": root (tx, rz) and elbow (ry, rz). The one place these
 // tests build a skeleton.
 core::Skeleton Arm() {
-  core::Skeleton sk;
+  core::SkeletonBuilder sk;
   const int root = sk.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
                                {core::DofSpec{core::DofKind::kTranslateX, -5.0f, 5.0f, 0.25f},
                                 core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
   sk.AddJoint("elbow", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
               {core::DofSpec{core::DofKind::kRotateY, -3.0f, 3.0f, 0.1f},
                core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
-  return sk;
+  core::Expected<core::Skeleton> built = sk.Build();
+  EXPECT_TRUE(built.ok()) << built.message();
+  return built.ok() ? std::move(built).value() : core::Skeleton();
 }
 
 // Animates root.rz and elbow.ry; root.tx and elbow.rz stay at their defaults.
@@ -198,7 +202,10 @@ TEST(PosePipeline, TheHoldCompleterKeepsAReleasedDofAtItsLastDrivenValue) {
   EXPECT_EQ(back.stage[rz], PoseStage::kSource);
 }
 
-TEST(PosePipeline, ReproducesTheEditorsPosesOnTheDemoProject) {
+// The editor's poses go through the pipeline (EditorState::EvaluatePoses);
+// with nothing driven they must be exactly what sampling the clip, or
+// evaluating the timeline, then applying the overrides gives.
+TEST(PosePipeline, TheEditorsPosesEqualSamplingOnTheDemoProject) {
   core::Expected<core::Project> project =
       core::LoadProject(std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo");
   ASSERT_TRUE(project.ok()) << project.message();
@@ -207,7 +214,6 @@ TEST(PosePipeline, ReproducesTheEditorsPosesOnTheDemoProject) {
   const auto& chars = s.project.scene.characters;
   ASSERT_FALSE(chars.empty());
   ASSERT_FALSE(s.project.clips.empty());
-  std::vector<PosePipeline> pipelines(chars.size());
   int compared = 0;
   // The timeline, then each clip; an override on DOF 1 of character 0 half the time.
   for (int clip = -1; clip < static_cast<int>(s.project.clips.size()); ++clip) {
@@ -217,11 +223,20 @@ TEST(PosePipeline, ReproducesTheEditorsPosesOnTheDemoProject) {
       s.overrides.clear();
       if (i % 2 == 1) s.overrides[{0, 1}] = 0.3f;
       s.EvaluatePoses();
-      for (int c = 0; c < static_cast<int>(chars.size()); ++c) {
-        const PoseResult& r =
-            pipelines[c].Evaluate(chars[c].skeleton, SourceFor(s.project, s.CurrentClip(), c),
-                                  {OverridesFor(s.overrides, c), {}}, s.time);
-        ASSERT_EQ(r.pose, s.poses[c]) << "clip " << clip << " t " << s.time << " character " << c;
+      for (size_t c = 0; c < chars.size(); ++c) {
+        const core::Skeleton& sk = chars[c].skeleton;
+        std::vector<float> want = sk.DefaultPose();
+        const core::Clip* current = s.CurrentClip();
+        if (current != nullptr && current->character == chars[c].name) {
+          core::SamplePose(*current, core::ResolveDofChannels(*current, sk), sk, s.time, want);
+        } else {
+          core::EvaluateTimeline(s.project.timeline, s.project.clips, chars[c].name, sk, s.time,
+                                 want);
+        }
+        if (c == 0 && i % 2 == 1) want[1] = 0.3f;
+        ASSERT_EQ(s.poses[c], want) << "clip " << clip << " t " << s.time << " character " << c;
+        ASSERT_EQ(s.pose_stages[c].size(), want.size());
+        if (c == 0 && i % 2 == 1) EXPECT_EQ(s.pose_stages[c][1], PoseStage::kOverride);
         ++compared;
       }
     }
