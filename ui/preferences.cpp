@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/base/atomic_file.h"
+#include "core/base/json_reader.h"
 #include "nlohmann/json.hpp"
 
 namespace kinevo::ui {
@@ -48,64 +49,62 @@ core::Expected<EditorPreferences> PreferencesFromJson(std::string_view json,
     return core::Status::Error(source_name + ": not valid JSON");
   }
   if (!j.is_object()) return core::Status::Error(source_name + ": expected a JSON object");
-  auto fail = [&](const char* field, const std::string& what) {
-    return core::Status::Error(source_name + " /" + field + ": " + what);
-  };
+  // The one JSON reader names the paths; the messages stay the editor's own
+  // (they say what a setting means, e.g. "10 to 100000 steps").
+  const core::JsonCursor root(j, source_name);
   EditorPreferences p;
-  if (j.contains("version")) {
-    const auto& v = j["version"];
-    if (!v.is_number_integer()) return fail("version", "expected an integer");
-    if (v.get<int>() > kPreferencesVersion) {
-      return fail("version", "version " + std::to_string(v.get<int>()) +
-                                 " is newer than this editor reads (" +
-                                 std::to_string(kPreferencesVersion) + ")");
+  if (root.Has("version")) {
+    const core::JsonCursor v = *root.Member("version");
+    if (!v.value().is_number_integer()) return v.Error("expected an integer");
+    const int version = v.value().get<int>();
+    if (version > kPreferencesVersion) {
+      return v.Error("version " + std::to_string(version) + " is newer than this editor reads (" +
+                     std::to_string(kPreferencesVersion) + ")");
     }
   }
-  if (j.contains("autosave_seconds")) {
-    const auto& v = j["autosave_seconds"];
-    if (!v.is_number()) return fail("autosave_seconds", "expected a number");
-    const double s = v.get<double>();
+  if (root.Has("autosave_seconds")) {
+    const core::JsonCursor v = *root.Member("autosave_seconds");
+    if (!v.value().is_number()) return v.Error("expected a number");
+    const double s = v.value().get<double>();
     if (!(s >= 0.0 && s <= kMaxAutosaveSeconds)) {
-      return fail("autosave_seconds", "expected 0 (off) to 3600 seconds, got " + v.dump());
+      return v.Error("expected 0 (off) to 3600 seconds, got " + v.value().dump());
     }
     p.autosave_seconds = static_cast<float>(s);
   }
-  if (j.contains("undo_depth")) {
-    const auto& v = j["undo_depth"];
-    if (!v.is_number_integer()) return fail("undo_depth", "expected an integer");
-    const long long d = v.get<long long>();
+  if (root.Has("undo_depth")) {
+    const core::JsonCursor v = *root.Member("undo_depth");
+    if (!v.value().is_number_integer()) return v.Error("expected an integer");
+    const long long d = v.value().get<long long>();
     if (d < kMinUndoDepth || d > kMaxUndoDepth) {
-      return fail("undo_depth", "expected 10 to 100000 steps, got " + v.dump());
+      return v.Error("expected 10 to 100000 steps, got " + v.value().dump());
     }
     p.undo_depth = static_cast<int>(d);
   }
-  if (j.contains("ui_scale")) {
-    const auto& v = j["ui_scale"];
-    if (!v.is_number()) return fail("ui_scale", "expected a number");
-    const double s = v.get<double>();
+  if (root.Has("ui_scale")) {
+    const core::JsonCursor v = *root.Member("ui_scale");
+    if (!v.value().is_number()) return v.Error("expected a number");
+    const double s = v.value().get<double>();
     if (!(s >= kMinUiScale && s <= kMaxUiScale)) {
-      return fail("ui_scale", "expected 0.5 to 3, got " + v.dump());
+      return v.Error("expected 0.5 to 3, got " + v.value().dump());
     }
     p.ui_scale = static_cast<float>(s);
   }
-  if (j.contains("recent")) {
-    const auto& v = j["recent"];
-    if (!v.is_array()) return fail("recent", "expected an array of paths");
+  if (root.Has("recent")) {
+    const core::JsonCursor v = *root.Member("recent");
+    if (!v.value().is_array()) return v.Error("expected an array of paths");
     for (size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_string()) {
-        return core::Status::Error(source_name + " /recent/" + std::to_string(i) +
-                                   ": expected a path (a string)");
-      }
+      const core::JsonCursor entry = v.Element(i);
+      if (!entry.value().is_string()) return entry.Error("expected a path (a string)");
       // Older entries past the limit are dropped rather than refused.
       if (p.recent.size() < static_cast<size_t>(kMaxRecentFiles)) {
-        p.recent.push_back(v[i].get<std::string>());
+        p.recent.push_back(entry.value().get<std::string>());
       }
     }
   }
-  if (j.contains("show_start_screen")) {
-    const auto& v = j["show_start_screen"];
-    if (!v.is_boolean()) return fail("show_start_screen", "expected true or false");
-    p.show_start_screen = v.get<bool>();
+  if (root.Has("show_start_screen")) {
+    const core::JsonCursor v = *root.Member("show_start_screen");
+    if (!v.value().is_boolean()) return v.Error("expected true or false");
+    p.show_start_screen = v.value().get<bool>();
   }
   return p;
 }

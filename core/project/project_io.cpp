@@ -5,7 +5,8 @@
 //   1. Limits and the names enums have in the file
 //   2. JsonWriter: a streaming pretty-printer whose float text round-trips
 //   3. Project -> JSON
-//   4. JsonReader: typed, path-tracking access to a parsed document
+//   4. JsonReader: typed access to a parsed document with sticky errors
+//      (paths and type names from core/base/json_reader)
 //   5. JSON -> Project
 //   6. Files: SaveProject, SaveRecovery, LoadProject
 //
@@ -29,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/json_reader.h"
 #include "core/curve/curve_names.h"
 
 namespace kinevo::core {
@@ -92,22 +94,6 @@ std::string Choices(const EnumName<E> (&table)[N]) {
   for (size_t i = 0; i < N; ++i) {
     if (i > 0) s += i + 1 == N ? " or " : ", ";
     s += table[i].name;
-  }
-  return s;
-}
-
-// A JSON pointer reference token: "~" -> "~0", "/" -> "~1" (RFC 6901).
-std::string PointerToken(std::string_view key) {
-  std::string s;
-  s.reserve(key.size());
-  for (char c : key) {
-    if (c == '~') {
-      s += "~0";
-    } else if (c == '/') {
-      s += "~1";
-    } else {
-      s += c;
-    }
   }
   return s;
 }
@@ -348,7 +334,7 @@ class JsonWriter {
     if (!issue_.empty()) return;
     for (const Frame& f : stack_) {
       issue_ += '/';
-      issue_ += f.array ? std::to_string(f.count - 1) : PointerToken(f.key);
+      issue_ += f.array ? std::to_string(f.count - 1) : JsonPointerToken(f.key);
     }
     issue_ += ' ';
     issue_ += problem;
@@ -588,27 +574,6 @@ struct At {
   std::string path;
 };
 
-std::string Describe(const Json& j) {
-  switch (j.type()) {
-    case Json::value_t::null:
-      return "null";
-    case Json::value_t::boolean:
-      return "a boolean";
-    case Json::value_t::string:
-      return "a string";
-    case Json::value_t::array:
-      return "an array";
-    case Json::value_t::object:
-      return "an object";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float:
-      return "a number";
-    default:
-      return "an unsupported value";
-  }
-}
-
 std::string NumberText(const Json& j) {
   if (j.is_number_float()) {
     char buf[40];
@@ -644,14 +609,14 @@ class JsonReader {
   bool Object(const At& v, std::initializer_list<std::string_view> fields) {
     if (!ok() || v.json == nullptr) return false;
     if (!v.json->is_object()) {
-      Fail(v.path, "expected an object, got " + Describe(*v.json));
+      Fail(v.path, "expected an object, got " + JsonTypeName(*v.json));
       return false;
     }
     for (const auto& item : v.json->items()) {
       if (std::find(fields.begin(), fields.end(), item.key()) == fields.end()) {
         std::string known;
         for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
-        Fail(v.path + "/" + PointerToken(item.key()), "unknown field (expected " + known + ")");
+        Fail(v.path + "/" + JsonPointerToken(item.key()), "unknown field (expected " + known + ")");
         return false;
       }
     }
@@ -660,7 +625,7 @@ class JsonReader {
 
   At Field(const At& object, std::string_view key) {
     if (!ok() || object.json == nullptr || !object.json->is_object()) return {};
-    std::string path = object.path + "/" + PointerToken(key);
+    std::string path = object.path + "/" + JsonPointerToken(key);
     const auto it = object.json->find(key);
     if (it == object.json->end()) {
       Fail(path, "required field is missing");
@@ -673,7 +638,7 @@ class JsonReader {
   size_t Array(const At& v, size_t max_count, std::string_view what) {
     if (!ok() || v.json == nullptr) return 0;
     if (!v.json->is_array()) {
-      Fail(v.path, "expected an array, got " + Describe(*v.json));
+      Fail(v.path, "expected an array, got " + JsonTypeName(*v.json));
       return 0;
     }
     const size_t n = v.json->size();
@@ -694,7 +659,7 @@ class JsonReader {
   float Float(const At& v) {
     if (!ok() || v.json == nullptr) return 0.0f;
     if (!v.json->is_number()) {
-      Fail(v.path, "expected a number, got " + Describe(*v.json));
+      Fail(v.path, "expected a number, got " + JsonTypeName(*v.json));
       return 0.0f;
     }
     const double d = v.json->get<double>();
@@ -708,7 +673,7 @@ class JsonReader {
   int Int(const At& v) {
     if (!ok() || v.json == nullptr) return 0;
     if (!v.json->is_number()) {
-      Fail(v.path, "expected an integer, got " + Describe(*v.json));
+      Fail(v.path, "expected an integer, got " + JsonTypeName(*v.json));
       return 0;
     }
     if (!v.json->is_number_integer()) {
@@ -738,7 +703,7 @@ class JsonReader {
   bool Bool(const At& v) {
     if (!ok() || v.json == nullptr) return false;
     if (!v.json->is_boolean()) {
-      Fail(v.path, "expected true or false, got " + Describe(*v.json));
+      Fail(v.path, "expected true or false, got " + JsonTypeName(*v.json));
       return false;
     }
     return v.json->get<bool>();
@@ -747,7 +712,7 @@ class JsonReader {
   std::string String(const At& v) {
     if (!ok() || v.json == nullptr) return {};
     if (!v.json->is_string()) {
-      Fail(v.path, "expected a string, got " + Describe(*v.json));
+      Fail(v.path, "expected a string, got " + JsonTypeName(*v.json));
       return {};
     }
     return v.json->get<std::string>();
@@ -771,7 +736,7 @@ class JsonReader {
     if (!v.json->is_array() || v.json->size() != n) {
       Fail(v.path, "expected an array of " + std::to_string(n) + " numbers, got " +
                        (v.json->is_array() ? "an array of " + std::to_string(v.json->size())
-                                           : Describe(*v.json)));
+                                           : JsonTypeName(*v.json)));
       return;
     }
     for (size_t i = 0; i < n; ++i) out[i] = Float(Element(v, i));
@@ -1139,7 +1104,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
   const At root{&doc, ""};
   if (!doc.is_object()) {
     return Status::Error(source + ": expected a JSON object at the top level, got " +
-                         Describe(doc) + "; this is not a Kinevo project file");
+                         JsonTypeName(doc) + "; this is not a Kinevo project file");
   }
   // The format tag and the version come first: a file of another kind or of
   // a newer version must be refused for that reason, not for its fields.
@@ -1151,7 +1116,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
   if (!format_it->is_string() || format_it->get_ref<const std::string&>() != kFormatTag) {
     return Status::Error(source + " /format: expected \"" + std::string(kFormatTag) + "\", got " +
                          (format_it->is_string() ? "\"" + format_it->get<std::string>() + "\""
-                                                 : Describe(*format_it)) +
+                                                 : JsonTypeName(*format_it)) +
                          "; this is not a Kinevo project file");
   }
   const int version = r.Int(r.Field(root, "version"));

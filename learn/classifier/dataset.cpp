@@ -48,7 +48,7 @@ struct ReadContext {
   }
 };
 
-core::Expected<const core::Project*> ProjectAt(const JsonCursor& item, ReadContext* context) {
+core::Expected<const core::Project*> ProjectAt(const core::JsonCursor& item, ReadContext* context) {
   auto project_path = item.StringAt("project");
   if (!project_path.ok()) return project_path.status();
   const std::string key = context->Resolve(*project_path);
@@ -65,7 +65,7 @@ core::Expected<const core::Project*> ProjectAt(const JsonCursor& item, ReadConte
 }
 
 // The optional "start" / "end" window (seconds) of an example.
-core::Status ApplyWindow(const JsonCursor& item, core::BakedClip* clip) {
+core::Status ApplyWindow(const core::JsonCursor& item, core::BakedClip* clip) {
   if (!item.Has("start") && !item.Has("end")) return core::Status::Ok();
   double start = 0.0, end = -1.0;
   if (item.Has("start")) {
@@ -84,7 +84,7 @@ core::Status ApplyWindow(const JsonCursor& item, core::BakedClip* clip) {
   return core::Status::Ok();
 }
 
-core::Status ReadProjectExample(const JsonCursor& item, ReadContext* context,
+core::Status ReadProjectExample(const core::JsonCursor& item, ReadContext* context,
                                 LabelledMotion* example) {
   auto project_or = ProjectAt(item, context);
   if (!project_or.ok()) return project_or.status();
@@ -131,8 +131,8 @@ core::Status ReadProjectExample(const JsonCursor& item, ReadContext* context,
 
 // {"bvh": FILE} or {"gltf": FILE, "clip": NAME (default: the first)},
 // optional "map": a joint-map file; retargeted onto the dataset's character.
-core::Status ReadCaptureExample(const JsonCursor& item, std::string_view kind, ReadContext* context,
-                                LabelledMotion* example) {
+core::Status ReadCaptureExample(const core::JsonCursor& item, std::string_view kind,
+                                ReadContext* context, LabelledMotion* example) {
   const MotionDataset& dataset = *context->dataset;
   auto file = item.StringAt(kind);
   if (!file.ok()) return file.status();
@@ -181,7 +181,7 @@ core::Status ReadCaptureExample(const JsonCursor& item, std::string_view kind, R
 
 // "mirror": true — the example's left/right mirror image (a left kick from
 // a right one), by the character's DOF names.
-core::Status MirrorExample(const JsonCursor& item, const MotionDataset& dataset,
+core::Status MirrorExample(const core::JsonCursor& item, const MotionDataset& dataset,
                            LabelledMotion* example) {
   if (dataset.character.empty()) {
     return item.Member("mirror")->Error("mirroring needs the dataset's \"character\"");
@@ -207,8 +207,9 @@ core::Status MirrorExample(const JsonCursor& item, const MotionDataset& dataset,
 }
 
 // "character": {"project": FILE, "name": NAME}.
-core::Status ReadCharacter(const JsonCursor& root, ReadContext* context, MotionDataset* dataset) {
-  const JsonCursor item = *root.Member("character");
+core::Status ReadCharacter(const core::JsonCursor& root, ReadContext* context,
+                           MotionDataset* dataset) {
+  const core::JsonCursor item = *root.Member("character");
   if (core::Status s = item.ExpectObject(); !s.ok()) return s;
   auto project = ProjectAt(item, context);
   if (!project.ok()) return project.status();
@@ -226,13 +227,13 @@ core::Status ReadCharacter(const JsonCursor& root, ReadContext* context, MotionD
 
 // "sections": [{"name", "dofs": [index or DOF name, ...]} or {"name",
 // "joints": [joint name, ...]}]; names need the dataset's character.
-core::Expected<std::vector<Section>> ReadSections(const JsonCursor& cursor,
+core::Expected<std::vector<Section>> ReadSections(const core::JsonCursor& cursor,
                                                   const MotionDataset& dataset) {
   if (core::Status s = cursor.ExpectArray(); !s.ok()) return s;
   std::vector<Section> sections;
   const bool named = !dataset.character.empty();
   for (size_t i = 0; i < cursor.size(); ++i) {
-    const JsonCursor item = cursor.Element(i);
+    const core::JsonCursor item = cursor.Element(i);
     if (core::Status s = item.ExpectObject(); !s.ok()) return s;
     Section section;
     auto name = item.StringAt("name");
@@ -250,7 +251,7 @@ core::Expected<std::vector<Section>> ReadSections(const JsonCursor& cursor,
     if (core::Status s = list->ExpectArray(); !s.ok()) return s;
     if (list->size() == 0) return list->Error("a section needs at least one DOF");
     for (size_t d = 0; d < list->size(); ++d) {
-      const JsonCursor entry = list->Element(d);
+      const core::JsonCursor entry = list->Element(d);
       if (!by_joint && entry.value().is_number()) {
         auto dof = entry.Integer(0, 1 << 20);
         if (!dof.ok()) return dof.status();
@@ -282,7 +283,7 @@ core::Expected<std::vector<Section>> ReadSections(const JsonCursor& cursor,
   return sections;
 }
 
-core::Status ReadAugment(const JsonCursor& item, MotionDataset* dataset) {
+core::Status ReadAugment(const core::JsonCursor& item, MotionDataset* dataset) {
   if (core::Status s = item.ExpectObject(); !s.ok()) return s;
   AugmentOptions& a = dataset->augment;
   if (item.Has("variants_per_example")) {
@@ -329,12 +330,12 @@ core::Status ReadAugment(const JsonCursor& item, MotionDataset* dataset) {
   return core::Status::Ok();
 }
 
-core::Status ReadInlineExample(const JsonCursor& item, LabelledMotion* example) {
+core::Status ReadInlineExample(const core::JsonCursor& item, LabelledMotion* example) {
   auto frames = item.Member("frames");
   if (!frames.ok()) return frames.status();
   if (core::Status s = frames->ExpectArray(); !s.ok()) return s;
   if (frames->size() == 0) return frames->Error("expected at least one frame");
-  const JsonCursor first = frames->Element(0);
+  const core::JsonCursor first = frames->Element(0);
   if (core::Status s = first.ExpectArray(); !s.ok()) return s;
   const int channels = static_cast<int>(first.size());
   if (channels == 0) return first.Error("expected at least one channel value");
@@ -359,7 +360,7 @@ core::Status ReadInlineExample(const JsonCursor& item, LabelledMotion* example) 
   }
   clip.values.resize(static_cast<size_t>(clip.frame_count) * channels);
   for (int f = 0; f < clip.frame_count; ++f) {
-    const JsonCursor frame = frames->Element(static_cast<size_t>(f));
+    const core::JsonCursor frame = frames->Element(static_cast<size_t>(f));
     if (core::Status s = frame.ExpectArray(); !s.ok()) return s;
     if (static_cast<int>(frame.size()) != channels) {
       return frame.Error("expected " + std::to_string(channels) + " values (as in frame 0), got " +
@@ -378,7 +379,7 @@ core::Status ReadInlineExample(const JsonCursor& item, LabelledMotion* example) 
 
 core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::string_view source,
                                               const std::string& base_dir) {
-  const JsonCursor root(value, std::string(source));
+  const core::JsonCursor root(value, std::string(source));
   if (core::Status s = root.ExpectObject(); !s.ok()) return s;
   auto format = root.StringAt("format");
   if (!format.ok()) return format.status();
@@ -396,7 +397,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
 
   MotionDataset dataset;
   if (root.Has("labels")) {
-    const JsonCursor labels = *root.Member("labels");
+    const core::JsonCursor labels = *root.Member("labels");
     if (core::Status s = labels.ExpectArray(); !s.ok()) return s;
     for (size_t c = 0; c < labels.size(); ++c) {
       auto label = labels.Element(c).String();
@@ -433,7 +434,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
   if (!examples.ok()) return examples.status();
   if (core::Status s = examples->ExpectArray(); !s.ok()) return s;
   for (size_t i = 0; i < examples->size(); ++i) {
-    const JsonCursor item = examples->Element(i);
+    const core::JsonCursor item = examples->Element(i);
     if (core::Status s = item.ExpectObject(); !s.ok()) return s;
     LabelledMotion example;
     auto label = item.StringAt("label");
@@ -446,7 +447,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
       example.name = *name;
     }
     if (item.Has("section_labels")) {
-      const JsonCursor overrides = *item.Member("section_labels");
+      const core::JsonCursor overrides = *item.Member("section_labels");
       if (core::Status s = overrides.ExpectObject(); !s.ok()) return s;
       for (auto it = overrides.value().begin(); it != overrides.value().end(); ++it) {
         auto section_label = overrides.StringAt(it.key());
@@ -541,7 +542,7 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
 core::Expected<MotionDataset> LoadDataset(const std::string& file) {
   auto text = core::ReadFile(file);
   if (!text.ok()) return text.status();
-  auto json = ParseJson(*text, file);
+  auto json = core::ParseJson(*text, file);
   if (!json.ok()) return json.status();
   return DatasetFromJson(*json, file, std::filesystem::path(file).parent_path().string());
 }

@@ -441,7 +441,7 @@ core::Expected<ConfusionMatrix> Evaluate(const MotionClassifier& classifier,
 namespace {
 
 // The network at `key` must have the given shape.
-core::Expected<Mlp> ReadNetwork(const JsonCursor& parent, std::string_view key, int inputs,
+core::Expected<Mlp> ReadNetwork(const core::JsonCursor& parent, std::string_view key, int inputs,
                                 int hidden, int outputs, const std::string& what_inputs) {
   auto member = parent.Member(key);
   if (!member.ok()) return member.status();
@@ -496,7 +496,7 @@ nlohmann::json ClassifierToJson(const MotionClassifier& classifier) {
 
 core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
                                                     std::string_view source) {
-  const JsonCursor root(value, std::string(source));
+  const core::JsonCursor root(value, std::string(source));
   if (core::Status s = root.ExpectObject(); !s.ok()) return s;
   auto format = root.StringAt("format");
   if (!format.ok()) return format.status();
@@ -574,7 +574,7 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
   const int c_count = static_cast<int>(config.labels.size());
   const int per_dof = config.spectrum.FeaturesPerDof();
   for (size_t s = 0; s < config.sections.size(); ++s) {
-    const JsonCursor section = sections_cursor->Element(s);
+    const core::JsonCursor section = sections_cursor->Element(s);
     const int inputs = static_cast<int>(config.sections[s].dofs.size()) * per_dof;
     auto scaling_cursor = section.Member("scaling");
     if (!scaling_cursor.ok()) return scaling_cursor.status();
@@ -612,7 +612,7 @@ core::Status SaveClassifier(const MotionClassifier& classifier, const std::strin
 core::Expected<MotionClassifier> LoadClassifier(const std::string& file) {
   auto text = core::ReadFile(file);
   if (!text.ok()) return text.status();
-  auto json = ParseJson(*text, file);
+  auto json = core::ParseJson(*text, file);
   if (!json.ok()) return json.status();
   return ClassifierFromJson(*json, file);
 }

@@ -16,7 +16,7 @@ nlohmann::json SpectrumOptionsToJson(const SpectrumOptions& options) {
   return j;
 }
 
-core::Expected<SpectrumOptions> SpectrumOptionsFromJson(const JsonCursor& cursor) {
+core::Expected<SpectrumOptions> SpectrumOptionsFromJson(const core::JsonCursor& cursor) {
   if (core::Status s = cursor.ExpectObject(); !s.ok()) return s;
   SpectrumOptions options;
   for (auto [key, field] :
@@ -47,12 +47,12 @@ nlohmann::json SectionsToJson(const std::vector<Section>& sections) {
   return out;
 }
 
-core::Expected<std::vector<Section>> SectionsFromJson(const JsonCursor& cursor) {
+core::Expected<std::vector<Section>> SectionsFromJson(const core::JsonCursor& cursor) {
   if (core::Status s = cursor.ExpectArray(); !s.ok()) return s;
   std::vector<Section> sections;
   std::set<std::string> names;
   for (size_t i = 0; i < cursor.size(); ++i) {
-    const JsonCursor item = cursor.Element(i);
+    const core::JsonCursor item = cursor.Element(i);
     Section section;
     auto name = item.StringAt("name");
     if (!name.ok()) return name.status();

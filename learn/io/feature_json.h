@@ -10,17 +10,17 @@
 
 #include "core/base/status.h"
 #include "learn/features/spectrum.h"
-#include "learn/io/json_cursor.h"
+#include "core/base/json_reader.h"
 
 namespace kinevo::learn {
 
 nlohmann::json SpectrumOptionsToJson(const SpectrumOptions& options);
 // Absent members keep their defaults; the result is validated, with the
 // error naming the JSON path.
-core::Expected<SpectrumOptions> SpectrumOptionsFromJson(const JsonCursor& cursor);
+core::Expected<SpectrumOptions> SpectrumOptionsFromJson(const core::JsonCursor& cursor);
 
 nlohmann::json SectionsToJson(const std::vector<Section>& sections);
 // Names must be unique and non-empty, DOF indices >= 0.
-core::Expected<std::vector<Section>> SectionsFromJson(const JsonCursor& cursor);
+core::Expected<std::vector<Section>> SectionsFromJson(const core::JsonCursor& cursor);
 
 }  // namespace kinevo::learn

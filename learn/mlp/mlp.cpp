@@ -296,7 +296,7 @@ nlohmann::json MatrixToJson(const Eigen::MatrixXd& m) {
   return rows;
 }
 
-core::Status ReadMatrix(const JsonCursor& parent, std::string_view key, Eigen::Index rows,
+core::Status ReadMatrix(const core::JsonCursor& parent, std::string_view key, Eigen::Index rows,
                         Eigen::Index cols, Eigen::MatrixXd* out) {
   auto array = parent.Member(key);
   if (!array.ok()) return array.status();
@@ -307,7 +307,7 @@ core::Status ReadMatrix(const JsonCursor& parent, std::string_view key, Eigen::I
   }
   out->resize(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
-    const JsonCursor row = array->Element(static_cast<size_t>(r));
+    const core::JsonCursor row = array->Element(static_cast<size_t>(r));
     if (core::Status s = row.ExpectArray(); !s.ok()) return s;
     if (static_cast<Eigen::Index>(row.size()) != cols) {
       return row.Error("expected " + std::to_string(cols) + " numbers, got " +
@@ -341,7 +341,7 @@ nlohmann::json MlpToJson(const Mlp& net) {
 
 core::Expected<Mlp> MlpFromJson(const nlohmann::json& value, std::string_view source,
                                 std::string_view path) {
-  const JsonCursor root(value, std::string(source), std::string(path));
+  const core::JsonCursor root(value, std::string(source), std::string(path));
   if (core::Status s = root.ExpectObject(); !s.ok()) return s;
   auto format = root.StringAt("format");
   if (!format.ok()) return format.status();
@@ -391,7 +391,7 @@ core::Status SaveMlp(const Mlp& net, const std::string& file) {
 core::Expected<Mlp> LoadMlp(const std::string& file) {
   auto text = core::ReadFile(file);
   if (!text.ok()) return text.status();
-  auto json = ParseJson(*text, file);
+  auto json = core::ParseJson(*text, file);
   if (!json.ok()) return json.status();
   return MlpFromJson(*json, file, "");
 }
