@@ -70,11 +70,8 @@ void BM_FftwReal(benchmark::State& state) {
 // One humanoid-sized clip through the feature pipeline.
 void BM_ClipFeatures(benchmark::State& state) {
   constexpr int kDofs = 50, kFrames = 120;
-  kinevo::core::BakedClip clip;
-  clip.frame_count = kFrames;
-  clip.dof_count = kDofs;
-  clip.channel_count = kDofs;
-  clip.values = RandomSignal(kDofs * kFrames);
+  const kinevo::core::BakedClip clip =
+      kinevo::core::BakedClip::FromFrames(30.0f, kDofs, {}, RandomSignal(kDofs * kFrames)).value();
   Section all{"all", {}};
   for (int d = 0; d < kDofs; ++d) all.dofs.push_back(d);
   auto transform = SpectrumTransform::Create(SpectrumOptions{});

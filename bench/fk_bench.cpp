@@ -89,7 +89,7 @@ void BM_BakeAndForwardClip(benchmark::State& state) {
       state.SkipWithError(baked.message().c_str());
       return;
     }
-    frames = baked->frame_count;
+    frames = baked->frame_count();
     for (int f = 0; f < frames; ++f) {
       skeleton.Forward(baked->Pose(f), global);
       benchmark::DoNotOptimize(global.data());
@@ -112,13 +112,13 @@ void BM_ForwardBakedClip(benchmark::State& state) {
   }
   std::vector<glm::mat4> global(skeleton.JointCount());
   for (auto _ : state) {
-    for (int f = 0; f < baked->frame_count; ++f) {
+    for (int f = 0; f < baked->frame_count(); ++f) {
       skeleton.Forward(baked->Pose(f), global);
       benchmark::DoNotOptimize(global.data());
     }
     benchmark::ClobberMemory();
   }
-  SetCounters(state, skeleton, baked->frame_count);
+  SetCounters(state, skeleton, baked->frame_count());
 }
 BENCHMARK(BM_ForwardBakedClip)->Unit(benchmark::kMicrosecond);
 

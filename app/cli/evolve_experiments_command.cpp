@@ -43,7 +43,7 @@ core::Expected<Fk> RunFk(const core::Clip& clip, const core::Skeleton& s) {
   auto baked = core::Bake(clip, s);
   if (!baked.ok()) return core::Status::Error(baked.message());
   Fk fk;
-  fk.frames = baked->frame_count;
+  fk.frames = baked->frame_count();
   fk.joints = s.JointCount();
   fk.globals.resize(static_cast<size_t>(fk.frames * fk.joints));
   std::vector<float> q(static_cast<size_t>(s.DofCount()));

@@ -150,13 +150,71 @@ void SamplePose(const Clip& clip, std::span<const int> dof_channel, const Skelet
   }
 }
 
+Expected<BakedClip> BakedClip::FromFrames(float frame_rate, int dof_count,
+                                          std::vector<std::string> environment_names,
+                                          std::vector<float> values) {
+  if (!(frame_rate > 0.0f) || !std::isfinite(frame_rate)) {
+    return Status::Error("baked clip: frame rate " + Number(frame_rate) + " must be > 0");
+  }
+  if (dof_count < 0) {
+    return Status::Error("baked clip: DOF count " + std::to_string(dof_count) + " is negative");
+  }
+  const size_t channels = static_cast<size_t>(dof_count) + environment_names.size();
+  if (channels == 0) return Status::Error("baked clip: expected at least one channel");
+  if (values.empty() || values.size() % channels != 0) {
+    return Status::Error("baked clip: " + std::to_string(values.size()) +
+                         " values do not fill a whole number of frames (at least one) of " +
+                         std::to_string(channels) + " channels");
+  }
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      return Status::Error("baked clip: frame " + std::to_string(i / channels) + " channel " +
+                           std::to_string(i % channels) + " is not a finite number");
+    }
+  }
+  BakedClip clip;
+  clip.frame_count_ = static_cast<int>(values.size() / channels);
+  clip.dof_count_ = dof_count;
+  clip.channel_count_ = static_cast<int>(channels);
+  clip.frame_rate_ = frame_rate;
+  clip.environment_names_ = std::move(environment_names);
+  clip.values_ = std::move(values);
+  return clip;
+}
+
+Expected<BakedClip> BakedClip::WithValues(std::vector<float> values) const {
+  return FromFrames(frame_rate_, dof_count_, environment_names_, std::move(values));
+}
+
+Status BakedClip::SetChannel(int channel, std::span<const float> samples) {
+  if (channel < 0 || channel >= channel_count_) {
+    return Status::Error("baked clip: channel " + std::to_string(channel) + " is not one of its " +
+                         std::to_string(channel_count_) + " channels");
+  }
+  if (samples.size() != static_cast<size_t>(frame_count_)) {
+    return Status::Error("baked clip: expected " + std::to_string(frame_count_) +
+                         " samples for channel " + std::to_string(channel) + ", got " +
+                         std::to_string(samples.size()));
+  }
+  for (size_t f = 0; f < samples.size(); ++f) {
+    if (!std::isfinite(samples[f])) {
+      return Status::Error("baked clip: frame " + std::to_string(f) + " channel " +
+                           std::to_string(channel) + " is not a finite number");
+    }
+  }
+  float* column = values_.data() + channel;
+  const size_t stride = static_cast<size_t>(channel_count_);
+  for (size_t f = 0; f < samples.size(); ++f) column[f * stride] = samples[f];
+  return Status::Ok();
+}
+
 Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   if (Status s = ValidateClip(clip, skeleton); !s.ok()) return s;
 
   BakedClip baked;
-  baked.frame_count = clip.FrameCount();
-  baked.dof_count = skeleton.DofCount();
-  baked.frame_rate = clip.frame_rate;
+  baked.frame_count_ = clip.FrameCount();
+  baked.dof_count_ = skeleton.DofCount();
+  baked.frame_rate_ = clip.frame_rate;
 
   // Resolve every channel to its column once; the sampling loop below does no
   // lookups and no allocation.
@@ -170,12 +228,12 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
     if (ch.kind == ChannelKind::kDof) {
       if (!ch.curve.empty()) sources.push_back({skeleton.FindDof(ch.target), &ch.curve});
     } else {
-      const int column = baked.dof_count + static_cast<int>(baked.environment_names.size());
-      baked.environment_names.push_back(ch.target);
+      const int column = baked.dof_count_ + static_cast<int>(baked.environment_names_.size());
+      baked.environment_names_.push_back(ch.target);
       sources.push_back({column, &ch.curve});
     }
   }
-  baked.channel_count = baked.dof_count + static_cast<int>(baked.environment_names.size());
+  baked.channel_count_ = baked.dof_count_ + static_cast<int>(baked.environment_names_.size());
   // Writing each frame's columns in ascending order keeps the stores sequential.
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.column < b.column; });
@@ -189,16 +247,16 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   }
 
   // Defaults: the rest pose for DOFs, 0 for environment channels.
-  std::vector<float> defaults(baked.channel_count, 0.0f);
-  for (int i = 0; i < baked.dof_count; ++i) defaults[i] = skeleton.dof(i).default_value;
+  std::vector<float> defaults(baked.channel_count_, 0.0f);
+  for (int i = 0; i < baked.dof_count_; ++i) defaults[i] = skeleton.dof(i).default_value;
 
-  const size_t cc = static_cast<size_t>(baked.channel_count);
-  baked.values.resize(static_cast<size_t>(baked.frame_count) * cc);
+  const size_t cc = static_cast<size_t>(baked.channel_count_);
+  baked.values_.resize(static_cast<size_t>(baked.frame_count_) * cc);
   const double rate = clip.frame_rate;
   const float duration = clip.duration;
   const size_t source_count = cursors.size();
-  for (int f = 0; f < baked.frame_count; ++f) {
-    float* row = baked.values.data() + static_cast<size_t>(f) * cc;
+  for (int f = 0; f < baked.frame_count_; ++f) {
+    float* row = baked.values_.data() + static_cast<size_t>(f) * cc;
     if (cc > 0) std::memcpy(row, defaults.data(), cc * sizeof(float));
     const float t = std::min(static_cast<float>(f / rate), duration);
     for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);

@@ -51,26 +51,67 @@ struct Clip {
 // channel targets, and every DOF channel names a DOF of the skeleton.
 Status ValidateClip(const Clip& clip, const Skeleton& skeleton);
 
-// Frame-major samples: frame f's channels are values[f * channel_count ...].
-// Channels 0 .. dof_count-1 are the skeleton's DOFs in DOF-index order (a DOF
-// the clip does not animate holds its default); the clip's environment
+// Frame-major samples: frame f's channels are values()[f * channel_count() ...].
+// Channels 0 .. dof_count()-1 are the skeleton's DOFs in DOF-index order (a
+// DOF the clip does not animate holds its default); the clip's environment
 // channels follow in clip order.
-struct BakedClip {
-  int frame_count = 0;
-  int dof_count = 0;
-  int channel_count = 0;  // dof_count + number of environment channels
-  float frame_rate = 30.0f;
-  std::vector<std::string> environment_names;
-  std::vector<float> values;  // frame_count * channel_count
+//
+// Read-only runtime data, as ozz-animation's Animation: only Bake (from a
+// Clip) and FromFrames (from samples made directly: a capture, a dataset, an
+// augmentation) make one, and both validate, so readers may assume
+// values().size() == frame_count() * channel_count(), every value finite and
+// frame_rate() > 0. The default-constructed clip is empty (no frames, no
+// channels), for containers that need a default.
+class BakedClip {
+ public:
+  BakedClip() = default;
+
+  // A clip of `values.size() / channel_count` frames, where channel_count =
+  // dof_count + environment_names.size(). Fails, leaving nothing half made,
+  // unless frame_rate is finite and > 0, 0 <= dof_count, there is at least one
+  // channel and one frame, values fill whole frames, and every value is
+  // finite. Messages start "baked clip: " for the caller to prefix its place.
+  static Expected<BakedClip> FromFrames(float frame_rate, int dof_count,
+                                        std::vector<std::string> environment_names,
+                                        std::vector<float> values);
+  // The same channels and rate with new samples (any whole number of
+  // frames), checked as FromFrames checks them: for producers that transform
+  // a clip (time warps, mirroring, windows).
+  Expected<BakedClip> WithValues(std::vector<float> values) const;
+  // Overwrites one channel's samples in place (samples.size() ==
+  // frame_count(), every value finite), for the GA's candidate buffer, which
+  // rewrites its evolved DOFs once per genome. On a bad input it returns the
+  // error and changes nothing.
+  Status SetChannel(int channel, std::span<const float> samples);
+
+  int frame_count() const { return frame_count_; }
+  int dof_count() const { return dof_count_; }
+  // dof_count() + environment_names().size().
+  int channel_count() const { return channel_count_; }
+  // Frames per second, > 0; frame f is at f / frame_rate() seconds.
+  float frame_rate() const { return frame_rate_; }
+  const std::vector<std::string>& environment_names() const { return environment_names_; }
+  // frame_count() * channel_count() values, frame-major.
+  const std::vector<float>& values() const { return values_; }
 
   std::span<const float> Frame(int f) const {
-    return {values.data() + static_cast<size_t>(f) * channel_count,
-            static_cast<size_t>(channel_count)};
+    return {values_.data() + static_cast<size_t>(f) * channel_count_,
+            static_cast<size_t>(channel_count_)};
   }
-  std::span<const float> Pose(int f) const { return Frame(f).first(dof_count); }
+  std::span<const float> Pose(int f) const { return Frame(f).first(dof_count_); }
   float at(int frame, int channel) const {
-    return values[static_cast<size_t>(frame) * channel_count + channel];
+    return values_[static_cast<size_t>(frame) * channel_count_ + channel];
   }
+
+ private:
+  friend Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton);
+
+  int frame_count_ = 0;
+  int dof_count_ = 0;
+  int channel_count_ = 0;
+  float frame_rate_ = 30.0f;
+  std::vector<std::string> environment_names_;
+  std::vector<float> values_;
 };
 
 // Samples every channel at frames t_f = min(f / frame_rate, duration) with

@@ -29,12 +29,12 @@ struct Candidate {
   // JointCount() model-space matrices per frame, frame-major.
   std::span<const glm::mat4> globals;
 
-  int FrameCount() const { return motion->frame_count; }
+  int FrameCount() const { return motion->frame_count(); }
   int JointCount() const { return skeleton->JointCount(); }
-  float FrameRate() const { return motion->frame_rate; }
+  float FrameRate() const { return motion->frame_rate(); }
   // The time of frame f, as core::Bake samples it.
   float FrameTime(int f) const {
-    return std::min(static_cast<float>(f / static_cast<double>(motion->frame_rate)), duration);
+    return std::min(static_cast<float>(f / static_cast<double>(motion->frame_rate())), duration);
   }
   // DOF value (radians or metres) at a frame.
   float Dof(int frame, int dof) const { return motion->at(frame, dof); }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cstring>
 #include <string>
 
 #include "evolve/genome/genome_clip.h"
@@ -51,10 +50,11 @@ CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem)
     : problem_(std::move(problem)) {
   const core::BakedClip& base = problem_->base_motion();
   motion_ = base;
-  const int frames = base.frame_count;
+  const int frames = base.frame_count();
   const int joints = problem_->skeleton().JointCount();
   globals_.assign(static_cast<size_t>(frames) * static_cast<size_t>(joints), glm::mat4(1.0f));
   times_.resize(static_cast<size_t>(frames));
+  column_.resize(static_cast<size_t>(frames));
   const double rate = problem_->base().frame_rate;
   const float duration = problem_->base().duration;
   // The same frame times as core::Bake.
@@ -72,17 +72,21 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   const core::BakedClip& base = problem_->base_motion();
   const core::Skeleton& skeleton = problem_->skeleton();
   const float duration = problem_->base().duration;
-  std::memcpy(motion_.values.data(), base.values.data(), base.values.size() * sizeof(float));
+  // Same shape as the base, so this copies the samples into storage that is
+  // already there.
+  motion_ = base;
 
-  const size_t stride = static_cast<size_t>(motion_.channel_count);
-  const int frames = motion_.frame_count;
+  const int frames = motion_.frame_count();
   for (const Gene& gene : genome.genes) {
     const core::Curve curve = CurveFromGene(gene, duration);
     core::CurveCursor cursor(curve);
-    float* column = motion_.values.data() + gene.dof;
     for (int f = 0; f < frames; ++f) {
-      column[static_cast<size_t>(f) * stride] = cursor.Evaluate(times_[static_cast<size_t>(f)]);
+      column_[static_cast<size_t>(f)] = cursor.Evaluate(times_[static_cast<size_t>(f)]);
     }
+    // A checked genome has finite control points, so its curve is finite.
+    const core::Status s = motion_.SetChannel(gene.dof, column_);
+    assert(s.ok());
+    (void)s;
   }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
   for (int f = 0; f < frames; ++f) {

@@ -67,6 +67,7 @@ class CandidateBaker {
   core::BakedClip motion_;          // the candidate's samples (sized like the base)
   std::vector<glm::mat4> globals_;  // frame_count * joint_count
   std::vector<float> times_;        // the frame times, computed once
+  std::vector<float> column_;       // one evolved DOF's samples, before SetChannel
   Candidate candidate_;
 };
 

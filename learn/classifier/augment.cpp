@@ -10,10 +10,10 @@ namespace kinevo::learn {
 
 core::BakedClip TimeWarp(const core::BakedClip& clip, double amount) {
   assert(amount > -1.0 && amount < 1.0);
-  core::BakedClip out = clip;
-  const int frames = clip.frame_count;
-  if (frames < 2) return out;
-  const int channels = clip.channel_count;
+  const int frames = clip.frame_count();
+  if (frames < 2) return clip;
+  std::vector<float> out = clip.values();
+  const int channels = clip.channel_count();
   for (int f = 0; f < frames; ++f) {
     const double u = static_cast<double>(f) / (frames - 1);
     const double x = (u + amount * u * (1.0 - u)) * (frames - 1);
@@ -21,39 +21,43 @@ core::BakedClip TimeWarp(const core::BakedClip& clip, double amount) {
     const double w = std::clamp(x - i, 0.0, 1.0);
     for (int c = 0; c < channels; ++c) {
       const double a = clip.at(i, c), b = clip.at(i + 1, c);
-      out.values[static_cast<size_t>(f) * channels + c] = static_cast<float>(a + (b - a) * w);
+      out[static_cast<size_t>(f) * channels + c] = static_cast<float>(a + (b - a) * w);
     }
   }
-  return out;
+  // Blends of finite samples are finite: the checks of WithValues cannot fail.
+  return clip.WithValues(std::move(out)).value();
 }
 
 core::BakedClip ScaleAmplitude(const core::BakedClip& clip, double factor) {
-  core::BakedClip out = clip;
-  if (clip.frame_count < 1) return out;
-  const int dofs = std::min(clip.dof_count, clip.channel_count);
+  if (clip.frame_count() < 1) return clip;
+  std::vector<float> out = clip.values();
+  const int dofs = std::min(clip.dof_count(), clip.channel_count());
   for (int c = 0; c < dofs; ++c) {
     double mean = 0.0;
-    for (int f = 0; f < clip.frame_count; ++f) mean += clip.at(f, c);
-    mean /= clip.frame_count;
-    for (int f = 0; f < clip.frame_count; ++f) {
-      out.values[static_cast<size_t>(f) * clip.channel_count + c] =
+    for (int f = 0; f < clip.frame_count(); ++f) mean += clip.at(f, c);
+    mean /= clip.frame_count();
+    for (int f = 0; f < clip.frame_count(); ++f) {
+      out[static_cast<size_t>(f) * clip.channel_count() + c] =
           static_cast<float>(mean + factor * (clip.at(f, c) - mean));
     }
   }
-  return out;
+  // Finite samples scaled by a finite factor stay finite.
+  return clip.WithValues(std::move(out)).value();
 }
 
 core::BakedClip AddNoise(const core::BakedClip& clip, double sigma, uint64_t seed) {
-  core::BakedClip out = clip;
+  if (clip.frame_count() < 1) return clip;
+  std::vector<float> out = clip.values();
   Random random(seed);
-  const int dofs = std::min(clip.dof_count, clip.channel_count);
-  for (int f = 0; f < clip.frame_count; ++f) {
+  const int dofs = std::min(clip.dof_count(), clip.channel_count());
+  for (int f = 0; f < clip.frame_count(); ++f) {
     for (int c = 0; c < dofs; ++c) {
-      out.values[static_cast<size_t>(f) * clip.channel_count + c] +=
+      out[static_cast<size_t>(f) * clip.channel_count() + c] +=
           static_cast<float>(sigma * random.Normal());
     }
   }
-  return out;
+  // Normal draws are finite, so the noisy samples are too.
+  return clip.WithValues(std::move(out)).value();
 }
 
 core::Status MirrorMap::Validate(int dof_count) const {
@@ -84,15 +88,16 @@ core::Status MirrorMap::Validate(int dof_count) const {
 }
 
 core::Expected<core::BakedClip> Mirror(const core::BakedClip& clip, const MirrorMap& map) {
-  if (core::Status s = map.Validate(clip.dof_count); !s.ok()) return s;
-  core::BakedClip out = clip;
-  for (int f = 0; f < clip.frame_count; ++f) {
-    for (int d = 0; d < clip.dof_count; ++d) {
-      out.values[static_cast<size_t>(f) * clip.channel_count + d] =
+  if (core::Status s = map.Validate(clip.dof_count()); !s.ok()) return s;
+  if (clip.frame_count() < 1) return clip;
+  std::vector<float> out = clip.values();
+  for (int f = 0; f < clip.frame_count(); ++f) {
+    for (int d = 0; d < clip.dof_count(); ++d) {
+      out[static_cast<size_t>(f) * clip.channel_count() + d] =
           map.sign[d] * clip.at(f, map.partner[d]);
     }
   }
-  return out;
+  return clip.WithValues(std::move(out));
 }
 
 core::Status AugmentOptions::Validate() const {
@@ -120,13 +125,15 @@ namespace {
 // Sets each DOF of `dofs` (those the clip has) to its mean over the clip.
 void HoldStill(const std::vector<int>& dofs, core::BakedClip* clip) {
   for (int d : dofs) {
-    if (d < 0 || d >= clip->dof_count) continue;
+    if (d < 0 || d >= clip->dof_count()) continue;
     double sum = 0.0;
-    for (int f = 0; f < clip->frame_count; ++f) sum += clip->at(f, d);
-    const float mean = static_cast<float>(sum / std::max(clip->frame_count, 1));
-    for (int f = 0; f < clip->frame_count; ++f) {
-      clip->values[static_cast<size_t>(f) * clip->channel_count + d] = mean;
-    }
+    for (int f = 0; f < clip->frame_count(); ++f) sum += clip->at(f, d);
+    const float mean = static_cast<float>(sum / std::max(clip->frame_count(), 1));
+    const std::vector<float> still(static_cast<size_t>(clip->frame_count()), mean);
+    // The mean of finite samples is finite and the column has one per frame.
+    const core::Status s = clip->SetChannel(d, still);
+    assert(s.ok());
+    (void)s;
   }
 }
 

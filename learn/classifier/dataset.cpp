@@ -337,27 +337,26 @@ core::Status ReadInlineExample(const JsonCursor& item, LabelledMotion* example) 
   if (core::Status s = first.ExpectArray(); !s.ok()) return s;
   const int channels = static_cast<int>(first.size());
   if (channels == 0) return first.Error("expected at least one channel value");
-  core::BakedClip& clip = example->clip;
-  clip.frame_count = static_cast<int>(frames->size());
-  clip.channel_count = channels;
-  clip.dof_count = channels;
+  const int frame_count = static_cast<int>(frames->size());
+  int dof_count = channels;
   if (item.Has("dof_count")) {
     auto dofs = item.IntegerAt("dof_count", 1, channels);
     if (!dofs.ok()) return dofs.status();
-    clip.dof_count = static_cast<int>(*dofs);
+    dof_count = static_cast<int>(*dofs);
   }
-  clip.frame_rate = 30.0f;
+  float frame_rate = 30.0f;
   if (item.Has("frame_rate")) {
     auto rate = item.NumberAt("frame_rate");
     if (!rate.ok()) return rate.status();
     if (!(*rate > 0.0)) return item.Member("frame_rate")->Error("expected a positive number");
-    clip.frame_rate = static_cast<float>(*rate);
+    frame_rate = static_cast<float>(*rate);
   }
-  for (int e = clip.dof_count; e < channels; ++e) {
-    clip.environment_names.push_back("channel" + std::to_string(e));
+  std::vector<std::string> environment_names;
+  for (int e = dof_count; e < channels; ++e) {
+    environment_names.push_back("channel" + std::to_string(e));
   }
-  clip.values.resize(static_cast<size_t>(clip.frame_count) * channels);
-  for (int f = 0; f < clip.frame_count; ++f) {
+  std::vector<float> values(static_cast<size_t>(frame_count) * channels);
+  for (int f = 0; f < frame_count; ++f) {
     const JsonCursor frame = frames->Element(static_cast<size_t>(f));
     if (core::Status s = frame.ExpectArray(); !s.ok()) return s;
     if (static_cast<int>(frame.size()) != channels) {
@@ -367,9 +366,13 @@ core::Status ReadInlineExample(const JsonCursor& item, LabelledMotion* example) 
     for (int c = 0; c < channels; ++c) {
       auto v = frame.Element(static_cast<size_t>(c)).Number();
       if (!v.ok()) return v.status();
-      clip.values[static_cast<size_t>(f) * channels + c] = static_cast<float>(*v);
+      values[static_cast<size_t>(f) * channels + c] = static_cast<float>(*v);
     }
   }
+  core::Expected<core::BakedClip> clip = core::BakedClip::FromFrames(
+      frame_rate, dof_count, std::move(environment_names), std::move(values));
+  if (!clip.ok()) return frames->Error(clip.message());
+  example->clip = std::move(clip).value();
   return core::Status::Ok();
 }
 
@@ -506,10 +509,10 @@ core::Expected<MotionDataset> DatasetFromJson(const nlohmann::json& value, std::
     if (!dataset.sections.empty()) {
       for (const Section& section : dataset.sections) {
         for (int dof : section.dofs) {
-          if (dof >= example.clip.channel_count) {
+          if (dof >= example.clip.channel_count()) {
             return item.Error("section \"" + section.name + "\" uses DOF " + std::to_string(dof) +
-                              " but this motion has " + std::to_string(example.clip.channel_count) +
-                              " channels");
+                              " but this motion has " +
+                              std::to_string(example.clip.channel_count()) + " channels");
           }
         }
       }
@@ -584,12 +587,12 @@ nlohmann::json DatasetToJson(const MotionDataset& dataset) {
     e["label"] = example.label;
     if (!example.name.empty()) e["name"] = example.name;
     if (!example.section_labels.empty()) e["section_labels"] = example.section_labels;
-    e["frame_rate"] = example.clip.frame_rate;
-    if (example.clip.dof_count != example.clip.channel_count) {
-      e["dof_count"] = example.clip.dof_count;
+    e["frame_rate"] = example.clip.frame_rate();
+    if (example.clip.dof_count() != example.clip.channel_count()) {
+      e["dof_count"] = example.clip.dof_count();
     }
     nlohmann::json frames = nlohmann::json::array();
-    for (int f = 0; f < example.clip.frame_count; ++f) {
+    for (int f = 0; f < example.clip.frame_count(); ++f) {
       nlohmann::json frame = nlohmann::json::array();
       for (float v : example.clip.Frame(f)) frame.push_back(v);
       frames.push_back(std::move(frame));

@@ -108,20 +108,20 @@ bool MotionClassifier::operator==(const MotionClassifier& other) const {
 core::Status MotionClassifier::CheckClip(const core::BakedClip& clip,
                                          std::string_view where) const {
   const std::string prefix = where.empty() ? std::string() : std::string(where) + ": ";
-  if (clip.frame_count < 1) return core::Status::Error(prefix + "the clip has no frames");
-  if (clip.channel_count < 1 ||
-      clip.values.size() != static_cast<size_t>(clip.frame_count) * clip.channel_count) {
+  if (clip.frame_count() < 1) return core::Status::Error(prefix + "the clip has no frames");
+  if (clip.channel_count() < 1 ||
+      clip.values().size() != static_cast<size_t>(clip.frame_count()) * clip.channel_count()) {
     return core::Status::Error(
-        prefix + "the clip holds " + std::to_string(clip.values.size()) +
-        " values, expected frames x channels = " + std::to_string(clip.frame_count) + " x " +
-        std::to_string(clip.channel_count));
+        prefix + "the clip holds " + std::to_string(clip.values().size()) +
+        " values, expected frames x channels = " + std::to_string(clip.frame_count()) + " x " +
+        std::to_string(clip.channel_count()));
   }
   for (const Section& section : config_.sections) {
     for (int dof : section.dofs) {
-      if (dof >= clip.channel_count) {
+      if (dof >= clip.channel_count()) {
         return core::Status::Error(prefix + "section \"" + section.name + "\" uses DOF " +
                                    std::to_string(dof) + " but the clip has only " +
-                                   std::to_string(clip.channel_count) +
+                                   std::to_string(clip.channel_count()) +
                                    " channels (is it the classifier's character?)");
       }
     }

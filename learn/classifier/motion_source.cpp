@@ -81,21 +81,19 @@ core::Expected<std::vector<NamedMotion>> LoadCaptureMotions(const std::string& p
 }
 
 core::Expected<core::BakedClip> CutWindow(const core::BakedClip& clip, double start, double end) {
-  const double duration = (clip.frame_count - 1) / static_cast<double>(clip.frame_rate);
-  const int first = static_cast<int>(std::lround(start * clip.frame_rate));
+  const double duration = (clip.frame_count() - 1) / static_cast<double>(clip.frame_rate());
+  const int first = static_cast<int>(std::lround(start * clip.frame_rate()));
   const int last =
-      end < 0 ? clip.frame_count - 1 : static_cast<int>(std::lround(end * clip.frame_rate));
-  if (!(start >= 0) || first >= clip.frame_count || last >= clip.frame_count || last <= first) {
+      end < 0 ? clip.frame_count() - 1 : static_cast<int>(std::lround(end * clip.frame_rate()));
+  if (!(start >= 0) || first >= clip.frame_count() || last >= clip.frame_count() || last <= first) {
     return core::Status::Error("the window " + Seconds(start) + " to " +
                                (end < 0 ? std::string("the end") : Seconds(end)) +
                                " does not lie inside the motion (0 to " + Seconds(duration) +
                                ") or holds fewer than 2 frames");
   }
-  core::BakedClip window = clip;
-  window.frame_count = last - first + 1;
-  window.values.assign(clip.values.begin() + static_cast<ptrdiff_t>(first) * clip.channel_count,
-                       clip.values.begin() + static_cast<ptrdiff_t>(last + 1) * clip.channel_count);
-  return window;
+  return clip.WithValues(std::vector<float>(
+      clip.values().begin() + static_cast<ptrdiff_t>(first) * clip.channel_count(),
+      clip.values().begin() + static_cast<ptrdiff_t>(last + 1) * clip.channel_count()));
 }
 
 MirrorMap MirrorMapFromNames(const core::Skeleton& skeleton,

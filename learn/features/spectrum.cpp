@@ -199,15 +199,15 @@ core::Status ValidateSections(std::span<const Section> sections, int channel_cou
 
 void AppendSectionFeatures(const core::BakedClip& clip, const Section& section,
                            SpectrumTransform& transform, std::vector<float>* out) {
-  assert(clip.frame_count >= 1);
+  assert(clip.frame_count() >= 1);
   const size_t per_dof = static_cast<size_t>(transform.FeaturesPerDof());
   const size_t begin = out->size();
   out->resize(begin + per_dof * section.dofs.size());
   for (size_t d = 0; d < section.dofs.size(); ++d) {
     const int channel = section.dofs[d];
-    assert(channel >= 0 && channel < clip.channel_count);
-    transform.FeaturesOfSampledCurve(clip.values.data() + channel, clip.frame_count,
-                                     clip.channel_count,
+    assert(channel >= 0 && channel < clip.channel_count());
+    transform.FeaturesOfSampledCurve(clip.values().data() + channel, clip.frame_count(),
+                                     clip.channel_count(),
                                      std::span<float>(out->data() + begin + d * per_dof, per_dof));
   }
 }

@@ -49,7 +49,7 @@ core::BakedClip BakeOrDie(const core::Clip& clip) {
 
 std::vector<std::vector<glm::mat4>> FrameFk(const core::BakedClip& baked) {
   std::vector<std::vector<glm::mat4>> out;
-  for (int f = 0; f < baked.frame_count; ++f) out.push_back(Skeleton().Forward(baked.Pose(f)));
+  for (int f = 0; f < baked.frame_count(); ++f) out.push_back(Skeleton().Forward(baked.Pose(f)));
   return out;
 }
 
@@ -67,7 +67,7 @@ float Range(const core::Clip& clip, const char* dof) {
   const int d = Skeleton().FindDof(dof);
   EXPECT_GE(d, 0) << dof;
   float lo = 1e9f, hi = -1e9f;
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     lo = std::min(lo, baked.at(f, d));
     hi = std::max(hi, baked.at(f, d));
   }
@@ -78,7 +78,7 @@ float Extreme(const core::Clip& clip, const char* dof, bool highest) {
   const core::BakedClip baked = BakeOrDie(clip);
   const int d = Skeleton().FindDof(dof);
   float v = baked.at(0, d);
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     v = highest ? std::max(v, baked.at(f, d)) : std::min(v, baked.at(f, d));
   }
   return v;
@@ -110,8 +110,8 @@ TEST(MotionVariants, EveryVariantValidatesStaysInItsLimitsAndAboveTheGround) {
     EXPECT_TRUE(status.ok()) << clip.name << ": " << status.message();
     const core::BakedClip baked = BakeOrDie(clip);
     const auto fk = FrameFk(baked);
-    for (int f = 0; f < baked.frame_count; ++f) {
-      for (int d = 0; d < baked.dof_count; ++d) {
+    for (int f = 0; f < baked.frame_count(); ++f) {
+      for (int d = 0; d < baked.dof_count(); ++d) {
         const float v = baked.at(f, d);
         ASSERT_TRUE(std::isfinite(v)) << clip.name;
         EXPECT_GE(v, s.dof(d).min - 1e-5f) << clip.name << " frame " << f << " " << s.dof(d).name;

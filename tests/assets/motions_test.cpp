@@ -58,7 +58,7 @@ core::BakedClip BakeOrDie(const Character& c, const core::Clip& clip) {
 // FK of every frame.
 std::vector<std::vector<glm::mat4>> FrameFk(const Character& c, const core::BakedClip& baked) {
   std::vector<std::vector<glm::mat4>> out;
-  for (int f = 0; f < baked.frame_count; ++f) out.push_back(c.skeleton.Forward(baked.Pose(f)));
+  for (int f = 0; f < baked.frame_count(); ++f) out.push_back(c.skeleton.Forward(baked.Pose(f)));
   return out;
 }
 
@@ -97,9 +97,9 @@ TEST_P(EveryCharacter, EveryClipValidatesAndBakes) {
     const core::Status status = core::ValidateClip(clip, c.skeleton);
     EXPECT_TRUE(status.ok()) << clip.name << ": " << status.message();
     const core::BakedClip baked = BakeOrDie(c, clip);
-    EXPECT_EQ(baked.frame_count, clip.FrameCount()) << clip.name;
-    EXPECT_EQ(baked.dof_count, c.skeleton.DofCount()) << clip.name;
-    for (float v : baked.values) ASSERT_TRUE(std::isfinite(v)) << clip.name;
+    EXPECT_EQ(baked.frame_count(), clip.FrameCount()) << clip.name;
+    EXPECT_EQ(baked.dof_count(), c.skeleton.DofCount()) << clip.name;
+    for (float v : baked.values()) ASSERT_TRUE(std::isfinite(v)) << clip.name;
   }
 }
 
@@ -107,8 +107,8 @@ TEST_P(EveryCharacter, EverySampleStaysWithinItsDofLimits) {
   const Character& c = character();
   for (const core::Clip& clip : c.clips) {
     const core::BakedClip baked = BakeOrDie(c, clip);
-    for (int f = 0; f < baked.frame_count; ++f) {
-      for (int d = 0; d < baked.dof_count; ++d) {
+    for (int f = 0; f < baked.frame_count(); ++f) {
+      for (int d = 0; d < baked.dof_count(); ++d) {
         const core::Dof& dof = c.skeleton.dof(d);
         const float v = baked.at(f, d);
         EXPECT_GE(v, dof.min - 1e-5f) << clip.name << " frame " << f << " " << dof.name;
@@ -123,9 +123,9 @@ TEST_P(EveryCharacter, CyclesCloseOnTheirFirstFrameWithContinuousVelocity) {
   for (const char* motion : {"walk", "run"}) {
     const core::Clip& clip = ClipNamed(c, motion);
     const core::BakedClip baked = BakeOrDie(c, clip);
-    ASSERT_GT(baked.frame_count, 2);
-    const int last = baked.frame_count - 1;
-    for (int d = 0; d < baked.dof_count; ++d) {
+    ASSERT_GT(baked.frame_count(), 2);
+    const int last = baked.frame_count() - 1;
+    for (int d = 0; d < baked.dof_count(); ++d) {
       EXPECT_NEAR(baked.at(0, d), baked.at(last, d), 1e-5f)
           << motion << " " << c.skeleton.dof(d).name;
     }
@@ -148,7 +148,7 @@ TEST_P(EveryCharacter, NoFootGoesThroughTheGround) {
   for (const core::Clip& clip : c.clips) {
     const core::BakedClip baked = BakeOrDie(c, clip);
     const auto fk = FrameFk(c, baked);
-    for (int f = 0; f < baked.frame_count; ++f) {
+    for (int f = 0; f < baked.frame_count(); ++f) {
       for (const char* side : {"l_", "r_"}) {
         EXPECT_GE(LowestSole(c.skeleton, fk[f], side, c.sole_below_toe), -0.02f)
             << clip.name << " frame " << f << " " << side;
@@ -161,7 +161,7 @@ TEST_P(EveryCharacter, WalkAlwaysHasAFootPlanted) {
   const Character& c = character();
   const core::BakedClip baked = BakeOrDie(c, ClipNamed(c, "walk"));
   const auto fk = FrameFk(c, baked);
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     const float lowest = std::min(LowestSole(c.skeleton, fk[f], "l_", c.sole_below_toe),
                                   LowestSole(c.skeleton, fk[f], "r_", c.sole_below_toe));
     EXPECT_LE(lowest, 0.03f) << "frame " << f;
@@ -176,13 +176,13 @@ TEST_P(EveryCharacter, PlantedFeetMoveWithTheGroundAndDoNotSlideSideways) {
     const float speed = std::string(motion) == "walk" ? kWalkSpeed : kRunSpeed;
     const core::BakedClip baked = BakeOrDie(c, clip);
     const auto fk = FrameFk(c, baked);
-    const float dt = 1.0f / baked.frame_rate;
+    const float dt = 1.0f / baked.frame_rate();
     for (const char* side : {"l_", "r_"}) {
       const std::string ankle = std::string(side) + "ankle";
       float min_x = 1e9f, max_x = -1e9f;
       double speed_sum = 0.0;
       int planted = 0;
-      for (int f = 0; f + 1 < baked.frame_count; ++f) {
+      for (int f = 0; f + 1 < baked.frame_count(); ++f) {
         // Planted: the whole sole within 1.5 cm of the ground on both frames.
         const bool down = LowestSole(c.skeleton, fk[f], side, c.sole_below_toe) < 0.015f &&
                           LowestSole(c.skeleton, fk[f + 1], side, c.sole_below_toe) < 0.015f &&
@@ -210,7 +210,7 @@ TEST_P(EveryCharacter, ArmsSwingAgainstTheLegs) {
       const int arm = c.skeleton.FindDof(std::string(side) + "upper_arm.rx");
       const int thigh = c.skeleton.FindDof(std::string(side) + "thigh.rx");
       std::vector<double> a, t;
-      for (int f = 0; f + 1 < baked.frame_count; ++f) {
+      for (int f = 0; f + 1 < baked.frame_count(); ++f) {
         a.push_back(baked.at(f, arm));
         t.push_back(baked.at(f, thigh));
       }
@@ -224,7 +224,7 @@ TEST_P(EveryCharacter, HipsBobTwicePerCycle) {
   for (const char* motion : {"walk", "run"}) {
     const core::BakedClip baked = BakeOrDie(c, ClipNamed(c, motion));
     const int ty = c.skeleton.FindDof("hips.ty");
-    const int n = baked.frame_count - 1;  // the last frame repeats the first
+    const int n = baked.frame_count() - 1;  // the last frame repeats the first
     int minima = 0;
     for (int f = 0; f < n; ++f) {
       const float prev = baked.at((f + n - 1) % n, ty), here = baked.at(f, ty);
@@ -242,7 +242,7 @@ TEST_P(EveryCharacter, KickRaisesTheFootAboveTheKnee) {
   const float rest_knee =
       JointPosition(c.skeleton, c.skeleton.Forward(c.skeleton.DefaultPose()), "r_knee").y;
   int best = 0;
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     if (JointPosition(c.skeleton, fk[f], "r_ankle").y >
         JointPosition(c.skeleton, fk[best], "r_ankle").y)
       best = f;
@@ -252,7 +252,7 @@ TEST_P(EveryCharacter, KickRaisesTheFootAboveTheKnee) {
   EXPECT_GT(ankle, rest_knee + 0.3f);
   // The kicking foot is in front of the body, and the support foot stays down.
   EXPECT_GT(JointPosition(c.skeleton, fk[best], "r_ankle").z, 0.5f);
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     EXPECT_LT(LowestSole(c.skeleton, fk[f], "l_", c.sole_below_toe), 0.01f) << "frame " << f;
   }
 }
@@ -263,14 +263,14 @@ TEST_P(EveryCharacter, JumpLeavesTheGroundWithBothFeet) {
   const auto fk = FrameFk(c, baked);
   const int ty = c.skeleton.FindDof("hips.ty");
   int apex = 0;
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     if (baked.at(f, ty) > baked.at(apex, ty)) apex = f;
   }
   EXPECT_GT(baked.at(apex, ty), 0.2f);
   EXPECT_GT(LowestSole(c.skeleton, fk[apex], "l_", c.sole_below_toe), 0.2f);
   EXPECT_GT(LowestSole(c.skeleton, fk[apex], "r_", c.sole_below_toe), 0.2f);
   // Starts and ends standing on the ground, crouches below rest first.
-  for (int f : {0, baked.frame_count - 1}) {
+  for (int f : {0, baked.frame_count() - 1}) {
     EXPECT_LT(LowestSole(c.skeleton, fk[f], "l_", c.sole_below_toe), 0.01f);
     EXPECT_LT(LowestSole(c.skeleton, fk[f], "r_", c.sole_below_toe), 0.01f);
   }
@@ -287,7 +287,7 @@ TEST_P(EveryCharacter, PunchExtendsTheFistForward) {
   const float start = JointPosition(c.skeleton, fk[0], fist).z;
   float reach = start;
   int best = 0;
-  for (int f = 0; f < baked.frame_count; ++f) {
+  for (int f = 0; f < baked.frame_count(); ++f) {
     const float z = JointPosition(c.skeleton, fk[f], fist).z;
     if (z > reach) {
       reach = z;

@@ -172,7 +172,7 @@ TEST(BvhRetarget, OntoItselfReproducesTheMotion) {
   Expected<BakedClip> a = Bake(clip, h);
   Expected<BakedClip> b = Bake(*r, h);
   ASSERT_TRUE(a.ok() && b.ok());
-  for (int f = 0; f < a->frame_count; ++f) {
+  for (int f = 0; f < a->frame_count(); ++f) {
     const std::vector<glm::mat4> ga = h.Forward(a->Pose(f));
     const std::vector<glm::mat4> gb = h.Forward(b->Pose(f));
     for (int j = 0; j < h.JointCount(); ++j) {
@@ -197,7 +197,7 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
   ASSERT_TRUE(b.ok() && s.ok());
   const int knee = h.FindDof("l_knee.rx");
   float knee_lo = 1e9f, knee_hi = -1e9f;
-  for (int f = 0; f < b->frame_count; ++f) {
+  for (int f = 0; f < b->frame_count(); ++f) {
     knee_lo = std::min(knee_lo, b->at(f, knee));
     knee_hi = std::max(knee_hi, b->at(f, knee));
     const std::vector<glm::mat4> g = h.Forward(b->Pose(f));
@@ -209,9 +209,9 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
   EXPECT_GT(knee_hi - knee_lo, 30.0f * kPi / 180.0f);  // the knee bends through the stride
   // The humanoid travels as far as the capture's hips, scaled by hip height.
   const std::vector<glm::mat4> s0 = src.Forward(s->Pose(0)),
-                               s1 = src.Forward(s->Pose(s->frame_count - 1));
+                               s1 = src.Forward(s->Pose(s->frame_count() - 1));
   const std::vector<glm::mat4> t0 = h.Forward(b->Pose(0)),
-                               t1 = h.Forward(b->Pose(b->frame_count - 1));
+                               t1 = h.Forward(b->Pose(b->frame_count() - 1));
   auto ground = [](const glm::mat4& a, const glm::mat4& c) {
     return glm::length(glm::vec2(c[3].x - a[3].x, c[3].z - a[3].z));
   };

@@ -180,14 +180,14 @@ TEST(Bake, LayoutIsFrameMajorDofsThenEnvironment) {
   const Clip clip = WalkClip();
   const auto baked = Bake(clip, skeleton);
   ASSERT_TRUE(baked.ok()) << baked.message();
-  EXPECT_EQ(baked->frame_count, 11);
-  EXPECT_EQ(baked->dof_count, 8);
-  EXPECT_EQ(baked->channel_count, 10);
-  EXPECT_EQ(baked->frame_rate, 10.0f);
-  ASSERT_EQ(baked->environment_names.size(), 2u);
-  EXPECT_EQ(baked->environment_names[0], "box.height");
-  EXPECT_EQ(baked->environment_names[1], "target.x");
-  ASSERT_EQ(baked->values.size(), 110u);
+  EXPECT_EQ(baked->frame_count(), 11);
+  EXPECT_EQ(baked->dof_count(), 8);
+  EXPECT_EQ(baked->channel_count(), 10);
+  EXPECT_EQ(baked->frame_rate(), 10.0f);
+  ASSERT_EQ(baked->environment_names().size(), 2u);
+  EXPECT_EQ(baked->environment_names()[0], "box.height");
+  EXPECT_EQ(baked->environment_names()[1], "target.x");
+  ASSERT_EQ(baked->values().size(), 110u);
   const Curve& hips_ty = clip.channels[2].curve;
   for (int f = 0; f < 11; ++f) {
     const float t = f / 10.0f;
@@ -203,7 +203,7 @@ TEST(Bake, LayoutIsFrameMajorDofsThenEnvironment) {
     EXPECT_EQ(baked->Frame(f).size(), 10u);
     EXPECT_EQ(baked->Pose(f).size(), 8u);
     EXPECT_EQ(baked->Frame(f)[8], baked->at(f, 8));
-    EXPECT_EQ(&baked->Pose(f)[0], &baked->values[f * 10]);
+    EXPECT_EQ(&baked->Pose(f)[0], &baked->values()[f * 10]);
   }
   EXPECT_FLOAT_EQ(baked->at(5, 1), 0.8f);  // the hips.ty key at 0.5 s
 }
@@ -216,7 +216,7 @@ TEST(Bake, LastFrameIsClampedToTheDuration) {
   clip.channels.push_back({"l_knee.rx", ChannelKind::kDof, Line(0, 0, 2, 2)});
   const auto baked = Bake(clip, TestSkeleton());
   ASSERT_TRUE(baked.ok()) << baked.message();
-  ASSERT_EQ(baked->frame_count, 12);
+  ASSERT_EQ(baked->frame_count(), 12);
   EXPECT_NEAR(baked->at(10, 6), 1.0f, 1e-6);
   EXPECT_NEAR(baked->at(11, 6), 1.06f, 1e-6);  // not 1.1
 }
@@ -227,9 +227,9 @@ TEST(Bake, ClipWithoutChannelsIsTheRestPose) {
   const Skeleton skeleton = TestSkeleton();
   const auto baked = Bake(clip, skeleton);
   ASSERT_TRUE(baked.ok());
-  EXPECT_EQ(baked->channel_count, 8);
+  EXPECT_EQ(baked->channel_count(), 8);
   const std::vector<float> rest = skeleton.DefaultPose();
-  for (int f = 0; f < baked->frame_count; ++f) {
+  for (int f = 0; f < baked->frame_count(); ++f) {
     for (int d = 0; d < 8; ++d) EXPECT_EQ(baked->at(f, d), rest[d]);
   }
 }
@@ -250,7 +250,7 @@ TEST(Bake, MatchesEvaluateOnEveryFrameOfDenseBezierCurves) {
   }
   const auto baked = Bake(clip, skeleton);
   ASSERT_TRUE(baked.ok());
-  for (int f = 0; f < baked->frame_count; ++f) {
+  for (int f = 0; f < baked->frame_count(); ++f) {
     const float t = std::min(static_cast<float>(f / 60.0), 4.0f);
     for (int c = 0; c < 8; ++c) {
       ASSERT_EQ(baked->at(f, c), clip.channels[c].curve.Evaluate(t))
@@ -269,7 +269,7 @@ TEST(SamplePose, ResolvesChannelsOnceAndMatchesTheBakedFrames) {
   const auto baked = Bake(clip, skeleton);
   ASSERT_TRUE(baked.ok());
   std::vector<float> q(skeleton.DofCount(), -99.0f);
-  for (int f = 0; f < baked->frame_count; ++f) {
+  for (int f = 0; f < baked->frame_count(); ++f) {
     SamplePose(clip, dof_channel, skeleton, std::min(f / 10.0f, 1.0f), q);
     for (int d = 0; d < skeleton.DofCount(); ++d) EXPECT_EQ(q[d], baked->at(f, d)) << f << " " << d;
   }
@@ -285,6 +285,114 @@ TEST(ResolveDofChannels, UnknownDofsMapToMinusOne) {
   clip.channels.push_back({"spine.ry", ChannelKind::kDof, {}});
   const std::vector<int> expected = {-1, -1, 7};
   EXPECT_EQ(ResolveDofChannels(clip, TestSkeleton()), expected);
+}
+
+// --- BakedClip::FromFrames / WithValues / SetChannel: invalid inputs first ---
+
+void ExpectFromFramesError(float rate, int dofs, std::vector<std::string> env,
+                           std::vector<float> values, const std::string& message) {
+  const Expected<BakedClip> clip =
+      BakedClip::FromFrames(rate, dofs, std::move(env), std::move(values));
+  ASSERT_FALSE(clip.ok());
+  EXPECT_EQ(clip.message(), message);
+}
+
+TEST(BakedClipFromFrames, NonPositiveFrameRate) {
+  ExpectFromFramesError(0.0f, 1, {}, {1.0f}, "baked clip: frame rate 0 must be > 0");
+  ExpectFromFramesError(-24.0f, 1, {}, {1.0f}, "baked clip: frame rate -24 must be > 0");
+}
+
+TEST(BakedClipFromFrames, NonFiniteFrameRate) {
+  ExpectFromFramesError(std::numeric_limits<float>::quiet_NaN(), 1, {}, {1.0f},
+                        "baked clip: frame rate nan must be > 0");
+  ExpectFromFramesError(std::numeric_limits<float>::infinity(), 1, {}, {1.0f},
+                        "baked clip: frame rate inf must be > 0");
+}
+
+TEST(BakedClipFromFrames, NegativeDofCount) {
+  ExpectFromFramesError(30.0f, -1, {"a", "b"}, {1.0f}, "baked clip: DOF count -1 is negative");
+}
+
+TEST(BakedClipFromFrames, NoChannels) {
+  ExpectFromFramesError(30.0f, 0, {}, {}, "baked clip: expected at least one channel");
+}
+
+TEST(BakedClipFromFrames, NoFrames) {
+  ExpectFromFramesError(
+      30.0f, 2, {}, {},
+      "baked clip: 0 values do not fill a whole number of frames (at least one) of 2 channels");
+}
+
+TEST(BakedClipFromFrames, PartialFrame) {
+  ExpectFromFramesError(
+      30.0f, 2, {"box.height"}, {1, 2, 3, 4, 5, 6, 7},
+      "baked clip: 7 values do not fill a whole number of frames (at least one) of 3 channels");
+}
+
+TEST(BakedClipFromFrames, NonFiniteValueNamesFrameAndChannel) {
+  ExpectFromFramesError(30.0f, 2, {}, {0, 1, 2, std::numeric_limits<float>::infinity()},
+                        "baked clip: frame 1 channel 1 is not a finite number");
+  ExpectFromFramesError(30.0f, 1, {"e"}, {0, 1, std::numeric_limits<float>::quiet_NaN(), 3},
+                        "baked clip: frame 1 channel 0 is not a finite number");
+}
+
+TEST(BakedClipFromFrames, HoldsFramesDofsThenEnvironment) {
+  const Expected<BakedClip> clip =
+      BakedClip::FromFrames(24.0f, 2, {"box.height"}, {0, 1, 2, 10, 11, 12});
+  ASSERT_TRUE(clip.ok()) << clip.message();
+  EXPECT_EQ(clip->frame_count(), 2);
+  EXPECT_EQ(clip->dof_count(), 2);
+  EXPECT_EQ(clip->channel_count(), 3);
+  EXPECT_EQ(clip->frame_rate(), 24.0f);
+  EXPECT_EQ(clip->environment_names(), (std::vector<std::string>{"box.height"}));
+  EXPECT_EQ(clip->values(), (std::vector<float>{0, 1, 2, 10, 11, 12}));
+  EXPECT_EQ(clip->at(1, 2), 12.0f);
+  ASSERT_EQ(clip->Pose(1).size(), 2u);
+  EXPECT_EQ(clip->Pose(1)[1], 11.0f);
+  EXPECT_EQ(clip->Frame(0).size(), 3u);
+}
+
+TEST(BakedClipFromFrames, DefaultIsTheEmptyClip) {
+  const BakedClip empty;
+  EXPECT_EQ(empty.frame_count(), 0);
+  EXPECT_EQ(empty.channel_count(), 0);
+  EXPECT_TRUE(empty.values().empty());
+}
+
+TEST(BakedClipWithValues, ChecksTheNewSamplesAndKeepsTheShape) {
+  const BakedClip clip = BakedClip::FromFrames(10.0f, 1, {"e"}, {0, 1}).value();
+  const Expected<BakedClip> bad = clip.WithValues({1, 2, 3});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.message(),
+            "baked clip: 3 values do not fill a whole number of frames (at least one) of 2 "
+            "channels");
+  const Expected<BakedClip> longer = clip.WithValues({5, 6, 7, 8, 9, 10});
+  ASSERT_TRUE(longer.ok()) << longer.message();
+  EXPECT_EQ(longer->frame_count(), 3);
+  EXPECT_EQ(longer->frame_rate(), 10.0f);
+  EXPECT_EQ(longer->environment_names(), (std::vector<std::string>{"e"}));
+  EXPECT_EQ(longer->at(2, 1), 10.0f);
+  EXPECT_EQ(clip.frame_count(), 1);  // the source is untouched
+}
+
+TEST(BakedClipSetChannel, RefusesBadInputsAndChangesNothing) {
+  BakedClip clip = BakedClip::FromFrames(30.0f, 2, {}, {0, 1, 2, 3, 4, 5}).value();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(clip.SetChannel(2, std::vector<float>{7, 7, 7}).message(),
+            "baked clip: channel 2 is not one of its 2 channels");
+  EXPECT_EQ(clip.SetChannel(-1, std::vector<float>{7, 7, 7}).message(),
+            "baked clip: channel -1 is not one of its 2 channels");
+  EXPECT_EQ(clip.SetChannel(1, std::vector<float>{7, 7}).message(),
+            "baked clip: expected 3 samples for channel 1, got 2");
+  EXPECT_EQ(clip.SetChannel(1, std::vector<float>{7, nan, 7}).message(),
+            "baked clip: frame 1 channel 1 is not a finite number");
+  EXPECT_EQ(clip.values(), (std::vector<float>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST(BakedClipSetChannel, OverwritesOneColumn) {
+  BakedClip clip = BakedClip::FromFrames(30.0f, 2, {}, {0, 1, 2, 3, 4, 5}).value();
+  ASSERT_TRUE(clip.SetChannel(1, std::vector<float>{-1, -3, -5}).ok());
+  EXPECT_EQ(clip.values(), (std::vector<float>{0, -1, 2, -3, 4, -5}));
 }
 
 }  // namespace

@@ -151,9 +151,9 @@ void ExpectSameMotion(const Project& original, const ImportResult& imported) {
     Expected<BakedClip> ba = Bake(ca, a);
     Expected<BakedClip> bb = Bake(cb, b);
     ASSERT_TRUE(ba.ok() && bb.ok());
-    ASSERT_EQ(ba->frame_count, bb->frame_count);
+    ASSERT_EQ(ba->frame_count(), bb->frame_count());
     double worst_rot = 0, worst_trans = 0;
-    for (int f = 0; f < ba->frame_count; ++f) {
+    for (int f = 0; f < ba->frame_count(); ++f) {
       for (int d = 0; d < a.DofCount(); ++d) {
         const double e = std::abs(static_cast<double>(ba->at(f, d)) - bb->at(f, d));
         if (IsRotation(a.dof(d).kind)) {
@@ -203,8 +203,8 @@ TEST(GltfRoundTrip, SpinStaysContinuousAfterImport) {
   ASSERT_TRUE(b.ok());
   const int ry = s.FindDof("hips.ry");
   // Two full turns come back as a curve from 0 to 4 pi, never wrapped.
-  EXPECT_NEAR(b->at(b->frame_count - 1, ry), 4.0f * kPi, 1e-3f);
-  for (int f = 1; f < b->frame_count; ++f)
+  EXPECT_NEAR(b->at(b->frame_count() - 1, ry), 4.0f * kPi, 1e-3f);
+  for (int f = 1; f < b->frame_count(); ++f)
     EXPECT_LT(std::abs(b->at(f, ry) - b->at(f - 1, ry)), 1.0f) << f;
 }
 
@@ -231,7 +231,7 @@ TEST(GltfRoundTrip, GenericImportWithoutExtrasReproducesTheJointTransforms) {
     // the original's frame times.
     const std::vector<int> dof_channel = ResolveDofChannels(r->clips[c], b);
     std::vector<float> qb(b.DofCount());
-    for (int f = 0; f < ba->frame_count; ++f) {
+    for (int f = 0; f < ba->frame_count(); ++f) {
       const float t = std::min(static_cast<float>(f / static_cast<double>(p.clips[c].frame_rate)),
                                p.clips[c].duration);
       SamplePose(r->clips[c], dof_channel, b, t, qb);

@@ -69,10 +69,10 @@ TEST(MotionEvaluator, BakeMatchesCoreBakeOfTheBuiltClip) {
   const core::Expected<core::BakedClip> expected = core::Bake(*clip, leg.skeleton);
   ASSERT_TRUE(expected.ok());
   ASSERT_EQ(c.FrameCount(), 61);
-  ASSERT_EQ(c.motion->channel_count, expected->channel_count);
-  ASSERT_EQ(c.motion->environment_names, expected->environment_names);
+  ASSERT_EQ(c.motion->channel_count(), expected->channel_count());
+  ASSERT_EQ(c.motion->environment_names(), expected->environment_names());
   for (int f = 0; f < c.FrameCount(); ++f) {
-    for (int ch = 0; ch < expected->channel_count; ++ch) {
+    for (int ch = 0; ch < expected->channel_count(); ++ch) {
       EXPECT_NEAR(c.motion->at(f, ch), expected->at(f, ch), 1e-6)
           << "frame " << f << " channel " << ch;
     }
@@ -111,12 +111,12 @@ TEST(MotionEvaluator, RebakingLeavesNoTraceOfThePreviousGenome) {
   const Genome a = TwoGenes(leg);
   Genome b;
   b.genes.push_back({leg.ty, {{0.0f, 0.5f}, {1.0f, 0.5f}}});
-  const std::vector<float> first = baker.Bake(a, 1).motion->values;
-  const std::vector<float> other = baker.Bake(b, 2).motion->values;
+  const std::vector<float> first = baker.Bake(a, 1).motion->values();
+  const std::vector<float> other = baker.Bake(b, 2).motion->values();
   // b does not evolve hip.rx: it is the base's again, not a's.
   EXPECT_FLOAT_EQ(baker.Bake(b, 2).Dof(0, leg.hip_rx), 0.0f);
   EXPECT_NE(first, other);
-  EXPECT_EQ(baker.Bake(a, 1).motion->values, first);
+  EXPECT_EQ(baker.Bake(a, 1).motion->values(), first);
 }
 
 TEST(MotionEvaluator, ProblemRejectsABadClipAndABadTerm) {
@@ -188,7 +188,7 @@ TEST(MotionEvaluator, EvolvesAKickThatHitsARaisedBox) {
   const core::Expected<core::BakedClip> baked = core::Bake(*clip, leg.skeleton);
   ASSERT_TRUE(baked.ok());
   int inside_frames = 0;
-  for (int f = 0; f < baked->frame_count; ++f) {
+  for (int f = 0; f < baked->frame_count(); ++f) {
     inside_frames += raised.Contains(glm::vec3(leg.skeleton.Forward(baked->Pose(f))[leg.ankle][3]));
   }
   EXPECT_GT(inside_frames, 0);

@@ -52,12 +52,10 @@ struct ManualCandidate {
 
   ManualCandidate(const core::Skeleton& skeleton, const std::vector<std::vector<float>>& poses,
                   float frame_rate) {
-    motion.frame_count = static_cast<int>(poses.size());
-    motion.dof_count = skeleton.DofCount();
-    motion.channel_count = skeleton.DofCount();
-    motion.frame_rate = frame_rate;
-    for (const std::vector<float>& q : poses)
-      motion.values.insert(motion.values.end(), q.begin(), q.end());
+    std::vector<float> values;
+    for (const std::vector<float>& q : poses) values.insert(values.end(), q.begin(), q.end());
+    motion =
+        core::BakedClip::FromFrames(frame_rate, skeleton.DofCount(), {}, std::move(values)).value();
     const size_t j = static_cast<size_t>(skeleton.JointCount());
     globals.resize(poses.size() * j);
     for (size_t f = 0; f < poses.size(); ++f) {

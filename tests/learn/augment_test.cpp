@@ -11,21 +11,19 @@ namespace {
 // `frames` frames of `dofs` DOFs plus `env` environment channels; DOF d of
 // frame f holds 10 d + f, environment channels hold 100 + f.
 core::BakedClip Ramps(int frames, int dofs, int env = 0) {
-  core::BakedClip clip;
-  clip.frame_count = frames;
-  clip.dof_count = dofs;
-  clip.channel_count = dofs + env;
-  for (int e = 0; e < env; ++e) clip.environment_names.push_back("env" + std::to_string(e));
+  std::vector<std::string> names;
+  std::vector<float> values;
+  for (int e = 0; e < env; ++e) names.push_back("env" + std::to_string(e));
   for (int f = 0; f < frames; ++f) {
-    for (int d = 0; d < dofs; ++d) clip.values.push_back(static_cast<float>(10 * d + f));
-    for (int e = 0; e < env; ++e) clip.values.push_back(static_cast<float>(100 + f));
+    for (int d = 0; d < dofs; ++d) values.push_back(static_cast<float>(10 * d + f));
+    for (int e = 0; e < env; ++e) values.push_back(static_cast<float>(100 + f));
   }
-  return clip;
+  return core::BakedClip::FromFrames(30.0f, dofs, std::move(names), std::move(values)).value();
 }
 
 TEST(TimeWarp, ZeroIsTheIdentityAndTheEndsStay) {
   const core::BakedClip clip = Ramps(11, 2);
-  EXPECT_EQ(TimeWarp(clip, 0.0).values, clip.values);
+  EXPECT_EQ(TimeWarp(clip, 0.0).values(), clip.values());
   const core::BakedClip warped = TimeWarp(clip, 0.5);
   EXPECT_FLOAT_EQ(warped.at(0, 1), clip.at(0, 1));
   EXPECT_FLOAT_EQ(warped.at(10, 1), clip.at(10, 1));
@@ -57,16 +55,13 @@ TEST(ScaleAmplitude, ScalesDofsAboutTheirMeanAndLeavesEnvironment) {
 }
 
 TEST(AddNoise, IsSeededAndHasTheRequestedSpread) {
-  core::BakedClip still;
-  still.frame_count = 5000;
-  still.dof_count = 2;
-  still.channel_count = 3;
-  still.values.assign(15000, 1.0f);
+  const core::BakedClip still =
+      core::BakedClip::FromFrames(30.0f, 2, {"env"}, std::vector<float>(15000, 1.0f)).value();
   const core::BakedClip a = AddNoise(still, 0.05, 7);
   const core::BakedClip b = AddNoise(still, 0.05, 7);
   const core::BakedClip c = AddNoise(still, 0.05, 8);
-  EXPECT_EQ(a.values, b.values);
-  EXPECT_NE(a.values, c.values);
+  EXPECT_EQ(a.values(), b.values());
+  EXPECT_NE(a.values(), c.values());
   double sum = 0.0, sum_sq = 0.0;
   for (int f = 0; f < 5000; ++f) {
     for (int d = 0; d < 2; ++d) {
@@ -96,7 +91,7 @@ TEST(Mirror, SwapsPartnersAndFlipsSigns) {
   // Mirroring twice gives the original back.
   auto back = Mirror(*mirrored, map);
   ASSERT_TRUE(back.ok());
-  EXPECT_EQ(back->values, clip.values);
+  EXPECT_EQ(back->values(), clip.values());
 }
 
 TEST(Mirror, RejectsMapsThatAreNotInvolutions) {
@@ -145,13 +140,13 @@ TEST(Augment, MakesMirrorsAndVariantsWithLabelsAndNames) {
   EXPECT_EQ((*out)[3].section_labels.at("left"), "walk");
   for (const LabelledMotion& m : *out) {
     EXPECT_EQ(m.label, "kick");
-    EXPECT_EQ(m.clip.frame_count, 20);
-    EXPECT_EQ(m.clip.channel_count, 3);
+    EXPECT_EQ(m.clip.frame_count(), 20);
+    EXPECT_EQ(m.clip.channel_count(), 3);
   }
   // Variants differ from their base and from each other, within the bounds:
   // amplitude at most 1.2x about the mean plus a little noise.
-  EXPECT_NE((*out)[1].clip.values, kick.clip.values);
-  EXPECT_NE((*out)[1].clip.values, (*out)[2].clip.values);
+  EXPECT_NE((*out)[1].clip.values(), kick.clip.values());
+  EXPECT_NE((*out)[1].clip.values(), (*out)[2].clip.values());
   for (int f = 0; f < 20; ++f) {
     EXPECT_NEAR((*out)[1].clip.at(f, 0), 9.5, 1.2 * 9.5 + 0.1);
   }
@@ -159,7 +154,7 @@ TEST(Augment, MakesMirrorsAndVariantsWithLabelsAndNames) {
   auto again = Augment(examples, options);
   ASSERT_TRUE(again.ok());
   for (size_t i = 0; i < out->size(); ++i)
-    EXPECT_EQ((*out)[i].clip.values, (*again)[i].clip.values);
+    EXPECT_EQ((*out)[i].clip.values(), (*again)[i].clip.values());
 }
 
 TEST(Augment, RejectsBadOptions) {

@@ -43,17 +43,17 @@ TEST(Dataset, ParsesInlineExamples) {
   const LabelledMotion& walk = dataset->examples[0];
   EXPECT_EQ(walk.label, "walk");
   EXPECT_EQ(walk.name, "w1");
-  EXPECT_EQ(walk.clip.frame_count, 3);
-  EXPECT_EQ(walk.clip.channel_count, 3);
-  EXPECT_EQ(walk.clip.dof_count, 3);
-  EXPECT_EQ(walk.clip.frame_rate, 24.0f);
+  EXPECT_EQ(walk.clip.frame_count(), 3);
+  EXPECT_EQ(walk.clip.channel_count(), 3);
+  EXPECT_EQ(walk.clip.dof_count(), 3);
+  EXPECT_EQ(walk.clip.frame_rate(), 24.0f);
   EXPECT_FLOAT_EQ(walk.clip.at(2, 0), 0.2f);
   EXPECT_FLOAT_EQ(walk.clip.at(1, 1), 0.4f);
   const LabelledMotion& wave = dataset->examples[1];
-  EXPECT_EQ(wave.clip.dof_count, 3);
-  EXPECT_EQ(wave.clip.channel_count, 4);
-  EXPECT_EQ(wave.clip.environment_names.size(), 1u);
-  EXPECT_EQ(wave.clip.frame_rate, 30.0f);  // the default
+  EXPECT_EQ(wave.clip.dof_count(), 3);
+  EXPECT_EQ(wave.clip.channel_count(), 4);
+  EXPECT_EQ(wave.clip.environment_names().size(), 1u);
+  EXPECT_EQ(wave.clip.frame_rate(), 30.0f);  // the default
   EXPECT_EQ(wave.section_labels.at("legs"), "walk");
 }
 
@@ -201,8 +201,8 @@ TEST(Dataset, ReadsClipsFromAProjectRelativeToTheDatasetFile) {
   ASSERT_EQ(dataset->examples.size(), 1u);
   const LabelledMotion& m = dataset->examples[0];
   EXPECT_EQ(m.name, "swing");
-  EXPECT_EQ(m.clip.frame_count, 11);
-  EXPECT_EQ(m.clip.dof_count, 2);
+  EXPECT_EQ(m.clip.frame_count(), 11);
+  EXPECT_EQ(m.clip.dof_count(), 2);
   EXPECT_FLOAT_EQ(m.clip.at(4, 0), 0.25f);  // the unanimated DOF holds its default
   EXPECT_NEAR(m.clip.at(4, 1), 0.4f, 1e-6f);
 
@@ -230,9 +230,9 @@ TEST(Dataset, SaveThenLoadKeepsEveryExample) {
     EXPECT_EQ(a.label, b.label);
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.section_labels, b.section_labels);
-    EXPECT_EQ(a.clip.values, b.clip.values);
-    EXPECT_EQ(a.clip.dof_count, b.clip.dof_count);
-    EXPECT_EQ(a.clip.frame_rate, b.clip.frame_rate);
+    EXPECT_EQ(a.clip.values(), b.clip.values());
+    EXPECT_EQ(a.clip.dof_count(), b.clip.dof_count());
+    EXPECT_EQ(a.clip.frame_rate(), b.clip.frame_rate());
   }
 }
 

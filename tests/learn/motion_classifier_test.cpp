@@ -171,12 +171,10 @@ nlohmann::json ConstantModel(const std::vector<double>& section, const std::vect
 }
 
 core::BakedClip StillClip(int frames, int channels) {
-  core::BakedClip clip;
-  clip.frame_count = frames;
-  clip.dof_count = channels;
-  clip.channel_count = channels;
-  clip.values.assign(static_cast<size_t>(frames) * channels, 0.0f);
-  return clip;
+  if (frames == 0) return core::BakedClip();  // the empty clip: no frames, no channels
+  return core::BakedClip::FromFrames(30.0f, channels, {},
+                                     std::vector<float>(static_cast<size_t>(frames) * channels))
+      .value();
 }
 
 TEST(ClassifierProbabilities, NormalisedMapsTanhToZeroOneThenDividesBySum) {

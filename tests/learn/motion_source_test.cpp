@@ -32,14 +32,11 @@ core::Skeleton TwoLegs() {
 }
 
 core::BakedClip Ramp(int frames, int channels, float rate) {
-  core::BakedClip clip;
-  clip.frame_count = frames;
-  clip.dof_count = clip.channel_count = channels;
-  clip.frame_rate = rate;
+  std::vector<float> values;
   for (int f = 0; f < frames; ++f) {
-    for (int c = 0; c < channels; ++c) clip.values.push_back(static_cast<float>(f * 10 + c));
+    for (int c = 0; c < channels; ++c) values.push_back(static_cast<float>(f * 10 + c));
   }
-  return clip;
+  return core::BakedClip::FromFrames(rate, channels, {}, std::move(values)).value();
 }
 
 TEST(MirrorMapFromNames, SwapsSidesAndFlipsYawAndRoll) {
@@ -65,12 +62,12 @@ TEST(CutWindow, KeepsTheFramesOfTheWindowBothEndsIncluded) {
   const core::BakedClip clip = Ramp(121, 2, 120.0f);
   auto window = CutWindow(clip, 0.25, 0.5);
   ASSERT_TRUE(window.ok()) << window.message();
-  EXPECT_EQ(window->frame_count, 31);  // frames 30 .. 60
+  EXPECT_EQ(window->frame_count(), 31);  // frames 30 .. 60
   EXPECT_EQ(window->at(0, 1), 301.0f);
   EXPECT_EQ(window->at(30, 0), 600.0f);
   auto tail = CutWindow(clip, 0.5, -1.0);
   ASSERT_TRUE(tail.ok());
-  EXPECT_EQ(tail->frame_count, 61);
+  EXPECT_EQ(tail->frame_count(), 61);
 }
 
 TEST(CutWindow, RefusesAWindowOutsideTheClip) {

@@ -253,16 +253,13 @@ TEST(Sections, ConcatenatesSpectraInSectionOrder) {
   // Three channels over 9 frames: channel c is the constant c + 1, except
   // channel 2 which is a ramp. A section {2, 0} gives channel 2's spectrum
   // then channel 0's.
-  core::BakedClip clip;
-  clip.frame_count = 9;
-  clip.dof_count = 3;
-  clip.channel_count = 3;
-  clip.values.resize(27);
+  std::vector<float> values(27);
   for (int f = 0; f < 9; ++f) {
-    clip.values[f * 3 + 0] = 1.0f;
-    clip.values[f * 3 + 1] = 2.0f;
-    clip.values[f * 3 + 2] = static_cast<float>(f);
+    values[f * 3 + 0] = 1.0f;
+    values[f * 3 + 1] = 2.0f;
+    values[f * 3 + 2] = static_cast<float>(f);
   }
+  const core::BakedClip clip = core::BakedClip::FromFrames(30.0f, 3, {}, std::move(values)).value();
   SpectrumOptions options;
   options.sample_count = 8;
   options.bin_count = 2;

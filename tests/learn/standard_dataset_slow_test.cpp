@@ -43,8 +43,8 @@ TEST(StandardDataset, RetargetsEveryMotionOntoTheHumanoid) {
   ASSERT_EQ(d.test_examples.size(), 18u);
   for (const auto* split : {&d.examples, &d.test_examples}) {
     for (const LabelledMotion& m : *split) {
-      EXPECT_EQ(m.clip.dof_count, 50) << m.name;
-      EXPECT_GE(m.clip.frame_count, 18) << m.name;  // the 0.56 s sprint at 30 fps
+      EXPECT_EQ(m.clip.dof_count(), 50) << m.name;
+      EXPECT_GE(m.clip.frame_count(), 18) << m.name;  // the 0.56 s sprint at 30 fps
     }
   }
   // A window of a 120 fps capture: 1.1 s from 0.3 s is frames 36 .. 168.
@@ -52,8 +52,8 @@ TEST(StandardDataset, RetargetsEveryMotionOntoTheHumanoid) {
     return m.name == "cmu_02_01_walk_2";
   });
   ASSERT_NE(walk, d.examples.end());
-  EXPECT_EQ(walk->clip.frame_count, 133);
-  EXPECT_EQ(walk->clip.frame_rate, 120.0f);
+  EXPECT_EQ(walk->clip.frame_count(), 133);
+  EXPECT_EQ(walk->clip.frame_rate(), 120.0f);
   ASSERT_EQ(d.sections.size(), 5u);
   EXPECT_EQ(d.sections[0].name, "left_leg");
   EXPECT_EQ(d.sections[0].dofs.size(), 7u);

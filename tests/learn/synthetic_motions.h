@@ -35,12 +35,7 @@ class SyntheticMotions {
 
   core::BakedClip Make(const std::string& label) {
     const int frames = Int(40, 90);
-    core::BakedClip clip;
-    clip.frame_count = frames;
-    clip.dof_count = kWalkerDofs;
-    clip.channel_count = kWalkerDofs;
-    clip.frame_rate = 30.0f;
-    clip.values.assign(static_cast<size_t>(frames) * kWalkerDofs, 0.0f);
+    std::vector<float> values(static_cast<size_t>(frames) * kWalkerDofs, 0.0f);
     const double pi = std::numbers::pi;
     const double a = Uniform(0.8, 1.2);         // amplitude jitter
     const double phase = Uniform(0.0, 2 * pi);  // where in the cycle the clip starts
@@ -90,11 +85,10 @@ class SyntheticMotions {
         q[7] = q[9] = 0.3 + 0.3 * crouch;
       }
       for (int d = 0; d < kWalkerDofs; ++d) {
-        clip.values[static_cast<size_t>(f) * kWalkerDofs + d] =
-            static_cast<float>(q[d] + noise_(rng_));
+        values[static_cast<size_t>(f) * kWalkerDofs + d] = static_cast<float>(q[d] + noise_(rng_));
       }
     }
-    return clip;
+    return core::BakedClip::FromFrames(30.0f, kWalkerDofs, {}, std::move(values)).value();
   }
 
   // `per_label` examples of each standard label, interleaved.

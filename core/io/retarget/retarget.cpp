@@ -212,9 +212,9 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
     if (hs > 1e-4f && ht > 1e-4f) height_ratio = ht / hs;
   }
   glm::vec3 s_start(0.0f);
-  if (baked->frame_count > 0) s_start = pos(source.Forward(baked->Pose(0))[sroot]);
+  if (baked->frame_count() > 0) s_start = pos(source.Forward(baked->Pose(0))[sroot]);
 
-  const int frames = baked->frame_count;
+  const int frames = baked->frame_count();
   std::vector<float> times(frames);
   for (int f = 0; f < frames; ++f)
     times[f] = std::min(static_cast<float>(f / static_cast<double>(source_clip.frame_rate)),
