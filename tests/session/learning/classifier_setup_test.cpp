@@ -18,11 +18,11 @@ const std::string kDemo = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.ki
 
 // The one place that reads BakedClip's layout: frames, channels, values.
 ::testing::AssertionResult SameMotion(const core::BakedClip& a, const core::BakedClip& b) {
-  if (a.frame_count != b.frame_count || a.channel_count != b.channel_count) {
-    return ::testing::AssertionFailure() << a.frame_count << " x " << a.channel_count << " vs "
-                                         << b.frame_count << " x " << b.channel_count;
+  if (a.frame_count() != b.frame_count() || a.channel_count() != b.channel_count()) {
+    return ::testing::AssertionFailure() << a.frame_count() << " x " << a.channel_count() << " vs "
+                                         << b.frame_count() << " x " << b.channel_count();
   }
-  if (a.values != b.values) return ::testing::AssertionFailure() << "values differ";
+  if (a.values() != b.values()) return ::testing::AssertionFailure() << "values differ";
   return ::testing::AssertionSuccess();
 }
 
@@ -172,7 +172,7 @@ TEST_F(ClassifierSetupTest, AClipOfAnotherCharacterIsRetargetedByJointNameThenBa
   auto expected = core::Bake(*retargeted, walker->skeleton);
   ASSERT_TRUE(expected.ok());
   EXPECT_TRUE(SameMotion(*motion, *expected));
-  EXPECT_EQ(motion->dof_count, 10);
+  EXPECT_EQ(motion->dof_count(), 10);
 }
 
 TEST_F(ClassifierSetupTest, AProjectClipByNameIsNamedAfterItsProject) {
