@@ -1,7 +1,7 @@
 #pragma once
 
 // Dope sheet and key-property editing as plain functions on core types, so
-// every rule is unit-tested without a window (tests/ui/key_edits_test.cpp):
+// every rule is unit-tested without a window (tests/editor/edit/key_edits_test.cpp):
 // which rows the dope sheet shows for a clip, which keys a row (or a box)
 // holds, the commands that move, scale, delete and paste keys, and those that
 // set the active key's frame, value, handles and handle types (the

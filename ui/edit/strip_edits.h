@@ -1,7 +1,7 @@
 #pragma once
 
 // Clip strips on timeline tracks: what dragging a strip, its edges or its
-// blend handles makes of it, as a plain function (tests/ui/strip_edits_test.cpp).
+// blend handles makes of it, as a plain function (tests/editor/edit/strip_edits_test.cpp).
 // The track view turns the result into one SetStripCommand per drag.
 
 #include <string>

@@ -12,7 +12,7 @@
 // "Frame all" fits the visible curves; the wheel zooms time (Ctrl+wheel:
 // values), middle-drag pans.
 //
-// The headless parts are in ui/edit/ so tests/ui/curve_editor_test.cpp can
+// The headless parts are in ui/edit/ so tests/ui/panels/curve_editor_test.cpp can
 // check them without a window: the geometry (view transform, fitting, hit
 // tests) in curve_geometry.h, the drags (preview and what a release executes)
 // in curve_drag.h, interpolation edits and shape samples in

@@ -9,7 +9,7 @@
 // double click accepts a file. Saving over an existing file asks first.
 //
 // The listing, filtering, sorting and validation are plain functions below,
-// unit-tested in tests/ui/file_dialog_test.cpp; FileDialog only draws them.
+// unit-tested in tests/ui/panels/file_dialog_test.cpp; FileDialog only draws them.
 // Nothing here throws: std::filesystem is used with std::error_code.
 
 #include <cstdint>

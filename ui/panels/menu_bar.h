@@ -5,7 +5,7 @@
 // through the in-ImGui file dialog, "Save changes?" before the current
 // project is closed, the Preferences window, autosave and the recovery
 // offer at startup. The file operations that need no window are the free
-// functions below (unit-tested in tests/ui/file_menu_test.cpp).
+// functions below (unit-tested in tests/ui/panels/file_menu_test.cpp).
 
 #include <memory>
 #include <string>

@@ -11,7 +11,7 @@
 // status bar.
 //
 // The settings, their validation and the job are plain code below,
-// unit-tested in tests/ui/render_dialog_test.cpp; RenderDialog only draws.
+// unit-tested in tests/ui/panels/render_dialog_test.cpp; RenderDialog only draws.
 
 #include <atomic>
 #include <string>

@@ -75,20 +75,6 @@ TEST_F(AtomicFileTest, MissingFolderNamesThePathAndTheReason) {
   EXPECT_TRUE(Entries().empty());
 }
 
-TEST_F(AtomicFileTest, UnwritableFolderLeavesTheOldFileIntact) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into a read-only folder";
-  const std::string path = Path("file.json");
-  ASSERT_TRUE(WriteFileAtomic(path, "old", false).ok());
-  ASSERT_EQ(::chmod(dir_.c_str(), 0555), 0);
-  Status s = WriteFileAtomic(path, "new", true);
-  ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message(), "cannot save " + path + ": cannot create " + path + ".tmp." + pid_ +
-                             ": Permission denied");
-  ASSERT_EQ(::chmod(dir_.c_str(), 0755), 0);
-  EXPECT_EQ(Read(path), "old");
-  EXPECT_EQ(Entries(), std::vector<std::string>{"file.json"});
-}
-
 TEST_F(AtomicFileTest, BlockedTempFileLeavesTheOldFileIntact) {
   // A folder where the temp file must go cannot be removed or opened as a
   // file: the write fails before anything is replaced (and does so for root

@@ -13,7 +13,7 @@
 #include "assets/characters/walker.h"
 #include "assets/motions/motions.h"
 #include "core/clip/clip.h"
-#include "foot_probe.h"
+#include "assets/foot_probe.h"
 
 namespace kinevo::assets {
 namespace {

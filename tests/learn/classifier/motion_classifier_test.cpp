@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "synthetic_motions.h"
+#include "learn/synthetic_motions.h"
 
 #include "support/temp_dir.h"
 

@@ -8,7 +8,7 @@
 #include "assets/characters/walker.h"
 #include "assets/motions/clip_builder.h"
 #include "assets/motions/foot_placement.h"
-#include "foot_probe.h"
+#include "assets/foot_probe.h"
 
 namespace kinevo::assets {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_leg.h"
+#include "evolve/test_leg.h"
 
 namespace kinevo::evolve {
 namespace {

@@ -15,7 +15,7 @@
 #include "assets/motions/motions.h"
 #include "core/clip/clip.h"
 #include "core/project/project_io.h"
-#include "foot_probe.h"
+#include "assets/foot_probe.h"
 
 namespace kinevo::assets {
 namespace {

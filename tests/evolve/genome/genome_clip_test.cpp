@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "evolve/population/examples.h"
-#include "test_leg.h"
+#include "evolve/test_leg.h"
 
 namespace kinevo::evolve {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "assets/characters/humanoid.h"
 #include "assets/characters/walker.h"
-#include "foot_probe.h"
+#include "assets/foot_probe.h"
 
 namespace kinevo::assets {
 namespace {

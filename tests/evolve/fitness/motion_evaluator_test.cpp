@@ -13,7 +13,7 @@
 #include "evolve/fitness/terms.h"
 #include "evolve/genome/genome_clip.h"
 #include "evolve/population/initial.h"
-#include "test_leg.h"
+#include "evolve/test_leg.h"
 
 namespace kinevo::evolve {
 namespace {
