@@ -1,16 +1,17 @@
 #include "session/evolution/evolve_setup.h"
 
-// Section index: Reader (values with their JSON path), MakeTerm (the fitness
-// term factory), ReadGa (the GA settings); settings -> setup (the checks
-// shared with the JSON reader, the root-motion ramp, MakeEvolveSetup from
-// EvolveSettings); JSON -> settings (MakeEvolveSetup from JSON,
-// LoadEvolveSetup).
+// Section index: readers of the config's own value kinds over core::JsonCursor
+// (points, DOF and joint names, boxes), MakeTerm (the fitness term factory),
+// ReadGa (the GA settings); settings -> setup (the checks shared with the
+// JSON reader, the root-motion ramp, MakeEvolveSetup from EvolveSettings);
+// JSON -> settings (MakeEvolveSetup from JSON, LoadEvolveSetup).
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
+#include <limits>
 
+#include "core/base/json_reader.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
 #include "evolve/genome/genome_clip.h"
@@ -22,174 +23,113 @@ namespace kinevo::session {
 namespace {
 
 using core::Expected;
+using core::JsonCursor;
 using core::Status;
 using nlohmann::json;
-
-// Reads values out of the config, building messages "FILE /a/2/b: ...".
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  Status Fail(const std::string& path, const std::string& what) const {
-    return Status::Error(source_ + " " + (path.empty() ? "/" : path) + ": " + what);
-  }
-
-  static std::string TypeName(const json& v) { return v.type_name(); }
-
-  // An optional member: absent leaves *out unchanged.
-  Status Number(const json& obj, const std::string& path, const char* key, double* out,
-                double lo = -1e300, double hi = 1e300) const {
-    if (!obj.contains(key)) return Status::Ok();
-    const json& v = obj[key];
-    const std::string p = path + "/" + key;
-    if (!v.is_number()) return Fail(p, "expected a number, got " + TypeName(v));
-    const double d = v.get<double>();
-    if (!(d >= lo && d <= hi)) {
-      std::ostringstream s;
-      s << "expected a number in [" << lo << ", " << hi << "], got " << d;
-      return Fail(p, s.str());
-    }
-    *out = d;
-    return Status::Ok();
-  }
-  Status Int(const json& obj, const std::string& path, const char* key, int* out, int lo,
-             int hi) const {
-    if (!obj.contains(key)) return Status::Ok();
-    const json& v = obj[key];
-    const std::string p = path + "/" + key;
-    if (!v.is_number_integer()) return Fail(p, "expected an integer, got " + TypeName(v));
-    const long long i = v.get<long long>();
-    if (i < lo || i > hi) {
-      return Fail(p, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                         "], got " + std::to_string(i));
-    }
-    *out = static_cast<int>(i);
-    return Status::Ok();
-  }
-  Status String(const json& obj, const std::string& path, const char* key, std::string* out,
-                bool required) const {
-    if (!obj.contains(key)) {
-      return required ? Fail(path, std::string("missing \"") + key + "\"") : Status::Ok();
-    }
-    const json& v = obj[key];
-    if (!v.is_string()) return Fail(path + "/" + key, "expected a string, got " + TypeName(v));
-    *out = v.get<std::string>();
-    return Status::Ok();
-  }
-  Status Bool(const json& obj, const std::string& path, const char* key, bool* out) const {
-    if (!obj.contains(key)) return Status::Ok();
-    const json& v = obj[key];
-    if (!v.is_boolean())
-      return Fail(path + "/" + key, "expected true or false, got " + TypeName(v));
-    *out = v.get<bool>();
-    return Status::Ok();
-  }
-  Status Vec3(const json& obj, const std::string& path, const char* key, glm::vec3* out,
-              bool required) const {
-    if (!obj.contains(key)) {
-      return required ? Fail(path, std::string("missing \"") + key + "\"") : Status::Ok();
-    }
-    const json& v = obj[key];
-    const std::string p = path + "/" + key;
-    if (!v.is_array() || v.size() != 3) return Fail(p, "expected an array of 3 numbers");
-    for (int i = 0; i < 3; ++i) {
-      if (!v[i].is_number()) {
-        return Fail(p + "/" + std::to_string(i), "expected a number, got " + TypeName(v[i]));
-      }
-      (*out)[i] = v[i].get<float>();
-    }
-    return Status::Ok();
-  }
-  Status Object(const json& v, const std::string& path) const {
-    return v.is_object() ? Status::Ok() : Fail(path, "expected an object, got " + TypeName(v));
-  }
-  // Rejects members not in `known`, so a misspelt key is not silently ignored.
-  Status Keys(const json& obj, const std::string& path,
-              std::initializer_list<std::string_view> known) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
-        return Fail(path + "/" + it.key(), "unknown key");
-      }
-    }
-    return Status::Ok();
-  }
-
-  Status Dof(const json& v, const std::string& path, const core::Skeleton& s, int* out) const {
-    if (!v.is_string()) return Fail(path, "expected a DOF name, got " + TypeName(v));
-    *out = s.FindDof(v.get<std::string>());
-    if (*out < 0) return Fail(path, "no DOF \"" + v.get<std::string>() + "\" in the character");
-    return Status::Ok();
-  }
-  Status DofList(const json& obj, const std::string& path, const char* key, const core::Skeleton& s,
-                 std::vector<int>* out) const {
-    if (!obj.contains(key)) return Status::Ok();
-    const json& v = obj[key];
-    const std::string p = path + "/" + key;
-    if (!v.is_array()) return Fail(p, "expected an array of DOF names");
-    out->clear();
-    for (size_t i = 0; i < v.size(); ++i) {
-      int d = -1;
-      if (Status st = Dof(v[i], p + "/" + std::to_string(i), s, &d); !st.ok()) return st;
-      out->push_back(d);
-    }
-    return Status::Ok();
-  }
-  // {"joint": NAME, "offset": [x, y, z]} members of a term.
-  Status Effector(const json& v, const std::string& path, const core::Skeleton& s,
-                  evolve::EffectorPoint* out) const {
-    std::string name;
-    if (Status st = String(v, path, "joint", &name, true); !st.ok()) return st;
-    out->joint = s.FindJoint(name);
-    if (out->joint < 0) return Fail(path + "/joint", "no joint \"" + name + "\" in the character");
-    return Vec3(v, path, "offset", &out->offset, false);
-  }
-  Status BoxOf(const json& v, const std::string& path, evolve::Box* out) const {
-    if (!v.contains("box")) return Fail(path, "missing \"box\"");
-    const json& b = v["box"];
-    const std::string p = path + "/box";
-    if (Status st = Object(b, p); !st.ok()) return st;
-    if (Status st = Keys(b, p, {"center", "size"}); !st.ok()) return st;
-    if (Status st = Vec3(b, p, "center", &out->center, true); !st.ok()) return st;
-    if (Status st = Vec3(b, p, "size", &out->size, true); !st.ok()) return st;
-    if (!(out->size.x > 0 && out->size.y > 0 && out->size.z > 0)) {
-      return Fail(p + "/size", "every extent must be > 0");
-    }
-    return Status::Ok();
-  }
-
- private:
-  std::string source_;
-};
 
 #define KINEVO_TRY(expr)                            \
   do {                                              \
     if (Status st_ = (expr); !st_.ok()) return st_; \
   } while (0)
 
+// Bounds for OptionalNumber that accept every finite number (the cursor
+// refuses non-finite ones itself).
+constexpr double kAnyLow = std::numeric_limits<double>::lowest();
+constexpr double kAnyHigh = std::numeric_limits<double>::max();
+
+// An error at member `key` of `obj`, whether or not the member is there
+// ("FILE /fitness/0/joints: expected a non-empty array of joints").
+Status ErrorAt(const JsonCursor& obj, std::string_view key, std::string_view what) {
+  return JsonCursor(obj.value(), obj.source(), obj.path() + "/" + core::JsonPointerToken(key))
+      .Error(what);
+}
+
+// The config's readers of its own value kinds, over core::JsonCursor: a
+// point [x, y, z], a DOF or joint name of the character, a box.
+
+// Member `key` of `obj` as [x, y, z]; an absent optional one leaves *out.
+Status ReadVec3(const JsonCursor& obj, std::string_view key, bool required, glm::vec3* out) {
+  if (!required && !obj.Has(key)) return Status::Ok();
+  auto v = obj.Member(key);
+  if (!v.ok()) return v.status();
+  if (!v->value().is_array() || v->size() != 3) return v->Error("expected an array of 3 numbers");
+  for (size_t i = 0; i < 3; ++i) {
+    auto x = v->Element(i).Number();
+    if (!x.ok()) return x.status();
+    (*out)[static_cast<glm::length_t>(i)] = static_cast<float>(*x);
+  }
+  return Status::Ok();
+}
+
+Status ReadDof(const JsonCursor& v, const core::Skeleton& s, int* out) {
+  if (!v.value().is_string())
+    return v.Error("expected a DOF name, got " + core::JsonTypeName(v.value()));
+  const std::string name = v.value().get<std::string>();
+  *out = s.FindDof(name);
+  if (*out < 0) return v.Error("no DOF \"" + name + "\" in the character");
+  return Status::Ok();
+}
+
+// Member `key` of `obj` as DOF names; an absent one leaves *out.
+Status ReadDofList(const JsonCursor& obj, std::string_view key, const core::Skeleton& s,
+                   std::vector<int>* out) {
+  if (!obj.Has(key)) return Status::Ok();
+  const JsonCursor v = *obj.Member(key);
+  if (!v.value().is_array()) return v.Error("expected an array of DOF names");
+  out->clear();
+  for (size_t i = 0; i < v.size(); ++i) {
+    int d = -1;
+    KINEVO_TRY(ReadDof(v.Element(i), s, &d));
+    out->push_back(d);
+  }
+  return Status::Ok();
+}
+
+// {"joint": NAME, "offset": [x, y, z]} members of a term.
+Status ReadEffector(const JsonCursor& v, const core::Skeleton& s, evolve::EffectorPoint* out) {
+  auto name = v.StringAt("joint");
+  if (!name.ok()) return name.status();
+  out->joint = s.FindJoint(*name);
+  if (out->joint < 0) return ErrorAt(v, "joint", "no joint \"" + *name + "\" in the character");
+  return ReadVec3(v, "offset", /*required=*/false, &out->offset);
+}
+
+Status ReadBox(const JsonCursor& v, evolve::Box* out) {
+  auto b = v.Member("box");
+  if (!b.ok()) return b.status();
+  KINEVO_TRY(b->ExpectKeys({"center", "size"}));
+  KINEVO_TRY(ReadVec3(*b, "center", /*required=*/true, &out->center));
+  KINEVO_TRY(ReadVec3(*b, "size", /*required=*/true, &out->size));
+  if (!(out->size.x > 0 && out->size.y > 0 && out->size.z > 0)) {
+    return ErrorAt(*b, "size", "every extent must be > 0");
+  }
+  return Status::Ok();
+}
+
 Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
-    const Reader& r, const json& v, const std::string& path, const std::string& character,
-    const core::Skeleton& s, std::span<const int> evolved,
-    const std::filesystem::path& config_dir) {
-  std::string kind;
-  KINEVO_TRY(r.String(v, path, "term", &kind, true));
+    const JsonCursor& v, const std::string& character, const core::Skeleton& s,
+    std::span<const int> evolved, const std::filesystem::path& config_dir) {
+  auto kind_or = v.StringAt("term");
+  if (!kind_or.ok()) return kind_or.status();
+  const std::string kind = *kind_or;
   const glm::vec3 default_up{0.0f, 1.0f, 0.0f};
   if (kind == "max_height") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "joint", "offset", "up"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joint", "offset", "up"}));
     evolve::EffectorPoint e;
     glm::vec3 up = default_up;
-    KINEVO_TRY(r.Effector(v, path, s, &e));
-    KINEVO_TRY(r.Vec3(v, path, "up", &up, false));
+    KINEVO_TRY(ReadEffector(v, s, &e));
+    KINEVO_TRY(ReadVec3(v, "up", /*required=*/false, &up));
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::MaxHeightTerm>(e, up));
   }
   if (kind == "target_distance") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "joint", "offset", "target", "aggregate"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joint", "offset", "target", "aggregate"}));
     evolve::EffectorPoint e;
     glm::vec3 target{0.0f};
     std::string agg = "mean";
-    KINEVO_TRY(r.Effector(v, path, s, &e));
-    KINEVO_TRY(r.Vec3(v, path, "target", &target, true));
-    KINEVO_TRY(r.String(v, path, "aggregate", &agg, false));
+    KINEVO_TRY(ReadEffector(v, s, &e));
+    KINEVO_TRY(ReadVec3(v, "target", /*required=*/true, &target));
+    KINEVO_TRY(v.OptionalString("aggregate", &agg));
     using A = evolve::TargetDistanceTerm::Aggregate;
     A a = A::kMean;
     if (agg == "min") {
@@ -197,61 +137,61 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     } else if (agg == "final") {
       a = A::kFinal;
     } else if (agg != "mean") {
-      return r.Fail(path + "/aggregate",
-                    "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
+      return ErrorAt(v, "aggregate",
+                     "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
     }
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::TargetDistanceTerm>(e, target, a));
   }
   if (kind == "box_hits") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "joints", "box"}));
-    if (!v.contains("joints") || !v["joints"].is_array() || v["joints"].empty()) {
-      return r.Fail(path + "/joints", "expected a non-empty array of joints");
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joints", "box"}));
+    if (!v.Has("joints") || !v.value()["joints"].is_array() || v.value()["joints"].empty()) {
+      return ErrorAt(v, "joints", "expected a non-empty array of joints");
     }
+    const JsonCursor joints = *v.Member("joints");
     std::vector<evolve::EffectorPoint> foot;
-    for (size_t i = 0; i < v["joints"].size(); ++i) {
-      const json& j = v["joints"][i];
-      const std::string p = path + "/joints/" + std::to_string(i);
+    for (size_t i = 0; i < joints.size(); ++i) {
+      const JsonCursor j = joints.Element(i);
       evolve::EffectorPoint e;
-      if (j.is_string()) {
-        e.joint = s.FindJoint(j.get<std::string>());
-        if (e.joint < 0) return r.Fail(p, "no joint \"" + j.get<std::string>() + "\"");
+      if (j.value().is_string()) {
+        const std::string name = j.value().get<std::string>();
+        e.joint = s.FindJoint(name);
+        if (e.joint < 0) return j.Error("no joint \"" + name + "\"");
       } else {
-        KINEVO_TRY(r.Object(j, p));
-        KINEVO_TRY(r.Effector(j, p, s, &e));
+        KINEVO_TRY(j.ExpectObject());
+        KINEVO_TRY(ReadEffector(j, s, &e));
       }
       foot.push_back(e);
     }
     evolve::Box box;
-    KINEVO_TRY(r.BoxOf(v, path, &box));
+    KINEVO_TRY(ReadBox(v, &box));
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::BoxHitsTerm>(std::move(foot), box));
   }
   if (kind == "box_avoidance") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "box", "bone_samples"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "box", "bone_samples"}));
     evolve::Box box;
     int samples = 3;
-    KINEVO_TRY(r.BoxOf(v, path, &box));
-    KINEVO_TRY(r.Int(v, path, "bone_samples", &samples, 0, 100));
+    KINEVO_TRY(ReadBox(v, &box));
+    KINEVO_TRY(v.OptionalInteger("bone_samples", 0, 100, &samples));
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::BoxAvoidanceTerm>(box, samples));
   }
   if (kind == "kick_duration") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "joint", "offset", "height", "up"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joint", "offset", "height", "up"}));
     evolve::EffectorPoint e;
-    double height = 0.0;
     glm::vec3 up = default_up;
-    KINEVO_TRY(r.Effector(v, path, s, &e));
-    if (!v.contains("height")) return r.Fail(path, "missing \"height\"");
-    KINEVO_TRY(r.Number(v, path, "height", &height));
-    KINEVO_TRY(r.Vec3(v, path, "up", &up, false));
+    KINEVO_TRY(ReadEffector(v, s, &e));
+    auto height = v.NumberAt("height");
+    if (!height.ok()) return height.status();
+    KINEVO_TRY(ReadVec3(v, "up", /*required=*/false, &up));
     return std::shared_ptr<const evolve::FitnessTerm>(
-        std::make_shared<evolve::KickDurationTerm>(e, static_cast<float>(height), up));
+        std::make_shared<evolve::KickDurationTerm>(e, static_cast<float>(*height), up));
   }
   if (kind == "joint_limits" || kind == "jerk") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "dofs"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "dofs"}));
     std::vector<int> dofs;
-    KINEVO_TRY(r.DofList(v, path, "dofs", s, &dofs));
+    KINEVO_TRY(ReadDofList(v, "dofs", s, &dofs));
     if (kind == "jerk" && dofs.empty()) dofs.assign(evolved.begin(), evolved.end());
     if (kind == "jerk") {
       return std::shared_ptr<const evolve::FitnessTerm>(std::make_shared<evolve::JerkTerm>(dofs));
@@ -260,47 +200,50 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
         std::make_shared<evolve::JointLimitTerm>(dofs));
   }
   if (kind == "classifier") {
-    KINEVO_TRY(r.Keys(v, path, {"term", "weight", "model", "label", "mode", "section"}));
-    std::string model, label, mode = "must_be", section;
-    KINEVO_TRY(r.String(v, path, "model", &model, true));
-    KINEVO_TRY(r.String(v, path, "label", &label, true));
-    KINEVO_TRY(r.String(v, path, "mode", &mode, false));
-    KINEVO_TRY(r.String(v, path, "section", &section, false));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "model", "label", "mode", "section"}));
+    auto model = v.StringAt("model");
+    if (!model.ok()) return model.status();
+    auto label = v.StringAt("label");
+    if (!label.ok()) return label.status();
+    std::string mode = "must_be", section;
+    KINEVO_TRY(v.OptionalString("mode", &mode));
+    KINEVO_TRY(v.OptionalString("section", &section));
     if (mode != "must_be" && mode != "must_not_be") {
-      return r.Fail(path + "/mode",
-                    "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
+      return ErrorAt(v, "mode", "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
     }
     // A relative model path is relative to the config file.
-    std::filesystem::path model_path(model);
+    std::filesystem::path model_path(*model);
     if (model_path.is_relative() && !config_dir.empty()) model_path = config_dir / model_path;
     auto term = ClassifierTerm::Load(
-        model_path.string(), label,
+        model_path.string(), *label,
         mode == "must_be" ? ClassifierTerm::Mode::kMustBe : ClassifierTerm::Mode::kMustNotBe,
         section, character, s);
-    if (!term.ok()) return r.Fail(path, term.message());
+    if (!term.ok()) return v.Error(term.message());
     return std::shared_ptr<const evolve::FitnessTerm>(std::move(term.value()));
   }
-  return r.Fail(path + "/term", "unknown term \"" + kind +
-                                    "\" (max_height, target_distance, box_hits, box_avoidance, "
-                                    "kick_duration, joint_limits, jerk, classifier)");
+  return ErrorAt(v, "term",
+                 "unknown term \"" + kind +
+                     "\" (max_height, target_distance, box_hits, box_avoidance, "
+                     "kick_duration, joint_limits, jerk, classifier)");
 }
 
-Status ReadGa(const Reader& r, const json& c, evolve::GaConfig* ga) {
+// The GA settings: members of the config's root object `c`.
+Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
   std::string variant = "simple";
-  KINEVO_TRY(r.String(c, "", "variant", &variant, false));
+  KINEVO_TRY(c.OptionalString("variant", &variant));
   if (variant == "simple") {
     ga->variant = evolve::GaVariant::kSimple;
   } else if (variant == "steady_state") {
     ga->variant = evolve::GaVariant::kSteadyState;
   } else {
-    return r.Fail("/variant", "expected \"simple\" or \"steady_state\", got \"" + variant + "\"");
+    return ErrorAt(c, "variant",
+                   "expected \"simple\" or \"steady_state\", got \"" + variant + "\"");
   }
-  if (c.contains("selection")) {
-    const json& sel = c["selection"];
-    KINEVO_TRY(r.Object(sel, "/selection"));
-    KINEVO_TRY(r.Keys(sel, "/selection", {"method", "tournament_size", "rank_pressure"}));
+  if (c.Has("selection")) {
+    const JsonCursor sel = *c.Member("selection");
+    KINEVO_TRY(sel.ExpectKeys({"method", "tournament_size", "rank_pressure"}));
     std::string method = "tournament";
-    KINEVO_TRY(r.String(sel, "/selection", "method", &method, false));
+    KINEVO_TRY(sel.OptionalString("method", &method));
     if (method == "tournament") {
       ga->selection.method = evolve::SelectionMethod::kTournament;
     } else if (method == "roulette") {
@@ -308,39 +251,35 @@ Status ReadGa(const Reader& r, const json& c, evolve::GaConfig* ga) {
     } else if (method == "rank") {
       ga->selection.method = evolve::SelectionMethod::kRank;
     } else {
-      return r.Fail("/selection/method",
-                    "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
+      return ErrorAt(sel, "method",
+                     "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
     }
-    KINEVO_TRY(
-        r.Int(sel, "/selection", "tournament_size", &ga->selection.tournament_size, 1, 1000));
-    KINEVO_TRY(r.Number(sel, "/selection", "rank_pressure", &ga->selection.rank_pressure, 1, 2));
+    KINEVO_TRY(sel.OptionalInteger("tournament_size", 1, 1000, &ga->selection.tournament_size));
+    KINEVO_TRY(sel.OptionalNumber("rank_pressure", 1, 2, &ga->selection.rank_pressure));
   }
-  KINEVO_TRY(r.Number(c, "", "crossover_probability", &ga->crossover_probability, 0, 1));
+  KINEVO_TRY(c.OptionalNumber("crossover_probability", 0, 1, &ga->crossover_probability));
   KINEVO_TRY(
-      r.Number(c, "", "curve_crossover_probability", &ga->curve_crossover_probability, 0, 1));
-  if (c.contains("mutation")) {
-    const json& m = c["mutation"];
-    KINEVO_TRY(r.Object(m, "/mutation"));
-    KINEVO_TRY(r.Keys(m, "/mutation",
-                      {"point_probability", "value_sigma", "time_sigma", "pin_endpoints",
-                       "insert_probability", "remove_probability"}));
-    KINEVO_TRY(
-        r.Number(m, "/mutation", "point_probability", &ga->mutation.point_probability, 0, 1));
-    KINEVO_TRY(r.Number(m, "/mutation", "value_sigma", &ga->mutation.value_sigma, 0, 10));
-    KINEVO_TRY(r.Number(m, "/mutation", "time_sigma", &ga->mutation.time_sigma, 0, 1));
-    KINEVO_TRY(r.Bool(m, "/mutation", "pin_endpoints", &ga->mutation.pin_endpoints));
-    KINEVO_TRY(
-        r.Number(m, "/mutation", "insert_probability", &ga->mutation.insert_probability, 0, 1));
-    KINEVO_TRY(
-        r.Number(m, "/mutation", "remove_probability", &ga->mutation.remove_probability, 0, 1));
+      c.OptionalNumber("curve_crossover_probability", 0, 1, &ga->curve_crossover_probability));
+  if (c.Has("mutation")) {
+    const JsonCursor m = *c.Member("mutation");
+    KINEVO_TRY(m.ExpectKeys({"point_probability", "value_sigma", "time_sigma", "pin_endpoints",
+                             "insert_probability", "remove_probability"}));
+    KINEVO_TRY(m.OptionalNumber("point_probability", 0, 1, &ga->mutation.point_probability));
+    KINEVO_TRY(m.OptionalNumber("value_sigma", 0, 10, &ga->mutation.value_sigma));
+    KINEVO_TRY(m.OptionalNumber("time_sigma", 0, 1, &ga->mutation.time_sigma));
+    KINEVO_TRY(m.OptionalBool("pin_endpoints", &ga->mutation.pin_endpoints));
+    KINEVO_TRY(m.OptionalNumber("insert_probability", 0, 1, &ga->mutation.insert_probability));
+    KINEVO_TRY(m.OptionalNumber("remove_probability", 0, 1, &ga->mutation.remove_probability));
   }
-  KINEVO_TRY(r.Int(c, "", "elitism", &ga->elitism, 0, 1000000));
-  KINEVO_TRY(r.Number(c, "", "replacement_fraction", &ga->replacement_fraction, 0, 1));
+  KINEVO_TRY(c.OptionalInteger("elitism", 0, 1000000, &ga->elitism));
+  KINEVO_TRY(c.OptionalNumber("replacement_fraction", 0, 1, &ga->replacement_fraction));
+  // A whole number up to 2^53, the range in which a double holds every
+  // whole number exactly.
   double seed = 1;
-  KINEVO_TRY(r.Number(c, "", "seed", &seed, 0, 9007199254740992.0));
-  if (seed != std::floor(seed)) return r.Fail("/seed", "expected a whole number");
+  KINEVO_TRY(c.OptionalNumber("seed", 0, 9007199254740992.0, &seed));
+  if (seed != std::floor(seed)) return ErrorAt(c, "seed", "expected a whole number");
   ga->seed = static_cast<uint64_t>(seed);
-  KINEVO_TRY(r.Int(c, "", "threads", &ga->threads, 0, 1024));
+  KINEVO_TRY(c.OptionalInteger("threads", 0, 1024, &ga->threads));
   return Status::Ok();
 }
 
@@ -479,122 +418,122 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
 
 // ---- JSON -> settings ------------------------------------------------------------
 
-Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& c,
+Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& config,
                                       const std::string& source) {
-  const Reader r(source);
-  KINEVO_TRY(r.Object(c, ""));
-  KINEVO_TRY(r.Keys(c, "",
-                    {"character",
-                     "base_clip",
-                     "examples",
-                     "evolved_dofs",
-                     "max_points",
-                     "population",
-                     "generations",
-                     "variant",
-                     "selection",
-                     "crossover_probability",
-                     "curve_crossover_probability",
-                     "mutation",
-                     "elitism",
-                     "replacement_fraction",
-                     "seed",
-                     "threads",
-                     "keep",
-                     "name_prefix",
-                     "root_motion",
-                     "fitness"}));
+  const JsonCursor c(config, source);
+  KINEVO_TRY(c.ExpectKeys({"character",
+                           "base_clip",
+                           "examples",
+                           "evolved_dofs",
+                           "max_points",
+                           "population",
+                           "generations",
+                           "variant",
+                           "selection",
+                           "crossover_probability",
+                           "curve_crossover_probability",
+                           "mutation",
+                           "elitism",
+                           "replacement_fraction",
+                           "seed",
+                           "threads",
+                           "keep",
+                           "name_prefix",
+                           "root_motion",
+                           "fitness"}));
   EvolveSettings settings;
-  KINEVO_TRY(r.String(c, "", "character", &settings.character, true));
+  {
+    auto character = c.StringAt("character");
+    if (!character.ok()) return character.status();
+    settings.character = std::move(character).value();
+  }
   if (std::string w = CharacterProblem(project, settings.character); !w.empty()) {
-    return r.Fail("/character", w);
+    return ErrorAt(c, "character", w);
   }
   const core::Skeleton& skeleton =
       project.scene.characters[static_cast<size_t>(project.scene.FindCharacter(settings.character))]
           .skeleton;
-  auto clip_of = [&](const std::string& name, const std::string& path) -> Status {
+  // Member `key` of `obj`: a clip of the character, read into *out.
+  auto read_clip = [&](const JsonCursor& obj, std::string_view key, std::string* out) -> Status {
+    auto name = obj.StringAt(key);
+    if (!name.ok()) return name.status();
+    *out = std::move(name).value();
     const core::Clip* clip = nullptr;
-    const std::string w = ClipProblem(project, name, settings.character, &clip);
-    return w.empty() ? Status::Ok() : r.Fail(path, w);
+    const std::string w = ClipProblem(project, *out, settings.character, &clip);
+    return w.empty() ? Status::Ok() : ErrorAt(obj, key, w);
   };
-  KINEVO_TRY(r.String(c, "", "base_clip", &settings.base_clip, true));
-  KINEVO_TRY(clip_of(settings.base_clip, "/base_clip"));
+  KINEVO_TRY(read_clip(c, "base_clip", &settings.base_clip));
 
-  if (c.contains("root_motion")) {
-    const json& rm = c["root_motion"];
-    if (!rm.is_array()) return r.Fail("/root_motion", "expected an array");
+  if (c.Has("root_motion")) {
+    const JsonCursor rm = *c.Member("root_motion");
+    KINEVO_TRY(rm.ExpectArray());
     for (size_t i = 0; i < rm.size(); ++i) {
-      const std::string p = "/root_motion/" + std::to_string(i);
-      KINEVO_TRY(r.Object(rm[i], p));
-      KINEVO_TRY(r.Keys(rm[i], p, {"dof", "rate"}));
-      if (!rm[i].contains("dof")) return r.Fail(p, "missing \"dof\"");
+      const JsonCursor ramp_json = rm.Element(i);
+      KINEVO_TRY(ramp_json.ExpectKeys({"dof", "rate"}));
+      auto dof = ramp_json.Member("dof");
+      if (!dof.ok()) return dof.status();
       EvolveSettings::RootMotion ramp;
-      KINEVO_TRY(r.Dof(rm[i]["dof"], p + "/dof", skeleton, &ramp.dof));
-      KINEVO_TRY(r.Number(rm[i], p, "rate", &ramp.rate));
+      KINEVO_TRY(ReadDof(*dof, skeleton, &ramp.dof));
+      KINEVO_TRY(ramp_json.OptionalNumber("rate", kAnyLow, kAnyHigh, &ramp.rate));
       settings.root_motion.push_back(ramp);
     }
   }
 
-  KINEVO_TRY(r.Int(c, "", "max_points", &settings.max_points, 2, 1000));
-  if (!c.contains("examples") || !c["examples"].is_array() || c["examples"].empty()) {
-    return r.Fail("/examples", "expected a non-empty array of {\"clip\", \"dofs\"}");
+  KINEVO_TRY(c.OptionalInteger("max_points", 2, 1000, &settings.max_points));
+  if (!c.Has("examples") || !config["examples"].is_array() || config["examples"].empty()) {
+    return ErrorAt(c, "examples", "expected a non-empty array of {\"clip\", \"dofs\"}");
   }
-  for (size_t i = 0; i < c["examples"].size(); ++i) {
-    const json& e = c["examples"][i];
-    const std::string p = "/examples/" + std::to_string(i);
-    KINEVO_TRY(r.Object(e, p));
-    KINEVO_TRY(r.Keys(e, p, {"clip", "dofs"}));
+  const JsonCursor examples = *c.Member("examples");
+  for (size_t i = 0; i < examples.size(); ++i) {
+    const JsonCursor e = examples.Element(i);
+    KINEVO_TRY(e.ExpectKeys({"clip", "dofs"}));
     EvolveSettings::Example ex;
-    KINEVO_TRY(r.String(e, p, "clip", &ex.clip, true));
-    KINEVO_TRY(clip_of(ex.clip, p + "/clip"));
-    if (!e.contains("dofs")) return r.Fail(p, "missing \"dofs\"");
-    KINEVO_TRY(r.DofList(e, p, "dofs", skeleton, &ex.dofs));
+    KINEVO_TRY(read_clip(e, "clip", &ex.clip));
+    if (auto dofs = e.Member("dofs"); !dofs.ok()) return dofs.status();
+    KINEVO_TRY(ReadDofList(e, "dofs", skeleton, &ex.dofs));
     settings.examples.push_back(std::move(ex));
   }
-  if (c.contains("evolved_dofs")) {
-    KINEVO_TRY(r.DofList(c, "", "evolved_dofs", skeleton, &settings.evolved_dofs));
-  }
+  KINEVO_TRY(ReadDofList(c, "evolved_dofs", skeleton, &settings.evolved_dofs));
   const std::vector<int> evolved = EvolvedDofs(settings);
-  if (evolved.empty()) return r.Fail("/examples", "no DOF is marked interesting");
+  if (evolved.empty()) return ErrorAt(c, "examples", "no DOF is marked interesting");
 
-  KINEVO_TRY(r.Int(c, "", "population", &settings.population, 2, 1000000));
-  KINEVO_TRY(r.Int(c, "", "generations", &settings.generations, 0, 1000000));
-  KINEVO_TRY(ReadGa(r, c, &settings.ga));
+  KINEVO_TRY(c.OptionalInteger("population", 2, 1000000, &settings.population));
+  KINEVO_TRY(c.OptionalInteger("generations", 0, 1000000, &settings.generations));
+  KINEVO_TRY(ReadGa(c, &settings.ga));
   if (std::string w = ElitismProblem(settings.ga.elitism, settings.population); !w.empty()) {
-    return r.Fail("/elitism", w);
+    return ErrorAt(c, "elitism", w);
   }
-  KINEVO_TRY(r.Int(c, "", "keep", &settings.keep, 1, settings.population));
-  KINEVO_TRY(r.String(c, "", "name_prefix", &settings.name_prefix, false));
-  if (settings.name_prefix.empty()) return r.Fail("/name_prefix", "must not be empty");
+  KINEVO_TRY(c.OptionalInteger("keep", 1, settings.population, &settings.keep));
+  KINEVO_TRY(c.OptionalString("name_prefix", &settings.name_prefix));
+  if (settings.name_prefix.empty()) return ErrorAt(c, "name_prefix", "must not be empty");
 
-  if (!c.contains("fitness") || !c["fitness"].is_array() || c["fitness"].empty()) {
-    return r.Fail("/fitness", "expected a non-empty array of terms");
+  if (!c.Has("fitness") || !config["fitness"].is_array() || config["fitness"].empty()) {
+    return ErrorAt(c, "fitness", "expected a non-empty array of terms");
   }
-  for (size_t i = 0; i < c["fitness"].size(); ++i) {
-    const json& t = c["fitness"][i];
-    const std::string p = "/fitness/" + std::to_string(i);
-    KINEVO_TRY(r.Object(t, p));
+  const JsonCursor fitness = *c.Member("fitness");
+  for (size_t i = 0; i < fitness.size(); ++i) {
+    const JsonCursor t = fitness.Element(i);
     double weight = 1.0;
-    KINEVO_TRY(r.Number(t, p, "weight", &weight));
-    auto term = MakeTerm(r, t, p, settings.character, skeleton, evolved,
+    KINEVO_TRY(t.OptionalNumber("weight", kAnyLow, kAnyHigh, &weight));
+    auto term = MakeTerm(t, settings.character, skeleton, evolved,
                          std::filesystem::path(source).parent_path());
-    if (!term.ok()) return core::Status::Error(term.message());
+    if (!term.ok()) return term.status();
     settings.fitness.Add(std::move(term.value()), weight);
   }
 
   // Everything the builder checks was checked above with its JSON path; what
   // is left is the problem's own validation (a term against the skeleton).
   auto setup = MakeEvolveSetup(project, settings);
-  if (!setup.ok()) return r.Fail("", setup.message());
+  if (!setup.ok()) return c.Error(setup.message());
   return setup;
 }
 
 Expected<EvolveSetup> LoadEvolveSetup(const core::Project& project, const std::string& path) {
   auto text = core::ReadFile(path, size_t{16} << 20);
   if (!text.ok()) return text.status();
-  json config = json::parse(text.value(), nullptr, /*allow_exceptions=*/false);
-  if (config.is_discarded()) return Status::Error(path + ": not valid JSON");
-  return MakeEvolveSetup(project, config, path);
+  auto config = core::ParseJson(text.value(), path);
+  if (!config.ok()) return config.status();
+  return MakeEvolveSetup(project, *config, path);
 }
 
 }  // namespace kinevo::session

@@ -85,14 +85,15 @@ core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
 // Reads a config (already parsed JSON) against a project into EvolveSettings,
 // then builds it as above. Errors name
 // `source` (the config file) and the JSON path of the bad value:
-// "evolve.json /selection/tournament_size: expected an integer, got string".
+// "evolve.json /selection/tournament_size: expected an integer, got a string"
+// (core::JsonCursor's wording, core/base/json_reader.h).
 // A relative classifier model path is relative to `source`'s folder.
 core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
                                             const nlohmann::json& config,
                                             const std::string& source);
 
 // Reads and parses the config file `path` (at most 16 MiB), then
-// MakeEvolveSetup. Errors name the file ("PATH: not valid JSON").
+// MakeEvolveSetup. Errors name the file ("PATH: not valid JSON (byte N): ...").
 core::Expected<EvolveSetup> LoadEvolveSetup(const core::Project& project, const std::string& path);
 
 }  // namespace kinevo::session

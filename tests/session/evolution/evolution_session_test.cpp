@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,49 @@ class EvolutionSessionTest : public ::testing::Test {
 TEST_F(EvolutionSessionTest, AWronglyTypedValueNamesItsPath) {
   json c = TinyConfig();
   c["selection"]["tournament_size"] = "two";
-  EXPECT_EQ(SetupError(c), "tiny.json /selection/tournament_size: expected an integer, got string");
+  EXPECT_EQ(SetupError(c),
+            "tiny.json /selection/tournament_size: expected an integer, got a string");
+}
+
+TEST_F(EvolutionSessionTest, ARootThatIsNotAnObjectIsRefused) {
+  EXPECT_EQ(SetupError(json::array()), "tiny.json /: expected an object, got an array");
+}
+
+TEST_F(EvolutionSessionTest, AMissingMemberIsNamedAtItsObject) {
+  json c = TinyConfig();
+  c.erase("character");
+  EXPECT_EQ(SetupError(c), "tiny.json /: missing member \"character\"");
+  c = TinyConfig();
+  c["examples"][0].erase("dofs");
+  EXPECT_EQ(SetupError(c), "tiny.json /examples/0: missing member \"dofs\"");
+}
+
+TEST_F(EvolutionSessionTest, AnOutOfRangeValueSaysTheRangeAndTheValue) {
+  json c = TinyConfig();
+  c["selection"]["tournament_size"] = 1001;
+  EXPECT_EQ(SetupError(c),
+            "tiny.json /selection/tournament_size: expected an integer in [1, 1000], got 1001");
+  c = TinyConfig();
+  c["keep"] = 7;
+  EXPECT_EQ(SetupError(c), "tiny.json /keep: expected an integer in [1, 6], got 7");
+  c = TinyConfig();
+  c["mutation"]["point_probability"] = 1.5;
+  EXPECT_EQ(SetupError(c),
+            "tiny.json /mutation/point_probability: expected a number in [0, 1], got 1.5");
+  c = TinyConfig();
+  c["seed"] = 1.5;
+  EXPECT_EQ(SetupError(c), "tiny.json /seed: expected a whole number");
+}
+
+TEST_F(EvolutionSessionTest, AWronglyTypedBooleanOrPointNamesItsPath) {
+  json c = TinyConfig();
+  c["mutation"]["pin_endpoints"] = "yes";
+  EXPECT_EQ(SetupError(c), "tiny.json /mutation/pin_endpoints: expected a boolean, got a string");
+  c = TinyConfig();
+  c["fitness"][0]["offset"] = json::array({0, "up", 0});
+  EXPECT_EQ(SetupError(c), "tiny.json /fitness/0/offset/1: expected a number, got a string");
+  c["fitness"][0]["offset"] = json::array({0, 1});
+  EXPECT_EQ(SetupError(c), "tiny.json /fitness/0/offset: expected an array of 3 numbers");
 }
 
 TEST_F(EvolutionSessionTest, AnUnknownClipNamesItsPath) {
@@ -112,6 +155,17 @@ TEST_F(EvolutionSessionTest, AMissingConfigFileIsNamed) {
   auto setup = LoadEvolveSetup(project_, "/nonexistent/evolve.json");
   ASSERT_FALSE(setup.ok());
   EXPECT_NE(setup.message().find("/nonexistent/evolve.json"), std::string::npos) << setup.message();
+}
+
+TEST_F(EvolutionSessionTest, AConfigThatIsNotJsonNamesTheFileAndTheByte) {
+  const std::string path = ::testing::TempDir() + "evolution_session_test_bad.json";
+  {
+    std::ofstream out(path);
+    out << "{\"character\": }";
+  }
+  auto setup = LoadEvolveSetup(project_, path);
+  ASSERT_FALSE(setup.ok());
+  EXPECT_EQ(setup.message().rfind(path + ": not valid JSON (byte 15): ", 0), 0u) << setup.message();
 }
 
 TEST_F(EvolutionSessionTest, ValidateRefusesASetupAPanelLeftIncomplete) {
