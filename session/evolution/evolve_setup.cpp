@@ -62,8 +62,9 @@ Status ReadVec3(const JsonCursor& obj, std::string_view key, bool required, glm:
 }
 
 Status ReadDof(const JsonCursor& v, const core::Skeleton& s, int* out) {
-  if (!v.value().is_string())
+  if (!v.value().is_string()) {
     return v.Error("expected a DOF name, got " + core::JsonTypeName(v.value()));
+  }
   const std::string name = v.value().get<std::string>();
   *out = s.FindDof(name);
   if (*out < 0) return v.Error("no DOF \"" + name + "\" in the character");
