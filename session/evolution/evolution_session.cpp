@@ -5,7 +5,7 @@
 #include <set>
 
 #include "evolve/genome/genome_clip.h"
-#include "session/import/unique_name.h"
+#include "core/base/unique_name.h"
 
 namespace kinevo::session {
 
@@ -117,7 +117,7 @@ core::Expected<std::unique_ptr<core::Command>> EvolutionSession::KeepCommand(
     auto clip =
         evolve::BuildClip(setup_.problem->base(), chosen[k].genome, setup_.problem->skeleton());
     if (!clip.ok()) return core::Status::Error(clip.message());
-    clip->name = UniqueName(setup_.name_prefix + "_" + std::to_string(k + 1), names);
+    clip->name = core::UniqueName(setup_.name_prefix + "_" + std::to_string(k + 1), names);
     names.insert(clip->name);
     clip->character = setup_.character;
     commands.push_back(core::AddClipCommand(std::move(clip.value())));

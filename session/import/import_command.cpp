@@ -7,7 +7,7 @@
 
 #include "core/io/bvh/bvh_import.h"
 #include "core/io/gltf/gltf_import.h"
-#include "session/import/unique_name.h"
+#include "core/base/unique_name.h"
 
 namespace kinevo::session {
 namespace {
@@ -95,7 +95,7 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
                                     : options.joint_map);
       if (!r) return core::Status::Error(file + ": " + r.message());
       core::Clip c = std::move(r).value();
-      c.name = UniqueName(c.name, clip_names);
+      c.name = core::UniqueName(c.name, clip_names);
       clip_names.insert(c.name);
       commands.push_back(core::AddClipCommand(std::move(c)));
     }
@@ -106,14 +106,14 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     for (const core::Node& n : project.scene.nodes) names.insert(n.name);
     std::map<std::string, std::string> renamed;
     for (core::ImportedCharacter& c : imported->characters) {
-      const std::string name = UniqueName(c.name, names);
+      const std::string name = core::UniqueName(c.name, names);
       names.insert(name);
       renamed[c.name] = name;
       commands.push_back(AddCharacterCommand(name, std::move(c.skeleton)));
     }
     for (core::Clip& clip : imported->clips) {
       clip.character = renamed[clip.character];
-      clip.name = UniqueName(clip.name, clip_names);
+      clip.name = core::UniqueName(clip.name, clip_names);
       clip_names.insert(clip.name);
       commands.push_back(core::AddClipCommand(std::move(clip)));
     }

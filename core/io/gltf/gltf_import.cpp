@@ -12,6 +12,7 @@
 
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include "core/base/unique_name.h"
 #include "core/io/gltf/gltf_import_parts.h"
 #include "core/io/gltf/key_reduction.h"
 #include "core/io/gltf/tiny_gltf_config.h"
@@ -99,10 +100,9 @@ std::optional<JointSpec> JointFromExtras(const Json& k) {
   return spec;
 }
 
-std::string UniqueName(std::string base, std::set<std::string>* used) {
-  if (base.empty()) base = "unnamed";
-  std::string name = base;
-  for (int k = 2; used->count(name); ++k) name = base + "_" + std::to_string(k);
+// A name not in *used yet ("hip", else "hip_2", ...), which it then holds.
+std::string ClaimName(const std::string& base, std::set<std::string>* used) {
+  std::string name = UniqueName(base, *used, NameNumbering::kUnderscore);
   used->insert(name);
   return name;
 }
@@ -260,7 +260,7 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     if (name.empty()) name = model.nodes[rig.joint_nodes[0]].name;
     if (name.empty()) name = "character";
     ImportedCharacter character;
-    character.name = UniqueName(name, &character_names);
+    character.name = ClaimName(name, &character_names);
 
     // Rest transforms from the nodes' rest globals.
     std::vector<glm::dmat4> rest_global(node_count);
@@ -281,7 +281,7 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
         r = glm::conjugate(p.r) * r;
         t = glm::conjugate(p.r) * (t - p.t);
       }
-      specs[j].name = UniqueName(
+      specs[j].name = ClaimName(
           model.nodes[node].name.empty() ? "node_" + std::to_string(node) : model.nodes[node].name,
           &joint_names);
       specs[j].rest_t = glm::vec3(t);
@@ -372,7 +372,7 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     std::vector<float> lo(sk.DofCount(), INFINITY), hi(sk.DofCount(), -INFINITY);
     for (const SampledAnimation& s : sampled) {
       Clip clip;
-      clip.name = UniqueName(s.name, &clip_names);
+      clip.name = ClaimName(s.name, &clip_names);
       clip.character = character.name;
       clip.duration = s.duration;
       clip.frame_rate = s.frame_rate;

@@ -10,7 +10,6 @@
 #include "assets/characters/humanoid.h"
 #include "core/project/project_io.h"
 #include "support/undo_redo.h"
-#include "session/import/unique_name.h"
 
 namespace kinevo::session {
 namespace {
@@ -33,12 +32,6 @@ ImportOptions Onto(const std::string& character) {
 }
 
 // ---- Invalid inputs first.
-
-TEST(UniqueName, AFreeNameStaysAndATakenOneIsNumbered) {
-  EXPECT_EQ(UniqueName("walk", {}), "walk");
-  EXPECT_EQ(UniqueName("walk", {"walk"}), "walk (2)");
-  EXPECT_EQ(UniqueName("walk", {"walk", "walk (2)"}), "walk (3)");
-}
 
 TEST(Import, AnUnknownTypeIsRefusedNamingTheFile) {
   auto command = BuildImportCommand(Demo(), "/tmp/walk.fbx", Onto("humanoid"));
