@@ -13,6 +13,8 @@
 //       about 0.2 ms).
 //   (d) BM_AssimpImportBvh (when libassimp-dev is installed): Assimp's BVH
 //       importer on the same text, the peer for (c).
+//   (e) BM_LoadProject: LoadProject of assets/demo/demo.kinevo (read, parse,
+//       schema walk, Validate), the cost of opening the demo in the editor.
 //
 // Counters: "keys" (glTF keys written), "frames" (resampled frames before
 // reduction), "values" (BVH channel values parsed).
@@ -182,6 +184,22 @@ void BM_AssimpImportBvh(benchmark::State& state) {
 }
 BENCHMARK(BM_AssimpImportBvh)->Unit(benchmark::kMillisecond);
 #endif
+
+void BM_LoadProject(benchmark::State& state) {
+  const std::string path = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+  size_t clips = 0;
+  for (auto _ : state) {
+    auto project = core::LoadProject(path);
+    if (!project.ok()) {
+      state.SkipWithError(project.status().message().c_str());
+      return;
+    }
+    clips = project->clips.size();
+    benchmark::DoNotOptimize(project->clips.data());
+  }
+  state.counters["clips"] = static_cast<double>(clips);
+}
+BENCHMARK(BM_LoadProject)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
