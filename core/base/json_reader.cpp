@@ -1,22 +1,31 @@
 #include "core/base/json_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 namespace kinevo::core {
 
-std::string JsonPointerToken(std::string_view key) {
-  std::string out;
+namespace {
+
+void AppendPointerToken(std::string_view key, std::string* out) {
   for (char c : key) {
     if (c == '~') {
-      out += "~0";
+      *out += "~0";
     } else if (c == '/') {
-      out += "~1";
+      *out += "~1";
     } else {
-      out += c;
+      *out += c;
     }
   }
+}
+
+}  // namespace
+
+std::string JsonPointerToken(std::string_view key) {
+  std::string out;
+  AppendPointerToken(key, &out);
   return out;
 }
 
@@ -55,9 +64,33 @@ Expected<nlohmann::json> ParseJson(std::string_view text, std::string_view sourc
   }
 }
 
+std::string JsonCursor::MemberPath(std::string_view key) const {
+  std::string path;
+  // Escapes are rare; reserving for none makes the usual path one allocation.
+  path.reserve(path_.size() + 1 + key.size());
+  path += path_;
+  path += '/';
+  AppendPointerToken(key, &path);
+  return path;
+}
+
+JsonCursor JsonCursor::Child(const nlohmann::json& value, std::string_view key) const {
+  return JsonCursor(value, source_, MemberPath(key));
+}
+
 Status JsonCursor::Error(std::string_view what) const {
-  return Status::Error(source_ + " " + (path_.empty() ? std::string("/") : path_) + ": " +
-                       std::string(what));
+  std::string message;
+  message.reserve(source_->size() + path_.size() + what.size() + 4);
+  message += *source_;
+  message += ' ';
+  message += path_.empty() ? std::string_view("/") : std::string_view(path_);
+  message += ": ";
+  message += what;
+  return Status::Error(std::move(message));
+}
+
+Status JsonCursor::ErrorAt(std::string_view key, std::string_view what) const {
+  return JsonCursor(*value_, source_, MemberPath(key)).Error(what);
 }
 
 Status JsonCursor::ExpectObject() const {
@@ -74,15 +107,28 @@ bool JsonCursor::Has(std::string_view key) const {
   return value_->is_object() && value_->contains(key);
 }
 
+std::optional<JsonCursor> JsonCursor::Find(std::string_view key) const {
+  if (!value_->is_object()) return std::nullopt;
+  auto it = value_->find(key);
+  if (it == value_->end()) return std::nullopt;
+  return Child(*it, key);
+}
+
 Expected<JsonCursor> JsonCursor::Member(std::string_view key) const {
   if (Status s = ExpectObject(); !s.ok()) return s;
-  auto it = value_->find(key);
-  if (it == value_->end()) return Error("missing member \"" + std::string(key) + "\"");
-  return JsonCursor(*it, source_, path_ + "/" + JsonPointerToken(key));
+  if (std::optional<JsonCursor> member = Find(key)) return *std::move(member);
+  return Error("missing member \"" + std::string(key) + "\"");
 }
 
 JsonCursor JsonCursor::Element(size_t i) const {
-  return JsonCursor((*value_)[i], source_, path_ + "/" + std::to_string(i));
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof(digits), i).ptr;
+  std::string path;
+  path.reserve(path_.size() + 1 + static_cast<size_t>(end - digits));
+  path += path_;
+  path += '/';
+  path.append(digits, end);
+  return JsonCursor((*value_)[i], source_, std::move(path));
 }
 
 Expected<double> JsonCursor::Number() const {
@@ -146,14 +192,14 @@ Expected<std::string> JsonCursor::StringAt(std::string_view key) const {
 
 Status JsonCursor::OptionalNumber(std::string_view key, double lo, double hi, double* out) const {
   if (Status s = ExpectObject(); !s.ok()) return s;
-  if (!Has(key)) return Status::Ok();
-  JsonCursor member = *Member(key);
-  Expected<double> v = member.Number();
+  const std::optional<JsonCursor> member = Find(key);
+  if (!member) return Status::Ok();
+  Expected<double> v = member->Number();
   if (!v.ok()) return v.status();
   if (!(*v >= lo && *v <= hi)) {
     std::ostringstream s;
     s << "expected a number in [" << lo << ", " << hi << "], got " << *v;
-    return member.Error(s.str());
+    return member->Error(s.str());
   }
   *out = *v;
   return Status::Ok();
@@ -169,8 +215,9 @@ Status JsonCursor::OptionalNumber(std::string_view key, double lo, double hi, fl
 Status JsonCursor::OptionalInteger(std::string_view key, int64_t lo, int64_t hi,
                                    int64_t* out) const {
   if (Status s = ExpectObject(); !s.ok()) return s;
-  if (!Has(key)) return Status::Ok();
-  Expected<int64_t> v = Member(key)->Integer(lo, hi);
+  const std::optional<JsonCursor> member = Find(key);
+  if (!member) return Status::Ok();
+  Expected<int64_t> v = member->Integer(lo, hi);
   if (!v.ok()) return v.status();
   *out = *v;
   return Status::Ok();
@@ -185,8 +232,9 @@ Status JsonCursor::OptionalInteger(std::string_view key, int lo, int hi, int* ou
 
 Status JsonCursor::OptionalString(std::string_view key, std::string* out) const {
   if (Status s = ExpectObject(); !s.ok()) return s;
-  if (!Has(key)) return Status::Ok();
-  Expected<std::string> v = Member(key)->String();
+  const std::optional<JsonCursor> member = Find(key);
+  if (!member) return Status::Ok();
+  Expected<std::string> v = member->String();
   if (!v.ok()) return v.status();
   *out = std::move(v).value();
   return Status::Ok();
@@ -194,20 +242,29 @@ Status JsonCursor::OptionalString(std::string_view key, std::string* out) const 
 
 Status JsonCursor::OptionalBool(std::string_view key, bool* out) const {
   if (Status s = ExpectObject(); !s.ok()) return s;
-  if (!Has(key)) return Status::Ok();
-  Expected<bool> v = Member(key)->Bool();
+  const std::optional<JsonCursor> member = Find(key);
+  if (!member) return Status::Ok();
+  Expected<bool> v = member->Bool();
   if (!v.ok()) return v.status();
   *out = *v;
   return Status::Ok();
 }
 
-Status JsonCursor::ExpectKeys(std::initializer_list<std::string_view> known) const {
-  if (Status s = ExpectObject(); !s.ok()) return s;
+std::optional<JsonCursor> JsonCursor::FirstUnknownMember(
+    std::initializer_list<std::string_view> known) const {
+  if (!value_->is_object()) return std::nullopt;
   for (const auto& item : value_->items()) {
     if (std::find(known.begin(), known.end(), item.key()) == known.end()) {
-      return JsonCursor(item.value(), source_, path_ + "/" + JsonPointerToken(item.key()))
-          .Error("unknown key");
+      return Child(item.value(), item.key());
     }
+  }
+  return std::nullopt;
+}
+
+Status JsonCursor::ExpectKeys(std::initializer_list<std::string_view> known) const {
+  if (Status s = ExpectObject(); !s.ok()) return s;
+  if (std::optional<JsonCursor> unknown = FirstUnknownMember(known)) {
+    return unknown->Error("unknown key");
   }
   return Status::Ok();
 }

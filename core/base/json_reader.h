@@ -10,10 +10,17 @@
 //                   "expected a number in [0, 1], got 1.5"
 //   missing member  "missing member \"key\""
 //   unknown member  "unknown key" (at the member's own path; ExpectKeys)
+//
+// Cursors are cheap to copy and to descend: the source name is shared (one
+// immutable string for a whole document), a member is found with one lookup
+// (Find), and a child's path is built with one allocation. A schema reader
+// can therefore make a cursor per value it reads.
 #pragma once
 
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -27,21 +34,29 @@ class JsonCursor {
  public:
   // `value` must outlive the cursor and every cursor made from it.
   JsonCursor(const nlohmann::json& value, std::string source, std::string path = "")
-      : value_(&value), source_(std::move(source)), path_(std::move(path)) {}
+      : value_(&value),
+        source_(std::make_shared<const std::string>(std::move(source))),
+        path_(std::move(path)) {}
 
   const nlohmann::json& value() const { return *value_; }
-  const std::string& source() const { return source_; }
+  const std::string& source() const { return *source_; }
   // The JSON pointer of this value; "" for the document root.
   const std::string& path() const { return path_; }
 
   // "<source> <path>: <what>" (the root's path prints as "/").
   Status Error(std::string_view what) const;
+  // The same at member `key` of this value, whether or not it is there
+  // ("<source> <path>/<key>: <what>").
+  Status ErrorAt(std::string_view key, std::string_view what) const;
 
   // Type checks with an "expected an object, got a string" message.
   Status ExpectObject() const;
   Status ExpectArray() const;
 
   bool Has(std::string_view key) const;
+  // A member of an object, or nullopt when this is not an object or has no
+  // such member; one lookup, for readers with their own missing-member words.
+  std::optional<JsonCursor> Find(std::string_view key) const;
   // A member of an object; fails with "missing member \"key\"" when absent.
   Expected<JsonCursor> Member(std::string_view key) const;
   // An element of an array; i < size().
@@ -73,10 +88,23 @@ class JsonCursor {
   // other member fails as "<source> <path>/<member>: unknown key", so a
   // misspelt key is not silently ignored.
   Status ExpectKeys(std::initializer_list<std::string_view> known) const;
+  // The first member of this object whose key is not in `known`, or nullopt
+  // (also when this is not an object), for readers that word the refusal
+  // themselves.
+  std::optional<JsonCursor> FirstUnknownMember(std::initializer_list<std::string_view> known) const;
 
  private:
+  JsonCursor(const nlohmann::json& value, std::shared_ptr<const std::string> source,
+             std::string path)
+      : value_(&value), source_(std::move(source)), path_(std::move(path)) {}
+
+  // A cursor at `value`, the member `key` of this object.
+  JsonCursor Child(const nlohmann::json& value, std::string_view key) const;
+  std::string MemberPath(std::string_view key) const;
+
   const nlohmann::json* value_;
-  std::string source_;
+  // Shared by every cursor of the document, so a copy costs no allocation.
+  std::shared_ptr<const std::string> source_;
   std::string path_;
 };
 

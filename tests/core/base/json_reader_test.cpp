@@ -2,6 +2,9 @@
 // the words asserted here; optional members keep their default when absent.
 #include "core/base/json_reader.h"
 
+#include <optional>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace kinevo::core {
@@ -119,6 +122,56 @@ TEST(JsonCursor, ExpectKeysNamesTheFirstUnknownMember) {
   EXPECT_EQ(root.Member("x")->ExpectKeys({}).message(),
             "cfg.json /x: expected an object, got a number");
   EXPECT_TRUE(root.ExpectKeys({"sel", "x"}).ok());
+}
+
+TEST(JsonCursor, FindIsNulloptForAbsentMembersAndNonObjects) {
+  const json doc = json::parse(R"({"a": [1], "b~/": {"c": 2}})");
+  const JsonCursor root(doc, "cfg.json");
+  EXPECT_FALSE(root.Find("none").has_value());
+  EXPECT_FALSE(root.Member("a")->Find("0").has_value());  // an array has no members
+  const std::optional<JsonCursor> c = root.Find("b~/")->Find("c");
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->path(), "/b~0~1/c");
+  EXPECT_EQ(c->source(), "cfg.json");
+  EXPECT_EQ(c->value(), 2);
+  EXPECT_EQ(c->String().message(), "cfg.json /b~0~1/c: expected a string, got a number");
+}
+
+TEST(JsonCursor, ErrorAtNamesTheMemberWhetherOrNotItIsThere) {
+  const json doc = json::parse(R"({"o": {"k": 1}})");
+  const JsonCursor o = *JsonCursor(doc, "cfg.json").Member("o");
+  EXPECT_EQ(o.ErrorAt("k", "too big").message(), "cfg.json /o/k: too big");
+  EXPECT_EQ(o.ErrorAt("a/b", "required").message(), "cfg.json /o/a~1b: required");
+  EXPECT_EQ(JsonCursor(doc, "cfg.json").ErrorAt("x", "bad").message(), "cfg.json /x: bad");
+}
+
+TEST(JsonCursor, FirstUnknownMemberIsTheFirstKeyOutsideTheList) {
+  const json doc = json::parse(R"({"known": 1, "zeta": 2, "alpha": [3]})");
+  const JsonCursor root(doc, "cfg.json");
+  EXPECT_FALSE(root.Member("alpha")->FirstUnknownMember({}).has_value());  // not an object
+  EXPECT_FALSE(root.FirstUnknownMember({"known", "zeta", "alpha"}).has_value());
+  // nlohmann keeps keys sorted, so "alpha" comes before "zeta".
+  const std::optional<JsonCursor> unknown = root.FirstUnknownMember({"known"});
+  ASSERT_TRUE(unknown.has_value());
+  EXPECT_EQ(unknown->path(), "/alpha");
+  EXPECT_EQ(unknown->Error("no").message(), "cfg.json /alpha: no");
+}
+
+TEST(JsonCursor, CopiesAndChildrenKeepTheSourceAfterTheRootIsGone) {
+  const json doc = json::parse(R"({"list": [10, 20]})");
+  std::optional<JsonCursor> second;
+  {
+    std::string name = "a-source-name-longer-than-the-small-string-buffer.json";
+    const JsonCursor root(doc, name);
+    name.assign(name.size(), 'x');  // the cursor holds its own copy
+    second = root.Member("list")->Element(1);
+  }
+  const JsonCursor copy = *second;
+  EXPECT_EQ(copy.path(), "/list/1");
+  EXPECT_EQ(copy.value(), 20);
+  EXPECT_EQ(copy.Bool().message(),
+            "a-source-name-longer-than-the-small-string-buffer.json /list/1: expected a boolean, "
+            "got a number");
 }
 
 TEST(JsonTypeName, NamesEveryTypeWithItsArticle) {
