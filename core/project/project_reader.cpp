@@ -1,8 +1,8 @@
 // JSON text -> Project for .kinevo files (format in docs/FILE_FORMAT.md).
 //
 // Sections:
-//   4. JsonReader: typed access to a parsed document with sticky errors
-//      (paths and type names from core/base/json_reader)
+//   4. JsonReader: a sticky-error layer over core::JsonCursor (which owns
+//      paths, type names and "<source> <pointer>: ..." formatting)
 //   5. JSON -> Project
 // (section 1, the enum names, is core/project/project_format.h; 2-3 are
 // project_writer.cpp, 6 is project_io.cpp)
@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,12 +48,11 @@ constexpr size_t kMaxStrips = 1'000'000;  // per track
 
 using Json = nlohmann::json;
 
-// A value in the document and its JSON pointer ("" is the root). A null
-// `json` stands for a value that could not be reached (an error was noted).
-struct At {
-  const Json* json = nullptr;
-  std::string path;
-};
+// A value in the document, or nullopt for a value that could not be reached
+// (an error was noted). Paths, type names and "<source> <pointer>: ..." come
+// from core::JsonCursor; this layer adds the stickiness and the words of the
+// file format (limits, unknown fields, ranges, enum names).
+using At = std::optional<JsonCursor>;
 
 std::string NumberText(const Json& j) {
   if (j.is_number_float()) {
@@ -63,160 +63,151 @@ std::string NumberText(const Json& j) {
   return j.dump();
 }
 
-// Typed reads that check the JSON type, record the first error as
-// "<source> <pointer>: <problem>", and return a default value once an error
-// has been recorded (so callers read on and check ok() where it matters:
-// before using a count, an index, or building a structure).
+// Typed reads that check the JSON type, record the first error, and return
+// a default value once an error has been recorded (so callers read on and
+// check ok() where it matters: before using a count, an index, or building a
+// structure).
 class JsonReader {
  public:
-  explicit JsonReader(std::string source) : source_(std::move(source)) {}
+  bool ok() const { return error_.ok(); }
+  const Status& error() const { return error_; }
 
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
-
-  void Fail(const std::string& path, std::string_view problem) {
-    if (!ok()) return;
-    error_ = source_;
-    if (!path.empty()) {
-      error_ += ' ';
-      error_ += path;
-    }
-    error_ += ": ";
-    error_ += problem;
+  // Records `error` unless an earlier one was recorded.
+  void Note(Status error) {
+    if (ok()) error_ = std::move(error);
+  }
+  void Fail(const At& v, std::string_view problem) {
+    if (ok() && v) error_ = v->Error(problem);
   }
 
   // Checks that v is an object and has no fields outside `fields`.
   bool Object(const At& v, std::initializer_list<std::string_view> fields) {
-    if (!ok() || v.json == nullptr) return false;
-    if (!v.json->is_object()) {
-      Fail(v.path, "expected an object, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return false;
+    if (Status s = v->ExpectObject(); !s.ok()) {
+      Note(std::move(s));
       return false;
     }
-    for (const auto& item : v.json->items()) {
-      if (std::find(fields.begin(), fields.end(), item.key()) == fields.end()) {
-        std::string known;
-        for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
-        Fail(v.path + "/" + JsonPointerToken(item.key()), "unknown field (expected " + known + ")");
-        return false;
-      }
+    if (const At unknown = v->FirstUnknownMember(fields)) {
+      std::string known;
+      for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
+      Fail(unknown, "unknown field (expected " + known + ")");
+      return false;
     }
     return true;
   }
 
   At Field(const At& object, std::string_view key) {
-    if (!ok() || object.json == nullptr || !object.json->is_object()) return {};
-    std::string path = object.path + "/" + JsonPointerToken(key);
-    const auto it = object.json->find(key);
-    if (it == object.json->end()) {
-      Fail(path, "required field is missing");
-      return {};
-    }
-    return {&*it, std::move(path)};
+    if (!ok() || !object || !object->value().is_object()) return {};
+    At field = object->Find(key);
+    if (!field) Note(object->ErrorAt(key, "required field is missing"));
+    return field;
   }
 
   // Checks that v is an array of at most max_count elements; its size, or 0.
   size_t Array(const At& v, size_t max_count, std::string_view what) {
-    if (!ok() || v.json == nullptr) return 0;
-    if (!v.json->is_array()) {
-      Fail(v.path, "expected an array, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0;
+    if (Status s = v->ExpectArray(); !s.ok()) {
+      Note(std::move(s));
       return 0;
     }
-    const size_t n = v.json->size();
+    const size_t n = v->size();
     if (n > max_count) {
-      Fail(v.path, std::to_string(n) + " entries exceed the limit of " + std::to_string(max_count) +
-                       " " + std::string(what));
+      Fail(v, std::to_string(n) + " entries exceed the limit of " + std::to_string(max_count) +
+                  " " + std::string(what));
       return 0;
     }
     return n;
   }
 
   At Element(const At& array, size_t i) {
-    if (!ok() || array.json == nullptr || !array.json->is_array() || i >= array.json->size())
-      return {};
-    return {&(*array.json)[i], array.path + "/" + std::to_string(i)};
+    if (!ok() || !array || !array->value().is_array() || i >= array->size()) return {};
+    return array->Element(i);
   }
 
   float Float(const At& v) {
-    if (!ok() || v.json == nullptr) return 0.0f;
-    if (!v.json->is_number()) {
-      Fail(v.path, "expected a number, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0.0f;
+    const Expected<double> d = v->Number();
+    if (!d.ok()) {
+      Note(d.status());
       return 0.0f;
     }
-    const double d = v.json->get<double>();
-    if (!(std::abs(d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
-      Fail(v.path, "the number " + NumberText(*v.json) + " is outside the range of a 32-bit float");
+    if (!(std::abs(*d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+      Fail(v, "the number " + NumberText(v->value()) + " is outside the range of a 32-bit float");
       return 0.0f;
     }
-    return static_cast<float>(d);
+    return static_cast<float>(*d);
   }
 
+  // The format's words for a bad integer name the number itself ("got 0.5",
+  // "the integer 4294967296 is out of range"), unlike JsonCursor::Integer.
   int Int(const At& v) {
-    if (!ok() || v.json == nullptr) return 0;
-    if (!v.json->is_number()) {
-      Fail(v.path, "expected an integer, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0;
+    const Json& j = v->value();
+    if (!j.is_number()) {
+      Fail(v, "expected an integer, got " + JsonTypeName(j));
       return 0;
     }
-    if (!v.json->is_number_integer()) {
-      Fail(v.path, "expected an integer, got " + NumberText(*v.json));
+    if (!j.is_number_integer()) {
+      Fail(v, "expected an integer, got " + NumberText(j));
       return 0;
     }
-    const bool fits = v.json->is_number_unsigned()
-                          ? v.json->get<uint64_t>() <= uint64_t{std::numeric_limits<int>::max()}
-                          : (v.json->get<int64_t>() >= std::numeric_limits<int>::min() &&
-                             v.json->get<int64_t>() <= std::numeric_limits<int>::max());
+    const bool fits = j.is_number_unsigned()
+                          ? j.get<uint64_t>() <= uint64_t{std::numeric_limits<int>::max()}
+                          : (j.get<int64_t>() >= std::numeric_limits<int>::min() &&
+                             j.get<int64_t>() <= std::numeric_limits<int>::max());
     if (!fits) {
-      Fail(v.path, "the integer " + v.json->dump() + " is out of range");
+      Fail(v, "the integer " + j.dump() + " is out of range");
       return 0;
     }
-    return static_cast<int>(v.json->get<int64_t>());
+    return static_cast<int>(j.get<int64_t>());
   }
 
   // An integer that must lie in [lo, hi]; `rule` explains the range.
   int Index(const At& v, int lo, int hi, const std::string& rule) {
     const int x = Int(v);
-    if (ok() && v.json != nullptr && (x < lo || x > hi)) {
-      Fail(v.path, std::to_string(x) + " is out of range; " + rule);
+    if (ok() && v && (x < lo || x > hi)) {
+      Fail(v, std::to_string(x) + " is out of range; " + rule);
     }
     return x;
   }
 
   bool Bool(const At& v) {
-    if (!ok() || v.json == nullptr) return false;
-    if (!v.json->is_boolean()) {
-      Fail(v.path, "expected true or false, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return false;
+    if (!v->value().is_boolean()) {
+      Fail(v, "expected true or false, got " + JsonTypeName(v->value()));
       return false;
     }
-    return v.json->get<bool>();
+    return v->value().get<bool>();
   }
 
   std::string String(const At& v) {
-    if (!ok() || v.json == nullptr) return {};
-    if (!v.json->is_string()) {
-      Fail(v.path, "expected a string, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return {};
+    Expected<std::string> s = v->String();
+    if (!s.ok()) {
+      Note(s.status());
       return {};
     }
-    return v.json->get<std::string>();
+    return std::move(s).value();
   }
 
   template <typename E, size_t N>
   E Enum(const At& v, const EnumName<E> (&table)[N], std::string_view what) {
     const std::string s = String(v);
-    if (!ok() || v.json == nullptr) return table[0].value;
+    if (!ok() || !v) return table[0].value;
     for (const EnumName<E>& e : table) {
       if (e.name == s) return e.value;
     }
-    Fail(v.path,
-         "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
+    Fail(v, "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
     return table[0].value;
   }
 
   // An array of exactly n numbers.
   void Floats(const At& v, float* out, size_t n) {
-    if (!ok() || v.json == nullptr) return;
-    if (!v.json->is_array() || v.json->size() != n) {
-      Fail(v.path, "expected an array of " + std::to_string(n) + " numbers, got " +
-                       (v.json->is_array() ? "an array of " + std::to_string(v.json->size())
-                                           : JsonTypeName(*v.json)));
+    if (!ok() || !v) return;
+    const Json& j = v->value();
+    if (!j.is_array() || j.size() != n) {
+      Fail(v, "expected an array of " + std::to_string(n) + " numbers, got " +
+                  (j.is_array() ? "an array of " + std::to_string(j.size()) : JsonTypeName(j)));
       return;
     }
     for (size_t i = 0; i < n; ++i) out[i] = Float(Element(v, i));
@@ -245,8 +236,7 @@ class JsonReader {
   glm::quat QuatAt(const At& o, std::string_view key) { return Quat(Field(o, key)); }
 
  private:
-  std::string source_;
-  std::string error_;
+  Status error_;
 };
 
 // ---------------------------------------------------------------------------
@@ -301,9 +291,9 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
       const At kind_at = r.Field(d, "kind");
       specs[k].kind = r.Enum(kind_at, kDofKinds, "DOF kind");
       if (r.ok() && seen[static_cast<int>(specs[k].kind)]) {
-        r.Fail(kind_at.path, "the joint already has a DOF of kind " +
-                                 std::string(NameOf(kDofKinds, specs[k].kind)) +
-                                 " (each kind at most once)");
+        r.Fail(kind_at, "the joint already has a DOF of kind " +
+                            std::string(NameOf(kDofKinds, specs[k].kind)) +
+                            " (each kind at most once)");
       }
       seen[static_cast<int>(specs[k].kind)] = true;
       specs[k].min = r.FloatAt(d, "min");
@@ -321,7 +311,9 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
   if (!r.ok()) return;
   Expected<Skeleton> built = builder.Build();
   if (!built.ok()) {
-    r.Fail("", label + " skeleton: " + built.message());
+    // The builder's refusal is about the skeleton as a whole, not one value,
+    // so it names the file alone, as Validate's messages do.
+    r.Note(Status::Error(v->source() + ": " + label + " skeleton: " + built.message()));
     return;
   }
   skeleton = std::move(built).value();
@@ -401,13 +393,13 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   // Payload indices, now that every payload list has been read.
   for (size_t i = 0; i < scene.nodes.size() && r.ok(); ++i) {
     const Node& n = scene.nodes[i];
-    const std::string path = nodes.path + "/" + std::to_string(i) + "/payload";
+    const At payload = r.Field(r.Element(nodes, i), "payload");
     size_t count = 0;
     const char* what = "";
     switch (n.kind) {
       case NodeKind::kGroup:
         if (n.payload != -1) {
-          r.Fail(path,
+          r.Fail(payload,
                  std::to_string(n.payload) + " is out of range; a group node has no payload (-1)");
         }
         continue;
@@ -422,10 +414,11 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
         break;
     }
     if (n.payload < 0 || static_cast<size_t>(n.payload) >= count) {
-      r.Fail(path, std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
-                       (count == 0 ? "must name a " + std::string(what) + ", and the scene has none"
-                                   : "must name a " + std::string(what) + " (0.." +
-                                         std::to_string(count - 1) + ")"));
+      r.Fail(payload,
+             std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
+                 (count == 0 ? "must name a " + std::string(what) + ", and the scene has none"
+                             : "must name a " + std::string(what) + " (0.." +
+                                   std::to_string(count - 1) + ")"));
     }
   }
 }
@@ -453,7 +446,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
       char buf[96];
       std::snprintf(buf, sizeof(buf), "time %.9g is not after the previous key's %.9g",
                     static_cast<double>(k.time), static_cast<double>(keys.back().time));
-      r.Fail(time_at.path, std::string(buf) + "; keys must have strictly increasing times");
+      r.Fail(time_at, std::string(buf) + "; keys must have strictly increasing times");
     }
     k.value = r.FloatAt(e, "value");
     k.interpolation = r.Enum(r.Field(e, "interpolation"), kInterpolations, "interpolation");
@@ -463,8 +456,8 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
       if (const std::optional<Easing> parsed = ParseEasing(easing)) {
         k.easing = *parsed;
       } else {
-        r.Fail(easing_at.path, "unknown easing \"" + easing +
-                                   "\" (expected a family and a mode, such as \"quad.in_out\")");
+        r.Fail(easing_at, "unknown easing \"" + easing +
+                              "\" (expected a family and a mode, such as \"quad.in_out\")");
       }
     }
     k.left_type = r.Enum(r.Field(e, "left_type"), kHandleTypes, "handle type");
@@ -480,9 +473,9 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   channel.curve = Curve(std::move(keys));
   channel.curve.set_extrapolation(extrapolation);
   if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
-    r.Fail(keys_at.path, "keys too close in time merged into one (" + std::to_string(n) +
-                             " keys became " + std::to_string(channel.curve.KeyCount()) +
-                             "); keys must lie more than 1e-6 s apart");
+    r.Fail(keys_at, "keys too close in time merged into one (" + std::to_string(n) +
+                        " keys became " + std::to_string(channel.curve.KeyCount()) +
+                        "); keys must lie more than 1e-6 s apart");
   }
 }
 
@@ -594,8 +587,8 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
     return Status::Error(source + ": not enough memory to read the file");
   }
 
-  JsonReader r(source);
-  const At root{&doc, ""};
+  JsonReader r;
+  const At root = JsonCursor(doc, source);
   if (!doc.is_object()) {
     return Status::Error(source + ": expected a JSON object at the top level, got " +
                          JsonTypeName(doc) + "; this is not a Kinevo project file");
@@ -614,7 +607,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
                          "; this is not a Kinevo project file");
   }
   const int version = r.Int(r.Field(root, "version"));
-  if (!r.ok()) return Status::Error(r.error());
+  if (!r.ok()) return r.error();
   if (version > kProjectFormatVersion) {
     return Status::Error(source + " /version: file format version " + std::to_string(version) +
                          " is newer than this Kinevo (reads up to " +
@@ -627,7 +620,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
 
   Project project;
   ReadProjectV1(r, root, project);
-  if (!r.ok()) return Status::Error(r.error());
+  if (!r.ok()) return r.error();
   if (Status s = project.Validate(); !s) return Status::Error(source + ": " + s.message());
   return project;
 }
