@@ -503,6 +503,14 @@ TEST(ProjectIoDamage, SkeletonStructureIsChecked) {
       })),
       "demo.kinevo /scene/characters/0/skeleton/joints/0/dofs: 7 entries exceed the limit of 6 "
       "DOFs per joint");
+  // What only the skeleton builder sees is about the skeleton as a whole, so
+  // it names the file and the character, not a JSON pointer.
+  EXPECT_EQ(
+      LoadError(Damaged([](Json& d) {
+        auto& joints = d["scene"]["characters"][0]["skeleton"]["joints"];
+        joints[1]["name"] = joints[0]["name"];
+      })),
+      "demo.kinevo: character 0 'hero' skeleton: joint 1 'hips': name already used by joint 0");
 }
 
 TEST(ProjectIoDamage, KeysOutOfOrderAreRefused) {
