@@ -1,8 +1,9 @@
 // JsonCursor: a JSON value together with the file it came from and its JSON
 // pointer path, so every read that fails says where ("model.json
 // /hidden_weights/3/2: expected a number, got a string"). The one JSON reader
-// of Kinevo: learn's model and dataset files, the editor's preferences and the
-// project reader's paths and type names all go through it. Never throws.
+// of Kinevo: learn's model and dataset files, the evolution config, the
+// editor's preferences and .kinevo projects (a sticky-error layer over it in
+// core/project/project_reader.cpp) are all read through it. Never throws.
 //
 // Messages are "<source> <pointer>: <what>" (the root prints as "/"):
 //   wrong type      "expected a number, got a string"
