@@ -6,6 +6,7 @@
 
 #include <cassert>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -49,6 +50,15 @@ std::string_view NameOf(const EnumName<E> (&table)[N], E value) {
   }
   assert(false && "enum value missing from its name table");
   return table[0].name;
+}
+
+// The value named `name`, or nullopt for a name outside the table.
+template <typename E, size_t N>
+std::optional<E> ValueOf(const EnumName<E> (&table)[N], std::string_view name) {
+  for (const EnumName<E>& e : table) {
+    if (e.name == name) return e.value;
+  }
+  return std::nullopt;
 }
 
 // "a, b or c".

@@ -131,11 +131,12 @@ class JsonReader {
       Note(d.status());
       return 0.0f;
     }
-    if (!(std::abs(*d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+    const std::optional<float> f = PlainFloat(v->value());
+    if (!f) {
       Fail(v, "the number " + NumberText(v->value()) + " is outside the range of a 32-bit float");
       return 0.0f;
     }
-    return static_cast<float>(*d);
+    return *f;
   }
 
   // The format's words for a bad integer name the number itself ("got 0.5",
@@ -194,9 +195,7 @@ class JsonReader {
   E Enum(const At& v, const EnumName<E> (&table)[N], std::string_view what) {
     const std::string s = String(v);
     if (!ok() || !v) return table[0].value;
-    for (const EnumName<E>& e : table) {
-      if (e.name == s) return e.value;
-    }
+    if (const std::optional<E> e = ValueOf(table, s)) return *e;
     Fail(v, "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
     return table[0].value;
   }
@@ -210,7 +209,11 @@ class JsonReader {
                   (j.is_array() ? "an array of " + std::to_string(j.size()) : JsonTypeName(j)));
       return;
     }
-    for (size_t i = 0; i < n; ++i) out[i] = Float(Element(v, i));
+    for (size_t i = 0; i < n; ++i) {
+      // As the field shorthands below: a cursor only for a value that fails.
+      const std::optional<float> f = j[i].is_number() ? PlainFloat(j[i]) : std::nullopt;
+      out[i] = f ? *f : Float(Element(v, i));
+    }
   }
   glm::vec2 Vec2(const At& v) {
     float f[2] = {0, 0};
@@ -228,14 +231,52 @@ class JsonReader {
     return glm::quat(f[3], f[0], f[1], f[2]);
   }
 
-  // Shorthands for a field of an object.
-  float FloatAt(const At& o, std::string_view key) { return Float(Field(o, key)); }
-  bool BoolAt(const At& o, std::string_view key) { return Bool(Field(o, key)); }
-  std::string StringAt(const At& o, std::string_view key) { return String(Field(o, key)); }
+  // Shorthands for a field of an object. Most reads succeed, and a cursor
+  // costs a path allocation, so a field that already has the wanted kind is
+  // read straight from the document; anything else takes the full read, whose
+  // cursor words the error.
+  float FloatAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_number()) {
+      if (const std::optional<float> f = PlainFloat(*j)) return *f;
+    }
+    return Float(Field(o, key));
+  }
+  bool BoolAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_boolean()) return j->get<bool>();
+    return Bool(Field(o, key));
+  }
+  std::string StringAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_string()) return j->get<std::string>();
+    return String(Field(o, key));
+  }
+  template <typename E, size_t N>
+  E EnumAt(const At& o, std::string_view key, const EnumName<E> (&table)[N],
+           std::string_view what) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_string()) {
+      if (const std::optional<E> e = ValueOf(table, j->get_ref<const std::string&>())) return *e;
+    }
+    return Enum(Field(o, key), table, what);
+  }
   glm::vec3 Vec3At(const At& o, std::string_view key) { return Vec3(Field(o, key)); }
   glm::quat QuatAt(const At& o, std::string_view key) { return Quat(Field(o, key)); }
 
  private:
+  // Member `key` of object o as it is in the document, or nullptr (also
+  // after an error); no cursor is made.
+  const Json* Leaf(const At& o, std::string_view key) const {
+    if (!ok() || !o || !o->value().is_object()) return nullptr;
+    const auto it = o->value().find(key);
+    return it == o->value().end() ? nullptr : &*it;
+  }
+  // A number as a float, or nullopt when a 32-bit float cannot hold it.
+  static std::optional<float> PlainFloat(const Json& number) {
+    const double d = number.get<double>();
+    if (!(std::abs(d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+      return std::nullopt;
+    }
+    return static_cast<float>(d);
+  }
+
   Status error_;
 };
 
@@ -277,7 +318,7 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
                       "a joint's parent " + EarlierRange("joint", i) + "; only joint 0 is a root");
     const glm::vec3 t = r.Vec3At(j, "rest_translation");
     const glm::quat q = r.QuatAt(j, "rest_rotation");
-    const RotationOrder order = r.Enum(r.Field(j, "order"), kRotationOrders, "rotation order");
+    const RotationOrder order = r.EnumAt(j, "order", kRotationOrders, "rotation order");
 
     const At dofs = r.Field(j, "dofs");
     const size_t m = r.Array(dofs, kMaxDofsPerJoint, "DOFs per joint");
@@ -337,7 +378,7 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
                        i == 0 ? std::string("the first node's parent must be -1 (top level)")
                               : "a node's parent must be -1 (top level) or an earlier node (0.." +
                                     std::to_string(i - 1) + ")");
-    n.kind = r.Enum(r.Field(e, "kind"), kNodeKinds, "node kind");
+    n.kind = r.EnumAt(e, "kind", kNodeKinds, "node kind");
     n.payload = r.Int(r.Field(e, "payload"));  // checked below, once the payload counts are known
     n.position = r.Vec3At(e, "position");
     n.rotation = r.QuatAt(e, "rotation");
@@ -370,7 +411,7 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
     Prop p;
     p.name = r.StringAt(e, "name");
     p.node = ReadNodeRef(r, e, node_count);
-    p.kind = r.Enum(r.Field(e, "kind"), kPropKinds, "prop kind");
+    p.kind = r.EnumAt(e, "kind", kPropKinds, "prop kind");
     p.size = r.Vec3At(e, "size");
     scene.props.push_back(std::move(p));
   }
@@ -426,9 +467,9 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
 void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
   channel.target = r.StringAt(v, "target");
-  channel.kind = r.Enum(r.Field(v, "kind"), kChannelKinds, "channel kind");
+  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
   const Extrapolation extrapolation =
-      r.Enum(r.Field(v, "extrapolation"), kExtrapolations, "extrapolation");
+      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
   const At keys_at = r.Field(v, "keys");
   const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
   std::vector<Key> keys;
@@ -449,7 +490,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
       r.Fail(time_at, std::string(buf) + "; keys must have strictly increasing times");
     }
     k.value = r.FloatAt(e, "value");
-    k.interpolation = r.Enum(r.Field(e, "interpolation"), kInterpolations, "interpolation");
+    k.interpolation = r.EnumAt(e, "interpolation", kInterpolations, "interpolation");
     const At easing_at = r.Field(e, "easing");
     const std::string easing = r.String(easing_at);
     if (r.ok()) {
@@ -460,9 +501,9 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
                               "\" (expected a family and a mode, such as \"quad.in_out\")");
       }
     }
-    k.left_type = r.Enum(r.Field(e, "left_type"), kHandleTypes, "handle type");
+    k.left_type = r.EnumAt(e, "left_type", kHandleTypes, "handle type");
     k.left_handle = r.Vec2(r.Field(e, "left_handle"));
-    k.right_type = r.Enum(r.Field(e, "right_type"), kHandleTypes, "handle type");
+    k.right_type = r.EnumAt(e, "right_type", kHandleTypes, "handle type");
     k.right_handle = r.Vec2(r.Field(e, "right_handle"));
     keys.push_back(k);
   }
@@ -497,7 +538,7 @@ void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
   tl.start = r.FloatAt(v, "start");
   tl.end = r.FloatAt(v, "end");
   tl.frame_rate = r.FloatAt(v, "frame_rate");
-  tl.mode = r.Enum(r.Field(v, "mode"), kPlayModes, "play mode");
+  tl.mode = r.EnumAt(v, "mode", kPlayModes, "play mode");
   const At tracks = r.Field(v, "tracks");
   const size_t n = r.Array(tracks, kMaxTracks, "tracks");
   tl.tracks.resize(n);
