@@ -1,8 +1,8 @@
 // JSON text -> Project for .kinevo files (format in docs/FILE_FORMAT.md).
 //
 // Sections:
-//   4. JsonReader: typed access to a parsed document with sticky errors
-//      (paths and type names from core/base/json_reader)
+//   4. JsonReader: a sticky-error layer over core::JsonCursor (which owns
+//      paths, type names and "<source> <pointer>: ..." formatting)
 //   5. JSON -> Project
 // (section 1, the enum names, is core/project/project_format.h; 2-3 are
 // project_writer.cpp, 6 is project_io.cpp)
@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,12 +48,11 @@ constexpr size_t kMaxStrips = 1'000'000;  // per track
 
 using Json = nlohmann::json;
 
-// A value in the document and its JSON pointer ("" is the root). A null
-// `json` stands for a value that could not be reached (an error was noted).
-struct At {
-  const Json* json = nullptr;
-  std::string path;
-};
+// A value in the document, or nullopt for a value that could not be reached
+// (an error was noted). Paths, type names and "<source> <pointer>: ..." come
+// from core::JsonCursor; this layer adds the stickiness and the words of the
+// file format (limits, unknown fields, ranges, enum names).
+using At = std::optional<JsonCursor>;
 
 std::string NumberText(const Json& j) {
   if (j.is_number_float()) {
@@ -63,163 +63,157 @@ std::string NumberText(const Json& j) {
   return j.dump();
 }
 
-// Typed reads that check the JSON type, record the first error as
-// "<source> <pointer>: <problem>", and return a default value once an error
-// has been recorded (so callers read on and check ok() where it matters:
-// before using a count, an index, or building a structure).
+// Typed reads that check the JSON type, record the first error, and return
+// a default value once an error has been recorded (so callers read on and
+// check ok() where it matters: before using a count, an index, or building a
+// structure).
 class JsonReader {
  public:
-  explicit JsonReader(std::string source) : source_(std::move(source)) {}
+  bool ok() const { return error_.ok(); }
+  const Status& error() const { return error_; }
 
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
-
-  void Fail(const std::string& path, std::string_view problem) {
-    if (!ok()) return;
-    error_ = source_;
-    if (!path.empty()) {
-      error_ += ' ';
-      error_ += path;
-    }
-    error_ += ": ";
-    error_ += problem;
+  // Records `error` unless an earlier one was recorded.
+  void Note(Status error) {
+    if (ok()) error_ = std::move(error);
+  }
+  void Fail(const At& v, std::string_view problem) {
+    if (ok() && v) error_ = v->Error(problem);
   }
 
   // Checks that v is an object and has no fields outside `fields`.
   bool Object(const At& v, std::initializer_list<std::string_view> fields) {
-    if (!ok() || v.json == nullptr) return false;
-    if (!v.json->is_object()) {
-      Fail(v.path, "expected an object, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return false;
+    if (Status s = v->ExpectObject(); !s.ok()) {
+      Note(std::move(s));
       return false;
     }
-    for (const auto& item : v.json->items()) {
-      if (std::find(fields.begin(), fields.end(), item.key()) == fields.end()) {
-        std::string known;
-        for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
-        Fail(v.path + "/" + JsonPointerToken(item.key()), "unknown field (expected " + known + ")");
-        return false;
-      }
+    if (const At unknown = v->FirstUnknownMember(fields)) {
+      std::string known;
+      for (std::string_view f : fields) known += (known.empty() ? "" : ", ") + std::string(f);
+      Fail(unknown, "unknown field (expected " + known + ")");
+      return false;
     }
     return true;
   }
 
   At Field(const At& object, std::string_view key) {
-    if (!ok() || object.json == nullptr || !object.json->is_object()) return {};
-    std::string path = object.path + "/" + JsonPointerToken(key);
-    const auto it = object.json->find(key);
-    if (it == object.json->end()) {
-      Fail(path, "required field is missing");
-      return {};
-    }
-    return {&*it, std::move(path)};
+    if (!ok() || !object || !object->value().is_object()) return {};
+    At field = object->Find(key);
+    if (!field) Note(object->ErrorAt(key, "required field is missing"));
+    return field;
   }
 
   // Checks that v is an array of at most max_count elements; its size, or 0.
   size_t Array(const At& v, size_t max_count, std::string_view what) {
-    if (!ok() || v.json == nullptr) return 0;
-    if (!v.json->is_array()) {
-      Fail(v.path, "expected an array, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0;
+    if (Status s = v->ExpectArray(); !s.ok()) {
+      Note(std::move(s));
       return 0;
     }
-    const size_t n = v.json->size();
+    const size_t n = v->size();
     if (n > max_count) {
-      Fail(v.path, std::to_string(n) + " entries exceed the limit of " + std::to_string(max_count) +
-                       " " + std::string(what));
+      Fail(v, std::to_string(n) + " entries exceed the limit of " + std::to_string(max_count) +
+                  " " + std::string(what));
       return 0;
     }
     return n;
   }
 
   At Element(const At& array, size_t i) {
-    if (!ok() || array.json == nullptr || !array.json->is_array() || i >= array.json->size())
-      return {};
-    return {&(*array.json)[i], array.path + "/" + std::to_string(i)};
+    if (!ok() || !array || !array->value().is_array() || i >= array->size()) return {};
+    return array->Element(i);
   }
 
   float Float(const At& v) {
-    if (!ok() || v.json == nullptr) return 0.0f;
-    if (!v.json->is_number()) {
-      Fail(v.path, "expected a number, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0.0f;
+    const Expected<double> d = v->Number();
+    if (!d.ok()) {
+      Note(d.status());
       return 0.0f;
     }
-    const double d = v.json->get<double>();
-    if (!(std::abs(d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
-      Fail(v.path, "the number " + NumberText(*v.json) + " is outside the range of a 32-bit float");
+    const std::optional<float> f = PlainFloat(v->value());
+    if (!f) {
+      Fail(v, "the number " + NumberText(v->value()) + " is outside the range of a 32-bit float");
       return 0.0f;
     }
-    return static_cast<float>(d);
+    return *f;
   }
 
+  // The format's words for a bad integer name the number itself ("got 0.5",
+  // "the integer 4294967296 is out of range"), unlike JsonCursor::Integer.
   int Int(const At& v) {
-    if (!ok() || v.json == nullptr) return 0;
-    if (!v.json->is_number()) {
-      Fail(v.path, "expected an integer, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return 0;
+    const Json& j = v->value();
+    if (!j.is_number()) {
+      Fail(v, "expected an integer, got " + JsonTypeName(j));
       return 0;
     }
-    if (!v.json->is_number_integer()) {
-      Fail(v.path, "expected an integer, got " + NumberText(*v.json));
+    if (!j.is_number_integer()) {
+      Fail(v, "expected an integer, got " + NumberText(j));
       return 0;
     }
-    const bool fits = v.json->is_number_unsigned()
-                          ? v.json->get<uint64_t>() <= uint64_t{std::numeric_limits<int>::max()}
-                          : (v.json->get<int64_t>() >= std::numeric_limits<int>::min() &&
-                             v.json->get<int64_t>() <= std::numeric_limits<int>::max());
+    const bool fits = j.is_number_unsigned()
+                          ? j.get<uint64_t>() <= uint64_t{std::numeric_limits<int>::max()}
+                          : (j.get<int64_t>() >= std::numeric_limits<int>::min() &&
+                             j.get<int64_t>() <= std::numeric_limits<int>::max());
     if (!fits) {
-      Fail(v.path, "the integer " + v.json->dump() + " is out of range");
+      Fail(v, "the integer " + j.dump() + " is out of range");
       return 0;
     }
-    return static_cast<int>(v.json->get<int64_t>());
+    return static_cast<int>(j.get<int64_t>());
   }
 
   // An integer that must lie in [lo, hi]; `rule` explains the range.
   int Index(const At& v, int lo, int hi, const std::string& rule) {
     const int x = Int(v);
-    if (ok() && v.json != nullptr && (x < lo || x > hi)) {
-      Fail(v.path, std::to_string(x) + " is out of range; " + rule);
+    if (ok() && v && (x < lo || x > hi)) {
+      Fail(v, std::to_string(x) + " is out of range; " + rule);
     }
     return x;
   }
 
   bool Bool(const At& v) {
-    if (!ok() || v.json == nullptr) return false;
-    if (!v.json->is_boolean()) {
-      Fail(v.path, "expected true or false, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return false;
+    if (!v->value().is_boolean()) {
+      Fail(v, "expected true or false, got " + JsonTypeName(v->value()));
       return false;
     }
-    return v.json->get<bool>();
+    return v->value().get<bool>();
   }
 
   std::string String(const At& v) {
-    if (!ok() || v.json == nullptr) return {};
-    if (!v.json->is_string()) {
-      Fail(v.path, "expected a string, got " + JsonTypeName(*v.json));
+    if (!ok() || !v) return {};
+    Expected<std::string> s = v->String();
+    if (!s.ok()) {
+      Note(s.status());
       return {};
     }
-    return v.json->get<std::string>();
+    return std::move(s).value();
   }
 
   template <typename E, size_t N>
   E Enum(const At& v, const EnumName<E> (&table)[N], std::string_view what) {
     const std::string s = String(v);
-    if (!ok() || v.json == nullptr) return table[0].value;
-    for (const EnumName<E>& e : table) {
-      if (e.name == s) return e.value;
-    }
-    Fail(v.path,
-         "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
+    if (!ok() || !v) return table[0].value;
+    if (const std::optional<E> e = ValueOf(table, s)) return *e;
+    Fail(v, "unknown " + std::string(what) + " \"" + s + "\" (expected " + Choices(table) + ")");
     return table[0].value;
   }
 
   // An array of exactly n numbers.
   void Floats(const At& v, float* out, size_t n) {
-    if (!ok() || v.json == nullptr) return;
-    if (!v.json->is_array() || v.json->size() != n) {
-      Fail(v.path, "expected an array of " + std::to_string(n) + " numbers, got " +
-                       (v.json->is_array() ? "an array of " + std::to_string(v.json->size())
-                                           : JsonTypeName(*v.json)));
+    if (!ok() || !v) return;
+    const Json& j = v->value();
+    if (!j.is_array() || j.size() != n) {
+      Fail(v, "expected an array of " + std::to_string(n) + " numbers, got " +
+                  (j.is_array() ? "an array of " + std::to_string(j.size()) : JsonTypeName(j)));
       return;
     }
-    for (size_t i = 0; i < n; ++i) out[i] = Float(Element(v, i));
+    for (size_t i = 0; i < n; ++i) {
+      // As the field shorthands below: a cursor only for a value that fails.
+      const std::optional<float> f = j[i].is_number() ? PlainFloat(j[i]) : std::nullopt;
+      out[i] = f ? *f : Float(Element(v, i));
+    }
   }
   glm::vec2 Vec2(const At& v) {
     float f[2] = {0, 0};
@@ -237,16 +231,53 @@ class JsonReader {
     return glm::quat(f[3], f[0], f[1], f[2]);
   }
 
-  // Shorthands for a field of an object.
-  float FloatAt(const At& o, std::string_view key) { return Float(Field(o, key)); }
-  bool BoolAt(const At& o, std::string_view key) { return Bool(Field(o, key)); }
-  std::string StringAt(const At& o, std::string_view key) { return String(Field(o, key)); }
+  // Shorthands for a field of an object. Most reads succeed, and a cursor
+  // costs a path allocation, so a field that already has the wanted kind is
+  // read straight from the document; anything else takes the full read, whose
+  // cursor words the error.
+  float FloatAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_number()) {
+      if (const std::optional<float> f = PlainFloat(*j)) return *f;
+    }
+    return Float(Field(o, key));
+  }
+  bool BoolAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_boolean()) return j->get<bool>();
+    return Bool(Field(o, key));
+  }
+  std::string StringAt(const At& o, std::string_view key) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_string()) return j->get<std::string>();
+    return String(Field(o, key));
+  }
+  template <typename E, size_t N>
+  E EnumAt(const At& o, std::string_view key, const EnumName<E> (&table)[N],
+           std::string_view what) {
+    if (const Json* j = Leaf(o, key); j != nullptr && j->is_string()) {
+      if (const std::optional<E> e = ValueOf(table, j->get_ref<const std::string&>())) return *e;
+    }
+    return Enum(Field(o, key), table, what);
+  }
   glm::vec3 Vec3At(const At& o, std::string_view key) { return Vec3(Field(o, key)); }
   glm::quat QuatAt(const At& o, std::string_view key) { return Quat(Field(o, key)); }
 
  private:
-  std::string source_;
-  std::string error_;
+  // Member `key` of object o as it is in the document, or nullptr (also
+  // after an error); no cursor is made.
+  const Json* Leaf(const At& o, std::string_view key) const {
+    if (!ok() || !o || !o->value().is_object()) return nullptr;
+    const auto it = o->value().find(key);
+    return it == o->value().end() ? nullptr : &*it;
+  }
+  // A number as a float, or nullopt when a 32-bit float cannot hold it.
+  static std::optional<float> PlainFloat(const Json& number) {
+    const double d = number.get<double>();
+    if (!(std::abs(d) <= static_cast<double>(std::numeric_limits<float>::max()))) {
+      return std::nullopt;
+    }
+    return static_cast<float>(d);
+  }
+
+  Status error_;
 };
 
 // ---------------------------------------------------------------------------
@@ -287,7 +318,7 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
                       "a joint's parent " + EarlierRange("joint", i) + "; only joint 0 is a root");
     const glm::vec3 t = r.Vec3At(j, "rest_translation");
     const glm::quat q = r.QuatAt(j, "rest_rotation");
-    const RotationOrder order = r.Enum(r.Field(j, "order"), kRotationOrders, "rotation order");
+    const RotationOrder order = r.EnumAt(j, "order", kRotationOrders, "rotation order");
 
     const At dofs = r.Field(j, "dofs");
     const size_t m = r.Array(dofs, kMaxDofsPerJoint, "DOFs per joint");
@@ -301,9 +332,9 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
       const At kind_at = r.Field(d, "kind");
       specs[k].kind = r.Enum(kind_at, kDofKinds, "DOF kind");
       if (r.ok() && seen[static_cast<int>(specs[k].kind)]) {
-        r.Fail(kind_at.path, "the joint already has a DOF of kind " +
-                                 std::string(NameOf(kDofKinds, specs[k].kind)) +
-                                 " (each kind at most once)");
+        r.Fail(kind_at, "the joint already has a DOF of kind " +
+                            std::string(NameOf(kDofKinds, specs[k].kind)) +
+                            " (each kind at most once)");
       }
       seen[static_cast<int>(specs[k].kind)] = true;
       specs[k].min = r.FloatAt(d, "min");
@@ -321,7 +352,9 @@ void ReadSkeleton(JsonReader& r, const At& v, const std::string& label, Skeleton
   if (!r.ok()) return;
   Expected<Skeleton> built = builder.Build();
   if (!built.ok()) {
-    r.Fail("", label + " skeleton: " + built.message());
+    // The builder's refusal is about the skeleton as a whole, not one value,
+    // so it names the file alone, as Validate's messages do.
+    r.Note(Status::Error(v->source() + ": " + label + " skeleton: " + built.message()));
     return;
   }
   skeleton = std::move(built).value();
@@ -345,7 +378,7 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
                        i == 0 ? std::string("the first node's parent must be -1 (top level)")
                               : "a node's parent must be -1 (top level) or an earlier node (0.." +
                                     std::to_string(i - 1) + ")");
-    n.kind = r.Enum(r.Field(e, "kind"), kNodeKinds, "node kind");
+    n.kind = r.EnumAt(e, "kind", kNodeKinds, "node kind");
     n.payload = r.Int(r.Field(e, "payload"));  // checked below, once the payload counts are known
     n.position = r.Vec3At(e, "position");
     n.rotation = r.QuatAt(e, "rotation");
@@ -378,7 +411,7 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
     Prop p;
     p.name = r.StringAt(e, "name");
     p.node = ReadNodeRef(r, e, node_count);
-    p.kind = r.Enum(r.Field(e, "kind"), kPropKinds, "prop kind");
+    p.kind = r.EnumAt(e, "kind", kPropKinds, "prop kind");
     p.size = r.Vec3At(e, "size");
     scene.props.push_back(std::move(p));
   }
@@ -401,13 +434,13 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   // Payload indices, now that every payload list has been read.
   for (size_t i = 0; i < scene.nodes.size() && r.ok(); ++i) {
     const Node& n = scene.nodes[i];
-    const std::string path = nodes.path + "/" + std::to_string(i) + "/payload";
+    const At payload = r.Field(r.Element(nodes, i), "payload");
     size_t count = 0;
     const char* what = "";
     switch (n.kind) {
       case NodeKind::kGroup:
         if (n.payload != -1) {
-          r.Fail(path,
+          r.Fail(payload,
                  std::to_string(n.payload) + " is out of range; a group node has no payload (-1)");
         }
         continue;
@@ -422,10 +455,11 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
         break;
     }
     if (n.payload < 0 || static_cast<size_t>(n.payload) >= count) {
-      r.Fail(path, std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
-                       (count == 0 ? "must name a " + std::string(what) + ", and the scene has none"
-                                   : "must name a " + std::string(what) + " (0.." +
-                                         std::to_string(count - 1) + ")"));
+      r.Fail(payload,
+             std::to_string(n.payload) + " is out of range; a " + what + " node's payload " +
+                 (count == 0 ? "must name a " + std::string(what) + ", and the scene has none"
+                             : "must name a " + std::string(what) + " (0.." +
+                                   std::to_string(count - 1) + ")"));
     }
   }
 }
@@ -433,9 +467,9 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
 void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
   channel.target = r.StringAt(v, "target");
-  channel.kind = r.Enum(r.Field(v, "kind"), kChannelKinds, "channel kind");
+  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
   const Extrapolation extrapolation =
-      r.Enum(r.Field(v, "extrapolation"), kExtrapolations, "extrapolation");
+      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
   const At keys_at = r.Field(v, "keys");
   const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
   std::vector<Key> keys;
@@ -453,23 +487,23 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
       char buf[96];
       std::snprintf(buf, sizeof(buf), "time %.9g is not after the previous key's %.9g",
                     static_cast<double>(k.time), static_cast<double>(keys.back().time));
-      r.Fail(time_at.path, std::string(buf) + "; keys must have strictly increasing times");
+      r.Fail(time_at, std::string(buf) + "; keys must have strictly increasing times");
     }
     k.value = r.FloatAt(e, "value");
-    k.interpolation = r.Enum(r.Field(e, "interpolation"), kInterpolations, "interpolation");
+    k.interpolation = r.EnumAt(e, "interpolation", kInterpolations, "interpolation");
     const At easing_at = r.Field(e, "easing");
     const std::string easing = r.String(easing_at);
     if (r.ok()) {
       if (const std::optional<Easing> parsed = ParseEasing(easing)) {
         k.easing = *parsed;
       } else {
-        r.Fail(easing_at.path, "unknown easing \"" + easing +
-                                   "\" (expected a family and a mode, such as \"quad.in_out\")");
+        r.Fail(easing_at, "unknown easing \"" + easing +
+                              "\" (expected a family and a mode, such as \"quad.in_out\")");
       }
     }
-    k.left_type = r.Enum(r.Field(e, "left_type"), kHandleTypes, "handle type");
+    k.left_type = r.EnumAt(e, "left_type", kHandleTypes, "handle type");
     k.left_handle = r.Vec2(r.Field(e, "left_handle"));
-    k.right_type = r.Enum(r.Field(e, "right_type"), kHandleTypes, "handle type");
+    k.right_type = r.EnumAt(e, "right_type", kHandleTypes, "handle type");
     k.right_handle = r.Vec2(r.Field(e, "right_handle"));
     keys.push_back(k);
   }
@@ -480,9 +514,9 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   channel.curve = Curve(std::move(keys));
   channel.curve.set_extrapolation(extrapolation);
   if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
-    r.Fail(keys_at.path, "keys too close in time merged into one (" + std::to_string(n) +
-                             " keys became " + std::to_string(channel.curve.KeyCount()) +
-                             "); keys must lie more than 1e-6 s apart");
+    r.Fail(keys_at, "keys too close in time merged into one (" + std::to_string(n) +
+                        " keys became " + std::to_string(channel.curve.KeyCount()) +
+                        "); keys must lie more than 1e-6 s apart");
   }
 }
 
@@ -504,7 +538,7 @@ void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
   tl.start = r.FloatAt(v, "start");
   tl.end = r.FloatAt(v, "end");
   tl.frame_rate = r.FloatAt(v, "frame_rate");
-  tl.mode = r.Enum(r.Field(v, "mode"), kPlayModes, "play mode");
+  tl.mode = r.EnumAt(v, "mode", kPlayModes, "play mode");
   const At tracks = r.Field(v, "tracks");
   const size_t n = r.Array(tracks, kMaxTracks, "tracks");
   tl.tracks.resize(n);
@@ -594,8 +628,8 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
     return Status::Error(source + ": not enough memory to read the file");
   }
 
-  JsonReader r(source);
-  const At root{&doc, ""};
+  JsonReader r;
+  const At root = JsonCursor(doc, source);
   if (!doc.is_object()) {
     return Status::Error(source + ": expected a JSON object at the top level, got " +
                          JsonTypeName(doc) + "; this is not a Kinevo project file");
@@ -614,7 +648,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
                          "; this is not a Kinevo project file");
   }
   const int version = r.Int(r.Field(root, "version"));
-  if (!r.ok()) return Status::Error(r.error());
+  if (!r.ok()) return r.error();
   if (version > kProjectFormatVersion) {
     return Status::Error(source + " /version: file format version " + std::to_string(version) +
                          " is newer than this Kinevo (reads up to " +
@@ -627,7 +661,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
 
   Project project;
   ReadProjectV1(r, root, project);
-  if (!r.ok()) return Status::Error(r.error());
+  if (!r.ok()) return r.error();
   if (Status s = project.Validate(); !s) return Status::Error(source + ": " + s.message());
   return project;
 }
