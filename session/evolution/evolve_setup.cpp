@@ -37,13 +37,6 @@ using nlohmann::json;
 constexpr double kAnyLow = std::numeric_limits<double>::lowest();
 constexpr double kAnyHigh = std::numeric_limits<double>::max();
 
-// An error at member `key` of `obj`, whether or not the member is there
-// ("FILE /fitness/0/joints: expected a non-empty array of joints").
-Status ErrorAt(const JsonCursor& obj, std::string_view key, std::string_view what) {
-  return JsonCursor(obj.value(), obj.source(), obj.path() + "/" + core::JsonPointerToken(key))
-      .Error(what);
-}
-
 // The config's readers of its own value kinds, over core::JsonCursor: a
 // point [x, y, z], a DOF or joint name of the character, a box.
 
@@ -91,7 +84,7 @@ Status ReadEffector(const JsonCursor& v, const core::Skeleton& s, evolve::Effect
   auto name = v.StringAt("joint");
   if (!name.ok()) return name.status();
   out->joint = s.FindJoint(*name);
-  if (out->joint < 0) return ErrorAt(v, "joint", "no joint \"" + *name + "\" in the character");
+  if (out->joint < 0) return v.ErrorAt("joint", "no joint \"" + *name + "\" in the character");
   return ReadVec3(v, "offset", /*required=*/false, &out->offset);
 }
 
@@ -102,7 +95,7 @@ Status ReadBox(const JsonCursor& v, evolve::Box* out) {
   KINEVO_TRY(ReadVec3(*b, "center", /*required=*/true, &out->center));
   KINEVO_TRY(ReadVec3(*b, "size", /*required=*/true, &out->size));
   if (!(out->size.x > 0 && out->size.y > 0 && out->size.z > 0)) {
-    return ErrorAt(*b, "size", "every extent must be > 0");
+    return b->ErrorAt("size", "every extent must be > 0");
   }
   return Status::Ok();
 }
@@ -138,7 +131,7 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     } else if (agg == "final") {
       a = A::kFinal;
     } else if (agg != "mean") {
-      return ErrorAt(v, "aggregate",
+      return v.ErrorAt("aggregate",
                      "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
     }
     return std::shared_ptr<const evolve::FitnessTerm>(
@@ -147,7 +140,7 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
   if (kind == "box_hits") {
     KINEVO_TRY(v.ExpectKeys({"term", "weight", "joints", "box"}));
     if (!v.Has("joints") || !v.value()["joints"].is_array() || v.value()["joints"].empty()) {
-      return ErrorAt(v, "joints", "expected a non-empty array of joints");
+      return v.ErrorAt("joints", "expected a non-empty array of joints");
     }
     const JsonCursor joints = *v.Member("joints");
     std::vector<evolve::EffectorPoint> foot;
@@ -210,7 +203,7 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     KINEVO_TRY(v.OptionalString("mode", &mode));
     KINEVO_TRY(v.OptionalString("section", &section));
     if (mode != "must_be" && mode != "must_not_be") {
-      return ErrorAt(v, "mode", "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
+      return v.ErrorAt("mode", "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
     }
     // A relative model path is relative to the config file.
     std::filesystem::path model_path(*model);
@@ -222,7 +215,7 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     if (!term.ok()) return v.Error(term.message());
     return std::shared_ptr<const evolve::FitnessTerm>(std::move(term.value()));
   }
-  return ErrorAt(v, "term",
+  return v.ErrorAt("term",
                  "unknown term \"" + kind +
                      "\" (max_height, target_distance, box_hits, box_avoidance, "
                      "kick_duration, joint_limits, jerk, classifier)");
@@ -237,7 +230,7 @@ Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
   } else if (variant == "steady_state") {
     ga->variant = evolve::GaVariant::kSteadyState;
   } else {
-    return ErrorAt(c, "variant",
+    return c.ErrorAt("variant",
                    "expected \"simple\" or \"steady_state\", got \"" + variant + "\"");
   }
   if (c.Has("selection")) {
@@ -252,7 +245,7 @@ Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
     } else if (method == "rank") {
       ga->selection.method = evolve::SelectionMethod::kRank;
     } else {
-      return ErrorAt(sel, "method",
+      return sel.ErrorAt("method",
                      "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
     }
     KINEVO_TRY(sel.OptionalInteger("tournament_size", 1, 1000, &ga->selection.tournament_size));
@@ -278,7 +271,7 @@ Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
   // whole number exactly.
   double seed = 1;
   KINEVO_TRY(c.OptionalNumber("seed", 0, 9007199254740992.0, &seed));
-  if (seed != std::floor(seed)) return ErrorAt(c, "seed", "expected a whole number");
+  if (seed != std::floor(seed)) return c.ErrorAt("seed", "expected a whole number");
   ga->seed = static_cast<uint64_t>(seed);
   KINEVO_TRY(c.OptionalInteger("threads", 0, 1024, &ga->threads));
   return Status::Ok();
@@ -449,7 +442,7 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
     settings.character = std::move(character).value();
   }
   if (std::string w = CharacterProblem(project, settings.character); !w.empty()) {
-    return ErrorAt(c, "character", w);
+    return c.ErrorAt("character", w);
   }
   const core::Skeleton& skeleton =
       project.scene.characters[static_cast<size_t>(project.scene.FindCharacter(settings.character))]
@@ -461,7 +454,7 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
     *out = std::move(name).value();
     const core::Clip* clip = nullptr;
     const std::string w = ClipProblem(project, *out, settings.character, &clip);
-    return w.empty() ? Status::Ok() : ErrorAt(obj, key, w);
+    return w.empty() ? Status::Ok() : obj.ErrorAt(key, w);
   };
   KINEVO_TRY(read_clip(c, "base_clip", &settings.base_clip));
 
@@ -482,7 +475,7 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
 
   KINEVO_TRY(c.OptionalInteger("max_points", 2, 1000, &settings.max_points));
   if (!c.Has("examples") || !config["examples"].is_array() || config["examples"].empty()) {
-    return ErrorAt(c, "examples", "expected a non-empty array of {\"clip\", \"dofs\"}");
+    return c.ErrorAt("examples", "expected a non-empty array of {\"clip\", \"dofs\"}");
   }
   const JsonCursor examples = *c.Member("examples");
   for (size_t i = 0; i < examples.size(); ++i) {
@@ -496,20 +489,20 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   }
   KINEVO_TRY(ReadDofList(c, "evolved_dofs", skeleton, &settings.evolved_dofs));
   const std::vector<int> evolved = EvolvedDofs(settings);
-  if (evolved.empty()) return ErrorAt(c, "examples", "no DOF is marked interesting");
+  if (evolved.empty()) return c.ErrorAt("examples", "no DOF is marked interesting");
 
   KINEVO_TRY(c.OptionalInteger("population", 2, 1000000, &settings.population));
   KINEVO_TRY(c.OptionalInteger("generations", 0, 1000000, &settings.generations));
   KINEVO_TRY(ReadGa(c, &settings.ga));
   if (std::string w = ElitismProblem(settings.ga.elitism, settings.population); !w.empty()) {
-    return ErrorAt(c, "elitism", w);
+    return c.ErrorAt("elitism", w);
   }
   KINEVO_TRY(c.OptionalInteger("keep", 1, settings.population, &settings.keep));
   KINEVO_TRY(c.OptionalString("name_prefix", &settings.name_prefix));
-  if (settings.name_prefix.empty()) return ErrorAt(c, "name_prefix", "must not be empty");
+  if (settings.name_prefix.empty()) return c.ErrorAt("name_prefix", "must not be empty");
 
   if (!c.Has("fitness") || !config["fitness"].is_array() || config["fitness"].empty()) {
-    return ErrorAt(c, "fitness", "expected a non-empty array of terms");
+    return c.ErrorAt("fitness", "expected a non-empty array of terms");
   }
   const JsonCursor fitness = *c.Member("fitness");
   for (size_t i = 0; i < fitness.size(); ++i) {
