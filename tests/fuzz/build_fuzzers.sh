@@ -18,9 +18,11 @@ export FUZZ_FLAGS="-std=c++20 -O1 -g -fno-sanitize-recover=undefined -DGLM_FORCE
 # the project file format).
 core_sources=(
   "$root"/core/io/gltf/*.cpp "$root"/core/io/bvh/*.cpp
-  "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp "$root"/core/skeleton/skeleton.cpp
+  "$root"/core/base/atomic_file.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
+  "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
+  "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp
   "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/clip/clip.cpp
-  "$root"/core/project/project_io.cpp "$root"/core/project/project.cpp "$root"/core/scene/scene.cpp
+  "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
   "$root"/core/timeline/timeline.cpp)
 targets=(gltf_fuzz glb_fuzz bvh_fuzz project_fuzz)
 
