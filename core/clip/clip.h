@@ -34,6 +34,9 @@ struct Clip {
   float duration = 1.0f;     // seconds, > 0; the clip plays over [0, duration]
   float frame_rate = 30.0f;  // frames per second, > 0
   bool loop = false;         // the motion is a cycle: frame 0 follows the last frame
+  // The motion class the animator gave the clip ("kick", "walk") for
+  // training the project's classifier (session/learning); "" = unlabelled.
+  std::string label;
   std::vector<Channel> channels;
 
   // Index of the channel with this target and kind, -1 if absent.

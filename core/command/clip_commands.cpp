@@ -79,6 +79,34 @@ class RemoveClip final : public Command {
   std::vector<std::pair<int, std::vector<ClipStrip>>> tracks_before_;
 };
 
+class SetClipLabel final : public Command {
+ public:
+  SetClipLabel(int clip, std::string label) : clip_(clip), label_(std::move(label)) {}
+
+  Status Apply(Project& p) override {
+    if (Status s = CheckClip(p, clip_); !s) return Failed("Clip label", s);
+    old_ = p.clips[clip_].label;
+    p.clips[clip_].label = label_;
+    return Status::Ok();
+  }
+  void Revert(Project& p) override { p.clips[clip_].label = old_; }
+  std::string Label() const override {
+    return label_.empty() ? "Clear Clip Label" : "Label Clip '" + label_ + "'";
+  }
+  // Typing a label is one undo step.
+  bool MergeWith(const Command& next) override {
+    const auto* n = dynamic_cast<const SetClipLabel*>(&next);
+    if (n == nullptr || n->clip_ != clip_) return false;
+    label_ = n->label_;
+    return true;
+  }
+
+ private:
+  int clip_;
+  std::string label_;
+  std::string old_;
+};
+
 class SetClipProperties final : public Command {
  public:
   SetClipProperties(int clip, std::string name, float duration, float frame_rate, bool loop)
@@ -163,6 +191,9 @@ std::unique_ptr<Command> AddClipCommand(Clip clip) {
 }
 std::unique_ptr<Command> RemoveClipCommand(int clip) {
   return std::make_unique<RemoveClip>(clip);
+}
+std::unique_ptr<Command> SetClipLabelCommand(int clip, std::string label) {
+  return std::make_unique<SetClipLabel>(clip, std::move(label));
 }
 std::unique_ptr<Command> SetClipPropertiesCommand(int clip, std::string name, float duration,
                                                   float frame_rate, bool loop) {

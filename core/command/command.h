@@ -8,11 +8,13 @@
 //
 // This is the one public header of core/command. The stack and MacroCommand
 // are in command.cpp; the commands by what they edit in key_commands.cpp,
-// clip_commands.cpp, scene_commands.cpp and timeline_commands.cpp; the checks
+// clip_commands.cpp, scene_commands.cpp (also extensions) and
+// timeline_commands.cpp; the checks
 // and message pieces they share in command_checks.h (private).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,9 @@ std::unique_ptr<Command> RemoveClipCommand(int clip);
 // does not change.
 std::unique_ptr<Command> SetClipPropertiesCommand(int clip, std::string name, float duration,
                                                   float frame_rate, bool loop);
+// Sets the clip's label (its motion class for the classifier; "" clears it).
+// Merges while typing (the same clip, merge = true).
+std::unique_ptr<Command> SetClipLabelCommand(int clip, std::string label);
 std::unique_ptr<Command> SetNodeTransformCommand(int node, glm::vec3 position, glm::quat rotation,
                                                  glm::vec3 scale);
 // Sets a DOF's default (rest) value on a character's skeleton; the value must
@@ -126,6 +131,14 @@ std::unique_ptr<Command> SetTrackPropertiesCommand(int track, std::string name, 
                                                    bool mute);
 std::unique_ptr<Command> SetTimelineRangeCommand(float start, float end, float frame_rate,
                                                  PlayMode mode);
+
+// Sets (or, with `text` = nullopt, removes) the extension document `name`
+// (Project::extensions): one undo step of a layer above core, such as an
+// evolution generation. `text` is compact JSON its owner made; core keeps it
+// verbatim. `label` is what Edit > Undo shows ("Evolve generation 3").
+// Fails on a name IsExtensionName refuses or an empty text.
+std::unique_ptr<Command> SetExtensionCommand(std::string name, std::optional<std::string> text,
+                                             std::string label);
 
 // Several commands as one undo step (keying every DOF of a joint, pasting a
 // pose). Applies them in order; if one fails, the ones already applied are

@@ -133,8 +133,52 @@ class SetDofDefault final : public Command {
   float old_ = 0.0f;
 };
 
+// A layer's document in Project::extensions, replaced whole; the old text
+// (or its absence) is kept for Revert.
+class SetExtension final : public Command {
+ public:
+  SetExtension(std::string name, std::optional<std::string> text, std::string label)
+      : name_(std::move(name)), text_(std::move(text)), label_(std::move(label)) {}
+
+  Status Apply(Project& p) override {
+    if (!IsExtensionName(name_)) {
+      return Status::Error(label_ + ": '" + name_ +
+                           "' is not an extension name (1-64 of a-z, 0-9, '_', '.', '-')");
+    }
+    if (text_ && text_->empty()) return Status::Error(label_ + ": empty document");
+    const auto it = p.extensions.find(name_);
+    old_ = it == p.extensions.end() ? std::nullopt : std::optional<std::string>(it->second);
+    if (text_) {
+      p.extensions[name_] = *text_;
+    } else if (it != p.extensions.end()) {
+      p.extensions.erase(it);
+    }
+    return Status::Ok();
+  }
+
+  void Revert(Project& p) override {
+    if (old_) {
+      p.extensions[name_] = *old_;
+    } else {
+      p.extensions.erase(name_);
+    }
+  }
+
+  std::string Label() const override { return label_; }
+
+ private:
+  std::string name_;
+  std::optional<std::string> text_;
+  std::string label_;
+  std::optional<std::string> old_;
+};
+
 }  // namespace
 
+std::unique_ptr<Command> SetExtensionCommand(std::string name, std::optional<std::string> text,
+                                             std::string label) {
+  return std::make_unique<SetExtension>(std::move(name), std::move(text), std::move(label));
+}
 std::unique_ptr<Command> SetNodeTransformCommand(int node, glm::vec3 position, glm::quat rotation,
                                                  glm::vec3 scale) {
   return std::make_unique<SetNodeTransform>(node, position, rotation, scale);

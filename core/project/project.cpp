@@ -128,12 +128,29 @@ Status Project::Validate() const {
       }
     }
   }
+  for (const auto& [ext_name, text] : extensions) {
+    if (!IsExtensionName(ext_name)) {
+      return Status::Error("extension '" + ext_name +
+                           "': a name is 1-64 characters of a-z, 0-9, '_', '.', '-'");
+    }
+    if (text.empty()) return Status::Error("extension '" + ext_name + "': empty document");
+  }
   return Status::Ok();
+}
+
+bool IsExtensionName(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+                    c == '-';
+    if (!ok) return false;
+  }
+  return true;
 }
 
 bool operator==(const Project& a, const Project& b) {
   return a.name == b.name && SameScene(a.scene, b.scene) && a.clips == b.clips &&
-         a.timeline == b.timeline;
+         a.timeline == b.timeline && a.extensions == b.extensions;
 }
 
 }  // namespace kinevo::core

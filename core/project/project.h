@@ -2,6 +2,7 @@
 // props, cameras), the clips, and the timeline.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@ struct Project {
   Scene scene;
   std::vector<Clip> clips;
   Timeline timeline;
+  // Documents of the layers above core, saved with the project and kept
+  // verbatim: name -> one JSON value as compact text ("evolution": the
+  // Evolve panel's session, "classifier": the project's trained model,
+  // "mogen": a MoGen memory). Core neither parses nor validates them; the
+  // layer that owns a name reads it with errors naming the file and the JSON
+  // path, and edits it only through SetExtensionCommand (undoable). A name
+  // is 1-64 characters of [a-z0-9_.-].
+  std::map<std::string, std::string> extensions;
 
   int FindClip(std::string_view name) const;
   // The skeleton of the clip's character, nullptr when the character is absent.
@@ -26,14 +35,17 @@ struct Project {
   // existing characters with weights in [0, 1], and strips sorted by start,
   // naming existing clips, with valid numbers (ValidateStrip). The message
   // names the offending item by index and name ("timeline track 0 'hero'
-  // strip 2: clip 'walk' does not exist").
+  // strip 2: clip 'walk' does not exist"), and extension names as above.
   Status Validate() const;
 };
 
+// Whether `name` may name a Project extension: 1-64 of [a-z0-9_.-].
+bool IsExtensionName(std::string_view name);
+
 // Exact equality of everything a project holds: its name, the scene (nodes,
 // characters with every joint and DOF field of their skeletons, props,
-// cameras), the clips and the timeline. Floats compare with ==, so this is
-// what "undo restores the project bit for bit" is tested with.
+// cameras), the clips, the timeline and the extensions. Floats compare with
+// ==, so this is what "undo restores the project bit for bit" is tested with.
 bool operator==(const Project& a, const Project& b);
 
 }  // namespace kinevo::core

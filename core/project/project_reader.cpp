@@ -521,12 +521,15 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
 }
 
 void ReadClip(JsonReader& r, const At& v, Clip& clip) {
-  if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "channels"})) return;
+  if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "label", "channels"})) {
+    return;
+  }
   clip.name = r.StringAt(v, "name");
   clip.character = r.StringAt(v, "character");
   clip.duration = r.FloatAt(v, "duration");
   clip.frame_rate = r.FloatAt(v, "frame_rate");
   clip.loop = r.BoolAt(v, "loop");
+  if (r.ok() && v->Has("label")) clip.label = r.StringAt(v, "label");  // optional
   const At channels = r.Field(v, "channels");
   const size_t n = r.Array(channels, kMaxChannels, "channels per clip");
   clip.channels.resize(n);
@@ -572,10 +575,30 @@ void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
   }
 }
 
+// "extensions": optional; each member kept as compact JSON text for the layer
+// that owns it (Project::extensions).
+void ReadExtensions(JsonReader& r, const At& root, std::map<std::string, std::string>& out) {
+  if (!r.ok() || !root->Has("extensions")) return;
+  const At ext = root->Find("extensions");
+  if (Status s = ext->ExpectObject(); !s.ok()) {
+    r.Note(std::move(s));
+    return;
+  }
+  for (const auto& [name, value] : ext->value().items()) {
+    if (!IsExtensionName(name)) {
+      r.Note(ext->ErrorAt(name, "an extension name is 1-64 characters of a-z, 0-9, '_', '.', '-'"));
+      return;
+    }
+    out[name] = value.dump();
+  }
+}
+
 // Format version 1. A later version adds a reader for itself and migrates
 // older documents up to it here.
 void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
-  if (!r.Object(root, {"format", "version", "name", "scene", "clips", "timeline"})) return;
+  if (!r.Object(root, {"format", "version", "name", "scene", "clips", "timeline", "extensions"})) {
+    return;
+  }
   project.name = r.StringAt(root, "name");
   ReadScene(r, r.Field(root, "scene"), project.scene);
   const At clips = r.Field(root, "clips");
@@ -583,6 +606,7 @@ void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
   project.clips.resize(n);
   for (size_t i = 0; i < n && r.ok(); ++i) ReadClip(r, r.Element(clips, i), project.clips[i]);
   ReadTimeline(r, r.Field(root, "timeline"), project.timeline);
+  ReadExtensions(r, root, project.extensions);
 }
 
 // "<source> line L, column C (byte B): not valid JSON: <reason>".

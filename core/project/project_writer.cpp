@@ -189,6 +189,13 @@ class JsonWriter {
     AppendQuoted(out_, s);
   }
 
+  // A value that is already JSON text (an extension document, compact),
+  // written as it is.
+  void Raw(std::string_view json_text) {
+    BeforeValue();
+    out_ += json_text;
+  }
+
   // Convenience: "key": value.
   void Field(std::string_view key, float v) {
     Key(key);
@@ -391,6 +398,7 @@ void WriteClip(JsonWriter& w, const Clip& clip) {
   w.Field("duration", clip.duration);
   w.Field("frame_rate", clip.frame_rate);
   w.Field("loop", clip.loop);
+  if (!clip.label.empty()) w.Field("label", clip.label);  // optional: unlabelled clips omit it
   w.Key("channels");
   w.BeginArray();
   for (const Channel& ch : clip.channels) {
@@ -470,8 +478,10 @@ std::string WriteProject(const Project& project, std::string* issue) {
     for (const Channel& ch : clip.channels) items += static_cast<size_t>(ch.curve.KeyCount());
   }
   for (const Track& t : project.timeline.tracks) items += t.strips.size();
+  size_t extension_bytes = 0;
+  for (const auto& [name, text] : project.extensions) extension_bytes += name.size() + text.size() + 8;
   std::string out;
-  out.reserve(items * 256);
+  out.reserve(items * 256 + extension_bytes);
   JsonWriter w(out);
   w.BeginObject();
   w.Field("format", kFormatTag);
@@ -485,6 +495,16 @@ std::string WriteProject(const Project& project, std::string* issue) {
   w.EndArray();
   w.Key("timeline");
   WriteTimeline(w, project.timeline);
+  if (!project.extensions.empty()) {
+    // Kept verbatim: each is the compact JSON text its owner made.
+    w.Key("extensions");
+    w.BeginObject();
+    for (const auto& [name, text] : project.extensions) {
+      w.Key(name);
+      w.Raw(text);
+    }
+    w.EndObject();
+  }
   w.EndObject();
   out += '\n';
   if (issue != nullptr) *issue = w.issue();

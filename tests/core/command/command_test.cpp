@@ -136,6 +136,40 @@ std::vector<float> KeyTimes(const Curve& c) {
 
 // ---- Keys ----
 
+TEST(SetExtensionCommand, SetsReplacesAndRemovesWithExactUndo) {
+  Project p = MakeProject();
+  Project after = ExpectExactUndoRedo(p, SetExtensionCommand("evolution", "[1]", "Evolve start"));
+  EXPECT_EQ(after.extensions.at("evolution"), "[1]");
+  after = ExpectExactUndoRedo(p, SetExtensionCommand("evolution", "[1,2]", "Evolve generation 1"));
+  EXPECT_EQ(after.extensions.at("evolution"), "[1,2]");
+  after = ExpectExactUndoRedo(p, SetExtensionCommand("evolution", std::nullopt, "Clear"));
+  EXPECT_EQ(after.extensions.count("evolution"), 0u);
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("classifier", "{}", "Train")).ok());
+  EXPECT_EQ(stack.UndoLabel(), "Train");
+}
+
+TEST(SetClipLabelCommand, LabelsWithExactUndoAndMergesWhileTyping) {
+  Project p = MakeProject();
+  const Project before = p;
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetClipLabelCommand(0, "k")).ok());
+  ASSERT_TRUE(stack.Execute(p, SetClipLabelCommand(0, "kick"), /*merge=*/true).ok());
+  EXPECT_EQ(stack.size(), 1u);
+  EXPECT_EQ(p.clips[0].label, "kick");
+  EXPECT_EQ(stack.UndoLabel(), "Label Clip 'kick'");
+  ASSERT_TRUE(stack.Undo(p));
+  EXPECT_TRUE(p == before);
+  ExpectFailure(SetClipLabelCommand(9, "kick"),
+                "Clip label: clip 9 does not exist (the project has 2 clips)");
+}
+
+TEST(SetExtensionCommand, Failures) {
+  ExpectFailure(SetExtensionCommand("Bad Name", "[]", "Evolve"),
+                "Evolve: 'Bad Name' is not an extension name (1-64 of a-z, 0-9, '_', '.', '-')");
+  ExpectFailure(SetExtensionCommand("evolution", "", "Evolve"), "Evolve: empty document");
+}
+
 TEST(InsertKeyCommand, CreatesTheChannelAndUndoRemovesIt) {
   Project p = MakeProject();
   const Project after = ExpectExactUndoRedo(

@@ -406,7 +406,38 @@ TEST(ProjectIoDamage, UnknownFieldIsRefused) {
       "position, rotation, scale, pivot, visible)");
   EXPECT_EQ(LoadError(Damaged([](Json& d) { d["a/b~"] = 1; })),
             "demo.kinevo /a~1b~0: unknown field (expected format, version, name, scene, clips, "
-            "timeline)");
+            "timeline, extensions)");
+}
+
+TEST(ProjectIoExtensions, KeptVerbatimThroughSaveAndLoad) {
+  Project p = RichProject();
+  p.extensions["evolution"] = R"({"generations":[{"seed":7,"fitness":[0.5,1e-40]}]})";
+  p.extensions["mogen"] = R"([1,2,"three"])";
+  p.clips[0].label = "kick";
+  const std::string text = ProjectToJson(p);
+  EXPECT_NE(text.find(R"("evolution": {"generations":[{"seed":7,"fitness":[0.5,1e-40]}]})"),
+            std::string::npos)
+      << text.substr(text.size() - 200);
+  Expected<Project> loaded = ProjectFromJson(text, "ext.kinevo");
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  EXPECT_TRUE(*loaded == p);
+  EXPECT_EQ(loaded->extensions.at("mogen"), R"([1,2,"three"])");
+  EXPECT_EQ(loaded->clips[0].label, "kick");
+  EXPECT_NE(text.find(R"("label": "kick")"), std::string::npos);
+  EXPECT_EQ(ProjectToJson(*loaded), text);
+  // A project without extensions writes no "extensions" member at all.
+  EXPECT_EQ(ProjectToJson(RichProject()).find("\"extensions\""), std::string::npos);
+}
+
+TEST(ProjectIoExtensions, BadNamesAndKindsNameThePlace) {
+  EXPECT_EQ(LoadError(Damaged([](Json& d) { d["extensions"] = Json::array(); })),
+            "demo.kinevo /extensions: expected an object, got an array");
+  EXPECT_EQ(LoadError(Damaged([](Json& d) { d["extensions"]["Evolution!"] = 1; })),
+            "demo.kinevo /extensions/Evolution!: an extension name is 1-64 characters of a-z, "
+            "0-9, '_', '.', '-'");
+  Project p = RichProject();
+  p.extensions["ok"] = "";
+  EXPECT_EQ(p.Validate().message(), "extension 'ok': empty document");
 }
 
 TEST(ProjectIoDamage, BadEnumStringListsTheChoices) {
