@@ -17,8 +17,9 @@ struct Project {
   Scene scene;
   std::vector<Clip> clips;
   Timeline timeline;
-  // Documents of the layers above core, saved with the project and kept
-  // verbatim: name -> one JSON value as compact text ("evolution": the
+  // Documents of the layers above core, saved with the project: name -> one
+  // JSON value as compact text in nlohmann::json::dump's canonical form
+  // (keys sorted), which is what loading gives back ("evolution": the
   // Evolve panel's session, "classifier": the project's trained model,
   // "mogen": a MoGen memory). Core neither parses nor validates them; the
   // layer that owns a name reads it with errors naming the file and the JSON

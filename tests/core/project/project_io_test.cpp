@@ -411,11 +411,13 @@ TEST(ProjectIoDamage, UnknownFieldIsRefused) {
 
 TEST(ProjectIoExtensions, KeptVerbatimThroughSaveAndLoad) {
   Project p = RichProject();
-  p.extensions["evolution"] = R"({"generations":[{"seed":7,"fitness":[0.5,1e-40]}]})";
+  // In the canonical form the owners write (nlohmann::json::dump: compact,
+  // keys sorted), which is what a load gives back.
+  p.extensions["evolution"] = R"({"generations":[{"fitness":[0.5,1e-40],"seed":7}]})";
   p.extensions["mogen"] = R"([1,2,"three"])";
   p.clips[0].label = "kick";
   const std::string text = ProjectToJson(p);
-  EXPECT_NE(text.find(R"("evolution": {"generations":[{"seed":7,"fitness":[0.5,1e-40]}]})"),
+  EXPECT_NE(text.find(R"("evolution": {"generations":[{"fitness":[0.5,1e-40],"seed":7}]})"),
             std::string::npos)
       << text.substr(text.size() - 200);
   Expected<Project> loaded = ProjectFromJson(text, "ext.kinevo");
