@@ -275,12 +275,7 @@ core::Expected<ClassifierTrainingReport> MotionClassifier::Train(
                                          1000u * static_cast<uint64_t>(attempt));
       }
       auto result = learn::Train(&candidate, set, network_options);
-      if (!result.ok())
-        return core::Status::Error(
-            "network "
-            " + name + "
-            ": " +
-            result.message());
+      if (!result.ok()) return core::Status::Error("network " + name + ": " + result.message());
       if (result->reason == StopReason::kCancelled) {
         report.networks.emplace_back(name, *result);
         report.cancelled = true;
@@ -604,17 +599,25 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
   return classifier;
 }
 
+std::string ClassifierText(const MotionClassifier& classifier) {
+  return ClassifierToJson(classifier).dump();
+}
+
+core::Expected<MotionClassifier> ClassifierFromText(std::string_view text,
+                                                    std::string_view source) {
+  auto json = core::ParseJson(text, source);
+  if (!json.ok()) return json.status();
+  return ClassifierFromJson(*json, source);
+}
+
 core::Status SaveClassifier(const MotionClassifier& classifier, const std::string& file) {
-  return core::WriteFileAtomic(file, ClassifierToJson(classifier).dump(1) + "\n",
-                               /*keep_backup=*/true);
+  return core::WriteFileAtomic(file, ClassifierText(classifier), /*keep_backup=*/true);
 }
 
 core::Expected<MotionClassifier> LoadClassifier(const std::string& file) {
   auto text = core::ReadFile(file);
   if (!text.ok()) return text.status();
-  auto json = core::ParseJson(*text, file);
-  if (!json.ok()) return json.status();
-  return ClassifierFromJson(*json, file);
+  return ClassifierFromText(*text, file);
 }
 
 }  // namespace kinevo::learn

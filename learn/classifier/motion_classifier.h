@@ -223,6 +223,13 @@ inline constexpr int kClassifierFormatVersion = 1;
 nlohmann::json ClassifierToJson(const MotionClassifier& classifier);
 core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
                                                     std::string_view source);
+// The model as compact JSON text: exactly what SaveClassifier writes to a
+// file and what a project keeps as its "classifier" extension
+// (core::Project::extensions), so one reader, ClassifierFromText, serves
+// both. `source` names the file (or "PROJECT /extensions/classifier") in
+// errors.
+std::string ClassifierText(const MotionClassifier& classifier);
+core::Expected<MotionClassifier> ClassifierFromText(std::string_view text, std::string_view source);
 core::Status SaveClassifier(const MotionClassifier& classifier, const std::string& file);
 core::Expected<MotionClassifier> LoadClassifier(const std::string& file);
 
