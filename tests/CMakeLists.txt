@@ -165,6 +165,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_render
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/render_test.cmake)
   set_tests_properties(ui.render PROPERTIES LABELS ui TIMEOUT 300)
+  # Learn > Classifier...: labels typed in the inspector, training from the panel, undo, reopen.
+  add_test(NAME ui.learn
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/learn.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_learn
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/learn_test.cmake)
+  set_tests_properties(ui.learn PROPERTIES LABELS ui TIMEOUT 300)
 endif()
 
 # kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.
@@ -191,6 +199,14 @@ if(TARGET kinevo-cli AND TARGET kinevo_evolve AND TARGET kinevo_learn)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_classify_cli.sh $<TARGET_FILE:kinevo-cli>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/train_classify_cli)
   set_tests_properties(tools.train_classify_cli PROPERTIES LABELS "tools;slow" TIMEOUT 300)
+  # kinevo-cli train PROJECT.kinevo: the same bytes as the session API (and the Learn panel).
+  add_executable(train_project_session tools/train_project_session.cpp)
+  target_link_libraries(train_project_session PRIVATE kinevo_session)
+  add_test(NAME tools.train_project_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_project_cli.sh $<TARGET_FILE:kinevo-cli>
+                   $<TARGET_FILE:train_project_session> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/train_project_cli)
+  set_tests_properties(tools.train_project_cli PROPERTIES LABELS tools TIMEOUT 300)
 endif()
 
 # Every demo clip exported by kinevo-cli passes the Khronos glTF validator

@@ -15,6 +15,7 @@
 #include "ui/editor_state.h"
 #include "ui/input/keymap.h"
 #include "ui/panels/inspector.h"
+#include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/outliner.h"
 #include "ui/panels/panel.h"
@@ -50,6 +51,7 @@ struct Editor::Impl {
     outliner_.Draw(state_);
     inspector_.Draw(state_);
     timeline_.Draw(state_);
+    learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -156,6 +158,7 @@ struct Editor::Impl {
   StartScreen start_screen_;
   Inspector inspector_;
   TimelinePanel timeline_;
+  LearnPanel learn_;
   Viewport viewport_;
 };
 

@@ -10,6 +10,7 @@ namespace kinevo::ui {
 void EditorState::SetProject(core::Project p, std::string from_path) {
   project = std::move(p);
   path = std::move(from_path);
+  ++project_serial;
   undo.Clear();
   saved_revision = undo.revision();
   current_clip = -1;
@@ -161,9 +162,9 @@ void EditorState::EvaluatePoses() {
   const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
     const int character = static_cast<int>(c);
-    const PoseResult& r = pose_pipelines[c].Evaluate(
-        chars[c].skeleton, SourceFor(project, clip, character),
-        {OverridesFor(overrides, character), {}}, time);
+    const PoseResult& r =
+        pose_pipelines[c].Evaluate(chars[c].skeleton, SourceFor(project, clip, character),
+                                   {OverridesFor(overrides, character), {}}, time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
   }

@@ -59,6 +59,9 @@ class EditorState {
   std::string path;  // where the project was loaded from or saved to; "" if never
   core::UndoStack undo;
   uint64_t saved_revision = 0;  // undo.revision() at the last save or load
+  // Counts SetProject calls (Open, New, recover): a background job started on
+  // one project can tell that another replaced it before it finished.
+  uint64_t project_serial = 0;
 
   // ---- what the animator is looking at --------------------------------------
   int current_clip = -1;  // index into project.clips; -1 shows the whole timeline
@@ -125,6 +128,8 @@ class EditorState {
   // next frame even in a scripted run (ui/panels/start_screen.h).
   bool start_screen_requested = false;
   bool start_screen_open = false;  // kept up to date by the start screen, for scripts
+  // The Learn window (Learn > Classifier..., ui/panels/learn_panel.h) is shown.
+  bool learn_panel_open = false;
 
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.

@@ -96,11 +96,20 @@ constexpr Subcommand kSubcommands[] = {
      "See docs/RENDERING.md.",
      kinevo::app::RunRenderCommand},
 #endif
-    {"train", "DATASET -o MODEL [OPTIONS]", "train the motion classifier on a labelled dataset",
+    {"train", "DATASET -o MODEL | PROJECT.kinevo --character C [-o MODEL] [--save-in-project OUT]",
+     "train the motion classifier on a labelled dataset or a project's labelled clips",
      "Loads the labelled dataset (docs/LEARNING.md §5), adds its augmented variants,\n"
      "trains one network per section and the whole-motion network, printing the MSE\n"
      "of every epoch, prints the held-out confusion matrix of its \"split\": \"test\"\n"
-     "examples and writes MODEL. Options:\n"
+     "examples and writes MODEL.\n"
+     "With PROJECT.kinevo, trains on the labelled clips of character C exactly as the\n"
+     "editor's Learn panel does (same model for the same project and seed), writes\n"
+     "MODEL and/or OUT.kinevo, the project with the model saved in it. Project options:\n"
+     "  --character C         the character whose labelled clips train it (required)\n"
+     "  --clip NAME           only these clips (repeatable; each must have a label)\n"
+     "  --incremental         continue from the project's model (warm start, 20 epochs)\n"
+     "  --save-in-project OUT write the project with the model as its \"classifier\"\n"
+     "Options:\n"
      "  --algorithm lm|gd     Levenberg-Marquardt (default) or gradient descent + momentum\n"
      "  --hidden N            hidden units of each section network (default 8)\n"
      "  --motion-hidden N     hidden units of the whole-motion network (default 8)\n"

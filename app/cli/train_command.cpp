@@ -14,6 +14,7 @@
 #include "learn/classifier/motion_classifier.h"
 #include "learn/classifier/motion_source.h"
 #include "session/learning/classifier_setup.h"
+#include "session/learning/project_training.h"
 
 namespace kinevo::app {
 
@@ -49,11 +50,85 @@ std::string Probabilities(const std::vector<std::string>& labels, const std::vec
   return out;
 }
 
+// `train PROJECT.kinevo --character C`: the Learn panel's training, on this
+// thread, printing what the panel plots.
+int RunProjectTraining(const std::string& project_path, const std::string& character,
+                       const session::ProjectTrainingOptions& options, bool incremental,
+                       const std::string& out_path, const std::string& save_in_project,
+                       bool quiet) {
+  constexpr const char* kSelf = "train";
+  if (character.empty()) return Fail(kSelf, "training from a project needs --character NAME");
+  if (out_path.empty() && save_in_project.empty()) {
+    return Fail(kSelf, "needs -o MODEL or --save-in-project OUT.kinevo");
+  }
+  auto project = core::LoadProject(project_path);
+  if (!project.ok()) return Fail(kSelf, project.message());
+  auto session =
+      session::MakeTrainingSession(*project, project_path, character, options, incremental);
+  if (!session.ok()) return Fail(kSelf, session.message());
+  const session::ProjectTrainingSet& set = (*session)->set();
+  std::printf(
+      "%s on %zu motions (%d labelled clips of %s, %zu augmented); %zu sections, %zu "
+      "labels\n",
+      incremental ? "retraining" : "training", set.examples.size(), set.clip_count(),
+      character.c_str(), set.examples.size() - static_cast<size_t>(set.clip_count()),
+      set.config.sections.size(), set.config.labels.size());
+  for (const auto& [label, count] : set.counts)
+    std::printf("  %-12s %d clips\n", label.c_str(), count);
+  if (core::Status s = (*session)->Run(); !s.ok()) return Fail(kSelf, s.message());
+  const session::TrainingProgress progress = (*session)->Progress();
+  if (!quiet) {
+    std::printf("%-12s %7s %14s\n", "network", "epoch", "train_mse");
+    for (size_t n = 0; n < progress.network_starts.size(); ++n) {
+      const size_t begin = static_cast<size_t>(progress.network_starts[n]);
+      const size_t end = n + 1 < progress.network_starts.size()
+                             ? static_cast<size_t>(progress.network_starts[n + 1])
+                             : progress.loss.size();
+      const std::string& name = (*session)->report().networks[n].first;
+      for (size_t e = begin; e < end; ++e) {
+        std::printf("%-12s %7zu %14.6g\n", name.c_str(), e - begin + 1, progress.loss[e]);
+      }
+    }
+  }
+  for (const auto& [network, result] : (*session)->report().networks) {
+    std::printf("%s: %d epochs, kept epoch %d, train MSE %.6g, validation MSE %.6g (%s)\n",
+                network.c_str(), result.epochs, result.best_epoch, result.train_mse,
+                result.validation_mse, learn::StopReasonName(result.reason));
+  }
+  const learn::ConfusionMatrix& confusion = (*session)->training_confusion();
+  std::printf("training confusion matrix:\n%s", confusion.ToText().c_str());
+  std::printf("training accuracy %d/%d = %.1f %%\n", confusion.correct(), confusion.total(),
+              100.0 * confusion.accuracy());
+  const learn::MotionClassifier& model = *(*session)->result();
+  if (!out_path.empty()) {
+    if (core::Status s = learn::SaveClassifier(model, out_path); !s.ok()) {
+      return Fail(kSelf, s.message());
+    }
+    std::printf("wrote %s\n", out_path.c_str());
+  }
+  if (!save_in_project.empty()) {
+    core::UndoStack undo;
+    if (core::Status s = undo.Execute(*project, session::SaveModelCommand(model, incremental));
+        !s.ok()) {
+      return Fail(kSelf, s.message());
+    }
+    if (core::Status s = core::SaveProject(*project, save_in_project); !s.ok()) {
+      return Fail(kSelf, s.message());
+    }
+    std::printf("wrote %s (the model as its \"classifier\" extension)\n", save_in_project.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int RunTrainCommand(Args args) {
   constexpr const char* kSelf = "train";
   std::string dataset_path, out_path;
+  // PROJECT.kinevo mode (session/learning/project_training.h).
+  std::string character, save_in_project;
+  std::vector<std::string> clip_names;
+  bool incremental = false;
   learn::ClassifierConfig config;
   learn::ClassifierTrainingOptions options;
   options.network.max_epochs = 100;
@@ -120,6 +195,14 @@ int RunTrainCommand(Args args) {
     } else if (a == "--first-bin" && has_value) {
       if (!ParseInt(value(), 0, 65536, &n)) return Fail(kSelf, "--first-bin: expected 0..65536");
       first_bin = static_cast<int>(n);
+    } else if (a == "--character" && has_value) {
+      character = std::string(value());
+    } else if (a == "--save-in-project" && has_value) {
+      save_in_project = std::string(value());
+    } else if (a == "--clip" && has_value) {
+      clip_names.emplace_back(value());
+    } else if (a == "--incremental") {
+      incremental = true;
     } else if (a == "--no-augment") {
       augment = false;
     } else if (a == "--quiet") {
@@ -130,6 +213,24 @@ int RunTrainCommand(Args args) {
       return Fail(kSelf,
                   "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help train')");
     }
+  }
+  if (dataset_path.ends_with(".kinevo")) {
+    session::ProjectTrainingOptions project_options = session::DefaultProjectTraining();
+    const int default_first_bin = project_options.base.spectrum.first_bin;
+    project_options.base = config;
+    project_options.base.spectrum.first_bin = first_bin >= 0 ? first_bin : default_first_bin;
+    if (!features.empty()) ParseFeatures(features, &project_options.base.spectrum);
+    if (samples > 0) project_options.base.spectrum.sample_count = samples;
+    if (bins > 0) project_options.base.spectrum.bin_count = bins;
+    project_options.training = options;
+    project_options.augment_enabled = augment;
+    project_options.clips = clip_names;
+    return RunProjectTraining(dataset_path, character, project_options, incremental, out_path,
+                              save_in_project, quiet);
+  }
+  if (!character.empty() || !save_in_project.empty() || !clip_names.empty() || incremental) {
+    return Fail(kSelf,
+                "--character, --clip, --incremental and --save-in-project need a PROJECT.kinevo");
   }
   if (dataset_path.empty() || out_path.empty()) {
     return Fail(kSelf, "needs DATASET and -o MODEL (see 'kinevo-cli help train')");

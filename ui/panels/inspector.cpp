@@ -1,11 +1,13 @@
 #include "ui/panels/inspector.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "core/math/euler.h"
 #include "core/project/project_io.h"
 #include "ui/gizmo.h"
+#include "ui/learn/classifier_training.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -85,6 +87,55 @@ void Inspector::DrawNodeTransform(EditorState& s, int node) {
     drag_has_command_ = true;
   }
   if (!active) drag_has_command_ = false;
+}
+
+// The clip's label (its motion class for the classifier, Learn panel): a
+// text field, and a menu of the labels the project uses. Typing is one undo
+// step (SetClipLabelCommand merges); picking from the menu is one more.
+void Inspector::DrawClipLabel(EditorState& s) {
+  const core::Clip* clip = s.CurrentClip();
+  if (clip == nullptr) return;
+  if (label_clip_ != s.current_clip || (!label_active_ && clip->label != label_buffer_)) {
+    std::snprintf(label_buffer_, sizeof(label_buffer_), "%s", clip->label.c_str());
+    label_clip_ = s.current_clip;
+  }
+  ImGui::SetNextItemWidth(120);
+  const bool edited =
+      ImGui::InputTextWithHint("##label", "unlabelled", label_buffer_, sizeof(label_buffer_));
+  PublishItemAnchor(s, "inspector.clip.label");
+  const bool active = ImGui::IsItemActive();
+  if (edited && clip->label != label_buffer_) {
+    // The first change of this activation is a new step, the rest merge.
+    s.Execute(core::SetClipLabelCommand(s.current_clip, label_buffer_), label_has_command_);
+    label_has_command_ = true;
+  }
+  label_active_ = active;
+  if (!active) label_has_command_ = false;
+  ImGui::SameLine(0, 2);
+  if (ImGui::ArrowButton("##labels", ImGuiDir_Down)) ImGui::OpenPopup("##label_menu");
+  PublishItemAnchor(s, "inspector.clip.label_menu");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Labels the project uses");
+  ImGui::SameLine();
+  ImGui::TextUnformatted("Label");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "What this motion is (walk, kick, ...): the Learn panel trains the\n"
+        "classifier on the labelled clips of a character");
+  }
+  if (ImGui::BeginPopup("##label_menu")) {
+    for (const std::string& label : ProjectLabels(s.project)) {
+      if (ImGui::Selectable(label.c_str(), label == clip->label) && label != clip->label) {
+        s.Execute(core::SetClipLabelCommand(s.current_clip, label));
+      }
+      PublishItemAnchor(s, "inspector.clip.label:" + label);
+    }
+    ImGui::Separator();
+    if (ImGui::Selectable("(no label)", clip->label.empty()) && !clip->label.empty()) {
+      s.Execute(core::SetClipLabelCommand(s.current_clip, ""));
+    }
+    PublishItemAnchor(s, "inspector.clip.label:-");
+    ImGui::EndPopup();
+  }
 }
 
 void Inspector::Draw(EditorState& s) {
@@ -213,6 +264,7 @@ void Inspector::Draw(EditorState& s) {
     if (commit) {
       s.Execute(core::SetClipPropertiesCommand(s.current_clip, clip->name, duration, rate, loop));
     }
+    DrawClipLabel(s);
   }
   ImGui::End();
 }

@@ -3,7 +3,7 @@
 // Inspector: the selected joint's DOF sliders (within their limits) with a
 // key button each, "Key chain" for an end effector's IK chain, the selected
 // prop's (or the character's) node transform, and the current clip's
-// properties. Every edit goes through a core command.
+// properties and label. Every edit goes through a core command.
 
 #include <vector>
 
@@ -25,6 +25,7 @@ class Inspector {
 
  private:
   void DrawNodeTransform(EditorState& s, int node);
+  void DrawClipLabel(EditorState& s);
 
   KeyProperties key_properties_;  // the Key section below the DOF sliders
 
@@ -33,6 +34,13 @@ class Inspector {
   bool drag_has_command_ = false;
   int euler_node_ = -1;
   glm::vec3 euler_degrees_{0.0f};  // the rotation as shown, kept so it does not flip
+
+  // The label being typed: the field's text, shown from the clip again when
+  // the field is not active or another clip is shown.
+  char label_buffer_[64] = "";
+  int label_clip_ = -1;
+  bool label_active_ = false;       // the field was active last frame
+  bool label_has_command_ = false;  // this activation made a step: further typing merges
 };
 
 }  // namespace kinevo::ui

@@ -346,6 +346,12 @@ void MenuBar::Draw(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Render");
+    if (ImGui::BeginMenu("Learn")) {
+      ImGui::MenuItem("Classifier...", nullptr, &s.learn_panel_open);
+      PublishItemAnchor(s, "learn:classifier");
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu:Learn");
     std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
                         (s.Dirty() ? "  *" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() * 0.5f - ImGui::CalcTextSize(title.c_str()).x * 0.5f);

@@ -352,6 +352,26 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error(std::string("assert_dirty: the project is ") +
                                  (s.Dirty() ? "dirty" : "clean"));
     }
+  } else if (cmd == "assert_extension") {  // learn: 1 when project.extensions has NAME, 0 when not
+    if (!(st = need(a, "an extension name")) || !(st = need(b, "0 or 1"))) return st;
+    const bool has = s.project.extensions.count(a) > 0;
+    if (has != (b != "0")) {
+      return core::Status::Error("assert_extension " + a + ": the project " +
+                                 (has ? "has" : "has no") + " \"" + a + "\" extension");
+    }
+  } else if (cmd == "assert_clip_label") {  // learn: CLIP's label is LABEL (- for none)
+    if (!(st = need(a, "a clip")) || !(st = need(b, "a label or -"))) return st;
+    const int k = s.project.FindClip(a);
+    if (k < 0) return core::Status::Error("assert_clip_label: no clip " + a);
+    const std::string& got = s.project.clips[static_cast<size_t>(k)].label;
+    const std::string want = b == "-" ? "" : b;
+    if (got != want) {
+      return core::Status::Error("assert_clip_label " + a + ": '" + got + "', expected '" + want +
+                                 "'");
+    }
+  } else if (cmd == "learn") {  // learn: open (1) or close (0) the Learn window
+    if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
+    s.learn_panel_open = v != 0.0f;
   } else if (cmd == "click" || cmd == "move") {
     InputFrame f;
     if (!(st = ReadPoint(s, in, &f.mouse, &f.anchor))) {

@@ -171,6 +171,9 @@ TEST_F(ProjectTrainingTest, TrainsPublishesProgressAndIsDeterministic) {
   for (const auto& [name, result] : s->report().networks) epochs += result.epochs;
   EXPECT_EQ(static_cast<int>(p.loss.size()), epochs);
   EXPECT_EQ(p.network, "motion");
+  ASSERT_EQ(p.networks.size(), p.network_starts.size());
+  EXPECT_EQ(p.networks.front(), s->set().config.sections.front().name);
+  EXPECT_EQ(p.networks.back(), "motion");
   ASSERT_NE(s->result(), nullptr);
 
   // The same project and seed on this thread: the same bytes.
