@@ -253,6 +253,7 @@ core::Status TrainingSession::Run(const std::atomic<bool>* stop) {
       p.network = std::string(network);
       p.attempt = 0;
       p.network_starts.push_back(static_cast<int>(p.loss.size()));
+      p.networks.push_back(p.network);
     }
     if (r.epoch == 1) ++p.attempt;
     p.epoch = r.epoch;

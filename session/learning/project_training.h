@@ -122,6 +122,7 @@ struct TrainingProgress {
   // begin in it.
   std::vector<float> loss;
   std::vector<int> network_starts;
+  std::vector<std::string> networks;  // the name of each, in that order
 };
 
 // One training run. Make it on the UI thread, call Run from a
