@@ -4,6 +4,9 @@ file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(NOT TARGET kinevo_ui)
   list(FILTER benches EXCLUDE REGEX "editor_frame_bench")  # needs the editor
 endif()
+if(NOT TARGET kinevo_editor OR NOT TARGET kinevo_session)
+  list(FILTER benches EXCLUDE REGEX "learn_panel_bench")  # needs the headless editor
+endif()
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -22,6 +25,12 @@ if(TARGET kinevo_evolve AND TARGET ga_bench)
   else()
     message(STATUS "GAlib (libga-dev) not found: ga_bench runs without its peer")
   endif()
+endif()
+
+# learn_panel_bench: the Learn panel's training and its UI-thread costs.
+if(TARGET learn_panel_bench)
+  target_link_libraries(learn_panel_bench PRIVATE kinevo_editor kinevo_session)
+  target_compile_definitions(learn_panel_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # fft_bench / mlp_bench: learn/'s KissFFT features beside FFTW (libfftw3-dev)
