@@ -56,7 +56,8 @@ if [ -n "$make_classifier" ]; then
   echo "$err" | grep -q 'bad_label.json /fitness/0: .*walker_model.json has no class "kik"' ||
     fail "unexpected error text: $err"
   # A model that says it reads another character is refused, naming both.
-  sed 's|^ "format": "kinevo-motion-classifier",| "format": "kinevo-motion-classifier", "character": "humanoid",|' \
+  # (A later duplicate key wins; the model file is compact JSON, learn::ClassifierText.)
+  sed 's|"format": *"kinevo-motion-classifier",|"format":"kinevo-motion-classifier","character":"humanoid",|' \
     "$out/walker_model.json" > "$out/humanoid_model.json"
   sed 's|walker_model.json|humanoid_model.json|' "$out/classifier.json" > "$out/other_character.json"
   if err=$("$cli" evolve "$demo" --config "$out/other_character.json" -o "$out/bad.kinevo" 2>&1); then

@@ -369,6 +369,13 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error("assert_clip_label " + a + ": '" + got + "', expected '" + want +
                                  "'");
     }
+  } else if (cmd == "frame_times") {  // learn: print the last 120 frames' median and longest
+    std::vector<float> ms(s.frame_ms.begin(), s.frame_ms.end());
+    if (ms.empty()) return core::Status::Error("frame_times: no frames yet");
+    std::sort(ms.begin(), ms.end());
+    std::printf("frame_times %zu median %.1f ms p95 %.1f ms max %.1f ms\n", ms.size(),
+                ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)], ms.back());
+    std::fflush(stdout);
   } else if (cmd == "learn") {  // learn: open (1) or close (0) the Learn window
     if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
     s.learn_panel_open = v != 0.0f;
