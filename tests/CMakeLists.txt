@@ -167,7 +167,7 @@ if(TARGET kinevo_ui AND TARGET kinevo)
   set_tests_properties(ui.render PROPERTIES LABELS ui TIMEOUT 300)
   # Learn > Classifier...: labels typed in the inspector, training from the panel, undo, reopen.
   add_test(NAME ui.learn
-           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DKINEVO_CLI=$<TARGET_FILE:kinevo-cli>
                    -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
                    -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/learn.script
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_learn
