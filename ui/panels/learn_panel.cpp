@@ -190,6 +190,7 @@ void LearnPanel::DrawTraining(EditorState& s) {
   PublishItemAnchor(s, "learn.cancel");
   ImGui::EndDisabled();
 
+  DrawSettings();
   const session::TrainingProgress p = training_.Progress();
   char overlay[128] = "";
   if (running) {
@@ -207,6 +208,35 @@ void LearnPanel::DrawTraining(EditorState& s) {
   PublishItemAnchor(s, "learn.progress");
   DrawLossPlot(p, ImVec2(ImGui::GetContentRegionAvail().x, 64));
   if (!p.error.empty()) ImGui::TextColored(kWarn, "%s", p.error.c_str());
+}
+
+// The few settings an animator may want to change, named as `kinevo-cli
+// train`'s options so the same values there make the same model.
+void LearnPanel::DrawSettings() {
+  session::ProjectTrainingOptions& o = training_.options;
+  ImGui::SameLine();
+  if (!ImGui::TreeNode("Settings")) return;
+  ImGui::BeginDisabled(training_.Running());
+  int seed = static_cast<int>(o.training.seed);
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("Seed (--seed)", &seed) && seed >= 0) {
+    o.training.seed = o.training.network.split_seed = static_cast<uint64_t>(seed);
+  }
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("Epochs (--epochs)", &o.training.network.max_epochs)) {
+    o.training.network.max_epochs = std::clamp(o.training.network.max_epochs, 1, 100000);
+  }
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("Hidden units (--hidden)", &o.base.section_hidden_units)) {
+    o.base.section_hidden_units = std::clamp(o.base.section_hidden_units, 1, 4096);
+  }
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("Retrain epochs", &o.incremental_epochs)) {
+    o.incremental_epochs = std::clamp(o.incremental_epochs, 1, 100000);
+  }
+  ImGui::Checkbox("Augment (variants, mirror)", &o.augment_enabled);
+  ImGui::EndDisabled();
+  ImGui::TreePop();
 }
 
 // ---- The model --------------------------------------------------------------------------

@@ -28,6 +28,7 @@ class LearnPanel {
  private:
   void DrawClips(EditorState& s);
   void DrawTraining(EditorState& s);
+  void DrawSettings();
   void DrawModel(EditorState& s);
   void DrawClassification(EditorState& s);
 
