@@ -61,9 +61,17 @@ constexpr Subcommand kSubcommands[] = {
     {"evolve-experiments", "[--out FILE] [OPTIONS]", "rerun the paper's two evolution experiments",
      "Kicks at a raised box and a walk past a box on the floor, on the demo's\n"
      "walker and humanoid, over N seeds (default 20, population 30, 30\n"
-     "generations); writes success rates and fitness curves as Markdown\n"
-     "(default docs/EVOLUTION_RESULTS.md). Options: --seeds N, --population N,\n"
-     "--generations N, --project PROJECT (default assets/demo/demo.kinevo).",
+     "generations), each without and with the classifier constraint (\"must be\n"
+     "a kick\" / \"must be a walk\", a classifier per character trained here\n"
+     "from DATASET); then a simulated user who ranks the kick's candidates by\n"
+     "the highest toe (ranking-only evolution, all or a grid of them). Writes\n"
+     "success, recognition and generations needed as Markdown (default\n"
+     "docs/EVOLUTION_RESULTS.md). Options: --seeds N, --population N,\n"
+     "--generations N, --threads N, --project PROJECT (default\n"
+     "assets/demo/demo.kinevo), --dataset DATASET (default\n"
+     "tests/data/learn/standard_motions.json), --classifier-seed N,\n"
+     "--classifier-weight W (default 1), --user-rise METRES (default 0.25),\n"
+     "--grid N (default 12).",
      kinevo::app::RunEvolveExperimentsCommand},
     {"export", "PROJECT (--clip NAME ... | --all) -o FILE.glb|FILE.gltf",
      "export clips to glTF 2.0",
