@@ -24,6 +24,14 @@ if(TARGET kinevo_evolve AND TARGET ga_bench)
   endif()
 endif()
 
+# evolve_session_bench: a generation with the classifier term on, which
+# the session layer plugs into evolve (issue 11's bench).
+if(TARGET kinevo_session AND TARGET evolve_session_bench)
+  target_link_libraries(evolve_session_bench PRIVATE kinevo_session)
+elseif(TARGET evolve_session_bench)
+  set_target_properties(evolve_session_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+endif()
+
 # fft_bench / mlp_bench: learn/'s KissFFT features beside FFTW (libfftw3-dev)
 # and its MLP training beside FANN (libfann-dev).
 if(TARGET kinevo_learn)
