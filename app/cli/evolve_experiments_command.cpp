@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -13,6 +17,7 @@
 #include "app/cli/cli_args.h"
 #include "core/base/atomic_file.h"
 #include "core/project/project_io.h"
+#include "session/evolution/evolution_session.h"
 #include "session/evolution/experiments.h"
 
 namespace kinevo::app {
@@ -29,6 +34,7 @@ struct Options {
   double classifier_weight = 1.0;
   double user_rise = 0.25;  // metres above the original kick's highest toe point
   int grid = 12;
+  std::string showcase;  // a folder: kick.kinevo and walk.kinevo to look at (empty: none)
   session::ExperimentOptions experiment;
 };
 
@@ -75,6 +81,50 @@ std::string AsciiPlot(const std::vector<double>& mean) {
   return out + "```\n";
 }
 
+// The project plus, for each character, the box of `experiment` as a prop
+// and seed 1's best candidate after all generations, without and with the
+// constraint, as clips "<character>_constraint_off" / "_on": what the
+// tables count, to look at (kinevo-cli render, the editor). The demo's own
+// props are hidden.
+core::Status AddShowcase(core::Project& showcase, const core::Project& project,
+                         const session::Experiment& experiment,
+                         const std::shared_ptr<const learn::MotionClassifier>& classifier,
+                         double weight) {
+  for (core::Node& node : showcase.scene.nodes) {
+    if (node.kind == core::NodeKind::kProp) node.visible = false;
+  }
+  const core::Scene& scene = project.scene;
+  const int c = scene.FindCharacter(experiment.character);
+  const glm::vec3 origin = scene.nodes[static_cast<size_t>(scene.characters[c].node)].position;
+  showcase.scene.AddProp(experiment.character + "_box", core::PropKind::kBox,
+                         origin + experiment.box.center, experiment.box.size);
+  // A side view from the character's outer side (the humanoid stands at
+  // x = 0, the walker at x = 1.5), 0.5 m in front of it, 2.6 m away.
+  const float side = origin.x > 0.5f ? 1.0f : -1.0f;
+  const float half_turn = 0.5f * glm::half_pi<float>() * side;
+  showcase.scene.AddCamera(experiment.character + "_side",
+                           origin + glm::vec3(2.6f * side, 1.0f, 0.5f),
+                           glm::quat(std::cos(half_turn), 0.0f, std::sin(half_turn), 0.0f));
+  for (const bool constrained : {false, true}) {
+    auto setup = session::MakeExperimentSetup(project, experiment, 1);
+    if (!setup.ok()) return setup.status();
+    if (constrained) {
+      core::Status st =
+          session::AddClassConstraint(*setup, classifier, experiment.wanted_class, "", weight);
+      if (!st.ok()) return st;
+    }
+    setup->name_prefix = experiment.character + "_constraint_" + (constrained ? "on" : "off");
+    session::EvolutionSession evolution(std::move(setup).value());
+    if (core::Status st = evolution.Start(); !st.ok()) return st;
+    evolution.Run();
+    const std::vector<evolve::Individual> best = {evolution.SortedPopulation().front()};
+    auto keep = evolution.KeepCommand(showcase, best);
+    if (!keep.ok()) return keep.status();
+    if (core::Status st = (*keep)->Apply(showcase); !st.ok()) return st;
+  }
+  return core::Status::Ok();
+}
+
 bool ParseOptions(Args args, Options* o, std::string* error) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
@@ -96,6 +146,8 @@ bool ParseOptions(Args args, Options* o, std::string* error) {
     };
     if (a == "--out" || a == "-o") {
       o->out = std::string(v);
+    } else if (a == "--showcase") {
+      o->showcase = std::string(v);
     } else if (a == "--project") {
       o->project = std::string(v);
     } else if (a == "--dataset") {
@@ -184,12 +236,18 @@ int RunEvolveExperimentsCommand(Args args) {
         << " | mean best fitness gen 0 / 5 / " << gens << " |\n"
         << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, session::Experiment> kicks;
+  core::Project kick_showcase = *project, walk_showcase = *project;
   for (const bool kick : {true, false}) {
     for (const std::string& character : characters) {
       auto exp = kick ? session::KickExperiment(*project, character, o.experiment)
                       : session::WalkExperiment(*project, character, o.experiment);
       if (!exp.ok()) return Fail(kSelf, exp.message());
       if (kick) kicks[character] = *exp;
+      if (!o.showcase.empty()) {
+        core::Status st = AddShowcase(kick ? kick_showcase : walk_showcase, *project, *exp,
+                                      classifiers[character], o.classifier_weight);
+        if (!st.ok()) return Fail(kSelf, st.message());
+      }
       const learn::MotionClassifier& judge = *classifiers[character];
       {
         auto setup = session::MakeExperimentSetup(*project, *exp, 1);
@@ -240,6 +298,16 @@ int RunEvolveExperimentsCommand(Args args) {
             CountAt(*runs, &R::recognised, gens), n, gens, seconds_since(start));
         std::fflush(stdout);
       }
+    }
+  }
+
+  if (!o.showcase.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.showcase, ec);
+    for (const auto& [name, p] : {std::pair{"kick", &kick_showcase}, {"walk", &walk_showcase}}) {
+      const std::string path = o.showcase + "/" + name + ".kinevo";
+      if (core::Status st = core::SaveProject(*p, path); !st.ok()) return Fail(kSelf, st.message());
+      std::printf("wrote %s\n", path.c_str());
     }
   }
 
