@@ -34,6 +34,9 @@ struct Options {
   double classifier_weight = 1.0;
   double user_rise = 0.25;  // metres above the original kick's highest toe point
   int grid = 12;
+  // The kick's constraint on the whole motion (false) or on the kicking
+  // leg's section (true); the walk's is always on the whole motion.
+  bool kick_on_leg = false;
   std::string showcase;  // a folder: kick.kinevo and walk.kinevo to look at (empty: none)
   session::ExperimentOptions experiment;
 };
@@ -146,6 +149,12 @@ bool ParseOptions(Args args, Options* o, std::string* error) {
     };
     if (a == "--out" || a == "-o") {
       o->out = std::string(v);
+    } else if (a == "--kick-constraint-on") {
+      if (v != "whole" && v != "leg") {
+        *error = "--kick-constraint-on: expected whole or leg";
+        return false;
+      }
+      o->kick_on_leg = v == "leg";
     } else if (a == "--showcase") {
       o->showcase = std::string(v);
     } else if (a == "--project") {
@@ -166,6 +175,12 @@ bool ParseOptions(Args args, Options* o, std::string* error) {
       int s = 0;
       if (!integer(0, 1 << 30, &s)) return false;
       o->classifier_seed = static_cast<uint64_t>(s);
+    } else if (a == "--kick-box-rise") {
+      if (!ParseDouble(v, &x) || x < 0 || x > 2) {
+        *error = "--kick-box-rise: expected metres in [0, 2]";
+        return false;
+      }
+      o->experiment.kick_box_rise = static_cast<float>(x);
     } else if (a == "--classifier-weight" || a == "--user-rise") {
       if (!ParseDouble(v, &x) || x < 0) {
         *error = std::string(a) + ": expected a number >= 0";
@@ -270,13 +285,15 @@ int RunEvolveExperimentsCommand(Args args) {
         if (constrained) {
           constraint.classifier = classifiers[character];
           constraint.weight = o.classifier_weight;
+          if (kick && o.kick_on_leg) constraint.section = exp->kicking_leg_section;
         }
         auto runs = session::RunExperiment(*project, *exp, n, constraint, &judge);
         if (!runs.ok()) return Fail(kSelf, runs.message());
         using R = session::ExperimentRun;
         const std::vector<double> mean = MeanBest(*runs, gens);
         table << "| " << exp->title << " | " << character << " | "
-              << (constrained ? "must be a " + exp->wanted_class + " (x" +
+              << (constrained ? (constraint.section.empty() ? "" : constraint.section + ": ") +
+                                    "must be a " + exp->wanted_class + " (x" +
                                     Fmt("%g", o.classifier_weight) + ")"
                               : std::string("off"))
               << " | " << Count(CountAt(*runs, &R::success, 0), n) << " | "
@@ -377,7 +394,8 @@ int RunEvolveExperimentsCommand(Args args) {
         "kick and the jump, the kicking leg's thigh, knee and ankle (and, on the humanoid, "
         "hips.rx and spine.rx) marked interesting in both, so the initial population is their "
         "Cartesian product topped up or sampled to the population size. The box's underside is "
-        "0.20 m above the highest point the original kick's toe reaches, centred over it. "
+     << Fmt("%.2f", o.experiment.kick_box_rise)
+     << " m above the highest point the original kick's toe reaches, centred over it. "
         "Fitness = 1 x box hits (toe tip or ankle entries) + 0.5 x (minus the closest distance "
         "of the toe tip to the box centre) + 1e-5 x jerk penalty. "
         "(2) Walk: base clip the walk, made to travel by a hips.tz ramp at the speed of its "
@@ -389,8 +407,10 @@ int RunEvolveExperimentsCommand(Args args) {
         "box) + 1e-5 x jerk penalty.\n\n"
      << "The classifier constraint (\"must be a kick\" for the kick, \"must be a walk\" for "
         "the walk) adds "
-     << Fmt("%g", o.classifier_weight)
-     << " x p(wanted class) of the whole motion to that fitness. One classifier per "
+     << Fmt("%g", o.classifier_weight) << " x p(wanted class) of "
+     << (o.kick_on_leg ? "the kicking leg's section (kick) or the whole motion (walk)"
+                       : "the whole motion")
+     << " to that fitness. One classifier per "
         "character, trained inside the command from "
      << o.dataset << " with seed " << o.classifier_seed
      << " as `kinevo-cli train DATASET -o MODEL --seed " << o.classifier_seed

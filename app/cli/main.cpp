@@ -71,7 +71,9 @@ constexpr Subcommand kSubcommands[] = {
      "assets/demo/demo.kinevo), --dataset DATASET (default\n"
      "tests/data/learn/standard_motions.json), --classifier-seed N,\n"
      "--classifier-weight W (default 1), --user-rise METRES (default 0.25),\n"
-     "--grid N (default 12), --showcase DIR (writes DIR/kick.kinevo and\n"
+     "--grid N (default 12), --kick-constraint-on whole|leg (default whole:\n"
+     "the whole motion must be a kick; leg: the kicking leg's section),\n"
+     "--showcase DIR (writes DIR/kick.kinevo and\n"
      "DIR/walk.kinevo: the boxes as props, seed 1's best candidates with the\n"
      "constraint off and on as clips, side cameras, to render or open).",
      kinevo::app::RunEvolveExperimentsCommand},

@@ -132,9 +132,10 @@ core::Expected<Experiment> KickExperiment(const core::Project& p, const std::str
   e.wanted_class = "kick";
   e.toe = toe;
   e.original_toe_peak = top;
+  e.kicking_leg_section = side == "l_" ? "left_leg" : "right_leg";
   const glm::vec3 peak = fk->Pos(frame, toe);
   e.box.size = glm::vec3(0.25f, 0.2f, 0.25f);
-  e.box.center = peak + glm::vec3(0.0f, 0.20f + 0.5f * e.box.size.y, 0.0f);
+  e.box.center = peak + glm::vec3(0.0f, o.kick_box_rise + 0.5f * e.box.size.y, 0.0f);
   e.foot = {{toe, {}}, {s.FindJoint(side + "ankle"), {}}};
   const std::vector<std::string> dofs =
       DofsPresent(s, {side + "thigh.rx", side + "thigh.rz", side + "knee.rx", side + "ankle.rx",

@@ -37,6 +37,9 @@ struct ExperimentOptions {
   int population = 30;   // >= 4
   int generations = 30;  // >= 0
   int threads = 2;       // evaluation threads; results do not depend on it
+  // Kick: the box's underside this far above the original kick's highest
+  // toe point (metres; the documented experiment uses 0.20).
+  float kick_box_rise = 0.20f;
 };
 
 enum class ExperimentKind { kKick, kWalk };
@@ -59,13 +62,18 @@ struct Experiment {
   float original_toe_peak = 0.0f;
   // Walk: +1 or -1, the direction of travel along z.
   float forward = 1.0f;
+  // Kick: the classifier section of the kicking leg ("left_leg" or
+  // "right_leg", the bundled characters' section names); walk: "" (both
+  // legs are evolved).
+  std::string kicking_leg_section;
 };
 
 // Kick: base clip the character's kick ("kick", or "walker_kick" for the
 // walker); examples the kick and the jump with the kicking leg's thigh,
 // knee and ankle (and hips.rx, spine.rx where the skeleton has them) marked;
-// the box (0.25 x 0.20 x 0.25 m) floats with its underside 0.20 m above the
-// highest point of the original kick's toe, centred over it. Fitness: 1 x
+// the box (0.25 x 0.20 x 0.25 m) floats with its underside
+// options.kick_box_rise (0.20 m) above the highest point of the original
+// kick's toe, centred over it. Fitness: 1 x
 // box hits (toe tip or ankle) + 0.5 x (minus the toe's closest distance to
 // the box centre) + 1e-5 x jerk. Errors name the missing clip or joint.
 core::Expected<Experiment> KickExperiment(const core::Project& project,

@@ -102,6 +102,7 @@ TEST_F(ExperimentsTest, TheKickBoxFloatsTwentyCentimetresAboveTheOriginalToePeak
     EXPECT_EQ(e->foot[0].joint, e->toe);
     EXPECT_EQ(Skeleton(character).Joints()[static_cast<size_t>(e->foot[1].joint)].name,
               toe.substr(0, 2) + "ankle");
+    EXPECT_EQ(e->kicking_leg_section, toe.substr(0, 2) == "l_" ? "left_leg" : "right_leg");
   }
 }
 
