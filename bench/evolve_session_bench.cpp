@@ -16,7 +16,9 @@
 //   BM_Breeding                           ... selection, crossover, mutation,
 //                                         copying (a trivial objective)
 //
-// Counter "per_generation" is seconds per generation.
+// Counter "per_generation" is seconds per generation. BM_Generation's CPU
+// column is the process's CPU time (all threads): on a loaded machine it is
+// the work a generation costs, where the wall time also holds the waits.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -163,6 +165,7 @@ BENCHMARK(BM_Generation)
     ->Args({0, 1})
     ->Args({0, 2})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()  // the CPU column counts both evaluation threads
     ->UseRealTime();
 
 void BM_BakeAndFk(benchmark::State& state) {
