@@ -228,6 +228,22 @@ TEST_F(ExperimentsTest, TheSimulatedUserRaisesTheToeByRankingAlone) {
   EXPECT_EQ(again->favourite_toe, run->favourite_toe);
 }
 
+TEST_F(ExperimentsTest, TheSimulatedUserDoesNotDependOnTheThreadCount) {
+  auto one = KickExperiment(project_, "humanoid", options_);
+  options_.threads = 2;
+  auto two = KickExperiment(project_, "humanoid", options_);
+  ASSERT_TRUE(one.ok() && two.ok());
+  SimulatedUserOptions user;
+  user.grid = 12;
+  user.max_generations = 4;
+  user.threshold = 100.0f;  // never reached: all generations run
+  auto a = RunSimulatedUser(project_, *one, 3, user);
+  auto b = RunSimulatedUser(project_, *two, 3, user);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->favourite_toe.size(), 5u);
+  EXPECT_EQ(a->favourite_toe, b->favourite_toe);
+}
+
 TEST_F(ExperimentsTest, AnUnreachableThresholdIsReportedAsNotReached) {
   auto e = KickExperiment(project_, "walker", options_);
   ASSERT_TRUE(e.ok());
