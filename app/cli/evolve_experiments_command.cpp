@@ -38,6 +38,7 @@ struct Options {
   // leg's section (true); the walk's is always on the whole motion.
   bool kick_on_leg = false;
   std::string showcase;  // a folder: kick.kinevo and walk.kinevo to look at (empty: none)
+  int showcase_seed = 1;
   session::ExperimentOptions experiment;
 };
 
@@ -85,14 +86,14 @@ std::string AsciiPlot(const std::vector<double>& mean) {
 }
 
 // The project plus, for each character, the box of `experiment` as a prop
-// and seed 1's best candidate after all generations, without and with the
+// and the seed's best candidate after all generations, without and with the
 // constraint, as clips "<character>_constraint_off" / "_on": what the
 // tables count, to look at (kinevo-cli render, the editor). The demo's own
 // props are hidden.
 core::Status AddShowcase(core::Project& showcase, const core::Project& project,
                          const session::Experiment& experiment,
                          const std::shared_ptr<const learn::MotionClassifier>& classifier,
-                         double weight) {
+                         double weight, int seed) {
   for (core::Node& node : showcase.scene.nodes) {
     if (node.kind == core::NodeKind::kProp) node.visible = false;
   }
@@ -109,7 +110,7 @@ core::Status AddShowcase(core::Project& showcase, const core::Project& project,
                            origin + glm::vec3(2.6f * side, 1.0f, 0.5f),
                            glm::quat(std::cos(half_turn), 0.0f, std::sin(half_turn), 0.0f));
   for (const bool constrained : {false, true}) {
-    auto setup = session::MakeExperimentSetup(project, experiment, 1);
+    auto setup = session::MakeExperimentSetup(project, experiment, static_cast<uint64_t>(seed));
     if (!setup.ok()) return setup.status();
     if (constrained) {
       core::Status st =
@@ -157,6 +158,8 @@ bool ParseOptions(Args args, Options* o, std::string* error) {
       o->kick_on_leg = v == "leg";
     } else if (a == "--showcase") {
       o->showcase = std::string(v);
+    } else if (a == "--showcase-seed") {
+      if (!integer(1, 1000, &o->showcase_seed)) return false;
     } else if (a == "--project") {
       o->project = std::string(v);
     } else if (a == "--dataset") {
@@ -245,22 +248,26 @@ int RunEvolveExperimentsCommand(Args args) {
             << " / " << total << (misses.empty() ? "" : " (missed:" + misses + ")") << ".\n";
   }
 
-  std::ostringstream setups, table, curves;
+  std::ostringstream setups, table, curves, misses;
   table << "| experiment | character | constraint | success gen 0 | success gen 5 | success gen "
         << gens << " | recognised gen 0 | recognised gen 5 | recognised gen " << gens
         << " | mean best fitness gen 0 / 5 / " << gens << " |\n"
         << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, session::Experiment> kicks;
-  core::Project kick_showcase = *project, walk_showcase = *project;
-  for (const bool kick : {true, false}) {
+  // The kick, the kick whose arms may come from a punch, the walk.
+  std::vector<core::Project> showcases(3, *project);
+  for (const int variant : {0, 1, 2}) {
+    const bool kick = variant < 2;
+    session::ExperimentOptions eo = o.experiment;
+    eo.arms_from_punch = variant == 1;
     for (const std::string& character : characters) {
-      auto exp = kick ? session::KickExperiment(*project, character, o.experiment)
-                      : session::WalkExperiment(*project, character, o.experiment);
+      auto exp = kick ? session::KickExperiment(*project, character, eo)
+                      : session::WalkExperiment(*project, character, eo);
       if (!exp.ok()) return Fail(kSelf, exp.message());
-      if (kick) kicks[character] = *exp;
+      if (variant == 0) kicks[character] = *exp;
       if (!o.showcase.empty()) {
-        core::Status st = AddShowcase(kick ? kick_showcase : walk_showcase, *project, *exp,
-                                      classifiers[character], o.classifier_weight);
+        core::Status st = AddShowcase(showcases[static_cast<size_t>(variant)], *project, *exp,
+                                      classifiers[character], o.classifier_weight, o.showcase_seed);
         if (!st.ok()) return Fail(kSelf, st.message());
       }
       const learn::MotionClassifier& judge = *classifiers[character];
@@ -303,6 +310,17 @@ int RunEvolveExperimentsCommand(Args args) {
               << Count(CountAt(*runs, &R::recognised, 5), n) << " | "
               << Count(CountAt(*runs, &R::recognised, gens), n) << " | " << Fmt("%.3f", mean[0])
               << " / " << Fmt("%.3f", mean[5]) << " / " << Fmt("%.3f", mean.back()) << " |\n";
+        std::string missed;
+        for (size_t r = 0; r < runs->size(); ++r) {
+          const std::vector<bool>& rec = (*runs)[r].recognised;
+          if (!rec.empty() && !rec.back()) {
+            missed += (missed.empty() ? "" : ", ") + std::to_string(r + 1);
+          }
+        }
+        if (!missed.empty()) {
+          misses << "- " << exp->title << ", " << character << ", constraint "
+                 << (constrained ? "on" : "off") << ": seeds " << missed << "\n";
+        }
         curves << "\n**" << exp->title << ", " << character << ", constraint "
                << (constrained ? "on" : "off")
                << "** — mean over seeds of the best fitness per generation\n\n"
@@ -321,9 +339,12 @@ int RunEvolveExperimentsCommand(Args args) {
   if (!o.showcase.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.showcase, ec);
-    for (const auto& [name, p] : {std::pair{"kick", &kick_showcase}, {"walk", &walk_showcase}}) {
-      const std::string path = o.showcase + "/" + name + ".kinevo";
-      if (core::Status st = core::SaveProject(*p, path); !st.ok()) return Fail(kSelf, st.message());
+    const char* names[] = {"kick", "kick_punch_arms", "walk"};
+    for (size_t v = 0; v < showcases.size(); ++v) {
+      const std::string path = o.showcase + "/" + names[v] + ".kinevo";
+      if (core::Status st = core::SaveProject(showcases[v], path); !st.ok()) {
+        return Fail(kSelf, st.message());
+      }
       std::printf("wrote %s\n", path.c_str());
     }
   }
@@ -398,6 +419,10 @@ int RunEvolveExperimentsCommand(Args args) {
      << " m above the highest point the original kick's toe reaches, centred over it. "
         "Fitness = 1 x box hits (toe tip or ankle entries) + 0.5 x (minus the closest distance "
         "of the toe tip to the box centre) + 1e-5 x jerk penalty. "
+        "(1b) Kick, arms from a punch: the same, but the second example is the punch instead "
+        "of the jump and both arms' upper-arm and elbow DOFs are marked too, so a candidate may "
+        "take a punch's arms while its leg kicks (nothing in the fitness but the classifier "
+        "cares what the arms do). "
         "(2) Walk: base clip the walk, made to travel by a hips.tz ramp at the speed of its "
         "stance foot (the demo's walks are in place); examples the walk and the run, both legs' "
         "thigh, knee and ankle marked. The box stands on the floor where the original right "
@@ -418,7 +443,9 @@ int RunEvolveExperimentsCommand(Args args) {
         "walker and the walker's bundled sections are used):\n\n"
      << trained.str() << "\n"
      << setups.str() << "\n## Success and recognition\n\n"
-     << table.str()
+     << table.str() << "\nSeeds whose best candidate after " << gens
+     << " generations is not recognised as its class:\n\n"
+     << (misses.str().empty() ? std::string("- none\n") : misses.str())
      << "\n## A simulated user: ranking-only evolution\n\n"
         "A script plays the user: each generation it ranks the candidates it sees by the "
         "highest point their kicking toe reaches (a criterion the GA is never given: the "

@@ -73,9 +73,11 @@ constexpr Subcommand kSubcommands[] = {
      "--classifier-weight W (default 1), --user-rise METRES (default 0.25),\n"
      "--grid N (default 12), --kick-constraint-on whole|leg (default whole:\n"
      "the whole motion must be a kick; leg: the kicking leg's section),\n"
-     "--showcase DIR (writes DIR/kick.kinevo and\n"
-     "DIR/walk.kinevo: the boxes as props, seed 1's best candidates with the\n"
-     "constraint off and on as clips, side cameras, to render or open).",
+     "--kick-box-rise METRES (default 0.20), --showcase DIR (writes\n"
+     "DIR/kick.kinevo, DIR/kick_punch_arms.kinevo and DIR/walk.kinevo: the\n"
+     "boxes as props, the best candidates of seed N (--showcase-seed N,\n"
+     "default 1) with the constraint off and on as clips, side cameras, to\n"
+     "render or open). Also runs the kick with the arms free to take a punch's.",
      kinevo::app::RunEvolveExperimentsCommand},
     {"export", "PROJECT (--clip NAME ... | --all) -o FILE.glb|FILE.gltf",
      "export clips to glTF 2.0",

@@ -106,7 +106,8 @@ core::Expected<Experiment> KickExperiment(const core::Project& p, const std::str
                                           const ExperimentOptions& o) {
   const bool walker = character == "walker";
   const std::string kick = walker ? "walker_kick" : "kick";
-  const std::string other = walker ? "walker_jump" : "jump";
+  const std::string other =
+      o.arms_from_punch ? (walker ? "walker_punch" : "punch") : (walker ? "walker_jump" : "jump");
   auto found = Find(p, character, kick, {"l_toe_tip", "r_toe_tip", "l_ankle", "r_ankle"});
   if (!found.ok()) return found.status();
   if (p.FindClip(other) < 0) {
@@ -127,7 +128,7 @@ core::Expected<Experiment> KickExperiment(const core::Project& p, const std::str
   const std::string side = s.Joints()[static_cast<size_t>(toe)].name.substr(0, 2);  // "l_" / "r_"
   Experiment e;
   e.kind = ExperimentKind::kKick;
-  e.title = "kick a raised box";
+  e.title = o.arms_from_punch ? "kick a raised box, arms from a punch" : "kick a raised box";
   e.character = character;
   e.wanted_class = "kick";
   e.toe = toe;
@@ -137,9 +138,16 @@ core::Expected<Experiment> KickExperiment(const core::Project& p, const std::str
   e.box.size = glm::vec3(0.25f, 0.2f, 0.25f);
   e.box.center = peak + glm::vec3(0.0f, o.kick_box_rise + 0.5f * e.box.size.y, 0.0f);
   e.foot = {{toe, {}}, {s.FindJoint(side + "ankle"), {}}};
-  const std::vector<std::string> dofs =
+  std::vector<std::string> dofs =
       DofsPresent(s, {side + "thigh.rx", side + "thigh.rz", side + "knee.rx", side + "ankle.rx",
                       "hips.rx", "spine.rx"});
+  if (o.arms_from_punch) {
+    for (const std::string& arm :
+         DofsPresent(s, {"l_upper_arm.rx", "l_upper_arm.rz", "l_elbow.rx", "r_upper_arm.rx",
+                         "r_upper_arm.rz", "r_elbow.rx"})) {
+      dofs.push_back(arm);
+    }
+  }
   const json box = {{"center", Vec(e.box.center)}, {"size", Vec(e.box.size)}};
   e.config = GaSettings(o, 0.08);
   e.config["character"] = character;

@@ -40,6 +40,11 @@ struct ExperimentOptions {
   // Kick: the box's underside this far above the original kick's highest
   // toe point (metres; the documented experiment uses 0.20).
   float kick_box_rise = 0.20f;
+  // Kick: the second example is the character's punch instead of its jump,
+  // and both arms' DOFs are marked as well (upper arm and elbow), so a
+  // candidate may take a punch's arms while its leg kicks the box — a test
+  // of whether the evolved motion is still a kick.
+  bool arms_from_punch = false;
 };
 
 enum class ExperimentKind { kKick, kWalk };

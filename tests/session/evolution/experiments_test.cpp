@@ -119,6 +119,24 @@ TEST_F(ExperimentsTest, TheWalkBoxStandsOnTheFloorThreeCentimetresAboveTheSwing)
   }
 }
 
+TEST_F(ExperimentsTest, TheArmsFromAPunchVariantMarksBothArmsInTheKickAndThePunch) {
+  options_.arms_from_punch = true;
+  auto e = KickExperiment(project_, "humanoid", options_);
+  ASSERT_TRUE(e.ok()) << e.message();
+  const nlohmann::json& examples = e->config["examples"];
+  ASSERT_EQ(examples.size(), 2u);
+  EXPECT_EQ(examples[0]["clip"], "kick");
+  EXPECT_EQ(examples[1]["clip"], "punch");
+  std::vector<std::string> dofs = examples[1]["dofs"];
+  EXPECT_EQ(dofs.size(), 12u);  // 4 of the leg, hips.rx, spine.rx, 3 per arm
+  EXPECT_NE(std::find(dofs.begin(), dofs.end(), "l_elbow.rx"), dofs.end());
+  EXPECT_NE(std::find(dofs.begin(), dofs.end(), "r_upper_arm.rz"), dofs.end());
+  auto setup = MakeExperimentSetup(project_, *e, 1);
+  ASSERT_TRUE(setup.ok()) << setup.message();
+  EXPECT_EQ(setup->limits.size(), 12u);
+  EXPECT_FALSE(Succeeded(*e, *setup->problem, OriginalGenome(*setup)));
+}
+
 TEST_F(ExperimentsTest, TheOriginalMotionsFail) {
   for (const bool kick : {true, false}) {
     for (const std::string character : {"walker", "humanoid"}) {
