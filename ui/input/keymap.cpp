@@ -16,13 +16,14 @@ constexpr Chord CtrlShift(Key key) {
   return {key, static_cast<uint8_t>(kModCtrl | kModShift)};
 }
 
-constexpr std::array<Shortcut, 18> kDefaultShortcuts = {{
+constexpr std::array<Shortcut, 19> kDefaultShortcuts = {{
     {Action::kPlayPause, Plain(Key::kSpace)},
     {Action::kInsertKey, Plain(Key::kI)},
     {Action::kDeleteKeys, Plain(Key::kDelete)},
     {Action::kDeleteKeys, Plain(Key::kX)},
     {Action::kUndo, Ctrl(Key::kZ)},
     {Action::kRedo, CtrlShift(Key::kZ)},
+    {Action::kRedo, Ctrl(Key::kY)},  // Maya's and most Windows tools' redo; menus show the first
     {Action::kNew, Ctrl(Key::kN)},
     {Action::kOpen, Ctrl(Key::kO)},
     {Action::kSave, Ctrl(Key::kS)},

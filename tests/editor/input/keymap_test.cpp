@@ -34,13 +34,15 @@ TEST(KeymapTest, DefaultBindsNoChordTwice) {
   for (const Shortcut& s : keymap.shortcuts()) {
     EXPECT_TRUE(seen.insert({s.chord.key, s.chord.mods}).second) << ChordName(s.chord);
   }
-  EXPECT_EQ(seen.size(), 18u);
+  EXPECT_EQ(seen.size(), 19u);
 }
 
 TEST(KeymapTest, LookupNeedsTheExactModifiers) {
   const Keymap keymap = Keymap::Default();
   EXPECT_EQ(keymap.Lookup({Key::kZ, kModCtrl}), Action::kUndo);
   EXPECT_EQ(keymap.Lookup({Key::kZ, kCtrlShift}), Action::kRedo);
+  EXPECT_EQ(keymap.Lookup({Key::kY, kModCtrl}), Action::kRedo);  // both redo chords
+  EXPECT_EQ(keymap.Lookup({Key::kY, kModNone}), std::nullopt);
   EXPECT_EQ(keymap.Lookup({Key::kZ, kModNone}), std::nullopt);
   EXPECT_EQ(keymap.Lookup({Key::kZ, kModCtrl | kModAlt}), std::nullopt);
   EXPECT_EQ(keymap.Lookup({Key::kI, kModNone}), Action::kInsertKey);
