@@ -50,7 +50,13 @@ const std::string& Renderer::present_note() const {
 core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                                  const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                                  Rgba8Image* capture) {
-  return impl_->DrawFrame(geometry, view_proj, eye, rect, ui, capture);
+  const SceneView view{&geometry, view_proj, eye, rect};
+  return impl_->DrawFrame(std::span<const SceneView>(&view, 1), ui, capture);
+}
+
+core::Status Renderer::DrawFrame(std::span<const SceneView> views, ImDrawData* ui,
+                                 Rgba8Image* capture) {
+  return impl_->DrawFrame(views, ui, capture);
 }
 
 core::Status Renderer::RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,

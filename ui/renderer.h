@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,15 @@ struct ViewportRect {
   float x = 0, y = 0, width = 1, height = 1;  // framebuffer pixels
 };
 
+// One view of a frame: `geometry` drawn into `rect` from its own camera.
+// Several views share the frame's one render pass (the Evolve grid's tiles).
+struct SceneView {
+  const SceneGeometry* geometry = nullptr;  // not owned; nullptr draws nothing
+  glm::mat4 view_proj{1.0f};
+  glm::vec3 eye{0.0f};
+  ViewportRect rect;
+};
+
 class Renderer {
  public:
   Renderer();
@@ -89,6 +99,11 @@ class Renderer {
   core::Status DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                          const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                          Rgba8Image* capture);
+  // The same with any number of views, each cleared to the viewport colour
+  // and clipped to its rectangle (its own viewport and scissor), all in one
+  // render pass and one vertex upload, then the ImGui draw data over them.
+  // The views' geometry is copied before the call returns.
+  core::Status DrawFrame(std::span<const SceneView> views, ImDrawData* ui, Rgba8Image* capture);
   // Offscreen mode: renders the scene over the whole image, waits for it and
   // reads it back into `out`.
   core::Status RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,

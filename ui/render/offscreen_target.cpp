@@ -130,7 +130,8 @@ core::Status Renderer::Impl::RenderOffscreen(const SceneGeometry& geometry,
   vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
   const ViewportRect whole{0.0f, 0.0f, static_cast<float>(extent_.width),
                            static_cast<float>(extent_.height)};
-  if (core::Status s = RecordScene(slot, geometry, view_proj, eye, whole); !s) return s;
+  const SceneView view{&geometry, view_proj, eye, whole};
+  if (core::Status s = RecordScenes(slot, std::span<const SceneView>(&view, 1)); !s) return s;
   vkCmdEndRenderPass(cmd);
   RecordCopyToReadback(cmd, offscreen_image_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                        readback_buffer_);

@@ -190,9 +190,8 @@ void Renderer::Impl::WaitIdle() {
   vkDeviceWaitIdle(device_);
 }
 
-core::Status Renderer::Impl::DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
-                                       const glm::vec3& eye, const ViewportRect& rect,
-                                       ImDrawData* ui, Rgba8Image* capture) {
+core::Status Renderer::Impl::DrawFrame(std::span<const SceneView> views, ImDrawData* ui,
+                                       Rgba8Image* capture) {
   if (offscreen_) return core::Status::Error("DrawFrame needs a window; use RenderOffscreen");
   FrameSlot& slot = frames_[frame_index_];
   using Clock = std::chrono::steady_clock;
@@ -273,7 +272,7 @@ core::Status Renderer::Impl::DrawFrame(const SceneGeometry& geometry, const glm:
   rp.clearValueCount = 2;
   rp.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
-  if (core::Status s = RecordScene(slot, geometry, view_proj, eye, rect); !s) return s;
+  if (core::Status s = RecordScenes(slot, views); !s) return s;
   if (ui != nullptr && imgui_ready_) ImGui_ImplVulkan_RenderDrawData(ui, cmd);
   vkCmdEndRenderPass(cmd);
   if (shm_) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <span>
 #include <string>
 
 #include "ui/render/vulkan_renderer.h"
@@ -147,61 +148,81 @@ core::Status Renderer::Impl::EnsureVertexCapacity(FrameSlot& slot, size_t bytes)
   return core::Status::Ok();
 }
 
-core::Status Renderer::Impl::RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
-                                         const glm::mat4& view_proj, const glm::vec3& eye,
-                                         const ViewportRect& rect) {
-  // One persistently mapped buffer per frame slot: lines, then triangle
-  // vertices, then triangle indices.
-  const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
-  const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
-  const size_t index_offset = line_bytes + tri_bytes;
-  const size_t index_bytes = geometry.indices.size() * sizeof(uint32_t);
-  if (core::Status s = EnsureVertexCapacity(slot, index_offset + index_bytes); !s) return s;
+core::Status Renderer::Impl::RecordScenes(FrameSlot& slot, std::span<const SceneView> views) {
+  // One persistently mapped buffer per frame slot holds every view's
+  // geometry, view after view: its lines, then its triangle vertices, then
+  // its triangle indices. One upload, one render pass, one draw pair per
+  // view with its own viewport and scissor (the Evolve grid's 12 tiles are
+  // 12 views, not 12 passes).
+  size_t total = 0;
+  for (const SceneView& v : views) {
+    if (v.geometry == nullptr) continue;
+    total += v.geometry->lines.size() * sizeof(Vertex) +
+             v.geometry->triangles.size() * sizeof(Vertex) +
+             v.geometry->indices.size() * sizeof(uint32_t);
+  }
+  if (core::Status s = EnsureVertexCapacity(slot, total); !s) return s;
   char* mapped = static_cast<char*>(slot.vertex_mapped);
-  if (line_bytes > 0) std::memcpy(mapped, geometry.lines.data(), line_bytes);
-  if (tri_bytes > 0) std::memcpy(mapped + line_bytes, geometry.triangles.data(), tri_bytes);
-  if (index_bytes > 0) std::memcpy(mapped + index_offset, geometry.indices.data(), index_bytes);
   VkCommandBuffer cmd = slot.command_buffer;
-  float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
-  float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
-  float x1 = std::clamp(rect.x + rect.width, x0, static_cast<float>(extent_.width));
-  float y1 = std::clamp(rect.y + rect.height, y0, static_cast<float>(extent_.height));
-  if (x1 - x0 < 1.0f || y1 - y0 < 1.0f) return core::Status::Ok();
-  VkRect2D area = {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
-                   {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
-  if (!offscreen_) {
-    // A slightly lighter backdrop distinguishes the viewport from panel gaps
-    // (offscreen, the whole image is cleared to it).
-    VkClearAttachment clear_view{};
-    clear_view.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
-    clear_view.colorAttachment = 0;
-    clear_view.clearValue.color = kViewportClear;
-    VkClearRect clear_rect{};
-    clear_rect.rect = area;
-    clear_rect.layerCount = 1;
-    vkCmdClearAttachments(cmd, 1, &clear_view, 1, &clear_rect);
-  }
-  VkViewport viewport{x0, y0, x1 - x0, y1 - y0, 0.0f, 1.0f};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
-  PushConstants pc{view_proj, glm::vec4(eye, 1.0f)};
-  VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &slot.vertex_buffer, &offset);
-  // Triangles first so the depth test rejects the grid fragments they hide
-  // before those are shaded; the grid never writes depth.
-  if (!geometry.indices.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(pc), &pc);
-    vkCmdBindIndexBuffer(cmd, slot.vertex_buffer, index_offset, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, static_cast<uint32_t>(geometry.indices.size()), 1, 0,
-                     static_cast<int32_t>(geometry.lines.size()), 0);
-  }
-  if (!geometry.lines.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(pc), &pc);
-    vkCmdDraw(cmd, static_cast<uint32_t>(geometry.lines.size()), 1, 0, 0);
+  size_t offset = 0;
+  for (const SceneView& v : views) {
+    if (v.geometry == nullptr) continue;
+    const SceneGeometry& geometry = *v.geometry;
+    const size_t line_bytes = geometry.lines.size() * sizeof(Vertex);
+    const size_t tri_bytes = geometry.triangles.size() * sizeof(Vertex);
+    const size_t index_bytes = geometry.indices.size() * sizeof(uint32_t);
+    const size_t line_offset = offset;
+    const size_t tri_offset = line_offset + line_bytes;
+    const size_t index_offset = tri_offset + tri_bytes;
+    offset = index_offset + index_bytes;
+    if (line_bytes > 0) std::memcpy(mapped + line_offset, geometry.lines.data(), line_bytes);
+    if (tri_bytes > 0) std::memcpy(mapped + tri_offset, geometry.triangles.data(), tri_bytes);
+    if (index_bytes > 0) {
+      std::memcpy(mapped + index_offset, geometry.indices.data(), index_bytes);
+    }
+    const ViewportRect& rect = v.rect;
+    float x0 = std::clamp(rect.x, 0.0f, static_cast<float>(extent_.width));
+    float y0 = std::clamp(rect.y, 0.0f, static_cast<float>(extent_.height));
+    float x1 = std::clamp(rect.x + rect.width, x0, static_cast<float>(extent_.width));
+    float y1 = std::clamp(rect.y + rect.height, y0, static_cast<float>(extent_.height));
+    if (x1 - x0 < 1.0f || y1 - y0 < 1.0f) continue;
+    VkRect2D area = {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
+                     {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
+    if (!offscreen_) {
+      // A slightly lighter backdrop distinguishes the viewport from panel gaps
+      // (offscreen, the whole image is cleared to it).
+      VkClearAttachment clear_view{};
+      clear_view.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+      clear_view.colorAttachment = 0;
+      clear_view.clearValue.color = kViewportClear;
+      VkClearRect clear_rect{};
+      clear_rect.rect = area;
+      clear_rect.layerCount = 1;
+      vkCmdClearAttachments(cmd, 1, &clear_view, 1, &clear_rect);
+    }
+    VkViewport viewport{x0, y0, x1 - x0, y1 - y0, 0.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &area);
+    PushConstants pc{v.view_proj, glm::vec4(v.eye, 1.0f)};
+    // Triangles first so the depth test rejects the grid fragments they hide
+    // before those are shaded; the grid never writes depth.
+    if (!geometry.indices.empty()) {
+      VkDeviceSize vertex_offset = tri_offset;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &slot.vertex_buffer, &vertex_offset);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline_);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(pc), &pc);
+      vkCmdBindIndexBuffer(cmd, slot.vertex_buffer, index_offset, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, static_cast<uint32_t>(geometry.indices.size()), 1, 0, 0, 0);
+    }
+    if (!geometry.lines.empty()) {
+      VkDeviceSize vertex_offset = line_offset;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &slot.vertex_buffer, &vertex_offset);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(pc), &pc);
+      vkCmdDraw(cmd, static_cast<uint32_t>(geometry.lines.size()), 1, 0, 0);
+    }
   }
   return core::Status::Ok();
 }

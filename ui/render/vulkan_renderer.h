@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,7 @@ struct Renderer::Impl {
   core::Status InitOffscreen(int width, int height);
   core::Status InitImGui();
   std::string PresentModeName() const;
-  core::Status DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
-                         const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
-                         Rgba8Image* capture);
+  core::Status DrawFrame(std::span<const SceneView> views, ImDrawData* ui, Rgba8Image* capture);
   core::Status RenderOffscreen(const SceneGeometry& geometry, const glm::mat4& view_proj,
                                const glm::vec3& eye, RgbaFloatImage* out);
   void WaitIdle();
@@ -81,11 +80,9 @@ struct Renderer::Impl {
   core::Status CreateOffscreenTarget();
   core::Status EnsureVertexCapacity(FrameSlot& slot, size_t bytes);
   core::Status EnsureReadback(size_t bytes);
-  // Copies the geometry into the slot's buffer and records the scene draws
-  // into `rect` (render pass already begun).
-  core::Status RecordScene(FrameSlot& slot, const SceneGeometry& geometry,
-                           const glm::mat4& view_proj, const glm::vec3& eye,
-                           const ViewportRect& rect);
+  // Copies every view's geometry into the slot's buffer and records each
+  // view's draws into its rectangle (render pass already begun).
+  core::Status RecordScenes(FrameSlot& slot, std::span<const SceneView> views);
   void RecordCopyToReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout,
                             VkBuffer buffer);
 
