@@ -16,7 +16,7 @@ constexpr Chord CtrlShift(Key key) {
   return {key, static_cast<uint8_t>(kModCtrl | kModShift)};
 }
 
-constexpr std::array<Shortcut, 18> kDefaultShortcuts = {{
+constexpr std::array<Shortcut, 20> kDefaultShortcuts = {{
     {Action::kPlayPause, Plain(Key::kSpace)},
     {Action::kInsertKey, Plain(Key::kI)},
     {Action::kDeleteKeys, Plain(Key::kDelete)},
@@ -35,6 +35,8 @@ constexpr std::array<Shortcut, 18> kDefaultShortcuts = {{
     {Action::kPreviousFrame, Plain(Key::kLeft), true},
     {Action::kNextFrame, Plain(Key::kRight), true},
     {Action::kFrameAll, Plain(Key::kHome)},
+    {Action::kSwitchWorkspace, Ctrl(Key::kPageDown)},
+    {Action::kSwitchWorkspace, Ctrl(Key::kPageUp)},
 }};
 
 }  // namespace
@@ -124,6 +126,8 @@ const char* ActionName(Action action) {
       return "Next Frame";
     case Action::kFrameAll:
       return "Frame All";
+    case Action::kSwitchWorkspace:
+      return "Switch Workspace";
   }
   return "?";
 }

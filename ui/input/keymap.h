@@ -34,6 +34,7 @@ enum class Action {
   kPreviousFrame,    // Left, repeats while held
   kNextFrame,        // Right, repeats while held
   kFrameAll,         // Home: frame every character in the viewport
+  kSwitchWorkspace,  // Ctrl+PageDown, Ctrl+PageUp: Layout <-> Evolve (Blender's keys)
 };
 
 // One binding. An action may have several (Delete and X); a chord has at most

@@ -34,7 +34,14 @@ TEST(KeymapTest, DefaultBindsNoChordTwice) {
   for (const Shortcut& s : keymap.shortcuts()) {
     EXPECT_TRUE(seen.insert({s.chord.key, s.chord.mods}).second) << ChordName(s.chord);
   }
-  EXPECT_EQ(seen.size(), 18u);
+  EXPECT_EQ(seen.size(), 20u);
+}
+
+TEST(KeymapTest, WorkspaceKeysAreBlendersCtrlPageUpAndDown) {
+  const Keymap keymap = Keymap::Default();
+  EXPECT_EQ(keymap.Lookup({Key::kPageDown, kModCtrl}), Action::kSwitchWorkspace);
+  EXPECT_EQ(keymap.Lookup({Key::kPageUp, kModCtrl}), Action::kSwitchWorkspace);
+  EXPECT_EQ(keymap.Label(Action::kSwitchWorkspace), "Ctrl+Page Down");
 }
 
 TEST(KeymapTest, LookupNeedsTheExactModifiers) {
