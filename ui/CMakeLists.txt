@@ -11,7 +11,7 @@
 #                  OFF.
 
 # Headless files stay where callers already include them from (ui/*.h); the
-# folders edit/, pose/ and input/ are headless as a whole, so new files there
+# folders edit/, pose/, input/ and evolve/ are headless as a whole, so new files there
 # join the library without a CMake edit.
 set(editor_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/autosave.cpp
@@ -24,11 +24,13 @@ set(editor_sources
 file(GLOB editor_folder_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/edit/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pose/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/evolve/*.cpp)
 list(APPEND editor_sources ${editor_folder_sources})
 add_library(kinevo_editor STATIC ${editor_sources})
 target_include_directories(kinevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinevo_editor PUBLIC kinevo_core nlohmann_json::nlohmann_json)
+# kinevo_session: the Evolve workspace (ui/evolve) drives the evolution session.
+target_link_libraries(kinevo_editor PUBLIC kinevo_core kinevo_session nlohmann_json::nlohmann_json)
 
 option(KINEVO_BUILD_WINDOW "Build the editor's window (kinevo_ui, kinevo); OFF: only the headless kinevo_editor" ON)
 if(NOT KINEVO_BUILD_WINDOW)

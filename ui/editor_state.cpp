@@ -161,9 +161,9 @@ void EditorState::EvaluatePoses() {
   const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
     const int character = static_cast<int>(c);
-    const PoseResult& r = pose_pipelines[c].Evaluate(
-        chars[c].skeleton, SourceFor(project, clip, character),
-        {OverridesFor(overrides, character), {}}, time);
+    const PoseResult& r =
+        pose_pipelines[c].Evaluate(chars[c].skeleton, SourceFor(project, clip, character),
+                                   {OverridesFor(overrides, character), {}}, time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
   }
@@ -276,6 +276,17 @@ void EditorState::DeleteKeysAtFrame() {
   }
   Execute(
       core::MacroCommand("Delete keys on " + sk.joint(selection.joint).name, std::move(commands)));
+}
+
+}  // namespace kinevo::ui
+
+#include "ui/evolve/evolve_workspace.h"
+
+namespace kinevo::ui {
+
+EvolveWorkspace& EditorState::evolve() {
+  if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();
+  return *evolve_;
 }
 
 }  // namespace kinevo::ui

@@ -24,6 +24,8 @@
 
 namespace kinevo::ui {
 
+class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
+
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
 // Screen rectangles of the fixed layout, in ImGui (window) pixels. Computed
@@ -126,6 +128,12 @@ class EditorState {
   bool start_screen_requested = false;
   bool start_screen_open = false;  // kept up to date by the start screen, for scripts
 
+  // ---- evolution (ui/evolve/evolve_workspace.h) ----
+  // The Evolve workspace: setup, generation jobs, grid, ranking, history,
+  // keep. Made on first use; it follows the project's evolution document
+  // by itself (undo, redo, Open), so SetProject needs not touch it.
+  EvolveWorkspace& evolve();
+
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.
   void SetProject(core::Project p, std::string from_path);
@@ -177,6 +185,11 @@ class EditorState {
   void KeySelectedJoint();
   // Deletes the keys at the current frame on the selected joint's DOFs.
   void DeleteKeysAtFrame();
+
+ private:
+  // shared_ptr: the workspace's type stays incomplete here (this header is
+  // included everywhere; the workspace pulls in the session layer).
+  std::shared_ptr<EvolveWorkspace> evolve_;
 };
 
 }  // namespace kinevo::ui

@@ -65,7 +65,48 @@ core::Status GeneticAlgorithm::Initialize(std::vector<Genome> initial) {
   next_id_ = population_.size();
   generation_ = 0;
   last_evaluations_ = static_cast<int>(population_.size());
-  cancel_.store(false);
+  return core::Status::Ok();
+}
+
+core::Status GeneticAlgorithm::Restore(std::vector<Individual> population, int generation,
+                                       uint64_t next_id) {
+  auto fail = [](const std::string& what) { return core::Status::Error("evolution: " + what); };
+  if (population.size() < 2) {
+    return fail("a restored population needs at least 2 individuals, got " +
+                std::to_string(population.size()));
+  }
+  if (generation < 0) return fail("restored generation " + std::to_string(generation) + " < 0");
+  std::vector<uint64_t> ids;
+  ids.reserve(population.size());
+  for (size_t i = 0; i < population.size(); ++i) {
+    const Individual& ind = population[i];
+    const std::string who =
+        "restored individual " + std::to_string(i) + " (id " + std::to_string(ind.id) + "): ";
+    if (core::Status st = ValidateGenome(ind.genome, limits_); !st.ok()) {
+      return fail(who + st.message());
+    }
+    for (int s = 0; s < ind.genome.GeneCount(); ++s) {
+      const int dof = ind.genome.genes[static_cast<size_t>(s)].dof;
+      const int first = population[0].genome.genes[static_cast<size_t>(s)].dof;
+      if (dof != first) {
+        return fail(who + "gene " + std::to_string(s) + " animates DOF " + std::to_string(dof) +
+                    " but individual 0's animates DOF " + std::to_string(first));
+      }
+    }
+    if (ind.id >= next_id) {
+      return fail(who + "the id is not below the next id " + std::to_string(next_id));
+    }
+    ids.push_back(ind.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  if (auto dup = std::adjacent_find(ids.begin(), ids.end()); dup != ids.end()) {
+    return fail("restored population: id " + std::to_string(*dup) + " appears twice");
+  }
+  population_ = std::move(population);
+  generation_ = generation;
+  next_id_ = next_id;
+  last_evaluations_ = 0;
+  parents_.clear();
   return core::Status::Ok();
 }
 
@@ -127,9 +168,10 @@ void GeneticAlgorithm::Step() {
   assert(!population_.empty() && "Initialize first");
   const int n = static_cast<int>(population_.size());
   if (config_.variant == GaVariant::kSimple) {
-    const int elites = std::clamp(config_.elitism, 0, n);
-    std::vector<int> order(static_cast<size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
+    // Elites come from the breeding pool: with picked parents, the fittest
+    // of those.
+    std::vector<int> order = ParentPool();
+    const int elites = std::clamp(config_.elitism, 0, static_cast<int>(order.size()));
     std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
       return Fitter(population_[static_cast<size_t>(x)].fitness,
                     population_[static_cast<size_t>(y)].fitness);
@@ -181,14 +223,15 @@ void GeneticAlgorithm::Step() {
     }
     last_evaluations_ = m;
   }
+  parents_.clear();
   ++generation_;
 }
 
 RunResult GeneticAlgorithm::Run(int generations, const ProgressCallback& progress) {
   RunResult result;
-  cancel_.store(false);
   for (int i = 0; i < generations; ++i) {
-    if (cancel_.load()) {
+    // exchange: the run that stops consumes the request.
+    if (cancel_.exchange(false)) {
       result.cancelled = true;
       break;
     }
@@ -199,6 +242,9 @@ RunResult GeneticAlgorithm::Run(int generations, const ProgressCallback& progres
       break;
     }
   }
+  // A request that came during the last generation was meant for this run,
+  // which ended anyway: it must not stop the next one.
+  if (result.generations > 0 && result.generations == generations) cancel_.store(false);
   return result;
 }
 

@@ -109,12 +109,38 @@ class GeneticAlgorithm {
   // Initialize must have succeeded.
   void Step();
 
+  // Restores a stored generation exactly (a resumed session): the
+  // population with its ids and fitness (not re-evaluated), the generation
+  // number and the next id to give. Validated like Initialize, plus unique
+  // ids below next_id and generation >= 0; the message names the bad
+  // individual ("evolution: restored individual 3 (id 17): ..."). Fails
+  // leaving the GA as it was.
+  core::Status Restore(std::vector<Individual> population, int generation, uint64_t next_id);
+
   // Steps `generations` times, calling `progress` after each; stops early
-  // when it returns false or RequestCancel() was called.
+  // when it returns false or a cancel was requested. A cancel requested
+  // before Run stops it before its first step; the run that stops consumes
+  // the request.
   RunResult Run(int generations, const ProgressCallback& progress = {});
 
-  // Thread-safe: asks a Run in progress to stop after the current generation.
+  // Thread-safe: asks a Run (in progress or the next one) to stop after the
+  // current generation.
   void RequestCancel() { cancel_.store(true); }
+  // Drops a pending cancel request.
+  void ClearCancel() { cancel_.store(false); }
+  bool CancelRequested() const { return cancel_.load(); }
+
+  // Salts the breeding streams: 0 (the default) is the plain run; another
+  // value draws every later generation from different streams of the same
+  // seed (a branch of the history). Between steps.
+  void SetStreamSalt(uint64_t salt) { salt_ = salt; }
+  uint64_t stream_salt() const { return salt_; }
+  // The next Step breeds only from the individuals with these ids (the
+  // user's "pick as parent"); a simple GA's elites are then the fittest of
+  // them. Unknown ids are ignored; empty (or all unknown) breeds from the
+  // whole population. Cleared by that Step.
+  void SetParents(std::vector<uint64_t> ids) { parents_ = std::move(ids); }
+  uint64_t next_id() const { return next_id_; }
 
   // Evaluates the whole population again, e.g. after the user changed the
   // ranking that a fitness term reads.
@@ -132,6 +158,8 @@ class GeneticAlgorithm {
   // Breeds `count` children from the current population into `out`.
   void Breed(int count, std::vector<Individual>& out);
   void Evaluate(std::vector<Individual>& individuals, size_t begin);
+  // Indices of the breeding pool: the picked parents, or everyone.
+  std::vector<int> ParentPool() const;
 
   GaConfig config_;
   std::vector<GeneLimits> limits_;
@@ -142,6 +170,8 @@ class GeneticAlgorithm {
   int last_evaluations_ = 0;
   uint64_t next_id_ = 0;
   std::atomic<bool> cancel_{false};
+  uint64_t salt_ = 0;
+  std::vector<uint64_t> parents_;
 };
 
 }  // namespace kinevo::evolve

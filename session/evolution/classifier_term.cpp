@@ -1,5 +1,6 @@
 #include "session/evolution/classifier_term.h"
 
+#include "core/base/json_reader.h"
 #include "learn/classifier/motion_classifier.h"
 
 namespace kinevo::session {
@@ -14,12 +15,41 @@ ClassifierTerm::ClassifierTerm(std::shared_ptr<const learn::MotionClassifier> cl
       label_index_(label_index),
       section_index_(section_index) {}
 
+namespace {
+
+// The checks of Load and FromText on a read model; `model_file` names it.
+core::Expected<std::shared_ptr<const ClassifierTerm>> MakeTerm(
+    learn::MotionClassifier model, const std::string& model_file, const std::string& label,
+    ClassifierTerm::Mode mode, const std::string& section, const std::string& character,
+    const core::Skeleton& skeleton);
+
+}  // namespace
+
 core::Expected<std::shared_ptr<const ClassifierTerm>> ClassifierTerm::Load(
     const std::string& model_file, const std::string& label, Mode mode, const std::string& section,
     const std::string& character, const core::Skeleton& skeleton) {
   auto loaded = learn::LoadClassifier(model_file);
   if (!loaded.ok()) return core::Status::Error(loaded.message());
-  auto classifier = std::make_shared<const learn::MotionClassifier>(std::move(loaded.value()));
+  return MakeTerm(std::move(loaded.value()), model_file, label, mode, section, character, skeleton);
+}
+
+core::Expected<std::shared_ptr<const ClassifierTerm>> ClassifierTerm::FromText(
+    const std::string& text, const std::string& source, const std::string& label, Mode mode,
+    const std::string& section, const std::string& character, const core::Skeleton& skeleton) {
+  auto json = core::ParseJson(text, source);
+  if (!json.ok()) return json.status();
+  auto read = learn::ClassifierFromJson(*json, source);
+  if (!read.ok()) return read.status();
+  return MakeTerm(std::move(read.value()), source, label, mode, section, character, skeleton);
+}
+
+namespace {
+
+core::Expected<std::shared_ptr<const ClassifierTerm>> MakeTerm(
+    learn::MotionClassifier model, const std::string& model_file, const std::string& label,
+    ClassifierTerm::Mode mode, const std::string& section, const std::string& character,
+    const core::Skeleton& skeleton) {
+  auto classifier = std::make_shared<const learn::MotionClassifier>(std::move(model));
   if (!classifier->trained()) {
     return core::Status::Error(model_file + ": the classifier is not trained");
   }
@@ -53,6 +83,8 @@ core::Expected<std::shared_ptr<const ClassifierTerm>> ClassifierTerm::Load(
   if (core::Status st = term->Validate(skeleton); !st.ok()) return st;
   return term;
 }
+
+}  // namespace
 
 core::Status ClassifierTerm::Validate(const core::Skeleton& skeleton) const {
   for (const learn::Section& s : classifier_->config().sections) {

@@ -34,6 +34,15 @@ class ClassifierTerm : public evolve::ClassConstraintTerm {
       const std::string& model_file, const std::string& label, Mode mode,
       const std::string& section, const std::string& character, const core::Skeleton& skeleton);
 
+  // As Load, from the text learn::SaveClassifier writes (what the project
+  // keeps in extensions["classifier"]); `source` names it in messages.
+  static core::Expected<std::shared_ptr<const ClassifierTerm>> FromText(
+      const std::string& text, const std::string& source, const std::string& label, Mode mode,
+      const std::string& section, const std::string& character, const core::Skeleton& skeleton);
+
+  const learn::MotionClassifier& classifier() const { return *classifier_; }
+  const std::string& section() const { return section_; }
+
   // Fails when the classifier reads DOFs the skeleton does not have.
   core::Status Validate(const core::Skeleton& skeleton) const override;
   // The probability of label() for the candidate's baked motion; 0 when the

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
-#include "evolve/genome/genome_clip.h"
 #include "core/base/unique_name.h"
+#include "evolve/genome/genome_clip.h"
+#include "learn/classifier/motion_classifier.h"
+#include "session/evolution/classifier_term.h"
 
 namespace kinevo::session {
 
@@ -18,7 +21,62 @@ std::vector<evolve::Individual> SortBestFirst(std::vector<evolve::Individual> po
   return population;
 }
 
-EvolutionSession::EvolutionSession(EvolveSetup setup) : setup_(std::move(setup)) {}
+EvolutionSession::EvolutionSession(EvolveSetup setup) : setup_(std::move(setup)) {
+  document_.config = setup_.config;
+}
+
+core::Expected<EvolutionSession> EvolutionSession::FromConfig(const core::Project& project,
+                                                              const nlohmann::json& config,
+                                                              const std::string& source) {
+  auto setup = MakeEvolveSetup(project, config, source);
+  if (!setup.ok()) return setup.status();
+  return EvolutionSession(std::move(setup).value());
+}
+
+core::Expected<EvolutionSession> EvolutionSession::FromDocument(const core::Project& project,
+                                                                EvolutionDocument document,
+                                                                const std::string& source,
+                                                                int record) {
+  if (document.records.empty()) return core::Status::Error(source + ": no generation recorded");
+  if (record < 0) record = document.current;
+  if (record < 0 || static_cast<size_t>(record) >= document.records.size()) {
+    return core::Status::Error(source + ": no record " + std::to_string(record) + " (it holds " +
+                               std::to_string(document.records.size()) + ")");
+  }
+  auto setup = MakeEvolveSetup(project, document.config, source + " /config");
+  if (!setup.ok()) return setup.status();
+  EvolutionSession session(std::move(setup).value());
+  if (core::Status st = session.Validate(); !st.ok())
+    return core::Status::Error(source + ": " + st.message());
+  // The genes' DOFs must be the config's evolved DOFs, slot by slot.
+  const EvolveSetup& s = session.setup();
+  for (size_t r = 0; r < document.records.size(); ++r) {
+    const evolve::Genome& g = document.records[r].population.front().genome;
+    bool same = g.genes.size() == s.initial.front().genes.size();
+    for (size_t k = 0; same && k < g.genes.size(); ++k) {
+      same = g.genes[k].dof == s.initial.front().genes[k].dof;
+    }
+    if (!same) {
+      return core::Status::Error(source + " /generations/" + std::to_string(r) +
+                                 ": its genes do not animate the config's evolved DOFs");
+    }
+  }
+  session.ga_ = std::make_unique<evolve::GeneticAlgorithm>(s.ga, s.limits,
+                                                           evolve::MakeEvaluatorFactory(s.problem));
+  session.document_ = std::move(document);
+  session.document_.config = s.config;
+  for (size_t r = 0; r < session.document_.records.size(); ++r) {
+    const EvolutionRecord& rec = session.document_.records[r];
+    std::vector<evolve::Individual> population = rec.population;
+    if (core::Status st = session.ga_->Restore(std::move(population), rec.generation, rec.next_id);
+        !st.ok()) {
+      return core::Status::Error(source + " /generations/" + std::to_string(r) + ": " +
+                                 st.message());
+    }
+  }
+  if (core::Status st = session.GoTo(record); !st.ok()) return st;
+  return session;
+}
 EvolutionSession::~EvolutionSession() = default;
 EvolutionSession::EvolutionSession(EvolutionSession&&) noexcept = default;
 EvolutionSession& EvolutionSession::operator=(EvolutionSession&&) noexcept = default;
@@ -57,27 +115,45 @@ core::Status EvolutionSession::Start() {
   if (core::Status st = Validate(); !st.ok()) return st;
   auto ga = std::make_unique<evolve::GeneticAlgorithm>(
       setup_.ga, setup_.limits, evolve::MakeEvaluatorFactory(setup_.problem));
+  if (setup_.ranking != nullptr) setup_.ranking->Clear();
   if (core::Status st = ga->Initialize(setup_.initial); !st.ok()) return st;
   ga_ = std::move(ga);
+  document_.records.clear();
+  document_.current = -1;
+  RecordGeneration(-1, 0);
   Publish();
   return core::Status::Ok();
 }
 
 evolve::GenerationStats EvolutionSession::Step() {
+  const int from = document_.current;
+  const int branch = BranchForStep(document_, from);
+  // Branch 0 is the plain run; branch b breeds from the seed's salted
+  // streams, so two branches of one record differ even with equal rankings.
+  ga_->SetStreamSalt(static_cast<uint64_t>(branch));
+  ga_->SetParents(document_.records[static_cast<size_t>(from)].parents);
   ga_->Step();
+  // The new children are unranked; the ranking term forgets the old ids
+  // (no re-evaluation: the carried-over elites keep the fitness they had).
+  if (setup_.ranking != nullptr) setup_.ranking->Clear();
+  RecordGeneration(from, branch);
   Publish();
   return ga_->Stats();
 }
 
 int EvolutionSession::Run(const evolve::ProgressCallback& progress) {
-  const int remaining = std::max(0, setup_.generations - ga_->generation());
-  return ga_
-      ->Run(remaining,
-            [&](const evolve::GenerationStats& stats) {
-              Publish();
-              return progress ? progress(stats) : true;
-            })
-      .generations;
+  int done = 0;
+  while (ga_->generation() < setup_.generations) {
+    // As GeneticAlgorithm::Run: the run that stops consumes the request.
+    if (ga_->CancelRequested()) {
+      ga_->ClearCancel();
+      break;
+    }
+    const evolve::GenerationStats stats = Step();
+    ++done;
+    if (progress && !progress(stats)) break;
+  }
+  return done;
 }
 
 void EvolutionSession::Publish() {
@@ -93,6 +169,159 @@ EvolutionProgress EvolutionSession::Latest() const {
 
 void EvolutionSession::RequestCancel() {
   if (ga_ != nullptr) ga_->RequestCancel();
+}
+
+void EvolutionSession::ClearCancel() {
+  if (ga_ != nullptr) ga_->ClearCancel();
+}
+
+void EvolutionSession::RecordGeneration(int parent, int branch) {
+  EvolutionRecord r;
+  r.parent = parent;
+  r.generation = ga_->generation();
+  r.next_id = ga_->next_id();
+  r.branch = branch;
+  r.population = ga_->population();
+  r.stats = ga_->Stats();
+  r.class_score = std::numeric_limits<double>::quiet_NaN();
+  if (!setup_.classifier_terms.empty()) {
+    // The plot's classifier curve: the mean score of the classifier terms.
+    evolve::CandidateBaker baker(setup_.problem);
+    double sum = 0.0;
+    for (const evolve::Individual& ind : r.population) {
+      const evolve::Candidate& c = baker.Bake(ind.genome, ind.id);
+      double term_sum = 0.0;
+      for (const auto& t : setup_.classifier_terms) term_sum += t->Evaluate(c);
+      sum += term_sum / static_cast<double>(setup_.classifier_terms.size());
+    }
+    r.class_score = sum / static_cast<double>(r.population.size());
+  }
+  document_.records.push_back(std::move(r));
+  document_.current = static_cast<int>(document_.records.size()) - 1;
+}
+
+core::Status EvolutionSession::GoTo(int record) {
+  if (ga_ == nullptr) return core::Status::Error("evolution session: not started");
+  if (record < 0 || static_cast<size_t>(record) >= document_.records.size()) {
+    return core::Status::Error("evolution session: no record " + std::to_string(record));
+  }
+  const EvolutionRecord& r = document_.records[static_cast<size_t>(record)];
+  if (core::Status st = ga_->Restore(r.population, r.generation, r.next_id); !st.ok()) return st;
+  document_.current = record;
+  // The stored fitness already holds the record's ranking; the term gets it
+  // back for the candidates a later re-ranking re-evaluates.
+  if (setup_.ranking != nullptr) setup_.ranking->SetRanking(r.ranking);
+  Publish();
+  return core::Status::Ok();
+}
+
+const std::vector<uint64_t>& EvolutionSession::ranking() const {
+  static const std::vector<uint64_t> kNone;
+  if (document_.current < 0) return kNone;
+  return document_.records[static_cast<size_t>(document_.current)].ranking;
+}
+
+const std::vector<uint64_t>& EvolutionSession::parents() const {
+  static const std::vector<uint64_t> kNone;
+  if (document_.current < 0) return kNone;
+  return document_.records[static_cast<size_t>(document_.current)].parents;
+}
+
+namespace {
+
+// Every id is a candidate of `population`, none twice; names the bad one.
+core::Status CheckIds(std::span<const uint64_t> ids,
+                      const std::vector<evolve::Individual>& population, const char* what) {
+  std::set<uint64_t> seen;
+  for (uint64_t id : ids) {
+    const bool known = std::any_of(population.begin(), population.end(),
+                                   [&](const evolve::Individual& i) { return i.id == id; });
+    if (!known) {
+      return core::Status::Error(std::string(what) + ": no candidate " + std::to_string(id) +
+                                 " in the current generation");
+    }
+    if (!seen.insert(id).second) {
+      return core::Status::Error(std::string(what) + ": candidate " + std::to_string(id) +
+                                 " listed twice");
+    }
+  }
+  return core::Status::Ok();
+}
+
+}  // namespace
+
+core::Status EvolutionSession::SetRanking(std::span<const uint64_t> best_first) {
+  if (ga_ == nullptr) return core::Status::Error("ranking: the session is not started");
+  if (core::Status st = CheckIds(best_first, ga_->population(), "ranking"); !st.ok()) return st;
+  EvolutionRecord& r = document_.records[static_cast<size_t>(document_.current)];
+  r.ranking.assign(best_first.begin(), best_first.end());
+  ApplyRanking();
+  return core::Status::Ok();
+}
+
+void EvolutionSession::ApplyRanking() {
+  EvolutionRecord& r = document_.records[static_cast<size_t>(document_.current)];
+  if (setup_.ranking != nullptr) {
+    setup_.ranking->SetRanking(r.ranking);
+    ga_->Reevaluate();
+    r.population = ga_->population();
+    r.stats = ga_->Stats();
+  }
+  Publish();
+}
+
+core::Status EvolutionSession::ThumbsUp(uint64_t id) {
+  std::vector<uint64_t> order{id};
+  for (uint64_t x : ranking()) {
+    if (x != id) order.push_back(x);
+  }
+  return SetRanking(order);
+}
+
+core::Status EvolutionSession::ThumbsDown(uint64_t id) {
+  std::vector<uint64_t> order;
+  for (uint64_t x : ranking()) {
+    if (x != id) order.push_back(x);
+  }
+  order.push_back(id);
+  return SetRanking(order);
+}
+
+core::Status EvolutionSession::SetParents(std::span<const uint64_t> ids) {
+  if (ga_ == nullptr) return core::Status::Error("pick as parent: the session is not started");
+  if (core::Status st = CheckIds(ids, ga_->population(), "pick as parent"); !st.ok()) return st;
+  document_.records[static_cast<size_t>(document_.current)].parents.assign(ids.begin(), ids.end());
+  return core::Status::Ok();
+}
+
+core::Expected<CandidateRecognition> EvolutionSession::RecognizeCandidate(
+    const evolve::Individual& individual) const {
+  if (setup_.classifier_terms.empty()) {
+    return core::Status::Error("recognise: the setup has no classifier term");
+  }
+  evolve::CandidateBaker baker(setup_.problem);
+  const evolve::Candidate& c = baker.Bake(individual.genome, individual.id);
+  const learn::MotionClassifier& model = setup_.classifier_terms.front()->classifier();
+  auto cls = model.Classify(*c.motion);
+  if (!cls.ok()) return cls.status();
+  CandidateRecognition out;
+  out.whole_label = cls->label;
+  if (cls->best >= 0) out.whole_probability = cls->probabilities[static_cast<size_t>(cls->best)];
+  for (const learn::SectionClassification& sec : cls->sections) {
+    const std::string label = sec.best >= 0 && static_cast<size_t>(sec.best) < model.labels().size()
+                                  ? model.labels()[static_cast<size_t>(sec.best)]
+                                  : std::string("?");
+    out.section_labels.push_back(sec.section + ": " + label);
+  }
+  double sum = 0.0;
+  for (const auto& t : setup_.classifier_terms) sum += t->Evaluate(c);
+  out.class_score = sum / static_cast<double>(setup_.classifier_terms.size());
+  return out;
+}
+
+core::BakedClip EvolutionSession::BakeCandidate(const evolve::Individual& individual) const {
+  evolve::CandidateBaker baker(setup_.problem);
+  return *baker.Bake(individual.genome, individual.id).motion;
 }
 
 int EvolutionSession::generation() const {

@@ -11,6 +11,10 @@
 #include <filesystem>
 #include <limits>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
+
 #include "core/base/json_reader.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
@@ -100,9 +104,38 @@ Status ReadBox(const JsonCursor& v, evolve::Box* out) {
   return Status::Ok();
 }
 
+// Member "prop" of a term: the prop's box in the character's model space.
+Status ReadProp(const JsonCursor& v, const core::Project& project, const std::string& character,
+                ModelSpaceBox* out) {
+  auto name = v.StringAt("prop");
+  if (!name.ok()) return name.status();
+  auto box = PropInModelSpace(project, character, *name);
+  if (!box.ok()) return v.ErrorAt("prop", box.message());
+  *out = *box;
+  return Status::Ok();
+}
+
+// A term's box: a scene prop ("prop") or a literal one ("box").
+Status ReadBoxOrProp(const JsonCursor& v, const core::Project& project,
+                     const std::string& character, evolve::Box* out) {
+  if (v.Has("prop")) {
+    if (v.Has("box")) return v.ErrorAt("prop", "give either \"prop\" or \"box\", not both");
+    ModelSpaceBox b;
+    KINEVO_TRY(ReadProp(v, project, character, &b));
+    out->center = b.center;
+    out->size = b.size;
+    if (!(b.size.x > 0 && b.size.y > 0 && b.size.z > 0)) {
+      return v.ErrorAt("prop", "the prop's box has an extent <= 0");
+    }
+    return Status::Ok();
+  }
+  return ReadBox(v, out);
+}
+
 Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
-    const JsonCursor& v, const std::string& character, const core::Skeleton& s,
-    std::span<const int> evolved, const std::filesystem::path& config_dir) {
+    const JsonCursor& v, const core::Project& project, const std::string& character,
+    const core::Skeleton& s, std::span<const int> evolved,
+    const std::filesystem::path& config_dir) {
   auto kind_or = v.StringAt("term");
   if (!kind_or.ok()) return kind_or.status();
   const std::string kind = *kind_or;
@@ -117,12 +150,21 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
         std::make_shared<evolve::MaxHeightTerm>(e, up));
   }
   if (kind == "target_distance") {
-    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joint", "offset", "target", "aggregate"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joint", "offset", "target", "prop", "aggregate"}));
     evolve::EffectorPoint e;
     glm::vec3 target{0.0f};
     std::string agg = "mean";
     KINEVO_TRY(ReadEffector(v, s, &e));
-    KINEVO_TRY(ReadVec3(v, "target", /*required=*/true, &target));
+    if (v.Has("prop")) {
+      if (v.Has("target")) {
+        return v.ErrorAt("prop", "give either \"prop\" or \"target\", not both");
+      }
+      ModelSpaceBox b;
+      KINEVO_TRY(ReadProp(v, project, character, &b));
+      target = b.center;
+    } else {
+      KINEVO_TRY(ReadVec3(v, "target", /*required=*/true, &target));
+    }
     KINEVO_TRY(v.OptionalString("aggregate", &agg));
     using A = evolve::TargetDistanceTerm::Aggregate;
     A a = A::kMean;
@@ -131,14 +173,13 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     } else if (agg == "final") {
       a = A::kFinal;
     } else if (agg != "mean") {
-      return v.ErrorAt("aggregate",
-                     "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
+      return v.ErrorAt("aggregate", "expected \"mean\", \"min\" or \"final\", got \"" + agg + "\"");
     }
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::TargetDistanceTerm>(e, target, a));
   }
   if (kind == "box_hits") {
-    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joints", "box"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "joints", "box", "prop"}));
     if (!v.Has("joints") || !v.value()["joints"].is_array() || v.value()["joints"].empty()) {
       return v.ErrorAt("joints", "expected a non-empty array of joints");
     }
@@ -158,15 +199,15 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
       foot.push_back(e);
     }
     evolve::Box box;
-    KINEVO_TRY(ReadBox(v, &box));
+    KINEVO_TRY(ReadBoxOrProp(v, project, character, &box));
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::BoxHitsTerm>(std::move(foot), box));
   }
   if (kind == "box_avoidance") {
-    KINEVO_TRY(v.ExpectKeys({"term", "weight", "box", "bone_samples"}));
+    KINEVO_TRY(v.ExpectKeys({"term", "weight", "box", "prop", "bone_samples"}));
     evolve::Box box;
     int samples = 3;
-    KINEVO_TRY(ReadBox(v, &box));
+    KINEVO_TRY(ReadBoxOrProp(v, project, character, &box));
     KINEVO_TRY(v.OptionalInteger("bone_samples", 0, 100, &samples));
     return std::shared_ptr<const evolve::FitnessTerm>(
         std::make_shared<evolve::BoxAvoidanceTerm>(box, samples));
@@ -205,20 +246,33 @@ Expected<std::shared_ptr<const evolve::FitnessTerm>> MakeTerm(
     if (mode != "must_be" && mode != "must_not_be") {
       return v.ErrorAt("mode", "expected \"must_be\" or \"must_not_be\", got \"" + mode + "\"");
     }
-    // A relative model path is relative to the config file.
-    std::filesystem::path model_path(*model);
-    if (model_path.is_relative() && !config_dir.empty()) model_path = config_dir / model_path;
-    auto term = ClassifierTerm::Load(
-        model_path.string(), *label,
-        mode == "must_be" ? ClassifierTerm::Mode::kMustBe : ClassifierTerm::Mode::kMustNotBe,
-        section, character, s);
+    const ClassifierTerm::Mode m =
+        mode == "must_be" ? ClassifierTerm::Mode::kMustBe : ClassifierTerm::Mode::kMustNotBe;
+    // "project": the classifier the Learn panel or `kinevo-cli train` saved
+    // in the project, in learn::SaveClassifier's text.
+    const auto saved = project.extensions.find("classifier");
+    if (*model == "project" && saved == project.extensions.end()) {
+      return v.ErrorAt("model",
+                       "the project has no trained classifier (train one in the Learn panel or "
+                       "with kinevo-cli train)");
+    }
+    auto load = [&]() -> Expected<std::shared_ptr<const ClassifierTerm>> {
+      if (*model == "project") {
+        return ClassifierTerm::FromText(saved->second, "the project's classifier", *label, m,
+                                        section, character, s);
+      }
+      // A relative model path is relative to the config file.
+      std::filesystem::path model_path(*model);
+      if (model_path.is_relative() && !config_dir.empty()) model_path = config_dir / model_path;
+      return ClassifierTerm::Load(model_path.string(), *label, m, section, character, s);
+    };
+    auto term = load();
     if (!term.ok()) return v.Error(term.message());
     return std::shared_ptr<const evolve::FitnessTerm>(std::move(term.value()));
   }
-  return v.ErrorAt("term",
-                 "unknown term \"" + kind +
-                     "\" (max_height, target_distance, box_hits, box_avoidance, "
-                     "kick_duration, joint_limits, jerk, classifier)");
+  return v.ErrorAt("term", "unknown term \"" + kind +
+                               "\" (max_height, target_distance, box_hits, box_avoidance, "
+                               "kick_duration, joint_limits, jerk, classifier, ranking)");
 }
 
 // The GA settings: members of the config's root object `c`.
@@ -230,8 +284,7 @@ Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
   } else if (variant == "steady_state") {
     ga->variant = evolve::GaVariant::kSteadyState;
   } else {
-    return c.ErrorAt("variant",
-                   "expected \"simple\" or \"steady_state\", got \"" + variant + "\"");
+    return c.ErrorAt("variant", "expected \"simple\" or \"steady_state\", got \"" + variant + "\"");
   }
   if (c.Has("selection")) {
     const JsonCursor sel = *c.Member("selection");
@@ -245,8 +298,8 @@ Status ReadGa(const JsonCursor& c, evolve::GaConfig* ga) {
     } else if (method == "rank") {
       ga->selection.method = evolve::SelectionMethod::kRank;
     } else {
-      return sel.ErrorAt("method",
-                     "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
+      return sel.ErrorAt(
+          "method", "expected \"tournament\", \"roulette\" or \"rank\", got \"" + method + "\"");
     }
     KINEVO_TRY(sel.OptionalInteger("tournament_size", 1, 1000, &ga->selection.tournament_size));
     KINEVO_TRY(sel.OptionalNumber("rank_pressure", 1, 2, &ga->selection.rank_pressure));
@@ -397,6 +450,8 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
   setup.generations = settings.generations;
   setup.keep = settings.keep;
   setup.name_prefix = settings.name_prefix;
+  setup.ranking = settings.ranking;
+  setup.classifier_terms = settings.classifier_terms;
   setup.limits = evolve::GeneLimitsFor(skeleton, evolved, settings.max_points);
   const evolve::SlotChoices choices =
       evolve::MakeSlotChoices(skeleton, base, examples, evolved, settings.max_points);
@@ -507,11 +562,23 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   const JsonCursor fitness = *c.Member("fitness");
   for (size_t i = 0; i < fitness.size(); ++i) {
     const JsonCursor t = fitness.Element(i);
+    KINEVO_TRY(t.ExpectObject());
     double weight = 1.0;
     KINEVO_TRY(t.OptionalNumber("weight", kAnyLow, kAnyHigh, &weight));
-    auto term = MakeTerm(t, settings.character, skeleton, evolved,
+    if (t.value().contains("term") && t.value()["term"] == "ranking") {
+      // The user's ranking: one object the session re-ranks between steps.
+      KINEVO_TRY(t.ExpectKeys({"term", "weight"}));
+      if (settings.ranking != nullptr) return t.Error("a second ranking term");
+      settings.ranking = std::make_shared<evolve::RankingTerm>();
+      settings.fitness.Add(settings.ranking, weight);
+      continue;
+    }
+    auto term = MakeTerm(t, project, settings.character, skeleton, evolved,
                          std::filesystem::path(source).parent_path());
     if (!term.ok()) return term.status();
+    if (auto c = std::dynamic_pointer_cast<const ClassifierTerm>(term.value())) {
+      settings.classifier_terms.push_back(std::move(c));
+    }
     settings.fitness.Add(std::move(term.value()), weight);
   }
 
@@ -519,6 +586,7 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   // is left is the problem's own validation (a term against the skeleton).
   auto setup = MakeEvolveSetup(project, settings);
   if (!setup.ok()) return c.Error(setup.message());
+  setup->config = config;
   return setup;
 }
 
@@ -528,6 +596,36 @@ Expected<EvolveSetup> LoadEvolveSetup(const core::Project& project, const std::s
   auto config = core::ParseJson(text.value(), path);
   if (!config.ok()) return config.status();
   return MakeEvolveSetup(project, *config, path);
+}
+
+}  // namespace kinevo::session
+
+namespace kinevo::session {
+
+Expected<ModelSpaceBox> PropInModelSpace(const core::Project& project, const std::string& character,
+                                         const std::string& prop) {
+  const core::Scene& scene = project.scene;
+  const int c = scene.FindCharacter(character);
+  if (c < 0) return Status::Error("no character \"" + character + "\" in the scene");
+  const core::Prop* found = nullptr;
+  for (const core::Prop& p : scene.props) {
+    if (p.name == prop) found = &p;
+  }
+  if (found == nullptr) return Status::Error("no prop \"" + prop + "\" in the scene");
+  const std::vector<glm::mat4> world = scene.WorldMatrices();
+  const int cn = scene.characters[static_cast<size_t>(c)].node;
+  const glm::mat4 to_model =
+      cn >= 0 ? glm::inverse(world[static_cast<size_t>(cn)]) : glm::mat4(1.0f);
+  if (found->node < 0) return Status::Error("prop \"" + prop + "\" has no node");
+  const glm::mat4 m = to_model * world[static_cast<size_t>(found->node)];
+  ModelSpaceBox box;
+  box.center = glm::vec3(m[3]);
+  // Boxes are axis-aligned in the fitness terms: the extents scale with the
+  // node's (and character's) scale; a rotation of the prop is not followed.
+  const glm::vec3 scale(glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
+                        glm::length(glm::vec3(m[2])));
+  box.size = found->size * scale;
+  return box;
 }
 
 }  // namespace kinevo::session

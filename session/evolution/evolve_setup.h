@@ -13,9 +13,12 @@
 #include "core/base/status.h"
 #include "core/project/project.h"
 #include "evolve/fitness/motion_evaluator.h"
+#include "evolve/fitness/ranking.h"
 #include "evolve/ga/ga.h"
 
 namespace kinevo::session {
+
+class ClassifierTerm;
 
 // Settings turned into everything a run needs: made by MakeEvolveSetup
 // below (from EvolveSettings or a JSON config); a caller that builds one by
@@ -34,6 +37,15 @@ struct EvolveSetup {
   int generations = 30;                 // >= 0; EvolutionSession::Run steps this many
   int keep = 1;                         // the best `keep` candidates the CLI writes as clips, >= 1
   std::string name_prefix = "evolved";  // kept clips are "<prefix>_1", "<prefix>_2", ...
+  // The user's ranking term when the fitness has one ({"term": "ranking"}):
+  // the one object the session re-ranks between generations (the problem's
+  // fitness holds the same term). Null without one.
+  std::shared_ptr<evolve::RankingTerm> ranking;
+  // The classifier terms of the fitness, in config order (for recognising
+  // candidates in the grid).
+  std::vector<std::shared_ptr<const ClassifierTerm>> classifier_terms;
+  // The config this setup was read from (null when built from settings).
+  nlohmann::json config;
 };
 
 // What a panel fills (and the JSON config is read into): names of the
@@ -63,7 +75,22 @@ struct EvolveSettings {
   int keep = 1;          // in [1, population]
   std::string name_prefix = "evolved";
   evolve::WeightedSum fitness;  // at least one term
+  // The ranking term among `fitness`'s terms, if any (see EvolveSetup).
+  std::shared_ptr<evolve::RankingTerm> ranking;
+  std::vector<std::shared_ptr<const ClassifierTerm>> classifier_terms;
 };
+
+// Prop `prop` of the project's scene in the model space of `character` (the
+// fitness terms' space): its box's centre and size (size scaled by the
+// node's world scale; rotation ignored: boxes are axis-aligned). Errors name
+// the missing prop or character.
+struct ModelSpaceBox {
+  glm::vec3 center{0.0f};
+  glm::vec3 size{0.0f};
+};
+core::Expected<ModelSpaceBox> PropInModelSpace(const core::Project& project,
+                                               const std::string& character,
+                                               const std::string& prop);
 
 // Replaces the curve of DOF `rm.dof` of `skeleton` in `base` (adding the
 // channel when absent) by the ramp rm.rate * t, linear and extrapolated
@@ -87,7 +114,12 @@ core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
 // `source` (the config file) and the JSON path of the bad value:
 // "evolve.json /selection/tournament_size: expected an integer, got a string"
 // (core::JsonCursor's wording, core/base/json_reader.h).
-// A relative classifier model path is relative to `source`'s folder.
+// A relative classifier model path is relative to `source`'s folder; the
+// model "project" is the classifier saved in the project
+// (project.extensions["classifier"]). A box term or target_distance may
+// name a scene prop ("prop": NAME) instead of a literal box / target: its
+// box (position) in the character's model space (PropInModelSpace).
+// {"term": "ranking", "weight": w} is the user's ranking (EvolveSetup::ranking).
 core::Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project,
                                             const nlohmann::json& config,
                                             const std::string& source);

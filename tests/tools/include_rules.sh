@@ -41,7 +41,7 @@ check session "ui/|app/|$gfx" "session/ must not include ui, app, ImGui, GLFW or
 check assets "ui/|evolve/|learn/|session/|app/|$gfx" "assets/ code must build on core alone"
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
-editor_files=(ui/edit ui/pose ui/input ui/frame_pacing.h tests/editor)
+editor_files=(ui/edit ui/pose ui/input ui/evolve ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done
