@@ -14,6 +14,7 @@
 #include "ui/backend/key_input.h"
 #include "ui/editor_state.h"
 #include "ui/input/keymap.h"
+#include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/outliner.h"
@@ -45,21 +46,31 @@ struct Editor::Impl {
     ComputeLayout();
     state_.EvaluatePoses();
     HandleShortcuts();
+    evolve_.Poll(state_);
     menu_bar_.Draw(state_);
     menu_bar_.Tick(state_, ImGui::GetTime());
     outliner_.Draw(state_);
-    inspector_.Draw(state_);
-    timeline_.Draw(state_);
+    const bool evolve = state_.workspace == Workspace::kEvolve;
+    if (evolve) {
+      evolve_.Draw(state_, dt);  // the setup, grid and history in place of the three below
+    } else {
+      inspector_.Draw(state_);
+      timeline_.Draw(state_);
+    }
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
     SceneGeometry& geometry = geometry_;
-    BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
+    if (!evolve) BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
     const EditorLayout& l = state_.layout;
     const float aspect = l.view_size.x / std::max(l.view_size.y, 1.0f);
     const glm::mat4 view_proj = state_.camera.Projection(aspect) * state_.camera.View();
-    viewport_.HandleInput(state_, geometry, view_proj);
-    viewport_.DrawOverlay(state_, geometry, view_proj, selected_pixel);
+    if (!evolve) {
+      viewport_.HandleInput(state_, geometry, view_proj);
+      viewport_.DrawOverlay(state_, geometry, view_proj, selected_pixel);
+    } else if (selected_pixel != nullptr) {
+      *selected_pixel = glm::vec2(-1.0f);
+    }
     start_screen_.Draw(state_, menu_bar_);  // before the modals: see StartScreen::Draw
     menu_bar_.DrawModals(state_);           // last: see MenuBar::DrawModals
     ImGui::Render();
@@ -71,8 +82,10 @@ struct Editor::Impl {
     build_ms_ =
         std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - build_start)
             .count();
-    core::Status s = renderer_->DrawFrame(geometry, view_proj, state_.camera.Eye(), rect,
-                                          ImGui::GetDrawData(), capture);
+    core::Status s =
+        evolve ? renderer_->DrawFrame(evolve_.Views(fb.x, fb.y), ImGui::GetDrawData(), capture)
+               : renderer_->DrawFrame(geometry, view_proj, state_.camera.Eye(), rect,
+                                      ImGui::GetDrawData(), capture);
     state_.frame_ms.push_back(dt * 1000.0f);
     if (state_.frame_ms.size() > 120) state_.frame_ms.pop_front();
     return s;
@@ -102,9 +115,16 @@ struct Editor::Impl {
     if (io.WantTextInput || menu_bar_.ModalOpen() || start_screen_.IsOpen()) return;
     EditorState& s = state_;
     auto pressed = [&s](Action a) { return ActionPressed(s.keymap, a); };
+    if (pressed(Action::kSwitchWorkspace)) {
+      // Two workspaces: Blender's next and previous keys both switch to the other.
+      s.workspace = s.workspace == Workspace::kLayout ? Workspace::kEvolve : Workspace::kLayout;
+    }
+    // Keying, frame stepping and framing act on the Layout workspace's
+    // viewport and timeline, which the Evolve workspace hides.
+    const bool layout = s.workspace == Workspace::kLayout;
     if (pressed(Action::kPlayPause)) s.playing = !s.playing;
-    if (pressed(Action::kInsertKey)) s.KeySelectedJoint();
-    if (pressed(Action::kDeleteKeys) && !s.keys_panel_hovered) s.DeleteKeysAtFrame();
+    if (pressed(Action::kInsertKey) && layout) s.KeySelectedJoint();
+    if (pressed(Action::kDeleteKeys) && !s.keys_panel_hovered && layout) s.DeleteKeysAtFrame();
     if (pressed(Action::kUndo)) s.Undo();
     if (pressed(Action::kRedo)) s.Redo();
     if (pressed(Action::kSave)) menu_bar_.RequestSave(s);
@@ -119,6 +139,7 @@ struct Editor::Impl {
     // Render (ui/panels/render_dialog.h)
     if (pressed(Action::kRenderImage)) menu_bar_.render().RenderImage(s);
     if (pressed(Action::kRenderAnimation)) menu_bar_.render().OpenDialog(s);
+    if (!layout) return;
     if (pressed(Action::kPreviousFrame)) s.ChangeTime(s.time - 1.0f / s.FrameRate());
     if (pressed(Action::kNextFrame)) s.ChangeTime(s.time + 1.0f / s.FrameRate());
     if (pressed(Action::kFrameAll) && !s.curve_editor_hovered) {
@@ -157,6 +178,7 @@ struct Editor::Impl {
   Inspector inspector_;
   TimelinePanel timeline_;
   Viewport viewport_;
+  EvolvePanel evolve_;
 };
 
 Editor::Editor(Renderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {}
@@ -172,7 +194,9 @@ void Editor::RequestClose() {
 }
 
 bool Editor::Busy() const {
-  return impl_->state_.playing || ImGui::IsAnyMouseDown();
+  // The Evolve grid's candidates play all the time.
+  return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
+         impl_->state_.workspace == Workspace::kEvolve;
 }
 
 void Editor::Shutdown() {

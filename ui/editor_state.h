@@ -38,6 +38,12 @@ struct EditorLayout {
   glm::vec2 view_pos{0, 0}, view_size{1, 1};
 };
 
+// The editor's workspaces, as Blender's tabs: Layout (viewport, inspector,
+// timeline) and Evolve (the grid of candidates, the evolution setup, the
+// history; ui/panels/evolve/evolve_panel.h). Switching keeps each one's state.
+enum class Workspace { kLayout, kEvolve };
+inline constexpr int kWorkspaceCount = 2;
+
 struct LogLine {
   std::string text;
   bool error = false;
@@ -67,6 +73,7 @@ class EditorState {
   float time = 0.0f;      // playhead, seconds, within [TimeStart(), TimeEnd()]
   bool playing = false;
   bool loop = true;
+  Workspace workspace = Workspace::kLayout;
   Selection selection;               // the selected joint, if any
   bool scroll_to_selection = false;  // the outliner scrolls to it once
   // Keys selected in the dope sheet / curve editor, in the current clip.

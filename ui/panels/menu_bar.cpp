@@ -346,6 +346,7 @@ void MenuBar::Draw(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Render");
+    DrawWorkspaceTabs(s);
     std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
                         (s.Dirty() ? "  *" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() * 0.5f - ImGui::CalcTextSize(title.c_str()).x * 0.5f);
@@ -353,6 +354,28 @@ void MenuBar::Draw(EditorState& s) {
     if (s.Dirty() && ImGui::IsItemHovered()) ImGui::SetTooltip("Unsaved changes");
     ImGui::EndMainMenuBar();
   }
+}
+
+// "Layout | Evolve" after the menus, as Blender's workspace tabs; the active
+// one highlighted. Anchors workspace:Layout and workspace:Evolve.
+void MenuBar::DrawWorkspaceTabs(EditorState& s) {
+  static constexpr const char* kNames[kWorkspaceCount] = {"Layout", "Evolve"};
+  ImGui::SameLine(0.0f, 24.0f);
+  for (int i = 0; i < kWorkspaceCount; ++i) {
+    const bool active = static_cast<int>(s.workspace) == i;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_CheckMark));
+    if (ImGui::Selectable(kNames[i], active, 0, ImGui::CalcTextSize(kNames[i]))) {
+      s.workspace = static_cast<Workspace>(i);
+    }
+    if (active) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s workspace (%s switches)", kNames[i],
+                        s.keymap.Label(Action::kSwitchWorkspace).c_str());
+    }
+    PublishItemAnchor(s, std::string("workspace:") + kNames[i]);
+    ImGui::SameLine(0.0f, 12.0f);
+  }
+  ImGui::NewLine();
 }
 
 void MenuBar::DrawModals(EditorState& s) {

@@ -98,6 +98,7 @@ class MenuBar {
   void DrawUnsavedQuestion(EditorState& s);
   void DrawRecoveryQuestion(EditorState& s);
   void DrawPreferences(EditorState& s);
+  void DrawWorkspaceTabs(EditorState& s);
 
   std::string preferences_path_;
   bool preferences_read_only_ = false;

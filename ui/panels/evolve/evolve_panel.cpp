@@ -1,0 +1,123 @@
+#include "ui/panels/evolve/evolve_panel.h"
+
+// Section index: Poll; Draw (the workspace's rectangles, then setup, grid,
+// history); the toolbar (Start, Next, Run N, Cancel, progress); Views.
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "imgui.h"
+#include "ui/panels/panel.h"
+
+namespace kinevo::ui {
+namespace {
+
+constexpr float kToolbarHeight = 34.0f;
+
+}  // namespace
+
+void EvolvePanel::Poll(EditorState& s) {
+  ws_ = &s.evolve();
+  ws_->Poll(s);
+}
+
+void EvolvePanel::Draw(EditorState& s, float dt) {
+  ws_ = &s.evolve();
+  const EditorLayout& l = s.layout;
+  const float w = ImGui::GetIO().DisplaySize.x;
+  // The grid takes the viewport's place, the history the timeline's; the
+  // setup panel is a little wider than the inspector and runs the whole
+  // height (its clip x DOF table and fitness terms need the room).
+  setup_w_ = std::max(l.right_w, std::min(380.0f, w * 0.3f));
+  const GridRect bar{l.view_pos.x, l.view_pos.y, std::max(w - l.left_w - setup_w_, 1.0f),
+                     kToolbarHeight};
+  const GridRect grid{bar.x, bar.y + bar.height, bar.width,
+                      std::max(l.view_size.y - bar.height, 1.0f)};
+  clock_ += dt;
+  const bool running = ws_->Busy();
+  if (running) {
+    if (!job_was_running_) job_longest_ms_ = 0.0f;
+    job_longest_ms_ = std::max(job_longest_ms_, dt * 1000.0f);
+  } else if (job_was_running_) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "Evolve: generation %d; longest UI frame while it ran %.1f ms",
+                  ws_->Generation(), job_longest_ms_);
+    s.Log(text);
+  }
+  job_was_running_ = running;
+  DrawSetup(s);
+  DrawToolbar(s, bar);
+  DrawGrid(s, grid);
+  DrawHistory(s);
+}
+
+void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
+  BeginPanel("##evolve_toolbar", {bar.x, bar.y}, {bar.width, bar.height},
+             ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  const bool busy = ws_->Busy();
+  const bool has = ws_->HasSession();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button(has ? "Restart" : "Start")) ws_->Start(s);
+  PublishItemAnchor(s, "evolve:start");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("A new session from the setup: generation 0 is the Cartesian product");
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!has);
+  if (ImGui::Button("Next generation")) ws_->NextGeneration(s);
+  PublishItemAnchor(s, "evolve:next");
+  ImGui::SameLine();
+  char run[32];
+  int& run_n = ws_->setup.run_generations;
+  std::snprintf(run, sizeof(run), "Run %d", run_n);
+  if (ImGui::Button(run)) ws_->RunGenerations(s, run_n);
+  PublishItemAnchor(s, "evolve:run");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70);
+  ImGui::InputInt("##run_n", &run_n);
+  PublishItemAnchor(s, "evolve:run_n");
+  run_n = std::clamp(run_n, 1, 1000);
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!busy);
+  if (ImGui::Button("Cancel")) ws_->Cancel();
+  PublishItemAnchor(s, "evolve:cancel");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  const EvolveProgress p = ws_->Progress();
+  if (p.running) {
+    const float f = p.total > 0 ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.0f;
+    ImGui::ProgressBar(f, ImVec2(std::max(ImGui::GetContentRegionAvail().x - 4.0f, 40.0f), 0),
+                       p.what.c_str());
+    PublishItemAnchor(s, "evolve:progress");
+  } else if (has) {
+    ImGui::Text("Generation %d   %d candidates   ranked %zu", ws_->Generation(),
+                ws_->CandidateCount(), ws_->Ranking().size());
+    // Scripts wait for a finished job on this anchor (wait_anchor).
+    PublishItemAnchor(s, "evolve:ready:" + std::to_string(ws_->Generation()));
+    PublishItemAnchor(s, "evolve:ready");
+  } else if (!ws_->error().empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.5f, 1.0f), "%s", ws_->error().c_str());
+  } else {
+    ImGui::TextDisabled("Set up on the right, then Start");
+  }
+  ImGui::End();
+}
+
+std::span<const SceneView> EvolvePanel::Views(float fb_scale_x, float fb_scale_y) {
+  views_.resize(rects_.size());
+  for (size_t i = 0; i < rects_.size(); ++i) {
+    const GridRect& r = rects_[i];
+    SceneView& v = views_[i];
+    v.geometry = &geometry_[i];
+    v.rect = {r.x * fb_scale_x, r.y * fb_scale_y, r.width * fb_scale_x, r.height * fb_scale_y};
+    const float aspect = r.width / std::max(r.height, 1.0f);
+    v.view_proj = camera_.Projection(aspect) * camera_.View();
+    v.eye = camera_.Eye();
+  }
+  return views_;
+}
+
+}  // namespace kinevo::ui
