@@ -149,6 +149,15 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_dope_sheet
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/dope_sheet_script.cmake)
   set_tests_properties(ui.dope_sheet PROPERTIES LABELS ui TIMEOUT 300)
+  # The Evolve workspace by clicks: set up, rank five generations, keep, undo,
+  # save and reopen (tests/ui/evolve.script).
+  add_test(NAME ui.evolve
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/evolve.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_evolve
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/evolve_script.cmake)
+  set_tests_properties(ui.evolve PROPERTIES LABELS ui TIMEOUT 300)
   # The start screen (no project on the command line) and outliner selection.
   add_test(NAME ui.start_screen
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

@@ -17,6 +17,7 @@
 
 #include "core/curve/curve.h"
 #include "core/curve/curve_names.h"
+#include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
 
 namespace kinevo::ui {
@@ -320,6 +321,55 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error("assert_keys " + a + ": " + std::to_string(n) +
                                  " keys, expected " + b);
     }
+  } else if (cmd == "assert_clip" || cmd == "assert_no_clip") {  // evolve: a kept clip
+    if (!(st = need(a, "a clip name"))) return st;
+    const auto it = std::find_if(s.project.clips.begin(), s.project.clips.end(),
+                                 [&](const core::Clip& c) { return c.name == a; });
+    if (cmd == "assert_no_clip") {
+      if (it != s.project.clips.end())
+        return core::Status::Error("assert_no_clip: '" + a + "' exists");
+    } else {
+      if (it == s.project.clips.end())
+        return core::Status::Error("assert_clip: no clip '" + a + "'");
+      size_t keys = 0;
+      for (const core::Channel& c : it->channels) keys += c.curve.keys().size();
+      // assert_clip NAME [MIN_KEYS]: at least that many keys over its channels (1).
+      float min_keys = 1;
+      if (in >> b && !(st = number(b, &min_keys))) return st;
+      if (b.empty()) b = "1";
+      if (keys < static_cast<size_t>(min_keys)) {
+        return core::Status::Error("assert_clip " + a + ": " + std::to_string(keys) +
+                                   " keys, expected at least " + b);
+      }
+    }
+  } else if (cmd == "assert_evolution") {
+    // assert_evolution GENERATION RANKED: the evolution saved in the project
+    // (extensions "evolution") shows that GA generation with that many
+    // candidates ranked by the user.
+    if (!(st = need(a, "a generation")) || !(st = need(b, "a ranking size"))) return st;
+    float generation = 0, ranked = 0;
+    if (!(st = number(a, &generation)) || !(st = number(b, &ranked))) return st;
+    const auto it = s.project.extensions.find("evolution");
+    if (it == s.project.extensions.end()) {
+      return core::Status::Error("assert_evolution: the project has no evolution session");
+    }
+    core::Expected<session::EvolutionDocument> doc =
+        session::EvolutionDocumentFromText(it->second, "extensions/evolution");
+    if (!doc) return doc.status();
+    if (doc->current < 0 || doc->current >= static_cast<int>(doc->records.size())) {
+      return core::Status::Error("assert_evolution: no current generation");
+    }
+    const session::EvolutionRecord& r = doc->records[doc->current];
+    if (r.generation != static_cast<int>(generation) ||
+        r.ranking.size() != static_cast<size_t>(ranked)) {
+      return core::Status::Error("assert_evolution: generation " + std::to_string(r.generation) +
+                                 " with " + std::to_string(r.ranking.size()) +
+                                 " ranked, expected " + a + " with " + b);
+    }
+  } else if (cmd == "assert_workspace") {  // layout or evolve
+    if (!(st = need(a, "layout or evolve"))) return st;
+    const std::string now = s.workspace == Workspace::kEvolve ? "evolve" : "layout";
+    if (now != a) return core::Status::Error("assert_workspace: " + now + ", expected " + a);
   } else if (cmd == "assert_value") {
     if (!(st = need(a, "a DOF name")) || !(st = need(b, "a value")) || !(st = number(b, &v)) ||
         !(st = dof_of(a, &dof))) {
