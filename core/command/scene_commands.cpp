@@ -166,6 +166,15 @@ class SetExtension final : public Command {
 
   std::string Label() const override { return label_; }
 
+  // Consecutive edits of one document under one label (ranking drags in the
+  // Evolve panel) become one undo step that reverts to the first one's old text.
+  bool MergeWith(const Command& next) override {
+    const auto* n = dynamic_cast<const SetExtension*>(&next);
+    if (n == nullptr || n->name_ != name_ || n->label_ != label_) return false;
+    text_ = n->text_;
+    return true;
+  }
+
  private:
   std::string name_;
   std::optional<std::string> text_;

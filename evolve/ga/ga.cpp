@@ -123,17 +123,44 @@ void GeneticAlgorithm::Reevaluate() {
   last_evaluations_ = static_cast<int>(population_.size());
 }
 
+std::vector<int> GeneticAlgorithm::ParentPool() const {
+  std::vector<int> pool;
+  for (size_t i = 0; i < population_.size(); ++i) {
+    if (std::find(parents_.begin(), parents_.end(), population_[i].id) != parents_.end()) {
+      pool.push_back(static_cast<int>(i));
+    }
+  }
+  if (pool.empty()) {
+    pool.resize(population_.size());
+    std::iota(pool.begin(), pool.end(), 0);
+  }
+  return pool;
+}
+
 void GeneticAlgorithm::Breed(int count, std::vector<Individual>& out) {
-  std::vector<double> fitness(population_.size());
-  for (size_t i = 0; i < population_.size(); ++i) fitness[i] = population_[i].fitness;
+  const std::vector<int> pool = ParentPool();
+  std::vector<double> fitness(pool.size());
+  for (size_t i = 0; i < pool.size(); ++i) {
+    fitness[i] = population_[static_cast<size_t>(pool[i])].fitness;
+  }
   const Selector selector(config_.selection, fitness);
   const int gene_count = population_.front().genome.GeneCount();
   const uint64_t g = static_cast<uint64_t>(generation_) + 1;  // the generation being bred
+  // A branch of the history draws from the streams of a seed derived from
+  // (seed, salt); salt 0 keeps the plain seed, so an unbranched run is
+  // unchanged.
+  constexpr uint64_t kBranchTag = 0x6272616e6368ULL;  // "branch"
+  const uint64_t seed =
+      salt_ == 0 ? config_.seed : core::Rng::Stream(config_.seed, kBranchTag, salt_).Next();
+  auto parent = [&](core::Rng& rng) -> const Genome& {
+    const int k = pool[static_cast<size_t>(selector.Draw(rng))];
+    return population_[static_cast<size_t>(k)].genome;
+  };
 
   for (int m = 0; 2 * m < count; ++m) {
-    core::Rng rng = core::Rng::Stream(config_.seed, g, static_cast<uint64_t>(m));
-    const Genome& a = population_[static_cast<size_t>(selector.Draw(rng))].genome;
-    const Genome& b = population_[static_cast<size_t>(selector.Draw(rng))].genome;
+    core::Rng rng = core::Rng::Stream(seed, g, static_cast<uint64_t>(m));
+    const Genome& a = parent(rng);
+    const Genome& b = parent(rng);
     Individual c1, c2;
     if (rng.Bernoulli(config_.crossover_probability)) {
       const int cut = gene_count >= 2 ? DrawCut(gene_count, rng) : 0;

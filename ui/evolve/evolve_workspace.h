@@ -292,6 +292,9 @@ class EvolveWorkspace {
   void SetWorkerHookForTest(std::function<void()> hook);
 
  private:
+  // Records what a finished job left (Poll) before an action edits.
+  void Settle(EditorState& state);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string error_;

@@ -148,7 +148,7 @@ TEST_F(EvolutionSessionTest, AnUnknownTermNamesItsPath) {
   c["fitness"][1]["term"] = "grace";
   EXPECT_EQ(SetupError(c),
             "tiny.json /fitness/1/term: unknown term \"grace\" (max_height, target_distance, "
-            "box_hits, box_avoidance, kick_duration, joint_limits, jerk, classifier)");
+            "box_hits, box_avoidance, kick_duration, joint_limits, jerk, classifier, ranking)");
 }
 
 TEST_F(EvolutionSessionTest, AMissingConfigFileIsNamed) {
