@@ -543,8 +543,10 @@ struct Snapshot {
   int generation = -1;
   std::string character;
   float duration = 0.0f;
-  // Best first when the generation was made; ranking edits update the
-  // fitness but keep this order, so tiles do not jump under the mouse.
+  // The record's population in the GA's order (elites first, then the
+  // children as bred): a function of the record alone, so ranking edits
+  // never move a tile under the mouse and a reopened project shows the
+  // same grid.
   std::vector<evolve::Individual> order;
   std::vector<core::BakedClip> baked;
   std::vector<session::CandidateRecognition> recognition;  // empty without classifier
@@ -578,7 +580,7 @@ Snapshot MakeSnapshot(const session::EvolutionSession& s) {
   snap.generation = s.generation();
   snap.character = s.setup().character;
   snap.duration = s.setup().problem->base().duration;
-  snap.order = s.SortedPopulation();
+  snap.order = s.ga().population();
   snap.baked.reserve(snap.order.size());
   for (const evolve::Individual& ind : snap.order) snap.baked.push_back(s.BakeCandidate(ind));
   if (s.HasClassifier()) {

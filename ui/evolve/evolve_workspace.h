@@ -174,7 +174,10 @@ core::Status MarkInteresting(const core::Project& project, EvolveWorkspaceSetup&
 
 // One tile of the grid.
 struct EvolveTile {
-  int index = 0;             // index into the generation's population, best first
+  // Index into the generation's population in the GA's order (elites
+  // first, then the children as bred): ranking edits change fitness, not
+  // this order, so tiles stay put, and a reopened project shows the same.
+  int index = 0;
   uint64_t id = 0;           // the candidate's id (rankings refer to it)
   double fitness = 0.0;      // NaN when non-finite
   int rank = -1;             // 0-based position in the user's ranking; -1 unranked
@@ -250,7 +253,7 @@ class EvolveWorkspace {
   int CandidateCount() const;            // the whole population
   std::vector<EvolveTile> Grid() const;  // the current page's tiles
   std::vector<EvolveTile> AllTiles() const;
-  // DOF values of the character for candidate `index` (best-first order) at
+  // DOF values of the character for candidate `index` (tile order) at
   // time t (seconds, looped over the clip's duration), from the motion baked
   // once per generation: a copy and an interpolation, no FK. False when
   // index is out of range or there is no session.

@@ -1,0 +1,411 @@
+// The editor's headless Evolve workspace: the setup (config both ways,
+// validation naming the field, the Cartesian size = the population made,
+// the first population's preview, marking curves), jobs off the UI thread
+// (a waiting hook proves Poll never waits), every step and ranking edit as
+// an undoable document change that the workspace follows (undo, redo,
+// reopen), the grid's poses, GoTo and Keep.
+#include "ui/evolve/evolve_workspace.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/project/project_io.h"
+#include "ui/editor_state.h"
+
+namespace kinevo::ui {
+namespace {
+
+const std::string kDemo = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+
+EvolveWorkspaceSetup KickSetup() {
+  EvolveWorkspaceSetup s;
+  s.character = "walker";
+  s.base_clip = "walker_kick";
+  s.examples = {{"walker_kick", {"r_thigh.rx", "r_knee.rx"}},
+                {"walker_jump", {"r_thigh.rx", "r_knee.rx"}},
+                {"walker_walk", {"r_thigh.rx"}}};
+  s.population = 9;
+  s.max_points = 6;
+  s.seed = 3;
+  s.threads = 2;
+  s.run_generations = 3;
+  EvolveTermSetup height;
+  height.term = "max_height";
+  height.joint = "r_toe_tip";
+  height.weight = 0.5;
+  EvolveTermSetup hits;
+  hits.term = "box_hits";
+  hits.joint = "r_toe_tip";
+  hits.prop = "box";
+  hits.weight = 0.1;
+  s.terms = {height, hits};
+  s.ranking_weight = 1.0;
+  return s;
+}
+
+// A gate the worker waits at (SetWorkerHookForTest) until the test opens it.
+struct Gate {
+  std::mutex m;
+  std::condition_variable cv;
+  bool open = false;
+  int waiting = 0;
+  void Wait() {
+    std::unique_lock<std::mutex> lock(m);
+    ++waiting;
+    cv.notify_all();
+    cv.wait(lock, [&] { return open; });
+  }
+  void WaitForWorker() {
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [&] { return waiting > 0; });
+  }
+  void Open() {
+    std::lock_guard<std::mutex> lock(m);
+    open = true;
+    cv.notify_all();
+  }
+};
+
+class EvolveWorkspaceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto p = core::LoadProject(kDemo);
+    ASSERT_TRUE(p.ok()) << p.message();
+    state_.SetProject(std::move(p).value(), "demo.kinevo");
+    ws_.setup = KickSetup();
+  }
+
+  // Polls until no job runs and nothing is left to record.
+  void Settle() {
+    do {
+      while (ws_.Busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      ws_.Poll(state_);
+    } while (ws_.Busy());
+  }
+
+  void StartSession() {
+    ASSERT_TRUE(ws_.Start(state_)) << ws_.error();
+    Settle();
+    ASSERT_TRUE(ws_.HasSession()) << ws_.error();
+  }
+
+  std::string Document() const {
+    auto it = state_.project.extensions.find("evolution");
+    return it == state_.project.extensions.end() ? "" : it->second;
+  }
+
+  EditorState state_;
+  EvolveWorkspace ws_;
+};
+
+TEST_F(EvolveWorkspaceTest, TheSetupIsTheCliConfigBothWays) {
+  const nlohmann::json config = ws_.setup.ToConfig();
+  EXPECT_EQ(config["fitness"][1]["prop"], "box");
+  EXPECT_EQ(config["fitness"][2]["term"], "ranking");
+  auto back = EvolveWorkspaceSetup::FromConfig(config, "c.json");
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(*back, ws_.setup);
+  // The CLI's reader takes it as it is.
+  auto built = session::MakeEvolveSetup(state_.project, config, "c.json");
+  ASSERT_TRUE(built.ok()) << built.message();
+  EXPECT_NE(built->ranking, nullptr);
+  EXPECT_EQ(
+      EvolveWorkspaceSetup::FromConfig(nlohmann::json::parse(R"({"population": "x"})"), "c.json")
+          .message(),
+      "c.json /population: expected an integer, got a string");
+}
+
+TEST_F(EvolveWorkspaceTest, ValidationNamesTheField) {
+  EXPECT_TRUE(ValidateEvolveSetup(state_.project, ws_.setup).empty());
+  EvolveWorkspaceSetup s = ws_.setup;
+  s.population = 1;
+  s.elitism = 1;
+  s.examples[0].dofs.push_back("r_knee.rz");
+  s.terms[1].prop = "crate";
+  s.terms[0].joint = "";
+  const std::vector<std::string> p = ValidateEvolveSetup(state_.project, s);
+  const std::vector<std::string> expected{
+      "examples/0/dofs: no DOF \"r_knee.rz\" in walker",
+      "population: must be >= 2",
+      "elitism: must be >= 0 and smaller than the population (1)",
+      "terms/0 (max_height) joint: no joint chosen",
+      "terms/1 (box_hits) prop: no prop \"crate\" in the scene",
+  };
+  EXPECT_EQ(p, expected);
+  s = ws_.setup;
+  s.base_clip = "walk";  // the humanoid's
+  EXPECT_EQ(
+      ValidateEvolveSetup(state_.project, s),
+      std::vector<std::string>{"base clip: clip \"walk\" animates \"humanoid\", not \"walker\""});
+  s = ws_.setup;
+  EvolveTermSetup cls;
+  cls.term = "classifier";
+  cls.label = "kick";
+  s.terms.push_back(cls);
+  EXPECT_EQ(ValidateEvolveSetup(state_.project, s),
+            std::vector<std::string>{"terms/2 (classifier) model: the project has no trained "
+                                     "classifier (train one in the Learn panel or with "
+                                     "kinevo-cli train)"});
+  ws_.setup = s;
+  EXPECT_FALSE(ws_.Start(state_));
+  EXPECT_NE(ws_.error().find("terms/2 (classifier) model"), std::string::npos);
+}
+
+TEST_F(EvolveWorkspaceTest, TheCartesianSizeShownIsThePopulationMade) {
+  // r_thigh.rx from 3 examples x r_knee.rx from 2.
+  EvolveWorkspaceSetup s = ws_.setup;
+  EXPECT_EQ(CartesianSize(state_.project, s), 6u);
+  s.population = 6;
+  auto preview = FirstPopulationPreview(state_.project, s);
+  ASSERT_TRUE(preview.ok()) << preview.message();
+  ASSERT_EQ(preview->size(), 6u);
+  std::set<std::pair<std::string, std::string>> combos;
+  for (const PreviewCandidate& c : *preview) {
+    ASSERT_EQ(c.slots.size(), 2u);
+    EXPECT_EQ(c.slots[0].dof, "r_thigh.rx");
+    EXPECT_FALSE(c.slots[0].mutated);
+    EXPECT_FALSE(c.slots[1].mutated);
+    combos.insert({c.slots[0].source, c.slots[1].source});
+  }
+  EXPECT_EQ(combos.size(), 6u);  // every combination once
+  EXPECT_EQ((*preview)[0].slots[0].source, "walker_kick");
+  EXPECT_EQ((*preview)[5].slots[0].source, "walker_walk");
+  EXPECT_EQ((*preview)[5].slots[1].source, "walker_jump");
+  // The session starts from exactly that population.
+  ws_.setup = s;
+  StartSession();
+  EXPECT_EQ(ws_.CandidateCount(), 6);
+  // A larger population: the product, then mutants of it in order.
+  s.population = 8;
+  preview = FirstPopulationPreview(state_.project, s);
+  ASSERT_TRUE(preview.ok());
+  ASSERT_EQ(preview->size(), 8u);
+  const PreviewCandidate& mutant = (*preview)[7];  // mutant 1 of combination 1
+  EXPECT_TRUE(mutant.slots[0].mutated || mutant.slots[1].mutated);
+  EXPECT_EQ(mutant.slots[0].source, "walker_kick");
+  EXPECT_EQ(mutant.slots[1].source, "walker_jump");
+}
+
+TEST_F(EvolveWorkspaceTest, MarkingCurvesFromTheCurveEditorsSelection) {
+  EvolveWorkspaceSetup& s = ws_.setup;
+  const core::Skeleton& sk = state_.project.scene.characters[1].skeleton;
+  const int knee = sk.FindDof("l_knee.rx"), thigh = sk.FindDof("r_thigh.rx");
+  ASSERT_TRUE(MarkInteresting(state_.project, s, "walker_run", {knee, thigh}).ok());
+  ASSERT_EQ(s.examples.size(), 4u);
+  EXPECT_EQ(s.examples[3].dofs, (std::vector<std::string>{"l_knee.rx", "r_thigh.rx"}));
+  ASSERT_TRUE(MarkInteresting(state_.project, s, "walker_run", {thigh, thigh}).ok());
+  EXPECT_EQ(s.examples[3].dofs.size(), 2u);
+  ASSERT_TRUE(MarkInteresting(state_.project, s, "walker_run", {knee, thigh}, false).ok());
+  EXPECT_EQ(s.examples.size(), 3u);
+  EXPECT_EQ(MarkInteresting(state_.project, s, "run", {0}).message(),
+            "mark interesting: clip \"run\" animates \"humanoid\", not \"walker\"");
+  EXPECT_FALSE(MarkInteresting(state_.project, s, "walker_run", {9999}).ok());
+}
+
+TEST_F(EvolveWorkspaceTest, AStepRunsOffTheCallingThread) {
+  Gate gate;
+  ws_.SetWorkerHookForTest([&] { gate.Wait(); });
+  ASSERT_TRUE(ws_.Start(state_));
+  gate.WaitForWorker();  // the worker is parked before evaluating generation 0
+  ws_.Poll(state_);      // returns: it does not wait for the worker
+  EXPECT_TRUE(ws_.Busy());
+  EXPECT_TRUE(ws_.Progress().running);
+  EXPECT_EQ(ws_.Progress().what, "Starting");
+  EXPECT_FALSE(ws_.HasSession());
+  EXPECT_EQ(Document(), "");
+  EXPECT_FALSE(ws_.NextGeneration(state_));  // one job at a time
+  gate.Open();
+  Settle();
+  EXPECT_TRUE(ws_.HasSession());
+  EXPECT_EQ(state_.undo.UndoLabel(), "Evolve: new session");
+  EXPECT_NE(Document(), "");
+  EXPECT_EQ(ws_.Generation(), 0);
+}
+
+TEST_F(EvolveWorkspaceTest, EveryGenerationIsOneUndoStepThatTheWorkspaceFollows) {
+  StartSession();
+  const std::vector<EvolveTile> gen0 = ws_.AllTiles();
+  ASSERT_TRUE(ws_.RunGenerations(state_, 2));
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 2);
+  EXPECT_EQ(state_.undo.UndoLabel(), "Evolve generation 2");
+  ASSERT_EQ(ws_.History().size(), 3u);
+  EXPECT_TRUE(ws_.History()[2].current);
+  state_.Undo();
+  state_.Undo();
+  ws_.Poll(state_);
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 0);
+  EXPECT_EQ(ws_.History().size(), 1u);
+  const std::vector<EvolveTile> back = ws_.AllTiles();
+  ASSERT_EQ(back.size(), gen0.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].id, gen0[i].id);
+    EXPECT_EQ(back[i].fitness, gen0[i].fitness);
+  }
+  state_.Redo();
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 1);
+  // Undo of the session itself: no session.
+  state_.Undo();
+  state_.Undo();
+  Settle();
+  EXPECT_FALSE(ws_.HasSession());
+  EXPECT_TRUE(ws_.AllTiles().empty());
+}
+
+TEST_F(EvolveWorkspaceTest, RankingEditsAreRecordedAndMerge) {
+  StartSession();
+  const std::vector<EvolveTile> tiles = ws_.AllTiles();
+  ASSERT_GE(tiles.size(), 4u);
+  const uint64_t revision = state_.undo.revision();
+  const size_t before_steps = state_.undo.size();
+  ASSERT_TRUE(ws_.ThumbsUp(state_, tiles[3].id));
+  ASSERT_TRUE(ws_.SetRank(state_, tiles[1].id, 1));
+  ASSERT_TRUE(ws_.MoveCandidate(state_, tiles[2].id, 1));
+  ASSERT_TRUE(ws_.ThumbsDown(state_, tiles[0].id));
+  EXPECT_EQ(ws_.Ranking(),
+            (std::vector<uint64_t>{tiles[1].id, tiles[2].id, tiles[3].id, tiles[0].id}));
+  EXPECT_GT(state_.undo.revision(), revision);
+  EXPECT_EQ(state_.undo.size(), before_steps + 1);  // merged into one step
+  const std::vector<EvolveTile> ranked = ws_.AllTiles();
+  EXPECT_EQ(ranked[1].rank, 0);
+  EXPECT_EQ(ranked[1].thumbs, 1);
+  EXPECT_EQ(ranked[0].thumbs, -1);
+  EXPECT_EQ(ranked[5].rank, -1);
+  // The ranking term's score is in the fitness: the top one gained 1.
+  EXPECT_NEAR(ranked[1].fitness - tiles[1].fitness, 1.0, 1e-9);
+  // The document holds it, so undo drops the whole ranking at once.
+  state_.Undo();
+  Settle();
+  EXPECT_TRUE(ws_.Ranking().empty());
+  ASSERT_TRUE(ws_.TogglePickParent(state_, tiles[4].id));
+  EXPECT_TRUE(ws_.AllTiles()[4].parent_pick);
+  ASSERT_TRUE(ws_.ClearRanking(state_));
+}
+
+TEST_F(EvolveWorkspaceTest, GoToIsUndoableAndSteppingFromItBranches) {
+  StartSession();
+  ASSERT_TRUE(ws_.RunGenerations(state_, 2));
+  Settle();
+  ASSERT_TRUE(ws_.GoTo(state_, 0));
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 0);
+  EXPECT_EQ(state_.undo.UndoLabel(), "Evolve: go to generation 0");
+  ASSERT_TRUE(ws_.NextGeneration(state_));
+  Settle();
+  const std::vector<EvolveHistoryPoint> h = ws_.History();
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_EQ(h[3].parent, 0);
+  EXPECT_EQ(h[3].branch, 1);
+  state_.Undo();  // the branch's generation
+  state_.Undo();  // the go-to
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 2);
+}
+
+TEST_F(EvolveWorkspaceTest, CandidatePosesComeFromTheBakedMotion) {
+  StartSession();
+  std::vector<float> pose;
+  ASSERT_TRUE(ws_.CandidatePose(0, 0.0f, pose));
+  const core::Skeleton& sk = state_.project.scene.characters[1].skeleton;
+  EXPECT_EQ(static_cast<int>(pose.size()), sk.DofCount());
+  // The evolved r_thigh.rx at t = 0 is the first control point's value.
+  auto doc = session::EvolutionDocumentFromText(Document(), "doc");
+  ASSERT_TRUE(doc.ok());
+  const std::vector<EvolveTile> tiles = ws_.AllTiles();
+  const auto& pop = doc->records[0].population;
+  const auto ind =
+      std::find_if(pop.begin(), pop.end(), [&](auto& i) { return i.id == tiles[0].id; });
+  ASSERT_NE(ind, pop.end());
+  EXPECT_NEAR(pose[static_cast<size_t>(sk.FindDof("r_thigh.rx"))],
+              ind->genome.genes[0].points[0].value, 1e-5f);
+  // Looped over the clip's duration.
+  std::vector<float> later;
+  ASSERT_TRUE(ws_.CandidatePose(0, ws_.CandidateDuration() * 3.0f + 0.25f, later));
+  std::vector<float> early;
+  ASSERT_TRUE(ws_.CandidatePose(0, 0.25f, early));
+  for (size_t k = 0; k < later.size(); ++k) EXPECT_NEAR(later[k], early[k], 1e-4f);
+  EXPECT_FALSE(ws_.CandidatePose(99, 0.0f, pose));
+  // Pages of the grid.
+  ws_.tiles_per_page = 9;
+  ws_.page = 0;
+  EXPECT_EQ(ws_.Grid().size(), 9u);
+}
+
+TEST_F(EvolveWorkspaceTest, KeepMakesAClipOfKeysOneUndoStepAndOpensIt) {
+  StartSession();
+  const size_t clips = state_.project.clips.size();
+  const EvolveTile best = ws_.AllTiles().front();
+  const std::string name = ws_.Keep(state_, best.id, "kick");
+  ASSERT_EQ(name, "evolved_1") << ws_.error();
+  ASSERT_EQ(state_.project.clips.size(), clips + 1);
+  const core::Clip& clip = state_.project.clips.back();
+  EXPECT_EQ(clip.label, "kick");
+  EXPECT_EQ(clip.character, "walker");
+  EXPECT_EQ(state_.current_clip, static_cast<int>(clips));
+  const auto ch = std::find_if(clip.channels.begin(), clip.channels.end(),
+                               [](const core::Channel& c) { return c.target == "r_knee.rx"; });
+  ASSERT_NE(ch, clip.channels.end());
+  EXPECT_GE(ch->curve.KeyCount(), 2);
+  state_.Undo();
+  EXPECT_EQ(state_.project.clips.size(), clips);
+  EXPECT_EQ(ws_.Keep(state_, 123456, ""), "");
+  EXPECT_NE(ws_.error().find("no candidate 123456"), std::string::npos);
+}
+
+TEST_F(EvolveWorkspaceTest, AProjectWithADocumentReopensWhereItWas) {
+  StartSession();
+  ASSERT_TRUE(ws_.NextGeneration(state_));
+  Settle();
+  ASSERT_TRUE(ws_.ThumbsUp(state_, ws_.AllTiles()[2].id));
+  const std::vector<EvolveTile> tiles = ws_.AllTiles();
+  const std::string file =
+      (std::filesystem::temp_directory_path() / "evolve_workspace_reopen.kinevo").string();
+  ASSERT_TRUE(state_.Save(file));
+
+  EditorState other;
+  ASSERT_TRUE(other.Open(file));
+  EvolveWorkspace& ws = other.evolve();
+  do {
+    ws.Poll(other);
+    while (ws.Busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ws.Poll(other);
+  } while (ws.Busy());
+  ASSERT_TRUE(ws.HasSession()) << ws.error();
+  EXPECT_EQ(ws.Generation(), 1);
+  EXPECT_EQ(ws.setup, ws_.setup);
+  EXPECT_EQ(ws.Ranking(), ws_.Ranking());
+  const std::vector<EvolveTile> reopened = ws.AllTiles();
+  ASSERT_EQ(reopened.size(), tiles.size());
+  for (size_t i = 0; i < tiles.size(); ++i) EXPECT_EQ(reopened[i].id, tiles[i].id);
+  // Both continue alike.
+  ASSERT_TRUE(ws.NextGeneration(other));
+  ASSERT_TRUE(ws_.NextGeneration(state_));
+  Settle();
+  do {
+    while (ws.Busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ws.Poll(other);
+  } while (ws.Busy());
+  EXPECT_EQ(other.project.extensions.at("evolution"), Document());
+  std::filesystem::remove(file);
+}
+
+TEST_F(EvolveWorkspaceTest, ADamagedDocumentIsReportedWithItsPath) {
+  state_.project.extensions["evolution"] = R"({"version": 1, "config": {}, "dofs": [],
+    "generations": "many", "current": 0})";
+  ws_.Poll(state_);
+  Settle();
+  EXPECT_FALSE(ws_.HasSession());
+  EXPECT_EQ(ws_.error(),
+            "demo.kinevo extensions/evolution /generations: expected an array, got a string");
+}
+
+}  // namespace
+}  // namespace kinevo::ui
