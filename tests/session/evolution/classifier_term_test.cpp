@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "core/project/project_io.h"
 #include "learn/classifier/motion_classifier.h"
+#include "session/evolution/evolution_session.h"
 #include "session/evolution/evolve_setup.h"
 #include "support/temp_dir.h"
 
@@ -136,6 +138,50 @@ TEST_F(ClassifierTermTest, AModelOfTheEvolvedCharacterScoresAProbability) {
   const double p = (*term)->ClassProbability(candidate);
   EXPECT_GT(p, 0.0);
   EXPECT_LE(p, 1.0);
+}
+
+}  // namespace
+}  // namespace kinevo::session
+
+namespace kinevo::session {
+namespace {
+
+TEST_F(ClassifierTermTest, TheProjectsClassifierIsReadFromItsText) {
+  const std::string model = SaveModel("walker_model.json", "walker", "walker");
+  auto text = core::ReadFile(model);
+  ASSERT_TRUE(text.ok());
+  project_.extensions["classifier"] = *text;
+  auto config_for = [](const std::string& model_name) {
+    nlohmann::json c = nlohmann::json::parse(R"({
+      "character": "walker", "base_clip": "walker_kick",
+      "examples": [{"clip": "walker_kick", "dofs": ["r_thigh.rx", "r_knee.rx"]},
+                   {"clip": "walker_jump", "dofs": ["r_thigh.rx", "r_knee.rx"]}],
+      "population": 6, "seed": 2, "threads": 2,
+      "fitness": [{"term": "classifier", "weight": 1, "label": "kick", "section": "legs"}]})");
+    c["fitness"][0]["model"] = model_name;
+    return c;
+  };
+  auto from_project = EvolutionSession::FromConfig(project_, config_for("project"), "t.json");
+  ASSERT_TRUE(from_project.ok()) << from_project.message();
+  ASSERT_TRUE(from_project->Start().ok());
+  ASSERT_TRUE(from_project->HasClassifier());
+  auto seen = from_project->RecognizeCandidate(from_project->ga().population()[0]);
+  ASSERT_TRUE(seen.ok()) << seen.message();
+  EXPECT_TRUE(seen->whole_label == "kick" || seen->whole_label == "jump") << seen->whole_label;
+  ASSERT_EQ(seen->section_labels.size(), 1u);
+  EXPECT_EQ(seen->section_labels[0].rfind("legs: ", 0), 0u) << seen->section_labels[0];
+  EXPECT_GE(seen->class_score, 0.0);
+  EXPECT_LE(seen->class_score, 1.0);
+  // The same model from its file scores every candidate the same.
+  auto from_file = EvolutionSession::FromConfig(project_, config_for(model), "t.json");
+  ASSERT_TRUE(from_file.ok()) << from_file.message();
+  ASSERT_TRUE(from_file->Start().ok());
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(from_file->ga().population()[i].fitness,
+              from_project->ga().population()[i].fitness);
+  }
+  // The plot's classifier score is recorded with the generation.
+  EXPECT_TRUE(std::isfinite(from_project->document().records[0].class_score));
 }
 
 }  // namespace
