@@ -148,16 +148,27 @@ void EvolvePanel::FrameCandidates(const EditorState& s, const std::vector<Evolve
         }
       }
     }
-    // The props near the character (a box to kick, a target to reach).
+    // The props the fitness names (the box to kick, the target to reach);
+    // the scene's others are drawn but need not be in view.
     for (const core::Prop& prop : project.scene.props) {
       if (prop.node < 0 || !project.scene.nodes[prop.node].visible) continue;
+      const auto& terms = ws_->setup.terms;
+      if (std::none_of(terms.begin(), terms.end(),
+                       [&](const EvolveTermSetup& t) { return t.prop == prop.name; })) {
+        continue;
+      }
       const glm::vec3 p(world[prop.node][3]);
-      if (lo.x <= hi.x && glm::length(p - 0.5f * (lo + hi)) > 3.0f) continue;
       lo = glm::min(lo, p - 0.5f * prop.size);
       hi = glm::max(hi, p + 0.5f * prop.size);
     }
   }
-  camera_ = FrameBox(lo, hi, aspect, OrbitCamera{}, 0.5f);
+  // Three-quarter view from the character's right front: a kick's swing
+  // (rotations about x, in the sagittal plane) reads in profile, the body
+  // still in depth.
+  OrbitCamera base;
+  base.yaw = 1.0f;
+  base.pitch = 0.18f;
+  camera_ = FrameBox(lo, hi, aspect, base, 0.5f);
 }
 
 void EvolvePanel::BuildTileGeometry(const EditorState& s, const std::vector<EvolveTile>& tiles) {
@@ -203,18 +214,13 @@ void EvolvePanel::DrawTile(EditorState& s, const EvolveTile& tile, int position,
     x += ImGui::CalcTextSize(rank).x + 10;
   }
   Label(dl, ImVec2(x, y), IM_COL32(230, 230, 235, 255), head);
-  x += ImGui::CalcTextSize(head).x + 10;
-  if (tile.thumbs != 0) {
-    Label(dl, ImVec2(x, y), tile.thumbs > 0 ? kUpColor : kDownColor,
-          tile.thumbs > 0 ? "liked" : "disliked");
-  }
   y += ImGui::GetTextLineHeight() + 3;
   Label(dl, ImVec2(r.x + 5, y), IM_COL32(190, 200, 215, 255), FitnessText(tile.fitness).c_str());
   if (tile.parent_pick) {
     Label(dl, ImVec2(r.x + 5, y + ImGui::GetTextLineHeight() + 3), kRankColor, "parent");
   }
 
-  // Bottom: the classifier's recognition, whole motion then per section.
+  // Under it: the classifier's recognition, whole motion then per section.
   std::vector<std::string> lines;
   if (!tile.whole_label.empty()) {
     char whole[96];
@@ -223,18 +229,31 @@ void EvolvePanel::DrawTile(EditorState& s, const EvolveTile& tile, int position,
     lines.push_back(whole);
   }
   for (const std::string& l : tile.section_labels) lines.push_back(l);
-  const float line_h = ImGui::GetTextLineHeight() + 2;
-  const int room = std::max(0, static_cast<int>((r.height * 0.45f) / line_h));
-  const int shown = std::min(static_cast<int>(lines.size()), enlarged ? 12 : room);
+  const float line_h = ImGui::GetTextLineHeight() + 3;
+  y += line_h * (tile.parent_pick ? 2 : 1);
+  const int room = std::max(0, static_cast<int>((r.y + r.height - 30 - y) / line_h));
+  const int shown = std::min(static_cast<int>(lines.size()), room);
   for (int i = 0; i < shown; ++i) {
-    Label(dl, ImVec2(r.x + 5, r.y + r.height - 4 - (shown - i) * line_h),
-          IM_COL32(170, 220, 255, 255), lines[i].c_str());
+    Label(dl, ImVec2(r.x + 5, y + i * line_h), IM_COL32(170, 220, 255, 255), lines[i].c_str());
   }
 
-  // Top right: the buttons.
+  // Bottom right: the buttons, on the hovered tile and the enlarged one
+  // only, so a 4 x 4 grid stays readable; their anchors are published for
+  // every tile (a script's click hovers first, which shows them).
+  const bool buttons = enlarged || hovered_ == position;
+  const float bh = ImGui::GetFrameHeight();
+  const float row_w = enlarged ? 290.0f : 118.0f;
+  const ImVec2 at(r.x + r.width - row_w - 4, r.y + r.height - bh - 4);
+  if (!buttons) {
+    const float step = (row_w - 40.0f) / 3.0f;
+    PublishAnchor(s, "evolve.keep:" + key, ImVec2(at.x + 18, at.y + bh * 0.5f));
+    PublishAnchor(s, "evolve.up:" + key, ImVec2(at.x + 48 + 0.5f * step, at.y + bh * 0.5f));
+    PublishAnchor(s, "evolve.down:" + key, ImVec2(at.x + 48 + 1.5f * step, at.y + bh * 0.5f));
+    PublishAnchor(s, "evolve.parent:" + key, ImVec2(at.x + 48 + 2.5f * step, at.y + bh * 0.5f));
+    return;
+  }
   ImGui::PushID(static_cast<int>(tile.id & 0x7fffffff));
-  const float bw = enlarged ? 64.0f : 0.0f;
-  ImGui::SetCursorScreenPos(ImVec2(r.x + r.width - (enlarged ? 4 * bw + 30 : 118), r.y + 3));
+  ImGui::SetCursorScreenPos(at);
   const bool busy = ws_->Busy();
   ImGui::BeginDisabled(busy);
   if (ImGui::SmallButton(enlarged ? "Keep as clip" : "Keep")) {
@@ -278,7 +297,9 @@ void EvolvePanel::DrawTile(EditorState& s, const EvolveTile& tile, int position,
 
 void EvolvePanel::HandleGridInput(EditorState& s, const GridRect& area) {
   const ImVec2 mouse = ImGui::GetIO().MousePos;
-  const bool over_window = ImGui::IsWindowHovered();
+  // Still hovered while one of the tile's buttons is held: the buttons
+  // must be drawn again on the frame the click is released.
+  const bool over_window = ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem);
   const bool over_item = ImGui::IsAnyItemHovered() || ImGui::IsAnyItemActive();
   const int count = static_cast<int>(tiles_.size());
   const GridShape shape = GridShapeFor(count);

@@ -41,8 +41,9 @@ void EvolvePanel::Draw(EditorState& s, float dt) {
     job_longest_ms_ = std::max(job_longest_ms_, dt * 1000.0f);
   } else if (job_was_running_) {
     char text[96];
-    std::snprintf(text, sizeof(text), "Evolve: generation %d; longest UI frame while it ran %.1f ms",
-                  ws_->Generation(), job_longest_ms_);
+    std::snprintf(text, sizeof(text),
+                  "Evolve: generation %d; longest UI frame while it ran %.1f ms", ws_->Generation(),
+                  job_longest_ms_);
     s.Log(text);
   }
   job_was_running_ = running;

@@ -75,8 +75,9 @@ class EvolvePanel {
   bool checked_once_ = false;
   std::vector<std::string> problems_;
   uint64_t cartesian_ = 0;
-  std::string preview_;  // "12 candidates: 4 combinations + 8 mutants"
-  int add_term_ = 0;     // the "Add term" list's choice
+  std::string preview_;         // "12 candidates: 4 combinations + 8 mutants"
+  int add_term_ = 0;            // the "Add term" list's choice
+  bool scroll_to_end_ = false;  // a term was added: show it
   // The longest frame (dt, ms) since the current job started; logged when it
   // ends, so an animator (and the bench) can see the UI did not stall.
   float job_longest_ms_ = 0.0f;
@@ -95,8 +96,8 @@ class EvolvePanel {
   std::vector<GridRect> rects_for_input_;  // every tile's rectangle, even while one is enlarged
   float clock_ = 0.0f;
   float setup_w_ = 300.0f;  // the setup panel's width, ImGui pixels
-  int hovered_ = -1;  // display position under the mouse, -1 none
-  int pressed_ = -1;  // display position where the left button went down
+  int hovered_ = -1;        // display position under the mouse, -1 none
+  int pressed_ = -1;        // display position where the left button went down
   bool dragging_ = false;
   uint64_t enlarged_ = 0;  // candidate id shown over the whole grid; 0 none
   bool has_enlarged_ = false;

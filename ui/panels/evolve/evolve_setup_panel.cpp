@@ -130,10 +130,16 @@ void EvolvePanel::DrawSetup(EditorState& s) {
     ShowProblems("base_clip");
     DrawExamples(s);
   }
-  if (ImGui::CollapsingHeader("Genetic algorithm")) DrawGaSettings(s);
+  const bool ga_open = ImGui::CollapsingHeader("Genetic algorithm");
+  PublishItemAnchor(s, "evolve.population_header");
+  if (ga_open) DrawGaSettings(s);
   if (ImGui::CollapsingHeader("Fitness", ImGuiTreeNodeFlags_DefaultOpen)) DrawTerms(s);
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
+  if (scroll_to_end_) {
+    ImGui::SetScrollHereY(1.0f);
+    scroll_to_end_ = false;
+  }
   if (!problems_.empty()) {
     ImGui::Separator();
     ImGui::TextColored(kProblemColor, "%zu problem%s before Start", problems_.size(),
@@ -217,12 +223,15 @@ void EvolvePanel::DrawExamples(EditorState& s) {
   // The clip x DOF table: a row per DOF, a column per example.
   const core::Skeleton& sk = ch->skeleton;
   const int columns = static_cast<int>(st.examples.size());
+  // Compact rows: the walker's 10 DOFs fit without scrolling the table.
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(3.0f, 1.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(4.0f, 1.0f));
+  const float row_h = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().CellPadding.y;
   if (columns > 0 &&
       ImGui::BeginTable("##interesting", columns + 1,
                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                             ImGuiTableFlags_SizingFixedFit,
-                        ImVec2(0, std::min(300.0f, (sk.DofCount() + 1.2f) *
-                                                       ImGui::GetFrameHeightWithSpacing())))) {
+                        ImVec2(0, std::min(320.0f, (sk.DofCount() + 1) * row_h + 8.0f)))) {
     ImGui::TableSetupScrollFreeze(1, 1);
     ImGui::TableSetupColumn("DOF", ImGuiTableColumnFlags_WidthStretch);
     for (const auto& e : st.examples) {
@@ -253,6 +262,7 @@ void EvolvePanel::DrawExamples(EditorState& s) {
     }
     ImGui::EndTable();
   }
+  ImGui::PopStyleVar(2);
   // From the curve editor / dope sheet: the DOFs of the selected keys in the
   // current clip become interesting in that clip.
   const core::Clip* current = s.CurrentClip();
@@ -282,7 +292,11 @@ void EvolvePanel::DrawExamples(EditorState& s) {
   std::snprintf(product, sizeof(product), "Cartesian product: %llu combination%s",
                 static_cast<unsigned long long>(cartesian_), cartesian_ == 1 ? "" : "s");
   ImGui::TextUnformatted(product);
-  if (!preview_.empty()) ImGui::TextDisabled("%s", preview_.c_str());
+  if (!preview_.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("%s", preview_.c_str());
+    ImGui::PopTextWrapPos();
+  }
 }
 
 // ---- DrawGaSettings ---------------------------------------------------------------------
@@ -393,6 +407,7 @@ void EvolvePanel::DrawTerms(EditorState& s) {
     }
     if (t.term == "classifier") t.label = "kick";
     st.terms.push_back(t);
+    scroll_to_end_ = true;  // the new term's fields may be below the panel's fold
   }
   PublishItemAnchor(s, "evolve.add_term");
   ShowProblems("terms");
