@@ -4,6 +4,7 @@
 // history); the toolbar (Start, Next, Run N, Cancel, progress); Views.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -34,7 +35,7 @@ void EvolvePanel::Draw(EditorState& s, float dt) {
                      kToolbarHeight};
   const GridRect grid{bar.x, bar.y + bar.height, bar.width,
                       std::max(l.view_size.y - bar.height, 1.0f)};
-  clock_ += dt;
+  if (grid_playing_) clock_ += dt;
   const bool running = ws_->Busy();
   if (running) {
     if (!job_was_running_) job_longest_ms_ = 0.0f;
@@ -87,6 +88,19 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
   PublishItemAnchor(s, "evolve:cancel");
   ImGui::EndDisabled();
   ImGui::SameLine();
+  // Pause and scrub: every tile shows the same instant, to compare poses.
+  if (ImGui::Button(grid_playing_ ? "Pause" : "Play")) grid_playing_ = !grid_playing_;
+  PublishItemAnchor(s, "evolve:play");
+  ImGui::SameLine();
+  const float duration = ws_->CandidateDuration();
+  float t = duration > 0.0f ? std::fmod(clock_, duration) : 0.0f;
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::SliderFloat("##grid_time", &t, 0.0f, std::max(duration, 1e-3f), "%.2f s")) {
+    clock_ = t;
+    grid_playing_ = false;
+  }
+  PublishItemAnchor(s, "evolve:time");
+  ImGui::SameLine();
   const EvolveProgress p = ws_->Progress();
   if (p.running) {
     const float f = p.total > 0 ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.0f;
@@ -94,8 +108,12 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
                        p.what.c_str());
     PublishItemAnchor(s, "evolve:progress");
   } else if (has) {
-    ImGui::Text("Generation %d   %d candidates   ranked %zu", ws_->Generation(),
-                ws_->CandidateCount(), ws_->Ranking().size());
+    ImGui::Text("Gen %d  ranked %zu/%d", ws_->Generation(), ws_->Ranking().size(),
+                ws_->CandidateCount());
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Generation %d: %d candidates, %zu ranked by you", ws_->Generation(),
+                        ws_->CandidateCount(), ws_->Ranking().size());
+    }
     // Scripts wait for a finished job on this anchor (wait_anchor).
     PublishItemAnchor(s, "evolve:ready:" + std::to_string(ws_->Generation()));
     PublishItemAnchor(s, "evolve:ready");

@@ -94,7 +94,8 @@ class EvolvePanel {
   std::vector<uint64_t> framed_ids_;  // the tiles the camera was framed for
   float framed_aspect_ = 0.0f;
   std::vector<GridRect> rects_for_input_;  // every tile's rectangle, even while one is enlarged
-  float clock_ = 0.0f;
+  float clock_ = 0.0f;        // the grid's time, seconds; tiles loop it over the clip
+  bool grid_playing_ = true;  // false: paused, the slider scrubs every tile at once
   float setup_w_ = 300.0f;  // the setup panel's width, ImGui pixels
   int hovered_ = -1;        // display position under the mouse, -1 none
   int pressed_ = -1;        // display position where the left button went down
