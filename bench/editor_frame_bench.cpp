@@ -120,6 +120,55 @@ void BM_KinevoEditorSwapchain(benchmark::State& state) {
   RunKinevo(state, "swapchain", &g_kinevo_swapchain_all);
 }
 
+// The Evolve workspace: bench/evolve_grid.script sets up the kick experiment
+// (population 100, 12 tiles), runs 20 generations off the UI thread, then
+// lets the 12-tile grid play for 300 frames. The script's two `sleep 0.5`
+// mark the run: median_ms / p95_ms are over the frames after the second
+// mark (the grid playing), job_longest_ms is the longest frame between the
+// marks (the UI while the generations run).
+void BM_KinevoEvolveGrid(benchmark::State& state) {
+  unsetenv("KINEVO_PRESENT");
+  const std::string stats = (std::filesystem::temp_directory_path() /
+                             ("kinevo_evolve_stats_" + std::to_string(getpid()) + ".json"))
+                                .string();
+  const std::string project = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/evolve_grid.script";
+  std::vector<float> grid, job;
+  for (auto _ : state) {
+    std::vector<std::string> args = {"kinevo", project,    "--size",  "1280x720",      "--script",
+                                     script,   "--frames", "1000000", "--frame-stats", stats};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (kinevo::app::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
+      state.SkipWithError("the Evolve script failed (is there a display? run under xvfb-run)");
+      return;
+    }
+    std::ifstream in(stats);
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.contains("frame_ms")) {
+      state.SkipWithError("the editor wrote no --frame-stats JSON");
+      return;
+    }
+    const std::vector<float> ms = j["frame_ms"].get<std::vector<float>>();
+    std::vector<size_t> marks;
+    for (size_t i = 0; i < ms.size(); ++i) {
+      if (ms[i] > 400.0f) marks.push_back(i);
+    }
+    if (marks.size() != 2) {
+      state.SkipWithError("expected the script's two 0.5 s marks in the frame times");
+      return;
+    }
+    job.assign(ms.begin() + static_cast<long>(marks[0]) + 1,
+               ms.begin() + static_cast<long>(marks[1]));
+    grid.assign(ms.begin() + static_cast<long>(marks[1]) + 1, ms.end());
+  }
+  std::filesystem::remove(stats);
+  Report(state, grid);
+  state.counters["job_longest_ms"] = job.empty() ? 0.0 : *std::max_element(job.begin(), job.end());
+  state.counters["job_frames"] = static_cast<double>(job.size());
+}
+
 void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {
   for (auto _ : state) {
     g_shim = ExampleShim{};
@@ -166,6 +215,10 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark("BM_KinevoEditorSwapchain", BM_KinevoEditorSwapchain)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_KinevoEvolveGrid", BM_KinevoEvolveGrid)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

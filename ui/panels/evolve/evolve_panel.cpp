@@ -75,12 +75,13 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
   std::snprintf(run, sizeof(run), "Run %d", run_n);
   if (ImGui::Button(run)) ws_->RunGenerations(s, run_n);
   PublishItemAnchor(s, "evolve:run");
+  ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(70);
-  ImGui::InputInt("##run_n", &run_n);
+  ImGui::SetNextItemWidth(40);
+  ImGui::InputInt("##run_n", &run_n, 0, 0);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Generations that Run steps");
   PublishItemAnchor(s, "evolve:run_n");
   run_n = std::clamp(run_n, 1, 1000);
-  ImGui::EndDisabled();
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!busy);

@@ -152,7 +152,14 @@ void EvolvePanel::DrawSetup(EditorState& s) {
 
 void EvolvePanel::RefreshChecks(const EditorState& s) {
   const EvolveWorkspaceSetup& st = ws_->setup;
-  if (checked_once_ && st == checked_setup_ && s.undo.revision() == checked_revision_) return;
+  // Validation builds the Cartesian product and bakes the base motion
+  // (milliseconds, more for a large population): only when the setup
+  // changes, or the project did while no job runs (each generation a job
+  // records is a new revision, and must not cost the UI a check).
+  if (checked_once_ && st == checked_setup_ &&
+      (s.undo.revision() == checked_revision_ || ws_->Busy())) {
+    return;
+  }
   checked_once_ = true;
   checked_setup_ = st;
   checked_revision_ = s.undo.revision();
@@ -303,7 +310,7 @@ void EvolvePanel::DrawExamples(EditorState& s) {
 
 void EvolvePanel::DrawGaSettings(EditorState& s) {
   EvolveWorkspaceSetup& st = ws_->setup;
-  ImGui::InputInt("Population", &st.population);
+  ImGui::InputInt("Population", &st.population, 0, 0);
   PublishItemAnchor(s, "evolve.population");
   ShowProblems("population");
   ImGui::SliderInt("Grid tiles", &ws_->tiles_per_page, 9, 16);
