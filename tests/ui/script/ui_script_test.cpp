@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
 
 namespace kinevo::ui {
@@ -298,6 +299,50 @@ TEST_F(UiScriptTest, MalformedLinesFailWithAMessage) {
   ASSERT_FALSE(st);
   EXPECT_EQ(st.message(), "unknown command 'frobnicate'");
   EXPECT_TRUE(script.pending().empty());
+}
+
+TEST_F(UiScriptTest, AssertClipCountsKeysOverTheClipsChannels) {
+  EXPECT_TRUE(Run("assert_clip c"));
+  EXPECT_TRUE(Run("assert_clip c 2"));
+  EXPECT_EQ(Run("assert_clip c 3").message(), "assert_clip c: 2 keys, expected at least 3");
+  EXPECT_EQ(Run("assert_clip kick").message(), "assert_clip: no clip 'kick'");
+  EXPECT_TRUE(Run("assert_no_clip kick"));
+  EXPECT_EQ(Run("assert_no_clip c").message(), "assert_no_clip: 'c' exists");
+}
+
+TEST_F(UiScriptTest, AssertWorkspaceNamesTheOneShown) {
+  EXPECT_TRUE(Run("assert_workspace layout"));
+  s.workspace = Workspace::kEvolve;
+  EXPECT_TRUE(Run("assert_workspace evolve"));
+  EXPECT_EQ(Run("assert_workspace layout").message(), "assert_workspace: evolve, expected layout");
+}
+
+TEST_F(UiScriptTest, AssertEvolutionReadsTheSavedSessionsCurrentRecord) {
+  EXPECT_EQ(Run("assert_evolution 0 0").message(),
+            "assert_evolution: the project has no evolution session");
+  session::EvolutionDocument doc;
+  doc.config = nlohmann::json::object();
+  doc.records.resize(2);
+  // Two candidates a record, one gene of two points each (ids 3 and 7).
+  for (session::EvolutionRecord& r : doc.records) {
+    r.next_id = 8;
+    for (uint64_t id : {3u, 7u}) {
+      evolve::Individual ind;
+      ind.id = id;
+      ind.genome.genes.push_back({0, {{0.0f, 0.0f}, {1.0f, 0.5f}}});
+      r.population.push_back(ind);
+    }
+  }
+  doc.records[1].parent = 0;
+  doc.records[1].generation = 1;
+  doc.records[1].ranking = {7, 3};
+  doc.current = 1;
+  s.project.extensions["evolution"] = session::EvolutionDocumentToText(doc);
+  EXPECT_TRUE(Run("assert_evolution 1 2"));
+  EXPECT_EQ(Run("assert_evolution 1 1").message(),
+            "assert_evolution: generation 1 with 2 ranked, expected 1 with 1");
+  s.project.extensions["evolution"] = "{";
+  EXPECT_FALSE(Run("assert_evolution 1 2"));
 }
 
 }  // namespace
