@@ -49,14 +49,18 @@ constexpr Subcommand kSubcommands[] = {
      "props, cameras and timeline tracks. Exits 1 with the reason if the file\n"
      "cannot be loaded.",
      RunInfo},
-    {"evolve", "PROJECT --config FILE -o OUT", "evolve motions with the genetic algorithm",
+    {"evolve", "PROJECT (--config FILE [--session] | --resume) [--generations N] -o OUT",
+     "evolve motions with the genetic algorithm",
      "Runs the genetic algorithm described by the JSON config FILE (character,\n"
      "base clip, example clips and their interesting DOFs, population, GA\n"
      "variant, selection, rates, seed, weighted fitness terms, including a\n"
      "classifier constraint with a learn/ model file; see\n"
      "docs/EVOLUTION.md) on PROJECT, prints generation, best and mean fitness\n"
      "per generation, and writes OUT: PROJECT plus the best candidates as\n"
-     "keyed clips evolved_1, evolved_2, ...",
+     "keyed clips evolved_1, evolved_2, ... With --session OUT also holds the\n"
+     "evolution session (every generation, docs/SESSION.md), which the editor's\n"
+     "Evolve panel opens where the run ended; --resume continues the session\n"
+     "saved in PROJECT for N (default: the config's) more generations.",
      kinevo::app::RunEvolveCommand},
     {"evolve-experiments", "[--out FILE] [OPTIONS]", "rerun the paper's two evolution experiments",
      "Kicks at a raised box and a walk past a box on the floor, on the demo's\n"

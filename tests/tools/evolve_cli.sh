@@ -3,7 +3,8 @@
 # exit 0, print one progress row per generation, and write a project that
 # `kinevo-cli info` loads and that holds the evolved clips; a config with a
 # bad value must fail naming the file and the JSON path; evolving into a
-# project that holds evolved clips keeps them.
+# project that holds evolved clips keeps them; --session then --resume
+# continues as one longer run.
 # With MAKE_CLASSIFIER (tests/tools/make_classifier.cpp) it also trains a
 # small classifier and evolves with a "must be a kick" constraint, and checks
 # that a model of another character is refused.
@@ -40,6 +41,25 @@ log=$("$cli" evolve "$out/best.kinevo" --config "$config" -o "$out/again.kinevo"
 info=$("$cli" info "$out/again.kinevo") || fail "info could not load the output: $info"
 echo "$info" | grep -q '^  evolved_1 (2) (walker): 1.200 s' || fail "no evolved_1 (2) clip: $info"
 echo "$info" | grep -q '^clips: 14$' || fail "expected 14 clips: $info"
+
+# --session saves the run's history in the output; --resume continues it
+# exactly as one longer run: generations 4 and 5 of a 3 + 2 run print the
+# same rows as those of a 5-generation run.
+log=$("$cli" evolve "$demo" --config "$config" --session -o "$out/session.kinevo") ||
+  fail "evolve --session exited $?: $log"
+grep -q '"evolution"' "$out/session.kinevo" || fail "--session wrote no evolution document"
+resumed=$("$cli" evolve "$out/session.kinevo" --resume --generations 2 -o "$out/resumed.kinevo") ||
+  fail "evolve --resume exited $?: $resumed"
+long=$("$cli" evolve "$demo" --config "$config" --generations 5 -o "$out/long.kinevo") ||
+  fail "evolve --generations 5 exited $?: $long"
+tail_resumed=$(echo "$resumed" | grep -E '^ +[45] ')
+tail_long=$(echo "$long" | grep -E '^ +[45] ')
+[ -n "$tail_long" ] && [ "$tail_resumed" = "$tail_long" ] ||
+  fail "a resumed run differs from one longer run: '$tail_resumed' vs '$tail_long'"
+if err=$("$cli" evolve "$demo" --resume -o "$out/none.kinevo" 2>&1); then
+  fail "--resume of a project without a session was accepted"
+fi
+echo "$err" | grep -q 'no evolution session saved in the project' || fail "unexpected error: $err"
 
 if [ -n "$make_classifier" ]; then
   "$make_classifier" "$demo" "$out/walker_model.json" || fail "could not train the classifier"
