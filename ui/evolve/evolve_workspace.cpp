@@ -616,6 +616,8 @@ struct EvolveWorkspace::Impl {
   Snapshot snap;
   // The document text last written or read; nullopt: no document.
   std::optional<std::string> known;
+  // EditorState::path of the project the session belongs to.
+  std::string path;
   core::BackgroundJob job;
   std::function<void()> hook;
   // Where the last ranking edit left the undo stack: the next one merges
@@ -774,6 +776,28 @@ void EvolveWorkspace::Settle(EditorState& state) {
 
 void EvolveWorkspace::Poll(EditorState& state) {
   Impl& m = *impl_;
+  // Another project was opened: what the session and a running job hold
+  // belongs to the old one. Stop, drop, rebuild below. (A Save As of the
+  // same document only renames: nothing runs and the text is the same.)
+  const auto doc_it = state.project.extensions.find(kExtension);
+  const bool same_text = doc_it == state.project.extensions.end()
+                             ? !m.known.has_value()
+                             : m.known.has_value() && *m.known == doc_it->second;
+  if (state.path != m.path && !Busy() && same_text && m.finished.empty()) m.path = state.path;
+  if (state.path != m.path) {
+    m.job.Cancel();
+    if (Busy()) return;
+    {
+      std::lock_guard<std::mutex> lock(m.mutex);
+      m.finished.clear();
+      m.built.reset();
+      m.job_error.clear();
+    }
+    m.session.reset();
+    m.snap = Snapshot{};
+    m.known = std::string(1, '\0');  // matches no document: the check below rebuilds
+    m.path = state.path;
+  }
   std::vector<Impl::Finished> finished;
   std::unique_ptr<session::EvolutionSession> built;
   std::string job_error;

@@ -19,7 +19,8 @@
 // project.extensions["evolution"] is always what the workspace shows. When
 // that text changes under the workspace (undo, redo, opening a project),
 // Poll() notices (it compares the text with the one it last wrote or read)
-// and rebuilds its session from the document.
+// and rebuilds its session from the document. Opening another project
+// (EditorState::path changes) cancels a running job and drops what it made.
 #pragma once
 
 #include <atomic>

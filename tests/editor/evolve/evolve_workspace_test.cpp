@@ -407,5 +407,22 @@ TEST_F(EvolveWorkspaceTest, ADamagedDocumentIsReportedWithItsPath) {
             "demo.kinevo extensions/evolution /generations: expected an array, got a string");
 }
 
+TEST_F(EvolveWorkspaceTest, OpeningAnotherProjectDropsTheRunningJob) {
+  StartSession();
+  Gate gate;
+  ws_.SetWorkerHookForTest([&] { gate.Wait(); });
+  ASSERT_TRUE(ws_.RunGenerations(state_, 2));
+  gate.WaitForWorker();
+  auto p = core::LoadProject(kDemo);
+  ASSERT_TRUE(p.ok());
+  state_.SetProject(std::move(p).value(), "other.kinevo");
+  ws_.Poll(state_);  // cancels; does not wait
+  gate.Open();
+  Settle();
+  EXPECT_FALSE(ws_.HasSession());
+  EXPECT_EQ(Document(), "");  // nothing of the old run was recorded into the new project
+  EXPECT_FALSE(state_.undo.CanUndo());
+}
+
 }  // namespace
 }  // namespace kinevo::ui
