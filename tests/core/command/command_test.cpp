@@ -164,6 +164,28 @@ TEST(SetClipLabelCommand, LabelsWithExactUndoAndMergesWhileTyping) {
                 "Clip label: clip 9 does not exist (the project has 2 clips)");
 }
 
+TEST(SetExtensionCommand, EditsUnderOneLabelMergeIntoOneStep) {
+  Project p = MakeProject();
+  const Project before = p;
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("evolution", "[1]", "Rank")).ok());
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("evolution", "[2]", "Rank"), true).ok());
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("evolution", "[3]", "Rank"), true).ok());
+  EXPECT_EQ(stack.size(), 1u);
+  EXPECT_EQ(p.extensions.at("evolution"), "[3]");
+  // Another label or another document is a new step.
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("evolution", "[4]", "Step"), true).ok());
+  ASSERT_TRUE(stack.Execute(p, SetExtensionCommand("classifier", "{}", "Step"), true).ok());
+  EXPECT_EQ(stack.size(), 3u);
+  ASSERT_TRUE(stack.Undo(p));
+  ASSERT_TRUE(stack.Undo(p));
+  EXPECT_EQ(p.extensions.at("evolution"), "[3]");
+  ASSERT_TRUE(stack.Undo(p));
+  EXPECT_TRUE(p == before);
+  ASSERT_TRUE(stack.Redo(p));
+  EXPECT_EQ(p.extensions.at("evolution"), "[3]");
+}
+
 TEST(SetExtensionCommand, Failures) {
   ExpectFailure(SetExtensionCommand("Bad Name", "[]", "Evolve"),
                 "Evolve: 'Bad Name' is not an extension name (1-64 of a-z, 0-9, '_', '.', '-')");
