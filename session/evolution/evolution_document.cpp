@@ -1,6 +1,7 @@
 #include "session/evolution/evolution_document.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -286,8 +287,131 @@ json EvolutionDocumentToJson(const EvolutionDocument& document) {
   return doc;
 }
 
+namespace {
+
+// The text writer: the same document EvolutionDocumentToJson makes, written
+// straight into one string with std::to_chars (nlohmann's tree of a long
+// session is tens of megabytes of small allocations; this is ~10x faster).
+
+void AppendDouble(std::string& out, double x) {
+  if (!std::isfinite(x)) {
+    out += std::isnan(x) ? "\"nan\"" : x > 0 ? "\"inf\"" : "\"-inf\"";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest that reads back exactly
+  out.append(buf, r.ptr);
+}
+
+// A gene value: the float's shortest decimal when reading it as a double
+// and rounding to float gives the float back (the reader's path), else the
+// double's exact shortest form; both read back to the same bits.
+void AppendFloat(std::string& out, float x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  double back = 0.0;
+  std::from_chars(buf, r.ptr, back);  // the reader's path, locale-free
+  if (static_cast<float>(back) != x) {
+    r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(x));
+  }
+  out.append(buf, r.ptr);
+}
+
+void AppendInt(std::string& out, uint64_t x) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void AppendSigned(std::string& out, int64_t x) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void AppendIds(std::string& out, const std::vector<uint64_t>& ids) {
+  out += '[';
+  for (size_t i = 0; i < ids.size(); ++i) {
+    if (i > 0) out += ',';
+    AppendInt(out, ids[i]);
+  }
+  out += ']';
+}
+
+}  // namespace
+
 std::string EvolutionDocumentToText(const EvolutionDocument& document) {
-  return EvolutionDocumentToJson(document).dump();
+  std::string out;
+  out += "{\"version\":";
+  AppendSigned(out, document.version);
+  out += ",\"config\":";
+  out += document.config.is_null() ? std::string("{}") : document.config.dump();
+  out += ",\"dofs\":[";
+  if (!document.records.empty()) {
+    const auto& genes = document.records.front().population.front().genome.genes;
+    for (size_t k = 0; k < genes.size(); ++k) {
+      if (k > 0) out += ',';
+      AppendSigned(out, genes[k].dof);
+    }
+  }
+  out += "],\"generations\":[";
+  for (size_t r = 0; r < document.records.size(); ++r) {
+    const EvolutionRecord& rec = document.records[r];
+    if (r > 0) out += ',';
+    out += "{\"parent\":";
+    AppendSigned(out, rec.parent);
+    out += ",\"generation\":";
+    AppendSigned(out, rec.generation);
+    out += ",\"next_id\":";
+    AppendInt(out, rec.next_id);
+    out += ",\"branch\":";
+    AppendSigned(out, rec.branch);
+    out += ",\"population\":[";
+    for (size_t i = 0; i < rec.population.size(); ++i) {
+      const evolve::Individual& ind = rec.population[i];
+      if (i > 0) out += ',';
+      out += "{\"id\":";
+      AppendInt(out, ind.id);
+      out += ",\"fitness\":";
+      AppendDouble(out, ind.fitness);
+      out += ",\"genes\":[";
+      for (size_t k = 0; k < ind.genome.genes.size(); ++k) {
+        if (k > 0) out += ',';
+        out += '[';
+        bool first = true;
+        for (const evolve::ControlPoint& p : ind.genome.genes[k].points) {
+          if (!first) out += ',';
+          first = false;
+          AppendFloat(out, p.time);
+          out += ',';
+          AppendFloat(out, p.value);
+        }
+        out += ']';
+      }
+      out += "]}";
+    }
+    out += "],\"ranking\":";
+    AppendIds(out, rec.ranking);
+    out += ",\"parents\":";
+    AppendIds(out, rec.parents);
+    out += ",\"stats\":{\"best\":";
+    AppendDouble(out, rec.stats.best);
+    out += ",\"mean\":";
+    AppendDouble(out, rec.stats.mean);
+    out += ",\"worst\":";
+    AppendDouble(out, rec.stats.worst);
+    out += ",\"best_id\":";
+    AppendInt(out, rec.stats.best_id);
+    out += ",\"evaluations\":";
+    AppendSigned(out, rec.stats.evaluations);
+    out += "},\"class_score\":";
+    AppendDouble(out, rec.class_score);
+    out += '}';
+  }
+  out += "],\"current\":";
+  AppendSigned(out, document.current);
+  out += '}';
+  return out;
 }
 
 Expected<EvolutionDocument> EvolutionDocumentFromJson(const json& value,

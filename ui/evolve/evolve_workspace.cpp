@@ -819,10 +819,13 @@ void EvolveWorkspace::Poll(EditorState& state) {
     m.built = std::move(built);
   }
   for (Impl::Finished& f : finished) {
+    // A bake-only job (label "") leaves `known` alone: it is the text that
+    // was read, which another writer (the project file's) may have spelt
+    // differently from ours.
     if (!f.label.empty()) {
       state.Execute(core::SetExtensionCommand(kExtension, f.text, f.label));
+      m.known = std::move(f.text);
     }
-    m.known = std::move(f.text);
     m.snap = std::move(f.snap);
   }
   if (Busy()) return;
