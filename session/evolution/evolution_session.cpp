@@ -183,19 +183,9 @@ void EvolutionSession::RecordGeneration(int parent, int branch) {
   r.branch = branch;
   r.population = ga_->population();
   r.stats = ga_->Stats();
+  // Filled by RecordClassScore: a second classification pass here would
+  // double a classifier-constrained generation's cost for every front end.
   r.class_score = std::numeric_limits<double>::quiet_NaN();
-  if (!setup_.classifier_terms.empty()) {
-    // The plot's classifier curve: the mean score of the classifier terms.
-    evolve::CandidateBaker baker(setup_.problem);
-    double sum = 0.0;
-    for (const evolve::Individual& ind : r.population) {
-      const evolve::Candidate& c = baker.Bake(ind.genome, ind.id);
-      double term_sum = 0.0;
-      for (const auto& t : setup_.classifier_terms) term_sum += t->Evaluate(c);
-      sum += term_sum / static_cast<double>(setup_.classifier_terms.size());
-    }
-    r.class_score = sum / static_cast<double>(r.population.size());
-  }
   document_.records.push_back(std::move(r));
   document_.current = static_cast<int>(document_.records.size()) - 1;
 }
@@ -213,6 +203,12 @@ core::Status EvolutionSession::GoTo(int record) {
   if (setup_.ranking != nullptr) setup_.ranking->SetRanking(r.ranking);
   Publish();
   return core::Status::Ok();
+}
+
+void EvolutionSession::RecordClassScore(double score) {
+  if (document_.current >= 0) {
+    document_.records[static_cast<size_t>(document_.current)].class_score = score;
+  }
 }
 
 const std::vector<uint64_t>& EvolutionSession::ranking() const {

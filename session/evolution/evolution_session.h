@@ -143,6 +143,11 @@ class EvolutionSession {
   // Costs one bake + one classification (about a millisecond).
   core::Expected<CandidateRecognition> RecognizeCandidate(
       const evolve::Individual& individual) const;
+  // Stores the current record's classifier score for the history plot (the
+  // Evolve workspace passes the mean of RecognizeCandidate's class_score
+  // over the population, which it computes for the grid anyway). NaN until
+  // then.
+  void RecordClassScore(double score);
   // The candidate's DOF values, frame-major (frame_count x DOF count), and
   // the frame rate; thread-safe. For drawing the grid.
   core::BakedClip BakeCandidate(const evolve::Individual& individual) const;

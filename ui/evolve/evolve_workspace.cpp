@@ -595,6 +595,19 @@ Snapshot MakeSnapshot(const session::EvolutionSession& s) {
   return snap;
 }
 
+// The history plot's classifier score of the current record: the mean
+// over the population of what MakeSnapshot recognised.
+void RecordClassScore(session::EvolutionSession& s, Snapshot& snap) {
+  if (snap.recognition.empty()) return;
+  double sum = 0.0;
+  for (const auto& r : snap.recognition) sum += r.class_score;
+  const double mean = sum / static_cast<double>(snap.recognition.size());
+  s.RecordClassScore(mean);
+  if (snap.record >= 0 && static_cast<size_t>(snap.record) < snap.history.size()) {
+    snap.history[static_cast<size_t>(snap.record)].class_score = mean;
+  }
+}
+
 // The cheap part again after a ranking edit on the UI thread: fitness,
 // ranking, picks and history, keeping the order and the bakes.
 void RefreshSnapshot(const session::EvolutionSession& s, Snapshot& snap) {
@@ -726,8 +739,10 @@ bool EvolveWorkspace::Start(EditorState& state) {
       impl->job_error = st.message();
       return;
     }
+    Snapshot snap = MakeSnapshot(*session);
+    RecordClassScore(*session, snap);
     impl->finished.push_back({session::EvolutionDocumentToText(session->document()),
-                              "Evolve: new session", MakeSnapshot(*session)});
+                              "Evolve: new session", std::move(snap)});
     impl->built = std::move(session);
   });
 }
@@ -759,8 +774,10 @@ bool EvolveWorkspace::RunGenerations(EditorState& state, int n) {
       if (impl->hook) impl->hook();
       if (stop.load()) break;
       const evolve::GenerationStats stats = s->Step();
+      Snapshot snap = MakeSnapshot(*s);
+      RecordClassScore(*s, snap);
       Impl::Finished f{session::EvolutionDocumentToText(s->document()),
-                       "Evolve generation " + std::to_string(stats.generation), MakeSnapshot(*s)};
+                       "Evolve generation " + std::to_string(stats.generation), std::move(snap)};
       std::lock_guard<std::mutex> lock(impl->mutex);
       impl->finished.push_back(std::move(f));
       impl->done = i + 1;

@@ -15,7 +15,9 @@
 #include <set>
 #include <thread>
 
+#include "core/clip/clip.h"
 #include "core/project/project_io.h"
+#include "learn/classifier/motion_classifier.h"
 #include "ui/editor_state.h"
 
 namespace kinevo::ui {
@@ -422,6 +424,61 @@ TEST_F(EvolveWorkspaceTest, OpeningAnotherProjectDropsTheRunningJob) {
   EXPECT_FALSE(ws_.HasSession());
   EXPECT_EQ(Document(), "");  // nothing of the old run was recorded into the new project
   EXPECT_FALSE(state_.undo.CanUndo());
+}
+
+// A small kick / jump classifier over the walker's legs, saved in the
+// project as the Learn panel saves it.
+void TrainProjectClassifier(core::Project& project) {
+  const core::Skeleton& sk = project.scene.characters[1].skeleton;
+  learn::ClassifierConfig config;
+  config.character = "walker";
+  config.section_hidden_units = 2;
+  config.motion_hidden_units = 2;
+  config.labels = {"kick", "jump"};
+  learn::Section legs{"legs", {}};
+  for (const char* d : {"l_thigh.rx", "r_thigh.rx", "r_knee.rx"})
+    legs.dofs.push_back(sk.FindDof(d));
+  config.sections.push_back(legs);
+  std::vector<learn::LabelledMotion> examples;
+  for (const std::string label : {"kick", "jump"}) {
+    const int ci = project.FindClip("walker_" + label);
+    auto baked = core::Bake(project.clips[static_cast<size_t>(ci)], sk);
+    ASSERT_TRUE(baked.ok());
+    examples.push_back({baked.value(), label, {}, label});
+  }
+  auto classifier = learn::MotionClassifier::Create(config);
+  ASSERT_TRUE(classifier.ok());
+  learn::ClassifierTrainingOptions options;
+  options.network.max_epochs = 5;
+  options.attempts = 1;
+  options.seed = 3;
+  ASSERT_TRUE(classifier->Train(examples, options).ok());
+  project.extensions["classifier"] = learn::ClassifierToJson(classifier.value()).dump();
+}
+
+TEST_F(EvolveWorkspaceTest, TilesShowTheProjectClassifiersLabelsAndTheHistoryItsScore) {
+  TrainProjectClassifier(state_.project);
+  EvolveTermSetup cls;
+  cls.term = "classifier";
+  cls.label = "kick";
+  cls.section = "legs";
+  ws_.setup.terms.push_back(cls);
+  StartSession();
+  ASSERT_TRUE(ws_.NextGeneration(state_));
+  Settle();
+  for (const EvolveTile& t : ws_.AllTiles()) {
+    EXPECT_TRUE(t.whole_label == "kick" || t.whole_label == "jump") << t.whole_label;
+    ASSERT_EQ(t.section_labels.size(), 1u);
+    EXPECT_EQ(t.section_labels[0].rfind("legs: ", 0), 0u);
+  }
+  for (const EvolveHistoryPoint& h : ws_.History()) {
+    EXPECT_GE(h.class_score, 0.0);
+    EXPECT_LE(h.class_score, 1.0);
+  }
+  // Recorded in the document too, so a reopened session plots it.
+  auto doc = session::EvolutionDocumentFromText(Document(), "doc");
+  ASSERT_TRUE(doc.ok());
+  EXPECT_EQ(doc->records[1].class_score, ws_.History()[1].class_score);
 }
 
 }  // namespace

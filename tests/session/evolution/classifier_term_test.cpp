@@ -177,11 +177,12 @@ TEST_F(ClassifierTermTest, TheProjectsClassifierIsReadFromItsText) {
   ASSERT_TRUE(from_file.ok()) << from_file.message();
   ASSERT_TRUE(from_file->Start().ok());
   for (size_t i = 0; i < 6; ++i) {
-    EXPECT_EQ(from_file->ga().population()[i].fitness,
-              from_project->ga().population()[i].fitness);
+    EXPECT_EQ(from_file->ga().population()[i].fitness, from_project->ga().population()[i].fitness);
   }
-  // The plot's classifier score is recorded with the generation.
-  EXPECT_TRUE(std::isfinite(from_project->document().records[0].class_score));
+  // The plot's classifier score: NaN until a front end records it.
+  EXPECT_TRUE(std::isnan(from_project->document().records[0].class_score));
+  from_project->RecordClassScore(seen->class_score);
+  EXPECT_EQ(from_project->document().records[0].class_score, seen->class_score);
 }
 
 }  // namespace
