@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -42,6 +43,16 @@ core::Expected<EvolutionSession> EvolutionSession::FromDocument(const core::Proj
   if (record < 0 || static_cast<size_t>(record) >= document.records.size()) {
     return core::Status::Error(source + ": no record " + std::to_string(record) + " (it holds " +
                                std::to_string(document.records.size()) + ")");
+  }
+  // Model files in a document are absolute (MakeEvolveSetup stores them so);
+  // one written by hand relative is taken from the working directory, not
+  // from the made-up folder of `source`.
+  for (auto& term : document.config["fitness"]) {
+    if (!term.is_object() || !term.contains("model") || !term["model"].is_string()) continue;
+    const std::filesystem::path model(term["model"].get<std::string>());
+    if (term["model"] != "project" && model.is_relative()) {
+      term["model"] = std::filesystem::absolute(model).lexically_normal().string();
+    }
   }
   auto setup = MakeEvolveSetup(project, document.config, source + " /config");
   if (!setup.ok()) return setup.status();

@@ -586,7 +586,18 @@ Expected<EvolveSetup> MakeEvolveSetup(const core::Project& project, const json& 
   // is left is the problem's own validation (a term against the skeleton).
   auto setup = MakeEvolveSetup(project, settings);
   if (!setup.ok()) return c.Error(setup.message());
+  // The config as the evolution document keeps it: a relative model file
+  // made absolute, since the document is later read from the project, not
+  // from beside the config.
   setup->config = config;
+  const std::filesystem::path config_dir = std::filesystem::path(source).parent_path();
+  for (auto& term : setup->config["fitness"]) {
+    if (term.value("term", "") != "classifier" || !term.contains("model")) continue;
+    const std::filesystem::path model(term["model"].get<std::string>());
+    if (term["model"] != "project" && model.is_relative() && !config_dir.empty()) {
+      term["model"] = std::filesystem::absolute(config_dir / model).lexically_normal().string();
+    }
+  }
   return setup;
 }
 
