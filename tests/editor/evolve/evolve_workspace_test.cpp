@@ -481,5 +481,25 @@ TEST_F(EvolveWorkspaceTest, TilesShowTheProjectClassifiersLabelsAndTheHistoryIts
   EXPECT_EQ(doc->records[1].class_score, ws_.History()[1].class_score);
 }
 
+TEST_F(EvolveWorkspaceTest, RunNShowsProgressAndCancelStopsBeforeTheNextGeneration) {
+  StartSession();
+  Gate gate;
+  ws_.SetWorkerHookForTest([&] { gate.Wait(); });
+  ASSERT_TRUE(ws_.RunGenerations(state_, 5));
+  gate.WaitForWorker();  // parked before generation 1
+  EXPECT_EQ(ws_.Progress().what, "Generation 1 of 5");
+  ws_.Cancel();
+  gate.Open();
+  Settle();
+  EXPECT_FALSE(ws_.Busy());
+  EXPECT_EQ(ws_.Generation(), 0);  // cancelled before it bred anything
+  EXPECT_EQ(state_.undo.UndoLabel(), "Evolve: new session");
+  // The next run is not cancelled by the old request.
+  ws_.SetWorkerHookForTest({});
+  ASSERT_TRUE(ws_.RunGenerations(state_, 2));
+  Settle();
+  EXPECT_EQ(ws_.Generation(), 2);
+}
+
 }  // namespace
 }  // namespace kinevo::ui
