@@ -631,6 +631,14 @@ struct EvolveWorkspace::Impl {
   std::optional<std::string> known;
   // EditorState::path of the project the session belongs to.
   std::string path;
+  // What Poll last compared: the undo revision and the document's buffer.
+  struct Seen {
+    uint64_t revision = std::numeric_limits<uint64_t>::max();
+    const char* data = nullptr;
+    size_t size = 0;
+    bool operator==(const Seen&) const = default;
+  };
+  Seen seen;
   core::BackgroundJob job;
   std::function<void()> hook;
   // Where the last ranking edit left the undo stack: the next one merges
@@ -796,11 +804,13 @@ void EvolveWorkspace::Poll(EditorState& state) {
   // Another project was opened: what the session and a running job hold
   // belongs to the old one. Stop, drop, rebuild below. (A Save As of the
   // same document only renames: nothing runs and the text is the same.)
-  const auto doc_it = state.project.extensions.find(kExtension);
-  const bool same_text = doc_it == state.project.extensions.end()
-                             ? !m.known.has_value()
-                             : m.known.has_value() && *m.known == doc_it->second;
-  if (state.path != m.path && !Busy() && same_text && m.finished.empty()) m.path = state.path;
+  if (state.path != m.path && !Busy() && m.finished.empty()) {
+    const auto doc_it = state.project.extensions.find(kExtension);
+    const bool same_text = doc_it == state.project.extensions.end()
+                               ? !m.known.has_value()
+                               : m.known.has_value() && *m.known == doc_it->second;
+    if (same_text) m.path = state.path;
+  }
   if (state.path != m.path) {
     m.job.Cancel();
     if (Busy()) return;
@@ -813,6 +823,7 @@ void EvolveWorkspace::Poll(EditorState& state) {
     m.session.reset();
     m.snap = Snapshot{};
     m.known = std::string(1, '\0');  // matches no document: the check below rebuilds
+    m.seen = Impl::Seen{};
     m.path = state.path;
   }
   std::vector<Impl::Finished> finished;
@@ -852,10 +863,17 @@ void EvolveWorkspace::Poll(EditorState& state) {
   }
   // Undo, redo or Open changed the document under the workspace: rebuild.
   const auto it = state.project.extensions.find(kExtension);
-  const std::optional<std::string> now =
-      it == state.project.extensions.end() ? std::nullopt : std::optional(it->second);
-  if (now == m.known) return;
-  m.known = now;
+  const std::string* now = it == state.project.extensions.end() ? nullptr : &it->second;
+  // The document only changes through the undo stack or a new project: when
+  // neither moved and it is the same string, skip comparing megabytes each
+  // frame.
+  const Impl::Seen seen{state.undo.revision(), now != nullptr ? now->data() : nullptr,
+                        now != nullptr ? now->size() : 0};
+  const bool unchanged = seen == m.seen;
+  m.seen = seen;
+  if (unchanged) return;
+  if (now == nullptr ? !m.known.has_value() : m.known.has_value() && *m.known == *now) return;
+  m.known = now == nullptr ? std::nullopt : std::optional<std::string>(*now);
   m.rank_revision = std::numeric_limits<uint64_t>::max();
   if (!now) {
     m.session.reset();
