@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string_view>
 
 #include "core/base/json_reader.h"
 #include "core/command/command.h"
@@ -622,13 +623,25 @@ void RefreshSnapshot(const session::EvolutionSession& s, Snapshot& snap) {
   snap.history = MakeHistory(s.document());
 }
 
+// Which document text the workspace last wrote or read.
+struct Fingerprint {
+  size_t size = 0;
+  size_t hash = 0;
+  bool operator==(const Fingerprint&) const = default;
+  static Fingerprint Of(const std::string& text) {
+    return {text.size(), std::hash<std::string_view>{}(text)};
+  }
+};
+
 }  // namespace
 
 struct EvolveWorkspace::Impl {
   std::unique_ptr<session::EvolutionSession> session;  // the worker's while a job runs
   Snapshot snap;
   // The document text last written or read; nullopt: no document.
-  std::optional<std::string> known;
+  // Kept as a fingerprint (size and hash), not a copy: a long session's
+  // document is megabytes.
+  std::optional<Fingerprint> known;
   // EditorState::path of the project the session belongs to.
   std::string path;
   // What Poll last compared: the undo revision and the document's buffer.
@@ -639,6 +652,13 @@ struct EvolveWorkspace::Impl {
     bool operator==(const Seen&) const = default;
   };
   Seen seen;
+  // After the workspace wrote the document itself: nothing to compare.
+  void MarkSeen(const EditorState& state) {
+    const auto it = state.project.extensions.find(kExtension);
+    seen = it == state.project.extensions.end()
+               ? Seen{state.undo.revision(), nullptr, 0}
+               : Seen{state.undo.revision(), it->second.data(), it->second.size()};
+  }
   core::BackgroundJob job;
   std::function<void()> hook;
   // Where the last ranking edit left the undo stack: the next one merges
@@ -808,7 +828,7 @@ void EvolveWorkspace::Poll(EditorState& state) {
     const auto doc_it = state.project.extensions.find(kExtension);
     const bool same_text = doc_it == state.project.extensions.end()
                                ? !m.known.has_value()
-                               : m.known.has_value() && *m.known == doc_it->second;
+                               : m.known == Fingerprint::Of(doc_it->second);
     if (same_text) m.path = state.path;
   }
   if (state.path != m.path) {
@@ -822,7 +842,7 @@ void EvolveWorkspace::Poll(EditorState& state) {
     }
     m.session.reset();
     m.snap = Snapshot{};
-    m.known = std::string(1, '\0');  // matches no document: the check below rebuilds
+    m.known = Fingerprint{};  // matches no document: the check below rebuilds
     m.seen = Impl::Seen{};
     m.path = state.path;
   }
@@ -851,8 +871,9 @@ void EvolveWorkspace::Poll(EditorState& state) {
     // was read, which another writer (the project file's) may have spelt
     // differently from ours.
     if (!f.label.empty()) {
-      state.Execute(core::SetExtensionCommand(kExtension, f.text, f.label));
-      m.known = std::move(f.text);
+      m.known = Fingerprint::Of(f.text);
+      state.Execute(core::SetExtensionCommand(kExtension, std::move(f.text), f.label));
+      m.MarkSeen(state);
     }
     m.snap = std::move(f.snap);
   }
@@ -872,8 +893,10 @@ void EvolveWorkspace::Poll(EditorState& state) {
   const bool unchanged = seen == m.seen;
   m.seen = seen;
   if (unchanged) return;
-  if (now == nullptr ? !m.known.has_value() : m.known.has_value() && *m.known == *now) return;
-  m.known = now == nullptr ? std::nullopt : std::optional<std::string>(*now);
+  const std::optional<Fingerprint> print =
+      now == nullptr ? std::nullopt : std::optional(Fingerprint::Of(*now));
+  if (print == m.known) return;
+  m.known = print;
   m.rank_revision = std::numeric_limits<uint64_t>::max();
   if (!now) {
     m.session.reset();
@@ -1008,12 +1031,13 @@ bool EvolveWorkspace::MoveCandidate(EditorState& state, uint64_t id, int to) {
   std::string text = session::EvolutionDocumentToText(impl_->session->document());
   // Consecutive ranking edits of one generation are one undo step.
   const bool merge = impl_->rank_revision == state.undo.revision();
-  impl_->known = text;
+  impl_->known = Fingerprint::Of(text);
   const bool ok = state.Execute(
       core::SetExtensionCommand(kExtension, std::move(text),
                                 "Evolve: rank generation " + std::to_string(Generation())),
       merge);
   impl_->rank_revision = state.undo.revision();
+  impl_->MarkSeen(state);
   return ok;
 }
 
@@ -1032,10 +1056,10 @@ bool EvolveWorkspace::ThumbsDown(EditorState& state, uint64_t id) {
 namespace {
 
 // Records the session's document as one undoable step.
-bool Record(EditorState& state, std::optional<std::string>& known,
+bool Record(EditorState& state, std::optional<Fingerprint>& known,
             const session::EvolutionSession& s, std::string label) {
   std::string text = session::EvolutionDocumentToText(s.document());
-  known = text;
+  known = Fingerprint::Of(text);
   return state.Execute(core::SetExtensionCommand(kExtension, std::move(text), std::move(label)));
 }
 
@@ -1050,7 +1074,9 @@ bool EvolveWorkspace::ClearRanking(EditorState& state) {
   }
   RefreshSnapshot(*impl_->session, impl_->snap);
   impl_->rank_revision = std::numeric_limits<uint64_t>::max();
-  return Record(state, impl_->known, *impl_->session, "Evolve: clear the ranking");
+  const bool ok = Record(state, impl_->known, *impl_->session, "Evolve: clear the ranking");
+  impl_->MarkSeen(state);
+  return ok;
 }
 
 bool EvolveWorkspace::TogglePickParent(EditorState& state, uint64_t id) {
@@ -1069,7 +1095,9 @@ bool EvolveWorkspace::TogglePickParent(EditorState& state, uint64_t id) {
   }
   RefreshSnapshot(*impl_->session, impl_->snap);
   impl_->rank_revision = std::numeric_limits<uint64_t>::max();
-  return Record(state, impl_->known, *impl_->session, "Evolve: pick parents");
+  const bool ok = Record(state, impl_->known, *impl_->session, "Evolve: pick parents");
+  impl_->MarkSeen(state);
+  return ok;
 }
 
 // ---- history
@@ -1092,6 +1120,7 @@ bool EvolveWorkspace::GoTo(EditorState& state, int record) {
               "Evolve: go to generation " + std::to_string(generation))) {
     return false;
   }
+  impl_->MarkSeen(state);
   // The other record's bakes on the worker; the grid keeps the old tiles
   // until Poll installs them.
   Impl* impl = impl_.get();
