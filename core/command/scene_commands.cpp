@@ -133,53 +133,54 @@ class SetDofDefault final : public Command {
   float old_ = 0.0f;
 };
 
-// A layer's document in Project::extensions, replaced whole; the old text
-// (or its absence) is kept for Revert.
+// A layer's document in Project::extensions, replaced whole. The command
+// holds whichever text is not in the project (the new one before Apply, the
+// old one after) and swaps it in and out, so a document of megabytes (a long
+// evolution session) is never copied by an edit, an undo or a redo.
 class SetExtension final : public Command {
  public:
   SetExtension(std::string name, std::optional<std::string> text, std::string label)
-      : name_(std::move(name)), text_(std::move(text)), label_(std::move(label)) {}
+      : name_(std::move(name)), other_(std::move(text)), label_(std::move(label)) {}
 
   Status Apply(Project& p) override {
     if (!IsExtensionName(name_)) {
       return Status::Error(label_ + ": '" + name_ +
                            "' is not an extension name (1-64 of a-z, 0-9, '_', '.', '-')");
     }
-    if (text_ && text_->empty()) return Status::Error(label_ + ": empty document");
-    const auto it = p.extensions.find(name_);
-    old_ = it == p.extensions.end() ? std::nullopt : std::optional<std::string>(it->second);
-    if (text_) {
-      p.extensions[name_] = *text_;
-    } else if (it != p.extensions.end()) {
-      p.extensions.erase(it);
-    }
+    if (other_ && other_->empty()) return Status::Error(label_ + ": empty document");
+    Swap(p);
     return Status::Ok();
   }
 
-  void Revert(Project& p) override {
-    if (old_) {
-      p.extensions[name_] = *old_;
-    } else {
-      p.extensions.erase(name_);
-    }
-  }
+  void Revert(Project& p) override { Swap(p); }
 
   std::string Label() const override { return label_; }
 
   // Consecutive edits of one document under one label (ranking drags in the
-  // Evolve panel) become one undo step that reverts to the first one's old text.
+  // Evolve panel) become one undo step that reverts to the first one's old
+  // text, which this command holds already: `next` (applied) put its text in
+  // the project.
   bool MergeWith(const Command& next) override {
     const auto* n = dynamic_cast<const SetExtension*>(&next);
-    if (n == nullptr || n->name_ != name_ || n->label_ != label_) return false;
-    text_ = n->text_;
-    return true;
+    return n != nullptr && n->name_ == name_ && n->label_ == label_;
   }
 
  private:
+  void Swap(Project& p) {
+    const auto it = p.extensions.find(name_);
+    std::optional<std::string> current;
+    if (it != p.extensions.end()) current = std::move(it->second);
+    if (other_) {
+      p.extensions[name_] = std::move(*other_);
+    } else if (it != p.extensions.end()) {
+      p.extensions.erase(it);
+    }
+    other_ = std::move(current);
+  }
+
   std::string name_;
-  std::optional<std::string> text_;
+  std::optional<std::string> other_;
   std::string label_;
-  std::optional<std::string> old_;
 };
 
 }  // namespace
