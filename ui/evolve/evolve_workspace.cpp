@@ -676,6 +676,9 @@ struct EvolveWorkspace::Impl {
   std::string job_error;
   // The session a job built (Start) or rebuilt, handed back with its first result.
   std::unique_ptr<session::EvolutionSession> built;
+  // A rebuild from the document: the setup its config describes, or failure.
+  std::optional<EvolveWorkspaceSetup> restored;
+  bool rebuild_failed = false;
   std::atomic<int> done{0};
   std::atomic<int> total{0};
 };
@@ -839,6 +842,8 @@ void EvolveWorkspace::Poll(EditorState& state) {
       m.finished.clear();
       m.built.reset();
       m.job_error.clear();
+      m.restored.reset();
+      m.rebuild_failed = false;
     }
     m.session.reset();
     m.snap = Snapshot{};
@@ -854,6 +859,14 @@ void EvolveWorkspace::Poll(EditorState& state) {
     finished.swap(m.finished);
     built = std::move(m.built);
     job_error.swap(m.job_error);
+    if (m.restored) {
+      setup = std::move(*m.restored);
+      m.restored.reset();
+    }
+    if (m.rebuild_failed) {
+      m.rebuild_failed = false;
+      m.snap = Snapshot{};
+    }
   }
   if (!job_error.empty()) {
     error_ = job_error;
@@ -903,38 +916,35 @@ void EvolveWorkspace::Poll(EditorState& state) {
     m.snap = Snapshot{};
     return;
   }
-  const std::string source = session::EvolutionDocumentSource(state.path);
-  auto doc = session::EvolutionDocumentFromText(*now, source);
-  if (!doc.ok()) {
-    error_ = doc.message();
-    state.LogError(error_);
-    m.session.reset();
-    m.snap = Snapshot{};
-    return;
-  }
-  if (auto restored = EvolveWorkspaceSetup::FromConfig(doc->config, source + " /config");
-      restored.ok()) {
-    setup = std::move(restored).value();
-  }
-  auto s = session::EvolutionSession::FromDocument(state.project, std::move(doc).value(), source);
-  if (!s.ok()) {
-    error_ = s.message();
-    state.LogError(error_);
-    m.session.reset();
-    m.snap = Snapshot{};
-    return;
-  }
-  m.session = std::make_unique<session::EvolutionSession>(std::move(s).value());
-  // The bakes for the grid on the worker; Poll installs them, recording nothing.
+  // Parsing and rebuilding a long session takes long (a 10 MB document
+  // parses in most of a second): on the worker, from copies of the text and
+  // the project, so the UI keeps drawing and editing. The old session no
+  // longer matches the document; the grid keeps its tiles until the new
+  // ones arrive, and actions wait (Busy) until then.
+  m.session.reset();
   m.done = 0;
   m.total = 0;
-  session::EvolutionSession* raw = m.session.get();
+  auto text = std::make_shared<const std::string>(*now);
+  auto project = std::make_shared<const core::Project>(state.project);
+  const std::string source = session::EvolutionDocumentSource(state.path);
   Impl* impl = impl_.get();
-  m.job.Start([impl, raw](const std::atomic<bool>&) {
-    Snapshot snap = MakeSnapshot(*raw);
+  m.job.Start([impl, text, project, source](const std::atomic<bool>&) {
+    auto fail = [&](const std::string& message) {
+      std::lock_guard<std::mutex> lock(impl->mutex);
+      impl->job_error = message;
+      impl->rebuild_failed = true;
+    };
+    auto doc = session::EvolutionDocumentFromText(*text, source);
+    if (!doc.ok()) return fail(doc.message());
+    auto restored = EvolveWorkspaceSetup::FromConfig(doc->config, source + " /config");
+    auto s = session::EvolutionSession::FromDocument(*project, std::move(doc).value(), source);
+    if (!s.ok()) return fail(s.message());
+    auto built = std::make_unique<session::EvolutionSession>(std::move(s).value());
+    Snapshot snap = MakeSnapshot(*built);
     std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->finished.push_back(
-        {session::EvolutionDocumentToText(raw->document()), "", std::move(snap)});
+    impl->built = std::move(built);
+    if (restored.ok()) impl->restored = std::move(restored).value();
+    impl->finished.push_back({"", "", std::move(snap)});  // label "": records nothing
   });
 }
 
@@ -1130,8 +1140,7 @@ bool EvolveWorkspace::GoTo(EditorState& state, int record) {
   impl->job.Start([impl, raw](const std::atomic<bool>&) {
     Snapshot snap = MakeSnapshot(*raw);
     std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->finished.push_back(
-        {session::EvolutionDocumentToText(raw->document()), "", std::move(snap)});
+    impl->finished.push_back({"", "", std::move(snap)});  // label "": records nothing
   });
   return true;
 }
