@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -42,6 +43,16 @@ core::Expected<EvolutionSession> EvolutionSession::FromDocument(const core::Proj
   if (record < 0 || static_cast<size_t>(record) >= document.records.size()) {
     return core::Status::Error(source + ": no record " + std::to_string(record) + " (it holds " +
                                std::to_string(document.records.size()) + ")");
+  }
+  // Model files in a document are absolute (MakeEvolveSetup stores them so);
+  // one written by hand relative is taken from the working directory, not
+  // from the made-up folder of `source`.
+  for (auto& term : document.config["fitness"]) {
+    if (!term.is_object() || !term.contains("model") || !term["model"].is_string()) continue;
+    const std::filesystem::path model(term["model"].get<std::string>());
+    if (term["model"] != "project" && model.is_relative()) {
+      term["model"] = std::filesystem::absolute(model).lexically_normal().string();
+    }
   }
   auto setup = MakeEvolveSetup(project, document.config, source + " /config");
   if (!setup.ok()) return setup.status();
@@ -183,19 +194,9 @@ void EvolutionSession::RecordGeneration(int parent, int branch) {
   r.branch = branch;
   r.population = ga_->population();
   r.stats = ga_->Stats();
+  // Filled by RecordClassScore: a second classification pass here would
+  // double a classifier-constrained generation's cost for every front end.
   r.class_score = std::numeric_limits<double>::quiet_NaN();
-  if (!setup_.classifier_terms.empty()) {
-    // The plot's classifier curve: the mean score of the classifier terms.
-    evolve::CandidateBaker baker(setup_.problem);
-    double sum = 0.0;
-    for (const evolve::Individual& ind : r.population) {
-      const evolve::Candidate& c = baker.Bake(ind.genome, ind.id);
-      double term_sum = 0.0;
-      for (const auto& t : setup_.classifier_terms) term_sum += t->Evaluate(c);
-      sum += term_sum / static_cast<double>(setup_.classifier_terms.size());
-    }
-    r.class_score = sum / static_cast<double>(r.population.size());
-  }
   document_.records.push_back(std::move(r));
   document_.current = static_cast<int>(document_.records.size()) - 1;
 }
@@ -213,6 +214,12 @@ core::Status EvolutionSession::GoTo(int record) {
   if (setup_.ranking != nullptr) setup_.ranking->SetRanking(r.ranking);
   Publish();
   return core::Status::Ok();
+}
+
+void EvolutionSession::RecordClassScore(double score) {
+  if (document_.current >= 0) {
+    document_.records[static_cast<size_t>(document_.current)].class_score = score;
+  }
 }
 
 const std::vector<uint64_t>& EvolutionSession::ranking() const {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string_view>
 
 #include "core/base/json_reader.h"
 #include "core/command/command.h"
@@ -595,6 +596,19 @@ Snapshot MakeSnapshot(const session::EvolutionSession& s) {
   return snap;
 }
 
+// The history plot's classifier score of the current record: the mean
+// over the population of what MakeSnapshot recognised.
+void RecordClassScore(session::EvolutionSession& s, Snapshot& snap) {
+  if (snap.recognition.empty()) return;
+  double sum = 0.0;
+  for (const auto& r : snap.recognition) sum += r.class_score;
+  const double mean = sum / static_cast<double>(snap.recognition.size());
+  s.RecordClassScore(mean);
+  if (snap.record >= 0 && static_cast<size_t>(snap.record) < snap.history.size()) {
+    snap.history[static_cast<size_t>(snap.record)].class_score = mean;
+  }
+}
+
 // The cheap part again after a ranking edit on the UI thread: fitness,
 // ranking, picks and history, keeping the order and the bakes.
 void RefreshSnapshot(const session::EvolutionSession& s, Snapshot& snap) {
@@ -609,13 +623,42 @@ void RefreshSnapshot(const session::EvolutionSession& s, Snapshot& snap) {
   snap.history = MakeHistory(s.document());
 }
 
+// Which document text the workspace last wrote or read.
+struct Fingerprint {
+  size_t size = 0;
+  size_t hash = 0;
+  bool operator==(const Fingerprint&) const = default;
+  static Fingerprint Of(const std::string& text) {
+    return {text.size(), std::hash<std::string_view>{}(text)};
+  }
+};
+
 }  // namespace
 
 struct EvolveWorkspace::Impl {
   std::unique_ptr<session::EvolutionSession> session;  // the worker's while a job runs
   Snapshot snap;
   // The document text last written or read; nullopt: no document.
-  std::optional<std::string> known;
+  // Kept as a fingerprint (size and hash), not a copy: a long session's
+  // document is megabytes.
+  std::optional<Fingerprint> known;
+  // EditorState::path of the project the session belongs to.
+  std::string path;
+  // What Poll last compared: the undo revision and the document's buffer.
+  struct Seen {
+    uint64_t revision = std::numeric_limits<uint64_t>::max();
+    const char* data = nullptr;
+    size_t size = 0;
+    bool operator==(const Seen&) const = default;
+  };
+  Seen seen;
+  // After the workspace wrote the document itself: nothing to compare.
+  void MarkSeen(const EditorState& state) {
+    const auto it = state.project.extensions.find(kExtension);
+    seen = it == state.project.extensions.end()
+               ? Seen{state.undo.revision(), nullptr, 0}
+               : Seen{state.undo.revision(), it->second.data(), it->second.size()};
+  }
   core::BackgroundJob job;
   std::function<void()> hook;
   // Where the last ranking edit left the undo stack: the next one merges
@@ -633,6 +676,9 @@ struct EvolveWorkspace::Impl {
   std::string job_error;
   // The session a job built (Start) or rebuilt, handed back with its first result.
   std::unique_ptr<session::EvolutionSession> built;
+  // A rebuild from the document: the setup its config describes, or failure.
+  std::optional<EvolveWorkspaceSetup> restored;
+  bool rebuild_failed = false;
   std::atomic<int> done{0};
   std::atomic<int> total{0};
 };
@@ -724,8 +770,10 @@ bool EvolveWorkspace::Start(EditorState& state) {
       impl->job_error = st.message();
       return;
     }
+    Snapshot snap = MakeSnapshot(*session);
+    RecordClassScore(*session, snap);
     impl->finished.push_back({session::EvolutionDocumentToText(session->document()),
-                              "Evolve: new session", MakeSnapshot(*session)});
+                              "Evolve: new session", std::move(snap)});
     impl->built = std::move(session);
   });
 }
@@ -757,8 +805,10 @@ bool EvolveWorkspace::RunGenerations(EditorState& state, int n) {
       if (impl->hook) impl->hook();
       if (stop.load()) break;
       const evolve::GenerationStats stats = s->Step();
+      Snapshot snap = MakeSnapshot(*s);
+      RecordClassScore(*s, snap);
       Impl::Finished f{session::EvolutionDocumentToText(s->document()),
-                       "Evolve generation " + std::to_string(stats.generation), MakeSnapshot(*s)};
+                       "Evolve generation " + std::to_string(stats.generation), std::move(snap)};
       std::lock_guard<std::mutex> lock(impl->mutex);
       impl->finished.push_back(std::move(f));
       impl->done = i + 1;
@@ -774,6 +824,33 @@ void EvolveWorkspace::Settle(EditorState& state) {
 
 void EvolveWorkspace::Poll(EditorState& state) {
   Impl& m = *impl_;
+  // Another project was opened: what the session and a running job hold
+  // belongs to the old one. Stop, drop, rebuild below. (A Save As of the
+  // same document only renames: nothing runs and the text is the same.)
+  if (state.path != m.path && !Busy() && m.finished.empty()) {
+    const auto doc_it = state.project.extensions.find(kExtension);
+    const bool same_text = doc_it == state.project.extensions.end()
+                               ? !m.known.has_value()
+                               : m.known == Fingerprint::Of(doc_it->second);
+    if (same_text) m.path = state.path;
+  }
+  if (state.path != m.path) {
+    m.job.Cancel();
+    if (Busy()) return;
+    {
+      std::lock_guard<std::mutex> lock(m.mutex);
+      m.finished.clear();
+      m.built.reset();
+      m.job_error.clear();
+      m.restored.reset();
+      m.rebuild_failed = false;
+    }
+    m.session.reset();
+    m.snap = Snapshot{};
+    m.known = Fingerprint{};  // matches no document: the check below rebuilds
+    m.seen = Impl::Seen{};
+    m.path = state.path;
+  }
   std::vector<Impl::Finished> finished;
   std::unique_ptr<session::EvolutionSession> built;
   std::string job_error;
@@ -782,6 +859,14 @@ void EvolveWorkspace::Poll(EditorState& state) {
     finished.swap(m.finished);
     built = std::move(m.built);
     job_error.swap(m.job_error);
+    if (m.restored) {
+      setup = std::move(*m.restored);
+      m.restored.reset();
+    }
+    if (m.rebuild_failed) {
+      m.rebuild_failed = false;
+      m.snap = Snapshot{};
+    }
   }
   if (!job_error.empty()) {
     error_ = job_error;
@@ -795,10 +880,14 @@ void EvolveWorkspace::Poll(EditorState& state) {
     m.built = std::move(built);
   }
   for (Impl::Finished& f : finished) {
+    // A bake-only job (label "") leaves `known` alone: it is the text that
+    // was read, which another writer (the project file's) may have spelt
+    // differently from ours.
     if (!f.label.empty()) {
-      state.Execute(core::SetExtensionCommand(kExtension, f.text, f.label));
+      m.known = Fingerprint::Of(f.text);
+      state.Execute(core::SetExtensionCommand(kExtension, std::move(f.text), f.label));
+      m.MarkSeen(state);
     }
-    m.known = std::move(f.text);
     m.snap = std::move(f.snap);
   }
   if (Busy()) return;
@@ -808,48 +897,54 @@ void EvolveWorkspace::Poll(EditorState& state) {
   }
   // Undo, redo or Open changed the document under the workspace: rebuild.
   const auto it = state.project.extensions.find(kExtension);
-  const std::optional<std::string> now =
-      it == state.project.extensions.end() ? std::nullopt : std::optional(it->second);
-  if (now == m.known) return;
-  m.known = now;
+  const std::string* now = it == state.project.extensions.end() ? nullptr : &it->second;
+  // The document only changes through the undo stack or a new project: when
+  // neither moved and it is the same string, skip comparing megabytes each
+  // frame.
+  const Impl::Seen seen{state.undo.revision(), now != nullptr ? now->data() : nullptr,
+                        now != nullptr ? now->size() : 0};
+  const bool unchanged = seen == m.seen;
+  m.seen = seen;
+  if (unchanged) return;
+  const std::optional<Fingerprint> print =
+      now == nullptr ? std::nullopt : std::optional(Fingerprint::Of(*now));
+  if (print == m.known) return;
+  m.known = print;
   m.rank_revision = std::numeric_limits<uint64_t>::max();
   if (!now) {
     m.session.reset();
     m.snap = Snapshot{};
     return;
   }
-  const std::string source = session::EvolutionDocumentSource(state.path);
-  auto doc = session::EvolutionDocumentFromText(*now, source);
-  if (!doc.ok()) {
-    error_ = doc.message();
-    state.LogError(error_);
-    m.session.reset();
-    m.snap = Snapshot{};
-    return;
-  }
-  if (auto restored = EvolveWorkspaceSetup::FromConfig(doc->config, source + " /config");
-      restored.ok()) {
-    setup = std::move(restored).value();
-  }
-  auto s = session::EvolutionSession::FromDocument(state.project, std::move(doc).value(), source);
-  if (!s.ok()) {
-    error_ = s.message();
-    state.LogError(error_);
-    m.session.reset();
-    m.snap = Snapshot{};
-    return;
-  }
-  m.session = std::make_unique<session::EvolutionSession>(std::move(s).value());
-  // The bakes for the grid on the worker; Poll installs them, recording nothing.
+  // Parsing and rebuilding a long session takes long (a 10 MB document
+  // parses in most of a second): on the worker, from copies of the text and
+  // the project, so the UI keeps drawing and editing. The old session no
+  // longer matches the document; the grid keeps its tiles until the new
+  // ones arrive, and actions wait (Busy) until then.
+  m.session.reset();
   m.done = 0;
   m.total = 0;
-  session::EvolutionSession* raw = m.session.get();
+  auto text = std::make_shared<const std::string>(*now);
+  auto project = std::make_shared<const core::Project>(state.project);
+  const std::string source = session::EvolutionDocumentSource(state.path);
   Impl* impl = impl_.get();
-  m.job.Start([impl, raw](const std::atomic<bool>&) {
-    Snapshot snap = MakeSnapshot(*raw);
+  m.job.Start([impl, text, project, source](const std::atomic<bool>&) {
+    auto fail = [&](const std::string& message) {
+      std::lock_guard<std::mutex> lock(impl->mutex);
+      impl->job_error = message;
+      impl->rebuild_failed = true;
+    };
+    auto doc = session::EvolutionDocumentFromText(*text, source);
+    if (!doc.ok()) return fail(doc.message());
+    auto restored = EvolveWorkspaceSetup::FromConfig(doc->config, source + " /config");
+    auto s = session::EvolutionSession::FromDocument(*project, std::move(doc).value(), source);
+    if (!s.ok()) return fail(s.message());
+    auto built = std::make_unique<session::EvolutionSession>(std::move(s).value());
+    Snapshot snap = MakeSnapshot(*built);
     std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->finished.push_back(
-        {session::EvolutionDocumentToText(raw->document()), "", std::move(snap)});
+    impl->built = std::move(built);
+    if (restored.ok()) impl->restored = std::move(restored).value();
+    impl->finished.push_back({"", "", std::move(snap)});  // label "": records nothing
   });
 }
 
@@ -946,12 +1041,13 @@ bool EvolveWorkspace::MoveCandidate(EditorState& state, uint64_t id, int to) {
   std::string text = session::EvolutionDocumentToText(impl_->session->document());
   // Consecutive ranking edits of one generation are one undo step.
   const bool merge = impl_->rank_revision == state.undo.revision();
-  impl_->known = text;
+  impl_->known = Fingerprint::Of(text);
   const bool ok = state.Execute(
       core::SetExtensionCommand(kExtension, std::move(text),
                                 "Evolve: rank generation " + std::to_string(Generation())),
       merge);
   impl_->rank_revision = state.undo.revision();
+  impl_->MarkSeen(state);
   return ok;
 }
 
@@ -970,10 +1066,10 @@ bool EvolveWorkspace::ThumbsDown(EditorState& state, uint64_t id) {
 namespace {
 
 // Records the session's document as one undoable step.
-bool Record(EditorState& state, std::optional<std::string>& known,
+bool Record(EditorState& state, std::optional<Fingerprint>& known,
             const session::EvolutionSession& s, std::string label) {
   std::string text = session::EvolutionDocumentToText(s.document());
-  known = text;
+  known = Fingerprint::Of(text);
   return state.Execute(core::SetExtensionCommand(kExtension, std::move(text), std::move(label)));
 }
 
@@ -988,7 +1084,9 @@ bool EvolveWorkspace::ClearRanking(EditorState& state) {
   }
   RefreshSnapshot(*impl_->session, impl_->snap);
   impl_->rank_revision = std::numeric_limits<uint64_t>::max();
-  return Record(state, impl_->known, *impl_->session, "Evolve: clear the ranking");
+  const bool ok = Record(state, impl_->known, *impl_->session, "Evolve: clear the ranking");
+  impl_->MarkSeen(state);
+  return ok;
 }
 
 bool EvolveWorkspace::TogglePickParent(EditorState& state, uint64_t id) {
@@ -1007,7 +1105,9 @@ bool EvolveWorkspace::TogglePickParent(EditorState& state, uint64_t id) {
   }
   RefreshSnapshot(*impl_->session, impl_->snap);
   impl_->rank_revision = std::numeric_limits<uint64_t>::max();
-  return Record(state, impl_->known, *impl_->session, "Evolve: pick parents");
+  const bool ok = Record(state, impl_->known, *impl_->session, "Evolve: pick parents");
+  impl_->MarkSeen(state);
+  return ok;
 }
 
 // ---- history
@@ -1030,6 +1130,7 @@ bool EvolveWorkspace::GoTo(EditorState& state, int record) {
               "Evolve: go to generation " + std::to_string(generation))) {
     return false;
   }
+  impl_->MarkSeen(state);
   // The other record's bakes on the worker; the grid keeps the old tiles
   // until Poll installs them.
   Impl* impl = impl_.get();
@@ -1039,8 +1140,7 @@ bool EvolveWorkspace::GoTo(EditorState& state, int record) {
   impl->job.Start([impl, raw](const std::atomic<bool>&) {
     Snapshot snap = MakeSnapshot(*raw);
     std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->finished.push_back(
-        {session::EvolutionDocumentToText(raw->document()), "", std::move(snap)});
+    impl->finished.push_back({"", "", std::move(snap)});  // label "": records nothing
   });
   return true;
 }
