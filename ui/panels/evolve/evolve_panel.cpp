@@ -4,6 +4,7 @@
 // history); the toolbar (Start, Next, Run N, Cancel, progress); Views.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -20,7 +21,13 @@ constexpr float kToolbarHeight = 34.0f;
 
 void EvolvePanel::Poll(EditorState& s) {
   ws_ = &s.evolve();
+  const auto start = std::chrono::steady_clock::now();
   ws_->Poll(s);
+  // What recording the job's generations (undoable commands) costs the UI
+  // thread, for the log line when the job ends.
+  const float ms =
+      std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (job_was_running_) job_longest_poll_ms_ = std::max(job_longest_poll_ms_, ms);
 }
 
 void EvolvePanel::Draw(EditorState& s, float dt) {
@@ -38,13 +45,14 @@ void EvolvePanel::Draw(EditorState& s, float dt) {
   if (grid_playing_) clock_ += dt;
   const bool running = ws_->Busy();
   if (running) {
-    if (!job_was_running_) job_longest_ms_ = 0.0f;
+    if (!job_was_running_) job_longest_ms_ = job_longest_poll_ms_ = 0.0f;
     job_longest_ms_ = std::max(job_longest_ms_, dt * 1000.0f);
   } else if (job_was_running_) {
-    char text[96];
+    char text[160];
     std::snprintf(text, sizeof(text),
-                  "Evolve: generation %d; longest UI frame while it ran %.1f ms", ws_->Generation(),
-                  job_longest_ms_);
+                  "Evolve: generation %d; longest UI frame while it ran %.1f ms (recording "
+                  "generations: %.1f ms at most)",
+                  ws_->Generation(), job_longest_ms_, job_longest_poll_ms_);
     s.Log(text);
   }
   job_was_running_ = running;

@@ -81,6 +81,7 @@ class EvolvePanel {
   // The longest frame (dt, ms) since the current job started; logged when it
   // ends, so an animator (and the bench) can see the UI did not stall.
   float job_longest_ms_ = 0.0f;
+  float job_longest_poll_ms_ = 0.0f;  // the longest EvolveWorkspace::Poll meanwhile
   bool job_was_running_ = false;
 
   // The grid: tiles in display order (ranked first, in ranking order, then
@@ -94,11 +95,11 @@ class EvolvePanel {
   std::vector<uint64_t> framed_ids_;  // the tiles the camera was framed for
   float framed_aspect_ = 0.0f;
   std::vector<GridRect> rects_for_input_;  // every tile's rectangle, even while one is enlarged
-  float clock_ = 0.0f;        // the grid's time, seconds; tiles loop it over the clip
-  bool grid_playing_ = true;  // false: paused, the slider scrubs every tile at once
-  float setup_w_ = 300.0f;  // the setup panel's width, ImGui pixels
-  int hovered_ = -1;        // display position under the mouse, -1 none
-  int pressed_ = -1;        // display position where the left button went down
+  float clock_ = 0.0f;                     // the grid's time, seconds; tiles loop it over the clip
+  bool grid_playing_ = true;               // false: paused, the slider scrubs every tile at once
+  float setup_w_ = 300.0f;                 // the setup panel's width, ImGui pixels
+  int hovered_ = -1;                       // display position under the mouse, -1 none
+  int pressed_ = -1;                       // display position where the left button went down
   bool dragging_ = false;
   uint64_t enlarged_ = 0;  // candidate id shown over the whole grid; 0 none
   bool has_enlarged_ = false;
