@@ -340,8 +340,66 @@ void AppendIds(std::string& out, const std::vector<uint64_t>& ids) {
 
 }  // namespace
 
-std::string EvolutionDocumentToText(const EvolutionDocument& document) {
+std::string EvolutionRecordToText(const EvolutionRecord& rec) {
   std::string out;
+  out += "{\"parent\":";
+  AppendSigned(out, rec.parent);
+  out += ",\"generation\":";
+  AppendSigned(out, rec.generation);
+  out += ",\"next_id\":";
+  AppendInt(out, rec.next_id);
+  out += ",\"branch\":";
+  AppendSigned(out, rec.branch);
+  out += ",\"population\":[";
+  for (size_t i = 0; i < rec.population.size(); ++i) {
+    const evolve::Individual& ind = rec.population[i];
+    if (i > 0) out += ',';
+    out += "{\"id\":";
+    AppendInt(out, ind.id);
+    out += ",\"fitness\":";
+    AppendDouble(out, ind.fitness);
+    out += ",\"genes\":[";
+    for (size_t k = 0; k < ind.genome.genes.size(); ++k) {
+      if (k > 0) out += ',';
+      out += '[';
+      bool first = true;
+      for (const evolve::ControlPoint& p : ind.genome.genes[k].points) {
+        if (!first) out += ',';
+        first = false;
+        AppendFloat(out, p.time);
+        out += ',';
+        AppendFloat(out, p.value);
+      }
+      out += ']';
+    }
+    out += "]}";
+  }
+  out += "],\"ranking\":";
+  AppendIds(out, rec.ranking);
+  out += ",\"parents\":";
+  AppendIds(out, rec.parents);
+  out += ",\"stats\":{\"best\":";
+  AppendDouble(out, rec.stats.best);
+  out += ",\"mean\":";
+  AppendDouble(out, rec.stats.mean);
+  out += ",\"worst\":";
+  AppendDouble(out, rec.stats.worst);
+  out += ",\"best_id\":";
+  AppendInt(out, rec.stats.best_id);
+  out += ",\"evaluations\":";
+  AppendSigned(out, rec.stats.evaluations);
+  out += "},\"class_score\":";
+  AppendDouble(out, rec.class_score);
+  out += '}';
+  return out;
+}
+
+std::string EvolutionDocumentToText(const EvolutionDocument& document,
+                                    std::span<const std::string> record_texts) {
+  std::string out;
+  size_t total = 256;
+  for (const std::string& t : record_texts) total += t.size() + 1;
+  out.reserve(total);
   out += "{\"version\":";
   AppendSigned(out, document.version);
   out += ",\"config\":";
@@ -349,69 +407,27 @@ std::string EvolutionDocumentToText(const EvolutionDocument& document) {
   out += ",\"dofs\":[";
   if (!document.records.empty()) {
     const auto& genes = document.records.front().population.front().genome.genes;
-    for (size_t k = 0; k < genes.size(); ++k) {
-      if (k > 0) out += ',';
-      AppendSigned(out, genes[k].dof);
+    for (size_t g = 0; g < genes.size(); ++g) {
+      if (g > 0) out += ',';
+      AppendSigned(out, genes[g].dof);
     }
   }
   out += "],\"generations\":[";
-  for (size_t r = 0; r < document.records.size(); ++r) {
-    const EvolutionRecord& rec = document.records[r];
+  for (size_t r = 0; r < record_texts.size(); ++r) {
     if (r > 0) out += ',';
-    out += "{\"parent\":";
-    AppendSigned(out, rec.parent);
-    out += ",\"generation\":";
-    AppendSigned(out, rec.generation);
-    out += ",\"next_id\":";
-    AppendInt(out, rec.next_id);
-    out += ",\"branch\":";
-    AppendSigned(out, rec.branch);
-    out += ",\"population\":[";
-    for (size_t i = 0; i < rec.population.size(); ++i) {
-      const evolve::Individual& ind = rec.population[i];
-      if (i > 0) out += ',';
-      out += "{\"id\":";
-      AppendInt(out, ind.id);
-      out += ",\"fitness\":";
-      AppendDouble(out, ind.fitness);
-      out += ",\"genes\":[";
-      for (size_t k = 0; k < ind.genome.genes.size(); ++k) {
-        if (k > 0) out += ',';
-        out += '[';
-        bool first = true;
-        for (const evolve::ControlPoint& p : ind.genome.genes[k].points) {
-          if (!first) out += ',';
-          first = false;
-          AppendFloat(out, p.time);
-          out += ',';
-          AppendFloat(out, p.value);
-        }
-        out += ']';
-      }
-      out += "]}";
-    }
-    out += "],\"ranking\":";
-    AppendIds(out, rec.ranking);
-    out += ",\"parents\":";
-    AppendIds(out, rec.parents);
-    out += ",\"stats\":{\"best\":";
-    AppendDouble(out, rec.stats.best);
-    out += ",\"mean\":";
-    AppendDouble(out, rec.stats.mean);
-    out += ",\"worst\":";
-    AppendDouble(out, rec.stats.worst);
-    out += ",\"best_id\":";
-    AppendInt(out, rec.stats.best_id);
-    out += ",\"evaluations\":";
-    AppendSigned(out, rec.stats.evaluations);
-    out += "},\"class_score\":";
-    AppendDouble(out, rec.class_score);
-    out += '}';
+    out += record_texts[r];
   }
   out += "],\"current\":";
   AppendSigned(out, document.current);
   out += '}';
   return out;
+}
+
+std::string EvolutionDocumentToText(const EvolutionDocument& document) {
+  std::vector<std::string> records;
+  records.reserve(document.records.size());
+  for (const EvolutionRecord& r : document.records) records.push_back(EvolutionRecordToText(r));
+  return EvolutionDocumentToText(document, records);
 }
 
 Expected<EvolutionDocument> EvolutionDocumentFromJson(const json& value,

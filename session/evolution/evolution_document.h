@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,12 @@ struct EvolutionDocument {
 
 // Compact JSON text (what goes into project.extensions["evolution"]).
 std::string EvolutionDocumentToText(const EvolutionDocument& document);
+// The same text from each record's text made beforehand
+// (record_texts[i] == EvolutionRecordToText(document.records[i])), so a
+// session that changed one record re-formats only that one.
+std::string EvolutionDocumentToText(const EvolutionDocument& document,
+                                    std::span<const std::string> record_texts);
+std::string EvolutionRecordToText(const EvolutionRecord& record);
 nlohmann::json EvolutionDocumentToJson(const EvolutionDocument& document);
 
 // Reads a document, validating every field with core::JsonCursor and

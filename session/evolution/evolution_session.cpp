@@ -131,6 +131,8 @@ core::Status EvolutionSession::Start() {
   ga_ = std::move(ga);
   document_.records.clear();
   document_.current = -1;
+  record_text_.clear();
+  record_stale_.clear();
   RecordGeneration(-1, 0);
   Publish();
   return core::Status::Ok();
@@ -219,7 +221,30 @@ core::Status EvolutionSession::GoTo(int record) {
 void EvolutionSession::RecordClassScore(double score) {
   if (document_.current >= 0) {
     document_.records[static_cast<size_t>(document_.current)].class_score = score;
+    Touch(document_.current);
   }
+}
+
+void EvolutionSession::Touch(int record) const {
+  if (record >= 0 && static_cast<size_t>(record) < record_stale_.size()) {
+    record_stale_[static_cast<size_t>(record)] = true;
+  }
+}
+
+std::string EvolutionSession::DocumentText() const {
+  const size_t n = document_.records.size();
+  if (record_text_.size() > n) {
+    record_text_.clear();
+    record_stale_.clear();
+  }
+  record_text_.resize(n);
+  record_stale_.resize(n, true);
+  for (size_t r = 0; r < n; ++r) {
+    if (!record_stale_[r]) continue;
+    record_text_[r] = EvolutionRecordToText(document_.records[r]);
+    record_stale_[r] = false;
+  }
+  return EvolutionDocumentToText(document_, record_text_);
 }
 
 const std::vector<uint64_t>& EvolutionSession::ranking() const {
@@ -262,6 +287,7 @@ core::Status EvolutionSession::SetRanking(std::span<const uint64_t> best_first) 
   if (core::Status st = CheckIds(best_first, ga_->population(), "ranking"); !st.ok()) return st;
   EvolutionRecord& r = document_.records[static_cast<size_t>(document_.current)];
   r.ranking.assign(best_first.begin(), best_first.end());
+  Touch(document_.current);
   ApplyRanking();
   return core::Status::Ok();
 }
@@ -298,6 +324,7 @@ core::Status EvolutionSession::SetParents(std::span<const uint64_t> ids) {
   if (ga_ == nullptr) return core::Status::Error("pick as parent: the session is not started");
   if (core::Status st = CheckIds(ids, ga_->population(), "pick as parent"); !st.ok()) return st;
   document_.records[static_cast<size_t>(document_.current)].parents.assign(ids.begin(), ids.end());
+  Touch(document_.current);
   return core::Status::Ok();
 }
 

@@ -112,6 +112,10 @@ class EvolutionSession {
 
   // ---- history (not thread-safe: between steps) ------------------------------
   const EvolutionDocument& document() const { return document_; }
+  // EvolutionDocumentToText(document()), re-formatting only the records
+  // that changed since the last call (a ranking edit at generation 30 of
+  // 100 x 30 DOFs formats one record, not 31).
+  std::string DocumentText() const;
   int current_record() const { return document_.current; }
   // Restores record `record` of the history into the GA (no evaluation:
   // the stored fitness is exact); the next Step breeds from it.
@@ -176,6 +180,10 @@ class EvolutionSession {
   std::unique_ptr<evolve::GeneticAlgorithm> ga_;
   std::unique_ptr<Published> latest_ = std::make_unique<Published>();
   EvolutionDocument document_;
+  // DocumentText's cache: each record's text, and which are stale.
+  void Touch(int record) const;
+  mutable std::vector<std::string> record_text_;
+  mutable std::vector<bool> record_stale_;
 };
 
 // Orders `population` best first, as SortedPopulation does.

@@ -772,8 +772,7 @@ bool EvolveWorkspace::Start(EditorState& state) {
     }
     Snapshot snap = MakeSnapshot(*session);
     RecordClassScore(*session, snap);
-    impl->finished.push_back({session::EvolutionDocumentToText(session->document()),
-                              "Evolve: new session", std::move(snap)});
+    impl->finished.push_back({session->DocumentText(), "Evolve: new session", std::move(snap)});
     impl->built = std::move(session);
   });
 }
@@ -807,8 +806,8 @@ bool EvolveWorkspace::RunGenerations(EditorState& state, int n) {
       const evolve::GenerationStats stats = s->Step();
       Snapshot snap = MakeSnapshot(*s);
       RecordClassScore(*s, snap);
-      Impl::Finished f{session::EvolutionDocumentToText(s->document()),
-                       "Evolve generation " + std::to_string(stats.generation), std::move(snap)};
+      Impl::Finished f{s->DocumentText(), "Evolve generation " + std::to_string(stats.generation),
+                       std::move(snap)};
       std::lock_guard<std::mutex> lock(impl->mutex);
       impl->finished.push_back(std::move(f));
       impl->done = i + 1;
@@ -1038,7 +1037,7 @@ bool EvolveWorkspace::MoveCandidate(EditorState& state, uint64_t id, int to) {
     return Refuse(*this, error_, state, st.message());
   }
   RefreshSnapshot(*impl_->session, impl_->snap);
-  std::string text = session::EvolutionDocumentToText(impl_->session->document());
+  std::string text = impl_->session->DocumentText();
   // Consecutive ranking edits of one generation are one undo step.
   const bool merge = impl_->rank_revision == state.undo.revision();
   impl_->known = Fingerprint::Of(text);
@@ -1068,7 +1067,7 @@ namespace {
 // Records the session's document as one undoable step.
 bool Record(EditorState& state, std::optional<Fingerprint>& known,
             const session::EvolutionSession& s, std::string label) {
-  std::string text = session::EvolutionDocumentToText(s.document());
+  std::string text = s.DocumentText();
   known = Fingerprint::Of(text);
   return state.Execute(core::SetExtensionCommand(kExtension, std::move(text), std::move(label)));
 }

@@ -127,6 +127,24 @@ TEST_F(EvolutionHistoryTest, TheDocumentRoundTripsExactly) {
   EXPECT_EQ(EvolutionDocumentToText(*back), text);
 }
 
+TEST_F(EvolutionHistoryTest, TheCachedDocumentTextEqualsAFreshOne) {
+  EvolutionSession s = Started(Config(true));
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+  s.Step();
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+  ASSERT_TRUE(s.ThumbsUp(s.ga().population()[2].id).ok());
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+  ASSERT_TRUE(s.SetParents(std::vector<uint64_t>{s.ga().population()[1].id}).ok());
+  s.RecordClassScore(0.25);
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+  ASSERT_TRUE(s.GoTo(0).ok());
+  ASSERT_TRUE(s.ThumbsDown(s.ga().population()[0].id).ok());
+  s.Step();
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+  ASSERT_TRUE(s.Start().ok());  // a new start forgets the old records
+  EXPECT_EQ(s.DocumentText(), EvolutionDocumentToText(s.document()));
+}
+
 TEST_F(EvolutionHistoryTest, AResumedSessionContinuesBitForBit) {
   EvolutionSession a = Started(Config(true));
   a.Step();
