@@ -148,7 +148,8 @@ std::vector<std::string> ValidateEvolveSetup(const core::Project& project,
 
 // The number of combinations of the examples' interesting curves (the
 // ordered Cartesian product, saturating at UINT64_MAX); 0 when the setup
-// does not name a character, clip or DOF that exists.
+// does not name a character, clip or DOF that exists. Cost: the examples'
+// genes (GeneFromClip per slot and example), well under a millisecond.
 uint64_t CartesianSize(const core::Project& project, const EvolveWorkspaceSetup& setup);
 
 // What generation 0 will be: per candidate, per gene slot, where its curve
@@ -161,6 +162,9 @@ struct PreviewSlot {
 struct PreviewCandidate {
   std::vector<PreviewSlot> slots;
 };
+// Cost: builds the whole setup (MakeEvolveSetup: the product, its
+// mutants, the problem's base bake), milliseconds: call it when the setup
+// changed, not every frame.
 core::Expected<std::vector<PreviewCandidate>> FirstPopulationPreview(
     const core::Project& project, const EvolveWorkspaceSetup& setup);
 
