@@ -18,8 +18,9 @@
 // label) executed through EditorState::Execute, so the document in
 // project.extensions["evolution"] is always what the workspace shows. When
 // that text changes under the workspace (undo, redo, opening a project),
-// Poll() notices (it compares the text with the one it last wrote or read)
-// and rebuilds its session from the document. Opening another project
+// Poll() notices (it compares the size and hash of the text with the one it
+// last wrote or read, only after the undo stack moved) and rebuilds its
+// session from the document on the worker (Busy() meanwhile). Opening another project
 // (EditorState::path changes) cancels a running job and drops what it made.
 #pragma once
 
@@ -202,7 +203,9 @@ struct EvolveHistoryPoint {
   int generation = 0;  // GA generation number
   int branch = 0;
   double best = 0.0, mean = 0.0;  // fitness (NaN if none finite)
-  double class_score = 0.0;       // mean classifier-term score; NaN without classifier
+  // Mean classifier score over the population (RecognizeCandidate's
+  // class_score); NaN without a classifier term.
+  double class_score = 0.0;
   bool current = false;
 };
 
@@ -221,8 +224,8 @@ class EvolveWorkspace {
   EvolveWorkspace(const EvolveWorkspace&) = delete;
   EvolveWorkspace& operator=(const EvolveWorkspace&) = delete;
 
-  // The setup the panel edits; read by Start(). Restored from the document
-  // when a project with one opens.
+  // The setup the panel edits; read by Start(). Restored from the document's
+  // config whenever the session is rebuilt from it (open, undo, redo).
   EvolveWorkspaceSetup setup;
   int page = 0;             // grid page: tiles [page * tiles_per_page, ...)
   int tiles_per_page = 12;  // 9 .. 16
