@@ -111,6 +111,7 @@ void EvolvePanel::DrawGrid(EditorState& s, const GridRect& area) {
   } else {
     for (int i = 0; i < count; ++i) DrawTile(s, tiles_[i], i, tile_rects[i], false);
   }
+  DrawPager(s, area);
   rects_for_input_ = tile_rects;
   HandleGridInput(s, area);
   ImGui::End();
@@ -186,6 +187,31 @@ void EvolvePanel::BuildTileGeometry(const EditorState& s, const std::vector<Evol
     BuildSceneGeometry(project, poses_, Selection{}, &geometry_[i]);
   }
   if (c >= 0) poses_[c].clear();
+}
+
+// A population larger than a page (100 candidates, 12 tiles): "< 2/9 >" at
+// the grid's top right, over the last column's free corner.
+void EvolvePanel::DrawPager(EditorState& s, const GridRect& area) {
+  const int per_page = std::clamp(ws_->tiles_per_page, kMinGridTiles, kMaxGridTiles);
+  const int pages = (ws_->CandidateCount() + per_page - 1) / per_page;
+  if (pages <= 1 || has_enlarged_) return;
+  ws_->page = std::clamp(ws_->page, 0, pages - 1);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%d/%d", ws_->page + 1, pages);
+  const float w = ImGui::CalcTextSize(text).x + 2.0f * ImGui::GetFrameHeight() + 16.0f;
+  ImGui::SetCursorScreenPos(ImVec2(area.x + area.width - w - kTileGap - 4, area.y + kTileGap + 3));
+  ImGui::BeginDisabled(ws_->page == 0);
+  if (ImGui::SmallButton("<")) --ws_->page;
+  PublishItemAnchor(s, "evolve:page_previous");
+  ImGui::EndDisabled();
+  ImGui::SameLine(0, 4);
+  ImGui::TextUnformatted(text);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Page of the population shown in the grid");
+  ImGui::SameLine(0, 4);
+  ImGui::BeginDisabled(ws_->page + 1 >= pages);
+  if (ImGui::SmallButton(">")) ++ws_->page;
+  PublishItemAnchor(s, "evolve:page_next");
+  ImGui::EndDisabled();
 }
 
 // ---- DrawTile --------------------------------------------------------------------------

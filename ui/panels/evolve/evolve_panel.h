@@ -62,6 +62,7 @@ class EvolvePanel {
   void BuildTileGeometry(const EditorState& s, const std::vector<EvolveTile>& tiles);
   void FrameCandidates(const EditorState& s, const std::vector<EvolveTile>& tiles, float aspect);
   void HandleGridInput(EditorState& s, const GridRect& area);
+  void DrawPager(EditorState& s, const GridRect& area);
 
   // evolve_history_panel.cpp
   void DrawHistory(EditorState& s);
