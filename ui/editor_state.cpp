@@ -280,3 +280,14 @@ void EditorState::DeleteKeysAtFrame() {
 }
 
 }  // namespace kinevo::ui
+
+#include "ui/evolve/evolve_workspace.h"
+
+namespace kinevo::ui {
+
+EvolveWorkspace& EditorState::evolve() {
+  if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();
+  return *evolve_;
+}
+
+}  // namespace kinevo::ui

@@ -24,6 +24,8 @@
 
 namespace kinevo::ui {
 
+class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
+
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
 // Screen rectangles of the fixed layout, in ImGui (window) pixels. Computed
@@ -35,6 +37,12 @@ struct EditorLayout {
   float timeline_user_h = 0;
   glm::vec2 view_pos{0, 0}, view_size{1, 1};
 };
+
+// The editor's workspaces, as Blender's tabs: Layout (viewport, inspector,
+// timeline) and Evolve (the grid of candidates, the evolution setup, the
+// history; ui/panels/evolve/evolve_panel.h). Switching keeps each one's state.
+enum class Workspace { kLayout, kEvolve };
+inline constexpr int kWorkspaceCount = 2;
 
 struct LogLine {
   std::string text;
@@ -68,6 +76,7 @@ class EditorState {
   float time = 0.0f;      // playhead, seconds, within [TimeStart(), TimeEnd()]
   bool playing = false;
   bool loop = true;
+  Workspace workspace = Workspace::kLayout;
   Selection selection;               // the selected joint, if any
   bool scroll_to_selection = false;  // the outliner scrolls to it once
   // Keys selected in the dope sheet / curve editor, in the current clip.
@@ -131,6 +140,12 @@ class EditorState {
   // The Learn window (Learn > Classifier..., ui/panels/learn_panel.h) is shown.
   bool learn_panel_open = false;
 
+  // ---- evolution (ui/evolve/evolve_workspace.h) ----
+  // The Evolve workspace: setup, generation jobs, grid, ranking, history,
+  // keep. Made on first use; it follows the project's evolution document
+  // by itself (undo, redo, Open), so SetProject needs not touch it.
+  EvolveWorkspace& evolve();
+
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.
   void SetProject(core::Project p, std::string from_path);
@@ -182,6 +197,11 @@ class EditorState {
   void KeySelectedJoint();
   // Deletes the keys at the current frame on the selected joint's DOFs.
   void DeleteKeysAtFrame();
+
+ private:
+  // shared_ptr: the workspace's type stays incomplete here (this header is
+  // included everywhere; the workspace pulls in the session layer).
+  std::shared_ptr<EvolveWorkspace> evolve_;
 };
 
 }  // namespace kinevo::ui
