@@ -61,6 +61,10 @@ Expected<nlohmann::json> ParseJson(std::string_view text, std::string_view sourc
   } catch (const nlohmann::json::parse_error& e) {
     return Status::Error(std::string(source) + ": not valid JSON (byte " + std::to_string(e.byte) +
                          "): " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is out_of_range.406, not a
+    // parse_error: without this a damaged file crashed every reader.
+    return Status::Error(std::string(source) + ": not valid JSON: " + e.what());
   }
 }
 

@@ -108,6 +108,9 @@ Expected<JointMap> ParseJointMap(std::string_view json, const std::string& name)
     doc = nlohmann::json::parse(json.begin(), json.end());
   } catch (const nlohmann::json::parse_error& e) {
     return Status::Error(name + ": invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e999") is out_of_range, not a parse_error.
+    return Status::Error(name + ": invalid JSON: " + e.what());
   }
   if (!doc.is_object())
     return Status::Error(name + " /: expected an object {\"target joint\": \"source joint\"}");

@@ -12,6 +12,13 @@ namespace {
 
 using nlohmann::json;
 
+TEST(ParseJson, ANumberTooLargeForADoubleIsAnErrorNotACrash) {
+  Expected<json> bad = ParseJson("[0.5e99999]", "doc.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.message().rfind("doc.json: not valid JSON: ", 0), 0u) << bad.message();
+  EXPECT_NE(bad.message().find("number overflow"), std::string::npos) << bad.message();
+}
+
 TEST(ParseJson, BadTextNamesTheSourceAndTheByte) {
   Expected<json> bad = ParseJson("{\"a\": }", "cfg.json");
   ASSERT_FALSE(bad.ok());

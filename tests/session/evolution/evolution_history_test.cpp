@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/random.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
 #include "session/evolution/evolution_document.h"
@@ -356,6 +357,40 @@ TEST_F(EvolutionHistoryTest, DamagedDocumentsNameTheJsonPath) {
   d["version"] = 2;
   EXPECT_NE(DocumentError(d).find("/version: version 2 is newer"), std::string::npos);
   EXPECT_EQ(EvolutionDocumentFromText("{\"version\": 1,", kSource).ok(), false);
+}
+
+TEST_F(EvolutionHistoryTest, RandomlyDamagedDocumentsFailCleanlyOrResume) {
+  // Bytes changed at random: reading and resuming either fail with a
+  // message naming the document or give a session that steps, never a crash.
+  EvolutionSession s = Started(Config(true));
+  s.Step();
+  const std::string good = EvolutionDocumentToText(s.document());
+  core::Rng rng(42);
+  int refused = 0, resumed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string text = good;
+    const int edits = 1 + static_cast<int>(rng.Below(3));
+    for (int e = 0; e < edits; ++e) {
+      const size_t at = static_cast<size_t>(rng.Below(text.size()));
+      text[at] = "0123456789-.e,[]{}\"x"[rng.Below(21)];
+    }
+    auto doc = EvolutionDocumentFromText(text, kSource);
+    if (!doc.ok()) {
+      EXPECT_EQ(doc.message().rfind(kSource, 0), 0u) << doc.message();
+      ++refused;
+      continue;
+    }
+    auto r = EvolutionSession::FromDocument(project_, std::move(doc).value(), kSource);
+    if (!r.ok()) {
+      EXPECT_NE(r.message().find(kSource), std::string::npos) << r.message();
+      ++refused;
+      continue;
+    }
+    r->Step();
+    ++resumed;
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_EQ(refused + resumed, 300);
 }
 
 TEST_F(EvolutionHistoryTest, HugeCountsAreRefusedBeforeAllocating) {

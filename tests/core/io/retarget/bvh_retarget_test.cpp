@@ -128,6 +128,8 @@ TEST(BvhRetarget, UserJsonMapsAreCheckedWithPaths) {
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.message(), "map.json /l_knee: expected the source joint's name as a string");
   EXPECT_FALSE(ParseJointMap("[1, 2]", "map.json").ok());
+  // A number too large for a double is an error, not an uncaught exception.
+  EXPECT_FALSE(ParseJointMap(R"({"hips": 1e99999})", "map.json").ok());
   Expected<JointMap> syntax = ParseJointMap("{\"hips\": ", "map.json");
   ASSERT_FALSE(syntax.ok());
   EXPECT_NE(syntax.message().find("map.json: invalid JSON at byte"), std::string::npos);
