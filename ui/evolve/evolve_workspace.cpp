@@ -167,6 +167,11 @@ Expected<EvolveWorkspaceSetup> EvolveWorkspaceSetup::FromConfig(const json& conf
   KINEVO_TRY(c.ExpectObject());
   EvolveWorkspaceSetup s;
   s.ranking_weight = 0.0;  // only a ranking term in the config turns it on
+  // A member the config leaves out means what it means to the CLI's reader
+  // (EvolveSettings' defaults), not the panel's defaults.
+  s.population = session::EvolveSettings{}.population;
+  s.run_generations = session::EvolveSettings{}.generations;
+  s.max_points = session::EvolveSettings{}.max_points;
   KINEVO_TRY(c.OptionalString("character", &s.character));
   KINEVO_TRY(c.OptionalString("base_clip", &s.base_clip));
   if (c.Has("examples")) {

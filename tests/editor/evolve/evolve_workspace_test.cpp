@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "core/base/json_reader.h"
 #include "core/clip/clip.h"
 #include "core/project/project_io.h"
 #include "learn/classifier/motion_classifier.h"
@@ -499,6 +500,35 @@ TEST_F(EvolveWorkspaceTest, RunNShowsProgressAndCancelStopsBeforeTheNextGenerati
   ASSERT_TRUE(ws_.RunGenerations(state_, 2));
   Settle();
   EXPECT_EQ(ws_.Generation(), 2);
+}
+
+TEST_F(EvolveWorkspaceTest, ASessionTheCliWroteOpensInTheWorkspace) {
+  // tests/data/evolve/tiny_evolve.json is a CLI config (with "keep", and
+  // without keys it leaves to the defaults).
+  auto text =
+      core::ReadFile(std::string(KINEVO_SOURCE_DIR) + "/tests/data/evolve/tiny_evolve.json");
+  ASSERT_TRUE(text.ok());
+  auto config = core::ParseJson(*text, "tiny_evolve.json");
+  ASSERT_TRUE(config.ok());
+  auto s = session::EvolutionSession::FromConfig(state_.project, *config, "tiny_evolve.json");
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_TRUE(s->Start().ok());
+  s->Step();
+  s->Step();
+  state_.project.extensions["evolution"] = s->DocumentText();
+  Settle();
+  ASSERT_TRUE(ws_.HasSession()) << ws_.error();
+  EXPECT_EQ(ws_.Generation(), 2);
+  EXPECT_EQ(ws_.CandidateCount(), 6);
+  EXPECT_EQ(ws_.setup.population, 6);
+  EXPECT_EQ(ws_.setup.seed, 7u);
+  EXPECT_EQ(ws_.setup.terms.size(), 3u);
+  EXPECT_EQ(ws_.setup.terms[1].box_size, glm::vec3(0.3f, 0.2f, 0.3f));
+  // It steps on as the session would.
+  ASSERT_TRUE(ws_.NextGeneration(state_));
+  Settle();
+  s->Step();
+  EXPECT_EQ(Document(), s->DocumentText());
 }
 
 }  // namespace
