@@ -16,6 +16,7 @@
 #include "app/cli/evolve_command.h"
 #include "app/cli/evolve_experiments_command.h"
 #include "app/cli/io_commands.h"
+#include "app/cli/mogen_command.h"
 #ifdef KINEVO_HAVE_UI
 #include "app/cli/render_command.h"
 #endif
@@ -122,6 +123,18 @@ constexpr Subcommand kSubcommands[] = {
      "or PROJECT.kinevo (all its clips). --start / --end cut a window (seconds).\n"
      "--character PROJECT:NAME gives the skeleton when the model's is not bundled.",
      kinevo::app::RunClassifyCommand},
+    {"mogen", "train|complete|eval ...",
+     "train, run and measure the MoGen motion generator",
+     "train: learns from each CAPTURE (BVH / glTF retargeted onto the bundled humanoid or\n"
+     "  --character PROJECT:NAME, or PROJECT.kinevo:CLIP) with every DOF driven; writes\n"
+     "  MEMORY (JSON). --rule copy|velocity|blend, --paper (the paper's rules as written).\n"
+     "complete: drives the DOFS of --control (joints or DOFs, comma-separated) from the\n"
+     "  clip and lets the memory complete the rest; writes OUT: the project plus the\n"
+     "  clip \"CLIP mogen\". --rule overrides the memory's step rule.\n"
+     "eval: the accuracy table of docs/MOGEN.md on the CAPTUREs (default\n"
+     "  tests/data/bvh/cmu/*.bvh): learn 70 %, drive the hips (and the right arm),\n"
+     "  complete the rest; every completer (--completers a,b). -o FILE writes the table.",
+     kinevo::app::RunMogenCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };
 
