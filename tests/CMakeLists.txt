@@ -186,6 +186,11 @@ if(TARGET kinevo-cli AND TARGET kinevo_evolve AND TARGET kinevo_learn)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/evolve/tiny_evolve.json
                    ${CMAKE_CURRENT_BINARY_DIR}/evolve_cli $<TARGET_FILE:make_classifier>)
   set_tests_properties(tools.evolve_cli PROPERTIES LABELS tools TIMEOUT 120)
+  # kinevo-cli mogen train / complete / eval end to end on the CMU walk.
+  add_test(NAME tools.mogen_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/mogen_cli.sh $<TARGET_FILE:kinevo-cli>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mogen_cli)
+  set_tests_properties(tools.mogen_cli PROPERTIES LABELS tools TIMEOUT 300)
   # kinevo-cli train / classify end to end on the bundled dataset.
   add_test(NAME tools.train_classify_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_classify_cli.sh $<TARGET_FILE:kinevo-cli>

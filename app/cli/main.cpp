@@ -133,7 +133,9 @@ constexpr Subcommand kSubcommands[] = {
      "  clip \"CLIP mogen\". --rule overrides the memory's step rule.\n"
      "eval: the accuracy table of docs/MOGEN.md on the CAPTUREs (default\n"
      "  tests/data/bvh/cmu/*.bvh): learn 70 %, drive the hips (and the right arm),\n"
-     "  complete the rest; every completer (--completers a,b). -o FILE writes the table.",
+     "  complete the rest; every completer (--completers a,b; a generator's settings may\n"
+     "  follow, \"mogen-copy:maxlen=12\"). --ahead N: predict N steps ahead (default 15,\n"
+     "  0: none). -o FILE writes the table.",
      kinevo::app::RunMogenCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };

@@ -4,6 +4,7 @@
 #include "app/cli/mogen_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -34,7 +35,8 @@ int Error(const char* sub, const std::string& message) {
 
 // --character PROJECT:NAME, else the bundled humanoid.
 core::Expected<session::ClassifierTarget> TargetFor(const std::string& option) {
-  if (option.empty()) return session::ClassifierTarget{assets::kHumanoidName, assets::MakeHumanoid()};
+  if (option.empty())
+    return session::ClassifierTarget{assets::kHumanoidName, assets::MakeHumanoid()};
   const size_t colon = option.rfind(':');
   if (colon == std::string::npos) {
     return core::Status::Error("--character: expected PROJECT:NAME, got \"" + option + "\"");
@@ -77,7 +79,8 @@ int Train(Args args) {
     } else if (!a.empty() && a[0] != '-') {
       sources.emplace_back(a);
     } else {
-      return Error(kSelf, "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
+      return Error(kSelf,
+                   "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
     }
   }
   if (sources.empty() || out.empty()) {
@@ -101,10 +104,12 @@ int Train(Args args) {
       const std::vector<float> frames = mogen::DimFrames(layout, motion.clip, step);
       const int count = mogen::DimFrameCount(layout, frames);
       for (int t = 0; t < count; ++t) {
-        generator.Observe(std::span<const float>(frames).subspan(static_cast<size_t>(t) * n, n), all);
+        generator.Observe(std::span<const float>(frames).subspan(static_cast<size_t>(t) * n, n),
+                          all);
         generator.Step();
         if ((t + 1) % 1000 == 0) {
-          std::fprintf(stderr, "mogen train: %s: %d / %d steps\n", motion.name.c_str(), t + 1, count);
+          std::fprintf(stderr, "mogen train: %s: %d / %d steps\n", motion.name.c_str(), t + 1,
+                       count);
         }
       }
       std::printf("%s: learned %d steps (%.1f s at 30 Hz)\n", motion.name.c_str(), count,
@@ -113,10 +118,12 @@ int Train(Args args) {
   }
   if (core::Status s = mogen::SaveMemory(generator, out); !s) return Error(kSelf, s.message());
   int segments = 0;
-  for (int i = 0; i < generator.channel_count(); ++i) segments += generator.memory(i).stored_segments();
+  for (int i = 0; i < generator.channel_count(); ++i)
+    segments += generator.memory(i).stored_segments();
   std::printf("wrote %s: %d channels, %lld steps, %d stored segments, %.1f KiB in memory\n",
-              out.c_str(), generator.channel_count(), static_cast<long long>(generator.step_count()),
-              segments, generator.MemoryBytes() / 1024.0);
+              out.c_str(), generator.channel_count(),
+              static_cast<long long>(generator.step_count()), segments,
+              generator.MemoryBytes() / 1024.0);
   return 0;
 }
 
@@ -139,7 +146,8 @@ int Complete(Args args) {
     } else if (!a.empty() && a[0] != '-' && memory_path.empty()) {
       memory_path = std::string(a);
     } else {
-      return Error(kSelf, "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
+      return Error(kSelf,
+                   "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
     }
   }
   if (memory_path.empty() || control.empty() || input.empty() || out.empty()) {
@@ -172,7 +180,8 @@ int Complete(Args args) {
   }
   const mogen::PoseChannels layout = mogen::ChannelsFor(*skeleton);
   if (core::Status s = mogen::CheckChannels(layout, (*generator)->channels()); !s) {
-    return Error(kSelf, memory_path + ": " + s.message() + " (character \"" + clip->character + "\")");
+    return Error(kSelf,
+                 memory_path + ": " + s.message() + " (character \"" + clip->character + "\")");
   }
   auto mask = mogen::DrivenMask(*skeleton, SplitList(control));
   if (!mask) return Error(kSelf, "--control: " + mask.message());
@@ -184,7 +193,8 @@ int Complete(Args args) {
   const int count = mogen::DimFrameCount(layout, frames);
   std::vector<float> completed(frames.size());
   for (int t = 0; t < count; ++t) {
-    (*generator)->Observe(std::span<const float>(frames).subspan(static_cast<size_t>(t) * n, n), *mask);
+    (*generator)
+        ->Observe(std::span<const float>(frames).subspan(static_cast<size_t>(t) * n, n), *mask);
     const std::span<const float> f = (*generator)->Step();
     std::copy(f.begin(), f.end(), completed.begin() + static_cast<std::ptrdiff_t>(t * n));
   }
@@ -213,6 +223,7 @@ int Eval(Args args) {
   constexpr const char* kSelf = "eval";
   std::vector<std::string> captures;
   std::string out, character, completers_option;
+  mogen::EvalSettings eval_settings;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -222,10 +233,17 @@ int Eval(Args args) {
       character = std::string(args[++i]);
     } else if (a == "--completers" && has_value) {
       completers_option = std::string(args[++i]);
+    } else if (a == "--ahead" && has_value) {
+      double x = 0;
+      if (!ParseDouble(args[++i], &x) || x < 0 || x > 300 || x != std::floor(x)) {
+        return Error(kSelf, "--ahead: expected a whole number of steps in [0, 300]");
+      }
+      eval_settings.ahead_steps = static_cast<int>(x);
     } else if (!a.empty() && a[0] != '-') {
       captures.emplace_back(a);
     } else {
-      return Error(kSelf, "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
+      return Error(kSelf,
+                   "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help mogen')");
     }
   }
   if (captures.empty()) {
@@ -237,7 +255,9 @@ int Eval(Args args) {
     }
     std::sort(captures.begin(), captures.end());
     if (captures.empty()) {
-      return Error(kSelf, "no CAPTURE given and no tests/data/bvh/cmu/*.bvh here (run from the source tree)");
+      return Error(
+          kSelf,
+          "no CAPTURE given and no tests/data/bvh/cmu/*.bvh here (run from the source tree)");
     }
   }
   auto target = TargetFor(character);
@@ -255,10 +275,9 @@ int Eval(Args args) {
   const std::vector<mogen::EvalCase> cases = {
       {"hips", {"hips"}},
       {"hips + right arm", {"hips", "r_shoulder", "r_upper_arm", "r_elbow", "r_wrist"}}};
-  auto rows = mogen::Evaluate(target->skeleton, motions, cases, completers, {},
-                              [](int done, int total) {
-                                std::fprintf(stderr, "mogen eval: %d / %d runs\n", done, total);
-                              });
+  auto rows = mogen::Evaluate(
+      target->skeleton, motions, cases, completers, eval_settings,
+      [](int done, int total) { std::fprintf(stderr, "mogen eval: %d / %d runs\n", done, total); });
   if (!rows) return Error(kSelf, rows.message());
   std::string table = "Captures:";
   for (const std::string& c : captures) {
@@ -271,7 +290,8 @@ int Eval(Args args) {
   table += mogen::EvalTable(*rows);
   std::printf("%s", table.c_str());
   if (!out.empty()) {
-    if (core::Status s = core::WriteFileAtomic(out, table, false); !s) return Error(kSelf, s.message());
+    if (core::Status s = core::WriteFileAtomic(out, table, false); !s)
+      return Error(kSelf, s.message());
   }
   return 0;
 }
@@ -280,7 +300,9 @@ int Eval(Args args) {
 
 int RunMogenCommand(Args args) {
   if (args.empty()) {
-    std::fprintf(stderr, "kinevo-cli mogen: expected train, complete or eval (see 'kinevo-cli help mogen')\n");
+    std::fprintf(
+        stderr,
+        "kinevo-cli mogen: expected train, complete or eval (see 'kinevo-cli help mogen')\n");
     return 1;
   }
   const std::string_view sub = args[0];

@@ -34,7 +34,8 @@ int64_t BaselineCompleter::View::Size() const {
 const float* BaselineCompleter::View::Back(int64_t back) const {
   const int64_t imagined = static_cast<int64_t>(tail.size()) / self->channels_;
   if (back < imagined) {
-    return tail.data() + static_cast<size_t>(imagined - 1 - back) * static_cast<size_t>(self->channels_);
+    return tail.data() +
+           static_cast<size_t>(imagined - 1 - back) * static_cast<size_t>(self->channels_);
   }
   return self->HistoryBack(back - imagined);
 }

@@ -85,9 +85,9 @@ class LinearCompleter final : public BaselineCompleter {
 };
 
 struct NearestSettings {
-  int window = 8;          // frames per feature window, >= 1
-  int neighbours = 3;      // k, >= 1
-  int capacity = 36'000;   // frames searched (20 min at 30 Hz), >= 2
+  int window = 8;         // frames per feature window, >= 1
+  int neighbours = 3;     // k, >= 1
+  int capacity = 36'000;  // frames searched (20 min at 30 Hz), >= 2
 };
 
 class NearestCompleter final : public BaselineCompleter {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include <glm/glm.hpp>
@@ -49,21 +50,58 @@ Errors Measure(const core::Skeleton& skeleton, const PoseChannels& layout,
 }  // namespace
 
 std::vector<std::string> CompleterNames() {
-  return {"mogen-paper-copy", "mogen-paper-velocity", "mogen-copy", "mogen-velocity",
-          "mogen-blend",      "hold",                 "linear",     "nearest"};
+  return {"mogen-paper-copy", "mogen-paper-velocity",
+          "mogen-copy",       "mogen-velocity",
+          "mogen-blend",      "hold",
+          "linear",           "nearest"};
 }
 
-std::unique_ptr<Completer> MakeCompleter(const std::string& name, const PoseChannels& layout) {
+std::unique_ptr<Completer> MakeCompleter(const std::string& full_name, const PoseChannels& layout) {
   const int n = layout.size();
+  const size_t colon = full_name.find(':');
+  const std::string name = full_name.substr(0, colon);
   if (name == "hold") return std::make_unique<HoldCompleter>(n);
   if (name == "linear") return std::make_unique<LinearCompleter>(n);
   if (name == "nearest") return std::make_unique<NearestCompleter>(n);
-  const bool paper = name.rfind("mogen-paper-", 0) == 0;
-  const std::string rule_name = name.substr(paper ? 12 : 6);
   if (name.rfind("mogen-", 0) != 0) return nullptr;
+  const bool paper = name.rfind("mogen-paper-", 0) == 0;
   GeneratorSettings settings = paper ? PaperSettings() : GeneratorSettings{};
-  if (!ParseStepRule(rule_name, &settings.rule)) return nullptr;
+  if (!ParseStepRule(name.substr(paper ? 12 : 6), &settings.rule)) return nullptr;
   if (paper && settings.rule == StepRule::kBlend) return nullptr;
+  // "mogen-copy:maxlen=12,sigma=2": settings for experiments.
+  std::string rest = colon == std::string::npos ? "" : full_name.substr(colon + 1);
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    const std::string item = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) return nullptr;
+    const std::string key = item.substr(0, eq);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str() + eq + 1, &end);
+    if (end == item.c_str() + eq + 1 || *end != '\0') return nullptr;
+    if (key == "maxlen")
+      settings.maxlen = static_cast<int>(v);
+    else if (key == "sigma")
+      settings.sigma = static_cast<float>(v);
+    else if (key == "maxima")
+      settings.maxima = static_cast<int>(v);
+    else if (key == "group_ratio")
+      settings.group_ratio = static_cast<float>(v);
+    else if (key == "relation_weight")
+      settings.relation_weight = static_cast<float>(v);
+    else if (key == "persistence")
+      settings.persistence = static_cast<float>(v);
+    else if (key == "driven_weight")
+      settings.driven_weight = static_cast<float>(v);
+    else if (key == "blend_decay")
+      settings.blend_decay = static_cast<float>(v);
+    else if (key == "attention_decay")
+      settings.attention_decay = static_cast<float>(v);
+    else
+      return nullptr;
+  }
+  if (!ValidateSettings(settings).empty()) return nullptr;
   return std::make_unique<Generator>(layout.channels, settings);
 }
 
@@ -102,7 +140,8 @@ core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
     prepared.push_back(std::move(p));
   }
   for (const std::string& name : completers) {
-    if (!MakeCompleter(name, layout)) return core::Status::Error("unknown completer \"" + name + "\"");
+    if (!MakeCompleter(name, layout))
+      return core::Status::Error("unknown completer \"" + name + "\"");
   }
 
   std::vector<EvalRow> rows;
@@ -118,28 +157,32 @@ core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
         const Prepared& p = prepared[m];
         std::unique_ptr<Completer> completer = MakeCompleter(name, layout);
         for (int t = 0; t < p.split; ++t) {
-          completer->Observe(std::span<const float>(p.dim).subspan(static_cast<size_t>(t) * n, n), all);
+          completer->Observe(std::span<const float>(p.dim).subspan(static_cast<size_t>(t) * n, n),
+                             all);
           completer->Step();
         }
         EvalRow row{name, cases[c].name, motions[m].name};
         for (int t = p.split; t < p.frames; ++t) {
-          const std::span<const float> truth = std::span<const float>(p.dim).subspan(static_cast<size_t>(t) * n, n);
+          const std::span<const float> truth =
+              std::span<const float>(p.dim).subspan(static_cast<size_t>(t) * n, n);
           completer->Observe(truth, masks[c]);
           const std::span<const float> out = completer->Step();
           const Errors now =
-              Measure(skeleton, layout, std::span<const float>(p.poses).subspan(static_cast<size_t>(t) * n, n),
-                      out, masks[c], pose, fk_true, fk);
+              Measure(skeleton, layout,
+                      std::span<const float>(p.poses).subspan(static_cast<size_t>(t) * n, n), out,
+                      masks[c], pose, fk_true, fk);
           row.angle_now += now.angle;
           row.position_now += now.position;
           ++row.steps;
           const int ahead = t + settings.ahead_steps;
           if (settings.ahead_steps > 0 && ahead < p.frames) {
             const std::vector<float> future = completer->Predict(settings.ahead_steps);
-            const std::span<const float> last =
-                std::span<const float>(future).subspan(static_cast<size_t>(settings.ahead_steps - 1) * n, n);
-            const Errors e = Measure(
-                skeleton, layout, std::span<const float>(p.poses).subspan(static_cast<size_t>(ahead) * n, n),
-                last, masks[c], pose, fk_true, fk);
+            const std::span<const float> last = std::span<const float>(future).subspan(
+                static_cast<size_t>(settings.ahead_steps - 1) * n, n);
+            const Errors e =
+                Measure(skeleton, layout,
+                        std::span<const float>(p.poses).subspan(static_cast<size_t>(ahead) * n, n),
+                        last, masks[c], pose, fk_true, fk);
             row.angle_ahead += e.angle;
             row.position_ahead += e.position;
             ++row.ahead_samples;
@@ -184,15 +227,16 @@ std::string EvalTable(const std::vector<EvalRow>& rows) {
     m.angle_ahead /= std::max(1, m.ahead_samples);
     m.position_ahead /= std::max(1, m.ahead_samples);
   }
-  std::stable_sort(means.begin(), means.end(), [](const EvalRow& a, const EvalRow& b) {
-    return a.case_name < b.case_name;
-  });
+  std::stable_sort(means.begin(), means.end(),
+                   [](const EvalRow& a, const EvalRow& b) { return a.case_name < b.case_name; });
   std::string out;
   char line[256];
   const auto table = [&](const std::vector<EvalRow>& list, bool with_motion) {
-    out += with_motion ? "| driven | motion | completer | angle now (°) | position now (mm) | angle +0.5 s (°) | position +0.5 s (mm) |\n"
+    out += with_motion ? "| driven | motion | completer | angle now (°) | position now (mm) | "
+                         "angle +0.5 s (°) | position +0.5 s (mm) |\n"
                          "| --- | --- | --- | ---: | ---: | ---: | ---: |\n"
-                       : "| driven | completer | angle now (°) | position now (mm) | angle +0.5 s (°) | position +0.5 s (mm) |\n"
+                       : "| driven | completer | angle now (°) | position now (mm) | angle +0.5 s "
+                         "(°) | position +0.5 s (mm) |\n"
                          "| --- | --- | ---: | ---: | ---: | ---: |\n";
     for (const EvalRow& r : list) {
       if (with_motion) {

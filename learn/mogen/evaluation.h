@@ -28,7 +28,10 @@ namespace kinevo::learn::mogen {
 //   mogen-copy, mogen-velocity, mogen-blend  with our changes (docs/MOGEN.md)
 //   hold, linear, nearest                    the baselines
 std::vector<std::string> CompleterNames();
-// nullptr for an unknown name.
+// nullptr for an unknown name. A generator's settings may follow a colon
+// ("mogen-copy:maxlen=12,sigma=2"; maxlen, sigma, maxima, group_ratio,
+// relation_weight, persistence, driven_weight, blend_decay, attention_decay)
+// for experiments; nullptr when one is unknown or out of range.
 std::unique_ptr<Completer> MakeCompleter(const std::string& name, const PoseChannels& layout);
 
 struct EvalCase {
@@ -44,7 +47,7 @@ struct EvalMotion {
 struct EvalSettings {
   double step = 1.0 / 30.0;  // ΔT, seconds
   double train_fraction = 0.7;
-  int ahead_steps = 15;      // 0.5 s at 30 Hz
+  int ahead_steps = 15;  // 0.5 s at 30 Hz
 };
 
 struct EvalRow {
@@ -57,10 +60,12 @@ struct EvalRow {
 // Runs every completer on every case and motion; `progress(done, total)`
 // after each (completer, case, motion). Fails when a case names a joint the
 // skeleton lacks or a motion is too short (fewer than 20 steps to test).
-core::Expected<std::vector<EvalRow>> Evaluate(
-    const core::Skeleton& skeleton, const std::vector<EvalMotion>& motions,
-    const std::vector<EvalCase>& cases, const std::vector<std::string>& completers,
-    const EvalSettings& settings, const std::function<void(int, int)>& progress = {});
+core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
+                                              const std::vector<EvalMotion>& motions,
+                                              const std::vector<EvalCase>& cases,
+                                              const std::vector<std::string>& completers,
+                                              const EvalSettings& settings,
+                                              const std::function<void(int, int)>& progress = {});
 
 // The rows as a Markdown table (per-motion rows, then the means).
 std::string EvalTable(const std::vector<EvalRow>& rows);

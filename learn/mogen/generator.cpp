@@ -22,9 +22,12 @@ std::string Range(std::string_view name, double lo, double hi, double got) {
 
 const char* StepRuleName(StepRule rule) {
   switch (rule) {
-    case StepRule::kCopy: return "copy";
-    case StepRule::kVelocity: return "velocity";
-    case StepRule::kBlend: return "blend";
+    case StepRule::kCopy:
+      return "copy";
+    case StepRule::kVelocity:
+      return "velocity";
+    case StepRule::kBlend:
+      return "blend";
   }
   return "copy";
 }
@@ -162,7 +165,9 @@ void Generator::NextFrame(const Recent& r, std::span<const float> user,
       continue;
     }
     switch (settings_.rule) {
-      case StepRule::kCopy: out[u] = *next; break;
+      case StepRule::kCopy:
+        out[u] = *next;
+        break;
       case StepRule::kVelocity: {
         const std::optional<float> at = m.ValueAt(t);
         out[u] = at ? current + (*next - *at) : current;
@@ -415,7 +420,8 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
     const size_t j = static_cast<size_t>(group_of[static_cast<size_t>(i)]);
     if (group_index[j] < 0) {
       group_index[j] = static_cast<int>(r.groups.size());
-      r.groups.push_back({s.candidates[j].time, s.candidates[j].area, s.candidates[j].continued, {}});
+      r.groups.push_back(
+          {s.candidates[j].time, s.candidates[j].area, s.candidates[j].continued, {}});
     }
     r.groups[static_cast<size_t>(group_index[j])].channels.push_back(i);
   }
@@ -447,10 +453,9 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
       }
       if (keys.size() > max_keys) {
         // Forget the weakest, never the one just raised (it is the largest).
-        auto weakest = std::min_element(keys.begin(), keys.end(),
-                                        [](const AttentionKey& a, const AttentionKey& b) {
-                                          return a.value < b.value;
-                                        });
+        auto weakest = std::min_element(
+            keys.begin(), keys.end(),
+            [](const AttentionKey& a, const AttentionKey& b) { return a.value < b.value; });
         keys.erase(weakest);
       }
       float total = 0.0f;
@@ -459,7 +464,9 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
       std::sort(keys.begin(), keys.end(),
                 [](const AttentionKey& a, const AttentionKey& b) { return a.time < b.time; });
       const double previous = r.selected[u];
-      r.jumped[u] = previous < 0.0 || std::fabs(g.time - (previous + 1.0)) > 1e-9 ? 1 : 0;
+      // A jump: not the replay moving on (the re-centring moves T by
+      // fractions of a step).
+      r.jumped[u] = previous < 0.0 || std::fabs(g.time - (previous + 1.0)) > 0.5 ? 1 : 0;
       r.selected[u] = g.time;
     }
   }
@@ -489,7 +496,9 @@ float Generator::St2At(int64_t t) const {
   return scratch_.st2[static_cast<size_t>(t % span)];
 }
 
-float Generator::St1At(int channel, double t) const { return KernelSum(scratch_, channel, t); }
+float Generator::St1At(int channel, double t) const {
+  return KernelSum(scratch_, channel, t);
+}
 
 float Generator::Relation(int i, int j) const {
   const size_t n = channels_.size();
@@ -507,7 +516,8 @@ float Generator::Relation(int i, int j) const {
 }
 
 size_t Generator::MemoryBytes() const {
-  size_t bytes = co_bends_.capacity() * sizeof(uint32_t) + recent_.frames.capacity() * sizeof(float);
+  size_t bytes =
+      co_bends_.capacity() * sizeof(uint32_t) + recent_.frames.capacity() * sizeof(float);
   for (const SegmentMemory& m : memory_) bytes += m.MemoryBytes();
   for (const Scratch* s : {&scratch_, static_cast<const Scratch*>(&predict_scratch_)}) {
     bytes += s->centres.capacity() * sizeof(Centre) + s->st2.capacity() * sizeof(float) +
@@ -520,10 +530,10 @@ Generator::State Generator::SaveState() const {
   State s;
   s.steps = steps_;
   s.memory = memory_;
-  s.recent_frames.assign(recent_.frames.begin(),
-                         recent_.frames.begin() +
-                             static_cast<std::ptrdiff_t>(static_cast<size_t>(recent_.count) *
-                                                         channels_.size()));
+  s.recent_frames.assign(
+      recent_.frames.begin(),
+      recent_.frames.begin() +
+          static_cast<std::ptrdiff_t>(static_cast<size_t>(recent_.count) * channels_.size()));
   s.recent_count = recent_.count;
   s.driven = recent_.driven;
   s.attention = recent_.attention;

@@ -64,24 +64,24 @@ struct DimChannel {
 };
 
 struct GeneratorSettings {
-  int maxlen = 8;               // ST1 lags k = 0..maxlen, in [0, 64]
-  float sigma = 1.0f;           // ST1's Gaussian width in steps, in [0.25, 8]
-  int maxima = 8;               // ST2 maxima ST3 considers, in [1, 64]
-  float group_ratio = 0.7f;     // in (0, 1]: how much worse than its best a channel's group may be
-  float relation_weight = 0.5f; // >= 0: the pull of related channels in the division
-  float persistence = 0.5f;     // >= 0: the continuation's area bonus (1 + persistence)
-  float attention_decay = 0.1f; // in [0, 1): the global decay per step
-  int attention_keys = 8;       // key points of att_i kept per channel, in [1, 64]
+  int maxlen = 8;                // ST1 lags k = 0..maxlen, in [0, 64]
+  float sigma = 1.0f;            // ST1's Gaussian width in steps, in [0.25, 8]
+  int maxima = 8;                // ST2 maxima ST3 considers, in [1, 64]
+  float group_ratio = 0.7f;      // in (0, 1]: how much worse than its best a channel's group may be
+  float relation_weight = 0.5f;  // >= 0: the pull of related channels in the division
+  float persistence = 0.5f;      // >= 0: the continuation's area bonus (1 + persistence)
+  float attention_decay = 0.1f;  // in [0, 1): the global decay per step
+  int attention_keys = 8;        // key points of att_i kept per channel, in [1, 64]
   // The weight of a channel the user drives, in ST2 and in the division's
   // relation pull: the user's channels are the observed truth, the others
   // echo the generator's own output. With balance_driven the weight is
   // driven_weight * (undriven channels / driven channels), so the user's
   // channels weigh driven_weight times the rest together. The paper's ST2
   // is driven_weight 1 without balance (PaperSettings()).
-  float driven_weight = 2.0f;   // >= 0
+  float driven_weight = 4.0f;  // >= 0
   bool balance_driven = true;
   StepRule rule = StepRule::kCopy;
-  float blend_decay = 0.85f;    // in [0, 1): kBlend's offset decay per step
+  float blend_decay = 0.85f;  // in [0, 1): kBlend's offset decay per step
   // ALL(t)'s limits; the tolerance comes from each channel.
   int max_segment_length = 32;
   int max_segments = 256;
@@ -99,8 +99,8 @@ std::string ValidateSettings(const GeneratorSettings& settings);
 
 // One group of ST3: the channels synchronised by one simulation at time T.
 struct AttentionGroup {
-  double time = 0.0;  // T_j in steps
-  float area = 0.0f;  // its ST2 area (with the continuation bonus)
+  double time = 0.0;          // T_j in steps
+  float area = 0.0f;          // its ST2 area (with the continuation bonus)
   bool continued = false;     // the previous group's T + ΔT
   std::vector<int> channels;  // ascending
 };
@@ -154,15 +154,15 @@ class Generator final : public Completer {
  private:
   // What one step needs besides ALL(t): the recent frames and the attention.
   struct Recent {
-    std::vector<float> frames;  // the last maxlen + 2 committed frames, oldest first
-    int count = 0;              // frames held (<= maxlen + 2)
+    std::vector<float> frames;    // the last maxlen + 2 committed frames, oldest first
+    int count = 0;                // frames held (<= maxlen + 2)
     std::vector<uint8_t> driven;  // the mask of the last step
     std::vector<std::vector<AttentionKey>> attention;
     std::vector<double> selected;
-    std::vector<float> offset;   // kBlend's fading offsets
-    std::vector<uint8_t> jumped; // 1 where T_i did not just advance by ΔT
+    std::vector<float> offset;    // kBlend's fading offsets
+    std::vector<uint8_t> jumped;  // 1 where T_i did not just advance by ΔT
     std::vector<AttentionGroup> groups;
-    int64_t now = -1;            // Tc: the step of the newest frame
+    int64_t now = -1;  // Tc: the step of the newest frame
   };
 
   float RecentValue(const Recent& r, int channel, int k) const;  // f_i(Tc - k)
@@ -206,7 +206,7 @@ class Generator final : public Completer {
     std::vector<Candidate> candidates;
     std::vector<float> scores;  // N x candidates
     std::vector<float> pulled;
-    int64_t latest = -1;        // the newest step ST2 covers
+    int64_t latest = -1;  // the newest step ST2 covers
   };
   void Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s) const;
   float KernelSum(const Scratch& s, int channel, double t) const;

@@ -53,8 +53,9 @@ std::string MemoryToJson(const Generator& g) {
   doc["steps"] = s.steps;
   json recent = json::array();
   for (int f = 0; f < s.recent_count; ++f) {
-    recent.push_back(std::vector<float>(s.recent_frames.begin() + static_cast<std::ptrdiff_t>(f * n),
-                                        s.recent_frames.begin() + static_cast<std::ptrdiff_t>((f + 1) * n)));
+    recent.push_back(
+        std::vector<float>(s.recent_frames.begin() + static_cast<std::ptrdiff_t>(f * n),
+                           s.recent_frames.begin() + static_cast<std::ptrdiff_t>((f + 1) * n)));
   }
   doc["recent"] = std::move(recent);
   doc["driven"] = s.driven;
@@ -138,8 +139,8 @@ Status ReadFloats(const JsonCursor& c, size_t min, size_t max, std::vector<float
 
 Status ReadSettings(const JsonCursor& c, GeneratorSettings* s) {
   if (Status st = c.ExpectKeys({"maxlen", "sigma", "maxima", "group_ratio", "relation_weight",
-                                "persistence", "attention_decay", "attention_keys",
-                                "driven_weight", "balance_driven", "rule", "blend_decay", "max_segment_length",
+                                "persistence", "attention_decay", "attention_keys", "driven_weight",
+                                "balance_driven", "rule", "blend_decay", "max_segment_length",
                                 "max_segments", "max_occurrences", "max_span"});
       !st) {
     return st;
@@ -171,8 +172,8 @@ Status ReadSettings(const JsonCursor& c, GeneratorSettings* s) {
 
 Status ReadChannelState(const JsonCursor& c, const GeneratorSettings& settings, float tolerance,
                         int64_t steps, size_t index, Generator::State* state) {
-  if (Status st = c.ExpectKeys({"segments", "open", "attention", "selected", "offset", "jumped",
-                                "bends", "last_bend"});
+  if (Status st = c.ExpectKeys(
+          {"segments", "open", "attention", "selected", "offset", "jumped", "bends", "last_bend"});
       !st) {
     return st;
   }
@@ -187,8 +188,8 @@ Status ReadChannelState(const JsonCursor& c, const GeneratorSettings& settings, 
   if (!segs) return segs.status();
   // Free slots are kept (as null) so lookups visit segments in the order the
   // generator did; a memory never holds more slots than twice its limit.
-  if (Status st = ArrayUpTo(*segs, 0, 2 * static_cast<size_t>(settings.max_segments) + 1,
-                            "segment slots");
+  if (Status st =
+          ArrayUpTo(*segs, 0, 2 * static_cast<size_t>(settings.max_segments) + 1, "segment slots");
       !st) {
     return st;
   }
@@ -247,8 +248,8 @@ Status ReadChannelState(const JsonCursor& c, const GeneratorSettings& settings, 
 
   auto attention = c.Member("attention");
   if (!attention) return attention.status();
-  if (Status st = ArrayUpTo(*attention, 0, static_cast<size_t>(settings.attention_keys),
-                            "attention keys");
+  if (Status st =
+          ArrayUpTo(*attention, 0, static_cast<size_t>(settings.attention_keys), "attention keys");
       !st) {
     return st;
   }
@@ -302,8 +303,8 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
   auto format = root.StringAt("format");
   if (!format) return format.status();
   if (*format != kFormat) {
-    return root.ErrorAt("format", "expected \"" + std::string(kFormat) + "\", got \"" + *format +
-                                      "\"");
+    return root.ErrorAt("format",
+                        "expected \"" + std::string(kFormat) + "\", got \"" + *format + "\"");
   }
   auto version = root.IntegerAt("version", kVersion, kVersion);
   if (!version) return version.status();
@@ -326,7 +327,8 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
     c.name = *name;
     auto tol = e.NumberAt("tolerance");
     if (!tol) return tol.status();
-    if (!(*tol >= 0.0 && *tol <= 1e6)) return e.ErrorAt("tolerance", "expected a number in [0, 1e6]");
+    if (!(*tol >= 0.0 && *tol <= 1e6))
+      return e.ErrorAt("tolerance", "expected a number in [0, 1e6]");
     c.tolerance = static_cast<float>(*tol);
     channels.push_back(std::move(c));
   }
@@ -340,7 +342,8 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
   auto recent = root.Member("recent");
   if (!recent) return recent.status();
   const size_t max_recent = static_cast<size_t>(settings.maxlen) + 2;
-  const size_t want_recent = static_cast<size_t>(std::min<int64_t>(*steps, static_cast<int64_t>(max_recent)));
+  const size_t want_recent =
+      static_cast<size_t>(std::min<int64_t>(*steps, static_cast<int64_t>(max_recent)));
   if (Status st = ArrayUpTo(*recent, want_recent, want_recent, "frames"); !st) return st;
   for (size_t f = 0; f < recent->size(); ++f) {
     std::vector<float> frame;

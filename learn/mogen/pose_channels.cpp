@@ -10,9 +10,9 @@ PoseChannels ChannelsFor(const core::Skeleton& skeleton) {
   for (int d = 0; d < skeleton.DofCount(); ++d) {
     const core::Dof& dof = skeleton.dof(d);
     const bool rotation = core::IsRotation(dof.kind);
-    const bool velocity = dof.joint == 0 && !rotation &&
-                          (dof.kind == core::DofKind::kTranslateX ||
-                           dof.kind == core::DofKind::kTranslateZ);
+    const bool velocity =
+        dof.joint == 0 && !rotation &&
+        (dof.kind == core::DofKind::kTranslateX || dof.kind == core::DofKind::kTranslateZ);
     DimChannel c;
     c.name = velocity ? dof.name + "/step" : dof.name;
     c.tolerance = rotation ? 0.5f * 3.14159265f / 180.0f : (velocity ? 5e-4f : 5e-3f);
@@ -38,8 +38,7 @@ core::Status CheckChannels(const PoseChannels& expected, const std::vector<DimCh
   return core::Status::Ok();
 }
 
-std::vector<float> DimFrames(const PoseChannels& layout, const core::BakedClip& clip,
-                             double step) {
+std::vector<float> DimFrames(const PoseChannels& layout, const core::BakedClip& clip, double step) {
   const int frames = clip.frame_count();
   const size_t n = static_cast<size_t>(layout.size());
   std::vector<float> out;
@@ -54,9 +53,10 @@ std::vector<float> DimFrames(const PoseChannels& layout, const core::BakedClip& 
     const int f1 = std::min(f0 + 1, frames - 1);
     const float a = static_cast<float>(f - f0);
     for (size_t i = 0; i < n; ++i) {
-      const float v = clip.at(f0, static_cast<int>(i)) * (1.0f - a) +
-                      clip.at(f1, static_cast<int>(i)) * a;
-      out[static_cast<size_t>(k) * n + i] = layout.velocity[i] != 0 ? (k == 0 ? 0.0f : v - previous[i]) : v;
+      const float v =
+          clip.at(f0, static_cast<int>(i)) * (1.0f - a) + clip.at(f1, static_cast<int>(i)) * a;
+      out[static_cast<size_t>(k) * n + i] =
+          layout.velocity[i] != 0 ? (k == 0 ? 0.0f : v - previous[i]) : v;
       previous[i] = v;
     }
   }
@@ -100,8 +100,8 @@ core::Expected<std::vector<uint8_t>> DrivenMask(const core::Skeleton& skeleton,
   return mask;
 }
 
-core::Clip ClipFromPoses(const core::Skeleton& skeleton, std::span<const float> poses,
-                         double step, const std::string& name, const std::string& character) {
+core::Clip ClipFromPoses(const core::Skeleton& skeleton, std::span<const float> poses, double step,
+                         const std::string& name, const std::string& character) {
   const size_t n = static_cast<size_t>(skeleton.DofCount());
   const size_t frames = n == 0 ? 0 : poses.size() / n;
   core::Clip clip;

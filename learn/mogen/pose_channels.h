@@ -55,7 +55,7 @@ core::Expected<std::vector<uint8_t>> DrivenMask(const core::Skeleton& skeleton,
                                                 const std::vector<std::string>& names);
 
 // A clip with a linear key per frame on every DOF, at `step` seconds apart.
-core::Clip ClipFromPoses(const core::Skeleton& skeleton, std::span<const float> poses,
-                         double step, const std::string& name, const std::string& character);
+core::Clip ClipFromPoses(const core::Skeleton& skeleton, std::span<const float> poses, double step,
+                         const std::string& name, const std::string& character);
 
 }  // namespace kinevo::learn::mogen

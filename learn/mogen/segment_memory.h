@@ -33,11 +33,11 @@
 namespace kinevo::learn::mogen {
 
 struct SegmentLimits {
-  float tolerance = 1e-3f;    // channel units, >= 0: bend hysteresis and merge distance
-  int max_length = 32;        // steps per segment, >= 2
-  int max_segments = 256;     // stored per channel, >= 1
-  int max_occurrences = 8;    // remembered times per stored segment, >= 1
-  int64_t max_span = 1 << 17; // steps of history kept, >= 2
+  float tolerance = 1e-3f;     // channel units, >= 0: bend hysteresis and merge distance
+  int max_length = 32;         // steps per segment, >= 2
+  int max_segments = 256;      // stored per channel, >= 1
+  int max_occurrences = 8;     // remembered times per stored segment, >= 1
+  int64_t max_span = 1 << 17;  // steps of history kept, >= 2
 };
 
 class SegmentMemory {
@@ -105,10 +105,9 @@ class SegmentMemory {
   // than the limits allow, an open segment that does not end at the last
   // step).
   static std::optional<SegmentMemory> FromParts(const SegmentLimits& limits,
-                                                std::vector<Segment> segments,
-                                                int64_t open_start, std::vector<float> open,
-                                                int open_direction, int64_t next_step,
-                                                std::string* why);
+                                                std::vector<Segment> segments, int64_t open_start,
+                                                std::vector<float> open, int open_direction,
+                                                int64_t next_step, std::string* why);
 
  private:
   void Close(int64_t start, std::vector<float> values, int direction);

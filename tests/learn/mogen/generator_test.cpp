@@ -105,8 +105,8 @@ TEST(Generator, LearnedGaitContinuesInAutopilot) {
       const std::span<const float> f = g.Step();  // nothing observed: autopilot
       for (int c = 0; c < n; ++c) {
         worst = std::max(worst, static_cast<double>(std::fabs(f[c] - GaitValue(c, t, period))));
-        hold_worst = std::max(
-            hold_worst, static_cast<double>(std::fabs(last[c] - GaitValue(c, t, period))));
+        hold_worst =
+            std::max(hold_worst, static_cast<double>(std::fabs(last[c] - GaitValue(c, t, period))));
       }
     }
     EXPECT_LT(worst, 0.05 * 1.9) << StepRuleName(rule);

@@ -140,8 +140,11 @@ TEST(MemoryFile, RecentFramesMustMatch) {
 }
 
 TEST(MemoryFile, RelationIndexOutOfRange) {
-  ExpectFailure([](nlohmann::json& d) { d["relation"] = nlohmann::json::array({{0, 7, 1}}); },
-                "m.json /relation/0/1: expected an integer in [0, 2], got 7");
+  ExpectFailure(
+      [](nlohmann::json& d) {
+        d["relation"] = nlohmann::json::array({{0, 7, 1}});
+      },
+      "m.json /relation/0/1: expected an integer in [0, 2], got 7");
 }
 
 }  // namespace

@@ -111,11 +111,12 @@ TEST(SegmentMemory, StaysBoundedOverAnHourAt60Hz) {
   }
   // The bound stated in segment_memory.h: max_segments * (max_length + 1)
   // samples plus max_segments * max_occurrences occurrences, plus slots.
-  const size_t bound = static_cast<size_t>(limits.max_segments) *
-                           ((limits.max_length + 1) * sizeof(float) +
-                            limits.max_occurrences * (sizeof(int64_t) + 16) +
-                            sizeof(SegmentMemory::Segment)) * 2 +
-                       4096;
+  const size_t bound =
+      static_cast<size_t>(limits.max_segments) *
+          ((limits.max_length + 1) * sizeof(float) +
+           limits.max_occurrences * (sizeof(int64_t) + 16) + sizeof(SegmentMemory::Segment)) *
+          2 +
+      4096;
   EXPECT_LE(m.MemoryBytes(), bound);
   EXPECT_LE(m.stored_segments(), limits.max_segments);
   EXPECT_LE(m.MemoryBytes(), at_half * 3 / 2 + 4096);  // no growth in the second half
