@@ -28,7 +28,8 @@ file(GLOB editor_folder_sources CONFIGURE_DEPENDS
 list(APPEND editor_sources ${editor_folder_sources})
 add_library(kinevo_editor STATIC ${editor_sources})
 target_include_directories(kinevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinevo_editor PUBLIC kinevo_core nlohmann_json::nlohmann_json)
+# kinevo_learn: the MoGen completer (pose/mogen_completer.cpp).
+target_link_libraries(kinevo_editor PUBLIC kinevo_core kinevo_learn nlohmann_json::nlohmann_json)
 
 option(KINEVO_BUILD_WINDOW "Build the editor's window (kinevo_ui, kinevo); OFF: only the headless kinevo_editor" ON)
 if(NOT KINEVO_BUILD_WINDOW)

@@ -43,7 +43,10 @@ const float* BaselineCompleter::View::Back(int64_t back) const {
 std::span<const float> BaselineCompleter::Step() {
   if (!observed_) std::fill(driven_.begin(), driven_.end(), 0);
   for (size_t i = 0; i < frame_.size(); ++i) frame_[i] = driven_[i] != 0 ? user_[i] : 0.0f;
-  if (size_ > 0) Continue(View{this, {}}, driven_, frame_);
+  // Every channel driven (training): nothing to continue.
+  const bool all_driven =
+      std::all_of(driven_.begin(), driven_.end(), [](uint8_t d) { return d != 0; });
+  if (size_ > 0 && !all_driven) Continue(View{this, {}}, driven_, frame_);
   std::copy(frame_.begin(), frame_.end(),
             ring_.begin() + static_cast<std::ptrdiff_t>(head_ * channels_));
   head_ = (head_ + 1) % capacity_;

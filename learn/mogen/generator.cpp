@@ -11,6 +11,12 @@ namespace {
 constexpr int kKernelBins = 64;  // fractional positions of a kernel centre
 constexpr double kPi = 3.14159265358979323846;
 
+size_t RingSize(int64_t span) {
+  size_t size = 1;
+  while (static_cast<int64_t>(size) < span) size <<= 1;
+  return size;
+}
+
 std::string Range(std::string_view name, double lo, double hi, double got) {
   char buf[160];
   std::snprintf(buf, sizeof(buf), "%.*s: expected a number in [%g, %g], got %g",
@@ -247,8 +253,10 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   const int maxlen = settings_.maxlen;
   const int64_t span = settings_.max_span;
   const int width = 2 * radius_ + 2;
-  if (s.st2.empty()) s.st2.assign(static_cast<size_t>(span), 0.0f);
-  for (const int64_t t : s.touched) s.st2[static_cast<size_t>(t % span)] = 0.0f;
+  // The ring is a power of two at least max_span long: a mask, not a modulo.
+  if (s.st2.empty()) s.st2.assign(RingSize(span), 0.0f);
+  const int64_t mask = static_cast<int64_t>(s.st2.size()) - 1;
+  for (const int64_t t : s.touched) s.st2[static_cast<size_t>(t & mask)] = 0.0f;
   s.touched.clear();
   s.centres.clear();
   s.centre_begin.assign(static_cast<size_t>(n) + 1, 0);
@@ -299,7 +307,7 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
       for (int j = 0; j < width; ++j) {
         const int64_t t = base + j;
         if (t < earliest || t > latest) continue;
-        float& cell = s.st2[static_cast<size_t>(t % span)];
+        float& cell = s.st2[static_cast<size_t>(t & mask)];
         if (cell == 0.0f) s.touched.push_back(t);
         cell += s.centres[c].weight * kernel[j];
       }
@@ -308,7 +316,7 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   s.centre_begin[static_cast<size_t>(n)] = s.centres.size();
 
   const auto st2 = [&](int64_t t) {
-    return t < earliest || t > latest ? 0.0f : s.st2[static_cast<size_t>(t % span)];
+    return t < earliest || t > latest ? 0.0f : s.st2[static_cast<size_t>(t & mask)];
   };
 
   // ---- ST3: maxima sorted by area, plus the continuations ---------------------
@@ -327,19 +335,20 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   s.candidates.resize(keep);
   // Sub-step peak: the weighted mean of the kernel centres within one step
   // of the maximum (a parabola through the samples is biased towards whole
-  // steps, which in autopilot locks a 27.5-step gait onto 28).
+  // steps, which in autopilot locks a 27.5-step gait onto 28). One pass over
+  // the centres, each finding its candidates by binary search.
   if (!s.candidates.empty()) {
+    std::vector<std::pair<double, size_t>> by_time;
+    for (size_t j = 0; j < s.candidates.size(); ++j) by_time.push_back({s.candidates[j].time, j});
+    std::sort(by_time.begin(), by_time.end());
     std::vector<double> sum_wt(s.candidates.size(), 0.0), sum_w(s.candidates.size(), 0.0);
-    {
-      for (size_t c = 0; c < s.centres.size(); ++c) {
-        for (size_t j = 0; j < s.candidates.size(); ++j) {
-          const double d = s.centres[c].time - s.candidates[j].time;
-          if (d <= 1.0 && d >= -1.0) {
-            const double w = static_cast<double>(s.centres[c].weight);  // ST2's weights
-            sum_wt[j] += w * s.centres[c].time;
-            sum_w[j] += w;
-          }
-        }
+    for (const Centre& c : s.centres) {
+      auto it =
+          std::lower_bound(by_time.begin(), by_time.end(), std::make_pair(c.time - 1.0, size_t{0}));
+      for (; it != by_time.end() && it->first <= c.time + 1.0; ++it) {
+        const double w = static_cast<double>(c.weight);  // ST2's weights
+        sum_wt[it->second] += w * c.time;
+        sum_w[it->second] += w;
       }
     }
     for (size_t j = 0; j < s.candidates.size(); ++j) {
@@ -374,13 +383,36 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   // ST1_i(T_j), pulled towards the related channels' (the relation matrix).
   const size_t m = s.candidates.size();
   s.scores.assign(static_cast<size_t>(n) * m, 0.0f);
-  for (int i = 0; i < n; ++i) {
-    for (size_t j = 0; j < m; ++j) {
-      s.scores[static_cast<size_t>(i) * m + j] = KernelSum(s, i, s.candidates[j].time);
+  {
+    std::vector<std::pair<double, size_t>> by_time;
+    for (size_t j = 0; j < m; ++j) by_time.push_back({s.candidates[j].time, j});
+    std::sort(by_time.begin(), by_time.end());
+    const double reach = static_cast<double>(radius_);
+    const double s2 = 2.0 * settings_.sigma * settings_.sigma;
+    for (int i = 0; i < n; ++i) {
+      float* row = &s.scores[static_cast<size_t>(i) * m];
+      for (size_t c = s.centre_begin[static_cast<size_t>(i)];
+           c < s.centre_begin[static_cast<size_t>(i) + 1]; ++c) {
+        const Centre& centre = s.centres[c];
+        auto it = std::lower_bound(by_time.begin(), by_time.end(),
+                                   std::make_pair(centre.time - reach, size_t{0}));
+        for (; it != by_time.end() && it->first <= centre.time + reach; ++it) {
+          const double d = it->first - centre.time;
+          row[it->second] += centre.weight * static_cast<float>(std::exp(-d * d / s2));
+        }
+      }
     }
   }
   s.pulled = s.scores;
   if (settings_.relation_weight > 0.0f) {
+    // R, refreshed every 16 steps: it changes slowly and costs N^2 roots.
+    if (s.relation.size() != static_cast<size_t>(n) * static_cast<size_t>(n) || steps_ % 16 == 0 ||
+        &s == &predict_scratch_) {
+      s.relation.resize(static_cast<size_t>(n) * static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i) {
+        for (int l = 0; l < n; ++l) s.relation[static_cast<size_t>(i * n + l)] = Relation(i, l);
+      }
+    }
     std::vector<float> sum(m);
     for (int i = 0; i < n; ++i) {
       float total = 0.0f;
@@ -389,7 +421,9 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
         if (l == i) continue;
         // A small prior keeps channels without learned relations in touch;
         // a driven channel weighs as it does in ST2.
-        const float rel = Relation(i, l) + 0.05f;
+        const float rel =
+            s.relation[static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(l)] +
+            0.05f;
         total += rel;
         const float w = rel * (driven[static_cast<size_t>(l)] != 0 ? driven_w : 1.0f);
         for (size_t j = 0; j < m; ++j) sum[j] += w * s.scores[static_cast<size_t>(l) * m + j];
@@ -493,7 +527,7 @@ std::span<const AttentionKey> Generator::attention(int channel) const {
 float Generator::St2At(int64_t t) const {
   const int64_t span = settings_.max_span;
   if (scratch_.st2.empty() || t > scratch_.latest || t < 0 || t <= steps_ - span) return 0.0f;
-  return scratch_.st2[static_cast<size_t>(t % span)];
+  return scratch_.st2[static_cast<size_t>(t & static_cast<int64_t>(scratch_.st2.size() - 1))];
 }
 
 float Generator::St1At(int channel, double t) const {

@@ -64,7 +64,7 @@ struct DimChannel {
 };
 
 struct GeneratorSettings {
-  int maxlen = 8;                // ST1 lags k = 0..maxlen, in [0, 64]
+  int maxlen = 4;                // ST1 lags k = 0..maxlen, in [0, 64]
   float sigma = 1.0f;            // ST1's Gaussian width in steps, in [0.25, 8]
   int maxima = 8;                // ST2 maxima ST3 considers, in [1, 64]
   float group_ratio = 0.7f;      // in (0, 1]: how much worse than its best a channel's group may be
@@ -84,8 +84,8 @@ struct GeneratorSettings {
   float blend_decay = 0.85f;  // in [0, 1): kBlend's offset decay per step
   // ALL(t)'s limits; the tolerance comes from each channel.
   int max_segment_length = 32;
-  int max_segments = 256;
-  int max_occurrences = 8;
+  int max_segments = 128;
+  int max_occurrences = 4;
   int64_t max_span = 1 << 17;
 };
 
@@ -206,7 +206,8 @@ class Generator final : public Completer {
     std::vector<Candidate> candidates;
     std::vector<float> scores;  // N x candidates
     std::vector<float> pulled;
-    int64_t latest = -1;  // the newest step ST2 covers
+    std::vector<float> relation;  // R_ij, N x N
+    int64_t latest = -1;          // the newest step ST2 covers
   };
   void Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s) const;
   float KernelSum(const Scratch& s, int channel, double t) const;
