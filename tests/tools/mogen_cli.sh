@@ -12,6 +12,7 @@
 set -u
 cli=$1 src=$2 out=$3
 mkdir -p "$out"
+rm -f "$out/bad.kinevo" "$out/completed.kinevo" "$out/walk_memory.json"
 fail() { echo "FAIL: $*"; exit 1; }
 walk=$src/tests/data/bvh/cmu/cmu_02_01_walk.bvh
 demo=$src/assets/demo/demo.kinevo
@@ -34,7 +35,7 @@ info=$("$cli" info "$out/completed.kinevo") || fail "info could not load the out
 echo "$info" | grep -q '^  walk mogen (humanoid): 1.100 s at 30 fps, 34 frames, 50 channels' ||
   fail "no completed clip: $info"
 
-sed 's/"maxlen":8/"maxlen":"eight"/' "$out/walk_memory.json" > "$out/bad_memory.json"
+sed 's/"maxlen":[0-9]*/"maxlen":"eight"/' "$out/walk_memory.json" > "$out/bad_memory.json"
 if err=$("$cli" mogen complete "$out/bad_memory.json" --control hips --input "$demo:walk" \
   -o "$out/bad.kinevo" 2>&1); then fail "a damaged memory was accepted"; fi
 echo "$err" | grep -q 'bad_memory.json /settings/maxlen: expected an integer, got a string' ||
