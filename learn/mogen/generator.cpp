@@ -9,6 +9,7 @@ namespace kinevo::learn::mogen {
 namespace {
 
 constexpr int kKernelBins = 64;  // fractional positions of a kernel centre
+constexpr int kGaussBins = 256;  // |d| in [0, radius] for Generator::Gauss
 constexpr double kPi = 3.14159265358979323846;
 
 size_t RingSize(int64_t span) {
@@ -117,6 +118,11 @@ Generator::Generator(std::vector<DimChannel> channels, const GeneratorSettings& 
   const int width = 2 * radius_ + 2;
   kernel_.resize(static_cast<size_t>(kKernelBins * width));
   const double s2 = 2.0 * settings_.sigma * settings_.sigma;
+  gauss_.resize(kGaussBins + 1);
+  for (int b = 0; b <= kGaussBins; ++b) {
+    const double d = static_cast<double>(b) * radius_ / kGaussBins;
+    gauss_[static_cast<size_t>(b)] = static_cast<float>(std::exp(-d * d / s2));
+  }
   for (int b = 0; b < kKernelBins; ++b) {
     const double f = static_cast<double>(b) / kKernelBins;
     for (int j = 0; j < width; ++j) {
@@ -388,7 +394,6 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
     for (size_t j = 0; j < m; ++j) by_time.push_back({s.candidates[j].time, j});
     std::sort(by_time.begin(), by_time.end());
     const double reach = static_cast<double>(radius_);
-    const double s2 = 2.0 * settings_.sigma * settings_.sigma;
     for (int i = 0; i < n; ++i) {
       float* row = &s.scores[static_cast<size_t>(i) * m];
       for (size_t c = s.centre_begin[static_cast<size_t>(i)];
@@ -397,8 +402,7 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
         auto it = std::lower_bound(by_time.begin(), by_time.end(),
                                    std::make_pair(centre.time - reach, size_t{0}));
         for (; it != by_time.end() && it->first <= centre.time + reach; ++it) {
-          const double d = it->first - centre.time;
-          row[it->second] += centre.weight * static_cast<float>(std::exp(-d * d / s2));
+          row[it->second] += centre.weight * Gauss(it->first - centre.time);
         }
       }
     }
@@ -506,16 +510,23 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   }
 }
 
+float Generator::Gauss(double d) const {
+  // exp(-d^2 / 2 sigma^2) for |d| <= radius, interpolated from the table.
+  const double x = std::fabs(d) * kGaussBins / radius_;
+  const size_t i = std::min(static_cast<size_t>(x), static_cast<size_t>(kGaussBins - 1));
+  const float f = static_cast<float>(x - static_cast<double>(i));
+  return gauss_[i] + (gauss_[i + 1] - gauss_[i]) * f;
+}
+
 float Generator::KernelSum(const Scratch& s, int channel, double t) const {
   if (s.centre_begin.size() <= static_cast<size_t>(channel) + 1) return 0.0f;
-  const double s2 = 2.0 * settings_.sigma * settings_.sigma;
   const double reach = static_cast<double>(radius_);
   float sum = 0.0f;
   for (size_t c = s.centre_begin[static_cast<size_t>(channel)];
        c < s.centre_begin[static_cast<size_t>(channel) + 1]; ++c) {
     const double d = t - s.centres[c].time;
     if (d > reach || d < -reach) continue;
-    sum += s.centres[c].weight * static_cast<float>(std::exp(-d * d / s2));
+    sum += s.centres[c].weight * Gauss(d);
   }
   return sum;
 }

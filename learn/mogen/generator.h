@@ -211,10 +211,12 @@ class Generator final : public Completer {
   };
   void Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s) const;
   float KernelSum(const Scratch& s, int channel, double t) const;
+  float Gauss(double d) const;
 
   Scratch scratch_;                  // the committed step's, for plots
   mutable Scratch predict_scratch_;  // Predict's, so plots do not see imagined steps
   std::vector<float> kernel_;        // exp(-(j - f)^2 / 2 sigma^2) by (f bin, j)
+  std::vector<float> gauss_;         // exp(-d^2 / 2 sigma^2) over |d| in [0, radius]
   int radius_ = 3;
 };
 

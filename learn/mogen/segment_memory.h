@@ -132,9 +132,27 @@ class SegmentMemory {
 // ---- inline: the lookup is the hot loop of ST1 -------------------------------
 
 namespace detail {
+
 // The fractional index u in [0, n-1] where the monotonic samples v cross y,
-// or -1 when y lies outside them.
-double CrossingIndex(std::span<const float> v, int direction, float y);
+// or -1 when y lies outside them. Inline: it is the inner loop of ST1.
+inline double CrossingIndex(std::span<const float> v, int direction, float y) {
+  const size_t n = v.size();
+  if (n == 0) return -1.0;
+  // Samples are monotonic within the tolerance; a binary search for the
+  // first sample at or past y (in the segment's direction) finds a crossing
+  // even where a dip below the tolerance breaks strict order.
+  const auto past = [&](float x) { return direction >= 0 ? x >= y : x <= y; };
+  if (!past(v[n - 1])) return -1.0;
+  if (past(v[0])) return v[0] == y ? 0.0 : -1.0;
+  size_t lo = 0, hi = n - 1;  // !past(v[lo]), past(v[hi])
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    (past(v[mid]) ? hi : lo) = mid;
+  }
+  const double a = v[lo], b = v[hi];
+  return static_cast<double>(lo) + (b == a ? 0.0 : (y - a) / (b - a));
+}
+
 }  // namespace detail
 
 template <typename Visit>
