@@ -120,7 +120,11 @@ TEST(Generator, LearnedGaitContinuesInAutopilot) {
 TEST(Generator, FractionalPeriodContinuesForACycle) {
   const int n = 4;
   const double period = 27.5;
-  Generator g(Channels(n), {});
+  // A longer ST1 window (maxlen 8) locks onto a fractional period better than
+  // the default 4.
+  GeneratorSettings s;
+  s.maxlen = 8;
+  Generator g(Channels(n), s);
   Train(g, n, 330, period);
   double worst = 0.0;
   for (int t = 330; t < 358; ++t) {
