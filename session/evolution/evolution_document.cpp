@@ -340,23 +340,30 @@ void AppendIds(std::string& out, const std::vector<uint64_t>& ids) {
 
 }  // namespace
 
+// Members are written in sorted order, the canonical form of
+// nlohmann::json::dump that core keeps a project's extensions in
+// (core::Project::extensions): the text equals
+// EvolutionDocumentToJson(document).dump(), so a saved and reopened project
+// gives back these exact bytes.
 std::string EvolutionRecordToText(const EvolutionRecord& rec) {
   std::string out;
-  out += "{\"parent\":";
-  AppendSigned(out, rec.parent);
+  out += "{\"branch\":";
+  AppendSigned(out, rec.branch);
+  out += ",\"class_score\":";
+  AppendDouble(out, rec.class_score);
   out += ",\"generation\":";
   AppendSigned(out, rec.generation);
   out += ",\"next_id\":";
   AppendInt(out, rec.next_id);
-  out += ",\"branch\":";
-  AppendSigned(out, rec.branch);
+  out += ",\"parent\":";
+  AppendSigned(out, rec.parent);
+  out += ",\"parents\":";
+  AppendIds(out, rec.parents);
   out += ",\"population\":[";
   for (size_t i = 0; i < rec.population.size(); ++i) {
     const evolve::Individual& ind = rec.population[i];
     if (i > 0) out += ',';
-    out += "{\"id\":";
-    AppendInt(out, ind.id);
-    out += ",\"fitness\":";
+    out += "{\"fitness\":";
     AppendDouble(out, ind.fitness);
     out += ",\"genes\":[";
     for (size_t k = 0; k < ind.genome.genes.size(); ++k) {
@@ -372,25 +379,23 @@ std::string EvolutionRecordToText(const EvolutionRecord& rec) {
       }
       out += ']';
     }
-    out += "]}";
+    out += "],\"id\":";
+    AppendInt(out, ind.id);
+    out += '}';
   }
   out += "],\"ranking\":";
   AppendIds(out, rec.ranking);
-  out += ",\"parents\":";
-  AppendIds(out, rec.parents);
   out += ",\"stats\":{\"best\":";
   AppendDouble(out, rec.stats.best);
-  out += ",\"mean\":";
-  AppendDouble(out, rec.stats.mean);
-  out += ",\"worst\":";
-  AppendDouble(out, rec.stats.worst);
   out += ",\"best_id\":";
   AppendInt(out, rec.stats.best_id);
   out += ",\"evaluations\":";
   AppendSigned(out, rec.stats.evaluations);
-  out += "},\"class_score\":";
-  AppendDouble(out, rec.class_score);
-  out += '}';
+  out += ",\"mean\":";
+  AppendDouble(out, rec.stats.mean);
+  out += ",\"worst\":";
+  AppendDouble(out, rec.stats.worst);
+  out += "}}";
   return out;
 }
 
@@ -400,10 +405,10 @@ std::string EvolutionDocumentToText(const EvolutionDocument& document,
   size_t total = 256;
   for (const std::string& t : record_texts) total += t.size() + 1;
   out.reserve(total);
-  out += "{\"version\":";
-  AppendSigned(out, document.version);
-  out += ",\"config\":";
+  out += "{\"config\":";
   out += document.config.is_null() ? std::string("{}") : document.config.dump();
+  out += ",\"current\":";
+  AppendSigned(out, document.current);
   out += ",\"dofs\":[";
   if (!document.records.empty()) {
     const auto& genes = document.records.front().population.front().genome.genes;
@@ -417,8 +422,8 @@ std::string EvolutionDocumentToText(const EvolutionDocument& document,
     if (r > 0) out += ',';
     out += record_texts[r];
   }
-  out += "],\"current\":";
-  AppendSigned(out, document.current);
+  out += "],\"version\":";
+  AppendSigned(out, document.version);
   out += '}';
   return out;
 }

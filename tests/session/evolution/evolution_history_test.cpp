@@ -122,6 +122,9 @@ TEST_F(EvolutionHistoryTest, TheDocumentRoundTripsExactly) {
   doc.records[0].population[0].genome.genes[0].points[1].value = 0.1f + 1e-7f;
   const std::string text = EvolutionDocumentToText(doc);
   EXPECT_EQ(text.find('\n'), std::string::npos);  // compact
+  // ... and canonical: what core's project reader keeps after a reopen
+  // (nlohmann's dump of the parsed text), so save + open gives these bytes.
+  EXPECT_EQ(nlohmann::json::parse(text).dump(), text);
   auto back = EvolutionDocumentFromText(text, kSource);
   ASSERT_TRUE(back.ok()) << back.message();
   EXPECT_TRUE(*back == doc);
