@@ -216,3 +216,24 @@ add_test(NAME tools.export_validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/export_validate.sh
                  $<TARGET_FILE:kinevo-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export_validate)
 set_tests_properties(tools.export_validate PROPERTIES LABELS tools)
+
+# Interop: real glTF clients read the demo export as the project means it.
+# Blender 3.4 (Debian's, in background mode) and three.js (GLTFLoader +
+# AnimationMixer under Node.js) evaluate every exported clip; every joint's
+# world position must match Kinevo's own FK (interop_fk) within 1 mm, with
+# one armature / root per character and the clip names kept. A missing
+# Blender or node fails with a message pointing at scripts/install-deps.sh.
+add_executable(interop_fk interop/interop_fk.cpp)
+target_link_libraries(interop_fk PRIVATE kinevo_core)
+if(TARGET kinevo-cli)
+  add_test(NAME interop.blender
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/interop_blender.sh
+                   $<TARGET_FILE:kinevo-cli> $<TARGET_FILE:interop_fk> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/interop_blender)
+  set_tests_properties(interop.blender PROPERTIES LABELS interop TIMEOUT 300)
+  add_test(NAME interop.threejs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/interop_threejs.sh
+                   $<TARGET_FILE:kinevo-cli> $<TARGET_FILE:interop_fk> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/interop_threejs)
+  set_tests_properties(interop.threejs PROPERTIES LABELS interop TIMEOUT 300)
+endif()

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/io/bvh/bvh_import.h"
@@ -14,8 +15,9 @@ namespace {
 
 class AddCharacter : public core::Command {
  public:
-  AddCharacter(std::string name, core::Skeleton skeleton)
-      : name_(std::move(name)), skeleton_(std::move(skeleton)) {}
+  AddCharacter(std::string name, core::Skeleton skeleton,
+               std::optional<core::ImportedPlacement> placement)
+      : name_(std::move(name)), skeleton_(std::move(skeleton)), placement_(placement) {}
   core::Status Apply(core::Project& project) override {
     if (project.scene.FindCharacter(name_) >= 0 || project.scene.FindNode(name_) >= 0) {
       return core::Status::Error("Add character: the scene already has a '" + name_ + "'");
@@ -23,7 +25,14 @@ class AddCharacter : public core::Command {
     before_ = project.scene;
     const float x = 1.5f * static_cast<float>(project.scene.characters.size());
     const int c = project.scene.AddCharacter(name_, skeleton_);
-    project.scene.nodes[project.scene.characters[c].node].position.x = x;
+    core::Node& node = project.scene.nodes[project.scene.characters[c].node];
+    if (placement_) {  // the file's placement
+      node.position = placement_->position;
+      node.rotation = placement_->rotation;
+      node.scale = placement_->scale;
+    } else {
+      node.position.x = x;
+    }
     return core::Status::Ok();
   }
   void Revert(core::Project& project) override { project.scene = before_; }
@@ -32,6 +41,7 @@ class AddCharacter : public core::Command {
  private:
   std::string name_;
   core::Skeleton skeleton_;
+  std::optional<core::ImportedPlacement> placement_;
   core::Scene before_;
 };
 
@@ -51,8 +61,9 @@ std::string FileName(const std::string& path) {
 
 }  // namespace
 
-std::unique_ptr<core::Command> AddCharacterCommand(std::string name, core::Skeleton skeleton) {
-  return std::make_unique<AddCharacter>(std::move(name), std::move(skeleton));
+std::unique_ptr<core::Command> AddCharacterCommand(
+    std::string name, core::Skeleton skeleton, std::optional<core::ImportedPlacement> placement) {
+  return std::make_unique<AddCharacter>(std::move(name), std::move(skeleton), placement);
 }
 
 core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
@@ -109,7 +120,7 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
       const std::string name = core::UniqueName(c.name, names);
       names.insert(name);
       renamed[c.name] = name;
-      commands.push_back(AddCharacterCommand(name, std::move(c.skeleton)));
+      commands.push_back(AddCharacterCommand(name, std::move(c.skeleton), c.placement));
     }
     for (core::Clip& clip : imported->clips) {
       clip.character = renamed[clip.character];

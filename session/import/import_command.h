@@ -9,11 +9,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/base/status.h"
 #include "core/command/command.h"
+#include "core/io/retarget/imported_motion.h"
 #include "core/io/retarget/retarget.h"
 #include "core/project/project.h"
 #include "core/skeleton/skeleton.h"
@@ -36,7 +38,8 @@ struct ImportOptions {
 // Imports `file` (.gltf / .glb / .bvh by extension, any case) against
 // `project` without changing it. Clip, character and node names are made
 // unique (UniqueName: " (2)"); clips follow their character's new name; a
-// new character stands 1.5 m along +X beside the previous ones. The macro
+// new character stands where the file places it (a glTF armature root), else
+// 1.5 m along +X beside the previous ones. The macro
 // command, labelled "Import FILE (N clips[ onto CHARACTER])", holds one
 // AddCharacterCommand per character and one core::AddClipCommand per clip:
 // one undo step. `warnings` receives the importer's notes. Errors name the
@@ -45,11 +48,14 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     const core::Project& project, const std::string& file, const ImportOptions& options,
     std::vector<std::string>* warnings = nullptr);
 
-// Adds a character (a top-level node + `skeleton`) named `name`, 1.5 m along
-// +X per character already in the scene (as in the demo: beside the others,
-// not inside them). Apply fails when a character or node already has the
-// name. Undo restores the scene as it was, which is exact because nothing
-// else changes the scene in between on an undo stack.
-std::unique_ptr<core::Command> AddCharacterCommand(std::string name, core::Skeleton skeleton);
+// Adds a character (a top-level node + `skeleton`) named `name`, at
+// `placement` when given, else 1.5 m along +X per character already in the
+// scene (as in the demo: beside the others, not inside them). Apply fails
+// when a character or node already has the name. Undo restores the scene as
+// it was, which is exact because nothing else changes the scene in between
+// on an undo stack.
+std::unique_ptr<core::Command> AddCharacterCommand(
+    std::string name, core::Skeleton skeleton,
+    std::optional<core::ImportedPlacement> placement = std::nullopt);
 
 }  // namespace kinevo::session

@@ -20,6 +20,7 @@
 #include "core/io/gltf/figure_mesh.h"
 #include "core/io/gltf/key_reduction.h"
 #include "core/base/atomic_file.h"
+#include "core/project/project_io.h"
 
 namespace kinevo::core {
 namespace {
@@ -202,10 +203,75 @@ struct ClipFrames {
   std::vector<float> times;
   std::vector<float> poses;
   int dof_count = 0;
+  float start = 0.0f;  // the first frame's time: 0, or the clip's first key
   std::span<const float> Pose(int f) const {
     return {poses.data() + static_cast<size_t>(f) * dof_count, static_cast<size_t>(dof_count)};
   }
 };
+
+// The largest angle (radians) between the rotation nlerp and slerp give for
+// two keys a rotation of `turn` apart, over the segment (double precision).
+double NlerpDeviation(double turn) {
+  const double omega = 0.5 * turn;  // the angle between the two unit quaternions
+  double worst = 0.0;
+  for (int i = 1; i < 64; ++i) {
+    const double u = i / 64.0;
+    const double nlerp = std::atan2(u * std::sin(omega), (1.0 - u) + u * std::cos(omega));
+    worst = std::max(worst, 2.0 * std::abs(nlerp - u * omega));
+  }
+  return worst;
+}
+
+// Per joint, the widest turn between two rotation keys for which nlerp and
+// slerp move no joint below it by more than `tolerance` metres. The budget is
+// split evenly over the joints of the deepest chain, since the errors of a
+// chain's joints add up at its end.
+std::vector<float> MaxSegmentTurns(const Skeleton& skeleton, float tolerance) {
+  const int n = skeleton.JointCount();
+  const std::vector<glm::mat4> rest = skeleton.Forward(skeleton.DefaultPose());
+  std::vector<double> reach(n, 0.0);
+  std::vector<int> depth(n, 1);
+  int deepest = 1;
+  for (int j = 0; j < n; ++j) {
+    if (skeleton.joint(j).parent >= 0) depth[j] = depth[skeleton.joint(j).parent] + 1;
+    deepest = std::max(deepest, depth[j]);
+    for (int a = skeleton.joint(j).parent; a >= 0; a = skeleton.joint(a).parent) {
+      reach[a] =
+          std::max(reach[a], static_cast<double>(glm::length(glm::vec3(rest[j][3] - rest[a][3]))));
+    }
+  }
+  std::vector<float> out(n, 1.5f);
+  if (!(tolerance > 0.0f) || !std::isfinite(tolerance)) return out;
+  for (int j = 0; j < n; ++j) {
+    if (reach[j] <= 0.0) continue;
+    const double budget = tolerance / (deepest * reach[j]);  // radians
+    double lo = 0.0, hi = 1.5;
+    if (NlerpDeviation(hi) <= budget) continue;
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (NlerpDeviation(mid) <= budget ? lo : hi) = mid;
+    }
+    out[j] = static_cast<float>(std::max(lo, 1e-4));
+  }
+  return out;
+}
+
+// Per joint, the rotation tolerance: options.rotation_tolerance, tightened
+// so that it moves the farthest joint below by at most position_tolerance
+// (a 0.1 degree error on the hips is 1.7 mm at the fingertips).
+std::vector<float> RotationTolerances(const Skeleton& skeleton, const GltfExportOptions& options) {
+  const int n = skeleton.JointCount();
+  const std::vector<glm::mat4> rest = skeleton.Forward(skeleton.DefaultPose());
+  std::vector<float> out(n, options.rotation_tolerance);
+  if (!(options.position_tolerance > 0.0f)) return out;
+  for (int j = 0; j < n; ++j) {
+    for (int a = skeleton.joint(j).parent; a >= 0; a = skeleton.joint(a).parent) {
+      const float reach = glm::length(glm::vec3(rest[j][3] - rest[a][3]));
+      if (reach > 0.0f) out[a] = std::min(out[a], options.position_tolerance / reach);
+    }
+  }
+  return out;
+}
 
 class ChannelBuilder {
  public:
@@ -217,6 +283,8 @@ class ChannelBuilder {
         frames_(frames),
         options_(options) {
     pose_.resize(skeleton.DofCount());
+    max_turn_ = MaxSegmentTurns(skeleton, options.nlerp_tolerance);
+    rotation_tolerance_ = RotationTolerances(skeleton, options);
     channel_of_dof_.assign(skeleton.DofCount(), -1);
     for (size_t c = 0; c < dof_channel.size(); ++c) {
       if (dof_channel[c] >= 0 && !clip.channels[c].curve.empty())
@@ -277,10 +345,13 @@ class ChannelBuilder {
   ChannelKeys ExactKeys(int joint, ChannelPath path, const std::vector<CurveShape>& moving,
                         bool step, int moving_dof) {
     const float duration = clip_.duration;
-    std::set<float> times = {0.0f, duration};
+    const float start = frames_.start;
+    std::set<float> times = {start, duration};
     std::set<float> jumps;
     for (const CurveShape& s : moving) {
-      times.insert(s.key_times.begin(), s.key_times.end());
+      for (float kt : s.key_times) {
+        if (kt > start) times.insert(kt);
+      }
       if (!step) jumps.insert(s.jump_times.begin(), s.jump_times.end());
     }
     std::vector<float> t(times.begin(), times.end());
@@ -320,7 +391,7 @@ class ChannelBuilder {
       for (size_t i = 0; i < keys.times.size(); ++i) {
         if (i > 0) {
           const float turn = std::abs(dof_at[i] - dof_at[i - 1]);
-          const int pieces = static_cast<int>(std::ceil(turn / 1.5f));
+          const int pieces = static_cast<int>(std::ceil(turn / std::min(1.5f, max_turn_[joint])));
           for (int p = 1; p < pieces; ++p) {
             float tp = keys.times[i - 1] + (keys.times[i] - keys.times[i - 1]) * p / pieces;
             // On the frame grid when possible, so importers infer the rate.
@@ -380,7 +451,7 @@ class ChannelBuilder {
       std::vector<int> out =
           path == ChannelPath::kRotation
               ? ReduceSlerpSamples(times, std::span<const glm::quat>(quats).subspan(a, len),
-                                   options_.rotation_tolerance, k)
+                                   rotation_tolerance_[joint], k)
               : ReduceLinearSamples(times, std::span<const glm::vec3>(points).subspan(a, len),
                                     options_.translation_tolerance, k);
       for (int& i : out) i += a;
@@ -412,6 +483,7 @@ class ChannelBuilder {
           }
         }
       }
+      if (path == ChannelPath::kRotation) kept = SplitWideSegments(kept, quats, max_turn_[joint]);
       keys.times.clear();
       keys.values.clear();
       for (int f : kept) {
@@ -429,12 +501,40 @@ class ChannelBuilder {
       for (size_t i = 0; i + 1 < last_kept.size(); ++i) next_kept[last_kept[i]] = -1;
       for (size_t i = 0; i + 1 < kept.size(); ++i) next_kept[kept[i]] = kept[i + 1];
       last_kept = std::move(kept);
-      bad = Collect(path, frame_err, &err);
+      bad = Collect(joint, path, frame_err, &err);
       if (bad.empty()) break;
     }
     stats->frames += n;
     Record(keys, path, err, stats);
     return keys;
+  }
+
+  // Blender and other clients blend quaternion keys componentwise and
+  // normalise (nlerp) where glTF says slerp. Kept frames are added inside any
+  // segment that turns by more than `max_turn`, so the two stay within the
+  // nlerp tolerance; adjacent frames are never split.
+  static std::vector<int> SplitWideSegments(const std::vector<int>& kept,
+                                            const std::vector<glm::quat>& quats, float max_turn) {
+    std::vector<int> out;
+    out.reserve(kept.size());
+    for (size_t i = 0; i < kept.size(); ++i) {
+      if (i > 0) {
+        const int a = kept[i - 1], b = kept[i];
+        const float turn = TurnAngle(quats[a], quats[b]);
+        const int pieces = std::min(b - a, static_cast<int>(std::ceil(turn / max_turn)));
+        for (int p = 1; p < pieces; ++p) {
+          const int f = a + static_cast<int>(std::lround(static_cast<double>(b - a) * p / pieces));
+          if (f > out.back() && f < b) out.push_back(f);
+        }
+      }
+      out.push_back(kept[i]);
+    }
+    return out;
+  }
+
+  static float TurnAngle(const glm::quat& a, const glm::quat& b) {
+    const float d = std::min(1.0f, std::abs(glm::dot(a, b)));
+    return 2.0f * std::acos(d);
   }
 
   void Record(const ChannelKeys& keys, ChannelPath path, double err, GltfExportStats* stats) {
@@ -471,12 +571,12 @@ class ChannelBuilder {
   std::vector<int> Violations(int joint, const ChannelKeys& keys, double* max_error) const {
     std::vector<double> err(frames_.times.size());
     FrameErrors(joint, keys, 0, static_cast<int>(err.size()), 0, err.data());
-    return Collect(keys.path, err, max_error);
+    return Collect(joint, keys.path, err, max_error);
   }
 
-  std::vector<int> Collect(ChannelPath path, const std::vector<double>& err,
+  std::vector<int> Collect(int joint, ChannelPath path, const std::vector<double>& err,
                            double* max_error) const {
-    const float tol = path == ChannelPath::kRotation ? options_.rotation_tolerance
+    const float tol = path == ChannelPath::kRotation ? rotation_tolerance_[joint]
                                                      : options_.translation_tolerance;
     std::vector<int> bad;
     double worst = 0.0;
@@ -547,6 +647,8 @@ class ChannelBuilder {
   const ClipFrames& frames_;
   const GltfExportOptions& options_;
   std::vector<float> pose_;
+  std::vector<float> max_turn_;            // per joint: widest rotation between keys (radians)
+  std::vector<float> rotation_tolerance_;  // per joint: the DOF tolerance (radians)
   std::vector<int> channel_of_dof_;
 };
 
@@ -561,9 +663,43 @@ struct CharacterNodes {
   int first_node = 0;  // node index of joint 0; joint j is first_node + j
 };
 
-int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin, Json* doc) {
+// A node's TRS from a world matrix (the scene's pivot folded into the
+// translation), so clients that read only TRS place it the same.
+void PutPlacement(const glm::mat4& world, Json* node) {
+  const glm::vec3 translation = glm::vec3(world[3]);
+  const glm::vec3 scale(glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
+                        glm::length(glm::vec3(world[2])));
+  if (!(scale.x > 0.0f && scale.y > 0.0f && scale.z > 0.0f)) return;
+  const glm::mat3 r = glm::mat3(glm::vec3(world[0]) / scale.x, glm::vec3(world[1]) / scale.y,
+                                glm::vec3(world[2]) / scale.z);
+  const glm::quat rotation = glm::normalize(glm::quat_cast(r));
+  if (translation != glm::vec3(0.0f)) (*node)["translation"] = Vec3Json(translation);
+  if (rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f)) (*node)["rotation"] = QuatJson(rotation);
+  if (glm::any(glm::greaterThan(glm::abs(scale - glm::vec3(1.0f)), glm::vec3(1e-6f))))
+    (*node)["scale"] = Vec3Json(scale);
+}
+
+// The character's own root node: named after it, carrying its scene
+// placement, parent of its root joints. Clients that build one armature per
+// skin root (Blender) then get one armature per character, named after it.
+// Returns the node index of joint 0 (joint j is that + j).
+int AddCharacter(const Character& character, const glm::mat4& placement, bool generate_mesh,
+                 BinWriter* bin, Json* doc) {
   const Skeleton& skeleton = character.skeleton;
-  const int first = static_cast<int>((*doc)["nodes"].size());
+  const int root_node = static_cast<int>((*doc)["nodes"].size());
+  const int first = root_node + 1;
+  {
+    Json root = {{"name", character.name}};
+    Json c = Json::array();
+    for (int j = 0; j < skeleton.JointCount(); ++j) {
+      if (skeleton.joint(j).parent < 0) c.push_back(first + j);
+    }
+    root["children"] = std::move(c);
+    PutPlacement(placement, &root);
+    root["extras"] = {{"kinevo", {{"character", character.name}}}};
+    (*doc)["nodes"].push_back(std::move(root));
+    (*doc)["scenes"][0]["nodes"].push_back(root_node);
+  }
   const std::vector<float> rest_pose = skeleton.DefaultPose();
   const std::vector<glm::mat4> bind = skeleton.Forward(rest_pose);
   for (int j = 0; j < skeleton.JointCount(); ++j) {
@@ -613,10 +749,9 @@ int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin,
   (*doc)["skins"].push_back(
       {{"name", character.name},
        {"inverseBindMatrices", ibm_accessor},
-       {"skeleton", first},
+       {"skeleton", root_node},
        {"joints", std::move(joints)},
        {"extras", {{"kinevo", {{"character", character.name}, {"version", 1}}}}}});
-  (*doc)["scenes"][0]["nodes"].push_back(first);
 
   if (generate_mesh) {
     const FigureMesh mesh = BuildFigureMesh(skeleton, bind);
@@ -670,6 +805,35 @@ int AddCharacter(const Character& character, bool generate_mesh, BinWriter* bin,
   return first;
 }
 
+// Props as empty nodes (their kind and size in extras) and cameras as glTF
+// perspective cameras, each placed as in the scene; both look down -Z.
+void AddPropsAndCameras(const Scene& scene, const std::vector<glm::mat4>& world, Json* doc) {
+  auto place = [&](int node, Json* out) {
+    if (node >= 0 && node < static_cast<int>(world.size())) PutPlacement(world[node], out);
+  };
+  for (const Prop& prop : scene.props) {
+    Json node = {{"name", prop.name}};
+    place(prop.node, &node);
+    node["extras"] = {
+        {"kinevo",
+         {{"prop", std::string(PropKindName(prop.kind))}, {"size", Vec3Json(prop.size)}}}};
+    (*doc)["scenes"][0]["nodes"].push_back((*doc)["nodes"].size());
+    (*doc)["nodes"].push_back(std::move(node));
+  }
+  for (const Camera& camera : scene.cameras) {
+    const int index = static_cast<int>((*doc)["cameras"].size());
+    (*doc)["cameras"].push_back(
+        {{"name", camera.name},
+         {"type", "perspective"},
+         {"perspective",
+          {{"yfov", camera.fov_y}, {"znear", camera.near_plane}, {"zfar", camera.far_plane}}}});
+    Json node = {{"name", camera.name}, {"camera", index}};
+    place(camera.node, &node);
+    (*doc)["scenes"][0]["nodes"].push_back((*doc)["nodes"].size());
+    (*doc)["nodes"].push_back(std::move(node));
+  }
+}
+
 Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
                     const GltfExportOptions& options, BinWriter* bin, Json* doc,
                     GltfExportStats* stats) {
@@ -683,7 +847,26 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
   const int n = clip.FrameCount();
   frames.times.reserve(n);
   frames.poses.resize(static_cast<size_t>(n) * frames.dof_count);
+  // A clip whose curves all begin after 0 (an action on Blender frames 1-40)
+  // is written from its first key: glTF holds the first key's value before
+  // it, which is what the clip does, and clients keep the clip's start frame.
+  frames.start = clip.duration;
+  for (size_t c = 0; c < clip.channels.size(); ++c) {
+    if (dof_channel[c] < 0) continue;
+    const Curve& curve = clip.channels[c].curve;
+    if (curve.empty() || curve.keys().front().time <= 0.0f ||
+        curve.extrapolation() != Extrapolation::kConstant) {
+      frames.start = 0.0f;
+      break;
+    }
+    frames.start = std::min(frames.start, curve.keys().front().time);
+  }
+  if (!(frames.start < clip.duration)) frames.start = 0.0f;
   float last = -1.0f;
+  if (frames.start > 0.0f) {
+    frames.times.push_back(frames.start);
+    last = frames.start;
+  }
   for (int f = 0; f < n; ++f) {
     const float t = std::min(static_cast<float>(f / static_cast<double>(clip.frame_rate)),
                              clip.duration);  // as Bake
@@ -835,21 +1018,34 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   Json doc;
   doc["asset"] = {{"version", "2.0"}, {"generator", "Kinevo glTF exporter"}};
   doc["scene"] = 0;
-  doc["scenes"] = Json::array({{{"name", project.name}, {"nodes", Json::array()}}});
+  // glTF has no frame rate; clients that look for one read the scene's
+  // extras (the clips' own rates are in each animation's extras).
+  const float scene_rate = !clips.empty() ? clips.front()->frame_rate : 30.0f;
+  doc["scenes"] = Json::array(
+      {{{"name", project.name},
+        {"nodes", Json::array()},
+        {"extras", {{"frame_rate", scene_rate}, {"kinevo", {{"frame_rate", scene_rate}}}}}}});
   doc["nodes"] = Json::array();
   doc["skins"] = Json::array();
   doc["meshes"] = Json::array();
+  doc["cameras"] = Json::array();
   doc["animations"] = Json::array();
   BinWriter bin;
   GltfDocument out;
   std::map<int, int> first_node;
+  const std::vector<glm::mat4> world = project.scene.WorldMatrices();
+  auto placement = [&](int node) {
+    return node >= 0 && node < static_cast<int>(world.size()) ? world[node] : glm::mat4(1.0f);
+  };
   for (int c : characters) {
     const Character& character = project.scene.characters[c];
     if (Status s = character.skeleton.Validate(); !s.ok()) {
       return Status::Error("glTF export: character '" + character.name + "': " + s.message());
     }
-    first_node[c] = AddCharacter(character, options.generate_mesh, &bin, &doc);
+    first_node[c] =
+        AddCharacter(character, placement(character.node), options.generate_mesh, &bin, &doc);
   }
+  AddPropsAndCameras(project.scene, world, &doc);
   for (const Clip* clip : clips) {
     const int c = project.scene.FindCharacter(clip->character);
     const Skeleton& skeleton = project.scene.characters[c].skeleton;
@@ -865,7 +1061,7 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
                                        {"metallicFactor", 0.0},
                                        {"roughnessFactor", 0.7}}}}});
   }
-  for (const char* key : {"meshes", "animations", "skins"}) {
+  for (const char* key : {"meshes", "cameras", "animations", "skins"}) {
     if (doc[key].empty()) doc.erase(key);
   }
   out.bin = bin.TakeBin();

@@ -44,6 +44,13 @@ struct GltfExportOptions {
   // (default 0.1 degree), metres for translational DOFs (default 0.1 mm).
   float rotation_tolerance = 0.1f * 3.14159265f / 180.0f;
   float translation_tolerance = 1e-4f;
+  // Clients such as Blender interpolate rotation keys by nlerp, not glTF's
+  // slerp: keys are kept close enough that the two put no joint more than
+  // this far apart (metres). Costs keys on fast rotations only; 0 disables.
+  float nlerp_tolerance = 1e-4f;
+  // A joint's rotation tolerance is tightened so that its error moves no
+  // joint below it by more than this (metres); 0 keeps rotation_tolerance.
+  float position_tolerance = 2e-4f;
   // Generate and skin the box figure (otherwise only nodes, skin, animations).
   bool generate_mesh = true;
   // For .gltf: embed the binary buffer as a base64 data URI instead of

@@ -257,6 +257,7 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
           name = it->get<std::string>();
       }
     }
+    if (name.empty() && rig.placement_node >= 0) name = model.nodes[rig.placement_node].name;
     if (name.empty()) name = model.nodes[rig.joint_nodes[0]].name;
     if (name.empty()) name = "character";
     ImportedCharacter character;
@@ -267,6 +268,27 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     for (int node : rig.needed) {
       const glm::dmat4 local = TrsMatrix(rest[node].t, rest[node].r, rest[node].s);
       rest_global[node] = parent[node] >= 0 ? rest_global[parent[node]] * local : local;
+    }
+    if (rig.placement_node >= 0) {
+      bool mirrors = false;
+      const NormalisedGlobal place = Normalise(rest_global[rig.placement_node], &mirrors);
+      if (mirrors) {
+        // A mirroring placement cannot be a scene node's: fold it in as before.
+        rig.placement_node = -1;
+        rig.placing.clear();
+      } else {
+        const glm::dmat4& m = rest_global[rig.placement_node];
+        character.placement = ImportedPlacement{
+            glm::vec3(place.t), glm::normalize(glm::quat(place.r)),
+            glm::vec3(glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])),
+                      glm::length(glm::dvec3(m[2])))};
+        for (int node : rig.placing) rest_global[node] = glm::dmat4(1.0);
+        for (int node : rig.needed) {
+          if (rig.placing.count(node)) continue;
+          const glm::dmat4 local = TrsMatrix(rest[node].t, rest[node].r, rest[node].s);
+          rest_global[node] = rest_global[parent[node]] * local;
+        }
+      }
     }
     std::vector<JointSpec> specs(joints);
     std::set<std::string> joint_names;

@@ -139,6 +139,12 @@ struct Rig {
   std::vector<int> joint_nodes;   // parents first
   std::vector<int> joint_parent;  // index into joint_nodes, -1 for the root
   std::vector<int> needed;        // the joints and all their ancestors, parents first
+  // The armature root: the root joint's parent when it is no joint (Kinevo
+  // writes one per character, carrying its scene placement; Blender builds
+  // one armature per such node). It and its ancestors place the character:
+  // they are left out of the joints' transforms. -1: none.
+  int placement_node = -1;
+  std::set<int> placing;  // placement_node and its ancestors
 };
 
 // One rig per skinned hierarchy (joints grouped under their top node).

@@ -101,6 +101,17 @@ std::vector<Rig> BuildRigs(const Ctx& c, const std::vector<int>& parent,
       for (int p = j; p >= 0; p = parent[p]) keep.insert(p);
     }
     std::erase_if(rig.needed, [&](int node) { return !keep.count(node); });
+    if (!rig.joint_nodes.empty()) {
+      const int p = parent[rig.joint_nodes[0]];
+      // Only Kinevo's character roots: other files' ancestors (CesiumMan's
+      // Z_UP node) stay folded into the joints, as their model space asks.
+      const Json* ex =
+          p >= 0 && c.options.use_kinevo_extras ? KinevoExtras(c.src.doc, "nodes", p) : nullptr;
+      if (p >= 0 && !joints.count(p) && ex && ex->contains("character")) {
+        rig.placement_node = p;
+        for (int a = p; a >= 0; a = parent[a]) rig.placing.insert(a);
+      }
+    }
     rigs.push_back(std::move(rig));
   }
   return rigs;
@@ -210,6 +221,13 @@ Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& par
   for (int f = 0; f < static_cast<int>(frame_count); ++f)
     times.push_back(std::min(static_cast<float>(f / static_cast<double>(rate)), duration));
   for (const Sampler* s : all) times.insert(times.end(), s->times.begin(), s->times.end());
+  // The clip starts where its first key is (a Blender action on frames
+  // 1-40 stays there): no grid samples before it, so the curves begin there
+  // and hold their first value before, as glTF does, and a re-export starts
+  // at the same time.
+  float start = duration;
+  for (const Sampler* s : all) start = std::min(start, s->times.front());
+  std::erase_if(times, [&](float t) { return t < start; });
   std::sort(times.begin(), times.end());
   std::vector<float> unique;
   for (float t : times) {
@@ -260,6 +278,10 @@ Status SampleAnimation(const Ctx& c, const Rig& rig, const std::vector<int>& par
           trs.r = glm::normalize(glm::dquat(q.w, q.x, q.y, q.z));
         }
         if (it->second[2]) trs.s = glm::dvec3(glm::vec3(it->second[2]->Evaluate(t, &cur[2])));
+      }
+      if (rig.placing.count(node)) {  // places the character, not part of its motion
+        global[node] = glm::dmat4(1.0);
+        continue;
       }
       const glm::dmat4 local = TrsMatrix(trs.t, trs.r, trs.s);
       global[node] = parent[node] >= 0 ? global[parent[node]] * local : local;

@@ -4,17 +4,31 @@
 // the clips to the project; retargeting maps a clip onto another skeleton.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "core/clip/clip.h"
 #include "core/skeleton/skeleton.h"
 
 namespace kinevo::core {
 
+// Where the file puts a character in its scene (a glTF armature root node).
+struct ImportedPlacement {
+  glm::vec3 position{0.0f};
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 scale{1.0f};
+};
+
 struct ImportedCharacter {
   std::string name;   // unique among the result's characters; clips refer to it
   Skeleton skeleton;  // validated
+  // Set when the file places the character (its skeleton then is relative
+  // to that place); the importing project keeps it.
+  std::optional<ImportedPlacement> placement;
 };
 
 struct ImportResult {

@@ -131,22 +131,25 @@ TEST(GltfExport, WritesNodesSkinMeshAndOneAnimationPerClip) {
   ASSERT_TRUE(doc.ok()) << doc.message();
   const Json j = Parse(*doc);
   EXPECT_EQ(j["asset"]["version"], "2.0");
-  // 4 joints + the figure node.
-  ASSERT_EQ(j["nodes"].size(), 5u);
-  EXPECT_EQ(j["nodes"][0]["name"], "hips");
+  // The character's root node, its 4 joints, the figure node.
+  ASSERT_EQ(j["nodes"].size(), 6u);
+  EXPECT_EQ(j["nodes"][0]["name"], p.scene.characters[0].name);
   EXPECT_EQ(j["nodes"][0]["children"], Json::array({1}));
-  EXPECT_EQ(j["nodes"][2]["name"], "arm");
+  EXPECT_EQ(j["nodes"][1]["name"], "hips");
+  EXPECT_EQ(j["nodes"][1]["children"], Json::array({2}));
+  EXPECT_EQ(j["nodes"][3]["name"], "arm");
   // Rest TRS = local transform with DOFs at their defaults: arm.rz = 0.25 about Z.
-  const Json& r = j["nodes"][2]["rotation"];
+  const Json& r = j["nodes"][3]["rotation"];
   EXPECT_NEAR(r[2].get<double>(), std::sin(0.125), 1e-6);
   EXPECT_NEAR(r[3].get<double>(), std::cos(0.125), 1e-6);
-  EXPECT_NEAR(j["nodes"][1]["translation"][1].get<double>(), 0.2, 1e-7);
+  EXPECT_NEAR(j["nodes"][2]["translation"][1].get<double>(), 0.2, 1e-7);
   ASSERT_EQ(j["skins"].size(), 1u);
-  EXPECT_EQ(j["skins"][0]["joints"], Json::array({0, 1, 2, 3}));
+  EXPECT_EQ(j["skins"][0]["joints"], Json::array({1, 2, 3, 4}));
+  EXPECT_EQ(j["skins"][0]["skeleton"], 0);
   EXPECT_EQ(Count(j, j["skins"][0]["inverseBindMatrices"].get<int>()), 4);
-  EXPECT_EQ(j["nodes"][4]["skin"], 0);
-  EXPECT_EQ(j["nodes"][4]["mesh"], 0);
-  EXPECT_EQ(j["scenes"][0]["nodes"], Json::array({0, 4}));
+  EXPECT_EQ(j["nodes"][5]["skin"], 0);
+  EXPECT_EQ(j["nodes"][5]["mesh"], 0);
+  EXPECT_EQ(j["scenes"][0]["nodes"], Json::array({0, 5}));
   // One animation per clip, named after it, never merged.
   ASSERT_EQ(j["animations"].size(), 3u);
   EXPECT_EQ(j["animations"][0]["name"], "steps");
@@ -185,27 +188,28 @@ TEST(GltfExport, ConstantCurvesBecomeStepKeysAtTheCurveKeys) {
   Expected<GltfDocument> doc = BuildGltf(TestProject(), {}, "", false);
   ASSERT_TRUE(doc.ok());
   const Json j = Parse(*doc);
-  const Json& s = SamplerFor(Animation(j, "steps"), 0, "translation");
+  const Json& s = SamplerFor(Animation(j, "steps"), 1, "translation");
   EXPECT_EQ(s["interpolation"], "STEP");
   const Json& in = j["accessors"][s["input"].get<int>()];
   EXPECT_EQ(in["count"], 3);  // keys at 0, 0.5, 1.0
   EXPECT_EQ(in["min"][0], 0.0);
   EXPECT_EQ(in["max"][0], 1.0);
   // Joints the clip does not move hold still with two STEP keys.
-  EXPECT_EQ(SamplerFor(Animation(j, "steps"), 1, "rotation")["interpolation"], "STEP");
+  EXPECT_EQ(SamplerFor(Animation(j, "steps"), 2, "rotation")["interpolation"], "STEP");
 }
 
 TEST(GltfExport, LinearSingleDofRotationStaysExactLinearKeys) {
   GltfExportOptions options;
   options.clips = {"linear"};
+  options.nlerp_tolerance = 0.0f;  // no splits for clients that nlerp (tested below)
   Expected<GltfDocument> doc = BuildGltf(TestProject(), options, "", false);
   ASSERT_TRUE(doc.ok());
   const Json j = Parse(*doc);
   const Json& anim = Animation(j, "linear");
-  const Json& arm = SamplerFor(anim, 2, "rotation");
+  const Json& arm = SamplerFor(anim, 3, "rotation");
   EXPECT_EQ(arm["interpolation"], "LINEAR");
   EXPECT_EQ(Count(j, arm["input"].get<int>()), 3);  // 0, 1, 2 s: no resampling
-  const Json& hips = SamplerFor(anim, 0, "translation");
+  const Json& hips = SamplerFor(anim, 1, "translation");
   EXPECT_EQ(hips["interpolation"], "LINEAR");
   EXPECT_EQ(Count(j, hips["input"].get<int>()), 2);
   EXPECT_LT(doc->stats.max_rotation_error, 1e-5);
@@ -215,11 +219,13 @@ TEST(GltfExport, LinearSingleDofRotationStaysExactLinearKeys) {
 TEST(GltfExport, EasingIsResampledAndReducedWithinTolerance) {
   GltfExportOptions options;
   options.clips = {"bounce"};
+  options.nlerp_tolerance = 0.0f;  // the reduction alone, as the tolerance allows
+  options.position_tolerance = 0.0f;
   Expected<GltfDocument> doc = BuildGltf(TestProject(), options, "", false);
   ASSERT_TRUE(doc.ok());
   const Json j = Parse(*doc);
   ASSERT_EQ(j["animations"].size(), 1u);
-  const Json& spine = SamplerFor(j["animations"][0], 1, "rotation");
+  const Json& spine = SamplerFor(j["animations"][0], 2, "rotation");
   EXPECT_EQ(spine["interpolation"], "LINEAR");
   const int keys = Count(j, spine["input"].get<int>());
   // 1.5 s at 60 fps = 91 frames; bounce and bezier need many but not all.
