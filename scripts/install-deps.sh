@@ -21,8 +21,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libga-dev libfftw3-dev libfann-dev libassimp-dev
   # running the editor without a display
   xvfb xauth
-  # glTF validator (npm package) runs on Node.js (its package brings npm)
+  # glTF validator and three.js (npm packages, tests only) run on Node.js (its package brings npm)
   nodejs
+  # the interop test stage imports the exports in Blender 3.4 (background mode); its glTF
+  # importer needs numpy, which Debian's blender only recommends
+  blender python3-numpy
 )
 
 missing=()
@@ -41,10 +44,12 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# Test tools from the npm registry (test use only): the Khronos glTF validator,
-# pinned by tests/tools/package-lock.json.
+# Test tools from the npm registry (test use only): the Khronos glTF validator
+# and three.js (the interop stage's GLTFLoader), pinned by
+# tests/tools/package-lock.json.
 here=$(cd "$(dirname "$0")" && pwd)
-if [ ! -f "$here/../tests/tools/node_modules/gltf-validator/index.js" ]; then
-  echo "install-deps: npm ci in tests/tools (gltf-validator)"
+if [ ! -f "$here/../tests/tools/node_modules/gltf-validator/index.js" ] ||
+   [ ! -f "$here/../tests/tools/node_modules/three/package.json" ]; then
+  echo "install-deps: npm ci in tests/tools (gltf-validator, three)"
   npm ci --prefix "$here/../tests/tools" --no-audit --no-fund --loglevel=error
 fi

@@ -230,10 +230,10 @@ if(TARGET kinevo-cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/interop_blender.sh
                    $<TARGET_FILE:kinevo-cli> $<TARGET_FILE:interop_fk> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/interop_blender)
-  set_tests_properties(interop.blender PROPERTIES LABELS interop TIMEOUT 300)
+  set_tests_properties(interop.blender PROPERTIES LABELS "interop;slow" TIMEOUT 300)
   add_test(NAME interop.threejs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/interop_threejs.sh
                    $<TARGET_FILE:kinevo-cli> $<TARGET_FILE:interop_fk> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/interop_threejs)
-  set_tests_properties(interop.threejs PROPERTIES LABELS interop TIMEOUT 300)
+  set_tests_properties(interop.threejs PROPERTIES LABELS "interop;slow" TIMEOUT 300)
 endif()

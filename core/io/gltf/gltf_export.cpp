@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -504,6 +505,7 @@ class ChannelBuilder {
       bad = Collect(joint, path, frame_err, &err);
       if (bad.empty()) break;
     }
+    if (path == ChannelPath::kRotation) SplitBetweenFrames(joint, &keys);
     stats->frames += n;
     Record(keys, path, err, stats);
     return keys;
@@ -530,6 +532,39 @@ class ChannelBuilder {
       out.push_back(kept[i]);
     }
     return out;
+  }
+
+  // Where a rotation turns faster than max_turn between two keys (within a
+  // frame, or an overshoot between frames that end near each other), keys
+  // are added by bisection, sampled from the clip (exact, so no frame's error
+  // changes): at most 5 levels, 32 pieces per segment.
+  void SplitBetweenFrames(int joint, ChannelKeys* keys) {
+    std::vector<float> times = {keys->times.front()};
+    std::vector<glm::vec4> values = {keys->values.front()};
+    const float max_turn = max_turn_[joint];
+    std::function<void(float, glm::vec4, float, glm::vec4, int)> split =
+        [&](float t0, glm::vec4 v0, float t1, glm::vec4 v1, int depth) {
+          const float tm = 0.5f * (t0 + t1);
+          if (depth >= 5 || !(tm > t0 && tm < t1)) return;
+          glm::vec4 vm = ValueAt(joint, ChannelPath::kRotation, tm);
+          if (glm::dot(vm, v0) < 0.0f) vm = -vm;
+          if (TurnAngle(ToQuat(v0), ToQuat(vm)) + TurnAngle(ToQuat(vm), ToQuat(v1)) <= max_turn)
+            return;
+          split(t0, v0, tm, vm, depth + 1);
+          times.push_back(tm);
+          values.push_back(vm);
+          split(tm, vm, t1, v1, depth + 1);
+        };
+    for (size_t i = 1; i < keys->times.size(); ++i) {
+      glm::vec4 v = keys->values[i];
+      if (glm::dot(v, values.back()) < 0.0f) v = -v;
+      split(times.back(), values.back(), keys->times[i], v, 0);
+      if (glm::dot(v, values.back()) < 0.0f) v = -v;
+      times.push_back(keys->times[i]);
+      values.push_back(v);
+    }
+    keys->times = std::move(times);
+    keys->values = std::move(values);
   }
 
   static float TurnAngle(const glm::quat& a, const glm::quat& b) {

@@ -428,13 +428,14 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
             }
             std::vector<Key> keys;
             if (s.joint_step[j]) {
-              // Constant keys at the key times (and at 0 if the first key is later).
+              // Constant keys at the key times; the curve holds its first value
+              // before the first key, as glTF does, so the clip keeps its start.
               size_t si = 0;
               auto add_at = [&](float t) {
                 while (si + 1 < n && s.times[si] < t) ++si;
                 keys.push_back(MakeKey(t, values[si], Interpolation::kConstant));
               };
-              if (s.step_times[j].empty() || s.step_times[j].front() > 0.0f) add_at(0.0f);
+              if (s.step_times[j].empty()) add_at(0.0f);
               for (float t : s.step_times[j]) {
                 if (t <= s.duration) add_at(t);
               }
