@@ -534,9 +534,8 @@ class ChannelBuilder {
     return out;
   }
 
-  // Where a rotation turns faster than max_turn between two keys (within a
-  // frame, or an overshoot between frames that end near each other), keys
-  // are added by bisection, sampled from the clip (exact, so no frame's error
+  // Where a rotation turns faster than max_turn between two keys a frame
+  // apart, keys are added by bisection, sampled from the clip (exact, so no frame's error
   // changes): at most 5 levels, 32 pieces per segment.
   void SplitBetweenFrames(int joint, ChannelKeys* keys) {
     std::vector<float> times = {keys->times.front()};
@@ -555,10 +554,16 @@ class ChannelBuilder {
           values.push_back(vm);
           split(tm, vm, t1, v1, depth + 1);
         };
+    // Over several frames the DOF check already bounds the path between the
+    // keys; only keys at most a frame apart, turning by more than half the
+    // limit, are looked into (each look samples the whole pose).
+    const float frame = 1.0001f / clip_.frame_rate;
     for (size_t i = 1; i < keys->times.size(); ++i) {
       glm::vec4 v = keys->values[i];
       if (glm::dot(v, values.back()) < 0.0f) v = -v;
-      split(times.back(), values.back(), keys->times[i], v, 0);
+      if (keys->times[i] - times.back() <= frame &&
+          TurnAngle(ToQuat(values.back()), ToQuat(v)) > 0.5f * max_turn)
+        split(times.back(), values.back(), keys->times[i], v, 0);
       if (glm::dot(v, values.back()) < 0.0f) v = -v;
       times.push_back(keys->times[i]);
       values.push_back(v);
