@@ -8,6 +8,7 @@
 #include <string>
 
 #include "assets/characters/humanoid.h"
+#include "core/io/gltf/gltf_export.h"
 #include "core/project/project_io.h"
 #include "support/undo_redo.h"
 
@@ -138,6 +139,38 @@ TEST(Import, AGlbImportedTwiceGetsAUniqueCharacterName) {
   EXPECT_EQ(p.scene.characters[3].name, p.scene.characters[2].name + " (2)");
   EXPECT_EQ(p.clips.back().character, p.scene.characters[3].name);
   EXPECT_EQ(p.scene.nodes[p.scene.characters[3].node].position.x, 4.5f);
+}
+
+TEST(Import, TheExportedDemoComesBackAsTheSameSceneInAnEmptyProject) {
+  const core::Project demo = Demo();
+  const std::string glb = ::testing::TempDir() + "/demo_roundtrip.glb";
+  ASSERT_TRUE(core::ExportGltf(demo, {}, glb).ok());
+  core::Project p;
+  const core::Project before = p;
+  auto command = BuildImportCommand(p, glb, ImportOptions{});
+  ASSERT_TRUE(command.ok()) << command.message();
+  core::UndoStack undo;
+  ASSERT_TRUE(undo.Execute(p, std::move(command).value()).ok());
+  ASSERT_EQ(p.scene.characters.size(), demo.scene.characters.size());
+  ASSERT_EQ(p.clips.size(), demo.clips.size());
+  // Each character where the demo puts it (the walker 1.5 m along +X), not
+  // re-spaced, with the same skeleton and clips.
+  for (const core::Character& want : demo.scene.characters) {
+    const int c = p.scene.FindCharacter(want.name);
+    ASSERT_GE(c, 0) << want.name;
+    const core::Node& got = p.scene.nodes[p.scene.characters[c].node];
+    const core::Node& was = demo.scene.nodes[want.node];
+    EXPECT_LE(glm::length(got.position - was.position), 1e-4f) << want.name;
+    EXPECT_GT(std::abs(glm::dot(got.rotation, was.rotation)), 1.0f - 1e-6f) << want.name;
+    EXPECT_EQ(p.scene.characters[c].skeleton.JointCount(), want.skeleton.JointCount());
+  }
+  for (size_t i = 0; i < demo.clips.size(); ++i) {
+    EXPECT_EQ(p.clips[i].name, demo.clips[i].name);
+    EXPECT_EQ(p.clips[i].character, demo.clips[i].character);
+    EXPECT_FLOAT_EQ(p.clips[i].duration, demo.clips[i].duration);
+  }
+  EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
+  EXPECT_TRUE(testing::UndoAndRedoRestore(undo, p, before));
 }
 
 }  // namespace
