@@ -39,6 +39,8 @@ int RunExportCommand(Args args) {
       out = args[++i];
     } else if (a == "--embed") {
       options.embed_buffers = true;
+    } else if (a == "--bake") {
+      options.bake = true;
     } else if (a == "--no-mesh") {
       options.generate_mesh = false;
     } else if (a == "--tolerance-deg" && has_value) {

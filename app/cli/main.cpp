@@ -72,6 +72,7 @@ constexpr Subcommand kSubcommands[] = {
      "reduced within a tolerance. Options:\n"
      "  --tolerance-deg X   largest rotation error (default 0.1)\n"
      "  --tolerance-mm Y    largest translation error (default 0.1)\n"
+     "  --bake              a key at every frame instead of the reduced keys\n"
      "  --embed             .gltf only: embed the buffer instead of FILE.bin\n"
      "  --no-mesh           nodes, skin and animations only",
      kinevo::app::RunExportCommand},

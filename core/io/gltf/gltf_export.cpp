@@ -316,6 +316,7 @@ class ChannelBuilder {
 
     ChannelKeys keys;
     keys.path = path;
+    if (options_.bake) return Resampled(joint, path, stats);
     if (all_constant || exact_linear) {
       keys = ExactKeys(joint, path, moving, all_constant, moving.size() == 1 ? moving_dof : -1);
       double err = 0.0;
@@ -464,9 +465,9 @@ class ChannelBuilder {
     std::vector<int> bad;
     for (int round = 0; round < 8; ++round) {
       std::vector<int> kept;
-      if (round == 0) {
+      if (round == 0 && !options_.bake) {
         kept = reduce(0, n - 1);
-      } else if (round == 7) {
+      } else if (round == 7 || options_.bake) {
         kept.resize(n);
         for (int f = 0; f < n; ++f) kept[f] = f;
       } else {
@@ -503,7 +504,7 @@ class ChannelBuilder {
       for (size_t i = 0; i + 1 < kept.size(); ++i) next_kept[kept[i]] = kept[i + 1];
       last_kept = std::move(kept);
       bad = Collect(joint, path, frame_err, &err);
-      if (bad.empty()) break;
+      if (bad.empty() || options_.bake) break;  // baked: every frame is already a key
     }
     if (path == ChannelPath::kRotation) SplitBetweenFrames(joint, &keys);
     stats->frames += n;

@@ -51,6 +51,10 @@ struct GltfExportOptions {
   // A joint's rotation tolerance is tightened so that its error moves no
   // joint below it by more than this (metres); 0 keeps rotation_tolerance.
   float position_tolerance = 2e-4f;
+  // Bake: every channel gets a key at every frame (and between frames where
+  // nlerp needs one), for clients or pipelines that want the motion sampled
+  // rather than thinned. Exact at the frames.
+  bool bake = false;
   // Generate and skin the box figure (otherwise only nodes, skin, animations).
   bool generate_mesh = true;
   // For .gltf: embed the binary buffer as a base64 data URI instead of

@@ -204,6 +204,27 @@ TEST(GltfScene, NlerpClientsAgreeWithSlerpWithinATenthOfAMillimetre) {
   EXPECT_GT(doc->stats.keys, thin->stats.keys);
 }
 
+TEST(GltfScene, BakeWritesAKeyAtEveryFrameOfEveryChannel) {
+  const Project p = Demo();
+  GltfExportOptions options;
+  options.bake = true;
+  Expected<GltfDocument> doc = BuildGltf(p, options, "", false);
+  ASSERT_TRUE(doc.ok()) << doc.message();
+  const Json j = Json::parse(doc->json);
+  for (size_t a = 0; a < p.clips.size(); ++a) {
+    for (const Json& s : j["animations"][a]["samplers"]) {
+      EXPECT_EQ(s["interpolation"], "LINEAR");
+      EXPECT_GE(j["accessors"][s["input"].get<int>()]["count"].get<int>(), p.clips[a].FrameCount())
+          << p.clips[a].name;
+    }
+  }
+  EXPECT_EQ(doc->stats.resampled_channels, doc->stats.channels);
+  EXPECT_LT(doc->stats.max_rotation_error, 1e-4);
+  Expected<GltfDocument> thinned = BuildGltf(p, {}, "", false);
+  ASSERT_TRUE(thinned.ok());
+  EXPECT_GT(doc->stats.keys, thinned->stats.keys);
+}
+
 TEST(GltfScene, AClipThatStartsAfterZeroKeepsItsStartThroughExportAndImport) {
   Project p = Demo();
   Clip& clip = p.clips[0];
