@@ -39,6 +39,8 @@ int RunExportCommand(Args args) {
       out = args[++i];
     } else if (a == "--embed") {
       options.embed_buffers = true;
+    } else if (a == "--timeline") {
+      options.timeline = true;
     } else if (a == "--bake") {
       options.bake = true;
     } else if (a == "--no-mesh") {
@@ -65,8 +67,8 @@ int RunExportCommand(Args args) {
   if (!EndsWith(out, ".glb") && !EndsWith(out, ".gltf")) {
     return Fail("export", "'" + out + "': the output must end in .glb or .gltf");
   }
-  if (all == !options.clips.empty()) {
-    return Fail("export", "give either --all or one or more --clip NAME");
+  if ((all ? 1 : 0) + (options.clips.empty() ? 0 : 1) + (options.timeline ? 1 : 0) != 1) {
+    return Fail("export", "give either --all, --timeline or one or more --clip NAME");
   }
   auto project = core::LoadProject(project_path);
   if (!project.ok()) return Fail("export", project.message());

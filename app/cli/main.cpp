@@ -65,13 +65,14 @@ constexpr Subcommand kSubcommands[] = {
      "(default docs/EVOLUTION_RESULTS.md). Options: --seeds N, --population N,\n"
      "--generations N, --project PROJECT (default assets/demo/demo.kinevo).",
      kinevo::app::RunEvolveExperimentsCommand},
-    {"export", "PROJECT (--clip NAME ... | --all) -o FILE.glb|FILE.gltf",
+    {"export", "PROJECT (--clip NAME ... | --all | --timeline) -o FILE.glb|FILE.gltf",
      "export clips to glTF 2.0",
      "Writes the clips' characters as a skinned figure and one glTF animation per\n"
      "clip. Curves glTF cannot express exactly are resampled at the clip's rate and\n"
      "reduced within a tolerance. Options:\n"
      "  --tolerance-deg X   largest rotation error (default 0.1)\n"
      "  --tolerance-mm Y    largest translation error (default 0.1)\n"
+     "  --timeline          the timeline as one animation over its characters\n"
      "  --bake              a key at every frame instead of the reduced keys\n"
      "  --embed             .gltf only: embed the buffer instead of FILE.bin\n"
      "  --no-mesh           nodes, skin and animations only",

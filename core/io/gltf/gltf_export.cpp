@@ -875,9 +875,12 @@ void AddPropsAndCameras(const Scene& scene, const std::vector<glm::mat4>& world,
   }
 }
 
+// One glTF animation for the clip; with `into`, its channels and samplers are
+// appended to that animation object instead (the timeline: one animation
+// over several characters).
 Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
                     const GltfExportOptions& options, BinWriter* bin, Json* doc,
-                    GltfExportStats* stats) {
+                    GltfExportStats* stats, Json* into = nullptr) {
   if (!(clip.duration > 0.0f) || !(clip.frame_rate > 0.0f) || !std::isfinite(clip.duration) ||
       !std::isfinite(clip.frame_rate)) {
     return Status::Error("clip '" + clip.name + "': duration and frame rate must be positive");
@@ -922,8 +925,8 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
   }
 
   ChannelBuilder builder(skeleton, clip, dof_channel, frames, options);
-  Json channels = Json::array();
-  Json samplers = Json::array();
+  Json channels = into ? std::move((*into)["channels"]) : Json::array();
+  Json samplers = into ? std::move((*into)["samplers"]) : Json::array();
   auto add = [&](int joint, ChannelPath path) {
     const ChannelKeys keys = builder.Build(joint, path, stats);
     std::vector<float> out;
@@ -948,6 +951,11 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
     if (has(joint.rotation_dof)) add(j, ChannelPath::kRotation);
     if (has(joint.translation_dof)) add(j, ChannelPath::kTranslation);
   }
+  if (into) {
+    (*into)["channels"] = std::move(channels);
+    (*into)["samplers"] = std::move(samplers);
+    return Status::Ok();
+  }
   if (channels.empty()) {
     return Status::Error("clip '" + clip.name + "': character '" + clip.character +
                          "' has no DOFs, so there is nothing to animate");
@@ -963,6 +971,43 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
                                       {"duration", clip.duration},
                                       {"loop", clip.loop}}}}}});
   return Status::Ok();
+}
+
+// The timeline's motion of one character as a clip: every DOF keyed
+// linearly at every timeline frame (EvaluateTimeline: strips, blends,
+// weights), time 0 at the timeline's start. The export then reduces it as
+// any clip.
+Clip BakeTimeline(const Timeline& timeline, std::span<const Clip> clips, const Character& c) {
+  Clip clip;
+  clip.name = "timeline";
+  clip.character = c.name;
+  clip.frame_rate = timeline.frame_rate;
+  clip.duration = timeline.end - timeline.start;
+  const int frames = clip.FrameCount();
+  const int dofs = c.skeleton.DofCount();
+  std::vector<std::vector<Key>> keys(dofs);
+  std::vector<float> q(dofs);
+  for (int f = 0; f < frames; ++f) {
+    const float t =
+        std::min(static_cast<float>(f / static_cast<double>(clip.frame_rate)), clip.duration);
+    if (f > 0 && !keys.empty() && !keys[0].empty() && t <= keys[0].back().time) continue;
+    EvaluateTimeline(timeline, clips, c.name, c.skeleton, timeline.start + t, q);
+    for (int d = 0; d < dofs; ++d) {
+      Key k;
+      k.time = t;
+      k.value = q[d];
+      k.interpolation = Interpolation::kLinear;
+      keys[d].push_back(k);
+    }
+  }
+  for (int d = 0; d < dofs; ++d) {
+    Channel ch;
+    ch.target = c.skeleton.dof(d).name;
+    ch.kind = ChannelKind::kDof;
+    ch.curve = Curve(std::move(keys[d]));
+    clip.channels.push_back(std::move(ch));
+  }
+  return clip;
 }
 
 // ---------------------------------------------------------------------------
@@ -1025,8 +1070,34 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   if (!(options.rotation_tolerance > 0.0f) || !(options.translation_tolerance > 0.0f)) {
     return Status::Error("glTF export: tolerances must be positive");
   }
+  // The timeline: one baked clip per character it animates, written as one
+  // animation over all of them.
+  std::vector<Clip> baked;
+  if (options.timeline) {
+    const Timeline& tl = project.timeline;
+    if (!(tl.end > tl.start) || !(tl.frame_rate > 0.0f))
+      return Status::Error("glTF export: project '" + project.name + "' has an empty timeline");
+    for (const Track& track : tl.tracks) {
+      if (track.mute || track.strips.empty()) continue;
+      const int c = project.scene.FindCharacter(track.character);
+      if (c < 0) continue;
+      if (std::any_of(baked.begin(), baked.end(),
+                      [&](const Clip& b) { return b.character == track.character; }))
+        continue;
+      const double frames = (static_cast<double>(tl.end) - tl.start) * tl.frame_rate;
+      if (frames > 1e6)
+        return Status::Error("glTF export: the timeline is too long to bake (" +
+                             std::to_string(static_cast<long long>(frames)) + " frames)");
+      baked.push_back(BakeTimeline(tl, project.clips, project.scene.characters[c]));
+    }
+    if (baked.empty())
+      return Status::Error("glTF export: project '" + project.name +
+                           "' has no timeline track that plays a clip");
+  }
   std::vector<const Clip*> clips;
-  if (options.clips.empty()) {
+  if (options.timeline) {
+    for (const Clip& b : baked) clips.push_back(&b);
+  } else if (options.clips.empty()) {
     for (const Clip& c : project.clips) clips.push_back(&c);
   } else {
     for (const std::string& name : options.clips) {
@@ -1087,13 +1158,26 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
         AddCharacter(character, placement(character.node), options.generate_mesh, &bin, &doc);
   }
   AddPropsAndCameras(project.scene, world, &doc);
+  Json timeline = {{"name", "timeline"}, {"channels", Json::array()}, {"samplers", Json::array()}};
   for (const Clip* clip : clips) {
     const int c = project.scene.FindCharacter(clip->character);
     const Skeleton& skeleton = project.scene.characters[c].skeleton;
-    if (Status s = AddAnimation(*clip, skeleton, first_node[c], options, &bin, &doc, &out.stats);
+    if (Status s = AddAnimation(*clip, skeleton, first_node[c], options, &bin, &doc, &out.stats,
+                                options.timeline ? &timeline : nullptr);
         !s.ok()) {
       return Status::Error("glTF export: " + s.message());
     }
+  }
+  if (options.timeline) {
+    Json names = Json::array();
+    for (const Clip* clip : clips) names.push_back(clip->character);
+    timeline["extras"] = {{"kinevo",
+                           {{"characters", std::move(names)},
+                            {"frame_rate", project.timeline.frame_rate},
+                            {"duration", project.timeline.end - project.timeline.start},
+                            {"loop", false}}}};
+    ++out.stats.animations;
+    doc["animations"].push_back(std::move(timeline));
   }
   if (options.generate_mesh) {
     doc["materials"] = Json::array({{{"name", "kinevo_figure"},

@@ -40,6 +40,11 @@ struct GltfExportOptions {
   // characters those clips animate are exported (all characters when the
   // project has no clips).
   std::vector<std::string> clips;
+  // Export the project's timeline instead of clips: one animation named
+  // "timeline" over every character a track animates (strips, blends and
+  // weights baked at the timeline's frame rate, then reduced as any clip),
+  // from the timeline's start. `clips` is ignored.
+  bool timeline = false;
   // The largest error allowed at any frame: radians for rotational DOFs
   // (default 0.1 degree), metres for translational DOFs (default 0.1 mm).
   float rotation_tolerance = 0.1f * 3.14159265f / 180.0f;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -223,6 +224,47 @@ TEST(GltfScene, BakeWritesAKeyAtEveryFrameOfEveryChannel) {
   Expected<GltfDocument> thinned = BuildGltf(p, {}, "", false);
   ASSERT_TRUE(thinned.ok());
   EXPECT_GT(doc->stats.keys, thinned->stats.keys);
+}
+
+TEST(GltfScene, TheTimelineIsOneAnimationOverEveryCharacterItAnimates) {
+  const Project p = Demo();
+  GltfExportOptions options;
+  options.timeline = true;
+  Expected<GltfDocument> doc = BuildGltf(p, options, "", false);
+  ASSERT_TRUE(doc.ok()) << doc.message();
+  const Json j = Json::parse(doc->json);
+  ASSERT_EQ(j["animations"].size(), 1u);
+  const Json& anim = j["animations"][0];
+  EXPECT_EQ(anim["name"], "timeline");
+  // Its channels move both characters: find each target's character root.
+  std::vector<int> parent(j["nodes"].size(), -1);
+  for (size_t i = 0; i < j["nodes"].size(); ++i) {
+    for (const Json& c : j["nodes"][i].value("children", Json::array())) parent[c.get<int>()] = i;
+  }
+  std::set<std::string> moved;
+  for (const Json& ch : anim["channels"]) {
+    int n = ch["target"]["node"];
+    while (parent[n] >= 0) n = parent[n];
+    moved.insert(j["nodes"][n]["name"].get<std::string>());
+  }
+  EXPECT_EQ(moved, (std::set<std::string>{"humanoid", "walker"}));
+  // The timeline's length, and at a time inside the second strips (the run)
+  // the same pose as EvaluateTimeline gives, read back through the importer.
+  const float length = p.timeline.end - p.timeline.start;
+  for (const Json& s : anim["samplers"])
+    EXPECT_NEAR(j["accessors"][s["input"].get<int>()]["max"][0].get<double>(), length, 1e-5);
+  Expected<ImportResult> back = ImportGltfFromMemory(PackGlb(*doc), "timeline.glb");
+  ASSERT_TRUE(back.ok()) << back.message();
+  ASSERT_EQ(back->clips.size(), 2u);
+  for (const Clip& clip : back->clips) {
+    EXPECT_NEAR(clip.duration, length, 1e-5f);
+    const Character& c = p.scene.characters[p.scene.FindCharacter(clip.character)];
+    std::vector<float> want(c.skeleton.DofCount()), got(c.skeleton.DofCount());
+    EvaluateTimeline(p.timeline, p.clips, c.name, c.skeleton, 5.0f, want);
+    SamplePose(clip, ResolveDofChannels(clip, c.skeleton), c.skeleton, 5.0f, got);
+    for (size_t d = 0; d < want.size(); ++d)
+      EXPECT_NEAR(got[d], want[d], 2e-3f) << c.name << " " << c.skeleton.dof(d).name;
+  }
 }
 
 TEST(GltfScene, AClipThatStartsAfterZeroKeepsItsStartThroughExportAndImport) {
