@@ -257,6 +257,7 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
           name = it->get<std::string>();
       }
     }
+    if (name.empty() && rig.placement_node >= 0) name = model.nodes[rig.placement_node].name;
     if (name.empty()) name = model.nodes[rig.joint_nodes[0]].name;
     if (name.empty()) name = "character";
     ImportedCharacter character;
@@ -267,6 +268,27 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
     for (int node : rig.needed) {
       const glm::dmat4 local = TrsMatrix(rest[node].t, rest[node].r, rest[node].s);
       rest_global[node] = parent[node] >= 0 ? rest_global[parent[node]] * local : local;
+    }
+    if (rig.placement_node >= 0) {
+      bool mirrors = false;
+      const NormalisedGlobal place = Normalise(rest_global[rig.placement_node], &mirrors);
+      if (mirrors) {
+        // A mirroring placement cannot be a scene node's: fold it in as before.
+        rig.placement_node = -1;
+        rig.placing.clear();
+      } else {
+        const glm::dmat4& m = rest_global[rig.placement_node];
+        character.placement = ImportedPlacement{
+            glm::vec3(place.t), glm::normalize(glm::quat(place.r)),
+            glm::vec3(glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])),
+                      glm::length(glm::dvec3(m[2])))};
+        for (int node : rig.placing) rest_global[node] = glm::dmat4(1.0);
+        for (int node : rig.needed) {
+          if (rig.placing.count(node)) continue;
+          const glm::dmat4 local = TrsMatrix(rest[node].t, rest[node].r, rest[node].s);
+          rest_global[node] = rest_global[parent[node]] * local;
+        }
+      }
     }
     std::vector<JointSpec> specs(joints);
     std::set<std::string> joint_names;
@@ -406,13 +428,14 @@ Expected<ImportResult> Import(const GltfSource& src, const GltfImportOptions& op
             }
             std::vector<Key> keys;
             if (s.joint_step[j]) {
-              // Constant keys at the key times (and at 0 if the first key is later).
+              // Constant keys at the key times; the curve holds its first value
+              // before the first key, as glTF does, so the clip keeps its start.
               size_t si = 0;
               auto add_at = [&](float t) {
                 while (si + 1 < n && s.times[si] < t) ++si;
                 keys.push_back(MakeKey(t, values[si], Interpolation::kConstant));
               };
-              if (s.step_times[j].empty() || s.step_times[j].front() > 0.0f) add_at(0.0f);
+              if (s.step_times[j].empty()) add_at(0.0f);
               for (float t : s.step_times[j]) {
                 if (t <= s.duration) add_at(t);
               }
