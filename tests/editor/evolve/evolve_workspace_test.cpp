@@ -85,11 +85,18 @@ class EvolveWorkspaceTest : public ::testing::Test {
   }
 
   // Polls until no job runs and nothing is left to record.
+  // Polls until no job runs and nothing is left to record. A Poll may start
+  // a job (a rebuild after the document changed) that finishes before
+  // Busy() is read, so a job is only known to be collected once a Poll
+  // after it leaves the workspace idle.
   void Settle() {
-    do {
+    for (;;) {
       while (ws_.Busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      ws_.Poll(state_);
-    } while (ws_.Busy());
+      ws_.Poll(state_);  // records what the job left, or starts a rebuild
+      if (ws_.Busy()) continue;
+      ws_.Poll(state_);  // collects a rebuild that finished at once
+      if (!ws_.Busy()) return;
+    }
   }
 
   void StartSession() {
