@@ -35,7 +35,7 @@ class ClassifierTrainingTest : public ::testing::Test {
 
   // Ticks like the editor's frames until the run is handled.
   void Finish() {
-    for (int i = 0; i < 6000 && training_.Running(); ++i) {
+    for (int i = 0; i < 24000 && training_.Running(); ++i) {  // at most 120 s (ASan, loaded)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     ASSERT_FALSE(training_.Running());
