@@ -1188,4 +1188,65 @@ std::string EvolveWorkspace::Keep(EditorState& state, uint64_t id, const std::st
   return state.project.clips[static_cast<size_t>(index)].name;
 }
 
+// ---- teach
+// ---------------------------------------------------------------------------------------------
+
+std::vector<std::string> EvolveWorkspace::Teach(EditorState& state, int top_k,
+                                                const std::string& label) {
+  Settle(state);
+  if (Busy()) {
+    Refuse(*this, error_, state, "Evolve: wait for the generation to finish");
+    return {};
+  }
+  if (impl_->session == nullptr) {
+    Refuse(*this, error_, state, "Evolve: no session");
+    return {};
+  }
+  if (label.empty()) {
+    Refuse(*this, error_, state, "Teach: give the class label the ranked candidates show");
+    return {};
+  }
+  if (top_k < 1) {
+    Refuse(*this, error_, state, "Teach: top k must be at least 1");
+    return {};
+  }
+  // The session's ranking is the authority (the snapshot may lag a job).
+  const std::vector<uint64_t>& ranking = impl_->session->ranking();
+  const auto& pop = impl_->session->ga().population();
+  std::vector<evolve::Individual> chosen;
+  for (uint64_t id : ranking) {
+    if (static_cast<int>(chosen.size()) == top_k) break;
+    const auto it = std::find_if(pop.begin(), pop.end(), [&](const auto& i) { return i.id == id; });
+    if (it != pop.end()) chosen.push_back(*it);
+  }
+  if (chosen.empty()) {
+    Refuse(*this, error_, state, "Teach: rank some candidates first");
+    return {};
+  }
+  auto keep = impl_->session->KeepCommand(state.project, chosen);
+  if (!keep.ok()) {
+    Refuse(*this, error_, state, keep.message());
+    return {};
+  }
+  // AddClip appends: the clips land at the current count onwards.
+  const int first = static_cast<int>(state.project.clips.size());
+  const int n = static_cast<int>(chosen.size());
+  std::vector<std::unique_ptr<core::Command>> commands;
+  commands.push_back(std::move(keep).value());
+  for (int k = 0; k < n; ++k) commands.push_back(core::SetClipLabelCommand(first + k, label));
+  const std::string what = "Teach classifier: " + std::to_string(n) +
+                           (n == 1 ? " clip" : " clips") + " labelled '" + label + "'";
+  if (!state.Execute(core::MacroCommand(what, std::move(commands)))) return {};
+  std::vector<std::string> names;
+  for (int k = 0; k < n; ++k)
+    names.push_back(state.project.clips[static_cast<size_t>(first + k)].name);
+  return names;
+}
+
+std::string EvolveWorkspace::DefaultTeachLabel() const {
+  for (const EvolveTermSetup& t : setup.terms)
+    if (t.term == "classifier" && !t.must_not_be && !t.label.empty()) return t.label;
+  return "";
+}
+
 }  // namespace kinevo::ui

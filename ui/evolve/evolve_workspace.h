@@ -296,6 +296,19 @@ class EvolveWorkspace {
   // or "" (error() says why).
   std::string Keep(EditorState& state, uint64_t id, const std::string& label = "");
 
+  // ---- teach ---------------------------------------------------------------------
+  // "Teach the classifier from my ranking" (Zakaria's incremental mode, issue
+  // 11): the first `top_k` candidates of the user's ranking (ranked ones
+  // only, best first) -> clips labelled `label`, named like Keep's, in ONE
+  // undo step ("Teach classifier: 3 clips labelled 'kick'"). The examples
+  // become project data, so `kinevo-cli train` on the saved project learns
+  // the same. Does not switch the current clip. Returns the clip names in
+  // rank order, or {} (error() says why: no ranking, busy, empty label).
+  std::vector<std::string> Teach(EditorState& state, int top_k, const std::string& label);
+  // The label Teach proposes: the label of setup's first must_be classifier
+  // term; "" when there is none.
+  std::string DefaultTeachLabel() const;
+
   // ---- tests ------------------------------------------------------------------------
   // Called on the worker thread before each generation the job steps (and
   // before the start evaluation); a test blocks in it to prove Poll does not

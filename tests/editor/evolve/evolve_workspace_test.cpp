@@ -370,6 +370,90 @@ TEST_F(EvolveWorkspaceTest, KeepMakesAClipOfKeysOneUndoStepAndOpensIt) {
   EXPECT_NE(ws_.error().find("no candidate 123456"), std::string::npos);
 }
 
+TEST_F(EvolveWorkspaceTest, TeachNeedsARankingAndProposesTheMustBeLabel) {
+  EXPECT_EQ(ws_.DefaultTeachLabel(), "");
+  EvolveTermSetup avoid;
+  avoid.term = "classifier";
+  avoid.label = "jump";
+  avoid.must_not_be = true;
+  EvolveTermSetup want = avoid;
+  want.label = "kick";
+  want.must_not_be = false;
+  ws_.setup.terms.push_back(avoid);
+  ws_.setup.terms.push_back(want);
+  EXPECT_EQ(ws_.DefaultTeachLabel(), "kick");
+  ws_.setup.terms.pop_back();
+  ws_.setup.terms.pop_back();
+
+  StartSession();
+  const size_t clips = state_.project.clips.size();
+  const uint64_t revision = state_.undo.revision();
+  EXPECT_TRUE(ws_.Teach(state_, 3, "kick").empty());
+  EXPECT_EQ(ws_.error(), "Teach: rank some candidates first");
+  EXPECT_EQ(state_.project.clips.size(), clips);
+  EXPECT_EQ(state_.undo.revision(), revision);
+}
+
+TEST_F(EvolveWorkspaceTest, TeachKeepsTheTopRankedAsLabelledClipsInOneUndoStep) {
+  StartSession();
+  const std::vector<EvolveTile> tiles = ws_.AllTiles();
+  // Ranked 1st: tile 4, 2nd: tile 1, 3rd: tile 7; the others stay unranked.
+  ASSERT_TRUE(ws_.SetRank(state_, tiles[4].id, 1));
+  ASSERT_TRUE(ws_.SetRank(state_, tiles[1].id, 2));
+  ASSERT_TRUE(ws_.SetRank(state_, tiles[7].id, 3));
+  const std::vector<uint64_t> ranked = {tiles[4].id, tiles[1].id, tiles[7].id};
+  ASSERT_EQ(ws_.Ranking(), ranked);
+
+  // What Keep makes of each ranked candidate, for comparison.
+  std::vector<core::Clip> expected;
+  for (uint64_t id : ranked) {
+    ASSERT_NE(ws_.Keep(state_, id, ""), "") << ws_.error();
+    expected.push_back(state_.project.clips.back());
+    state_.Undo();
+  }
+
+  const size_t clips = state_.project.clips.size();
+  const int current = state_.current_clip;
+  // Asking for more than are ranked teaches only the ranked ones.
+  const std::vector<std::string> names = ws_.Teach(state_, 5, "kick");
+  ASSERT_EQ(names.size(), 3u) << ws_.error();
+  EXPECT_EQ(names, (std::vector<std::string>{"evolved_1", "evolved_2", "evolved_3"}));
+  EXPECT_EQ(state_.undo.UndoLabel(), "Teach classifier: 3 clips labelled 'kick'");
+  ASSERT_EQ(state_.project.clips.size(), clips + 3);
+  EXPECT_EQ(state_.current_clip, current);
+  for (size_t k = 0; k < 3; ++k) {
+    const core::Clip& clip = state_.project.clips[clips + k];
+    EXPECT_EQ(clip.name, names[k]);
+    EXPECT_EQ(clip.label, "kick");
+    EXPECT_EQ(clip.character, "walker");
+    // Rank order: clip k is the candidate ranked k-th.
+    EXPECT_EQ(clip.channels, expected[k].channels) << "clip " << k;
+  }
+  // The ranked candidates differ, so the order check above can fail.
+  EXPECT_NE(expected[0].channels, expected[1].channels);
+
+  // One undo step removes them all.
+  state_.Undo();
+  EXPECT_EQ(state_.project.clips.size(), clips);
+  state_.Redo();
+  ASSERT_EQ(state_.project.clips.size(), clips + 3);
+  EXPECT_EQ(state_.project.clips[clips + 2].label, "kick");
+  state_.Undo();
+
+  // top_k smaller than the ranking: the best ones only.
+  const std::vector<std::string> one = ws_.Teach(state_, 1, "jump");
+  ASSERT_EQ(one.size(), 1u) << ws_.error();
+  EXPECT_EQ(state_.undo.UndoLabel(), "Teach classifier: 1 clip labelled 'jump'");
+  EXPECT_EQ(state_.project.clips.back().channels, expected[0].channels);
+  EXPECT_EQ(state_.project.clips.back().label, "jump");
+  state_.Undo();
+
+  // No label, no k: refused, nothing changes.
+  EXPECT_TRUE(ws_.Teach(state_, 3, "").empty());
+  EXPECT_TRUE(ws_.Teach(state_, 0, "kick").empty());
+  EXPECT_EQ(state_.project.clips.size(), clips);
+}
+
 TEST_F(EvolveWorkspaceTest, AProjectWithADocumentReopensWhereItWas) {
   StartSession();
   ASSERT_TRUE(ws_.NextGeneration(state_));
