@@ -104,6 +104,31 @@ bool ClassifierTraining::Start(EditorState& s, bool incremental) {
   return true;
 }
 
+bool ClassifierTraining::StartAfterTeach(EditorState& s, const std::string& label) {
+  if (job_.Running()) {
+    s.LogError("Teach: a training is running already; retrain when it is done");
+    return false;
+  }
+  const learn::MotionClassifier* model = Model(s);
+  std::string why;
+  if (model == nullptr) {
+    why = "no classifier yet";
+  } else if (model->config().character != character_) {
+    why = "the classifier reads another character";
+  } else {
+    const std::vector<std::string>& known = model->labels();
+    if (std::find(known.begin(), known.end(), label) == known.end()) {
+      why = "the classifier does not know '" + label + "' yet";
+    }
+  }
+  // A warm start also needs every labelled clip's class known to the model;
+  // when one is not, Start says which and the fresh training takes over.
+  if (why.empty() && Start(s, true)) return true;
+  s.Log("Teach: " + (why.empty() ? std::string("cannot retrain") : why) +
+        ": training the classifier afresh");
+  return Start(s, false);
+}
+
 void ClassifierTraining::Cancel() {
   job_.Cancel();
 }

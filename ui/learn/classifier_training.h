@@ -54,6 +54,11 @@ class ClassifierTraining {
   // project's model when `incremental`). Returns false, logging the reason
   // (naming the clip, the character or the missing labels), when it cannot.
   bool Start(EditorState& s, bool incremental);
+  // After the Evolve panel's "Teach classifier" added clips labelled
+  // `label`: retrains incrementally when the project's model reads this
+  // character and knows `label` (the paper's incremental mode), else trains
+  // afresh (a first model, or a new class), saying so in the log.
+  bool StartAfterTeach(EditorState& s, const std::string& label);
   void Cancel();
   bool Running() const { return job_.Running(); }
   // The run in progress or the last one (empty before any).

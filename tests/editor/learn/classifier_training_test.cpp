@@ -100,6 +100,33 @@ TEST_F(ClassifierTrainingTest, FinishedRunBecomesOneUndoStepAndClassifies) {
   EXPECT_EQ(training_.Model(state_), nullptr);
 }
 
+TEST_F(ClassifierTrainingTest, AfterTeachRetrainsWarmOnlyWhenTheModelKnowsTheLabel) {
+  // No model yet: a first training, not an error.
+  ASSERT_TRUE(training_.StartAfterTeach(state_, "kick"));
+  EXPECT_FALSE(training_.last_run_incremental());
+  Finish();
+  EXPECT_EQ(state_.undo.UndoLabel(), "Train classifier");
+  // Another clip of a known class: the incremental mode.
+  ASSERT_TRUE(
+      state_.Execute(core::SetClipLabelCommand(state_.project.FindClip("walker_jump"), "kick")));
+  ASSERT_TRUE(training_.StartAfterTeach(state_, "kick"));
+  EXPECT_TRUE(training_.last_run_incremental());
+  Finish();
+  EXPECT_EQ(state_.undo.UndoLabel(), "Retrain classifier");
+  // A class the model does not know: trained afresh, and the log says why.
+  ASSERT_TRUE(
+      state_.Execute(core::SetClipLabelCommand(state_.project.FindClip("walker_punch"), "punch")));
+  ASSERT_TRUE(training_.StartAfterTeach(state_, "punch"));
+  EXPECT_FALSE(training_.last_run_incremental());
+  bool said = false;
+  for (const auto& line : state_.log) {
+    said = said || line.text.find("does not know 'punch' yet") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
+  Finish();
+  EXPECT_EQ(state_.undo.UndoLabel(), "Train classifier");
+}
+
 TEST_F(ClassifierTrainingTest, RunForAReplacedProjectIsDropped) {
   ASSERT_TRUE(training_.Start(state_, false));
   ASSERT_TRUE(state_.Open(kDemo));
