@@ -182,6 +182,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_learn
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/learn_test.cmake)
   set_tests_properties(ui.learn PROPERTIES LABELS ui TIMEOUT 300)
+  # Evolve > Teach classifier...: the ranked tiles become labelled clips and train the classifier.
+  add_test(NAME ui.teach
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/teach.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_teach
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/teach_test.cmake)
+  set_tests_properties(ui.teach PROPERTIES LABELS ui TIMEOUT 300)
 endif()
 
 # kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.

@@ -35,6 +35,7 @@ namespace kinevo::ui {
 struct Editor::Impl {
   explicit Impl(Renderer* renderer) : renderer_(renderer) {
     state_.device_name = renderer->DeviceName();
+    evolve_.SetTraining(&learn_.training());
   }
 
   core::Status Frame(float dt, UiScript* script, Rgba8Image* capture, glm::vec2* selected_pixel) {

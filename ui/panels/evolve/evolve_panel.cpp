@@ -1,7 +1,8 @@
 #include "ui/panels/evolve/evolve_panel.h"
 
 // Section index: Poll; Draw (the workspace's rectangles, then setup, grid,
-// history); the toolbar (Start, Next, Run N, Cancel, progress); Views.
+// history); the toolbar (Start, Next, Run N, Cancel, Teach, progress);
+// the Teach popup; Views.
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "imgui.h"
+#include "ui/learn/classifier_training.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -97,6 +99,21 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
   PublishItemAnchor(s, "evolve:cancel");
   ImGui::EndDisabled();
   ImGui::SameLine();
+  ImGui::BeginDisabled(busy || !has || training_ == nullptr);
+  if (ImGui::Button("Teach classifier...")) {
+    // Proposed afresh on each opening: the setup's must_be class.
+    std::snprintf(teach_label_, sizeof(teach_label_), "%s", ws_->DefaultTeachLabel().c_str());
+    ImGui::OpenPopup("##teach");
+  }
+  PublishItemAnchor(s, "evolve:teach");
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(
+        "Your top-ranked candidates become clips labelled with a class, and the\n"
+        "classifier retrains on them (Zakaria's incremental mode)");
+  }
+  DrawTeachPopup(s);
+  ImGui::SameLine();
   // Pause and scrub: every tile shows the same instant, to compare poses.
   if (ImGui::Button(grid_playing_ ? "Pause" : "Play")) grid_playing_ = !grid_playing_;
   PublishItemAnchor(s, "evolve:play");
@@ -132,6 +149,48 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
     ImGui::TextDisabled("Set up on the right, then Start");
   }
   ImGui::End();
+}
+
+void EvolvePanel::DrawTeachPopup(EditorState& s) {
+  if (!ImGui::BeginPopup("##teach")) return;
+  ImGui::TextUnformatted("Teach the classifier from your ranking");
+  ImGui::TextDisabled("%zu candidates ranked", ws_->Ranking().size());
+  ImGui::SetNextItemWidth(140);
+  ImGui::InputTextWithHint("##teach_label", "class label", teach_label_, sizeof(teach_label_));
+  PublishItemAnchor(s, "evolve.teach.label");
+  ImGui::SameLine(0, 2);
+  if (ImGui::ArrowButton("##teach_labels", ImGuiDir_Down)) ImGui::OpenPopup("##teach_label_menu");
+  PublishItemAnchor(s, "evolve.teach.label_menu");
+  ImGui::SameLine();
+  ImGui::TextUnformatted("Label");
+  if (ImGui::BeginPopup("##teach_label_menu")) {
+    for (const std::string& label : ProjectLabels(s.project)) {
+      if (ImGui::Selectable(label.c_str(), label == teach_label_)) {
+        std::snprintf(teach_label_, sizeof(teach_label_), "%s", label.c_str());
+      }
+      PublishItemAnchor(s, "evolve.teach.label:" + label);
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::SetNextItemWidth(140);
+  ImGui::SliderInt("Top k", &teach_k_, 1, 12);
+  PublishItemAnchor(s, "evolve.teach.k");
+  teach_k_ = std::clamp(teach_k_, 1, 12);
+  const bool ready = teach_label_[0] != '\0' && !ws_->Ranking().empty();
+  ImGui::BeginDisabled(!ready || training_->Running());
+  if (ImGui::Button("Teach and retrain")) {
+    const std::string label = teach_label_;
+    if (!ws_->Teach(s, teach_k_, label).empty()) {
+      training_->SetCharacter(ws_->Character());
+      training_->StartAfterTeach(s, label);
+      s.learn_panel_open = true;  // the progress and the loss plot show there
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  PublishItemAnchor(s, "evolve.teach.confirm");
+  ImGui::EndDisabled();
+  if (ws_->Ranking().empty()) ImGui::TextDisabled("Rank some candidates first (number keys)");
+  ImGui::EndPopup();
 }
 
 std::span<const SceneView> EvolvePanel::Views(float fb_scale_x, float fb_scale_y) {

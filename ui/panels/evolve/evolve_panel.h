@@ -10,7 +10,7 @@
 // renderer draws as one view per tile (Renderer::DrawFrame with SceneViews).
 //
 // Section index, by file:
-//   evolve_panel.cpp          frame order, Poll, the toolbar, views
+//   evolve_panel.cpp          frame order, Poll, the toolbar, Teach, views
 //   evolve_setup_panel.cpp    the setup (character, clips, the clip x DOF
 //                             table, GA settings, fitness terms, validation)
 //   evolve_grid_panel.cpp     tiles: geometry, camera, labels, ranking input
@@ -28,6 +28,8 @@
 
 namespace kinevo::ui {
 
+class ClassifierTraining;  // ui/learn/classifier_training.h
+
 class EvolvePanel {
  public:
   // Every frame, in either workspace: the workspace's Poll (a job finishing
@@ -40,10 +42,15 @@ class EvolvePanel {
   // The scene views Draw prepared (one per visible tile, or one enlarged),
   // in framebuffer pixels scaled by `fb_scale`; valid until the next Draw.
   std::span<const SceneView> Views(float fb_scale_x, float fb_scale_y);
+  // The Learn window's training, which "Teach classifier..." retrains after
+  // adding the ranked candidates as labelled clips (the editor owns both).
+  void SetTraining(ClassifierTraining* training) { training_ = training; }
 
  private:
   // evolve_panel.cpp
   void DrawToolbar(EditorState& s, const GridRect& bar);
+  // "Teach classifier...": the popup's label, top k and Teach and retrain.
+  void DrawTeachPopup(EditorState& s);
 
   // evolve_setup_panel.cpp
   void DrawSetup(EditorState& s);
@@ -104,6 +111,11 @@ class EvolvePanel {
   bool dragging_ = false;
   uint64_t enlarged_ = 0;  // candidate id shown over the whole grid; 0 none
   bool has_enlarged_ = false;
+
+  // "Teach classifier..." (evolve_panel.cpp).
+  ClassifierTraining* training_ = nullptr;
+  char teach_label_[64] = "";
+  int teach_k_ = 3;
 };
 
 }  // namespace kinevo::ui
