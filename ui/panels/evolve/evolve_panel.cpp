@@ -120,13 +120,13 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
   ImGui::SameLine();
   const float duration = ws_->CandidateDuration();
   float t = duration > 0.0f ? std::fmod(clock_, duration) : 0.0f;
-  ImGui::SetNextItemWidth(90);
+  ImGui::SetNextItemWidth(58);  // narrow: the toolbar fits a 1280 px window
   if (ImGui::SliderFloat("##grid_time", &t, 0.0f, std::max(duration, 1e-3f), "%.2f s")) {
     clock_ = t;
     grid_playing_ = false;
   }
   PublishItemAnchor(s, "evolve:time");
-  ImGui::SameLine();
+  ImGui::SameLine(0.0f, 6.0f);
   const EvolveProgress p = ws_->Progress();
   if (p.running) {
     const float f = p.total > 0 ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.0f;
@@ -134,8 +134,16 @@ void EvolvePanel::DrawToolbar(EditorState& s, const GridRect& bar) {
                        p.what.c_str());
     PublishItemAnchor(s, "evolve:progress");
   } else if (has) {
-    ImGui::Text("Gen %d  ranked %zu/%d", ws_->Generation(), ws_->Ranking().size(),
-                ws_->CandidateCount());
+    char status[64];
+    std::snprintf(status, sizeof(status), "Gen %d  ranked %zu/%d", ws_->Generation(),
+                  ws_->Ranking().size(), ws_->CandidateCount());
+    // A narrow grid (1280 px windows, the Teach button) gets the short form
+    // rather than a clipped one; the tooltip has it in full.
+    if (ImGui::CalcTextSize(status).x > ImGui::GetContentRegionAvail().x) {
+      std::snprintf(status, sizeof(status), "G%d %zu/%d", ws_->Generation(), ws_->Ranking().size(),
+                    ws_->CandidateCount());
+    }
+    ImGui::TextUnformatted(status);
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip("Generation %d: %d candidates, %zu ranked by you", ws_->Generation(),
                         ws_->CandidateCount(), ws_->Ranking().size());
