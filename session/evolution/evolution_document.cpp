@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "core/base/json_reader.h"
+#include "core/base/status_try.h"
 
 namespace kinevo::session {
 namespace {
@@ -17,11 +18,6 @@ using core::Expected;
 using core::JsonCursor;
 using core::Status;
 using nlohmann::json;
-
-#define KINEVO_TRY(expr)                            \
-  do {                                              \
-    if (Status st_ = (expr); !st_.ok()) return st_; \
-  } while (0)
 
 // Ids are whole numbers a double holds exactly, so any JSON tool keeps them.
 constexpr int64_t kMaxId = int64_t{1} << 53;

@@ -16,6 +16,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/base/json_reader.h"
+#include "core/base/status_try.h"
 #include "core/project/project_io.h"
 #include "evolve/fitness/terms.h"
 #include "evolve/genome/genome_clip.h"
@@ -30,11 +31,6 @@ using core::Expected;
 using core::JsonCursor;
 using core::Status;
 using nlohmann::json;
-
-#define KINEVO_TRY(expr)                            \
-  do {                                              \
-    if (Status st_ = (expr); !st_.ok()) return st_; \
-  } while (0)
 
 // Bounds for OptionalNumber that accept every finite number (the cursor
 // refuses non-finite ones itself).

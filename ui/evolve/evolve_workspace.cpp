@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "core/base/json_reader.h"
+#include "core/base/status_try.h"
 #include "core/command/command.h"
 #include "evolve/genome/genome_clip.h"
 #include "evolve/population/examples.h"
@@ -25,11 +26,6 @@ using core::Expected;
 using core::JsonCursor;
 using core::Status;
 using nlohmann::json;
-
-#define KINEVO_TRY(expr)                            \
-  do {                                              \
-    if (Status st_ = (expr); !st_.ok()) return st_; \
-  } while (0)
 
 constexpr const char* kExtension = "evolution";
 constexpr const char* kSetupSource = "evolve setup";
