@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,41 @@ void Report(benchmark::State& state, const std::vector<float>& ms) {
   state.counters["frames"] = static_cast<double>(ms.size());
 }
 
+// Runs the editor in this process with `args` (after argv[0]) plus
+// --frame-stats, and returns the frame times it wrote; nullopt after
+// telling `state` why (`what` names the run in the message).
+std::optional<std::vector<float>> EditorFrameTimes(benchmark::State& state,
+                                                   std::vector<std::string> args,
+                                                   const char* what) {
+  const std::string stats = (std::filesystem::temp_directory_path() /
+                             ("kinevo_frame_stats_" + std::to_string(getpid()) + ".json"))
+                                .string();
+  args.insert(args.begin(), "kinevo");
+  args.push_back("--frame-stats");
+  args.push_back(stats);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (kinevo::app::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
+    state.SkipWithError(
+        (std::string(what) + " failed (is there a display? run under xvfb-run)").c_str());
+    return std::nullopt;
+  }
+  std::ifstream in(stats);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  in.close();
+  std::filesystem::remove(stats);
+  if (j.is_discarded() || !j.contains("frame_ms")) {
+    state.SkipWithError("the editor wrote no --frame-stats JSON");
+    return std::nullopt;
+  }
+  return j["frame_ms"].get<std::vector<float>>();
+}
+
+std::string DemoProject() {
+  return std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+}
+
 // One editor run per iteration. `present` ("" or "swapchain") is passed as
 // KINEVO_PRESENT: the default on lavapipe presents through X11 shared memory,
 // "swapchain" through Vulkan's swapchain as ImGui's example does.
@@ -81,32 +117,16 @@ void RunKinevo(benchmark::State& state, const char* present, std::vector<float>*
   } else {
     unsetenv("KINEVO_PRESENT");
   }
-  const std::string stats = (std::filesystem::temp_directory_path() /
-                             ("kinevo_frame_stats_" + std::to_string(getpid()) + ".json"))
-                                .string();
-  const std::string project = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
   const std::string frames = std::to_string(FramesPerRun() + 1);
   std::vector<float> ms;
   for (auto _ : state) {
-    std::vector<std::string> args = {"kinevo",   project, "--play",        "--size", "1280x720",
-                                     "--frames", frames,  "--frame-stats", stats};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (kinevo::app::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
-      state.SkipWithError("kinevo::app::RunEditor failed (is there a display? run under xvfb-run)");
-      return;
-    }
-    std::ifstream in(stats);
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.contains("frame_ms")) {
-      state.SkipWithError("the editor wrote no --frame-stats JSON");
-      return;
-    }
-    ms = j["frame_ms"].get<std::vector<float>>();
+    auto run =
+        EditorFrameTimes(state, {DemoProject(), "--play", "--size", "1280x720", "--frames", frames},
+                         "kinevo::app::RunEditor");
+    if (!run) return;
+    ms = std::move(*run);
     if (!ms.empty()) ms.erase(ms.begin());  // start-up
   }
-  std::filesystem::remove(stats);
   unsetenv("KINEVO_PRESENT");
   all->insert(all->end(), ms.begin(), ms.end());
   Report(state, ms);
@@ -128,29 +148,14 @@ void BM_KinevoEditorSwapchain(benchmark::State& state) {
 // marks (the UI while the generations run).
 void BM_KinevoEvolveGrid(benchmark::State& state) {
   unsetenv("KINEVO_PRESENT");
-  const std::string stats = (std::filesystem::temp_directory_path() /
-                             ("kinevo_evolve_stats_" + std::to_string(getpid()) + ".json"))
-                                .string();
-  const std::string project = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
   const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/evolve_grid.script";
   std::vector<float> grid, job;
   for (auto _ : state) {
-    std::vector<std::string> args = {"kinevo", project,    "--size",  "1280x720",      "--script",
-                                     script,   "--frames", "1000000", "--frame-stats", stats};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (kinevo::app::RunEditor(static_cast<int>(args.size()), argv.data()) != 0) {
-      state.SkipWithError("the Evolve script failed (is there a display? run under xvfb-run)");
-      return;
-    }
-    std::ifstream in(stats);
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.contains("frame_ms")) {
-      state.SkipWithError("the editor wrote no --frame-stats JSON");
-      return;
-    }
-    const std::vector<float> ms = j["frame_ms"].get<std::vector<float>>();
+    const auto run = EditorFrameTimes(
+        state, {DemoProject(), "--size", "1280x720", "--script", script, "--frames", "1000000"},
+        "the Evolve script");
+    if (!run) return;
+    const std::vector<float>& ms = *run;
     std::vector<size_t> marks;
     for (size_t i = 0; i < ms.size(); ++i) {
       if (ms[i] > 400.0f) marks.push_back(i);
@@ -163,7 +168,6 @@ void BM_KinevoEvolveGrid(benchmark::State& state) {
                ms.begin() + static_cast<long>(marks[1]));
     grid.assign(ms.begin() + static_cast<long>(marks[1]) + 1, ms.end());
   }
-  std::filesystem::remove(stats);
   Report(state, grid);
   state.counters["job_longest_ms"] = job.empty() ? 0.0 : *std::max_element(job.begin(), job.end());
   state.counters["job_frames"] = static_cast<double>(job.size());
