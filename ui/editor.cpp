@@ -45,6 +45,7 @@ struct Editor::Impl {
     if (script != nullptr) script->ApplyInput(ImGui::GetIO());
     ImGui::NewFrame();
     state_.anchors.clear();
+    state_.overlays.Clear();
     ComputeLayout();
     state_.EvaluatePoses();
     HandleShortcuts();
@@ -64,7 +65,10 @@ struct Editor::Impl {
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
     SceneGeometry& geometry = geometry_;
-    if (!evolve) BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
+    if (!evolve) {
+      BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
+      AppendOverlays(state_.project, state_.overlays, &geometry);
+    }
     const EditorLayout& l = state_.layout;
     const float aspect = l.view_size.x / std::max(l.view_size.y, 1.0f);
     const glm::mat4 view_proj = state_.camera.Projection(aspect) * state_.camera.View();

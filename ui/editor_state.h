@@ -94,6 +94,10 @@ class EditorState {
   // so driven and completed DOFs (MoGen) plug in here.
   std::vector<PosePipeline> pose_pipelines;
   OrbitCamera camera;
+  // Ghosts and motion paths the viewport draws over the scene this frame
+  // (onion skinning, MoGen's prediction); cleared at the start of each frame,
+  // filled by their producers after the poses are evaluated.
+  ViewportOverlays overlays;
   // Set by Home, View > Frame all and opening a project; the viewport then
   // fits the camera to every character over the whole time range and clears
   // it. frame_selected_requested (F, numpad period) frames the selection.

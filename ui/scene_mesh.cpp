@@ -191,6 +191,40 @@ void BuildSceneGeometry(const core::Project& project, std::span<const std::vecto
   }
 }
 
+void AppendOverlays(const core::Project& project, const ViewportOverlays& overlays,
+                    SceneGeometry* out) {
+  SceneGeometry& g = *out;
+  const core::Scene& scene = project.scene;
+  if (!overlays.ghosts.empty()) {
+    const std::vector<glm::mat4> world = scene.WorldMatrices();
+    for (const Ghost& ghost : overlays.ghosts) {
+      if (ghost.character < 0 || ghost.character >= static_cast<int>(scene.characters.size())) {
+        continue;
+      }
+      const core::Character& ch = scene.characters[ghost.character];
+      if (ch.node < 0 || !scene.nodes[ch.node].visible) continue;
+      const core::Skeleton& sk = ch.skeleton;
+      if (static_cast<int>(ghost.pose.size()) != sk.DofCount()) continue;
+      const std::vector<glm::mat4> global = sk.Forward(ghost.pose);
+      const glm::mat4& base = world[ch.node];
+      for (int j = 0; j < sk.JointCount(); ++j) {
+        const glm::vec3 p(base * global[j][3]);
+        const int parent = sk.joint(j).parent;
+        // A little thinner than the body, so a ghost on top of it still shows
+        // the body's outline.
+        if (parent >= 0)
+          AddLimb(g, glm::vec3(base * global[parent][3]), p, 0.036f, 0.026f, ghost.color);
+        AddSphere(g, p, 0.03f, ghost.color);
+      }
+    }
+  }
+  for (const MotionPath& path : overlays.paths) {
+    const size_t n = std::min(path.points.size(), path.colors.size());
+    for (size_t i = 1; i < n; ++i)
+      AddLine(g.lines, path.points[i - 1], path.points[i], path.colors[i]);
+  }
+}
+
 glm::vec3 OrbitCamera::Eye() const {
   glm::vec3 dir(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
   return target + distance * dir;

@@ -44,6 +44,34 @@ struct Selection {
 
 inline constexpr glm::vec4 kSelectionColor{1.0f, 0.55f, 0.1f, 1.0f};
 
+// A character drawn at another pose than the one it has now, in one colour
+// and translucent (alpha < 1): onion skinning of a clip, MoGen's draw-ahead
+// prediction. Ghosts are drawn, never picked.
+struct Ghost {
+  int character = -1;       // index into scene.characters
+  std::vector<float> pose;  // its DOF values; a size that does not match is skipped
+  glm::vec4 color{0.4f, 0.8f, 1.0f, 0.35f};
+};
+
+// A polyline in world space (a joint's motion path), one colour per point so
+// the past and the future can fade differently.
+struct MotionPath {
+  std::vector<glm::vec3> points;
+  std::vector<glm::vec4> colors;  // as many as points
+};
+
+// What the viewport draws over the scene this frame. The producers (View >
+// Onion skin, motion paths, the MoGen mode) fill it after the poses are
+// evaluated; the editor clears it at the start of every frame.
+struct ViewportOverlays {
+  std::vector<Ghost> ghosts;
+  std::vector<MotionPath> paths;
+  void Clear() {
+    ghosts.clear();
+    paths.clear();
+  }
+};
+
 // poses[c] holds the DOF values of scene.characters[c].
 SceneGeometry BuildSceneGeometry(const core::Project& project,
                                  std::span<const std::vector<float>> poses, Selection selection);
@@ -51,6 +79,11 @@ SceneGeometry BuildSceneGeometry(const core::Project& project,
 // then allocates nothing once the first frame has sized them.
 void BuildSceneGeometry(const core::Project& project, std::span<const std::vector<float>> poses,
                         Selection selection, SceneGeometry* out);
+
+// Appends the overlays' ghosts (limbs and joints in the ghost's colour) and
+// motion paths (lines) to geometry built by BuildSceneGeometry.
+void AppendOverlays(const core::Project& project, const ViewportOverlays& overlays,
+                    SceneGeometry* out);
 
 // Blender-like orbit camera around a target; y is up.
 struct OrbitCamera {

@@ -85,5 +85,34 @@ TEST(SceneGeometry, PoseOfTheWrongSizeDrawsNoCharacter) {
   EXPECT_TRUE(g.triangles.empty());
 }
 
+TEST(SceneGeometry, GhostsAreDrawnAtTheirOwnPoseInTheirColourAndNeverPicked) {
+  core::Project p = TwoJointProject();
+  std::vector<std::vector<float>> poses = {{0.0f}};
+  SceneGeometry g = BuildSceneGeometry(p, poses, Selection{});
+  const size_t body_vertices = g.triangles.size();
+  const size_t grid_lines = g.lines.size();
+  ViewportOverlays overlays;
+  const glm::vec4 cyan{0.2f, 0.9f, 1.0f, 0.4f};
+  overlays.ghosts.push_back({0, {1.5707964f}, cyan});  // root.rz = 90 degrees
+  overlays.ghosts.push_back({0, {0.0f, 0.0f}, cyan});  // wrong size: skipped
+  overlays.ghosts.push_back({3, {0.0f}, cyan});        // no such character: skipped
+  overlays.paths.push_back({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {cyan, cyan, cyan}});
+  AppendOverlays(p, overlays, &g);
+  EXPECT_EQ(g.joints.size(), 1u * 2u);  // only the body's joints can be picked
+  // One ghost: the same limb and two spheres as the body, all in its colour.
+  ASSERT_EQ(g.triangles.size(), 2 * body_vertices);
+  glm::vec3 highest(0.0f);
+  for (size_t i = body_vertices; i < g.triangles.size(); ++i) {
+    ASSERT_EQ(g.triangles[i].color, cyan);
+    if (g.triangles[i].position.y > highest.y) highest = g.triangles[i].position;
+  }
+  // At 90 degrees the tip is straight above the root: the ghost reaches y = 2.
+  EXPECT_NEAR(highest.y, 2.03f, 1e-3f);
+  for (uint32_t i : g.indices) ASSERT_LT(i, g.triangles.size());
+  // The path: two segments after the grid.
+  EXPECT_EQ(g.lines.size(), grid_lines + 4);
+  EXPECT_EQ(g.lines.back().position, glm::vec3(1, 1, 0));
+}
+
 }  // namespace
 }  // namespace kinevo::ui
