@@ -1,13 +1,14 @@
 # Kinevo — the two commands of the README's Quick start, and a few more.
 #   make run    installs what is missing, builds, opens the demo project
 #   make test   installs what is missing, builds, runs the whole test suite
+#   make fuzz SECONDS=N   a fuzzing campaign, N seconds per target (scripts/fuzz.sh)
 # Everything goes through CMake with Ninja into build/<config>.
 
 JOBS ?= $(shell nproc)
 DEMO ?= assets/demo/demo.kinevo
 CMAKE_FLAGS ?=
 
-.PHONY: run test deps build build-asan bench demo variants format clean
+.PHONY: run test deps build build-asan bench demo variants fuzz format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -33,6 +34,12 @@ run: deps build/release/build.ninja
 
 test: deps
 	@bash scripts/test.sh
+
+# Every fuzz target for SECONDS each; the new coverage is merged into
+# tests/fuzz/corpus/ (commit it) and crashes go to tests/fuzz/regressions/.
+SECONDS ?= 60
+fuzz: deps
+	@bash scripts/fuzz.sh $(SECONDS)
 
 bench: build
 	@bash scripts/bench.sh

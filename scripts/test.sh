@@ -3,7 +3,7 @@
 # sessions), the headless editor's tests in a tree without GLFW and Vulkan,
 # every test not labelled `slow` again under AddressSanitizer +
 # UndefinedBehaviorSanitizer with leak checking, then the
-# glTF / GLB / BVH / project-file fuzzers for a fixed time each
+# fuzzers of every file format for a fixed time each, from the committed corpus
 # (tests/fuzz/run_fuzzers.sh, FUZZ_SECONDS). Prints CTest's summary for each
 # and exits non-zero on any failure.
 set -euo pipefail
@@ -61,7 +61,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow || status=1
 
-echo "== Fuzzing (libFuzzer + ASan + UBSan, ${FUZZ_SECONDS:-20} s per target)"
+echo "== Fuzzing (libFuzzer + ASan + UBSan, ${FUZZ_SECONDS:-8} s per target, from the committed corpus)"
 JOBS=$jobs tests/fuzz/run_fuzzers.sh || status=1
 
 if [ $status -eq 0 ]; then echo "test.sh: all suites passed"; else echo "test.sh: FAILURES above"; fi

@@ -56,6 +56,39 @@ if(TARGET kinevo_session)
   kinevo_add_tests(session "kinevo_core;kinevo_assets;kinevo_evolve;kinevo_learn;kinevo_session")
 endif()
 
+# The fuzz targets' inputs in the normal suite (label `fuzz`, so also under
+# ASan + UBSan): each target's LLVMFuzzerTestOneInput, built with the project's
+# compiler and driven by fuzz/replay_main.cpp, reads every input that ever
+# crashed it (fuzz/regressions/<target>/) and its committed corpus
+# (fuzz/corpus/<target>/). tests/fuzz/build_fuzzers.sh builds the same sources
+# as libFuzzer targets; docs/FUZZING.md.
+# kinevo_add_fuzz_replay(TARGET LIBS): the test fuzz.TARGET.
+function(kinevo_add_fuzz_replay target libs)
+  set(exe fuzz_replay_${target})
+  add_executable(${exe} fuzz/${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(${exe} PRIVATE ${libs})
+  target_compile_definitions(${exe} PRIVATE
+    KINEVO_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/data")
+  add_test(NAME fuzz.${target}
+           COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+foreach(target gltf_fuzz glb_fuzz bvh_fuzz project_fuzz joint_map_fuzz)
+  kinevo_add_fuzz_replay(${target} kinevo_core)
+endforeach()
+if(TARGET kinevo_learn)
+  foreach(target classifier_fuzz dataset_fuzz mogen_memory_fuzz)
+    kinevo_add_fuzz_replay(${target} "kinevo_core;kinevo_learn")
+  endforeach()
+endif()
+if(TARGET kinevo_session)
+  kinevo_add_fuzz_replay(evolution_fuzz "kinevo_core;kinevo_session")
+endif()
+if(TARGET kinevo_editor)
+  kinevo_add_fuzz_replay(preferences_fuzz "kinevo_core;kinevo_editor")
+endif()
+
 # The module include rules of DESIGN §2.
 add_test(NAME tools.include_rules
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/include_rules.sh ${PROJECT_SOURCE_DIR})

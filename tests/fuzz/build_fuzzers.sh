@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (glTF, GLB, BVH, project files) with clang,
+# Builds the libFuzzer targets (one per file format the project reads: glTF,
+# GLB, BVH, project files, joint maps, classifier models and datasets, MoGen
+# memories, evolution documents, preferences) with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer. tests/fuzz/run_fuzzers.sh
 # builds them with this script and runs each for a fixed time.
 #
@@ -12,45 +14,69 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="${1:-$root/build/fuzz}"
 jobs="${JOBS:-$(nproc)}"
 mkdir -p "$out/obj"
+# ccache, where there is one, keeps a second build of the same sources cheap.
 export FUZZ_CXX="${CXX:-clang++}"
+if command -v ccache > /dev/null; then FUZZ_CXX="ccache $FUZZ_CXX"; fi
 export FUZZ_FLAGS="-std=c++20 -O1 -g -fno-sanitize-recover=undefined -DGLM_FORCE_RADIANS -DGLM_ENABLE_EXPERIMENTAL -I$root"
-# The importers and what they use of core (no threads, no project code beyond
-# the project file format).
+# Every reader a target fuzzes and what it uses, as two archives: the
+# linker takes from them only the objects a target needs, so one list serves
+# every target. Listed by hand so that the fuzz build compiles only what the
+# readers reach (a reader that gains a source file adds it here).
 core_sources=(
-  "$root"/core/io/gltf/*.cpp "$root"/core/io/bvh/*.cpp
+  "$root"/core/io/gltf/{gltf_import,gltf_import_read,gltf_import_sampling,gltf_source}.cpp
+  "$root"/core/io/gltf/{key_reduction,tiny_gltf_impl}.cpp
+  "$root"/core/io/bvh/*.cpp "$root"/core/io/retarget/*.cpp
   "$root"/core/base/atomic_file.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
   "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
-  "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp
-  "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/clip/clip.cpp
-  "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
+  "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp
+  "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/curve/curve_names.cpp
+  "$root"/core/clip/clip.cpp "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
   "$root"/core/timeline/timeline.cpp)
-targets=(gltf_fuzz glb_fuzz bvh_fuzz project_fuzz)
+# Classifier models and datasets, MoGen memories (learn/), the evolution
+# document (session/, with the GA types it reads) and the preferences (ui/).
+upper_sources=(
+  "$root"/learn/classifier/*.cpp "$root"/learn/features/*.cpp "$root"/learn/io/*.cpp
+  "$root"/learn/mlp/mlp.cpp
+  "$root"/learn/mogen/{generator,memory_file,pose_channels,segment_memory}.cpp
+  "$root"/session/evolution/evolution_document.cpp
+  "$root"/ui/preferences.cpp)
+source "$root/tests/fuzz/targets.sh"
+targets=("${fuzz_targets[@]}")
+export FUZZ_FLAGS="$FUZZ_FLAGS $(pkg-config --cflags kissfft-float eigen3)"
+libs="$(pkg-config --libs kissfft-float) -lpthread"
 
-# The newest core header: a change to one rebuilds every object.
-newest_header="$(find "$root/core" -name '*.h' -printf '%T@ %p\n' | sort -n | tail -1 | cut -d' ' -f2-)"
+# The newest header of the reached modules: a change to one rebuilds every object.
+newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui" -name '*.h' \
+  -printf '%T@ %p\n' | sort -n | tail -1 | cut -d' ' -f2-)"
 todo=()
-objs=()
-for src in "${core_sources[@]}"; do
+core_objs=()
+upper_objs=()
+for src in "${core_sources[@]}" "${upper_sources[@]}"; do
   obj="$out/obj/$(echo "${src#"$root"/}" | tr '/' '_').o"
-  objs+=("$obj")
+  if [[ "$src" == "$root"/core/* ]]; then core_objs+=("$obj"); else upper_objs+=("$obj"); fi
   if [[ ! -f "$obj" || "$src" -nt "$obj" || "$newest_header" -nt "$obj" ]]; then todo+=("$src" "$obj"); fi
 done
 # Shared sources: instrumented for coverage, without libFuzzer's main.
 compile() {  # compile SRC OBJ
   # shellcheck disable=SC2086
-  "$FUZZ_CXX" $FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -c "$1" -o "$2.tmp" && mv "$2.tmp" "$2"
+  $FUZZ_CXX $FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -c "$1" -o "$2.tmp" && mv "$2.tmp" "$2"
 }
 export -f compile
 if ((${#todo[@]})); then
   # shellcheck disable=SC2016  # $0 and $1 expand in the bash that xargs starts
   printf '%s\0' "${todo[@]}" | xargs -0 -n 2 -P "$jobs" bash -c 'compile "$0" "$1"'
 fi
+rm -f "$out/libfuzz_core.a" "$out/libfuzz_upper.a"
+ar qc "$out/libfuzz_core.a" "${core_objs[@]}"
+ar qc "$out/libfuzz_upper.a" "${upper_objs[@]}"
 # Each target: its own source (with libFuzzer's main) and the shared objects.
 pids=()
 for target in "${targets[@]}"; do
   # shellcheck disable=SC2086
-  ( "$FUZZ_CXX" $FUZZ_FLAGS -fsanitize=fuzzer,address,undefined "$root/tests/fuzz/$target.cpp" "${objs[@]}" \
-      -lpthread -o "$out/$target.tmp" && mv "$out/$target.tmp" "$out/$target" ) &
+  ( $FUZZ_CXX $FUZZ_FLAGS -DKINEVO_FUZZ_DATA_DIR="\"$root/tests/fuzz/data\"" \
+      -fsanitize=fuzzer,address,undefined "$root/tests/fuzz/$target.cpp" \
+      "$out/libfuzz_upper.a" "$out/libfuzz_core.a" $libs -o "$out/$target.tmp" \
+      && mv "$out/$target.tmp" "$out/$target" ) &
   pids+=($!)
   if ((${#pids[@]} >= jobs)); then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
 done
