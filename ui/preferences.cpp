@@ -1,6 +1,7 @@
 #include "ui/preferences.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -56,9 +57,13 @@ core::Expected<EditorPreferences> PreferencesFromJson(std::string_view json,
   if (root.Has("version")) {
     const core::JsonCursor v = *root.Member("version");
     if (!v.value().is_number_integer()) return v.Error("expected an integer");
-    const int version = v.value().get<int>();
-    if (version > kPreferencesVersion) {
-      return v.Error("version " + std::to_string(version) + " is newer than this editor reads (" +
+    // Compared in the JSON number's own type: narrowed to int first,
+    // "version": 4294967297 read as 1 and was accepted.
+    const bool newer = v.value().is_number_unsigned()
+                           ? v.value().get<uint64_t>() > uint64_t{kPreferencesVersion}
+                           : v.value().get<int64_t>() > int64_t{kPreferencesVersion};
+    if (newer) {
+      return v.Error("version " + v.value().dump() + " is newer than this editor reads (" +
                      std::to_string(kPreferencesVersion) + ")");
     }
   }

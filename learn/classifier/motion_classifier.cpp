@@ -4,6 +4,7 @@
 #include <cassert>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 
@@ -566,11 +567,22 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
   if (!trained.ok()) return trained.status();
   if (!*trained) return classifier;
 
+  // A network has at most kMaxNetworkInputs inputs (what MlpFromJson
+  // accepts), checked in 64 bits before anything is sized from them: DOFs x
+  // features (up to 3 x 32769 per DOF) or sections x labels of a damaged file
+  // overflow int.
+  constexpr int64_t kMaxNetworkInputs = int64_t{1} << 20;
   const int c_count = static_cast<int>(config.labels.size());
   const int per_dof = config.spectrum.FeaturesPerDof();
   for (size_t s = 0; s < config.sections.size(); ++s) {
     const core::JsonCursor section = sections_cursor->Element(s);
-    const int inputs = static_cast<int>(config.sections[s].dofs.size()) * per_dof;
+    const int64_t wide_inputs = static_cast<int64_t>(config.sections[s].dofs.size()) * per_dof;
+    if (wide_inputs > kMaxNetworkInputs) {
+      return section.Error(std::to_string(config.sections[s].dofs.size()) + " DOFs x " +
+                           std::to_string(per_dof) + " features exceed the limit of " +
+                           std::to_string(kMaxNetworkInputs) + " network inputs");
+    }
+    const int inputs = static_cast<int>(wide_inputs);
     auto scaling_cursor = section.Member("scaling");
     if (!scaling_cursor.ok()) return scaling_cursor.status();
     FeatureScaling scaling;
@@ -588,11 +600,16 @@ core::Expected<MotionClassifier> ClassifierFromJson(const nlohmann::json& value,
     classifier.scaling_.push_back(std::move(scaling));
     classifier.section_networks_.push_back(std::move(net).value());
   }
-  auto motion =
-      ReadNetwork(root, "motion_network", static_cast<int>(config.sections.size()) * c_count,
-                  config.motion_hidden_units, c_count,
-                  std::to_string(config.sections.size()) + " sections x " +
-                      std::to_string(c_count) + " labels");
+  const int64_t motion_inputs = static_cast<int64_t>(config.sections.size()) * c_count;
+  if (motion_inputs > kMaxNetworkInputs) {
+    return root.Error(std::to_string(config.sections.size()) + " sections x " +
+                      std::to_string(c_count) + " labels exceed the limit of " +
+                      std::to_string(kMaxNetworkInputs) + " network inputs");
+  }
+  auto motion = ReadNetwork(root, "motion_network", static_cast<int>(motion_inputs),
+                            config.motion_hidden_units, c_count,
+                            std::to_string(config.sections.size()) + " sections x " +
+                                std::to_string(c_count) + " labels");
   if (!motion.ok()) return motion.status();
   classifier.motion_network_ = std::move(motion).value();
   classifier.trained_ = true;

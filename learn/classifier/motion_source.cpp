@@ -82,10 +82,15 @@ core::Expected<std::vector<NamedMotion>> LoadCaptureMotions(const std::string& p
 
 core::Expected<core::BakedClip> CutWindow(const core::BakedClip& clip, double start, double end) {
   const double duration = (clip.frame_count() - 1) / static_cast<double>(clip.frame_rate());
-  const int first = static_cast<int>(std::lround(start * clip.frame_rate()));
-  const int last =
-      end < 0 ? clip.frame_count() - 1 : static_cast<int>(std::lround(end * clip.frame_rate()));
-  if (!(start >= 0) || first >= clip.frame_count() || last >= clip.frame_count() || last <= first) {
+  // Frame positions are bounded in double before they become ints: a window
+  // ending at 1.4e8 s rounded to 2^32 + 5 frames, which int wrapped to frame 5.
+  const double n = static_cast<double>(clip.frame_count());
+  const bool inside =
+      start >= 0 && start * clip.frame_rate() < n && (end < 0 || end * clip.frame_rate() < n);
+  const int first = inside ? static_cast<int>(std::lround(start * clip.frame_rate())) : 0;
+  const int last = !inside || end < 0 ? clip.frame_count() - 1
+                                      : static_cast<int>(std::lround(end * clip.frame_rate()));
+  if (!inside || first >= clip.frame_count() || last >= clip.frame_count() || last <= first) {
     return core::Status::Error("the window " + Seconds(start) + " to " +
                                (end < 0 ? std::string("the end") : Seconds(end)) +
                                " does not lie inside the motion (0 to " + Seconds(duration) +

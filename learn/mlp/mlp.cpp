@@ -305,7 +305,9 @@ core::Status ReadMatrix(const core::JsonCursor& parent, std::string_view key, Ei
     return array->Error("expected " + std::to_string(rows) + " rows, got " +
                         std::to_string(array->size()));
   }
-  out->resize(rows, cols);
+  // Every row's length is checked before the matrix is allocated: rows and
+  // cols come from the header (up to 2^20 each), so rows x cols doubles could
+  // be terabytes that the file does not hold.
   for (Eigen::Index r = 0; r < rows; ++r) {
     const core::JsonCursor row = array->Element(static_cast<size_t>(r));
     if (core::Status s = row.ExpectArray(); !s.ok()) return s;
@@ -313,6 +315,10 @@ core::Status ReadMatrix(const core::JsonCursor& parent, std::string_view key, Ei
       return row.Error("expected " + std::to_string(cols) + " numbers, got " +
                        std::to_string(row.size()));
     }
+  }
+  out->resize(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const core::JsonCursor row = array->Element(static_cast<size_t>(r));
     for (Eigen::Index c = 0; c < cols; ++c) {
       auto v = row.Element(static_cast<size_t>(c)).Number();
       if (!v.ok()) return v.status();

@@ -133,6 +133,18 @@ TEST(PreferencesJson, ANewerVersionIsRefused) {
   EXPECT_EQ(p.message(), "p.json /version: version 2 is newer than this editor reads (1)");
 }
 
+// Found in the fuzzing audit: the version was narrowed to int before the
+// comparison, so 2^32 + 1 read as 1 and a far newer file was accepted.
+TEST(PreferencesJson, AVersionBeyondIntIsNewerNotWrappedAround) {
+  auto p = PreferencesFromJson(R"({"version": 4294967297})", "p.json");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.message(), "p.json /version: version 4294967297 is newer than this editor reads (1)");
+  auto q = PreferencesFromJson(R"({"version": 18446744073709551615})", "p.json");
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.message(),
+            "p.json /version: version 18446744073709551615 is newer than this editor reads (1)");
+}
+
 TEST_F(PreferencesTest, AMissingFileGivesTheDefaults) {
   auto p = LoadPreferences((dir_ / "none" / "preferences.json").string());
   ASSERT_TRUE(p.ok()) << p.message();

@@ -224,6 +224,22 @@ TEST(ClassifierProbabilities, SoftmaxOfSharpenedOutputs) {
   EXPECT_NEAR(c->probabilities[2], std::exp(-1.0) / z, 1e-12);
 }
 
+// Found in the fuzzing audit: a section's DOF count times the features per
+// DOF was multiplied in int, so 21846 DOFs x 98307 features (a 44 KB file)
+// overflowed before any network was read.
+TEST(ClassifierFile, NetworkInputsBeyondTheLimitAreRefusedBeforeMultiplyingInInt) {
+  nlohmann::json j = ConstantModel({0, 0, 0}, {0, 0, 0}, "normalised");
+  j["spectrum"] = {{"sample_count", 65536},
+                   {"bin_count", 32769},
+                   {"real", true},
+                   {"imaginary", true},
+                   {"magnitude", true}};
+  j["sections"][0]["dofs"] = std::vector<int>(21846, 0);
+  EXPECT_EQ(ClassifierFromJson(j, "m.json").message(),
+            "m.json /sections/0: 21846 DOFs x 98307 features exceed the limit of 1048576 network "
+            "inputs");
+}
+
 TEST(ClassifierFile, DamagedModelsNameTheJsonPath) {
   nlohmann::json j = ConstantModel({0, 0, 0}, {0, 0, 0}, "normalised");
   j["sections"][0]["network"]["inputs"] = 6;

@@ -80,6 +80,20 @@ TEST(CutWindow, RefusesAWindowOutsideTheClip) {
   EXPECT_FALSE(CutWindow(clip, 0.6, 0.5).ok());
 }
 
+// Found in the fuzzing audit: the window's frames were rounded to long and
+// narrowed to int before the range check, so an end of (2^32 + 5) / 30 s
+// became frame 5 and a window far past the clip was accepted.
+TEST(CutWindow, RefusesAnEndSoLateItsFrameDoesNotFitAnInt) {
+  const core::BakedClip clip = Ramp(31, 1, 30.0f);
+  const double end = (4294967296.0 + 5.0) / 30.0;
+  auto far = CutWindow(clip, 0.0, end);
+  ASSERT_FALSE(far.ok());
+  EXPECT_NE(far.message().find("does not lie inside the motion (0 to 1.000 s)"), std::string::npos)
+      << far.message();
+  EXPECT_FALSE(CutWindow(clip, 1e300, -1.0).ok());
+  EXPECT_FALSE(CutWindow(clip, 0.0, 1e300).ok());
+}
+
 TEST(Augment, StillProbabilityOneHoldsOneGroupAtItsMean) {
   LabelledMotion m{Ramp(11, 3, 30.0f), "walk", {}, "ramp"};
   AugmentOptions options;

@@ -499,6 +499,23 @@ TEST_F(DamagedMlpFile, WrongFormat) {
   EXPECT_EQ(message, path_ + " /format: expected \"kinevo-mlp\", got \"fann\"");
 }
 
+// Found by classifier_fuzz: the header's sizes (up to 2^20 each) were
+// allocated as a matrix before the rows were checked, so a few kilobytes of
+// empty rows asked for 4000 x 2^20 doubles (32 GB).
+TEST_F(DamagedMlpFile, HugeHeaderWithEmptyRowsFailsBeforeAllocating) {
+  nlohmann::json j = {{"format", "kinevo-mlp"},
+                      {"version", 1},
+                      {"activation", "tanh"},
+                      {"inputs", 1 << 20},
+                      {"hidden", 4000},
+                      {"outputs", 1},
+                      {"hidden_weights", nlohmann::json::array()}};
+  for (int r = 0; r < 4000; ++r) j["hidden_weights"].push_back(nlohmann::json::array());
+  auto loaded = MlpFromJson(j, "huge.json");
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.message(), "huge.json /hidden_weights/0: expected 1048576 numbers, got 0");
+}
+
 TEST(MlpFile, TruncatedJsonIsReportedWithTheFileName) {
   const std::string path = TempPath("truncated.json");
   std::ofstream(path) << "{\"format\": \"kinevo-mlp\", \"version\": 1, \"inputs\": [";
