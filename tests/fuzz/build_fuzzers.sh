@@ -8,7 +8,8 @@
 #   tests/fuzz/build_fuzzers.sh [OUT_DIR]   build into OUT_DIR (default build/fuzz)
 #
 # JOBS (default: nproc) sources compile in parallel. An object is rebuilt when
-# its source or any core header is newer than it.
+# its source or any header of the modules it reaches is newer than it; a
+# target is relinked only when its source or an archive changed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="${1:-$root/build/fuzz}"
@@ -16,7 +17,12 @@ jobs="${JOBS:-$(nproc)}"
 mkdir -p "$out/obj"
 # ccache, where there is one, keeps a second build of the same sources cheap.
 export FUZZ_CXX="${CXX:-clang++}"
-if command -v ccache > /dev/null; then FUZZ_CXX="ccache $FUZZ_CXX"; fi
+# Paths are hashed relative to the tree and without the working folder, so
+# a fresh clone elsewhere (CI) hits what an earlier build put in the cache.
+if command -v ccache > /dev/null; then
+  FUZZ_CXX="ccache $FUZZ_CXX"
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+fi
 export FUZZ_FLAGS="-std=c++20 -O1 -g -fno-sanitize-recover=undefined -DGLM_FORCE_RADIANS -DGLM_ENABLE_EXPERIMENTAL -I$root"
 # Every reader a target fuzzes and what it uses, as two archives: the
 # linker takes from them only the objects a target needs, so one list serves
@@ -36,7 +42,7 @@ core_sources=(
 # document (session/, with the GA types it reads) and the preferences (ui/).
 upper_sources=(
   "$root"/learn/classifier/*.cpp "$root"/learn/features/*.cpp "$root"/learn/io/*.cpp
-  "$root"/learn/mlp/mlp.cpp
+  "$root"/learn/mlp/mlp.cpp "$root"/learn/mlp/training.cpp
   "$root"/learn/mogen/{generator,memory_file,pose_channels,segment_memory}.cpp
   "$root"/session/evolution/evolution_document.cpp
   "$root"/ui/preferences.cpp)
@@ -66,12 +72,31 @@ if ((${#todo[@]})); then
   # shellcheck disable=SC2016  # $0 and $1 expand in the bash that xargs starts
   printf '%s\0' "${todo[@]}" | xargs -0 -n 2 -P "$jobs" bash -c 'compile "$0" "$1"'
 fi
-rm -f "$out/libfuzz_core.a" "$out/libfuzz_upper.a"
-ar qc "$out/libfuzz_core.a" "${core_objs[@]}"
-ar qc "$out/libfuzz_upper.a" "${upper_objs[@]}"
+# An archive is remade when an object of its list is newer (or the list
+# changed); a target is relinked when it is older than its source or an
+# archive, so a second build with nothing changed links nothing.
+archive() {  # archive NAME OBJ...
+  local lib="$out/$1" list="$out/$1.list"
+  shift
+  local stale=0 obj
+  [[ -f "$lib" && -f "$list" && "$(printf '%s\n' "$@")" == "$(cat "$list")" ]] || stale=1
+  for obj in "$@"; do [[ "$obj" -nt "$lib" ]] && stale=1; done
+  if ((stale)); then
+    rm -f "$lib"
+    ar qc "$lib" "$@"
+    printf '%s\n' "$@" > "$list"
+  fi
+}
+archive libfuzz_core.a "${core_objs[@]}"
+archive libfuzz_upper.a "${upper_objs[@]}"
 # Each target: its own source (with libFuzzer's main) and the shared objects.
 pids=()
 for target in "${targets[@]}"; do
+  bin="$out/$target"
+  if [[ -x "$bin" && ! "$root/tests/fuzz/$target.cpp" -nt "$bin" && ! "$out/libfuzz_core.a" -nt "$bin" &&
+        ! "$out/libfuzz_upper.a" -nt "$bin" && ! "${BASH_SOURCE[0]}" -nt "$bin" ]]; then
+    continue
+  fi
   # shellcheck disable=SC2086
   ( $FUZZ_CXX $FUZZ_FLAGS -DKINEVO_FUZZ_DATA_DIR="\"$root/tests/fuzz/data\"" \
       -fsanitize=fuzzer,address,undefined "$root/tests/fuzz/$target.cpp" \
