@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc)
 DEMO ?= assets/demo/demo.kinevo
 CMAKE_FLAGS ?=
 
-.PHONY: run test deps build build-asan bench demo variants format clean
+.PHONY: run test deps build build-asan bench demo variants format clean monkey
 
 deps:
 	@bash scripts/install-deps.sh
@@ -36,6 +36,15 @@ test: deps
 
 bench: build
 	@bash scripts/bench.sh
+
+# The editor monkey for as long as asked (tests/ui/monkey_test.cmake):
+#   make monkey STEPS=10000 SEED=3
+STEPS ?= 10000
+SEED ?= 1
+monkey: build
+	cmake -DKINEVO=$(CURDIR)/build/release/app/kinevo -DPROJECT=$(abspath $(DEMO)) -DSCRIPT=$(CURDIR)/tests/ui/monkey.script \
+	  -DOUT_DIR=$(CURDIR)/build/monkey -DSEED=$(SEED) -DSTEPS=$(STEPS) -DSESSION_TIMEOUT=86400 \
+	  -P tests/ui/monkey_test.cmake
 
 demo: build
 	build/release/assets/kinevo-make-demo $(DEMO)

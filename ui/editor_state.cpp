@@ -110,6 +110,48 @@ void EditorState::ValidateKeySelection() {
   });
 }
 
+core::Status EditorState::CheckInvariants() const {
+  if (core::Status valid = project.Validate(); !valid) {
+    return core::Status::Error("the project does not validate: " + valid.message());
+  }
+  const auto& characters = project.scene.characters;
+  if (current_clip < -1 || current_clip >= static_cast<int>(project.clips.size())) {
+    return core::Status::Error("current_clip " + std::to_string(current_clip) +
+                               " is out of range (" + std::to_string(project.clips.size()) +
+                               " clips)");
+  }
+  if (selection.character >= static_cast<int>(characters.size()) ||
+      (selection.character >= 0 &&
+       (selection.joint < 0 ||
+        selection.joint >= characters[selection.character].skeleton.JointCount()))) {
+    return core::Status::Error("the selection (character " + std::to_string(selection.character) +
+                               ", joint " + std::to_string(selection.joint) + ") is out of range");
+  }
+  if (selected_node >= static_cast<int>(project.scene.nodes.size())) {
+    return core::Status::Error("selected_node " + std::to_string(selected_node) +
+                               " is out of range");
+  }
+  if (const core::Clip* clip = CurrentClip()) {
+    for (const core::KeyRef& r : selected_keys) {
+      if (r.channel < 0 || r.channel >= static_cast<int>(clip->channels.size()) || r.key < 0 ||
+          r.key >= clip->channels[r.channel].curve.KeyCount()) {
+        return core::Status::Error("a selected key (channel " + std::to_string(r.channel) +
+                                   ", key " + std::to_string(r.key) + ") is not in clip '" +
+                                   clip->name + "'");
+      }
+    }
+  } else if (!selected_keys.empty()) {
+    return core::Status::Error(std::to_string(selected_keys.size()) +
+                               " keys are selected with no current clip");
+  }
+  if (!(time >= TimeStart() - 1e-4f && time <= TimeEnd() + 1e-4f)) {
+    return core::Status::Error("the playhead " + std::to_string(time) + " s is outside [" +
+                               std::to_string(TimeStart()) + ", " + std::to_string(TimeEnd()) +
+                               "]");
+  }
+  return core::Status::Ok();
+}
+
 const core::Clip* EditorState::CurrentClip() const {
   return current_clip >= 0 && current_clip < static_cast<int>(project.clips.size())
              ? &project.clips[current_clip]

@@ -125,6 +125,10 @@ class EditorState {
   EditorPreferences preferences;
   std::string device_name;
   bool quit_requested = false;
+  // A UI script's monkey is running (ui/script/monkey.h): New, Open and Quit
+  // are refused, so undo can always walk back to the opened project, and the
+  // file dialog stays inside the folder it opened in.
+  bool monkey_active = false;
   // The global shortcuts: the editor dispatches them, menus show them.
   Keymap keymap = Keymap::Default();
   // Named screen points (ImGui pixels) published by panels while drawing
@@ -170,6 +174,12 @@ class EditorState {
   // The selected joint's DOFs, translations first; empty without a selection.
   std::vector<int> SelectedDofs() const;
   void ValidateKeySelection();
+  // What must hold between frames whatever the user did: the project
+  // validates; the current clip, selection, selected node, selected keys and
+  // playhead are in range. The error names the first broken one (the editor
+  // monkey checks it after every step). Poses are not checked: the next
+  // frame evaluates them anew.
+  core::Status CheckInvariants() const;
 
   // ---- time --------------------------------------------------------------------
   const core::Clip* CurrentClip() const;

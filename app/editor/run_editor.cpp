@@ -246,8 +246,12 @@ int RunEditor(int argc, char** argv) {
         ui::Rgba8Image image;
         glm::vec2 selected_pixel(-1.0f);
         window.NewFrame();
-        s = editor.Frame(std::min(dt, 0.1f), scripted ? &script : nullptr,
-                         capture_now ? &image : nullptr, &selected_pixel);
+        // A monkey run advances by a fixed step so that its seed replays exactly.
+        const float step = scripted && script.FixedFrameSeconds() > 0.0f
+                               ? script.FixedFrameSeconds()
+                               : std::min(dt, 0.1f);
+        s = editor.Frame(step, scripted ? &script : nullptr, capture_now ? &image : nullptr,
+                         &selected_pixel);
         if (!s) {
           std::fprintf(stderr, "kinevo: %s\n", s.message().c_str());
           exit_code = 1;

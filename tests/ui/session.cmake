@@ -6,12 +6,16 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 # kinevo_session(SCRIPT PASS|FAIL [EXTRA ARGS...]): runs `kinevo PROJECT
 # --script SCRIPT EXTRA...` in OUT_DIR. PASS fails the test unless kinevo
 # exits 0; FAIL unless it exits non-zero. Leaves session_stdout and
-# session_stderr in the caller's scope.
+# session_stderr in the caller's scope. SESSION_TIMEOUT (seconds, default 200)
+# bounds the run.
 function(kinevo_session script expect)
+  if(NOT SESSION_TIMEOUT)
+    set(SESSION_TIMEOUT 200)
+  endif()
   execute_process(
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${KINEVO} ${PROJECT} --script ${script} ${ARGN}
     WORKING_DIRECTORY ${OUT_DIR}
-    OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 200)
+    OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT ${SESSION_TIMEOUT})
   # In the ASan + UBSan tree a sanitizer report fails the test even when the
   # session is expected to exit non-zero.
   if(err MATCHES "ERROR: (Address|Leak)Sanitizer|runtime error: ")

@@ -224,6 +224,8 @@ void FileDialog::Open(FileDialogMode mode, std::string title, std::string folder
   std::snprintf(name_, sizeof(name_), "%s", file_name.c_str());
   std::error_code ec;
   if (folder.empty() || !fs::is_directory(folder, ec)) folder = fs::current_path(ec).string();
+  opened_in_ = Normal(folder).string();
+  folder_.clear();
   Navigate(folder);
   open_ = true;
   open_popup_ = true;
@@ -235,8 +237,20 @@ void FileDialog::Reopen() {
   open_popup_ = true;
 }
 
+namespace {
+// Whether `path` is `folder` or below it (both normalised).
+bool Inside(const std::string& path, const std::string& folder) {
+  const fs::path rel = fs::path(path).lexically_relative(folder);
+  return !rel.empty() && *rel.begin() != "..";
+}
+}  // namespace
+
 void FileDialog::Navigate(std::string folder) {
   folder = Normal(folder).string();
+  if (confined_ && !Inside(folder, opened_in_)) {
+    error_ = "the monkey stays in " + opened_in_;
+    return;
+  }
   core::Expected<std::vector<FolderEntry>> listed =
       ListFolder(folder, FileDialogExtensions(mode_), show_hidden_);
   if (!listed) {
@@ -266,6 +280,11 @@ bool FileDialog::Accept() {
     error_ = choice.message();
     return false;
   }
+  if (confined_ &&
+      !Inside(Normal(fs::path(choice->path).parent_path().string()).string(), opened_in_)) {
+    error_ = "the monkey stays in " + opened_in_;
+    return false;
+  }
   if (choice->exists && confirm_overwrite_ != choice->path) {
     confirm_overwrite_ = choice->path;
     return false;
@@ -276,6 +295,7 @@ bool FileDialog::Accept() {
 
 bool FileDialog::Draw(EditorState& s) {
   if (!open_) return false;
+  confined_ = s.monkey_active;
   // The title shows in the title bar; "###" keeps one popup id for every title.
   const std::string id = title_ + "###file_dialog";
   if (open_popup_) {

@@ -110,6 +110,10 @@ class FileDialog {
   FileDialogMode mode_ = FileDialogMode::kOpen;
   std::string title_;
   std::string folder_;
+  // While the editor monkey runs (EditorState::monkey_active) the dialog
+  // stays inside the folder it opened in: confined_ is that folder then.
+  std::string opened_in_;
+  bool confined_ = false;
   std::function<void()> extra_;
   std::vector<FolderEntry> entries_;
   std::string error_;

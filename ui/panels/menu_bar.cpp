@@ -165,6 +165,10 @@ std::string MenuBar::StartFolder(const EditorState& s) const {
 // ---- MenuBar: actions and "Save changes?" ------------------------------------------------
 
 void MenuBar::Guard(EditorState& s, Pending action, std::string path) {
+  if (s.monkey_active) {  // see EditorState::monkey_active
+    s.Log(action == Pending::kQuit ? "monkey: Quit refused" : "monkey: New / Open refused");
+    return;
+  }
   pending_ = action;
   pending_path_ = std::move(path);
   if (s.Dirty()) {

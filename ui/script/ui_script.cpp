@@ -17,8 +17,10 @@
 
 #include "core/curve/curve.h"
 #include "core/curve/curve_names.h"
+#include "core/project/project_io.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
+#include "ui/script/monkey.h"
 
 namespace kinevo::ui {
 
@@ -102,6 +104,73 @@ std::vector<std::string> NearAnchors(const std::map<std::string, glm::vec2>& anc
   return out;
 }
 
+UiScript::UiScript() = default;
+UiScript::~UiScript() = default;
+
+namespace {
+
+// Where two project texts first differ, with a little context, for
+// `assert_project` and the monkey's autosave check.
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  const size_t from = i < 40 ? 0 : i - 40;
+  return "they differ at character " + std::to_string(i) + ": '" + a.substr(from, 80) + "' vs '" +
+         b.substr(from, 80) + "'";
+}
+
+}  // namespace
+
+core::Status UiScript::MonkeyStep(EditorState& s) {
+  const std::string where =
+      "monkey seed " + std::to_string(monkey_seed_) + " step " + std::to_string(monkey_done_);
+  if (monkey_done_ > 0) {
+    if (core::Status ok = s.CheckInvariants(); !ok) {
+      return core::Status::Error(where + " (after '" + monkey_last_ + "'): " + ok.message());
+    }
+    // Every 500 steps: the autosave of this state must load back as it is.
+    if (monkey_done_ % 500 == 0) {
+      const std::string file = (std::filesystem::temp_directory_path() /
+                                ("kinevo-monkey-" + std::to_string(monkey_seed_) + ".kinevo"))
+                                   .string();
+      const std::string recovery = core::RecoveryPathFor(file);
+      core::Status saved = core::SaveRecovery(s.project, file);
+      core::Expected<core::Project> back =
+          saved ? core::LoadProject(recovery) : core::Expected<core::Project>(saved);
+      std::error_code ec;
+      std::filesystem::remove(recovery, ec);
+      if (!back)
+        return core::Status::Error(where + ": the autosave does not load: " + back.message());
+      const std::string now = core::ProjectToJson(s.project), loaded = core::ProjectToJson(*back);
+      if (now != loaded) {
+        return core::Status::Error(
+            where + ": the autosave loads as another project: " + FirstDifference(now, loaded));
+      }
+    }
+  }
+  if (monkey_done_ == monkey_steps_) {
+    std::printf("monkey: seed %llu, %lld steps, every invariant held\n",
+                static_cast<unsigned long long>(monkey_seed_),
+                static_cast<long long>(monkey_done_));
+    std::fflush(stdout);
+    monkey_.reset();
+    s.monkey_active = false;
+    return core::Status::Ok();
+  }
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  MonkeyAction action = monkey_->Next(glm::vec2(size.x, size.y), s.anchors);
+  monkey_last_ = std::move(action.description);
+  for (InputFrame& f : action.frames) pending_.push_back(std::move(f));
+  owns_mouse_ = true;
+  ++monkey_done_;
+  if (monkey_done_ % 1000 == 0) {
+    std::printf("monkey: %lld / %lld steps\n", static_cast<long long>(monkey_done_),
+                static_cast<long long>(monkey_steps_));
+    std::fflush(stdout);
+  }
+  return core::Status::Ok();
+}
+
 core::Status UiScript::Load(const std::string& file) {
   std::ifstream in(file);
   if (!in) return core::Status::Error("cannot read the script '" + file + "'");
@@ -127,6 +196,14 @@ core::Status UiScript::Step(EditorState& s, std::string* screenshot) {
     std::snprintf(seconds, sizeof(seconds), "%g", wait_seconds_);
     return core::Status::Error("wait_anchor: still waiting after " + std::string(seconds) + " s; " +
                                ResolveAnchor(s, name, &p).message());
+  }
+  if (pending_.empty() && monkey_) {
+    if (core::Status st = MonkeyStep(s); !st) {
+      monkey_.reset();
+      s.monkey_active = false;
+      return st;
+    }
+    if (pending_.empty()) return core::Status::Ok();  // it just finished
   }
   if (pending_.empty()) {
     if (next_ >= lines_.size()) return core::Status::Ok();
@@ -533,6 +610,43 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     pending_.push_back(f);  // the key / right button goes up, the left stays down
     f.buttons[0] = false;
     pending_.push_back(f);
+  } else if (cmd == "monkey") {  // monkey SEED STEPS: random input with invariants (monkey.h)
+    float seed = 0.0f, steps = 0.0f;
+    if (!(st = need(a, "a seed")) || !(st = need(b, "a step count")) || !(st = number(a, &seed)) ||
+        !(st = number(b, &steps))) {
+      return st;
+    }
+    if (!(seed >= 0.0f) || !(steps >= 1.0f) || steps > 1e7f) {
+      return core::Status::Error("monkey: expected a seed >= 0 and 1 to 10000000 steps");
+    }
+    monkey_seed_ = static_cast<uint64_t>(seed);
+    monkey_steps_ = static_cast<int64_t>(steps);
+    monkey_done_ = 0;
+    monkey_ = std::make_unique<Monkey>(monkey_seed_);
+    s.monkey_active = true;
+    // Keep every step, so undo can walk all the way back (a fresh document's
+    // history is empty, so nothing is lost by replacing it).
+    if (!s.undo.CanUndo() && !s.undo.CanRedo()) {
+      const bool clean = !s.Dirty();
+      s.undo = core::UndoStack(size_t{1} << 40);
+      if (clean) s.saved_revision = s.undo.revision();
+    }
+  } else if (cmd == "undo_all") {  // undo until nothing is left to undo; prints the count
+    int n = 0;
+    while (s.undo.CanUndo()) {
+      s.Undo();
+      ++n;
+    }
+    std::printf("undo_all: %d steps undone\n", n);
+  } else if (cmd == "assert_project") {  // the project equals the one in PATH, as saved
+    if (!(st = need(a, "a project file"))) return st;
+    core::Expected<core::Project> file = core::LoadProject(a);
+    if (!file) return core::Status::Error("assert_project: " + file.message());
+    const std::string want = core::ProjectToJson(*file), now = core::ProjectToJson(s.project);
+    if (want != now) {
+      return core::Status::Error("assert_project: the project is not '" + a +
+                                 "': " + FirstDifference(now, want));
+    }
   } else if (cmd == "assert_undo") {  // the undo stack holds N steps (undo and redo)
     if (!(st = need(a, "a step count")) || !(st = number(a, &v))) return st;
     if (s.undo.size() != static_cast<size_t>(v)) {

@@ -17,6 +17,7 @@
 #include <deque>
 #include <istream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,12 @@ core::Status ParseKeyChord(const std::string& text, KeyChord* chord, bool modifi
 std::vector<std::string> NearAnchors(const std::map<std::string, glm::vec2>& anchors,
                                      const std::string& name, size_t count = 5);
 
+class Monkey;  // ui/script/monkey.h
+
 class UiScript {
  public:
+  UiScript();
+  ~UiScript();
   // One frame of synthetic input.
   struct InputFrame {
     bool move = false;  // the mouse goes to `mouse` (else it stays)
@@ -59,7 +64,12 @@ class UiScript {
 
   // Reads the script; an unreadable file is an error naming it.
   core::Status Load(const std::string& file);
-  bool Done() const { return next_ >= lines_.size() && pending_.empty() && wait_anchor_.empty(); }
+  bool Done() const {
+    return next_ >= lines_.size() && pending_.empty() && wait_anchor_.empty() && !monkey_;
+  }
+  // > 0 while the frames must advance by a fixed step instead of the clock
+  // (during `monkey`, so that a seed replays exactly); 0 otherwise.
+  float FixedFrameSeconds() const { return monkey_ ? 1.0f / 60.0f : 0.0f; }
   // 1-based number of the line run last, for error messages.
   size_t LineNumber() const { return next_; }
   const std::string& file() const { return file_; }
@@ -88,6 +98,10 @@ class UiScript {
                          std::string* anchor) const;
   core::Status ResolveAnchor(const EditorState& s, const std::string& name, glm::vec2* p) const;
 
+  // `monkey SEED STEPS`: hands out the next random action when the last one
+  // is done, after checking the editor's invariants.
+  core::Status MonkeyStep(EditorState& s);
+
   std::string file_;
   std::vector<std::string> lines_;
   size_t next_ = 0;
@@ -103,6 +117,10 @@ class UiScript {
   std::string wait_anchor_;
   double wait_seconds_ = 0.0;
   std::chrono::steady_clock::time_point wait_deadline_;
+  std::unique_ptr<Monkey> monkey_;
+  uint64_t monkey_seed_ = 0;
+  int64_t monkey_steps_ = 0, monkey_done_ = 0;
+  std::string monkey_last_;  // the action just run, for the failure message
 };
 
 }  // namespace kinevo::ui

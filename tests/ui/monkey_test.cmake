@@ -1,0 +1,41 @@
+# ui.monkey: runs the editor monkey (`monkey SEED STEPS`, ui/script/monkey.h)
+# on a copy of the demo project under Xvfb, then undoes everything and checks
+# that the project is the one opened. A second run of the same seed must end
+# in the same project, byte for byte (a seed reproduces its run).
+# Variables: KINEVO, PROJECT, SCRIPT, OUT_DIR, SEED, STEPS; REPEAT=1 runs twice.
+include(${CMAKE_CURRENT_LIST_DIR}/session.cmake)
+if(NOT SESSION_TIMEOUT)
+  set(SESSION_TIMEOUT 600)  # a step is a few frames: about 0.2 s under ASan
+endif()
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR})
+configure_file(${PROJECT} ${OUT_DIR}/original.kinevo COPYONLY)
+file(READ ${SCRIPT} text)
+string(REPLACE "<SEED>" "${SEED}" text "${text}")
+string(REPLACE "<STEPS>" "${STEPS}" text "${text}")
+file(WRITE ${OUT_DIR}/monkey.script "${text}")
+
+function(monkey_run tag)
+  file(REMOVE_RECURSE ${OUT_DIR}/${tag})
+  file(MAKE_DIRECTORY ${OUT_DIR}/${tag})
+  configure_file(${OUT_DIR}/original.kinevo ${OUT_DIR}/${tag}/monkey.kinevo COPYONLY)
+  configure_file(${OUT_DIR}/original.kinevo ${OUT_DIR}/${tag}/original.kinevo COPYONLY)
+  set(PROJECT ${OUT_DIR}/${tag}/monkey.kinevo)
+  set(saved_dir ${OUT_DIR})
+  set(OUT_DIR ${OUT_DIR}/${tag})
+  kinevo_session(${saved_dir}/monkey.script PASS --preferences ${OUT_DIR}/preferences.json)
+  if(NOT session_stdout MATCHES "monkey: seed ${SEED}, ${STEPS} steps, every invariant held")
+    message(FATAL_ERROR "the monkey did not report its steps:\n${session_stdout}\n${session_stderr}")
+  endif()
+  message(STATUS "${tag}: ${session_stdout}")
+endfunction()
+
+monkey_run(first)
+if(REPEAT)
+  monkey_run(second)
+  file(READ ${OUT_DIR}/first/after.kinevo a)
+  file(READ ${OUT_DIR}/second/after.kinevo b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "seed ${SEED} ended in two different projects")
+  endif()
+endif()
