@@ -93,6 +93,9 @@ struct Editor::Impl {
         evolve ? renderer_->DrawFrame(evolve_.Views(fb.x, fb.y), ImGui::GetDrawData(), capture)
                : renderer_->DrawFrame(geometry, view_proj, state_.camera.Eye(), rect,
                                       ImGui::GetDrawData(), capture);
+    if (std::string change = renderer_->TakePresentChange(); !change.empty()) {
+      state_.LogError(change);
+    }
     state_.frame_ms.push_back(dt * 1000.0f);
     if (state_.frame_ms.size() > 120) state_.frame_ms.pop_front();
     return s;

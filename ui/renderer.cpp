@@ -47,6 +47,12 @@ const std::string& Renderer::present_note() const {
   return impl_->present_note_;
 }
 
+std::string Renderer::TakePresentChange() {
+  if (!impl_->present_changed_) return "";
+  impl_->present_changed_ = false;
+  return impl_->present_note_;
+}
+
 core::Status Renderer::DrawFrame(const SceneGeometry& geometry, const glm::mat4& view_proj,
                                  const glm::vec3& eye, const ViewportRect& rect, ImDrawData* ui,
                                  Rgba8Image* capture) {

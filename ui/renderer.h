@@ -83,12 +83,16 @@ class Renderer {
   void NewImGuiFrame();
   std::string DeviceName() const;
   // How frames reach the window: "x11-shm" (a CPU device drawing into an X11
-  // window, see ui/x11_shm_present.h), else the swapchain's present mode
+  // window, see ui/x11_shm_present.h; "x11-socket" once an X error made it
+  // give up shared memory), else the swapchain's present mode
   // "mailbox", "immediate" or "fifo"; "offscreen" without a window.
   std::string PresentModeName() const;
   // Why the X11 shared-memory path is not used, when it was considered and
   // refused ("" otherwise); the editor logs it.
   const std::string& present_note() const;
+  // A change of presentation mid-session (shared memory given up after an X
+  // error, see ui/x11_shm_present.h), once; "" otherwise. The editor logs it.
+  std::string TakePresentChange();
 
   // Renders the scene into `rect` and the ImGui draw data over everything,
   // then presents: through the swapchain at once, through X11 shared memory

@@ -51,13 +51,24 @@ class X11ShmPresenter {
   size_t buffer_bytes() const;
 
   // Blocks until the server has finished reading buffer k (its last Put), so
-  // it can be written again.
+  // it can be written again. An X error since the last call (the server
+  // dropped MIT-SHM or our segment, the window went away) never ends the
+  // process: the presenter then sends frames through the X socket instead
+  // (XPutImage from plain buffers, as Mesa's swapchain does here), and
+  // TakeFailure says so once.
   void WaitForServer(int k);
   // Asks the server to copy buffer k into the window; returns at once.
   void Put(int k);
+  // Why shared memory was given up, once ("" otherwise); the editor logs it.
+  std::string TakeFailure();
+  bool using_socket() const;
+  // For the test of a server that refuses our memory mid-session: the
+  // server detaches every segment, so the next Put fails there.
+  void DetachOnServerForTest();
+
+  struct Impl;  // public for the connection's error hook in the .cpp
 
  private:
-  struct Impl;
   explicit X11ShmPresenter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

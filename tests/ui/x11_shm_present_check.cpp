@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <unistd.h>
 #include <memory>
 #include <string>
 
@@ -54,10 +55,22 @@ int Channel(unsigned long pixel, unsigned long mask) {
   return static_cast<int>((pixel & mask) >> shift);
 }
 
+// Xvfb 21.1 hangs up on a few percent of connections made right after
+// another client disconnected (measured here: 25 % of bare connect /
+// disconnect loops, none with 20 ms between them), and these tests connect
+// and disconnect all the time: retry, a few milliseconds apart.
+Display* OpenDisplayRetrying(const char* name) {
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    if (Display* d = XOpenDisplay(name)) return d;
+    usleep(5000);
+  }
+  return nullptr;
+}
+
 // Counts the window's pixels that differ from Pattern(salt), read from the
 // server itself.
 int MismatchedPixels(GLFWwindow* window, int w, int h, int salt) {
-  Display* display = XOpenDisplay(DisplayString(glfwGetX11Display()));
+  Display* display = OpenDisplayRetrying(DisplayString(glfwGetX11Display()));
   if (display == nullptr) return -1;
   XImage* image = XGetImage(display, glfwGetX11Window(window), 0, 0, static_cast<unsigned>(w),
                             static_cast<unsigned>(h), AllPlanes, ZPixmap);
@@ -84,7 +97,13 @@ int MismatchedPixels(GLFWwindow* window, int w, int h, int salt) {
 class X11ShmPresentTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(glfwInit()) << "no X display: run under xvfb-run";
+    // See OpenDisplayRetrying: the last test's glfwTerminate just disconnected.
+    bool initialised = false;
+    for (int attempt = 0; attempt < 50 && !initialised; ++attempt) {
+      initialised = glfwInit() == GLFW_TRUE;
+      if (!initialised) usleep(5000);
+    }
+    ASSERT_TRUE(initialised) << "no X display: run under xvfb-run";
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
     window_ = glfwCreateWindow(kW, kH, "x11_shm_present_check", nullptr, nullptr);
@@ -139,6 +158,62 @@ TEST_F(X11ShmPresentTest, ResizeMakesBuffersOfTheNewSize) {
   presenter_->Put(2);
   presenter_->WaitForServer(2);
   EXPECT_EQ(MismatchedPixels(window_, kW / 2, kH / 2, 11), 0);
+}
+
+// A server that stops taking our shared memory mid-session (here: it was
+// told to detach every segment, so the next XShmPutImage is a BadShmSeg
+// error): the process lives on, the failure is said once, and the frames
+// after it reach the window through the X socket.
+TEST_F(X11ShmPresentTest, AnXErrorMidSessionFallsBackToTheSocketAndKeepsShowingFrames) {
+  ASSERT_TRUE(presenter_->Resize(kW, kH, 2));
+  Fill(*presenter_, 0, kW, kH, 3);
+  presenter_->Put(0);
+  presenter_->WaitForServer(0);
+  ASSERT_EQ(MismatchedPixels(window_, kW, kH, 3), 0);
+  EXPECT_TRUE(presenter_->TakeFailure().empty());
+
+  presenter_->DetachOnServerForTest();
+  presenter_->Put(1);            // refused by the server: an X error, not an exit
+  presenter_->WaitForServer(1);  // the error arrives with the round trip
+  EXPECT_TRUE(presenter_->using_socket());
+  const std::string failure = presenter_->TakeFailure();
+  EXPECT_NE(failure.find("X11 shared memory failed (X error"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("through the X socket"), std::string::npos) << failure;
+  EXPECT_TRUE(presenter_->TakeFailure().empty());  // said once
+
+  // The same buffers, now plain memory, reach the window.
+  EXPECT_EQ(presenter_->buffer_bytes(), static_cast<size_t>(kW) * kH * 4);
+  for (int k = 0; k < 2; ++k) {
+    Fill(*presenter_, k, kW, kH, 50 + k);
+    presenter_->WaitForServer(k);
+    presenter_->Put(k);
+    XSync(glfwGetX11Display(), False);
+    // The socket put reaches the server before our reading connection asks.
+    int bad = MismatchedPixels(window_, kW, kH, 50 + k);
+    for (int tries = 0; bad != 0 && tries < 20; ++tries)
+      bad = MismatchedPixels(window_, kW, kH, 50 + k);
+    EXPECT_EQ(bad, 0) << "buffer " << k;
+  }
+  // A resize keeps the socket path.
+  ASSERT_TRUE(presenter_->Resize(kW / 2, kH / 2, 2));
+  EXPECT_TRUE(presenter_->using_socket());
+  Fill(*presenter_, 0, kW / 2, kH / 2, 9);
+  presenter_->Put(0);
+  int bad = MismatchedPixels(window_, kW / 2, kH / 2, 9);
+  for (int tries = 0; bad != 0 && tries < 20; ++tries)
+    bad = MismatchedPixels(window_, kW / 2, kH / 2, 9);
+  EXPECT_EQ(bad, 0);
+}
+
+// GLFW 3.3 resets Xlib's global error handler to the default (which exits)
+// whenever it releases its own; our connection's errors must not reach it.
+TEST_F(X11ShmPresentTest, ErrorsSurviveTheDefaultGlobalHandler) {
+  XSetErrorHandler(nullptr);  // what glfw's _glfwReleaseErrorHandlerX11 does
+  ASSERT_TRUE(presenter_->Resize(kW, kH, 2));
+  presenter_->DetachOnServerForTest();
+  presenter_->Put(0);
+  presenter_->WaitForServer(0);  // with the default handler an error here would exit
+  EXPECT_TRUE(presenter_->using_socket());
 }
 
 }  // namespace

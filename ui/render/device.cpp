@@ -56,7 +56,7 @@ Renderer::Impl::~Impl() {
 
 std::string Renderer::Impl::PresentModeName() const {
   if (offscreen_) return "offscreen";
-  if (shm_) return "x11-shm";
+  if (shm_) return shm_->using_socket() ? "x11-socket" : "x11-shm";
   switch (present_mode_) {
     case VK_PRESENT_MODE_MAILBOX_KHR:
       return "mailbox";

@@ -164,6 +164,10 @@ core::Status Renderer::Impl::PresentPending() {
     // the shared buffer while the next frame is built and rasterised.
     const int k = static_cast<int>(pending_.image);
     shm_->WaitForServer(k);
+    if (std::string failure = shm_->TakeFailure(); !failure.empty()) {
+      present_note_ = failure;
+      present_changed_ = true;
+    }
     std::memcpy(shm_->buffer(k), frames_[k].frame_mapped, shm_->buffer_bytes());
     shm_->Put(k);
     return core::Status::Ok();

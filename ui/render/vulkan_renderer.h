@@ -136,6 +136,7 @@ struct Renderer::Impl {
   bool defer_present_ = false;
   std::unique_ptr<X11ShmPresenter> shm_;  // set: frames go to the window through MIT-SHM
   std::string present_note_;
+  bool present_changed_ = false;  // present_note_ changed mid-session (TakePresentChange)
 
   VkBuffer readback_buffer_ = VK_NULL_HANDLE;
   VkDeviceMemory readback_memory_ = VK_NULL_HANDLE;
