@@ -192,22 +192,19 @@ if(TARGET kinevo_ui AND TARGET kinevo)
   set_tests_properties(ui.teach PROPERTIES LABELS ui TIMEOUT 300)
   # The editor monkey (ui/script/monkey.h): random input with the editor's
   # invariants checked after every step, then undo back to the opened project.
-  # A short run here; `make monkey STEPS=N SEED=S` runs a long one.
-  add_test(NAME ui.monkey
-           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
-                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
-                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey.script
-                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_monkey -DSEED=1 -DSTEPS=300
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey_test.cmake)
-  set_tests_properties(ui.monkey PROPERTIES LABELS ui TIMEOUT 900)
+  # Short runs here; `make monkey STEPS=N SEED=S` runs a long one.
+  function(kinevo_add_monkey_test name seed steps repeat)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                     -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey.script
+                     -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name} -DSEED=${seed} -DSTEPS=${steps}
+                     -DREPEAT=${repeat} -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey_test.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 900)
+  endfunction()
+  kinevo_add_monkey_test(ui.monkey 1 300 0)
   # A seed replays its run: two runs of seed 5 end in the same project.
-  add_test(NAME ui.monkey_replay
-           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
-                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
-                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey.script
-                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_monkey_replay -DSEED=5 -DSTEPS=100
-                   -DREPEAT=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/monkey_test.cmake)
-  set_tests_properties(ui.monkey_replay PROPERTIES LABELS ui TIMEOUT 900)
+  kinevo_add_monkey_test(ui.monkey_replay 5 100 1)
 endif()
 
 # kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.
