@@ -52,7 +52,7 @@ export FUZZ_FLAGS="$FUZZ_FLAGS $(pkg-config --cflags kissfft-float eigen3)"
 libs="$(pkg-config --libs kissfft-float) -lpthread"
 
 # The newest header of the reached modules: a change to one rebuilds every object.
-newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui" -name '*.h' \
+newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui/preferences.h" -name '*.h' \
   -printf '%T@ %p\n' | sort -n | tail -1 | cut -d' ' -f2-)"
 todo=()
 core_objs=()
