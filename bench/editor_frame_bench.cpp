@@ -173,6 +173,34 @@ void BM_KinevoEvolveGrid(benchmark::State& state) {
   state.counters["job_frames"] = static_cast<double>(job.size());
 }
 
+// The MoGen workspace in supervise mode: bench/mogen_supervise.script learns
+// the walk, then supervises with the hips driven by the playing walk (the
+// generator steps at 30 Hz on the UI thread, Predict(30) for the ghosts on a
+// background job). median_ms / p95_ms are over the frames after the
+// script's `sleep 0.5` mark.
+void BM_KinevoMogenSupervise(benchmark::State& state) {
+  unsetenv("KINEVO_PRESENT");
+  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/mogen_supervise.script";
+  std::vector<float> supervise;
+  for (auto _ : state) {
+    const auto run = EditorFrameTimes(
+        state, {DemoProject(), "--size", "1280x720", "--script", script, "--frames", "1000000"},
+        "the MoGen script");
+    if (!run) return;
+    const std::vector<float>& ms = *run;
+    size_t mark = ms.size();
+    for (size_t i = 0; i < ms.size(); ++i) {
+      if (ms[i] > 400.0f) mark = i;
+    }
+    if (mark == ms.size()) {
+      state.SkipWithError("expected the script's 0.5 s mark in the frame times");
+      return;
+    }
+    supervise.assign(ms.begin() + static_cast<long>(mark) + 1, ms.end());
+  }
+  Report(state, supervise);
+}
+
 void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {
   for (auto _ : state) {
     g_shim = ExampleShim{};
@@ -223,6 +251,10 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark("BM_KinevoEvolveGrid", BM_KinevoEvolveGrid)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_KinevoMogenSupervise", BM_KinevoMogenSupervise)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

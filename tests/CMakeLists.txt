@@ -158,6 +158,16 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_evolve
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/evolve_script.cmake)
   set_tests_properties(ui.evolve PROPERTIES LABELS ui TIMEOUT 300)
+  # The MoGen mode: train on the walk, supervise (the hips driven by the clip,
+  # then by a gizmo drag), take over and give back, autopilot, record, undo
+  # (tests/ui/mogen.script).
+  add_test(NAME ui.mogen
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/mogen.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_mogen
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/mogen_script.cmake)
+  set_tests_properties(ui.mogen PROPERTIES LABELS ui TIMEOUT 300)
   # The start screen (no project on the command line) and outliner selection.
   add_test(NAME ui.start_screen
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

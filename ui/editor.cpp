@@ -13,11 +13,13 @@
 #include "imgui.h"
 #include "ui/backend/key_input.h"
 #include "ui/editor_state.h"
+#include "ui/mogen/mogen_workspace.h"
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
+#include "ui/panels/mogen/mogen_panel.h"
 #include "ui/panels/outliner.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
@@ -50,12 +52,15 @@ struct Editor::Impl {
     state_.EvaluatePoses();
     HandleShortcuts();
     evolve_.Poll(state_);
+    mogen_.Poll(state_, dt);  // after EvaluatePoses: the run replaces the character's pose
     menu_bar_.Draw(state_);
     menu_bar_.Tick(state_, ImGui::GetTime());
     outliner_.Draw(state_);
     const bool evolve = state_.workspace == Workspace::kEvolve;
     if (evolve) {
       evolve_.Draw(state_, dt);  // the setup, grid and history in place of the three below
+    } else if (state_.workspace == Workspace::kMogen) {
+      mogen_.Draw(state_);  // the setup and the plots in place of the inspector and timeline
     } else {
       inspector_.Draw(state_);
       timeline_.Draw(state_);
@@ -123,8 +128,8 @@ struct Editor::Impl {
     EditorState& s = state_;
     auto pressed = [&s](Action a) { return ActionPressed(s.keymap, a); };
     if (pressed(Action::kSwitchWorkspace)) {
-      // Two workspaces: Blender's next and previous keys both switch to the other.
-      s.workspace = s.workspace == Workspace::kLayout ? Workspace::kEvolve : Workspace::kLayout;
+      // The next workspace: Layout, Evolve, MoGen, Layout, ...
+      s.workspace = static_cast<Workspace>((static_cast<int>(s.workspace) + 1) % kWorkspaceCount);
     }
     // Keying, frame stepping and framing act on the Layout workspace's
     // viewport and timeline, which the Evolve workspace hides.
@@ -187,6 +192,7 @@ struct Editor::Impl {
   LearnPanel learn_;
   Viewport viewport_;
   EvolvePanel evolve_;
+  MogenPanel mogen_;
 };
 
 Editor::Editor(Renderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {}
@@ -202,9 +208,11 @@ void Editor::RequestClose() {
 }
 
 bool Editor::Busy() const {
-  // The Evolve grid's candidates play all the time.
+  // The Evolve grid's candidates play all the time; a MoGen run steps on
+  // its own clock.
   return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
-         impl_->state_.workspace == Workspace::kEvolve;
+         impl_->state_.workspace == Workspace::kEvolve ||
+         impl_->state_.mogen().mode() != MogenMode::kIdle;
 }
 
 void Editor::Shutdown() {

@@ -282,12 +282,18 @@ void EditorState::DeleteKeysAtFrame() {
 }  // namespace kinevo::ui
 
 #include "ui/evolve/evolve_workspace.h"
+#include "ui/mogen/mogen_workspace.h"
 
 namespace kinevo::ui {
 
 EvolveWorkspace& EditorState::evolve() {
   if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();
   return *evolve_;
+}
+
+MogenWorkspace& EditorState::mogen() {
+  if (mogen_ == nullptr) mogen_ = std::make_shared<MogenWorkspace>();
+  return *mogen_;
 }
 
 }  // namespace kinevo::ui

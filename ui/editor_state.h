@@ -25,6 +25,7 @@
 namespace kinevo::ui {
 
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
+class MogenWorkspace;   // ui/mogen/mogen_workspace.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -39,10 +40,12 @@ struct EditorLayout {
 };
 
 // The editor's workspaces, as Blender's tabs: Layout (viewport, inspector,
-// timeline) and Evolve (the grid of candidates, the evolution setup, the
-// history; ui/panels/evolve/evolve_panel.h). Switching keeps each one's state.
-enum class Workspace { kLayout, kEvolve };
-inline constexpr int kWorkspaceCount = 2;
+// timeline), Evolve (the grid of candidates, the evolution setup, the
+// history; ui/panels/evolve/evolve_panel.h) and MoGen (the viewport with the
+// draw-ahead ghosts, the driven / completed DOFs, the plots;
+// ui/panels/mogen/mogen_panel.h). Switching keeps each one's state.
+enum class Workspace { kLayout, kEvolve, kMogen };
+inline constexpr int kWorkspaceCount = 3;
 
 struct LogLine {
   std::string text;
@@ -149,6 +152,10 @@ class EditorState {
   // keep. Made on first use; it follows the project's evolution document
   // by itself (undo, redo, Open), so SetProject needs not touch it.
   EvolveWorkspace& evolve();
+  // ---- MoGen (ui/mogen/mogen_workspace.h) ----
+  // The MoGen mode: driven set, Train / Supervise / Autopilot, record. Made
+  // on first use; it follows project.extensions["mogen"] by itself.
+  MogenWorkspace& mogen();
 
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.
@@ -206,6 +213,7 @@ class EditorState {
   // shared_ptr: the workspace's type stays incomplete here (this header is
   // included everywhere; the workspace pulls in the session layer).
   std::shared_ptr<EvolveWorkspace> evolve_;
+  std::shared_ptr<MogenWorkspace> mogen_;
 };
 
 }  // namespace kinevo::ui

@@ -362,10 +362,11 @@ void MenuBar::Draw(EditorState& s) {
   }
 }
 
-// "Layout | Evolve" after the menus, as Blender's workspace tabs; the active
-// one highlighted. Anchors workspace:Layout and workspace:Evolve.
+// "Layout | Evolve | MoGen" after the menus, as Blender's workspace tabs; the
+// active one highlighted. Anchors workspace:Layout, workspace:Evolve and
+// workspace:MoGen.
 void MenuBar::DrawWorkspaceTabs(EditorState& s) {
-  static constexpr const char* kNames[kWorkspaceCount] = {"Layout", "Evolve"};
+  static constexpr const char* kNames[kWorkspaceCount] = {"Layout", "Evolve", "MoGen"};
   ImGui::SameLine(0.0f, 24.0f);
   for (int i = 0; i < kWorkspaceCount; ++i) {
     const bool active = static_cast<int>(s.workspace) == i;

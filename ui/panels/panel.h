@@ -4,6 +4,7 @@
 // and how it publishes named screen points for UI scripts.
 
 #include <string>
+#include <vector>
 
 #include "imgui.h"
 #include "ui/editor_state.h"
@@ -29,6 +30,28 @@ inline void PublishItemAnchor(EditorState& s, const std::string& name) {
 }
 inline void PublishAnchor(EditorState& s, const std::string& name, ImVec2 p) {
   s.anchors[name] = glm::vec2(p.x, p.y);
+}
+
+// A combo over `items` choosing `*value` by text; "" shown as `empty`.
+// Anchors: `anchor` on the combo, `anchor:ITEM` on each item while open.
+inline bool NameCombo(EditorState& s, const char* label, const std::string& anchor,
+                      const std::vector<std::string>& items, std::string* value,
+                      const char* empty = "(none)") {
+  bool changed = false;
+  const std::string shown = value->empty() ? empty : *value;
+  if (ImGui::BeginCombo(label, shown.c_str())) {
+    for (const std::string& item : items) {
+      const std::string text = item.empty() ? empty : item;
+      if (ImGui::Selectable(text.c_str(), item == *value)) {
+        changed = item != *value;
+        *value = item;
+      }
+      PublishItemAnchor(s, anchor + ":" + (item.empty() ? std::string("none") : item));
+    }
+    ImGui::EndCombo();
+  }
+  PublishItemAnchor(s, anchor);
+  return changed;
 }
 
 }  // namespace kinevo::ui

@@ -19,6 +19,7 @@
 #include "core/curve/curve_names.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
+#include "ui/mogen/mogen_workspace.h"
 
 namespace kinevo::ui {
 
@@ -366,10 +367,93 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
                                  " with " + std::to_string(r.ranking.size()) +
                                  " ranked, expected " + a + " with " + b);
     }
-  } else if (cmd == "assert_workspace") {  // layout or evolve
-    if (!(st = need(a, "layout or evolve"))) return st;
-    const std::string now = s.workspace == Workspace::kEvolve ? "evolve" : "layout";
+  } else if (cmd == "assert_workspace") {  // layout, evolve or mogen
+    if (!(st = need(a, "layout, evolve or mogen"))) return st;
+    const std::string now = s.workspace == Workspace::kEvolve  ? "evolve"
+                            : s.workspace == Workspace::kMogen ? "mogen"
+                                                               : "layout";
     if (now != a) return core::Status::Error("assert_workspace: " + now + ", expected " + a);
+  } else if (cmd == "assert_mogen") {  // mogen: the mode is MODE [with at least N run steps]
+    if (!(st = need(a, "idle, train, supervise or autopilot"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (a != MogenModeName(ws.mode())) {
+      return core::Status::Error("assert_mogen: " + std::string(MogenModeName(ws.mode())) +
+                                 ", expected " + a +
+                                 (ws.error().empty() ? "" : " (" + ws.error() + ")"));
+    }
+    if (in >> b) {
+      if (!(st = number(b, &v))) return st;
+      if (ws.run_steps() < static_cast<int64_t>(v)) {
+        return core::Status::Error("assert_mogen " + a + ": " + std::to_string(ws.run_steps()) +
+                                   " steps, expected at least " + b);
+      }
+    }
+    std::printf("mogen %s %lld steps, %d recorded, %zu ghosts\n", MogenModeName(ws.mode()),
+                static_cast<long long>(ws.run_steps()), ws.recorded_steps(),
+                s.overlays.ghosts.size());
+    std::fflush(stdout);
+  } else if (cmd == "assert_mogen_memory") {  // mogen: at least N steps learned
+    if (!(st = need(a, "a step count")) || !(st = number(a, &v))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (ws.trained_steps() < static_cast<int64_t>(v)) {
+      return core::Status::Error("assert_mogen_memory: " + std::to_string(ws.trained_steps()) +
+                                 " steps learned, expected at least " + a);
+    }
+  } else if (cmd == "assert_mogen_driven") {  // mogen: DOF is driven (1) or completed (0)
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "0 or 1"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (ws.character() < 0) return core::Status::Error("assert_mogen_driven: no character");
+    const int d =
+        s.project.scene.characters[static_cast<size_t>(ws.character())].skeleton.FindDof(a);
+    if (d < 0) return core::Status::Error("assert_mogen_driven: no DOF " + a);
+    const bool driven = ws.driven()[static_cast<size_t>(d)] != 0;
+    if (driven != (b != "0")) {
+      return core::Status::Error("assert_mogen_driven " + a + ": " +
+                                 (driven ? "driven" : "completed") + ", expected " +
+                                 (b != "0" ? "driven" : "completed"));
+    }
+  } else if (cmd == "assert_mogen_ghosts") {  // mogen: at least N ghosts drawn last frame
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    if (s.overlays.ghosts.size() < static_cast<size_t>(v)) {
+      return core::Status::Error(
+          "assert_mogen_ghosts: " + std::to_string(s.overlays.ghosts.size()) +
+          " ghosts, expected at least " + a);
+    }
+  } else if (cmd == "assert_mogen_record") {  // mogen: CLIP holds the last run, key for key
+    if (!(st = need(a, "a clip name"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    const int k = s.project.FindClip(a);
+    if (k < 0) return core::Status::Error("assert_mogen_record: no clip " + a);
+    const core::Clip& clip = s.project.clips[static_cast<size_t>(k)];
+    if (ws.character() < 0) return core::Status::Error("assert_mogen_record: no character");
+    const core::Skeleton& sk =
+        s.project.scene.characters[static_cast<size_t>(ws.character())].skeleton;
+    const int steps = ws.recorded_steps();
+    if (static_cast<int>(clip.channels.size()) != sk.DofCount()) {
+      return core::Status::Error("assert_mogen_record " + a + ": " +
+                                 std::to_string(clip.channels.size()) + " channels, expected " +
+                                 std::to_string(sk.DofCount()));
+    }
+    for (const core::Channel& ch : clip.channels) {
+      const int d = sk.FindDof(ch.target);
+      const auto& keys = ch.curve.keys();
+      if (d < 0 || static_cast<int>(keys.size()) != steps) {
+        return core::Status::Error("assert_mogen_record " + a + " " + ch.target + ": " +
+                                   std::to_string(keys.size()) + " keys, expected " +
+                                   std::to_string(steps) + " (one per step)");
+      }
+      for (int i = 0; i < steps; ++i) {
+        if (keys[static_cast<size_t>(i)].value != ws.recorded_pose(i)[static_cast<size_t>(d)]) {
+          return core::Status::Error("assert_mogen_record " + a + " " + ch.target + ": key " +
+                                     std::to_string(i) + " is not step " + std::to_string(i));
+        }
+      }
+    }
+    std::printf("mogen record %s: %d keys on each of %d DOFs\n", a.c_str(), steps, sk.DofCount());
+    std::fflush(stdout);
   } else if (cmd == "assert_value") {
     if (!(st = need(a, "a DOF name")) || !(st = need(b, "a value")) || !(st = number(b, &v)) ||
         !(st = dof_of(a, &dof))) {

@@ -315,6 +315,9 @@ TEST_F(UiScriptTest, AssertWorkspaceNamesTheOneShown) {
   s.workspace = Workspace::kEvolve;
   EXPECT_TRUE(Run("assert_workspace evolve"));
   EXPECT_EQ(Run("assert_workspace layout").message(), "assert_workspace: evolve, expected layout");
+  s.workspace = Workspace::kMogen;
+  EXPECT_TRUE(Run("assert_workspace mogen"));
+  EXPECT_EQ(Run("assert_workspace evolve").message(), "assert_workspace: mogen, expected evolve");
 }
 
 TEST_F(UiScriptTest, AssertEvolutionReadsTheSavedSessionsCurrentRecord) {

@@ -24,28 +24,6 @@ namespace {
 
 const ImVec4 kProblemColor(1.0f, 0.55f, 0.5f, 1.0f);
 
-// A combo over `items` choosing `*value` by text; "" shown as `empty`.
-// Anchors: `anchor` on the combo, `anchor:ITEM` on each item while open.
-bool NameCombo(EditorState& s, const char* label, const std::string& anchor,
-               const std::vector<std::string>& items, std::string* value,
-               const char* empty = "(none)") {
-  bool changed = false;
-  const std::string shown = value->empty() ? empty : *value;
-  if (ImGui::BeginCombo(label, shown.c_str())) {
-    for (const std::string& item : items) {
-      const std::string text = item.empty() ? empty : item;
-      if (ImGui::Selectable(text.c_str(), item == *value)) {
-        changed = item != *value;
-        *value = item;
-      }
-      PublishItemAnchor(s, anchor + ":" + (item.empty() ? std::string("none") : item));
-    }
-    ImGui::EndCombo();
-  }
-  PublishItemAnchor(s, anchor);
-  return changed;
-}
-
 const core::Character* FindCharacter(const core::Project& p, const std::string& name) {
   for (const core::Character& c : p.scene.characters) {
     if (c.name == name) return &c;
