@@ -376,5 +376,48 @@ TEST_F(MogenWorkspaceTest, DrawAheadGhostsAreThePredictedSecond) {
   EXPECT_LT(sum / n * 57.29577951308232, 1.0);
 }
 
+TEST_F(MogenWorkspaceTest, SectionsCoverEveryDofOnce) {
+  std::vector<int> seen(static_cast<size_t>(skeleton().DofCount()), 0);
+  for (const MogenWorkspace::Section& section : ws().sections()) {
+    for (int d : section.dofs) ++seen[static_cast<size_t>(d)];
+  }
+  for (int d = 0; d < skeleton().DofCount(); ++d) {
+    EXPECT_EQ(seen[static_cast<size_t>(d)], 1) << skeleton().dof(d).name;
+  }
+  EXPECT_EQ(ws().sections().back().name, "other");  // the root's ground-plane DOFs
+}
+
+TEST_F(MogenWorkspaceTest, PresetsDriveTheNamedJoints) {
+  ASSERT_TRUE(ws().ApplyPreset(state_, "hips + right arm"));
+  EXPECT_EQ(ws().driven()[static_cast<size_t>(Dof("hips.tx"))], 1);
+  EXPECT_EQ(ws().driven()[static_cast<size_t>(Dof("r_elbow.rx"))], 1);
+  EXPECT_EQ(ws().driven()[static_cast<size_t>(Dof("l_elbow.rx"))], 0);
+  EXPECT_EQ(ws().driven()[static_cast<size_t>(Dof("l_knee.rx"))], 0);
+  EXPECT_EQ(state_.undo.UndoLabel(), "MoGen drives hips + right arm");
+  EXPECT_FALSE(ws().ApplyPreset(state_, "tail"));
+  EXPECT_EQ(ws().error(), "MoGen: no preset \"tail\"");
+}
+
+TEST_F(MogenWorkspaceTest, GhostsStandApartSideways) {
+  Train();
+  ws().set_ghost_spread(0.5f);
+  ASSERT_TRUE(ws().Start(state_, MogenMode::kAutopilot));
+  for (int k = 0; k < 20; ++k) ws().Advance(state_, WalkPose(0.0), kDt);
+  ws().FinishPrediction();
+  state_.overlays.Clear();
+  ws().Advance(state_, WalkPose(0.0), 0.0f);
+  // Five ahead, then the trail of three (6, 12, 18 steps back).
+  ASSERT_EQ(state_.overlays.ghosts.size(), 8u);
+  const size_t x = static_cast<size_t>(Dof("hips.tx"));
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_FLOAT_EQ(state_.overlays.ghosts[i].pose[x], ws().ahead()[i][x] + 0.5f * (i + 1));
+  }
+  const int n = ws().recorded_steps();
+  for (size_t i = 0; i < 3; ++i) {
+    const std::vector<float>& past = ws().recorded_pose(n - 1 - 6 * static_cast<int>(i + 1));
+    EXPECT_FLOAT_EQ(state_.overlays.ghosts[5 + i].pose[x], past[x] - 0.5f * (i + 1));
+  }
+}
+
 }  // namespace
 }  // namespace kinevo::ui
