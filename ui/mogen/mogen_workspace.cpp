@@ -103,13 +103,17 @@ bool MogenWorkspace::Fail(EditorState& state, std::string message) {
 
 // ---- the document -----------------------------------------------------------
 
-void MogenWorkspace::ResetSetup(EditorState& state) {
+void MogenWorkspace::ResetSetup(EditorState& state, int character) {
   const auto& characters = state.project.scene.characters;
   character_ = characters.empty() ? -1 : 0;
-  // The character the first clip animates: the one an animator trains.
-  for (size_t c = 0; !state.project.clips.empty() && c < characters.size(); ++c) {
-    if (characters[c].name == state.project.clips.front().character) {
-      character_ = static_cast<int>(c);
+  if (character >= 0 && character < static_cast<int>(characters.size())) {
+    character_ = character;
+  } else {
+    // The character the first clip animates: the one an animator trains.
+    for (size_t c = 0; !state.project.clips.empty() && c < characters.size(); ++c) {
+      if (characters[c].name == state.project.clips.front().character) {
+        character_ = static_cast<int>(c);
+      }
     }
   }
   completer_ = "mogen";
@@ -165,10 +169,10 @@ void MogenWorkspace::Sync(EditorState& state) {
   synced_serial_ = state.project_serial;
   synced_text_ = now;
   error_.clear();
-  ResetSetup(state);
+  ResetSetup(state, -1);
   if (now.empty()) return;
   if (core::Status s = Load(state, now); !s) {
-    ResetSetup(state);
+    ResetSetup(state, -1);
     error_ = s.message();
     state.LogError(s.message());
   }
@@ -296,19 +300,9 @@ bool MogenWorkspace::SetCharacter(EditorState& state, int character) {
   Stop(state);
   // A new character starts over: its own channels, no memory.
   const std::string completer = completer_;
-  ResetSetup(state);
-  character_ = character;
-  const core::Character& ch = characters[static_cast<size_t>(character)];
-  character_name_ = ch.name;
-  layout_ = lm::ChannelsFor(ch.skeleton);
-  dof_names_ = DofNames(ch.skeleton);
-  driven_.assign(static_cast<size_t>(ch.skeleton.DofCount()), 0);
-  for (int d = 0; d < ch.skeleton.DofCount(); ++d) {
-    if (ch.skeleton.dof(d).joint == 0) driven_[static_cast<size_t>(d)] = 1;
-  }
-  sections_ = SectionsOf(ch.skeleton, ch.name);
+  ResetSetup(state, character);
   completer_ = completer;
-  return Commit(state, "MoGen character " + ch.name, false);
+  return Commit(state, "MoGen character " + character_name_, false);
 }
 
 bool MogenWorkspace::SetDriven(EditorState& state, const std::vector<int>& dofs, bool drive,
@@ -562,7 +556,7 @@ void MogenWorkspace::Advance(EditorState& state, const std::vector<float>& input
   // rounding still make the step.
   int steps = 0;
   while (accumulator_ + 1e-9 >= kStep && steps < kMaxStepsPerFrame) {
-    StepOnce(state, input);
+    StepOnce(input);
     accumulator_ = std::max(0.0, accumulator_ - kStep);
     ++steps;
   }
@@ -576,8 +570,7 @@ void MogenWorkspace::Advance(EditorState& state, const std::vector<float>& input
   Show(state, input);
 }
 
-void MogenWorkspace::StepOnce(EditorState& state, const std::vector<float>& input) {
-  (void)state;
+void MogenWorkspace::StepOnce(const std::vector<float>& input) {
   const size_t n = input.size();
   DimFrame(input, last_in_, dim_);
   std::vector<float> pose(n);

@@ -187,14 +187,16 @@ class MogenWorkspace {
 
  private:
   const learn::mogen::Generator* PlotGenerator() const;
-  void ResetSetup(EditorState& state);
+  // The setup of a fresh character (-1: the one the first clip animates):
+  // the hips driven, no memory.
+  void ResetSetup(EditorState& state, int character);
   bool Commit(EditorState& state, std::string label, bool with_new_memory);
   std::string DocumentText(bool with_new_memory) const;
   core::Status Load(EditorState& state, const std::string& text);
   std::unique_ptr<learn::mogen::Completer> MakeRunCompleter(std::string* why) const;
   void DimFrame(const std::vector<float>& pose, const std::vector<float>& before,
                 std::vector<float>& out) const;
-  void StepOnce(EditorState& state, const std::vector<float>& input);
+  void StepOnce(const std::vector<float>& input);
   void StartPrediction();
   void TakePrediction();
   void AheadFromPrediction();  // predict_frames_ -> ahead_

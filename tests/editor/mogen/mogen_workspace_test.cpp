@@ -376,6 +376,24 @@ TEST_F(MogenWorkspaceTest, DrawAheadGhostsAreThePredictedSecond) {
   EXPECT_LT(sum / n * 57.29577951308232, 1.0);
 }
 
+TEST_F(MogenWorkspaceTest, AnotherCharacterStartsEmptyAndUndoBringsTheFirstBack) {
+  Train();
+  ASSERT_TRUE(ws().SetCompleter(state_, "nearest"));
+  ASSERT_TRUE(ws().SetCharacter(state_, 1));
+  EXPECT_EQ(state_.undo.UndoLabel(), "MoGen character walker");
+  EXPECT_FALSE(ws().has_memory());
+  EXPECT_EQ(ws().completer(), "nearest");
+  const core::Skeleton& walker = state_.project.scene.characters[1].skeleton;
+  ASSERT_EQ(ws().driven().size(), static_cast<size_t>(walker.DofCount()));
+  for (int d = 0; d < walker.DofCount(); ++d) {
+    EXPECT_EQ(ws().driven()[static_cast<size_t>(d)], walker.dof(d).joint == 0 ? 1 : 0);
+  }
+  state_.Undo();
+  ws().Sync(state_);
+  EXPECT_EQ(ws().character(), 0);
+  EXPECT_TRUE(ws().has_memory());
+}
+
 TEST_F(MogenWorkspaceTest, SectionsCoverEveryDofOnce) {
   std::vector<int> seen(static_cast<size_t>(skeleton().DofCount()), 0);
   for (const MogenWorkspace::Section& section : ws().sections()) {
