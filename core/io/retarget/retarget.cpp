@@ -3,65 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/gltf/key_reduction.h"
 #include "core/base/atomic_file.h"
+#include "core/io/retarget/rig_map.h"
 
 namespace kinevo::core {
 namespace {
 
 // Far below what an animator sees: keys this close to a straight line are dropped.
 constexpr float kKeyTolerance = 1e-5f;
-
-std::string Canonical(std::string_view name) {
-  const size_t colon = name.find_last_of(':');
-  if (colon != std::string_view::npos) name.remove_prefix(colon + 1);
-  std::string out;
-  for (char c : name) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (out.rfind("mixamorig_", 0) == 0) out = out.substr(10);
-  return out;
-}
-
-struct Candidates {
-  std::string target;
-  std::vector<std::string> sources;  // canonical names, in priority order
-};
-
-// Upper arms come before shoulders, so that CMU 3ds Max's "LeftShoulder" (an
-// upper arm) is taken as one when "LeftArm" is absent, and cgspeed's and
-// Mixamo's "LeftShoulder" (a clavicle) as the shoulder otherwise.
-const std::vector<Candidates>& DefaultCandidates() {
-  static const std::vector<Candidates> kList = [] {
-    std::vector<Candidates> list = {
-        {"hips", {"hips", "pelvis", "root"}},
-        {"spine", {"lowerback", "spine", "spine_01", "spine1"}},
-        {"chest", {"spine2", "spine1", "chest2", "chest", "spine_03", "spine_02", "upperchest"}},
-        {"neck", {"neck", "lowerneck", "neck1", "neck_01"}},
-        {"head", {"head"}},
-    };
-    for (const std::string ch : {"l", "r"}) {
-      const std::string s = ch == "l" ? "left" : "right";
-      list.push_back({ch + "_upper_arm",
-                      {s + "arm", s + "uparm", "upperarm_" + ch, s + "upperarm", s + "shoulder"}});
-      list.push_back(
-          {ch + "_shoulder", {s + "collar", s + "shoulder", "clavicle_" + ch, s + "clavicle"}});
-      list.push_back(
-          {ch + "_elbow", {s + "forearm", s + "elbow", "lowerarm_" + ch, s + "lowerarm"}});
-      list.push_back({ch + "_wrist", {s + "hand", s + "wrist", "hand_" + ch}});
-      list.push_back(
-          {ch + "_thigh", {s + "upleg", s + "hip", "thigh_" + ch, s + "thigh", s + "upperleg"}});
-      list.push_back(
-          {ch + "_knee", {s + "leg", s + "knee", "calf_" + ch, s + "shin", s + "lowerleg"}});
-      list.push_back({ch + "_ankle", {s + "foot", s + "ankle", "foot_" + ch}});
-      list.push_back({ch + "_toe", {s + "toebase", s + "toe", "ball_" + ch, s + "toes"}});
-    }
-    return list;
-  }();
-  return kList;
-}
 
 glm::quat RotationBetween(const glm::vec3& from, const glm::vec3& to) {
   const glm::vec3 a = glm::normalize(from), b = glm::normalize(to);
@@ -85,21 +38,8 @@ glm::quat RotationOf(const glm::mat4& m) {
 }  // namespace
 
 JointMap DefaultJointMap(const Skeleton& source, const Skeleton& target) {
-  JointMap map;
-  std::map<std::string, std::string> source_by_canonical;
-  for (const Joint& j : source.Joints()) source_by_canonical.emplace(Canonical(j.name), j.name);
-  std::set<std::string> used;
-  for (const Candidates& c : DefaultCandidates()) {
-    if (target.FindJoint(c.target) < 0) continue;
-    for (const std::string& candidate : c.sources) {
-      auto it = source_by_canonical.find(candidate);
-      if (it == source_by_canonical.end() || used.count(it->second)) continue;
-      map[c.target] = it->second;
-      used.insert(it->second);
-      break;
-    }
-  }
-  return map;
+  Expected<AutoJointMap> map = AutoMap(source, target);
+  return map ? map->ToJointMap() : JointMap{};
 }
 
 Expected<JointMap> ParseJointMap(std::string_view json, const std::string& name) {
@@ -148,7 +88,12 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
     src_of[tj] = sj;
     ++mapped;
   }
-  if (mapped == 0) return Status::Error("retarget: the joint map maps no joint");
+  if (mapped == 0) {
+    return Status::Error(
+        "retarget: the joint map maps no joint; give one by hand (kinevo-cli import --retarget "
+        "CHARACTER --map MAP.json, {\"target joint\": \"source joint\", ...}, or the Import "
+        "dialog's table)");
+  }
   Expected<BakedClip> baked = Bake(source_clip, source);
   if (!baked.ok()) return Status::Error("retarget: " + baked.message());
 
@@ -157,12 +102,36 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
   const std::vector<glm::mat4> t_rest = target.Forward(t_rest_pose);
   auto pos = [](const glm::mat4& m) { return glm::vec3(m[3]); };
 
-  // 1. Facing.
-  glm::quat facing(1, 0, 0, 0);
+  // 0. Up: the source's spine direction (the source of the target's highest
+  // mapped joint minus that of its lowest, at rest) snapped to an axis; U
+  // turns it onto the target's +Y.
+  glm::quat up_turn(1, 0, 0, 0);
+  {
+    int hi = -1, lo = -1;
+    for (int j = 0; j < tn; ++j) {
+      if (src_of[j] < 0) continue;
+      if (hi < 0 || t_rest[j][3].y > t_rest[hi][3].y) hi = j;
+      if (lo < 0 || t_rest[j][3].y < t_rest[lo][3].y) lo = j;
+    }
+    if (hi >= 0 && lo >= 0 && hi != lo) {
+      const glm::vec3 d = pos(s_rest[src_of[hi]]) - pos(s_rest[src_of[lo]]);
+      if (glm::length(d) > 1e-6f) {
+        int axis = 0;
+        for (int a = 1; a < 3; ++a) {
+          if (std::abs(d[a]) > std::abs(d[axis])) axis = a;
+        }
+        glm::vec3 up(0.0f);
+        up[axis] = d[axis] >= 0.0f ? 1.0f : -1.0f;
+        up_turn = RotationBetween(up, glm::vec3(0, 1, 0));
+      }
+    }
+  }
+  // 1. Facing, after U.
+  glm::quat facing = up_turn;
   if (options.align_facing) {
     const int tl = target.FindJoint("l_thigh"), tr = target.FindJoint("r_thigh");
     if (tl >= 0 && tr >= 0 && src_of[tl] >= 0 && src_of[tr] >= 0) {
-      glm::vec3 ls = pos(s_rest[src_of[tl]]) - pos(s_rest[src_of[tr]]);
+      glm::vec3 ls = up_turn * (pos(s_rest[src_of[tl]]) - pos(s_rest[src_of[tr]]));
       glm::vec3 lt = pos(t_rest[tl]) - pos(t_rest[tr]);
       ls.y = lt.y = 0.0f;
       if (glm::length(ls) > 1e-6f && glm::length(lt) > 1e-6f) {
@@ -171,7 +140,7 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
             std::acos(std::clamp(glm::dot(glm::normalize(ls), glm::normalize(lt)), -1.0f, 1.0f));
         const glm::quat a = glm::angleAxis(angle, glm::vec3(0, 1, 0));
         const glm::quat b = glm::angleAxis(-angle, glm::vec3(0, 1, 0));
-        facing = glm::dot(a * ls, lt) >= glm::dot(b * ls, lt) ? a : b;
+        facing = (glm::dot(a * ls, lt) >= glm::dot(b * ls, lt) ? a : b) * up_turn;
       }
     }
   }
@@ -208,11 +177,32 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
   const int sroot = src_of[troot] >= 0 ? src_of[troot] : 0;
   float height_ratio = 1.0f;
   if (options.scale_root_motion) {
-    float t_low = INFINITY, s_low = INFINITY;
-    for (const glm::mat4& m : t_rest) t_low = std::min(t_low, m[3].y);
-    for (const glm::mat4& m : s_rest) s_low = std::min(s_low, m[3].y);
-    const float hs = pos(s_rest[sroot]).y - s_low, ht = pos(t_rest[troot]).y - t_low;
-    if (hs > 1e-4f && ht > 1e-4f) height_ratio = ht / hs;
+    // Leg length (thigh to knee to ankle, both sides, rest-pose independent)
+    // where the map has the legs; else the roots' heights above their lowest
+    // joints along the up axis.
+    float lt = 0.0f, ls = 0.0f;
+    for (const char* side : {"l_", "r_"}) {
+      const int th = target.FindJoint(std::string(side) + "thigh");
+      const int kn = target.FindJoint(std::string(side) + "knee");
+      const int an = target.FindJoint(std::string(side) + "ankle");
+      if (th < 0 || kn < 0 || an < 0 || src_of[th] < 0 || src_of[kn] < 0 || src_of[an] < 0) {
+        lt = ls = 0.0f;
+        break;
+      }
+      lt += glm::length(pos(t_rest[kn]) - pos(t_rest[th])) +
+            glm::length(pos(t_rest[an]) - pos(t_rest[kn]));
+      ls += glm::length(pos(s_rest[src_of[kn]]) - pos(s_rest[src_of[th]])) +
+            glm::length(pos(s_rest[src_of[an]]) - pos(s_rest[src_of[kn]]));
+    }
+    if (lt > 1e-4f && ls > 1e-6f) {
+      height_ratio = lt / ls;
+    } else {
+      float t_low = INFINITY, s_low = INFINITY;
+      for (const glm::mat4& m : t_rest) t_low = std::min(t_low, m[3].y);
+      for (const glm::mat4& m : s_rest) s_low = std::min(s_low, (up_turn * pos(m)).y);
+      const float hs = (up_turn * pos(s_rest[sroot])).y - s_low, ht = pos(t_rest[troot]).y - t_low;
+      if (hs > 1e-6f && ht > 1e-4f) height_ratio = ht / hs;
+    }
   }
   glm::vec3 s_start(0.0f);
   if (baked->frame_count() > 0) s_start = pos(source.Forward(baked->Pose(0))[sroot]);

@@ -3,9 +3,13 @@
 // joint names.
 //
 // Method (per frame, per mapped target joint j with source joint s(j)):
-//   1. Facing: C is the turn about +Y that takes the source's left direction
-//      at rest (its left thigh minus its right thigh, in the ground plane) to
-//      the target's; the whole source motion is seen through C.
+//   0. Up: the source's up axis is its spine direction at rest (the source of
+//      the target's highest mapped joint minus that of its lowest, snapped to
+//      a signed axis), so Z-up captures come in standing; U turns it to +Y.
+//   1. Facing: C is U followed by the turn about +Y that takes the source's
+//      left direction at rest (its left thigh minus its right thigh, in the
+//      ground plane) to the target's; the whole source motion is seen
+//      through C.
 //   2. Rest alignment: A_j is the shortest rotation taking the target bone
 //      (j to its first mapped descendant) onto the source bone at rest, so a
 //      T-pose capture drives an arms-down character correctly.
@@ -16,11 +20,14 @@
 //   4. DOFs: the joint's local rotation (relative to its parent as actually
 //      reached) is expressed in its Euler order nearest to the previous frame
 //      (continuous), locked axes are dropped and values clamped to the limits.
-//   5. The root moves as the source root does from its first frame (through
-//      C), scaled by the ratio of the roots' rest heights above their lowest
-//      joints: the first frame is taken to stand at the target's rest height
-//      (captures' rest poses often float at the origin).
-// Both skeletons are taken as Y up; foot contact is not enforced (no IK).
+//   5. The root moves as the source hips do from their first frame (through
+//      C), scaled by the ratio of the leg lengths (thigh to knee to ankle,
+//      where l_thigh / l_knee / l_ankle and the r_ side are mapped; else the
+//      roots' rest heights above their lowest joints): the first frame is
+//      taken to stand at the target's rest height (captures' rest poses
+//      often float at the origin). Units cancel in the ratio, so cm, m and
+//      inch captures give the same motion.
+// The target is taken as Y up; foot contact is not enforced (no IK).
 #pragma once
 
 #include <map>
@@ -36,12 +43,9 @@ namespace kinevo::core {
 // Target joint name -> source joint name.
 using JointMap = std::map<std::string, std::string>;
 
-// The default map onto Kinevo's humanoid names ("hips", "spine", "chest",
-// "neck", "head", "l_shoulder", "l_upper_arm", "l_elbow", "l_wrist",
-// "l_thigh", "l_knee", "l_ankle", "l_toe" and the r_ side) from the names
-// common in CMU (cgspeed and 3ds Max releases), Mixamo ("mixamorig:"
-// prefixes) and Unreal-style rigs. Only joints present in both skeletons are
-// mapped; names compare case-insensitively, ignoring a "namespace:" prefix.
+// The automatic map (core/io/retarget/rig_map.h, AutoMap) without its
+// confidences; empty when AutoMap refuses the rig (RetargetClip then says
+// the map maps no joint). Callers that report or may refuse call AutoMap.
 JointMap DefaultJointMap(const Skeleton& source, const Skeleton& target);
 
 // A user map: a JSON object {"target joint": "source joint", ...}. Errors name

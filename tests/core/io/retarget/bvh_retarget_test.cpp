@@ -7,6 +7,7 @@
 #include "core/io/bvh/bvh_import.h"
 #include "core/io/retarget/retarget.h"
 #include "core/skeleton/skeleton_builder.h"
+#include "support/test_humanoid.h"
 
 namespace kinevo::core {
 namespace {
@@ -14,50 +15,7 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 const std::string kData = KINEVO_TEST_DATA_DIR;
 
-// A humanoid with the bundled one's names and proportions (arms hanging, Y
-// up, facing +Z, left = +X), three rotations on every joint.
-Skeleton Humanoid() {
-  SkeletonBuilder s_builder;
-  const std::vector<DofSpec> rot = {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}};
-  std::vector<DofSpec> root = {{DofKind::kTranslateX, -100, 100, 0},
-                               {DofKind::kTranslateY, -100, 100, 0},
-                               {DofKind::kTranslateZ, -100, 100, 0}};
-  root.insert(root.end(), rot.begin(), rot.end());
-  const glm::quat id(1, 0, 0, 0);
-  const int hips = s_builder.AddJoint("hips", -1, {0, 0.98f, 0}, id, RotationOrder::kZXY, root);
-  const int spine = s_builder.AddJoint("spine", hips, {0, 0.10f, 0}, id, RotationOrder::kZXY, rot);
-  const int chest = s_builder.AddJoint("chest", spine, {0, 0.17f, 0}, id, RotationOrder::kZXY, rot);
-  const int neck = s_builder.AddJoint("neck", chest, {0, 0.24f, 0}, id, RotationOrder::kZXY, rot);
-  const int head =
-      s_builder.AddJoint("head", neck, {0, 0.10f, 0.01f}, id, RotationOrder::kZXY, rot);
-  s_builder.AddJoint("head_top", head, {0, 0.16f, 0}, id, RotationOrder::kXYZ, {});
-  for (float side : {1.0f, -1.0f}) {
-    const std::string p = side > 0 ? "l_" : "r_";
-    const int sh = s_builder.AddJoint(p + "shoulder", chest, {side * 0.03f, 0.19f, 0}, id,
-                                      RotationOrder::kYZX, rot);
-    const int ua =
-        s_builder.AddJoint(p + "upper_arm", sh, {side * 0.15f, 0, 0}, id, RotationOrder::kYZX, rot);
-    const int el =
-        s_builder.AddJoint(p + "elbow", ua, {0, -0.31f, 0}, id, RotationOrder::kYZX, rot);
-    const int wr =
-        s_builder.AddJoint(p + "wrist", el, {0, -0.26f, 0}, id, RotationOrder::kYZX, rot);
-    s_builder.AddJoint(p + "hand_tip", wr, {0, -0.19f, 0}, id, RotationOrder::kXYZ, {});
-  }
-  for (float side : {1.0f, -1.0f}) {
-    const std::string p = side > 0 ? "l_" : "r_";
-    const int th = s_builder.AddJoint(p + "thigh", hips, {side * 0.09f, -0.03f, 0}, id,
-                                      RotationOrder::kYZX, rot);
-    const int kn = s_builder.AddJoint(p + "knee", th, {0, -0.44f, 0}, id, RotationOrder::kYZX, rot);
-    const int an =
-        s_builder.AddJoint(p + "ankle", kn, {0, -0.43f, 0}, id, RotationOrder::kYZX, rot);
-    const int toe =
-        s_builder.AddJoint(p + "toe", an, {0, -0.06f, 0.13f}, id, RotationOrder::kYZX, rot);
-    s_builder.AddJoint(p + "toe_tip", toe, {0, -0.02f, 0.07f}, id, RotationOrder::kXYZ, {});
-  }
-  Skeleton s = s_builder.Build().value();
-  EXPECT_TRUE(s.Validate().ok()) << s.Validate().message();
-  return s;
-}
+using testing::Humanoid;
 
 TEST(BvhRetarget, DefaultMapCoversCmuCgspeedNames) {
   Expected<ImportResult> r = ImportBvh(kData + "/bvh/cmu/cmu_02_01_walk.bvh");
@@ -101,7 +59,7 @@ TEST(BvhRetarget, DefaultMapReadsCmuMaxNamesWhereLeftShoulderIsTheUpperArm) {
   EXPECT_EQ(map.size(), 21u);
 }
 
-TEST(BvhRetarget, DefaultMapStripsMixamoPrefixes) {
+TEST(BvhRetarget, DefaultMapIsEmptyWhenTheRigHasOneLeg) {
   SkeletonBuilder m_builder;
   const glm::quat id(1, 0, 0, 0);
   int p = m_builder.AddJoint("mixamorig:Hips", -1, {0, 1, 0}, id, RotationOrder::kXYZ, {});
@@ -111,13 +69,7 @@ TEST(BvhRetarget, DefaultMapStripsMixamoPrefixes) {
   }
   m_builder.AddJoint("mixamorig:LeftUpLeg", 0, {0.1f, 0, 0}, id, RotationOrder::kXYZ, {});
   Skeleton m = m_builder.Build().value();
-  const JointMap map = DefaultJointMap(m, Humanoid());
-  EXPECT_EQ(map.at("hips"), "mixamorig:Hips");
-  EXPECT_EQ(map.at("spine"), "mixamorig:Spine");
-  EXPECT_EQ(map.at("chest"), "mixamorig:Spine2");
-  EXPECT_EQ(map.at("head"), "mixamorig:Head");
-  EXPECT_EQ(map.at("l_thigh"), "mixamorig:LeftUpLeg");
-  EXPECT_EQ(map.count("l_knee"), 0u);
+  EXPECT_TRUE(DefaultJointMap(m, Humanoid()).empty());
 }
 
 TEST(BvhRetarget, UserJsonMapsAreCheckedWithPaths) {
@@ -209,7 +161,7 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
     EXPECT_LT(g[h.FindJoint("l_ankle")][3].y, g[h.FindJoint("l_knee")][3].y) << f;
   }
   EXPECT_GT(knee_hi - knee_lo, 30.0f * kPi / 180.0f);  // the knee bends through the stride
-  // The humanoid travels as far as the capture's hips, scaled by hip height.
+  // The humanoid travels as far as the capture's hips.
   const std::vector<glm::mat4> s0 = src.Forward(s->Pose(0)),
                                s1 = src.Forward(s->Pose(s->frame_count() - 1));
   const std::vector<glm::mat4> t0 = h.Forward(b->Pose(0)),
@@ -217,10 +169,16 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
   auto ground = [](const glm::mat4& a, const glm::mat4& c) {
     return glm::length(glm::vec2(c[3].x - a[3].x, c[3].z - a[3].z));
   };
+  // Scaled by leg length (thigh to knee to ankle): 0.44 + 0.43 m on the humanoid.
   const std::vector<glm::mat4> rest = src.Forward(src.DefaultPose());
-  float lowest = 0.0f;
-  for (const glm::mat4& m : rest) lowest = std::min(lowest, m[3].y);
-  const float ratio = 0.98f / (rest[0][3].y - lowest);
+  float source_legs = 0.0f;
+  for (const char* side : {"Left", "Right"}) {
+    const glm::vec3 th(rest[src.FindJoint(std::string(side) + "UpLeg")][3]);
+    const glm::vec3 kn(rest[src.FindJoint(std::string(side) + "Leg")][3]);
+    const glm::vec3 an(rest[src.FindJoint(std::string(side) + "Foot")][3]);
+    source_legs += glm::length(kn - th) + glm::length(an - kn);
+  }
+  const float ratio = 2.0f * (0.44f + 0.43f) / source_legs;
   EXPECT_NEAR(ground(t0[0], t1[0]), ground(s0[0], s1[0]) * ratio, 1e-3f);
   EXPECT_GT(ground(t0[0], t1[0]), 1.0f);
 }
