@@ -163,9 +163,19 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
         }
       }
     }
-    if (child < 0) continue;
-    const glm::vec3 dt = pos(t_rest[child]) - pos(t_rest[j]);
-    const glm::vec3 ds = facing * (pos(s_rest[src_of[child]]) - pos(s_rest[src_of[j]]));
+    glm::vec3 dt(0.0f), ds(0.0f);
+    if (child >= 0) {
+      dt = pos(t_rest[child]) - pos(t_rest[j]);
+      ds = facing * (pos(s_rest[src_of[child]]) - pos(s_rest[src_of[j]]));
+    } else {
+      // No mapped joint below (a foot whose toes were skipped as digits):
+      // align the bones to the first child on each side, so the foot still
+      // points where the capture's does.
+      const std::vector<int> tc = target.Children(j), sc = source.Children(src_of[j]);
+      if (tc.empty() || sc.empty()) continue;
+      dt = pos(t_rest[tc[0]]) - pos(t_rest[j]);
+      ds = facing * (pos(s_rest[sc[0]]) - pos(s_rest[src_of[j]]));
+    }
     if (glm::length(dt) > 1e-6f && glm::length(ds) > 1e-6f) align[j] = RotationBetween(dt, ds);
   }
 
