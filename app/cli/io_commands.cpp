@@ -2,12 +2,16 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "app/cli/cli_args.h"
 #include "core/io/gltf/gltf_export.h"
+#include "core/base/atomic_file.h"
 #include "core/io/retarget/retarget.h"
+#include "core/io/retarget/rig_map.h"
 #include "core/project/project_io.h"
 #include "session/import/import_command.h"
 
@@ -91,8 +95,59 @@ int RunExportCommand(Args args) {
   return 0;
 }
 
+namespace {
+
+// "target <- source  confidence  reason" per entry, then what stayed
+// unmapped and the overall confidence.
+void PrintMapping(const session::ImportMapping& m, const core::JointMap& user_map,
+                  const std::string& onto) {
+  if (!m.refusal.empty()) {
+    std::printf("automatic map refused (%s); using --map alone\n", m.refusal.c_str());
+  }
+  std::printf("joint map %s -> %s (target <- source, confidence):\n", m.source_character.c_str(),
+              onto.c_str());
+  std::map<std::string, const core::JointMapEntry*> automatic;
+  for (const core::JointMapEntry& e : m.automatic.entries) automatic[e.target] = &e;
+  for (const std::string& t : m.target_joints) {
+    auto it = m.map.find(t);
+    if (it == m.map.end()) continue;
+    if (user_map.count(t)) {
+      std::printf("  %-14s <- %-28s  --map\n", t.c_str(), it->second.c_str());
+    } else {
+      const core::JointMapEntry* e = automatic.at(t);
+      std::printf("  %-14s <- %-28s  %.2f  %s\n", t.c_str(), it->second.c_str(), e->confidence,
+                  e->reason.c_str());
+    }
+  }
+  auto list = [](const char* what, const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+    std::printf("%s (%zu): %s\n", what, names.size(), names.empty() ? "none" : text.c_str());
+  };
+  std::vector<std::string> unmapped_target;
+  for (const std::string& t : m.target_joints) {
+    if (!m.map.count(t)) unmapped_target.push_back(t);
+  }
+  std::set<std::string> used;
+  for (const auto& [t, s] : m.map) used.insert(s);
+  std::vector<std::string> unmapped_source;
+  for (const std::string& s : m.automatic.unmapped_source) {
+    if (!used.count(s)) unmapped_source.push_back(s);
+  }
+  list("unmapped target joints (kept at rest)", unmapped_target);
+  list("unmapped source joints", unmapped_source);
+  std::printf("skipped source joints (twist, finger, toe digit, facial, end): %zu\n",
+              m.automatic.skipped_source.size());
+  if (m.refusal.empty()) {
+    std::printf("overall confidence: %.2f (1 = every joint mapped by name and hierarchy)\n",
+                m.automatic.confidence);
+  }
+}
+
+}  // namespace
+
 int RunImportCommand(Args args) {
-  std::string input, into, out, retarget, map_path;
+  std::string input, into, out, retarget, map_path, write_map;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -104,6 +159,8 @@ int RunImportCommand(Args args) {
       retarget = args[++i];
     } else if (a == "--map" && has_value) {
       map_path = args[++i];
+    } else if (a == "--write-map" && has_value) {
+      write_map = args[++i];
     } else if (!a.empty() && a[0] != '-' && input.empty()) {
       input = a;
     } else {
@@ -115,6 +172,8 @@ int RunImportCommand(Args args) {
   if (out.empty()) return Fail("import", "missing -o OUT.kinevo");
   if (!map_path.empty() && retarget.empty())
     return Fail("import", "--map needs --retarget CHARACTER");
+  if (!write_map.empty() && retarget.empty())
+    return Fail("import", "--write-map needs --retarget CHARACTER");
 
   core::Project project;
   if (!into.empty()) {
@@ -131,11 +190,27 @@ int RunImportCommand(Args args) {
                                 ": no character named '" + retarget + "' to retarget onto");
     }
     options.onto_character = retarget;
+    core::JointMap user_map;
     if (!map_path.empty()) {
-      auto user_map = core::LoadJointMap(map_path);
-      if (!user_map.ok()) return Fail("import", user_map.message());
-      options.joint_map = std::move(user_map).value();
+      auto loaded_map = core::LoadJointMap(map_path);
+      if (!loaded_map.ok()) return Fail("import", loaded_map.message());
+      user_map = std::move(loaded_map).value();
     }
+    auto mapping = session::MapImport(project, input, retarget, user_map);
+    if (!mapping.ok()) return Fail("import", mapping.message());
+    if (!mapping->refusal.empty() && user_map.empty()) return Fail("import", mapping->refusal);
+    PrintMapping(*mapping, user_map, retarget);
+    if (!write_map.empty()) {
+      if (core::Status s =
+              core::WriteFileAtomic(write_map, core::JointMapToJson(mapping->map), false);
+          !s.ok()) {
+        return Fail("import", s.message());
+      }
+      std::printf("wrote the joint map to %s (edit it, then import with --map)\n",
+                  write_map.c_str());
+    }
+    options.joint_map = mapping->map;
+    options.auto_map = false;
   }
   std::vector<std::string> warnings;
   auto command = session::BuildImportCommand(project, input, options, &warnings);

@@ -10,7 +10,8 @@ namespace kinevo::app {
 
 // kinevo-cli export PROJECT (--clip NAME ... | --all) -o FILE.glb|FILE.gltf
 int RunExportCommand(std::span<const std::string_view> args);
-// kinevo-cli import FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json]] -o OUT.kinevo
+// kinevo-cli import FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json]
+//                  [--write-map MAP.json]] -o OUT.kinevo
 int RunImportCommand(std::span<const std::string_view> args);
 
 }  // namespace kinevo::app

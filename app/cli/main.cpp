@@ -96,12 +96,17 @@ constexpr Subcommand kSubcommands[] = {
      "  --embed             .gltf only: embed the buffer instead of FILE.bin\n"
      "  --no-mesh           nodes, skin and animations only",
      kinevo::app::RunExportCommand},
-    {"import", "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json]] -o OUT.kinevo",
+    {"import",
+     "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json] [--write-map MAP.json]] -o "
+     "OUT.kinevo",
      "import glTF / GLB skins and animations, or a BVH capture",
      "Adds the file's characters and clips to PROJECT (or to a new project) and\n"
      "saves the result to OUT. With --retarget, the clips are retargeted onto the\n"
-     "project's CHARACTER by joint name (the default CMU / Mixamo map, or MAP.json:\n"
-     "{\"target joint\": \"source joint\"}) instead of adding the source skeleton.",
+     "project's CHARACTER instead of adding the source skeleton, by the automatic\n"
+     "joint map (names of any common rig convention, the hierarchy and the rest\n"
+     "pose; docs/RETARGETING.md), which is printed with its confidences. MAP.json\n"
+     "({\"target joint\": \"source joint\"}) overrides any entry; --write-map saves\n"
+     "the map in use for editing.",
      kinevo::app::RunImportCommand},
 #ifdef KINEVO_HAVE_UI
     {"render", "PROJECT --clip NAME --frames A-B -o out/frame_####.png|.exr",
@@ -152,8 +157,7 @@ constexpr Subcommand kSubcommands[] = {
      "or PROJECT.kinevo (all its clips). --start / --end cut a window (seconds).\n"
      "--character PROJECT:NAME gives the skeleton when the model's is not bundled.",
      kinevo::app::RunClassifyCommand},
-    {"mogen", "train|complete|eval ...",
-     "train, run and measure the MoGen motion generator",
+    {"mogen", "train|complete|eval ...", "train, run and measure the MoGen motion generator",
      "train: learns from each CAPTURE (BVH / glTF retargeted onto the bundled humanoid or\n"
      "  --character PROJECT:NAME, or PROJECT.kinevo:CLIP) with every DOF driven; writes\n"
      "  MEMORY (JSON). --rule copy|velocity|blend, --paper (the paper's rules as written).\n"

@@ -8,6 +8,7 @@
 
 #include "core/io/bvh/bvh_import.h"
 #include "core/io/gltf/gltf_import.h"
+#include "core/io/retarget/rig_map.h"
 #include "core/base/unique_name.h"
 
 namespace kinevo::session {
@@ -66,15 +67,70 @@ std::unique_ptr<core::Command> AddCharacterCommand(
   return std::make_unique<AddCharacter>(std::move(name), std::move(skeleton), placement);
 }
 
+namespace {
+
+core::Expected<core::ImportResult> ImportFile(const std::string& file) {
+  return HasExtension(file, ".bvh") ? core::ImportBvh(file)
+         : HasExtension(file, ".gltf") || HasExtension(file, ".glb")
+             ? core::ImportGltf(file)
+             : core::Expected<core::ImportResult>(core::Status::Error(
+                   file + ": unknown file type (expected .gltf, .glb or .bvh)"));
+}
+
+// The automatic map with `overrides` laid over it; when the rig is refused,
+// the overrides alone, or the refusal when there are none.
+core::Expected<core::JointMap> ResolveMap(const core::Skeleton& source,
+                                          const core::Skeleton& target,
+                                          const core::JointMap& overrides, bool auto_map) {
+  if (!auto_map) return overrides;
+  core::Expected<core::AutoJointMap> automatic = core::AutoMap(source, target);
+  if (!automatic) {
+    if (!overrides.empty()) return overrides;
+    return automatic.status();
+  }
+  core::JointMap map = automatic->ToJointMap();
+  for (const auto& [t, s] : overrides) map[t] = s;
+  return map;
+}
+
+}  // namespace
+
+core::Expected<ImportMapping> MapImport(const core::Project& project, const std::string& file,
+                                        const std::string& onto_character,
+                                        const core::JointMap& overrides) {
+  const int target = project.scene.FindCharacter(onto_character);
+  if (target < 0) {
+    return core::Status::Error("Import " + FileName(file) + ": the project has no character '" +
+                               onto_character + "' to retarget onto");
+  }
+  core::Expected<core::ImportResult> imported = ImportFile(file);
+  if (!imported) return imported.status();
+  if (imported->characters.empty())
+    return core::Status::Error(file + ": the file holds no skeleton");
+  const core::ImportedCharacter& source = imported->characters[0];
+  const core::Skeleton& target_skeleton = project.scene.characters[target].skeleton;
+  ImportMapping out;
+  out.source_character = source.name;
+  for (const core::Joint& j : source.skeleton.Joints()) out.source_joints.push_back(j.name);
+  for (const core::Joint& j : target_skeleton.Joints()) {
+    if (j.rotation_dof[0] >= 0 || j.rotation_dof[1] >= 0 || j.rotation_dof[2] >= 0)
+      out.target_joints.push_back(j.name);
+  }
+  core::Expected<core::AutoJointMap> automatic = core::AutoMap(source.skeleton, target_skeleton);
+  if (automatic) {
+    out.automatic = std::move(automatic).value();
+    out.map = out.automatic.ToJointMap();
+  } else {
+    out.refusal = file + ": " + automatic.message();
+  }
+  for (const auto& [t, s] : overrides) out.map[t] = s;
+  return out;
+}
+
 core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     const core::Project& project, const std::string& file, const ImportOptions& options,
     std::vector<std::string>* warnings) {
-  core::Expected<core::ImportResult> imported =
-      HasExtension(file, ".bvh") ? core::ImportBvh(file)
-      : HasExtension(file, ".gltf") || HasExtension(file, ".glb")
-          ? core::ImportGltf(file)
-          : core::Expected<core::ImportResult>(
-                core::Status::Error(file + ": unknown file type (expected .gltf, .glb or .bvh)"));
+  core::Expected<core::ImportResult> imported = ImportFile(file);
   if (!imported) return imported.status();
   if (warnings != nullptr) {
     warnings->insert(warnings->end(), imported->warnings.begin(), imported->warnings.end());
@@ -100,10 +156,11 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
       if (source < 0)
         return core::Status::Error(file + ": clip '" + clip.name + "' has no skeleton");
       const core::Skeleton& source_skeleton = imported->characters[source].skeleton;
-      core::Expected<core::Clip> r = core::RetargetClip(
-          clip, source_skeleton, target_skeleton, onto,
-          options.joint_map.empty() ? core::DefaultJointMap(source_skeleton, target_skeleton)
-                                    : options.joint_map);
+      core::Expected<core::JointMap> map =
+          ResolveMap(source_skeleton, target_skeleton, options.joint_map, options.auto_map);
+      if (!map) return core::Status::Error(file + ": " + map.message());
+      core::Expected<core::Clip> r =
+          core::RetargetClip(clip, source_skeleton, target_skeleton, onto, *map);
       if (!r) return core::Status::Error(file + ": " + r.message());
       core::Clip c = std::move(r).value();
       c.name = core::UniqueName(c.name, clip_names);

@@ -17,6 +17,7 @@
 #include "core/command/command.h"
 #include "core/io/retarget/imported_motion.h"
 #include "core/io/retarget/retarget.h"
+#include "core/io/retarget/rig_map.h"
 #include "core/project/project.h"
 #include "core/skeleton/skeleton.h"
 
@@ -26,9 +27,13 @@ struct ImportOptions {
   // A character of the project that every clip is retargeted onto; empty:
   // the file's characters are added as new characters with their clips.
   std::string onto_character;
-  // With onto_character: target joint -> source joint (core::LoadJointMap).
-  // Empty: each clip's core::DefaultJointMap(source skeleton, target skeleton).
+  // With onto_character: target joint -> source joint (core::LoadJointMap),
+  // entries that override the automatic map's (core::AutoMap) for each
+  // clip's skeleton; a rig the automatic map refuses takes this map alone.
+  // Empty: the automatic map, and its refusal is the import's error.
   core::JointMap joint_map;
+  // Off: `joint_map` is the whole map (the Import dialog's edited table).
+  bool auto_map = true;
   // Whether a file without animation is an error ("the file holds no
   // animation"). The editor has nothing to add then; the CLI may import a
   // bare skeleton as a character.
@@ -47,6 +52,22 @@ struct ImportOptions {
 core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     const core::Project& project, const std::string& file, const ImportOptions& options,
     std::vector<std::string>* warnings = nullptr);
+
+// What retargeting `file` onto `onto_character` would map, for the CLI to
+// print and the Import dialog to show as an editable table: the automatic
+// map of the file's first character (with its confidences and unmapped
+// lists), `overrides` laid over it, and the source's joint names.
+struct ImportMapping {
+  std::string source_character;
+  std::vector<std::string> source_joints;  // in skeleton order
+  std::vector<std::string> target_joints;  // the target's joints with rotation DOFs
+  core::AutoJointMap automatic;            // empty entries when `refusal` is set
+  std::string refusal;                     // AutoMap's message when it refused the rig
+  core::JointMap map;                      // automatic, then the overrides
+};
+core::Expected<ImportMapping> MapImport(const core::Project& project, const std::string& file,
+                                        const std::string& onto_character,
+                                        const core::JointMap& overrides = {});
 
 // Adds a character (a top-level node + `skeleton`) named `name`, at
 // `placement` when given, else 1.5 m along +X per character already in the

@@ -304,11 +304,6 @@ struct LimbPick {
   std::string reason[4];
 };
 
-const char* Ordinal(int i) {
-  static const char* const k[] = {"", "1st", "2nd", "3rd", "4th"};
-  return i >= 1 && i <= 4 ? k[i] : "next";
-}
-
 // Places the four parts of a limb along `chain`. Structure: the two longest
 // consecutive bones start at index i*, the thigh (upper arm) is chain[i*],
 // the next parts follow, the clavicle precedes. Names win where they claim
@@ -385,16 +380,15 @@ LimbPick PlaceLimb(const Rig& rig, const std::vector<int>& chain, bool arm) {
       }
       if (k >= 0) {
         pick.confidence[r] = 0.7f;
-        if (arm && r == 0) {
-          pick.reason[r] = "hierarchy: the bone before the upper arm";
-        } else {
-          pick.reason[r] = std::string("hierarchy: ") +
-                           (r - offset == 0   ? "the first of the two longest "
-                            : r - offset == 1 ? "the second of the two longest "
-                                              : std::string(Ordinal(r - offset + 1)) +
-                                                    " joint from the longest ") +
-                           (arm ? "arm bones" : "leg bones");
-        }
+        static const char* const kArmWhy[4] = {
+            "hierarchy: the joint before the upper arm", "hierarchy: two joints above the hand",
+            "hierarchy: the hand's parent",
+            "hierarchy: the arm's last long bone (fingers skipped)"};
+        static const char* const kLegWhy[4] = {"hierarchy: the first of the two longest leg bones",
+                                               "hierarchy: the second of the two longest leg bones",
+                                               "hierarchy: the joint after the shin",
+                                               "hierarchy: the joint after the foot"};
+        pick.reason[r] = arm ? kArmWhy[r] : kLegWhy[r];
       }
     }
     if (k < 0) continue;

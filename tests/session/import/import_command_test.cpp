@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "assets/characters/humanoid.h"
@@ -101,6 +102,7 @@ TEST(Import, AUserJointMapDrivesOnlyTheJointsItNames) {
   auto by_default = BuildImportCommand(p, kWalkBvh, Onto("humanoid"));
   ImportOptions options = Onto("humanoid");
   options.joint_map = {{"hips", "Hips"}};  // target joint -> source joint
+  options.auto_map = false;                // the whole map, as the Import dialog's table
   auto by_map = BuildImportCommand(p, kWalkBvh, options);
   ASSERT_TRUE(by_default.ok()) << by_default.message();
   ASSERT_TRUE(by_map.ok()) << by_map.message();
@@ -110,6 +112,50 @@ TEST(Import, AUserJointMapDrivesOnlyTheJointsItNames) {
   // Only the hips (root translation and rotation) are mapped.
   EXPECT_LT(b.clips.back().channels.size(), a.clips.back().channels.size());
   EXPECT_GT(b.clips.back().channels.size(), 0u);
+}
+
+TEST(Import, ARigWithoutLegsIsRefusedSayingHowToGiveAMap) {
+  const std::string snake = ::testing::TempDir() + "/rigmap_snake.bvh";
+  {
+    FILE* f = std::fopen(snake.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 1 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+        " JOINT Spine\n {\n  OFFSET 0 0.3 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "  End Site\n  {\n   OFFSET 0 0.3 0\n  }\n }\n}\nMOTION\nFrames: 1\n"
+        "Frame Time: 0.033\n0 0 0 0 0 0\n",
+        f);
+    std::fclose(f);
+  }
+  auto command = BuildImportCommand(Demo(), snake, Onto("humanoid"));
+  ASSERT_FALSE(command.ok());
+  EXPECT_EQ(command.message().rfind(snake + ": the source skeleton: no recognisable legs", 0), 0u)
+      << command.message();
+  EXPECT_NE(command.message().find("--map MAP.json"), std::string::npos);
+  // A map given by hand imports it.
+  ImportOptions options = Onto("humanoid");
+  options.joint_map = {{"hips", "Hips"}, {"spine", "Spine"}};
+  EXPECT_TRUE(BuildImportCommand(Demo(), snake, options).ok());
+}
+
+TEST(Import, MapImportShowsTheAutomaticMapWithUserEntriesLaidOver) {
+  const std::string cc = kData + "/rigs/reallusion_cc.bvh";
+  auto plain = MapImport(Demo(), cc, "humanoid");
+  ASSERT_TRUE(plain.ok()) << plain.message();
+  EXPECT_TRUE(plain->refusal.empty());
+  EXPECT_EQ(plain->map.at("l_knee"), "CC_Base_L_Calf");
+  EXPECT_EQ(plain->map.size(), 21u);
+  EXPECT_FLOAT_EQ(plain->automatic.confidence, 1.0f);
+  EXPECT_EQ(plain->source_joints.front(), "RL_BoneRoot");
+  auto over = MapImport(Demo(), cc, "humanoid", {{"l_knee", "CC_Base_L_Thigh"}});
+  ASSERT_TRUE(over.ok());
+  EXPECT_EQ(over->map.at("l_knee"), "CC_Base_L_Thigh");
+  EXPECT_EQ(over->map.at("r_knee"), "CC_Base_R_Calf");
+  // An override reaches the import: the left knee now follows the thigh.
+  ImportOptions options = Onto("humanoid");
+  options.joint_map = {{"l_knee", "CC_Base_L_Thigh"}};
+  EXPECT_TRUE(BuildImportCommand(Demo(), cc, options).ok());
+  EXPECT_FALSE(MapImport(Demo(), cc, "robot").ok());
 }
 
 TEST(Import, AGlbAddsItsCharacterAndEveryClipUndoably) {
