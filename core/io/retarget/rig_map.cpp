@@ -366,7 +366,8 @@ LimbPick PlaceLimb(const Rig& rig, const std::vector<int>& chain, bool arm) {
     } else {
       // Unnamed: the structural place, or right after the previous part.
       k = prev >= 0 ? std::max(prev + 1, structural) : structural;
-      if (prev >= 0 && k != prev + 1 && rig.names[chain[prev + 1]].part == Part::kNone)
+      if (prev >= 0 && prev + 1 < n && k != prev + 1 &&
+          rig.names[chain[prev + 1]].part == Part::kNone)
         k = prev + 1;
       if (k < 0 || k >= n || k <= prev) k = -1;
       if (k >= 0) {
@@ -549,14 +550,27 @@ Expected<RigRoles> FindRigRoles(const Skeleton& skeleton) {
   std::vector<int> spine_path;
   int chest = -1;
   {
-    int cur = spine_branch;
+    int cur = spine_branch, two_way = -1;
+    std::vector<int> two_way_path;
     while (true) {
       const std::vector<int> major = rig.Major(cur, kChestFraction);
       if (major.size() >= 3) {
         chest = cur;
         break;
       }
-      if (major.empty()) break;
+      if (major.size() == 2 && two_way < 0) {
+        two_way = cur;
+        two_way_path = spine_path;
+      }
+      if (major.empty()) {
+        // No three-way split: a rig with arms and no neck (Kinevo's walker)
+        // has its arms at the first two-way split.
+        if (two_way >= 0) {
+          chest = two_way;
+          spine_path = two_way_path;
+        }
+        break;
+      }
       spine_path.push_back(cur);
       int next = major[0];
       for (int m : major) {

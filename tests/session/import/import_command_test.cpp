@@ -9,6 +9,8 @@
 #include <string>
 
 #include "assets/characters/humanoid.h"
+#include "assets/characters/walker.h"
+#include "core/io/bvh/bvh_import.h"
 #include "core/io/gltf/gltf_export.h"
 #include "core/project/project_io.h"
 #include "support/undo_redo.h"
@@ -156,6 +158,19 @@ TEST(Import, MapImportShowsTheAutomaticMapWithUserEntriesLaidOver) {
   options.joint_map = {{"l_knee", "CC_Base_L_Thigh"}};
   EXPECT_TRUE(BuildImportCommand(Demo(), cc, options).ok());
   EXPECT_FALSE(MapImport(Demo(), cc, "robot").ok());
+}
+
+TEST(Import, TheAutomaticMapFindsTheWalkersArmsAndLegs) {
+  // The walker has no neck and no clavicles: its arms leave the chest alone.
+  auto r = core::ImportBvh(kWalkBvh);
+  ASSERT_TRUE(r.ok());
+  auto map = core::AutoMap(r->characters[0].skeleton, assets::MakeWalker());
+  ASSERT_TRUE(map.ok()) << map.message();
+  const core::JointMap expected = {
+      {"hips", "Hips"},         {"l_upper_arm", "LeftArm"}, {"r_upper_arm", "RightArm"},
+      {"l_thigh", "LeftUpLeg"}, {"r_thigh", "RightUpLeg"},  {"l_knee", "LeftLeg"},
+      {"r_knee", "RightLeg"},   {"l_ankle", "LeftFoot"},    {"r_ankle", "RightFoot"}};
+  EXPECT_EQ(map->ToJointMap(), expected);
 }
 
 TEST(Import, AGlbAddsItsCharacterAndEveryClipUndoably) {

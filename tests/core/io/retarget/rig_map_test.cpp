@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 
+#include "core/base/random.h"
 #include "core/io/bvh/bvh_import.h"
 #include "core/math/euler.h"
 #include "core/skeleton/skeleton_builder.h"
@@ -138,6 +139,39 @@ TEST(RigMap, AnEmptyMapIsRefusedWithHowToGiveOne) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("the joint map maps no joint; give one by hand"), std::string::npos)
       << r.message();
+}
+
+TEST(RigMap, RandomTreesWithHumanoidNamesNeverCrash) {
+  // 2,000 random skeletons (1-60 joints, random parents, offsets and names
+  // drawn from the conventions' words): AutoMap maps them or refuses them.
+  static const char* const kWords[] = {
+      "Hips",           "LeftUpLeg",    "thigh_l",        "calf_r", "Spine", "Neck",
+      "Head",           "LeftArm",      "hand_r",         "toe.L",  "Bone",  "twist",
+      "LeftHandIndex1", "Bip01 L Foot", "CC_Base_Pelvis", "end"};
+  Rng rng(17);
+  int ok = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    SkeletonBuilder b;
+    const int n = 1 + static_cast<int>(rng.Below(60));
+    for (int j = 0; j < n; ++j) {
+      const int parent = j == 0 ? -1 : static_cast<int>(rng.Below(static_cast<uint64_t>(j)));
+      const glm::vec3 offset(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+      const std::string name =
+          std::string(kWords[rng.Below(std::size(kWords))]) + "_" + std::to_string(j);
+      b.AddJoint(name, parent, offset, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+                 {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+    }
+    Expected<Skeleton> s = b.Build();
+    ASSERT_TRUE(s.ok()) << s.message();
+    Expected<AutoJointMap> map = AutoMap(*s, Humanoid());
+    if (map.ok()) {
+      ++ok;
+      for (const JointMapEntry& e : map->entries) EXPECT_GE(s->FindJoint(e.source), 0);
+    } else {
+      EXPECT_FALSE(map.message().empty());
+    }
+  }
+  EXPECT_GT(ok, 0);  // some random trees do have two legs and a spine
 }
 
 // ---------------------------------------------------------- name tokens
