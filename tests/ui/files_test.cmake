@@ -22,7 +22,7 @@ function(run_editor script expect)
 endfunction()
 
 run_editor(files.script PASS)
-kinevo_expect_files(walk02.glb walk.kinevo.bak import_dialog.png replace.png save_changes.png recent.png)
+kinevo_expect_files(walk02.glb walk.kinevo.bak import_dialog.png import_map.png replace.png save_changes.png recent.png)
 file(READ ${prefs} prefs_text)
 if(NOT prefs_text MATCHES "\"recent\": \\[\n +\"[^\"]*/walk.kinevo\"")
   message(FATAL_ERROR "walk.kinevo is not first in Open Recent:\n${prefs_text}")

@@ -276,8 +276,9 @@ void MenuBar::RequestImport(EditorState& s) {
                    ImGui::EndCombo();
                  }
                  ImGui::SameLine();
-                 ImGui::TextDisabled(import_target_ < n ? "joints matched by name (CMU, Mixamo)"
-                                                        : "with the file's own skeletons");
+                 ImGui::TextDisabled(
+                     import_target_ < n ? "joints mapped automatically; the next step shows the map"
+                                        : "with the file's own skeletons");
                });
 }
 
@@ -452,6 +453,25 @@ void MenuBar::DrawRecentMenu(EditorState& s) {
 // ---- MenuBar: the dialogs ------------------------------------------------------------
 
 void MenuBar::DrawDialog(EditorState& s) {
+  if (import_map_.Draw(s)) {
+    session::ImportOptions options;
+    options.onto_character = import_map_.onto();
+    options.joint_map = import_map_.map();
+    options.auto_map = false;  // the table is the whole map
+    std::vector<std::string> warnings;
+    core::Expected<std::unique_ptr<core::Command>> command =
+        session::BuildImportCommand(s.project, import_map_.file(), options, &warnings);
+    for (const std::string& w : warnings) s.log.push_back({"Import warning: " + w, false});
+    if (!command) {
+      s.LogError("Import failed: " + command.message());
+    } else {
+      const int first_new = static_cast<int>(s.project.clips.size());
+      if (s.Execute(std::move(command).value()) &&
+          first_new < static_cast<int>(s.project.clips.size())) {
+        s.SwitchClip(first_new);
+      }
+    }
+  }
   if (!dialog_.Draw(s)) {
     if (!dialog_.IsOpen() && dialog_kind_ == Dialog::kSaveAs) pending_ = Pending::kNone;
     if (!dialog_.IsOpen()) dialog_kind_ = Dialog::kNone;
@@ -483,7 +503,16 @@ void MenuBar::DrawDialog(EditorState& s) {
       const auto& chars = s.project.scene.characters;
       session::ImportOptions options;
       if (import_target_ < static_cast<int>(chars.size())) {
-        options.onto_character = chars[import_target_].name;
+        // Retargeting: show the joint map first (the second step imports).
+        core::Expected<session::ImportMapping> mapping =
+            session::MapImport(s.project, path, chars[import_target_].name);
+        if (!mapping) {
+          s.LogError("Import failed: " + mapping.message());
+          refuse(mapping.message());
+          break;
+        }
+        import_map_.Open(path, chars[import_target_].name, std::move(mapping).value());
+        break;
       }
       std::vector<std::string> warnings;
       core::Expected<std::unique_ptr<core::Command>> command =

@@ -18,6 +18,7 @@
 #include "ui/autosave.h"
 #include "ui/editor_state.h"
 #include "ui/panels/file_dialog.h"
+#include "ui/panels/import_map_panel.h"
 #include "ui/panels/render_dialog.h"
 
 namespace kinevo::ui {
@@ -105,6 +106,7 @@ class MenuBar {
   Autosave autosave_;
   RenderDialog render_;
   FileDialog dialog_;
+  ImportMapPanel import_map_;  // the second step of a retargeting import
   Dialog dialog_kind_ = Dialog::kNone;
   Pending pending_ = Pending::kNone;
   std::string pending_path_;
