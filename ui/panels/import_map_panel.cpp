@@ -113,7 +113,11 @@ bool ImportMapPanel::Draw(EditorState& s) {
   ImGui::TextUnformatted("Map file");
   ImGui::SameLine(80);
   ImGui::SetNextItemWidth(-110);
+  // The editor monkey may save the map only beside the capture, in the
+  // folder its file dialog is confined to.
+  ImGui::BeginDisabled(s.monkey_active);
   ImGui::InputText("##mapfile", save_path_, sizeof(save_path_));
+  ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Save map", ImVec2(100, 0))) {
     const core::Status st =
