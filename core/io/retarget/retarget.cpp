@@ -169,12 +169,26 @@ Expected<Clip> RetargetClip(const Clip& source_clip, const Skeleton& source, con
       ds = facing * (pos(s_rest[src_of[child]]) - pos(s_rest[src_of[j]]));
     } else {
       // No mapped joint below (a foot whose toes were skipped as digits):
-      // align the bones to the first child on each side, so the foot still
-      // points where the capture's does.
-      const std::vector<int> tc = target.Children(j), sc = source.Children(src_of[j]);
-      if (tc.empty() || sc.empty()) continue;
-      dt = pos(t_rest[tc[0]]) - pos(t_rest[j]);
-      ds = facing * (pos(s_rest[sc[0]]) - pos(s_rest[src_of[j]]));
+      // align the bones to a child on each side, so the foot still points
+      // where the capture's does.
+      // The longest child bone on each side: the toes, not a heel helper.
+      auto longest_child = [&](const Skeleton& sk, const std::vector<glm::mat4>& rest, int joint) {
+        int best = -1;
+        float best_len = 0.0f;
+        for (int c : sk.Children(joint)) {
+          const float l = glm::length(pos(rest[c]) - pos(rest[joint]));
+          if (l > best_len) {
+            best_len = l;
+            best = c;
+          }
+        }
+        return best;
+      };
+      const int tc = longest_child(target, t_rest, j),
+                sc = longest_child(source, s_rest, src_of[j]);
+      if (tc < 0 || sc < 0) continue;
+      dt = pos(t_rest[tc]) - pos(t_rest[j]);
+      ds = facing * (pos(s_rest[sc]) - pos(s_rest[src_of[j]]));
     }
     if (glm::length(dt) > 1e-6f && glm::length(ds) > 1e-6f) align[j] = RotationBetween(dt, ds);
   }
