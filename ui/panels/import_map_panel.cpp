@@ -99,6 +99,7 @@ bool ImportMapPanel::Draw(EditorState& s) {
         ImGui::TextColored(colour, "%.2f", c);
         ImGui::SameLine();
         ImGui::TextDisabled("%s", a->second->reason.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a->second->reason.c_str());
       } else {
         ImGui::TextDisabled("chosen by hand");
       }

@@ -361,7 +361,7 @@ LimbPick PlaceLimb(const Rig& rig, const std::vector<int>& chain, bool arm) {
         pick.reason[r] = "name and hierarchy";
       } else {
         pick.confidence[r] = 0.85f;
-        pick.reason[r] = "name (the bone lengths point elsewhere)";
+        pick.reason[r] = "name, over the bone lengths";
       }
     } else {
       // Unnamed: the structural place, or right after the previous part.
