@@ -21,6 +21,8 @@
 #include "ui/input/keymap.h"
 #include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
+#include "ui/view/motion_path.h"
+#include "ui/view/view_options.h"
 
 namespace kinevo::ui {
 
@@ -58,6 +60,9 @@ struct EditorPreferences {
   // The start screen (ui/panels/start_screen.h) opens when kinevo starts
   // without a project; its "Don't show at start" clears this.
   bool show_start_screen = true;
+  // View > Onion Skin / Motion Paths and their settings (ui/view/): view
+  // state, kept here rather than in the project so it never enters undo.
+  ViewOptions view;
 };
 
 class EditorState {
@@ -98,6 +103,13 @@ class EditorState {
   // (onion skinning, MoGen's prediction); cleared at the start of each frame,
   // filled by their producers after the poses are evaluated.
   ViewportOverlays overlays;
+  // The selected joint's motion path, recomputed only when the undo
+  // revision, the clip, the selection or the range changes
+  // (ui/view/view_overlays.h fills overlays from it).
+  MotionPathCache motion_paths;
+  // The View Options window (View > Onion Skin & Motion Path Settings...,
+  // ui/panels/view_options.h) is shown.
+  bool view_options_open = false;
   // Set by Home, View > Frame all and opening a project; the viewport then
   // fits the camera to every character over the whole time range and clears
   // it. frame_selected_requested (F, numpad period) frames the selection.

@@ -39,6 +39,7 @@ std::string PreferencesToJson(const EditorPreferences& p) {
   j["ui_scale"] = p.ui_scale;
   j["recent"] = p.recent;
   j["show_start_screen"] = p.show_start_screen;
+  j["view"] = ViewOptionsToJson(p.view);
   return j.dump(2) + "\n";
 }
 
@@ -105,6 +106,9 @@ core::Expected<EditorPreferences> PreferencesFromJson(std::string_view json,
     const core::JsonCursor v = *root.Member("show_start_screen");
     if (!v.value().is_boolean()) return v.Error("expected true or false");
     p.show_start_screen = v.value().get<bool>();
+  }
+  if (root.Has("view")) {
+    if (core::Status s = ViewOptionsFromJson(*root.Member("view"), &p.view); !s) return s;
   }
   return p;
 }

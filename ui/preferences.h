@@ -6,9 +6,10 @@
 //
 //   {"version": 1, "autosave_seconds": 60, "undo_depth": 1000,
 //    "ui_scale": 1.0, "recent": ["/home/me/walk.kinevo", ...],
-//    "show_start_screen": true}
+//    "show_start_screen": true,
+//    "view": {"onion": {...}, "paths": {...}}}   (ui/view/view_options.h)
 //
-// Fields added later (show_start_screen) keep the version at 1: an older
+// Fields added later (show_start_screen, view) keep the version at 1: an older
 // file without them loads with their defaults, and an older editor ignores
 // them.
 //

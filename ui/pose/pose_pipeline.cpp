@@ -38,6 +38,17 @@ PoseSource SourceFor(const core::Project& project, const core::Clip* current_cli
   return source;
 }
 
+void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
+                    std::vector<float>& pose) {
+  pose = skeleton.DefaultPose();
+  if (source.clip != nullptr) {
+    const std::vector<int> map = core::ResolveDofChannels(*source.clip, skeleton);
+    core::SamplePose(*source.clip, map, skeleton, t, pose);
+  } else if (source.timeline != nullptr) {
+    core::EvaluateTimeline(*source.timeline, source.clips, source.character, skeleton, t, pose);
+  }
+}
+
 std::vector<DofValue> OverridesFor(const std::map<std::pair<int, int>, float>& overrides,
                                    int character) {
   std::vector<DofValue> out;
@@ -93,7 +104,7 @@ void PosePipeline::EvaluateStages(const core::Skeleton& skeleton, const PoseSour
   const int n = skeleton.DofCount();
   const float ft = static_cast<float>(t);
   // 1. Source, as EditorState::EvaluatePoses computes it.
-  result_.pose = skeleton.DefaultPose();
+  EvaluateSource(skeleton, source, ft, result_.pose);
   result_.stage.assign(n, PoseStage::kDefault);
   auto mark = [&](std::span<const int> dof_channel) {
     for (int dof : dof_channel) {
@@ -101,12 +112,8 @@ void PosePipeline::EvaluateStages(const core::Skeleton& skeleton, const PoseSour
     }
   };
   if (source.clip != nullptr) {
-    const std::vector<int> map = core::ResolveDofChannels(*source.clip, skeleton);
-    core::SamplePose(*source.clip, map, skeleton, ft, result_.pose);
-    mark(map);
+    mark(core::ResolveDofChannels(*source.clip, skeleton));
   } else if (source.timeline != nullptr) {
-    core::EvaluateTimeline(*source.timeline, source.clips, source.character, skeleton, ft,
-                           result_.pose);
     // A DOF is the timeline's where a strip playing a clip that animates it
     // has weight at t.
     for (const core::Track& track : source.timeline->tracks) {

@@ -58,6 +58,14 @@ struct PoseSource {
 // current clip if it is that character's, else the project's timeline.
 PoseSource SourceFor(const core::Project& project, const core::Clip* current_clip, int character);
 
+// Stage 1 alone at time t: the skeleton's defaults, then what `source` animates.
+// Every pose the pipeline shows starts here, and so do the views that sample
+// a clip at other times (onion skin ghosts, motion paths; ui/view/), so they
+// show exactly what the playhead would show there. `pose` is resized to the
+// DOF count.
+void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
+                    std::vector<float>& pose);
+
 // A DOF index and its value (radians, metres).
 using DofValue = std::pair<int, float>;
 
