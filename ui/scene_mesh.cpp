@@ -10,6 +10,8 @@ namespace kinevo::ui {
 namespace {
 
 constexpr float kPi = 3.14159265f;
+// Ghosts fainter than this are drawn without joint spheres (limbs only).
+constexpr float kGhostSphereAlpha = 0.2f;
 
 // Appends a vertex and returns its index.
 uint32_t Push(SceneGeometry& g, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color) {
@@ -207,14 +209,16 @@ void AppendOverlays(const core::Project& project, const ViewportOverlays& overla
       if (static_cast<int>(ghost.pose.size()) != sk.DofCount()) continue;
       const std::vector<glm::mat4> global = sk.Forward(ghost.pose);
       const glm::mat4& base = world[ch.node];
+      const bool spheres = ghost.color.a >= kGhostSphereAlpha;
       for (int j = 0; j < sk.JointCount(); ++j) {
         const glm::vec3 p(base * global[j][3]);
         const int parent = sk.joint(j).parent;
-        // A little thinner than the body, so a ghost on top of it still shows
-        // the body's outline.
+        // About half the body's thickness: a ghost over the body (an in-place
+        // walk) leaves the body's outline readable, and several ghosts read
+        // as separate strokes.
         if (parent >= 0)
-          AddLimb(g, glm::vec3(base * global[parent][3]), p, 0.036f, 0.026f, ghost.color);
-        AddSphere(g, p, 0.03f, ghost.color);
+          AddLimb(g, glm::vec3(base * global[parent][3]), p, 0.026f, 0.018f, ghost.color);
+        if (spheres) AddSphere(g, p, 0.02f, ghost.color);
       }
     }
   }
@@ -222,6 +226,22 @@ void AppendOverlays(const core::Project& project, const ViewportOverlays& overla
     const size_t n = std::min(path.points.size(), path.colors.size());
     for (size_t i = 1; i < n; ++i)
       AddLine(g.lines, path.points[i - 1], path.points[i], path.colors[i]);
+    if (path.ticks.size() == path.points.size()) {
+      for (size_t i = 0; i < n; ++i) {
+        const float h = path.ticks[i];
+        if (!(h > 0.0f)) continue;
+        const glm::vec3& p = path.points[i];
+        for (int axis = 0; axis < 3; ++axis) {
+          glm::vec3 d(0.0f);
+          d[axis] = h;
+          AddLine(g.lines, p - d, p + d, path.colors[i]);
+        }
+      }
+    }
+    for (int i : path.dots) {
+      if (i < 0 || static_cast<size_t>(i) >= n) continue;
+      AddSphere(g, path.points[i], path.dot_radius, glm::vec4(glm::vec3(path.colors[i]), 1.0f));
+    }
   }
 }
 

@@ -58,6 +58,13 @@ struct Ghost {
 struct MotionPath {
   std::vector<glm::vec3> points;
   std::vector<glm::vec4> colors;  // as many as points
+  // Optional frame ticks: empty, or as many as points, each the half-size in
+  // metres of a small cross drawn at its point (0: none).
+  std::vector<float> ticks;
+  // Optional: indices of points marked with a dot of dot_radius metres in
+  // their colour, opaque (keyed frames). Indices out of range are skipped.
+  std::vector<int> dots;
+  float dot_radius = 0.014f;
 };
 
 // What the viewport draws over the scene this frame. The producers (View >
@@ -81,7 +88,9 @@ void BuildSceneGeometry(const core::Project& project, std::span<const std::vecto
                         Selection selection, SceneGeometry* out);
 
 // Appends the overlays' ghosts (limbs and joints in the ghost's colour) and
-// motion paths (lines) to geometry built by BuildSceneGeometry.
+// motion paths (lines, ticks, dots) to geometry built by BuildSceneGeometry.
+// Ghosts are drawn thinner than the body, and faint ones (alpha < 0.2)
+// without joint spheres, so a stack of them reads as strokes, not a crowd.
 void AppendOverlays(const core::Project& project, const ViewportOverlays& overlays,
                     SceneGeometry* out);
 

@@ -96,22 +96,70 @@ TEST(SceneGeometry, GhostsAreDrawnAtTheirOwnPoseInTheirColourAndNeverPicked) {
   overlays.ghosts.push_back({0, {1.5707964f}, cyan});  // root.rz = 90 degrees
   overlays.ghosts.push_back({0, {0.0f, 0.0f}, cyan});  // wrong size: skipped
   overlays.ghosts.push_back({3, {0.0f}, cyan});        // no such character: skipped
-  overlays.paths.push_back({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {cyan, cyan, cyan}});
+  MotionPath path;
+  path.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  path.colors = {cyan, cyan, cyan};
+  overlays.paths.push_back(path);
   AppendOverlays(p, overlays, &g);
   EXPECT_EQ(g.joints.size(), 1u * 2u);  // only the body's joints can be picked
-  // One ghost: the same limb and two spheres as the body, all in its colour.
+  // One ghost: a limb and two spheres as the body has (thinner), all in its colour.
   ASSERT_EQ(g.triangles.size(), 2 * body_vertices);
   glm::vec3 highest(0.0f);
   for (size_t i = body_vertices; i < g.triangles.size(); ++i) {
     ASSERT_EQ(g.triangles[i].color, cyan);
     if (g.triangles[i].position.y > highest.y) highest = g.triangles[i].position;
   }
-  // At 90 degrees the tip is straight above the root: the ghost reaches y = 2.
-  EXPECT_NEAR(highest.y, 2.03f, 1e-3f);
+  // At 90 degrees the tip is straight above the root: the ghost reaches y = 2
+  // plus its joint sphere's radius (0.02 m).
+  EXPECT_NEAR(highest.y, 2.02f, 1e-3f);
   for (uint32_t i : g.indices) ASSERT_LT(i, g.triangles.size());
   // The path: two segments after the grid.
   EXPECT_EQ(g.lines.size(), grid_lines + 4);
   EXPECT_EQ(g.lines.back().position, glm::vec3(1, 1, 0));
+}
+
+TEST(SceneGeometry, FaintGhostsHaveNoJointSpheres) {
+  core::Project p = TwoJointProject();
+  std::vector<std::vector<float>> poses = {{0.0f}};
+  SceneGeometry body = BuildSceneGeometry(p, poses, Selection{});
+  SceneGeometry g = body;
+  ViewportOverlays overlays;
+  overlays.ghosts.push_back({0, {0.0f}, {1.0f, 0.3f, 0.3f, 0.1f}});
+  AppendOverlays(p, overlays, &g);
+  // The limb's tube alone: 10 sides, two rings.
+  EXPECT_EQ(g.triangles.size(), body.triangles.size() + 20);
+}
+
+TEST(SceneGeometry, MotionPathTicksAreCrossesAndDotsAreOpaqueSpheres) {
+  core::Project p = TwoJointProject();
+  std::vector<std::vector<float>> poses = {{0.0f}};
+  SceneGeometry g = BuildSceneGeometry(p, poses, Selection{});
+  const size_t lines = g.lines.size(), vertices = g.triangles.size();
+  const glm::vec4 blue{0.3f, 0.5f, 1.0f, 0.5f};
+  MotionPath path;
+  path.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  path.colors = {blue, blue, blue};
+  path.ticks = {0.01f, 0.0f, 0.01f};  // no tick on the middle point
+  path.dots = {1, 7};                 // 7 is out of range: skipped
+  ViewportOverlays overlays;
+  overlays.paths.push_back(path);
+  AppendOverlays(p, overlays, &g);
+  // Two segments, then two crosses of three axis lines each.
+  ASSERT_EQ(g.lines.size(), lines + 2 * (2 + 3 + 3));
+  EXPECT_EQ(g.lines[lines + 4].position, glm::vec3(-0.01f, 0, 0));
+  EXPECT_EQ(g.lines[lines + 5].position, glm::vec3(0.01f, 0, 0));
+  // One dot: a sphere at the middle point in the path's colour, opaque.
+  ASSERT_GT(g.triangles.size(), vertices);
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (size_t i = vertices; i < g.triangles.size(); ++i) {
+    ASSERT_EQ(g.triangles[i].color, glm::vec4(0.3f, 0.5f, 1.0f, 1.0f));
+    lo = glm::min(lo, g.triangles[i].position);
+    hi = glm::max(hi, g.triangles[i].position);
+  }
+  // Its bounds: dot_radius (0.014 m) about the middle point.
+  EXPECT_NEAR(hi.y, 0.014f, 1e-5f);
+  EXPECT_NEAR(lo.y, -0.014f, 1e-5f);
+  EXPECT_NEAR(0.5f * (lo.x + hi.x), 1.0f, 1e-3f);
 }
 
 }  // namespace
