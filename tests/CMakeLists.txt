@@ -158,6 +158,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_evolve
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/evolve_script.cmake)
   set_tests_properties(ui.evolve PROPERTIES LABELS ui TIMEOUT 300)
+  # Onion skinning and motion paths from the View menu (tests/ui/onion.script).
+  add_test(NAME ui.onion
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/onion.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_onion
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/onion_test.cmake)
+  set_tests_properties(ui.onion PROPERTIES LABELS ui TIMEOUT 300)
   # The start screen (no project on the command line) and outliner selection.
   add_test(NAME ui.start_screen
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

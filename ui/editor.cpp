@@ -22,10 +22,12 @@
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
+#include "ui/panels/view_options.h"
 #include "ui/panels/viewport.h"
 #include "ui/preferences.h"
 #include "ui/scene_mesh.h"
 #include "ui/script/ui_script.h"
+#include "ui/view/view_overlays.h"
 
 namespace kinevo::ui {
 
@@ -48,6 +50,7 @@ struct Editor::Impl {
     state_.overlays.Clear();
     ComputeLayout();
     state_.EvaluatePoses();
+    AddViewOverlays(state_);  // onion skin and motion paths, at the poses' time
     HandleShortcuts();
     evolve_.Poll(state_);
     menu_bar_.Draw(state_);
@@ -61,6 +64,7 @@ struct Editor::Impl {
       timeline_.Draw(state_);
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
+    if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -149,6 +153,14 @@ struct Editor::Impl {
     if (!layout) return;
     if (pressed(Action::kPreviousFrame)) s.ChangeTime(s.time - 1.0f / s.FrameRate());
     if (pressed(Action::kNextFrame)) s.ChangeTime(s.time + 1.0f / s.FrameRate());
+    if (pressed(Action::kToggleOnionSkin)) {
+      s.preferences.view.onion.enabled = !s.preferences.view.onion.enabled;
+      menu_bar_.ViewOptionsChanged(s);
+    }
+    if (pressed(Action::kToggleMotionPaths)) {
+      s.preferences.view.paths.enabled = !s.preferences.view.paths.enabled;
+      menu_bar_.ViewOptionsChanged(s);
+    }
     if (pressed(Action::kFrameAll) && !s.curve_editor_hovered) {
       s.frame_all_requested = true;  // over the curve editor Home frames its curves
     }
@@ -185,6 +197,7 @@ struct Editor::Impl {
   Inspector inspector_;
   TimelinePanel timeline_;
   LearnPanel learn_;
+  ViewOptionsPanel view_options_;
   Viewport viewport_;
   EvolvePanel evolve_;
 };

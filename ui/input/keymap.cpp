@@ -12,11 +12,14 @@ constexpr Chord Plain(Key key) {
 constexpr Chord Ctrl(Key key) {
   return {key, kModCtrl};
 }
+constexpr Chord Alt(Key key) {
+  return {key, kModAlt};
+}
 constexpr Chord CtrlShift(Key key) {
   return {key, static_cast<uint8_t>(kModCtrl | kModShift)};
 }
 
-constexpr std::array<Shortcut, 21> kDefaultShortcuts = {{
+constexpr std::array<Shortcut, 23> kDefaultShortcuts = {{
     {Action::kPlayPause, Plain(Key::kSpace)},
     {Action::kInsertKey, Plain(Key::kI)},
     {Action::kDeleteKeys, Plain(Key::kDelete)},
@@ -38,6 +41,8 @@ constexpr std::array<Shortcut, 21> kDefaultShortcuts = {{
     {Action::kFrameAll, Plain(Key::kHome)},
     {Action::kSwitchWorkspace, Ctrl(Key::kPageDown)},
     {Action::kSwitchWorkspace, Ctrl(Key::kPageUp)},
+    {Action::kToggleOnionSkin, Alt(Key::kO)},
+    {Action::kToggleMotionPaths, Alt(Key::kP)},
 }};
 
 }  // namespace
@@ -129,6 +134,10 @@ const char* ActionName(Action action) {
       return "Frame All";
     case Action::kSwitchWorkspace:
       return "Switch Workspace";
+    case Action::kToggleOnionSkin:
+      return "Onion Skin";
+    case Action::kToggleMotionPaths:
+      return "Motion Paths";
   }
   return "?";
 }

@@ -17,24 +17,26 @@
 namespace kinevo::ui {
 
 enum class Action {
-  kPlayPause,        // Space
-  kInsertKey,        // I: key the selected joint at the playhead
-  kDeleteKeys,       // Delete, X: keys at the playhead (or the panel's selection)
-  kUndo,             // Ctrl+Z
-  kRedo,             // Ctrl+Shift+Z
-  kNew,              // Ctrl+N
-  kOpen,             // Ctrl+O
-  kSave,             // Ctrl+S
-  kSaveAs,           // Ctrl+Shift+S
-  kImport,           // Ctrl+I
-  kExport,           // Ctrl+E (over the curve editor: its easing menu instead)
-  kQuit,             // Ctrl+Q
-  kRenderImage,      // F12
-  kRenderAnimation,  // Ctrl+F12: the Render Animation dialog
-  kPreviousFrame,    // Left, repeats while held
-  kNextFrame,        // Right, repeats while held
-  kFrameAll,         // Home: frame every character in the viewport
-  kSwitchWorkspace,  // Ctrl+PageDown, Ctrl+PageUp: Layout <-> Evolve (Blender's keys)
+  kPlayPause,          // Space
+  kInsertKey,          // I: key the selected joint at the playhead
+  kDeleteKeys,         // Delete, X: keys at the playhead (or the panel's selection)
+  kUndo,               // Ctrl+Z
+  kRedo,               // Ctrl+Shift+Z
+  kNew,                // Ctrl+N
+  kOpen,               // Ctrl+O
+  kSave,               // Ctrl+S
+  kSaveAs,             // Ctrl+Shift+S
+  kImport,             // Ctrl+I
+  kExport,             // Ctrl+E (over the curve editor: its easing menu instead)
+  kQuit,               // Ctrl+Q
+  kRenderImage,        // F12
+  kRenderAnimation,    // Ctrl+F12: the Render Animation dialog
+  kPreviousFrame,      // Left, repeats while held
+  kNextFrame,          // Right, repeats while held
+  kFrameAll,           // Home: frame every character in the viewport
+  kSwitchWorkspace,    // Ctrl+PageDown, Ctrl+PageUp: Layout <-> Evolve (Blender's keys)
+  kToggleOnionSkin,    // Alt+O: View > Onion Skin (Blender binds none by default)
+  kToggleMotionPaths,  // Alt+P: View > Motion Paths of the selected joint
 };
 
 // One binding. An action may have several (Delete and X); a chord has at most

@@ -338,6 +338,20 @@ void MenuBar::Draw(EditorState& s) {
                           s.selection.character >= 0 || s.selected_node >= 0)) {
         s.frame_selected_requested = true;
       }
+      ImGui::Separator();
+      ViewOptions& view = s.preferences.view;
+      if (ImGui::MenuItem("Onion Skin", s.keymap.Label(Action::kToggleOnionSkin).c_str(),
+                          &view.onion.enabled)) {
+        SavePreferencesNow(s);
+      }
+      PublishItemAnchor(s, "view:onion_skin");
+      if (ImGui::MenuItem("Motion Paths", s.keymap.Label(Action::kToggleMotionPaths).c_str(),
+                          &view.paths.enabled)) {
+        SavePreferencesNow(s);
+      }
+      PublishItemAnchor(s, "view:motion_paths");
+      ImGui::MenuItem("Onion Skin & Motion Path Settings...", nullptr, &s.view_options_open);
+      PublishItemAnchor(s, "view:options");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:View");

@@ -73,6 +73,10 @@ class MenuBar {
   // project leaves no recovery file behind.
   void Shutdown(EditorState& s);
 
+  // The view options (s.preferences.view) changed: saves the preferences
+  // file (shortcuts, the View Options window).
+  void ViewOptionsChanged(EditorState& s) { SavePreferencesNow(s); }
+
   Autosave& autosave() { return autosave_; }
   // The Render menu, its dialog and the render job (ui/panels/render_dialog.h).
   RenderDialog& render() { return render_; }

@@ -19,6 +19,7 @@
 #include "core/curve/curve_names.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
+#include "ui/view/view_overlays.h"
 
 namespace kinevo::ui {
 
@@ -426,6 +427,45 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     std::printf("frame_times %zu median %.1f ms p95 %.1f ms max %.1f ms\n", ms.size(),
                 ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)], ms.back());
     std::fflush(stdout);
+  } else if (cmd == "assert_view") {  // onion: View > Onion Skin / Motion Paths is on (1) or off
+    if (!(st = need(a, "onion or paths")) || !(st = need(b, "0 or 1"))) return st;
+    if (a != "onion" && a != "paths") return core::Status::Error("assert_view onion|paths 0|1");
+    const ViewOptions& view = s.preferences.view;
+    const bool on = a == "onion" ? view.onion.enabled : view.paths.enabled;
+    if (on != (b != "0")) {
+      return core::Status::Error("assert_view " + a + ": " + (on ? "on" : "off") + ", expected " +
+                                 (b != "0" ? "on" : "off"));
+    }
+  } else if (cmd == "assert_ghosts") {  // onion: the last frame drew N ghosts
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    const size_t n = s.overlays.ghosts.size();
+    if (n != static_cast<size_t>(v)) {
+      return core::Status::Error("assert_ghosts: " + std::to_string(n) + " ghosts, expected " + a);
+    }
+  } else if (cmd == "path_snapshot") {  // onion: remember the selected joint's motion path
+    UpdateMotionPath(s);
+    if (s.motion_paths.points().empty()) {
+      return core::Status::Error("path_snapshot: no motion path (select a joint)");
+    }
+    path_snapshot_.assign(s.motion_paths.points().begin(), s.motion_paths.points().end());
+  } else if (cmd ==
+             "assert_path_changed") {  // onion: the path differs (1) / not (0) from the snapshot
+    if (!(st = need(a, "0 or 1"))) return st;
+    if (path_snapshot_.empty()) return core::Status::Error("assert_path_changed: no path_snapshot");
+    UpdateMotionPath(s);
+    const std::span<const glm::vec3> now = s.motion_paths.points();
+    float moved = now.size() == path_snapshot_.size() ? 0.0f : 1e9f;
+    for (size_t i = 0; i < now.size() && i < path_snapshot_.size(); ++i) {
+      moved = std::max(moved, glm::length(now[i] - path_snapshot_[i]));
+    }
+    // 0.1 mm: float noise is far below, a moved key far above.
+    const bool changed = moved > 1e-4f;
+    if (changed != (a != "0")) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "assert_path_changed: the path moved by %.4f m at most",
+                    moved);
+      return core::Status::Error(buf);
+    }
   } else if (cmd == "learn") {  // learn: open (1) or close (0) the Learn window
     if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
     s.learn_panel_open = v != 0.0f;

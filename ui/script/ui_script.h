@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "core/base/status.h"
 #include "imgui.h"
@@ -103,6 +104,8 @@ class UiScript {
   std::string wait_anchor_;
   double wait_seconds_ = 0.0;
   std::chrono::steady_clock::time_point wait_deadline_;
+  // `path_snapshot`: the motion path's points, for `assert_path_changed`.
+  std::vector<glm::vec3> path_snapshot_;
 };
 
 }  // namespace kinevo::ui

@@ -34,7 +34,15 @@ TEST(KeymapTest, DefaultBindsNoChordTwice) {
   for (const Shortcut& s : keymap.shortcuts()) {
     EXPECT_TRUE(seen.insert({s.chord.key, s.chord.mods}).second) << ChordName(s.chord);
   }
-  EXPECT_EQ(seen.size(), 21u);
+  EXPECT_EQ(seen.size(), 23u);
+}
+
+TEST(KeymapTest, OnionSkinAndMotionPathsToggleWithAltOAndAltP) {
+  const Keymap keymap = Keymap::Default();
+  EXPECT_EQ(keymap.Lookup({Key::kO, kModAlt}), Action::kToggleOnionSkin);
+  EXPECT_EQ(keymap.Lookup({Key::kP, kModAlt}), Action::kToggleMotionPaths);
+  EXPECT_EQ(keymap.Label(Action::kToggleOnionSkin), "Alt+O");
+  EXPECT_EQ(keymap.Lookup({Key::kO, kModNone}), std::nullopt);
 }
 
 TEST(KeymapTest, WorkspaceKeysAreBlendersCtrlPageUpAndDown) {
