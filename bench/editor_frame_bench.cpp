@@ -63,7 +63,7 @@ Stats Summarise(std::vector<float> ms) {
   return s;
 }
 
-std::vector<float> g_kinevo_all, g_kinevo_swapchain_all, g_example_all;
+std::vector<float> g_kinevo_all, g_kinevo_swapchain_all, g_kinevo_onion_all, g_example_all;
 
 void Report(benchmark::State& state, const std::vector<float>& ms) {
   const Stats s = Summarise(ms);
@@ -134,6 +134,34 @@ void RunKinevo(benchmark::State& state, const char* present, std::vector<float>*
 
 void BM_KinevoEditor(benchmark::State& state) {
   RunKinevo(state, "", &g_kinevo_all);
+}
+
+// "onion skin 5+5": the same playback with View > Onion Skin on, 5 ghosts
+// before and 5 after the playhead every 3 frames for each of the demo's two
+// characters (20 ghosts, each one FK and a body's triangles), read from a
+// preferences file the run names.
+void BM_KinevoEditorOnionSkin(benchmark::State& state) {
+  unsetenv("KINEVO_PRESENT");
+  const std::string prefs = (std::filesystem::temp_directory_path() /
+                             ("kinevo_onion_prefs_" + std::to_string(getpid()) + ".json"))
+                                .string();
+  std::ofstream(prefs) << R"({"version": 1, "view": {"onion": {"enabled": true, "before": 5,)"
+                          R"( "after": 5, "step": 3}}})";
+  const std::string frames = std::to_string(FramesPerRun() + 1);
+  std::vector<float> ms;
+  for (auto _ : state) {
+    auto run = EditorFrameTimes(
+        state,
+        {DemoProject(), "--play", "--size", "1280x720", "--frames", frames, "--preferences", prefs},
+        "kinevo with onion skin");
+    if (!run) break;
+    ms = std::move(*run);
+    if (!ms.empty()) ms.erase(ms.begin());  // start-up
+  }
+  std::filesystem::remove(prefs);
+  std::filesystem::remove(prefs + ".bak");
+  g_kinevo_onion_all.insert(g_kinevo_onion_all.end(), ms.begin(), ms.end());
+  Report(state, ms);
 }
 
 void BM_KinevoEditorSwapchain(benchmark::State& state) {
@@ -218,6 +246,10 @@ int main(int argc, char** argv) {
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_KinevoEditorOnionSkin", BM_KinevoEditorOnionSkin)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark("BM_KinevoEditorSwapchain", BM_KinevoEditorSwapchain)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
@@ -236,7 +268,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   const Stats k = Summarise(g_kinevo_all), ks = Summarise(g_kinevo_swapchain_all),
-              e = Summarise(g_example_all);
+              ko = Summarise(g_kinevo_onion_all), e = Summarise(g_example_all);
   auto line = [&e](const char* name, const Stats& s) {
     if (s.median <= 0 || e.median <= 0) return;
     std::printf(
@@ -245,6 +277,7 @@ int main(int argc, char** argv) {
   };
   line("kinevo (default presentation)", k);
   line("kinevo (KINEVO_PRESENT=swapchain)", ks);
+  line("kinevo (onion skin 5+5)", ko);
   line("example_glfw_vulkan", e);
   return 0;
 }
