@@ -7,6 +7,9 @@ endif()
 if(NOT TARGET kinevo_editor OR NOT TARGET kinevo_session)
   list(FILTER benches EXCLUDE REGEX "learn_panel_bench")  # needs the headless editor
 endif()
+if(NOT TARGET kinevo_editor)
+  list(FILTER benches EXCLUDE REGEX "view_overlays_bench")  # needs the headless editor
+endif()
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -25,6 +28,11 @@ if(TARGET kinevo_evolve AND TARGET ga_bench)
   else()
     message(STATUS "GAlib (libga-dev) not found: ga_bench runs without its peer")
   endif()
+endif()
+
+# view_overlays_bench: the View menu's onion skin and motion paths (ui/view/).
+if(TARGET view_overlays_bench)
+  target_link_libraries(view_overlays_bench PRIVATE kinevo_editor)
 endif()
 
 # learn_panel_bench: the Learn panel's training and its UI-thread costs.

@@ -10,8 +10,9 @@ namespace kinevo::ui {
 namespace {
 
 constexpr float kPi = 3.14159265f;
-// Ghosts fainter than this are drawn without joint spheres (limbs only).
-constexpr float kGhostSphereAlpha = 0.2f;
+// Ghosts fainter than this are drawn without joint spheres (limbs only):
+// the spheres are 4/5 of a ghost's vertices, and far ghosts read as strokes.
+constexpr float kGhostSphereAlpha = 0.35f;
 
 // Appends a vertex and returns its index.
 uint32_t Push(SceneGeometry& g, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color) {

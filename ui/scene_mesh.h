@@ -89,7 +89,7 @@ void BuildSceneGeometry(const core::Project& project, std::span<const std::vecto
 
 // Appends the overlays' ghosts (limbs and joints in the ghost's colour) and
 // motion paths (lines, ticks, dots) to geometry built by BuildSceneGeometry.
-// Ghosts are drawn thinner than the body, and faint ones (alpha < 0.2)
+// Ghosts are drawn thinner than the body, and faint ones (alpha < 0.35)
 // without joint spheres, so a stack of them reads as strokes, not a crowd.
 void AppendOverlays(const core::Project& project, const ViewportOverlays& overlays,
                     SceneGeometry* out);

@@ -1,0 +1,107 @@
+// The CPU cost the View menu's overlays add to one editor frame on the demo
+// project, independent of the GPU and of the machine's load on the window
+// side (editor_frame_bench measures whole frames): the onion skin's ghost
+// poses (stage 1 + nothing else per ghost), AppendOverlays' geometry for
+// them (FK + tubes per ghost), and a motion path's recomputation after an
+// edit versus its per-frame re-colouring.
+#include <benchmark/benchmark.h>
+
+#include "assets/demo/demo_project.h"
+#include "ui/scene_mesh.h"
+#include "ui/view/motion_path.h"
+#include "ui/view/onion_skin.h"
+
+namespace {
+
+using namespace kinevo;
+
+struct Demo {
+  core::Project project = assets::MakeDemoProject();
+  ui::ViewRange range{project.timeline.start, project.timeline.end, project.timeline.frame_rate};
+};
+
+ui::OnionSkinOptions FivePlusFive() {
+  ui::OnionSkinOptions o;
+  o.enabled = true;
+  o.before = 5;
+  o.after = 5;
+  o.step = 3;
+  return o;
+}
+
+// Ghost poses for both characters on the timeline: 20 ghosts.
+void BM_OnionSkinPoses5Plus5(benchmark::State& state) {
+  Demo d;
+  ui::ViewportOverlays overlays;
+  for (auto _ : state) {
+    overlays.Clear();
+    ui::AddOnionSkin(d.project, nullptr, d.range, 2.0f, -1, FivePlusFive(), &overlays);
+    benchmark::DoNotOptimize(overlays.ghosts.data());
+  }
+  state.counters["ghosts"] = static_cast<double>(overlays.ghosts.size());
+}
+
+// The same 20 ghosts turned into triangles (what the frame adds to the
+// scene's geometry).
+void BM_OnionSkinGeometry5Plus5(benchmark::State& state) {
+  Demo d;
+  ui::ViewportOverlays overlays;
+  ui::AddOnionSkin(d.project, nullptr, d.range, 2.0f, -1, FivePlusFive(), &overlays);
+  std::vector<std::vector<float>> poses;
+  for (const core::Character& c : d.project.scene.characters)
+    poses.push_back(c.skeleton.DefaultPose());
+  ui::SceneGeometry base;
+  ui::BuildSceneGeometry(d.project, poses, {}, &base);
+  ui::SceneGeometry g;
+  for (auto _ : state) {
+    g = base;
+    ui::AppendOverlays(d.project, overlays, &g);
+    benchmark::DoNotOptimize(g.triangles.data());
+  }
+  state.counters["added_vertices"] =
+      static_cast<double>(g.triangles.size() - base.triangles.size());
+}
+
+// A motion path recomputed (every frame of the 7 s timeline, after an edit).
+void BM_MotionPathRecompute(benchmark::State& state) {
+  Demo d;
+  ui::MotionPathCache cache;
+  ui::MotionPathKey key;
+  key.joint = {0, d.project.scene.characters[0].skeleton.FindJoint("l_ankle")};
+  key.range = d.range;
+  for (auto _ : state) {
+    ++key.revision;
+    cache.Update(d.project, key);
+    benchmark::DoNotOptimize(cache.points().data());
+  }
+  state.counters["frames"] = static_cast<double>(cache.points().size());
+}
+
+// The per-frame cost with nothing changed: the key compares equal, only the
+// 61-frame window is re-coloured.
+void BM_MotionPathCachedFrame(benchmark::State& state) {
+  Demo d;
+  ui::MotionPathCache cache;
+  ui::MotionPathKey key;
+  key.joint = {0, d.project.scene.characters[0].skeleton.FindJoint("l_ankle")};
+  key.range = d.range;
+  cache.Update(d.project, key);
+  ui::MotionPathOptions o;
+  o.enabled = true;
+  ui::ViewportOverlays overlays;
+  for (auto _ : state) {
+    overlays.Clear();
+    cache.Update(d.project, key);
+    cache.AppendTo(o, 2.0f, &overlays);
+    benchmark::DoNotOptimize(overlays.paths.data());
+  }
+}
+
+BENCHMARK(BM_OnionSkinPoses5Plus5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OnionSkinGeometry5Plus5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionPathRecompute)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionPathCachedFrame)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
