@@ -190,6 +190,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_teach
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/teach_test.cmake)
   set_tests_properties(ui.teach PROPERTIES LABELS ui TIMEOUT 300)
+  # Window > Draw-ahead pad...: a shape drawn by drags, the draw-ahead, the autopilot.
+  add_test(NAME ui.pad
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/pad.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_test.cmake)
+  set_tests_properties(ui.pad PROPERTIES LABELS ui TIMEOUT 300)
 endif()
 
 # kinevo-cli render, headless (no Xvfb): frames written, errors that name what is wrong.

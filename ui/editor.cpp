@@ -19,6 +19,7 @@
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/outliner.h"
+#include "ui/panels/pad_panel.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
@@ -61,6 +62,7 @@ struct Editor::Impl {
       timeline_.Draw(state_);
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
+    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -185,6 +187,7 @@ struct Editor::Impl {
   Inspector inspector_;
   TimelinePanel timeline_;
   LearnPanel learn_;
+  PadPanel pad_;
   Viewport viewport_;
   EvolvePanel evolve_;
 };

@@ -19,6 +19,7 @@
 #include "core/command/command.h"
 #include "core/project/project.h"
 #include "ui/input/keymap.h"
+#include "ui/pad/draw_ahead_pad.h"
 #include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
 
@@ -143,6 +144,16 @@ class EditorState {
   bool start_screen_open = false;  // kept up to date by the start screen, for scripts
   // The Learn window (Learn > Classifier..., ui/panels/learn_panel.h) is shown.
   bool learn_panel_open = false;
+  // The draw-ahead pad window (Window > Draw-ahead pad..., ui/panels/pad_panel.h)
+  // is shown.
+  bool pad_open = false;
+  // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
+  // made on first use, kept while the window is closed and across projects
+  // (the pad is not project data; docs/PAD.md).
+  DrawAheadPad& pad() {
+    if (pad_ == nullptr) pad_ = std::make_shared<DrawAheadPad>();
+    return *pad_;
+  }
 
   // ---- evolution (ui/evolve/evolve_workspace.h) ----
   // The Evolve workspace: setup, generation jobs, grid, ranking, history,
@@ -206,6 +217,7 @@ class EditorState {
   // shared_ptr: the workspace's type stays incomplete here (this header is
   // included everywhere; the workspace pulls in the session layer).
   std::shared_ptr<EvolveWorkspace> evolve_;
+  std::shared_ptr<DrawAheadPad> pad_;
 };
 
 }  // namespace kinevo::ui

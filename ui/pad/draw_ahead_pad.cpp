@@ -38,7 +38,9 @@ constexpr double kMaxTick = 0.25;
 
 }  // namespace
 
-std::span<const char* const> DrawAheadPad::CompleterNames() { return kCompleters; }
+std::span<const char* const> DrawAheadPad::CompleterNames() {
+  return kCompleters;
+}
 
 DrawAheadPad::DrawAheadPad(const PadSettings& settings) : settings_(settings) {
   assert(settings.step >= 1.0 / 240.0 - 1e-12 && settings.step <= 0.1 + 1e-12);
@@ -70,7 +72,10 @@ void DrawAheadPad::Tick(double dt, const PenSample& pen) {
     stepped = true;
   }
   previous_ = pen;
-  if (stepped) Predict();
+  // A lift keeps the draw-ahead made at the last pen-down step (aged by
+  // the lift's steps): a short lift between two strokes does not make it
+  // jump to wherever the lifted pen channel would take it.
+  if (stepped && last_kind_ != PadStepKind::kLift) Predict();
   Fade();
 }
 
@@ -81,12 +86,12 @@ void DrawAheadPad::RunStep(double time, const PenSample& pen) {
     kind = PadStepKind::kUser;
   } else if (autopilot_ && learned_steps_ > 0) {
     kind = PadStepKind::kAutopilot;
-  } else if (pen.over && time - last_down_ <= settings_.lift_seconds + 1e-9 &&
-             learned_steps_ > 0) {
+  } else if (pen.over && time - last_down_ <= settings_.lift_seconds + 1e-9 && learned_steps_ > 0) {
     kind = PadStepKind::kLift;
   }
   if (kind != PadStepKind::kAutopilot) {
     autopilot_seconds_ = 0.0;
+    autopilot_points_ = 0;
     autopilot_distance_ = 0.0f;
   }
   if (kind != last_kind_) EndStroke();
@@ -103,6 +108,8 @@ void DrawAheadPad::RunStep(double time, const PenSample& pen) {
     case PadStepKind::kLift:
       EndStroke();
       Learn({p.x, p.y, 0.0f});
+      if (!prediction_.empty()) prediction_.erase(prediction_.begin());
+      for (PadPrediction& q : prediction_) q.ahead -= static_cast<float>(settings_.step);
       break;
     case PadStepKind::kAutopilot: {
       const std::span<const float> out = completer_->Step();
@@ -111,6 +118,7 @@ void DrawAheadPad::RunStep(double time, const PenSample& pen) {
       autopilot_seconds_ += settings_.step;
       if (autopilot_down_) {
         Append(true, autopilot_pen_, time);
+        ++autopilot_points_;
         autopilot_distance_ = std::max(autopilot_distance_, DistanceToDrawing(autopilot_pen_));
       } else {
         EndStroke();
@@ -175,6 +183,7 @@ void DrawAheadPad::Train() {
   log_.clear();
   learned_steps_ = 0;
   autopilot_seconds_ = 0.0;
+  autopilot_points_ = 0;
   autopilot_distance_ = 0.0f;
   Clear();
 }
@@ -191,6 +200,7 @@ bool DrawAheadPad::SetCompleter(std::string_view name) {
     completer_->Step();
   }
   autopilot_seconds_ = 0.0;
+  autopilot_points_ = 0;
   autopilot_distance_ = 0.0f;
   Predict();
   return true;

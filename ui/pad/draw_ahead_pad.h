@@ -26,7 +26,9 @@
 //   idle       otherwise: the completer does not step (a pause is not a
 //              pattern to learn), the clock still runs so strokes fade.
 // After the last step of a tick the prediction of the next predict_seconds
-// (Completer::Predict) is recomputed, once per tick, never per step. The
+// (Completer::Predict) is recomputed, once per tick, never per step; lift
+// steps keep the prediction of the last pen-down step, shortened by one
+// step each, so the draw-ahead stays put through a short lift. The
 // user's pen always wins: putting it down during autopilot takes over at
 // once.
 //
@@ -58,17 +60,17 @@ namespace kinevo::ui {
 
 // The pen as the panel sees it at the end of a frame.
 struct PenSample {
-  bool over = false;  // the pointer is over the canvas
-  bool down = false;  // the button or pen is pressed (and the press began on the canvas)
+  bool over = false;    // the pointer is over the canvas
+  bool down = false;    // the button or pen is pressed (and the press began on the canvas)
   glm::vec2 pos{0.0f};  // canvas units: (0, 0) top left, (1, 1) bottom right
 };
 
 struct PadSettings {
-  double step = 1.0 / 30.0;     // ΔT, seconds, in [1/240, 1/10]
-  double fade_seconds = 4.0;    // a stroke's point is dropped this long after it was drawn, > 0
-  double predict_seconds = 1.0; // the draw-ahead's length, in [0, 4]
-  double lift_seconds = 0.5;    // pen-up steps still observed after a lift, >= 0
-  int max_log_steps = 3600;     // training frames kept for SetCompleter, >= 1
+  double step = 1.0 / 30.0;      // ΔT, seconds, in [1/240, 1/10]
+  double fade_seconds = 4.0;     // a stroke's point is dropped this long after it was drawn, > 0
+  double predict_seconds = 1.0;  // the draw-ahead's length, in [0, 4]
+  double lift_seconds = 0.5;     // pen-up steps still observed after a lift, >= 0
+  int max_log_steps = 3600;      // training frames kept for SetCompleter, >= 1
 };
 
 enum class PadStepKind : uint8_t { kIdle, kUser, kLift, kAutopilot };
@@ -118,14 +120,15 @@ class DrawAheadPad {
 
   // ---- readable state --------------------------------------------------------
   const PadSettings& settings() const { return settings_; }
-  double clock() const { return clock_; }  // seconds since construction
+  double clock() const { return clock_; }        // seconds since construction
   int64_t step_count() const { return steps_; }  // fixed steps run, idle ones included
   PadStepKind last_step() const { return last_kind_; }
   // Strokes, oldest first; each has at least one point.
   const std::vector<PadStroke>& strokes() const { return strokes_; }
   size_t PointCount() const;
-  // The next predict_seconds from the newest step; empty while idle or
-  // before anything was learned.
+  // The next predict_seconds from the newest step (during a lift: what is
+  // left of the last pen-down step's); empty while idle or before anything
+  // was learned.
   const std::vector<PadPrediction>& prediction() const { return prediction_; }
   // Seconds of the user's drawing learned since the last Train() (user and
   // lift steps), and the frames kept for relearning.
@@ -138,10 +141,11 @@ class DrawAheadPad {
   glm::vec2 autopilot_pen() const { return autopilot_pen_; }
   bool autopilot_pen_down() const { return autopilot_down_; }
   // Continuous autopilot drawing: seconds since the autopilot last took over,
-  // and the largest distance (canvas units) of any autopilot point of this
-  // run from the nearest point the user drew (training log, pen down);
-  // both 0 when the autopilot is not running.
+  // the points it drew since (pen down), and the largest distance (canvas
+  // units) of any of them from the nearest point the user drew (training
+  // log, pen down); all 0 when the autopilot is not running.
   double autopilot_seconds() const { return autopilot_seconds_; }
+  int autopilot_points() const { return autopilot_points_; }
   float autopilot_distance() const { return autopilot_distance_; }
   // The same distance for the current prediction's pen-down points; 0 when
   // there are none.
@@ -178,6 +182,7 @@ class DrawAheadPad {
   glm::vec2 autopilot_pen_{0.0f};
   bool autopilot_down_ = false;
   double autopilot_seconds_ = 0.0;
+  int autopilot_points_ = 0;
   float autopilot_distance_ = 0.0f;
 };
 

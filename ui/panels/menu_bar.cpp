@@ -352,6 +352,12 @@ void MenuBar::Draw(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Learn");
+    if (ImGui::BeginMenu("Window")) {
+      ImGui::MenuItem("Draw-ahead pad...", nullptr, &s.pad_open);
+      PublishItemAnchor(s, "window:pad");
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu:Window");
     DrawWorkspaceTabs(s);
     std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
                         (s.Dirty() ? "  *" : "");

@@ -20,11 +20,13 @@ constexpr double kPeriod = 1.85;  // seconds per circle: 55.5 steps, not a whole
 
 glm::vec2 Circle(double t) {
   const double a = 2.0 * kPi * t / kPeriod;
-  return kCentre + kRadius * glm::vec2(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
+  return kCentre +
+         kRadius * glm::vec2(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
 }
 
 // Ticks the pad at `fps` for `seconds`, the pen down at path(clock).
-void Draw(DrawAheadPad& pad, double seconds, double fps, const std::function<glm::vec2(double)>& path) {
+void Draw(DrawAheadPad& pad, double seconds, double fps,
+          const std::function<glm::vec2(double)>& path) {
   const int frames = static_cast<int>(std::lround(seconds * fps));
   for (int i = 0; i < frames; ++i) {
     const double t = pad.clock() + 1.0 / fps;
@@ -40,7 +42,8 @@ void Wait(DrawAheadPad& pad, double seconds, double fps) {
 // A hand's circle: the radius wobbles by 4 % and every frame jitters.
 glm::vec2 HandCircle(double t, core::Rng& rng) {
   const float wobble = 1.0f + 0.04f * static_cast<float>(std::sin(2.0 * kPi * t / 5.3));
-  const glm::vec2 jitter(static_cast<float>(rng.Normal() * 0.002), static_cast<float>(rng.Normal() * 0.002));
+  const glm::vec2 jitter(static_cast<float>(rng.Normal() * 0.002),
+                         static_cast<float>(rng.Normal() * 0.002));
   return kCentre + (Circle(t) - kCentre) * wobble + jitter;
 }
 
@@ -50,8 +53,10 @@ glm::vec2 HandEight(double t, core::Rng& rng) {
   const double a = 2.0 * kPi * t / kPeriod;
   const glm::vec2 jitter(static_cast<float>(rng.Normal() * 0.002),
                          static_cast<float>(rng.Normal() * 0.002));
-  return kCentre + glm::vec2(0.3f * static_cast<float>(std::sin(a)),
-                             0.15f * static_cast<float>(std::sin(2.0 * a))) + jitter;
+  return kCentre +
+         glm::vec2(0.3f * static_cast<float>(std::sin(a)),
+                   0.15f * static_cast<float>(std::sin(2.0 * a))) +
+         jitter;
 }
 
 // ---- the fixed step ----------------------------------------------------------
@@ -74,7 +79,8 @@ TEST(DrawAheadPad, StepsAtTheFixedRateWhateverTheFrameRate) {
   for (size_t i = 1; i < strokes[0].size(); ++i) {
     EXPECT_NEAR(strokes[0][i].time, strokes[2][i].time, 1e-9);
     EXPECT_LT(glm::distance(strokes[0][i].pos, strokes[2][i].pos), 0.002f) << "point " << i;
-    EXPECT_LT(glm::distance(strokes[1][i].pos, Circle(strokes[1][i].time)), 0.002f) << "point " << i;
+    EXPECT_LT(glm::distance(strokes[1][i].pos, Circle(strokes[1][i].time)), 0.002f)
+        << "point " << i;
   }
 }
 
@@ -91,7 +97,7 @@ TEST(DrawAheadPad, StrokesFadeAndAreDroppedAfterTheFadeTime) {
   DrawAheadPad pad;  // fade_seconds 4
   Draw(pad, 1.0, 60.0, Circle);
   ASSERT_EQ(pad.PointCount(), 30u);
-  Wait(pad, 3.5, 60.0);  // clock 4.5: the points drawn before 0.5 s are gone
+  Wait(pad, 3.5, 60.0);              // clock 4.5: the points drawn before 0.5 s are gone
   EXPECT_EQ(pad.PointCount(), 16u);  // drawn at 15/30 ... 30/30 s
   for (const PadPoint& p : pad.strokes()[0].points) EXPECT_GE(p.time, 0.5 - 1e-9);
   Wait(pad, 0.55, 60.0);  // clock 5.05: all drawn by 1.0 s are older than 4 s
@@ -121,7 +127,16 @@ TEST(DrawAheadPad, IdleTimeIsNotLearnedAndLiftsAreForHalfASecond) {
   Draw(pad, 1.0, 30.0, Circle);
   EXPECT_EQ(pad.log_frames(), 30u);
   // The pen up but over the canvas: 0.5 s of lift steps (15), then idle.
-  for (int i = 0; i < 60; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, {0.2f, 0.2f}});
+  // During the lift the draw-ahead of the last pen-down step stays, one step
+  // shorter each step.
+  const std::vector<PadPrediction> drawn = pad.prediction();
+  ASSERT_EQ(drawn.size(), 30u);
+  for (int i = 0; i < 3; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, {0.2f, 0.2f}});
+  EXPECT_EQ(pad.last_step(), PadStepKind::kLift);
+  ASSERT_EQ(pad.prediction().size(), 27u);
+  EXPECT_EQ(pad.prediction()[0].pos, drawn[3].pos);
+  EXPECT_NEAR(pad.prediction()[0].ahead, 1.0 / 30.0, 1e-6);
+  for (int i = 3; i < 60; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, {0.2f, 0.2f}});
   EXPECT_EQ(pad.log_frames(), 45u);
   EXPECT_EQ(pad.last_step(), PadStepKind::kIdle);
   EXPECT_TRUE(pad.prediction().empty());
@@ -153,6 +168,7 @@ TEST(DrawAheadPad, ThePenAlwaysWinsOverTheAutopilot) {
   EXPECT_FALSE(pad.strokes().back().autopilot);
   EXPECT_EQ(pad.strokes().back().points.back().pos, pen);
   EXPECT_EQ(pad.autopilot_seconds(), 0.0);
+  EXPECT_EQ(pad.autopilot_points(), 0);
   // Lifted again, the autopilot takes over at the next step.
   pad.Tick(1.0 / 30.0, PenSample{true, false, pen});
   EXPECT_EQ(pad.last_step(), PadStepKind::kAutopilot);
@@ -200,9 +216,9 @@ TEST(DrawAheadPad, SwitchingCompletersRelearnsTheSameDrawing) {
 struct ShapeRun {
   float predict_mean = 0, predict_max = 0;      // |prediction - truth| over the next second
   float autopilot_mean = 0, autopilot_max = 0;  // |autopilot - truth| over 4 s
-  float autopilot_radial = 0;  // circle: the largest ||p - c| - R| over the 4 s
-  int autopilot_down = 0;      // autopilot steps with the pen down (of 120)
-  float near = 0;              // the pad's own autopilot_distance() after the 4 s
+  float autopilot_radial = 0;                   // circle: the largest ||p - c| - R| over the 4 s
+  int autopilot_down = 0;                       // autopilot steps with the pen down (of 120)
+  float near = 0;                               // the pad's own autopilot_distance() after the 4 s
 };
 
 // The user draws `laps` laps of the shape at 60 fps, lifts the pen (off the
@@ -212,7 +228,8 @@ ShapeRun RunShape(const char* completer, double laps, bool eight) {
   DrawAheadPad pad;
   EXPECT_TRUE(pad.SetCompleter(completer));
   core::Rng rng(7);
-  Draw(pad, laps * kPeriod, 60.0, [&](double t) { return eight ? HandEight(t, rng) : HandCircle(t, rng); });
+  Draw(pad, laps * kPeriod, 60.0,
+       [&](double t) { return eight ? HandEight(t, rng) : HandCircle(t, rng); });
   core::Rng none(7);
   auto truth = [&](double t) {
     if (!eight) return Circle(t);
@@ -236,10 +253,13 @@ ShapeRun RunShape(const char* completer, double laps, bool eight) {
     const float e = glm::distance(p, truth(pad.clock()));
     r.autopilot_mean += e / kSteps;
     r.autopilot_max = std::max(r.autopilot_max, e);
-    r.autopilot_radial = std::max(r.autopilot_radial, std::abs(glm::distance(p, kCentre) - kRadius));
+    r.autopilot_radial =
+        std::max(r.autopilot_radial, std::abs(glm::distance(p, kCentre) - kRadius));
     r.autopilot_down += pad.autopilot_pen_down() ? 1 : 0;
   }
   r.near = pad.autopilot_distance();
+  EXPECT_EQ(pad.autopilot_points(), r.autopilot_down);
+  EXPECT_NEAR(pad.autopilot_seconds(), 4.0, 1e-6);
   return r;
 }
 
