@@ -6,6 +6,7 @@ if(NOT TARGET kinevo_ui)
 endif()
 if(NOT TARGET kinevo_editor OR NOT TARGET kinevo_session)
   list(FILTER benches EXCLUDE REGEX "learn_panel_bench")  # needs the headless editor
+  list(FILTER benches EXCLUDE REGEX "pad_bench")
 endif()
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
@@ -31,6 +32,11 @@ endif()
 if(TARGET learn_panel_bench)
   target_link_libraries(learn_panel_bench PRIVATE kinevo_editor kinevo_session)
   target_compile_definitions(learn_panel_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# pad_bench: the draw-ahead pad's step and prediction per frame (ui/pad/).
+if(TARGET pad_bench)
+  target_link_libraries(pad_bench PRIVATE kinevo_editor)
 endif()
 
 # evolve_session_bench: a generation with the classifier term on, which
