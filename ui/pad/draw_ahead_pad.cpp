@@ -36,6 +36,11 @@ std::unique_ptr<learn::mogen::Completer> MakePadCompleter(std::string_view name)
 // of drawing to replay.
 constexpr double kMaxTick = 0.25;
 
+// A lifted pen that moved less than this (canvas units, half a pixel on a
+// 500 px canvas) since the last step is resting, not moving to the next
+// stroke: the step is idle, like any pause.
+constexpr float kStill = 0.001f;
+
 }  // namespace
 
 std::span<const char* const> DrawAheadPad::CompleterNames() {
@@ -75,7 +80,7 @@ void DrawAheadPad::Tick(double dt, const PenSample& pen) {
   // A lift keeps the draw-ahead made at the last pen-down step (aged by
   // the lift's steps): a short lift between two strokes does not make it
   // jump to wherever the lifted pen channel would take it.
-  if (stepped && last_kind_ != PadStepKind::kLift) Predict();
+  if (stepped && !keep_prediction_) Predict();
   Fade();
 }
 
@@ -86,9 +91,18 @@ void DrawAheadPad::RunStep(double time, const PenSample& pen) {
     kind = PadStepKind::kUser;
   } else if (autopilot_ && learned_steps_ > 0) {
     kind = PadStepKind::kAutopilot;
-  } else if (pen.over && time - last_down_ <= settings_.lift_seconds + 1e-9 && learned_steps_ > 0) {
-    kind = PadStepKind::kLift;
   }
+  // Just lifted: moving, the step is learned; at rest, a pause. Either way
+  // the draw-ahead of the last pen-down step stays, aged by a step.
+  const bool lifted = kind == PadStepKind::kIdle && pen.over &&
+                      time - last_down_ <= settings_.lift_seconds + 1e-9 && learned_steps_ > 0;
+  if (lifted && glm::distance(p, last_pos_) > kStill) kind = PadStepKind::kLift;
+  last_pos_ = p;
+  if (lifted) {
+    if (!prediction_.empty()) prediction_.erase(prediction_.begin());
+    for (PadPrediction& q : prediction_) q.ahead -= static_cast<float>(settings_.step);
+  }
+  keep_prediction_ = lifted;
   if (kind != PadStepKind::kAutopilot) {
     autopilot_seconds_ = 0.0;
     autopilot_points_ = 0;
@@ -108,8 +122,6 @@ void DrawAheadPad::RunStep(double time, const PenSample& pen) {
     case PadStepKind::kLift:
       EndStroke();
       Learn({p.x, p.y, 0.0f});
-      if (!prediction_.empty()) prediction_.erase(prediction_.begin());
-      for (PadPrediction& q : prediction_) q.ahead -= static_cast<float>(settings_.step);
       break;
     case PadStepKind::kAutopilot: {
       const std::span<const float> out = completer_->Step();

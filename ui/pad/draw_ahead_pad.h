@@ -16,9 +16,10 @@
 //   user       the pen is down: every channel is driven (the completer
 //              observes the user's values) and the point joins the user's
 //              stroke;
-//   lift       the pen went up less than lift_seconds ago and is still over
-//              the canvas: driven too, with the pen channel 0, so the
-//              completer learns how the user moves between strokes;
+//   lift       the pen went up less than lift_seconds ago, is still over
+//              the canvas and moves: driven too, with the pen channel 0, so
+//              the completer learns how the user moves between strokes (a
+//              lifted pen at rest is a pause: idle);
 //   autopilot  autopilot is on, the pen is not down and something was
 //              learned: nothing is driven; the completer draws on its own
 //              (the paper's imagery loop) and its points with the pen
@@ -171,7 +172,9 @@ class DrawAheadPad {
   double clock_ = 0.0;
   double next_step_time_ = 0.0;  // the clock time of the next step
   int64_t steps_ = 0;
-  PenSample previous_;  // the pen at the end of the last tick
+  PenSample previous_;            // the pen at the end of the last tick
+  glm::vec2 last_pos_{0.0f};      // the pen at the last step
+  bool keep_prediction_ = false;  // the last step was just after a lift
   double last_down_ = -1e9;
   PadStepKind last_kind_ = PadStepKind::kIdle;
   std::vector<PadStroke> strokes_;

@@ -126,17 +126,18 @@ TEST(DrawAheadPad, IdleTimeIsNotLearnedAndLiftsAreForHalfASecond) {
   DrawAheadPad pad;
   Draw(pad, 1.0, 30.0, Circle);
   EXPECT_EQ(pad.log_frames(), 30u);
-  // The pen up but over the canvas: 0.5 s of lift steps (15), then idle.
-  // During the lift the draw-ahead of the last pen-down step stays, one step
-  // shorter each step.
+  // The pen up but over the canvas and moving: 0.5 s of lift steps (15),
+  // then idle. During the lift the draw-ahead of the last pen-down step
+  // stays, one step shorter each step.
   const std::vector<PadPrediction> drawn = pad.prediction();
   ASSERT_EQ(drawn.size(), 30u);
-  for (int i = 0; i < 3; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, {0.2f, 0.2f}});
+  auto lifted = [](int i) { return PenSample{true, false, {0.2f + 0.01f * i, 0.2f}}; };
+  for (int i = 0; i < 3; ++i) pad.Tick(1.0 / 30.0, lifted(i));
   EXPECT_EQ(pad.last_step(), PadStepKind::kLift);
   ASSERT_EQ(pad.prediction().size(), 27u);
   EXPECT_EQ(pad.prediction()[0].pos, drawn[3].pos);
   EXPECT_NEAR(pad.prediction()[0].ahead, 1.0 / 30.0, 1e-6);
-  for (int i = 3; i < 60; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, {0.2f, 0.2f}});
+  for (int i = 3; i < 60; ++i) pad.Tick(1.0 / 30.0, lifted(i));
   EXPECT_EQ(pad.log_frames(), 45u);
   EXPECT_EQ(pad.last_step(), PadStepKind::kIdle);
   EXPECT_TRUE(pad.prediction().empty());
@@ -145,6 +146,19 @@ TEST(DrawAheadPad, IdleTimeIsNotLearnedAndLiftsAreForHalfASecond) {
   EXPECT_EQ(pad.log_frames(), 45u);
   EXPECT_NEAR(pad.learned_seconds(), 1.5, 1e-9);
   EXPECT_EQ(pad.step_count(), 150);
+}
+
+TEST(DrawAheadPad, ALiftedPenAtRestIsAPause) {
+  DrawAheadPad pad;
+  Draw(pad, 1.0, 30.0, Circle);
+  const glm::vec2 rest = pad.strokes().back().points.back().pos;
+  for (int i = 0; i < 10; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, rest});
+  EXPECT_EQ(pad.last_step(), PadStepKind::kIdle);
+  EXPECT_EQ(pad.log_frames(), 30u);
+  // The draw-ahead stays through the lift window (0.5 s), then goes.
+  EXPECT_EQ(pad.prediction().size(), 20u);
+  for (int i = 0; i < 10; ++i) pad.Tick(1.0 / 30.0, PenSample{true, false, rest});
+  EXPECT_TRUE(pad.prediction().empty());
 }
 
 TEST(DrawAheadPad, AutopilotNeedsSomethingLearned) {
