@@ -208,6 +208,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_teach
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/teach_test.cmake)
   set_tests_properties(ui.teach PROPERTIES LABELS ui TIMEOUT 300)
+  # Window > Draw-ahead pad...: a shape drawn by drags, the draw-ahead, the autopilot.
+  add_test(NAME ui.pad
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/pad.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_test.cmake)
+  set_tests_properties(ui.pad PROPERTIES LABELS ui TIMEOUT 300)
   # The editor monkey (ui/script/monkey.h): random input with the editor's
   # invariants checked after every step, then undo back to the opened project.
   # Short runs here; `make monkey STEPS=N SEED=S` runs a long one.

@@ -21,6 +21,7 @@
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/mogen/mogen_panel.h"
 #include "ui/panels/outliner.h"
+#include "ui/panels/pad_panel.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
@@ -70,6 +71,7 @@ struct Editor::Impl {
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
+    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -206,6 +208,7 @@ struct Editor::Impl {
   TimelinePanel timeline_;
   LearnPanel learn_;
   ViewOptionsPanel view_options_;
+  PadPanel pad_;
   Viewport viewport_;
   EvolvePanel evolve_;
   MogenPanel mogen_;
