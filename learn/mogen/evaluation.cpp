@@ -98,6 +98,14 @@ std::unique_ptr<Completer> MakeCompleter(const std::string& full_name, const Pos
       settings.blend_decay = static_cast<float>(v);
     else if (key == "attention_decay")
       settings.attention_decay = static_cast<float>(v);
+    else if (key == "window")
+      settings.window = static_cast<int>(v);
+    else if (key == "blend")
+      settings.blend = static_cast<int>(v);
+    else if (key == "max_occurrences")
+      settings.max_occurrences = static_cast<int>(v);
+    else if (key == "max_segments")
+      settings.max_segments = static_cast<int>(v);
     else
       return nullptr;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace kinevo::learn::mogen {
@@ -53,6 +54,8 @@ GeneratorSettings PaperSettings() {
   GeneratorSettings s;
   s.driven_weight = 1.0f;
   s.balance_driven = false;
+  s.window = 0;
+  s.blend = 1;
   return s;
 }
 
@@ -71,6 +74,8 @@ std::string ValidateSettings(const GeneratorSettings& s) {
   }
   if (!in(s.attention_keys, 1, 64)) return Range("attention_keys", 1, 64, s.attention_keys);
   if (!in(s.driven_weight, 0, 100)) return Range("driven_weight", 0, 100, s.driven_weight);
+  if (!in(s.window, 0, 64)) return Range("window", 0, 64, s.window);
+  if (!in(s.blend, 1, 16)) return Range("blend", 1, 16, s.blend);
   if (!(s.blend_decay >= 0.0f && s.blend_decay < 1.0f)) {
     return Range("blend_decay", 0, 0.999, s.blend_decay);
   }
@@ -79,6 +84,9 @@ std::string ValidateSettings(const GeneratorSettings& s) {
   }
   if (!in(s.max_segments, 1, 65536)) return Range("max_segments", 1, 65536, s.max_segments);
   if (!in(s.max_occurrences, 1, 1024)) return Range("max_occurrences", 1, 1024, s.max_occurrences);
+  if (!in(s.st1_occurrences, 1, s.max_occurrences)) {
+    return Range("st1_occurrences", 1, s.max_occurrences, s.st1_occurrences);
+  }
   if (!in(static_cast<double>(s.max_span), 16, 1 << 22)) {
     return Range("max_span", 16, 1 << 22, static_cast<double>(s.max_span));
   }
@@ -158,9 +166,29 @@ void Generator::PushRecent(Recent& r, std::span<const float> frame) const {
   ++r.count;
 }
 
+std::optional<float> Generator::HistoryValue(size_t u, double t,
+                                             std::span<const float> imagined) const {
+  const int64_t last = steps_ - 1;
+  if (t <= static_cast<double>(last)) return memory_[u].ValueAt(t);
+  const size_t n = channels_.size();
+  const auto sample = [&](int64_t step) -> std::optional<float> {
+    if (step <= last) return memory_[u].ValueAt(static_cast<double>(step));
+    const size_t k = static_cast<size_t>(step - steps_);
+    if ((k + 1) * n > imagined.size()) return std::nullopt;
+    return imagined[k * n + u];
+  };
+  const double whole = std::floor(t);
+  const double frac = t - whole;
+  const std::optional<float> a = sample(static_cast<int64_t>(whole));
+  if (!a || frac == 0.0) return a;
+  const std::optional<float> b = sample(static_cast<int64_t>(whole) + 1);
+  if (!b) return std::nullopt;
+  return static_cast<float>(*a + (*b - *a) * frac);
+}
+
 void Generator::NextFrame(const Recent& r, std::span<const float> user,
                           std::span<const uint8_t> driven, std::vector<float>& offset,
-                          std::span<float> out) const {
+                          std::span<float> out, std::span<const float> imagined) const {
   const int n = channel_count();
   for (int i = 0; i < n; ++i) {
     const size_t u = static_cast<size_t>(i);
@@ -169,9 +197,25 @@ void Generator::NextFrame(const Recent& r, std::span<const float> user,
       continue;
     }
     const float current = r.count > 0 ? RecentValue(r, i, 0) : 0.0f;
-    const double t = r.selected[u];
-    const SegmentMemory& m = memory_[u];
-    const std::optional<float> next = t >= 0.0 ? m.ValueAt(t + 1.0) : std::nullopt;
+    // f_i(T + dt): from the driven channels' replay places, weighted, when
+    // they chose (the places whose samples were forgotten drop out), else
+    // from T_i.
+    const auto replayed = [&](double dt) -> std::optional<float> {
+      if (r.replay.empty()) {
+        const double t = r.selected[u];
+        return t >= 0.0 ? HistoryValue(u, t + dt, imagined) : std::nullopt;
+      }
+      float sum = 0.0f, weight = 0.0f;
+      for (const ReplayTime& p : r.replay) {
+        if (const std::optional<float> v = HistoryValue(u, p.time + dt, imagined)) {
+          sum += p.weight * *v;
+          weight += p.weight;
+        }
+      }
+      if (!(weight > 0.0f)) return std::nullopt;
+      return sum / weight;
+    };
+    const std::optional<float> next = replayed(1.0);
     if (!next) {
       out[u] = current;  // nothing to replay: hold
       continue;
@@ -181,13 +225,13 @@ void Generator::NextFrame(const Recent& r, std::span<const float> user,
         out[u] = *next;
         break;
       case StepRule::kVelocity: {
-        const std::optional<float> at = m.ValueAt(t);
+        const std::optional<float> at = replayed(0.0);
         out[u] = at ? current + (*next - *at) : current;
         break;
       }
       case StepRule::kBlend: {
         if (r.jumped[u] != 0 || r.driven[u] != 0) {
-          const std::optional<float> at = m.ValueAt(t);
+          const std::optional<float> at = replayed(0.0);
           offset[u] = at ? current - *at : 0.0f;
         }
         out[u] = *next + offset[u];
@@ -236,6 +280,37 @@ std::span<const float> Generator::Step() {
 }
 
 std::vector<float> Generator::Predict(int n) const {
+  // The imagery replays the simulations the last ST3 selected: every T_i
+  // (and every replay place) moves on by ΔT a step, as Step() would move
+  // them while the replay goes on, without re-running the ST rules on
+  // imagined frames (30 ST passes cost 30 steps; docs/MOGEN.md). A replay
+  // that reaches Tc reads the frames imagined so far, as the full loop
+  // would find its own output there. The first frame is exactly what
+  // Step() would commit with no input.
+  const size_t channels = channels_.size();
+  std::vector<float> out;
+  if (n <= 0 || steps_ == 0) return out;
+  out.resize(static_cast<size_t>(n) * channels);
+  Recent r = recent_;
+  const std::vector<uint8_t> none(channels, 0);
+  const std::vector<float> no_user(channels, 0.0f);
+  for (int k = 0; k < n; ++k) {
+    std::span<float> frame(out.data() + static_cast<size_t>(k) * channels, channels);
+    NextFrame(r, no_user, none, r.offset, frame,
+              std::span<const float>(out.data(), static_cast<size_t>(k) * channels));
+    PushRecent(r, frame);
+    r.now += 1;
+    r.driven = none;
+    for (double& t : r.selected) {
+      if (t >= 0.0) t += 1.0;
+    }
+    std::fill(r.jumped.begin(), r.jumped.end(), 0);
+    for (ReplayTime& p : r.replay) p.time += 1.0;
+  }
+  return out;
+}
+
+std::vector<float> Generator::PredictSimulating(int n) const {
   const size_t channels = channels_.size();
   std::vector<float> out;
   if (n <= 0 || steps_ == 0) return out;
@@ -298,11 +373,15 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
       if (direction == 0) continue;  // a still curve says nothing about phase
       const float wk = static_cast<float>(norm / (k + 1)) * w;
       const double shift = static_cast<double>(k);
-      memory_[u].Lookup(y, direction, [&](double tau) {
-        const double c = tau + shift;
-        if (c > static_cast<double>(latest + radius_) || c < static_cast<double>(earliest)) return;
-        s.centres.push_back({c, wk});
-      });
+      memory_[u].Lookup(
+          y, direction,
+          [&](double tau) {
+            const double c = tau + shift;
+            if (c > static_cast<double>(latest + radius_) || c < static_cast<double>(earliest))
+              return;
+            s.centres.push_back({c, wk});
+          },
+          settings_.st1_occurrences);
     }
     for (size_t c = s.centre_begin[u]; c < s.centres.size(); ++c) {
       const double centre = s.centres[c].time;
@@ -386,6 +465,13 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
     return;  // nothing recurs yet: attention stays as it was
   }
 
+  // The driven channels pick T among the candidates (GeneratorSettings::window).
+  r.replay.clear();
+  // Nothing to complete while every channel is driven (training).
+  const int chosen = settings_.window > 0 && driven_count > 0 && driven_count < n
+                         ? MatchDrivenWindow(r, driven, latest, earliest, s)
+                         : -1;
+
   // ST1_i(T_j), pulled towards the related channels' (the relation matrix).
   const size_t m = s.candidates.size();
   s.scores.assign(static_cast<size_t>(n) * m, 0.0f);
@@ -440,8 +526,8 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
   }
 
   // divide: in area order, a channel joins the first T_j that is nearly its best.
-  std::vector<int> group_of(static_cast<size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
+  std::vector<int> group_of(static_cast<size_t>(n), chosen >= 0 ? chosen : 0);
+  for (int i = 0; i < n && chosen < 0; ++i) {
     const float* row = &s.pulled[static_cast<size_t>(i) * m];
     const float best = *std::max_element(row, row + m);
     if (best <= 0.0f) continue;  // no evidence: the largest group
@@ -508,6 +594,86 @@ void Generator::Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s)
       r.selected[u] = g.time;
     }
   }
+}
+
+int Generator::MatchDrivenWindow(Recent& r, std::span<const uint8_t> driven, int64_t latest,
+                                 int64_t earliest, Scratch& s) const {
+  const int n = channel_count();
+  const int window = settings_.window;
+  // The query: the driven channels' last `window` committed samples
+  // f_i(Tc - k), shorter where the history is.
+  s.query_channels.clear();
+  for (int i = 0; i < n; ++i) {
+    if (driven[static_cast<size_t>(i)] != 0) s.query_channels.push_back(i);
+  }
+  s.query.assign(s.query_channels.size() * static_cast<size_t>(window), 0.0f);
+  int length = static_cast<int>(std::min<int64_t>(window, r.now + 1));
+  for (size_t q = 0; q < s.query_channels.size(); ++q) {
+    const SegmentMemory& m = memory_[static_cast<size_t>(s.query_channels[q])];
+    for (int k = 0; k < length; ++k) {
+      const std::optional<float> v = m.ValueAt(static_cast<double>(r.now - k));
+      if (!v) {
+        length = k;  // a forgotten sample: the window ends there
+        break;
+      }
+      s.query[q * static_cast<size_t>(window) + static_cast<size_t>(k)] = *v;
+    }
+  }
+  if (length == 0 || s.query_channels.empty()) return -1;
+  const auto distance = [&](double t) {
+    if (t > static_cast<double>(latest) || t - (length - 1) < static_cast<double>(earliest)) {
+      return std::numeric_limits<float>::infinity();
+    }
+    float d = 0.0f;
+    for (size_t q = 0; q < s.query_channels.size(); ++q) {
+      const SegmentMemory& m = memory_[static_cast<size_t>(s.query_channels[q])];
+      const float* query = &s.query[q * static_cast<size_t>(window)];
+      for (int k = 0; k < length; ++k) {
+        const std::optional<float> v = m.ValueAt(t - k);
+        if (!v) return std::numeric_limits<float>::infinity();
+        const float e = query[k] - *v;
+        d += e * e;
+      }
+    }
+    return d;
+  };
+  // Each candidate moved to its best place within ±1 step: ST2's maxima are
+  // where channels cross the same values, not where the curves lie closest.
+  struct Scored {
+    double time;
+    float distance;
+    int candidate;
+  };
+  std::vector<Scored> scored;
+  for (size_t j = 0; j < s.candidates.size(); ++j) {
+    Scored best{s.candidates[j].time, std::numeric_limits<float>::infinity(), static_cast<int>(j)};
+    for (const double delta : {0.0, -1.0, -0.5, 0.5, 1.0}) {
+      const double t = s.candidates[j].time + delta;
+      const float d = distance(t);
+      if (d < best.distance) best = {t, d, static_cast<int>(j)};
+    }
+    if (std::isfinite(best.distance)) scored.push_back(best);
+  }
+  if (scored.empty()) return -1;
+  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) {
+    return a.distance != b.distance ? a.distance < b.distance : a.time > b.time;
+  });
+  float total = 0.0f;
+  for (const Scored& c : scored) {
+    if (r.replay.size() == static_cast<size_t>(settings_.blend)) break;
+    const bool seen = std::any_of(r.replay.begin(), r.replay.end(), [&](const ReplayTime& p) {
+      return std::fabs(p.time - c.time) < 0.5;
+    });
+    if (seen) continue;
+    // 1 / distance, as nearest-neighbour matching weighs its k best; the
+    // epsilon keeps an exact repeat finite.
+    const float w = 1.0f / (c.distance + 1e-6f);
+    r.replay.push_back({c.time, w, c.distance});
+    total += w;
+  }
+  for (ReplayTime& p : r.replay) p.weight /= total;
+  s.candidates[static_cast<size_t>(scored.front().candidate)].time = scored.front().time;
+  return scored.front().candidate;
 }
 
 float Generator::Gauss(double d) const {
@@ -586,6 +752,7 @@ Generator::State Generator::SaveState() const {
   s.offset = recent_.offset;
   s.jumped = recent_.jumped;
   s.groups = recent_.groups;
+  s.replay = recent_.replay;
   s.co_bends = co_bends_;
   s.bends = bends_;
   s.last_bend = last_bend_;
@@ -605,6 +772,7 @@ void Generator::LoadState(State s) {
   recent_.offset = std::move(s.offset);
   recent_.jumped = std::move(s.jumped);
   recent_.groups = std::move(s.groups);
+  recent_.replay = std::move(s.replay);
   recent_.now = steps_ - 1;
   co_bends_ = std::move(s.co_bends);
   bends_ = std::move(s.bends);

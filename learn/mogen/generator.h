@@ -80,17 +80,34 @@ struct GeneratorSettings {
   // is driven_weight 1 without balance (PaperSettings()).
   float driven_weight = 4.0f;  // >= 0
   bool balance_driven = true;
+  // Where the user drives channels, the driven channels decide where in the
+  // history we are (our change, docs/MOGEN.md "What we changed"): each ST3
+  // candidate T_j (ST2's maxima and the continuations), moved by up to
+  // ±1 step, is scored by the squared distance between the driven
+  // channels' last `window` steps and theirs before T_j; every channel
+  // follows the best one (one group), and the undriven channels take the
+  // mean of f_i(T + ΔT) over the `blend` best, weighted by 1 / distance.
+  // window 0 is the paper's ST3 alone (PaperSettings()); in autopilot
+  // (nothing driven) ST3 decides alone either way.
+  int window = 8;  // steps, in [0, 64]
+  int blend = 4;   // candidates blended, in [1, 16]
   StepRule rule = StepRule::kCopy;
   float blend_decay = 0.85f;  // in [0, 1): kBlend's offset decay per step
   // ALL(t)'s limits; the tolerance comes from each channel.
   int max_segment_length = 32;
   int max_segments = 128;
-  int max_occurrences = 4;
+  // Remembered times per stored segment; ST1 reads only the newest
+  // st1_occurrences of them (its cost grows with them), the window match
+  // and the replay reach all (a still pose recurs often: with 4 the
+  // training's stance was forgotten behind the test's own frames).
+  int max_occurrences = 16;
+  int st1_occurrences = 4;  // in [1, max_occurrences]
   int64_t max_span = 1 << 17;
 };
 
 // The rules exactly as the paper writes them, where we chose otherwise by
-// default (docs/MOGEN.md): every channel weighs 1 in ST2.
+// default (docs/MOGEN.md): every channel weighs 1 in ST2, and ST3 alone
+// picks T (window 0, blend 1).
 GeneratorSettings PaperSettings();
 
 // A settings check naming the first bad member ("maxlen: expected an integer
@@ -111,6 +128,14 @@ struct AttentionKey {
   float value = 0.0f;
 };
 
+// One place the undriven channels replay from when the driven channels
+// pick T (GeneratorSettings::window): f_i(time + ΔT), weighted.
+struct ReplayTime {
+  double time = 0.0;      // steps
+  float weight = 0.0f;    // the weights of one step sum to 1
+  float distance = 0.0f;  // the driven channels' window distance there
+};
+
 class Generator final : public Completer {
  public:
   // Asserts that the settings validate and the channels are not empty.
@@ -120,7 +145,14 @@ class Generator final : public Completer {
   std::string_view name() const override { return "mogen"; }
   void Observe(std::span<const float> frame, std::span<const uint8_t> driven) override;
   std::span<const float> Step() override;
+  // Replays the simulations the last step selected (the T_i and replay
+  // places move on by ΔT a frame) without re-running ST on imagined frames:
+  // Predict(1) is what Step() commits with no input; later frames are what
+  // Step() would give while every replay goes on (docs/MOGEN.md, choice 9).
   std::vector<float> Predict(int n) const override;
+  // The full imagery loop: ST1–ST3 re-run on each imagined frame, as the
+  // earlier Predict() did; about n steps' cost. For comparison and tests.
+  std::vector<float> PredictSimulating(int n) const;
   int64_t step_count() const override { return steps_; }
 
   // ---- readable state, for plots and the editor ----------------------------
@@ -131,6 +163,9 @@ class Generator final : public Completer {
   const std::vector<AttentionGroup>& groups() const { return recent_.groups; }
   // att_i as key points, by time; empty before the first ST3.
   std::span<const AttentionKey> attention(int channel) const;
+  // The places the undriven channels replayed from in the last step, best
+  // first; empty when ST3 alone decided (window 0, or nothing driven).
+  const std::vector<ReplayTime>& replay() const { return recent_.replay; }
   // T_i: the time of channel i's highest attention (steps), -1 when none.
   double selected_time(int channel) const { return recent_.selected[static_cast<size_t>(channel)]; }
   // ST2 at step t as the last ST3 saw it (0 outside the history or where no
@@ -162,15 +197,22 @@ class Generator final : public Completer {
     std::vector<float> offset;    // kBlend's fading offsets
     std::vector<uint8_t> jumped;  // 1 where T_i did not just advance by ΔT
     std::vector<AttentionGroup> groups;
-    int64_t now = -1;  // Tc: the step of the newest frame
+    std::vector<ReplayTime> replay;  // the driven channels' choice, best first
+    int64_t now = -1;                // Tc: the step of the newest frame
   };
 
   float RecentValue(const Recent& r, int channel, int k) const;  // f_i(Tc - k)
   void PushRecent(Recent& r, std::span<const float> frame) const;
   // Rule 1: the frame at Tc + ΔT from r's attention; `driven` channels take
   // `user`.
+  // `imagined`: Predict's frames after the committed history, read where a
+  // replay passes Tc.
   void NextFrame(const Recent& r, std::span<const float> user, std::span<const uint8_t> driven,
-                 std::vector<float>& offset, std::span<float> out) const;
+                 std::vector<float>& offset, std::span<float> out,
+                 std::span<const float> imagined = {}) const;
+  // f_i(t) from ALL(t), or past it from `imagined` (frame-major).
+  std::optional<float> HistoryValue(size_t channel, double t,
+                                    std::span<const float> imagined) const;
   // Rules ST1, ST2, ST3 on ALL(t) and r's recent frames: updates r's
   // attention, selection and groups, and s (declared below).
 
@@ -206,10 +248,17 @@ class Generator final : public Completer {
     std::vector<Candidate> candidates;
     std::vector<float> scores;  // N x candidates
     std::vector<float> pulled;
-    std::vector<float> relation;  // R_ij, N x N
-    int64_t latest = -1;          // the newest step ST2 covers
+    std::vector<float> relation;      // R_ij, N x N
+    std::vector<int> query_channels;  // the driven channels of the window match
+    std::vector<float> query;         // their last `window` samples, channel-major
+    int64_t latest = -1;              // the newest step ST2 covers
   };
   void Simulate(Recent& r, std::span<const uint8_t> driven, Scratch& s) const;
+  // The driven channels' window match over s.candidates: fills r.replay,
+  // moves the best candidate to its refined time and returns its index;
+  // -1 when nothing matched.
+  int MatchDrivenWindow(Recent& r, std::span<const uint8_t> driven, int64_t latest,
+                        int64_t earliest, Scratch& s) const;
   float KernelSum(const Scratch& s, int channel, double t) const;
   float Gauss(double d) const;
 
@@ -232,6 +281,7 @@ struct Generator::State {
   std::vector<float> offset;
   std::vector<uint8_t> jumped;
   std::vector<AttentionGroup> groups;
+  std::vector<ReplayTime> replay;
   std::vector<uint32_t> co_bends;
   std::vector<uint32_t> bends;
   std::vector<int64_t> last_bend;

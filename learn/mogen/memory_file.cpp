@@ -16,7 +16,7 @@ using core::Status;
 using nlohmann::json;
 
 constexpr const char* kFormat = "kinevo-mogen-memory";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: the window match's settings and "replay"
 constexpr size_t kMaxFileBytes = size_t{1} << 30;
 
 json SettingsToJson(const GeneratorSettings& s) {
@@ -35,6 +35,9 @@ json SettingsToJson(const GeneratorSettings& s) {
           {"max_segment_length", s.max_segment_length},
           {"max_segments", s.max_segments},
           {"max_occurrences", s.max_occurrences},
+          {"st1_occurrences", s.st1_occurrences},
+          {"window", s.window},
+          {"blend", s.blend},
           {"max_span", s.max_span}};
 }
 
@@ -104,6 +107,9 @@ std::string MemoryToJson(const Generator& g) {
                       {"channels", gr.channels}});
   }
   doc["groups"] = std::move(groups);
+  json replay = json::array();
+  for (const ReplayTime& p : s.replay) replay.push_back({p.time, p.weight, p.distance});
+  doc["replay"] = std::move(replay);
   return doc.dump();
 }
 
@@ -137,11 +143,20 @@ Status ReadFloats(const JsonCursor& c, size_t min, size_t max, std::vector<float
   return Status::Ok();
 }
 
-Status ReadSettings(const JsonCursor& c, GeneratorSettings* s) {
+// Version 1 files come from before the driven-window match: they read as
+// the generator that wrote them (window 0, blend 1, ST1 over every
+// remembered occurrence), so they continue as they did.
+Status ReadSettings(const JsonCursor& c, int64_t version, GeneratorSettings* s) {
+  if (version == 1) {
+    s->window = 0;
+    s->blend = 1;
+    s->st1_occurrences = 1024;
+  }
   if (Status st = c.ExpectKeys({"maxlen", "sigma", "maxima", "group_ratio", "relation_weight",
                                 "persistence", "attention_decay", "attention_keys", "driven_weight",
                                 "balance_driven", "rule", "blend_decay", "max_segment_length",
-                                "max_segments", "max_occurrences", "max_span"});
+                                "max_segments", "max_occurrences", "st1_occurrences", "window",
+                                "blend", "max_span"});
       !st) {
     return st;
   }
@@ -160,6 +175,12 @@ Status ReadSettings(const JsonCursor& c, GeneratorSettings* s) {
   if (!(st = c.OptionalInteger("max_segment_length", 2, 1024, &s->max_segment_length))) return st;
   if (!(st = c.OptionalInteger("max_segments", 1, 65536, &s->max_segments))) return st;
   if (!(st = c.OptionalInteger("max_occurrences", 1, 1024, &s->max_occurrences))) return st;
+  if (!(st = c.OptionalInteger("window", 0, 64, &s->window))) return st;
+  if (!(st = c.OptionalInteger("blend", 1, 16, &s->blend))) return st;
+  s->st1_occurrences = std::min(s->st1_occurrences, s->max_occurrences);
+  if (!(st = c.OptionalInteger("st1_occurrences", 1, s->max_occurrences, &s->st1_occurrences))) {
+    return st;
+  }
   if (!(st = c.OptionalInteger("max_span", 16, int64_t{1} << 22, &s->max_span))) return st;
   std::string rule = StepRuleName(s->rule);
   if (!(st = c.OptionalString("rule", &rule))) return st;
@@ -296,7 +317,7 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
   if (!parsed) return parsed.status();
   const JsonCursor root(*parsed, source);
   if (Status st = root.ExpectKeys({"format", "version", "settings", "channels", "steps", "recent",
-                                   "driven", "state", "relation", "groups"});
+                                   "driven", "state", "relation", "groups", "replay"});
       !st) {
     return st;
   }
@@ -306,13 +327,14 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
     return root.ErrorAt("format",
                         "expected \"" + std::string(kFormat) + "\", got \"" + *format + "\"");
   }
-  auto version = root.IntegerAt("version", kVersion, kVersion);
+  auto version = root.IntegerAt("version", 1, kVersion);
   if (!version) return version.status();
 
   GeneratorSettings settings;
   auto settings_at = root.Member("settings");
   if (!settings_at) return settings_at.status();
-  if (Status st = ReadSettings(*settings_at, &settings); !st) return st;
+  if (Status st = ReadSettings(*settings_at, *version, &settings); !st) return st;
+  if (*version == 1) settings.st1_occurrences = settings.max_occurrences;
 
   auto channels_at = root.Member("channels");
   if (!channels_at) return channels_at.status();
@@ -417,6 +439,33 @@ Expected<std::unique_ptr<Generator>> MemoryFromJson(std::string_view text,
       g.channels.push_back(static_cast<int>(*c));
     }
     state.groups.push_back(std::move(g));
+  }
+
+  // "replay" (version 2): where the driven channels last chose to replay.
+  if (root.Has("replay")) {
+    auto replay = root.Member("replay");
+    if (!replay) return replay.status();
+    if (Status st = ArrayUpTo(*replay, 0, static_cast<size_t>(settings.blend), "replay places");
+        !st) {
+      return st;
+    }
+    for (size_t k = 0; k < replay->size(); ++k) {
+      const JsonCursor e = replay->Element(k);
+      if (Status st = ArrayUpTo(e, 3, 3, "numbers (time, weight, distance)"); !st) return st;
+      double v[3];
+      for (size_t j = 0; j < 3; ++j) {
+        auto x = e.Element(j).Number();
+        if (!x) return x.status();
+        if (!std::isfinite(*x) || std::fabs(*x) > 3.0e38) {
+          return e.Element(j).Error("expected a finite number");
+        }
+        v[j] = *x;
+      }
+      if (v[0] < 0.0 || v[0] >= static_cast<double>(*steps)) {
+        return e.Element(0).Error("expected a step in [0, " + std::to_string(*steps) + ")");
+      }
+      state.replay.push_back({v[0], static_cast<float>(v[1]), static_cast<float>(v[2])});
+    }
   }
 
   auto generator = std::make_unique<Generator>(std::move(channels), settings);

@@ -3,7 +3,7 @@
 // so that `kinevo-cli mogen train` and the editor can hand it on, and the
 // same generator continues bit for bit after a save and a load.
 //
-//   {"format": "kinevo-mogen-memory", "version": 1,
+//   {"format": "kinevo-mogen-memory", "version": 2 (1 is still read),
 //    "settings": {...GeneratorSettings members, "rule": "copy"...},
 //    "channels": [{"name": "hips.tx", "tolerance": 0.001}, ...],
 //    "steps": 1234, "recent": [[frame], ...], "driven": [0, 1, ...],
@@ -13,7 +13,8 @@
 //               "attention": [[t, v], ...], "selected": t, "offset": o,
 //               "jumped": 0|1, "bends": n, "last_bend": t}, ...],
 //    "relation": [[i, j, count], ...],
-//    "groups": [{"time": t, "area": a, "continued": false, "channels": [...]}]}
+//    "groups": [{"time": t, "area": a, "continued": false, "channels": [...]}],
+//    "replay": [[time, weight, distance], ...]}   (version 2)
 //
 // Reading goes through core::JsonCursor: every count is bounded before
 // anything is allocated, and an error names the file and the JSON path

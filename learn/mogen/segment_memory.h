@@ -76,8 +76,11 @@ class SegmentMemory {
   // equals y (in no particular order), on segments of the given direction (0: any
   // direction; flat segments never match a nonzero direction). A crossing
   // exactly on a bending point is reported once.
+  // `newest` limits each stored segment to its newest that many
+  // occurrences (ST1 reads a bounded number of patterns, Fea, while the
+  // replay and the window match can reach every remembered one).
   template <typename Visit>
-  void Lookup(float y, int direction, Visit&& visit) const;
+  void Lookup(float y, int direction, Visit&& visit, int newest = 1 << 30) const;
   // The same, collected: the paper's g(i, y) as a vector, sorted.
   std::vector<double> Times(float y, int direction = 0) const;
 
@@ -156,7 +159,7 @@ inline double CrossingIndex(std::span<const float> v, int direction, float y) {
 }  // namespace detail
 
 template <typename Visit>
-void SegmentMemory::Lookup(float y, int direction, Visit&& visit) const {
+void SegmentMemory::Lookup(float y, int direction, Visit&& visit, int newest) const {
   // By segment, not by occurrence: the range test is paid once per stored
   // pattern (Fea), however often it occurred.
   for (const Segment& s : segments_) {
@@ -165,7 +168,10 @@ void SegmentMemory::Lookup(float y, int direction, Visit&& visit) const {
     const double u = detail::CrossingIndex(s.values, s.direction, y);
     // The last sample belongs to the next segment.
     if (u < 0.0 || u >= static_cast<double>(s.values.size() - 1)) continue;
-    for (const int64_t start : s.starts) visit(static_cast<double>(start) + u);
+    const size_t skip = s.starts.size() > static_cast<size_t>(newest)
+                            ? s.starts.size() - static_cast<size_t>(newest)
+                            : 0;
+    for (size_t k = skip; k < s.starts.size(); ++k) visit(static_cast<double>(s.starts[k]) + u);
   }
   if (open_.size() >= 2 && open_direction_ != 0 &&
       (direction == 0 || direction == open_direction_)) {

@@ -215,6 +215,110 @@ TEST(Generator, PredictCommitsNothingAndIsDeterministic) {
   }
 }
 
+// A stance: channel 0 (driven) rests at one of two values, 0 or 1, and the
+// undriven channel 1 holds its own value for each (+0.8 or -0.8), with
+// ramps between. Driven to rest at 1 again, the generator must put channel
+// 1 at -0.8. The driven channel is still, so ST1 has no crossings there:
+// the paper's ST3 alone holds whatever it had; the driven-window match
+// finds the stance in the history.
+float StanceValue(int c, int t) {
+  const int phase = t % 60;  // 20 at rest 0, 10 rising, 20 at rest 1, 10 falling
+  float x = 0.0f;
+  if (phase < 20)
+    x = 0.0f;
+  else if (phase < 30)
+    x = static_cast<float>(phase - 20) / 10.0f;
+  else if (phase < 50)
+    x = 1.0f;
+  else
+    x = 1.0f - static_cast<float>(phase - 50) / 10.0f;
+  return c == 0 ? x : 0.8f - 1.6f * x;
+}
+
+double StanceError(const GeneratorSettings& settings) {
+  Generator g(Channels(2), settings);
+  const std::vector<uint8_t> all{1, 1};
+  for (int t = 0; t < 600; ++t) {
+    g.Observe(std::vector<float>{StanceValue(0, t), StanceValue(1, t)}, all);
+    g.Step();
+  }
+  // The user jumps the driven channel to the other stance and keeps it
+  // there: from rest at 0 (step 600 is phase 0) straight to rest at 1.
+  const std::vector<uint8_t> driven{1, 0};
+  double error = 0.0;
+  for (int t = 600; t < 620; ++t) {
+    g.Observe(std::vector<float>{1.0f, 0.0f}, driven);
+    const std::span<const float> f = g.Step();
+    if (t >= 610) error += std::fabs(f[1] - (-0.8f)) / 10.0;
+  }
+  return error;
+}
+
+TEST(Generator, DrivenWindowFindsAStanceTheStCurvesMiss) {
+  EXPECT_LT(StanceError(GeneratorSettings{}), 0.05);
+  // The paper's rules stay where they were (+0.8, the other stance): the
+  // test can fail.
+  EXPECT_GT(StanceError(PaperSettings()), 1.0);
+}
+
+// The replay places: at most `blend`, best first, weights summing to 1;
+// none in autopilot or with the paper's rules.
+TEST(Generator, ReplayBlendsTheBestWindowMatches) {
+  const int n = 4;
+  const double period = 20.0;
+  Generator g(Channels(n), GeneratorSettings{});
+  Generator paper(Channels(n), PaperSettings());
+  Train(g, n, 200, period);
+  Train(paper, n, 200, period);
+  const std::vector<uint8_t> driven{1, 0, 0, 0};
+  for (int t = 200; t < 230; ++t) {
+    g.Observe(GaitFrame(n, t, period), driven);
+    paper.Observe(GaitFrame(n, t, period), driven);
+    g.Step();
+    paper.Step();
+  }
+  const std::vector<ReplayTime>& replay = g.replay();
+  ASSERT_GE(replay.size(), 2u);
+  ASSERT_LE(replay.size(), static_cast<size_t>(GeneratorSettings{}.blend));
+  float total = 0.0f;
+  for (size_t k = 0; k < replay.size(); ++k) {
+    total += replay[k].weight;
+    if (k > 0) EXPECT_LE(replay[k - 1].distance, replay[k].distance);
+    // Every place is a whole number of periods back (the driven channel's
+    // window repeats only there), within the ±1 step refinement's halves.
+    const double back = 229.0 - replay[k].time;
+    EXPECT_NEAR(std::remainder(back, period), 0.0, 0.51) << "place " << replay[k].time;
+  }
+  EXPECT_NEAR(total, 1.0f, 1e-5f);
+  EXPECT_TRUE(paper.replay().empty());
+  g.Step();  // nothing observed: autopilot, ST3 alone
+  EXPECT_TRUE(g.replay().empty());
+}
+
+// Predict replays the selection: its first frame is the next Step()
+// without input, and over the next second it stays as close to the gait as
+// the full imagery loop (which re-runs ST on every imagined frame).
+TEST(Generator, PredictReplayMatchesTheFullLoopOnAGait) {
+  const int n = 4;
+  const double period = 20.0;
+  Generator g(Channels(n), GeneratorSettings{});
+  Train(g, n, 150, period);
+  const std::vector<float> fast = g.Predict(30);
+  const std::vector<float> full = g.PredictSimulating(30);
+  ASSERT_EQ(fast.size(), full.size());
+  double fast_error = 0.0, full_error = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    for (int c = 0; c < n; ++c) {
+      const float truth = GaitValue(c, 150 + k, period);
+      fast_error = std::max(fast_error, std::fabs(static_cast<double>(fast[k * n + c] - truth)));
+      full_error = std::max(full_error, std::fabs(static_cast<double>(full[k * n + c] - truth)));
+    }
+  }
+  EXPECT_LT(fast_error, 0.05);
+  EXPECT_LT(full_error, 0.05);
+  for (int c = 0; c < n; ++c) EXPECT_EQ(fast[c], full[c]);  // the same first frame
+}
+
 TEST(Generator, RelationLearnsWhichChannelsBendTogether) {
   // Channels 0 and 1 share a period; channel 2 has another one.
   Generator g(Channels(3), {});

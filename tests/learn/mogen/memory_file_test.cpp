@@ -45,6 +45,52 @@ TEST(MemoryFile, RoundTripContinuesBitForBit) {
   }
 }
 
+// Saved in supervise mode, the driven channels' replay places go with the
+// file (version 2), and the loaded generator continues bit for bit.
+TEST(MemoryFile, ReplayPlacesRoundTrip) {
+  auto a = Trained();
+  const std::vector<uint8_t> driven{1, 0, 0};
+  for (int t = 160; t < 180; ++t) {
+    a->Observe(GaitFrame(3, t, 20.0), driven);
+    a->Step();
+  }
+  ASSERT_FALSE(a->replay().empty());
+  const std::string text = MemoryToJson(*a);
+  EXPECT_EQ(nlohmann::json::parse(text)["version"], 2);
+  auto loaded = MemoryFromJson(text, "m.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  Generator& b = **loaded;
+  ASSERT_EQ(b.replay().size(), a->replay().size());
+  EXPECT_EQ(b.replay()[0].time, a->replay()[0].time);
+  EXPECT_EQ(a->Predict(20), b.Predict(20));
+  for (int t = 180; t < 220; ++t) {
+    const std::vector<float> f = GaitFrame(3, t, 20.0);
+    a->Observe(f, driven);
+    b.Observe(f, driven);
+    const std::span<const float> fa = a->Step();
+    const std::span<const float> fb = b.Step();
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(fa[c], fb[c]) << "step " << t;
+  }
+}
+
+// A version 1 file (before the window match) reads as the generator that
+// wrote it: no window, no blend, ST1 over every remembered occurrence.
+TEST(MemoryFile, VersionOneStillReads) {
+  auto g = Trained();
+  nlohmann::json doc = nlohmann::json::parse(MemoryToJson(*g));
+  doc["version"] = 1;
+  doc["settings"].erase("window");
+  doc["settings"].erase("blend");
+  doc["settings"].erase("st1_occurrences");
+  doc.erase("replay");
+  auto loaded = MemoryFromJson(doc.dump(), "old.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  EXPECT_EQ((*loaded)->settings().window, 0);
+  EXPECT_EQ((*loaded)->settings().blend, 1);
+  EXPECT_EQ((*loaded)->settings().st1_occurrences, g->settings().max_occurrences);
+  EXPECT_TRUE((*loaded)->replay().empty());
+}
+
 TEST(MemoryFile, SavesAndLoadsAFile) {
   auto a = Trained(40);
   const std::string path =
@@ -145,6 +191,19 @@ TEST(MemoryFile, RelationIndexOutOfRange) {
         d["relation"] = nlohmann::json::array({{0, 7, 1}});
       },
       "m.json /relation/0/1: expected an integer in [0, 2], got 7");
+}
+
+TEST(MemoryFile, ReplayPlaceAfterTheEnd) {
+  ExpectFailure(
+      [](nlohmann::json& d) {
+        d["replay"] = {{1e6, 1.0, 0.0}};
+      },
+      "m.json /replay/0/0: expected a step in [0, 160)");
+}
+
+TEST(MemoryFile, NewerVersionIsRefused) {
+  ExpectFailure([](nlohmann::json& d) { d["version"] = 3; },
+                "m.json /version: expected an integer in [1, 2], got 3");
 }
 
 }  // namespace
