@@ -96,9 +96,24 @@ void BM_MogenPredictOneSecond_N50_OneHour(benchmark::State& state) {
   Completer& g = WithHour(
       g_generator, [] { return std::make_unique<Generator>(Channels(), GeneratorSettings{}); },
       g_generator_gait, g_generator_t);
+  // In supervise mode, as the editor's ghost runs: the replay places set.
+  const std::vector<uint8_t> driven = HipsDriven();
+  g.Observe(g_generator_gait.Next(g_generator_t++), driven);
+  g.Step();
   for (auto _ : state) benchmark::DoNotOptimize(g.Predict(30).data());
 }
 BENCHMARK(BM_MogenPredictOneSecond_N50_OneHour)->Unit(benchmark::kMillisecond);
+
+// The full imagery loop (ST re-run on every imagined frame), the earlier
+// Predict: what the replay saves.
+void BM_MogenPredictSimulatingOneSecond_N50_OneHour(benchmark::State& state) {
+  Completer& g = WithHour(
+      g_generator, [] { return std::make_unique<Generator>(Channels(), GeneratorSettings{}); },
+      g_generator_gait, g_generator_t);
+  const auto& gen = static_cast<const Generator&>(g);
+  for (auto _ : state) benchmark::DoNotOptimize(gen.PredictSimulating(30).data());
+}
+BENCHMARK(BM_MogenPredictSimulatingOneSecond_N50_OneHour)->Unit(benchmark::kMillisecond);
 
 // The peer: nearest-neighbour matching over its (20 minute) window of the
 // same hour.

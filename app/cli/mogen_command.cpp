@@ -287,6 +287,10 @@ int Eval(Args args) {
   table += " (retargeted onto ";
   table += target->name;
   table += "; 30 Hz; learn the first 70 % with every DOF driven, complete the last 30 %)\n\n";
+  table +=
+      "Made by `build/release/app/kinevo-cli mogen eval -o docs/MOGEN_EVAL.md` from the source "
+      "tree. The target: angle ÷ hold at most 0.5 and angle ÷ nearest at most 1. What the "
+      "completers are, and what changed and why: [MOGEN.md](MOGEN.md#what-changed-and-why).\n\n";
   table += mogen::EvalTable(*rows);
   std::printf("%s", table.c_str());
   if (!out.empty()) {

@@ -238,23 +238,41 @@ std::string EvalTable(const std::vector<EvalRow>& rows) {
   std::stable_sort(means.begin(), means.end(),
                    [](const EvalRow& a, const EvalRow& b) { return a.case_name < b.case_name; });
   std::string out;
-  char line[256];
+  char line[320];
+  // The target's ratios: angle now against hold-last (at most 0.5) and
+  // against nearest-neighbour matching (at most 1), where both ran.
+  const auto ratio = [](const std::vector<EvalRow>& list, const EvalRow& r,
+                        const char* baseline) -> std::string {
+    for (const EvalRow& b : list) {
+      if (b.completer == baseline && b.case_name == r.case_name && b.motion == r.motion &&
+          b.angle_now > 0.0) {
+        char text[32];
+        std::snprintf(text, sizeof(text), "%.2f", r.angle_now / b.angle_now);
+        return text;
+      }
+    }
+    return "–";
+  };
   const auto table = [&](const std::vector<EvalRow>& list, bool with_motion) {
-    out += with_motion ? "| driven | motion | completer | angle now (°) | position now (mm) | "
-                         "angle +0.5 s (°) | position +0.5 s (mm) |\n"
-                         "| --- | --- | --- | ---: | ---: | ---: | ---: |\n"
-                       : "| driven | completer | angle now (°) | position now (mm) | angle +0.5 s "
-                         "(°) | position +0.5 s (mm) |\n"
-                         "| --- | --- | ---: | ---: | ---: | ---: |\n";
+    out += with_motion
+               ? "| driven | motion | completer | angle now (°) | position now (mm) | "
+                 "angle +0.5 s (°) | position +0.5 s (mm) | angle ÷ hold | angle ÷ nearest |\n"
+                 "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+               : "| driven | completer | angle now (°) | position now (mm) | angle +0.5 s "
+                 "(°) | position +0.5 s (mm) | angle ÷ hold | angle ÷ nearest |\n"
+                 "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const EvalRow& r : list) {
+      const std::string to_hold = ratio(list, r, "hold");
+      const std::string to_nearest = ratio(list, r, "nearest");
       if (with_motion) {
-        std::snprintf(line, sizeof(line), "| %s | %s | %s | %.2f | %.1f | %.2f | %.1f |\n",
-                      r.case_name.c_str(), r.motion.c_str(), r.completer.c_str(), r.angle_now,
-                      r.position_now, r.angle_ahead, r.position_ahead);
+        std::snprintf(
+            line, sizeof(line), "| %s | %s | %s | %.2f | %.1f | %.2f | %.1f | %s | %s |\n",
+            r.case_name.c_str(), r.motion.c_str(), r.completer.c_str(), r.angle_now, r.position_now,
+            r.angle_ahead, r.position_ahead, to_hold.c_str(), to_nearest.c_str());
       } else {
-        std::snprintf(line, sizeof(line), "| %s | %s | %.2f | %.1f | %.2f | %.1f |\n",
+        std::snprintf(line, sizeof(line), "| %s | %s | %.2f | %.1f | %.2f | %.1f | %s | %s |\n",
                       r.case_name.c_str(), r.completer.c_str(), r.angle_now, r.position_now,
-                      r.angle_ahead, r.position_ahead);
+                      r.angle_ahead, r.position_ahead, to_hold.c_str(), to_nearest.c_str());
       }
       out += line;
     }
