@@ -52,4 +52,7 @@ for c in mogen-paper-copy mogen-paper-velocity mogen-copy mogen-velocity mogen-b
   echo "$log" | grep -q "^| hips | $c | " || fail "no row for $c: $log"
 done
 grep -q 'mogen eval: 16 / 16 runs' "$out/eval_progress.txt" || fail "no progress lines"
+# The target's ratios: hold against itself is 1.00, and every row has both.
+echo "$log" | grep -q '| angle ÷ hold | angle ÷ nearest |$' || fail "no ratio columns: $log"
+echo "$log" | grep -q '^| hips | hold | .* | 1.00 | [0-9.]* |$' || fail "hold ÷ hold is not 1.00: $log"
 echo "PASS"
