@@ -620,7 +620,9 @@ int Generator::MatchDrivenWindow(Recent& r, std::span<const uint8_t> driven, int
     }
   }
   if (length == 0 || s.query_channels.empty()) return -1;
-  const auto distance = [&](double t) {
+  // The distance at t, or infinity once it passes `limit` (only a
+  // candidate's best place survives, so a worse one need not be finished).
+  const auto distance = [&](double t, float limit) {
     if (t > static_cast<double>(latest) || t - (length - 1) < static_cast<double>(earliest)) {
       return std::numeric_limits<float>::infinity();
     }
@@ -634,6 +636,7 @@ int Generator::MatchDrivenWindow(Recent& r, std::span<const uint8_t> driven, int
         const float e = query[k] - *v;
         d += e * e;
       }
+      if (d > limit) return std::numeric_limits<float>::infinity();
     }
     return d;
   };
@@ -649,7 +652,7 @@ int Generator::MatchDrivenWindow(Recent& r, std::span<const uint8_t> driven, int
     Scored best{s.candidates[j].time, std::numeric_limits<float>::infinity(), static_cast<int>(j)};
     for (const double delta : {0.0, -1.0, -0.5, 0.5, 1.0}) {
       const double t = s.candidates[j].time + delta;
-      const float d = distance(t);
+      const float d = distance(t, best.distance);
       if (d < best.distance) best = {t, d, static_cast<int>(j)};
     }
     if (std::isfinite(best.distance)) scored.push_back(best);
