@@ -39,9 +39,14 @@ class Completer {
   // Commits the frame at Tc + ΔT and returns it (channel_count() values).
   // The very first step has no history: undriven channels are 0 there.
   virtual std::span<const float> Step() = 0;
-  // The next n frames (n * channel_count() values, frame-major) as the
-  // completer would make them with no input, starting from the committed
-  // history; commits nothing. Empty before the first Step().
+  // The next n frames (n * channel_count() values, frame-major) with no
+  // input, starting from the committed history; commits nothing. Empty
+  // before the first Step(). The first frame is exactly what Step() would
+  // commit with no input. Later frames may be a cheaper imagery than n
+  // Steps: the generator replays the simulations its last step selected
+  // instead of re-deciding on every imagined frame (30 decisions cost 30
+  // steps, too slow for a ghost drawn every frame; generator.h), the
+  // baselines do run their step n times.
   virtual std::vector<float> Predict(int n) const = 0;
   // Steps committed so far.
   virtual int64_t step_count() const = 0;
