@@ -6,6 +6,10 @@ if(NOT TARGET kinevo_ui)
 endif()
 if(NOT TARGET kinevo_editor OR NOT TARGET kinevo_session)
   list(FILTER benches EXCLUDE REGEX "learn_panel_bench")  # needs the headless editor
+  list(FILTER benches EXCLUDE REGEX "pad_bench")
+endif()
+if(NOT TARGET kinevo_editor)
+  list(FILTER benches EXCLUDE REGEX "view_overlays_bench")  # needs the headless editor
 endif()
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
@@ -27,10 +31,20 @@ if(TARGET kinevo_evolve AND TARGET ga_bench)
   endif()
 endif()
 
+# view_overlays_bench: the View menu's onion skin and motion paths (ui/view/).
+if(TARGET view_overlays_bench)
+  target_link_libraries(view_overlays_bench PRIVATE kinevo_editor)
+endif()
+
 # learn_panel_bench: the Learn panel's training and its UI-thread costs.
 if(TARGET learn_panel_bench)
   target_link_libraries(learn_panel_bench PRIVATE kinevo_editor kinevo_session)
   target_compile_definitions(learn_panel_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# pad_bench: the draw-ahead pad's step and prediction per frame (ui/pad/).
+if(TARGET pad_bench)
+  target_link_libraries(pad_bench PRIVATE kinevo_editor)
 endif()
 
 # evolve_session_bench: a generation with the classifier term on, which

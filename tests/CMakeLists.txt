@@ -191,6 +191,24 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_evolve
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/evolve_script.cmake)
   set_tests_properties(ui.evolve PROPERTIES LABELS ui TIMEOUT 300)
+  # The MoGen mode: train on the walk, supervise (the hips driven by the clip,
+  # then by a gizmo drag), take over and give back, autopilot, record, undo
+  # (tests/ui/mogen.script).
+  add_test(NAME ui.mogen
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/mogen.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_mogen
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/mogen_script.cmake)
+  set_tests_properties(ui.mogen PROPERTIES LABELS ui TIMEOUT 300)
+  # Onion skinning and motion paths from the View menu (tests/ui/onion.script).
+  add_test(NAME ui.onion
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DCHECK=$<TARGET_FILE:ui_screenshot_check>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/onion.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_onion
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/onion_test.cmake)
+  set_tests_properties(ui.onion PROPERTIES LABELS ui TIMEOUT 300)
   # The start screen (no project on the command line) and outliner selection.
   add_test(NAME ui.start_screen
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
@@ -223,6 +241,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_teach
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/teach_test.cmake)
   set_tests_properties(ui.teach PROPERTIES LABELS ui TIMEOUT 300)
+  # Window > Draw-ahead pad...: a shape drawn by drags, the draw-ahead, the autopilot.
+  add_test(NAME ui.pad
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/pad.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_test.cmake)
+  set_tests_properties(ui.pad PROPERTIES LABELS ui TIMEOUT 300)
   # The editor monkey (ui/script/monkey.h): random input with the editor's
   # invariants checked after every step, then undo back to the opened project.
   # Short runs here; `make monkey STEPS=N SEED=S` runs a long one.

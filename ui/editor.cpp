@@ -13,19 +13,24 @@
 #include "imgui.h"
 #include "ui/backend/key_input.h"
 #include "ui/editor_state.h"
+#include "ui/mogen/mogen_workspace.h"
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
+#include "ui/panels/mogen/mogen_panel.h"
 #include "ui/panels/outliner.h"
+#include "ui/panels/pad_panel.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
+#include "ui/panels/view_options.h"
 #include "ui/panels/viewport.h"
 #include "ui/preferences.h"
 #include "ui/scene_mesh.h"
 #include "ui/script/ui_script.h"
+#include "ui/view/view_overlays.h"
 
 namespace kinevo::ui {
 
@@ -48,19 +53,25 @@ struct Editor::Impl {
     state_.overlays.Clear();
     ComputeLayout();
     state_.EvaluatePoses();
+    AddViewOverlays(state_);  // onion skin and motion paths, at the poses' time
     HandleShortcuts();
     evolve_.Poll(state_);
+    mogen_.Poll(state_, dt);  // after EvaluatePoses: the run replaces the character's pose
     menu_bar_.Draw(state_);
     menu_bar_.Tick(state_, ImGui::GetTime());
     outliner_.Draw(state_);
     const bool evolve = state_.workspace == Workspace::kEvolve;
     if (evolve) {
       evolve_.Draw(state_, dt);  // the setup, grid and history in place of the three below
+    } else if (state_.workspace == Workspace::kMogen) {
+      mogen_.Draw(state_);  // the setup and the plots in place of the inspector and timeline
     } else {
       inspector_.Draw(state_);
       timeline_.Draw(state_);
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
+    if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
+    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -126,8 +137,8 @@ struct Editor::Impl {
     EditorState& s = state_;
     auto pressed = [&s](Action a) { return ActionPressed(s.keymap, a); };
     if (pressed(Action::kSwitchWorkspace)) {
-      // Two workspaces: Blender's next and previous keys both switch to the other.
-      s.workspace = s.workspace == Workspace::kLayout ? Workspace::kEvolve : Workspace::kLayout;
+      // The next workspace: Layout, Evolve, MoGen, Layout, ...
+      s.workspace = static_cast<Workspace>((static_cast<int>(s.workspace) + 1) % kWorkspaceCount);
     }
     // Keying, frame stepping and framing act on the Layout workspace's
     // viewport and timeline, which the Evolve workspace hides.
@@ -152,6 +163,14 @@ struct Editor::Impl {
     if (!layout) return;
     if (pressed(Action::kPreviousFrame)) s.ChangeTime(s.time - 1.0f / s.FrameRate());
     if (pressed(Action::kNextFrame)) s.ChangeTime(s.time + 1.0f / s.FrameRate());
+    if (pressed(Action::kToggleOnionSkin)) {
+      s.preferences.view.onion.enabled = !s.preferences.view.onion.enabled;
+      menu_bar_.ViewOptionsChanged(s);
+    }
+    if (pressed(Action::kToggleMotionPaths)) {
+      s.preferences.view.paths.enabled = !s.preferences.view.paths.enabled;
+      menu_bar_.ViewOptionsChanged(s);
+    }
     if (pressed(Action::kFrameAll) && !s.curve_editor_hovered) {
       s.frame_all_requested = true;  // over the curve editor Home frames its curves
     }
@@ -188,8 +207,11 @@ struct Editor::Impl {
   Inspector inspector_;
   TimelinePanel timeline_;
   LearnPanel learn_;
+  ViewOptionsPanel view_options_;
+  PadPanel pad_;
   Viewport viewport_;
   EvolvePanel evolve_;
+  MogenPanel mogen_;
 };
 
 Editor::Editor(Renderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {}
@@ -205,9 +227,11 @@ void Editor::RequestClose() {
 }
 
 bool Editor::Busy() const {
-  // The Evolve grid's candidates play all the time.
+  // The Evolve grid's candidates play all the time; a MoGen run steps on
+  // its own clock.
   return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
-         impl_->state_.workspace == Workspace::kEvolve;
+         impl_->state_.workspace == Workspace::kEvolve ||
+         impl_->state_.mogen().mode() != MogenMode::kIdle;
 }
 
 void Editor::Shutdown() {

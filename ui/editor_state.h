@@ -19,12 +19,16 @@
 #include "core/command/command.h"
 #include "core/project/project.h"
 #include "ui/input/keymap.h"
+#include "ui/pad/draw_ahead_pad.h"
 #include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
+#include "ui/view/motion_path.h"
+#include "ui/view/view_options.h"
 
 namespace kinevo::ui {
 
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
+class MogenWorkspace;   // ui/mogen/mogen_workspace.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -39,10 +43,12 @@ struct EditorLayout {
 };
 
 // The editor's workspaces, as Blender's tabs: Layout (viewport, inspector,
-// timeline) and Evolve (the grid of candidates, the evolution setup, the
-// history; ui/panels/evolve/evolve_panel.h). Switching keeps each one's state.
-enum class Workspace { kLayout, kEvolve };
-inline constexpr int kWorkspaceCount = 2;
+// timeline), Evolve (the grid of candidates, the evolution setup, the
+// history; ui/panels/evolve/evolve_panel.h) and MoGen (the viewport with the
+// draw-ahead ghosts, the driven / completed DOFs, the plots;
+// ui/panels/mogen/mogen_panel.h). Switching keeps each one's state.
+enum class Workspace { kLayout, kEvolve, kMogen };
+inline constexpr int kWorkspaceCount = 3;
 
 struct LogLine {
   std::string text;
@@ -58,6 +64,9 @@ struct EditorPreferences {
   // The start screen (ui/panels/start_screen.h) opens when kinevo starts
   // without a project; its "Don't show at start" clears this.
   bool show_start_screen = true;
+  // View > Onion Skin / Motion Paths and their settings (ui/view/): view
+  // state, kept here rather than in the project so it never enters undo.
+  ViewOptions view;
 };
 
 class EditorState {
@@ -98,6 +107,13 @@ class EditorState {
   // (onion skinning, MoGen's prediction); cleared at the start of each frame,
   // filled by their producers after the poses are evaluated.
   ViewportOverlays overlays;
+  // The selected joint's motion path, recomputed only when the undo
+  // revision, the clip, the selection or the range changes
+  // (ui/view/view_overlays.h fills overlays from it).
+  MotionPathCache motion_paths;
+  // The View Options window (View > Onion Skin & Motion Path Settings...,
+  // ui/panels/view_options.h) is shown.
+  bool view_options_open = false;
   // Set by Home, View > Frame all and opening a project; the viewport then
   // fits the camera to every character over the whole time range and clears
   // it. frame_selected_requested (F, numpad period) frames the selection.
@@ -147,12 +163,26 @@ class EditorState {
   bool start_screen_open = false;  // kept up to date by the start screen, for scripts
   // The Learn window (Learn > Classifier..., ui/panels/learn_panel.h) is shown.
   bool learn_panel_open = false;
+  // The draw-ahead pad window (Window > Draw-ahead pad..., ui/panels/pad_panel.h)
+  // is shown.
+  bool pad_open = false;
+  // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
+  // made on first use, kept while the window is closed and across projects
+  // (the pad is not project data; docs/PAD.md).
+  DrawAheadPad& pad() {
+    if (pad_ == nullptr) pad_ = std::make_shared<DrawAheadPad>();
+    return *pad_;
+  }
 
   // ---- evolution (ui/evolve/evolve_workspace.h) ----
   // The Evolve workspace: setup, generation jobs, grid, ranking, history,
   // keep. Made on first use; it follows the project's evolution document
   // by itself (undo, redo, Open), so SetProject needs not touch it.
   EvolveWorkspace& evolve();
+  // ---- MoGen (ui/mogen/mogen_workspace.h) ----
+  // The MoGen mode: driven set, Train / Supervise / Autopilot, record. Made
+  // on first use; it follows project.extensions["mogen"] by itself.
+  MogenWorkspace& mogen();
 
   // ---- document operations ---------------------------------------------------
   // Replaces the project (after Open or New): clears undo, selection, edits.
@@ -216,6 +246,8 @@ class EditorState {
   // shared_ptr: the workspace's type stays incomplete here (this header is
   // included everywhere; the workspace pulls in the session layer).
   std::shared_ptr<EvolveWorkspace> evolve_;
+  std::shared_ptr<MogenWorkspace> mogen_;
+  std::shared_ptr<DrawAheadPad> pad_;
 };
 
 }  // namespace kinevo::ui

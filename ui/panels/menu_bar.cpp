@@ -280,8 +280,9 @@ void MenuBar::RequestImport(EditorState& s) {
                    ImGui::EndCombo();
                  }
                  ImGui::SameLine();
-                 ImGui::TextDisabled(import_target_ < n ? "joints matched by name (CMU, Mixamo)"
-                                                        : "with the file's own skeletons");
+                 ImGui::TextDisabled(
+                     import_target_ < n ? "joints mapped automatically; the next step shows the map"
+                                        : "with the file's own skeletons");
                });
 }
 
@@ -342,6 +343,20 @@ void MenuBar::Draw(EditorState& s) {
                           s.selection.character >= 0 || s.selected_node >= 0)) {
         s.frame_selected_requested = true;
       }
+      ImGui::Separator();
+      ViewOptions& view = s.preferences.view;
+      if (ImGui::MenuItem("Onion Skin", s.keymap.Label(Action::kToggleOnionSkin).c_str(),
+                          &view.onion.enabled)) {
+        SavePreferencesNow(s);
+      }
+      PublishItemAnchor(s, "view:onion_skin");
+      if (ImGui::MenuItem("Motion Paths", s.keymap.Label(Action::kToggleMotionPaths).c_str(),
+                          &view.paths.enabled)) {
+        SavePreferencesNow(s);
+      }
+      PublishItemAnchor(s, "view:motion_paths");
+      ImGui::MenuItem("Onion Skin & Motion Path Settings...", nullptr, &s.view_options_open);
+      PublishItemAnchor(s, "view:options");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:View");
@@ -356,6 +371,12 @@ void MenuBar::Draw(EditorState& s) {
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Learn");
+    if (ImGui::BeginMenu("Window")) {
+      ImGui::MenuItem("Draw-ahead pad...", nullptr, &s.pad_open);
+      PublishItemAnchor(s, "window:pad");
+      ImGui::EndMenu();
+    }
+    PublishItemAnchor(s, "menu:Window");
     DrawWorkspaceTabs(s);
     std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
                         (s.Dirty() ? "  *" : "");
@@ -366,10 +387,11 @@ void MenuBar::Draw(EditorState& s) {
   }
 }
 
-// "Layout | Evolve" after the menus, as Blender's workspace tabs; the active
-// one highlighted. Anchors workspace:Layout and workspace:Evolve.
+// "Layout | Evolve | MoGen" after the menus, as Blender's workspace tabs; the
+// active one highlighted. Anchors workspace:Layout, workspace:Evolve and
+// workspace:MoGen.
 void MenuBar::DrawWorkspaceTabs(EditorState& s) {
-  static constexpr const char* kNames[kWorkspaceCount] = {"Layout", "Evolve"};
+  static constexpr const char* kNames[kWorkspaceCount] = {"Layout", "Evolve", "MoGen"};
   ImGui::SameLine(0.0f, 24.0f);
   for (int i = 0; i < kWorkspaceCount; ++i) {
     const bool active = static_cast<int>(s.workspace) == i;
@@ -456,6 +478,25 @@ void MenuBar::DrawRecentMenu(EditorState& s) {
 // ---- MenuBar: the dialogs ------------------------------------------------------------
 
 void MenuBar::DrawDialog(EditorState& s) {
+  if (import_map_.Draw(s)) {
+    session::ImportOptions options;
+    options.onto_character = import_map_.onto();
+    options.joint_map = import_map_.map();
+    options.auto_map = false;  // the table is the whole map
+    std::vector<std::string> warnings;
+    core::Expected<std::unique_ptr<core::Command>> command =
+        session::BuildImportCommand(s.project, import_map_.file(), options, &warnings);
+    for (const std::string& w : warnings) s.log.push_back({"Import warning: " + w, false});
+    if (!command) {
+      s.LogError("Import failed: " + command.message());
+    } else {
+      const int first_new = static_cast<int>(s.project.clips.size());
+      if (s.Execute(std::move(command).value()) &&
+          first_new < static_cast<int>(s.project.clips.size())) {
+        s.SwitchClip(first_new);
+      }
+    }
+  }
   if (!dialog_.Draw(s)) {
     if (!dialog_.IsOpen() && dialog_kind_ == Dialog::kSaveAs) pending_ = Pending::kNone;
     if (!dialog_.IsOpen()) dialog_kind_ = Dialog::kNone;
@@ -487,7 +528,16 @@ void MenuBar::DrawDialog(EditorState& s) {
       const auto& chars = s.project.scene.characters;
       session::ImportOptions options;
       if (import_target_ < static_cast<int>(chars.size())) {
-        options.onto_character = chars[import_target_].name;
+        // Retargeting: show the joint map first (the second step imports).
+        core::Expected<session::ImportMapping> mapping =
+            session::MapImport(s.project, path, chars[import_target_].name);
+        if (!mapping) {
+          s.LogError("Import failed: " + mapping.message());
+          refuse(mapping.message());
+          break;
+        }
+        import_map_.Open(path, chars[import_target_].name, std::move(mapping).value());
+        break;
       }
       std::vector<std::string> warnings;
       core::Expected<std::unique_ptr<core::Command>> command =

@@ -18,6 +18,7 @@
 #include "ui/autosave.h"
 #include "ui/editor_state.h"
 #include "ui/panels/file_dialog.h"
+#include "ui/panels/import_map_panel.h"
 #include "ui/panels/render_dialog.h"
 
 namespace kinevo::ui {
@@ -73,6 +74,10 @@ class MenuBar {
   // project leaves no recovery file behind.
   void Shutdown(EditorState& s);
 
+  // The view options (s.preferences.view) changed: saves the preferences
+  // file (shortcuts, the View Options window).
+  void ViewOptionsChanged(EditorState& s) { SavePreferencesNow(s); }
+
   Autosave& autosave() { return autosave_; }
   // The Render menu, its dialog and the render job (ui/panels/render_dialog.h).
   RenderDialog& render() { return render_; }
@@ -105,6 +110,7 @@ class MenuBar {
   Autosave autosave_;
   RenderDialog render_;
   FileDialog dialog_;
+  ImportMapPanel import_map_;  // the second step of a retargeting import
   Dialog dialog_kind_ = Dialog::kNone;
   Pending pending_ = Pending::kNone;
   std::string pending_path_;

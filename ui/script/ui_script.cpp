@@ -20,7 +20,9 @@
 #include "core/project/project_io.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
+#include "ui/mogen/mogen_workspace.h"
 #include "ui/script/monkey.h"
+#include "ui/view/view_overlays.h"
 
 namespace kinevo::ui {
 
@@ -443,10 +445,93 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
                                  " with " + std::to_string(r.ranking.size()) +
                                  " ranked, expected " + a + " with " + b);
     }
-  } else if (cmd == "assert_workspace") {  // layout or evolve
-    if (!(st = need(a, "layout or evolve"))) return st;
-    const std::string now = s.workspace == Workspace::kEvolve ? "evolve" : "layout";
+  } else if (cmd == "assert_workspace") {  // layout, evolve or mogen
+    if (!(st = need(a, "layout, evolve or mogen"))) return st;
+    const std::string now = s.workspace == Workspace::kEvolve  ? "evolve"
+                            : s.workspace == Workspace::kMogen ? "mogen"
+                                                               : "layout";
     if (now != a) return core::Status::Error("assert_workspace: " + now + ", expected " + a);
+  } else if (cmd == "assert_mogen") {  // mogen: the mode is MODE [with at least N run steps]
+    if (!(st = need(a, "idle, train, supervise or autopilot"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (a != MogenModeName(ws.mode())) {
+      return core::Status::Error("assert_mogen: " + std::string(MogenModeName(ws.mode())) +
+                                 ", expected " + a +
+                                 (ws.error().empty() ? "" : " (" + ws.error() + ")"));
+    }
+    if (in >> b) {
+      if (!(st = number(b, &v))) return st;
+      if (ws.run_steps() < static_cast<int64_t>(v)) {
+        return core::Status::Error("assert_mogen " + a + ": " + std::to_string(ws.run_steps()) +
+                                   " steps, expected at least " + b);
+      }
+    }
+    std::printf("mogen %s %lld steps, %d recorded, %zu ghosts\n", MogenModeName(ws.mode()),
+                static_cast<long long>(ws.run_steps()), ws.recorded_steps(),
+                s.overlays.ghosts.size());
+    std::fflush(stdout);
+  } else if (cmd == "assert_mogen_memory") {  // mogen: at least N steps learned
+    if (!(st = need(a, "a step count")) || !(st = number(a, &v))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (ws.trained_steps() < static_cast<int64_t>(v)) {
+      return core::Status::Error("assert_mogen_memory: " + std::to_string(ws.trained_steps()) +
+                                 " steps learned, expected at least " + a);
+    }
+  } else if (cmd == "assert_mogen_driven") {  // mogen: DOF is driven (1) or completed (0)
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "0 or 1"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    ws.Sync(s);
+    if (ws.character() < 0) return core::Status::Error("assert_mogen_driven: no character");
+    const int d =
+        s.project.scene.characters[static_cast<size_t>(ws.character())].skeleton.FindDof(a);
+    if (d < 0) return core::Status::Error("assert_mogen_driven: no DOF " + a);
+    const bool driven = ws.driven()[static_cast<size_t>(d)] != 0;
+    if (driven != (b != "0")) {
+      return core::Status::Error("assert_mogen_driven " + a + ": " +
+                                 (driven ? "driven" : "completed") + ", expected " +
+                                 (b != "0" ? "driven" : "completed"));
+    }
+  } else if (cmd == "assert_mogen_ghosts") {  // mogen: at least N ghosts drawn last frame
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    if (s.overlays.ghosts.size() < static_cast<size_t>(v)) {
+      return core::Status::Error(
+          "assert_mogen_ghosts: " + std::to_string(s.overlays.ghosts.size()) +
+          " ghosts, expected at least " + a);
+    }
+  } else if (cmd == "assert_mogen_record") {  // mogen: CLIP holds the last run, key for key
+    if (!(st = need(a, "a clip name"))) return st;
+    MogenWorkspace& ws = s.mogen();
+    const int k = s.project.FindClip(a);
+    if (k < 0) return core::Status::Error("assert_mogen_record: no clip " + a);
+    const core::Clip& clip = s.project.clips[static_cast<size_t>(k)];
+    if (ws.character() < 0) return core::Status::Error("assert_mogen_record: no character");
+    const core::Skeleton& sk =
+        s.project.scene.characters[static_cast<size_t>(ws.character())].skeleton;
+    const int steps = ws.recorded_steps();
+    if (static_cast<int>(clip.channels.size()) != sk.DofCount()) {
+      return core::Status::Error("assert_mogen_record " + a + ": " +
+                                 std::to_string(clip.channels.size()) + " channels, expected " +
+                                 std::to_string(sk.DofCount()));
+    }
+    for (const core::Channel& ch : clip.channels) {
+      const int d = sk.FindDof(ch.target);
+      const auto& keys = ch.curve.keys();
+      if (d < 0 || static_cast<int>(keys.size()) != steps) {
+        return core::Status::Error("assert_mogen_record " + a + " " + ch.target + ": " +
+                                   std::to_string(keys.size()) + " keys, expected " +
+                                   std::to_string(steps) + " (one per step)");
+      }
+      for (int i = 0; i < steps; ++i) {
+        if (keys[static_cast<size_t>(i)].value != ws.recorded_pose(i)[static_cast<size_t>(d)]) {
+          return core::Status::Error("assert_mogen_record " + a + " " + ch.target + ": key " +
+                                     std::to_string(i) + " is not step " + std::to_string(i));
+        }
+      }
+    }
+    std::printf("mogen record %s: %d keys on each of %d DOFs\n", a.c_str(), steps, sk.DofCount());
+    std::fflush(stdout);
   } else if (cmd == "assert_value") {
     if (!(st = need(a, "a DOF name")) || !(st = need(b, "a value")) || !(st = number(b, &v)) ||
         !(st = dof_of(a, &dof))) {
@@ -503,6 +588,45 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     std::printf("frame_times %zu median %.1f ms p95 %.1f ms max %.1f ms\n", ms.size(),
                 ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)], ms.back());
     std::fflush(stdout);
+  } else if (cmd == "assert_view") {  // onion: View > Onion Skin / Motion Paths is on (1) or off
+    if (!(st = need(a, "onion or paths")) || !(st = need(b, "0 or 1"))) return st;
+    if (a != "onion" && a != "paths") return core::Status::Error("assert_view onion|paths 0|1");
+    const ViewOptions& view = s.preferences.view;
+    const bool on = a == "onion" ? view.onion.enabled : view.paths.enabled;
+    if (on != (b != "0")) {
+      return core::Status::Error("assert_view " + a + ": " + (on ? "on" : "off") + ", expected " +
+                                 (b != "0" ? "on" : "off"));
+    }
+  } else if (cmd == "assert_ghosts") {  // onion: the last frame drew N ghosts
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    const size_t n = s.overlays.ghosts.size();
+    if (n != static_cast<size_t>(v)) {
+      return core::Status::Error("assert_ghosts: " + std::to_string(n) + " ghosts, expected " + a);
+    }
+  } else if (cmd == "path_snapshot") {  // onion: remember the selected joint's motion path
+    UpdateMotionPath(s);
+    if (s.motion_paths.points().empty()) {
+      return core::Status::Error("path_snapshot: no motion path (select a joint)");
+    }
+    path_snapshot_.assign(s.motion_paths.points().begin(), s.motion_paths.points().end());
+  } else if (cmd ==
+             "assert_path_changed") {  // onion: the path differs (1) / not (0) from the snapshot
+    if (!(st = need(a, "0 or 1"))) return st;
+    if (path_snapshot_.empty()) return core::Status::Error("assert_path_changed: no path_snapshot");
+    UpdateMotionPath(s);
+    const std::span<const glm::vec3> now = s.motion_paths.points();
+    float moved = now.size() == path_snapshot_.size() ? 0.0f : 1e9f;
+    for (size_t i = 0; i < now.size() && i < path_snapshot_.size(); ++i) {
+      moved = std::max(moved, glm::length(now[i] - path_snapshot_[i]));
+    }
+    // 0.1 mm: float noise is far below, a moved key far above.
+    const bool changed = moved > 1e-4f;
+    if (changed != (a != "0")) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "assert_path_changed: the path moved by %.4f m at most",
+                    moved);
+      return core::Status::Error(buf);
+    }
   } else if (cmd == "learn") {  // learn: open (1) or close (0) the Learn window
     if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
     s.learn_panel_open = v != 0.0f;

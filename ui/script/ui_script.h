@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "core/base/status.h"
 #include "imgui.h"
@@ -121,6 +122,8 @@ class UiScript {
   uint64_t monkey_seed_ = 0;
   int64_t monkey_steps_ = 0, monkey_done_ = 0;
   std::string monkey_last_;  // the action just run, for the failure message
+  // `path_snapshot`: the motion path's points, for `assert_path_changed`.
+  std::vector<glm::vec3> path_snapshot_;
 };
 
 }  // namespace kinevo::ui
