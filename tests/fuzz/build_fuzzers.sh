@@ -39,20 +39,21 @@ core_sources=(
   "$root"/core/clip/clip.cpp "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
   "$root"/core/timeline/timeline.cpp)
 # Classifier models and datasets, MoGen memories (learn/), the evolution
-# document (session/, with the GA types it reads) and the preferences (ui/).
+# document (session/, with the GA types it reads) and the preferences with
+# their view options (ui/).
 upper_sources=(
   "$root"/learn/classifier/*.cpp "$root"/learn/features/*.cpp "$root"/learn/io/*.cpp
   "$root"/learn/mlp/mlp.cpp "$root"/learn/mlp/training.cpp
   "$root"/learn/mogen/{generator,memory_file,pose_channels,segment_memory}.cpp
   "$root"/session/evolution/evolution_document.cpp
-  "$root"/ui/preferences.cpp)
+  "$root"/ui/preferences.cpp "$root"/ui/view/view_options.cpp)
 source "$root/tests/fuzz/targets.sh"
 targets=("${fuzz_targets[@]}")
 export FUZZ_FLAGS="$FUZZ_FLAGS $(pkg-config --cflags kissfft-float eigen3)"
 libs="$(pkg-config --libs kissfft-float) -lpthread"
 
 # The newest header of the reached modules: a change to one rebuilds every object.
-newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui/preferences.h" -name '*.h' \
+newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui/preferences.h" "$root/ui/view/view_options.h" -name '*.h' \
   -printf '%T@ %p\n' | sort -n | tail -1 | cut -d' ' -f2-)"
 todo=()
 core_objs=()
