@@ -79,6 +79,7 @@ struct X11ShmPresenter::Impl {
 
   ~Impl() {
     Release();
+    ReleasePlain();
     if (gc != nullptr) XFreeGC(display, gc);
     if (display != nullptr) XCloseDisplay(display);
     std::lock_guard<std::mutex> lock(g_registry_mutex);
