@@ -249,6 +249,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_test.cmake)
   set_tests_properties(ui.pad PROPERTIES LABELS ui TIMEOUT 300)
+  # The pad's pen drives the right hand; a gamepad's stick the hips path under MoGen.
+  add_test(NAME ui.pad_drive
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_drive.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad_drive
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_drive_test.cmake)
+  set_tests_properties(ui.pad_drive PROPERTIES LABELS ui TIMEOUT 300)
   # The editor monkey (ui/script/monkey.h): random input with the editor's
   # invariants checked after every step, then undo back to the opened project.
   # Short runs here; `make monkey STEPS=N SEED=S` runs a long one.

@@ -22,6 +22,7 @@
 #include "ui/panels/mogen/mogen_panel.h"
 #include "ui/panels/outliner.h"
 #include "ui/panels/pad_panel.h"
+#include "ui/pad/live_drive.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/start_screen.h"
 #include "ui/panels/timeline_panel.h"
@@ -72,6 +73,7 @@ struct Editor::Impl {
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
+    UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -231,7 +233,11 @@ bool Editor::Busy() const {
   // its own clock.
   return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
          impl_->state_.workspace == Workspace::kEvolve ||
-         impl_->state_.mogen().mode() != MogenMode::kIdle;
+         impl_->state_.mogen().mode() != MogenMode::kIdle ||
+         // A stick makes no window events: poll while it drives.
+         (impl_->state_.pad_drive.target() != PadTarget::kNone &&
+          impl_->state_.drive_source == EditorState::DriveSource::kGamepad &&
+          impl_->state_.gamepad.connected);
 }
 
 void Editor::Shutdown() {

@@ -19,6 +19,8 @@ void EditorState::SetProject(core::Project p, std::string from_path) {
   frame_all_requested = true;
   selected_keys.clear();
   overrides.clear();
+  live_drive.clear();
+  pad_drive = PadDrive();  // the new project's characters are not the old one's
   time = TimeStart();
   EvaluatePoses();
 }
@@ -206,7 +208,8 @@ void EditorState::EvaluatePoses() {
     const int character = static_cast<int>(c);
     const PoseResult& r =
         pose_pipelines[c].Evaluate(chars[c].skeleton, SourceFor(project, clip, character),
-                                   {OverridesFor(overrides, character), {}}, time);
+                                   {OverridesFor(overrides, character), OverridesFor(live_drive, character)},
+                                   time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
   }

@@ -20,6 +20,7 @@
 #include "core/project/project.h"
 #include "ui/input/keymap.h"
 #include "ui/pad/draw_ahead_pad.h"
+#include "ui/pad/pad_drive.h"
 #include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
 #include "ui/view/motion_path.h"
@@ -95,6 +96,31 @@ class EditorState {
   // Unkeyed pose edits (character, dof) → value, as Blender's: they last
   // until the frame changes, an undo, or a key is inserted.
   std::map<std::pair<int, int>, float> overrides;
+  // Values the user drives live from a channel, (character, dof) → value:
+  // the pose pipeline's stage 3, written each frame by UpdateLiveDrive
+  // (ui/pad/live_drive.h) from the pad's pen or a gamepad's stick through
+  // pad_drive, kept while the point holds still, cleared when the driver
+  // lets go. Not project data (no undo); MoGen's Record makes keys of it.
+  std::map<std::pair<int, int>, float> live_drive;
+  // What the pad's pen or the gamepad drives (ui/pad/pad_drive.h).
+  PadDrive pad_drive;
+  // Where the drive point comes from: the pad's pen (and its autopilot) or
+  // the gamepad's left stick.
+  enum class DriveSource : uint8_t { kPen, kGamepad };
+  DriveSource drive_source = DriveSource::kPen;
+  // The drive point in canvas units, and whether it has driven since the
+  // target was chosen (before that the clip shows through).
+  glm::vec2 drive_point{0.5f, 0.5f};
+  bool drive_started = false;
+  // The first gamepad as GLFW reports it (filled by the window's backend
+  // each frame, or by the `gamepad` script command, which then wins until
+  // `gamepad off`): sticks in [-1, 1], y down.
+  struct Gamepad {
+    bool connected = false;
+    bool scripted = false;
+    glm::vec2 left{0.0f}, right{0.0f};
+  };
+  Gamepad gamepad;
   std::vector<std::vector<float>> poses;  // poses[c]: DOF values of character c now
   // pose_stages[c][d]: which stage of character c's pose pipeline set DOF d
   // (source, override, driven, completed; docs/POSE_PIPELINE.md).

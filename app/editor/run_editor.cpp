@@ -246,6 +246,12 @@ int RunEditor(int argc, char** argv) {
         ui::Rgba8Image image;
         glm::vec2 selected_pixel(-1.0f);
         window.NewFrame();
+        if (!state.gamepad.scripted) {
+          const ui::GlfwWindow::Gamepad g = window.ReadGamepad();
+          state.gamepad.connected = g.connected;
+          state.gamepad.left = {g.left_x, g.left_y};
+          state.gamepad.right = {g.right_x, g.right_y};
+        }
         // A monkey run advances by a fixed step so that its seed replays exactly.
         const float step = scripted && script.FixedFrameSeconds() > 0.0f
                                ? script.FixedFrameSeconds()

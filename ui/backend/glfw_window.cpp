@@ -67,6 +67,21 @@ void GlfwWindow::WaitEvents(double timeout_seconds) {
   }
 }
 
+GlfwWindow::Gamepad GlfwWindow::ReadGamepad() const {
+  Gamepad g;
+  for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
+    GLFWgamepadstate state;
+    if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &state)) continue;
+    g.connected = true;
+    g.left_x = state.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
+    g.left_y = state.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
+    g.right_x = state.axes[GLFW_GAMEPAD_AXIS_RIGHT_X];
+    g.right_y = state.axes[GLFW_GAMEPAD_AXIS_RIGHT_Y];
+    break;
+  }
+  return g;
+}
+
 bool GlfwWindow::TakeCloseRequest() {
   if (!glfwWindowShouldClose(window_)) return false;
   glfwSetWindowShouldClose(window_, GLFW_FALSE);

@@ -36,6 +36,14 @@ class GlfwWindow {
   // Editor::Frame.
   void NewFrame();
 
+  // The first joystick that GLFW knows as a gamepad (its SDL mapping):
+  // the sticks in [-1, 1], y down. Not connected: all zero.
+  struct Gamepad {
+    bool connected = false;
+    float left_x = 0.0f, left_y = 0.0f, right_x = 0.0f, right_y = 0.0f;
+  };
+  Gamepad ReadGamepad() const;
+
   // Sleeps until an event arrives or `timeout_seconds` pass; 0 or less polls.
   void WaitEvents(double timeout_seconds);
   // True once after the user pressed the window's close button; the close

@@ -669,8 +669,14 @@ void MogenWorkspace::TakeOverTouched(EditorState& state) {
   if (character_ < 0) return;
   std::vector<int> touched;
   std::string names;
-  for (const auto& [key, value] : state.overrides) {
-    (void)value;
+  // An unkeyed edit (gizmo, IK drag, slider) or a live drive (the pad's pen,
+  // a gamepad) on a completed DOF: the user takes it.
+  std::vector<std::pair<int, int>> keys;
+  for (const auto& [key, value] : state.overrides) keys.push_back(key);
+  for (const auto& [key, value] : state.live_drive) {
+    if (!state.overrides.contains(key)) keys.push_back(key);
+  }
+  for (const auto& key : keys) {
     if (key.first != character_) continue;
     const int d = key.second;
     if (d < 0 || d >= static_cast<int>(driven_.size()) || driven_[static_cast<size_t>(d)] != 0) {

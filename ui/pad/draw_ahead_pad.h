@@ -138,6 +138,8 @@ class DrawAheadPad {
   // The generator's stored patterns (monotonic segments over the three
   // channels); 0 for the baselines, which keep frames, not patterns.
   int Patterns() const;
+  // The pen as the last Tick saw it (its end of the frame).
+  const PenSample& pen() const { return previous_; }
   // The autopilot's pen now (valid while the last step was autopilot).
   glm::vec2 autopilot_pen() const { return autopilot_pen_; }
   bool autopilot_pen_down() const { return autopilot_down_; }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "imgui.h"
+#include "ui/pad/live_drive.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -58,6 +59,7 @@ void PadPanel::Draw(EditorState& s, float dt) {
     return;
   }
   DrawToolbar(s);
+  DrawDriveBar(s);
   DrawCanvas(s, dt);
   ImGui::End();
 }
@@ -109,6 +111,91 @@ void PadPanel::DrawToolbar(EditorState& s) {
     ImGui::SetTooltip(
         "Seconds of your drawing learned since the last Train; the generator's stored\n"
         "patterns; the cost of the last frame's steps and its prediction of the next second");
+  }
+}
+
+// ---- What the pen drives ---------------------------------------------------------
+
+void PadPanel::DrawDriveBar(EditorState& s) {
+  const auto& chars = s.project.scene.characters;
+  const PadDrive& drive = s.pad_drive;
+  int character = drive.character();
+  if (character < 0 || character >= static_cast<int>(chars.size())) {
+    character = chars.empty() ? -1 : 0;
+  }
+  const auto targets = PadTargets();
+  int current = 0;
+  for (size_t k = 0; k < targets.size(); ++k) {
+    if (targets[k] == drive.target()) current = static_cast<int>(k);
+  }
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Drives");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::BeginCombo("##drive", PadTargetName(drive.target()))) {
+    for (size_t k = 0; k < targets.size(); ++k) {
+      const char* name = PadTargetName(targets[k]);
+      if (ImGui::Selectable(name, static_cast<int>(k) == current)) {
+        SetPadDrive(s, static_cast<int>(k), character);
+      }
+      std::string anchor = std::string("pad.drive:") + name;
+      std::replace(anchor.begin(), anchor.end(), ' ', '_');  // scripts read one word
+      PublishItemAnchor(s, anchor);
+    }
+    ImGui::EndCombo();
+  }
+  PublishItemAnchor(s, "pad.drive");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "What the pen moves live: a hand's IK target (the canvas is a plane in front of the\n"
+        "chest, seen from the front, two arm reaches wide) or the hips' path (the canvas is the "
+        "ground from above,\n"
+        "6 m square). MoGen's Train and Supervise take it as your input; Record keys it.");
+  }
+  if (chars.size() > 1) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    const char* shown = character >= 0 ? chars[static_cast<size_t>(character)].name.c_str() : "";
+    if (ImGui::BeginCombo("##drive_character", shown)) {
+      for (size_t c = 0; c < chars.size(); ++c) {
+        if (ImGui::Selectable(chars[c].name.c_str(), static_cast<int>(c) == character)) {
+          SetPadDrive(s, current, static_cast<int>(c));
+        }
+        PublishItemAnchor(s, "pad.drive.character:" + chars[c].name);
+      }
+      ImGui::EndCombo();
+    }
+    PublishItemAnchor(s, "pad.drive.character");
+  }
+  if (drive.target() == PadTarget::kNone) return;
+  // Its own row: a narrow pad still shows where the point comes from.
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("from");
+  ImGui::SameLine();
+  int source = s.drive_source == EditorState::DriveSource::kGamepad ? 1 : 0;
+  if (ImGui::RadioButton("pen", &source, 0)) s.drive_source = EditorState::DriveSource::kPen;
+  PublishItemAnchor(s, "pad.drive.pen");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("gamepad", &source, 1)) {
+    s.drive_source = EditorState::DriveSource::kGamepad;
+  }
+  PublishItemAnchor(s, "pad.drive.gamepad");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("The left stick moves the drive point (%.2f of the canvas per second)",
+                      kStickSpeed);
+  }
+  // (SameLine only before an item: a dangling one would put the canvas on this row.)
+  if (source == 1) {
+    ImGui::SameLine();
+    ImGui::TextColored(kDim, s.gamepad.connected ? "connected" : "no gamepad");
+  } else if (drive.target() != PadTarget::kNone && !s.live_drive.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(kDim, "%zu DOFs driven", s.live_drive.size());
+  }
+  if (drive.target() == PadTarget::kRightHand || drive.target() == PadTarget::kLeftHand) {
+    if (!s.live_drive.empty() && drive.last_error() <= 0.01f) {
+      PublishItemAnchor(s, "pad.drive.reached");  // the hand is on its target within 1 cm
+    }
   }
 }
 
@@ -209,6 +296,21 @@ void PadPanel::DrawCanvas(EditorState& s, float dt) {
     }
   }
   if (pen.over && !pen.down) dl->AddCircle(at(pen.pos), 4.0f, IM_COL32(200, 200, 210, 160));
+  if (s.pad_drive.target() != PadTarget::kNone && s.drive_started) {
+    // The drive point: where the hand's target or the hips are now.
+    const ImVec2 c = at(s.drive_point);
+    const ImU32 ink = IM_COL32(140, 230, 120, 230);
+    dl->AddLine(ImVec2(c.x - 7, c.y), ImVec2(c.x + 7, c.y), ink, 1.5f);
+    dl->AddLine(ImVec2(c.x, c.y - 7), ImVec2(c.x, c.y + 7), ink, 1.5f);
+    dl->AddCircle(c, 9.0f, ink, 0, 1.5f);
+  }
+  if (s.pad_drive.target() == PadTarget::kHips) {
+    dl->AddText(ImVec2(lo.x + 6, hi.y - ImGui::GetTextLineHeight() - 4),
+                IM_COL32(120, 160, 120, 255), "the ground from above, 6 m");
+  } else if (s.pad_drive.target() != PadTarget::kNone) {
+    dl->AddText(ImVec2(lo.x + 6, hi.y - ImGui::GetTextLineHeight() - 4),
+                IM_COL32(120, 160, 120, 255), "in front of the chest, seen from the front");
+  }
   if (pad.strokes().empty() && ahead.empty()) {
     const char* hint =
         pad.learned_seconds() > 0.0

@@ -18,7 +18,11 @@
 // pad.autopilot.seconds:K (it has drawn for at least K whole seconds, K up
 // to 10), pad.autopilot.drawn:K (it drew at least K points with the pen down
 // since it took over; K in 10, 30, 60), pad.autopilot.near:N (all its points
-// of this run within N % of the user's drawing).
+// of this run within N % of the user's drawing). What the pen drives
+// (ui/pad/pad_drive.h): pad.drive, pad.drive:NAME (none, right_hand,
+// left_hand, hips_path), pad.drive.character[:NAME] (with several characters),
+// pad.drive.pen, pad.drive.gamepad, pad.drive.reached (a driven hand is on
+// its target within 1 cm).
 
 #include "ui/editor_state.h"
 
@@ -33,6 +37,7 @@ class PadPanel {
 
  private:
   void DrawToolbar(EditorState& s);
+  void DrawDriveBar(EditorState& s);
   void DrawCanvas(EditorState& s, float dt);
 
   float tick_ms_ = 0.0f;  // the pad's Tick (steps and Predict), smoothed, for the toolbar

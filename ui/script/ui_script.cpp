@@ -627,6 +627,20 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
                     moved);
       return core::Status::Error(buf);
     }
+  } else if (cmd == "gamepad") {  // gamepad LX LY: the left stick, until `gamepad off`
+    if (!(st = need(a, "LX LY or off"))) return st;
+    if (a == "off") {
+      s.gamepad = {};
+    } else {
+      float lx = 0.0f, ly = 0.0f;
+      std::string b;
+      if (!(st = number(a, &lx)) || !(in >> b) || !(st = number(b, &ly))) {
+        return core::Status::Error("gamepad: expected LX LY in [-1, 1] or 'off'");
+      }
+      s.gamepad.connected = true;
+      s.gamepad.scripted = true;
+      s.gamepad.left = glm::clamp(glm::vec2(lx, ly), glm::vec2(-1.0f), glm::vec2(1.0f));
+    }
   } else if (cmd == "learn") {  // learn: open (1) or close (0) the Learn window
     if (!(st = need(a, "0 or 1")) || !(st = number(a, &v))) return st;
     s.learn_panel_open = v != 0.0f;
