@@ -53,6 +53,17 @@ void AddStripKeys(const core::ClipStrip& strip, const core::Clip& clip,
   }
 }
 
+// Whether `source` moves its character at all: the clip it plays, or a
+// timeline track of the character's with a strip.
+bool Animates(const PoseSource& source) {
+  if (source.clip != nullptr) return true;
+  if (source.timeline == nullptr) return false;
+  for (const core::Track& track : source.timeline->tracks) {
+    if (!track.mute && track.character == source.character && !track.strips.empty()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<GhostTime> OnionSkinTimes(const OnionSkinOptions& o, float time, const ViewRange& range,
@@ -64,34 +75,55 @@ std::vector<GhostTime> OnionSkinTimes(const OnionSkinOptions& o, float time, con
   const float lo = range.start - kTimeSlack, hi = range.end + kTimeSlack;
   if (o.keyed) {
     const float half_frame = 0.5f / range.frame_rate;
-    // The latest keys before the playhead, nearest first.
-    auto it = std::lower_bound(key_times.begin(), key_times.end(), time - half_frame);
-    for (int rank = 1; rank <= before && it != key_times.begin();) {
-      --it;
-      if (*it < lo) break;
-      if (*it > hi) continue;
-      out.push_back({*it, rank, true, Alpha(o, rank, before)});
-      ++rank;
+    // Keys inside the range, sorted: the candidates.
+    const auto first = std::lower_bound(key_times.begin(), key_times.end(), lo);
+    const auto last = std::upper_bound(key_times.begin(), key_times.end(), hi);
+    const std::span<const float> keys(first, last);
+    const size_t n = keys.size();
+    if (n == 0) return out;
+    // The latest keys before the playhead (nearest first), then, looping,
+    // the range's last keys; the earliest after it, then the first ones.
+    const size_t below = static_cast<size_t>(
+        std::lower_bound(keys.begin(), keys.end(), time - half_frame) - keys.begin());
+    const size_t above = static_cast<size_t>(
+        std::upper_bound(keys.begin(), keys.end(), time + half_frame) - keys.begin());
+    // Keys within half a frame of the playhead: [below, above).
+    const size_t others = n - (above - below);
+    const size_t reach_before = range.loop ? others : below;
+    const size_t reach_after = range.loop ? others : n - above;
+    for (int rank = 1; rank <= before && static_cast<size_t>(rank) <= reach_before; ++rank) {
+      // below - rank, wrapping past 0 to the end (the playhead's own skipped).
+      const size_t back = static_cast<size_t>(rank);
+      const size_t k = back <= below ? below - back : n - (back - below);
+      out.push_back({keys[k], rank, true, Alpha(o, rank, before)});
     }
-    it = std::upper_bound(key_times.begin(), key_times.end(), time + half_frame);
-    for (int rank = 1; rank <= after && it != key_times.end(); ++it) {
-      if (*it > hi) break;
-      if (*it < lo) continue;
-      out.push_back({*it, rank, false, Alpha(o, rank, after)});
-      ++rank;
+    for (int rank = 1; rank <= after && static_cast<size_t>(rank) <= reach_after; ++rank) {
+      const size_t ahead = static_cast<size_t>(rank) - 1;
+      const size_t k = above + ahead < n ? above + ahead : ahead - (n - above);
+      out.push_back({keys[k], rank, false, Alpha(o, rank, after)});
     }
     return out;
   }
   const int step = std::clamp(o.step, 1, kMaxGhostStep);
+  const float length = range.end - range.start;
+  const bool wrap = range.loop && length > 0.0f;
+  // Looping, a time past an end comes back in from the other (fmod: a range
+  // shorter than the ghosts' reach wraps more than once).
+  auto wrapped = [&](float t) {
+    if (!wrap || (t >= lo && t <= hi)) return t;
+    float u = std::fmod(t - range.start, length);
+    if (u < 0.0f) u += length;
+    return range.start + u;
+  };
   for (int rank = 1; rank <= before; ++rank) {
-    const float t = time - static_cast<float>(rank * step) / range.frame_rate;
+    const float t = wrapped(time - static_cast<float>(rank * step) / range.frame_rate);
     if (t < lo) break;
-    out.push_back({std::max(t, range.start), rank, true, Alpha(o, rank, before)});
+    out.push_back({std::clamp(t, range.start, range.end), rank, true, Alpha(o, rank, before)});
   }
   for (int rank = 1; rank <= after; ++rank) {
-    const float t = time + static_cast<float>(rank * step) / range.frame_rate;
+    const float t = wrapped(time + static_cast<float>(rank * step) / range.frame_rate);
     if (t > hi) break;
-    out.push_back({std::min(t, range.end), rank, false, Alpha(o, rank, after)});
+    out.push_back({std::clamp(t, range.start, range.end), rank, false, Alpha(o, rank, after)});
   }
   return out;
 }
@@ -127,6 +159,7 @@ void AddOnionSkin(const core::Project& project, const core::Clip* current_clip,
     const core::Character& ch = chars[c];
     if (ch.node < 0 || !project.scene.nodes[ch.node].visible) continue;
     const PoseSource source = SourceFor(project, current_clip, c);
+    if (!Animates(source)) continue;
     const std::vector<float> keys = options.keyed ? SourceKeyTimes(source) : std::vector<float>{};
     std::vector<GhostTime> times = OnionSkinTimes(options, time, range, keys);
     // Farthest first: the translucent ghosts then blend from the far ones

@@ -24,6 +24,9 @@ struct ViewRange {
   float start = 0.0f;
   float end = 1.0f;
   float frame_rate = 30.0f;
+  // Playback loops (the timeline's Loop): ghosts past an end wrap around to
+  // the other, so a cycle's last frames show its first ones ahead.
+  bool loop = false;
   bool operator==(const ViewRange&) const = default;
 };
 
@@ -39,9 +42,11 @@ struct GhostTime {
 // The ghosts for a playhead at `time`, past ones first (nearest first), then
 // future ones (nearest first). Step mode: time -/+ rank * step / frame_rate
 // for rank 1 .. before / after, dropping those outside the range (a little
-// slack for float error). Keyed mode: the `before` latest and `after`
-// earliest of `key_times` (sorted, unique) more than half a frame from the
-// playhead, inside the range. Opacity fades linearly with rank, so the
+// slack for float error), or with range.loop wrapping them by the range's
+// length. Keyed mode: the `before` latest and `after` earliest of
+// `key_times` (sorted, unique) more than half a frame from the playhead,
+// inside the range; with range.loop the search wraps around the range's
+// ends (each key at most once, never the playhead's own). Opacity fades linearly with rank, so the
 // nearest ghost has options.opacity and the farthest of n has opacity / n.
 std::vector<GhostTime> OnionSkinTimes(const OnionSkinOptions& options, float time,
                                       const ViewRange& range, std::span<const float> key_times);
@@ -54,10 +59,12 @@ std::vector<GhostTime> OnionSkinTimes(const OnionSkinOptions& options, float tim
 inline constexpr size_t kMaxKeyTimes = 100000;
 std::vector<float> SourceKeyTimes(const PoseSource& source, std::span<const std::string> dofs = {});
 
-// Appends the ghosts of every visible character (or only
-// `selected_character` with options.selected_only; none when it is -1) for
-// the playhead at `time`, their poses from SourceFor(project, current_clip,
-// c). Does nothing when options.enabled is false.
+// Appends the ghosts of every visible character that its source animates
+// (the current clip, or a timeline track with strips: a character nothing
+// moves would only be ghosted onto itself) — or only `selected_character`
+// with options.selected_only; none when it is -1 — for the playhead at
+// `time`, their poses from SourceFor(project, current_clip, c). Does nothing when options.enabled
+// is false.
 void AddOnionSkin(const core::Project& project, const core::Clip* current_clip,
                   const ViewRange& range, float time, int selected_character,
                   const OnionSkinOptions& options, ViewportOverlays* overlays);

@@ -5,7 +5,7 @@
 namespace kinevo::ui {
 
 ViewRange CurrentViewRange(const EditorState& s) {
-  return {s.TimeStart(), s.TimeEnd(), s.FrameRate()};
+  return {s.TimeStart(), s.TimeEnd(), s.FrameRate(), s.loop};
 }
 
 bool UpdateMotionPath(EditorState& s) {

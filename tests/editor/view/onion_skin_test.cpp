@@ -140,6 +140,74 @@ TEST(SourceKeyTimes, TimelineStripsMapTheirClipsKeysThroughOffsetSpeedAndLoops) 
   EXPECT_EQ(SourceKeyTimes(source), (std::vector<float>{1.0f, 1.25f, 1.5f, 1.75f, 2.0f}));
 }
 
+TEST(OnionSkinTimes, LoopingStepGhostsWrapAroundTheEnds) {
+  OnionSkinOptions o;
+  o.before = 2;
+  o.after = 2;
+  o.step = 5;
+  ViewRange loop = kSecond;
+  loop.loop = true;
+  // Frame 27 of 30: the future's frames 32 and 37 are frames 2 and 7 of the next pass.
+  const std::vector<GhostTime> g = OnionSkinTimes(o, 27.0f / 30.0f, loop, {});
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_NEAR(g[0].time, 22.0f / 30.0f, 1e-5f);
+  EXPECT_NEAR(g[1].time, 17.0f / 30.0f, 1e-5f);
+  EXPECT_NEAR(g[2].time, 2.0f / 30.0f, 1e-5f);
+  EXPECT_NEAR(g[3].time, 7.0f / 30.0f, 1e-5f);
+  EXPECT_FALSE(g[2].past);
+  // Frame 3: the past's frames -2 and -7 are frames 28 and 23 of the last pass.
+  const std::vector<GhostTime> h = OnionSkinTimes(o, 3.0f / 30.0f, loop, {});
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_NEAR(h[0].time, 28.0f / 30.0f, 1e-5f);
+  EXPECT_NEAR(h[1].time, 23.0f / 30.0f, 1e-5f);
+  EXPECT_TRUE(h[1].past);
+  // Not looping, the same playhead keeps only what is inside the range.
+  EXPECT_EQ(OnionSkinTimes(o, 3.0f / 30.0f, kSecond, {}).size(), 2u);
+}
+
+TEST(OnionSkinTimes, LoopingKeyedGhostsWrapAndNeverRepeatAKey) {
+  OnionSkinOptions o;
+  o.keyed = true;
+  o.before = 2;
+  o.after = 3;
+  ViewRange loop = kSecond;
+  loop.loop = true;
+  const std::vector<float> keys = {0.0f, 0.2f, 0.5f, 0.8f};
+  // Playhead at 0.1: before are 0.0, then (wrapping) 0.8; after 0.2, 0.5, 0.8.
+  const std::vector<GhostTime> g = OnionSkinTimes(o, 0.1f, loop, keys);
+  ASSERT_EQ(g.size(), 5u);
+  EXPECT_FLOAT_EQ(g[0].time, 0.0f);
+  EXPECT_FLOAT_EQ(g[1].time, 0.8f);
+  EXPECT_FLOAT_EQ(g[2].time, 0.2f);
+  EXPECT_FLOAT_EQ(g[3].time, 0.5f);
+  EXPECT_FLOAT_EQ(g[4].time, 0.8f);
+  // On the key at 0.8 with 3 after: 0.0, 0.2, 0.5 wrapped; only 3 other keys
+  // exist, so asking for more gives no repeats and never the playhead's own.
+  o.after = 5;
+  const std::vector<GhostTime> h = OnionSkinTimes(o, 0.8f, loop, keys);
+  ASSERT_EQ(h.size(), 5u);  // 2 before + 3 after
+  EXPECT_FLOAT_EQ(h[0].time, 0.5f);
+  EXPECT_FLOAT_EQ(h[1].time, 0.2f);
+  EXPECT_FLOAT_EQ(h[2].time, 0.0f);
+  EXPECT_FLOAT_EQ(h[3].time, 0.2f);
+  EXPECT_FLOAT_EQ(h[4].time, 0.5f);
+}
+
+TEST(AddOnionSkin, ACharacterNothingAnimatesGetsNoGhosts) {
+  core::Project p = SwingProject();
+  p.scene.AddCharacter("statue", p.scene.characters[0].skeleton);
+  OnionSkinOptions o;
+  o.enabled = true;
+  o.before = 1;
+  o.after = 1;
+  ViewportOverlays overlays;
+  // The swing clip is the arm's: the statue stands still and is not ghosted.
+  AddOnionSkin(p, &p.clips[0], kSecond, 0.5f, -1, o, &overlays);
+  ASSERT_EQ(overlays.ghosts.size(), 2u);
+  EXPECT_EQ(overlays.ghosts[0].character, 0);
+  EXPECT_EQ(overlays.ghosts[1].character, 0);
+}
+
 TEST(AddOnionSkin, DisabledAddsNothing) {
   const core::Project p = SwingProject();
   ViewportOverlays overlays;
@@ -178,6 +246,12 @@ TEST(AddOnionSkin, GhostPosesAreTheClipSampledAtTheirTimesInTheirSidesColours) {
 TEST(AddOnionSkin, SelectedOnlyGhostsOnlyTheSelectedCharacter) {
   core::Project p = SwingProject();
   p.scene.AddCharacter("arm2", p.scene.characters[0].skeleton);
+  for (const char* name : {"arm", "arm2"}) {  // the timeline animates both
+    core::Track track;
+    track.character = name;
+    track.strips.push_back({"swing", 0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 0.0f, true});
+    p.timeline.tracks.push_back(track);
+  }
   OnionSkinOptions o;
   o.enabled = true;
   o.before = 1;
