@@ -101,36 +101,42 @@ double Mlp::MeanSquaredError(const TrainingSet& set) const {
   return 2.0 * Error(set) / (static_cast<double>(set.size()) * output_count());
 }
 
-double Mlp::Gradient(const TrainingSet& set, Eigen::VectorXd* gradient) const {
+double Mlp::Gradient(const TrainingSet& set, Eigen::VectorXd* gradient,
+                     MlpWorkspace* workspace) const {
   assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());
+  MlpWorkspace local;
+  MlpWorkspace& w = workspace != nullptr ? *workspace : local;
   const int hn = hidden_count(), in = input_count(), on = output_count();
-  gradient->setZero(ParameterCount());
-  if (set.size() == 0) return 0.0;
+  gradient->resize(ParameterCount());
+  if (set.size() == 0) {
+    gradient->setZero();
+    return 0.0;
+  }
 
-  Eigen::MatrixXd h = w1_ * set.inputs;
-  h.colwise() += b1_;
-  h = h.array().tanh().matrix();
-  Eigen::MatrixXd y = w2_ * h;
-  y.colwise() += b2_;
-  y = y.array().tanh().matrix();
-  const Eigen::MatrixXd r = y - set.targets;
+  w.h.noalias() = w1_ * set.inputs;
+  w.h.colwise() += b1_;
+  w.h = w.h.array().tanh();
+  w.y.noalias() = w2_ * w.h;
+  w.y.colwise() += b2_;
+  w.y = w.y.array().tanh();
+  w.r = w.y - set.targets;
 
   // dE/da (output pre-activation) = r (1 - y^2); dE/dz (hidden) = (W2^T
   // delta_out)(1 - h^2); weight gradients are the deltas times the layer
   // inputs, summed over samples by the matrix products.
-  const Eigen::MatrixXd delta_out = (r.array() * (1.0 - y.array().square())).matrix();
-  const Eigen::MatrixXd delta_hidden =
-      ((w2_.transpose() * delta_out).array() * (1.0 - h.array().square())).matrix();
+  w.delta_out = w.r.array() * (1.0 - w.y.array().square());
+  w.delta_hidden.noalias() = w2_.transpose() * w.delta_out;
+  w.delta_hidden.array() *= 1.0 - w.h.array().square();
 
   double* g = gradient->data();
-  Eigen::Map<Eigen::MatrixXd>(g, hn, in) = delta_hidden * set.inputs.transpose();
+  Eigen::Map<Eigen::MatrixXd>(g, hn, in).noalias() = w.delta_hidden * set.inputs.transpose();
   g += static_cast<ptrdiff_t>(hn) * in;
-  Eigen::Map<Eigen::VectorXd>(g, hn) = delta_hidden.rowwise().sum();
+  Eigen::Map<Eigen::VectorXd>(g, hn) = w.delta_hidden.rowwise().sum();
   g += hn;
-  Eigen::Map<Eigen::MatrixXd>(g, on, hn) = delta_out * h.transpose();
+  Eigen::Map<Eigen::MatrixXd>(g, on, hn).noalias() = w.delta_out * w.h.transpose();
   g += static_cast<ptrdiff_t>(on) * hn;
-  Eigen::Map<Eigen::VectorXd>(g, on) = delta_out.rowwise().sum();
-  return 0.5 * r.squaredNorm();
+  Eigen::Map<Eigen::VectorXd>(g, on) = w.delta_out.rowwise().sum();
+  return 0.5 * w.r.squaredNorm();
 }
 
 double Mlp::Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
@@ -174,54 +180,76 @@ double Mlp::Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
   return 0.5 * residuals->squaredNorm();
 }
 
-double Mlp::GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj,
-                        Eigen::VectorXd* gradient) const {
+double Mlp::GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj, Eigen::VectorXd* gradient,
+                        MlpWorkspace* workspace) const {
   assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());
+  MlpWorkspace local;
+  MlpWorkspace& w = workspace != nullptr ? *workspace : local;
   const Eigen::Index hn = hidden_count(), in = input_count(), on = output_count();
   const Eigen::Index xn = in + 1, hx = hn + 1;  // with the bias input 1
   const Eigen::Index p_count = ParameterCount();
   const Eigen::Index hidden_params = hn * xn;  // W1 then b1 = the H x (I+1) matrix [W1 b1]
-  const double error = Gradient(set, gradient);
+  // Gradient() leaves the forward pass in w.h and w.y.
+  const double error = Gradient(set, gradient, &w);
   jtj->setZero(p_count, p_count);
   const int n = set.size();
   if (n == 0) return error;
 
-  Eigen::MatrixXd h = w1_ * set.inputs;
-  h.colwise() += b1_;
-  h = h.array().tanh().matrix();
-  Eigen::MatrixXd y = w2_ * h;
-  y.colwise() += b2_;
-  y = y.array().tanh().matrix();
-  const Eigen::MatrixXd d = (1.0 - y.array().square()).matrix();   // dy/da, O x n
-  const Eigen::MatrixXd dh = (1.0 - h.array().square()).matrix();  // dh/dz, H x n
+  w.d = 1.0 - w.y.array().square();   // dy/da, O x n
+  w.dh = 1.0 - w.h.array().square();  // dh/dz, H x n
+  const Eigen::MatrixXd& h = w.h;
+  const Eigen::MatrixXd& d = w.d;
+  const Eigen::MatrixXd& dh = w.dh;
 
   // W1 block, in chunks of samples to bound memory: M = X2 G2^T with
-  // X2(:, j) = vec(x~ x~^T) and G2(:, j) = vec(G_j); then
-  // A[h + i H, h' + i' H] = M[i + i' (I+1), h + h' H].
+  // X2(:, j) = the upper triangle of x~ x~^T and G2(:, j) that of G_j (both
+  // symmetric, so the triangles carry everything and the product is
+  // (I+1)(I+2)/2 x H(H+1)/2 instead of (I+1)^2 x H^2: 3.4x fewer
+  // multiplications on a 120-6 section network); then
+  // A[h + i H, h' + i' H] = M[pair(i, i'), pair(h, h')] and its three
+  // mirror images.
   constexpr int kChunk = 64;
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(xn * xn, hn * hn);
-  Eigen::MatrixXd x2(xn * xn, kChunk), g2(hn * hn, kChunk);
-  Eigen::VectorXd xt(xn);
-  Eigen::MatrixXd b(on, hn);
+  const Eigen::Index xpairs = xn * (xn + 1) / 2, hpairs = hn * (hn + 1) / 2;
+  w.m.setZero(xpairs, hpairs);
+  w.x2.resize(xpairs, kChunk);
+  w.g2.resize(hpairs, kChunk);
+  w.xt.resize(xn);
+  w.b.resize(on, hn);
+  w.gj.resize(hn, hn);
   for (int start = 0; start < n; start += kChunk) {
     const int count = std::min(kChunk, n - start);
     for (int c = 0; c < count; ++c) {
       const int j = start + c;
-      xt.head(in) = set.inputs.col(j);
-      xt(in) = 1.0;
-      Eigen::Map<Eigen::MatrixXd>(x2.col(c).data(), xn, xn) = xt * xt.transpose();
+      w.xt.head(in) = set.inputs.col(j);
+      w.xt(in) = 1.0;
+      double* xc = w.x2.col(c).data();
+      for (Eigen::Index i2 = 0; i2 < xn; ++i2) {
+        const double x_i2 = w.xt(i2);
+        for (Eigen::Index i = 0; i <= i2; ++i) *xc++ = w.xt(i) * x_i2;
+      }
       // g_o = d_o (W2(o, :)^T .* dh), so G = B^T B with B = diag(d) W2 diag(dh).
-      b = (d.col(j).asDiagonal() * w2_) * dh.col(j).asDiagonal();
-      Eigen::Map<Eigen::MatrixXd>(g2.col(c).data(), hn, hn) = b.transpose() * b;
+      w.b.noalias() = (d.col(j).asDiagonal() * w2_) * dh.col(j).asDiagonal();
+      w.gj.noalias() = w.b.transpose() * w.b;
+      double* gc = w.g2.col(c).data();
+      for (Eigen::Index h2 = 0; h2 < hn; ++h2) {
+        for (Eigen::Index h1 = 0; h1 <= h2; ++h1) *gc++ = w.gj(h1, h2);
+      }
     }
-    m.noalias() += x2.leftCols(count) * g2.leftCols(count).transpose();
+    w.m.noalias() += w.x2.leftCols(count) * w.g2.leftCols(count).transpose();
   }
+  Eigen::Index xp = 0;
   for (Eigen::Index i2 = 0; i2 < xn; ++i2) {
-    for (Eigen::Index i = 0; i < xn; ++i) {
-      const auto row = m.row(i + i2 * xn);
-      jtj->block(i * hn, i2 * hn, hn, hn) =
-          Eigen::Map<const Eigen::MatrixXd, 0, Eigen::InnerStride<>>(
-              row.data(), hn, hn, Eigen::InnerStride<>(m.rows()));
+    for (Eigen::Index i = 0; i <= i2; ++i, ++xp) {
+      Eigen::Index hp = 0;
+      for (Eigen::Index h2 = 0; h2 < hn; ++h2) {
+        for (Eigen::Index h1 = 0; h1 <= h2; ++h1, ++hp) {
+          const double value = w.m(xp, hp);
+          (*jtj)(h1 + i * hn, h2 + i2 * hn) = value;
+          (*jtj)(h2 + i * hn, h1 + i2 * hn) = value;
+          (*jtj)(h1 + i2 * hn, h2 + i * hn) = value;
+          (*jtj)(h2 + i2 * hn, h1 + i * hn) = value;
+        }
+      }
     }
   }
 
@@ -229,25 +257,27 @@ double Mlp::GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj,
   // hidden_params + o + k O for k in [0, H]: per output o, the W2 block is
   // V_o V_o^T and the cross block U_o V_o^T, with V_o(:, j) = d_o h~_j and
   // U_o(:, j) = x~_j (x) g_o.
-  Eigen::MatrixXd v(hx, n), u(hidden_params, n);
+  w.v.resize(hx, n);
+  w.u.resize(hidden_params, n);
+  w.g.resize(hn);
   for (Eigen::Index o = 0; o < on; ++o) {
     for (int j = 0; j < n; ++j) {
-      v.col(j).head(hn) = d(o, j) * h.col(j);
-      v(hn, j) = d(o, j);
-      const Eigen::VectorXd g = d(o, j) * (w2_.row(o).transpose().array() * dh.col(j).array());
+      w.v.col(j).head(hn) = d(o, j) * h.col(j);
+      w.v(hn, j) = d(o, j);
+      w.g = d(o, j) * (w2_.row(o).transpose().array() * dh.col(j).array());
       for (Eigen::Index i = 0; i < xn; ++i) {
         const double xi = i < in ? set.inputs(i, j) : 1.0;
-        u.col(j).segment(i * hn, hn) = xi * g;
+        w.u.col(j).segment(i * hn, hn) = xi * w.g;
       }
     }
-    const Eigen::MatrixXd vv = v * v.transpose();
-    const Eigen::MatrixXd uv = u * v.transpose();
+    w.vv.noalias() = w.v * w.v.transpose();
+    w.uv.noalias() = w.u * w.v.transpose();
     for (Eigen::Index k = 0; k < hx; ++k) {
       const Eigen::Index col = hidden_params + o + k * on;
-      jtj->col(col).head(hidden_params) = uv.col(k);
-      jtj->row(col).head(hidden_params) = uv.col(k).transpose();
+      jtj->col(col).head(hidden_params) = w.uv.col(k);
+      jtj->row(col).head(hidden_params) = w.uv.col(k).transpose();
       for (Eigen::Index k2 = 0; k2 < hx; ++k2) {
-        (*jtj)(hidden_params + o + k2 * on, col) = vv(k2, k);
+        (*jtj)(hidden_params + o + k2 * on, col) = w.vv(k2, k);
       }
     }
   }

@@ -44,6 +44,19 @@ struct TrainingSet {
   TrainingSet Subset(const std::vector<int>& columns) const;
 };
 
+// Scratch matrices for Gradient() and GaussNewton(), kept by the caller
+// across epochs so that training allocates nothing once the buffers have
+// grown to the set's size (on a 120-6-5 section network the Gauss-Newton
+// scratch is ~3 MB; allocating it per epoch cost page faults worth a fifth
+// of the training's time). Not shared between threads: one per training.
+struct MlpWorkspace {
+  Eigen::MatrixXd h, y, r, d, dh;          // forward pass: H x n, O x n
+  Eigen::MatrixXd delta_out, delta_hidden;  // backward pass
+  Eigen::MatrixXd m, x2, g2, b, gj;        // Gauss-Newton W1 block
+  Eigen::MatrixXd v, u, vv, uv;            // Gauss-Newton output blocks
+  Eigen::VectorXd xt, g;
+};
+
 class Mlp {
  public:
   // An empty network (0 x 0 x 0).
@@ -79,7 +92,11 @@ class Mlp {
   double MeanSquaredError(const TrainingSet& set) const;
   // Backpropagation: returns E and sets *gradient = dE/dp summed over the
   // set (size ParameterCount()).
-  double Gradient(const TrainingSet& set, Eigen::VectorXd* gradient) const;
+  // The whole set is one pair of matrix products per layer (forward and
+  // backward), so the sum over samples is done by the products.
+  // `workspace` may be null (then a temporary one is used).
+  double Gradient(const TrainingSet& set, Eigen::VectorXd* gradient,
+                  MlpWorkspace* workspace = nullptr) const;
   // The Jacobian of the residuals r = y - t (n O rows, sample-major: row
   // j O + o) with respect to p, and the residuals themselves. Returns E.
   double Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
@@ -91,7 +108,8 @@ class Mlp {
   // x~ (x) g (x~ = [x; 1], g = dy_o/dz) and its W2 part touches only output
   // o, so the W1 block is sum_j (x~ x~^T) (x) G_j with G_j = sum_o g g^T —
   // one product of (I+1)^2 x n by n x H^2 instead of n O rows of P^2.
-  double GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj, Eigen::VectorXd* gradient) const;
+  double GaussNewton(const TrainingSet& set, Eigen::MatrixXd* jtj, Eigen::VectorXd* gradient,
+                     MlpWorkspace* workspace = nullptr) const;
 
   Eigen::VectorXd Parameters() const;
   // p.size() must be ParameterCount().

@@ -85,14 +85,28 @@ struct LevenbergMarquardtState {
   Eigen::VectorXd gradient;  // J^T r = dE/dp
   Eigen::VectorXd start, delta;
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky;
+  MlpWorkspace workspace;
+};
+
+// Gradient descent's velocity and the gradient at the current weights: the
+// pass that computes the error after a step also computes the next step's
+// gradient, so an epoch is one forward and one backward pass over the set.
+struct GradientDescentState {
+  Eigen::VectorXd velocity;
+  Eigen::VectorXd gradient;  // dE/dp at the current weights, when valid
+  Eigen::VectorXd parameters;
+  bool gradient_valid = false;
+  MlpWorkspace workspace;
 };
 
 enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
 
+// On kStepped, *stepped_error is E of the new weights.
 StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
-                                    const TrainingOptions& options,
-                                    LevenbergMarquardtState* state) {
-  const double error = net->GaussNewton(train, &state->normal, &state->gradient);
+                                    const TrainingOptions& options, LevenbergMarquardtState* state,
+                                    double* stepped_error) {
+  const double error =
+      net->GaussNewton(train, &state->normal, &state->gradient, &state->workspace);
   if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
   state->start = net->Parameters();
 
@@ -106,6 +120,7 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
       net->SetParameters(state->start + state->delta);
       const double trial = net->Error(train);
       if (std::isfinite(trial) && trial < error) {
+        *stepped_error = trial;
         state->mu = std::max(state->mu / options.mu_decrease_factor, 1e-20);
         return StepOutcome::kStepped;
       }
@@ -119,12 +134,15 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
 }
 
 StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train, const TrainingOptions& options,
-                                 Eigen::VectorXd* velocity) {
-  Eigen::VectorXd gradient;
-  net->Gradient(train, &gradient);
-  if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
-  *velocity = options.momentum * *velocity - options.learning_rate * gradient;
-  net->SetParameters(net->Parameters() + *velocity);
+                                 GradientDescentState* state, double* stepped_error) {
+  if (!state->gradient_valid) net->Gradient(train, &state->gradient, &state->workspace);
+  if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
+  state->velocity = options.momentum * state->velocity - options.learning_rate * state->gradient;
+  state->parameters = net->Parameters();
+  state->parameters += state->velocity;
+  net->SetParameters(state->parameters);
+  *stepped_error = net->Gradient(train, &state->gradient, &state->workspace);
+  state->gradient_valid = true;
   return StepOutcome::kStepped;
 }
 
@@ -194,7 +212,8 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   int failures = 0;
   LevenbergMarquardtState lm;
   lm.mu = options.mu;
-  Eigen::VectorXd velocity = Eigen::VectorXd::Zero(net->ParameterCount());
+  GradientDescentState gd;
+  gd.velocity = Eigen::VectorXd::Zero(net->ParameterCount());
 
   result.reason = StopReason::kMaxEpochs;
   if (train_mse <= options.goal_mse) {
@@ -202,9 +221,11 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   } else {
     for (int epoch = 1; epoch <= options.max_epochs; ++epoch) {
       const Eigen::VectorXd before = net->Parameters();
-      const StepOutcome outcome = options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
-                                      ? LevenbergMarquardtEpoch(net, fit, options, &lm)
-                                      : GradientDescentEpoch(net, fit, options, &velocity);
+      double stepped_error = 0.0;
+      const StepOutcome outcome =
+          options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
+              ? LevenbergMarquardtEpoch(net, fit, options, &lm, &stepped_error)
+              : GradientDescentEpoch(net, fit, options, &gd, &stepped_error);
       if (outcome == StepOutcome::kMuLimit) {
         result.reason = StopReason::kMuLimit;
         break;
@@ -213,7 +234,10 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
         result.reason = StopReason::kMinGradient;
         break;
       }
-      const double stepped_mse = net->MeanSquaredError(fit);
+      // The same number MeanSquaredError(fit) would give: both epochs end
+      // with a forward pass over fit at the new weights.
+      const double stepped_mse =
+          2.0 * stepped_error / (static_cast<double>(fit.size()) * net->output_count());
       if (!std::isfinite(stepped_mse)) {
         net->SetParameters(before);
         result.reason = StopReason::kDiverged;
