@@ -30,6 +30,8 @@ using namespace kinevo::learn;
 
 constexpr double kTargetMse = 0.01;
 constexpr int kHidden = 8;
+// On the gradient summed over a mini-batch of 10.
+constexpr double kMiniBatchRate = 0.005;
 
 const TrainingSet& Problem() {
   static const TrainingSet set = [] {
@@ -80,11 +82,48 @@ void BM_KinevoLevenbergMarquardt(benchmark::State& state) {
   KinevoTrain(state, options);
 }
 
+// Batch gradient descent (one update per epoch, the gradient summed over
+// the 150 samples), forward and backward passes in float (the default).
 void BM_KinevoGradientDescentMomentum(benchmark::State& state) {
   TrainingOptions options;
   options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
   options.learning_rate = 0.002;  // on the gradient summed over 150 samples
   options.momentum = 0.9;
+  options.max_epochs = 20000;
+  KinevoTrain(state, options);
+}
+
+// The same in double precision (Mlp::Gradient), as before issue 14.
+void BM_KinevoGradientDescentMomentumDouble(benchmark::State& state) {
+  TrainingOptions options;
+  options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+  options.learning_rate = 0.002;
+  options.momentum = 0.9;
+  options.max_epochs = 20000;
+  options.single_precision = false;
+  KinevoTrain(state, options);
+}
+
+// Incremental: an update after every sample, FANN_TRAIN_INCREMENTAL's
+// schedule and FANN's settings below (learning rate 0.01, momentum 0.9).
+void BM_KinevoIncrementalMomentum(benchmark::State& state) {
+  TrainingOptions options;
+  options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+  options.learning_rate = 0.01;
+  options.momentum = 0.9;
+  options.batch_size = 1;
+  options.max_epochs = 20000;
+  KinevoTrain(state, options);
+}
+
+// Mini-batches of 10 consecutive samples (15 updates an epoch), each a pair
+// of matrix products per layer.
+void BM_KinevoMiniBatchMomentum(benchmark::State& state) {
+  TrainingOptions options;
+  options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+  options.learning_rate = kMiniBatchRate;
+  options.momentum = 0.9;
+  options.batch_size = 10;
   options.max_epochs = 20000;
   KinevoTrain(state, options);
 }
@@ -143,6 +182,9 @@ void BM_FannIncrementalMomentum(benchmark::State& state) {
 
 BENCHMARK(BM_KinevoLevenbergMarquardt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinevoGradientDescentMomentum)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinevoGradientDescentMomentumDouble)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinevoIncrementalMomentum)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinevoMiniBatchMomentum)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FannRprop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FannIncrementalMomentum)->Unit(benchmark::kMillisecond);
 

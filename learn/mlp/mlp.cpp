@@ -139,6 +139,47 @@ double Mlp::Gradient(const TrainingSet& set, Eigen::VectorXd* gradient,
   return 0.5 * w.r.squaredNorm();
 }
 
+double Mlp::GradientFloat(const Eigen::Ref<const Eigen::MatrixXf>& inputs,
+                          const Eigen::Ref<const Eigen::MatrixXf>& targets,
+                          Eigen::VectorXd* gradient, MlpFloatWorkspace* workspace) const {
+  assert(inputs.rows() == input_count() && targets.rows() == output_count());
+  assert(inputs.cols() == targets.cols());
+  MlpFloatWorkspace& w = *workspace;
+  const int hn = hidden_count(), in = input_count(), on = output_count();
+  gradient->resize(ParameterCount());
+  if (inputs.cols() == 0) {
+    gradient->setZero();
+    return 0.0;
+  }
+  w.w1 = w1_.cast<float>();
+  w.b1 = b1_.cast<float>();
+  w.w2 = w2_.cast<float>();
+  w.b2 = b2_.cast<float>();
+
+  w.h.noalias() = w.w1 * inputs;
+  w.h.colwise() += w.b1;
+  w.h = w.h.array().tanh();
+  w.y.noalias() = w.w2 * w.h;
+  w.y.colwise() += w.b2;
+  w.y = w.y.array().tanh();
+  w.r = w.y - targets;
+  w.delta_out = w.r.array() * (1.0f - w.y.array().square());
+  w.delta_hidden.noalias() = w.w2.transpose() * w.delta_out;
+  w.delta_hidden.array() *= 1.0f - w.h.array().square();
+  w.g1.noalias() = w.delta_hidden * inputs.transpose();
+  w.g2.noalias() = w.delta_out * w.h.transpose();
+
+  double* g = gradient->data();
+  Eigen::Map<Eigen::MatrixXd>(g, hn, in) = w.g1.cast<double>();
+  g += static_cast<ptrdiff_t>(hn) * in;
+  Eigen::Map<Eigen::VectorXd>(g, hn) = w.delta_hidden.rowwise().sum().cast<double>();
+  g += hn;
+  Eigen::Map<Eigen::MatrixXd>(g, on, hn) = w.g2.cast<double>();
+  g += static_cast<ptrdiff_t>(on) * hn;
+  Eigen::Map<Eigen::VectorXd>(g, on) = w.delta_out.rowwise().sum().cast<double>();
+  return 0.5 * w.r.cast<double>().squaredNorm();
+}
+
 double Mlp::Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,
                      Eigen::VectorXd* residuals) const {
   assert(set.inputs.rows() == input_count() && set.targets.rows() == output_count());

@@ -50,11 +50,18 @@ struct TrainingSet {
 // scratch is ~3 MB; allocating it per epoch cost page faults worth a fifth
 // of the training's time). Not shared between threads: one per training.
 struct MlpWorkspace {
-  Eigen::MatrixXd h, y, r, d, dh;          // forward pass: H x n, O x n
+  Eigen::MatrixXd h, y, r, d, dh;           // forward pass: H x n, O x n
   Eigen::MatrixXd delta_out, delta_hidden;  // backward pass
-  Eigen::MatrixXd m, x2, g2, b, gj;        // Gauss-Newton W1 block
-  Eigen::MatrixXd v, u, vv, uv;            // Gauss-Newton output blocks
+  Eigen::MatrixXd m, x2, g2, b, gj;         // Gauss-Newton W1 block
+  Eigen::MatrixXd v, u, vv, uv;             // Gauss-Newton output blocks
   Eigen::VectorXd xt, g;
+};
+
+// The same scratch in single precision, with the network's weights cast
+// once per call (see Mlp::GradientFloat).
+struct MlpFloatWorkspace {
+  Eigen::MatrixXf w1, w2, h, y, r, delta_out, delta_hidden, g1, g2;
+  Eigen::VectorXf b1, b2;
 };
 
 class Mlp {
@@ -97,6 +104,17 @@ class Mlp {
   // `workspace` may be null (then a temporary one is used).
   double Gradient(const TrainingSet& set, Eigen::VectorXd* gradient,
                   MlpWorkspace* workspace = nullptr) const;
+  // Gradient() in single precision over a set given as floats (I x n inputs,
+  // O x n targets, cast once by the caller): the weights are cast to float,
+  // the forward and backward products and tanh run in float (Eigen
+  // vectorises float tanh, not double's, and a float packet holds twice the
+  // numbers), and the gradient is returned in double. Agrees with Gradient()
+  // to float precision (relative ~1e-6 on the training sets here); E is
+  // summed in double from the float residuals. inputs and targets may be
+  // column blocks (mini-batches) of a larger set.
+  double GradientFloat(const Eigen::Ref<const Eigen::MatrixXf>& inputs,
+                       const Eigen::Ref<const Eigen::MatrixXf>& targets, Eigen::VectorXd* gradient,
+                       MlpFloatWorkspace* workspace) const;
   // The Jacobian of the residuals r = y - t (n O rows, sample-major: row
   // j O + o) with respect to p, and the residuals themselves. Returns E.
   double Jacobian(const TrainingSet& set, Eigen::MatrixXd* jacobian,

@@ -59,6 +59,7 @@ core::Status TrainingOptions::Validate() const {
       return fail("learning_rate: expected > 0");
     }
     if (!(momentum >= 0.0 && momentum < 1.0)) return fail("momentum: expected in [0, 1)");
+    if (batch_size < 0) return fail("batch_size: expected >= 0");
   } else {
     if (!(mu > 0.0)) return fail("mu: expected > 0");
     if (!(mu_increase_factor > 1.0)) return fail("mu_increase_factor: expected > 1");
@@ -97,6 +98,18 @@ struct GradientDescentState {
   Eigen::VectorXd parameters;
   bool gradient_valid = false;
   MlpWorkspace workspace;
+  // The set in float, cast once per Train call (single_precision).
+  Eigen::MatrixXf inputs, targets;
+  MlpFloatWorkspace float_workspace;
+
+  double ComputeGradient(const Mlp& net, const TrainingSet& train, const TrainingOptions& options) {
+    if (!options.single_precision) return net.Gradient(train, &gradient, &workspace);
+    if (inputs.cols() != train.inputs.cols()) {
+      inputs = train.inputs.cast<float>();
+      targets = train.targets.cast<float>();
+    }
+    return net.GradientFloat(inputs, targets, &gradient, &float_workspace);
+  }
 };
 
 enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
@@ -105,8 +118,7 @@ enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
 StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
                                     const TrainingOptions& options, LevenbergMarquardtState* state,
                                     double* stepped_error) {
-  const double error =
-      net->GaussNewton(train, &state->normal, &state->gradient, &state->workspace);
+  const double error = net->GaussNewton(train, &state->normal, &state->gradient, &state->workspace);
   if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
   state->start = net->Parameters();
 
@@ -135,13 +147,42 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
 
 StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train, const TrainingOptions& options,
                                  GradientDescentState* state, double* stepped_error) {
-  if (!state->gradient_valid) net->Gradient(train, &state->gradient, &state->workspace);
+  if (!state->gradient_valid) state->ComputeGradient(*net, train, options);
   if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
-  state->velocity = options.momentum * state->velocity - options.learning_rate * state->gradient;
-  state->parameters = net->Parameters();
-  state->parameters += state->velocity;
-  net->SetParameters(state->parameters);
-  *stepped_error = net->Gradient(train, &state->gradient, &state->workspace);
+  const int n = train.size();
+  if (options.batch_size > 0 && options.batch_size < n) {
+    // One update per mini-batch of consecutive samples; the gradient of
+    // the first mini-batch is computed at the epoch's starting weights.
+    if (options.single_precision && state->inputs.cols() != n) {
+      state->inputs = train.inputs.cast<float>();
+      state->targets = train.targets.cast<float>();
+    }
+    for (int start = 0; start < n; start += options.batch_size) {
+      const int count = std::min(options.batch_size, n - start);
+      if (options.single_precision) {
+        net->GradientFloat(state->inputs.middleCols(start, count),
+                           state->targets.middleCols(start, count), &state->gradient,
+                           &state->float_workspace);
+      } else {
+        TrainingSet batch{train.inputs.middleCols(start, count),
+                          train.targets.middleCols(start, count)};
+        net->Gradient(batch, &state->gradient, &state->workspace);
+      }
+      state->velocity =
+          options.momentum * state->velocity - options.learning_rate * state->gradient;
+      state->parameters = net->Parameters();
+      state->parameters += state->velocity;
+      net->SetParameters(state->parameters);
+    }
+  } else {
+    state->velocity = options.momentum * state->velocity - options.learning_rate * state->gradient;
+    state->parameters = net->Parameters();
+    state->parameters += state->velocity;
+    net->SetParameters(state->parameters);
+  }
+  // The error at the new weights, and the whole set's gradient there (the
+  // next epoch's step, or its min_gradient test).
+  *stepped_error = state->ComputeGradient(*net, train, options);
   state->gradient_valid = true;
   return StepOutcome::kStepped;
 }

@@ -14,7 +14,8 @@
 // hence max_lm_parameters.
 //
 // Gradient descent with momentum: v <- momentum v - learning_rate dE/dp,
-// p <- p + v, with dE/dp summed over the set.
+// p <- p + v, with dE/dp summed over the set (or over each mini-batch of
+// batch_size samples, one update per mini-batch).
 //
 // Deterministic: the validation split uses `split_seed`; nothing else is
 // random (initialisation is the caller's, Mlp::InitializeNguyenWidrow).
@@ -57,6 +58,18 @@ struct TrainingOptions {
   // Gradient descent with momentum.
   double learning_rate = 0.01;  // > 0, applied to the summed gradient
   double momentum = 0.9;        // in [0, 1)
+  // Gradient descent's forward and backward passes in single precision
+  // (Mlp::GradientFloat; the weights and velocity stay double): 2-3x
+  // faster per epoch, gradients equal to ~1e-6 relative. false: double, as
+  // Mlp::Gradient. (Levenberg-Marquardt is always double: its Cholesky
+  // solve needs it.)
+  bool single_precision = true;
+  // Samples per weight update: 0 (or >= the set's size) = the whole set, one
+  // update per epoch (batch training, the paper's); 1 = incremental training
+  // (FANN_TRAIN_INCREMENTAL: an update after every sample); in between,
+  // mini-batches of consecutive samples in the set's order, the gradient
+  // summed over the mini-batch. Deterministic: no shuffling. >= 0.
+  int batch_size = 0;
 
   // Levenberg-Marquardt.
   double mu = 1e-3;                  // initial damping, > 0

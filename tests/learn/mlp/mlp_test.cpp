@@ -1,5 +1,6 @@
 #include "learn/mlp/mlp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -202,8 +203,8 @@ TEST(Mlp, JacobianMatchesCentralDifferencesAndGivesTheGradient) {
 
 TEST(Mlp, StructuredGaussNewtonEqualsJacobianTransposeJacobian) {
   // Shapes where the sample chunking (64) splits the set unevenly.
-  for (auto [i, h, o, n] :
-       {std::tuple{3, 4, 2, 5}, std::tuple{7, 5, 3, 150}, std::tuple{1, 2, 1, 1}}) {
+  for (auto [i, h, o, n] : {std::tuple{3, 4, 2, 5}, std::tuple{7, 5, 3, 150},
+                            std::tuple{1, 2, 1, 1}, std::tuple{20, 6, 5, 70}}) {
     Mlp net(i, h, o);
     net.InitializeNguyenWidrow(static_cast<uint64_t>(n));
     const TrainingSet set = RandomSet(i, o, n, static_cast<unsigned>(i + h));
@@ -216,6 +217,79 @@ TEST(Mlp, StructuredGaussNewtonEqualsJacobianTransposeJacobian) {
     EXPECT_NEAR(error, net.Error(set), 1e-14);
     EXPECT_LE((jtj - dense).norm(), 1e-12 * dense.norm()) << i << " " << h << " " << o << " " << n;
     EXPECT_LE((jtr - gradient).norm(), 1e-14 * (1.0 + gradient.norm()));
+  }
+}
+
+// The batched passes against the sum of one-sample passes: the matrix
+// products must sum exactly what the old per-sample backpropagation summed.
+TEST(Mlp, BatchedGradientEqualsTheSumOfPerSampleGradients) {
+  Mlp net(24, 8, 5);
+  net.InitializeNguyenWidrow(3);
+  const TrainingSet set = RandomSet(24, 5, 150, 9);
+  Eigen::VectorXd batched;
+  const double error = net.Gradient(set, &batched);
+  Eigen::VectorXd summed = Eigen::VectorXd::Zero(net.ParameterCount()), one;
+  double summed_error = 0.0;
+  for (int j = 0; j < set.size(); ++j) {
+    summed_error += net.Gradient(set.Subset({j}), &one);
+    summed += one;
+  }
+  EXPECT_NEAR(error, summed_error, 1e-12 * summed_error);
+  EXPECT_LE((batched - summed).cwiseAbs().maxCoeff(), 1e-12 * summed.cwiseAbs().maxCoeff());
+  EXPECT_GT(summed.norm(), 1.0);  // not a trivially zero gradient
+}
+
+TEST(Mlp, FloatGradientMatchesTheDoubleGradientAndCentralDifferences) {
+  Mlp net(24, 8, 5);
+  net.InitializeNguyenWidrow(3);
+  const TrainingSet set = RandomSet(24, 5, 150, 9);
+  Eigen::VectorXd exact, single;
+  MlpFloatWorkspace workspace;
+  const double error = net.Gradient(set, &exact);
+  const double single_error =
+      net.GradientFloat(set.inputs.cast<float>(), set.targets.cast<float>(), &single, &workspace);
+  EXPECT_NEAR(single_error, error, 1e-5 * error);
+  const double scale = exact.cwiseAbs().maxCoeff();
+  EXPECT_LE((single - exact).cwiseAbs().maxCoeff(), 1e-5 * scale);
+  // And against central differences of the double error, parameter by
+  // parameter, on a subset of the parameters of each block.
+  const Eigen::VectorXd p = net.Parameters();
+  Mlp probe = net;
+  const double h = 1e-5;
+  for (int k = 0; k < p.size(); k += 7) {
+    Eigen::VectorXd q = p;
+    q(k) += h;
+    probe.SetParameters(q);
+    const double plus = probe.Error(set);
+    q(k) -= 2 * h;
+    probe.SetParameters(q);
+    const double minus = probe.Error(set);
+    const double numeric = (plus - minus) / (2 * h);
+    EXPECT_LE(std::abs(numeric - single(k)), 1e-5 * scale)
+        << "parameter " << k << ": float backprop " << single(k) << ", numeric " << numeric;
+  }
+  // A second call reuses the buffers and gives the same numbers.
+  Eigen::VectorXd again;
+  net.GradientFloat(set.inputs.cast<float>(), set.targets.cast<float>(), &again, &workspace);
+  EXPECT_EQ(again, single);
+}
+
+TEST(Mlp, WorkspaceReuseGivesTheSameGaussNewtonAsAFreshOne) {
+  Mlp small(3, 4, 2), large(30, 6, 5);
+  small.InitializeNguyenWidrow(1);
+  large.InitializeNguyenWidrow(2);
+  const TrainingSet small_set = RandomSet(3, 2, 10, 1), large_set = RandomSet(30, 5, 130, 2);
+  MlpWorkspace workspace;
+  Eigen::MatrixXd jtj, fresh_jtj;
+  Eigen::VectorXd gradient, fresh_gradient;
+  // Large then small then large: buffers shrink and grow between calls.
+  for (const auto& [net, set] : {std::pair{&large, &large_set}, std::pair{&small, &small_set},
+                                 std::pair{&large, &large_set}}) {
+    const double error = net->GaussNewton(*set, &jtj, &gradient, &workspace);
+    const double fresh = net->GaussNewton(*set, &fresh_jtj, &fresh_gradient);
+    EXPECT_EQ(error, fresh);
+    EXPECT_EQ(jtj, fresh_jtj);
+    EXPECT_EQ(gradient, fresh_gradient);
   }
 }
 
@@ -322,6 +396,7 @@ TEST(Training, GradientDescentStepIsMomentumUpdateOfSummedGradient) {
   options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
   options.learning_rate = lr;
   options.momentum = m;
+  options.single_precision = false;  // the hand computation above is in double
   options.max_epochs = 2;
   auto result = Train(&net, set, options);
   ASSERT_TRUE(result.ok()) << result.message();
@@ -354,6 +429,67 @@ TEST(Training, GradientDescentWithMomentumLowersTheError) {
   for (size_t e = 100; e < losses.size(); e += 100) EXPECT_LT(losses[e], losses[e - 100]) << e;
   EXPECT_LT(result->train_mse, 0.02 * initial);
   EXPECT_LT(result->train_mse, 5e-3);
+}
+
+TEST(Training, MiniBatchesUpdateAfterEachBatchInTheSetsOrder) {
+  // XOR's 4 samples in batches of 3: samples {0, 1, 2} then {3}, momentum
+  // carried across the updates; batch_size 1 is incremental training.
+  for (const int batch : {1, 3}) {
+    Mlp net(2, 3, 1);
+    net.InitializeNguyenWidrow(4);
+    const TrainingSet set = Xor();
+    const double lr = 0.05, m = 0.8;
+    Mlp manual = net;
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(net.ParameterCount()), g;
+    for (int epoch = 0; epoch < 2; ++epoch) {
+      for (int start = 0; start < set.size(); start += batch) {
+        std::vector<int> columns;
+        for (int j = start; j < std::min(start + batch, set.size()); ++j) columns.push_back(j);
+        manual.Gradient(set.Subset(columns), &g);
+        v = m * v - lr * g;
+        manual.SetParameters(manual.Parameters() + v);
+      }
+    }
+    TrainingOptions options;
+    options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+    options.learning_rate = lr;
+    options.momentum = m;
+    options.batch_size = batch;
+    options.single_precision = false;
+    options.max_epochs = 2;
+    auto result = Train(&net, set, options);
+    ASSERT_TRUE(result.ok()) << result.message();
+    EXPECT_EQ(result->epochs, 2);
+    EXPECT_LE((net.Parameters() - manual.Parameters()).norm(), 1e-14) << batch;
+    EXPECT_DOUBLE_EQ(result->train_mse, manual.MeanSquaredError(set)) << batch;
+  }
+  TrainingOptions bad;
+  bad.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+  bad.batch_size = -1;
+  EXPECT_EQ(bad.Validate().message(), "training options batch_size: expected >= 0");
+}
+
+TEST(Training, SinglePrecisionGradientDescentFollowsTheDoublePath) {
+  // Same start, same set: the float passes change the trajectory only in
+  // the last digits, so the errors after 200 epochs agree closely.
+  Mlp start(1, 6, 1);
+  start.InitializeNguyenWidrow(5);
+  const TrainingSet set = Sine(21);
+  TrainingOptions options;
+  options.algorithm = TrainingAlgorithm::kGradientDescentMomentum;
+  options.learning_rate = 0.01;
+  options.momentum = 0.9;
+  options.max_epochs = 200;
+  Mlp single = start, exact = start;
+  options.single_precision = true;
+  auto a = Train(&single, set, options);
+  options.single_precision = false;
+  auto b = Train(&exact, set, options);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->epochs, 200);
+  EXPECT_LT(b->train_mse, 0.5 * start.MeanSquaredError(set));
+  EXPECT_NEAR(a->train_mse, b->train_mse, 1e-3 * b->train_mse);
+  EXPECT_LE((single.Parameters() - exact.Parameters()).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST(Training, CallbackReturningFalseCancels) {
