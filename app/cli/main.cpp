@@ -143,6 +143,8 @@ constexpr Subcommand kSubcommands[] = {
      "  --validation F        early-stopping split, a fraction in [0, 1) (default 0.2)\n"
      "  --seed N              initialisation and split seed (default 1)\n"
      "  --attempts N          fresh starts per network, the best kept (default 3)\n"
+     "  --threads N           networks trained at once (default 0: one per core; the\n"
+     "                        model is the same for every N)\n"
      "  --learning-rate X, --momentum M   gradient descent settings\n"
      "  --features real|imaginary|magnitude[+...]   spectrum parts (default real)\n"
      "  --samples N, --bins K  resampled length (default 64), bins kept (default 8)\n"

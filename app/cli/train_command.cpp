@@ -133,6 +133,9 @@ int RunTrainCommand(Args args) {
   learn::ClassifierTrainingOptions options;
   options.network.max_epochs = 100;
   options.network.validation_fraction = 0.2;
+  // The section networks' attempts train in parallel, one thread per core;
+  // the model is the same for every thread count (motion_classifier.h).
+  options.thread_count = 0;
   bool augment = true;
   bool quiet = false;
   // Spectrum options given on the command line override the dataset's.
@@ -170,6 +173,9 @@ int RunTrainCommand(Args args) {
     } else if (a == "--attempts" && has_value) {
       if (!ParseInt(value(), 1, 100, &n)) return Fail(kSelf, "--attempts: expected 1..100");
       options.attempts = static_cast<int>(n);
+    } else if (a == "--threads" && has_value) {
+      if (!ParseInt(value(), 0, 256, &n)) return Fail(kSelf, "--threads: expected 0..256");
+      options.thread_count = static_cast<int>(n);
     } else if (a == "--validation" && has_value) {
       if (!ParseDouble(value(), &x) || x < 0 || x >= 1) {
         return Fail(kSelf, "--validation: expected a fraction in [0, 1)");

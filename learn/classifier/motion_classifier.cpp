@@ -6,11 +6,16 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <set>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/atomic_file.h"
+#include "core/base/thread_pool.h"
 #include "learn/io/feature_json.h"
 #include "learn/io/json_cursor.h"
 
@@ -169,6 +174,68 @@ std::string ExampleName(size_t i, const LabelledMotion& example) {
 
 }  // namespace
 
+namespace {
+
+// Hands the epoch reports of jobs that run in parallel to one callback in
+// the order a sequential run would make them (job 0's epochs, then job
+// 1's, ...), never two calls at once: job k's reports are forwarded as they
+// come while every job before k has finished, and held until then
+// otherwise. So a progress display and a printed log are the same for
+// every thread count. Once the callback returns false every job is told to
+// stop at its next epoch.
+class OrderedEpochRelay {
+ public:
+  using Callback = std::function<bool(std::string_view network, const EpochReport&)>;
+  OrderedEpochRelay(const Callback& callback, std::vector<std::string> names)
+      : callback_(callback),
+        names_(std::move(names)),
+        pending_(names_.size()),
+        done_(names_.size(), false) {}
+
+  // Called by job `job` after each of its epochs; false = stop.
+  bool OnEpoch(int job, const EpochReport& report) {
+    std::lock_guard lock(mutex_);
+    if (cancelled_) return false;
+    if (job == next_) {
+      Forward(job, report);
+    } else {
+      pending_[job].push_back(report);
+    }
+    return !cancelled_;
+  }
+  // Called once a job has finished (or was skipped).
+  void Finish(int job) {
+    std::lock_guard lock(mutex_);
+    done_[job] = true;
+    while (next_ < static_cast<int>(names_.size())) {
+      for (const EpochReport& r : pending_[next_]) Forward(next_, r);
+      pending_[next_].clear();
+      if (!done_[next_]) break;
+      ++next_;
+    }
+  }
+  bool cancelled() const {
+    std::lock_guard lock(mutex_);
+    return cancelled_;
+  }
+
+ private:
+  void Forward(int job, const EpochReport& report) {
+    if (cancelled_ || !callback_) return;
+    if (!callback_(names_[job], report)) cancelled_ = true;
+  }
+
+  const Callback& callback_;
+  std::vector<std::string> names_;
+  mutable std::mutex mutex_;
+  std::vector<std::vector<EpochReport>> pending_;
+  std::vector<bool> done_;
+  int next_ = 0;
+  bool cancelled_ = false;
+};
+
+}  // namespace
+
 core::Expected<std::vector<float>> MotionClassifier::SectionFeatures(const core::BakedClip& clip,
                                                                      int section) const {
   assert(section >= 0 && section < static_cast<int>(config_.sections.size()));
@@ -256,58 +323,100 @@ core::Expected<ClassifierTrainingReport> MotionClassifier::Train(
   }
 
   ClassifierTrainingReport report;
-  // Trains network k (attempts from fresh initialisations when
-  // reinitialising, else one continuation of the current weights).
-  auto train_one = [&](Mlp* net, const TrainingSet& set, int k,
-                       const std::string& name) -> core::Status {
-    TrainingOptions network_options = options.network;
-    network_options.on_epoch = nullptr;
-    if (options.on_epoch) {
-      network_options.on_epoch = [&](const EpochReport& r) { return options.on_epoch(name, r); };
-    }
-    const int attempts = options.reinitialise ? options.attempts : 1;
-    Mlp best;
-    TrainingResult best_result;
-    double best_score = 0.0;
-    for (int attempt = 0; attempt < attempts; ++attempt) {
-      Mlp candidate = *net;
+  const int attempts = options.reinitialise ? options.attempts : 1;
+  int thread_count = options.thread_count;
+  if (thread_count <= 0) thread_count = static_cast<int>(std::thread::hardware_concurrency());
+  thread_count = std::clamp(thread_count, 1, std::max(1, s_count * attempts));
+  core::ThreadPool pool(thread_count);
+
+  // Trains networks [first, first + count) of `nets` (network k's global
+  // index is first_index + k, its name names[k]), every attempt of every
+  // network as one job on the pool. A job's result depends on its network
+  // and attempt only (its own Nguyen-Widrow seed, the same split seed), and
+  // the attempts are compared in order afterwards, so the outcome is the
+  // same for every thread count.
+  auto train_group = [&](std::vector<Mlp*> nets, const std::vector<const TrainingSet*>& sets,
+                         int first_index, const std::vector<std::string>& names) -> core::Status {
+    const int net_count = static_cast<int>(nets.size());
+    const int jobs = net_count * attempts;
+    std::vector<std::string> job_names(jobs);
+    for (int job = 0; job < jobs; ++job) job_names[job] = names[job / attempts];
+    OrderedEpochRelay relay(options.on_epoch, job_names);
+    std::vector<Mlp> candidates(jobs);
+    std::vector<std::optional<core::Expected<TrainingResult>>> results(jobs);
+    pool.ParallelFor(jobs, [&](int job, int /*worker*/) {
+      const int k = job / attempts, attempt = job % attempts;
+      if (relay.cancelled()) {
+        relay.Finish(job);
+        return;
+      }
+      TrainingOptions network_options = options.network;
+      network_options.on_epoch = [&relay, job](const EpochReport& r) {
+        return relay.OnEpoch(job, r);
+      };
+      Mlp candidate = *nets[k];
       if (options.reinitialise) {
-        candidate.InitializeNguyenWidrow(options.seed + static_cast<uint64_t>(k) +
+        candidate.InitializeNguyenWidrow(options.seed + static_cast<uint64_t>(first_index + k) +
                                          1000u * static_cast<uint64_t>(attempt));
       }
-      auto result = learn::Train(&candidate, set, network_options);
-      if (!result.ok()) return core::Status::Error("network " + name + ": " + result.message());
-      if (result->reason == StopReason::kCancelled) {
-        report.networks.emplace_back(name, *result);
-        report.cancelled = true;
-        return core::Status::Ok();
+      results[job] = learn::Train(&candidate, *sets[k], network_options);
+      candidates[job] = std::move(candidate);
+      relay.Finish(job);
+    });
+    for (int k = 0; k < net_count; ++k) {
+      int best = -1;
+      double best_score = 0.0;
+      for (int attempt = 0; attempt < attempts; ++attempt) {
+        const int job = k * attempts + attempt;
+        if (!results[job].has_value()) {  // skipped after a cancellation
+          report.cancelled = true;
+          return core::Status::Ok();
+        }
+        const core::Expected<TrainingResult>& result = *results[job];
+        if (!result.ok()) {
+          return core::Status::Error("network " + names[k] + ": " + result.message());
+        }
+        if (result->reason == StopReason::kCancelled) {
+          report.networks.emplace_back(names[k], *result);
+          report.cancelled = true;
+          return core::Status::Ok();
+        }
+        const double score =
+            std::isnan(result->validation_mse) ? result->train_mse : result->validation_mse;
+        if (best < 0 || score < best_score) {
+          best = job;
+          best_score = score;
+        }
       }
-      const double score =
-          std::isnan(result->validation_mse) ? result->train_mse : result->validation_mse;
-      if (attempt == 0 || score < best_score) {
-        best = std::move(candidate);
-        best_result = *result;
-        best_score = score;
-      }
+      *nets[k] = std::move(candidates[best]);
+      report.networks.emplace_back(names[k], **results[best]);
     }
-    *net = std::move(best);
-    report.networks.emplace_back(name, best_result);
     return core::Status::Ok();
   };
 
+  std::vector<TrainingSet> section_sets(s_count);
+  std::vector<Mlp*> section_nets(s_count);
+  std::vector<const TrainingSet*> section_set_pointers(s_count);
+  std::vector<std::string> section_names(s_count);
+  for (int s = 0; s < s_count; ++s) {
+    section_sets[s] = TrainingSet{next.scaling_[s].ApplyBatch(features[s]), targets[s]};
+    section_nets[s] = &next.section_networks_[s];
+    section_set_pointers[s] = &section_sets[s];
+    section_names[s] = config_.sections[s].name;
+  }
+  if (core::Status st = train_group(section_nets, section_set_pointers, 0, section_names);
+      !st.ok()) {
+    return st;
+  }
+  if (report.cancelled) return report;
   Eigen::MatrixXd motion_inputs(static_cast<Eigen::Index>(s_count) * c_count, n);
   for (int s = 0; s < s_count; ++s) {
-    TrainingSet set{next.scaling_[s].ApplyBatch(features[s]), targets[s]};
-    if (core::Status st = train_one(&next.section_networks_[s], set, s, config_.sections[s].name);
-        !st.ok()) {
-      return st;
-    }
-    if (report.cancelled) return report;
     motion_inputs.middleRows(static_cast<Eigen::Index>(s) * c_count, c_count) =
-        next.section_networks_[s].ForwardBatch(set.inputs);
+        next.section_networks_[s].ForwardBatch(section_sets[s].inputs);
   }
   TrainingSet motion_set{motion_inputs, targets[s_count]};
-  if (core::Status st = train_one(&next.motion_network_, motion_set, s_count, "motion"); !st.ok()) {
+  if (core::Status st = train_group({&next.motion_network_}, {&motion_set}, s_count, {"motion"});
+      !st.ok()) {
     return st;
   }
   if (report.cancelled) return report;

@@ -141,9 +141,16 @@ struct ClassifierTrainingOptions {
   // false: incremental retraining — keep the scaling and continue from the
   // current weights (pass the old examples together with the new ones).
   bool reinitialise = true;
+  // Threads that train networks at once (every attempt of every section
+  // network is a job, then the motion network's attempts), the caller's
+  // thread included; 0 = one per core. The trained classifier, the report
+  // and the sequence of on_epoch calls are the same for every count.
+  int thread_count = 1;
   // Called after every epoch of every network ("left_leg", ..., "motion";
-  // epochs count from 1 again in each attempt); return false to cancel. A cancelled training leaves
-  // the classifier as it was.
+  // epochs count from 1 again in each attempt), in that order whatever
+  // thread_count is, from one of the training threads but never from two at
+  // once; return false to cancel. A cancelled training leaves the
+  // classifier as it was.
   std::function<bool(std::string_view network, const EpochReport&)> on_epoch;
 };
 

@@ -1,6 +1,7 @@
 #include "learn/classifier/motion_classifier.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -334,6 +335,71 @@ TEST(ClassifierTraining, CancellingLeavesTheClassifierAsItWas) {
   ASSERT_TRUE(report.ok()) << report.message();
   EXPECT_TRUE(report->cancelled);
   EXPECT_EQ(seen.back(), "right_leg:2");
+  EXPECT_EQ(seen.front(), "left_leg:1");
+  EXPECT_FALSE(classifier->trained());
+  EXPECT_TRUE(*classifier == before);
+}
+
+TEST(ClassifierTraining, OneAndTwoThreadsTrainTheSameClassifierWithTheSameProgress) {
+  SyntheticMotions source(8);
+  const std::vector<LabelledMotion> examples = source.Set(4);
+  ClassifierTrainingOptions options = FastTraining();
+  options.network.max_epochs = 8;
+  options.attempts = 3;
+  auto run = [&](int threads, MotionClassifier* classifier, std::vector<std::string>* log) {
+    options.thread_count = threads;
+    options.on_epoch = [log](std::string_view network, const EpochReport& r) {
+      char mse[32];
+      std::snprintf(mse, sizeof(mse), "%a", r.train_mse);  // every bit
+      log->push_back(std::string(network) + ":" + std::to_string(r.epoch) + ":" + mse);
+      return true;
+    };
+    return classifier->Train(examples, options);
+  };
+  auto one = MotionClassifier::Create(WalkerConfig());
+  auto two = MotionClassifier::Create(WalkerConfig());
+  ASSERT_TRUE(one.ok() && two.ok());
+  std::vector<std::string> one_log, two_log;
+  auto one_report = run(1, &*one, &one_log);
+  auto two_report = run(2, &*two, &two_log);
+  ASSERT_TRUE(one_report.ok() && two_report.ok());
+  EXPECT_TRUE(*one == *two);
+  EXPECT_EQ(one_log, two_log);
+  ASSERT_EQ(one_report->networks.size(), two_report->networks.size());
+  for (size_t k = 0; k < one_report->networks.size(); ++k) {
+    EXPECT_EQ(one_report->networks[k].first, two_report->networks[k].first);
+    EXPECT_EQ(one_report->networks[k].second.epochs, two_report->networks[k].second.epochs);
+    EXPECT_EQ(one_report->networks[k].second.train_mse, two_report->networks[k].second.train_mse);
+  }
+  // Grouped as a sequential run makes them: each network's attempts
+  // together, the networks in order.
+  ASSERT_FALSE(two_log.empty());
+  EXPECT_TRUE(two_log.front().starts_with("left_leg:1:"));
+  EXPECT_TRUE(two_log.back().starts_with("motion:"));
+  int switches = 0;
+  for (size_t e = 1; e < two_log.size(); ++e) {
+    switches += two_log[e].substr(0, two_log[e].find(':')) !=
+                two_log[e - 1].substr(0, two_log[e - 1].find(':'));
+  }
+  EXPECT_EQ(switches, 4);  // left_leg, right_leg, left_arm, right_arm, motion
+}
+
+TEST(ClassifierTraining, CancellingWithTwoThreadsLeavesTheClassifierAsItWas) {
+  auto classifier = MotionClassifier::Create(WalkerConfig());
+  ASSERT_TRUE(classifier.ok());
+  const MotionClassifier before = *classifier;
+  SyntheticMotions source(6);
+  ClassifierTrainingOptions options = FastTraining();
+  options.thread_count = 2;
+  std::vector<std::string> seen;
+  options.on_epoch = [&](std::string_view network, const EpochReport& r) {
+    seen.push_back(std::string(network) + ":" + std::to_string(r.epoch));
+    return !(network == "right_leg" && r.epoch == 2);
+  };
+  auto report = classifier->Train(source.Set(3), options);
+  ASSERT_TRUE(report.ok()) << report.message();
+  EXPECT_TRUE(report->cancelled);
+  EXPECT_EQ(seen.back(), "right_leg:2");  // no call after the one that said stop
   EXPECT_EQ(seen.front(), "left_leg:1");
   EXPECT_FALSE(classifier->trained());
   EXPECT_TRUE(*classifier == before);
