@@ -99,12 +99,21 @@ TEST(StandardDataset, HeldOutAccuracyIsAtLeastNinetyPercent) {
   options.network.max_epochs = 100;
   options.network.validation_fraction = 0.2;
   options.seed = 1;
+  options.thread_count = 2;  // as kinevo-cli train on this machine; the model does not depend on it
   auto report = classifier->Train(*examples, options);
   ASSERT_TRUE(report.ok()) << report.message();
   auto held_out = Evaluate(*classifier, d.test_examples);
   ASSERT_TRUE(held_out.ok()) << held_out.message();
   std::printf("%s", held_out->ToText().c_str());
   EXPECT_GE(held_out->accuracy(), 0.9);
+  // Exactly the classification of before issue 14's faster training (the
+  // seed-1 matrix of docs/LEARNING.md §7: only jump_hop missed, as a kick):
+  // the symmetric Gauss-Newton product, the reused buffers and the parallel
+  // networks change no decision.
+  EXPECT_EQ(held_out->correct(), 17);
+  EXPECT_EQ(held_out->counts[classifier->config().LabelIndex("jump")]
+                            [classifier->config().LabelIndex("kick")],
+            1);
   // At least 90 % of every class (with at most 6 held out per class: every
   // one) but jump, where the small hop (jump_hop) is missed for every seed
   // 1-5: 5 of 6, 83 %, the one class below the issue's target
