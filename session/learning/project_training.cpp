@@ -24,6 +24,9 @@ ProjectTrainingOptions DefaultProjectTraining() {
   o.training.network.validation_fraction = 0.2;
   o.training.seed = 1;
   o.training.network.split_seed = 1;
+  // One thread per core: the networks train at once, and the model is the
+  // same for every thread count (learn/classifier/motion_classifier.h).
+  o.training.thread_count = 0;
   o.augment.variants_per_example = 3;
   o.augment.max_time_warp = 0.2;
   o.augment.max_amplitude_change = 0.15;
