@@ -1,0 +1,20 @@
+// Local joint transforms four joints at a time, structure of arrays (SoA):
+// lane i of every member belongs to joint 4 * group + i. This is what
+// SamplingJob writes and LocalToModelJob reads, so both process four joints
+// per instruction without shuffling.
+#pragma once
+
+namespace kinevo::core {
+
+struct alignas(16) SoaTransform {
+  // Unit rotation quaternion of each lane's joint relative to its parent,
+  // rest rotation and DOF rotations already composed.
+  float qx[4], qy[4], qz[4], qw[4];
+  // Translation from the parent (metres), rest offset and DOFs already added.
+  float tx[4], ty[4], tz[4];
+};
+
+// The number of SoaTransform groups that hold `joints` joints.
+constexpr int SoaGroupCount(int joints) { return (joints + 3) / 4; }
+
+}  // namespace kinevo::core
