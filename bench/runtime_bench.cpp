@@ -115,10 +115,14 @@ void SampleAndFk(benchmark::State& state, float step_frames) {
   SetCounters(state, w.runtime_skeleton.JointCount(), 1.0);
 }
 
-void BM_RuntimeSampleAndFk(benchmark::State& state) { SampleAndFk(state, 1.0f); }
+void BM_RuntimeSampleAndFk(benchmark::State& state) {
+  SampleAndFk(state, 1.0f);
+}
 BENCHMARK(BM_RuntimeSampleAndFk)->ArgName("quantized")->Arg(0)->Arg(1);
 
-void BM_RuntimeSampleAndFkBetween(benchmark::State& state) { SampleAndFk(state, 0.5f); }
+void BM_RuntimeSampleAndFkBetween(benchmark::State& state) {
+  SampleAndFk(state, 0.5f);
+}
 BENCHMARK(BM_RuntimeSampleAndFkBetween)->ArgName("quantized")->Arg(0)->Arg(1);
 
 void BM_RuntimeFkStoredPoses(benchmark::State& state) {

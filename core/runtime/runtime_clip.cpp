@@ -9,7 +9,6 @@
 #include <cfloat>
 #include <cmath>
 
-
 namespace kinevo::core {
 namespace {
 
@@ -74,10 +73,10 @@ Expected<RuntimeClip> RuntimeClipBuilder::Build(const Clip& clip, const Skeleton
   // Bound before Bake allocates: frames ~ duration * rate.
   const double frames_estimate = static_cast<double>(clip.duration) * clip.frame_rate + 2.0;
   if (frames_estimate * skeleton.JointCount() > kMaxJointKeys) {
-    return Status::Error(where + "about " + std::to_string(static_cast<long long>(frames_estimate)) +
-                         " frames x " + std::to_string(skeleton.JointCount()) +
-                         " joints is more than the runtime's limit of " +
-                         std::to_string(static_cast<long long>(kMaxJointKeys)) + " joint keys");
+    return Status::Error(
+        where + "about " + std::to_string(static_cast<long long>(frames_estimate)) + " frames x " +
+        std::to_string(skeleton.JointCount()) + " joints is more than the runtime's limit of " +
+        std::to_string(static_cast<long long>(kMaxJointKeys)) + " joint keys");
   }
   Expected<BakedClip> baked = Bake(clip, skeleton);
   if (!baked.ok()) return Status::Error(where + baked.message());
@@ -155,7 +154,8 @@ Expected<RuntimeClip> RuntimeClipBuilder::Build(const Clip& clip, const Skeleton
     for (int lane = 0; lane < 4; ++lane) {
       const float c[4] = {in.qx[lane], in.qy[lane], in.qz[lane], in.qw[lane]};
       for (int i = 0; i < 4; ++i) {
-        q.q[i][lane] = static_cast<int16_t>(std::lround(std::clamp(c[i], -1.0f, 1.0f) * kQuatScale));
+        q.q[i][lane] =
+            static_cast<int16_t>(std::lround(std::clamp(c[i], -1.0f, 1.0f) * kQuatScale));
       }
       for (int axis = 0; axis < 3; ++axis) {
         const float step = r.step[axis][lane];

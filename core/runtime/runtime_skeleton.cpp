@@ -1,6 +1,5 @@
 #include "core/runtime/runtime_skeleton.h"
 
-
 namespace kinevo::core {
 namespace {
 
@@ -42,7 +41,8 @@ Expected<RuntimeSkeleton> RuntimeSkeletonBuilder::Build(const Skeleton& skeleton
   return out;
 }
 
-Expected<JointSubset> JointSubset::Of(const RuntimeSkeleton& skeleton, std::span<const int> joints) {
+Expected<JointSubset> JointSubset::Of(const RuntimeSkeleton& skeleton,
+                                      std::span<const int> joints) {
   JointSubset s;
   const int n = skeleton.JointCount();
   s.member_.assign(static_cast<size_t>(n), 0);

@@ -24,23 +24,43 @@ struct F4 {
   __m128 v;
 };
 
-inline F4 Splat(float s) { return {_mm_set1_ps(s)}; }
-inline F4 Zero() { return {_mm_setzero_ps()}; }
+inline F4 Splat(float s) {
+  return {_mm_set1_ps(s)};
+}
+inline F4 Zero() {
+  return {_mm_setzero_ps()};
+}
 // Unaligned load / store of 4 consecutive floats.
-inline F4 Load(const float* p) { return {_mm_loadu_ps(p)}; }
-inline void Store(float* p, F4 a) { _mm_storeu_ps(p, a.v); }
-inline F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
-inline F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
-inline F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
-inline F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
-inline F4 Sqrt(F4 a) { return {_mm_sqrt_ps(a.v)}; }
+inline F4 Load(const float* p) {
+  return {_mm_loadu_ps(p)};
+}
+inline void Store(float* p, F4 a) {
+  _mm_storeu_ps(p, a.v);
+}
+inline F4 operator+(F4 a, F4 b) {
+  return {_mm_add_ps(a.v, b.v)};
+}
+inline F4 operator-(F4 a, F4 b) {
+  return {_mm_sub_ps(a.v, b.v)};
+}
+inline F4 operator*(F4 a, F4 b) {
+  return {_mm_mul_ps(a.v, b.v)};
+}
+inline F4 operator/(F4 a, F4 b) {
+  return {_mm_div_ps(a.v, b.v)};
+}
+inline F4 Sqrt(F4 a) {
+  return {_mm_sqrt_ps(a.v)};
+}
 // Lane i of the result is lane `lane` of a, for all four lanes.
 template <int lane>
 inline F4 Broadcast(F4 a) {
   return {_mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(lane, lane, lane, lane))};
 }
 // Rows become columns: afterwards a holds the old lanes 0 of a, b, c, d.
-inline void Transpose(F4& a, F4& b, F4& c, F4& d) { _MM_TRANSPOSE4_PS(a.v, b.v, c.v, d.v); }
+inline void Transpose(F4& a, F4& b, F4& c, F4& d) {
+  _MM_TRANSPOSE4_PS(a.v, b.v, c.v, d.v);
+}
 
 #else
 
@@ -48,17 +68,23 @@ struct F4 {
   float v[4];
 };
 
-inline F4 Splat(float s) { return {{s, s, s, s}}; }
-inline F4 Zero() { return Splat(0.0f); }
-inline F4 Load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline F4 Splat(float s) {
+  return {{s, s, s, s}};
+}
+inline F4 Zero() {
+  return Splat(0.0f);
+}
+inline F4 Load(const float* p) {
+  return {{p[0], p[1], p[2], p[3]}};
+}
 inline void Store(float* p, F4 a) {
   for (int i = 0; i < 4; ++i) p[i] = a.v[i];
 }
-#define KINEVO_SIMD_LANEWISE(op)                   \
-  inline F4 operator op(F4 a, F4 b) {              \
-    F4 r;                                          \
+#define KINEVO_SIMD_LANEWISE(op)                           \
+  inline F4 operator op(F4 a, F4 b) {                      \
+    F4 r;                                                  \
     for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] op b.v[i]; \
-    return r;                                      \
+    return r;                                              \
   }
 KINEVO_SIMD_LANEWISE(+)
 KINEVO_SIMD_LANEWISE(-)

@@ -15,6 +15,8 @@ struct alignas(16) SoaTransform {
 };
 
 // The number of SoaTransform groups that hold `joints` joints.
-constexpr int SoaGroupCount(int joints) { return (joints + 3) / 4; }
+constexpr int SoaGroupCount(int joints) {
+  return (joints + 3) / 4;
+}
 
 }  // namespace kinevo::core

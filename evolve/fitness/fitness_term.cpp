@@ -1,8 +1,27 @@
 #include "evolve/fitness/fitness_term.h"
 
+#include <algorithm>
 #include <cassert>
+#include <numeric>
 
 namespace kinevo::evolve {
+
+std::vector<int> FitnessTerm::JointsRead(const core::Skeleton& skeleton) const {
+  std::vector<int> all(static_cast<size_t>(skeleton.JointCount()));
+  std::iota(all.begin(), all.end(), 0);
+  return all;
+}
+
+std::vector<int> WeightedSum::JointsRead(const core::Skeleton& skeleton) const {
+  std::vector<int> joints;
+  for (const WeightedTerm& t : terms_) {
+    const std::vector<int> read = t.term->JointsRead(skeleton);
+    joints.insert(joints.end(), read.begin(), read.end());
+  }
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+  return joints;
+}
 
 core::Status WeightedSum::Validate(const core::Skeleton& skeleton) const {
   for (size_t i = 0; i < terms_.size(); ++i) {

@@ -28,6 +28,12 @@ class FitnessTerm {
     (void)skeleton;
     return core::Status::Ok();
   }
+  // The joints whose Global / Position / Point the term's Evaluate reads, so
+  // the GA's evaluator runs FK on those (and their ancestors) alone. The
+  // default, every joint, is always right; a term that reads only DOF
+  // values returns none. A term must not read a joint it does not list:
+  // the GA's candidates leave the others' matrices unspecified.
+  virtual std::vector<int> JointsRead(const core::Skeleton& skeleton) const;
   // The term's value for a candidate; higher is better. Called concurrently
   // from the evaluation threads (each with its own candidate): must not
   // modify shared state.
@@ -75,6 +81,8 @@ class WeightedSum {
   const std::vector<WeightedTerm>& terms() const { return terms_; }
   bool empty() const { return terms_.empty(); }
 
+  // The union of the terms' JointsRead, sorted, without repeats.
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const;
   // Validates every term against the skeleton; the error names the term.
   core::Status Validate(const core::Skeleton& skeleton) const;
   double Evaluate(const Candidate& candidate) const;

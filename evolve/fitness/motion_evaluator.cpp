@@ -4,16 +4,56 @@
 #include <cassert>
 #include <string>
 
+#include "core/runtime/local_to_model_job.h"
 #include "evolve/genome/genome_clip.h"
 
 namespace kinevo::evolve {
 
+namespace {
+
+void SetLane(core::SoaTransform& g, int lane, const core::Transform& t) {
+  g.qx[lane] = t.rotation.x;
+  g.qy[lane] = t.rotation.y;
+  g.qz[lane] = t.rotation.z;
+  g.qw[lane] = t.rotation.w;
+  g.tx[lane] = t.translation.x;
+  g.ty[lane] = t.translation.y;
+  g.tz[lane] = t.translation.z;
+}
+
+void CopyLane(const core::SoaTransform& from, core::SoaTransform& to, int lane) {
+  to.qx[lane] = from.qx[lane];
+  to.qy[lane] = from.qy[lane];
+  to.qz[lane] = from.qz[lane];
+  to.qw[lane] = from.qw[lane];
+  to.tx[lane] = from.tx[lane];
+  to.ty[lane] = from.ty[lane];
+  to.tz[lane] = from.tz[lane];
+}
+
+}  // namespace
+
 MotionProblem::MotionProblem(core::Skeleton skeleton, core::Clip base, core::BakedClip base_motion,
-                             WeightedSum fitness)
+                             WeightedSum fitness, core::RuntimeSkeleton runtime_skeleton)
     : skeleton_(std::move(skeleton)),
       base_(std::move(base)),
       base_motion_(std::move(base_motion)),
-      fitness_(std::move(fitness)) {}
+      fitness_(std::move(fitness)),
+      runtime_skeleton_(std::move(runtime_skeleton)) {
+  const size_t groups = static_cast<size_t>(runtime_skeleton_.GroupCount());
+  const int frames = base_motion_.frame_count();
+  base_locals_.resize(static_cast<size_t>(frames) * groups);
+  for (int f = 0; f < frames; ++f) {
+    core::SoaTransform* frame = base_locals_.data() + static_cast<size_t>(f) * groups;
+    // The rest pose fills the padding lanes with the identity.
+    std::copy(runtime_skeleton_.RestPose().begin(), runtime_skeleton_.RestPose().end(), frame);
+    for (int j = 0; j < skeleton_.JointCount(); ++j) {
+      SetLane(frame[j / 4], j % 4, skeleton_.LocalTransform(j, base_motion_.Pose(f)));
+    }
+  }
+  // Validate() checked every term's joints, so the subset cannot fail.
+  joints_read_ = core::JointSubset::Of(runtime_skeleton_, fitness_.JointsRead(skeleton_)).value();
+}
 
 core::Expected<std::shared_ptr<const MotionProblem>> MotionProblem::Make(core::Skeleton skeleton,
                                                                          core::Clip base,
@@ -22,8 +62,17 @@ core::Expected<std::shared_ptr<const MotionProblem>> MotionProblem::Make(core::S
   core::Expected<core::BakedClip> baked = core::Bake(base, skeleton);
   if (!baked.ok()) return baked.status();
   if (core::Status s = fitness.Validate(skeleton); !s.ok()) return s;
-  return std::shared_ptr<const MotionProblem>(new MotionProblem(
-      std::move(skeleton), std::move(base), std::move(baked).value(), std::move(fitness)));
+  for (const int j : fitness.JointsRead(skeleton)) {
+    if (j < 0 || j >= skeleton.JointCount()) {
+      return core::Status::Error("fitness terms read joint " + std::to_string(j) +
+                                 ", which the skeleton does not have");
+    }
+  }
+  core::Expected<core::RuntimeSkeleton> runtime = core::RuntimeSkeletonBuilder::Build(skeleton);
+  if (!runtime.ok()) return runtime.status();
+  return std::shared_ptr<const MotionProblem>(
+      new MotionProblem(std::move(skeleton), std::move(base), std::move(baked).value(),
+                        std::move(fitness), std::move(runtime).value()));
 }
 
 core::Status MotionProblem::CheckGenome(const Genome& genome) const {
@@ -46,8 +95,10 @@ core::Status MotionProblem::CheckGenome(const Genome& genome) const {
   return core::Status::Ok();
 }
 
-CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem)
-    : problem_(std::move(problem)) {
+CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem, FkJoints fk)
+    : problem_(std::move(problem)),
+      subset_(fk == FkJoints::kRead ? &problem_->joints_read() : nullptr) {
+  locals_ = problem_->base_locals();
   const core::BakedClip& base = problem_->base_motion();
   motion_ = base;
   const int frames = base.frame_count();
@@ -88,11 +139,36 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
     assert(s.ok());
     (void)s;
   }
+  // Local transforms: the joints the previous genome moved go back to the
+  // base's, then the joints this genome moves are recomputed from its DOFs.
+  const core::RuntimeSkeleton& runtime = problem_->runtime_skeleton();
+  const size_t groups = static_cast<size_t>(runtime.GroupCount());
+  const std::vector<core::SoaTransform>& base_locals = problem_->base_locals();
+  for (const int j : moved_) {
+    for (int f = 0; f < frames; ++f) {
+      const size_t g = static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4);
+      CopyLane(base_locals[g], locals_[g], j % 4);
+    }
+  }
+  moved_.clear();
+  for (const Gene& gene : genome.genes) moved_.push_back(skeleton.dof(gene.dof).joint);
+  std::sort(moved_.begin(), moved_.end());
+  moved_.erase(std::unique(moved_.begin(), moved_.end()), moved_.end());
+  for (int f = 0; f < frames; ++f) {
+    const std::span<const float> pose = motion_.Pose(f);
+    core::SoaTransform* frame = locals_.data() + static_cast<size_t>(f) * groups;
+    for (const int j : moved_) SetLane(frame[j / 4], j % 4, skeleton.LocalTransform(j, pose));
+  }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
   for (int f = 0; f < frames; ++f) {
-    skeleton.Forward(
-        motion_.Pose(f),
-        std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints));
+    const core::LocalToModelJob job{
+        &runtime,
+        std::span<const core::SoaTransform>(locals_.data() + static_cast<size_t>(f) * groups,
+                                            groups),
+        subset_, std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints)};
+    const bool ran = job.Run();
+    assert(ran);
+    (void)ran;
   }
   candidate_.id = id;
   candidate_.genome = &genome;

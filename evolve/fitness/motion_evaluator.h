@@ -3,10 +3,16 @@
 //
 // MotionProblem holds what every evaluation shares, read-only: the skeleton,
 // the base clip (baked once: DOFs that are not evolved, and environment
-// channels, come from it) and the fitness terms. CandidateBaker is one
-// thread's workspace: its buffers are sized once, so baking a genome
+// channels, come from it), the base motion's local joint transforms in the
+// runtime's SoA layout (core/runtime), and the fitness terms. CandidateBaker
+// is one thread's workspace: its buffers are sized once, so baking a genome
 // allocates nothing per frame (only one small key array per gene). A
 // MotionEvaluator wraps a baker for GeneticAlgorithm.
+//
+// The runtime fast path (issue 14): a genome changes only the joints its
+// genes move, so a bake recomputes those joints' local quaternions and keeps
+// the base's for the rest, then runs core::LocalToModelJob (SoA SIMD FK),
+// for the GA only on the joints the fitness terms read.
 #pragma once
 
 #include <memory>
@@ -14,6 +20,8 @@
 
 #include "core/base/status.h"
 #include "core/clip/clip.h"
+#include "core/runtime/runtime_skeleton.h"
+#include "core/runtime/soa_transform.h"
 #include "core/skeleton/skeleton.h"
 #include "evolve/fitness/candidate.h"
 #include "evolve/fitness/fitness_term.h"
@@ -33,23 +41,38 @@ class MotionProblem {
   const core::Clip& base() const { return base_; }
   const core::BakedClip& base_motion() const { return base_motion_; }
   const WeightedSum& fitness() const { return fitness_; }
+  const core::RuntimeSkeleton& runtime_skeleton() const { return runtime_skeleton_; }
+  // The base motion's local transforms: frame_count() x GroupCount() groups.
+  const std::vector<core::SoaTransform>& base_locals() const { return base_locals_; }
+  // The joints the fitness terms read (WeightedSum::JointsRead) and their ancestors.
+  const core::JointSubset& joints_read() const { return joints_read_; }
 
   // Checks that a genome's genes name distinct DOFs of the skeleton.
   core::Status CheckGenome(const Genome& genome) const;
 
  private:
   MotionProblem(core::Skeleton skeleton, core::Clip base, core::BakedClip base_motion,
-                WeightedSum fitness);
+                WeightedSum fitness, core::RuntimeSkeleton runtime_skeleton);
 
   core::Skeleton skeleton_;
   core::Clip base_;
   core::BakedClip base_motion_;
   WeightedSum fitness_;
+  core::RuntimeSkeleton runtime_skeleton_;
+  std::vector<core::SoaTransform> base_locals_;
+  core::JointSubset joints_read_;
+};
+
+// Which joints a CandidateBaker runs FK on.
+enum class FkJoints {
+  kAll,   // every joint: callers that read any joint (experiments, the UI)
+  kRead,  // the problem's joints_read(); the others' Global() is unspecified
 };
 
 class CandidateBaker {
  public:
-  explicit CandidateBaker(std::shared_ptr<const MotionProblem> problem);
+  explicit CandidateBaker(std::shared_ptr<const MotionProblem> problem,
+                          FkJoints fk = FkJoints::kAll);
   // The candidate points into the baker's own buffers: not copyable or movable.
   CandidateBaker(const CandidateBaker&) = delete;
   CandidateBaker& operator=(const CandidateBaker&) = delete;
@@ -57,24 +80,28 @@ class CandidateBaker {
   // Bakes the genome over the base motion and runs FK on every frame. The
   // result points into this baker and stays valid until the next Bake. The
   // genome must pass problem.CheckGenome (asserted). Equal, to float
-  // rounding, to core::Bake(BuildClip(base, genome)) followed by FK.
+  // rounding, to core::Bake(BuildClip(base, genome)) followed by FK (on
+  // the joints FkJoints names).
   const Candidate& Bake(const Genome& genome, uint64_t id);
 
   const MotionProblem& problem() const { return *problem_; }
 
  private:
   std::shared_ptr<const MotionProblem> problem_;
-  core::BakedClip motion_;          // the candidate's samples (sized like the base)
-  std::vector<glm::mat4> globals_;  // frame_count * joint_count
-  std::vector<float> times_;        // the frame times, computed once
-  std::vector<float> column_;       // one evolved DOF's samples, before SetChannel
+  core::BakedClip motion_;                  // the candidate's samples (sized like the base)
+  std::vector<glm::mat4> globals_;          // frame_count * joint_count
+  std::vector<float> times_;                // the frame times, computed once
+  std::vector<float> column_;               // one evolved DOF's samples, before SetChannel
+  std::vector<core::SoaTransform> locals_;  // frame_count * GroupCount(), from the base
+  std::vector<int> moved_;                  // joints the last genome's genes move
+  const core::JointSubset* subset_;         // null: every joint
   Candidate candidate_;
 };
 
 class MotionEvaluator : public Evaluator {
  public:
   explicit MotionEvaluator(std::shared_ptr<const MotionProblem> problem)
-      : baker_(std::move(problem)) {}
+      : baker_(std::move(problem), FkJoints::kRead) {}
   double Evaluate(const Genome& genome, uint64_t id) override {
     return baker_.problem().fitness().Evaluate(baker_.Bake(genome, id));
   }

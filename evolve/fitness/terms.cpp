@@ -59,6 +59,10 @@ core::Status MaxHeightTerm::Validate(const core::Skeleton& skeleton) const {
   return CheckJoint(skeleton, effector_.joint, "effector");
 }
 
+std::vector<int> MaxHeightTerm::JointsRead(const core::Skeleton&) const {
+  return {effector_.joint};
+}
+
 double MaxHeightTerm::Evaluate(const Candidate& c) const {
   double best = -std::numeric_limits<double>::infinity();
   for (int f = 0; f < c.FrameCount(); ++f) {
@@ -80,6 +84,10 @@ std::string TargetDistanceTerm::Name() const {
 
 core::Status TargetDistanceTerm::Validate(const core::Skeleton& skeleton) const {
   return CheckJoint(skeleton, effector_.joint, "effector");
+}
+
+std::vector<int> TargetDistanceTerm::JointsRead(const core::Skeleton&) const {
+  return {effector_.joint};
 }
 
 double TargetDistanceTerm::Evaluate(const Candidate& c) const {
@@ -121,6 +129,12 @@ core::Status BoxHitsTerm::Validate(const core::Skeleton& skeleton) const {
     if (core::Status s = CheckJoint(skeleton, p.joint, "foot"); !s.ok()) return s;
   }
   return core::Status::Ok();
+}
+
+std::vector<int> BoxHitsTerm::JointsRead(const core::Skeleton&) const {
+  std::vector<int> joints;
+  for (const EffectorPoint& p : foot_) joints.push_back(p.joint);
+  return joints;
 }
 
 double BoxHitsTerm::Evaluate(const Candidate& c) const {
@@ -193,6 +207,10 @@ core::Status KickDurationTerm::Validate(const core::Skeleton& skeleton) const {
   return CheckJoint(skeleton, effector_.joint, "effector");
 }
 
+std::vector<int> KickDurationTerm::JointsRead(const core::Skeleton&) const {
+  return {effector_.joint};
+}
+
 double KickDurationTerm::Evaluate(const Candidate& c) const {
   const int n = c.FrameCount();
   double total = 0.0;
@@ -230,6 +248,11 @@ core::Status JointLimitTerm::Validate(const core::Skeleton& skeleton) const {
   return CheckDofs(skeleton, dofs_);
 }
 
+// DOF values only.
+std::vector<int> JointLimitTerm::JointsRead(const core::Skeleton&) const {
+  return {};
+}
+
 double JointLimitTerm::Evaluate(const Candidate& c) const {
   const int n = c.FrameCount();
   if (n == 0) return 0.0;
@@ -258,6 +281,11 @@ std::string JerkTerm::Name() const {
 
 core::Status JerkTerm::Validate(const core::Skeleton& skeleton) const {
   return CheckDofs(skeleton, dofs_);
+}
+
+// DOF values only.
+std::vector<int> JerkTerm::JointsRead(const core::Skeleton&) const {
+  return {};
 }
 
 double JerkTerm::Evaluate(const Candidate& c) const {

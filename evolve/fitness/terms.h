@@ -42,6 +42,7 @@ class MaxHeightTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   EffectorPoint effector_;
@@ -59,6 +60,7 @@ class TargetDistanceTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   EffectorPoint effector_;
@@ -76,6 +78,7 @@ class BoxHitsTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   std::vector<EffectorPoint> foot_;
@@ -107,6 +110,7 @@ class KickDurationTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   EffectorPoint effector_;
@@ -123,6 +127,7 @@ class JointLimitTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   std::vector<int> dofs_;
@@ -138,6 +143,7 @@ class JerkTerm : public FitnessTerm {
   std::string Name() const override;
   core::Status Validate(const core::Skeleton& skeleton) const override;
   double Evaluate(const Candidate& candidate) const override;
+  std::vector<int> JointsRead(const core::Skeleton& skeleton) const override;
 
  private:
   std::vector<int> dofs_;

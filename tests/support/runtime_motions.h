@@ -55,8 +55,7 @@ inline std::vector<RuntimeTestMotion> LoadRuntimeTestMotions() {
   }
   std::sort(files.begin(), files.end());
   for (const std::string& f : files) {
-    Expected<ImportResult> r =
-        fs::path(f).extension() == ".bvh" ? ImportBvh(f) : ImportGltf(f);
+    Expected<ImportResult> r = fs::path(f).extension() == ".bvh" ? ImportBvh(f) : ImportGltf(f);
     if (r.ok()) AddImported(f, *r, out);
   }
   return out;

@@ -27,8 +27,10 @@ Clip SmallClip(const Skeleton& skeleton) {
 // Angle between two rotations given as quaternions, radians, in double:
 // float acos cannot resolve angles below about 7e-4.
 float Angle(const glm::quat& a, const glm::quat& b) {
-  const glm::dquat d = glm::conjugate(glm::normalize(glm::dquat(a))) * glm::normalize(glm::dquat(b));
-  return static_cast<float>(2.0 * std::atan2(glm::length(glm::dvec3(d.x, d.y, d.z)), std::abs(d.w)));
+  const glm::dquat d =
+      glm::conjugate(glm::normalize(glm::dquat(a))) * glm::normalize(glm::dquat(b));
+  return static_cast<float>(2.0 *
+                            std::atan2(glm::length(glm::dvec3(d.x, d.y, d.z)), std::abs(d.w)));
 }
 
 glm::quat Lane(const SoaTransform& g, int lane) {
