@@ -10,6 +10,8 @@
 // quaternion to a 3x3 matrix once, and composes affine 3x4 blocks.
 #include "core/skeleton/skeleton.h"
 
+#include "core/skeleton/axis_rotation.h"
+
 #include <cassert>
 #include <cmath>
 
@@ -25,20 +27,6 @@ constexpr std::array<std::array<int, 3>, 6> kOrderAxes = {{
     {2, 1, 0},  // ZYX
 }};
 
-// r * (cos(angle/2), sin(angle/2) * e_axis).
-inline glm::quat MulAxis(const glm::quat& r, int axis, float angle) {
-  float s, c;
-  ::sincosf(0.5f * angle, &s, &c);
-  switch (axis) {
-    case 0:
-      return glm::quat(r.w * c - r.x * s, r.w * s + r.x * c, r.y * c + r.z * s, r.z * c - r.y * s);
-    case 1:
-      return glm::quat(r.w * c - r.y * s, r.x * c - r.z * s, r.w * s + r.y * c, r.z * c + r.x * s);
-    default:
-      return glm::quat(r.w * c - r.z * s, r.x * c + r.y * s, r.y * c - r.x * s, r.w * s + r.z * c);
-  }
-}
-
 inline glm::quat LocalRotation(const Joint& joint, const float* q) {
   const std::array<int, 3>& axes = kOrderAxes[static_cast<int>(joint.order)];
   glm::quat r = joint.rest_rotation;
@@ -46,7 +34,7 @@ inline glm::quat LocalRotation(const Joint& joint, const float* q) {
   for (int step = 2; step >= 0; --step) {
     const int axis = axes[step];
     const int d = joint.rotation_dof[axis];
-    if (d >= 0) r = MulAxis(r, axis, q[d]);
+    if (d >= 0) r = MulAxisRotation(r, axis, q[d]);
   }
   return r;
 }

@@ -11,16 +11,6 @@ namespace kinevo::evolve {
 
 namespace {
 
-void SetLane(core::SoaTransform& g, int lane, const core::Transform& t) {
-  g.qx[lane] = t.rotation.x;
-  g.qy[lane] = t.rotation.y;
-  g.qz[lane] = t.rotation.z;
-  g.qw[lane] = t.rotation.w;
-  g.tx[lane] = t.translation.x;
-  g.ty[lane] = t.translation.y;
-  g.tz[lane] = t.translation.z;
-}
-
 void CopyLane(const core::SoaTransform& from, core::SoaTransform& to, int lane) {
   to.qx[lane] = from.qx[lane];
   to.qy[lane] = from.qy[lane];
@@ -39,7 +29,8 @@ MotionProblem::MotionProblem(core::Skeleton skeleton, core::Clip base, core::Bak
       base_(std::move(base)),
       base_motion_(std::move(base_motion)),
       fitness_(std::move(fitness)),
-      runtime_skeleton_(std::move(runtime_skeleton)) {
+      runtime_skeleton_(std::move(runtime_skeleton)),
+      pose_converter_(skeleton_) {
   const size_t groups = static_cast<size_t>(runtime_skeleton_.GroupCount());
   const int frames = base_motion_.frame_count();
   base_locals_.resize(static_cast<size_t>(frames) * groups);
@@ -48,7 +39,7 @@ MotionProblem::MotionProblem(core::Skeleton skeleton, core::Clip base, core::Bak
     // The rest pose fills the padding lanes with the identity.
     std::copy(runtime_skeleton_.RestPose().begin(), runtime_skeleton_.RestPose().end(), frame);
     for (int j = 0; j < skeleton_.JointCount(); ++j) {
-      SetLane(frame[j / 4], j % 4, skeleton_.LocalTransform(j, base_motion_.Pose(f)));
+      pose_converter_.ConvertJoint(j, base_motion_.Pose(f).data(), frame);
     }
   }
   // Validate() checked every term's joints, so the subset cannot fail.
@@ -144,6 +135,7 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   const core::RuntimeSkeleton& runtime = problem_->runtime_skeleton();
   const size_t groups = static_cast<size_t>(runtime.GroupCount());
   const std::vector<core::SoaTransform>& base_locals = problem_->base_locals();
+  const core::DofPoseConverter& converter = problem_->pose_converter();
   for (const int j : moved_) {
     for (int f = 0; f < frames; ++f) {
       const size_t g = static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4);
@@ -157,7 +149,7 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   for (int f = 0; f < frames; ++f) {
     const std::span<const float> pose = motion_.Pose(f);
     core::SoaTransform* frame = locals_.data() + static_cast<size_t>(f) * groups;
-    for (const int j : moved_) SetLane(frame[j / 4], j % 4, skeleton.LocalTransform(j, pose));
+    for (const int j : moved_) converter.ConvertJoint(j, pose.data(), frame);
   }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
   for (int f = 0; f < frames; ++f) {

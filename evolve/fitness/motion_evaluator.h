@@ -20,6 +20,7 @@
 
 #include "core/base/status.h"
 #include "core/clip/clip.h"
+#include "core/runtime/dof_pose.h"
 #include "core/runtime/runtime_skeleton.h"
 #include "core/runtime/soa_transform.h"
 #include "core/skeleton/skeleton.h"
@@ -42,6 +43,7 @@ class MotionProblem {
   const core::BakedClip& base_motion() const { return base_motion_; }
   const WeightedSum& fitness() const { return fitness_; }
   const core::RuntimeSkeleton& runtime_skeleton() const { return runtime_skeleton_; }
+  const core::DofPoseConverter& pose_converter() const { return pose_converter_; }
   // The base motion's local transforms: frame_count() x GroupCount() groups.
   const std::vector<core::SoaTransform>& base_locals() const { return base_locals_; }
   // The joints the fitness terms read (WeightedSum::JointsRead) and their ancestors.
@@ -59,6 +61,7 @@ class MotionProblem {
   core::BakedClip base_motion_;
   WeightedSum fitness_;
   core::RuntimeSkeleton runtime_skeleton_;
+  core::DofPoseConverter pose_converter_;
   std::vector<core::SoaTransform> base_locals_;
   core::JointSubset joints_read_;
 };

@@ -1,0 +1,69 @@
+// DofPoseConverter: from the editable skeleton's DOF pose q (radians,
+// metres; Skeleton::Dofs() order) to the runtime's SoA local transforms, for
+// callers that produce poses DOF by DOF (the GA's genomes, later MoGen and
+// IK) and then run LocalToModelJob. Each joint's Euler steps are resolved
+// once, when the converter is made, so converting a joint is its sincosf
+// calls and quaternion products only; the products are
+// Skeleton::LocalTransform's (core/skeleton/axis_rotation.h), so the result
+// equals it to the bit.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/runtime/soa_transform.h"
+#include "core/skeleton/axis_rotation.h"
+#include "core/skeleton/skeleton.h"
+
+namespace kinevo::core {
+
+class DofPoseConverter {
+ public:
+  DofPoseConverter() = default;
+  // The skeleton is only read here; the converter keeps what it needs.
+  explicit DofPoseConverter(const Skeleton& skeleton);
+
+  int JointCount() const { return static_cast<int>(joints_.size()); }
+
+  // Writes joint `joint`'s local transform for pose q (at least the
+  // skeleton's DofCount() values) into its lane of `locals` (the pose's
+  // SoaGroupCount(JointCount()) groups).
+  void ConvertJoint(int joint, const float* q, SoaTransform* locals) const {
+    const JointSteps& s = joints_[static_cast<size_t>(joint)];
+    glm::quat r = s.rest_rotation;
+    for (int i = 0; i < s.rotation_steps; ++i) {
+      r = MulAxisRotation(r, s.rotation_axis[static_cast<size_t>(i)],
+                          q[s.rotation_dof[static_cast<size_t>(i)]]);
+    }
+    glm::vec3 t = s.rest_translation;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int d = s.translation_dof[static_cast<size_t>(axis)];
+      if (d >= 0) t[axis] += q[d];
+    }
+    SoaTransform& g = locals[joint / 4];
+    const int lane = joint % 4;
+    g.qx[lane] = r.x;
+    g.qy[lane] = r.y;
+    g.qz[lane] = r.z;
+    g.qw[lane] = r.w;
+    g.tx[lane] = t.x;
+    g.ty[lane] = t.y;
+    g.tz[lane] = t.z;
+  }
+
+ private:
+  struct JointSteps {
+    glm::quat rest_rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 rest_translation{0.0f};
+    // The rotational DOFs in multiplication order (outermost Euler axis first).
+    int rotation_steps = 0;
+    std::array<int, 3> rotation_axis{};
+    std::array<int, 3> rotation_dof{};
+    std::array<int, 3> translation_dof{-1, -1, -1};
+  };
+  std::vector<JointSteps> joints_;
+};
+
+}  // namespace kinevo::core
