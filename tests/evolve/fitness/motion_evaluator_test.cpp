@@ -247,3 +247,32 @@ TEST(MotionEvaluator, RankingTermAloneDrivesTheMotion) {
 
 }  // namespace
 }  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// The GA's evaluator runs FK on the joints the terms read (the knee and its
+// parent here, not the ankle) and scores every genome exactly as a baker
+// that computes every joint.
+TEST(MotionEvaluator, FkOfTheJointsReadScoresAsFullFk) {
+  const testing::Leg leg = testing::MakeLeg();
+  WeightedSum fitness;
+  fitness.Add(std::make_shared<MaxHeightTerm>(EffectorPoint{leg.knee, {0.0f, -0.1f, 0.0f}}), 1.0);
+  fitness.Add(std::make_shared<JointLimitTerm>(), 2.0);
+  fitness.Add(std::make_shared<JerkTerm>(), 1e-3);
+  const auto problem = Problem(leg, std::move(fitness));
+  EXPECT_EQ(std::vector<int>(problem->joints_read().joints().begin(),
+                             problem->joints_read().joints().end()),
+            (std::vector<int>{leg.hip, leg.knee}));
+  MotionEvaluator fast(problem);
+  CandidateBaker full(problem, FkJoints::kAll);
+  Genome genome = TwoGenes(leg);
+  for (int trial = 0; trial < 5; ++trial) {
+    genome.genes[0].points[1].value = -1.2f + 0.3f * static_cast<float>(trial);
+    const double expected = problem->fitness().Evaluate(full.Bake(genome, 0));
+    EXPECT_EQ(fast.Evaluate(genome, 0), expected) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
