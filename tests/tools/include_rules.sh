@@ -9,7 +9,10 @@
 #   files listed in $editor_files) and its tests include no ImGui, GLFW,
 #   Vulkan, OpenImageIO or X11 header and no window-side ui header;
 #   panels and the editor's frame name no GLFW (keys go through
-#   ui/backend/key_input.h).
+#   ui/backend/key_input.h);
+#   core/runtime/ (the runtime animation path, part of core) includes only
+#   core's base, math, skeleton, clip and curve besides itself, and
+#   core/runtime/simd.h is the only file anywhere that names SIMD intrinsics.
 # Prints every violation as file:line and exits 1 if there is any.
 set -u
 root=${1:-.}
@@ -49,6 +52,20 @@ window_ui='ui/(panels|backend|render|script)/|ui/(editor|renderer|offscreen|imag
 check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
   "the headless editor (kinevo_editor) must not include ImGui, GLFW, Vulkan, OpenImageIO, X11 or window-side ui headers"
 
+# The runtime is core's lowest playback layer: it reads editable clips and
+# skeletons, never the scene, project, IO or commands above them.
+check core/runtime "core/(scene|project|io|command|timeline)/" \
+  "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# One small header holds every intrinsic, so a port touches one file.
+simd_hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
+  '^[[:space:]]*#[[:space:]]*include[[:space:]]*<([a-z]*mmintrin|arm_neon)\.h>' \
+  core evolve learn session ui app assets 2> /dev/null | grep -v '^core/runtime/simd\.h:')
+if [ -n "$simd_hits" ]; then
+  echo "include rule broken: SIMD intrinsics only in core/runtime/simd.h"
+  echo "$simd_hits"
+  status=1
+fi
+
 # Panels and the editor's frame ask for keys by Kinevo's names, never GLFW's.
 no_glfw() {  # no_glfw FILE...: no mention of GLFW at all
   local hits
@@ -80,6 +97,8 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
     rm -rf "$tmp"
   }
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
+  plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
+  plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
   plant session/evolution/bad.cpp '#include "ui/panels/menu_bar.h"' "session -> ui include"
   plant ui/edit/bad.cpp '#include "imgui.h"' "headless editor -> ImGui include"
