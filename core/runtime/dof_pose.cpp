@@ -1,5 +1,7 @@
 #include "core/runtime/dof_pose.h"
 
+#include "core/runtime/simd.h"
+
 namespace kinevo::core {
 
 DofPoseConverter::DofPoseConverter(const Skeleton& skeleton) {
@@ -21,6 +23,67 @@ DofPoseConverter::DofPoseConverter(const Skeleton& skeleton) {
       s.rotation_dof[static_cast<size_t>(s.rotation_steps)] = d;
       ++s.rotation_steps;
     }
+  }
+}
+
+void DofPoseConverter::ConvertJointFrames(int joint, const float* q, size_t q_stride, int frames,
+                                          SoaTransform* locals, size_t locals_stride) const {
+  using simd::F4;
+  const JointSteps& s = joints_[static_cast<size_t>(joint)];
+  const int group = joint / 4;
+  const int lane = joint % 4;
+  int f = 0;
+  for (; f + 4 <= frames; f += 4) {
+    const float* q0 = q + static_cast<size_t>(f) * q_stride;
+    F4 w = simd::Splat(s.rest_rotation.w), x = simd::Splat(s.rest_rotation.x);
+    F4 y = simd::Splat(s.rest_rotation.y), z = simd::Splat(s.rest_rotation.z);
+    for (int i = 0; i < s.rotation_steps; ++i) {
+      const int d = s.rotation_dof[static_cast<size_t>(i)];
+      alignas(16) const float half[4] = {0.5f * q0[d], 0.5f * q0[q_stride + d],
+                                         0.5f * q0[2 * q_stride + d], 0.5f * q0[3 * q_stride + d]};
+      F4 sn, cs;
+      simd::SinCos(simd::Load(half), &sn, &cs);
+      // MulAxisRotation, four frames at once.
+      F4 nw, nx, ny, nz;
+      switch (s.rotation_axis[static_cast<size_t>(i)]) {
+        case 0:
+          nw = w * cs - x * sn, nx = w * sn + x * cs, ny = y * cs + z * sn, nz = z * cs - y * sn;
+          break;
+        case 1:
+          nw = w * cs - y * sn, nx = x * cs - z * sn, ny = w * sn + y * cs, nz = z * cs + x * sn;
+          break;
+        default:
+          nw = w * cs - z * sn, nx = x * cs + y * sn, ny = y * cs - x * sn, nz = w * sn + z * cs;
+          break;
+      }
+      w = nw, x = nx, y = ny, z = nz;
+    }
+    alignas(16) float ow[4], ox[4], oy[4], oz[4];
+    simd::Store(ow, w);
+    simd::Store(ox, x);
+    simd::Store(oy, y);
+    simd::Store(oz, z);
+    for (int k = 0; k < 4; ++k) {
+      const float* qk = q0 + static_cast<size_t>(k) * q_stride;
+      SoaTransform& g =
+          locals[static_cast<size_t>(f + k) * locals_stride + static_cast<size_t>(group)];
+      g.qw[lane] = ow[k];
+      g.qx[lane] = ox[k];
+      g.qy[lane] = oy[k];
+      g.qz[lane] = oz[k];
+      glm::vec3 t = s.rest_translation;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int d = s.translation_dof[static_cast<size_t>(axis)];
+        if (d >= 0) t[axis] += qk[d];
+      }
+      g.tx[lane] = t.x;
+      g.ty[lane] = t.y;
+      g.tz[lane] = t.z;
+    }
+  }
+  for (; f < frames; ++f) {
+    ConvertJoint(joint, q + static_cast<size_t>(f) * q_stride,
+                 locals + static_cast<size_t>(f) * locals_stride);
   }
 }
 

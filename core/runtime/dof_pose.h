@@ -53,6 +53,14 @@ class DofPoseConverter {
     g.tz[lane] = t.z;
   }
 
+  // The same for `frames` consecutive poses: frame i's pose starts at
+  // q + i * q_stride and its groups at locals + i * locals_stride. Four
+  // frames at a time in SIMD (simd::SinCos), so the result equals
+  // ConvertJoint to within 2e-7 per quaternion component rather than to the
+  // bit; the GA's evaluator runs it on the joints a genome moves.
+  void ConvertJointFrames(int joint, const float* q, size_t q_stride, int frames,
+                          SoaTransform* locals, size_t locals_stride) const;
+
  private:
   struct JointSteps {
     glm::quat rest_rotation{1.0f, 0.0f, 0.0f, 0.0f};

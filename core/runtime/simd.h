@@ -61,6 +61,20 @@ inline F4 Broadcast(F4 a) {
 inline void Transpose(F4& a, F4& b, F4& c, F4& d) {
   _MM_TRANSPOSE4_PS(a.v, b.v, c.v, d.v);
 }
+// Nearest integer (ties to even), for |a| < 2^31.
+inline F4 Round(F4 a) {
+  return {_mm_cvtepi32_ps(_mm_cvtps_epi32(a.v))};
+}
+// Lane-wise comparisons as masks; Select takes b where the mask is set, else a.
+inline F4 Equal(F4 a, F4 b) {
+  return {_mm_cmpeq_ps(a.v, b.v)};
+}
+inline F4 Less(F4 a, F4 b) {
+  return {_mm_cmplt_ps(a.v, b.v)};
+}
+inline F4 Select(F4 mask, F4 a, F4 b) {
+  return {_mm_or_ps(_mm_and_ps(mask.v, b.v), _mm_andnot_ps(mask.v, a.v))};
+}
 
 #else
 
@@ -99,6 +113,26 @@ template <int lane>
 inline F4 Broadcast(F4 a) {
   return Splat(a.v[lane]);
 }
+inline F4 Round(F4 a) {
+  for (float& x : a.v) x = std::nearbyint(x);
+  return a;
+}
+// Masks are all-ones (as the SSE2 compare gives: a NaN pattern) or zero.
+inline F4 Equal(F4 a, F4 b) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] == b.v[i] ? std::nanf("") : 0.0f;
+  return r;
+}
+inline F4 Less(F4 a, F4 b) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] < b.v[i] ? std::nanf("") : 0.0f;
+  return r;
+}
+inline F4 Select(F4 mask, F4 a, F4 b) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = mask.v[i] != 0.0f || std::isnan(mask.v[i]) ? b.v[i] : a.v[i];
+  return r;
+}
 inline void Transpose(F4& a, F4& b, F4& c, F4& d) {
   F4 r[4] = {a, b, c, d};
   F4 t[4];
@@ -112,5 +146,38 @@ inline void Transpose(F4& a, F4& b, F4& c, F4& d) {
 }
 
 #endif
+
+// sin and cos of four angles (radians, |a| < 1e5), within 2 ulp of sincosf
+// on [-pi, pi] (tests/core/runtime/simd_test.cpp). Cody-Waite reduction to
+// r = a - k pi/2 in [-pi/4, pi/4], Cephes' minimax polynomials for sin r
+// and cos r, then the quadrant k mod 4 swaps and negates them.
+inline void SinCos(F4 a, F4* sin_out, F4* cos_out) {
+  const F4 k = Round(a * Splat(0.63661977236758134f));  // 2 / pi
+  // pi/2 in three parts whose products with k are exact for |k| < 2^16.
+  F4 r = a - k * Splat(1.5703125f);
+  r = r - k * Splat(4.837512969970703125e-4f);
+  r = r - k * Splat(7.54978995489188216e-8f);
+  const F4 z = r * r;
+  const F4 s = r + r * z *
+                       (Splat(-1.6666654611e-1f) +
+                        z * (Splat(8.3321608736e-3f) + z * Splat(-1.9515295891e-4f)));
+  const F4 c = Splat(1.0f) - Splat(0.5f) * z +
+               z * z *
+                   (Splat(4.166664568298827e-2f) +
+                    z * (Splat(-1.388731625493765e-3f) + z * Splat(2.443315711809948e-5f)));
+  // q = k mod 4 in {0, 1, 2, 3}.
+  const F4 q = k - Splat(4.0f) * Round((k - Splat(1.5f)) * Splat(0.25f));
+  const F4 odd = Equal(q, Splat(1.0f));
+  const F4 odd3 = Equal(q, Splat(3.0f));
+  const F4 swap = Select(odd, odd3, odd);  // q == 1 or q == 3
+  const F4 sin_r = Select(swap, s, c);
+  const F4 cos_r = Select(swap, c, s);
+  // sin is negative for q = 2, 3; cos for q = 1, 2.
+  const F4 zero = Zero();
+  const F4 sin_neg = Less(Splat(1.5f), q);
+  const F4 cos_neg = Select(Equal(q, Splat(2.0f)), odd, Equal(q, Splat(2.0f)));
+  *sin_out = Select(sin_neg, sin_r, zero - sin_r);
+  *cos_out = Select(cos_neg, cos_r, zero - cos_r);
+}
 
 }  // namespace kinevo::core::simd

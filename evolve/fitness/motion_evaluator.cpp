@@ -146,10 +146,10 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   for (const Gene& gene : genome.genes) moved_.push_back(skeleton.dof(gene.dof).joint);
   std::sort(moved_.begin(), moved_.end());
   moved_.erase(std::unique(moved_.begin(), moved_.end()), moved_.end());
-  for (int f = 0; f < frames; ++f) {
-    const std::span<const float> pose = motion_.Pose(f);
-    core::SoaTransform* frame = locals_.data() + static_cast<size_t>(f) * groups;
-    for (const int j : moved_) converter.ConvertJoint(j, pose.data(), frame);
+  const size_t channels = static_cast<size_t>(motion_.channel_count());
+  for (const int j : moved_) {
+    converter.ConvertJointFrames(j, motion_.values().data(), channels, frames, locals_.data(),
+                                 groups);
   }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
   for (int f = 0; f < frames; ++f) {

@@ -39,3 +39,46 @@ TEST(DofPoseConverterTest, EqualsLocalTransformExactly) {
 
 }  // namespace
 }  // namespace kinevo::core
+
+namespace kinevo::core {
+namespace {
+
+// Four frames at a time (SIMD sin / cos) against the scalar conversion, on
+// frame counts with and without a tail.
+TEST(DofPoseConverterTest, FramesAtOnceEqualConvertJointWithinRounding) {
+  const Skeleton skeleton = testing::Humanoid();
+  const DofPoseConverter converter(skeleton);
+  const size_t groups = static_cast<size_t>(SoaGroupCount(skeleton.JointCount()));
+  const size_t dofs = static_cast<size_t>(skeleton.DofCount());
+  Rng rng(11);
+  for (const int frames : {1, 4, 7, 13}) {
+    std::vector<float> q(dofs * static_cast<size_t>(frames));
+    for (float& v : q) v = static_cast<float>(rng.Uniform(-6.5, 6.5));
+    std::vector<SoaTransform> fast(groups * static_cast<size_t>(frames));
+    std::vector<SoaTransform> slow(fast.size());
+    for (int j = 0; j < skeleton.JointCount(); ++j) {
+      converter.ConvertJointFrames(j, q.data(), dofs, frames, fast.data(), groups);
+      for (int f = 0; f < frames; ++f) {
+        converter.ConvertJoint(j, q.data() + static_cast<size_t>(f) * dofs,
+                               slow.data() + static_cast<size_t>(f) * groups);
+      }
+    }
+    for (int f = 0; f < frames; ++f) {
+      for (int j = 0; j < skeleton.JointCount(); ++j) {
+        const SoaTransform& a = fast[static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4)];
+        const SoaTransform& b = slow[static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4)];
+        const int l = j % 4;
+        EXPECT_NEAR(a.qw[l], b.qw[l], 5e-7f) << "frames " << frames << " f " << f << " j " << j;
+        EXPECT_NEAR(a.qx[l], b.qx[l], 5e-7f) << "frames " << frames << " f " << f << " j " << j;
+        EXPECT_NEAR(a.qy[l], b.qy[l], 5e-7f) << "frames " << frames << " f " << f << " j " << j;
+        EXPECT_NEAR(a.qz[l], b.qz[l], 5e-7f) << "frames " << frames << " f " << f << " j " << j;
+        EXPECT_EQ(a.tx[l], b.tx[l]);
+        EXPECT_EQ(a.ty[l], b.ty[l]);
+        EXPECT_EQ(a.tz[l], b.tz[l]);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::core
