@@ -3,7 +3,8 @@
 //
 // The problem: 100 genomes x 30 evolved DOFs (up to 8 control points each,
 // from the humanoid's kick) x 120 frames; each evaluation samples the genes,
-// runs FK on every frame and computes the objectives of the paper's
+// runs FK on every frame (the runtime path, core/runtime: SoA SIMD FK of the
+// joints the terms read, docs/RUNTIME.md) and computes the objectives of the paper's
 // experiments (toe height, hits of a raised box, no contact with a floor box,
 // jerk and joint-limit penalties). Target: <= 20 ms per generation on 2 cores.
 //
