@@ -34,6 +34,7 @@ void SamplingContext::Prepare(const RuntimeClip& clip, int f0, int f1, const Soa
 
 bool SamplingJob::Validate() const {
   if (clip == nullptr || clip->FrameCount() == 0) return false;
+  if (!std::isfinite(time)) return false;
   if (output.size() < static_cast<size_t>(clip->GroupCount())) return false;
   if (clip->quantized() && context == nullptr) return false;
   return true;

@@ -59,8 +59,8 @@ struct SamplingJob {
   // Receives clip->GroupCount() groups of local transforms.
   std::span<SoaTransform> output;
 
-  // True when clip is set and built, output holds at least GroupCount()
-  // groups, and a quantized clip has a context.
+  // True when clip is set and built, time is finite, output holds at least
+  // GroupCount() groups, and a quantized clip has a context.
   bool Validate() const;
   // Samples; returns false (writing nothing) when Validate() fails. At a key
   // time the output is that key; between keys quaternions are nlerped (the

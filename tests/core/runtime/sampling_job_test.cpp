@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/runtime/local_to_model_job.h"
 #include "support/runtime_motions.h"
 #include "support/test_humanoid.h"
@@ -27,6 +29,7 @@ TEST(SamplingJobTest, ValidateRefusesMissingClipAndShortOutput) {
   std::vector<SoaTransform> out(static_cast<size_t>(clip.GroupCount()));
   EXPECT_FALSE((SamplingJob{nullptr, nullptr, 0.0f, out}.Validate()));
   EXPECT_FALSE((SamplingJob{&clip, nullptr, 0.0f, std::span(out).first(1)}.Run()));
+  EXPECT_FALSE((SamplingJob{&clip, nullptr, std::nanf(""), out}.Validate()));
   EXPECT_TRUE((SamplingJob{&clip, nullptr, 0.0f, out}.Validate()));
 }
 
