@@ -42,6 +42,19 @@ MotionProblem::MotionProblem(core::Skeleton skeleton, core::Clip base, core::Bak
       pose_converter_.ConvertJoint(j, base_motion_.Pose(f).data(), frame);
     }
   }
+  base_globals_.resize(static_cast<size_t>(frames) * static_cast<size_t>(skeleton_.JointCount()));
+  const size_t joints = static_cast<size_t>(skeleton_.JointCount());
+  for (int f = 0; f < frames; ++f) {
+    const core::LocalToModelJob job{
+        &runtime_skeleton_,
+        std::span<const core::SoaTransform>(base_locals_.data() + static_cast<size_t>(f) * groups,
+                                            groups),
+        nullptr,
+        std::span<glm::mat4>(base_globals_.data() + static_cast<size_t>(f) * joints, joints)};
+    const bool ran = job.Run();
+    assert(ran);
+    (void)ran;
+  }
   // Validate() checked every term's joints, so the subset cannot fail.
   joints_read_ = core::JointSubset::Of(runtime_skeleton_, fitness_.JointsRead(skeleton_)).value();
 }
@@ -88,13 +101,14 @@ core::Status MotionProblem::CheckGenome(const Genome& genome) const {
 
 CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem, FkJoints fk)
     : problem_(std::move(problem)),
-      subset_(fk == FkJoints::kRead ? &problem_->joints_read() : nullptr) {
+      needed_(fk == FkJoints::kRead ? &problem_->joints_read() : nullptr) {
   locals_ = problem_->base_locals();
   const core::BakedClip& base = problem_->base_motion();
   motion_ = base;
   const int frames = base.frame_count();
   const int joints = problem_->skeleton().JointCount();
-  globals_.assign(static_cast<size_t>(frames) * static_cast<size_t>(joints), glm::mat4(1.0f));
+  (void)joints;
+  globals_ = problem_->base_globals();
   times_.resize(static_cast<size_t>(frames));
   column_.resize(static_cast<size_t>(frames));
   const double rate = problem_->base().frame_rate;
@@ -152,12 +166,39 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
                                  groups);
   }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
+  if (!subset_ready_ || moved_ != subset_moved_) {
+    // Entries the previous subset wrote go back to the base's matrices.
+    const std::vector<glm::mat4>& base_globals = problem_->base_globals();
+    for (const int j : written_) {
+      for (int f = 0; f < frames; ++f) {
+        const size_t k = static_cast<size_t>(f) * joints + static_cast<size_t>(j);
+        globals_[k] = base_globals[k];
+      }
+    }
+    // Below a moved joint (parents first, so one pass).
+    std::vector<uint8_t> below(joints, 0);
+    for (const int j : moved_) below[static_cast<size_t>(j)] = 1;
+    written_.clear();
+    for (size_t j = 0; j < joints; ++j) {
+      const int parent = skeleton.joint(static_cast<int>(j)).parent;
+      if (parent >= 0 && below[static_cast<size_t>(parent)] != 0) below[j] = 1;
+      if (below[j] != 0 && (needed_ == nullptr || needed_->Contains(static_cast<int>(j)))) {
+        written_.push_back(static_cast<int>(j));
+      }
+    }
+    // Their unmoved ancestors are recomputed too, from the base's locals:
+    // the same matrices the base's entries hold.
+    fk_subset_ = core::JointSubset::Of(runtime, written_).value();
+    subset_moved_ = moved_;
+    subset_ready_ = true;
+  }
   for (int f = 0; f < frames; ++f) {
     const core::LocalToModelJob job{
         &runtime,
         std::span<const core::SoaTransform>(locals_.data() + static_cast<size_t>(f) * groups,
                                             groups),
-        subset_, std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints)};
+        &fk_subset_,
+        std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints)};
     const bool ran = job.Run();
     assert(ran);
     (void)ran;

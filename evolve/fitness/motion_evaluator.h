@@ -11,8 +11,9 @@
 //
 // The runtime fast path (issue 14): a genome changes only the joints its
 // genes move, so a bake recomputes those joints' local quaternions and keeps
-// the base's for the rest, then runs core::LocalToModelJob (SoA SIMD FK),
-// for the GA only on the joints the fitness terms read.
+// the base's for the rest, then runs core::LocalToModelJob (SoA SIMD FK) on
+// the joints below a moved one (the others keep the base's matrices), and
+// for the GA only on those the fitness terms read.
 #pragma once
 
 #include <memory>
@@ -46,6 +47,8 @@ class MotionProblem {
   const core::DofPoseConverter& pose_converter() const { return pose_converter_; }
   // The base motion's local transforms: frame_count() x GroupCount() groups.
   const std::vector<core::SoaTransform>& base_locals() const { return base_locals_; }
+  // The base motion's model matrices: frame_count() x JointCount(), frame-major.
+  const std::vector<glm::mat4>& base_globals() const { return base_globals_; }
   // The joints the fitness terms read (WeightedSum::JointsRead) and their ancestors.
   const core::JointSubset& joints_read() const { return joints_read_; }
 
@@ -63,6 +66,7 @@ class MotionProblem {
   core::RuntimeSkeleton runtime_skeleton_;
   core::DofPoseConverter pose_converter_;
   std::vector<core::SoaTransform> base_locals_;
+  std::vector<glm::mat4> base_globals_;
   core::JointSubset joints_read_;
 };
 
@@ -97,7 +101,14 @@ class CandidateBaker {
   std::vector<float> column_;               // one evolved DOF's samples, before SetChannel
   std::vector<core::SoaTransform> locals_;  // frame_count * GroupCount(), from the base
   std::vector<int> moved_;                  // joints the last genome's genes move
-  const core::JointSubset* subset_;         // null: every joint
+  const core::JointSubset* needed_;         // joints FK must give; null: every joint
+  // FK runs on the needed joints below a moved joint (and their ancestors);
+  // every other entry of globals_ holds the base's matrix. The subset is
+  // remade only when the moved joints change (a GA's genomes share them).
+  std::vector<int> subset_moved_;  // the moved joints fk_subset_ was made for
+  core::JointSubset fk_subset_;
+  std::vector<int> written_;  // joints whose globals_ may differ from the base's
+  bool subset_ready_ = false;
   Candidate candidate_;
 };
 

@@ -276,3 +276,37 @@ TEST(MotionEvaluator, FkOfTheJointsReadScoresAsFullFk) {
 
 }  // namespace
 }  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// FK runs only below the joints a genome moves; the others keep the base's
+// matrices. Alternating genomes that move different joints (the knee alone,
+// then the hip and knee, then the knee again) must each give the FK of
+// their own clip on every joint.
+TEST(MotionEvaluator, JointsAboveTheMovedOnesKeepTheBaseMatrices) {
+  const testing::Leg leg = testing::MakeLeg();
+  const auto problem = Problem(leg);
+  CandidateBaker baker(problem);
+  Genome knee;
+  knee.genes.push_back({leg.knee_rx, {{0.0f, 0.2f}, {0.5f, 1.1f}, {1.0f, 0.0f}}});
+  const Genome both = TwoGenes(leg);
+  const Genome* const order[] = {&knee, &both, &knee};
+  for (const Genome* g : order) {
+    const Candidate& c = baker.Bake(*g, 0);
+    const core::BakedClip expected =
+        core::Bake(BuildClip(Kick(), *g, leg.skeleton).value(), leg.skeleton).value();
+    for (int f = 0; f < c.FrameCount(); ++f) {
+      const std::vector<glm::mat4> fk = leg.skeleton.Forward(expected.Pose(f));
+      for (int j = 0; j < c.JointCount(); ++j) {
+        for (int col = 0; col < 4; ++col) {
+          ASSERT_LE(glm::length(c.Global(f, j)[col] - fk[static_cast<size_t>(j)][col]), 1e-5f)
+              << "genes " << g->GeneCount() << " frame " << f << " joint " << j;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
