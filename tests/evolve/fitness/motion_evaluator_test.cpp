@@ -310,3 +310,39 @@ TEST(MotionEvaluator, JointsAboveTheMovedOnesKeepTheBaseMatrices) {
 
 }  // namespace
 }  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// The runtime path keeps per-thread state (each evaluator's cached FK
+// subset); a seeded evolution must still not depend on the thread count.
+TEST(MotionEvaluator, EvolutionOnTheRuntimePathDoesNotDependOnThreads) {
+  const testing::Leg leg = testing::MakeLeg();
+  WeightedSum fitness;
+  fitness.Add(std::make_shared<MaxHeightTerm>(EffectorPoint{leg.ankle}), 1.0);
+  fitness.Add(std::make_shared<BoxAvoidanceTerm>(Box{{0.0f, 0.2f, 0.4f}, {0.3f, 0.3f, 0.3f}}), 5.0);
+  fitness.Add(std::make_shared<JerkTerm>(), 1e-4);
+  const auto problem = Problem(leg, std::move(fitness));
+  const std::vector<int> dofs = {leg.hip_rx, leg.knee_rx};
+  const std::vector<GeneLimits> limits = GeneLimitsFor(leg.skeleton, dofs, 6);
+  const Genome original = GenomeFromClip(Kick(), leg.skeleton, dofs, 6);
+  const SlotChoices choices = {{original.genes[0]}, {original.genes[1]}};
+  auto run = [&](int threads) {
+    GaConfig config;
+    config.seed = 5;
+    config.threads = threads;
+    config.mutation.point_probability = 0.3;
+    GeneticAlgorithm ga(config, limits, MakeEvaluatorFactory(problem));
+    EXPECT_TRUE(ga.Initialize(InitialPopulation(choices, limits, {.size = 16, .seed = 5})).ok());
+    ga.Run(6);
+    std::vector<double> out;
+    for (const Individual& ind : ga.population()) out.push_back(ind.fitness);
+    return out;
+  };
+  const std::vector<double> serial = run(1);
+  EXPECT_EQ(run(2), serial);
+  EXPECT_EQ(run(3), serial);
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
