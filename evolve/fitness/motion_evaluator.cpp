@@ -11,6 +11,30 @@ namespace kinevo::evolve {
 
 namespace {
 
+// What core::CurveCursor gives at sorted times, for a gene's curve
+// (constant extrapolation, as CurveFromGene makes it): the end values
+// outside the keys, else the segment that starts at or before t. It walks
+// the segments once for all frames, without the cursor's per-sample
+// extrapolation and search checks.
+void SampleGeneCurve(const core::Curve& curve, std::span<const float> times, std::span<float> out) {
+  const std::vector<core::Key>& keys = curve.keys();
+  assert(!keys.empty() && curve.extrapolation() == core::Extrapolation::kConstant);
+  const float first = keys.front().time, last = keys.back().time;
+  const int segments = static_cast<int>(keys.size()) - 1;
+  int s = 0;
+  for (size_t f = 0; f < times.size(); ++f) {
+    const float t = times[f];
+    if (segments == 0 || t <= first) {
+      out[f] = keys.front().value;
+    } else if (t >= last) {
+      out[f] = keys.back().value;
+    } else {
+      while (s + 1 < segments && keys[static_cast<size_t>(s + 1)].time <= t) ++s;
+      out[f] = curve.EvaluateSegment(s, t);
+    }
+  }
+}
+
 void CopyLane(const core::SoaTransform& from, core::SoaTransform& to, int lane) {
   to.qx[lane] = from.qx[lane];
   to.qy[lane] = from.qy[lane];
@@ -135,10 +159,7 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   const int frames = motion_.frame_count();
   for (const Gene& gene : genome.genes) {
     const core::Curve curve = CurveFromGene(gene, duration);
-    core::CurveCursor cursor(curve);
-    for (int f = 0; f < frames; ++f) {
-      column_[static_cast<size_t>(f)] = cursor.Evaluate(times_[static_cast<size_t>(f)]);
-    }
+    SampleGeneCurve(curve, times_, column_);
     // A checked genome has finite control points, so its curve is finite.
     const core::Status s = motion_.SetChannel(gene.dof, column_);
     assert(s.ok());
