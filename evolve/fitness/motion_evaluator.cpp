@@ -4,16 +4,84 @@
 #include <cassert>
 #include <string>
 
+#include "core/runtime/local_to_model_job.h"
 #include "evolve/genome/genome_clip.h"
 
 namespace kinevo::evolve {
 
+namespace {
+
+// What core::CurveCursor gives at sorted times, for a gene's curve
+// (constant extrapolation, as CurveFromGene makes it): the end values
+// outside the keys, else the segment that starts at or before t. It walks
+// the segments once for all frames, without the cursor's per-sample
+// extrapolation and search checks.
+void SampleGeneCurve(const core::Curve& curve, std::span<const float> times, std::span<float> out) {
+  const std::vector<core::Key>& keys = curve.keys();
+  assert(!keys.empty() && curve.extrapolation() == core::Extrapolation::kConstant);
+  const float first = keys.front().time, last = keys.back().time;
+  const int segments = static_cast<int>(keys.size()) - 1;
+  int s = 0;
+  for (size_t f = 0; f < times.size(); ++f) {
+    const float t = times[f];
+    if (segments == 0 || t <= first) {
+      out[f] = keys.front().value;
+    } else if (t >= last) {
+      out[f] = keys.back().value;
+    } else {
+      while (s + 1 < segments && keys[static_cast<size_t>(s + 1)].time <= t) ++s;
+      out[f] = curve.EvaluateSegment(s, t);
+    }
+  }
+}
+
+void CopyLane(const core::SoaTransform& from, core::SoaTransform& to, int lane) {
+  to.qx[lane] = from.qx[lane];
+  to.qy[lane] = from.qy[lane];
+  to.qz[lane] = from.qz[lane];
+  to.qw[lane] = from.qw[lane];
+  to.tx[lane] = from.tx[lane];
+  to.ty[lane] = from.ty[lane];
+  to.tz[lane] = from.tz[lane];
+}
+
+}  // namespace
+
 MotionProblem::MotionProblem(core::Skeleton skeleton, core::Clip base, core::BakedClip base_motion,
-                             WeightedSum fitness)
+                             WeightedSum fitness, core::RuntimeSkeleton runtime_skeleton)
     : skeleton_(std::move(skeleton)),
       base_(std::move(base)),
       base_motion_(std::move(base_motion)),
-      fitness_(std::move(fitness)) {}
+      fitness_(std::move(fitness)),
+      runtime_skeleton_(std::move(runtime_skeleton)),
+      pose_converter_(skeleton_) {
+  const size_t groups = static_cast<size_t>(runtime_skeleton_.GroupCount());
+  const int frames = base_motion_.frame_count();
+  base_locals_.resize(static_cast<size_t>(frames) * groups);
+  for (int f = 0; f < frames; ++f) {
+    core::SoaTransform* frame = base_locals_.data() + static_cast<size_t>(f) * groups;
+    // The rest pose fills the padding lanes with the identity.
+    std::copy(runtime_skeleton_.RestPose().begin(), runtime_skeleton_.RestPose().end(), frame);
+    for (int j = 0; j < skeleton_.JointCount(); ++j) {
+      pose_converter_.ConvertJoint(j, base_motion_.Pose(f).data(), frame);
+    }
+  }
+  base_globals_.resize(static_cast<size_t>(frames) * static_cast<size_t>(skeleton_.JointCount()));
+  const size_t joints = static_cast<size_t>(skeleton_.JointCount());
+  for (int f = 0; f < frames; ++f) {
+    const core::LocalToModelJob job{
+        &runtime_skeleton_,
+        std::span<const core::SoaTransform>(base_locals_.data() + static_cast<size_t>(f) * groups,
+                                            groups),
+        nullptr,
+        std::span<glm::mat4>(base_globals_.data() + static_cast<size_t>(f) * joints, joints)};
+    const bool ran = job.Run();
+    assert(ran);
+    (void)ran;
+  }
+  // Validate() checked every term's joints, so the subset cannot fail.
+  joints_read_ = core::JointSubset::Of(runtime_skeleton_, fitness_.JointsRead(skeleton_)).value();
+}
 
 core::Expected<std::shared_ptr<const MotionProblem>> MotionProblem::Make(core::Skeleton skeleton,
                                                                          core::Clip base,
@@ -22,8 +90,17 @@ core::Expected<std::shared_ptr<const MotionProblem>> MotionProblem::Make(core::S
   core::Expected<core::BakedClip> baked = core::Bake(base, skeleton);
   if (!baked.ok()) return baked.status();
   if (core::Status s = fitness.Validate(skeleton); !s.ok()) return s;
-  return std::shared_ptr<const MotionProblem>(new MotionProblem(
-      std::move(skeleton), std::move(base), std::move(baked).value(), std::move(fitness)));
+  for (const int j : fitness.JointsRead(skeleton)) {
+    if (j < 0 || j >= skeleton.JointCount()) {
+      return core::Status::Error("fitness terms read joint " + std::to_string(j) +
+                                 ", which the skeleton does not have");
+    }
+  }
+  core::Expected<core::RuntimeSkeleton> runtime = core::RuntimeSkeletonBuilder::Build(skeleton);
+  if (!runtime.ok()) return runtime.status();
+  return std::shared_ptr<const MotionProblem>(
+      new MotionProblem(std::move(skeleton), std::move(base), std::move(baked).value(),
+                        std::move(fitness), std::move(runtime).value()));
 }
 
 core::Status MotionProblem::CheckGenome(const Genome& genome) const {
@@ -46,13 +123,16 @@ core::Status MotionProblem::CheckGenome(const Genome& genome) const {
   return core::Status::Ok();
 }
 
-CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem)
-    : problem_(std::move(problem)) {
+CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem, FkJoints fk)
+    : problem_(std::move(problem)),
+      needed_(fk == FkJoints::kRead ? &problem_->joints_read() : nullptr) {
+  locals_ = problem_->base_locals();
   const core::BakedClip& base = problem_->base_motion();
   motion_ = base;
   const int frames = base.frame_count();
   const int joints = problem_->skeleton().JointCount();
-  globals_.assign(static_cast<size_t>(frames) * static_cast<size_t>(joints), glm::mat4(1.0f));
+  (void)joints;
+  globals_ = problem_->base_globals();
   times_.resize(static_cast<size_t>(frames));
   column_.resize(static_cast<size_t>(frames));
   const double rate = problem_->base().frame_rate;
@@ -79,20 +159,70 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   const int frames = motion_.frame_count();
   for (const Gene& gene : genome.genes) {
     const core::Curve curve = CurveFromGene(gene, duration);
-    core::CurveCursor cursor(curve);
-    for (int f = 0; f < frames; ++f) {
-      column_[static_cast<size_t>(f)] = cursor.Evaluate(times_[static_cast<size_t>(f)]);
-    }
+    SampleGeneCurve(curve, times_, column_);
     // A checked genome has finite control points, so its curve is finite.
     const core::Status s = motion_.SetChannel(gene.dof, column_);
     assert(s.ok());
     (void)s;
   }
+  // Local transforms: the joints the previous genome moved go back to the
+  // base's, then the joints this genome moves are recomputed from its DOFs.
+  const core::RuntimeSkeleton& runtime = problem_->runtime_skeleton();
+  const size_t groups = static_cast<size_t>(runtime.GroupCount());
+  const std::vector<core::SoaTransform>& base_locals = problem_->base_locals();
+  const core::DofPoseConverter& converter = problem_->pose_converter();
+  for (const int j : moved_) {
+    for (int f = 0; f < frames; ++f) {
+      const size_t g = static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4);
+      CopyLane(base_locals[g], locals_[g], j % 4);
+    }
+  }
+  moved_.clear();
+  for (const Gene& gene : genome.genes) moved_.push_back(skeleton.dof(gene.dof).joint);
+  std::sort(moved_.begin(), moved_.end());
+  moved_.erase(std::unique(moved_.begin(), moved_.end()), moved_.end());
+  const size_t channels = static_cast<size_t>(motion_.channel_count());
+  for (const int j : moved_) {
+    converter.ConvertJointFrames(j, motion_.values().data(), channels, frames, locals_.data(),
+                                 groups);
+  }
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
+  if (!subset_ready_ || moved_ != subset_moved_) {
+    // Entries the previous subset wrote go back to the base's matrices.
+    const std::vector<glm::mat4>& base_globals = problem_->base_globals();
+    for (const int j : written_) {
+      for (int f = 0; f < frames; ++f) {
+        const size_t k = static_cast<size_t>(f) * joints + static_cast<size_t>(j);
+        globals_[k] = base_globals[k];
+      }
+    }
+    // Below a moved joint (parents first, so one pass).
+    std::vector<uint8_t> below(joints, 0);
+    for (const int j : moved_) below[static_cast<size_t>(j)] = 1;
+    written_.clear();
+    for (size_t j = 0; j < joints; ++j) {
+      const int parent = skeleton.joint(static_cast<int>(j)).parent;
+      if (parent >= 0 && below[static_cast<size_t>(parent)] != 0) below[j] = 1;
+      if (below[j] != 0 && (needed_ == nullptr || needed_->Contains(static_cast<int>(j)))) {
+        written_.push_back(static_cast<int>(j));
+      }
+    }
+    // Their unmoved ancestors are recomputed too, from the base's locals:
+    // the same matrices the base's entries hold.
+    fk_subset_ = core::JointSubset::Of(runtime, written_).value();
+    subset_moved_ = moved_;
+    subset_ready_ = true;
+  }
   for (int f = 0; f < frames; ++f) {
-    skeleton.Forward(
-        motion_.Pose(f),
-        std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints));
+    const core::LocalToModelJob job{
+        &runtime,
+        std::span<const core::SoaTransform>(locals_.data() + static_cast<size_t>(f) * groups,
+                                            groups),
+        &fk_subset_,
+        std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints)};
+    const bool ran = job.Run();
+    assert(ran);
+    (void)ran;
   }
   candidate_.id = id;
   candidate_.genome = &genome;

@@ -247,3 +247,102 @@ TEST(MotionEvaluator, RankingTermAloneDrivesTheMotion) {
 
 }  // namespace
 }  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// The GA's evaluator runs FK on the joints the terms read (the knee and its
+// parent here, not the ankle) and scores every genome exactly as a baker
+// that computes every joint.
+TEST(MotionEvaluator, FkOfTheJointsReadScoresAsFullFk) {
+  const testing::Leg leg = testing::MakeLeg();
+  WeightedSum fitness;
+  fitness.Add(std::make_shared<MaxHeightTerm>(EffectorPoint{leg.knee, {0.0f, -0.1f, 0.0f}}), 1.0);
+  fitness.Add(std::make_shared<JointLimitTerm>(), 2.0);
+  fitness.Add(std::make_shared<JerkTerm>(), 1e-3);
+  const auto problem = Problem(leg, std::move(fitness));
+  EXPECT_EQ(std::vector<int>(problem->joints_read().joints().begin(),
+                             problem->joints_read().joints().end()),
+            (std::vector<int>{leg.hip, leg.knee}));
+  MotionEvaluator fast(problem);
+  CandidateBaker full(problem, FkJoints::kAll);
+  Genome genome = TwoGenes(leg);
+  for (int trial = 0; trial < 5; ++trial) {
+    genome.genes[0].points[1].value = -1.2f + 0.3f * static_cast<float>(trial);
+    const double expected = problem->fitness().Evaluate(full.Bake(genome, 0));
+    EXPECT_EQ(fast.Evaluate(genome, 0), expected) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// FK runs only below the joints a genome moves; the others keep the base's
+// matrices. Alternating genomes that move different joints (the knee alone,
+// then the hip and knee, then the knee again) must each give the FK of
+// their own clip on every joint.
+TEST(MotionEvaluator, JointsAboveTheMovedOnesKeepTheBaseMatrices) {
+  const testing::Leg leg = testing::MakeLeg();
+  const auto problem = Problem(leg);
+  CandidateBaker baker(problem);
+  Genome knee;
+  knee.genes.push_back({leg.knee_rx, {{0.0f, 0.2f}, {0.5f, 1.1f}, {1.0f, 0.0f}}});
+  const Genome both = TwoGenes(leg);
+  const Genome* const order[] = {&knee, &both, &knee};
+  for (const Genome* g : order) {
+    const Candidate& c = baker.Bake(*g, 0);
+    const core::BakedClip expected =
+        core::Bake(BuildClip(Kick(), *g, leg.skeleton).value(), leg.skeleton).value();
+    for (int f = 0; f < c.FrameCount(); ++f) {
+      const std::vector<glm::mat4> fk = leg.skeleton.Forward(expected.Pose(f));
+      for (int j = 0; j < c.JointCount(); ++j) {
+        for (int col = 0; col < 4; ++col) {
+          ASSERT_LE(glm::length(c.Global(f, j)[col] - fk[static_cast<size_t>(j)][col]), 1e-5f)
+              << "genes " << g->GeneCount() << " frame " << f << " joint " << j;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
+
+namespace kinevo::evolve {
+namespace {
+
+// The runtime path keeps per-thread state (each evaluator's cached FK
+// subset); a seeded evolution must still not depend on the thread count.
+TEST(MotionEvaluator, EvolutionOnTheRuntimePathDoesNotDependOnThreads) {
+  const testing::Leg leg = testing::MakeLeg();
+  WeightedSum fitness;
+  fitness.Add(std::make_shared<MaxHeightTerm>(EffectorPoint{leg.ankle}), 1.0);
+  fitness.Add(std::make_shared<BoxAvoidanceTerm>(Box{{0.0f, 0.2f, 0.4f}, {0.3f, 0.3f, 0.3f}}), 5.0);
+  fitness.Add(std::make_shared<JerkTerm>(), 1e-4);
+  const auto problem = Problem(leg, std::move(fitness));
+  const std::vector<int> dofs = {leg.hip_rx, leg.knee_rx};
+  const std::vector<GeneLimits> limits = GeneLimitsFor(leg.skeleton, dofs, 6);
+  const Genome original = GenomeFromClip(Kick(), leg.skeleton, dofs, 6);
+  const SlotChoices choices = {{original.genes[0]}, {original.genes[1]}};
+  auto run = [&](int threads) {
+    GaConfig config;
+    config.seed = 5;
+    config.threads = threads;
+    config.mutation.point_probability = 0.3;
+    GeneticAlgorithm ga(config, limits, MakeEvaluatorFactory(problem));
+    EXPECT_TRUE(ga.Initialize(InitialPopulation(choices, limits, {.size = 16, .seed = 5})).ok());
+    ga.Run(6);
+    std::vector<double> out;
+    for (const Individual& ind : ga.population()) out.push_back(ind.fitness);
+    return out;
+  };
+  const std::vector<double> serial = run(1);
+  EXPECT_EQ(run(2), serial);
+  EXPECT_EQ(run(3), serial);
+}
+
+}  // namespace
+}  // namespace kinevo::evolve
