@@ -1,0 +1,94 @@
+// Solving a directed scene (paper 002's four layers end to end): plan the
+// roots with the collaboration layer (planner.h), fit each character's gait
+// cycle to its planned trajectory with the motion overlays of its modes
+// (gait_fit.h), plant the feet by IK during stance, then check the result
+// frame by frame for interpenetration and measure the foot slide. The output
+// is ordinary clips, one per character, applied to a project as one undo
+// step by SolveCommand.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/command/command.h"
+#include "core/direct/collision.h"
+#include "core/direct/direct_scene.h"
+#include "core/direct/planner.h"
+#include "core/project/project.h"
+
+namespace kinevo::core::direct {
+
+struct SolveOptions {
+  float frame_rate = 30.0f;  // of the plan and of the output clips
+  float horizon = 3.0f;      // collision prediction, seconds ahead
+  float time_limit = 600.0f;
+};
+
+// A stretch of the path walked in one mode.
+struct ModeSpan {
+  Mode mode = Mode::kWalk;
+  Input cause = Input::kClear;
+  float t0 = 0.0f, t1 = 0.0f;  // seconds
+  float s0 = 0.0f, s1 = 0.0f;  // metres along the path
+};
+
+struct CharacterReport {
+  std::string character;
+  std::string clip;  // the output clip's name
+  float path_length = 0.0f;
+  float arrival = -1.0f;  // seconds, -1 when it did not reach its end
+  std::vector<ModeSpan> modes;
+  int collisions_found = 0;    // predicted collisions this character was in
+  int collisions_avoided = 0;  // of those, how many never became a contact
+  int yielded = 0;             // how many of them it avoided itself
+  // Horizontal drift of an ankle from where it was planted, over every
+  // stance frame (the gait's planted phases; both feet while standing).
+  float foot_slide_max = 0.0f;  // metres
+  float foot_slide_mean = 0.0f;
+  int stance_frames = 0;
+  int ik_unreached = 0;  // stance frames whose leg could not reach the plant
+};
+
+struct SolveReport {
+  std::vector<CharacterReport> characters;
+  std::vector<CollisionEvent> collisions;
+  std::vector<ResourceUse> resources;
+  // Frames in which two characters' bodies overlap (handshake partners
+  // shaking hands excepted), and the smallest gap seen between bodies whose
+  // roots were within d_max (metres; +inf when none came that close).
+  int interpenetrating_frames = 0;
+  float min_gap = 0.0f;
+  float duration = 0.0f;  // seconds solved
+
+  // What `kinevo-cli direct` prints: per character the modes chosen,
+  // collisions found and avoided, and foot slide.
+  std::string Text(const DirectScene& scene) const;
+};
+
+struct SolveResult {
+  std::vector<Clip> clips;  // one per directed character, in scene order
+  SolveReport report;
+  Plan plan;
+  // World joint positions per character per frame (for tests and overlays).
+  std::vector<std::vector<BodyPose>> bodies;
+  std::vector<BodyShape> shapes;
+};
+
+// Fails, naming `source` (the project file) and the character, when a
+// directed character or its clip is missing, the clip is no walkable gait,
+// or the character's node is rotated or scaled.
+Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scene,
+                                 const SolveOptions& options = {},
+                                 std::string_view source = "project");
+// Reads Project::extensions["direct"] (errors name `source` and the JSON
+// path) and solves it.
+Expected<SolveResult> SolveProject(const Project& project, const SolveOptions& options = {},
+                                   std::string_view source = "project");
+
+// One undo step: every output clip replaces the project's clip of that name
+// (or is added), and each character's timeline track (added if absent) plays
+// exactly its clip from 0; the timeline's end grows to the longest clip.
+std::unique_ptr<Command> SolveCommand(std::vector<Clip> clips);
+
+}  // namespace kinevo::core::direct

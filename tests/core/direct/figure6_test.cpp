@@ -1,0 +1,111 @@
+// The paper's figure 6 as a scenario (assets/direct/figure6.kinevo): four
+// characters, a door, a barrier, a handshake and a head-on meeting.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/command/command.h"
+#include "core/direct/solver.h"
+#include "core/project/project_io.h"
+
+namespace kinevo::core::direct {
+namespace {
+
+const std::string kFigure6 = std::string(KINEVO_SOURCE_DIR) + "/assets/direct/figure6.kinevo";
+
+bool HasMode(const CharacterReport& r, Mode m) {
+  for (const ModeSpan& s : r.modes)
+    if (s.mode == m) return true;
+  return false;
+}
+
+class Figure6 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto p = LoadProject(kFigure6);
+    ASSERT_TRUE(p.ok()) << p.message();
+    project_ = new Project(std::move(*p));
+    auto s = SolveProject(*project_, {}, "figure6.kinevo");
+    ASSERT_TRUE(s.ok()) << s.message();
+    solved_ = new SolveResult(std::move(*s));
+  }
+  static void TearDownTestSuite() {
+    delete solved_;
+    delete project_;
+  }
+  static Project* project_;
+  static SolveResult* solved_;
+};
+Project* Figure6::project_ = nullptr;
+SolveResult* Figure6::solved_ = nullptr;
+
+TEST_F(Figure6, EveryCharacterReachesItsEnd) {
+  ASSERT_EQ(solved_->report.characters.size(), 4u);
+  for (const CharacterReport& c : solved_->report.characters) {
+    EXPECT_GT(c.arrival, 0.0f) << c.character;
+    const glm::vec2 end = solved_->plan.paths[&c - &solved_->report.characters[0]].points().back();
+    const BodyPose& last = solved_->bodies[&c - &solved_->report.characters[0]].back();
+    EXPECT_LT(glm::distance(glm::vec2(last.joints[0].x, last.joints[0].z), end), 0.15f)
+        << c.character;
+  }
+}
+
+TEST_F(Figure6, NoInterpenetrationAtAnyFrame) {
+  EXPECT_EQ(solved_->report.interpenetrating_frames, 0);
+  EXPECT_GT(solved_->report.min_gap, 0.0f);
+  // The head-on pair and the pair after the handshake were predicted to
+  // collide, and every predicted collision was avoided.
+  EXPECT_GE(solved_->report.collisions.size(), 2u);
+  for (const CharacterReport& c : solved_->report.characters)
+    EXPECT_EQ(c.collisions_found, c.collisions_avoided) << c.character;
+}
+
+TEST_F(Figure6, FeetSlideAtMostOneCentimetreDuringStance) {
+  for (const CharacterReport& c : solved_->report.characters) {
+    EXPECT_LE(c.foot_slide_max, 0.01f) << c.character;
+    EXPECT_GT(c.stance_frames, 200) << c.character;
+  }
+}
+
+TEST_F(Figure6, TheStateMachineChoseTheModesTheSceneAsksFor) {
+  const auto& r = solved_->report.characters;
+  EXPECT_TRUE(HasMode(r[0], Mode::kDuck));  // anna through the low door
+  EXPECT_TRUE(HasMode(r[0], Mode::kSpan));  // ... and over the barrier
+  EXPECT_TRUE(HasMode(r[1], Mode::kDuck));  // ben both ways round
+  EXPECT_TRUE(HasMode(r[1], Mode::kSpan));
+  EXPECT_TRUE(HasMode(r[2], Mode::kHandshake));  // cleo and dan
+  EXPECT_TRUE(HasMode(r[3], Mode::kHandshake));
+  EXPECT_TRUE(HasMode(r[2], Mode::kSkip));  // happy afterwards
+  EXPECT_FALSE(HasMode(r[2], Mode::kDuck));
+}
+
+TEST_F(Figure6, SolveIsOneUndoStepThatAddsAClipPerCharacter) {
+  Project p = *project_;
+  UndoStack undo;
+  const size_t clips = p.clips.size();
+  ASSERT_TRUE(undo.Execute(p, SolveCommand(solved_->clips)).ok());
+  EXPECT_EQ(p.clips.size(), clips + 4);
+  ASSERT_GE(p.FindClip("direct_anna"), 0);
+  EXPECT_EQ(p.clips[p.FindClip("direct_anna")].character, "anna");
+  EXPECT_EQ(p.timeline.tracks.size(), 4u);
+  EXPECT_GE(p.timeline.end, solved_->report.duration);
+  EXPECT_TRUE(p.Validate().ok());
+  // Solving again replaces the clips rather than adding more.
+  ASSERT_TRUE(undo.Execute(p, SolveCommand(solved_->clips)).ok());
+  EXPECT_EQ(p.clips.size(), clips + 4);
+  ASSERT_TRUE(undo.Undo(p));
+  ASSERT_TRUE(undo.Undo(p));
+  EXPECT_TRUE(p == *project_);
+}
+
+TEST_F(Figure6, AMissingCharacterIsRefusedByName) {
+  Project p = *project_;
+  p.scene.characters[1].name = "bob";
+  p.scene.nodes[p.scene.characters[1].node].name = "bob";
+  auto s = SolveProject(p, {}, "figure6.kinevo");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "figure6.kinevo: directed character 'ben' is not in the scene");
+}
+
+}  // namespace
+}  // namespace kinevo::core::direct

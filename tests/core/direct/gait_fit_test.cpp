@@ -1,0 +1,171 @@
+#include "core/direct/gait_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/direct/solver.h"
+#include "core/io/bvh/bvh_import.h"
+#include "core/project/project.h"
+
+namespace kinevo::core::direct {
+namespace {
+
+const std::string kWalk = std::string(KINEVO_TEST_DATA_DIR) + "/bvh/cmu/cmu_02_01_walk.bvh";
+
+struct Capture {
+  Project project;
+  std::string character, clip;
+};
+
+Capture LoadWalk() {
+  auto imported = ImportBvh(kWalk);
+  EXPECT_TRUE(imported.ok()) << imported.message();
+  Capture c;
+  c.character = imported->characters[0].name;
+  c.clip = imported->clips[0].name;
+  c.project.scene.AddCharacter(c.character, imported->characters[0].skeleton);
+  c.project.clips.push_back(imported->clips[0]);
+  return c;
+}
+
+// Where a foot stood still: the centre of every run of frames in which the
+// ankle moved less than 0.1 m/s horizontally and was within 3 cm of its
+// lowest.
+std::vector<glm::vec2> Plants(const std::vector<glm::vec3>& ankle, float fps) {
+  float low = 1e30f;
+  for (const glm::vec3& a : ankle) low = std::min(low, a.y);
+  std::vector<glm::vec2> plants;
+  glm::vec2 sum(0.0f);
+  int count = 0;
+  for (size_t f = 0; f + 1 < ankle.size(); ++f) {
+    const float v = glm::distance(glm::vec2(ankle[f + 1].x, ankle[f + 1].z),
+                                  glm::vec2(ankle[f].x, ankle[f].z)) * fps;
+    if (v < 0.1f && ankle[f].y < low + 0.03f) {
+      sum += glm::vec2(ankle[f].x, ankle[f].z);
+      ++count;
+    } else if (count > 0) {
+      if (count >= 3) plants.push_back(sum / float(count));
+      sum = glm::vec2(0.0f);
+      count = 0;
+    }
+  }
+  if (count >= 3) plants.push_back(sum / float(count));
+  return plants;
+}
+
+TEST(AnalyseGait, RefusesAClipThatDoesNotTravelOrIsTooShort) {
+  Capture c = LoadWalk();
+  const Skeleton& s = c.project.scene.characters[0].skeleton;
+  auto joints = BipedJoints::Find(s, c.character);
+  ASSERT_TRUE(joints.ok()) << joints.message();
+  Clip still;
+  still.name = "still";
+  still.character = c.character;
+  still.duration = 2.0f;
+  EXPECT_EQ(AnalyseGait(s, *joints, still).message(),
+            "clip 'still': does not travel (the body moves 0.000000 m per cycle against its "
+            "planted foot)");
+  Clip brief = c.project.clips[0];
+  brief.name = "brief";
+  brief.duration = 0.5f;
+  EXPECT_EQ(AnalyseGait(s, *joints, brief).message(),
+            "clip 'brief': too short to hold a gait cycle (at least 0.9 s needed)");
+}
+
+TEST(AnalyseGait, FindsTheCmuWalksCycle) {
+  Capture c = LoadWalk();
+  const Skeleton& s = c.project.scene.characters[0].skeleton;
+  auto joints = BipedJoints::Find(s, c.character);
+  ASSERT_TRUE(joints.ok());
+  auto cycle = AnalyseGait(s, *joints, c.project.clips[0]);
+  ASSERT_TRUE(cycle.ok()) << cycle.message();
+  // A person walking: about a second per two steps, 1.0-1.6 m per cycle.
+  EXPECT_GT(cycle->period, 0.85f);
+  EXPECT_LT(cycle->period, 1.4f);
+  EXPECT_GT(cycle->advance, 1.0f);
+  EXPECT_LT(cycle->advance, 1.6f);
+  // Each foot is planted for part of the cycle, and not all of it.
+  for (int side = 0; side < 2; ++side) {
+    int planted = 0;
+    for (const auto& p : cycle->planted) planted += p[side];
+    EXPECT_GT(planted, cycle->frames / 5) << side;
+    EXPECT_LT(planted, cycle->frames * 4 / 5) << side;
+  }
+}
+
+TEST(CycleExtension, TheCmuWalkOverTwentyMetresKeepsItsStride) {
+  Capture c = LoadWalk();
+  const Skeleton& s = c.project.scene.characters[0].skeleton;
+  const int l_ankle = s.FindJoint("LeftFoot");
+  // The source's own stride, measured the same way on the raw capture.
+  std::vector<glm::vec3> raw;
+  const std::vector<int> dof_channel = ResolveDofChannels(c.project.clips[0], s);
+  std::vector<float> q(s.DofCount());
+  for (float t = 0.0f; t <= c.project.clips[0].duration; t += 1.0f / 120.0f) {
+    SamplePose(c.project.clips[0], dof_channel, s, t, q);
+    raw.push_back(glm::vec3(s.Forward(q)[l_ankle][3]));
+  }
+  const std::vector<glm::vec2> source = Plants(raw, 120.0f);
+  ASSERT_GE(source.size(), 2u);
+  const float source_stride = glm::distance(source[0], source[1]);
+
+  DirectScene scene;
+  DirectedCharacter d;
+  d.character = c.character;
+  d.clip = c.clip;
+  d.path = {{{0.0f, 0.0f}, -1.0f}, {{20.0f, 0.0f}, -1.0f}};
+  scene.characters.push_back(d);
+  auto solved = SolveScene(c.project, scene);
+  ASSERT_TRUE(solved.ok()) << solved.message();
+  EXPECT_GT(solved->report.characters[0].arrival, 0.0f);
+  std::vector<glm::vec3> out;
+  for (const BodyPose& b : solved->bodies[0]) out.push_back(b.joints[l_ankle]);
+  const std::vector<glm::vec2> plants = Plants(out, 30.0f);
+  const float advance = solved->report.characters[0].path_length;
+  ASSERT_GE(plants.size(), 12u);  // 20 m of ~1.3 m strides
+  for (size_t k = 1; k + 1 < plants.size(); ++k) {
+    const float stride = glm::distance(plants[k - 1], plants[k]);
+    EXPECT_NEAR(stride, source_stride, 0.05f * source_stride) << "stride " << k;
+    EXPECT_NEAR(plants[k].y, plants[0].y, 0.05f);  // straight on: no drift sideways
+  }
+  EXPECT_NEAR(advance, 20.0f, 1e-3f);
+  EXPECT_LE(solved->report.characters[0].foot_slide_max, 0.01f);
+}
+
+TEST(DisplacementMapping, ACurvedPathKeepsTheFeetOnIt) {
+  Capture c = LoadWalk();
+  const Skeleton& s = c.project.scene.characters[0].skeleton;
+  DirectScene scene;
+  DirectedCharacter d;
+  d.character = c.character;
+  d.clip = c.clip;
+  const float r = 4.0f;
+  for (int k = 0; k <= 24; ++k) {
+    const float a = std::numbers::pi_v<float> * k / 24.0f;
+    d.path.push_back({{r * std::cos(a), r * std::sin(a)}, -1.0f});
+  }
+  scene.characters.push_back(d);
+  auto solved = SolveScene(c.project, scene);
+  ASSERT_TRUE(solved.ok()) << solved.message();
+  const CharacterReport& rep = solved->report.characters[0];
+  EXPECT_GT(rep.arrival, 0.0f);
+  EXPECT_LE(rep.foot_slide_max, 0.01f);
+  EXPECT_GT(rep.stance_frames, 100);
+  // Every planted foot is within a foot's width of the half circle, on
+  // either side of it, and the body follows the turn (no drift outward).
+  float worst = 0.0f;
+  for (int side : {s.FindJoint("LeftFoot"), s.FindJoint("RightFoot")}) {
+    std::vector<glm::vec3> ankle;
+    for (const BodyPose& b : solved->bodies[0]) ankle.push_back(b.joints[side]);
+    const std::vector<glm::vec2> plants = Plants(ankle, 30.0f);
+    EXPECT_GE(plants.size(), 7u);
+    for (const glm::vec2& p : plants) worst = std::max(worst, std::abs(glm::length(p) - r));
+  }
+  EXPECT_LT(worst, 0.2f);
+}
+
+}  // namespace
+}  // namespace kinevo::core::direct
