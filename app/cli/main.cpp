@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/cli/direct_command.h"
 #include "app/cli/evolve_command.h"
 #include "app/cli/evolve_experiments_command.h"
 #include "app/cli/io_commands.h"
@@ -170,6 +171,18 @@ constexpr Subcommand kSubcommands[] = {
      "  follow, \"mogen-copy:maxlen=12\"). --ahead N: predict N steps ahead (default 15,\n"
      "  0: none). -o FILE writes the table.",
      kinevo::app::RunMogenCommand},
+    {"direct", "PROJECT -o OUT.kinevo [--fps N] [--horizon S]",
+     "solve the directed characters' paths (motion fusion)",
+     "Reads the paths, props and handshakes of PROJECT's \"direct\" extension\n"
+     "(docs/DIRECTING.md), lets each character's mode table choose its motion\n"
+     "modes, predicts and avoids collisions, queues exclusive resources, fits\n"
+     "each character's walk cycle to its path with its feet planted by IK, and\n"
+     "writes OUT: PROJECT with one clip per character (direct_NAME) on its\n"
+     "timeline track. Prints per character the modes chosen, the collisions\n"
+     "found and avoided, and the foot slide during stance. --fps: frames per\n"
+     "second of the clips (default 30); --horizon: seconds collisions are\n"
+     "predicted ahead (default 3).",
+     kinevo::app::RunDirectCommand},
     {"help", "[COMMAND]", "list the commands, or explain one", "", RunHelp},
 };
 

@@ -146,7 +146,14 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
   // minus the stance ankle's (an in-place cycle moves its planted foot back,
   // a captured one moves its root forward; both give the same advance).
   std::vector<glm::vec2> root(frames + 1), travel(frames + 1, glm::vec2(0.0f));
-  std::vector<std::array<glm::vec3, 2>> ankle(frames + 1);
+  std::vector<std::array<glm::vec3, 2>> ankle(frames + 1), toe(frames + 1);
+  // The ball of each foot (the ankle's first child): a rolling foot turns
+  // about it after the heel lifts, when the ankle itself moves forward.
+  int toe_joint[2];
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<int> children = skeleton.Children(joints.legs[side][2]);
+    toe_joint[side] = children.empty() ? joints.legs[side][2] : children[0];
+  }
   std::vector<glm::mat4> global(skeleton.JointCount());
   float min_y[2] = {1e30f, 1e30f};
   for (int k = 0; k <= frames; ++k) {
@@ -154,14 +161,40 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
     root[k] = {global[joints.root][3].x, global[joints.root][3].z};
     for (int s = 0; s < 2; ++s) {
       ankle[k][s] = glm::vec3(global[joints.legs[s][2]][3]);
+      toe[k][s] = glm::vec3(global[toe_joint[s]][3]);
       min_y[s] = std::min(min_y[s], ankle[k][s].y);
     }
   }
+  // Which foot is planted: first guess the lower one, which gives the
+  // direction of travel; then take the foot moving backward faster against
+  // the root along it (planted feet do, in place or captured), which does
+  // not depend on the capture's floor being level.
+  // A planted foot's step against the ground: of its ankle and its ball, the
+  // one that moved back more along `forward` (heel down: the ankle; heel
+  // up: the ball, about which the foot rolls while the ankle rises
+  // forward); before the direction is known, the one that moved less.
+  auto foot_step = [&](int k, int side, const glm::vec2* forward = nullptr) {
+    const glm::vec2 a = glm::vec2(ankle[k + 1][side].x, ankle[k + 1][side].z) -
+                        glm::vec2(ankle[k][side].x, ankle[k][side].z);
+    const glm::vec2 b = glm::vec2(toe[k + 1][side].x, toe[k + 1][side].z) -
+                        glm::vec2(toe[k][side].x, toe[k][side].z);
+    if (forward) return glm::dot(a, *forward) <= glm::dot(b, *forward) ? a : b;
+    return glm::dot(a, a) <= glm::dot(b, b) ? a : b;
+  };
   for (int k = 0; k < frames; ++k) {
     const int stance = ankle[k][0].y <= ankle[k][1].y ? 0 : 1;
-    const glm::vec2 foot = glm::vec2(ankle[k + 1][stance].x, ankle[k + 1][stance].z) -
-                           glm::vec2(ankle[k][stance].x, ankle[k][stance].z);
-    travel[k + 1] = travel[k] + (root[k + 1] - root[k]) - foot;
+    travel[k + 1] = travel[k] + (root[k + 1] - root[k]) - foot_step(k, stance);
+  }
+  glm::vec2 forward = travel[frames] - travel[0];
+  if (glm::length(forward) > 1e-6f) {
+    forward = glm::normalize(forward);
+    for (int k = 0; k < frames; ++k) {
+      const glm::vec2 body = root[k + 1] - root[k];
+      const float back0 = glm::dot(foot_step(k, 0, &forward) - body, forward);
+      const float back1 = glm::dot(foot_step(k, 1, &forward) - body, forward);
+      const int stance = back0 <= back1 ? 0 : 1;
+      travel[k + 1] = travel[k] + body - foot_step(k, stance, &forward);
+    }
   }
   const glm::vec2 advance = travel[frames] - travel[0];
   g.advance = glm::length(advance);
@@ -173,6 +206,11 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
   g.travel.resize(frames + 1);
   for (int k = 0; k <= frames; ++k)
     g.travel[k] = {glm::dot(travel[k], g.heading), glm::dot(travel[k], right)};
+  float lowest = 1e30f;
+  for (int k = 0; k < frames; ++k) {
+    const float both = std::max(ankle[k][0].y - min_y[0], ankle[k][1].y - min_y[1]);
+    if (both < lowest) lowest = both, g.stand_phase = static_cast<float>(k) / frames;
+  }
   g.planted.resize(frames + 1);
   for (int k = 0; k <= frames; ++k)
     for (int s = 0; s < 2; ++s) {
@@ -181,7 +219,7 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
         return glm::vec2(ankle[i][s].x, ankle[i][s].z) - root[i] + travel[i];
       };
       const float speed = glm::distance(ground(k1), ground(k0)) * rate;
-      g.planted[k][s] = ankle[k][s].y < min_y[s] + 0.02f && speed < 0.25f;
+      g.planted[k][s] = ankle[k][s].y < min_y[s] + 0.05f && speed < 0.25f;
     }
   return g;
 }

@@ -50,9 +50,13 @@ struct GaitCycle {
   // Ground-relative root travel at each sample, in the cycle's frame
   // (x = forward along heading, y = to the right), starting at (0, 0).
   std::vector<glm::vec2> travel;
-  // Whether each foot is planted at each sample: its ankle within 2 cm of
+  // Whether each foot is planted at each sample: its ankle within 5 cm of
   // its lowest and moving less than 0.25 m/s against the ground.
   std::vector<std::array<bool, 2>> planted;
+  // The phase at which both feet are lowest together: the pose a character
+  // settles into when it stops (a paused stride, not the skeleton's rest
+  // pose, which for a capture is often a T-pose).
+  float stand_phase = 0.0f;
 
   // The source pose at cycle phase u in [0, 1) (linear between samples).
   void PoseAt(float u, std::span<float> q) const;

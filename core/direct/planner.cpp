@@ -11,8 +11,8 @@ namespace {
 // How far ahead (metres) a character sees a prop or the start of a resource.
 constexpr float kLookahead = 0.5f;
 // A character stops this far from a handshake's meeting point, so the two
-// stand about an arm's length apart.
-constexpr float kHandshakeStop = 0.42f;
+// stand an arm's length apart, just beyond d_max of each other.
+constexpr float kHandshakeStop = 0.46f;
 // Partners closer than this to their meeting point do not avoid each other.
 constexpr float kMeetingZone = 2.0f;
 constexpr float kMeetDistance = 1.6f;  // another character this close is "met"
@@ -117,8 +117,11 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
   auto root_at = [&](int i, const AgentState& s) { return plan.Root(i, s); };
   // Advances a state by tau seconds at its speed (no decisions): the
   // prediction of "motion simulation ahead".
+  // Where each must stop this step (a meeting point, a busy resource, its
+  // end): predictions do not walk past it.
+  std::vector<float> stop_at(n);
   auto predict = [&](int i, AgentState s, float tau) {
-    s.s = std::min(s.s + s.speed * tau, plan.paths[i].Length());
+    s.s = std::min(s.s + s.speed * tau, std::max(s.s, stop_at[i]));
     return s;
   };
   // First predicted contact of a and b within the horizon; < 0 if none.
@@ -186,7 +189,6 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
     }
 
     // Perception and the mode table, from this step's states.
-    std::vector<float> stop_at(n);
     for (int i = 0; i < n; ++i) {
       Agent& a = agents[i];
       const GroundPath& path = plan.paths[i];

@@ -34,7 +34,7 @@ struct Actor {
   GaitCycle cycle;
   BodyShape shape;
   glm::vec3 node{0.0f};  // the character node's world position
-  std::vector<float> rest;
+  std::vector<float> rest;  // the standing pose (GaitCycle::stand_phase)
 };
 
 Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
@@ -68,7 +68,8 @@ Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
                                    "characters whose nodes are only moved");
     a.node = glm::vec3(m[3]);
   }
-  a.rest = ch.skeleton.DefaultPose();
+  a.rest.resize(ch.skeleton.DofCount());
+  a.cycle.PoseAt(a.cycle.stand_phase, a.rest);
   return a;
 }
 
@@ -267,7 +268,7 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
         const glm::vec2 theirs = plan.Root(s.partner, plan.states[s.partner][f]);
         const glm::vec2 mid = 0.5f * (mine + theirs);
         const float shake = 0.03f * std::sin(2.0f * kPi * 2.5f * f / fps);
-        const glm::vec3 target(mid.x - a.node.x, 0.58f * a.joints.height + shake, mid.y - a.node.z);
+        const glm::vec3 target(mid.x - a.node.x, 0.62f * a.joints.height + shake, mid.y - a.node.z);
         auto chain = IkChain(*a.skeleton, a.joints.right_arm[0], a.joints.right_arm[2]);
         if (!chain.ok()) break;
         std::vector<float> reach = q;

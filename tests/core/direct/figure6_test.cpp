@@ -53,9 +53,13 @@ TEST_F(Figure6, EveryCharacterReachesItsEnd) {
 TEST_F(Figure6, NoInterpenetrationAtAnyFrame) {
   EXPECT_EQ(solved_->report.interpenetrating_frames, 0);
   EXPECT_GT(solved_->report.min_gap, 0.0f);
-  // The head-on pair and the pair after the handshake were predicted to
-  // collide, and every predicted collision was avoided.
-  EXPECT_GE(solved_->report.collisions.size(), 2u);
+  // anna and ben, meeting head on, were predicted to collide and ben (the
+  // lower priority) stepped aside; every predicted collision was avoided.
+  ASSERT_GE(solved_->report.collisions.size(), 1u);
+  EXPECT_EQ(solved_->report.collisions[0].a, 0);
+  EXPECT_EQ(solved_->report.collisions[0].b, 1);
+  EXPECT_EQ(solved_->report.collisions[0].yielder, 1);
+  EXPECT_EQ(solved_->report.collisions[0].strategy, Avoidance::kTurn);
   for (const CharacterReport& c : solved_->report.characters)
     EXPECT_EQ(c.collisions_found, c.collisions_avoided) << c.character;
 }

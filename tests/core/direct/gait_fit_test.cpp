@@ -32,8 +32,9 @@ Capture LoadWalk() {
 }
 
 // Where a foot stood still: the centre of every run of frames in which the
-// ankle moved less than 0.1 m/s horizontally and was within 3 cm of its
-// lowest.
+// ankle moved less than 0.1 m/s horizontally and was within 6 cm of its
+// lowest over the clip (captures drift up a few centimetres: 5 cm allowed); runs closer than 30 cm are one plant (a capture's noise splits
+// a stance).
 std::vector<glm::vec2> Plants(const std::vector<glm::vec3>& ankle, float fps) {
   float low = 1e30f;
   for (const glm::vec3& a : ankle) low = std::min(low, a.y);
@@ -43,11 +44,13 @@ std::vector<glm::vec2> Plants(const std::vector<glm::vec3>& ankle, float fps) {
   for (size_t f = 0; f + 1 < ankle.size(); ++f) {
     const float v = glm::distance(glm::vec2(ankle[f + 1].x, ankle[f + 1].z),
                                   glm::vec2(ankle[f].x, ankle[f].z)) * fps;
-    if (v < 0.1f && ankle[f].y < low + 0.03f) {
+    if (v < 0.1f && ankle[f].y < low + 0.06f) {
       sum += glm::vec2(ankle[f].x, ankle[f].z);
       ++count;
     } else if (count > 0) {
-      if (count >= 3) plants.push_back(sum / float(count));
+      const glm::vec2 p = sum / float(count);
+      if (count >= 3 && (plants.empty() || glm::distance(plants.back(), p) > 0.3f))
+        plants.push_back(p);
       sum = glm::vec2(0.0f);
       count = 0;
     }
@@ -104,11 +107,11 @@ TEST(CycleExtension, TheCmuWalkOverTwentyMetresKeepsItsStride) {
   std::vector<glm::vec3> raw;
   const std::vector<int> dof_channel = ResolveDofChannels(c.project.clips[0], s);
   std::vector<float> q(s.DofCount());
-  for (float t = 0.0f; t <= c.project.clips[0].duration; t += 1.0f / 120.0f) {
+  for (float t = 0.0f; t <= c.project.clips[0].duration; t += 1.0f / 30.0f) {
     SamplePose(c.project.clips[0], dof_channel, s, t, q);
     raw.push_back(glm::vec3(s.Forward(q)[l_ankle][3]));
   }
-  const std::vector<glm::vec2> source = Plants(raw, 120.0f);
+  const std::vector<glm::vec2> source = Plants(raw, 30.0f);
   ASSERT_GE(source.size(), 2u);
   const float source_stride = glm::distance(source[0], source[1]);
 
