@@ -41,8 +41,9 @@ Status ReadCharacter(const JsonCursor& c, DirectedCharacter* out) {
   std::string avoidance = AvoidanceName(out->avoidance);
   KINEVO_TRY(c.OptionalString("avoidance", &avoidance));
   auto a = ParseAvoidance(avoidance);
-  if (!a) return c.ErrorAt("avoidance", "expected \"turn\", \"speed\" or \"both\", got \"" +
-                                            avoidance + "\"");
+  if (!a)
+    return c.ErrorAt("avoidance",
+                     "expected \"turn\", \"speed\" or \"both\", got \"" + avoidance + "\"");
   out->avoidance = *a;
   auto path = c.Member("path");
   if (!path.ok()) return path.status();
@@ -60,8 +61,8 @@ Status ReadCharacter(const JsonCursor& c, DirectedCharacter* out) {
     KINEVO_TRY(p.OptionalNumber("t", 0.0, 3600.0, &point.time));
     if (point.time >= 0.0f) {
       if (point.time <= last_time)
-        return p.ErrorAt("t", "expected a time after the previous point's " +
-                                  std::to_string(last_time) + " s");
+        return p.ErrorAt(
+            "t", "expected a time after the previous point's " + std::to_string(last_time) + " s");
       last_time = point.time;
     }
     if (i > 0 && glm::distance(point.xz, out->path.back().xz) < 1e-4f)
@@ -80,8 +81,8 @@ Status ReadProp(const JsonCursor& c, DirectProp* out) {
   if (!kind.ok()) return kind.status();
   auto k = ParsePropKind(*kind);
   if (!k)
-    return c.ErrorAt("kind", "expected barrier, door, tunnel, trap or bridge, got \"" + *kind +
-                                 "\"");
+    return c.ErrorAt("kind",
+                     "expected barrier, door, tunnel, trap or bridge, got \"" + *kind + "\"");
   out->kind = *k;
   KINEVO_TRY(ReadCoordinate(c, "x", &out->xz.x));
   KINEVO_TRY(ReadCoordinate(c, "z", &out->xz.y));
@@ -107,8 +108,10 @@ Status ReadTable(const JsonCursor& c, ModeTable* table) {
       continue;
     }
     auto from = ParseMode(key);
-    if (!from) return c.ErrorAt(key, "unknown motion mode (walk, run, skip, span, duck, nod, "
-                                     "handshake, wait) or \"hold\"");
+    if (!from)
+      return c.ErrorAt(key,
+                       "unknown motion mode (walk, run, skip, span, duck, nod, "
+                       "handshake, wait) or \"hold\"");
     JsonCursor row = *c.Find(key);
     KINEVO_TRY(row.ExpectObject());
     for (const auto& [input_name, v] : row.value().items()) {
@@ -137,8 +140,7 @@ Status ReadScene(const JsonCursor& root, DirectScene* scene) {
     DirectedCharacter c;
     KINEVO_TRY(ReadCharacter(characters->Element(i), &c));
     if (scene->FindCharacter(c.character) >= 0)
-      return characters->Element(i).ErrorAt("character",
-                                            "'" + c.character + "' is directed twice");
+      return characters->Element(i).ErrorAt("character", "'" + c.character + "' is directed twice");
     scene->characters.push_back(std::move(c));
   }
   if (auto props = root.Find("props")) {
@@ -186,13 +188,17 @@ Status ReadScene(const JsonCursor& root, DirectScene* scene) {
 
 }  // namespace
 
-const char* AvoidanceName(Avoidance a) { return kAvoidanceNames[static_cast<int>(a)]; }
+const char* AvoidanceName(Avoidance a) {
+  return kAvoidanceNames[static_cast<int>(a)];
+}
 std::optional<Avoidance> ParseAvoidance(std::string_view name) {
   for (int i = 0; i < 3; ++i)
     if (name == kAvoidanceNames[i]) return static_cast<Avoidance>(i);
   return std::nullopt;
 }
-const char* PropKindName(PropKind k) { return kPropNames[static_cast<int>(k)]; }
+const char* PropKindName(PropKind k) {
+  return kPropNames[static_cast<int>(k)];
+}
 std::optional<PropKind> ParsePropKind(std::string_view name) {
   for (int i = 0; i < 5; ++i)
     if (name == kPropNames[i]) return static_cast<PropKind>(i);

@@ -45,8 +45,8 @@ struct PathPoint {
 };
 
 struct DirectedCharacter {
-  std::string character;  // a character of the project's scene
-  std::string clip;       // the gait cycle to fit to the path (a walk)
+  std::string character;        // a character of the project's scene
+  std::string clip;             // the gait cycle to fit to the path (a walk)
   std::vector<PathPoint> path;  // at least two points
   float speed = 1.1f;           // m/s where the path gives no times, (0, 10]
   Avoidance avoidance = Avoidance::kBoth;

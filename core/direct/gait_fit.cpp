@@ -32,22 +32,23 @@ Expected<BipedJoints> BipedJoints::Find(const Skeleton& s, std::string_view char
   if (b.root_translation[0] < 0 || b.root_translation[2] < 0)
     return Status::Error(who + ": the root joint '" + s.joint(0).name +
                          "' has no tx/tz DOFs, so it cannot walk a path");
-  const int legs[2][3] = {
-      {FindFirst(s, {"l_thigh", "LeftUpLeg", "LeftHip"}), FindFirst(s, {"l_knee", "LeftLeg", "LeftKnee"}),
-       FindFirst(s, {"l_ankle", "LeftFoot", "LeftAnkle"})},
-      {FindFirst(s, {"r_thigh", "RightUpLeg", "RightHip"}),
-       FindFirst(s, {"r_knee", "RightLeg", "RightKnee"}),
-       FindFirst(s, {"r_ankle", "RightFoot", "RightAnkle"})}};
+  const int legs[2][3] = {{FindFirst(s, {"l_thigh", "LeftUpLeg", "LeftHip"}),
+                           FindFirst(s, {"l_knee", "LeftLeg", "LeftKnee"}),
+                           FindFirst(s, {"l_ankle", "LeftFoot", "LeftAnkle"})},
+                          {FindFirst(s, {"r_thigh", "RightUpLeg", "RightHip"}),
+                           FindFirst(s, {"r_knee", "RightLeg", "RightKnee"}),
+                           FindFirst(s, {"r_ankle", "RightFoot", "RightAnkle"})}};
   for (int side = 0; side < 2; ++side)
     for (int k = 0; k < 3; ++k) {
       if (legs[side][k] < 0)
-        return Status::Error(who + ": cannot find its legs (expected joints l_thigh, l_knee, "
-                                   "l_ankle and r_... or LeftUpLeg, LeftLeg, LeftFoot and "
-                                   "Right...)");
+        return Status::Error(who +
+                             ": cannot find its legs (expected joints l_thigh, l_knee, "
+                             "l_ankle and r_... or LeftUpLeg, LeftLeg, LeftFoot and "
+                             "Right...)");
       b.legs[side][k] = legs[side][k];
     }
-  b.right_arm = {FindFirst(s, {"r_upper_arm", "RightArm"}), FindFirst(s, {"r_elbow", "RightForeArm"}),
-                 FindFirst(s, {"r_wrist", "RightHand"})};
+  b.right_arm = {FindFirst(s, {"r_upper_arm", "RightArm"}),
+                 FindFirst(s, {"r_elbow", "RightForeArm"}), FindFirst(s, {"r_wrist", "RightHand"})};
   if (b.right_arm[0] < 0 || b.right_arm[1] < 0 || b.right_arm[2] < 0) b.right_arm = {-1, -1, -1};
   b.spine_pitch = RotationDof(s, FindFirst(s, {"spine", "Spine", "LowerBack"}), 0);
   b.neck_pitch = RotationDof(s, FindFirst(s, {"neck", "Neck"}), 0);
@@ -100,7 +101,8 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
     // The lag whose poses repeat best, over the rotations below the root.
     std::vector<int> rot;
     for (int d = 0; d < dofs; ++d)
-      if (skeleton.dof(d).joint != joints.root && IsRotation(skeleton.dof(d).kind)) rot.push_back(d);
+      if (skeleton.dof(d).joint != joints.root && IsRotation(skeleton.dof(d).kind))
+        rot.push_back(d);
     auto diff = [&](int f, int g) {
       float e = 0.0f;
       for (int d : rot) {
@@ -199,8 +201,8 @@ Expected<GaitCycle> AnalyseGait(const Skeleton& skeleton, const BipedJoints& joi
   const glm::vec2 advance = travel[frames] - travel[0];
   g.advance = glm::length(advance);
   if (g.advance < 0.05f)
-    return Status::Error(where + ": does not travel (the body moves " +
-                         std::to_string(g.advance) + " m per cycle against its planted foot)");
+    return Status::Error(where + ": does not travel (the body moves " + std::to_string(g.advance) +
+                         " m per cycle against its planted foot)");
   g.heading = advance / g.advance;
   const glm::vec2 right{-g.heading.y, g.heading.x};
   g.travel.resize(frames + 1);

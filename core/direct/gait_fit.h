@@ -41,10 +41,10 @@ struct BipedJoints {
 
 // A gait cycle read from a baked clip.
 struct GaitCycle {
-  float period = 1.0f;   // seconds per cycle (two steps)
-  float advance = 1.0f;  // metres the body travels per cycle against the planted feet
+  float period = 1.0f;            // seconds per cycle (two steps)
+  float advance = 1.0f;           // metres the body travels per cycle against the planted feet
   glm::vec2 heading{0.0f, 1.0f};  // travel direction of the source in its model space (x, z)
-  int frames = 0;                  // samples in the cycle, pose[frames] == pose[0]
+  int frames = 0;                 // samples in the cycle, pose[frames] == pose[0]
   int dof_count = 0;
   std::vector<float> pose;  // (frames + 1) x dof_count source poses
   // Ground-relative root travel at each sample, in the cycle's frame

@@ -5,15 +5,19 @@
 namespace kinevo::core::direct {
 
 namespace {
-constexpr const char* kModeNames[kModeCount] = {"walk", "run",       "skip", "span",
+constexpr const char* kModeNames[kModeCount] = {"walk", "run", "skip",      "span",
                                                 "duck", "nod", "handshake", "wait"};
-constexpr const char* kInputNames[kInputCount] = {"resource_busy", "partner", "partner_away", "barrier",
-                                                  "trap",          "low_opening", "meet",
-                                                  "fast",          "clear"};
+constexpr const char* kInputNames[kInputCount] = {"resource_busy", "partner", "partner_away",
+                                                  "barrier",       "trap",    "low_opening",
+                                                  "meet",          "fast",    "clear"};
 }  // namespace
 
-const char* ModeName(Mode m) { return kModeNames[static_cast<int>(m)]; }
-const char* InputName(Input i) { return kInputNames[static_cast<int>(i)]; }
+const char* ModeName(Mode m) {
+  return kModeNames[static_cast<int>(m)];
+}
+const char* InputName(Input i) {
+  return kInputNames[static_cast<int>(i)];
+}
 
 std::optional<Mode> ParseMode(std::string_view name) {
   for (int i = 0; i < kModeCount; ++i)

@@ -51,9 +51,7 @@ struct ModeTable {
   // turns into a skip.
   static ModeTable Default();
 
-  Mode Next(Mode q, Input s) const {
-    return next[static_cast<int>(q)][static_cast<int>(s)];
-  }
+  Mode Next(Mode q, Input s) const { return next[static_cast<int>(q)][static_cast<int>(s)]; }
   bool operator==(const ModeTable&) const = default;
 };
 

@@ -41,7 +41,8 @@ glm::vec2 GroundPath::Position(float s) const {
   if (points_.empty()) return glm::vec2(0.0f);
   if (s <= 0.0f) return points_.front();
   if (s >= Length()) return points_.back();
-  const size_t i = std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin();
+  const size_t i =
+      std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin();
   const float seg = cumulative_[i] - cumulative_[i - 1];
   const float u = seg > 0.0f ? (s - cumulative_[i - 1]) / seg : 0.0f;
   return glm::mix(points_[i - 1], points_[i], u);

@@ -19,7 +19,9 @@ constexpr float kMeetDistance = 1.6f;  // another character this close is "met"
 constexpr float kLateralRate = 0.5f;   // m/s sideways while stepping aside
 constexpr float kMaxLateral = 1.2f;
 
-glm::vec2 Right(glm::vec2 t) { return {-t.y, t.x}; }
+glm::vec2 Right(glm::vec2 t) {
+  return {-t.y, t.x};
+}
 
 struct Interval {
   int prop;
@@ -264,9 +266,15 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
       }
       switch (a.st.mode) {
         case Mode::kWait:
-        case Mode::kHandshake: a.st.speed = 0.0f; break;
-        case Mode::kDuck: a.st.speed = 0.75f * v0; break;
-        default: a.st.speed = v0; break;
+        case Mode::kHandshake:
+          a.st.speed = 0.0f;
+          break;
+        case Mode::kDuck:
+          a.st.speed = 0.75f * v0;
+          break;
+        default:
+          a.st.speed = v0;
+          break;
       }
       if (a.st.s >= stop_at[i] - 1e-4f) a.st.speed = 0.0f;
     }
@@ -364,17 +372,16 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
               if (!found && o > 0.0f && clears(turn)) chosen = turn, found = true;
             }
         const Avoidance used = chosen.factor < 1.0f && chosen.offset != 0.0f ? Avoidance::kBoth
-                               : chosen.factor < 1.0f                         ? Avoidance::kSpeed
-                                                                              : Avoidance::kTurn;
+                               : chosen.factor < 1.0f                        ? Avoidance::kSpeed
+                                                                             : Avoidance::kTurn;
         factor[y] = std::min(factor[y], chosen.factor);
         if (std::abs(chosen.offset) > std::abs(ay.lateral_target) || !yielding[y])
           ay.lateral_target = chosen.offset;
         yielding[y] = 1;
         if (!was) {
           const AgentState pa = predict(a, agents[a].st, hit), pb = predict(b, agents[b].st, hit);
-          plan.collisions.push_back(
-              {a, b, y, t, t + hit, 0.5f * (root_at(a, pa) + root_at(b, pb)), used,
-               ay.spec->avoidance});
+          plan.collisions.push_back({a, b, y, t, t + hit, 0.5f * (root_at(a, pa) + root_at(b, pb)),
+                                     used, ay.spec->avoidance});
         }
         was = 1;
       }

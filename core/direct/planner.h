@@ -33,8 +33,8 @@ struct AgentState {
 };
 
 struct PlanOptions {
-  float frame_rate = 30.0f;  // simulation steps per second, (0, 240]
-  float horizon = 3.0f;      // seconds a collision is predicted ahead
+  float frame_rate = 30.0f;   // simulation steps per second, (0, 240]
+  float horizon = 3.0f;       // seconds a collision is predicted ahead
   float time_limit = 600.0f;  // seconds simulated at most (a character that has
                               // not arrived by then "did not reach its end")
   // Priority an exclusive resource's waiting character gains per second of
@@ -50,11 +50,11 @@ struct PlanOptions {
 };
 
 struct CollisionEvent {
-  int a = -1, b = -1;    // the pair (a < b)
-  int yielder = -1;      // who changed its motion
-  float time = 0.0f;     // when it was first predicted, seconds
-  float predicted = 0.0f;  // when the contact would have happened, seconds
-  glm::vec2 where{0.0f};   // midpoint of the roots at the predicted contact
+  int a = -1, b = -1;                     // the pair (a < b)
+  int yielder = -1;                       // who changed its motion
+  float time = 0.0f;                      // when it was first predicted, seconds
+  float predicted = 0.0f;                 // when the contact would have happened, seconds
+  glm::vec2 where{0.0f};                  // midpoint of the roots at the predicted contact
   Avoidance strategy = Avoidance::kBoth;  // what the yielder did first
   // The yielder's own strategy; differs from `strategy` when that one could
   // not clear the prediction (slowing down never clears a meeting on one
@@ -73,7 +73,7 @@ struct Plan {
   int frame_count = 0;  // every character has this many states
   std::vector<GroundPath> paths;
   std::vector<std::vector<AgentState>> states;  // [character][frame]
-  std::vector<float> arrival;  // seconds when each reached its end, -1 if never
+  std::vector<float> arrival;                   // seconds when each reached its end, -1 if never
   std::vector<CollisionEvent> collisions;
   std::vector<ResourceUse> resources;
 

@@ -24,8 +24,12 @@ constexpr float kPi = std::numbers::pi_v<float>;
 constexpr float kStandBlend = 0.35f;  // seconds to settle into / out of standing
 constexpr float kOverlayRamp = 0.3f;  // seconds a duck or a handshake fades in and out
 
-float Heading(glm::vec2 d) { return std::atan2(d.x, d.y); }  // radians about +Y from +Z
-float Wrap(float a) { return a - 2.0f * kPi * std::round(a / (2.0f * kPi)); }
+float Heading(glm::vec2 d) {
+  return std::atan2(d.x, d.y);
+}  // radians about +Y from +Z
+float Wrap(float a) {
+  return a - 2.0f * kPi * std::round(a / (2.0f * kPi));
+}
 
 // ---- 1. setup ---------------------------------------------------------------
 struct Actor {
@@ -33,7 +37,7 @@ struct Actor {
   BipedJoints joints;
   GaitCycle cycle;
   BodyShape shape;
-  glm::vec3 node{0.0f};  // the character node's world position
+  glm::vec3 node{0.0f};     // the character node's world position
   std::vector<float> rest;  // the standing pose (GaitCycle::stand_phase)
 };
 
@@ -64,8 +68,9 @@ Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
     if (glm::length(r[0] - glm::vec3(1, 0, 0)) > 1e-4f ||
         glm::length(r[1] - glm::vec3(0, 1, 0)) > 1e-4f ||
         glm::length(r[2] - glm::vec3(0, 0, 1)) > 1e-4f)
-      return Status::Error(where + ": its node is rotated or scaled; paths are solved for "
-                                   "characters whose nodes are only moved");
+      return Status::Error(where +
+                           ": its node is rotated or scaled; paths are solved for "
+                           "characters whose nodes are only moved");
     a.node = glm::vec3(m[3]);
   }
   a.rest.resize(ch.skeleton.DofCount());
@@ -104,9 +109,9 @@ void QuickPose(const Actor& a, const GroundPath& path, const AgentState& st, Bod
 
 // ---- 3. fitting a trajectory -------------------------------------------------
 struct Fitted {
-  std::vector<float> q;                 // frames x dofs
+  std::vector<float> q;  // frames x dofs
   std::vector<std::array<bool, 2>> planted;
-  std::vector<float> heading;           // radians, per frame
+  std::vector<float> heading;  // radians, per frame
 };
 
 // Contiguous runs of one mode: [first, last] frames.
@@ -149,7 +154,8 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
   float w = 0.0f;
   for (int f = 0; f < frames; ++f) {
     const int g = std::min(f + 1, frames - 1);
-    const bool moving = st[g].s > st[f].s + 1e-5f || std::abs(st[g].lateral - st[f].lateral) > 1e-5f;
+    const bool moving =
+        st[g].s > st[f].s + 1e-5f || std::abs(st[g].lateral - st[f].lateral) > 1e-5f;
     if (f == 0) w = moving ? 0.0f : 1.0f;
     w = std::clamp(w + (moving ? -1.0f : 1.0f) / (kStandBlend * fps), 0.0f, 1.0f);
     stand[f] = w * w * (3.0f - 2.0f * w);
@@ -163,8 +169,8 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
     const float ds = st[f1].s - st[f0].s;
     float target = heading;
     if (st[f].partner >= 0) {
-      const glm::vec2 d = plan.Root(st[f].partner, plan.states[st[f].partner][f]) -
-                          plan.Root(index, st[f]);
+      const glm::vec2 d =
+          plan.Root(st[f].partner, plan.states[st[f].partner][f]) - plan.Root(index, st[f]);
       if (glm::length(d) > 1e-3f) target = Heading(d);
     } else if (ds > 1e-4f) {
       const glm::vec2 t = path.Tangent(st[f].s);
@@ -224,8 +230,10 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
     const glm::vec2 xz = path.Position(along) + right * (s.lateral + travel.y * (1.0f - wstand));
     PlaceRoot(a, xz, out.heading[f], q, &euler);
     std::array<bool, 2> planted = cyc.PlantedAt(u);
-    if (wstand > 0.999f) planted = {true, true};
-    else if (wstand > 0.0f) planted = {false, false};
+    if (wstand > 0.999f)
+      planted = {true, true};
+    else if (wstand > 0.0f)
+      planted = {false, false};
 
     const Run& run = runs[run_of[f]];
     const int ty = a.joints.root_translation[1];
@@ -279,7 +287,8 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
         for (int d = 0; d < dofs; ++d) q[d] += (reach[d] - q[d]) * wh;
         break;
       }
-      default: break;
+      default:
+        break;
     }
     out.planted[f] = planted;
     std::copy(q.begin(), q.end(), out.q.begin() + static_cast<size_t>(f) * dofs);
@@ -449,8 +458,8 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
       for (int b = a + 1; b < n; ++b) {
         if (pl.states[a][f].partner == b && pl.states[b][f].partner == a) continue;
         const float d_max = 0.5f * std::max(actors[a].joints.height, actors[b].joints.height);
-        const ContactTest c =
-            TestContact(actors[a].shape, result.bodies[a][f], actors[b].shape, result.bodies[b][f], d_max);
+        const ContactTest c = TestContact(actors[a].shape, result.bodies[a][f], actors[b].shape,
+                                          result.bodies[b][f], d_max);
         if (c.roots_close) rep.min_gap = std::min(rep.min_gap, c.gap);
         if (c.touching) touching[static_cast<size_t>(a) * n + b][f] = 1, any = true;
       }
@@ -458,7 +467,8 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
   }
   for (const CollisionEvent& e : rep.collisions) {
     const int f0 = std::clamp(static_cast<int>(e.time * pl.frame_rate), 0, frames - 1);
-    const int f1 = std::clamp(static_cast<int>((e.predicted + 1.0f) * pl.frame_rate), 0, frames - 1);
+    const int f1 =
+        std::clamp(static_cast<int>((e.predicted + 1.0f) * pl.frame_rate), 0, frames - 1);
     bool hit = false;
     for (int f = f0; f <= f1; ++f) hit = hit || touching[static_cast<size_t>(e.a) * n + e.b][f];
     for (int who : {e.a, e.b}) {
@@ -490,35 +500,39 @@ std::string SolveReport::Text(const DirectScene& scene) const {
                              : std::string("DID NOT reach its end\n");
     out += "  modes:";
     for (const ModeSpan& m : c.modes)
-      out += std::string(" ") + ModeName(m.mode) + " " + Meters(m.s0) + "-" + Meters(m.s1) + " m (" +
-             Meters(m.t0) + "-" + Meters(m.t1) + " s);";
+      out += std::string(" ") + ModeName(m.mode) + " " + Meters(m.s0) + "-" + Meters(m.s1) +
+             " m (" + Meters(m.t0) + "-" + Meters(m.t1) + " s);";
     out += "\n  collisions: " + std::to_string(c.collisions_found) + " found, " +
            std::to_string(c.collisions_avoided) + " avoided\n";
     for (const CollisionEvent& e : collisions) {
       if (e.a != static_cast<int>(i) && e.b != static_cast<int>(i)) continue;
       const int other = e.a == static_cast<int>(i) ? e.b : e.a;
       out += "    with " + scene.characters[other].character + " at " + Meters(e.predicted) +
-             " s near (" + Meters(e.where.x) + ", " + Meters(e.where.y) + "): " +
-             scene.characters[e.yielder].character + " yielded by " + AvoidanceName(e.strategy) +
-             (e.strategy != e.requested ? std::string(" (its '") + AvoidanceName(e.requested) +
-                                              "' could not clear it)"
-                                        : std::string()) +
+             " s near (" + Meters(e.where.x) + ", " + Meters(e.where.y) +
+             "): " + scene.characters[e.yielder].character + " yielded by " +
+             AvoidanceName(e.strategy) +
+             (e.strategy != e.requested
+                  ? std::string(" (its '") + AvoidanceName(e.requested) + "' could not clear it)"
+                  : std::string()) +
              "\n";
     }
     out += "  foot slide during stance: max " + Millimetres(c.foot_slide_max) + ", mean " +
            Millimetres(c.foot_slide_mean) + " over " + std::to_string(c.stance_frames) +
            " foot-frames";
-    if (c.ik_unreached > 0) out += " (" + std::to_string(c.ik_unreached) + " out of the leg's reach)";
+    if (c.ik_unreached > 0)
+      out += " (" + std::to_string(c.ik_unreached) + " out of the leg's reach)";
     out += "\n";
   }
   for (const ResourceUse& r : resources)
     out += "resource " + scene.props[r.prop].name + ": " + scene.characters[r.character].character +
-           " asked at " + Meters(r.requested) + " s, got it at " + Meters(r.granted) + " s, left at " +
+           " asked at " + Meters(r.requested) + " s, got it at " + Meters(r.granted) +
+           " s, left at " +
            (r.released >= 0.0f ? Meters(r.released) + " s" : std::string("the end")) + "\n";
-  out += "interpenetrating frames: " + std::to_string(interpenetrating_frames) + " of " +
-         std::to_string(static_cast<int>(duration * 30.0f + 1.5f)) + "; closest bodies: " +
-         (std::isinf(min_gap) ? std::string("never within d_max") : Millimetres(min_gap) + " apart") +
-         "\n";
+  out +=
+      "interpenetrating frames: " + std::to_string(interpenetrating_frames) + " of " +
+      std::to_string(static_cast<int>(duration * 30.0f + 1.5f)) + "; closest bodies: " +
+      (std::isinf(min_gap) ? std::string("never within d_max") : Millimetres(min_gap) + " apart") +
+      "\n";
   return out;
 }
 

@@ -24,32 +24,41 @@ TEST(ReadDirectScene, RefusesBadDocumentsNamingThePath) {
               "f.kinevo /extensions/direct /characters: expected 1 to 64 characters, got 0");
   ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0}]}]})",
               "f.kinevo /extensions/direct /characters/0/path: expected 2 to 4096 points, got 1");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":"1","z":0}]}]})",
-              "f.kinevo /extensions/direct /characters/0/path/1/x: expected a number, got a string");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1e9,"z":0}]}]})",
-              "f.kinevo /extensions/direct /characters/0/path/1/x: expected a coordinate within "
-              "10000 m of the origin");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0,"t":2},{"x":1,"z":0,"t":1}]}]})",
-              "f.kinevo /extensions/direct /characters/0/path/1/t: expected a time after the "
-              "previous point's 2.000000 s");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":0,"z":0}]}]})",
-              "f.kinevo /extensions/direct /characters/0/path/1: the point repeats the previous one");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","speed":0,"path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
-              "f.kinevo /extensions/direct /characters/0/speed: expected a number in [0.05, 10], got 0");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","avoidance":"fly","path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
-              "f.kinevo /extensions/direct /characters/0/avoidance: expected \"turn\", \"speed\" "
-              "or \"both\", got \"fly\"");
-  ExpectError(R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1,"z":0}],"colour":1}]})",
-              "f.kinevo /extensions/direct /characters/0/colour: unknown key");
-  ExpectError(kTwo.substr(0, kTwo.size() - 1) + R"(,{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":"1","z":0}]}]})",
+      "f.kinevo /extensions/direct /characters/0/path/1/x: expected a number, got a string");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1e9,"z":0}]}]})",
+      "f.kinevo /extensions/direct /characters/0/path/1/x: expected a coordinate within "
+      "10000 m of the origin");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0,"t":2},{"x":1,"z":0,"t":1}]}]})",
+      "f.kinevo /extensions/direct /characters/0/path/1/t: expected a time after the "
+      "previous point's 2.000000 s");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":0,"z":0}]}]})",
+      "f.kinevo /extensions/direct /characters/0/path/1: the point repeats the previous one");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","speed":0,"path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
+      "f.kinevo /extensions/direct /characters/0/speed: expected a number in [0.05, 10], got 0");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","avoidance":"fly","path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
+      "f.kinevo /extensions/direct /characters/0/avoidance: expected \"turn\", \"speed\" "
+      "or \"both\", got \"fly\"");
+  ExpectError(
+      R"({"characters":[{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1,"z":0}],"colour":1}]})",
+      "f.kinevo /extensions/direct /characters/0/colour: unknown key");
+  ExpectError(kTwo.substr(0, kTwo.size() - 1) +
+                  R"(,{"character":"a","clip":"w","path":[{"x":0,"z":0},{"x":1,"z":0}]}]})",
               "f.kinevo /extensions/direct /characters/2/character: 'a' is directed twice");
   ExpectError(kTwo + R"(,"props":[{"name":"p","kind":"wall","x":0,"z":0}]})",
               "f.kinevo /extensions/direct /props/0/kind: expected barrier, door, tunnel, trap or "
               "bridge, got \"wall\"");
   ExpectError(kTwo + R"(,"collaborations":[{"kind":"handshake","a":"a","b":"c","x":0,"z":0}]})",
               "f.kinevo /extensions/direct /collaborations/0/b: 'c' is not a directed character");
-  ExpectError(kTwo + R"(,"collaborations":[{"kind":"handshake","a":"a","b":"a","x":0,"z":0}]})",
-              "f.kinevo /extensions/direct /collaborations/0/b: a character cannot shake its own hand");
+  ExpectError(
+      kTwo + R"(,"collaborations":[{"kind":"handshake","a":"a","b":"a","x":0,"z":0}]})",
+      "f.kinevo /extensions/direct /collaborations/0/b: a character cannot shake its own hand");
   ExpectError(kTwo + R"(,"table":{"walk":{"barrier":"fly"}}})",
               "f.kinevo /extensions/direct /table/walk/barrier: unknown motion mode \"fly\"");
   ExpectError(kTwo + R"(,"table":{"walk":{"wall":"span"}}})",

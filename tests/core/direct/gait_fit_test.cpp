@@ -33,8 +33,8 @@ Capture LoadWalk() {
 
 // Where a foot stood still: the centre of every run of frames in which the
 // ankle moved less than 0.1 m/s horizontally and was within 6 cm of its
-// lowest over the clip (captures drift up a few centimetres: 5 cm allowed); runs closer than 30 cm are one plant (a capture's noise splits
-// a stance).
+// lowest over the clip (captures drift up a few centimetres: 5 cm allowed); runs closer than 30 cm
+// are one plant (a capture's noise splits a stance).
 std::vector<glm::vec2> Plants(const std::vector<glm::vec3>& ankle, float fps) {
   float low = 1e30f;
   for (const glm::vec3& a : ankle) low = std::min(low, a.y);
@@ -43,7 +43,8 @@ std::vector<glm::vec2> Plants(const std::vector<glm::vec3>& ankle, float fps) {
   int count = 0;
   for (size_t f = 0; f + 1 < ankle.size(); ++f) {
     const float v = glm::distance(glm::vec2(ankle[f + 1].x, ankle[f + 1].z),
-                                  glm::vec2(ankle[f].x, ankle[f].z)) * fps;
+                                  glm::vec2(ankle[f].x, ankle[f].z)) *
+                    fps;
     if (v < 0.1f && ankle[f].y < low + 0.06f) {
       sum += glm::vec2(ankle[f].x, ankle[f].z);
       ++count;

@@ -25,8 +25,8 @@ DirectedCharacter Walker(const char* name, glm::vec2 from, glm::vec2 to, Avoidan
 float ClosestRoots(const Plan& plan, int a, int b) {
   float best = 1e30f;
   for (int f = 0; f < plan.frame_count; ++f)
-    best = std::min(best, glm::distance(plan.Root(a, plan.states[a][f]),
-                                        plan.Root(b, plan.states[b][f])));
+    best = std::min(
+        best, glm::distance(plan.Root(a, plan.states[a][f]), plan.Root(b, plan.states[b][f])));
   return best;
 }
 
@@ -119,7 +119,8 @@ TEST(Avoidance, KeepingSpeedKeepsTheArrivalTimeAndWaitingDelaysIt) {
 
 // A bridge (exclusive resource) 4 m long on the X axis, 1.2 m wide.
 DirectProp Bridge() {
-  return {"bridge", PropKind::kBridge, {0.0f, 0.0f}, std::numbers::pi_v<float> / 2, 1.2f, 4.0f, 0.0f};
+  return {"bridge", PropKind::kBridge, {0.0f, 0.0f}, std::numbers::pi_v<float> / 2, 1.2f, 4.0f,
+          0.0f};
 }
 
 TEST(ExclusiveResource, TheHigherPriorityCrossesFirstTheOtherAfter) {
@@ -190,8 +191,11 @@ TEST(ExclusiveResource, WaitingRaisesPrioritySoTheLowOneIsNotStarved) {
   scene.characters.push_back(Walker("low", {-3.5f, 0}, {5, 0}, Avoidance::kTurn, 0));
   for (int k = 0; k < 3; ++k) {
     const float x = 3.5f + 3.0f * k;
-    scene.characters.push_back(Walker(k == 0 ? "h0" : k == 1 ? "h1" : "h2", {x, 0.5f * k - 0.5f},
-                                      {-6.0f - x, 0.5f * k - 0.5f}, Avoidance::kTurn, 3));
+    scene.characters.push_back(Walker(k == 0   ? "h0"
+                                      : k == 1 ? "h1"
+                                               : "h2",
+                                      {x, 0.5f * k - 0.5f}, {-6.0f - x, 0.5f * k - 0.5f},
+                                      Avoidance::kTurn, 3));
   }
   PlanOptions o;
   o.aging = 1.0f;
