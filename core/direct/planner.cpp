@@ -106,7 +106,9 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
   // requested[i][k]: when agent i asked for its k-th bridge interval (-1: not yet).
   std::vector<std::vector<float>> requested(n);
   for (int i = 0; i < n; ++i) requested[i].assign(agents[i].bridges.size(), -1.0f);
-  std::vector<char> in_conflict(static_cast<size_t>(n) * n, 0);
+  // When each pair was last in a predicted collision (-inf: never), so one
+  // encounter is reported once even when its prediction flickers.
+  std::vector<float> last_conflict(static_cast<size_t>(n) * n, -1e30f);
 
   plan.states.assign(n, {});
   plan.arrival.assign(n, -1.0f);
@@ -284,16 +286,10 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
     std::vector<char> yielding(n, 0);
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
-        char& was = in_conflict[static_cast<size_t>(a) * n + b];
-        if (in_meeting(a, b)) {
-          was = 0;
-          continue;
-        }
+        float& last = last_conflict[static_cast<size_t>(a) * n + b];
+        if (in_meeting(a, b)) continue;
         const float hit = first_contact(a, agents[a].st, b, agents[b].st);
-        if (hit < 0.0f) {
-          was = 0;
-          continue;
-        }
+        if (hit < 0.0f) continue;
         // The lower priority yields (ties: the later character), except that
         // whoever is on an exclusive resource keeps going (it must clear it)
         // and a character that has arrived stays where it is.
@@ -378,12 +374,12 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
         if (std::abs(chosen.offset) > std::abs(ay.lateral_target) || !yielding[y])
           ay.lateral_target = chosen.offset;
         yielding[y] = 1;
-        if (!was) {
+        if (t - last > 1.0f) {
           const AgentState pa = predict(a, agents[a].st, hit), pb = predict(b, agents[b].st, hit);
           plan.collisions.push_back({a, b, y, t, t + hit, 0.5f * (root_at(a, pa) + root_at(b, pb)),
                                      used, ay.spec->avoidance});
         }
-        was = 1;
+        last = t;
       }
     // Back onto the path once nobody is in the way there.
     for (int i = 0; i < n; ++i) {
