@@ -249,6 +249,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_pad
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/pad_test.cmake)
   set_tests_properties(ui.pad PROPERTIES LABELS ui TIMEOUT 300)
+  # The Direct window (ui/panels/direct_panel.h) on the figure 6 scenario.
+  add_test(NAME ui.direct
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/direct/figure6.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/direct.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_direct
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/direct_test.cmake)
+  set_tests_properties(ui.direct PROPERTIES LABELS ui TIMEOUT 300)
   # The editor monkey (ui/script/monkey.h): random input with the editor's
   # invariants checked after every step, then undo back to the opened project.
   # Short runs here; `make monkey STEPS=N SEED=S` runs a long one.

@@ -17,6 +17,7 @@
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
+#include "ui/panels/direct_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/mogen/mogen_panel.h"
@@ -72,6 +73,7 @@ struct Editor::Impl {
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
+    direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
     DrawStatusBar();
 
     // Rebuilt into the same vectors every frame: no per-frame allocation.
@@ -207,6 +209,7 @@ struct Editor::Impl {
   Inspector inspector_;
   TimelinePanel timeline_;
   LearnPanel learn_;
+  DirectPanel direct_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;

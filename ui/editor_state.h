@@ -166,6 +166,8 @@ class EditorState {
   // The draw-ahead pad window (Window > Draw-ahead pad..., ui/panels/pad_panel.h)
   // is shown.
   bool pad_open = false;
+  // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
+  bool direct_open = false;
   // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
   // made on first use, kept while the window is closed and across projects
   // (the pad is not project data; docs/PAD.md).

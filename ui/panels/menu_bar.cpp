@@ -374,6 +374,8 @@ void MenuBar::Draw(EditorState& s) {
     if (ImGui::BeginMenu("Window")) {
       ImGui::MenuItem("Draw-ahead pad...", nullptr, &s.pad_open);
       PublishItemAnchor(s, "window:pad");
+      ImGui::MenuItem("Direct...", nullptr, &s.direct_open);
+      PublishItemAnchor(s, "window:direct");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");
