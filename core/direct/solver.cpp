@@ -397,6 +397,7 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
   result.bodies.assign(n, {});
   SolveReport& rep = result.report;
   rep.duration = (frames - 1) / pl.frame_rate;
+  rep.frames = frames;
   rep.collisions = pl.collisions;
   rep.resources = pl.resources;
   for (int i = 0; i < n; ++i) {
@@ -530,7 +531,7 @@ std::string SolveReport::Text(const DirectScene& scene) const {
            (r.released >= 0.0f ? Meters(r.released) + " s" : std::string("the end")) + "\n";
   out +=
       "interpenetrating frames: " + std::to_string(interpenetrating_frames) + " of " +
-      std::to_string(static_cast<int>(duration * 30.0f + 1.5f)) + "; closest bodies: " +
+      std::to_string(frames) + "; closest bodies: " +
       (std::isinf(min_gap) ? std::string("never within d_max") : Millimetres(min_gap) + " apart") +
       "\n";
   return out;

@@ -60,6 +60,7 @@ struct SolveReport {
   int interpenetrating_frames = 0;
   float min_gap = 0.0f;
   float duration = 0.0f;  // seconds solved
+  int frames = 0;         // frames solved (duration x rate + 1)
 
   // What `kinevo-cli direct` prints: per character the modes chosen,
   // collisions found and avoided, and foot slide.
