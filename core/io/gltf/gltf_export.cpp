@@ -21,6 +21,7 @@
 #include "core/io/gltf/figure_mesh.h"
 #include "core/io/gltf/key_reduction.h"
 #include "core/base/atomic_file.h"
+#include "core/base/base64.h"
 #include "core/project/project_io.h"
 
 namespace kinevo::core {
@@ -1013,31 +1014,6 @@ Clip BakeTimeline(const Timeline& timeline, std::span<const Clip> clips, const C
 // ---------------------------------------------------------------------------
 // 5. Files
 
-std::string Base64(std::string_view bytes) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v =
-        (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += kAlphabet[(v >> 6) & 63];
-    out += kAlphabet[v & 63];
-  }
-  if (i < bytes.size()) {
-    uint32_t v = uint8_t(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= uint8_t(bytes[i + 1]) << 8;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
 // Percent-encodes everything but RFC 3986's unreserved characters.
 std::string UriEncode(std::string_view name) {
   std::string out;
@@ -1196,7 +1172,7 @@ Expected<GltfDocument> BuildGltf(const Project& project, const GltfExportOptions
   if (!bin_uri.empty()) {
     buffer["uri"] = bin_uri;
   } else if (embed) {
-    buffer["uri"] = "data:application/octet-stream;base64," + Base64(out.bin);
+    buffer["uri"] = "data:application/octet-stream;base64," + EncodeBase64(out.bin);
   }
   doc["buffers"] = Json::array({std::move(buffer)});
   out.json = doc.dump(1);

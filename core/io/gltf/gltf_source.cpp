@@ -123,13 +123,6 @@ bool ParseDataUri(std::string_view uri, DataUri* out) {
   return true;
 }
 
-size_t Base64DecodedSize(std::string_view payload) {
-  size_t n = payload.size() / 4 * 3;
-  if (!payload.empty() && payload.back() == '=') --n;
-  if (payload.size() >= 2 && payload[payload.size() - 2] == '=') --n;
-  return n;
-}
-
 // Checks a relative URI reference for a local file: decodable, relative, and
 // staying inside the asset's folder. Fills the decoded relative path.
 Status CheckRelativeUri(const std::string& uri, const std::string& path, const Errors& err,
@@ -225,42 +218,6 @@ bool PercentDecode(std::string_view in, std::string* out) {
     if (hi < 0 || lo < 0) return false;
     out->push_back(static_cast<char>(hi * 16 + lo));
     i += 2;
-  }
-  return true;
-}
-
-bool DecodeBase64(std::string_view in, std::vector<uint8_t>* out) {
-  if (in.size() % 4 != 0) return false;
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
-    return -1;
-  };
-  out->clear();
-  out->reserve(Base64DecodedSize(in));
-  for (size_t i = 0; i < in.size(); i += 4) {
-    int v[4];
-    int pad = 0;
-    for (int k = 0; k < 4; ++k) {
-      const char c = in[i + k];
-      if (c == '=') {
-        // Padding only in the last quantum, only at its end.
-        if (i + 4 != in.size() || k < 2) return false;
-        v[k] = 0;
-        ++pad;
-      } else {
-        if (pad > 0) return false;
-        v[k] = value(c);
-        if (v[k] < 0) return false;
-      }
-    }
-    const uint32_t triple = (v[0] << 18) | (v[1] << 12) | (v[2] << 6) | v[3];
-    out->push_back(static_cast<uint8_t>(triple >> 16));
-    if (pad < 2) out->push_back(static_cast<uint8_t>(triple >> 8));
-    if (pad < 1) out->push_back(static_cast<uint8_t>(triple));
   }
   return true;
 }

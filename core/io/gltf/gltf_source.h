@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/base64.h"  // DecodeBase64, which data URIs use
 #include "core/base/status.h"
 
 namespace kinevo::core {
@@ -68,8 +69,5 @@ Expected<GltfSource> ReadGltfSource(std::string_view bytes, const std::string& n
 // Percent-decodes a URI reference; nullopt-like failure returns false and
 // leaves `out` unspecified.
 bool PercentDecode(std::string_view in, std::string* out);
-// Decodes standard base64 (with '=' padding, no whitespace); false on any
-// character outside the alphabet or a bad length.
-bool DecodeBase64(std::string_view in, std::vector<uint8_t>* out);
 
 }  // namespace kinevo::core
