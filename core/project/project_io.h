@@ -20,7 +20,9 @@
 namespace kinevo::core {
 
 // The format version this build writes; it reads every version up to it.
-inline constexpr int kProjectFormatVersion = 1;
+// Version 2 added dense channels (a binary block of per-frame samples,
+// docs/FILE_FORMAT.md); a project that has none is still written as version 1.
+inline constexpr int kProjectFormatVersion = 2;
 // Project files larger than this are refused before they are read: a real
 // project is far smaller, so a larger file is damaged or not a project.
 inline constexpr size_t kMaxProjectFileBytes = size_t{1} << 30;

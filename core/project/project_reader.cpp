@@ -26,6 +26,7 @@
 #include "core/base/json_reader.h"
 #include "core/project/project_format.h"
 #include "core/project/project_io.h"
+#include "core/project/sample_block.h"
 #include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core::project_format {
@@ -464,12 +465,39 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   }
 }
 
-void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
-  if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
+// Version 2: a channel holds either "keys" (objects) or a "block" (a base64
+// string of plain linear keys, sample_block.h), never both.
+void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, float frame_rate) {
+  const bool binary = version >= 2 && r.ok() && v && v->value().is_object() && v->Has("block");
+  if (binary && v->Has("keys")) {
+    r.Fail(v->Find("keys"), "a channel has either \"keys\" or a \"block\", not both");
+    return;
+  }
+  if (!r.Object(v, {"target", "kind", "extrapolation", binary ? "block" : "keys"})) return;
   channel.target = r.StringAt(v, "target");
   channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
   const Extrapolation extrapolation =
       r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
+  if (binary) {
+    const At block_at = r.Field(v, "block");
+    const std::string block = r.String(block_at);
+    if (!r.ok()) return;
+    std::vector<Key> keys;
+    std::string problem;
+    if (!DecodeBlock(block, frame_rate, kMaxKeys, &keys, &problem)) {
+      r.Fail(block_at, problem);
+      return;
+    }
+    const size_t n = keys.size();
+    channel.curve = Curve(std::move(keys));
+    channel.curve.set_extrapolation(extrapolation);
+    if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
+      r.Fail(block_at, "keys too close in time merged into one (" + std::to_string(n) +
+                           " keys became " + std::to_string(channel.curve.KeyCount()) +
+                           "); keys must lie more than 1e-6 s apart");
+    }
+    return;
+  }
   const At keys_at = r.Field(v, "keys");
   const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
   std::vector<Key> keys;
@@ -520,7 +548,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   }
 }
 
-void ReadClip(JsonReader& r, const At& v, Clip& clip) {
+void ReadClip(JsonReader& r, const At& v, Clip& clip, int version) {
   if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "label", "channels"})) {
     return;
   }
@@ -533,7 +561,9 @@ void ReadClip(JsonReader& r, const At& v, Clip& clip) {
   const At channels = r.Field(v, "channels");
   const size_t n = r.Array(channels, kMaxChannels, "channels per clip");
   clip.channels.resize(n);
-  for (size_t i = 0; i < n && r.ok(); ++i) ReadChannel(r, r.Element(channels, i), clip.channels[i]);
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    ReadChannel(r, r.Element(channels, i), clip.channels[i], version, clip.frame_rate);
+  }
 }
 
 void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
@@ -593,9 +623,9 @@ void ReadExtensions(JsonReader& r, const At& root, std::map<std::string, std::st
   }
 }
 
-// Format version 1. A later version adds a reader for itself and migrates
-// older documents up to it here.
-void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
+// Format versions 1 and 2 (2 = 1 plus binary channels, "block"). A later
+// version adds a reader for itself and migrates older documents up to it here.
+void ReadProject(JsonReader& r, const At& root, Project& project, int version) {
   if (!r.Object(root, {"format", "version", "name", "scene", "clips", "timeline", "extensions"})) {
     return;
   }
@@ -604,7 +634,8 @@ void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
   const At clips = r.Field(root, "clips");
   const size_t n = r.Array(clips, kMaxClips, "clips");
   project.clips.resize(n);
-  for (size_t i = 0; i < n && r.ok(); ++i) ReadClip(r, r.Element(clips, i), project.clips[i]);
+  for (size_t i = 0; i < n && r.ok(); ++i)
+    ReadClip(r, r.Element(clips, i), project.clips[i], version);
   ReadTimeline(r, r.Field(root, "timeline"), project.timeline);
   ReadExtensions(r, root, project.extensions);
 }
@@ -684,7 +715,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
   }
 
   Project project;
-  ReadProjectV1(r, root, project);
+  ReadProject(r, root, project, version);
   if (!r.ok()) return r.error();
   if (Status s = project.Validate(); !s) return Status::Error(source + ": " + s.message());
   return project;

@@ -22,6 +22,7 @@
 #include "core/base/json_reader.h"
 #include "core/project/project_format.h"
 #include "core/project/project_io.h"
+#include "core/project/sample_block.h"
 
 namespace kinevo::core::project_format {
 namespace {
@@ -406,6 +407,12 @@ void WriteClip(JsonWriter& w, const Clip& clip) {
     w.Field("target", ch.target);
     w.Field("kind", NameOf(kChannelKinds, ch.kind));
     w.Field("extrapolation", NameOf(kExtrapolations, ch.curve.extrapolation()));
+    if (const BlockKind block = BlockKindOf(ch.curve, clip.frame_rate); block != BlockKind::kNone) {
+      // A capture's plain linear keys, as binary (sample_block.h).
+      w.Field("block", EncodeBlock(ch.curve, block));
+      w.EndObject();
+      continue;
+    }
     w.Key("keys");
     w.BeginArray();
     for (const Key& k : ch.curve.keys()) {
@@ -469,23 +476,36 @@ void WriteTimeline(JsonWriter& w, const Timeline& tl) {
 std::string WriteProject(const Project& project, std::string* issue) {
   // Reserving the whole text up front saves the copies of a growing string:
   // a key line is about 240 bytes, everything else is small beside the keys.
+  // Binary channels take 5.3 or 10.7 bytes per key (sample_block.h) and
+  // make the file version 2; a project without any stays version 1, which
+  // older builds read.
   size_t items = 64 + project.scene.nodes.size() + project.timeline.tracks.size();
+  size_t block_bytes = 0;
+  bool binary = false;
   for (const Character& c : project.scene.characters) {
     items += static_cast<size_t>(c.skeleton.JointCount() + c.skeleton.DofCount());
   }
   for (const Clip& clip : project.clips) {
     items += clip.channels.size();
-    for (const Channel& ch : clip.channels) items += static_cast<size_t>(ch.curve.KeyCount());
+    for (const Channel& ch : clip.channels) {
+      if (BlockKindOf(ch.curve, clip.frame_rate) != BlockKind::kNone) {
+        binary = true;
+        block_bytes += 32 + static_cast<size_t>(ch.curve.KeyCount()) * 11;
+      } else {
+        items += static_cast<size_t>(ch.curve.KeyCount());
+      }
+    }
   }
   for (const Track& t : project.timeline.tracks) items += t.strips.size();
   size_t extension_bytes = 0;
-  for (const auto& [name, text] : project.extensions) extension_bytes += name.size() + text.size() + 8;
+  for (const auto& [name, text] : project.extensions)
+    extension_bytes += name.size() + text.size() + 8;
   std::string out;
-  out.reserve(items * 256 + extension_bytes);
+  out.reserve(items * 256 + block_bytes + extension_bytes);
   JsonWriter w(out);
   w.BeginObject();
   w.Field("format", kFormatTag);
-  w.Field("version", kProjectFormatVersion);
+  w.Field("version", binary ? kProjectFormatVersion : 1);
   w.Field("name", project.name);
   w.Key("scene");
   WriteScene(w, project.scene);

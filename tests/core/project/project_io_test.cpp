@@ -597,7 +597,7 @@ TEST(ProjectIoDamage, NewerVersionIsRefusedBeforeItsFields) {
         d["version"] = 7;
         d["scene"]["nodes"][0]["colour"] = "red";  // a field a newer Kinevo may write
       })),
-      "demo.kinevo /version: file format version 7 is newer than this Kinevo (reads up to 1)");
+      "demo.kinevo /version: file format version 7 is newer than this Kinevo (reads up to 2)");
   EXPECT_EQ(LoadError(Damaged([](Json& d) { d["version"] = 0; })),
             "demo.kinevo /version: file format version 0 is not valid (versions start at 1)");
   EXPECT_EQ(LoadError(Damaged([](Json& d) { d["version"] = "1"; })),
