@@ -1,5 +1,6 @@
 #include "app/cli/io_commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -148,6 +149,7 @@ void PrintMapping(const session::ImportMapping& m, const core::JointMap& user_ma
 
 int RunImportCommand(Args args) {
   std::string input, into, out, retarget, map_path, write_map;
+  float reduce = 0.0f;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -161,6 +163,14 @@ int RunImportCommand(Args args) {
       map_path = args[++i];
     } else if (a == "--write-map" && has_value) {
       write_map = args[++i];
+    } else if (a == "--reduce" && has_value) {
+      const std::string text(args[++i]);
+      char* end = nullptr;
+      reduce = std::strtof(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(reduce >= 0.0f) || !std::isfinite(reduce)) {
+        return Fail("import", "--reduce expects a tolerance >= 0 (degrees / millimetres), got '" +
+                                  text + "'");
+      }
     } else if (!a.empty() && a[0] != '-' && input.empty()) {
       input = a;
     } else {
@@ -184,6 +194,7 @@ int RunImportCommand(Args args) {
   session::ImportOptions options;
   // A bare skeleton (a file without animation) still imports as a character.
   options.require_animation = false;
+  options.reduce_tolerance = reduce;
   if (!retarget.empty()) {
     if (project.scene.FindCharacter(retarget) < 0) {
       return Fail("import", (into.empty() ? std::string("the new project") : into) +
@@ -216,9 +227,24 @@ int RunImportCommand(Args args) {
   auto command = session::BuildImportCommand(project, input, options, &warnings);
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (!command.ok()) return Fail("import", command.message());
+  const size_t clips_before = project.clips.size();
   if (core::Status s = command.value()->Apply(project); !s.ok()) return Fail("import", s.message());
 
   if (core::Status s = core::SaveProject(project, out); !s.ok()) return Fail("import", s.message());
+  if (reduce > 0.0f) {
+    size_t keys = 0, frames = 0;
+    for (size_t i = clips_before; i < project.clips.size(); ++i) {
+      const core::Clip& clip = project.clips[i];
+      for (const core::Channel& ch : clip.channels) {
+        keys += static_cast<size_t>(ch.curve.KeyCount());
+        frames += static_cast<size_t>(clip.FrameCount());
+      }
+    }
+    std::printf(
+        "key reduction within %g degrees / mm: %zu keys left of %zu (%.1f %%)\n",
+        static_cast<double>(reduce), keys, frames,
+        frames == 0 ? 0.0 : 100.0 * static_cast<double>(keys) / static_cast<double>(frames));
+  }
   std::printf("imported %s into %s: %zu character%s, %zu clip%s\n", input.c_str(), out.c_str(),
               project.scene.characters.size(), project.scene.characters.size() == 1 ? "" : "s",
               project.clips.size(), project.clips.size() == 1 ? "" : "s");

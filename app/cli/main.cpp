@@ -97,8 +97,8 @@ constexpr Subcommand kSubcommands[] = {
      "  --no-mesh           nodes, skin and animations only",
      kinevo::app::RunExportCommand},
     {"import",
-     "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json] [--write-map MAP.json]] -o "
-     "OUT.kinevo",
+     "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json] [--write-map MAP.json]] "
+     "[--reduce TOL] -o OUT.kinevo",
      "import glTF / GLB skins and animations, or a BVH capture",
      "Adds the file's characters and clips to PROJECT (or to a new project) and\n"
      "saves the result to OUT. With --retarget, the clips are retargeted onto the\n"
@@ -106,7 +106,9 @@ constexpr Subcommand kSubcommands[] = {
      "joint map (names of any common rig convention, the hierarchy and the rest\n"
      "pose; docs/RETARGETING.md), which is printed with its confidences. MAP.json\n"
      "({\"target joint\": \"source joint\"}) overrides any entry; --write-map saves\n"
-     "the map in use for editing.",
+     "the map in use for editing. --reduce TOL drops the keys of the capture\n"
+     "that linear interpolation restores within TOL (degrees for rotations,\n"
+     "millimetres for translations) and prints how many keys remain.",
      kinevo::app::RunImportCommand},
 #ifdef KINEVO_HAVE_UI
     {"render", "PROJECT --clip NAME --frames A-B -o out/frame_####.png|.exr",

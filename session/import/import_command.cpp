@@ -10,9 +10,12 @@
 #include "core/io/gltf/gltf_import.h"
 #include "core/io/retarget/rig_map.h"
 #include "core/base/unique_name.h"
+#include "core/clip/key_reduction.h"
 
 namespace kinevo::session {
 namespace {
+
+constexpr float kDegreesToRadians = 3.14159265358979f / 180.0f;
 
 class AddCharacter : public core::Command {
  public:
@@ -139,6 +142,8 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     return core::Status::Error(file + ": the file holds no animation");
   }
 
+  const core::KeyReductionTolerance reduction{options.reduce_tolerance * kDegreesToRadians,
+                                              options.reduce_tolerance * 0.001f};
   std::set<std::string> clip_names;
   for (const core::Clip& c : project.clips) clip_names.insert(c.name);
   std::vector<std::unique_ptr<core::Command>> commands;
@@ -163,6 +168,7 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
           core::RetargetClip(clip, source_skeleton, target_skeleton, onto, *map);
       if (!r) return core::Status::Error(file + ": " + r.message());
       core::Clip c = std::move(r).value();
+      if (options.reduce_tolerance > 0.0f) core::ReduceClipKeys(c, target_skeleton, reduction);
       c.name = core::UniqueName(c.name, clip_names);
       clip_names.insert(c.name);
       commands.push_back(core::AddClipCommand(std::move(c)));
@@ -172,6 +178,14 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
     std::set<std::string> names;
     for (const core::Character& c : project.scene.characters) names.insert(c.name);
     for (const core::Node& n : project.scene.nodes) names.insert(n.name);
+    if (options.reduce_tolerance > 0.0f) {
+      for (core::Clip& clip : imported->clips) {
+        const int source = imported->FindCharacter(clip.character);
+        if (source >= 0) {
+          core::ReduceClipKeys(clip, imported->characters[source].skeleton, reduction);
+        }
+      }
+    }
     std::map<std::string, std::string> renamed;
     for (core::ImportedCharacter& c : imported->characters) {
       const std::string name = core::UniqueName(c.name, names);

@@ -38,13 +38,18 @@ struct ImportOptions {
   // animation"). The editor has nothing to add then; the CLI may import a
   // bare skeleton as a character.
   bool require_animation = true;
+  // Key reduction of the imported clips (core::ReduceClipKeys) within this
+  // tolerance: degrees for rotation DOFs, millimetres for translations and
+  // environment channels; 0 keeps one key per frame, as the file has them.
+  float reduce_tolerance = 0.0f;
 };
 
 // Imports `file` (.gltf / .glb / .bvh by extension, any case) against
 // `project` without changing it. Clip, character and node names are made
 // unique (UniqueName: " (2)"); clips follow their character's new name; a
 // new character stands where the file places it (a glTF armature root), else
-// 1.5 m along +X beside the previous ones. The macro
+// 1.5 m along +X beside the previous ones. With options.reduce_tolerance > 0
+// every clip's linear channels are key-reduced after retargeting. The macro
 // command, labelled "Import FILE (N clips[ onto CHARACTER])", holds one
 // AddCharacterCommand per character and one core::AddClipCommand per clip:
 // one undo step. `warnings` receives the importer's notes. Errors name the

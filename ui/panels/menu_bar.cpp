@@ -4,6 +4,7 @@
 // MenuBar: startup and preferences, the actions and "Save changes?", the
 // menus, the dialogs.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -283,6 +284,17 @@ void MenuBar::RequestImport(EditorState& s) {
                  ImGui::TextDisabled(
                      import_target_ < n ? "joints mapped automatically; the next step shows the map"
                                         : "with the file's own skeletons");
+                 ImGui::Checkbox("Reduce keys", &import_reduce_);
+                 PublishItemAnchor(s, "import:reduce");
+                 ImGui::SameLine();
+                 ImGui::BeginDisabled(!import_reduce_);
+                 ImGui::SetNextItemWidth(120);
+                 ImGui::DragFloat("##reduce_tolerance", &import_reduce_tolerance_, 0.01f, 0.01f,
+                                  10.0f, "within %.2f");
+                 import_reduce_tolerance_ = std::clamp(import_reduce_tolerance_, 0.01f, 10.0f);
+                 ImGui::SameLine();
+                 ImGui::TextDisabled("degrees / mm (a capture keeps a key per frame otherwise)");
+                 ImGui::EndDisabled();
                });
 }
 
@@ -483,6 +495,7 @@ void MenuBar::DrawDialog(EditorState& s) {
     options.onto_character = import_map_.onto();
     options.joint_map = import_map_.map();
     options.auto_map = false;  // the table is the whole map
+    if (import_reduce_) options.reduce_tolerance = import_reduce_tolerance_;
     std::vector<std::string> warnings;
     core::Expected<std::unique_ptr<core::Command>> command =
         session::BuildImportCommand(s.project, import_map_.file(), options, &warnings);
@@ -527,6 +540,7 @@ void MenuBar::DrawDialog(EditorState& s) {
     case Dialog::kImport: {
       const auto& chars = s.project.scene.characters;
       session::ImportOptions options;
+      if (import_reduce_) options.reduce_tolerance = import_reduce_tolerance_;
       if (import_target_ < static_cast<int>(chars.size())) {
         // Retargeting: show the joint map first (the second step imports).
         core::Expected<session::ImportMapping> mapping =

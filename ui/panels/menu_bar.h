@@ -121,6 +121,10 @@ class MenuBar {
   bool ask_recovery_ = false;
   bool preferences_open_ = false;
   int import_target_ = 0;  // index into characters; == size: as new characters
+  // "Reduce keys" in the Import dialog: session::ImportOptions::reduce_tolerance
+  // (degrees / millimetres) when on.
+  bool import_reduce_ = false;
+  float import_reduce_tolerance_ = 0.5f;
   bool export_all_ = false;
 };
 

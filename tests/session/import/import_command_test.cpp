@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -85,6 +86,38 @@ TEST(Import, ABvhIsRetargetedOntoTheHumanoidInOneUndoStep) {
   EXPECT_EQ(p.scene.characters.size(), 2u);
   EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
   EXPECT_TRUE(testing::UndoAndRedoRestore(undo, p, before));
+}
+
+TEST(Import, KeyReductionKeepsTheCaptureWithinItsTolerance) {
+  ImportOptions full = Onto("humanoid");
+  ImportOptions reduced = full;
+  reduced.reduce_tolerance = 0.5f;  // degrees and millimetres
+  core::Project a = Demo(), b = Demo();
+  auto ca = BuildImportCommand(a, kWalkBvh, full);
+  auto cb = BuildImportCommand(b, kWalkBvh, reduced);
+  ASSERT_TRUE(ca.ok() && cb.ok());
+  ASSERT_TRUE((*ca)->Apply(a).ok());
+  ASSERT_TRUE((*cb)->Apply(b).ok());
+  const core::Clip& dense = a.clips.back();
+  const core::Clip& sparse = b.clips.back();
+  ASSERT_EQ(dense.channels.size(), sparse.channels.size());
+  const core::Skeleton& skeleton = a.scene.characters[a.scene.FindCharacter("humanoid")].skeleton;
+  size_t dense_keys = 0, sparse_keys = 0;
+  for (size_t c = 0; c < dense.channels.size(); ++c) {
+    const core::Curve& x = dense.channels[c].curve;
+    const core::Curve& y = sparse.channels[c].curve;
+    dense_keys += x.KeyCount();
+    sparse_keys += y.KeyCount();
+    const bool rotation =
+        core::IsRotation(skeleton.dof(skeleton.FindDof(dense.channels[c].target)).kind);
+    const float bound = rotation ? 0.5f * 3.14159265f / 180.0f : 0.0005f;
+    for (const core::Key& k : x.keys()) {
+      ASSERT_LE(std::abs(x.Evaluate(k.time) - y.Evaluate(k.time)), bound + 4e-7f)
+          << dense.channels[c].target << " at " << k.time;
+    }
+  }
+  EXPECT_LT(sparse_keys * 2, dense_keys) << sparse_keys << " of " << dense_keys;
+  EXPECT_TRUE(b.Validate().ok());
 }
 
 TEST(Import, ImportingTwiceGivesUniqueClipNames) {
