@@ -112,9 +112,23 @@ CurveHit HitTest(const CurveView& view, std::span<const ShownCurve> curves,
       best = {part, ref};
     }
   };
+  // Only keys within the radius in time, and one more each side: a handle
+  // stays inside its key's segments, so no other key's handle can be near p.
+  const float t_a = view.FromScreen({p.x - radius, 0}).x,
+              t_b = view.FromScreen({p.x + radius, 0}).x;
+  const float t0 = std::min(t_a, t_b), t1 = std::max(t_a, t_b);
   for (const ShownCurve& c : curves) {
     if (c.curve == nullptr) continue;
-    for (int k = 0; k < c.curve->KeyCount(); ++k) {
+    const auto& keys = c.curve->keys();
+    const int first =
+        static_cast<int>(std::lower_bound(keys.begin(), keys.end(), t0,
+                                          [](const core::Key& k, float t) { return k.time < t; }) -
+                         keys.begin());
+    const int last =
+        static_cast<int>(std::upper_bound(keys.begin(), keys.end(), t1,
+                                          [](float t, const core::Key& k) { return t < k.time; }) -
+                         keys.begin());
+    for (int k = std::max(first - 1, 0); k < std::min(last + 1, c.curve->KeyCount()); ++k) {
       const core::Key& key = c.curve->key(k);
       const core::KeyRef ref{c.channel, k};
       consider(view.ToScreen(key.time, key.value * c.scale), CurvePart::kKey, ref);

@@ -190,7 +190,17 @@ std::vector<DopeRow> BuildDopeRows(const core::Clip& clip, const core::Skeleton*
   return rows;
 }
 
-std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float frame_rate) {
+std::pair<int, int> KeysBetween(const core::Curve& curve, float t0, float t1) {
+  const auto& keys = curve.keys();
+  const auto first = std::lower_bound(keys.begin(), keys.end(), t0,
+                                      [](const core::Key& k, float t) { return k.time < t; });
+  const auto last = std::upper_bound(first, keys.end(), t1,
+                                     [](float t, const core::Key& k) { return t < k.time; });
+  return {static_cast<int>(first - keys.begin()), static_cast<int>(last - keys.begin())};
+}
+
+std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float frame_rate, float t0,
+                            float t1) {
   struct Item {
     float time;
     core::KeyRef ref;
@@ -198,8 +208,9 @@ std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float fr
   std::vector<Item> items;
   for (int c : row.channels) {
     if (c < 0 || c >= static_cast<int>(clip.channels.size())) continue;
-    const auto& keys = clip.channels[c].curve.keys();
-    for (int k = 0; k < static_cast<int>(keys.size()); ++k) items.push_back({keys[k].time, {c, k}});
+    const core::Curve& curve = clip.channels[c].curve;
+    const auto [first, last] = KeysBetween(curve, t0, t1);
+    for (int k = first; k < last; ++k) items.push_back({curve.key(k).time, {c, k}});
   }
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& a, const Item& b) { return a.time < b.time; });
@@ -229,6 +240,23 @@ bool AllSelected(std::span<const core::KeyRef> selection, std::span<const core::
   return std::all_of(keys.begin(), keys.end(), [&](const core::KeyRef& r) {
     return std::find(selection.begin(), selection.end(), r) != selection.end();
   });
+}
+
+namespace {
+uint64_t PackKeyRef(core::KeyRef r) {
+  return static_cast<uint64_t>(static_cast<uint32_t>(r.channel)) << 32 |
+         static_cast<uint32_t>(r.key);
+}
+}  // namespace
+
+SelectedSet::SelectedSet(std::span<const core::KeyRef> selection) {
+  sorted_.reserve(selection.size());
+  for (const core::KeyRef& r : selection) sorted_.push_back(PackKeyRef(r));
+  std::sort(sorted_.begin(), sorted_.end());
+}
+
+bool SelectedSet::Contains(core::KeyRef r) const {
+  return !sorted_.empty() && std::binary_search(sorted_.begin(), sorted_.end(), PackKeyRef(r));
 }
 
 bool AnySelected(std::span<const core::KeyRef> selection, std::span<const core::KeyRef> keys) {

@@ -10,7 +10,10 @@
 // key selection that addresses the same keys after it, because moving keys
 // re-sorts them and their indices change.
 
+#include <cstdint>
 #include <memory>
+#include <limits>
+#include <utility>
 #include <set>
 #include <span>
 #include <string>
@@ -65,14 +68,31 @@ struct RowKey {
   float time = 0.0f;  // the earliest of the grouped keys' times
   std::vector<core::KeyRef> keys;
 };
-// The row's keys grouped by frame, in time order. `frame_rate` > 0.
-std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float frame_rate);
+// The row's keys grouped by frame, in time order. `frame_rate` > 0. Only
+// keys with t0 <= time <= t1 (found by binary search, so a view of a long
+// capture costs what it shows, not the whole clip).
+std::vector<RowKey> RowKeys(const core::Clip& clip, const DopeRow& row, float frame_rate,
+                            float t0 = -std::numeric_limits<float>::infinity(),
+                            float t1 = std::numeric_limits<float>::infinity());
+// The index range [first, last) of the keys of `curve` with t0 <= time <= t1.
+std::pair<int, int> KeysBetween(const core::Curve& curve, float t0, float t1);
 
 // ---- selection ---------------------------------------------------------------
 // Selections are lists of distinct KeyRefs, in no particular order.
 void SelectAdd(std::vector<core::KeyRef>& selection, std::span<const core::KeyRef> keys);
 void SelectRemove(std::vector<core::KeyRef>& selection, std::span<const core::KeyRef> keys);
 bool AllSelected(std::span<const core::KeyRef> selection, std::span<const core::KeyRef> keys);
+// A selection prepared for many lookups (a panel drawing thousands of keys
+// asks for each): sorted once, O(log n) per Contains.
+class SelectedSet {
+ public:
+  explicit SelectedSet(std::span<const core::KeyRef> selection);
+  bool Contains(core::KeyRef r) const;
+  bool empty() const { return sorted_.empty(); }
+
+ private:
+  std::vector<uint64_t> sorted_;  // channel << 32 | key
+};
 bool AnySelected(std::span<const core::KeyRef> selection, std::span<const core::KeyRef> keys);
 // Every key of every channel of the clip.
 std::vector<core::KeyRef> AllKeys(const core::Clip& clip);

@@ -57,6 +57,49 @@ ImU32 Dim(ImU32 c, int alpha) {
   return (c & 0x00FFFFFFu) | (static_cast<ImU32>(alpha) << 24);
 }
 
+// The curve's line across the view, from keys [first, last) (those in view
+// and one beyond each side). Sparse curves are sampled every 2 px, which
+// bezier and eased segments need. A dense one (more keys than half the
+// pixel columns: a capture seen whole) is drawn as what a pixel can show:
+// per pixel column the value where the column starts and the lowest and
+// highest key inside it, in time order, so no spike between samples is
+// lost and the cost is the keys in view plus the columns.
+std::vector<ImVec2> CurvePolyline(const CurveView& v, const core::Curve& curve, float scale,
+                                  int first, int last) {
+  auto point = [&](float t, float value) {
+    const glm::vec2 p = v.ToScreen(t, value * scale);
+    return ImVec2(p.x, std::clamp(p.y, v.lo.y - 4000.0f, v.hi.y + 4000.0f));
+  };
+  std::vector<ImVec2> pts;
+  const float width = v.hi.x - v.lo.x;
+  if (static_cast<float>(last - first) <= 0.5f * width) {
+    for (float x = v.lo.x; x <= v.hi.x + 2.0f; x += 2.0f) {
+      const float t = v.FromScreen({x, 0}).x;
+      pts.push_back(point(t, curve.Evaluate(t)));
+    }
+    return pts;
+  }
+  const int columns = static_cast<int>(width) + 2;
+  pts.reserve(3 * static_cast<size_t>(columns));
+  int k = first;
+  for (int i = 0; i <= columns; ++i) {
+    const float t_start = v.FromScreen({v.lo.x + static_cast<float>(i), 0}).x;
+    const float t_end = v.FromScreen({v.lo.x + static_cast<float>(i + 1), 0}).x;
+    pts.push_back(point(t_start, curve.Evaluate(t_start)));
+    int lo_k = -1, hi_k = -1;
+    for (; k < last && curve.key(k).time < t_end; ++k) {
+      if (curve.key(k).time < t_start) continue;
+      if (lo_k < 0 || curve.key(k).value < curve.key(lo_k).value) lo_k = k;
+      if (hi_k < 0 || curve.key(k).value > curve.key(hi_k).value) hi_k = k;
+    }
+    if (lo_k < 0) continue;
+    const int a = std::min(lo_k, hi_k), b = std::max(lo_k, hi_k);
+    pts.push_back(point(curve.key(a).time, curve.key(a).value));
+    if (b != a) pts.push_back(point(curve.key(b).time, curve.key(b).value));
+  }
+  return pts;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -267,6 +310,9 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
   }
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const CurveHit hover = HitTest(view_, shown, s.selected_keys, mouse, 6.0f);
+  const SelectedSet selection(s.selected_keys);
+  const float view_t0 = view_.FromScreen({view_.lo.x, 0}).x;
+  const float view_t1 = view_.FromScreen({view_.hi.x, 0}).x;
   for (int pass = 0; pass < 2; ++pass) {
     for (const Channel& c : channels) {
       if (!c.visible || c.shown.curve == nullptr) continue;
@@ -274,20 +320,24 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
       if (active != (pass == 1)) continue;
       const core::Curve* curve = drag_.Preview(c.shown.channel);
       if (curve == nullptr) curve = c.shown.curve;
-      std::vector<ImVec2> pts;
-      for (float x = view_.lo.x; x <= view_.hi.x + 2.0f; x += 2.0f) {
-        const float t = view_.FromScreen({x, 0}).x;
-        const glm::vec2 p = view_.ToScreen(t, curve->Evaluate(t) * c.shown.scale);
-        pts.push_back(ImVec2(p.x, std::clamp(p.y, view_.lo.y - 4000.0f, view_.hi.y + 4000.0f)));
-      }
+      // Keys in view (and one beyond each side, whose segments cross the edge).
+      const auto [in_first, in_last] = KeysBetween(*curve, view_t0, view_t1);
+      const int first = std::max(in_first - 1, 0);
+      const int last = std::min(in_last + 1, curve->KeyCount());
+      const std::vector<ImVec2> pts = CurvePolyline(view_, *curve, c.shown.scale, first, last);
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()),
                       active || active_channel < 0 ? c.colour : Dim(c.colour, 150), 0,
                       active ? 2.2f : 1.5f);
-      for (int k = 0; k < curve->KeyCount(); ++k) {
+      // Key marks thinned to one per pixel: a key landing on the pixel of the
+      // mark drawn before it is not drawn (unless it is selected).
+      glm::vec2 drawn(-1e9f);
+      for (int k = first; k < last; ++k) {
         const core::Key& key = curve->key(k);
         const core::KeyRef ref{c.shown.channel, k};
-        const bool selected = ContainsKey(s.selected_keys, ref);
+        const bool selected = selection.Contains(ref);
         const glm::vec2 p = view_.ToScreen(key.time, key.value * c.shown.scale);
+        if (!selected && std::abs(p.x - drawn.x) < 1.0f && std::abs(p.y - drawn.y) < 1.0f) continue;
+        drawn = p;
         const ImVec2 ip(p.x, p.y);
         if (selected) {
           for (bool left : {true, false}) {

@@ -359,16 +359,23 @@ void DopeSheet::DrawKeys(EditorState& s, const core::Clip& clip, const std::vect
     hover_keys = HitKeys(clip, rows, io.MousePos);
   }
   bool published_empty = false;
+  // Only the keys in view are looked at (a margin of a diamond each side), so
+  // a long capture costs what the panel shows.
+  const float view_t0 = axis_.ToTime(lo.x - 8.0f), view_t1 = axis_.ToTime(hi.x + 8.0f);
+  const SelectedSet selected(s.selected_keys);
   for (size_t r = 0; r < rows.size(); ++r) {
     const float y = rows_y0_ + r * row_h_;
     const DopeRow& row = rows[r];
     const float cy = y + 0.5f * row_h_;
     const bool visible = y + row_h_ >= lo.y && y <= hi.y;
-    const std::vector<RowKey> keys = RowKeys(clip, row, s.FrameRate());
+    if (!visible) continue;
+    if (DrawDenseRow(dl, clip, row, selected, lo, hi, cy, view_t0, view_t1)) continue;
+    const std::vector<RowKey> keys = RowKeys(clip, row, s.FrameRate(), view_t0, view_t1);
     if (visible && row.kind == DopeRowKind::kDof && row.channel >= 0) {
       // Holds: a bar between neighbouring keys of equal value, as Blender draws them.
       const core::Curve& curve = clip.channels[row.channel].curve;
-      for (int k = 0; k + 1 < curve.KeyCount(); ++k) {
+      const auto [first, last] = KeysBetween(curve, view_t0, view_t1);
+      for (int k = std::max(first - 1, 0); k + 1 < std::min(last + 1, curve.KeyCount()); ++k) {
         if (std::abs(curve.key(k).value - curve.key(k + 1).value) < 1e-5f) {
           dl->AddRectFilled(ImVec2(axis_.ToX(curve.key(k).time), cy - 3),
                             ImVec2(axis_.ToX(curve.key(k + 1).time), cy + 3),
@@ -378,8 +385,10 @@ void DopeSheet::DrawKeys(EditorState& s, const core::Clip& clip, const std::vect
     }
     for (size_t k = 0; k < keys.size(); ++k) {
       const ImVec2 c(std::round(axis_.ToX(keys[k].time)), std::round(cy));
-      const bool all = AllSelected(s.selected_keys, keys[k].keys);
-      const bool any = all || AnySelected(s.selected_keys, keys[k].keys);
+      size_t chosen = 0;
+      for (const core::KeyRef& ref : keys[k].keys) chosen += selected.Contains(ref) ? 1 : 0;
+      const bool all = chosen > 0 && chosen == keys[k].keys.size();
+      const bool any = chosen > 0;
       // A DOF row's anchor names the key index, a summary row's its column.
       const int index = row.summary() ? static_cast<int>(k) : keys[k].keys.front().key;
       if (visible) {
@@ -470,11 +479,52 @@ void DopeSheet::DrawKeys(EditorState& s, const core::Clip& clip, const std::vect
   }
 }
 
+// A row with more keys in view than half its pixel columns (a capture seen
+// whole) is drawn as what a pixel can show: one mark per pixel column that
+// holds keys, orange where any of them is selected; no per-key anchors or
+// tooltips (zoom in for those). Returns false, drawing nothing, for a row
+// sparse enough to draw key by key.
+bool DopeSheet::DrawDenseRow(ImDrawList* dl, const core::Clip& clip, const DopeRow& row,
+                             const SelectedSet& selected, ImVec2 lo, ImVec2 hi, float cy, float t0,
+                             float t1) const {
+  const int width = std::max(1, static_cast<int>(hi.x - lo.x) + 17);
+  size_t in_view = 0;
+  for (int c : row.channels) {
+    if (c < 0 || c >= static_cast<int>(clip.channels.size())) continue;
+    const auto [first, last] = KeysBetween(clip.channels[c].curve, t0, t1);
+    in_view += static_cast<size_t>(last - first);
+  }
+  if (in_view * 2 <= static_cast<size_t>(width)) return false;
+  // column[x]: 1 = keys, 2 = a selected key, over x in [lo.x - 8, hi.x + 8].
+  std::vector<uint8_t> column(static_cast<size_t>(width), 0);
+  for (int c : row.channels) {
+    if (c < 0 || c >= static_cast<int>(clip.channels.size())) continue;
+    const core::Curve& curve = clip.channels[c].curve;
+    const auto [first, last] = KeysBetween(curve, t0, t1);
+    for (int k = first; k < last; ++k) {
+      const int x = static_cast<int>(std::round(axis_.ToX(curve.key(k).time) - lo.x)) + 8;
+      if (x < 0 || x >= width) continue;
+      column[static_cast<size_t>(x)] |= selected.Contains({c, k}) ? 3 : 1;
+    }
+  }
+  // Marks closer than a pixel are one mark; runs of marks read as a band.
+  const float r = row.summary() ? 5.5f : 4.5f;
+  for (int x = 0; x < width; ++x) {
+    if (column[static_cast<size_t>(x)] == 0) continue;
+    const ImVec2 c(lo.x + static_cast<float>(x - 8), std::round(cy));
+    const bool sel = (column[static_cast<size_t>(x)] & 2) != 0;
+    Diamond(dl, c, r, sel ? kSelectedKey : IM_COL32(222, 222, 228, 255), kKeyOutline);
+  }
+  return true;
+}
+
 std::vector<core::KeyRef> DopeSheet::HitKeys(const core::Clip& clip,
                                              const std::vector<DopeRow>& rows, ImVec2 p) const {
   const int r = RowAt(p.y);
   if (r < 0 || r >= static_cast<int>(rows.size())) return {};
-  std::vector<RowKey> keys = RowKeys(clip, rows[r], axis_.rate);
+  std::vector<RowKey> keys =
+      RowKeys(clip, rows[r], axis_.rate, axis_.ToTime(p.x - kHitRadius - 1.0f),
+              axis_.ToTime(p.x + kHitRadius + 1.0f));
   float best = kHitRadius + 1.0f;
   const RowKey* hit = nullptr;
   for (const RowKey& k : keys) {

@@ -61,6 +61,9 @@ class DopeSheet {
   void ApplyScale(EditorState& s, float factor);
   // The keys of the row under screen y at the key column nearest x (within
   // a few pixels); empty when none.
+  bool DrawDenseRow(ImDrawList* dl, const core::Clip& clip, const DopeRow& row,
+                    const SelectedSet& selected, ImVec2 lo, ImVec2 hi, float cy, float t0,
+                    float t1) const;
   std::vector<core::KeyRef> HitKeys(const core::Clip& clip, const std::vector<DopeRow>& rows,
                                     ImVec2 p) const;
   int RowAt(float y) const;  // -1 outside the rows

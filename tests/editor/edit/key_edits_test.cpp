@@ -3,6 +3,7 @@
 // commands and the active key's frame / value / handle edits, each checked
 // against the project values and undone back to the exact previous project.
 #include "ui/edit/key_edits.h"
+#include "ui/edit/curve_geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -116,6 +117,35 @@ TEST(DopeRows, SummaryKeysAreTheUnionByFrame) {
   EXPECT_EQ(keys[1].keys, (std::vector<core::KeyRef>{{0, 1}}));
   EXPECT_EQ(keys[2].keys, (std::vector<core::KeyRef>{{0, 2}, {1, 1}}));
   EXPECT_FLOAT_EQ(keys[2].time, F(20));
+}
+
+TEST(DopeSheetRows, RowKeysInATimeWindowKeepOnlyThoseKeys) {
+  core::Project p = ArmProject();
+  const core::Clip& clip = p.clips[0];
+  std::vector<DopeRow> rows = BuildDopeRows(clip, p.SkeletonFor(clip), {}, -1);
+  // Frames 5..20 hold the columns at 10 and 20 (the window's ends included).
+  std::vector<RowKey> keys = RowKeys(clip, rows[0], kRate, F(5), F(20));
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys[0].keys, (std::vector<core::KeyRef>{{0, 1}}));
+  EXPECT_EQ(keys[1].keys, (std::vector<core::KeyRef>{{0, 2}, {1, 1}}));
+  EXPECT_TRUE(RowKeys(clip, rows[0], kRate, F(21), F(40)).empty());
+  const core::Curve& curve = clip.channels[0].curve;
+  EXPECT_EQ(KeysBetween(curve, F(5), F(20)), (std::pair<int, int>{1, 3}));
+  EXPECT_EQ(KeysBetween(curve, F(0), F(0)), (std::pair<int, int>{0, 1}));
+  EXPECT_EQ(KeysBetween(curve, F(30), F(40)), (std::pair<int, int>{3, 3}));
+}
+
+TEST(KeySelection, SelectedSetAnswersAsTheListDoes) {
+  const std::vector<core::KeyRef> sel = {{3, 7}, {0, 1}, {1, 0}, {0, 100000}};
+  const SelectedSet set(sel);
+  EXPECT_FALSE(set.empty());
+  for (int c = 0; c < 4; ++c) {
+    for (int k : {0, 1, 7, 100000}) {
+      EXPECT_EQ(set.Contains({c, k}), ContainsKey(sel, {c, k})) << c << " " << k;
+    }
+  }
+  EXPECT_TRUE(SelectedSet({}).empty());
+  EXPECT_FALSE(SelectedSet({}).Contains({0, 0}));
 }
 
 TEST(KeySelection, BoxAddRemoveAndAll) {
