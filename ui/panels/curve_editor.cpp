@@ -329,8 +329,11 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
                       active || active_channel < 0 ? c.colour : Dim(c.colour, 150), 0,
                       active ? 2.2f : 1.5f);
       // Key marks thinned to one per pixel: a key landing on the pixel of the
-      // mark drawn before it is not drawn (unless it is selected).
+      // mark drawn before it is not drawn (unless it is selected). On a dense
+      // curve (a key per pixel or closer) a diamond per key would bury the
+      // line, so unselected keys are a 2 px dot in the curve's colour.
       glm::vec2 drawn(-1e9f);
+      const bool dense = static_cast<float>(in_last - in_first) > 0.25f * (view_.hi.x - view_.lo.x);
       for (int k = first; k < last; ++k) {
         const core::Key& key = curve->key(k);
         const core::KeyRef ref{c.shown.channel, k};
@@ -356,6 +359,11 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
           }
         }
         const bool hot = hover.part == CurvePart::kKey && hover.ref == ref;
+        if (dense && !selected && !hot) {
+          dl->AddRectFilled(ImVec2(ip.x - 1, ip.y - 1), ImVec2(ip.x + 1, ip.y + 1), c.colour);
+          PublishAnchor(s, "curve.key:" + c.name + ":" + std::to_string(k), ip);
+          continue;
+        }
         const float r = hot ? 5.0f : 4.0f;
         // Keys are diamonds, as in Blender; selected ones orange.
         dl->AddQuadFilled(ImVec2(ip.x, ip.y - r - 1), ImVec2(ip.x + r + 1, ip.y),

@@ -507,13 +507,38 @@ bool DopeSheet::DrawDenseRow(ImDrawList* dl, const core::Clip& clip, const DopeR
       column[static_cast<size_t>(x)] |= selected.Contains({c, k}) ? 3 : 1;
     }
   }
-  // Marks closer than a pixel are one mark; runs of marks read as a band.
+  // Keys a few pixels apart or closer (a key per frame) read as a band, as
+  // the diamonds of one would merge: a bar per run of marked columns (gaps
+  // up to 3 px bridged), orange over the selected columns; a lone key keeps
+  // its diamond.
   const float r = row.summary() ? 5.5f : 4.5f;
-  for (int x = 0; x < width; ++x) {
-    if (column[static_cast<size_t>(x)] == 0) continue;
-    const ImVec2 c(lo.x + static_cast<float>(x - 8), std::round(cy));
-    const bool sel = (column[static_cast<size_t>(x)] & 2) != 0;
-    Diamond(dl, c, r, sel ? kSelectedKey : IM_COL32(222, 222, 228, 255), kKeyOutline);
+  const ImU32 fill = IM_COL32(222, 222, 228, 255);
+  const float y = std::round(cy);
+  int x = 0;
+  while (x < width) {
+    if (column[static_cast<size_t>(x)] == 0) {
+      ++x;
+      continue;
+    }
+    int end = x;  // last marked column of the run
+    for (int n = x + 1; n < width && n <= end + 3; ++n) {
+      if (column[static_cast<size_t>(n)] != 0) end = n;
+    }
+    const float x0 = lo.x + static_cast<float>(x - 8), x1 = lo.x + static_cast<float>(end - 8);
+    if (end == x) {
+      Diamond(dl, ImVec2(x0, y), r, (column[static_cast<size_t>(x)] & 2) ? kSelectedKey : fill,
+              kKeyOutline);
+    } else {
+      dl->AddRectFilled(ImVec2(x0 - 1, y - 3), ImVec2(x1 + 1, y + 3), kKeyOutline, 2.0f);
+      dl->AddRectFilled(ImVec2(x0, y - 2), ImVec2(x1, y + 2), fill, 1.0f);
+      for (int n = x; n <= end; ++n) {
+        if (column[static_cast<size_t>(n)] & 2) {
+          const float xs = lo.x + static_cast<float>(n - 8);
+          dl->AddRectFilled(ImVec2(xs - 0.5f, y - 3), ImVec2(xs + 0.5f, y + 3), kSelectedKey);
+        }
+      }
+    }
+    x = end + 1;
   }
   return true;
 }
