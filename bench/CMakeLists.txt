@@ -73,6 +73,12 @@ if(TARGET kinevo_learn)
   endif()
 endif()
 
+# capture_bench: the demo with the CMU jump (tests/data) and an hour of
+# capture: load, save and the autosave's copy (issue 17).
+if(TARGET capture_bench)
+  target_compile_definitions(capture_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # io_bench: reads the CMU capture from tests/data; Assimp (libassimp-dev) is
 # the peer for BVH import when installed.
 if(TARGET io_bench)
