@@ -465,40 +465,8 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   }
 }
 
-// Version 2: a channel holds either "keys" (objects) or a "block" (a base64
-// string of plain linear keys, sample_block.h), never both.
-void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, float frame_rate) {
-  const bool binary = version >= 2 && r.ok() && v && v->value().is_object() && v->Has("block");
-  if (binary && v->Has("keys")) {
-    r.Fail(v->Find("keys"), "a channel has either \"keys\" or a \"block\", not both");
-    return;
-  }
-  if (!r.Object(v, {"target", "kind", "extrapolation", binary ? "block" : "keys"})) return;
-  channel.target = r.StringAt(v, "target");
-  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
-  const Extrapolation extrapolation =
-      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
-  if (binary) {
-    const At block_at = r.Field(v, "block");
-    const std::string block = r.String(block_at);
-    if (!r.ok()) return;
-    std::vector<Key> keys;
-    std::string problem;
-    if (!DecodeBlock(block, frame_rate, kMaxKeys, &keys, &problem)) {
-      r.Fail(block_at, problem);
-      return;
-    }
-    const size_t n = keys.size();
-    channel.curve = Curve(std::move(keys));
-    channel.curve.set_extrapolation(extrapolation);
-    if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
-      r.Fail(block_at, "keys too close in time merged into one (" + std::to_string(n) +
-                           " keys became " + std::to_string(channel.curve.KeyCount()) +
-                           "); keys must lie more than 1e-6 s apart");
-    }
-    return;
-  }
-  const At keys_at = r.Field(v, "keys");
+// "keys": the key objects, in order; empty after noting an error.
+std::vector<Key> ReadKeyObjects(JsonReader& r, const At& keys_at) {
   const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
   std::vector<Key> keys;
   keys.reserve(n);
@@ -506,7 +474,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, floa
     const At e = r.Element(keys_at, i);
     if (!r.Object(e, {"time", "value", "interpolation", "easing", "left_type", "left_handle",
                       "right_type", "right_handle"})) {
-      return;
+      return {};
     }
     Key k;
     const At time_at = r.Field(e, "time");
@@ -535,7 +503,41 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, floa
     k.right_handle = r.Vec2(r.Field(e, "right_handle"));
     keys.push_back(k);
   }
+  if (!r.ok()) return {};
+  return keys;
+}
+
+// "block" (version 2): the keys of a binary block (sample_block.h); empty
+// after noting an error.
+std::vector<Key> ReadBlock(JsonReader& r, const At& block_at, float frame_rate) {
+  const std::string block = r.String(block_at);
+  if (!r.ok()) return {};
+  std::vector<Key> keys;
+  std::string problem;
+  if (!DecodeBlock(block, frame_rate, kMaxKeys, &keys, &problem)) {
+    r.Fail(block_at, problem);
+    return {};
+  }
+  return keys;
+}
+
+// Version 2: a channel holds either "keys" (objects) or a "block" (a base64
+// string of plain linear keys, sample_block.h), never both.
+void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, float frame_rate) {
+  const bool binary = version >= 2 && r.ok() && v && v->value().is_object() && v->Has("block");
+  if (binary && v->Has("keys")) {
+    r.Fail(v->Find("keys"), "a channel has either \"keys\" or a \"block\", not both");
+    return;
+  }
+  if (!r.Object(v, {"target", "kind", "extrapolation", binary ? "block" : "keys"})) return;
+  channel.target = r.StringAt(v, "target");
+  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
+  const Extrapolation extrapolation =
+      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
+  const At keys_at = r.Field(v, binary ? "block" : "keys");
+  std::vector<Key> keys = binary ? ReadBlock(r, keys_at, frame_rate) : ReadKeyObjects(r, keys_at);
   if (!r.ok()) return;
+  const size_t n = keys.size();
   // The curve recalculates handles, which every in-memory curve has already
   // had done (RecalculateHandles is idempotent), so saved handles come back
   // exactly; hand-edited ones are normalised the way the editor would.

@@ -392,6 +392,27 @@ void WriteScene(JsonWriter& w, const Scene& scene) {
   w.EndObject();
 }
 
+// "keys": one inline object per key.
+void WriteKeys(JsonWriter& w, const Curve& curve) {
+  w.Key("keys");
+  w.BeginArray();
+  for (const Key& k : curve.keys()) {
+    // Every field is written, whatever the interpolation, so that a key
+    // reads back equal (Key::operator== compares them all).
+    w.BeginObject(Layout::kInline);
+    w.Field("time", k.time);
+    w.Field("value", k.value);
+    w.Field("interpolation", NameOf(kInterpolations, k.interpolation));
+    w.Field("easing", EasingName(k.easing));
+    w.Field("left_type", NameOf(kHandleTypes, k.left_type));
+    WriteVec2(w, "left_handle", k.left_handle);
+    w.Field("right_type", NameOf(kHandleTypes, k.right_type));
+    WriteVec2(w, "right_handle", k.right_handle);
+    w.EndObject();
+  }
+  w.EndArray();
+}
+
 void WriteClip(JsonWriter& w, const Clip& clip) {
   w.BeginObject();
   w.Field("name", clip.name);
@@ -410,26 +431,9 @@ void WriteClip(JsonWriter& w, const Clip& clip) {
     if (const BlockKind block = BlockKindOf(ch.curve, clip.frame_rate); block != BlockKind::kNone) {
       // A capture's plain linear keys, as binary (sample_block.h).
       w.Field("block", EncodeBlock(ch.curve, block));
-      w.EndObject();
-      continue;
+    } else {
+      WriteKeys(w, ch.curve);
     }
-    w.Key("keys");
-    w.BeginArray();
-    for (const Key& k : ch.curve.keys()) {
-      // Every field is written, whatever the interpolation, so that a key
-      // reads back equal (Key::operator== compares them all).
-      w.BeginObject(Layout::kInline);
-      w.Field("time", k.time);
-      w.Field("value", k.value);
-      w.Field("interpolation", NameOf(kInterpolations, k.interpolation));
-      w.Field("easing", EasingName(k.easing));
-      w.Field("left_type", NameOf(kHandleTypes, k.left_type));
-      WriteVec2(w, "left_handle", k.left_handle);
-      w.Field("right_type", NameOf(kHandleTypes, k.right_type));
-      WriteVec2(w, "right_handle", k.right_handle);
-      w.EndObject();
-    }
-    w.EndArray();
     w.EndObject();
   }
   w.EndArray();
