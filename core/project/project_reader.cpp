@@ -26,6 +26,7 @@
 #include "core/base/json_reader.h"
 #include "core/project/project_format.h"
 #include "core/project/project_io.h"
+#include "core/project/sample_block.h"
 #include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core::project_format {
@@ -464,13 +465,8 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   }
 }
 
-void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
-  if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
-  channel.target = r.StringAt(v, "target");
-  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
-  const Extrapolation extrapolation =
-      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
-  const At keys_at = r.Field(v, "keys");
+// "keys": the key objects, in order; empty after noting an error.
+std::vector<Key> ReadKeyObjects(JsonReader& r, const At& keys_at) {
   const size_t n = r.Array(keys_at, kMaxKeys, "keys per channel");
   std::vector<Key> keys;
   keys.reserve(n);
@@ -478,7 +474,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
     const At e = r.Element(keys_at, i);
     if (!r.Object(e, {"time", "value", "interpolation", "easing", "left_type", "left_handle",
                       "right_type", "right_handle"})) {
-      return;
+      return {};
     }
     Key k;
     const At time_at = r.Field(e, "time");
@@ -507,7 +503,41 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
     k.right_handle = r.Vec2(r.Field(e, "right_handle"));
     keys.push_back(k);
   }
+  if (!r.ok()) return {};
+  return keys;
+}
+
+// "block" (version 2): the keys of a binary block (sample_block.h); empty
+// after noting an error.
+std::vector<Key> ReadBlock(JsonReader& r, const At& block_at, float frame_rate) {
+  const std::string block = r.String(block_at);
+  if (!r.ok()) return {};
+  std::vector<Key> keys;
+  std::string problem;
+  if (!DecodeBlock(block, frame_rate, kMaxKeys, &keys, &problem)) {
+    r.Fail(block_at, problem);
+    return {};
+  }
+  return keys;
+}
+
+// Version 2: a channel holds either "keys" (objects) or a "block" (a base64
+// string of plain linear keys, sample_block.h), never both.
+void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, float frame_rate) {
+  const bool binary = version >= 2 && r.ok() && v && v->value().is_object() && v->Has("block");
+  if (binary && v->Has("keys")) {
+    r.Fail(v->Find("keys"), "a channel has either \"keys\" or a \"block\", not both");
+    return;
+  }
+  if (!r.Object(v, {"target", "kind", "extrapolation", binary ? "block" : "keys"})) return;
+  channel.target = r.StringAt(v, "target");
+  channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
+  const Extrapolation extrapolation =
+      r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
+  const At keys_at = r.Field(v, binary ? "block" : "keys");
+  std::vector<Key> keys = binary ? ReadBlock(r, keys_at, frame_rate) : ReadKeyObjects(r, keys_at);
   if (!r.ok()) return;
+  const size_t n = keys.size();
   // The curve recalculates handles, which every in-memory curve has already
   // had done (RecalculateHandles is idempotent), so saved handles come back
   // exactly; hand-edited ones are normalised the way the editor would.
@@ -520,7 +550,7 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
   }
 }
 
-void ReadClip(JsonReader& r, const At& v, Clip& clip) {
+void ReadClip(JsonReader& r, const At& v, Clip& clip, int version) {
   if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "label", "channels"})) {
     return;
   }
@@ -533,7 +563,9 @@ void ReadClip(JsonReader& r, const At& v, Clip& clip) {
   const At channels = r.Field(v, "channels");
   const size_t n = r.Array(channels, kMaxChannels, "channels per clip");
   clip.channels.resize(n);
-  for (size_t i = 0; i < n && r.ok(); ++i) ReadChannel(r, r.Element(channels, i), clip.channels[i]);
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    ReadChannel(r, r.Element(channels, i), clip.channels[i], version, clip.frame_rate);
+  }
 }
 
 void ReadTimeline(JsonReader& r, const At& v, Timeline& tl) {
@@ -593,9 +625,9 @@ void ReadExtensions(JsonReader& r, const At& root, std::map<std::string, std::st
   }
 }
 
-// Format version 1. A later version adds a reader for itself and migrates
-// older documents up to it here.
-void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
+// Format versions 1 and 2 (2 = 1 plus binary channels, "block"). A later
+// version adds a reader for itself and migrates older documents up to it here.
+void ReadProject(JsonReader& r, const At& root, Project& project, int version) {
   if (!r.Object(root, {"format", "version", "name", "scene", "clips", "timeline", "extensions"})) {
     return;
   }
@@ -604,7 +636,8 @@ void ReadProjectV1(JsonReader& r, const At& root, Project& project) {
   const At clips = r.Field(root, "clips");
   const size_t n = r.Array(clips, kMaxClips, "clips");
   project.clips.resize(n);
-  for (size_t i = 0; i < n && r.ok(); ++i) ReadClip(r, r.Element(clips, i), project.clips[i]);
+  for (size_t i = 0; i < n && r.ok(); ++i)
+    ReadClip(r, r.Element(clips, i), project.clips[i], version);
   ReadTimeline(r, r.Field(root, "timeline"), project.timeline);
   ReadExtensions(r, root, project.extensions);
 }
@@ -684,7 +717,7 @@ Expected<Project> ParseProject(std::string_view text, const std::string& source)
   }
 
   Project project;
-  ReadProjectV1(r, root, project);
+  ReadProject(r, root, project, version);
   if (!r.ok()) return r.error();
   if (Status s = project.Validate(); !s) return Status::Error(source + ": " + s.message());
   return project;
