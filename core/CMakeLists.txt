@@ -4,3 +4,7 @@ file(GLOB_RECURSE KINEVO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_library(kinevo_core STATIC ${KINEVO_CORE_SOURCES})
 target_include_directories(kinevo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinevo_core PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads)
+# FBX / Collada / DirectX import (core/io/assimp): Debian's libassimp-dev,
+# private so nothing above core sees Assimp's headers.
+find_package(assimp REQUIRED)
+target_link_libraries(kinevo_core PRIVATE assimp::assimp)

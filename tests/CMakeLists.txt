@@ -43,6 +43,10 @@ function(kinevo_add_tests module libs)
 endfunction()
 
 kinevo_add_tests(core kinevo_core)
+# The Assimp importer's test checks its FK against Assimp's own node
+# transforms, so it reads the files through Assimp too.
+find_package(assimp REQUIRED)
+target_link_libraries(core_assimp_import_test PRIVATE assimp::assimp)
 if(TARGET kinevo_assets)
   kinevo_add_tests(assets "kinevo_core;kinevo_assets")
 endif()

@@ -5,22 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/io/bvh/bvh_import.h"
-#include "core/io/gltf/gltf_import.h"
+#include "core/io/motion_file.h"
 
 namespace kinevo::learn {
 
 namespace {
-
-bool EndsWithNoCase(const std::string& s, std::string_view suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (size_t i = 0; i < suffix.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) {
-      return false;
-    }
-  }
-  return true;
-}
 
 std::string Seconds(double t) {
   char buf[32];
@@ -56,8 +45,7 @@ core::Expected<std::vector<NamedMotion>> LoadCaptureMotions(const std::string& p
                                                             const core::Skeleton& target,
                                                             const std::string& target_name,
                                                             const core::JointMap& map) {
-  core::Expected<core::ImportResult> imported =
-      EndsWithNoCase(path, ".bvh") ? core::ImportBvh(path) : core::ImportGltf(path);
+  core::Expected<core::ImportResult> imported = core::ImportMotionFile(path);
   if (!imported.ok()) return imported.status();
   if (imported->clips.empty()) return core::Status::Error(path + ": holds no animation");
   std::vector<NamedMotion> motions;

@@ -28,8 +28,8 @@ struct NamedMotion {
 // the humanoid's "l_thigh"; the default map only knows capture names).
 core::JointMap JointMapByName(const core::Skeleton& source, const core::Skeleton& target);
 
-// Reads a BVH file (".bvh", case-insensitive) or a glTF / GLB file
-// (anything else) and retargets every clip onto `target` (core/io/retarget)
+// Reads any file core::ImportMotionFile reads (BVH, glTF / GLB, FBX,
+// Collada, ...) and retargets every clip onto `target` (core/io/retarget)
 // by `map`, or by JointMapByName when `map` is empty, then bakes it
 // against `target`. Errors name the file (and its line or JSON path, from
 // the importer).

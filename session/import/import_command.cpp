@@ -6,8 +6,7 @@
 #include <optional>
 #include <set>
 
-#include "core/io/bvh/bvh_import.h"
-#include "core/io/gltf/gltf_import.h"
+#include "core/io/motion_file.h"
 #include "core/io/retarget/rig_map.h"
 #include "core/base/unique_name.h"
 
@@ -46,16 +45,6 @@ class AddCharacter : public core::Command {
   core::Scene before_;
 };
 
-// Whether `file` ends in `extension` (lower case), ignoring case in `file`.
-bool HasExtension(const std::string& file, const std::string& extension) {
-  if (file.size() <= extension.size()) return false;
-  const size_t start = file.size() - extension.size();
-  for (size_t i = 0; i < extension.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(file[start + i])) != extension[i]) return false;
-  }
-  return true;
-}
-
 std::string FileName(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
@@ -70,11 +59,7 @@ std::unique_ptr<core::Command> AddCharacterCommand(
 namespace {
 
 core::Expected<core::ImportResult> ImportFile(const std::string& file) {
-  return HasExtension(file, ".bvh") ? core::ImportBvh(file)
-         : HasExtension(file, ".gltf") || HasExtension(file, ".glb")
-             ? core::ImportGltf(file)
-             : core::Expected<core::ImportResult>(core::Status::Error(
-                   file + ": unknown file type (expected .gltf, .glb or .bvh)"));
+  return core::ImportMotionFile(file);
 }
 
 // The automatic map with `overrides` laid over it; when the rig is refused,

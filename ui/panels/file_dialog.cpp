@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "imgui.h"
+#include "core/io/motion_file.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -59,7 +60,7 @@ std::string TypesText(FileDialogMode mode) {
 
 const std::vector<std::string>& FileDialogExtensions(FileDialogMode mode) {
   static const std::vector<std::string> kProject = {".kinevo"};
-  static const std::vector<std::string> kImport = {".gltf", ".glb", ".bvh"};
+  const std::vector<std::string>& kImport = core::MotionFileExtensions();
   static const std::vector<std::string> kExport = {".glb", ".gltf"};
   static const std::vector<std::string> kRender = {".png", ".exr"};
   switch (mode) {
