@@ -168,7 +168,7 @@ int RunImportCommand(Args args) {
                   "unexpected argument '" + std::string(a) + "' (see 'kinevo-cli help import')");
     }
   }
-  if (input.empty()) return Fail("import", "missing FILE (.gltf, .glb or .bvh)");
+  if (input.empty()) return Fail("import", "missing FILE (.gltf, .glb, .bvh, .fbx, .dae, ...)");
   if (out.empty()) return Fail("import", "missing -o OUT.kinevo");
   if (!map_path.empty() && retarget.empty())
     return Fail("import", "--map needs --retarget CHARACTER");

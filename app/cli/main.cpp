@@ -99,7 +99,7 @@ constexpr Subcommand kSubcommands[] = {
     {"import",
      "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json] [--write-map MAP.json]] -o "
      "OUT.kinevo",
-     "import glTF / GLB skins and animations, or a BVH capture",
+     "import glTF / GLB, BVH, FBX, Collada or DirectX characters and animations",
      "Adds the file's characters and clips to PROJECT (or to a new project) and\n"
      "saves the result to OUT. With --retarget, the clips are retargeted onto the\n"
      "project's CHARACTER instead of adding the source skeleton, by the automatic\n"
@@ -149,10 +149,13 @@ constexpr Subcommand kSubcommands[] = {
      "  --no-augment          ignore the dataset's \"augment\" settings\n"
      "  --quiet               no per-epoch rows",
      kinevo::app::RunTrainCommand},
-    {"classify", "MODEL CLIP... [--character PROJECT:NAME] [--start S] [--end S]",
+    {"classify", "MODEL CLIP... [--character PROJECT:NAME] [--start S] [--end S] [--segments]",
      "recognise motions with a trained classifier",
      "Prints each CLIP's whole-motion label and the probability of every label, then\n"
-     "each section's. CLIP is a BVH or glTF file (retargeted onto the model's\n"
+     "each section's. --segments labels a long capture over time instead: windows of\n"
+     "--window S seconds (default 2) every --hop S (default 0.25), merged into ranges\n"
+     "(\"0.00-3.20 s walk (0.91)\"; ranges under --min-segment S, default 0.5, join a\n"
+     "neighbour). CLIP is a BVH, glTF, FBX or Collada file (retargeted onto the model's\n"
      "character by the default joint map, or --map MAP.json), PROJECT.kinevo:CLIP,\n"
      "or PROJECT.kinevo (all its clips). --start / --end cut a window (seconds).\n"
      "--character PROJECT:NAME gives the skeleton when the model's is not bundled.",

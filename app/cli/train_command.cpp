@@ -13,6 +13,7 @@
 #include "learn/classifier/dataset.h"
 #include "learn/classifier/motion_classifier.h"
 #include "learn/classifier/motion_source.h"
+#include "learn/classifier/segments.h"
 #include "session/learning/classifier_setup.h"
 #include "session/learning/project_training.h"
 
@@ -341,6 +342,8 @@ int RunClassifyCommand(Args args) {
   std::vector<std::string> clips;
   double start = 0.0, end = -1.0;
   bool windowed = false;
+  bool segments = false;
+  learn::SegmentOptions segment_options;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -355,6 +358,15 @@ int RunClassifyCommand(Args args) {
       }
       (a == "--start" ? start : end) = x;
       windowed = true;
+    } else if (a == "--segments") {
+      segments = true;
+    } else if ((a == "--window" || a == "--hop" || a == "--min-segment") && has_value) {
+      double x = 0;
+      if (!ParseDouble(args[++i], &x)) return Fail(kSelf, std::string(a) + ": expected seconds");
+      (a == "--window" ? segment_options.window
+       : a == "--hop"  ? segment_options.hop
+                       : segment_options.min_segment) = x;
+      segments = true;
     } else if (!a.empty() && a[0] != '-') {
       (model_path.empty() ? model_path : clips.emplace_back()) = std::string(a);
     } else {
@@ -365,6 +377,8 @@ int RunClassifyCommand(Args args) {
   if (model_path.empty() || clips.empty()) {
     return Fail(kSelf, "needs MODEL and at least one CLIP (see 'kinevo-cli help classify')");
   }
+  if (core::Status s = segment_options.Validate(); segments && !s.ok())
+    return Fail(kSelf, s.message());
   auto classifier = learn::LoadClassifier(model_path);
   if (!classifier.ok()) return Fail(kSelf, classifier.message());
   if (!classifier->trained()) return Fail(kSelf, model_path + ": the model is not trained");
@@ -396,6 +410,15 @@ int RunClassifyCommand(Args args) {
           std::snprintf(buf, sizeof(buf), "%.3f s]", end);
           name += buf;
         }
+      }
+      if (segments) {
+        auto segmented = learn::SegmentMotion(*classifier, motion.clip, segment_options);
+        if (!segmented.ok()) return Fail(kSelf, name + ": " + segmented.message());
+        std::printf("%s: %zu segment%s (windows of %.2f s every %.2f s)\n", name.c_str(),
+                    segmented->segments.size(), segmented->segments.size() == 1 ? "" : "s",
+                    segment_options.window, segment_options.hop);
+        std::printf("%s", learn::FormatSegments(segmented->segments).c_str());
+        continue;
       }
       auto result = classifier->Classify(motion.clip);
       if (!result.ok()) return Fail(kSelf, name + ": " + result.message());

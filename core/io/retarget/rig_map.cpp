@@ -140,7 +140,10 @@ NameInfo ClassifyName(std::string_view name) {
   }
   if (Contains(joined, "finger") || Contains(joined, "thumb") || Contains(joined, "index") ||
       Contains(joined, "pinky") || Contains(joined, "twist") || Contains(joined, "facial") ||
-      Contains(joined, "bigtoe")) {
+      Contains(joined, "bigtoe") || Contains(joined, "tail") || Contains(joined, "hair") ||
+      Contains(joined, "mouth")) {
+    // Tails and hair: BCN_Epileptic's ponytail "B_PTail1..3" leaves the neck
+    // and is longer than its head, so the hierarchy would take it for one.
     info.helper = true;
   }
   info.words = joined;
@@ -443,8 +446,12 @@ Expected<RigRoles> FindRigRoles(const Skeleton& skeleton) {
       "; give a joint map by hand (kinevo-cli import --retarget CHARACTER --map MAP.json, "
       "{\"target joint\": \"source joint\", ...}, or the Import dialog's table)";
 
-  // Two hips: two joints named as hips, neither above the other (two
-  // characters in one file, or a rig we cannot tell apart).
+  // Two hips: two joints named as hips, neither above the other and not
+  // parted below a third one named as hips (two characters in one file, or
+  // a rig we cannot tell apart). A pelvis split into a lower part that
+  // carries the legs and an upper part that carries the spine, both under a
+  // root pelvis (DirectX's BCN_Epileptic: B_Root_Pelvis_L -> B_LowerPelvis,
+  // B_Root_Pelvis_T), is one pair of hips.
   std::vector<int> named_hips;
   for (int j = 0; j < n; ++j) {
     if (rig.kept[j] && rig.names[j].part == Part::kHips) named_hips.push_back(j);
@@ -452,7 +459,13 @@ Expected<RigRoles> FindRigRoles(const Skeleton& skeleton) {
   for (size_t a = 0; a < named_hips.size(); ++a) {
     for (size_t b = a + 1; b < named_hips.size(); ++b) {
       const int ja = named_hips[a], jb = named_hips[b];
-      if (!rig.IsAncestor(ja, jb) && !rig.IsAncestor(jb, ja)) {
+      int common = skeleton.joint(ja).parent;
+      while (common >= 0 && !rig.IsAncestor(common, jb)) common = skeleton.joint(common).parent;
+      // The root pelvis may carry a side-like letter ("B_Root_Pelvis_L":
+      // the legs' pelvis), so its words decide, not its part.
+      const bool one_pelvis = common >= 0 && (rig.names[common].part == Part::kHips ||
+                                              Contains(rig.names[common].words, "pelvis"));
+      if (!rig.IsAncestor(ja, jb) && !rig.IsAncestor(jb, ja) && !one_pelvis) {
         return Status::Error("two hips: '" + rig.Name(ja) + "' and '" + rig.Name(jb) +
                              "', neither above the other (two characters in one file?)" + how);
       }
