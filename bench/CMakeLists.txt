@@ -102,3 +102,13 @@ if(TARGET editor_frame_bench)
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(editor_frame_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# segments_bench: a 60 s capture labelled over time (learn/classifier/segments).
+if(TARGET segments_bench)
+  if(TARGET kinevo_learn)
+    target_link_libraries(segments_bench PRIVATE kinevo_learn)
+    target_compile_definitions(segments_bench PRIVATE KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    set_target_properties(segments_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endif()
