@@ -10,6 +10,7 @@
 #include "app/cli/cli_args.h"
 #include "core/io/retarget/retarget.h"
 #include "core/project/project_io.h"
+#include "core/skeleton/foot_skate.h"
 #include "learn/classifier/dataset.h"
 #include "learn/classifier/motion_classifier.h"
 #include "learn/classifier/motion_source.h"
@@ -418,6 +419,14 @@ int RunClassifyCommand(Args args) {
                     segmented->segments.size(), segmented->segments.size() == 1 ? "" : "s",
                     segment_options.window, segment_options.hop);
         std::printf("%s", learn::FormatSegments(segmented->segments).c_str());
+        // How well the retargeted feet stay planted (docs/CAPTURES.md).
+        for (const char* foot : {"l_ankle", "r_ankle"}) {
+          auto skate = core::MeasureFootSkate(target->skeleton, motion.clip, foot);
+          if (skate.ok()) {
+            std::printf("foot skate %s: %.3f m/s while in contact (%.0f %% of frames)\n", foot,
+                        skate->speed, 100.0 * skate->contact_fraction);
+          }
+        }
         continue;
       }
       auto result = classifier->Classify(motion.clip);
