@@ -78,7 +78,7 @@ function(kinevo_add_fuzz_replay target libs)
                    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
   set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
-foreach(target gltf_fuzz glb_fuzz bvh_fuzz project_fuzz joint_map_fuzz)
+foreach(target gltf_fuzz glb_fuzz bvh_fuzz project_fuzz joint_map_fuzz assimp_fuzz)
   kinevo_add_fuzz_replay(${target} kinevo_core)
 endforeach()
 if(TARGET kinevo_learn)
@@ -237,6 +237,16 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_learn
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/learn_test.cmake)
   set_tests_properties(ui.learn PROPERTIES LABELS ui TIMEOUT 300)
+  # The timeline's label track: a capture's recognised ranges under the classifier.
+  add_test(NAME ui.label_track
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo> -DKINEVO_CLI=$<TARGET_FILE:kinevo-cli>
+                   -DDEMO=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DCAPTURE=${KINEVO_TEST_DATA_DIR}/bvh/cmu/cmu-max_131_01_start_walk_stop.bvh
+                   -DMODEL=${KINEVO_TEST_DATA_DIR}/captures/standard_model.json
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/label_track.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_label_track
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/label_track_test.cmake)
+  set_tests_properties(ui.label_track PROPERTIES LABELS ui TIMEOUT 300)
   # Evolve > Teach classifier...: the ranked tiles become labelled clips and train the classifier.
   add_test(NAME ui.teach
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (one per file format the project reads: glTF,
-# GLB, BVH, project files, joint maps, classifier models and datasets, MoGen
+# GLB, BVH, FBX / Collada (Assimp), project files, joint maps, classifier models and datasets, MoGen
 # memories, evolution documents, preferences) with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer. tests/fuzz/run_fuzzers.sh
 # builds them with this script and runs each for a fixed time.
@@ -32,6 +32,7 @@ core_sources=(
   "$root"/core/io/gltf/{gltf_import,gltf_import_read,gltf_import_sampling,gltf_source}.cpp
   "$root"/core/io/gltf/{key_reduction,tiny_gltf_impl}.cpp
   "$root"/core/io/bvh/*.cpp "$root"/core/io/retarget/*.cpp
+  "$root"/core/io/assimp/*.cpp "$root"/core/io/motion_file.cpp
   "$root"/core/base/atomic_file.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
   "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
   "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp
@@ -50,7 +51,9 @@ upper_sources=(
 source "$root/tests/fuzz/targets.sh"
 targets=("${fuzz_targets[@]}")
 export FUZZ_FLAGS="$FUZZ_FLAGS $(pkg-config --cflags kissfft-float eigen3)"
-libs="$(pkg-config --libs kissfft-float) -lpthread"
+# Assimp (libassimp-dev) is not instrumented: the targets fuzz Kinevo's
+# handling of what it returns, and Assimp's own parsing as far as ASan sees it.
+libs="$(pkg-config --libs kissfft-float) -lassimp -lpthread"
 
 # The newest header of the reached modules: a change to one rebuilds every object.
 newest_header="$(find "$root/core" "$root/learn" "$root/session" "$root/evolve" "$root/ui/preferences.h" "$root/ui/view/view_options.h" -name '*.h' \

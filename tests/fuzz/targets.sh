@@ -4,8 +4,8 @@
 # file of each format: longer inputs only cost time (docs/FUZZING.md).
 # shellcheck disable=SC2034  # used by the scripts that source this file
 fuzz_targets=(gltf_fuzz glb_fuzz bvh_fuzz project_fuzz joint_map_fuzz classifier_fuzz dataset_fuzz
-  mogen_memory_fuzz evolution_fuzz preferences_fuzz)
+  mogen_memory_fuzz evolution_fuzz preferences_fuzz assimp_fuzz)
 declare -A fuzz_max_len=(
   [gltf_fuzz]=65536 [glb_fuzz]=16384 [bvh_fuzz]=16384 [project_fuzz]=65536 [joint_map_fuzz]=4096
   [classifier_fuzz]=16384 [dataset_fuzz]=8192 [mogen_memory_fuzz]=16384 [evolution_fuzz]=16384
-  [preferences_fuzz]=4096)
+  [preferences_fuzz]=4096 [assimp_fuzz]=131072)

@@ -37,6 +37,8 @@ class DopeSheet {
  public:
   // Draws into the remaining content region of the current window.
   void Draw(EditorState& s);
+  // The time axis of the last Draw (the label track above the ruler follows it).
+  const TimeAxis& axis() const { return axis_; }
 
   // For scripts and tests: what was copied last.
   const KeyClipboard& clipboard() const { return clipboard_; }

@@ -1,5 +1,8 @@
 #include "ui/panels/timeline_panel.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -17,6 +20,12 @@ void TimelinePanel::DrawTransport(EditorState& s) {
   if (ImGui::Button(">|")) s.ChangeTime(s.TimeEnd());
   ImGui::SameLine();
   ImGui::Checkbox("Loop", &s.loop);
+  ImGui::SameLine();
+  ImGui::Checkbox("Labels", &label_track_.visible);
+  PublishItemAnchor(s, "timeline.labels");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Label track: what the project's classifier recognises over the clip");
+  }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(170);
   const char* preview = s.CurrentClip() ? s.CurrentClip()->name.c_str() : "Timeline (all tracks)";
@@ -98,6 +107,57 @@ void TimelinePanel::DrawLog(EditorState& s) {
   ImGui::EndChild();
 }
 
+void TimelinePanel::DrawLabelTrack(EditorState& s) {
+  label_track_.Update(s.project, s.current_clip, s.undo.revision());
+  // One band as wide as the dope sheet, its ranges on the dope sheet's time
+  // axis (the last frame's: it moves only while zooming).
+  const TimeAxis& axis = dope_sheet_.axis();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float width = ImGui::GetContentRegionAvail().x;
+  const float h = ImGui::GetTextLineHeight() + 6.0f;
+  const ImVec2 hi(origin.x + width, origin.y + h);
+  dl->AddRectFilled(origin, hi, IM_COL32(34, 34, 38, 255));
+  dl->AddText(ImVec2(origin.x + 8.0f, origin.y + 3.0f), IM_COL32(170, 170, 180, 255), "Labels");
+  const float left = std::max(axis.x0 - 12.0f, origin.x + 200.0f), right = hi.x;
+  if (!label_track_.status().empty()) {
+    dl->AddText(ImVec2(left + 6.0f, origin.y + 3.0f), IM_COL32(200, 160, 120, 255),
+                label_track_.status().c_str());
+  }
+  static const ImU32 kColours[] = {IM_COL32(70, 130, 200, 255), IM_COL32(200, 120, 60, 255),
+                                   IM_COL32(190, 70, 80, 255),  IM_COL32(140, 90, 190, 255),
+                                   IM_COL32(80, 160, 100, 255), IM_COL32(170, 160, 70, 255)};
+  const float t0 = s.TimeStart();
+  const std::vector<learn::LabelSegment>& segments = label_track_.segments();
+  dl->PushClipRect(ImVec2(left, origin.y), hi, true);
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const learn::LabelSegment& seg = segments[i];
+    const float x0 = axis.ToX(t0 + static_cast<float>(seg.start));
+    const float x1 = axis.ToX(t0 + static_cast<float>(seg.end));
+    const ImU32 colour = kColours[static_cast<size_t>(std::max(seg.label, 0)) % 6];
+    dl->AddRectFilled(ImVec2(x0 + 1.0f, origin.y + 2.0f), ImVec2(x1 - 1.0f, hi.y - 2.0f), colour,
+                      3.0f);
+    char text[96];
+    std::snprintf(text, sizeof(text), "%s %.2f", seg.name.c_str(), seg.probability);
+    if (ImGui::CalcTextSize(text).x + 8.0f < x1 - x0) {
+      dl->AddText(ImVec2(x0 + 5.0f, origin.y + 3.0f), IM_COL32(245, 245, 250, 255), text);
+    } else if (ImGui::CalcTextSize(seg.name.c_str()).x + 8.0f < x1 - x0) {
+      dl->AddText(ImVec2(x0 + 5.0f, origin.y + 3.0f), IM_COL32(245, 245, 250, 255),
+                  seg.name.c_str());
+    }
+    PublishAnchor(s, "labels.segment:" + std::to_string(i) + ":" + seg.name,
+                  ImVec2(0.5f * (x0 + x1), origin.y + 0.5f * h));
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (mouse.x >= x0 && mouse.x < x1 && mouse.y >= origin.y && mouse.y < hi.y &&
+        ImGui::IsWindowHovered()) {
+      ImGui::SetTooltip("%.2f\xE2\x80\x93%.2f s  %s  (p = %.2f)", seg.start, seg.end,
+                        seg.name.c_str(), seg.probability);
+    }
+  }
+  dl->PopClipRect();
+  ImGui::Dummy(ImVec2(width, h));
+}
+
 void TimelinePanel::Draw(EditorState& s) {
   const EditorLayout& l = s.layout;
   ImGuiIO& io = ImGui::GetIO();
@@ -113,6 +173,7 @@ void TimelinePanel::Draw(EditorState& s) {
     bool open = ImGui::BeginTabItem(s.CurrentClip() ? "Dope sheet###dope" : "Tracks###dope");
     PublishItemAnchor(s, "tab:Dope sheet");
     if (open) {
+      if (label_track_.visible && s.CurrentClip() != nullptr) DrawLabelTrack(s);
       dope_sheet_.Draw(s);
       ImGui::EndTabItem();
     }

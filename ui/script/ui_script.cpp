@@ -962,6 +962,13 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
         !(st = ResolveAnchor(s, a[0] == '@' ? a.substr(1) : a, &p))) {
       return st;
     }
+  } else if (cmd == "assert_no_anchor") {
+    glm::vec2 p;
+    if (!(st = need(a, "an anchor name"))) return st;
+    const std::string name = a[0] == '@' ? a.substr(1) : a;
+    if (ResolveAnchor(s, name, &p).ok()) {
+      return core::Status::Error("'assert_no_anchor " + name + "': the anchor is on screen");
+    }
   } else if (cmd == "assert_pixel") {
     // In the last screenshot: some pixel within RADIUS of the point has the
     // colour within TOL on every channel.
