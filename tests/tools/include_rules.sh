@@ -40,6 +40,16 @@ check learn "evolve/|session/|ui/|app/|$gfx" "learn/ must not include evolve, se
 check session "ui/|app/|$gfx" "session/ must not include ui, app, ImGui, GLFW or Vulkan"
 check assets "ui/|evolve/|learn/|session/|app/|$gfx" "assets/ code must build on core alone"
 
+# Assimp's headers stay behind core/io/assimp (its importer and the
+# importer's test): everything else reads FBX / Collada through ImportMotionFile.
+assimp_hits=$(grep -rnE --include='*.h' --include='*.cpp' '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]assimp/' \
+  core evolve learn session ui app assets 2> /dev/null | grep -v '^core/io/assimp/')
+if [ -n "$assimp_hits" ]; then
+  echo "include rule broken: only core/io/assimp includes Assimp headers"
+  echo "$assimp_hits"
+  status=1
+fi
+
 # The headless editor library (ui/CMakeLists.txt lists the same files).
 editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
@@ -84,6 +94,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   plant session/evolution/bad.cpp '#include "ui/panels/menu_bar.h"' "session -> ui include"
   plant ui/edit/bad.cpp '#include "imgui.h"' "headless editor -> ImGui include"
   plant ui/gizmo.cpp '#include "ui/panels/panel.h"' "headless editor -> panel include"
+  plant learn/bad.cpp '#include <assimp/scene.h>' "learn -> Assimp include"
   plant ui/panels/bad.cpp 'bool x = ImGui::IsKeyPressed(GLFW_KEY_A);' "GLFW key in a panel"
 fi
 
