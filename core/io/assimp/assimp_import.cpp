@@ -9,6 +9,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -186,6 +187,71 @@ double SmallestStep(const KeyT* keys, unsigned count, double step) {
   return step;
 }
 
+// --- Collada accessors, checked before Assimp reads them --------------------
+
+// The value of attribute `name` in the tag text `tag` ("" when absent).
+std::string_view Attribute(std::string_view tag, std::string_view name) {
+  for (size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1)) {
+    const bool word_start = at > 0 && (tag[at - 1] == ' ' || tag[at - 1] == '\t' ||
+                                       tag[at - 1] == '\n' || tag[at - 1] == '\r');
+    size_t q = at + name.size();
+    while (q < tag.size() && tag[q] == ' ') ++q;
+    if (!word_start || q >= tag.size() || tag[q] != '=') continue;
+    ++q;
+    while (q < tag.size() && tag[q] == ' ') ++q;
+    if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
+    const size_t end = tag.find(tag[q], q + 1);
+    if (end == std::string_view::npos) return {};
+    return tag.substr(q + 1, end - q - 1);
+  }
+  return {};
+}
+
+long long Count(std::string_view v, long long fallback) {
+  long long n = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
+  return r.ec == std::errc() && n >= 0 ? n : fallback;
+}
+
+// Assimp 5.2 as Debian builds it keeps its ai_assert checks, and an
+// accessor that reads past its array ("count" larger than the array holds)
+// aborts the process inside ColladaLoader (found by assimp_fuzz). Every
+// <accessor> is checked against the array it names first.
+Status CheckColladaAccessors(std::string_view text, const std::string& file) {
+  std::map<std::string, long long, std::less<>> arrays;  // id -> count
+  for (const char* kind :
+       {"<float_array", "<Name_array", "<int_array", "<IDREF_array", "<bool_array"}) {
+    for (size_t at = text.find(kind); at != std::string_view::npos; at = text.find(kind, at + 1)) {
+      const size_t close = text.find('>', at);
+      if (close == std::string_view::npos) break;
+      const std::string_view tag = text.substr(at, close - at);
+      const std::string_view id = Attribute(tag, "id");
+      if (!id.empty()) arrays[std::string(id)] = Count(Attribute(tag, "count"), 0);
+    }
+  }
+  for (size_t at = text.find("<accessor"); at != std::string_view::npos;
+       at = text.find("<accessor", at + 1)) {
+    const size_t close = text.find('>', at);
+    if (close == std::string_view::npos) break;
+    const std::string_view tag = text.substr(at, close - at);
+    std::string_view source = Attribute(tag, "source");
+    if (!source.empty() && source[0] == '#') source.remove_prefix(1);
+    const auto it = arrays.find(source);
+    if (it == arrays.end()) continue;  // Assimp reports a missing array itself
+    const long long count = Count(Attribute(tag, "count"), 0);
+    const long long stride = std::max(1LL, Count(Attribute(tag, "stride"), 1));
+    const long long offset = Count(Attribute(tag, "offset"), 0);
+    const bool fits = count <= (it->second - offset) / stride || count == 0;
+    if (!fits || offset > it->second) {
+      return Status::Error(file + " accessor of '#" + std::string(source) +
+                           "': " + std::to_string(count) + " x " + std::to_string(stride) +
+                           " values from " + std::to_string(offset) + ", the array holds " +
+                           std::to_string(it->second));
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 bool IsAssimpFile(std::string_view path) {
@@ -201,6 +267,9 @@ Expected<ImportResult> ImportAssimpFromMemory(std::string_view bytes, const std:
   if (bytes.size() > options.max_file_bytes) {
     return Status::Error(file + ": larger than the limit of " +
                          std::to_string(options.max_file_bytes) + " bytes");
+  }
+  if (bytes.find("<COLLADA") != std::string_view::npos) {
+    KINEVO_TRY(CheckColladaAccessors(bytes, file));
   }
   Assimp::Importer importer;
   // Without this Assimp invents a "skeleton mesh" (with every node as its

@@ -98,6 +98,24 @@ TEST(AssimpImport, RefusesANonFiniteKeyNamingTheChannel) {
       << r.message();
 }
 
+// An accessor that reads more values than its array declares: Assimp 5.2
+// (Debian's build keeps ai_assert) would abort the process; found by
+// assimp_fuzz, kept in tests/fuzz/regressions/assimp_fuzz/.
+TEST(AssimpImport, RefusesAnAccessorLongerThanItsArray) {
+  auto text = ReadFile(kData + "/assimp/three_joints.dae");
+  ASSERT_TRUE(text.ok());
+  std::string bad = *text;
+  const std::string array = "id=\"hip_move_in_array\" count=\"3\"";
+  const size_t at = bad.find(array);
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, array.size(), "id=\"hip_move_in_array\" count=\"2\"");
+  auto r = ImportAssimpFromMemory(bad, "short_array.dae");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "short_array.dae accessor of '#hip_move_in_array': 3 x 1 values from 0, the array "
+            "holds 2");
+}
+
 TEST(AssimpImport, RefusesAFileAboveTheJointLimit) {
   AssimpImportOptions options;
   options.max_joints = 2;
