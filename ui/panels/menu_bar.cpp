@@ -257,8 +257,8 @@ void MenuBar::RequestImport(EditorState& s) {
     }
   }
   dialog_kind_ = Dialog::kImport;
-  dialog_.Open(FileDialogMode::kImport, "Import motion (glTF, GLB or BVH)", StartFolder(s), "",
-               [this, &s]() {
+  dialog_.Open(FileDialogMode::kImport, "Import motion (glTF, GLB, BVH, FBX, Collada, ...)",
+               StartFolder(s), "", [this, &s]() {
                  const auto& c = s.project.scene.characters;
                  const int n = static_cast<int>(c.size());
                  import_target_ = std::min(import_target_, n);

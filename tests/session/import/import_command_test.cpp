@@ -38,9 +38,12 @@ ImportOptions Onto(const std::string& character) {
 // ---- Invalid inputs first.
 
 TEST(Import, AnUnknownTypeIsRefusedNamingTheFile) {
-  auto command = BuildImportCommand(Demo(), "/tmp/walk.fbx", Onto("humanoid"));
+  // (.fbx is read since issue 17, through Assimp.)
+  auto command = BuildImportCommand(Demo(), "/tmp/walk.obj", Onto("humanoid"));
   ASSERT_FALSE(command.ok());
-  EXPECT_EQ(command.message(), "/tmp/walk.fbx: unknown file type (expected .gltf, .glb or .bvh)");
+  EXPECT_EQ(command.message(),
+            "/tmp/walk.obj: unknown file type (expected .gltf, .glb, .bvh, .fbx, .dae, .x, .smd, "
+            ".md5mesh, .b3d, .ms3d or .ogex)");
 }
 
 TEST(Import, AMissingFileIsRefusedNamingIt) {

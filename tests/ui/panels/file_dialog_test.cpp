@@ -49,7 +49,8 @@ TEST(FileDialogTypes, EachModeHasItsExtensions) {
   EXPECT_EQ(FileDialogExtensions(FileDialogMode::kOpen), std::vector<std::string>{".kinevo"});
   EXPECT_EQ(FileDialogExtensions(FileDialogMode::kSave), std::vector<std::string>{".kinevo"});
   EXPECT_EQ(FileDialogExtensions(FileDialogMode::kImport),
-            (std::vector<std::string>{".gltf", ".glb", ".bvh"}));
+            (std::vector<std::string>{".gltf", ".glb", ".bvh", ".fbx", ".dae", ".x", ".smd",
+                                      ".md5mesh", ".b3d", ".ms3d", ".ogex"}));
   EXPECT_EQ(FileDialogExtensions(FileDialogMode::kExport),
             (std::vector<std::string>{".glb", ".gltf"}));
   EXPECT_TRUE(WritesFile(FileDialogMode::kSave));
@@ -180,7 +181,9 @@ TEST_F(FileDialogTest, ImportAcceptsEachTypeAndRefusesOthers) {
   EXPECT_TRUE(ValidateFileChoice(FileDialogMode::kImport, D(), "fox.glb").ok());
   auto project = ValidateFileChoice(FileDialogMode::kImport, D(), "walk.kinevo");
   ASSERT_FALSE(project.ok());
-  EXPECT_EQ(project.message(), "walk.kinevo is not a *.gltf *.glb *.bvh file");
+  EXPECT_EQ(project.message(),
+            "walk.kinevo is not a *.gltf *.glb *.bvh *.fbx *.dae *.x *.smd *.md5mesh *.b3d "
+            "*.ms3d *.ogex file");
 }
 
 TEST_F(FileDialogTest, SaveAppendsTheExtensionAndFlagsAnExistingFile) {
