@@ -59,6 +59,7 @@ core::Status TrainingOptions::Validate() const {
       return fail("learning_rate: expected > 0");
     }
     if (!(momentum >= 0.0 && momentum < 1.0)) return fail("momentum: expected in [0, 1)");
+    if (batch_size < 0) return fail("batch_size: expected >= 0");
   } else {
     if (!(mu > 0.0)) return fail("mu: expected > 0");
     if (!(mu_increase_factor > 1.0)) return fail("mu_increase_factor: expected > 1");
@@ -85,14 +86,39 @@ struct LevenbergMarquardtState {
   Eigen::VectorXd gradient;  // J^T r = dE/dp
   Eigen::VectorXd start, delta;
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky;
+  MlpWorkspace workspace;
+};
+
+// Gradient descent's velocity and the gradient at the current weights: the
+// pass that computes the error after a step also computes the next step's
+// gradient, so an epoch is one forward and one backward pass over the set.
+struct GradientDescentState {
+  Eigen::VectorXd velocity;
+  Eigen::VectorXd gradient;  // dE/dp at the current weights, when valid
+  Eigen::VectorXd parameters;
+  bool gradient_valid = false;
+  MlpWorkspace workspace;
+  // The set in float, cast once per Train call (single_precision).
+  Eigen::MatrixXf inputs, targets;
+  MlpFloatWorkspace float_workspace;
+
+  double ComputeGradient(const Mlp& net, const TrainingSet& train, const TrainingOptions& options) {
+    if (!options.single_precision) return net.Gradient(train, &gradient, &workspace);
+    if (inputs.cols() != train.inputs.cols()) {
+      inputs = train.inputs.cast<float>();
+      targets = train.targets.cast<float>();
+    }
+    return net.GradientFloat(inputs, targets, &gradient, &float_workspace);
+  }
 };
 
 enum class StepOutcome { kStepped, kMuLimit, kMinGradient };
 
+// On kStepped, *stepped_error is E of the new weights.
 StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
-                                    const TrainingOptions& options,
-                                    LevenbergMarquardtState* state) {
-  const double error = net->GaussNewton(train, &state->normal, &state->gradient);
+                                    const TrainingOptions& options, LevenbergMarquardtState* state,
+                                    double* stepped_error) {
+  const double error = net->GaussNewton(train, &state->normal, &state->gradient, &state->workspace);
   if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
   state->start = net->Parameters();
 
@@ -106,6 +132,7 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
       net->SetParameters(state->start + state->delta);
       const double trial = net->Error(train);
       if (std::isfinite(trial) && trial < error) {
+        *stepped_error = trial;
         state->mu = std::max(state->mu / options.mu_decrease_factor, 1e-20);
         return StepOutcome::kStepped;
       }
@@ -119,12 +146,44 @@ StepOutcome LevenbergMarquardtEpoch(Mlp* net, const TrainingSet& train,
 }
 
 StepOutcome GradientDescentEpoch(Mlp* net, const TrainingSet& train, const TrainingOptions& options,
-                                 Eigen::VectorXd* velocity) {
-  Eigen::VectorXd gradient;
-  net->Gradient(train, &gradient);
-  if (gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
-  *velocity = options.momentum * *velocity - options.learning_rate * gradient;
-  net->SetParameters(net->Parameters() + *velocity);
+                                 GradientDescentState* state, double* stepped_error) {
+  if (!state->gradient_valid) state->ComputeGradient(*net, train, options);
+  if (state->gradient.norm() < options.min_gradient) return StepOutcome::kMinGradient;
+  const int n = train.size();
+  if (options.batch_size > 0 && options.batch_size < n) {
+    // One update per mini-batch of consecutive samples; the gradient of
+    // the first mini-batch is computed at the epoch's starting weights.
+    if (options.single_precision && state->inputs.cols() != n) {
+      state->inputs = train.inputs.cast<float>();
+      state->targets = train.targets.cast<float>();
+    }
+    for (int start = 0; start < n; start += options.batch_size) {
+      const int count = std::min(options.batch_size, n - start);
+      if (options.single_precision) {
+        net->GradientFloat(state->inputs.middleCols(start, count),
+                           state->targets.middleCols(start, count), &state->gradient,
+                           &state->float_workspace);
+      } else {
+        TrainingSet batch{train.inputs.middleCols(start, count),
+                          train.targets.middleCols(start, count)};
+        net->Gradient(batch, &state->gradient, &state->workspace);
+      }
+      state->velocity =
+          options.momentum * state->velocity - options.learning_rate * state->gradient;
+      state->parameters = net->Parameters();
+      state->parameters += state->velocity;
+      net->SetParameters(state->parameters);
+    }
+  } else {
+    state->velocity = options.momentum * state->velocity - options.learning_rate * state->gradient;
+    state->parameters = net->Parameters();
+    state->parameters += state->velocity;
+    net->SetParameters(state->parameters);
+  }
+  // The error at the new weights, and the whole set's gradient there (the
+  // next epoch's step, or its min_gradient test).
+  *stepped_error = state->ComputeGradient(*net, train, options);
+  state->gradient_valid = true;
   return StepOutcome::kStepped;
 }
 
@@ -194,7 +253,8 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   int failures = 0;
   LevenbergMarquardtState lm;
   lm.mu = options.mu;
-  Eigen::VectorXd velocity = Eigen::VectorXd::Zero(net->ParameterCount());
+  GradientDescentState gd;
+  gd.velocity = Eigen::VectorXd::Zero(net->ParameterCount());
 
   result.reason = StopReason::kMaxEpochs;
   if (train_mse <= options.goal_mse) {
@@ -202,9 +262,11 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
   } else {
     for (int epoch = 1; epoch <= options.max_epochs; ++epoch) {
       const Eigen::VectorXd before = net->Parameters();
-      const StepOutcome outcome = options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
-                                      ? LevenbergMarquardtEpoch(net, fit, options, &lm)
-                                      : GradientDescentEpoch(net, fit, options, &velocity);
+      double stepped_error = 0.0;
+      const StepOutcome outcome =
+          options.algorithm == TrainingAlgorithm::kLevenbergMarquardt
+              ? LevenbergMarquardtEpoch(net, fit, options, &lm, &stepped_error)
+              : GradientDescentEpoch(net, fit, options, &gd, &stepped_error);
       if (outcome == StepOutcome::kMuLimit) {
         result.reason = StopReason::kMuLimit;
         break;
@@ -213,7 +275,10 @@ core::Expected<TrainingResult> Train(Mlp* net, const TrainingSet& set,
         result.reason = StopReason::kMinGradient;
         break;
       }
-      const double stepped_mse = net->MeanSquaredError(fit);
+      // The same number MeanSquaredError(fit) would give: both epochs end
+      // with a forward pass over fit at the new weights.
+      const double stepped_mse =
+          2.0 * stepped_error / (static_cast<double>(fit.size()) * net->output_count());
       if (!std::isfinite(stepped_mse)) {
         net->SetParameters(before);
         result.reason = StopReason::kDiverged;
