@@ -1,7 +1,8 @@
 # Executables. kinevo-cli: the headless command line (info, export, evolve,
 # train, render, ...). kinevo: the editor, once ui/ exists.
 add_executable(kinevo-cli cli/main.cpp cli/evolve_command.cpp cli/evolve_experiments_command.cpp
-                          cli/io_commands.cpp cli/mogen_command.cpp cli/train_command.cpp)
+                          cli/io_commands.cpp cli/metrics_command.cpp cli/mogen_command.cpp
+                          cli/train_command.cpp)
 target_include_directories(kinevo-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinevo-cli PRIVATE kinevo_core kinevo_assets kinevo_evolve kinevo_learn
                       kinevo_session nlohmann_json::nlohmann_json)

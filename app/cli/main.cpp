@@ -16,6 +16,7 @@
 #include "app/cli/evolve_command.h"
 #include "app/cli/evolve_experiments_command.h"
 #include "app/cli/io_commands.h"
+#include "app/cli/metrics_command.h"
 #include "app/cli/mogen_command.h"
 #ifdef KINEVO_HAVE_UI
 #include "app/cli/render_command.h"
@@ -108,6 +109,17 @@ constexpr Subcommand kSubcommands[] = {
      "({\"target joint\": \"source joint\"}) overrides any entry; --write-map saves\n"
      "the map in use for editing.",
      kinevo::app::RunImportCommand},
+    {"metrics", "PROJECT [--clip NAME] [--channels] [--json] | --table",
+     "measure clips by the procedural-animation thesis's D, R, C, P and Feel",
+     "Prints, for every clip of PROJECT (or only --clip NAME), the thesis's\n"
+     "measures (docs/PROCEDURAL.md): Deviation D (0..1, against the linear motion\n"
+     "between the same keys), Repetition R (autocorrelation period in seconds and\n"
+     "strength 0..1), Control C (numbers that steer it: keys, handles, easings,\n"
+     "modifier parameters), Performance P (measured nanoseconds to sample a\n"
+     "frame) and the animator's Feel rating. --channels adds a line per channel;\n"
+     "--json prints JSON instead. --table prints docs/PROCEDURAL.md's reference\n"
+     "table (easing families, keyframes, each modifier) as Markdown.",
+     kinevo::app::RunMetricsCommand},
 #ifdef KINEVO_HAVE_UI
     {"render", "PROJECT --clip NAME --frames A-B -o out/frame_####.png|.exr",
      "render a clip to PNG or EXR frames, headless",

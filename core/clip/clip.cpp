@@ -60,6 +60,17 @@ Status ValidateCurve(const Clip& clip, int c) {
                            " at " + Number(curve.key(k - 1).time) + " s");
     }
   }
+  const std::vector<Modifier>& stack = clip.channels[c].modifiers;
+  if (stack.size() > static_cast<size_t>(kMaxModifiers)) {
+    return Status::Error(ChannelPlace(clip, c) + ": " + std::to_string(stack.size()) +
+                         " modifiers exceed the limit of " + std::to_string(kMaxModifiers));
+  }
+  for (size_t m = 0; m < stack.size(); ++m) {
+    if (std::string problem = ModifierProblem(stack[m]); !problem.empty()) {
+      return Status::Error(ChannelPlace(clip, c) + ": modifier " + std::to_string(m) + " (" +
+                           std::string(ModifierKindName(stack[m])) + "): " + problem);
+    }
+  }
   return Status::Ok();
 }
 
@@ -145,8 +156,8 @@ void SamplePose(const Clip& clip, std::span<const int> dof_channel, const Skelet
   for (size_t i = 0; i < dofs.size(); ++i) q[i] = dofs[i].default_value;
   for (size_t c = 0; c < dof_channel.size(); ++c) {
     const int dof = dof_channel[c];
-    const Curve& curve = clip.channels[c].curve;
-    if (dof >= 0 && !curve.empty()) q[dof] = curve.Evaluate(t);
+    const Channel& channel = clip.channels[c];
+    if (dof >= 0 && IsAnimated(channel)) q[dof] = EvaluateChannel(channel, clip.frame_rate, t);
   }
 }
 
@@ -220,30 +231,39 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   // lookups and no allocation.
   struct Source {
     int column;
-    const Curve* curve;
+    const Channel* channel;
   };
   std::vector<Source> sources;
   sources.reserve(clip.channels.size());
   for (const Channel& ch : clip.channels) {
     if (ch.kind == ChannelKind::kDof) {
-      if (!ch.curve.empty()) sources.push_back({skeleton.FindDof(ch.target), &ch.curve});
+      if (IsAnimated(ch)) sources.push_back({skeleton.FindDof(ch.target), &ch});
     } else {
       const int column = baked.dof_count_ + static_cast<int>(baked.environment_names_.size());
       baked.environment_names_.push_back(ch.target);
-      sources.push_back({column, &ch.curve});
+      sources.push_back({column, &ch});
     }
   }
   baked.channel_count_ = baked.dof_count_ + static_cast<int>(baked.environment_names_.size());
   // Writing each frame's columns in ascending order keeps the stores sequential.
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.column < b.column; });
+  // Plain keyed channels sample with a cursor; modified ones through their
+  // stack (time modifiers read the keys out of order, so no cursor).
   std::vector<CurveCursor> cursors;
   std::vector<int> columns;
+  std::vector<const Channel*> modified;
+  std::vector<int> modified_columns;
   cursors.reserve(sources.size());
   columns.reserve(sources.size());
   for (const Source& s : sources) {
-    cursors.emplace_back(*s.curve);
-    columns.push_back(s.column);
+    if (s.channel->modifiers.empty()) {
+      cursors.emplace_back(s.channel->curve);
+      columns.push_back(s.column);
+    } else {
+      modified.push_back(s.channel);
+      modified_columns.push_back(s.column);
+    }
   }
 
   // Defaults: the rest pose for DOFs, 0 for environment channels.
@@ -260,6 +280,9 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
     if (cc > 0) std::memcpy(row, defaults.data(), cc * sizeof(float));
     const float t = std::min(static_cast<float>(f / rate), duration);
     for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);
+    for (size_t k = 0; k < modified.size(); ++k) {
+      row[modified_columns[k]] = EvaluateChannel(*modified[k], clip.frame_rate, t);
+    }
   }
   return baked;
 }

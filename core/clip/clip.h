@@ -12,6 +12,7 @@
 
 #include "core/base/status.h"
 #include "core/curve/curve.h"
+#include "core/curve/modifier.h"
 #include "core/skeleton/skeleton.h"
 
 namespace kinevo::core {
@@ -24,9 +25,25 @@ struct Channel {
   std::string target;
   ChannelKind kind = ChannelKind::kDof;
   Curve curve;
+  // Applied over the keys in order (core/curve/modifier.h); empty for a
+  // plain keyed channel. Everything that samples the channel sees the result.
+  std::vector<Modifier> modifiers;
 
   bool operator==(const Channel&) const = default;
 };
+
+// The channel's value at t: its keys, then its modifier stack (the stepped
+// modifier counts frames at `frame_rate`).
+inline float EvaluateChannel(const Channel& channel, float frame_rate, float t) {
+  return channel.modifiers.empty()
+             ? channel.curve.Evaluate(t)
+             : EvaluateModified(channel.curve, channel.modifiers, frame_rate, t);
+}
+// True when the channel drives its target: it has keys or modifiers. A DOF
+// channel that does not holds the DOF's default.
+inline bool IsAnimated(const Channel& channel) {
+  return !channel.curve.empty() || !channel.modifiers.empty();
+}
 
 struct Clip {
   std::string name;          // unique in a project
@@ -37,6 +54,9 @@ struct Clip {
   // The motion class the animator gave the clip ("kick", "walk") for
   // training the project's classifier (session/learning); "" = unlabelled.
   std::string label;
+  // The animator's own rating of how the motion feels, 1..5 (the thesis's
+  // Feel, §3.4); 0 = not rated.
+  int feel = 0;
   std::vector<Channel> channels;
 
   // Index of the channel with this target and kind, -1 if absent.

@@ -114,6 +114,22 @@ std::unique_ptr<Command> SetClipPropertiesCommand(int clip, std::string name, fl
 // Sets the clip's label (its motion class for the classifier; "" clears it).
 // Merges while typing (the same clip, merge = true).
 std::unique_ptr<Command> SetClipLabelCommand(int clip, std::string label);
+// Sets the clip's Feel, the animator's rating 1..5 (0 clears it). Merges
+// with the next feel edit of the same clip (merge = true).
+std::unique_ptr<Command> SetClipFeelCommand(int clip, int feel);
+// Replaces a channel's whole modifier stack (core/curve/modifier.h): adding,
+// editing, muting, reordering and removing modifiers are all this one edit.
+// Every modifier must pass ModifierProblem, and the stack hold at most
+// kMaxModifiers. `label` is what Edit > Undo shows ("Add Noise Modifier").
+// Merges with the next stack edit of the same channel and label (dragging a
+// parameter is one step).
+std::unique_ptr<Command> SetModifiersCommand(int clip, int channel, std::vector<Modifier> stack,
+                                             std::string label);
+// Bakes the channel's keys and modifiers to linear keys at the clip's frame
+// rate (BakeModifiers in core/clip/modifier_bake.h, within `tolerance`) and
+// removes the stack; undo restores keys and stack. Fails on a channel
+// without modifiers.
+std::unique_ptr<Command> BakeModifiersCommand(int clip, int channel, float tolerance = 1e-4f);
 std::unique_ptr<Command> SetNodeTransformCommand(int node, glm::vec3 position, glm::quat rotation,
                                                  glm::vec3 scale);
 // Sets a DOF's default (rest) value on a character's skeleton; the value must

@@ -40,7 +40,7 @@ class InsertKey final : public Command {
                                                target_ + "'"));
         }
       }
-      clip.channels.push_back(Channel{target_, kind_, Curve{}});
+      clip.channels.push_back(Channel{target_, kind_, Curve{}, {}});
       channel_ = static_cast<int>(clip.channels.size()) - 1;
     } else {
       before_ = clip.channels[channel_].curve;

@@ -40,6 +40,10 @@ inline constexpr const auto& kHandleTypes = kHandleTypeNames;
 inline constexpr const auto& kExtrapolations = kExtrapolationNames;
 inline constexpr EnumName<ChannelKind> kChannelKinds[] = {
     {ChannelKind::kDof, "dof"}, {ChannelKind::kEnvironment, "environment"}};
+inline constexpr EnumName<CycleMode> kCycleModes[] = {{CycleMode::kNone, "none"},
+                                                      {CycleMode::kRepeat, "repeat"},
+                                                      {CycleMode::kRepeatOffset, "repeat_offset"},
+                                                      {CycleMode::kMirror, "mirror"}};
 inline constexpr EnumName<PlayMode> kPlayModes[] = {
     {PlayMode::kOnce, "once"}, {PlayMode::kLoop, "loop"}, {PlayMode::kPingPong, "ping_pong"}};
 

@@ -464,8 +464,75 @@ void ReadScene(JsonReader& r, const At& v, Scene& scene) {
   }
 }
 
+// One entry of a channel's "modifiers" array; its "kind" picks the fields.
+void ReadModifier(JsonReader& r, const At& v, Modifier& m) {
+  if (!r.ok() || !v) return;
+  if (Status s = v->ExpectObject(); !s.ok()) return r.Note(std::move(s));
+  const At kind_at = r.Field(v, "kind");
+  const std::string kind = r.String(kind_at);
+  if (!r.ok()) return;
+  if (kind == "noise") {
+    if (!r.Object(v, {"kind", "muted", "amplitude", "scale", "phase", "seed"})) return;
+    NoiseModifier n;
+    n.amplitude = r.FloatAt(v, "amplitude");
+    n.scale = r.FloatAt(v, "scale");
+    n.phase = r.FloatAt(v, "phase");
+    n.seed = r.Int(r.Field(v, "seed"));
+    m.params = n;
+  } else if (kind == "cycles") {
+    if (!r.Object(v, {"kind", "muted", "before", "after"})) return;
+    CyclesModifier c;
+    c.before = r.EnumAt(v, "before", kCycleModes, "cycle mode");
+    c.after = r.EnumAt(v, "after", kCycleModes, "cycle mode");
+    m.params = c;
+  } else if (kind == "envelope") {
+    if (!r.Object(v, {"kind", "muted", "reference", "points"})) return;
+    EnvelopeModifier e;
+    e.reference = r.FloatAt(v, "reference");
+    const At points = r.Field(v, "points");
+    const size_t n = r.Array(points, kMaxEnvelopePoints, "envelope points");
+    e.points.resize(n);
+    for (size_t i = 0; i < n && r.ok(); ++i) {
+      const glm::vec2 p = r.Vec2(r.Element(points, i));  // [time, scale]
+      e.points[i] = {p.x, p.y};
+    }
+    m.params = std::move(e);
+  } else if (kind == "stepped") {
+    if (!r.Object(v, {"kind", "muted", "step", "offset"})) return;
+    SteppedModifier st;
+    st.step = r.FloatAt(v, "step");
+    st.offset = r.FloatAt(v, "offset");
+    m.params = st;
+  } else if (kind == "generator") {
+    if (!r.Object(v, {"kind", "muted", "coefficients", "additive"})) return;
+    GeneratorModifier g;
+    const At coefficients = r.Field(v, "coefficients");
+    const size_t n = r.Array(coefficients, kMaxGeneratorOrder + 1, "generator coefficients");
+    g.coefficients.resize(n);
+    for (size_t i = 0; i < n && r.ok(); ++i)
+      g.coefficients[i] = r.Float(r.Element(coefficients, i));
+    g.additive = r.BoolAt(v, "additive");
+    m.params = std::move(g);
+  } else {
+    return r.Fail(kind_at, "unknown modifier kind \"" + kind +
+                               "\" (expected noise, cycles, envelope, stepped or generator)");
+  }
+  if (r.ok() && v->Has("muted")) m.muted = r.BoolAt(v, "muted");  // optional: false
+  if (!r.ok()) return;
+  if (std::string problem = ModifierProblem(m); !problem.empty()) r.Fail(v, problem);
+}
+
 void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
-  if (!r.Object(v, {"target", "kind", "extrapolation", "keys"})) return;
+  if (!r.Object(v, {"target", "kind", "extrapolation", "keys", "modifiers"})) return;
+  // Optional: only channels with modifiers write the array.
+  if (r.ok() && v->Has("modifiers")) {
+    const At stack = r.Field(v, "modifiers");
+    const size_t m = r.Array(stack, kMaxModifiers, "modifiers per channel");
+    channel.modifiers.resize(m);
+    for (size_t i = 0; i < m && r.ok(); ++i) {
+      ReadModifier(r, r.Element(stack, i), channel.modifiers[i]);
+    }
+  }
   channel.target = r.StringAt(v, "target");
   channel.kind = r.EnumAt(v, "kind", kChannelKinds, "channel kind");
   const Extrapolation extrapolation =
@@ -521,7 +588,8 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel) {
 }
 
 void ReadClip(JsonReader& r, const At& v, Clip& clip) {
-  if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "label", "channels"})) {
+  if (!r.Object(v, {"name", "character", "duration", "frame_rate", "loop", "label", "feel",
+                    "channels"})) {
     return;
   }
   clip.name = r.StringAt(v, "name");
@@ -530,6 +598,9 @@ void ReadClip(JsonReader& r, const At& v, Clip& clip) {
   clip.frame_rate = r.FloatAt(v, "frame_rate");
   clip.loop = r.BoolAt(v, "loop");
   if (r.ok() && v->Has("label")) clip.label = r.StringAt(v, "label");  // optional
+  if (r.ok() && v->Has("feel")) {  // optional: unrated clips omit it
+    clip.feel = r.Index(r.Field(v, "feel"), 0, 5, "a feel rating is 1..5 (0 = not rated)");
+  }
   const At channels = r.Field(v, "channels");
   const size_t n = r.Array(channels, kMaxChannels, "channels per clip");
   clip.channels.resize(n);

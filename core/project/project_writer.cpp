@@ -391,6 +391,47 @@ void WriteScene(JsonWriter& w, const Scene& scene) {
   w.EndObject();
 }
 
+void WriteModifiers(JsonWriter& w, const std::vector<Modifier>& stack) {
+  w.Key("modifiers");
+  w.BeginArray();
+  for (const Modifier& m : stack) {
+    w.BeginObject(Layout::kInline);
+    w.Field("kind", ModifierKindName(m));
+    if (m.muted) w.Field("muted", true);
+    if (const auto* n = std::get_if<NoiseModifier>(&m.params)) {
+      w.Field("amplitude", n->amplitude);
+      w.Field("scale", n->scale);
+      w.Field("phase", n->phase);
+      w.Field("seed", n->seed);
+    } else if (const auto* c = std::get_if<CyclesModifier>(&m.params)) {
+      w.Field("before", NameOf(kCycleModes, c->before));
+      w.Field("after", NameOf(kCycleModes, c->after));
+    } else if (const auto* e = std::get_if<EnvelopeModifier>(&m.params)) {
+      w.Field("reference", e->reference);
+      w.Key("points");
+      w.BeginArray(Layout::kInline);
+      for (const EnvelopePoint& p : e->points) {
+        w.BeginArray(Layout::kInline);
+        w.Float(p.time);
+        w.Float(p.scale);
+        w.EndArray();
+      }
+      w.EndArray();
+    } else if (const auto* st = std::get_if<SteppedModifier>(&m.params)) {
+      w.Field("step", st->step);
+      w.Field("offset", st->offset);
+    } else if (const auto* g = std::get_if<GeneratorModifier>(&m.params)) {
+      w.Key("coefficients");
+      w.BeginArray(Layout::kInline);
+      for (float c : g->coefficients) w.Float(c);
+      w.EndArray();
+      w.Field("additive", g->additive);
+    }
+    w.EndObject();
+  }
+  w.EndArray();
+}
+
 void WriteClip(JsonWriter& w, const Clip& clip) {
   w.BeginObject();
   w.Field("name", clip.name);
@@ -399,6 +440,7 @@ void WriteClip(JsonWriter& w, const Clip& clip) {
   w.Field("frame_rate", clip.frame_rate);
   w.Field("loop", clip.loop);
   if (!clip.label.empty()) w.Field("label", clip.label);  // optional: unlabelled clips omit it
+  if (clip.feel != 0) w.Field("feel", clip.feel);         // optional: unrated clips omit it
   w.Key("channels");
   w.BeginArray();
   for (const Channel& ch : clip.channels) {
@@ -423,6 +465,7 @@ void WriteClip(JsonWriter& w, const Clip& clip) {
       w.EndObject();
     }
     w.EndArray();
+    if (!ch.modifiers.empty()) WriteModifiers(w, ch.modifiers);  // optional: most have none
     w.EndObject();
   }
   w.EndArray();
@@ -479,7 +522,8 @@ std::string WriteProject(const Project& project, std::string* issue) {
   }
   for (const Track& t : project.timeline.tracks) items += t.strips.size();
   size_t extension_bytes = 0;
-  for (const auto& [name, text] : project.extensions) extension_bytes += name.size() + text.size() + 8;
+  for (const auto& [name, text] : project.extensions)
+    extension_bytes += name.size() + text.size() + 8;
   std::string out;
   out.reserve(items * 256 + extension_bytes);
   JsonWriter w(out);

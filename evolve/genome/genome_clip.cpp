@@ -54,6 +54,20 @@ Gene GeneFromClip(const core::Clip& clip, const core::Skeleton& skeleton, int do
   const core::Dof& d = skeleton.dof(dof);
   const int channel = clip.FindChannel(d.name, core::ChannelKind::kDof);
   static const core::Curve kEmpty;
+  if (channel >= 0 && !clip.channels[static_cast<size_t>(channel)].modifiers.empty()) {
+    // The gene follows what the channel plays, modifiers included: its
+    // samples at max_points evenly spaced times.
+    const core::Channel& ch = clip.channels[static_cast<size_t>(channel)];
+    max_points = std::max(2, max_points);
+    std::vector<core::Key> keys;
+    for (int i = 0; i < max_points; ++i) {
+      const float t = clip.duration * static_cast<float>(i) / static_cast<float>(max_points - 1);
+      keys.push_back(core::MakeKey(t, core::EvaluateChannel(ch, clip.frame_rate, t),
+                                   core::Interpolation::kBezier));
+    }
+    return GeneFromCurve(dof, core::Curve(std::move(keys)), clip.duration, max_points,
+                         d.default_value);
+  }
   const core::Curve& curve =
       channel >= 0 ? clip.channels[static_cast<size_t>(channel)].curve : kEmpty;
   return GeneFromCurve(dof, curve, clip.duration, max_points, d.default_value);

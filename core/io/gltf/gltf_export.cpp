@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/clip/modifier_bake.h"
 #include "core/io/gltf/figure_mesh.h"
 #include "core/io/gltf/key_reduction.h"
 #include "core/base/atomic_file.h"
@@ -884,6 +885,11 @@ Status AddAnimation(const Clip& clip, const Skeleton& skeleton, int first_node,
   if (!(clip.duration > 0.0f) || !(clip.frame_rate > 0.0f) || !std::isfinite(clip.duration) ||
       !std::isfinite(clip.frame_rate)) {
     return Status::Error("clip '" + clip.name + "': duration and frame rate must be positive");
+  }
+  // glTF has no modifiers: write the motion they make, baked to keys.
+  if (HasModifiers(clip)) {
+    return AddAnimation(WithModifiersBaked(clip), skeleton, first_node, options, bin, doc, stats,
+                        into);
   }
   const std::vector<int> dof_channel = ResolveDofChannels(clip, skeleton);
   ClipFrames frames;

@@ -1103,3 +1103,74 @@ TEST(UndoStackRandom, WithASmallDepthTheOldestKeptStateIsTheFloor) {
 
 }  // namespace
 }  // namespace kinevo::core
+
+// ---------------------------------------------------------------------------
+// Modifier stacks, baking and Feel
+
+namespace kinevo::core {
+namespace {
+
+std::vector<Modifier> NoiseStack() {
+  return {{NoiseModifier{0.2f, 0.1f, 0.0f, 3}}};
+}
+
+TEST(SetModifiersCommand, SetsTheStackWithExactUndoAndMergesUnderOneLabel) {
+  Project p = MakeProject();
+  const Project before = p;
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetModifiersCommand(0, 1, NoiseStack(), "Add Noise")).ok());
+  EXPECT_EQ(p.clips[0].channels[1].modifiers, NoiseStack());
+  std::vector<Modifier> louder = NoiseStack();
+  std::get<NoiseModifier>(louder[0].params).amplitude = 0.5f;
+  ASSERT_TRUE(stack.Execute(p, SetModifiersCommand(0, 1, louder, "Edit Noise"), true).ok());
+  louder[0].muted = true;
+  ASSERT_TRUE(stack.Execute(p, SetModifiersCommand(0, 1, louder, "Edit Noise"), true).ok());
+  EXPECT_EQ(stack.size(), 2u);  // add, then one drag
+  EXPECT_EQ(stack.UndoLabel(), "Edit Noise");
+  stack.Undo(p);
+  EXPECT_EQ(p.clips[0].channels[1].modifiers, NoiseStack());
+  stack.Undo(p);
+  EXPECT_TRUE(p == before);
+}
+
+TEST(SetModifiersCommand, Failures) {
+  ExpectFailure(SetModifiersCommand(0, 7, NoiseStack(), "Add Noise"),
+                "Modifiers: clip 'walk' has no channel 7 (it has 3 channels)");
+  ExpectFailure(SetModifiersCommand(0, 0, {{SteppedModifier{0.0f, 0.0f}}}, "Add Stepped"),
+                "Modifiers: modifier 0 (stepped): step must be >= 1 frame");
+  ExpectFailure(SetModifiersCommand(0, 0, std::vector<Modifier>(65, {CyclesModifier{}}), "x"),
+                "Modifiers: 65 modifiers exceed the limit of 64");
+}
+
+TEST(BakeModifiersCommand, BakesWithinTheToleranceAndUndoRestoresKeysAndStack) {
+  Project p = MakeProject();
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetModifiersCommand(0, 1, NoiseStack(), "Add Noise")).ok());
+  const Project modified = p;
+  const Channel ch = p.clips[0].channels[1];
+  ASSERT_TRUE(stack.Execute(p, BakeModifiersCommand(0, 1)).ok());
+  const Channel& baked = p.clips[0].channels[1];
+  EXPECT_TRUE(baked.modifiers.empty());
+  for (int f = 0; f < p.clips[0].FrameCount(); ++f) {
+    const float t = f / p.clips[0].frame_rate;
+    EXPECT_NEAR(baked.curve.Evaluate(t), EvaluateChannel(ch, p.clips[0].frame_rate, t), 1e-4f);
+  }
+  stack.Undo(p);
+  EXPECT_TRUE(p == modified);
+  ExpectFailure(BakeModifiersCommand(0, 1), "Bake modifiers: channel 'knee.rx' has no modifiers");
+}
+
+TEST(SetClipFeelCommand, RatesWithExactUndoAndRefusesOutOfRange) {
+  Project p = MakeProject();
+  const Project before = p;
+  UndoStack stack;
+  ASSERT_TRUE(stack.Execute(p, SetClipFeelCommand(1, 4)).ok());
+  EXPECT_EQ(p.clips[1].feel, 4);
+  EXPECT_EQ(stack.UndoLabel(), "Rate Clip Feel 4");
+  stack.Undo(p);
+  EXPECT_TRUE(p == before);
+  ExpectFailure(SetClipFeelCommand(0, 6), "Clip feel: the rating 6 is not 1..5 (0 clears it)");
+}
+
+}  // namespace
+}  // namespace kinevo::core

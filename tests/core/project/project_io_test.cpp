@@ -1011,3 +1011,80 @@ TEST_F(ProjectIoTest, SaveKilledMidwayLeavesTheOldOrTheNewFile) {
 
 }  // namespace
 }  // namespace kinevo::core
+
+// ---------------------------------------------------------------------------
+// Modifier stacks and Feel: optional fields, so files without them are the
+// bytes they always were.
+
+namespace kinevo::core {
+namespace {
+
+Project WithModifiers() {
+  Project p = RichProject();
+  p.clips[0].feel = 3;
+  Modifier muted{NoiseModifier{0.25f, 0.5f, 0.125f, -7}};
+  muted.muted = true;
+  p.clips[0].channels[0].modifiers = {
+      muted,
+      {CyclesModifier{CycleMode::kMirror, CycleMode::kRepeatOffset}},
+      {EnvelopeModifier{0.5f, {{0.0f, 1.0f}, {0.75f, 0.25f}}}},
+      {SteppedModifier{2.0f, 1.0f}},
+      {GeneratorModifier{{0.0f, 1.0f, -0.5f}, false}}};
+  return p;
+}
+
+TEST(ProjectIoModifiers, StackAndFeelSurviveSaveAndLoad) {
+  const Project p = WithModifiers();
+  const std::string text = ProjectToJson(p);
+  Expected<Project> loaded = ProjectFromJson(text, "m.kinevo");
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  EXPECT_TRUE(*loaded == p);
+  EXPECT_EQ(ProjectToJson(*loaded), text);
+  EXPECT_NE(text.find("\"kind\": \"cycles\", \"before\": \"mirror\", \"after\": \"repeat_offset\""),
+            std::string::npos)
+      << text;
+}
+
+TEST(ProjectIoModifiers, ProjectsWithoutThemWriteNoNewFields) {
+  const std::string text = ProjectToJson(RichProject());
+  EXPECT_EQ(text.find("modifiers"), std::string::npos);
+  EXPECT_EQ(text.find("\"feel\""), std::string::npos);
+}
+
+std::string ModifierError(const std::function<void(Json&)>& edit) {
+  Json doc = Json::parse(ProjectToJson(WithModifiers()));
+  edit(doc);
+  Expected<Project> loaded = ProjectFromJson(doc.dump(1), "m.kinevo");
+  return loaded.ok() ? std::string("(loaded)") : loaded.message();
+}
+
+TEST(ProjectIoModifiers, BadModifiersAreRefusedWithTheirPath) {
+  const auto stack = [](Json& d) -> Json& { return d["clips"][0]["channels"][0]["modifiers"]; };
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[1]["kind"] = "wobble"; }),
+            "m.kinevo /clips/0/channels/0/modifiers/1/kind: unknown modifier kind \"wobble\" "
+            "(expected noise, cycles, envelope, stepped or generator)");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[0]["scale"] = 0; }),
+            "m.kinevo /clips/0/channels/0/modifiers/0: scale must be > 0 seconds");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[1]["after"] = "forever"; }),
+            "m.kinevo /clips/0/channels/0/modifiers/1/after: unknown cycle mode \"forever\" "
+            "(expected none, repeat, repeat_offset or mirror)");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[2]["points"][1][0] = -1; }),
+            "m.kinevo /clips/0/channels/0/modifiers/2: control point 1 is not after the "
+            "previous one; times must increase");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[3]["extra"] = 1; }),
+            "m.kinevo /clips/0/channels/0/modifiers/3/extra: unknown field (expected kind, "
+            "muted, step, offset)");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[4]["coefficients"] = Json::array(); }),
+            "m.kinevo /clips/0/channels/0/modifiers/4: a generator needs at least one "
+            "coefficient");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d) = Json(std::vector<int>(65, 0)); }),
+            "m.kinevo /clips/0/channels/0/modifiers: 65 entries exceed the limit of 64 "
+            "modifiers per channel");
+  EXPECT_EQ(ModifierError([&](Json& d) { stack(d)[0] = 5; }),
+            "m.kinevo /clips/0/channels/0/modifiers/0: expected an object, got a number");
+  EXPECT_EQ(ModifierError([](Json& d) { d["clips"][0]["feel"] = 9; }),
+            "m.kinevo /clips/0/feel: 9 is out of range; a feel rating is 1..5 (0 = not rated)");
+}
+
+}  // namespace
+}  // namespace kinevo::core
