@@ -63,6 +63,25 @@ TEST(Deviation, NoiseOnALinearRampIsItsMeanAbsoluteValue) {
   EXPECT_GT(mean / 256.0, 0.01);
 }
 
+// Modifiers on the linear ramp 0 -> 1 over 1 s, against their closed forms.
+TEST(Deviation, ModifiersOnARampMatchTheirClosedForms) {
+  const auto on_ramp = [](Modifier m) {
+    Channel ch = Eased({EasingFamily::kLinear, EasingMode::kIn});
+    ch.modifiers = {std::move(m)};
+    return ChannelDeviation(ch, 30.0f, 1.0f);
+  };
+  // Generator + 0.2 t^2: integral of 0.2 t^2 = 1/15.
+  EXPECT_NEAR(on_ramp({GeneratorModifier{{0.0f, 0.0f, 0.2f}, true}}), 1.0 / 15.0, 1e-5);
+  // Envelope 1 -> 0.5 around 0: t (1 - t / 2), off by t^2 / 2: 1/6.
+  EXPECT_NEAR(on_ramp({EnvelopeModifier{0.0f, {{0.0f, 1.0f}, {1.0f, 0.5f}}}}), 1.0 / 6.0, 1e-5);
+  // Stepped by h seconds: a sawtooth from 0 to h, mean h / 2 (h = 2 / 30).
+  EXPECT_NEAR(on_ramp({SteppedModifier{2.0f, 0.0f}}), 1.0 / 30.0, 5e-4);
+  // h = 4 / 30: 7 whole steps, then half a step cut by the clip's end at 1 s:
+  // (7 h^2 / 2 + (h / 2)^2 / 2) / 1 s.
+  const double h = 4.0 / 30.0;
+  EXPECT_NEAR(on_ramp({SteppedModifier{4.0f, 0.0f}}), 7.0 * h * h / 2.0 + h * h / 8.0, 5e-4);
+}
+
 TEST(Repetition, ASineRepeatsAtItsPeriod) {
   // A wave of auto-clamped bezier keys at the extremes of a 0.5 s cycle,
   // over 4 s.
