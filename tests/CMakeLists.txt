@@ -158,6 +158,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_easing
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/easing_test.cmake)
   set_tests_properties(ui.easing PROPERTIES LABELS ui TIMEOUT 300)
+  # Curve modifiers in the curve editor: add noise, drag it louder, bake, undo.
+  add_test(NAME ui.modifiers
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/modifiers.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_modifiers
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/modifiers_test.cmake)
+  set_tests_properties(ui.modifiers PROPERTIES LABELS ui TIMEOUT 300)
   # The inspector's Key section and handle types (V): typed frame / value, undo, save/reopen.
   add_test(NAME ui.key_properties
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

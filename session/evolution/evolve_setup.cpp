@@ -367,7 +367,7 @@ void ApplyRootMotion(const core::Skeleton& skeleton, const EvolveSettings::RootM
     return ch.kind == core::ChannelKind::kDof && ch.target == dof_name;
   });
   if (it == base.channels.end()) {
-    base.channels.push_back({dof_name, core::ChannelKind::kDof, {}});
+    base.channels.push_back({dof_name, core::ChannelKind::kDof, {}, {}});
     it = base.channels.end() - 1;
   }
   it->curve.Clear();

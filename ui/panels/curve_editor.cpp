@@ -14,6 +14,7 @@
 
 #include "core/curve/curve_names.h"
 #include "ui/edit/key_edits.h"
+#include "ui/edit/modifier_edits.h"  // KeyIsModified
 #include "ui/panels/panel.h"
 #include "ui/panels/shape_plot.h"
 
@@ -274,15 +275,31 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
       if (active != (pass == 1)) continue;
       const core::Curve* curve = drag_.Preview(c.shown.channel);
       if (curve == nullptr) curve = c.shown.curve;
-      std::vector<ImVec2> pts;
+      const std::vector<core::Modifier>& stack = clip.channels[c.shown.channel].modifiers;
+      const ImU32 colour = active || active_channel < 0 ? c.colour : Dim(c.colour, 150);
+      std::vector<ImVec2> pts, modified;
       for (float x = view_.lo.x; x <= view_.hi.x + 2.0f; x += 2.0f) {
         const float t = view_.FromScreen({x, 0}).x;
         const glm::vec2 p = view_.ToScreen(t, curve->Evaluate(t) * c.shown.scale);
         pts.push_back(ImVec2(p.x, std::clamp(p.y, view_.lo.y - 4000.0f, view_.hi.y + 4000.0f)));
+        if (!stack.empty()) {
+          const float v = core::EvaluateModified(*curve, stack, clip.frame_rate, t);
+          const glm::vec2 q = view_.ToScreen(t, v * c.shown.scale);
+          modified.push_back(
+              ImVec2(q.x, std::clamp(q.y, view_.lo.y - 4000.0f, view_.hi.y + 4000.0f)));
+        }
       }
+      // With a modifier stack the keys' own curve is a faint guide and the
+      // curve that plays is drawn over it in the channel's colour.
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()),
-                      active || active_channel < 0 ? c.colour : Dim(c.colour, 150), 0,
-                      active ? 2.2f : 1.5f);
+                      stack.empty() ? colour : Dim(colour, 80), 0,
+                      stack.empty() ? (active ? 2.2f : 1.5f) : 1.0f);
+      if (!modified.empty()) {
+        dl->AddPolyline(modified.data(), static_cast<int>(modified.size()), colour, 0,
+                        active ? 2.2f : 1.5f);
+        const size_t mid = modified.size() / 2;
+        PublishAnchor(s, "curve.modified:" + c.name, modified[mid]);
+      }
       for (int k = 0; k < curve->KeyCount(); ++k) {
         const core::Key& key = curve->key(k);
         const core::KeyRef ref{c.shown.channel, k};
@@ -311,8 +328,11 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
         dl->AddQuadFilled(ImVec2(ip.x, ip.y - r - 1), ImVec2(ip.x + r + 1, ip.y),
                           ImVec2(ip.x, ip.y + r + 1), ImVec2(ip.x - r - 1, ip.y),
                           IM_COL32(20, 20, 22, 255));
+        // A key whose value the stack changes is dimmed: it no longer shows what plays.
+        const ImU32 fill = selected ? kSelectedKey : kKeyColour;
         dl->AddQuadFilled(ImVec2(ip.x, ip.y - r), ImVec2(ip.x + r, ip.y), ImVec2(ip.x, ip.y + r),
-                          ImVec2(ip.x - r, ip.y), selected ? kSelectedKey : kKeyColour);
+                          ImVec2(ip.x - r, ip.y),
+                          KeyIsModified(clip, c.shown.channel, k) ? Dim(fill, 110) : fill);
         PublishAnchor(s, "curve.key:" + c.name + ":" + std::to_string(k), ip);
         if (k + 1 < curve->KeyCount()) {
           // A point on the curve halfway to the next key, for pixel checks.
@@ -349,7 +369,6 @@ void CurveEditor::DrawGraph(EditorState& s, const std::vector<Channel>& channels
   const bool graph_hovered = ImGui::IsItemHovered();
   HandleGraphInput(s, channels, shown, graph_hovered);
   DrawFeedback(s, channels, hover, graph_hovered);
-  (void)clip;
 }
 
 void CurveEditor::DrawFeedback(EditorState& s, const std::vector<Channel>& channels,
@@ -513,6 +532,12 @@ void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& chann
   }
   ImGui::SetCursorScreenPos(ImVec2(pos.x + 6, pos.y + 2));
   ImGui::BeginChild("##curve_key", ImVec2(size.x - 8, size.y - 4), false);
+  DrawKeyFields(s, channels);
+  ImGui::EndChild();
+}
+
+void CurveEditor::DrawKeyFields(EditorState& s, const std::vector<Channel>& channels) {
+  const core::Clip& clip = *s.CurrentClip();
   const Channel* ch = nullptr;
   for (const Channel& c : channels) {
     if (active_.channel >= 0 && c.shown.channel == active_.channel) ch = &c;
@@ -521,7 +546,6 @@ void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& chann
     ImGui::TextDisabled("No key selected");
     ImGui::TextDisabled("Click a key; Shift-click or");
     ImGui::TextDisabled("drag a box for more.");
-    ImGui::EndChild();
     return;
   }
   const core::Key& key = clip.channels[active_.channel].curve.key(active_.key);
@@ -569,7 +593,6 @@ void CurveEditor::DrawKeyStrip(EditorState& s, const std::vector<Channel>& chann
     ImGui::SameLine();
     ImGui::TextDisabled("Ctrl+E");
   }
-  ImGui::EndChild();
 }
 
 void CurveEditor::ApplyInterpolation(EditorState& s, core::Interpolation interpolation,

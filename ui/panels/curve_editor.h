@@ -54,6 +54,8 @@ class CurveEditor {
   std::vector<Channel> Channels(const EditorState& s) const;
   void DrawChannelList(EditorState& s, std::vector<Channel>& channels, ImVec2 pos, ImVec2 size);
   void DrawKeyStrip(EditorState& s, const std::vector<Channel>& channels, ImVec2 pos, ImVec2 size);
+  // The active key's fields (interpolation, easing), top of the strip.
+  void DrawKeyFields(EditorState& s, const std::vector<Channel>& channels);
   void DrawGraph(EditorState& s, const std::vector<Channel>& channels, ImVec2 pos, ImVec2 size);
   void DrawRulers(EditorState& s, ImDrawList* dl) const;
   void HandleGraphInput(EditorState& s, const std::vector<Channel>& channels,

@@ -265,6 +265,7 @@ void Inspector::Draw(EditorState& s) {
       s.Execute(core::SetClipPropertiesCommand(s.current_clip, clip->name, duration, rate, loop));
     }
     DrawClipLabel(s);
+    modifiers_.Draw(s);
   }
   ImGui::End();
 }

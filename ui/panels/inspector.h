@@ -10,6 +10,7 @@
 #include "core/math/transform.h"
 #include "ui/editor_state.h"
 #include "ui/panels/key_properties.h"
+#include "ui/panels/modifier_panel.h"
 
 namespace kinevo::ui {
 
@@ -28,6 +29,7 @@ class Inspector {
   void DrawClipLabel(EditorState& s);
 
   KeyProperties key_properties_;  // the Key section below the DOF sliders
+  ModifierPanel modifiers_;       // the active curve's modifier stack, below the clip
 
   // The node transform being dragged merges into one undo step; a new drag
   // (a field activated again) starts a new step.

@@ -124,6 +124,12 @@ void TimelinePanel::Draw(EditorState& s) {
       curve_editor_.Draw(s);
       ImGui::EndTabItem();
     }
+    open = ImGui::BeginTabItem("Metrics");
+    PublishItemAnchor(s, "tab:Metrics");
+    if (open) {
+      metrics_.Draw(s);
+      ImGui::EndTabItem();
+    }
     open = ImGui::BeginTabItem("Log");
     PublishItemAnchor(s, "tab:Log");
     if (open) {

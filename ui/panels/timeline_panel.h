@@ -1,11 +1,12 @@
 #pragma once
 
 // The bottom panel: transport (play, step, loop, clip, frame, frame rate) and
-// the tabs Dope sheet (Tracks without a current clip), Curves and Log.
+// the tabs Dope sheet (Tracks without a current clip), Curves, Metrics and Log.
 
 #include "ui/editor_state.h"
 #include "ui/panels/curve_editor.h"
 #include "ui/panels/dope_sheet.h"
+#include "ui/panels/metrics_panel.h"
 
 namespace kinevo::ui {
 
@@ -24,6 +25,7 @@ class TimelinePanel {
 
   DopeSheet dope_sheet_;
   CurveEditor curve_editor_;
+  MetricsPanel metrics_;
   bool resizing_ = false;  // dragging the panel's top edge
 };
 

@@ -400,6 +400,49 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error("assert_keys " + a + ": " + std::to_string(n) +
                                  " keys, expected " + b);
     }
+  } else if (cmd == "assert_modifiers") {  // modifiers: DOF's channel has N modifiers
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a count")) || !(st = number(b, &v)) ||
+        !(st = dof_of(a, &dof))) {
+      return st;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    const int n = ch >= 0 ? static_cast<int>(clip->channels[ch].modifiers.size()) : 0;
+    if (n != static_cast<int>(v)) {
+      return core::Status::Error("assert_modifiers " + a + ": " + std::to_string(n) +
+                                 " modifiers, expected " + b);
+    }
+  } else if (cmd == "curve_snapshot" || cmd == "assert_curve_changed") {
+    // modifiers: remember DOF's curve as it plays (keys, then modifiers) at
+    // every frame of the clip; it differs (1) / not (0) from that now.
+    if (!(st = need(a, "a DOF name")) || !(st = dof_of(a, &dof))) return st;
+    if (cmd == "assert_curve_changed" && !(st = need(b, "0 or 1"))) return st;
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    if (ch < 0) return core::Status::Error(cmd + " " + a + ": the clip has no such channel");
+    std::vector<float> values;
+    for (int f = 0; f < clip->FrameCount(); ++f) {
+      const float t = std::min(f / clip->frame_rate, clip->duration);
+      values.push_back(core::EvaluateChannel(clip->channels[ch], clip->frame_rate, t));
+    }
+    if (cmd == "curve_snapshot") {
+      curve_snapshot_ = std::move(values);
+    } else {
+      if (curve_snapshot_.empty()) {
+        return core::Status::Error("assert_curve_changed: no curve_snapshot");
+      }
+      float moved = values.size() == curve_snapshot_.size() ? 0.0f : 1e9f;
+      for (size_t i = 0; i < values.size() && i < curve_snapshot_.size(); ++i) {
+        moved = std::max(moved, std::fabs(values[i] - curve_snapshot_[i]));
+      }
+      // 2e-4: above a bake's tolerance (1e-4), far below a modifier's change.
+      if ((moved > 2e-4f) != (b != "0")) {
+        char buf[120];
+        std::snprintf(buf, sizeof(buf), "assert_curve_changed %s: moved by %.5f at most", a.c_str(),
+                      moved);
+        return core::Status::Error(buf);
+      }
+    }
   } else if (cmd == "assert_clip" || cmd == "assert_no_clip") {  // evolve: a kept clip
     if (!(st = need(a, "a clip name"))) return st;
     const auto it = std::find_if(s.project.clips.begin(), s.project.clips.end(),

@@ -124,6 +124,9 @@ class UiScript {
   std::string monkey_last_;  // the action just run, for the failure message
   // `path_snapshot`: the motion path's points, for `assert_path_changed`.
   std::vector<glm::vec3> path_snapshot_;
+  // `curve_snapshot DOF`: the channel's values at every frame (keys and
+  // modifiers), for `assert_curve_changed`.
+  std::vector<float> curve_snapshot_;
 };
 
 }  // namespace kinevo::ui

@@ -45,10 +45,10 @@ Clip WalkClip() {
   clip.channels.push_back({"box.height", ChannelKind::kEnvironment, Line(0, 0, 1, 1)});
   clip.channels.push_back({"l_knee.rx", ChannelKind::kDof, Line(0, 0, 1, 1)});
   clip.channels.push_back(
-      {"hips.ty", ChannelKind::kDof, Curve({MakeKey(0, 1), MakeKey(0.5f, 0.8f), MakeKey(1, 1)})});
-  clip.channels.push_back({"target.x", ChannelKind::kEnvironment, Curve({MakeKey(0, 5)})});
+      {"hips.ty", ChannelKind::kDof, Curve({MakeKey(0, 1), MakeKey(0.5f, 0.8f), MakeKey(1, 1)}), {}});
+  clip.channels.push_back({"target.x", ChannelKind::kEnvironment, Curve({MakeKey(0, 5)}), {}});
   clip.channels.push_back(
-      {"hips.rz", ChannelKind::kDof, Curve()});  // no keys: stays at its default
+      {"hips.rz", ChannelKind::kDof, Curve(), {}});  // no keys: stays at its default
   return clip;
 }
 
@@ -100,9 +100,9 @@ TEST(ValidateClip, UnknownDofNamesTheClipChannelAndCharacter) {
   clip.name = "walk";
   clip.character = "humanoid";
   clip.channels.push_back({"hips.rx", ChannelKind::kDof, Line(0, 0, 1, 1)});
-  clip.channels.push_back({"box.height", ChannelKind::kEnvironment, {}});
+  clip.channels.push_back({"box.height", ChannelKind::kEnvironment, {}, {}});
   clip.channels.push_back(
-      {"l_knee.rx", ChannelKind::kEnvironment, {}});  // fine: an environment name
+      {"l_knee.rx", ChannelKind::kEnvironment, {}, {}});  // fine: an environment name
   clip.channels.push_back({"l_knee.rx", ChannelKind::kDof, Line(0, 0, 1, 1)});
   const Status s = ValidateClip(clip, hips_only);
   ASSERT_FALSE(s.ok());
@@ -246,7 +246,7 @@ TEST(Bake, MatchesEvaluateOnEveryFrameOfDenseBezierCurves) {
     std::vector<Key> keys;
     for (float t = 0.0f; t <= 4.0f; t += 0.05f + unit(rng) * 0.4f)
       keys.push_back(MakeKey(t, unit(rng)));
-    clip.channels.push_back({dof.name, ChannelKind::kDof, Curve(keys)});
+    clip.channels.push_back({dof.name, ChannelKind::kDof, Curve(keys), {}});
   }
   const auto baked = Bake(clip, skeleton);
   ASSERT_TRUE(baked.ok());
@@ -280,8 +280,8 @@ TEST(SamplePose, ResolvesChannelsOnceAndMatchesTheBakedFrames) {
 
 TEST(ResolveDofChannels, UnknownDofsMapToMinusOne) {
   Clip clip;
-  clip.channels.push_back({"nope.rx", ChannelKind::kDof, {}});
-  clip.channels.push_back({"spine.ry", ChannelKind::kEnvironment, {}});
+  clip.channels.push_back({"nope.rx", ChannelKind::kDof, {}, {}});
+  clip.channels.push_back({"spine.ry", ChannelKind::kEnvironment, {}, {}});
   clip.channels.push_back({"spine.ry", ChannelKind::kDof, {}});
   const std::vector<int> expected = {-1, -1, 7};
   EXPECT_EQ(ResolveDofChannels(clip, TestSkeleton()), expected);

@@ -47,7 +47,7 @@ core::Project ArmProject() {
   clip.channels.push_back({"elbow.ry", core::ChannelKind::kDof,
                            core::Curve({core::MakeKey(F(0), 0.2f), core::MakeKey(F(20), -0.2f)})});
   clip.channels.push_back(
-      {"box.height", core::ChannelKind::kEnvironment, core::Curve({core::MakeKey(F(5), 0.3f)})});
+      {"box.height", core::ChannelKind::kEnvironment, core::Curve({core::MakeKey(F(5), 0.3f)}), {}});
   p.clips.push_back(std::move(clip));
   return p;
 }
