@@ -18,7 +18,7 @@ core::Project OneChannel() {
 }
 
 // Applies the edit's command on the stack; returns its label.
-std::string Run(core::Project& p, core::UndoStack& stack, ModifierEdit e) {
+std::string Apply(core::Project& p, core::UndoStack& stack, ModifierEdit e) {
   EXPECT_TRUE(e.command != nullptr) << e.error;
   if (!e.command) return "";
   const std::string label = e.command->Label();
@@ -41,23 +41,23 @@ TEST(ModifierEdits, AddMuteMoveRemoveAreOneStepEach) {
   core::Project p = OneChannel();
   const core::Project before = p;
   core::UndoStack stack;
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 0)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 0)),
             "Add Noise Modifier");
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 3)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 3)),
             "Add Stepped Modifier");
   const auto& mods = p.clips[0].channels[0].modifiers;
   ASSERT_EQ(mods.size(), 2u);
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kMoveUp, 1)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kMoveUp, 1)),
             "Move Stepped Modifier");
   EXPECT_EQ(core::ModifierKindName(mods[0]), "stepped");
   // The first cannot move further up: nothing to do, no error.
   ModifierEdit none = EditModifiers(p.clips[0], 0, 0, ModifierAction::kMoveUp, 0);
   EXPECT_EQ(none.command, nullptr);
   EXPECT_EQ(none.error, "");
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kToggleMute, 1)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kToggleMute, 1)),
             "Mute Noise Modifier");
   EXPECT_TRUE(mods[1].muted);
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kRemove, 0)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kRemove, 0)),
             "Remove Stepped Modifier");
   ASSERT_EQ(mods.size(), 1u);
   EXPECT_EQ(stack.size(), 5u);
@@ -68,7 +68,7 @@ TEST(ModifierEdits, AddMuteMoveRemoveAreOneStepEach) {
 TEST(ModifierEdits, ParameterDragsMergeAndBakeRemovesTheStack) {
   core::Project p = OneChannel();
   core::UndoStack stack;
-  Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 0));
+  Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kAdd, 0, 0));
   for (float amp : {0.2f, 0.3f, 0.4f}) {
     core::Modifier m = p.clips[0].channels[0].modifiers[0];
     std::get<core::NoiseModifier>(m.params).amplitude = amp;
@@ -85,7 +85,7 @@ TEST(ModifierEdits, ParameterDragsMergeAndBakeRemovesTheStack) {
             nullptr);
   // The noise moves the keys' values: both keys are shown dimmed.
   EXPECT_TRUE(KeyIsModified(p.clips[0], 0, 0) || KeyIsModified(p.clips[0], 0, 1));
-  EXPECT_EQ(Run(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kBake)),
+  EXPECT_EQ(Apply(p, stack, EditModifiers(p.clips[0], 0, 0, ModifierAction::kBake)),
             "Bake Modifiers");
   EXPECT_TRUE(p.clips[0].channels[0].modifiers.empty());
   EXPECT_FALSE(KeyIsModified(p.clips[0], 0, 0));

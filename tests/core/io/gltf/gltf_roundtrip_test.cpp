@@ -252,3 +252,27 @@ TEST(GltfRoundTrip, GenericImportWithoutExtrasReproducesTheJointTransforms) {
 
 }  // namespace
 }  // namespace kinevo::core
+
+// glTF has no modifiers: export writes the motion they make, baked to keys,
+// so the imported clip plays what the modified clip played.
+namespace kinevo::core {
+namespace {
+
+TEST(GltfRoundTrip, ModifiersAreExportedBakedIntoTheMotion) {
+  Project p = RigProject();
+  Clip& clip = p.clips[0];
+  ASSERT_GE(clip.channels.size(), 2u);
+  clip.channels[0].modifiers = {{NoiseModifier{0.05f, 0.1f, 0.0f, 7}}};
+  clip.channels[1].modifiers = {{SteppedModifier{2.0f, 0.0f}},
+                                {GeneratorModifier{{0.02f, 0.01f}, true}}};
+  ASSERT_TRUE(p.Validate().ok()) << p.Validate().message();
+  Expected<GltfDocument> doc = BuildGltf(p, {}, "", false);
+  ASSERT_TRUE(doc.ok()) << doc.message();
+  Expected<ImportResult> r = ImportGltfFromMemory(PackGlb(*doc), "modified.glb");
+  ASSERT_TRUE(r.ok()) << r.message();
+  for (const Channel& ch : r->clips[0].channels) EXPECT_TRUE(ch.modifiers.empty());
+  ExpectSameMotion(p, *r);
+}
+
+}  // namespace
+}  // namespace kinevo::core
