@@ -418,7 +418,8 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
       for (int f = 0; f < frames; ++f)
         keys.push_back(MakeKey(f / pl.frame_rate, fit.q[static_cast<size_t>(f) * dofs + d],
                                Interpolation::kLinear));
-      clip.channels.push_back({a.skeleton->dof(d).name, ChannelKind::kDof, Curve(std::move(keys))});
+      clip.channels.push_back(
+          {a.skeleton->dof(d).name, ChannelKind::kDof, Curve(std::move(keys)), {}});
     }
     result.clips.push_back(std::move(clip));
     result.bodies[i].resize(frames);

@@ -119,7 +119,7 @@ void TimelinePanel::DrawLabelTrack(EditorState& s) {
   const ImVec2 hi(origin.x + width, origin.y + h);
   dl->AddRectFilled(origin, hi, IM_COL32(34, 34, 38, 255));
   dl->AddText(ImVec2(origin.x + 8.0f, origin.y + 3.0f), IM_COL32(170, 170, 180, 255), "Labels");
-  const float left = std::max(axis.x0 - 12.0f, origin.x + 200.0f), right = hi.x;
+  const float left = std::max(axis.x0 - 12.0f, origin.x + 200.0f);
   if (!label_track_.status().empty()) {
     dl->AddText(ImVec2(left + 6.0f, origin.y + 3.0f), IM_COL32(200, 160, 120, 255),
                 label_track_.status().c_str());
@@ -183,6 +183,12 @@ void TimelinePanel::Draw(EditorState& s) {
     PublishItemAnchor(s, "tab:Curves");
     if (open) {
       curve_editor_.Draw(s);
+      ImGui::EndTabItem();
+    }
+    open = ImGui::BeginTabItem("Metrics");
+    PublishItemAnchor(s, "tab:Metrics");
+    if (open) {
+      metrics_.Draw(s);
       ImGui::EndTabItem();
     }
     open = ImGui::BeginTabItem("Log");
