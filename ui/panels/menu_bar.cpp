@@ -392,9 +392,25 @@ void MenuBar::Draw(EditorState& s) {
     }
     PublishItemAnchor(s, "menu:Window");
     DrawWorkspaceTabs(s);
-    std::string title = s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + s.path) +
-                        (s.Dirty() ? "  *" : "");
-    ImGui::SameLine(ImGui::GetWindowWidth() * 0.5f - ImGui::CalcTextSize(title.c_str()).x * 0.5f);
+    // The title centred, but never over the workspace tabs: right of them,
+    // and a long path shortened from its start (".../build/demo.kinevo"; the
+    // font has no ellipsis glyph).
+    const float after_tabs = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 24.0f;
+    const float room = ImGui::GetWindowWidth() - after_tabs - 8.0f;
+    const std::string tail = s.Dirty() ? "  *" : "";
+    std::string path = s.path;
+    auto make_title = [&] {
+      return s.project.name + (s.path.empty() ? "  (not saved)" : "  —  " + path) + tail;
+    };
+    std::string title = make_title();
+    while (!path.empty() && ImGui::CalcTextSize(title.c_str()).x > room) {
+      const size_t slash = path.find('/', path.rfind("...", 0) == 0 ? 4 : 1);
+      if (slash == std::string::npos) break;
+      path = "..." + path.substr(slash);
+      title = make_title();
+    }
+    const float width = ImGui::CalcTextSize(title.c_str()).x;
+    ImGui::SameLine(std::max(after_tabs, ImGui::GetWindowWidth() * 0.5f - width * 0.5f));
     ImGui::TextDisabled("%s", title.c_str());
     if (s.Dirty() && ImGui::IsItemHovered()) ImGui::SetTooltip("Unsaved changes");
     ImGui::EndMainMenuBar();
