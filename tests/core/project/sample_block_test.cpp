@@ -171,7 +171,7 @@ TEST(SampleBlockDamage, StructureOfTheChannelIsChecked) {
   old["version"] = 1;  // version 1 has no binary channels
   EXPECT_EQ(LoadError(old.dump()),
             "cap.kinevo /clips/0/channels/0/block: unknown field (expected target, kind, "
-            "extrapolation, keys)");
+            "extrapolation, keys, modifiers)");
   Json rate = doc;
   rate["clips"][0]["frame_rate"] = 0;
   EXPECT_EQ(LoadError(rate.dump()),
