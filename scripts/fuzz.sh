@@ -42,9 +42,11 @@ for target in "${targets[@]}"; do
   # -fork would survive a crash and go on, but keeps fewer statistics; a
   # finding ends this target's run (its input is kept below), not the campaign.
   rc=0
+  extra=()
+  read -r -a extra <<< "${fuzz_flags[$target]:-}"
   nice "$out/$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
     -max_len="${fuzz_max_len[$target]}" -print_final_stats=1 -artifact_prefix="$dir/" \
-    "$dir/new" "${inputs[@]}" > "$dir/log" 2>&1 || rc=$?
+    "${extra[@]}" "$dir/new" "${inputs[@]}" > "$dir/log" 2>&1 || rc=$?
   findings=0
   for f in "$dir"/crash-* "$dir"/timeout-* "$dir"/oom-* "$dir"/leak-* "$dir"/slow-unit-*; do
     [[ -e "$f" ]] || continue
@@ -57,7 +59,7 @@ for target in "${targets[@]}"; do
   # Merge: the smallest set of inputs (old corpus, new finds, seeds) with the
   # same coverage, into a fresh folder that then replaces the corpus.
   nice "$out/$target" -merge=1 -timeout=10 -rss_limit_mb=2048 -max_len="${fuzz_max_len[$target]}" \
-    "$dir/merged" "$corpus" "$dir/new" "${inputs[@]:1}" > "$dir/merge.log" 2>&1 || {
+    "${extra[@]}" "$dir/merged" "$corpus" "$dir/new" "${inputs[@]:1}" > "$dir/merge.log" 2>&1 || {
     echo "fuzz.sh: merging $target failed (log: $dir/merge.log); the corpus is unchanged"
     status=1
   }

@@ -3,7 +3,7 @@
 # sessions), the headless editor's tests in a tree without GLFW and Vulkan,
 # every test not labelled `slow` again under AddressSanitizer +
 # UndefinedBehaviorSanitizer with leak checking, then the
-# fuzzers of every file format for a fixed time each, from the committed corpus
+# fuzzers of every file format (but Assimp's, tests/fuzz/targets.sh) for a fixed time each, from the committed corpus
 # (tests/fuzz/run_fuzzers.sh, FUZZ_SECONDS). Prints CTest's summary for each
 # and exits non-zero on any failure.
 set -euo pipefail

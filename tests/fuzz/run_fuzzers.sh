@@ -27,7 +27,7 @@ seconds="${FUZZ_SECONDS:-8}"
 jobs="${JOBS:-$(nproc)}"
 seed="${FUZZ_SEED:-1}"
 source "$root/tests/fuzz/targets.sh"
-if (($#)); then targets=("$@"); else targets=("${fuzz_targets[@]}"); fi
+if (($#)); then targets=("$@"); else targets=("${fuzz_quick_targets[@]}"); fi
 
 command -v "${CXX:-clang++}" > /dev/null || {
   echo "run_fuzzers.sh: ${CXX:-clang++} not found (scripts/install-deps.sh installs clang and libclang-rt-14-dev)"
@@ -43,8 +43,11 @@ run_one() {  # run_one TARGET: the fuzzer's exit status goes to runs/TARGET/stat
   local target=$1 dir="$out/runs/$1" rc=0
   local inputs=("$root/tests/fuzz/corpus/$target")
   [[ -d "$out/seeds/$target" ]] && inputs+=("$out/seeds/$target")
+  local extra=()
+  read -r -a extra <<< "${fuzz_flags[$target]:-}"
   "$out/$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
     -max_len="${fuzz_max_len[$target]}" -print_final_stats=1 -artifact_prefix="$dir/" \
+    "${extra[@]}" \
     "$dir/corpus" "${inputs[@]}" > "$dir/log" 2>&1 || rc=$?
   echo "$rc" > "$dir/status"
 }
