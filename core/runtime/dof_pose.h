@@ -42,15 +42,7 @@ class DofPoseConverter {
       const int d = s.translation_dof[static_cast<size_t>(axis)];
       if (d >= 0) t[axis] += q[d];
     }
-    SoaTransform& g = locals[joint / 4];
-    const int lane = joint % 4;
-    g.qx[lane] = r.x;
-    g.qy[lane] = r.y;
-    g.qz[lane] = r.z;
-    g.qw[lane] = r.w;
-    g.tx[lane] = t.x;
-    g.ty[lane] = t.y;
-    g.tz[lane] = t.z;
+    SetLane(locals[joint / 4], joint % 4, r, t);
   }
 
   // The same for `frames` consecutive poses: frame i's pose starts at

@@ -15,20 +15,6 @@ namespace {
 constexpr float kQuatScale = 32767.0f;
 constexpr float kTranslationCodes = 65535.0f;
 
-void SetLane(SoaTransform& g, int lane, const glm::quat& q, const glm::vec3& t) {
-  g.qx[lane] = q.x;
-  g.qy[lane] = q.y;
-  g.qz[lane] = q.z;
-  g.qw[lane] = q.w;
-  g.tx[lane] = t.x;
-  g.ty[lane] = t.y;
-  g.tz[lane] = t.z;
-}
-
-glm::quat LaneQuat(const SoaTransform& g, int lane) {
-  return glm::quat(g.qw[lane], g.qx[lane], g.qy[lane], g.qz[lane]);
-}
-
 float* TranslationAxis(SoaTransform& g, int axis) {
   return axis == 0 ? g.tx : (axis == 1 ? g.ty : g.tz);
 }

@@ -1,19 +1,6 @@
 #include "core/runtime/runtime_skeleton.h"
 
 namespace kinevo::core {
-namespace {
-
-void SetLane(SoaTransform& g, int lane, const glm::quat& q, const glm::vec3& t) {
-  g.qx[lane] = q.x;
-  g.qy[lane] = q.y;
-  g.qz[lane] = q.z;
-  g.qw[lane] = q.w;
-  g.tx[lane] = t.x;
-  g.ty[lane] = t.y;
-  g.tz[lane] = t.z;
-}
-
-}  // namespace
 
 Expected<RuntimeSkeleton> RuntimeSkeletonBuilder::Build(const Skeleton& skeleton) {
   const int n = skeleton.JointCount();
