@@ -126,6 +126,27 @@ BENCHMARK(BM_KinevoGeneration)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The best fitness after a fixed 30 generations from the seed, on 1 and 2
+// threads: the figure that must not change when evaluation gets faster
+// (BM_KinevoGeneration's "best" depends on how many iterations its time
+// budget allows).
+void BM_KinevoThirtyGenerations(benchmark::State& state) {
+  const Problem& p = SharedProblem();
+  evolve::GeneticAlgorithm ga(KinevoConfig(static_cast<int>(state.range(0))), p.limits,
+                              evolve::MakeEvaluatorFactory(p.motion));
+  if (!ga.Initialize(p.initial).ok()) state.SkipWithError("initialisation failed");
+  for (auto _ : state) ga.Step();
+  SetPerGeneration(state);
+  state.counters["best"] = benchmark::Counter(ga.Stats().best);
+}
+BENCHMARK(BM_KinevoThirtyGenerations)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_EvaluateOneGenome(benchmark::State& state) {
   const Problem& p = SharedProblem();
   evolve::MotionEvaluator evaluator(p.motion);

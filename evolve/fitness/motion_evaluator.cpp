@@ -11,11 +11,10 @@ namespace kinevo::evolve {
 
 namespace {
 
-// What core::CurveCursor gives at sorted times, for a gene's curve
+// What core::Curve::Evaluate gives at sorted times, for a gene's curve
 // (constant extrapolation, as CurveFromGene makes it): the end values
 // outside the keys, else the segment that starts at or before t. It walks
-// the segments once for all frames, without the cursor's per-sample
-// extrapolation and search checks.
+// the segments once for all frames instead of searching per sample.
 void SampleGeneCurve(const core::Curve& curve, std::span<const float> times, std::span<float> out) {
   const std::vector<core::Key>& keys = curve.keys();
   assert(!keys.empty() && curve.extrapolation() == core::Extrapolation::kConstant);
@@ -152,11 +151,22 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   const core::BakedClip& base = problem_->base_motion();
   const core::Skeleton& skeleton = problem_->skeleton();
   const float duration = problem_->base().duration;
-  // Same shape as the base, so this copies the samples into storage that is
-  // already there.
-  motion_ = base;
-
   const int frames = motion_.frame_count();
+  // The samples: the DOFs the previous genome evolved and this one does not
+  // go back to the base's (a GA's genomes share their DOFs, so usually
+  // none), then each gene's curve is sampled on the frame grid.
+  const size_t channels = static_cast<size_t>(motion_.channel_count());
+  next_dofs_.clear();
+  for (const Gene& gene : genome.genes) next_dofs_.push_back(gene.dof);
+  std::sort(next_dofs_.begin(), next_dofs_.end());
+  for (const int d : dofs_) {
+    if (std::binary_search(next_dofs_.begin(), next_dofs_.end(), d)) continue;
+    for (int f = 0; f < frames; ++f) column_[static_cast<size_t>(f)] = base.at(f, d);
+    const core::Status s = motion_.SetChannel(d, column_);
+    assert(s.ok());
+    (void)s;
+  }
+  dofs_.swap(next_dofs_);
   for (const Gene& gene : genome.genes) {
     const core::Curve curve = CurveFromGene(gene, duration);
     SampleGeneCurve(curve, times_, column_);
@@ -165,23 +175,25 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
     assert(s.ok());
     (void)s;
   }
-  // Local transforms: the joints the previous genome moved go back to the
-  // base's, then the joints this genome moves are recomputed from its DOFs.
+  // Local transforms: the joints the previous genome moved and this one
+  // does not go back to the base's; the joints this genome moves are
+  // recomputed from its DOFs (every lane component is overwritten).
   const core::RuntimeSkeleton& runtime = problem_->runtime_skeleton();
   const size_t groups = static_cast<size_t>(runtime.GroupCount());
   const std::vector<core::SoaTransform>& base_locals = problem_->base_locals();
   const core::DofPoseConverter& converter = problem_->pose_converter();
+  next_moved_.clear();
+  for (const Gene& gene : genome.genes) next_moved_.push_back(skeleton.dof(gene.dof).joint);
+  std::sort(next_moved_.begin(), next_moved_.end());
+  next_moved_.erase(std::unique(next_moved_.begin(), next_moved_.end()), next_moved_.end());
   for (const int j : moved_) {
+    if (std::binary_search(next_moved_.begin(), next_moved_.end(), j)) continue;
     for (int f = 0; f < frames; ++f) {
       const size_t g = static_cast<size_t>(f) * groups + static_cast<size_t>(j / 4);
       CopyLane(base_locals[g], locals_[g], j % 4);
     }
   }
-  moved_.clear();
-  for (const Gene& gene : genome.genes) moved_.push_back(skeleton.dof(gene.dof).joint);
-  std::sort(moved_.begin(), moved_.end());
-  moved_.erase(std::unique(moved_.begin(), moved_.end()), moved_.end());
-  const size_t channels = static_cast<size_t>(motion_.channel_count());
+  moved_.swap(next_moved_);
   for (const int j : moved_) {
     converter.ConvertJointFrames(j, motion_.values().data(), channels, frames, locals_.data(),
                                  groups);

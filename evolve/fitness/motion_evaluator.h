@@ -95,13 +95,15 @@ class CandidateBaker {
 
  private:
   std::shared_ptr<const MotionProblem> problem_;
-  core::BakedClip motion_;                  // the candidate's samples (sized like the base)
-  std::vector<glm::mat4> globals_;          // frame_count * joint_count
-  std::vector<float> times_;                // the frame times, computed once
-  std::vector<float> column_;               // one evolved DOF's samples, before SetChannel
-  std::vector<core::SoaTransform> locals_;  // frame_count * GroupCount(), from the base
-  std::vector<int> moved_;                  // joints the last genome's genes move
-  const core::JointSubset* needed_;         // joints FK must give; null: every joint
+  core::BakedClip motion_;                   // the candidate's samples (sized like the base)
+  std::vector<glm::mat4> globals_;           // frame_count * joint_count
+  std::vector<float> times_;                 // the frame times, computed once
+  std::vector<float> column_;                // one evolved DOF's samples, before SetChannel
+  std::vector<core::SoaTransform> locals_;   // frame_count * GroupCount(), from the base
+  std::vector<int> dofs_;                    // DOFs the last genome evolved, sorted
+  std::vector<int> moved_;                   // joints the last genome's genes move, sorted
+  std::vector<int> next_dofs_, next_moved_;  // the same for the genome being baked
+  const core::JointSubset* needed_;          // joints FK must give; null: every joint
   // FK runs on the needed joints below a moved joint (and their ancestors);
   // every other entry of globals_ holds the base's matrix. The subset is
   // remade only when the moved joints change (a GA's genomes share them).

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace kinevo::evolve {
 
@@ -28,6 +30,15 @@ core::Status CheckDofs(const core::Skeleton& skeleton, const std::vector<int>& d
   return core::Status::Ok();
 }
 
+// How deep p lies inside the box (center, half extents): the distance to
+// its nearest face, 0 outside. Here rather than only in Box::Penetration so
+// that BoxAvoidanceTerm's inner loop inlines it.
+inline float PenetrationDepth(const glm::vec3& center, const glm::vec3& half, const glm::vec3& p) {
+  const glm::vec3 room = half - glm::abs(p - center);
+  const float depth = std::min(room.x, std::min(room.y, room.z));
+  return depth > 0.0f ? depth : 0.0f;
+}
+
 std::string JointName(int joint) {
   return "joint " + std::to_string(joint);
 }
@@ -41,9 +52,7 @@ bool Box::Contains(const glm::vec3& p) const {
 }
 
 float Box::Penetration(const glm::vec3& p) const {
-  const glm::vec3 room = 0.5f * size - glm::abs(p - center);
-  const float depth = std::min(room.x, std::min(room.y, room.z));
-  return depth > 0.0f ? depth : 0.0f;
+  return PenetrationDepth(center, 0.5f * size, p);
 }
 
 // --- MaxHeightTerm ---------------------------------------------------------
@@ -168,25 +177,41 @@ double BoxAvoidanceTerm::Evaluate(const Candidate& c) const {
   const std::vector<core::Joint>& js = c.skeleton->Joints();
   const glm::vec3 lo = box_.center - 0.5f * box_.size;
   const glm::vec3 hi = box_.center + 0.5f * box_.size;
+  const glm::vec3 half = 0.5f * box_.size;
+  // Per joint and frame, an outcode (Cohen-Sutherland): one bit per box face
+  // the origin lies strictly beyond. A bone's bounding box misses the box
+  // exactly when both ends lie beyond the same face (the ends' max below lo
+  // or their min above hi on one axis), so every sample on it misses too:
+  // one AND per bone instead of its bounding box, and each joint's position
+  // is read and classified once per frame rather than once per bone end.
+  // Small: the humanoid has 28 joints; larger skeletons allocate once.
+  constexpr int kInline = 64;
+  uint8_t codes_inline[kInline];
+  std::vector<uint8_t> codes_heap;
+  uint8_t* codes = codes_inline;
+  if (joints > kInline) {
+    codes_heap.resize(static_cast<size_t>(joints));
+    codes = codes_heap.data();
+  }
   double sum = 0.0;
   for (int f = 0; f < c.FrameCount(); ++f) {
     float deepest = 0.0f;
     for (int j = 0; j < joints; ++j) {
       const glm::vec3 p = c.Position(f, j);
-      deepest = std::max(deepest, box_.Penetration(p));
-      const int parent = js[static_cast<size_t>(j)].parent;
-      if (parent < 0 || bone_samples_ == 0) continue;
-      const glm::vec3 q = c.Position(f, parent);
-      // Most bones are nowhere near the box: when the bone's bounding box
-      // misses it, so does every sample on the bone.
-      const glm::vec3 bone_lo = glm::min(p, q), bone_hi = glm::max(p, q);
-      if (bone_hi.x < lo.x || bone_lo.x > hi.x || bone_hi.y < lo.y || bone_lo.y > hi.y ||
-          bone_hi.z < lo.z || bone_lo.z > hi.z) {
-        continue;
-      }
-      for (int s = 1; s <= bone_samples_; ++s) {
-        const float w = static_cast<float>(s) / static_cast<float>(bone_samples_ + 1);
-        deepest = std::max(deepest, box_.Penetration(q + w * (p - q)));
+      deepest = std::max(deepest, PenetrationDepth(box_.center, half, p));
+      codes[j] = static_cast<uint8_t>((p.x < lo.x) | (p.x > hi.x) << 1 | (p.y < lo.y) << 2 |
+                                      (p.y > hi.y) << 3 | (p.z < lo.z) << 4 | (p.z > hi.z) << 5);
+    }
+    if (bone_samples_ > 0) {
+      for (int j = 0; j < joints; ++j) {
+        const int parent = js[static_cast<size_t>(j)].parent;
+        if (parent < 0 || (codes[j] & codes[parent]) != 0) continue;
+        const glm::vec3 p = c.Position(f, j);
+        const glm::vec3 q = c.Position(f, parent);
+        for (int s = 1; s <= bone_samples_; ++s) {
+          const float w = static_cast<float>(s) / static_cast<float>(bone_samples_ + 1);
+          deepest = std::max(deepest, PenetrationDepth(box_.center, half, q + w * (p - q)));
+        }
       }
     }
     sum += deepest;

@@ -117,6 +117,17 @@ TEST(MotionEvaluator, RebakingLeavesNoTraceOfThePreviousGenome) {
   EXPECT_FLOAT_EQ(baker.Bake(b, 2).Dof(0, leg.hip_rx), 0.0f);
   EXPECT_NE(first, other);
   EXPECT_EQ(baker.Bake(a, 1).motion->values(), first);
+  // Nor in the joints' matrices: a's moved joints are back to the base's
+  // locals, so b after a is b baked fresh, to the bit.
+  baker.Bake(a, 1);
+  const Candidate& after = baker.Bake(b, 2);
+  CandidateBaker fresh(Problem(leg));
+  const Candidate& alone = fresh.Bake(b, 2);
+  for (int f = 0; f < alone.FrameCount(); ++f) {
+    for (int j = 0; j < alone.JointCount(); ++j) {
+      ASSERT_EQ(after.Global(f, j), alone.Global(f, j)) << "frame " << f << " joint " << j;
+    }
+  }
 }
 
 TEST(MotionEvaluator, ProblemRejectsABadClipAndABadTerm) {
