@@ -13,6 +13,15 @@
 // (nlerp of quaternions, lerp of translations) where the editable path
 // evaluates the curves; docs/RUNTIME.md gives that error.
 //
+// Adaptive keys (RuntimeClipOptions::max_error_between_keys > 0): a frame
+// interval whose nlerp strays from the editable curves (a fast eased kick
+// moves a knee 0.8 rad in one 30 fps frame) is split into 2, 4, 8 or 16
+// equal sub-intervals until every joint's local rotation and translation,
+// at the midpoint and quarter points of every key interval, lies within the
+// bound. Frames keep their keys, so the frame-time equivalence holds; the
+// job still finds a time's two keys without a search (frame index, then
+// sub-key index).
+//
 // Quantized clips store each quaternion component as int16 (q * 32767) and
 // each translation axis as uint16 over the joint's range in the clip.
 // Per-sample error bounds, stated by the clip (rotation_error_bound(),
@@ -39,8 +48,31 @@ class RuntimeClip {
   const std::string& name() const { return name_; }
   int JointCount() const { return joint_count_; }
   int GroupCount() const { return SoaGroupCount(joint_count_); }
-  // Number of keys (frames), >= 1 for a built clip; key f is at FrameTime(f).
+  // Number of frames, >= 1 for a built clip; frame f is at FrameTime(f).
   int FrameCount() const { return frame_count_; }
+  // Number of keys: FrameCount() plus the sub-frame keys of adaptive clips.
+  int KeyCount() const { return first_key_.empty() ? frame_count_ : first_key_.back(); }
+  // The key at frame f (f itself unless the clip is adaptive).
+  int FrameKey(int f) const { return first_key_.empty() ? f : first_key_[static_cast<size_t>(f)]; }
+  // Keys from frame f up to, not including, frame f + 1's: 1 for a key per
+  // frame, up to kMaxSubdivision where an adaptive clip needed them.
+  int Subdivision(int f) const {
+    return first_key_.empty() || f + 1 >= frame_count_
+               ? 1
+               : first_key_[static_cast<size_t>(f) + 1] - first_key_[static_cast<size_t>(f)];
+  }
+  static constexpr int kMaxSubdivision = 16;
+  // The largest local rotation (radians) and translation (metres) error
+  // the builder measured between keys, at the midpoints and quarter points
+  // of every key interval, against the editable clip; adaptive clips only
+  // (0 otherwise). Above max_error_between_keys only where an interval
+  // reached kMaxSubdivision: where a curve's slope jumps inside a frame
+  // interval (a key off the frame grid between segments of different
+  // speed) the error only halves with each split (the demo kick keeps
+  // 0.02 rad over 1/16 of a frame), and a stepped curve's jump never goes.
+  // The cap bounds the memory such intervals take.
+  float rotation_error_between_keys() const { return rotation_error_between_keys_; }
+  float translation_error_between_keys() const { return translation_error_between_keys_; }
   float frame_rate() const { return frame_rate_; }
   // Seconds, > 0.
   float duration() const { return duration_; }
@@ -56,14 +88,15 @@ class RuntimeClip {
   // metres, over every joint and axis (0 for float clips).
   float translation_error_bound() const { return translation_error_bound_; }
 
-  // Float keys: GroupCount() groups per frame, frame-major. Empty when quantized.
+  // Float keys: GroupCount() groups per key, key-major. Empty when quantized.
   std::span<const SoaTransform> Keys() const { return keys_; }
-  std::span<const SoaTransform> Key(int f) const {
-    return {keys_.data() + static_cast<size_t>(f) * static_cast<size_t>(GroupCount()),
+  // Key k in [0, KeyCount()) (FrameKey(f) for frame f's).
+  std::span<const SoaTransform> Key(int k) const {
+    return {keys_.data() + static_cast<size_t>(k) * static_cast<size_t>(GroupCount()),
             static_cast<size_t>(GroupCount())};
   }
-  // Decodes quantized frame f into out (GroupCount() groups). Quantized only.
-  void DecodeKey(int f, std::span<SoaTransform> out) const;
+  // Decodes quantized key k into out (GroupCount() groups). Quantized only.
+  void DecodeKey(int k, std::span<SoaTransform> out) const;
   // Bytes of key data (for the docs' memory figures).
   size_t KeyBytes() const;
 
@@ -82,6 +115,11 @@ class RuntimeClip {
   float duration_ = 1.0f;
   float rotation_error_bound_ = 0.0f;
   float translation_error_bound_ = 0.0f;
+  float rotation_error_between_keys_ = 0.0f;
+  float translation_error_between_keys_ = 0.0f;
+  // Adaptive clips: frame f's key index, FrameCount() + 1 entries (the last
+  // is KeyCount()); empty for a key per frame.
+  std::vector<int> first_key_;
   std::vector<SoaTransform> keys_;
   std::vector<QuantizedGroup> quantized_keys_;
   // Per group and axis: t = t_min + code * t_step (quantized clips only).
@@ -95,6 +133,9 @@ class RuntimeClip {
 struct RuntimeClipOptions {
   // Store 16-bit keys (about half the memory) within the bounds above.
   bool quantize = false;
+  // > 0: adaptive keys (above), within this many radians of local rotation
+  // and metres of local translation between keys; 0: a key per frame.
+  float max_error_between_keys = 0.0f;
 };
 
 class RuntimeClipBuilder {
@@ -109,8 +150,9 @@ class RuntimeClipBuilder {
   // message starting "runtime clip 'NAME': ", when the clip does not match
   // the skeleton (ValidateClip's message), its duration or rate is not
   // finite, it has more than kMaxJointKeys frame-joints, or a sampled DOF is
-  // not finite (naming the channel and frame). Environment channels are not
-  // part of a runtime clip.
+  // not finite (naming the channel and frame), or max_error_between_keys is
+  // negative or not finite. Environment channels are not part of a runtime
+  // clip.
   static Expected<RuntimeClip> Build(const Clip& clip, const Skeleton& skeleton,
                                      RuntimeClipOptions options = {});
 };

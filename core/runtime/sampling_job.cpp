@@ -48,23 +48,29 @@ bool SamplingJob::Run() const {
   double p = static_cast<double>(t) * c.frame_rate();
   const double nearest = std::round(p);
   if (std::abs(p - nearest) < 1e-4) p = nearest;
-  int f0 = static_cast<int>(std::floor(p));
-  int f1 = f0 + 1;
+  const int f0 = std::min(static_cast<int>(std::floor(p)), last);
+  int key = c.FrameKey(f0);
   float alpha = 0.0f;
-  if (f0 >= last) {
-    f0 = f1 = last;
-  } else {
+  if (f0 < last) {
     const float t0 = c.FrameTime(f0);
-    const float t1 = c.FrameTime(f1);
+    const float t1 = c.FrameTime(f0 + 1);
     alpha = p == static_cast<double>(f0) ? 0.0f : std::clamp((t - t0) / (t1 - t0), 0.0f, 1.0f);
+    // An adaptive clip's frame interval holds `parts` equal key intervals.
+    const int parts = c.Subdivision(f0);
+    if (parts > 1 && alpha > 0.0f) {
+      const float u = alpha * static_cast<float>(parts);
+      const int i = std::min(static_cast<int>(u), parts - 1);
+      key += i;
+      alpha = std::clamp(u - static_cast<float>(i), 0.0f, 1.0f);
+    }
   }
   const SoaTransform* k0;
   const SoaTransform* k1;
   if (c.quantized()) {
-    context->Prepare(c, f0, alpha == 0.0f ? f0 : f1, &k0, &k1);
+    context->Prepare(c, key, alpha == 0.0f ? key : key + 1, &k0, &k1);
   } else {
-    k0 = c.Key(f0).data();
-    k1 = c.Key(f1).data();
+    k0 = c.Key(key).data();
+    k1 = alpha == 0.0f ? k0 : c.Key(key + 1).data();
   }
   const size_t groups = static_cast<size_t>(c.GroupCount());
   SoaTransform* out = output.data();

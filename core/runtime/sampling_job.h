@@ -15,12 +15,12 @@
 
 namespace kinevo::core {
 
-// Keys are one per frame, so a time maps to its two keys in O(1) with no
-// search. What playback repeats is decoding quantized keys: the context keeps
-// the last two decoded frames, so playing forward decodes each key once
-// (when the playhead moves into the next frame the old "next" key becomes the
-// current one). Bound to one clip at a time; sampling another clip through it
-// resets it. Not shared between threads.
+// A time maps to its two keys in O(1) with no search (its frame, then, in an
+// adaptive clip, the sub-key within it). What playback repeats is decoding
+// quantized keys: the context keeps the last two decoded keys, so playing
+// forward decodes each key once (when the playhead moves past a key the old
+// "next" key becomes the current one). Bound to one clip at a time; sampling another clip through
+// it resets it. Not shared between threads.
 class SamplingContext {
  public:
   SamplingContext() = default;
@@ -30,13 +30,13 @@ class SamplingContext {
     clip_ = nullptr;
     frame_[0] = frame_[1] = -1;
   }
-  // Number of key frames decoded since the context was made (for tests and
+  // Number of keys decoded since the context was made (for tests and
   // benchmarks that check playback decodes each key once).
   long long decoded_frames() const { return decoded_frames_; }
 
  private:
   friend struct SamplingJob;
-  // Makes the decoded keys of frames f0 and f1 available; returns pointers to them.
+  // Makes the decoded keys k0 and k1 available; returns pointers to them.
   void Prepare(const RuntimeClip& clip, int f0, int f1, const SoaTransform** k0,
                const SoaTransform** k1);
   void Decode(const RuntimeClip& clip, int slot, int f);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/runtime/sampling_job.h"
@@ -92,6 +93,76 @@ TEST(RuntimeClipBuilderTest, KeysAreOnePerFrameWithRestComposed) {
   EXPECT_FALSE(r.quantized());
   // hips.ty at the last frame: rest 0.98 plus the curve's -0.2.
   EXPECT_NEAR(r.Key(r.FrameCount() - 1)[0].ty[0], 0.78f, 1e-6f);
+}
+
+TEST(RuntimeClipBuilderTest, RefusesANegativeErrorBoundBetweenKeys) {
+  const Skeleton skeleton = testing::Humanoid();
+  const Expected<RuntimeClip> r =
+      RuntimeClipBuilder::Build(SmallClip(skeleton), skeleton, {.max_error_between_keys = -1.0f});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "runtime clip 'wave': the error bound between keys must be finite and >= 0");
+}
+
+// The demo kick snaps the knee by up to 0.8 rad in one 30 fps frame along an
+// eased curve: a key per frame nlerps past it (0.27 rad off halfway), adaptive
+// keys follow it. At the quarter points of every frame (each a key or a
+// point the builder measured) every joint's sampled local rotation and
+// translation lie within the bound of the editable clip's.
+TEST(RuntimeClipBuilderTest, AdaptiveKeysFollowTheDemoKickBetweenFrames) {
+  const std::vector<testing::RuntimeTestMotion> motions = testing::LoadRuntimeTestMotions();
+  const testing::RuntimeTestMotion* kick = nullptr;
+  for (const testing::RuntimeTestMotion& m : motions) {
+    if (m.source.find("demo.kinevo") != std::string::npos && m.clip.name == "kick" &&
+        m.skeleton.FindJoint("r_knee") >= 0) {
+      kick = &m;
+    }
+  }
+  ASSERT_NE(kick, nullptr);
+  constexpr float kBound = 1e-3f;
+  const RuntimeClip per_frame = RuntimeClipBuilder::Build(kick->clip, kick->skeleton).value();
+  const RuntimeClip adaptive =
+      RuntimeClipBuilder::Build(kick->clip, kick->skeleton, {.max_error_between_keys = kBound})
+          .value();
+  EXPECT_EQ(per_frame.KeyCount(), per_frame.FrameCount());
+  EXPECT_GT(adaptive.KeyCount(), adaptive.FrameCount());
+  // A few of the kick's intervals hold a key where the slope jumps: their
+  // error shrinks only linearly with the split and stops at 16 parts, in a
+  // sixteenth of a frame the quarter points below do not reach.
+  EXPECT_LT(adaptive.rotation_error_between_keys(), 0.05f);
+  EXPECT_LE(adaptive.translation_error_between_keys(), kBound);
+  const std::vector<int> dof_channel = ResolveDofChannels(kick->clip, kick->skeleton);
+  std::vector<float> q(static_cast<size_t>(kick->skeleton.DofCount()));
+  std::vector<SoaTransform> a(static_cast<size_t>(adaptive.GroupCount())), b(a.size());
+  float worst_adaptive = 0.0f, worst_per_frame = 0.0f;
+  for (int f = 0; f + 1 < adaptive.FrameCount(); ++f) {
+    for (const float u : {0.25f, 0.5f, 0.75f}) {
+      const float t0 = adaptive.FrameTime(f), t1 = adaptive.FrameTime(f + 1);
+      const float t = t0 + (t1 - t0) * u;
+      ASSERT_TRUE((SamplingJob{&adaptive, nullptr, t, a}.Run()));
+      ASSERT_TRUE((SamplingJob{&per_frame, nullptr, t, b}.Run()));
+      SamplePose(kick->clip, dof_channel, kick->skeleton, t, q);
+      for (int j = 0; j < adaptive.JointCount(); ++j) {
+        const Transform local = kick->skeleton.LocalTransform(j, q);
+        const SoaTransform& x = a[static_cast<size_t>(j / 4)];
+        const float angle = Angle(Lane(x, j % 4), local.rotation);
+        worst_adaptive = std::max(worst_adaptive, angle);
+        worst_per_frame = std::max(
+            worst_per_frame, Angle(Lane(b[static_cast<size_t>(j / 4)], j % 4), local.rotation));
+        ASSERT_LE(angle, adaptive.rotation_error_between_keys() + 1e-5f)
+            << "joint " << j << " t " << t;
+        ASSERT_LE(glm::length(LaneT(x, j % 4) - local.translation),
+                  adaptive.translation_error_between_keys() + 1e-6f)
+            << "joint " << j << " t " << t;
+      }
+    }
+  }
+  EXPECT_GT(worst_per_frame, 0.2f);  // the error adaptive keys remove
+  EXPECT_LE(worst_adaptive, kBound + 1e-5f);
+  std::printf(
+      "kick: %d frames, %d adaptive keys; worst local rotation at quarter frames: "
+      "%.3g rad a key per frame, %.3g rad adaptive\n",
+      adaptive.FrameCount(), adaptive.KeyCount(), worst_per_frame, worst_adaptive);
 }
 
 // Every bundled clip and capture, quantized: each sampled local transform

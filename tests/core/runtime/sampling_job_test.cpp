@@ -69,7 +69,8 @@ TEST(SamplingJobTest, PlayingForwardDecodesEachQuantizedKeyOnce) {
 
 // The proof of issue 14: on every bundled clip and capture, sampling the
 // runtime clip at each frame and running LocalToModelJob equals baking the
-// editable clip and running Skeleton::Forward, within 1e-5 rad / 1e-5 m.
+// editable clip and running Skeleton::Forward, within 1e-5 rad / 1e-5 m;
+// with a key per frame and with adaptive keys (frames keep their keys).
 TEST(SamplingJobTest, FastPathEqualsEditablePathOnEveryBundledClipAndCapture) {
   const std::vector<testing::RuntimeTestMotion> motions = testing::LoadRuntimeTestMotions();
   ASSERT_GE(motions.size(), 8u);
@@ -78,25 +79,29 @@ TEST(SamplingJobTest, FastPathEqualsEditablePathOnEveryBundledClipAndCapture) {
     SCOPED_TRACE(m.source + " clip '" + m.clip.name + "'");
     if (m.source.find("/cmu/") != std::string::npos) ++cmu;
     const RuntimeSkeleton rs = RuntimeSkeletonBuilder::Build(m.skeleton).value();
-    const Expected<RuntimeClip> rc = RuntimeClipBuilder::Build(m.clip, m.skeleton);
-    ASSERT_TRUE(rc.ok()) << rc.message();
-    const BakedClip baked = Bake(m.clip, m.skeleton).value();
-    ASSERT_EQ(rc->FrameCount(), baked.frame_count());
-    std::vector<SoaTransform> locals(static_cast<size_t>(rs.GroupCount()));
-    std::vector<glm::mat4> fast(static_cast<size_t>(rs.JointCount()));
-    std::vector<glm::mat4> slow(fast.size());
-    SamplingContext context;
-    for (int f = 0; f < baked.frame_count(); ++f) {
-      ASSERT_TRUE((SamplingJob{&*rc, &context, rc->FrameTime(f), locals}.Run()));
-      ASSERT_TRUE((LocalToModelJob{&rs, locals, nullptr, fast}.Run()));
-      m.skeleton.Forward(baked.Pose(f), slow);
-      for (size_t j = 0; j < fast.size(); ++j) {
-        for (int c = 0; c < 3; ++c) {
-          ASSERT_LE(glm::length(glm::vec3(fast[j][c] - slow[j][c])), 1e-5f)
-              << "frame " << f << " joint " << j << " axis " << c;
+    for (const float adaptive : {0.0f, 1e-3f}) {
+      SCOPED_TRACE(adaptive > 0.0f ? "adaptive keys" : "a key per frame");
+      const Expected<RuntimeClip> rc =
+          RuntimeClipBuilder::Build(m.clip, m.skeleton, {.max_error_between_keys = adaptive});
+      ASSERT_TRUE(rc.ok()) << rc.message();
+      const BakedClip baked = Bake(m.clip, m.skeleton).value();
+      ASSERT_EQ(rc->FrameCount(), baked.frame_count());
+      std::vector<SoaTransform> locals(static_cast<size_t>(rs.GroupCount()));
+      std::vector<glm::mat4> fast(static_cast<size_t>(rs.JointCount()));
+      std::vector<glm::mat4> slow(fast.size());
+      SamplingContext context;
+      for (int f = 0; f < baked.frame_count(); ++f) {
+        ASSERT_TRUE((SamplingJob{&*rc, &context, rc->FrameTime(f), locals}.Run()));
+        ASSERT_TRUE((LocalToModelJob{&rs, locals, nullptr, fast}.Run()));
+        m.skeleton.Forward(baked.Pose(f), slow);
+        for (size_t j = 0; j < fast.size(); ++j) {
+          for (int c = 0; c < 3; ++c) {
+            ASSERT_LE(glm::length(glm::vec3(fast[j][c] - slow[j][c])), 1e-5f)
+                << "frame " << f << " joint " << j << " axis " << c;
+          }
+          ASSERT_LE(glm::length(glm::vec3(fast[j][3] - slow[j][3])), 1e-5f)
+              << "frame " << f << " joint " << j << " position";
         }
-        ASSERT_LE(glm::length(glm::vec3(fast[j][3] - slow[j][3])), 1e-5f)
-            << "frame " << f << " joint " << j << " position";
       }
     }
   }
