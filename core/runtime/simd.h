@@ -1,8 +1,9 @@
 // The one place Kinevo's runtime names SIMD intrinsics: four floats at a
 // time, SSE2 (the x86-64 baseline, so no -march flag) with a scalar fallback
-// that computes the same lanes on other targets. Only core/runtime/ includes
-// this header (tests/tools/include_rules.sh: nothing else includes
-// intrinsics), so a port to NEON or AVX touches this file alone.
+// that computes the same lanes on other targets. core/runtime/ and the
+// GA's hottest fitness loop (evolve/fitness/terms.cpp) include this header;
+// nothing else includes intrinsics (tests/tools/include_rules.sh), so a port
+// to NEON or AVX touches this file alone.
 //
 // Every operation is lane-wise and IEEE single precision (no fast
 // reciprocal estimates): results equal the scalar code's to the rounding of
@@ -75,6 +76,21 @@ inline F4 Less(F4 a, F4 b) {
 inline F4 Select(F4 mask, F4 a, F4 b) {
   return {_mm_or_ps(_mm_and_ps(mask.v, b.v), _mm_andnot_ps(mask.v, a.v))};
 }
+// Bit i set when lane i of the mask is set.
+inline int MoveMask(F4 mask) {
+  return _mm_movemask_ps(mask.v);
+}
+// a < b ? a : b and a > b ? a : b, lane-wise (std::min / std::max for
+// ordered values).
+inline F4 Min(F4 a, F4 b) {
+  return {_mm_min_ps(a.v, b.v)};
+}
+inline F4 Max(F4 a, F4 b) {
+  return {_mm_max_ps(a.v, b.v)};
+}
+inline F4 Abs(F4 a) {
+  return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)};
+}
 
 #else
 
@@ -132,6 +148,25 @@ inline F4 Select(F4 mask, F4 a, F4 b) {
   F4 r;
   for (int i = 0; i < 4; ++i) r.v[i] = mask.v[i] != 0.0f || std::isnan(mask.v[i]) ? b.v[i] : a.v[i];
   return r;
+}
+inline int MoveMask(F4 mask) {
+  int bits = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (mask.v[i] != 0.0f || std::isnan(mask.v[i])) bits |= 1 << i;
+  }
+  return bits;
+}
+inline F4 Min(F4 a, F4 b) {
+  for (int i = 0; i < 4; ++i) a.v[i] = a.v[i] < b.v[i] ? a.v[i] : b.v[i];
+  return a;
+}
+inline F4 Max(F4 a, F4 b) {
+  for (int i = 0; i < 4; ++i) a.v[i] = a.v[i] > b.v[i] ? a.v[i] : b.v[i];
+  return a;
+}
+inline F4 Abs(F4 a) {
+  for (float& x : a.v) x = std::fabs(x);
+  return a;
 }
 inline void Transpose(F4& a, F4& b, F4& c, F4& d) {
   F4 r[4] = {a, b, c, d};

@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/runtime/simd.h"
+
 namespace kinevo::evolve {
 
 namespace {
@@ -173,44 +175,76 @@ std::string BoxAvoidanceTerm::Name() const {
 }
 
 double BoxAvoidanceTerm::Evaluate(const Candidate& c) const {
+  using core::simd::F4;
   const int joints = c.JointCount();
   const std::vector<core::Joint>& js = c.skeleton->Joints();
   const glm::vec3 lo = box_.center - 0.5f * box_.size;
   const glm::vec3 hi = box_.center + 0.5f * box_.size;
   const glm::vec3 half = 0.5f * box_.size;
-  // Per joint and frame, an outcode (Cohen-Sutherland): one bit per box face
-  // the origin lies strictly beyond. A bone's bounding box misses the box
-  // exactly when both ends lie beyond the same face (the ends' max below lo
+  // The joint origins four at a time (SSE2, core/runtime/simd.h): their
+  // penetration (the same float operations as Box::Penetration, so the same
+  // values) and an outcode per joint (Cohen-Sutherland: a bit per box face
+  // the origin lies strictly beyond; here bit 4 * face + lane of the
+  // movemasks, shifted down to the lane). A bone's bounding box misses the
+  // box exactly when both ends lie beyond the same face (their max below lo
   // or their min above hi on one axis), so every sample on it misses too:
-  // one AND per bone instead of its bounding box, and each joint's position
-  // is read and classified once per frame rather than once per bone end.
+  // one AND per bone instead of its bounding box.
+  const F4 cx = core::simd::Splat(box_.center.x), cy = core::simd::Splat(box_.center.y),
+           cz = core::simd::Splat(box_.center.z);
+  const F4 hx = core::simd::Splat(half.x), hy = core::simd::Splat(half.y),
+           hz = core::simd::Splat(half.z);
+  const F4 lx = core::simd::Splat(lo.x), ly = core::simd::Splat(lo.y), lz = core::simd::Splat(lo.z);
+  const F4 ux = core::simd::Splat(hi.x), uy = core::simd::Splat(hi.y), uz = core::simd::Splat(hi.z);
+  const F4 zero = core::simd::Zero();
   // Small: the humanoid has 28 joints; larger skeletons allocate once.
   constexpr int kInline = 64;
-  uint8_t codes_inline[kInline];
-  std::vector<uint8_t> codes_heap;
-  uint8_t* codes = codes_inline;
+  int codes_inline[kInline];
+  std::vector<int> codes_heap;
+  int* codes = codes_inline;
   if (joints > kInline) {
     codes_heap.resize(static_cast<size_t>(joints));
     codes = codes_heap.data();
   }
   double sum = 0.0;
   for (int f = 0; f < c.FrameCount(); ++f) {
-    float deepest = 0.0f;
-    for (int j = 0; j < joints; ++j) {
-      const glm::vec3 p = c.Position(f, j);
-      deepest = std::max(deepest, PenetrationDepth(box_.center, half, p));
-      codes[j] = static_cast<uint8_t>((p.x < lo.x) | (p.x > hi.x) << 1 | (p.y < lo.y) << 2 |
-                                      (p.y > hi.y) << 3 | (p.z < lo.z) << 4 | (p.z > hi.z) << 5);
+    F4 deepest4 = zero;
+    for (int j0 = 0; j0 < joints; j0 += 4) {
+      // Lanes past the last joint repeat the group's first joint: its
+      // penetration again, which leaves the maximum unchanged.
+      F4 p[4];
+      for (int lane = 0; lane < 4; ++lane) {
+        const int j = j0 + lane < joints ? j0 + lane : j0;
+        p[lane] = core::simd::Load(&c.Global(f, j)[3][0]);
+      }
+      core::simd::Transpose(p[0], p[1], p[2], p[3]);  // p[0] = x of the 4 joints, ...
+      const F4 rx = hx - core::simd::Abs(p[0] - cx);
+      const F4 ry = hy - core::simd::Abs(p[1] - cy);
+      const F4 rz = hz - core::simd::Abs(p[2] - cz);
+      const F4 depth = core::simd::Min(rx, core::simd::Min(ry, rz));
+      deepest4 =
+          core::simd::Max(deepest4, core::simd::Select(core::simd::Less(zero, depth), zero, depth));
+      const int m = core::simd::MoveMask(core::simd::Less(p[0], lx)) |
+                    core::simd::MoveMask(core::simd::Less(ux, p[0])) << 4 |
+                    core::simd::MoveMask(core::simd::Less(p[1], ly)) << 8 |
+                    core::simd::MoveMask(core::simd::Less(uy, p[1])) << 12 |
+                    core::simd::MoveMask(core::simd::Less(p[2], lz)) << 16 |
+                    core::simd::MoveMask(core::simd::Less(uz, p[2])) << 20;
+      for (int lane = 0; lane < 4 && j0 + lane < joints; ++lane) {
+        codes[j0 + lane] = (m >> lane) & 0x111111;
+      }
     }
+    alignas(16) float lanes[4];
+    core::simd::Store(lanes, deepest4);
+    float deepest = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
     if (bone_samples_ > 0) {
       for (int j = 0; j < joints; ++j) {
         const int parent = js[static_cast<size_t>(j)].parent;
         if (parent < 0 || (codes[j] & codes[parent]) != 0) continue;
-        const glm::vec3 p = c.Position(f, j);
+        const glm::vec3 pj = c.Position(f, j);
         const glm::vec3 q = c.Position(f, parent);
         for (int s = 1; s <= bone_samples_; ++s) {
           const float w = static_cast<float>(s) / static_cast<float>(bone_samples_ + 1);
-          deepest = std::max(deepest, PenetrationDepth(box_.center, half, q + w * (p - q)));
+          deepest = std::max(deepest, PenetrationDepth(box_.center, half, q + w * (pj - q)));
         }
       }
     }

@@ -3,11 +3,13 @@
 // above a height, limit excess and jerk.
 #include "evolve/fitness/terms.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "evolve/test_leg.h"
+#include "support/test_humanoid.h"
 
 namespace kinevo::evolve {
 namespace {
@@ -105,6 +107,40 @@ TEST(Terms, BoxAvoidancePenalisesPenetrationOfBones) {
   // A box off to the side is never touched.
   const Box aside{{1.0f, 0.1f, 1.0f}, {0.4f, 0.2f, 0.4f}};
   EXPECT_EQ(BoxAvoidanceTerm(aside, 4).Evaluate(m.candidate), 0.0);
+}
+
+// The term takes joints four at a time: on the humanoid (28 joints, the
+// last group full, and every joint's lane) it must equal the definition,
+// evaluated here one point at a time with Box::Penetration.
+TEST(Terms, BoxAvoidanceEqualsThePointByPointDefinition) {
+  const core::Skeleton skeleton = core::testing::Humanoid();
+  std::vector<std::vector<float>> poses;
+  for (int f = 0; f < 12; ++f) {
+    std::vector<float> q = skeleton.DefaultPose();
+    for (size_t d = 0; d < q.size(); ++d) q[d] += 0.3f * std::sin(0.7f * f + 1.3f * d);
+    poses.push_back(q);
+  }
+  ManualCandidate m(skeleton, poses, 30.0f);
+  for (const Box& box :
+       {Box{{0.0f, 0.9f, 0.0f}, {0.5f, 0.6f, 0.4f}}, Box{{0.1f, 0.1f, 0.2f}, {0.6f, 0.2f, 0.3f}}}) {
+    double sum = 0.0;
+    for (int f = 0; f < m.candidate.FrameCount(); ++f) {
+      float deepest = 0.0f;
+      for (int j = 0; j < skeleton.JointCount(); ++j) {
+        const glm::vec3 p = m.candidate.Position(f, j);
+        deepest = std::max(deepest, box.Penetration(p));
+        const int parent = skeleton.joint(j).parent;
+        if (parent < 0) continue;
+        const glm::vec3 q = m.candidate.Position(f, parent);
+        for (int s = 1; s <= 3; ++s) {
+          deepest = std::max(deepest, box.Penetration(q + (s / 4.0f) * (p - q)));
+        }
+      }
+      sum += deepest;
+    }
+    EXPECT_GT(sum, 1e-3);  // both boxes are touched: the test can fail
+    EXPECT_EQ(BoxAvoidanceTerm(box, 3).Evaluate(m.candidate), -sum / 30.0);
+  }
 }
 
 TEST(Terms, KickDurationInterpolatesCrossings) {
