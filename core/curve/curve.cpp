@@ -408,7 +408,10 @@ int Curve::FindSegment(float t) const {
   return lo;
 }
 
-float Curve::EvaluateSegment(int i, float t) const {
+// Flattened (the bezier solver inlined): sampling a whole curve (Bake,
+// CurveCursor, the GA's genes) calls this once per sample, and the solver's
+// own call was a third of that cost.
+[[gnu::flatten]] float Curve::EvaluateSegment(int i, float t) const {
   assert(i >= 0 && i + 1 < KeyCount());
   const Key& a = keys_[i];
   const Key& b = keys_[i + 1];

@@ -318,6 +318,33 @@ double JointLimitTerm::Evaluate(const Candidate& c) const {
   const std::vector<core::Dof>& dofs = c.skeleton->Dofs();
   const int count = dofs_.empty() ? c.skeleton->DofCount() : static_cast<int>(dofs_.size());
   double excess = 0.0;
+  if (dofs_.empty()) {
+    // Every DOF: a frame's values are contiguous, so four at a time are
+    // tested against their limits and only a group with one outside is
+    // added up, in the same order as below (the same sum to the bit).
+    std::vector<float> lo(static_cast<size_t>(count)), hi(lo.size());
+    for (int d = 0; d < count; ++d) {
+      lo[static_cast<size_t>(d)] = dofs[static_cast<size_t>(d)].min;
+      hi[static_cast<size_t>(d)] = dofs[static_cast<size_t>(d)].max;
+    }
+    for (int f = 0; f < n; ++f) {
+      const float* q = c.motion->Pose(f).data();
+      for (int d0 = 0; d0 < count; d0 += 4) {
+        if (d0 + 4 <= count) {
+          const core::simd::F4 v = core::simd::Load(q + d0);
+          const int outside = core::simd::MoveMask(core::simd::Less(core::simd::Load(&hi[d0]), v)) |
+                              core::simd::MoveMask(core::simd::Less(v, core::simd::Load(&lo[d0])));
+          if (outside == 0) continue;
+        }
+        for (int d = d0; d < d0 + 4 && d < count; ++d) {
+          const float v = q[d];
+          if (v > hi[static_cast<size_t>(d)]) excess += v - hi[static_cast<size_t>(d)];
+          if (v < lo[static_cast<size_t>(d)]) excess += lo[static_cast<size_t>(d)] - v;
+        }
+      }
+    }
+    return -excess / n;
+  }
   for (int f = 0; f < n; ++f) {
     for (int k = 0; k < count; ++k) {
       const int d = dofs_.empty() ? k : dofs_[static_cast<size_t>(k)];
