@@ -47,6 +47,8 @@ kinevo_add_tests(core kinevo_core)
 # transforms, so it reads the files through Assimp too.
 find_package(assimp REQUIRED)
 target_link_libraries(core_assimp_import_test PRIVATE assimp::assimp)
+# ... and runs kinevo-import, the worker the applications read Assimp's formats with.
+add_dependencies(core_assimp_import_test kinevo-import)
 if(TARGET kinevo_assets)
   kinevo_add_tests(assets "kinevo_core;kinevo_assets")
 endif()

@@ -23,6 +23,8 @@
 #include "app/cli/render_command.h"
 #endif
 #include "app/cli/train_command.h"
+#include "core/base/subprocess.h"
+#include "core/io/motion_file.h"
 #include "core/project/project_io.h"
 
 namespace {
@@ -373,6 +375,9 @@ int RunInfo(Args args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // FBX, Collada and Assimp's other formats are read in a kinevo-import
+  // process, so a file that aborts Assimp ends that process, not this one.
+  kinevo::core::SetImportWorker(kinevo::core::ExecutableBeside("kinevo-import"));
   const std::vector<std::string_view> all(argv + 1, argv + argc);
   if (all.empty()) {
     PrintUsage(stderr);

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/subprocess.h"
+#include "core/io/motion_file.h"
 #include "core/project/project_io.h"
 #include "imgui.h"
 #include "ui/backend/glfw_window.h"
@@ -144,6 +146,9 @@ bool WriteFrameStats(const std::string& path, const FrameStats& stats) {
 }  // namespace
 
 int RunEditor(int argc, char** argv) {
+  // FBX, Collada and Assimp's other formats are read in a kinevo-import
+  // process: a file that aborts Assimp ends that process, not the editor.
+  core::SetImportWorker(core::ExecutableBeside("kinevo-import"));
   ui::EditorOptions options;
   std::string error;
   if (!ParseOptions(argc, argv, &options, &error)) {

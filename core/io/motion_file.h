@@ -18,6 +18,20 @@ namespace kinevo::core {
 const std::vector<std::string>& MotionFileExtensions();
 
 // Fails naming the file when the extension is none of MotionFileExtensions.
+// Assimp's formats are read by the import worker when one is set (an FBX
+// that crashes Assimp then ends only the worker: core/io/import_worker.h),
+// else in this process; BVH and glTF are read here (Kinevo's own readers,
+// fuzzed, never abort).
 Expected<ImportResult> ImportMotionFile(const std::string& path);
+
+// ImportMotionFile without the worker: what the worker itself runs.
+Expected<ImportResult> ImportMotionFileInProcess(const std::string& path);
+
+// The kinevo-import executable that reads Assimp's formats in a child
+// process, for the whole process; "" (the default) reads them in this
+// process, as the tests and fuzzers do. The editor and kinevo-cli set the
+// kinevo-import beside them when they start (core::ExecutableBeside).
+void SetImportWorker(std::string path);
+std::string ImportWorker();
 
 }  // namespace kinevo::core

@@ -32,8 +32,8 @@ core_sources=(
   "$root"/core/io/gltf/{gltf_import,gltf_import_read,gltf_import_sampling,gltf_source}.cpp
   "$root"/core/io/gltf/{key_reduction,tiny_gltf_impl}.cpp
   "$root"/core/io/bvh/*.cpp "$root"/core/io/retarget/*.cpp
-  "$root"/core/io/assimp/*.cpp "$root"/core/io/motion_file.cpp
-  "$root"/core/base/atomic_file.cpp "$root"/core/base/base64.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
+  "$root"/core/io/assimp/*.cpp "$root"/core/io/motion_file.cpp "$root"/core/io/import_worker.cpp
+  "$root"/core/base/atomic_file.cpp "$root"/core/base/subprocess.cpp "$root"/core/base/base64.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
   "$root"/core/base/thread_pool.cpp
   "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
   "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp

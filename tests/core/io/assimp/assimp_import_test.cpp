@@ -9,12 +9,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 
 #include "core/base/atomic_file.h"
 #include "core/io/bvh/bvh_import.h"
+#include "core/io/import_worker.h"
 #include "core/io/motion_file.h"
+#include "core/project/project_io.h"
+#include "tests/support/temp_dir.h"
 
 namespace kinevo::core {
 namespace {
@@ -330,6 +335,98 @@ TEST(AssimpImport, KnowsItsExtensions) {
   auto r = ImportMotionFile("walk.obj");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.message().rfind("walk.obj: unknown file type", 0), 0u) << r.message();
+}
+
+// --- the import worker (kinevo-import) ---
+
+const std::string kWorker = std::string(KINEVO_BINARY_DIR) + "/app/kinevo-import";
+
+// Writes an executable shell script standing in for a worker that misbehaves.
+std::string FakeWorker(const std::string& name, const std::string& body) {
+  const auto path = kinevo::testing::TestTempDir("kinevo_import_worker_test") / name;
+  {
+    std::ofstream out(path);
+    out << "#!/bin/sh\n" << body << "\n";
+  }
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  return path.string();
+}
+
+TEST(ImportWorker, ReadsWhatTheImporterReadsInThisProcess) {
+  for (const std::string& file :
+       {kData + "/captures/BCN_Epileptic.X", kData + "/assimp/huesitos.dae"}) {
+    auto here = ImportMotionFileInProcess(file);
+    ASSERT_TRUE(here.ok()) << here.message();
+    auto there = ImportInWorker(kWorker, file);
+    ASSERT_TRUE(there.ok()) << there.message();
+    EXPECT_EQ(there->clips, here->clips) << file;
+    EXPECT_EQ(there->warnings, here->warnings) << file;
+    ASSERT_EQ(there->characters.size(), here->characters.size());
+    // The skeletons, names and placements, value for value (the writer gives
+    // equal bytes for equal results).
+    EXPECT_EQ(ImportResultToWorkerJson(there.value(), "x"),
+              ImportResultToWorkerJson(here.value(), "x"));
+  }
+}
+
+TEST(ImportWorker, ImportMotionFileUsesTheWorkerOnceItIsSet) {
+  const std::string file = kData + "/captures/BCN_Epileptic.X";
+  SetImportWorker(FakeWorker("refuses", "echo \"$1: refused by the stand-in worker\" >&2; exit 1"));
+  auto refused = ImportMotionFile(file);
+  auto bvh = ImportMotionFile(kData + "/captures/Boxing_Toes.bvh");  // read here, never sent
+  SetImportWorker("");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.message(), file + ": refused by the stand-in worker");
+  EXPECT_TRUE(bvh.ok()) << bvh.message();
+  EXPECT_TRUE(ImportMotionFile(file).ok());  // in this process again
+}
+
+TEST(ImportWorker, PassesTheImportersRefusalOn) {
+  const std::string file = kData + "/no_such_capture.fbx";
+  auto here = ImportMotionFileInProcess(file);
+  auto there = ImportInWorker(kWorker, file);
+  ASSERT_FALSE(here.ok());
+  ASSERT_FALSE(there.ok());
+  EXPECT_EQ(there.message(), here.message());
+}
+
+TEST(ImportWorker, ACrashedImporterIsAnErrorNamingTheFile) {
+  auto r = ImportInWorker(FakeWorker("aborts", "kill -ABRT $$"), "walk.fbx");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "walk.fbx: the importer crashed (SIGABRT) reading it; the file is malformed or uses "
+            "something the importer cannot read. Nothing was imported, and the project is "
+            "unchanged");
+}
+
+TEST(ImportWorker, AHungImporterIsStoppedAtTheDeadline) {
+  ImportWorkerOptions options;
+  options.timeout_seconds = 0.2;
+  auto r = ImportInWorker(FakeWorker("hangs", "exec sleep 20"), "walk.fbx", options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "walk.fbx: the importer did not finish within 0.2 s and was stopped; nothing was "
+            "imported");
+}
+
+TEST(ImportWorker, OutputThatIsNotAnImportIsRefusedNamingTheFile) {
+  auto garbage = ImportInWorker(FakeWorker("garbage", "echo '{\"version\": 2'"), "walk.fbx");
+  ASSERT_FALSE(garbage.ok());
+  EXPECT_EQ(garbage.message().rfind("walk.fbx (as kinevo-import read it)", 0), 0u)
+      << garbage.message();
+  // No output at all.
+  EXPECT_FALSE(ImportInWorker(FakeWorker("silent", "exit 0"), "walk.fbx").ok());
+  // A valid project without the "import" document.
+  Project project;
+  auto no_document = ImportResultFromWorkerJson(ProjectToJson(project), "a.fbx");
+  ASSERT_FALSE(no_document.ok());
+  EXPECT_EQ(no_document.message(),
+            "a.fbx (as kinevo-import read it): the worker's output has no \"import\" document");
+  // An empty result reads back empty.
+  auto empty = ImportResultFromWorkerJson(ImportResultToWorkerJson({}, "empty"), "a.fbx");
+  ASSERT_TRUE(empty.ok()) << empty.message();
+  EXPECT_TRUE(empty->characters.empty());
+  EXPECT_TRUE(empty->clips.empty());
 }
 
 }  // namespace
