@@ -40,7 +40,9 @@ cmake --build build/asan -j "$jobs"
 echo "== Headless editor (no window stack)"
 # kinevo_editor must build and pass its tests where GLFW and Vulkan are
 # missing: a tree that cannot find them builds only the editor's tests.
-configure build/headless -DCMAKE_BUILD_TYPE=Release -DKINEVO_BUILD_BENCH=OFF \
+# -O1: this tree proves the editor builds and passes without the window
+# stack; its tests take seconds, so it need not pay -O3's compile time.
+configure build/headless -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKINEVO_BUILD_BENCH=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON
 if grep -q "^kinevo:" <(ninja -C build/headless -t targets all 2> /dev/null); then
   echo "test.sh: build/headless has the kinevo editor although GLFW and Vulkan are disabled"
