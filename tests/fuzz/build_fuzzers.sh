@@ -34,7 +34,7 @@ core_sources=(
   "$root"/core/io/bvh/*.cpp "$root"/core/io/retarget/*.cpp
   "$root"/core/io/assimp/*.cpp "$root"/core/io/motion_file.cpp "$root"/core/io/import_worker.cpp
   "$root"/core/base/atomic_file.cpp "$root"/core/base/subprocess.cpp "$root"/core/base/base64.cpp "$root"/core/base/json_reader.cpp "$root"/core/base/unique_name.cpp
-  "$root"/core/base/thread_pool.cpp
+  "$root"/core/base/thread_pool.cpp "$root"/core/runtime/*.cpp "$root"/core/command/*.cpp
   "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
   "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp
   "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/curve/curve_names.cpp
@@ -42,13 +42,14 @@ core_sources=(
   "$root"/core/clip/clip.cpp "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
   "$root"/core/timeline/timeline.cpp)
 # Classifier models and datasets, MoGen memories (learn/), the evolution
-# document (session/, with the GA types it reads) and the preferences with
+# document and the evolve config (session/, with the GA it sets up) and the preferences with
 # their view options (ui/).
 upper_sources=(
   "$root"/learn/classifier/*.cpp "$root"/learn/features/*.cpp "$root"/learn/io/*.cpp
   "$root"/learn/mlp/mlp.cpp "$root"/learn/mlp/training.cpp
   "$root"/learn/mogen/{generator,memory_file,pose_channels,segment_memory}.cpp
-  "$root"/session/evolution/evolution_document.cpp
+  "$root"/session/evolution/{evolution_document,evolve_setup,classifier_term,evolution_session}.cpp
+  "$root"/evolve/*/*.cpp
   "$root"/ui/preferences.cpp "$root"/ui/view/view_options.cpp)
 source "$root/tests/fuzz/targets.sh"
 targets=("${fuzz_targets[@]}")
