@@ -36,6 +36,7 @@ struct Walk {
   Clip clip;
   RuntimeClip keys;
   RuntimeClip quantized;
+  RuntimeClip adaptive;  // max_error_between_keys = 1e-3 (docs/RUNTIME.md)
 };
 
 const Walk& SharedWalk() {
@@ -47,6 +48,8 @@ const Walk& SharedWalk() {
     w.clip.duration = 999.0f / w.clip.frame_rate;  // 1,000 frames, as fk_bench
     w.keys = RuntimeClipBuilder::Build(w.clip, w.skeleton).value();
     w.quantized = RuntimeClipBuilder::Build(w.clip, w.skeleton, {.quantize = true}).value();
+    w.adaptive =
+        RuntimeClipBuilder::Build(w.clip, w.skeleton, {.max_error_between_keys = 1e-3f}).value();
     return w;
   }();
   return walk;
@@ -98,7 +101,10 @@ BENCHMARK(BM_RuntimeFkSubset);
 
 void SampleAndFk(benchmark::State& state, float step_frames) {
   const Walk& w = SharedWalk();
-  const RuntimeClip& clip = state.range(0) != 0 ? w.quantized : w.keys;
+  // Arg 0: float keys, 1: quantized, 2: adaptive float keys.
+  const RuntimeClip& clip =
+      state.range(0) == 2 ? w.adaptive : (state.range(0) != 0 ? w.quantized : w.keys);
+  state.counters["keys"] = clip.KeyCount();
   std::vector<SoaTransform> locals(static_cast<size_t>(w.runtime_skeleton.GroupCount()));
   std::vector<glm::mat4> models(static_cast<size_t>(w.runtime_skeleton.JointCount()));
   SamplingContext context;
@@ -123,7 +129,7 @@ BENCHMARK(BM_RuntimeSampleAndFk)->ArgName("quantized")->Arg(0)->Arg(1);
 void BM_RuntimeSampleAndFkBetween(benchmark::State& state) {
   SampleAndFk(state, 0.5f);
 }
-BENCHMARK(BM_RuntimeSampleAndFkBetween)->ArgName("quantized")->Arg(0)->Arg(1);
+BENCHMARK(BM_RuntimeSampleAndFkBetween)->ArgName("quantized")->Arg(0)->Arg(1)->Arg(2);
 
 void BM_RuntimeFkStoredPoses(benchmark::State& state) {
   const Walk& w = SharedWalk();
