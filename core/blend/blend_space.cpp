@@ -9,6 +9,7 @@
 
 #include "core/base/json_reader.h"
 #include "core/base/status_try.h"
+#include "core/base/unique_name.h"
 #include "core/direct/gait_fit.h"
 #include "core/project/project.h"
 
@@ -425,6 +426,47 @@ Expected<BlendSpace> MakeSpeedSpace(const Project& project, std::string name,
     space.samples.push_back({c, {std::round(v * 1000.0f) / 1000.0f, 0.0f}});
   }
   return space;
+}
+
+}  // namespace kinevo::core::blend
+
+namespace kinevo::core::blend {
+
+Expected<BlendDocument> ProjectBlendDocument(const Project& project, std::string_view source) {
+  auto it = project.extensions.find(kExtensionName);
+  if (it == project.extensions.end()) return BlendDocument{};
+  return ReadBlendDocument(it->second, std::string(source) + " /extensions/blend");
+}
+
+Expected<std::unique_ptr<Command>> PutBlendSpaceCommand(const Project& project, BlendSpace space) {
+  auto doc = ProjectBlendDocument(project);
+  if (!doc.ok()) return doc.status();
+  const std::string label = "New blend space '" + space.name + "'";
+  if (const int i = doc->Find(space.name); i >= 0)
+    doc->spaces[i] = std::move(space);
+  else
+    doc->spaces.push_back(std::move(space));
+  // What is stored must read back: the same checks as loading.
+  const std::string text = WriteBlendDocument(*doc);
+  auto check = ReadBlendDocument(text, "blend space");
+  if (!check.ok()) return check.status();
+  return SetExtensionCommand(kExtensionName, text, label);
+}
+
+Expected<std::unique_ptr<Command>> BakeBlendCommand(const Project& project, std::string_view name,
+                                                    glm::vec2 p, std::string clip_name) {
+  auto doc = ProjectBlendDocument(project);
+  if (!doc.ok()) return doc.status();
+  const int i = doc->Find(name);
+  if (i < 0) return Status::Error("Bake blend: no blend space '" + std::string(name) + "'");
+  auto e = BlendEvaluator::Build(project, doc->spaces[i]);
+  if (!e.ok()) return e.status();
+  std::set<std::string> taken;
+  for (const Clip& c : project.clips) taken.insert(c.name);
+  Clip clip = e->Bake(p, UniqueName(clip_name, taken));
+  std::vector<std::unique_ptr<Command>> steps;
+  steps.push_back(AddClipCommand(std::move(clip)));
+  return MacroCommand("Bake blend space '" + std::string(name) + "'", std::move(steps));
 }
 
 }  // namespace kinevo::core::blend

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -40,6 +41,7 @@
 
 #include "core/base/status.h"
 #include "core/clip/clip.h"
+#include "core/command/command.h"
 #include "core/direct/gait_fit.h"
 #include "core/skeleton/skeleton.h"
 
@@ -49,6 +51,8 @@ struct Project;
 
 namespace kinevo::core::blend {
 
+// Project::extensions key of the document.
+inline constexpr const char* kExtensionName = "blend";
 inline constexpr int kMaxSpaces = 64;
 inline constexpr int kMaxSamples = 64;
 inline constexpr double kMaxParameter = 1000.0;
@@ -131,6 +135,8 @@ class BlendEvaluator {
   const BlendSpace& space() const { return space_; }
   const Skeleton& skeleton() const { return skeleton_; }
   const std::vector<SourceCycle>& sources() const { return sources_; }
+  // The DOFs some sample's clip animates, in DOF order.
+  const std::vector<int>& animated_dofs() const { return animated_dofs_; }
 
   // The weights, period, speed and phase origin at p. With `calibrate` (and
   // a gait among the sources) the period is then corrected once by the
@@ -169,6 +175,19 @@ std::vector<int> Touchdowns(std::span<const std::array<bool, 2>> planted, int fo
 // the same speed (within 1 cm/s).
 Expected<BlendSpace> MakeSpeedSpace(const Project& project, std::string name,
                                     std::span<const std::string> clips);
+
+// The project's document, an empty one when it has none; refused (with the
+// JSON path under `source` /extensions/blend) when bad.
+Expected<BlendDocument> ProjectBlendDocument(const Project& project,
+                                             std::string_view source = "project");
+// Adds (or, when one of that name exists, replaces) the space in the
+// project's document: one undo step, "New blend space 'locomotion'".
+Expected<std::unique_ptr<Command>> PutBlendSpaceCommand(const Project& project, BlendSpace space);
+// Bakes space `name` at p into a new clip named `clip_name` (made unique
+// against the project's clips, "locomotion 1.80 (2)"): one undo step, "Bake
+// blend space 'locomotion'". The clip is an ordinary clip after that.
+Expected<std::unique_ptr<Command>> BakeBlendCommand(const Project& project, std::string_view name,
+                                                    glm::vec2 p, std::string clip_name);
 
 // The mix's measured speed: AnalyseGait's advance over period of a baked
 // clip, for tests and the report (0 when the clip is not a gait).

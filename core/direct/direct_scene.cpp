@@ -28,14 +28,18 @@ Status ReadCoordinate(const JsonCursor& c, std::string_view key, float* out) {
 }
 
 Status ReadCharacter(const JsonCursor& c, DirectedCharacter* out) {
-  KINEVO_TRY(c.ExpectKeys({"character", "clip", "path", "speed", "avoidance", "priority"}));
+  KINEVO_TRY(
+      c.ExpectKeys({"character", "clip", "blend", "path", "speed", "avoidance", "priority"}));
   auto name = c.StringAt("character");
   if (!name.ok()) return name.status();
   if (name->empty()) return c.ErrorAt("character", "expected a character's name");
   out->character = *name;
-  auto clip = c.StringAt("clip");
-  if (!clip.ok()) return clip.status();
-  out->clip = *clip;
+  KINEVO_TRY(c.OptionalString("blend", &out->blend));
+  if (out->blend.empty() || c.Has("clip")) {
+    auto clip = c.StringAt("clip");
+    if (!clip.ok()) return clip.status();
+    out->clip = *clip;
+  }
   KINEVO_TRY(c.OptionalNumber("speed", 0.05, 10.0, &out->speed));
   KINEVO_TRY(c.OptionalInteger("priority", -1000, 1000, &out->priority));
   std::string avoidance = AvoidanceName(out->avoidance);
@@ -244,6 +248,7 @@ std::string WriteDirectScene(const DirectScene& scene) {
                           {"speed", c.speed},
                           {"avoidance", AvoidanceName(c.avoidance)},
                           {"priority", c.priority}});
+    if (!c.blend.empty()) characters.back()["blend"] = c.blend;
   }
   root["characters"] = characters;
   nlohmann::json props = nlohmann::json::array();

@@ -45,8 +45,13 @@ struct PathPoint {
 };
 
 struct DirectedCharacter {
-  std::string character;        // a character of the project's scene
-  std::string clip;             // the gait cycle to fit to the path (a walk)
+  std::string character;  // a character of the project's scene
+  std::string clip;       // the gait cycle to fit to the path (a walk)
+  // A blend space of the project's "blend" document (core/blend): when set,
+  // the gait cycle is the space's mix at (speed, 0) instead of `clip`, so a
+  // faster path gets a run's stride and cadence (paper 002's gait per path
+  // speed). `clip` may then be empty.
+  std::string blend;
   std::vector<PathPoint> path;  // at least two points
   float speed = 1.1f;           // m/s where the path gives no times, (0, 10]
   Avoidance avoidance = Avoidance::kBoth;

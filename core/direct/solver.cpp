@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/base/status_try.h"
+#include "core/blend/blend_space.h"
 #include "core/direct/gait_fit.h"
 #include "core/skeleton/ik.h"
 
@@ -52,12 +53,27 @@ Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
   auto joints = BipedJoints::Find(ch.skeleton, c.character);
   if (!joints.ok()) return Status::Error(std::string(source) + ": " + joints.message());
   a.joints = *joints;
-  const int clip = project.FindClip(c.clip);
-  if (clip < 0) return Status::Error(where + ": clip '" + c.clip + "' does not exist");
-  if (project.clips[clip].character != c.character)
-    return Status::Error(where + ": clip '" + c.clip + "' animates '" +
-                         project.clips[clip].character + "', not this character");
-  auto cycle = AnalyseGait(ch.skeleton, a.joints, project.clips[clip]);
+  Expected<GaitCycle> cycle = Status::Error("");
+  if (!c.blend.empty()) {
+    // The gait for this path's speed: the blend space's mix there.
+    auto doc = blend::ProjectBlendDocument(project, source);
+    if (!doc.ok()) return doc.status();
+    const int b = doc->Find(c.blend);
+    if (b < 0) return Status::Error(where + ": blend space '" + c.blend + "' does not exist");
+    if (doc->spaces[b].character != c.character)
+      return Status::Error(where + ": blend space '" + c.blend + "' blends '" +
+                           doc->spaces[b].character + "', not this character");
+    auto e = blend::BlendEvaluator::Build(project, doc->spaces[b], where);
+    if (!e.ok()) return e.status();
+    cycle = AnalyseGait(ch.skeleton, a.joints, e->Bake({c.speed, 0.0f}, c.blend, 60.0f));
+  } else {
+    const int clip = project.FindClip(c.clip);
+    if (clip < 0) return Status::Error(where + ": clip '" + c.clip + "' does not exist");
+    if (project.clips[clip].character != c.character)
+      return Status::Error(where + ": clip '" + c.clip + "' animates '" +
+                           project.clips[clip].character + "', not this character");
+    cycle = AnalyseGait(ch.skeleton, a.joints, project.clips[clip]);
+  }
   if (!cycle.ok()) return Status::Error(where + ": " + cycle.message());
   a.cycle = std::move(*cycle);
   a.shape = BodyShape::For(ch.skeleton);

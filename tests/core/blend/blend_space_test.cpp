@@ -10,7 +10,9 @@
 
 #include "core/base/random.h"
 #include "core/clip/metrics.h"
+#include "core/command/command.h"
 #include "core/direct/gait_fit.h"
+#include "core/direct/solver.h"
 #include "core/project/project.h"
 #include "core/project/project_io.h"
 
@@ -306,15 +308,15 @@ TEST_F(DemoBlend, PhaseAlignmentKeepsLeftAndRightContactsInOrder) {
 
 // The thesis's measures of a baked mix; the figures go to PROCEDURAL.md.
 TEST_F(DemoBlend, MetricsOfABakedBlend) {
-  auto e = BlendEvaluator::Build(*project_, WalkRun());
+  auto e = BlendEvaluator::Build(*project_, AtMeasuredSpeeds());
   ASSERT_TRUE(e.ok()) << e.message();
-  const Clip baked = e->Bake({2.0f, 0.0f}, "mix");
-  auto measured = MeasureClip(baked, false);
+  const Clip baked = e->Bake({1.8f, 0.0f}, "mix");
+  auto measured = MeasureClip(baked, true);
   ASSERT_TRUE(measured.ok()) << measured.message();
   const ClipMetrics& m = *measured;
   const int keys = baked.channels[0].curve.KeyCount();
-  std::printf("blend metrics: D %.4f R %.3f s %.2f C %d keys %d\n", m.deviation,
-              m.repetition.period, m.repetition.strength, m.control,
+  std::printf("blend metrics: D %.4f R %.3f s %.2f C %d P %.1f ns keys %d\n", m.deviation,
+              m.repetition.period, m.repetition.strength, m.control, m.ns_per_frame,
               baked.channels[0].curve.KeyCount());
   // Linear keys at every frame: no deviation from the line between keys,
   // and 2 numbers per key on every channel (a bake is dense by nature; the
@@ -323,6 +325,125 @@ TEST_F(DemoBlend, MetricsOfABakedBlend) {
   EXPECT_EQ(m.control, 2 * keys * int(baked.channels.size()));
   // One cycle: no lag up to half the clip repeats it.
   EXPECT_EQ(m.repetition.period, 0.0);
+  // Played three times over (the loop as the timeline plays it), the clip
+  // repeats at the mix's period (within a frame at 30 fps), strongly.
+  Clip thrice = baked;
+  thrice.duration = 3.0f * baked.duration;
+  for (Channel& ch : thrice.channels) {
+    std::vector<Key> keys;
+    for (int r = 0; r < 3; ++r)
+      for (int k = r == 0 ? 0 : 1; k < ch.curve.KeyCount(); ++k)
+        keys.push_back(MakeKey(ch.curve.key(k).time + r * baked.duration, ch.curve.key(k).value,
+                               Interpolation::kLinear));
+    ch.curve = Curve(std::move(keys));
+  }
+  auto m3 = MeasureClip(thrice, true);
+  ASSERT_TRUE(m3.ok()) << m3.message();
+  std::printf("blend metrics, 3 cycles: D %.4f R %.3f s %.2f C %d P %.1f ns\n", m3->deviation,
+              m3->repetition.period, m3->repetition.strength, m3->control, m3->ns_per_frame);
+  EXPECT_NEAR(m3->repetition.period, baked.duration, 1.5f / 30.0f);
+  EXPECT_GT(m3->repetition.strength, 0.9);
+}
+
+// New and Bake are one undo step each; undo restores the project exactly.
+TEST_F(DemoBlend, NewAndBakeAreOneUndoStepEach) {
+  Project p = *project_;
+  const Project before = p;
+  UndoStack undo;
+  auto put = PutBlendSpaceCommand(p, AtMeasuredSpeeds());
+  ASSERT_TRUE(put.ok()) << put.message();
+  ASSERT_TRUE(undo.Execute(p, std::move(*put)).ok());
+  EXPECT_EQ(undo.UndoLabel(), "New blend space 'locomotion'");
+  auto doc = ProjectBlendDocument(p);
+  ASSERT_TRUE(doc.ok()) << doc.message();
+  ASSERT_EQ(doc->spaces.size(), 1u);
+  const Project with_space = p;
+
+  auto missing = BakeBlendCommand(p, "sprint", {1.8f, 0.0f}, "mix");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.message(), "Bake blend: no blend space 'sprint'");
+  auto bake = BakeBlendCommand(p, "locomotion", {1.8f, 0.0f}, "walk");
+  ASSERT_TRUE(bake.ok()) << bake.message();
+  ASSERT_TRUE(undo.Execute(p, std::move(*bake)).ok());
+  EXPECT_EQ(undo.UndoLabel(), "Bake blend space 'locomotion'");
+  ASSERT_EQ(p.clips.size(), before.clips.size() + 1);
+  const Clip& baked = p.clips.back();
+  EXPECT_EQ(baked.name, "walk (2)");  // made unique against the walk
+  EXPECT_TRUE(baked.loop);
+  EXPECT_EQ(baked.character, "humanoid");
+  auto e = BlendEvaluator::Build(p, doc->spaces[0]);
+  ASSERT_TRUE(e.ok()) << e.message();
+  EXPECT_FLOAT_EQ(baked.duration, e->MixAt({1.8f, 0.0f}).period);
+  ASSERT_TRUE(ValidateClip(baked, skeleton()).ok());
+
+  ASSERT_TRUE(undo.Undo(p));
+  EXPECT_TRUE(p == with_space);
+  ASSERT_TRUE(undo.Undo(p));
+  EXPECT_TRUE(p == before);
+}
+
+// A document that does not read is refused with its path, not used.
+TEST_F(DemoBlend, ABadStoredDocumentIsRefusedWithItsPath) {
+  Project p = *project_;
+  p.extensions["blend"] = R"({"spaces":[{"name":"l","character":"humanoid","samples":[]}]})";
+  auto doc = ProjectBlendDocument(p, "demo.kinevo");
+  ASSERT_FALSE(doc.ok());
+  EXPECT_EQ(doc.message(),
+            "demo.kinevo /extensions/blend /spaces/0/samples: expected 1 to 64 samples, got 0");
+  EXPECT_FALSE(BakeBlendCommand(p, "l", {1.0f, 0.0f}, "x").ok());
+}
+
+// The directing solver with a blend space: the character's cycle is the mix
+// at its path speed, so its cadence is the mix's, not the walk's sped up.
+TEST_F(DemoBlend, DirectingPicksTheGaitForThePathSpeed) {
+  Project p = *project_;
+  BlendDocument doc;
+  doc.spaces.push_back(AtMeasuredSpeeds());
+  p.extensions["blend"] = WriteBlendDocument(doc);
+  direct::DirectScene scene;
+  direct::DirectedCharacter c;
+  c.character = "humanoid";
+  c.blend = "locomotion";
+  c.speed = 1.8f;
+  c.path = {{{0.0f, 0.0f}, -1.0f}, {{0.0f, 12.0f}, -1.0f}};
+  scene.characters.push_back(c);
+  auto joints = direct::BipedJoints::Find(skeleton(), "humanoid");
+  ASSERT_TRUE(joints.ok());
+  auto solved = direct::SolveScene(p, scene);
+  ASSERT_TRUE(solved.ok()) << solved.message();
+  // The same path with the walk alone: its stride, a faster cadence.
+  scene.characters[0].blend.clear();
+  scene.characters[0].clip = "walk";
+  auto walked = direct::SolveScene(p, scene);
+  ASSERT_TRUE(walked.ok()) << walked.message();
+  auto e = BlendEvaluator::Build(p, doc.spaces[0]);
+  ASSERT_TRUE(e.ok());
+  const float mix_period = e->MixAt({1.8f, 0.0f}).period;
+  // Left-foot plants along the path: runs of frames with the ankle low and
+  // still (under 0.2 m/s), closer than 0.3 s joined.
+  const int ankle = joints->legs[0][2];
+  auto plants = [&](const direct::SolveResult& r) {
+    const std::vector<direct::BodyPose>& body = r.bodies[0];
+    const float fps = r.clips[0].frame_rate;
+    float low = 1e30f;
+    for (const direct::BodyPose& b : body) low = std::min(low, b.joints[ankle].y);
+    int count = 0, last = -1000;
+    for (size_t f = 1; f < body.size(); ++f) {
+      const glm::vec3 d = body[f].joints[ankle] - body[f - 1].joints[ankle];
+      const bool still = std::hypot(d.x, d.z) * fps < 0.2f && body[f].joints[ankle].y < low + 0.05f;
+      if (still && int(f) - last > int(0.3f * fps)) ++count;
+      if (still) last = int(f);
+    }
+    return count;
+  };
+  const float mix_stride = 1.8f * mix_period;
+  const float walk_stride = e->sources()[0].speed * e->sources()[0].period;
+  const int blended = plants(*solved), walking = plants(*walked);
+  std::printf("left plants over 12 m: blend %d (stride %.3f m), walk %d (stride %.3f m)\n", blended,
+              mix_stride, walking, walk_stride);
+  EXPECT_NEAR(blended, 12.0f / mix_stride, 1.5f);
+  EXPECT_NEAR(walking, 12.0f / walk_stride, 1.5f);
+  EXPECT_LT(blended, walking);  // a longer stride: fewer steps over the same path
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ TEST(ReadDirectScene, ReadsDefaultsAndRoundTripsExactly) {
   s.characters[1].avoidance = Avoidance::kSpeed;
   s.characters[1].priority = 3;
   s.characters[1].path[1].time = 2.5f;
+  s.characters[1].blend = "locomotion";
   s.props.push_back({"bridge", PropKind::kBridge, {1.5f, -2.25f}, 0.3f, 1.0f, 4.0f, 0.0f});
   s.collaborations.push_back({"a", "b", {0.5f, 0.5f}, 2.0f});
   s.table.next[int(Mode::kWalk)][int(Input::kBarrier)] = Mode::kWait;
@@ -87,6 +88,8 @@ TEST(ReadDirectScene, ReadsDefaultsAndRoundTripsExactly) {
   EXPECT_EQ(WriteDirectScene(*back), text);
   EXPECT_EQ(back->characters[1].avoidance, Avoidance::kSpeed);
   EXPECT_EQ(back->characters[1].priority, 3);
+  EXPECT_EQ(back->characters[1].blend, "locomotion");
+  EXPECT_EQ(back->characters[0].blend, "");
   EXPECT_FLOAT_EQ(back->characters[1].path[1].time, 2.5f);
   EXPECT_FLOAT_EQ(back->characters[0].path[1].time, -1.0f);
   EXPECT_EQ(back->props[0].kind, PropKind::kBridge);
