@@ -279,6 +279,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_direct
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/direct_test.cmake)
   set_tests_properties(ui.direct PROPERTIES LABELS ui TIMEOUT 300)
+  # The blend-space window (ui/panels/blend_panel.h): new space, bake, undo.
+  add_test(NAME ui.blend
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/blend.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_blend
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/blend_test.cmake)
+  set_tests_properties(ui.blend PROPERTIES LABELS ui TIMEOUT 300)
   # The pad's pen drives the right hand; a gamepad's stick the hips path under MoGen.
   add_test(NAME ui.pad_drive
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

@@ -17,6 +17,7 @@
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
+#include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
@@ -75,6 +76,7 @@ struct Editor::Impl {
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
+    blend_.Draw(state_);    // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -212,6 +214,7 @@ struct Editor::Impl {
   TimelinePanel timeline_;
   LearnPanel learn_;
   DirectPanel direct_;
+  BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;

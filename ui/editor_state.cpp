@@ -20,6 +20,7 @@ void EditorState::SetProject(core::Project p, std::string from_path) {
   selected_keys.clear();
   overrides.clear();
   live_drive.clear();
+  blend_preview.clear();
   pad_drive = PadDrive();  // the new project's characters are not the old one's
   time = TimeStart();
   EvaluatePoses();
@@ -206,10 +207,14 @@ void EditorState::EvaluatePoses() {
   const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
     const int character = static_cast<int>(c);
+    std::vector<DofValue> driven = OverridesFor(live_drive, character);
+    if (!blend_preview.empty()) {
+      const std::vector<DofValue> mix = OverridesFor(blend_preview, character);
+      driven.insert(driven.end(), mix.begin(), mix.end());
+    }
     const PoseResult& r =
         pose_pipelines[c].Evaluate(chars[c].skeleton, SourceFor(project, clip, character),
-                                   {OverridesFor(overrides, character), OverridesFor(live_drive, character)},
-                                   time);
+                                   {OverridesFor(overrides, character), std::move(driven)}, time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
   }

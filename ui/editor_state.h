@@ -102,6 +102,11 @@ class EditorState {
   // pad_drive, kept while the point holds still, cleared when the driver
   // lets go. Not project data (no undo); MoGen's Record makes keys of it.
   std::map<std::pair<int, int>, float> live_drive;
+  // The blend-space window's live preview, (character, dof) -> value: the
+  // mix at the pad's parameter and the playhead's phase, written each frame
+  // by BlendPanel while it previews, empty otherwise. Enters the pose
+  // pipeline as driven DOFs (stage 3, after live_drive). Not project data.
+  std::map<std::pair<int, int>, float> blend_preview;
   // What the pad's pen or the gamepad drives (ui/pad/pad_drive.h).
   PadDrive pad_drive;
   // Where the drive point comes from: the pad's pen (and its autopilot) or
@@ -194,6 +199,9 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The blend-space window (Window > Blend spaces..., ui/panels/blend_panel.h)
+  // is shown.
+  bool blend_open = false;
   // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
   // made on first use, kept while the window is closed and across projects
   // (the pad is not project data; docs/PAD.md).
