@@ -66,6 +66,11 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
 # skeletons, never the scene, project, IO or commands above them.
 check core/runtime "core/(scene|project|io|command|timeline)/" \
   "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# Secondary motion (springs, ragdoll) works on clips, skeletons and the
+# project's commands; it never reaches into file IO, the directing tool or
+# the runtime's SIMD path.
+check core/secondary "core/(io|direct|runtime)/" \
+  "core/secondary/ must not include core/io, core/direct or core/runtime"
 # One small header holds every intrinsic, so a port touches one file.
 simd_hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
   '^[[:space:]]*#[[:space:]]*include[[:space:]]*<([a-z]*mmintrin|arm_neon)\.h>' \
@@ -108,6 +113,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   }
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
   plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
+  plant core/secondary/bad.cpp '#include "core/io/gltf/gltf_export.h"' "core/secondary -> io include"
   plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
   plant session/evolution/bad.cpp '#include "ui/panels/menu_bar.h"' "session -> ui include"
