@@ -9,8 +9,6 @@ namespace kinevo::core::secondary {
 
 namespace {
 
-// A number that must pass `problem` (a range check phrased "x 3 is outside
-// [..]"): read as a float, then judged with the key's path.
 Status ReadChain(const JsonCursor& c, SpringChain* out) {
   KINEVO_TRY(c.ExpectObject());
   KINEVO_TRY(

@@ -9,29 +9,33 @@
 // its child lands on point i+1).
 //
 // The integrator: semi-implicit (symplectic) Euler at a fixed internal
-// substep h = 1/240 s, whatever the clip's frame rate, with the damping
-// term taken implicitly (unconditionally stable for any damping), then the
-// link lengths restored exactly by follow-the-leader projection (each point
-// pulled back onto the sphere of its link length around its parent, anchor
-// first) and the velocities recomputed from the projected positions
-// (position-based dynamics). Because the substep is fixed in seconds, 24,
-// 30, 60 and 120 fps sample the same simulation: frame times that fall on a
-// substep get the same value, the others the linear interpolation of the
-// two substeps around them. The explicit spring is stable while h·ω < 2,
-// ω = sqrt(stiffness / mass); ChainProblem keeps h·ω <= 1.
+// substep h = 1/240 s, whatever the clip's frame rate: forces give new
+// velocities, the velocities new positions; then kConstraintPasses
+// Gauss-Seidel passes restore the link lengths (position-based dynamics: each
+// link's two points move half of the error each, the anchor's link moves only
+// its free end) and the velocities become what the points really moved.
+// Because the substep is fixed in seconds, 24, 30, 60 and 120 fps sample the
+// same simulation: frame times that fall on a substep get the same value, the
+// others the linear interpolation of the two substeps around them. The
+// explicit spring is stable while h·ω < 2 for the chain's stiffest mode (about
+// 2·sqrt(k/m)); ChainProblem keeps h·2·sqrt(k/m) <= 1 and h·c/m <= 1.
 //
-// Forces on point i (mass m), with goal g_i = x_{i-1} + d_i + p_i:
-//   F_i = k (g_i − x_i) − c (v_i − v_{i-1}) + m·gravity
-// d_i is the animated link vector (where the animation puts point i relative
-// to point i-1), so the stiffness pulls the chain toward the animated shape
-// carried by the simulated parent (the tip lags more than the root); the
-// damping acts on velocity relative to the parent (air is not a drag: a
-// chain carried at constant speed does not trail). p_i = R·(−m·gravity/k)
-// is a preload that makes the animated pose the hanging pose: at the rest
-// orientation of the anchor's parent (R = identity) the spring exactly
-// holds the chain up against gravity, so a chain at rest stays at rest;
-// when the parent turns, the preload turns with it and gravity pulls the
-// chain down relative to its animated shape.
+// Forces on point i (mass m), with d_i the animated link vector (where the
+// animation puts point i relative to point i-1):
+//   spring of link i:  s_i = k (x_{i-1} + d_i + p_i − x_i), on point i, and
+//                      −s_i on point i−1 (equal and opposite: it only
+//                      stores energy)
+//   damper:            −c (v_i − u_i), u_i the animation's velocity of point
+//                      i (it removes only the motion the simulation adds: a
+//                      chain carried at constant speed does not trail)
+//   gravity:           m·g along −Y
+// p_i = (N − i + 1)·R·(m·g/k)·Y is a preload: link i's spring carries the
+// weight of points i..N, so at the rest orientation of the anchor's parent
+// (R = identity) the animated pose is the hanging pose and a chain at rest
+// stays at rest; when the parent turns, the preload turns with it and gravity
+// pulls the chain down relative to its animated shape. So the stiffness pulls
+// toward the animated shape carried by the simulated parent (the tip lags
+// more than the root), and energy decays whenever c > 0.
 //
 // Space: the skeleton's model space, gravity along −Y (the character's node
 // is taken to be upright).

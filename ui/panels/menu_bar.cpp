@@ -388,6 +388,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:pad");
       ImGui::MenuItem("Direct...", nullptr, &s.direct_open);
       PublishItemAnchor(s, "window:direct");
+      ImGui::MenuItem("Secondary Motion...", nullptr, &s.secondary_open);
+      PublishItemAnchor(s, "window:secondary");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");

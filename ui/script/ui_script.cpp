@@ -400,6 +400,27 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error("assert_keys " + a + ": " + std::to_string(n) +
                                  " keys, expected " + b);
     }
+  } else if (cmd == "assert_swing") {  // secondary: DOF's curve spans at least MIN (degrees / m)
+    if (!(st = need(a, "a DOF name")) || !(st = need(b, "a minimum")) || !(st = number(b, &v)) ||
+        !(st = dof_of(a, &dof))) {
+      return st;
+    }
+    const core::Clip* clip = s.CurrentClip();
+    const int ch = clip ? clip->FindChannel(a) : -1;
+    if (ch < 0) return core::Status::Error("assert_swing " + a + ": the clip has no such channel");
+    const core::Dof& d = s.project.scene.characters[s.selection.character].skeleton.dof(dof);
+    float lo = 1e30f, hi = -1e30f;
+    for (int f = 0; f < clip->FrameCount(); ++f) {
+      const float t = std::min(f / clip->frame_rate, clip->duration);
+      const float x = core::EvaluateChannel(clip->channels[ch], clip->frame_rate, t) *
+                      (core::IsRotation(d.kind) ? kRadToDeg : 1.0f);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    if (!(hi - lo >= v)) {
+      return core::Status::Error("assert_swing " + a + ": spans " + std::to_string(hi - lo) +
+                                 ", expected at least " + b);
+    }
   } else if (cmd == "assert_modifiers") {  // modifiers: DOF's channel has N modifiers
     if (!(st = need(a, "a DOF name")) || !(st = need(b, "a count")) || !(st = number(b, &v)) ||
         !(st = dof_of(a, &dof))) {
