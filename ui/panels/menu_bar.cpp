@@ -390,6 +390,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:direct");
       ImGui::MenuItem("Secondary Motion...", nullptr, &s.secondary_open);
       PublishItemAnchor(s, "window:secondary");
+      ImGui::MenuItem("Blend spaces...", nullptr, &s.blend_open);
+      PublishItemAnchor(s, "window:blend");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");
