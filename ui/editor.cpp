@@ -19,6 +19,7 @@
 #include "ui/panels/inspector.h"
 #include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
+#include "ui/panels/secondary_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/mogen/mogen_panel.h"
@@ -74,9 +75,12 @@ struct Editor::Impl {
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
-    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
-    direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
-    blend_.Draw(state_);    // a window over the viewport (Window > Blend spaces...)
+    pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
+    direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
+    secondary_.Draw(state_);      // a window over the viewport (Window > Secondary Motion...)
+    pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
+    direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
+    blend_.Draw(state_);          // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -214,6 +218,7 @@ struct Editor::Impl {
   TimelinePanel timeline_;
   LearnPanel learn_;
   DirectPanel direct_;
+  SecondaryPanel secondary_;
   BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;

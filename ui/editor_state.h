@@ -199,6 +199,9 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The Secondary Motion window (Window > Secondary Motion...,
+  // ui/panels/secondary_panel.h) is shown.
+  bool secondary_open = false;
   // The blend-space window (Window > Blend spaces..., ui/panels/blend_panel.h)
   // is shown.
   bool blend_open = false;

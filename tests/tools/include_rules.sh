@@ -68,6 +68,11 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
 # skeletons, never the scene, project, IO or commands above them.
 check core/runtime "core/(scene|project|io|command|timeline)/" \
   "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# Secondary motion (springs, ragdoll) works on clips, skeletons and the
+# project's commands; it never reaches into file IO, the directing tool or
+# the runtime's SIMD path.
+check core/secondary "core/(io|direct|runtime)/" \
+  "core/secondary/ must not include core/io, core/direct or core/runtime"
 # Blend spaces read gaits through core/direct's gait analysis only; the
 # directing solver reads blend spaces, so the reverse include would be a cycle.
 check core/blend "core/direct/(solver|planner|direct_scene|collision|mode_table|path)\.h|core/io/" \
@@ -114,6 +119,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   }
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
   plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
+  plant core/secondary/bad.cpp '#include "core/io/gltf/gltf_export.h"' "core/secondary -> io include"
   plant core/blend/bad.cpp '#include "core/direct/solver.h"' "core/blend -> direct solver include"
   plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
