@@ -11,7 +11,7 @@
 #                  OFF.
 
 # Headless files stay where callers already include them from (ui/*.h); the
-# folders edit/, pose/, input/, learn/, evolve/, mogen/, view/ and pad/ are headless as a whole, so new files there
+# folders edit/, pose/, input/, learn/, evolve/, mogen/, view/, pad/ and direct/ are headless as a whole, so new files there
 # join the library without a CMake edit.
 set(editor_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/autosave.cpp
@@ -29,7 +29,8 @@ file(GLOB editor_folder_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/evolve/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mogen/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pad/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/pad/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/direct/*.cpp)
 list(APPEND editor_sources ${editor_folder_sources})
 add_library(kinevo_editor STATIC ${editor_sources})
 target_include_directories(kinevo_editor PUBLIC ${PROJECT_SOURCE_DIR})

@@ -328,12 +328,18 @@ void EditorState::DeleteKeysAtFrame() {
 
 #include "ui/evolve/evolve_workspace.h"
 #include "ui/mogen/mogen_workspace.h"
+#include "ui/direct/direct_tool.h"
 
 namespace kinevo::ui {
 
 EvolveWorkspace& EditorState::evolve() {
   if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();
   return *evolve_;
+}
+
+DirectTool& EditorState::direct_tool() {
+  if (direct_tool_ == nullptr) direct_tool_ = std::make_shared<DirectTool>();
+  return *direct_tool_;
 }
 
 MogenWorkspace& EditorState::mogen() {

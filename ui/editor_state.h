@@ -30,6 +30,7 @@ namespace kinevo::ui {
 
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
 class MogenWorkspace;   // ui/mogen/mogen_workspace.h
+class DirectTool;       // ui/direct/direct_tool.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -194,6 +195,9 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The viewport's Direct tool and the Direct window share it (created on
+  // first use).
+  DirectTool& direct_tool();
   // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
   // made on first use, kept while the window is closed and across projects
   // (the pad is not project data; docs/PAD.md).
@@ -275,6 +279,7 @@ class EditorState {
   // included everywhere; the workspace pulls in the session layer).
   std::shared_ptr<EvolveWorkspace> evolve_;
   std::shared_ptr<MogenWorkspace> mogen_;
+  std::shared_ptr<DirectTool> direct_tool_;
   std::shared_ptr<DrawAheadPad> pad_;
 };
 

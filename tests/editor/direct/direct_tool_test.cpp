@@ -1,0 +1,206 @@
+#include "ui/direct/direct_tool.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/project/project_io.h"
+#include "ui/editor_state.h"
+#include "ui/scene_mesh.h"
+
+namespace kinevo::ui {
+namespace {
+
+namespace cd = core::direct;
+
+const std::string kDemo = std::string(KINEVO_SOURCE_DIR) + "/assets/demo/demo.kinevo";
+
+class DirectToolTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto p = core::LoadProject(kDemo);
+    ASSERT_TRUE(p.ok()) << p.message();
+    s_.SetProject(std::move(p).value(), "demo.kinevo");
+    s_.selection = {0, 0};  // the humanoid, which plays "walk" first
+  }
+  std::string Document() const {
+    auto it = s_.project.extensions.find(cd::kExtensionName);
+    return it == s_.project.extensions.end() ? std::string() : it->second;
+  }
+  // The document a scene with `paths` for the humanoid would be.
+  static std::string Expected(std::vector<glm::vec2> points) {
+    cd::DirectScene scene;
+    cd::DirectedCharacter c;
+    c.character = "humanoid";
+    c.clip = "walk";
+    for (glm::vec2 p : points) c.path.push_back({p, -1.0f});
+    scene.characters.push_back(c);
+    return cd::WriteDirectScene(scene);
+  }
+  EditorState s_;
+  DirectTool tool_;
+};
+
+TEST_F(DirectToolTest, RefusesWithoutASelectedCharacter) {
+  s_.selection = {};
+  EXPECT_FALSE(tool_.AddPoint(s_, {1, 1}));
+  EXPECT_EQ(s_.undo.size(), 0u);
+  EXPECT_EQ(Document(), "");
+}
+
+TEST_F(DirectToolTest, TwoClicksMakeAPathOneStepThenEachClickAddsAPoint) {
+  EXPECT_FALSE(tool_.AddPoint(s_, {0, 0}));  // held: a path needs two points
+  EXPECT_EQ(s_.undo.size(), 0u);
+  ASSERT_TRUE(tool_.pending().has_value());
+  EXPECT_TRUE(tool_.AddPoint(s_, {2, 0}));
+  EXPECT_EQ(s_.undo.size(), 1u);
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 0}}));
+  EXPECT_TRUE(tool_.AddPoint(s_, {3, 1.5f}));
+  EXPECT_EQ(s_.undo.size(), 2u);
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 0}, {3, 1.5f}}));
+  EXPECT_EQ(tool_.selected, (DirectPick{DirectPick::Kind::kPoint, 0, 2}));
+  // A click on the last point would repeat it: refused, nothing changes.
+  EXPECT_FALSE(tool_.AddPoint(s_, {3.01f, 1.5f}));
+  EXPECT_EQ(s_.undo.size(), 2u);
+  s_.Undo();
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 0}}));
+  s_.Undo();
+  EXPECT_EQ(Document(), "");
+}
+
+TEST_F(DirectToolTest, ADragIsOneUndoStep) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  tool_.AddPoint(s_, {4, 0});
+  const size_t steps = s_.undo.size();
+  // Quarter metres: exact in binary, so the moved point is exactly (2, 2).
+  ASSERT_TRUE(tool_.BeginDrag(s_, {DirectPick::Kind::kPoint, 0, 1}, {2.25f, 0.25f}));
+  for (int k = 1; k <= 8; ++k) tool_.MoveDrag({2.25f, 0.25f + 0.25f * k});
+  // While dragging only the preview moved: the project is untouched.
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 0}, {4, 0}}));
+  EXPECT_EQ(tool_.Shown(s_)->characters[0].path[1].xz, glm::vec2(2.0f, 2.0f));
+  EXPECT_TRUE(tool_.EndDrag(s_));
+  EXPECT_EQ(s_.undo.size(), steps + 1);
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 2}, {4, 0}}));
+  s_.Undo();
+  EXPECT_EQ(Document(), Expected({{0, 0}, {2, 0}, {4, 0}}));
+  // A press without a move commits nothing.
+  const uint64_t revision = s_.undo.revision();
+  ASSERT_TRUE(tool_.BeginDrag(s_, {DirectPick::Kind::kPoint, 0, 1}, {2, 0}));
+  EXPECT_FALSE(tool_.EndDrag(s_));
+  EXPECT_EQ(s_.undo.revision(), revision);
+}
+
+TEST_F(DirectToolTest, DeleteRemovesThePointAndTheLastTwoRemoveThePath) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  tool_.AddPoint(s_, {4, 0});
+  tool_.selected = {DirectPick::Kind::kPoint, 0, 1};
+  EXPECT_TRUE(tool_.DeleteSelected(s_));
+  EXPECT_EQ(Document(), Expected({{0, 0}, {4, 0}}));
+  EXPECT_EQ(s_.undo.UndoLabel(), "Direct: delete a path point of humanoid");
+  // One of the last two points: the path goes, and with nothing else
+  // directed so does the document.
+  tool_.selected = {DirectPick::Kind::kPoint, 0, 0};
+  EXPECT_TRUE(tool_.DeleteSelected(s_));
+  EXPECT_EQ(Document(), "");
+  EXPECT_EQ(s_.project.extensions.count(cd::kExtensionName), 0u);
+  s_.Undo();
+  EXPECT_EQ(Document(), Expected({{0, 0}, {4, 0}}));
+}
+
+TEST_F(DirectToolTest, TimesThatDoNotIncreaseAreRefused) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  tool_.AddPoint(s_, {4, 0});
+  EXPECT_TRUE(tool_.SetPointTime(s_, 0, 2, 3.0f));
+  const std::string before = Document();
+  const size_t steps = s_.undo.size();
+  EXPECT_FALSE(tool_.SetPointTime(s_, 0, 1, 5.0f));
+  EXPECT_EQ(Document(), before);
+  EXPECT_EQ(s_.undo.size(), steps);
+  EXPECT_EQ(tool_.Shown(s_)->characters[0].path[2].time, 3.0f);
+}
+
+TEST_F(DirectToolTest, PropsArePlacedMovedAndSizedOneStepEach) {
+  tool_.new_prop = cd::PropKind::kBarrier;
+  EXPECT_FALSE(tool_.AddProp(s_, {1, 2}));  // no directed character yet: no document
+  EXPECT_EQ(Document(), "");
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  EXPECT_TRUE(tool_.AddProp(s_, {1, 2}));
+  EXPECT_TRUE(tool_.AddProp(s_, {3, 2}));
+  auto scene = tool_.Shown(s_);
+  ASSERT_EQ(scene->props.size(), 2u);
+  EXPECT_EQ(scene->props[1].name, "barrier2");
+  ASSERT_TRUE(tool_.BeginDrag(s_, {DirectPick::Kind::kProp, -1, 0}, {1, 2}));
+  tool_.MoveDrag({1, 3});
+  tool_.MoveDrag({0, 3});
+  EXPECT_TRUE(tool_.EndDrag(s_));
+  EXPECT_TRUE(tool_.SetPropSize(s_, 0, 2.5f, 0.3f, 0.4f, 0.0f));
+  EXPECT_EQ(s_.undo.size(), 5u);  // the path, two props, one drag, one size
+  scene = tool_.Shown(s_);
+  EXPECT_EQ(scene->props[0].xz, glm::vec2(0, 3));
+  EXPECT_EQ(scene->props[0].width, 2.5f);
+  s_.Undo();
+  s_.Undo();
+  EXPECT_EQ(tool_.Shown(s_)->props[0].xz, glm::vec2(1, 2));
+}
+
+TEST_F(DirectToolTest, PlanReplacesThePathWithOneAroundTheWall) {
+  tool_.AddPoint(s_, {0, -3});
+  tool_.AddPoint(s_, {0, 3});
+  tool_.new_prop = cd::PropKind::kBarrier;
+  tool_.AddProp(s_, {0, 0});
+  tool_.SetPropSize(s_, 0, 4.0f, 0.2f, 1.0f, 0.0f);
+  const size_t steps = s_.undo.size();
+  EXPECT_TRUE(tool_.PlanTo(s_, {0, 3}));
+  EXPECT_EQ(s_.undo.size(), steps + 1);
+  auto scene = tool_.Shown(s_);
+  const auto& path = scene->characters[0].path;
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path.front().xz, glm::vec2(0, -3));
+  EXPECT_EQ(path.back().xz, glm::vec2(0, 3));
+  for (size_t k = 1; k + 1 < path.size(); ++k) EXPECT_GE(std::abs(path[k].xz.x), 2.3f - 1e-3f);
+  // A goal inside the wall is refused and changes nothing.
+  EXPECT_FALSE(tool_.PlanTo(s_, {0.5f, 0.0f}));
+  EXPECT_EQ(s_.undo.size(), steps + 1);
+}
+
+TEST(GroundUnderPixel, InvertsTheProjectionOfAGroundPoint) {
+  OrbitCamera cam;
+  cam.pitch = 0.6f;
+  cam.distance = 8.0f;
+  const glm::mat4 vp = cam.Projection(1.5f) * cam.View();
+  const glm::vec2 origin(200, 20), size(900, 600);
+  for (glm::vec2 g : {glm::vec2(0, 0), glm::vec2(1.5f, -2.0f), glm::vec2(-2.5f, 1.0f)}) {
+    glm::vec2 px, back;
+    ASSERT_TRUE(ProjectToViewport(vp, glm::vec3(g.x, 0, g.y), origin, size, &px));
+    ASSERT_TRUE(GroundUnderPixel(vp, origin, size, px, &back));
+    EXPECT_NEAR(back.x, g.x, 1e-3f);
+    EXPECT_NEAR(back.y, g.y, 1e-3f);
+  }
+  // Looking almost level, the top of the view is sky: no ground there.
+  cam.pitch = 0.05f;
+  const glm::mat4 level = cam.Projection(1.5f) * cam.View();
+  glm::vec2 none;
+  EXPECT_FALSE(GroundUnderPixel(level, origin, size, origin + glm::vec2(450, 1), &none));
+  EXPECT_TRUE(GroundUnderPixel(level, origin, size, origin + glm::vec2(450, 599), &none));
+}
+
+TEST_F(DirectToolTest, TheDrawingHighlightsTheSelectedPoint) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  tool_.AddPoint(s_, {4, 0});
+  tool_.selected = {DirectPick::Kind::kPoint, 0, 1};
+  const DirectDrawing d = BuildDirectDrawing(*tool_.Shown(s_), tool_, false);
+  ASSERT_EQ(d.strokes.size(), 1u);  // the path's line, no strip before a solve
+  EXPECT_EQ(d.strokes[0].points.size(), 3u);
+  ASSERT_EQ(d.dots.size(), 3u);
+  EXPECT_EQ(d.dots[1].color, kSelectionColor);
+  EXPECT_GT(d.dots[1].radius, d.dots[2].radius);
+  EXPECT_EQ(d.labels.at(0).text, "humanoid");
+}
+
+}  // namespace
+}  // namespace kinevo::ui
