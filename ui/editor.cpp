@@ -12,6 +12,7 @@
 
 #include "imgui.h"
 #include "ui/backend/key_input.h"
+#include "ui/direct/direct_tool.h"
 #include "ui/editor_state.h"
 #include "ui/mogen/mogen_workspace.h"
 #include "ui/input/keymap.h"
@@ -68,13 +69,14 @@ struct Editor::Impl {
     } else if (state_.workspace == Workspace::kMogen) {
       mogen_.Draw(state_);  // the setup and the plots in place of the inspector and timeline
     } else {
-      inspector_.Draw(state_);
+      // The Direct window stands in the inspector's place while it is open.
+      if (!state_.direct_open) inspector_.Draw(state_);
       timeline_.Draw(state_);
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
-    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
-    direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
+    pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
+    direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -149,7 +151,12 @@ struct Editor::Impl {
     const bool layout = s.workspace == Workspace::kLayout;
     if (pressed(Action::kPlayPause)) s.playing = !s.playing;
     if (pressed(Action::kInsertKey) && layout) s.KeySelectedJoint();
-    if (pressed(Action::kDeleteKeys) && !s.keys_panel_hovered && layout) s.DeleteKeysAtFrame();
+    // The Direct tool's Delete removes its selected point or prop instead.
+    const bool direct_delete =
+        s.direct_tool().active && s.direct_tool().selected.kind != DirectPick::Kind::kNone;
+    if (pressed(Action::kDeleteKeys) && !s.keys_panel_hovered && layout && !direct_delete) {
+      s.DeleteKeysAtFrame();
+    }
     if (pressed(Action::kUndo)) s.Undo();
     if (pressed(Action::kRedo)) s.Redo();
     if (pressed(Action::kSave)) menu_bar_.RequestSave(s);

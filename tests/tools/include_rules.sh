@@ -5,7 +5,7 @@
 #   session/ (the layer that plugs learn into evolve) includes core, assets,
 #   evolve and learn, never ui/, app/, ImGui, GLFW or Vulkan;
 #   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers;
-#   the headless editor (kinevo_editor: ui/edit, ui/pose, ui/input, ui/learn, ui/evolve, ui/mogen, ui/view, ui/pad and the
+#   the headless editor (kinevo_editor: ui/edit, ui/pose, ui/input, ui/learn, ui/evolve, ui/mogen, ui/view, ui/pad, ui/direct and the
 #   files listed in $editor_files) and its tests include no ImGui, GLFW,
 #   Vulkan, OpenImageIO or X11 header and no window-side ui header;
 #   panels and the editor's frame name no GLFW (keys go through
@@ -54,7 +54,7 @@ if [ -n "$assimp_hits" ]; then
 fi
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
-editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/frame_pacing.h tests/editor)
+editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/direct ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done

@@ -1,6 +1,7 @@
 # ui.direct: runs tests/ui/direct.script with `kinevo --script` under Xvfb on
-# assets/direct/figure6.kinevo: Window > Direct..., Solve, the four clips
-# asserted and undone. Checks the screenshot was written at the window's
+# assets/direct/figure6.kinevo: Window > Direct..., the viewport's Direct
+# tool deletes anna's path and draws her a new one by clicks on the ground,
+# Solve, the clips asserted (anna's root ends at her last point), undone. Checks the screenshot was written at the window's
 # size, and that a script asserting a clip before Solve fails (the
 # assertions can fail).
 # Variables: KINEVO, PROJECT, SCRIPT, OUT_DIR.

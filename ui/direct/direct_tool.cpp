@@ -3,6 +3,7 @@
 // Section index: reading the document; edits; drags; picking and the
 // ground; the drawing.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +24,16 @@ std::string Metres(glm::vec2 p) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "(%.2f, %.2f)", p.x, p.y);
   return buf;
+}
+
+// The gait a newly directed character walks: the first clip its timeline
+// track plays, else the first clip made for it that a solve did not write.
+std::string GaitClip(const EditorState& s, const std::string& name, const std::string& prefix) {
+  for (const core::Track& t : s.project.timeline.tracks)
+    if (t.character == name && !t.strips.empty()) return t.strips.front().clip;
+  for (const core::Clip& c : s.project.clips)
+    if (c.character == name && c.name.rfind(prefix, 0) != 0) return c.name;
+  return {};
 }
 
 }  // namespace
@@ -101,15 +112,9 @@ bool DirectTool::AddPoint(EditorState& s, glm::vec2 xz) {
     return false;
   }
   if (glm::distance(*pending_, xz) < kMinSpacing) return false;
-  // The clip the character already plays is its gait.
-  std::string clip;
-  for (const core::Track& t : s.project.timeline.tracks)
-    if (t.character == name && !t.strips.empty()) {
-      clip = t.strips.front().clip;
-      break;
-    }
+  const std::string clip = GaitClip(s, name, scene->clip_prefix);
   if (clip.empty()) {
-    s.LogError("Direct: " + name + " plays no clip on the timeline; give it a walk first");
+    s.LogError("Direct: " + name + " has no clip to walk with; import or key a walk first");
     pending_.reset();
     return false;
   }
@@ -257,15 +262,10 @@ bool DirectTool::PlanTo(EditorState& s, glm::vec2 goal, const cd::GridPlanOption
   if (d >= 0) {
     scene->characters[static_cast<size_t>(d)].path = std::move(points);
   } else {
-    std::string clip;
-    for (const core::Track& t : s.project.timeline.tracks)
-      if (t.character == character.name && !t.strips.empty()) {
-        clip = t.strips.front().clip;
-        break;
-      }
+    const std::string clip = GaitClip(s, character.name, scene->clip_prefix);
     if (clip.empty()) {
       s.LogError("Direct: " + character.name +
-                 " plays no clip on the timeline; give it a walk first");
+                 " has no clip to walk with; import or key a walk first");
       return false;
     }
     cd::DirectedCharacter ch;

@@ -56,7 +56,8 @@ struct DirectSolved {
 
 class DirectTool {
  public:
-  bool active = false;  // the viewport's Direct tool is on
+  bool active = false;              // the viewport's Direct tool is on (the viewport sets it)
+  bool activate_requested = false;  // the Direct window asks the viewport to turn it on
   DirectEditMode mode = DirectEditMode::kPath;
   core::direct::PropKind new_prop = core::direct::PropKind::kBarrier;
   DirectPick selected;  // the highlighted point or prop

@@ -1,17 +1,41 @@
 #include "ui/panels/direct_panel.h"
 
+// Section index: Poll (a finished solve); Draw (the solve button, the
+// tools, the selection's fields, the characters, the decisions).
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "imgui.h"
+#include "ui/direct/direct_tool.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
+
+namespace cd = core::direct;
+
+namespace {
+
+ImU32 U32(const glm::vec4& c) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
+}
+
+double NowMs() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
 
 void DirectPanel::Poll(EditorState& s) {
   if (!snapshot_ || !job_.Finished()) return;
   auto result = std::move(result_);
   snapshot_.reset();
+  solve_ms_ = NowMs() - solve_started_;
   if (!result->ok()) {
     report_ = result->message();
     s.LogError("Direct: " + report_);
@@ -21,33 +45,236 @@ void DirectPanel::Poll(EditorState& s) {
     s.Log("Direct: the project changed while solving; press Solve again");
     return;
   }
-  auto scene = core::direct::ReadDirectScene(s.project.extensions.at(core::direct::kExtensionName),
-                                             "direct");
+  auto scene = cd::ReadDirectScene(s.project.extensions.at(cd::kExtensionName), "direct");
   report_ = scene.ok() ? (*result)->report.Text(*scene) : std::string();
+  // What the system decided, for the mode strip and the collision circles.
+  auto solved = std::make_shared<DirectSolved>();
+  solved->document = solving_document_;
+  solved->plan = std::move((*result)->plan);
+  solved->report = (*result)->report;
+  for (const auto& frames : (*result)->bodies) {
+    float top = 0.0f;
+    if (!frames.empty())
+      for (const glm::vec3& j : frames.front().joints) top = std::max(top, j.y);
+    solved->heights.push_back(top > 0.5f ? top : 1.75f);
+  }
+  s.direct_tool().solved = std::move(solved);
   const size_t n = (*result)->clips.size();
-  if (s.Execute(core::direct::SolveCommand(std::move((*result)->clips))))
+  if (s.Execute(cd::SolveCommand(std::move((*result)->clips))))
     s.Log("Direct: solved " + std::to_string(n) + " characters");
+}
+
+bool DirectPanel::Field(const char* label, const std::string& id, float value, float speed,
+                        float lo, float hi, const char* format, float* out) {
+  float v = editing_ == id ? editing_value_ : value;
+  if (ImGui::DragFloat(label, &v, speed, lo, hi, format, ImGuiSliderFlags_AlwaysClamp)) {
+    editing_ = id;
+    editing_value_ = v;
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit() && editing_ == id) {
+    editing_.clear();
+    *out = editing_value_;
+    return true;
+  }
+  return false;
+}
+
+void DirectPanel::DrawTools(EditorState& s, const cd::DirectScene& scene) {
+  DirectTool& tool = s.direct_tool();
+  if (!tool.active) {
+    if (ImGui::SmallButton("Use the Direct tool")) tool.activate_requested = true;
+    ImGui::SameLine();
+    ImGui::TextDisabled("(viewport toolbar: Direct)");
+  }
+  ImGui::TextUnformatted("A click on the ground:");
+  ImGui::SameLine();
+  auto mode_button = [&](const char* label, DirectEditMode m, const char* anchor) {
+    if (ImGui::RadioButton(label, tool.mode == m)) tool.mode = m;
+    PublishItemAnchor(s, anchor);
+    ImGui::SameLine();
+  };
+  ImGui::NewLine();
+  mode_button("adds a path point", DirectEditMode::kPath, "direct.mode:path");
+  ImGui::NewLine();
+  mode_button("places a", DirectEditMode::kProp, "direct.mode:prop");
+  ImGui::SetNextItemWidth(90);
+  const char* kinds[] = {"barrier", "door", "tunnel", "trap", "bridge"};
+  int kind = static_cast<int>(tool.new_prop);
+  if (ImGui::Combo("##prop_kind", &kind, kinds, 5)) {
+    tool.new_prop = static_cast<cd::PropKind>(kind);
+    tool.mode = DirectEditMode::kProp;
+  }
+  if (ImGui::Button("Plan path")) {
+    tool.mode = DirectEditMode::kPlan;
+    s.Log("Direct: click the goal on the ground; A* plans from the path's start around the props");
+  }
+  PublishItemAnchor(s, "direct.plan");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "A* on an 8-connected grid of 0.20 m cells, barriers and traps blocked\n"
+        "(grown by 0.30 m, the character's radius), smoothed to a few points.\n"
+        "Doors, tunnels and bridges are openings the path goes through.");
+  }
+  ImGui::SameLine();
+  if (tool.mode == DirectEditMode::kPlan) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click the goal in the viewport");
+  } else {
+    const int c = s.selection.character;
+    ImGui::TextDisabled("drawing: %s",
+                        c >= 0 && c < static_cast<int>(s.project.scene.characters.size())
+                            ? s.project.scene.characters[c].name.c_str()
+                            : "(select a character)");
+  }
+  (void)scene;
+}
+
+void DirectPanel::DrawSelected(EditorState& s, const cd::DirectScene& scene) {
+  DirectTool& tool = s.direct_tool();
+  const DirectPick sel = tool.selected;
+  if (sel.kind == DirectPick::Kind::kPoint && sel.character >= 0 &&
+      sel.character < static_cast<int>(scene.characters.size())) {
+    const cd::DirectedCharacter& ch = scene.characters[static_cast<size_t>(sel.character)];
+    if (sel.index < 0 || sel.index >= static_cast<int>(ch.path.size())) return;
+    const cd::PathPoint& p = ch.path[static_cast<size_t>(sel.index)];
+    ImGui::Text("%s, point %d at (%.2f, %.2f)", ch.character.c_str(), sel.index, p.xz.x, p.xz.y);
+    ImGui::SetNextItemWidth(120);
+    float v;
+    if (Field("time (s, -1 = at its speed)", "time", p.time, 0.05f, -1.0f, 600.0f, "%.2f", &v))
+      tool.SetPointTime(s, sel.character, sel.index, v < 0.0f ? -1.0f : v);
+    ImGui::SetNextItemWidth(120);
+    if (Field("speed (m/s)", "speed", ch.speed, 0.01f, 0.1f, 10.0f, "%.2f", &v))
+      tool.SetSpeed(s, sel.character, v);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Delete point")) tool.DeleteSelected(s);
+  } else if (sel.kind == DirectPick::Kind::kProp && sel.index >= 0 &&
+             sel.index < static_cast<int>(scene.props.size())) {
+    const cd::DirectProp& p = scene.props[static_cast<size_t>(sel.index)];
+    ImGui::Text("%s %s at (%.2f, %.2f)", cd::PropKindName(p.kind), p.name.c_str(), p.xz.x, p.xz.y);
+    float w = p.width, d = p.depth, h = p.height, yaw = p.yaw * 57.29578f, v;
+    bool edit = false;
+    ImGui::SetNextItemWidth(80);
+    if (Field("width##prop", "w", p.width, 0.01f, 0.05f, 50.0f, "%.2f m", &v)) w = v, edit = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80);
+    if (Field("depth##prop", "d", p.depth, 0.01f, 0.05f, 50.0f, "%.2f m", &v)) d = v, edit = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80);
+    if (Field("height##prop", "h", p.height, 0.01f, 0.0f, 10.0f, "%.2f m", &v)) h = v, edit = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    if (Field("yaw##prop", "yaw", yaw, 1.0f, -180.0f, 180.0f, "%.0f°", &v)) yaw = v, edit = true;
+    if (edit) tool.SetPropSize(s, sel.index, w, d, h, yaw / 57.29578f);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Delete prop")) tool.DeleteSelected(s);
+  } else {
+    ImGui::TextDisabled("Click a point or a prop in the viewport to edit it; Delete removes it.");
+  }
+}
+
+void DirectPanel::DrawDecisions(EditorState& s, const cd::DirectScene& scene) {
+  const DirectTool& tool = s.direct_tool();
+  if (!tool.solved) return;
+  const DirectSolved& sv = *tool.solved;
+  auto it = s.project.extensions.find(cd::kExtensionName);
+  const bool current = it != s.project.extensions.end() && it->second == sv.document;
+  ImGui::Separator();
+  ImGui::TextDisabled("What the system decided%s",
+                      current ? "" : " (paths changed since: Solve again)");
+  // The legend.
+  for (int m = 0; m < cd::kModeCount; ++m) {
+    const cd::Mode mode = static_cast<cd::Mode>(m);
+    ImGui::ColorButton(cd::ModeName(mode),
+                       ImVec4(ModeColor(mode).r, ModeColor(mode).g, ModeColor(mode).b, 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+    ImGui::SameLine(0, 3);
+    ImGui::TextUnformatted(cd::ModeName(mode));
+    if (m + 1 < cd::kModeCount) ImGui::SameLine();
+  }
+  const float duration = std::max(sv.report.duration, 0.1f);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float label_w = 60.0f;
+  for (const cd::CharacterReport& c : sv.report.characters) {
+    ImGui::TextUnformatted(c.character.c_str());
+    ImGui::SameLine(label_w);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float w = std::max(ImGui::GetContentRegionAvail().x, 50.0f), h = 14.0f;
+    ImGui::InvisibleButton(("strip_" + c.character).c_str(), ImVec2(w, h));
+    const bool hovered = ImGui::IsItemHovered();
+    const float mx = ImGui::GetIO().MousePos.x;
+    dl->AddRectFilled(at, ImVec2(at.x + w, at.y + h), IM_COL32(40, 40, 44, 255));
+    for (const cd::ModeSpan& m : c.modes) {
+      const float x0 = at.x + w * m.t0 / duration,
+                  x1 = at.x + w * std::max(m.t1, m.t0 + 0.03f) / duration;
+      dl->AddRectFilled(ImVec2(x0, at.y), ImVec2(x1, at.y + h), U32(ModeColor(m.mode)));
+      if (hovered && mx >= x0 && mx < x1) {
+        ImGui::SetTooltip("%s %.1f-%.1f s (%.1f-%.1f m along the path)\ntriggered by: %s",
+                          cd::ModeName(m.mode), m.t0, m.t1, m.s0, m.s1, cd::InputName(m.cause));
+      }
+    }
+    // Each collision this character was in, as a red tick at its time.
+    for (const cd::CollisionEvent& e : sv.report.collisions) {
+      const bool mine = (e.a >= 0 && e.a < static_cast<int>(scene.characters.size()) &&
+                         scene.characters[static_cast<size_t>(e.a)].character == c.character) ||
+                        (e.b >= 0 && e.b < static_cast<int>(scene.characters.size()) &&
+                         scene.characters[static_cast<size_t>(e.b)].character == c.character);
+      if (!mine) continue;
+      const float x = at.x + w * e.predicted / duration;
+      dl->AddLine(ImVec2(x, at.y - 2), ImVec2(x, at.y + h + 2), IM_COL32(255, 70, 60, 255), 2.0f);
+    }
+  }
+  // The modes that are not plain walking, with what triggered them.
+  if (ImGui::TreeNode("direct.causes", "Why (%zu characters)", sv.report.characters.size())) {
+    for (const cd::CharacterReport& c : sv.report.characters)
+      for (const cd::ModeSpan& m : c.modes)
+        if (m.mode != cd::Mode::kWalk)
+          ImGui::BulletText("%s %s at %.1f-%.1f s: %s", c.character.c_str(), cd::ModeName(m.mode),
+                            m.t0, m.t1, cd::InputName(m.cause));
+    ImGui::TreePop();
+  }
+  ImGui::Text("Collisions predicted: %zu (red circles in the viewport)",
+              sv.report.collisions.size());
+  for (const cd::CollisionEvent& e : sv.report.collisions) {
+    auto name = [&](int k) {
+      return k >= 0 && k < static_cast<int>(scene.characters.size())
+                 ? scene.characters[static_cast<size_t>(k)].character.c_str()
+                 : "?";
+    };
+    const bool aside = e.strategy != e.requested;
+    ImGui::BulletText("%s and %s at %.1f s near (%.1f, %.1f): %s yielded by %s%s", name(e.a),
+                      name(e.b), e.predicted, e.where.x, e.where.y, name(e.yielder),
+                      cd::AvoidanceName(e.strategy),
+                      aside ? " (its own strategy could not clear it)" : "");
+  }
 }
 
 void DirectPanel::Draw(EditorState& s) {
   Poll(s);
   if (!s.direct_open) return;
-  ImGui::SetNextWindowSize(ImVec2(520, 420), ImGuiCond_FirstUseEver);
+  // In the inspector's place (the editor skips the inspector while this is
+  // open), so the ground the animator draws on stays in view.
+  const EditorLayout& l = s.layout;
+  ImGui::SetNextWindowPos(ImVec2(l.view_pos.x + l.view_size.x, l.view_pos.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(l.right_w, l.view_size.y), ImGuiCond_Always);
   if (!ImGui::Begin("Direct", &s.direct_open)) {
     ImGui::End();
     return;
   }
-  auto it = s.project.extensions.find(core::direct::kExtensionName);
-  if (it == s.project.extensions.end()) {
-    ImGui::TextWrapped(
-        "Nothing is directed: the project has no \"direct\" document (see "
-        "docs/DIRECTING.md; assets/direct/figure6.kinevo has one).");
+  std::string error;
+  auto scene = s.direct_tool().Shown(s, &error);
+  if (!scene) {
+    ImGui::TextWrapped("%s", error.c_str());
     ImGui::End();
     return;
   }
-  auto scene = core::direct::ReadDirectScene(it->second, "direct");
-  if (!scene.ok()) {
-    ImGui::TextWrapped("%s", scene.message().c_str());
+  DrawTools(s, *scene);
+  ImGui::Separator();
+  DrawSelected(s, *scene);
+  ImGui::Separator();
+  if (scene->characters.empty()) {
+    ImGui::TextWrapped(
+        "Nothing is directed yet: select a character, turn on the Direct tool and click the "
+        "ground twice to give it a path (docs/DIRECTING.md; assets/direct/figure6.kinevo has "
+        "four).");
     ImGui::End();
     return;
   }
@@ -56,55 +283,69 @@ void DirectPanel::Draw(EditorState& s) {
   } else {
     if (ImGui::Button("Solve")) {
       snapshot_ = std::make_unique<core::Project>(s.project);
+      solving_document_ = s.project.extensions.at(cd::kExtensionName);
       revision_ = s.undo.revision();
+      solve_started_ = NowMs();
       result_.reset();
       core::Project* snapshot = snapshot_.get();
       auto* out = &result_;
       job_.Start([snapshot, out](const std::atomic<bool>&) {
-        *out = std::make_unique<core::Expected<core::direct::SolveResult>>(
-            core::direct::SolveProject(*snapshot));
+        *out = std::make_unique<core::Expected<cd::SolveResult>>(cd::SolveProject(*snapshot));
       });
     }
     PublishItemAnchor(s, "direct.solve");
+    if (solve_ms_ >= 0.0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("last solve %.0f ms (every character is solved again)", solve_ms_);
+    }
   }
   ImGui::Separator();
-  ImGui::TextDisabled("Characters");
-  if (ImGui::BeginTable("direct.characters", 5,
+  if (ImGui::BeginTable("direct.characters", 3,
                         ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
     ImGui::TableSetupColumn("character");
-    ImGui::TableSetupColumn("clip");
     ImGui::TableSetupColumn("path");
-    ImGui::TableSetupColumn("avoidance");
-    ImGui::TableSetupColumn("priority");
+    ImGui::TableSetupColumn("avoids by");
     ImGui::TableHeadersRow();
-    for (const core::direct::DirectedCharacter& c : scene->characters) {
-      const core::direct::GroundPath path(c.path);
+    for (const cd::DirectedCharacter& c : scene->characters) {
+      const cd::GroundPath path(c.path);
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(c.character.c_str());
+      const int sc = [&] {
+        for (size_t k = 0; k < s.project.scene.characters.size(); ++k)
+          if (s.project.scene.characters[k].name == c.character) return static_cast<int>(k);
+        return -1;
+      }();
+      if (ImGui::Selectable(c.character.c_str(), sc >= 0 && s.selection.character == sc,
+                            ImGuiSelectableFlags_SpanAllColumns) &&
+          sc >= 0) {
+        s.selection = {sc, 0};
+      }
+      PublishItemAnchor(s, "direct.character:" + c.character);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("walks %s", c.clip.c_str());
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(c.clip.c_str());
+      ImGui::Text("%zu pts, %.1f m", c.path.size(), path.Length());
       ImGui::TableNextColumn();
-      ImGui::Text("%zu points, %.1f m", c.path.size(), path.Length());
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(core::direct::AvoidanceName(c.avoidance));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", c.priority);
+      ImGui::Text("%s, prio %d", cd::AvoidanceName(c.avoidance), c.priority);
     }
     ImGui::EndTable();
   }
-  ImGui::Separator();
-  ImGui::TextDisabled("Props and handshakes");
-  for (const core::direct::DirectProp& p : scene->props)
-    ImGui::BulletText("%s %s at (%.1f, %.1f), %.2f m high", core::direct::PropKindName(p.kind),
-                      p.name.c_str(), p.xz.x, p.xz.y, p.height);
-  for (const core::direct::Collaboration& h : scene->collaborations)
-    ImGui::BulletText("%s shakes hands with %s at (%.1f, %.1f)", h.a.c_str(), h.b.c_str(), h.xz.x,
-                      h.xz.y);
-  if (!report_.empty()) {
-    ImGui::Separator();
-    ImGui::TextDisabled("Last solve");
+  if (!scene->props.empty() || !scene->collaborations.empty()) {
+    if (ImGui::TreeNode("direct.props", "Props and handshakes (%zu)",
+                        scene->props.size() + scene->collaborations.size())) {
+      for (const cd::DirectProp& p : scene->props)
+        ImGui::BulletText("%s %s at (%.1f, %.1f): %.2f x %.2f m, %.2f m high",
+                          cd::PropKindName(p.kind), p.name.c_str(), p.xz.x, p.xz.y, p.width,
+                          p.depth, p.height);
+      for (const cd::Collaboration& h : scene->collaborations)
+        ImGui::BulletText("%s shakes hands with %s at (%.1f, %.1f)", h.a.c_str(), h.b.c_str(),
+                          h.xz.x, h.xz.y);
+      ImGui::TreePop();
+    }
+  }
+  DrawDecisions(s, *scene);
+  if (!report_.empty() && ImGui::TreeNode("direct.report", "Last solve's report")) {
     ImGui::TextWrapped("%s", report_.c_str());
+    ImGui::TreePop();
   }
   ImGui::End();
 }

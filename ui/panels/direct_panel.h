@@ -1,16 +1,21 @@
 #pragma once
 
-// The Direct window (Window > Direct...): a minimal front end of motion
-// fusion (core/direct, docs/DIRECTING.md) until the Direct mode exists. It
-// lists what the project's "direct" document directs — each character with
-// its gait clip, path, strategy and priority, the props and the handshakes —
-// and a Solve button that solves it on a background job (the UI thread only
+// The Direct window (Window > Direct...): the editor's front end of motion
+// fusion (core/direct, docs/DIRECTING.md) beside the viewport's Direct tool
+// (ui/direct/direct_tool.h). It picks what a click on the ground does (add
+// a path point, place a prop of a kind, plan a path by A* to the clicked
+// goal), edits each point's time and each prop's size (one undo step per
+// field edit), lists the characters, and after a solve shows per character
+// the strip of motion modes along its path with the constraint that
+// triggered each, and the predicted collisions with how each was avoided.
+// Its Solve button that solves it on a background job (the UI thread only
 // polls) and applies the clips as one undo step (Edit > Undo "Direct: solve
 // N characters"), then shows the report. A solve started on a project that
 // has changed by the time it ends is dropped, with a log line.
 //
 // Anchors for UI scripts: direct.solve (the button, while there is a
-// document and no solve is running).
+// document and no solve is running), direct.mode:path|prop|plan,
+// direct.plan (Plan path).
 
 #include <memory>
 #include <string>
@@ -29,12 +34,24 @@ class DirectPanel {
 
  private:
   void Poll(EditorState& s);
+  void DrawTools(EditorState& s, const core::direct::DirectScene& scene);
+  void DrawSelected(EditorState& s, const core::direct::DirectScene& scene);
+  void DrawDecisions(EditorState& s, const core::direct::DirectScene& scene);
+  // A float field that commits once, when the edit ends (one undo step).
+  // Returns true on that frame with the value in *out.
+  bool Field(const char* label, const std::string& id, float value, float speed, float lo, float hi,
+             const char* format, float* out);
 
   // What the running job reads and writes (the job owns them until it ends).
   std::unique_ptr<core::Project> snapshot_;
   std::unique_ptr<core::Expected<core::direct::SolveResult>> result_;
-  uint64_t revision_ = 0;  // the undo revision the snapshot was taken at
-  std::string report_;     // the last solve's report, or its error
+  uint64_t revision_ = 0;         // the undo revision the snapshot was taken at
+  std::string report_;            // the last solve's report, or its error
+  std::string solving_document_;  // the "direct" text the running job solves
+  double solve_started_ = 0.0, solve_ms_ = -1.0;
+  // The field being edited and its value while it is (Field()).
+  std::string editing_;
+  float editing_value_ = 0.0f;
   // Last, so it is destroyed first: its destructor waits for a running job,
   // which still writes result_.
   core::BackgroundJob job_;

@@ -12,6 +12,7 @@
 #include "imgui.h"
 #include "ui/camera_framing.h"
 #include "ui/backend/key_input.h"
+#include "ui/direct/direct_tool.h"
 #include "ui/panels/panel.h"
 
 namespace kinevo::ui {
@@ -340,6 +341,20 @@ void Viewport::HandleInput(EditorState& s, const SceneGeometry& geometry,
   }
   if (hovered && io.MouseWheel != 0.0f) s.camera.Zoom(io.MouseWheel);
 
+  if (s.direct_tool().activate_requested) {
+    s.direct_tool().activate_requested = false;
+    tool_ = ViewportTool::kDirect;
+  }
+  s.direct_tool().active = tool_ == ViewportTool::kDirect;
+  if (tool_ == ViewportTool::kDirect) {
+    rings_.clear();
+    screen_rings_.clear();
+    hovered_ring_ = hovered_effector_ = hovered_effector_character_ = -1;
+    HandleDirect(s, geometry, view_proj, hovered);
+    return;
+  }
+  if (s.direct_tool().dragging()) s.direct_tool().CancelDrag();
+
   UpdateRings(s, view_proj);
   hovered_ring_ = -1;
   if (ring_drag_.active) {
@@ -471,6 +486,10 @@ void Viewport::DrawToolbar(EditorState& s) {
   tool_button("IK  G", ViewportTool::kIk, "viewport.tool:ik",
               "Drag a hand, foot or tip: its limb follows (two-bone or CCD IK).\n"
               "Ctrl + drag does this in the Rotate tool too.");
+  ImGui::SameLine();
+  tool_button("Direct", ViewportTool::kDirect, "viewport.tool:direct",
+              "Paths and props on the ground (Window > Direct...): click adds a path point\n"
+              "for the selected character, drag moves a point or prop, Delete removes it.");
   ImGui::SameLine();
   if (ImGui::Button("Frame all")) s.frame_all_requested = true;
   PublishItemAnchor(s, "viewport.frame_all");
@@ -734,9 +753,139 @@ void Viewport::DrawOverlay(EditorState& s, const SceneGeometry& geometry,
     }
   }
   UpdateRings(s, view_proj);
+  DrawDirect(s, view_proj);
   DrawRings(s, view_proj);
   DrawIk(s, geometry, view_proj);
   DrawToolbar(s);
+}
+
+// ---- the Direct tool ----------------------------------------------------------------
+
+void Viewport::HandleDirect(EditorState& s, const SceneGeometry& geometry,
+                            const glm::mat4& view_proj, bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  const EditorLayout& l = s.layout;
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  DirectTool& tool = s.direct_tool();
+  glm::vec2 ground;
+  const bool on_ground = GroundUnderPixel(view_proj, l.view_pos, l.view_size, mouse, &ground);
+  if (tool.dragging()) {
+    if (KeyPressed(Key::kEscape, false) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      tool.CancelDrag();
+      s.Log("Direct: drag cancelled");
+    } else if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      tool.EndDrag(s);
+    } else if (on_ground) {
+      tool.MoveDrag(ground);
+    }
+    return;
+  }
+  if (!hovered || dragging_camera_ || io.KeyAlt) return;
+  if (!io.WantTextInput && tool.selected.kind != DirectPick::Kind::kNone &&
+      (KeyPressed(Key::kDelete, false) || KeyPressed(Key::kBackspace, false))) {
+    tool.DeleteSelected(s);
+  }
+  if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return;
+  const DirectPick pick = tool.Pick(s, view_proj, l.view_pos, l.view_size, mouse);
+  if (pick.kind != DirectPick::Kind::kNone) {
+    if (on_ground) tool.BeginDrag(s, pick, ground);
+    tool.selected = pick;
+    return;
+  }
+  // A click on a character selects it (whose path the next clicks draw).
+  float best = kPickPixels * kPickPixels;
+  int character = -1;
+  for (const JointMarker& m : geometry.joints) {
+    glm::vec2 p;
+    if (!ValidCharacter(s, m.character) ||
+        !ProjectToViewport(view_proj, m.world, l.view_pos, l.view_size, &p)) {
+      continue;
+    }
+    if (glm::dot(p - mouse, p - mouse) < best) {
+      best = glm::dot(p - mouse, p - mouse);
+      character = m.character;
+    }
+  }
+  if (character >= 0) {
+    s.selection = {character, 0};
+    s.scroll_to_selection = true;
+    s.Log("Direct: clicks on the ground draw " + s.project.scene.characters[character].name +
+          "'s path");
+    return;
+  }
+  if (!on_ground) return;
+  tool.selected = {};
+  switch (tool.mode) {
+    case DirectEditMode::kPath:
+      tool.AddPoint(s, ground);
+      break;
+    case DirectEditMode::kProp:
+      tool.AddProp(s, ground);
+      break;
+    case DirectEditMode::kPlan:
+      tool.PlanTo(s, ground);
+      break;
+  }
+}
+
+void Viewport::DrawDirect(EditorState& s, const glm::mat4& view_proj) {
+  DirectTool& tool = s.direct_tool();
+  if (!tool.active && !s.direct_open) return;
+  auto scene = tool.Shown(s);
+  if (!scene) return;
+  const EditorLayout& l = s.layout;
+  auto it = s.project.extensions.find(core::direct::kExtensionName);
+  const bool current = tool.solved != nullptr && it != s.project.extensions.end() &&
+                       it->second == tool.solved->document && !tool.dragging();
+  const DirectDrawing d = BuildDirectDrawing(*scene, tool, current);
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  dl->PushClipRect(Im(l.view_pos), Im(l.view_pos + l.view_size), true);
+  auto color = [](const glm::vec4& c) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
+  };
+  for (const DirectDrawing::Stroke& st : d.strokes) {
+    const size_t n = st.points.size();
+    for (size_t i = 0; i + (st.closed ? 0 : 1) < n; ++i) {
+      glm::vec2 a, b;
+      const size_t j = (i + 1) % n;
+      if (!ProjectToViewport(view_proj, st.points[i], l.view_pos, l.view_size, &a) ||
+          !ProjectToViewport(view_proj, st.points[j], l.view_pos, l.view_size, &b)) {
+        continue;
+      }
+      dl->AddLine(Im(a), Im(b), color(st.colors[i]), st.width);
+    }
+  }
+  for (const DirectDrawing::Dot& dot : d.dots) {
+    glm::vec2 p;
+    if (!ProjectToViewport(view_proj, dot.at, l.view_pos, l.view_size, &p)) continue;
+    dl->AddCircleFilled(Im(p), dot.radius + 1.5f, IM_COL32(15, 15, 18, 220));
+    dl->AddCircleFilled(Im(p), dot.radius, color(dot.color));
+  }
+  for (const DirectDrawing::Label& label : d.labels) {
+    glm::vec2 p;
+    if (!ProjectToViewport(view_proj, label.at, l.view_pos, l.view_size, &p)) continue;
+    Label(dl, ImVec2(p.x + 8, p.y - 18), color(label.color), label.text.c_str());
+  }
+  dl->PopClipRect();
+  // Anchors for UI scripts: each point and prop where it is on screen.
+  for (size_t c = 0; c < scene->characters.size(); ++c) {
+    const auto& path = scene->characters[c].path;
+    for (size_t i = 0; i < path.size(); ++i) {
+      glm::vec2 p;
+      if (ProjectToViewport(view_proj, glm::vec3(path[i].xz.x, 0.0f, path[i].xz.y), l.view_pos,
+                            l.view_size, &p)) {
+        PublishAnchor(s, "direct.point:" + scene->characters[c].character + ":" + std::to_string(i),
+                      Im(p));
+      }
+    }
+  }
+  for (const core::direct::DirectProp& prop : scene->props) {
+    glm::vec2 p;
+    if (ProjectToViewport(view_proj, glm::vec3(prop.xz.x, 0.0f, prop.xz.y), l.view_pos, l.view_size,
+                          &p)) {
+      PublishAnchor(s, "direct.prop:" + prop.name, Im(p));
+    }
+  }
 }
 
 }  // namespace kinevo::ui

@@ -12,7 +12,11 @@
 // - IK: dragging an end effector (a hand, foot or tip) moves it in the view
 //   plane and solves its chain with core IK. Ctrl + drag does the same in
 //   the Rotate tool.
-// Both edit like the inspector's sliders: unkeyed overrides until keyed (I,
+// - Direct: the paths and props of the "direct" document on the ground
+//   (ui/direct/direct_tool.h): a click adds a path point for the selected
+//   character (or places a prop, or plans to the clicked goal, as the Direct
+//   window's mode says), a drag moves a point or a prop, Delete removes it.
+// Rotate and IK edit like the inspector's sliders: unkeyed overrides until keyed (I,
 // or "Key chain" in the inspector after IK). Escape or a right click during
 // a drag cancels it and restores the pose from before it.
 // Frame all (Home, View menu, on opening a project) and frame selected (F,
@@ -28,7 +32,7 @@
 
 namespace kinevo::ui {
 
-enum class ViewportTool { kRotate, kIk };
+enum class ViewportTool { kRotate, kIk, kDirect };
 
 class Viewport {
  public:
@@ -75,6 +79,12 @@ class Viewport {
   void DrawToolbar(EditorState& s);
   void DrawRings(EditorState& s, const glm::mat4& view_proj);
   void DrawIk(EditorState& s, const SceneGeometry& geometry, const glm::mat4& view_proj);
+  // The Direct tool's clicks, drags and Delete (the viewport hovered).
+  void HandleDirect(EditorState& s, const SceneGeometry& geometry, const glm::mat4& view_proj,
+                    bool hovered);
+  // The paths, props, mode strip and collision circles (while the tool is on
+  // or the Direct window is open).
+  void DrawDirect(EditorState& s, const glm::mat4& view_proj);
 
   ViewportTool tool_ = ViewportTool::kRotate;
   bool dragging_camera_ = false;

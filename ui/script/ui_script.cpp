@@ -17,6 +17,7 @@
 
 #include "core/curve/curve.h"
 #include "core/curve/curve_names.h"
+#include "core/direct/direct_scene.h"
 #include "core/project/project_io.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
@@ -272,6 +273,22 @@ core::Status UiScript::ReadPoint(const EditorState& s, std::istream& in, glm::ve
                                  std::string* anchor) const {
   std::string a;
   if (!(in >> a)) return core::Status::Error("needs a point: X Y or @anchor");
+  if (a.rfind("@ground:", 0) == 0) {
+    // direct (pathui): a ground point X,Z in metres, where the viewport's
+    // camera shows it now (not re-read while the input runs).
+    glm::vec2 g;
+    char comma = 0;
+    std::istringstream xz(a.substr(8));
+    if (!(xz >> g.x >> comma >> g.y) || comma != ',')
+      return core::Status::Error("'" + a + "' is not @ground:X,Z");
+    const EditorLayout& l = s.layout;
+    const glm::mat4 vp = s.camera.Projection(l.view_size.x / std::max(l.view_size.y, 1.0f)) *
+                         s.camera.View();
+    if (!ProjectToViewport(vp, glm::vec3(g.x, 0.0f, g.y), l.view_pos, l.view_size, p))
+      return core::Status::Error("'" + a + "' is behind the camera");
+    if (anchor) anchor->clear();
+    return core::Status::Ok();
+  }
   if (a[0] == '@') {
     if (anchor) *anchor = a.substr(1);
     return ResolveAnchor(s, a.substr(1), p);
@@ -442,6 +459,66 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
                       moved);
         return core::Status::Error(buf);
       }
+    }
+  } else if (cmd == "assert_direct_points") {
+    // direct (pathui): CHARACTER N: its path in the "direct" document has N
+    // points (0: it is not directed).
+    if (!(st = need(a, "a character")) || !(st = need(b, "a count")) || !(st = number(b, &v)))
+      return st;
+    size_t n = 0;
+    auto it = s.project.extensions.find(core::direct::kExtensionName);
+    if (it != s.project.extensions.end()) {
+      auto scene = core::direct::ReadDirectScene(it->second, "direct");
+      if (!scene.ok()) return core::Status::Error("assert_direct_points: " + scene.message());
+      const int d = scene->FindCharacter(a);
+      if (d >= 0) n = scene->characters[static_cast<size_t>(d)].path.size();
+    }
+    if (n != static_cast<size_t>(v)) {
+      return core::Status::Error("assert_direct_points " + a + ": " + std::to_string(n) +
+                                 " points, expected " + b);
+    }
+  } else if (cmd == "assert_direct_root") {
+    // direct (pathui): CHARACTER TOL: at the end of its solved clip the
+    // character's root is within TOL m (on the ground) of its path's last point.
+    if (!(st = need(a, "a directed character")) || !(st = need(b, "a tolerance in metres")) ||
+        !(st = number(b, &v))) {
+      return st;
+    }
+    auto it = s.project.extensions.find(core::direct::kExtensionName);
+    if (it == s.project.extensions.end())
+      return core::Status::Error("assert_direct_root: the project directs nothing");
+    auto scene = core::direct::ReadDirectScene(it->second, "direct");
+    if (!scene.ok()) return core::Status::Error("assert_direct_root: " + scene.message());
+    const int d = scene->FindCharacter(a);
+    if (d < 0) return core::Status::Error("assert_direct_root: " + a + " is not directed");
+    const std::string clip_name = scene->clip_prefix + a;
+    const int k = s.project.FindClip(clip_name);
+    if (k < 0) return core::Status::Error("assert_direct_root: no clip " + clip_name + " (Solve)");
+    int c = -1;
+    for (size_t i = 0; i < s.project.scene.characters.size(); ++i)
+      if (s.project.scene.characters[i].name == a) c = static_cast<int>(i);
+    if (c < 0) return core::Status::Error("assert_direct_root: no character " + a);
+    // Half a frame before the end: a looping timeline would wrap the end to 0.
+    s.ChangeTime(s.project.clips[static_cast<size_t>(k)].duration - 0.5f / s.FrameRate());
+    s.EvaluatePoses();
+    const core::Character& ch = s.project.scene.characters[static_cast<size_t>(c)];
+    std::vector<glm::mat4> model(static_cast<size_t>(ch.skeleton.JointCount()));
+    ch.skeleton.Forward(s.poses[static_cast<size_t>(c)], model);
+    const glm::mat4 node =
+        ch.node >= 0 ? s.project.scene.WorldMatrices()[static_cast<size_t>(ch.node)] : glm::mat4(1.0f);
+    const glm::vec3 root = glm::vec3(node * model[0][3]);
+    const glm::vec2 end = scene->characters[static_cast<size_t>(d)].path.back().xz;
+    const float miss = glm::distance(glm::vec2(root.x, root.z), end);
+    std::printf("direct root %s at %.2f s: (%.3f, %.3f), %.3f m from its last point (%.2f, %.2f)\n",
+                a.c_str(), s.time, root.x, root.z, miss, end.x, end.y);
+    std::fflush(stdout);
+    if (!(miss <= v)) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "assert_direct_root %s: the root ends %.3f m from the path's last point "
+                    "(%.2f, %.2f), over %s m",
+                    a.c_str(), miss, end.x, end.y, b.c_str());
+      return core::Status::Error(buf);
     }
   } else if (cmd == "assert_clip" || cmd == "assert_no_clip") {  // evolve: a kept clip
     if (!(st = need(a, "a clip name"))) return st;
