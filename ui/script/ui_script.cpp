@@ -282,8 +282,8 @@ core::Status UiScript::ReadPoint(const EditorState& s, std::istream& in, glm::ve
     if (!(xz >> g.x >> comma >> g.y) || comma != ',')
       return core::Status::Error("'" + a + "' is not @ground:X,Z");
     const EditorLayout& l = s.layout;
-    const glm::mat4 vp = s.camera.Projection(l.view_size.x / std::max(l.view_size.y, 1.0f)) *
-                         s.camera.View();
+    const glm::mat4 vp =
+        s.camera.Projection(l.view_size.x / std::max(l.view_size.y, 1.0f)) * s.camera.View();
     if (!ProjectToViewport(vp, glm::vec3(g.x, 0.0f, g.y), l.view_pos, l.view_size, p))
       return core::Status::Error("'" + a + "' is behind the camera");
     if (anchor) anchor->clear();
@@ -504,8 +504,9 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     const core::Character& ch = s.project.scene.characters[static_cast<size_t>(c)];
     std::vector<glm::mat4> model(static_cast<size_t>(ch.skeleton.JointCount()));
     ch.skeleton.Forward(s.poses[static_cast<size_t>(c)], model);
-    const glm::mat4 node =
-        ch.node >= 0 ? s.project.scene.WorldMatrices()[static_cast<size_t>(ch.node)] : glm::mat4(1.0f);
+    const glm::mat4 node = ch.node >= 0
+                               ? s.project.scene.WorldMatrices()[static_cast<size_t>(ch.node)]
+                               : glm::mat4(1.0f);
     const glm::vec3 root = glm::vec3(node * model[0][3]);
     const glm::vec2 end = scene->characters[static_cast<size_t>(d)].path.back().xz;
     const float miss = glm::distance(glm::vec2(root.x, root.z), end);

@@ -204,3 +204,57 @@ TEST_F(DirectToolTest, TheDrawingHighlightsTheSelectedPoint) {
 
 }  // namespace
 }  // namespace kinevo::ui
+
+namespace kinevo::ui {
+namespace {
+
+TEST(BuildDirectDrawing, AfterASolveDrawsTheModeStripAndTheCollisionCircles) {
+  namespace cd = core::direct;
+  cd::DirectScene scene;
+  for (const char* name : {"anna", "ben"}) {
+    cd::DirectedCharacter c;
+    c.character = name;
+    c.clip = "walk";
+    c.path = {{{-2, 0}, -1.0f}, {{2, 0}, -1.0f}};
+    scene.characters.push_back(c);
+  }
+  auto solved = std::make_shared<DirectSolved>();
+  solved->plan.paths = {cd::GroundPath(scene.characters[0].path),
+                        cd::GroundPath(scene.characters[1].path)};
+  cd::AgentState walk, duck;
+  duck.s = 1.0f;
+  duck.mode = cd::Mode::kDuck;
+  solved->plan.states = {{walk, duck}, {walk, walk}};
+  solved->plan.frame_count = 2;
+  cd::CollisionEvent e;
+  e.a = 0;
+  e.b = 1;
+  e.yielder = 1;
+  e.predicted = 2.5f;
+  e.where = {0.5f, -0.25f};
+  e.strategy = cd::Avoidance::kTurn;
+  solved->report.collisions.push_back(e);
+  solved->heights = {1.6f, 1.8f};
+  DirectTool tool;
+  tool.solved = solved;
+
+  // Not current (the document changed since): no strip, no circle.
+  EXPECT_EQ(BuildDirectDrawing(scene, tool, false).strokes.size(), 2u);
+
+  const DirectDrawing d = BuildDirectDrawing(scene, tool, true);
+  ASSERT_EQ(d.strokes.size(), 5u);  // two strips, one circle, two paths
+  // The strip follows the planned roots, coloured by each frame's mode.
+  EXPECT_EQ(d.strokes[0].points[1], glm::vec3(-1.0f, 0.005f, 0.0f));
+  EXPECT_EQ(d.strokes[0].colors[0], ModeColor(cd::Mode::kWalk));
+  EXPECT_EQ(d.strokes[0].colors[1], ModeColor(cd::Mode::kDuck));
+  // The circle: d_max / 2 of the taller (1.8 m: d_max 0.9 m) round where.
+  const DirectDrawing::Stroke& circle = d.strokes[2];
+  EXPECT_TRUE(circle.closed);
+  for (const glm::vec3& p : circle.points)
+    EXPECT_NEAR(glm::distance(glm::vec2(p.x, p.z), e.where), 0.45f, 1e-5f);
+  ASSERT_FALSE(d.labels.empty());
+  EXPECT_EQ(d.labels[0].text, "collision at 2.5 s: ben yielded (turn)");
+}
+
+}  // namespace
+}  // namespace kinevo::ui
