@@ -179,6 +179,24 @@ bool DirectTool::SetSpeed(EditorState& s, int character, float speed) {
                 "speed of " + scene->characters[static_cast<size_t>(character)].character);
 }
 
+bool DirectTool::SetAvoidance(EditorState& s, int character, cd::Avoidance avoidance) {
+  auto scene = Shown(s);
+  if (!scene || character < 0 || character >= static_cast<int>(scene->characters.size()))
+    return false;
+  cd::DirectedCharacter& c = scene->characters[static_cast<size_t>(character)];
+  c.avoidance = avoidance;
+  return Commit(s, *scene, c.character + " avoids by " + cd::AvoidanceName(avoidance));
+}
+
+bool DirectTool::SetPriority(EditorState& s, int character, int priority) {
+  auto scene = Shown(s);
+  if (!scene || character < 0 || character >= static_cast<int>(scene->characters.size()))
+    return false;
+  cd::DirectedCharacter& c = scene->characters[static_cast<size_t>(character)];
+  c.priority = priority;
+  return Commit(s, *scene, "priority of " + c.character);
+}
+
 bool DirectTool::AddProp(EditorState& s, glm::vec2 xz) {
   auto scene = Shown(s);
   if (!scene) return false;

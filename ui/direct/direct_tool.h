@@ -82,6 +82,8 @@ class DirectTool {
   // time < 0: the point is walked at the character's speed.
   bool SetPointTime(EditorState& s, int character, int point, float time);
   bool SetSpeed(EditorState& s, int character, float speed);
+  bool SetAvoidance(EditorState& s, int character, core::direct::Avoidance avoidance);
+  bool SetPriority(EditorState& s, int character, int priority);
   bool AddProp(EditorState& s, glm::vec2 xz);
   bool SetPropSize(EditorState& s, int prop, float width, float depth, float height, float yaw);
   // A* from the selected character's path start (or its root) to `goal`;

@@ -302,9 +302,9 @@ void DirectPanel::Draw(EditorState& s) {
   ImGui::Separator();
   if (ImGui::BeginTable("direct.characters", 3,
                         ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-    ImGui::TableSetupColumn("character");
-    ImGui::TableSetupColumn("path");
-    ImGui::TableSetupColumn("avoids by");
+    ImGui::TableSetupColumn("who", ImGuiTableColumnFlags_WidthFixed, 44.0f);
+    ImGui::TableSetupColumn("path", ImGuiTableColumnFlags_WidthFixed, 88.0f);
+    ImGui::TableSetupColumn("avoids by, prio", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableHeadersRow();
     for (const cd::DirectedCharacter& c : scene->characters) {
       const cd::GroundPath path(c.path);
@@ -323,9 +323,24 @@ void DirectPanel::Draw(EditorState& s) {
       PublishItemAnchor(s, "direct.character:" + c.character);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("walks %s", c.clip.c_str());
       ImGui::TableNextColumn();
-      ImGui::Text("%zu pts, %.1f m", c.path.size(), path.Length());
+      ImGui::Text("%zu pts %.1f m", c.path.size(), path.Length());
       ImGui::TableNextColumn();
-      ImGui::Text("%s, prio %d", cd::AvoidanceName(c.avoidance), c.priority);
+      // The strategy (the paper's three) and the priority, one undo step each.
+      const int index = static_cast<int>(&c - scene->characters.data());
+      ImGui::PushID(index);
+      const char* strategies[] = {"turn", "speed", "both"};
+      int a = static_cast<int>(c.avoidance);
+      ImGui::SetNextItemWidth(70);
+      if (ImGui::Combo("##avoid", &a, strategies, 3))
+        s.direct_tool().SetAvoidance(s, index, static_cast<cd::Avoidance>(a));
+      ImGui::SameLine(0, 2);
+      float prio;
+      ImGui::SetNextItemWidth(30);
+      if (Field("##prio", "prio" + std::to_string(index), static_cast<float>(c.priority), 0.1f,
+                -100.0f, 100.0f, "%.0f", &prio)) {
+        s.direct_tool().SetPriority(s, index, static_cast<int>(std::lround(prio)));
+      }
+      ImGui::PopID();
     }
     ImGui::EndTable();
   }

@@ -122,6 +122,21 @@ TEST_F(DirectToolTest, TimesThatDoNotIncreaseAreRefused) {
   EXPECT_EQ(tool_.Shown(s_)->characters[0].path[2].time, 3.0f);
 }
 
+TEST_F(DirectToolTest, StrategyAndPriorityAreOneStepEach) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  EXPECT_TRUE(tool_.SetAvoidance(s_, 0, cd::Avoidance::kTurn));
+  EXPECT_EQ(s_.undo.UndoLabel(), "Direct: humanoid avoids by turn");
+  EXPECT_TRUE(tool_.SetPriority(s_, 0, 3));
+  EXPECT_EQ(s_.undo.size(), 3u);
+  EXPECT_EQ(tool_.Shown(s_)->characters[0].avoidance, cd::Avoidance::kTurn);
+  EXPECT_EQ(tool_.Shown(s_)->characters[0].priority, 3);
+  EXPECT_FALSE(tool_.SetPriority(s_, 0, 3));  // no change, no step
+  EXPECT_EQ(s_.undo.size(), 3u);
+  s_.Undo();
+  EXPECT_EQ(tool_.Shown(s_)->characters[0].priority, 0);
+}
+
 TEST_F(DirectToolTest, PropsArePlacedMovedAndSizedOneStepEach) {
   tool_.new_prop = cd::PropKind::kBarrier;
   EXPECT_FALSE(tool_.AddProp(s_, {1, 2}));  // no directed character yet: no document
