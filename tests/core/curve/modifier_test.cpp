@@ -1,7 +1,10 @@
 // Each modifier against its closed form, the stack order, and validation.
 #include "core/curve/modifier.h"
+#include "core/curve/modifier_cursor.h"
 
 #include <cmath>
+
+#include "core/base/random.h"
 
 #include <gtest/gtest.h>
 
@@ -156,6 +159,41 @@ TEST(ModifierStack, SteppedAboveNoiseHoldsTheNoisyValue) {
   // Frames 3, 4 and 5 show frame 3's noisy value.
   const float held = Eval(c, {noise}, 3.0f / 30.0f);
   for (int f = 3; f <= 5; ++f) EXPECT_FLOAT_EQ(Eval(c, {noise, stepped}, f / 30.0f), held);
+}
+
+// The cursor agrees with the recursive evaluation within 1e-6 for random
+// stacks of every kind (muted ones among them) over bezier keys, sampled
+// forwards past both ends of the keys, then backwards, then at random times.
+TEST(ModifierCursor, AgreesWithEvaluateModifiedOnRandomStacks) {
+  const Curve keys({MakeKey(0.2f, 0.0f), MakeKey(0.5f, 0.8f), MakeKey(0.9f, -0.3f),
+                    MakeKey(1.3f, 0.4f, Interpolation::kLinear), MakeKey(1.6f, 1.0f)});
+  Rng rng = Rng::Stream(16, 1);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Modifier> stack;
+    const int size = 1 + static_cast<int>(rng.Below(6));
+    for (int k = 0; k < size; ++k) {
+      Modifier m = MakeModifier(static_cast<int>(rng.Below(kModifierKindCount)));
+      if (auto* c = std::get_if<CyclesModifier>(&m.params)) {
+        c->before = static_cast<CycleMode>(rng.Below(4));
+        c->after = static_cast<CycleMode>(rng.Below(4));
+      }
+      if (auto* n = std::get_if<NoiseModifier>(&m.params)) n->seed = static_cast<int>(trial);
+      if (auto* st = std::get_if<SteppedModifier>(&m.params)) st->step = 1.0f + trial % 4;
+      m.muted = rng.Below(5) == 0;
+      stack.push_back(m);
+    }
+    ModifierCursor cursor(keys, stack, 30.0f);
+    auto check = [&](float t) {
+      ASSERT_NEAR(cursor.Evaluate(t), EvaluateModified(keys, stack, 30.0f, t), 1e-6)
+          << "trial " << trial << " t " << t;
+      ++compared;
+    };
+    for (int f = -40; f <= 120; ++f) check(static_cast<float>(f) / 30.0f);
+    for (int f = 120; f >= -40; --f) check(static_cast<float>(f) / 30.0f);
+    for (int j = 0; j < 50; ++j) check(static_cast<float>(rng.Uniform() * 6.0 - 2.0));
+  }
+  EXPECT_EQ(compared, 40 * (161 * 2 + 50));
 }
 
 }  // namespace

@@ -1,0 +1,167 @@
+// ModifierCursor (see modifier_cursor.h).
+//
+// Below(t) for a stack M_0..M_k is, unrolled: walk down from M_k, each time
+// modifier mapping the time it is asked at (t_i) to the time it asks the
+// level below at; evaluate the keys at the bottom; walk back up, each value
+// modifier (and cycles' offset) changing the value with its own t_i. The
+// arithmetic of each step is the recursive one's, so the results agree.
+#include "core/curve/modifier_cursor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kinevo::core {
+
+ModifierCursor::ModifierCursor(const Curve& curve, std::span<const Modifier> stack,
+                               float frame_rate)
+    : keys_(curve) {
+  levels_.reserve(stack.size());
+  for (size_t i = 0; i < stack.size(); ++i) {
+    const Modifier& m = stack[i];
+    if (m.muted) continue;
+    Level level{};
+    if (const auto* c = std::get_if<CyclesModifier>(&m.params)) {
+      level.op = Op::kCycles;
+      level.before = c->before;
+      level.after = c->after;
+      level.t0 = curve.StartTime();
+      level.t1 = curve.EndTime();
+      level.period = level.t1 - level.t0;
+      if (c->before == CycleMode::kRepeatOffset || c->after == CycleMode::kRepeatOffset) {
+        const std::span<const Modifier> below = stack.first(i);
+        level.delta =
+            static_cast<double>(EvaluateModified(curve, below, frame_rate, curve.EndTime())) -
+            EvaluateModified(curve, below, frame_rate, curve.StartTime());
+      }
+    } else if (const auto* st = std::get_if<SteppedModifier>(&m.params)) {
+      level.op = Op::kStepped;
+      level.h = st->step / static_cast<double>(frame_rate);
+      level.o = st->offset / static_cast<double>(frame_rate);
+    } else if (const auto* n = std::get_if<NoiseModifier>(&m.params)) {
+      level.op = Op::kNoise;
+      level.inv_scale = 1.0 / static_cast<double>(n->scale);
+      level.phase = n->phase;
+      level.amplitude = n->amplitude;
+      level.seed = n->seed;
+    } else if (const auto* e = std::get_if<EnvelopeModifier>(&m.params)) {
+      level.op = Op::kEnvelope;
+      level.reference = e->reference;
+      level.first = static_cast<int>(envelope_.size());
+      const std::vector<EnvelopePoint>& p = e->points;
+      if (p.empty()) {
+        envelope_.push_back({0.0, 0.0, 1.0, 0.0, 1.0});
+      } else if (p.size() == 1) {
+        envelope_.push_back({p[0].time, p[0].time, p[0].scale, 0.0, p[0].scale});
+      } else {
+        for (size_t j = 0; j + 1 < p.size(); ++j) {
+          const double dt = static_cast<double>(p[j + 1].time) - p[j].time;
+          envelope_.push_back({p[j].time, p[j + 1].time, p[j].scale,
+                               (static_cast<double>(p[j + 1].scale) - p[j].scale) / dt,
+                               p[j + 1].scale});
+        }
+      }
+      level.count = static_cast<int>(envelope_.size()) - level.first;
+    } else {
+      const auto& g = std::get<GeneratorModifier>(m.params);
+      level.op = Op::kGenerator;
+      level.additive = g.additive;
+      level.first = static_cast<int>(coefficients_.size());
+      level.count = static_cast<int>(g.coefficients.size());
+      for (float c : g.coefficients) coefficients_.push_back(c);
+    }
+    levels_.push_back(level);
+  }
+  level_time_.resize(levels_.size());
+  level_cycle_.resize(levels_.size());
+}
+
+float ModifierCursor::Evaluate(float t) {
+  const int n = static_cast<int>(levels_.size());
+  // Down: the time each level is asked at.
+  for (int i = n - 1; i >= 0; --i) {
+    Level& level = levels_[i];
+    level_time_[i] = t;
+    if (level.op == Op::kStepped) {
+      const double held = level.o + std::floor((t - level.o) / level.h + 1e-6) * level.h;
+      t = static_cast<float>(held);
+    } else if (level.op == Op::kCycles) {
+      level_cycle_[i] = 0.0;
+      const CycleMode mode =
+          t < level.t0 ? level.before : (t > level.t1 ? level.after : CycleMode::kNone);
+      if (mode == CycleMode::kNone || !(level.period > 0.0)) continue;
+      const double x = (static_cast<double>(t) - level.t0) / level.period;
+      const double cycle = std::floor(x);
+      double r = (x - cycle) * level.period;
+      if (mode == CycleMode::kMirror && std::fmod(std::fabs(cycle), 2.0) == 1.0) {
+        r = level.period - r;
+      }
+      if (mode == CycleMode::kRepeatOffset) level_cycle_[i] = cycle;
+      t = static_cast<float>(level.t0 + r);
+    }
+  }
+  // Bottom: the keys (a held time asks again at the same t).
+  float v;
+  if (has_last_ && t == last_key_time_) {
+    v = last_key_value_;
+  } else {
+    v = keys_.Evaluate(t);
+    last_key_time_ = t;
+    last_key_value_ = v;
+    has_last_ = true;
+  }
+  // Up: the value modifiers, each at its own time.
+  for (int i = 0; i < n; ++i) {
+    Level& level = levels_[i];
+    const double ti = level_time_[i];
+    switch (level.op) {
+      case Op::kStepped:
+        break;
+      case Op::kCycles:
+        if (level_cycle_[i] != 0.0) v = static_cast<float>(v + level_cycle_[i] * level.delta);
+        break;
+      case Op::kNoise: {
+        const double x = ti * level.inv_scale + level.phase;
+        const double cell = std::floor(x);
+        const long long k = static_cast<long long>(cell);
+        if (!level.cell_valid || k != level.cell) {
+          level.cell = k;
+          level.a = LatticeNoise(level.seed, k);
+          level.b = LatticeNoise(level.seed, k + 1);
+          level.cell_valid = true;
+        }
+        const double s = x - cell;
+        const double w = s * s * (3.0 - 2.0 * s);
+        const float noise = static_cast<float>(level.a + (level.b - level.a) * w);
+        v = static_cast<float>(v + level.amplitude * noise);
+        break;
+      }
+      case Op::kEnvelope: {
+        const EnvelopeSegment* seg = envelope_.data() + level.first;
+        double scale;
+        if (ti <= seg[0].t0) {
+          scale = seg[0].s0;
+        } else if (ti >= seg[level.count - 1].t1) {
+          scale = seg[level.count - 1].s1;
+        } else {
+          int j = std::clamp(level.segment, 0, level.count - 1);
+          while (j + 1 < level.count && ti >= seg[j].t1) ++j;
+          while (j > 0 && ti < seg[j].t0) --j;
+          level.segment = j;
+          scale = seg[j].s0 + seg[j].slope * (ti - seg[j].t0);
+        }
+        v = static_cast<float>(level.reference + (v - level.reference) * scale);
+        break;
+      }
+      case Op::kGenerator: {
+        const double* c = coefficients_.data() + level.first;
+        double p = 0.0;
+        for (int j = level.count - 1; j >= 0; --j) p = p * ti + c[j];
+        v = static_cast<float>(level.additive ? v + p : p);
+        break;
+      }
+    }
+  }
+  return v;
+}
+
+}  // namespace kinevo::core

@@ -1,0 +1,64 @@
+// ModifierCursor: fast sequential sampling of a channel with a modifier stack
+// (see modifier.h for what the stack computes). Kept apart from modifier.h so
+// the many files that include clip.h do not see it.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/curve/curve.h"
+#include "core/curve/modifier.h"
+
+namespace kinevo::core {
+
+// Sequential sampling of a modified channel: the same values as
+// EvaluateModified (within 1e-6; the noise scale and envelope slopes are
+// multiplied by precomputed reciprocals), without the per-sample set-up work.
+// Built once per (curve, stack): muted modifiers dropped, each cycles
+// modifier's f(t1) - f(t0) of the channel below computed once, the keys read
+// through a CurveCursor, the noise lattice values of the current cell and the
+// envelope's current segment remembered, and the keys' value reused when a
+// time modifier (stepped) holds the same time. Evaluate allocates nothing.
+// Valid while neither the curve nor the stack is edited (it keeps a pointer
+// to the curve and copies of the parameters).
+class ModifierCursor {
+ public:
+  ModifierCursor(const Curve& curve, std::span<const Modifier> stack, float frame_rate);
+  float Evaluate(float t);
+
+ private:
+  enum class Op : unsigned char { kCycles, kStepped, kNoise, kEnvelope, kGenerator };
+  struct Level {
+    Op op;
+    // cycles: before/after modes, t0, t1, period, f(t1) - f(t0) below.
+    CycleMode before = CycleMode::kNone, after = CycleMode::kNone;
+    double t0 = 0.0, t1 = 0.0, period = 0.0, delta = 0.0;
+    // stepped: h, o (seconds). noise: 1 / scale, phase, amplitude, seed.
+    double h = 0.0, o = 0.0, inv_scale = 0.0, phase = 0.0, amplitude = 0.0;
+    int seed = 0;
+    // noise cache: lattice cell and its two values.
+    long long cell = 0;
+    double a = 0.0, b = 0.0;
+    bool cell_valid = false;
+    // envelope: index into envelope_, count, reference, current segment.
+    int first = 0, count = 0, segment = 0;
+    double reference = 0.0;
+    // generator: index into coefficients_, count, additive.
+    bool additive = true;
+  };
+  struct EnvelopeSegment {
+    double t0, t1, s0, slope, s1;  // s(t) = s0 + slope (t - t0) on [t0, t1]; s1 held after
+  };
+
+  CurveCursor keys_;
+  std::vector<Level> levels_;  // bottom (index 0) to top
+  std::vector<EnvelopeSegment> envelope_;
+  std::vector<double> coefficients_;
+  std::vector<float> level_time_;    // scratch: the time each level is asked at
+  std::vector<double> level_cycle_;  // scratch: a cycles level's n (NaN: no offset)
+  float last_key_time_ = 0.0f;
+  float last_key_value_ = 0.0f;
+  bool has_last_ = false;
+};
+
+}  // namespace kinevo::core

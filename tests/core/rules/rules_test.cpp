@@ -1,0 +1,277 @@
+// Life (blinker, glider, HighLife's replicator, rule parsing), L-systems
+// (algae, Koch, the bound, stochastic determinism, the turtle), the "rules"
+// document (round trip, refusals with the JSON path) and both bakes. One file
+// for the whole folder: each test file costs a compile and a link in three
+// trees.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/rules/life.h"
+#include "core/rules/lsystem.h"
+#include "core/rules/rules_document.h"
+
+namespace kinevo::core::rules {
+namespace {
+
+LifeGrid FromRows(const std::vector<std::string>& rows, bool toroidal) {
+  LifeGrid g =
+      LifeGrid::Empty(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), toroidal);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) g.Set(x, y, rows[y][x] == '#');
+  return g;
+}
+
+LifeRule Rule(std::string_view text) {
+  auto r = ParseLifeRule(text);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  return r.ok() ? *r : LifeRule{};
+}
+
+// ---- Life: invalid input first
+
+TEST(LifeRule, RefusesBadNotationWithTheReason) {
+  EXPECT_EQ(ParseLifeRule("B9/S23").status().message(),
+            "rule \"B9/S23\": expected B/S notation such as \"B3/S23\" (births, then survivals, "
+            "digits 0 to 8), got '9' at character 2");
+  EXPECT_EQ(ParseLifeRule("B3").status().message(),
+            "rule \"B3\": expected B/S notation such as \"B3/S23\" with both a B and an S part");
+  EXPECT_EQ(ParseLifeRule("B33/S2").status().message(), "rule \"B33/S2\": digit 3 twice");
+  EXPECT_EQ(ParseLifeRule("23/3").status().ok(), false);
+}
+
+TEST(LifeRule, ParsesAndPrintsCanonically) {
+  EXPECT_EQ(Rule("B3/S23"), LifeRule{});
+  EXPECT_EQ(LifeRuleText(Rule("s32/b63")), "B36/S23");
+  EXPECT_EQ(LifeRuleText(Rule("B/S")), "B/S");
+  EXPECT_EQ(Rule("B36/S23").birth, (1u << 3) | (1u << 6));
+}
+
+TEST(Life, BlinkerHasPeriodTwo) {
+  const LifeGrid a = FromRows({".....", "..#..", "..#..", "..#..", "....."}, false);
+  const LifeGrid b = StepLife(a, LifeRule{});
+  EXPECT_EQ(b, FromRows({".....", ".....", ".###.", ".....", "....."}, false));
+  EXPECT_EQ(StepLife(b, LifeRule{}), a);
+  EXPECT_EQ(b.Population(), 3);
+}
+
+TEST(Life, GliderMovesOneCellDiagonallyEveryFourGenerations) {
+  LifeGrid g = LifeGrid::Empty(8, 8, true);
+  for (auto [x, y] : {std::pair{1, 0}, {2, 1}, {0, 2}, {1, 2}, {2, 2}}) g.Set(x, y, true);
+  const LifeGrid start = g;
+  for (int n = 1; n <= 8; ++n) {
+    for (int k = 0; k < 4; ++k) g = StepLife(g, LifeRule{});
+    LifeGrid moved = LifeGrid::Empty(8, 8, true);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) moved.Set((x + n) % 8, (y + n) % 8, start.Alive(x, y));
+    ASSERT_EQ(g, moved) << "after " << 4 * n << " generations";
+  }
+  // Eight cycles of four on an 8 x 8 torus: back where it began, 5 cells.
+  EXPECT_EQ(g, start);
+  EXPECT_EQ(g.Population(), 5);
+}
+
+TEST(Life, BoundedGridTreatsOutsideAsDeadAndTorusWraps) {
+  // A blinker on the edge of a 3 x 3 board: bounded it loses cells,
+  // toroidally every cell sees three neighbours in its row and column wrap.
+  const std::vector<std::string> rows = {"#..", "#..", "#.."};
+  EXPECT_EQ(StepLife(FromRows(rows, false), LifeRule{}), FromRows({"...", "##.", "..."}, false));
+  EXPECT_EQ(StepLife(FromRows(rows, true), LifeRule{}), FromRows({"###", "###", "###"}, true));
+}
+
+TEST(Life, HighLifeReplicatorCopiesItself) {
+  // HighLife's replicator (B36/S23): after 12 generations two copies of it
+  // stand two cells up-left and down-right of where it was, and nothing else
+  // (24 cells: two copies of 12).
+  LifeGrid g = LifeGrid::Empty(32, 32, false);
+  const std::vector<std::string> rep = {"..###", ".#..#", "#...#", "#..#.", "###.."};
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 5; ++x) g.Set(14 + x, 14 + y, rep[y][x] == '#');
+  const LifeRule high = Rule("B36/S23");
+  for (int k = 0; k < 12; ++k) g = StepLife(g, high);
+  auto copy_at = [&](int ox, int oy) {
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 5; ++x)
+        if (g.Alive(ox + x, oy + y) != (rep[y][x] == '#')) return false;
+    return true;
+  };
+  EXPECT_TRUE(copy_at(12, 12));
+  EXPECT_TRUE(copy_at(16, 16));
+  EXPECT_EQ(g.Population(), 24);
+}
+
+TEST(Life, SeedIsDeterministic) {
+  LifeGrid a = LifeGrid::Empty(16, 16, true), b = a, c = a;
+  SeedLife(&a, 7, 0.3);
+  SeedLife(&b, 7, 0.3);
+  SeedLife(&c, 8, 0.3);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_GT(a.Population(), 40);
+  EXPECT_LT(a.Population(), 115);
+}
+
+// ---- L-systems: invalid input first
+
+TEST(LSystem, RefusesABlowUpBeforeExpanding) {
+  LSystem s{"F", {{'F', "FFFF", 1.0}}, 90.0f, 9, 1};  // 4^9 = 262144 symbols
+  EXPECT_EQ(ExpandedLengthBound(s, 8), 65536);
+  EXPECT_EQ(Expand(s).status().message(),
+            "L-system: iteration 9 would make more than 100000 symbols, the limit (use fewer "
+            "iterations or shorter rules)");
+  s.iterations = 8;
+  ASSERT_TRUE(Expand(s).ok());
+  EXPECT_EQ(Expand(s)->size(), 65536u);
+  // A bound that would overflow 64 bits saturates instead.
+  LSystem huge{"F", {{'F', std::string(256, 'F'), 1.0}}, 90.0f, 16, 1};
+  EXPECT_EQ(ExpandedLengthBound(huge, 16), kMaxLSystemLength + 1);
+  EXPECT_EQ(LSystemProblem({"F", {{'F', "F", 0.0}}, 90.0f, 1, 1}), "rule 0: weight must be > 0");
+  EXPECT_EQ(LSystemProblem({"", {}, 90.0f, 1, 1}), "the axiom is empty");
+}
+
+TEST(LSystem, AlgaeGrowsByTheFibonacciNumbers) {
+  const LSystem algae{"A", {{'A', "AB", 1.0}, {'B', "A", 1.0}}, 0.0f, 0, 1};
+  const std::vector<std::string> known = {"A", "AB", "ABA", "ABAAB", "ABAABABA", "ABAABABAABAAB"};
+  for (int n = 0; n < static_cast<int>(known.size()); ++n) {
+    LSystem s = algae;
+    s.iterations = n;
+    ASSERT_EQ(*Expand(s), known[n]);
+  }
+  LSystem s = algae;
+  s.iterations = 16;
+  ASSERT_TRUE(Expand(s).ok());
+  EXPECT_EQ(Expand(s)->size(), 2584u);  // Fibonacci(18)
+  EXPECT_EQ(ExpandedLengthBound(s, 16), 2584);
+}
+
+TEST(LSystem, KochCurveHasKnownStringAndLength) {
+  LSystem koch{"F", {{'F', "F+F-F-F+F", 1.0}}, 90.0f, 1, 1};
+  EXPECT_EQ(*Expand(koch), "F+F-F-F+F");
+  koch.iterations = 2;
+  EXPECT_EQ(*Expand(koch), "F+F-F-F+F+F+F-F-F+F-F+F-F-F+F-F+F-F-F+F+F+F-F-F+F");
+  koch.iterations = 4;
+  // Each F becomes 5 F and 4 turns: L(n) = 5 L(n-1) + 4, L(0) = 1, so
+  // L(n) = 2 * 5^n - 1: L(4) = 1249.
+  EXPECT_EQ(Expand(koch)->size(), 1249u);
+  auto drawn = DrawPlant(*Expand(koch), 90.0f, 1.0f);
+  ASSERT_TRUE(drawn.ok());
+  EXPECT_EQ(drawn->size(), 625u);  // 5^4 segments
+  // The quadratic Koch curve spans 3^4 = 81 steps; heading starts +Y.
+  EXPECT_NEAR(drawn->back().to.y, 81.0f, 1e-3f);
+  EXPECT_NEAR(drawn->back().to.x, 0.0f, 1e-3f);
+}
+
+TEST(LSystem, StochasticRulesFollowTheSeed) {
+  LSystem s{"F", {{'F', "F[+F]F", 1.0}, {'F', "F[-F]F", 1.0}, {'F', "FF", 1.0}}, 30.0f, 4, 5};
+  const std::string a = *Expand(s);
+  EXPECT_EQ(*Expand(s), a);
+  s.seed = 6;
+  EXPECT_NE(*Expand(s), a);
+  EXPECT_LE(static_cast<int64_t>(a.size()), ExpandedLengthBound(s, 4));
+}
+
+TEST(LSystem, TurtleBranchesAndRefusesUnmatchedBrackets) {
+  auto drawn = DrawPlant("F[+F]-F", 90.0f, 1.0f);
+  ASSERT_TRUE(drawn.ok());
+  ASSERT_EQ(drawn->size(), 3u);
+  EXPECT_EQ((*drawn)[1].parent, 0);
+  EXPECT_EQ((*drawn)[2].parent, 0);
+  EXPECT_NEAR((*drawn)[1].to.x, -1.0f, 1e-6f);  // left of +Y
+  EXPECT_NEAR((*drawn)[2].to.x, 1.0f, 1e-6f);
+  EXPECT_EQ((*drawn)[2].depth, 1);
+  EXPECT_EQ(DrawPlant("F]", 90.0f, 1.0f).status().message(),
+            "L-system: ']' at symbol 2 has no matching '['");
+  EXPECT_EQ(DrawPlant("[F", 90.0f, 1.0f).status().message(), "L-system: 1 '[' never closed");
+  EXPECT_EQ(DrawPlant(std::string(kMaxPlantSegments + 1, 'F'), 90.0f, 1.0f).status().message(),
+            "L-system: the plant would have more than 1024 segments, the limit (use fewer "
+            "iterations)");
+}
+
+// ---- The document
+
+TEST(RulesDocument, RefusesBadInputWithTheJsonPath) {
+  auto msg = [](std::string_view text) {
+    return ReadRulesDocument(text, "p.kinevo").status().message();
+  };
+  EXPECT_EQ(msg(R"({"life":{"width":500}})"),
+            "p.kinevo /extensions/rules/life/width: expected an integer in [1, 32], got 500");
+  EXPECT_EQ(msg(R"({"life":{"rule":"B3"}})"),
+            "p.kinevo /extensions/rules/life/rule: rule \"B3\": expected B/S notation such as "
+            "\"B3/S23\" with both a B and an S part");
+  EXPECT_EQ(msg(R"({"life":{"width":2,"height":1,"cells":["#x"]}})"),
+            "p.kinevo /extensions/rules/life/cells/0: expected '.' (dead) or '#' (alive), got "
+            "'x' at cell 1");
+  EXPECT_EQ(msg(R"({"life":{"width":2,"height":2,"cells":["##"]}})"),
+            "p.kinevo /extensions/rules/life/cells: expected 2 rows (the height), got 1");
+  EXPECT_EQ(msg(R"({"lsystem":{"iterations":40}})"),
+            "p.kinevo /extensions/rules/lsystem/iterations: expected an integer in [0, 16], got "
+            "40");
+  EXPECT_EQ(msg(R"({"lsystem":{"rules":[{"symbol":"FF","successor":"F"}]}})"),
+            "p.kinevo /extensions/rules/lsystem/rules/0/symbol: expected one character");
+}
+
+TEST(RulesDocument, RoundTripsExactly) {
+  RulesDocument doc = DefaultRulesDocument();
+  doc.life.rule = Rule("B36/S23");
+  doc.life.generation = 3;
+  doc.plant.system.seed = 42;
+  const std::string text = WriteRulesDocument(doc);
+  auto back = ReadRulesDocument(text, "p");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(*back, doc);
+  EXPECT_EQ(WriteRulesDocument(*back), text);
+  EXPECT_EQ(back->life.grid.Population(), 5);
+}
+
+// ---- Bakes
+
+TEST(RuleBake, LifeBoardKeysEveryChangeAndPlaysTheBlinker) {
+  LifeSettings life;
+  life.grid = FromRows({".....", "..#..", "..#..", "..#..", "....."}, false);
+  life.generations = 4;
+  auto bake = BakeLifeBoard(life);
+  ASSERT_TRUE(bake.ok()) << bake.status().message();
+  EXPECT_EQ(bake->skeleton.JointCount(), 26);
+  EXPECT_EQ(bake->clip.duration, 1.0f);
+  // The blinker's 4 changing cells (its centre never changes).
+  ASSERT_EQ(bake->clip.channels.size(), 4u);
+  const int top = bake->clip.FindChannel("cell_2_1.ty");
+  const int left = bake->clip.FindChannel("cell_1_2.ty");
+  ASSERT_GE(top, 0);
+  ASSERT_GE(left, 0);
+  const Curve& t = bake->clip.channels[top].curve;
+  const Curve& l = bake->clip.channels[left].curve;
+  EXPECT_EQ(t.KeyCount(), 9);  // the start + 2 per generation
+  for (int g = 0; g <= 4; ++g) {
+    const float at = g * 0.25f;
+    EXPECT_FLOAT_EQ(t.Evaluate(at), g % 2 == 0 ? 0.15f : 0.0f) << g;
+    EXPECT_FLOAT_EQ(l.Evaluate(at), g % 2 == 0 ? 0.0f : 0.15f) << g;
+  }
+  EXPECT_NEAR(t.Evaluate(0.225f), 0.075f, 1e-6f);  // halfway through the ramp
+}
+
+TEST(RuleBake, PlantGrowsFromTheRootAndRestsGrown) {
+  PlantSettings plant;
+  plant.system = {"F", {{'F', "F[+F]F", 1.0}}, 90.0f, 1, 1};
+  plant.step = 0.5f;
+  plant.seconds_per_step = 1.0f;
+  auto bake = BakePlant(plant);
+  ASSERT_TRUE(bake.ok()) << bake.status().message();
+  EXPECT_EQ(bake->skeleton.JointCount(), 4);  // root + 3 segments
+  EXPECT_EQ(bake->clip.duration, 2.0f);       // depths 0, 1, 1
+  EXPECT_EQ(bake->clip.channels.size(), 6u);
+  const Curve& branch_x = bake->clip.channels[2].curve;  // seg_1.tx: the '+' branch
+  EXPECT_EQ(bake->clip.channels[2].target, "seg_1.tx");
+  EXPECT_FLOAT_EQ(branch_x.Evaluate(1.0f), 0.0f);
+  EXPECT_NEAR(branch_x.Evaluate(1.5f), -0.25f, 1e-6f);
+  EXPECT_NEAR(branch_x.Evaluate(2.0f), -0.5f, 1e-6f);
+  EXPECT_NEAR(bake->skeleton.dof(bake->skeleton.FindDof("seg_1.tx")).default_value, -0.5f, 1e-6f);
+  plant.system.iterations = 9;
+  EXPECT_EQ(BakePlant(plant).status().message(),
+            "L-system: the plant would have more than 1024 segments, the limit (use fewer "
+            "iterations)");
+}
+
+}  // namespace
+}  // namespace kinevo::core::rules
