@@ -13,6 +13,7 @@
 #include "assets/characters/humanoid.h"
 #include "assets/motions/motions.h"
 #include "core/clip/clip.h"
+#include "core/curve/modifier_cursor.h"
 
 namespace {
 
@@ -86,6 +87,34 @@ void BM_PoseSample(benchmark::State& state) {
   state.SetLabel(state.range(0) ? "5-modifier stack" : "keys only");
 }
 BENCHMARK(BM_PoseSample)->Arg(0)->Arg(1);
+
+// Issue 16's line: every channel of the 50-DOF humanoid's walk sampled
+// frame by frame through a ModifierCursor per channel (built once, as a
+// player or Bake would), over 4x the clip so the cycles modifier wraps.
+// range(0): -2 = no modifiers (a cursor over the keys alone), 0..4 = one
+// modifier of that kind, 5 = the 5-modifier stack. Per channel sample.
+void BM_CursorPose(benchmark::State& state) {
+  const auto skeleton = kinevo::assets::MakeHumanoid();
+  const int kind = static_cast<int>(state.range(0));
+  const Clip clip = Walk(skeleton, kind == -2 ? std::vector<Modifier>{} : Stack(kind));
+  std::vector<kinevo::core::ModifierCursor> cursors;
+  for (const auto& ch : clip.channels)
+    cursors.emplace_back(ch.curve, ch.modifiers, clip.frame_rate);
+  std::vector<float> row(cursors.size());
+  const int frames = clip.FrameCount() * 4;
+  int frame = 0;
+  for (auto _ : state) {
+    const float t = static_cast<float>(frame) / clip.frame_rate;
+    for (size_t c = 0; c < cursors.size(); ++c) row[c] = cursors[c].Evaluate(t);
+    benchmark::DoNotOptimize(row.data());
+    if (++frame == frames) frame = 0;
+  }
+  SetPerSample(state, static_cast<double>(cursors.size()));
+  state.SetLabel(kind == -2  ? "cursor, keys only"
+                 : kind == 5 ? "cursor, 5-modifier stack"
+                             : "cursor, " + std::string(kinevo::core::ModifierKindName(kind)));
+}
+BENCHMARK(BM_CursorPose)->Arg(-2)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5);
 
 }  // namespace
 

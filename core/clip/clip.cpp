@@ -12,6 +12,8 @@
 #include <cstring>
 #include <string>
 
+#include "core/curve/modifier_cursor.h"
+
 namespace kinevo::core {
 namespace {
 
@@ -248,11 +250,12 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   // Writing each frame's columns in ascending order keeps the stores sequential.
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.column < b.column; });
-  // Plain keyed channels sample with a cursor; modified ones through their
-  // stack (time modifiers read the keys out of order, so no cursor).
+  // Plain keyed channels sample with a cursor; modified ones with a
+  // ModifierCursor (the stack's set-up done once, results within 1e-6 of
+  // EvaluateChannel).
   std::vector<CurveCursor> cursors;
   std::vector<int> columns;
-  std::vector<const Channel*> modified;
+  std::vector<ModifierCursor> modified;
   std::vector<int> modified_columns;
   cursors.reserve(sources.size());
   columns.reserve(sources.size());
@@ -261,7 +264,7 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
       cursors.emplace_back(s.channel->curve);
       columns.push_back(s.column);
     } else {
-      modified.push_back(s.channel);
+      modified.emplace_back(s.channel->curve, s.channel->modifiers, clip.frame_rate);
       modified_columns.push_back(s.column);
     }
   }
@@ -281,7 +284,7 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
     const float t = std::min(static_cast<float>(f / rate), duration);
     for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);
     for (size_t k = 0; k < modified.size(); ++k) {
-      row[modified_columns[k]] = EvaluateChannel(*modified[k], clip.frame_rate, t);
+      row[modified_columns[k]] = modified[k].Evaluate(t);
     }
   }
   return baked;

@@ -9,12 +9,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace kinevo::core {
+
+namespace {
+
+// std::floor, without the library call it is on x86-64's baseline (SSE2 has
+// no rounding instruction): exact for every double, through an integer
+// conversion where |x| < 2^52 (where every double below is an integer
+// anyway, std::floor itself).
+inline double Floor(double x) {
+  if (!(std::fabs(x) < 4503599627370496.0)) return std::floor(x);
+  const double truncated = static_cast<double>(static_cast<int64_t>(x));
+  return truncated > x ? truncated - 1.0 : truncated;
+}
+
+}  // namespace
 
 ModifierCursor::ModifierCursor(const Curve& curve, std::span<const Modifier> stack,
                                float frame_rate)
     : keys_(curve) {
+  if (curve.extrapolation() == Extrapolation::kCycle && curve.KeyCount() >= 2) {
+    cycle_keys_ = true;
+    key_t0_ = curve.StartTime();
+    key_t1_ = curve.EndTime();
+    key_period_ = static_cast<double>(key_t1_) - key_t0_;
+  }
   levels_.reserve(stack.size());
   for (size_t i = 0; i < stack.size(); ++i) {
     const Modifier& m = stack[i];
@@ -77,51 +98,81 @@ ModifierCursor::ModifierCursor(const Curve& curve, std::span<const Modifier> sta
 
 float ModifierCursor::Evaluate(float t) {
   const int n = static_cast<int>(levels_.size());
-  // Down: the time each level is asked at.
-  for (int i = n - 1; i >= 0; --i) {
+  // Down: the time each level is asked at, stopping early where a time
+  // modifier asks the level below at the same time as last call (a stepped
+  // hold): the value below it is then the one remembered.
+  int first_up = 0;  // the lowest level the up pass applies
+  float v = 0.0f;
+  bool have_value = false;
+  for (int i = n - 1; i >= 0 && !have_value; --i) {
     Level& level = levels_[i];
     level_time_[i] = t;
     if (level.op == Op::kStepped) {
-      const double held = level.o + std::floor((t - level.o) / level.h + 1e-6) * level.h;
+      const double held = level.o + Floor((t - level.o) / level.h + 1e-6) * level.h;
       t = static_cast<float>(held);
     } else if (level.op == Op::kCycles) {
       level_cycle_[i] = 0.0;
       const CycleMode mode =
           t < level.t0 ? level.before : (t > level.t1 ? level.after : CycleMode::kNone);
-      if (mode == CycleMode::kNone || !(level.period > 0.0)) continue;
-      const double x = (static_cast<double>(t) - level.t0) / level.period;
-      const double cycle = std::floor(x);
-      double r = (x - cycle) * level.period;
-      if (mode == CycleMode::kMirror && std::fmod(std::fabs(cycle), 2.0) == 1.0) {
-        r = level.period - r;
+      if (mode != CycleMode::kNone && level.period > 0.0) {
+        const double x = (static_cast<double>(t) - level.t0) / level.period;
+        const double cycle = Floor(x);
+        double r = (x - cycle) * level.period;
+        if (mode == CycleMode::kMirror && std::fmod(std::fabs(cycle), 2.0) == 1.0) {
+          r = level.period - r;
+        }
+        if (mode == CycleMode::kRepeatOffset) level_cycle_[i] = cycle;
+        t = static_cast<float>(level.t0 + r);
       }
-      if (mode == CycleMode::kRepeatOffset) level_cycle_[i] = cycle;
-      t = static_cast<float>(level.t0 + r);
+    } else {
+      continue;
+    }
+    level.asked = t;
+    if (level.memo_valid && t == level.memo_time) {
+      v = level.memo_value;
+      first_up = i;
+      have_value = true;
     }
   }
-  // Bottom: the keys (a held time asks again at the same t).
-  float v;
-  if (has_last_ && t == last_key_time_) {
-    v = last_key_value_;
-  } else {
-    v = keys_.Evaluate(t);
-    last_key_time_ = t;
-    last_key_value_ = v;
-    has_last_ = true;
+  // Bottom: the keys. A cycling curve's wrap is done here by a division
+  // corrected to the exact remainder, which is what Curve's std::fmod gives,
+  // at a fraction of its cost.
+  if (!have_value && cycle_keys_ && (t < key_t0_ || t > key_t1_)) {
+    const double x = static_cast<double>(t) - key_t0_;
+    double r = x - Floor(x / key_period_) * key_period_;
+    if (r < 0.0) r += key_period_;
+    if (r >= key_period_) r -= key_period_;
+    t = std::min(static_cast<float>(key_t0_ + r), key_t1_);
+  }
+  if (!have_value) {
+    if (has_last_ && t == last_key_time_) {
+      v = last_key_value_;
+    } else {
+      v = keys_.Evaluate(t);
+      last_key_time_ = t;
+      last_key_value_ = v;
+      has_last_ = true;
+    }
   }
   // Up: the value modifiers, each at its own time.
-  for (int i = 0; i < n; ++i) {
+  for (int i = first_up; i < n; ++i) {
     Level& level = levels_[i];
     const double ti = level_time_[i];
     switch (level.op) {
       case Op::kStepped:
+        level.memo_time = level.asked;
+        level.memo_value = v;
+        level.memo_valid = true;
         break;
       case Op::kCycles:
+        level.memo_time = level.asked;
+        level.memo_value = v;
+        level.memo_valid = true;
         if (level_cycle_[i] != 0.0) v = static_cast<float>(v + level_cycle_[i] * level.delta);
         break;
       case Op::kNoise: {
         const double x = ti * level.inv_scale + level.phase;
-        const double cell = std::floor(x);
+        const double cell = Floor(x);
         const long long k = static_cast<long long>(cell);
         if (!level.cell_valid || k != level.cell) {
           level.cell = k;

@@ -17,10 +17,10 @@ namespace kinevo::core {
 // Built once per (curve, stack): muted modifiers dropped, each cycles
 // modifier's f(t1) - f(t0) of the channel below computed once, the keys read
 // through a CurveCursor, the noise lattice values of the current cell and the
-// envelope's current segment remembered, and the keys' value reused when a
-// time modifier (stepped) holds the same time. Evaluate allocates nothing.
-// Valid while neither the curve nor the stack is edited (it keeps a pointer
-// to the curve and copies of the parameters).
+// envelope's current segment remembered, and the value below a time modifier
+// reused while it asks at the same time as the call before (a stepped hold). Evaluate allocates
+// nothing. Valid while neither the curve nor the stack is edited (it keeps a pointer to the curve
+// and copies of the parameters).
 class ModifierCursor {
  public:
   ModifierCursor(const Curve& curve, std::span<const Modifier> stack, float frame_rate);
@@ -45,6 +45,10 @@ class ModifierCursor {
     double reference = 0.0;
     // generator: index into coefficients_, count, additive.
     bool additive = true;
+    // time modifiers: the time this call asks the level below at, and the
+    // last value the level below gave (at memo_time).
+    float asked = 0.0f, memo_time = 0.0f, memo_value = 0.0f;
+    bool memo_valid = false;
   };
   struct EnvelopeSegment {
     double t0, t1, s0, slope, s1;  // s(t) = s0 + slope (t - t0) on [t0, t1]; s1 held after
@@ -56,6 +60,9 @@ class ModifierCursor {
   std::vector<double> coefficients_;
   std::vector<float> level_time_;    // scratch: the time each level is asked at
   std::vector<double> level_cycle_;  // scratch: a cycles level's n (NaN: no offset)
+  bool cycle_keys_ = false;          // the curve cycles (Extrapolation::kCycle) over [t0, t1]
+  float key_t0_ = 0.0f, key_t1_ = 0.0f;
+  double key_period_ = 0.0;
   float last_key_time_ = 0.0f;
   float last_key_value_ = 0.0f;
   bool has_last_ = false;

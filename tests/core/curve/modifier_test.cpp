@@ -162,11 +162,14 @@ TEST(ModifierStack, SteppedAboveNoiseHoldsTheNoisyValue) {
 }
 
 // The cursor agrees with the recursive evaluation within 1e-6 for random
-// stacks of every kind (muted ones among them) over bezier keys, sampled
+// stacks of every kind (muted ones among them) over bezier keys that hold or
+// cycle beyond their range, sampled
 // forwards past both ends of the keys, then backwards, then at random times.
 TEST(ModifierCursor, AgreesWithEvaluateModifiedOnRandomStacks) {
-  const Curve keys({MakeKey(0.2f, 0.0f), MakeKey(0.5f, 0.8f), MakeKey(0.9f, -0.3f),
-                    MakeKey(1.3f, 0.4f, Interpolation::kLinear), MakeKey(1.6f, 1.0f)});
+  Curve cycling({MakeKey(0.2f, 0.0f), MakeKey(0.5f, 0.8f), MakeKey(0.9f, -0.3f),
+                 MakeKey(1.3f, 0.4f, Interpolation::kLinear), MakeKey(1.6f, 1.0f)});
+  Curve keys = cycling;
+  cycling.set_extrapolation(Extrapolation::kCycle);  // the cursor wraps these itself
   Rng rng = Rng::Stream(16, 1);
   int compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
@@ -183,9 +186,11 @@ TEST(ModifierCursor, AgreesWithEvaluateModifiedOnRandomStacks) {
       m.muted = rng.Below(5) == 0;
       stack.push_back(m);
     }
-    ModifierCursor cursor(keys, stack, 30.0f);
+    const Curve& curve = trial % 2 == 0 ? keys : cycling;
+    if (trial % 8 == 7) stack.clear();  // the keys alone
+    ModifierCursor cursor(curve, stack, 30.0f);
     auto check = [&](float t) {
-      ASSERT_NEAR(cursor.Evaluate(t), EvaluateModified(keys, stack, 30.0f, t), 1e-6)
+      ASSERT_NEAR(cursor.Evaluate(t), EvaluateModified(curve, stack, 30.0f, t), 1e-6)
           << "trial " << trial << " t " << t;
       ++compared;
     };
