@@ -279,6 +279,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_direct
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/direct_test.cmake)
   set_tests_properties(ui.direct PROPERTIES LABELS ui TIMEOUT 300)
+  # The Rules window (ui/panels/rules_panel.h): Life and L-system bakes.
+  add_test(NAME ui.rules
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/rules.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_rules
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/rules_test.cmake)
+  set_tests_properties(ui.rules PROPERTIES LABELS ui TIMEOUT 300)
   # The pad's pen drives the right hand; a gamepad's stick the hips path under MoGen.
   add_test(NAME ui.pad_drive
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

@@ -18,6 +18,7 @@
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
 #include "ui/panels/direct_panel.h"
+#include "ui/panels/rules_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/mogen/mogen_panel.h"
@@ -73,8 +74,9 @@ struct Editor::Impl {
     }
     learn_.Draw(state_);  // a window over the viewport (Learn > Classifier...)
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
-    pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
-    direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
+    pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
+    direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
+    rules_.Draw(state_);          // a window over the viewport (Window > Rules...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -212,6 +214,7 @@ struct Editor::Impl {
   TimelinePanel timeline_;
   LearnPanel learn_;
   DirectPanel direct_;
+  RulesPanel rules_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;

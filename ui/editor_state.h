@@ -194,6 +194,8 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The Rules window (Window > Rules..., ui/panels/rules_panel.h) is shown.
+  bool rules_open = false;
   // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
   // made on first use, kept while the window is closed and across projects
   // (the pad is not project data; docs/PAD.md).

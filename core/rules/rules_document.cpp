@@ -244,7 +244,7 @@ Expected<RuleBake> BakeLifeBoard(const LifeSettings& life) {
   bake.character = "Life board";
   bake.skeleton = std::move(*skeleton);
   Clip& clip = bake.clip;
-  clip.name = "life " + LifeRuleText(life.rule);
+  clip.name = "life";
   clip.character = bake.character;
   clip.frame_rate = kFrameRate;
   const double dt = life.seconds_per_generation;
@@ -308,7 +308,7 @@ Expected<RuleBake> BakePlant(const PlantSettings& plant) {
   bake.character = "Plant";
   bake.skeleton = std::move(*skeleton);
   Clip& clip = bake.clip;
-  clip.name = "plant growth";
+  clip.name = "plant";
   clip.character = bake.character;
   clip.frame_rate = kFrameRate;
   int deepest = 0;

@@ -12,7 +12,9 @@
 #   ui/backend/key_input.h);
 #   core/runtime/ (the runtime animation path, part of core) includes only
 #   core's base, math, skeleton, clip and curve besides itself, and
-#   core/runtime/simd.h is the only file anywhere that names SIMD intrinsics.
+#   core/runtime/simd.h is the only file anywhere that names SIMD intrinsics;
+#   core/rules/ (Life, L-systems) includes only core's base, math, skeleton,
+#   clip and curve besides itself.
 # Prints every violation as file:line and exits 1 if there is any.
 set -u
 root=${1:-.}
@@ -66,6 +68,11 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
 # skeletons, never the scene, project, IO or commands above them.
 check core/runtime "core/(scene|project|io|command|timeline)/" \
   "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# Rule systems (Life, L-systems) make skeletons and clips from rules; the
+# editor adds them to a project, so they never reach the scene, project, IO,
+# commands or the runtime themselves.
+check core/rules "core/(scene|project|io|command|timeline|runtime|direct)/" \
+  "core/rules/ must include only core/base, math, skeleton, clip, curve and itself"
 # One small header holds every intrinsic, so a port touches one file.
 simd_hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
   '^[[:space:]]*#[[:space:]]*include[[:space:]]*<([a-z]*mmintrin|arm_neon)\.h>' \
@@ -108,6 +115,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   }
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
   plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
+  plant core/rules/bad.cpp '#include "core/command/command.h"' "core/rules -> command include"
   plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
   plant session/evolution/bad.cpp '#include "ui/panels/menu_bar.h"' "session -> ui include"

@@ -388,6 +388,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:pad");
       ImGui::MenuItem("Direct...", nullptr, &s.direct_open);
       PublishItemAnchor(s, "window:direct");
+      ImGui::MenuItem("Rules...", nullptr, &s.rules_open);
+      PublishItemAnchor(s, "window:rules");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");

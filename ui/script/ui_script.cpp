@@ -19,6 +19,7 @@
 #include "core/curve/curve_names.h"
 #include "core/project/project_io.h"
 #include "session/evolution/evolution_document.h"
+#include "ui/edit/rules_edits.h"
 #include "ui/backend/key_input.h"
 #include "ui/mogen/mogen_workspace.h"
 #include "ui/script/monkey.h"
@@ -613,6 +614,19 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
     if (has != (b != "0")) {
       return core::Status::Error("assert_extension " + a + ": the project " +
                                  (has ? "has" : "has no") + " \"" + a + "\" extension");
+    }
+  } else if (cmd ==
+             "assert_rules") {  // rules: the Life board is at GENERATION with POPULATION alive
+    if (!(st = need(a, "a generation")) || !(st = need(b, "a population"))) return st;
+    float generation = 0, population = 0;
+    if (!(st = number(a, &generation)) || !(st = number(b, &population))) return st;
+    core::Expected<core::rules::RulesDocument> doc = ProjectRules(s.project);
+    if (!doc.ok()) return doc.status();
+    if (doc->life.generation != static_cast<int>(generation) ||
+        doc->life.grid.Population() != static_cast<int>(population)) {
+      return core::Status::Error(
+          "assert_rules: generation " + std::to_string(doc->life.generation) + " with " +
+          std::to_string(doc->life.grid.Population()) + " alive, expected " + a + " with " + b);
     }
   } else if (cmd == "assert_clip_label") {  // learn: CLIP's label is LABEL (- for none)
     if (!(st = need(a, "a clip")) || !(st = need(b, "a label or -"))) return st;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clip/metrics.h"
 #include "core/rules/life.h"
 #include "core/rules/lsystem.h"
 #include "core/rules/rules_document.h"
@@ -271,6 +272,23 @@ TEST(RuleBake, PlantGrowsFromTheRootAndRestsGrown) {
   EXPECT_EQ(BakePlant(plant).status().message(),
             "L-system: the plant would have more than 1024 segments, the limit (use fewer "
             "iterations)");
+}
+
+// The thesis's measures see what the rules made: a blinker board repeats
+// with the blinker's period (2 generations = 0.5 s) and full strength, and
+// its keys deviate from straight lines nowhere (D = 0: linear keys).
+TEST(RuleBake, BlinkerBoardRepeatsWithItsPeriod) {
+  LifeSettings life;
+  life.grid = FromRows({".....", "..#..", "..#..", "..#..", "....."}, false);
+  life.generations = 16;
+  auto bake = BakeLifeBoard(life);
+  ASSERT_TRUE(bake.ok());
+  auto m = MeasureClip(bake->clip, false);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_NEAR(m->repetition.period, 0.5, 1e-9);
+  EXPECT_GT(m->repetition.strength, 0.9);
+  EXPECT_NEAR(m->deviation, 0.0, 1e-6);
+  EXPECT_EQ(m->control, 4 * (1 + 2 * 16) * 2);  // 4 cells, 33 keys each, 2 numbers a key
 }
 
 }  // namespace
