@@ -39,6 +39,7 @@ core_sources=(
   "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp
   "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/curve/curve_names.cpp
   "$root"/core/curve/modifier.cpp
+  "$root"/core/curve/modifier_cursor.cpp
   "$root"/core/clip/clip.cpp "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
   "$root"/core/timeline/timeline.cpp)
 # Classifier models and datasets, MoGen memories (learn/), the evolution
