@@ -212,6 +212,9 @@ constexpr float kFrameRate = 30.0f;
 std::string CellJoint(int x, int y) {
   return "cell_" + std::to_string(x) + "_" + std::to_string(y);
 }
+std::string PostJoint(int x, int y) {
+  return "post_" + std::to_string(x) + "_" + std::to_string(y);
+}
 
 }  // namespace
 
@@ -228,12 +231,20 @@ Expected<RuleBake> BakeLifeBoard(const LifeSettings& life) {
   SkeletonBuilder builder;
   builder.AddJoint("board", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
                    RotationOrder::kXYZ, {});
+  // Each cell is a fixed "post" on the board and a "cell" joint above it
+  // that rises. Posts chain along each row from a post at the row's start
+  // (so the bones draw the board's rows, not a star from the root); only the
+  // cells move, and they are leaves, so nothing else moves with them.
+  const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
   for (int y = 0; y < h; ++y) {
+    int previous = 0;
     for (int x = 0; x < w; ++x) {
-      const glm::vec3 at((x - (w - 1) * 0.5f) * life.cell_size, 0.0f,
-                         (y - (h - 1) * 0.5f) * life.cell_size);
+      const glm::vec3 at = x == 0 ? glm::vec3(-(w - 1) * 0.5f * life.cell_size, 0.0f,
+                                              (y - (h - 1) * 0.5f) * life.cell_size)
+                                  : glm::vec3(life.cell_size, 0.0f, 0.0f);
+      previous = builder.AddJoint(PostJoint(x, y), previous, at, identity, RotationOrder::kXYZ, {});
       builder.AddJoint(
-          CellJoint(x, y), 0, at, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ,
+          CellJoint(x, y), previous, glm::vec3(0.0f), identity, RotationOrder::kXYZ,
           {DofSpec{DofKind::kTranslateY, 0.0f, life.rise, start.Alive(x, y) ? life.rise : 0.0f}});
     }
   }

@@ -69,8 +69,9 @@ struct RuleBake {
   Clip clip;  // clip.character == character
 };
 
-// A "Life board": a root joint with one joint per cell, laid out on the XZ
-// plane `cell_size` apart, each with a "ty" DOF; the clip runs the board
+// A "Life board": a root joint and, per cell, a fixed post on the XZ plane
+// (`cell_size` apart, chained along each row) with a "cell_X_Y" joint on it
+// whose "ty" DOF raises it; the clip runs the board
 // for `generations` generations from its current cells and keys each cell
 // that ever changes: a live cell stands at `rise`, a dead one at 0, moving
 // linearly over the last fifth of the generation before it changes. Refuses

@@ -232,15 +232,15 @@ void RulesPanel::DrawPlant(EditorState& s) {
   rules::RulesDocument doc = *current;
   ImGui::SetNextItemWidth(200);
   ImGui::InputText("Axiom", axiom_, sizeof axiom_);
-  ImGui::InputTextMultiline("Rules", rules_, sizeof rules_, ImVec2(300, 60));
-  ImGui::SetNextItemWidth(90);
-  ImGui::InputFloat("Angle", &angle_, 1.0f, 5.0f, "%.1f");
+  ImGui::InputTextMultiline("Rules", rules_, sizeof rules_, ImVec2(300, 52));
+  ImGui::SetNextItemWidth(70);
+  ImGui::DragFloat("Angle", &angle_, 0.5f, -360.0f, 360.0f, "%.1f");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90);
-  ImGui::InputInt("Iterations", &iterations_);
+  ImGui::SetNextItemWidth(70);
+  ImGui::DragInt("Iterations", &iterations_, 0.1f, 0, rules::kMaxLSystemIterations);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90);
-  ImGui::InputInt("Seed##plant", &plant_seed_);
+  ImGui::SetNextItemWidth(70);
+  ImGui::DragInt("Seed##plant", &plant_seed_, 0.2f, 0, 1 << 30);
   if (ImGui::Button("Apply")) {
     auto parsed = ParseRulesText(rules_);
     rules::RulesDocument next = doc;
@@ -321,7 +321,11 @@ void RulesPanel::Draw(EditorState& s) {
     synced_ = text;
     synced_valid_ = true;
   }
-  ImGui::SetNextWindowSize(ImVec2(420, 560), ImGuiCond_FirstUseEver);
+  // Over the inspector, leaving the viewport's middle (where bakes appear)
+  // in view; opaque, as the theme's WindowBg is transparent.
+  ImGui::SetNextWindowPos(ImVec2(850, 40), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(420, 470), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.98f);
   if (!ImGui::Begin("Rules", &s.rules_open)) {
     ImGui::End();
     return;

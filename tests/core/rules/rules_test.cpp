@@ -233,7 +233,7 @@ TEST(RuleBake, LifeBoardKeysEveryChangeAndPlaysTheBlinker) {
   life.generations = 4;
   auto bake = BakeLifeBoard(life);
   ASSERT_TRUE(bake.ok()) << bake.status().message();
-  EXPECT_EQ(bake->skeleton.JointCount(), 26);
+  EXPECT_EQ(bake->skeleton.JointCount(), 1 + 2 * 25);  // root, a post and a cell each
   EXPECT_EQ(bake->clip.duration, 1.0f);
   // The blinker's 4 changing cells (its centre never changes).
   ASSERT_EQ(bake->clip.channels.size(), 4u);

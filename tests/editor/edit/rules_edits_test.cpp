@@ -56,7 +56,7 @@ TEST(RulesEdits, BakeAddsACharacterAndClipAsOneStep) {
   ASSERT_EQ(p.clips.size(), 2u);
   EXPECT_EQ(p.clips[1].name, "life_2");
   EXPECT_EQ(p.clips[1].character, "Life board (2)");
-  EXPECT_EQ(p.scene.characters[0].skeleton.JointCount(), 16 * 16 + 1);
+  EXPECT_EQ(p.scene.characters[0].skeleton.JointCount(), 1 + 2 * 16 * 16);
   EXPECT_TRUE(p.Validate().ok()) << p.Validate().message();
   // A glider over 32 generations on a 16 x 16 torus crosses 8 cells: every
   // cell it passes is keyed, each change 2 keys.
