@@ -17,6 +17,7 @@
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
+#include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/rules_panel.h"
 #include "ui/panels/learn_panel.h"
@@ -77,6 +78,7 @@ struct Editor::Impl {
     pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
     rules_.Draw(state_);          // a window over the viewport (Window > Rules...)
+    blend_.Draw(state_);          // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -215,6 +217,7 @@ struct Editor::Impl {
   LearnPanel learn_;
   DirectPanel direct_;
   RulesPanel rules_;
+  BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;
