@@ -21,6 +21,7 @@
 #include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/secondary_panel.h"
+#include "ui/panels/rules_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
 #include "ui/panels/mogen/mogen_panel.h"
@@ -80,8 +81,7 @@ struct Editor::Impl {
     pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
     secondary_.Draw(state_);      // a window over the viewport (Window > Secondary Motion...)
-    pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
-    direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
+    rules_.Draw(state_);          // a window over the viewport (Window > Rules...)
     blend_.Draw(state_);          // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
@@ -226,6 +226,7 @@ struct Editor::Impl {
   LearnPanel learn_;
   DirectPanel direct_;
   SecondaryPanel secondary_;
+  RulesPanel rules_;
   BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;

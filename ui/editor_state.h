@@ -206,6 +206,8 @@ class EditorState {
   // The viewport's Direct tool and the Direct window share it (created on
   // first use).
   DirectTool& direct_tool();
+  // The Rules window (Window > Rules..., ui/panels/rules_panel.h) is shown.
+  bool rules_open = false;
   // The blend-space window (Window > Blend spaces..., ui/panels/blend_panel.h)
   // is shown.
   bool blend_open = false;

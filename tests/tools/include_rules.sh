@@ -13,6 +13,8 @@
 #   core/runtime/ (the runtime animation path, part of core) includes only
 #   core's base, math, skeleton, clip and curve besides itself, and
 #   core/runtime/simd.h is the only file anywhere that names SIMD intrinsics;
+#   core/rules/ (Life, L-systems) includes only core's base, math, skeleton,
+#   clip and curve besides itself.
 #   core/blend/ uses only gait_fit.h of core/direct (the solver reads blend
 #   spaces) and no file IO.
 # Prints every violation as file:line and exits 1 if there is any.
@@ -73,6 +75,11 @@ check core/runtime "core/(scene|project|io|command|timeline)/" \
 # the runtime's SIMD path.
 check core/secondary "core/(io|direct|runtime)/" \
   "core/secondary/ must not include core/io, core/direct or core/runtime"
+# Rule systems (Life, L-systems) make skeletons and clips from rules; the
+# editor adds them to a project, so they never reach the scene, project, IO,
+# commands or the runtime themselves.
+check core/rules "core/(scene|project|io|command|timeline|runtime|direct)/" \
+  "core/rules/ must include only core/base, math, skeleton, clip, curve and itself"
 # Blend spaces read gaits through core/direct's gait analysis only; the
 # directing solver reads blend spaces, so the reverse include would be a cycle.
 check core/blend "core/direct/(solver|planner|direct_scene|collision|mode_table|path)\.h|core/io/" \
@@ -120,6 +127,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
   plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
   plant core/secondary/bad.cpp '#include "core/io/gltf/gltf_export.h"' "core/secondary -> io include"
+  plant core/rules/bad.cpp '#include "core/command/command.h"' "core/rules -> command include"
   plant core/blend/bad.cpp '#include "core/direct/solver.h"' "core/blend -> direct solver include"
   plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
