@@ -1,0 +1,186 @@
+// Boids (Reynolds 1987; paper 003 §5.9) for crowds of up to kMaxAgents
+// walkers on the ground: separation, alignment and cohesion among the
+// neighbours within a radius, plus steering toward a goal or along a path
+// and away from obstacles (core/direct's props), with a hard minimum
+// distance between bodies. Neighbours are found on a uniform grid whose cell
+// is the neighbour radius, so a step costs O(n * neighbours), not O(n^2).
+//
+// Determinism: a step reads only the previous state and visits neighbours in
+// a fixed order (cells row by row, agents by index inside a cell), so the
+// result is the same bit for bit on one thread or many. Nothing is allocated
+// per step once the first step has sized the buffers.
+//
+// Coordinates: metres on the ground plane, glm::vec2 = (x, z) as in
+// core/direct.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "core/direct/direct_scene.h"
+#include "core/direct/path.h"
+
+namespace kinevo::core {
+class ThreadPool;
+}
+
+namespace kinevo::core::crowd {
+
+inline constexpr int kMaxAgents = 10000;
+
+// The agents sorted into square cells of side `cell` over their bounding box
+// (a counting sort: `order` lists agent indices cell by cell, ascending
+// inside a cell). When the box would need more than kMaxCells cells the cell
+// grows, which keeps a query exact (3 x 3 cells still cover the radius) and
+// the memory bounded however far the agents spread.
+class UniformGrid {
+ public:
+  static constexpr int kMaxCells = 1 << 18;
+
+  // Sorts `positions`; `cell` > 0 is the smallest cell side (the query
+  // radius). Reuses the buffers' capacity.
+  void Build(std::span<const glm::vec2> positions, float cell);
+  // Calls fn(j) for every agent j with |positions[j] - p| <= radius (radius <=
+  // the cell given to Build), in the grid's fixed order; p need not be an agent.
+  template <typename Fn>
+  void ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
+                     Fn&& fn) const;
+
+  float cell() const { return cell_; }
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+
+ private:
+  int CellX(float x) const;
+  int CellY(float z) const;
+  glm::vec2 origin_{0.0f};
+  float cell_ = 1.0f;
+  int columns_ = 0, rows_ = 0;
+  std::vector<int> start_;  // columns_ * rows_ + 1 offsets into order_
+  std::vector<int> order_;  // agent indices, cell by cell
+  std::vector<int> cell_of_;
+};
+
+// How strongly each rule steers (accelerations in m/s^2 per unit of rule).
+struct BoidWeights {
+  float separation = 2.0f;
+  float alignment = 0.8f;
+  float cohesion = 0.3f;
+  float goal = 1.0f;  // goal seeking or path following
+  float obstacles = 3.0f;
+  bool operator==(const BoidWeights&) const = default;
+};
+
+struct BoidParams {
+  float neighbour_radius = 2.0f;   // m: who counts as a flockmate; the grid's cell
+  float separation_radius = 1.0f;  // m: separation pushes inside this distance
+  float body_radius = 0.3f;        // m: bodies never overlap: centres >= 2 * body_radius
+  float speed = 1.3f;              // m/s an agent prefers
+  float max_speed = 2.0f;          // m/s, never exceeded
+  float max_accel = 4.0f;          // m/s^2, the steering's bound
+  int max_neighbours = 24;         // the first this many flockmates (grid order) steer
+  float obstacle_range = 1.5f;     // m: props repel inside this distance of their edge
+  // Passes of the minimum-distance projection per step (each a grid build
+  // and a Jacobi sweep); two keep a dense crowd within a few percent.
+  int separation_passes = 2;
+  BoidWeights weights;
+};
+
+// Where the agents head: nothing, a point (they slow down within 2 m and
+// stop there), or a path walked from its start to its end (agents steer to a
+// point `lookahead` metres ahead of their nearest point on it, and stop at
+// its end).
+struct BoidTarget {
+  enum class Kind { kNone, kGoal, kPath } kind = Kind::kNone;
+  glm::vec2 goal{0.0f};
+  direct::GroundPath path;
+  float lane = 1.5f;       // m: inside this distance of the path, only its tangent steers
+  float lookahead = 2.0f;  // m
+};
+
+// The agents' state, structure of arrays.
+struct AgentState {
+  std::vector<glm::vec2> position;
+  std::vector<glm::vec2> velocity;
+  std::vector<float> path_s;  // arc length of the nearest path point (kPath)
+  int size() const { return static_cast<int>(position.size()); }
+};
+
+class Flock {
+ public:
+  Flock() = default;
+  Flock(BoidParams params, BoidTarget target, std::vector<direct::DirectProp> obstacles);
+
+  // Places `count` (clamped to [0, kMaxAgents]) agents uniformly at random
+  // in the rectangle centre +- half_extent, facing `heading` (unit) at a
+  // tenth of their speed; agent i's draws come from Rng::Stream(seed, i).
+  void Spawn(int count, uint64_t seed, glm::vec2 centre, glm::vec2 half_extent,
+             glm::vec2 heading = {0.0f, 1.0f});
+  void SetState(AgentState state);
+
+  // One step of dt seconds (> 0). With a pool the agents are split into
+  // chunks run on its threads; the result does not depend on its size.
+  void Step(float dt, ThreadPool* pool = nullptr);
+  // The same rules with every pair tested (O(n^2)): the grid's reference,
+  // for tests and the benchmark's ratio. Equal to Step to float rounding.
+  void StepNaive(float dt);
+
+  const AgentState& state() const { return state_; }
+  const BoidParams& params() const { return params_; }
+  BoidParams& mutable_params() { return params_; }
+  const BoidTarget& target() const { return target_; }
+  const UniformGrid& grid() const { return grid_; }
+  int size() const { return state_.size(); }
+
+ private:
+  template <typename Neighbours>
+  void SteerAgent(int i, float dt, Neighbours&& neighbours);
+  void Separate(int i, bool naive, const std::vector<glm::vec2>& from, std::vector<glm::vec2>* to);
+  void Project(bool naive, ThreadPool* pool);
+  float NearestOnPath(glm::vec2 p, float s) const;
+  void RunChunks(ThreadPool* pool, int count, void (*fn)(Flock*, int, int, float), float dt);
+
+  BoidParams params_;
+  BoidTarget target_;
+  std::vector<direct::DirectProp> obstacles_;
+  AgentState state_;
+  AgentState next_;
+  std::vector<glm::vec2> scratch_;  // the projection's second buffer
+  std::vector<float> path_length_;  // arc length at each point of target_.path
+  UniformGrid grid_;
+};
+
+// ---- implementation of the template ----
+
+inline int UniformGrid::CellX(float x) const {
+  int c = static_cast<int>((x - origin_.x) / cell_);
+  return c < 0 ? 0 : (c >= columns_ ? columns_ - 1 : c);
+}
+inline int UniformGrid::CellY(float z) const {
+  int c = static_cast<int>((z - origin_.y) / cell_);
+  return c < 0 ? 0 : (c >= rows_ ? rows_ - 1 : c);
+}
+
+template <typename Fn>
+void UniformGrid::ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
+                                Fn&& fn) const {
+  if (columns_ == 0) return;
+  const float r2 = radius * radius;
+  const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
+  const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const int c = y * columns_ + x;
+      for (int k = start_[static_cast<size_t>(c)]; k < start_[static_cast<size_t>(c) + 1]; ++k) {
+        const int j = order_[static_cast<size_t>(k)];
+        const glm::vec2 d = positions[static_cast<size_t>(j)] - p;
+        if (d.x * d.x + d.y * d.y <= r2) fn(j);
+      }
+    }
+  }
+}
+
+}  // namespace kinevo::core::crowd
