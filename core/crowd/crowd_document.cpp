@@ -65,9 +65,9 @@ Status ReadSpec(const JsonCursor& c, CrowdSpec* out) {
     for (size_t i = 0; i < path->size(); ++i) {
       JsonCursor p = path->Element(i);
       KINEVO_TRY(p.ExpectKeys({"x", "z"}));
-      direct::PathPoint point;
-      KINEVO_TRY(ReadPoint(p, &point.xz));
-      if (i > 0 && glm::distance(point.xz, out->path.back().xz) < 1e-4f)
+      glm::vec2 point;
+      KINEVO_TRY(ReadPoint(p, &point));
+      if (i > 0 && glm::distance(point, out->path.back()) < 1e-4f)
         return p.Error("the point repeats the previous one");
       out->path.push_back(point);
     }
@@ -113,7 +113,7 @@ std::string WriteCrowdSpec(const CrowdSpec& spec) {
   if (spec.goal) root["goal"] = {{"x", spec.goal->x}, {"z", spec.goal->y}};
   if (!spec.path.empty()) {
     nlohmann::json path = nlohmann::json::array();
-    for (const direct::PathPoint& p : spec.path) path.push_back({{"x", p.xz.x}, {"z", p.xz.y}});
+    for (const glm::vec2& p : spec.path) path.push_back({{"x", p.x}, {"z", p.y}});
     root["path"] = path;
   }
   if (!spec.follow.empty()) root["follow"] = spec.follow;
@@ -147,7 +147,8 @@ Expected<Flock> MakeFlock(const CrowdSpec& spec, const Project& project) {
   }
   BoidTarget target;
   glm::vec2 heading(0.0f, 1.0f);
-  std::vector<direct::PathPoint> path = spec.path;
+  std::vector<direct::PathPoint> path;
+  for (const glm::vec2& p : spec.path) path.push_back({p, -1.0f});
   if (!spec.follow.empty()) {
     const int c = directed ? directed->FindCharacter(spec.follow) : -1;
     if (c < 0)

@@ -42,7 +42,7 @@ struct CrowdSpec {
   glm::vec2 spawn_size{10.0f, 10.0f};  // width (x) and depth (z), metres
   // At most one of these: a goal point, a path, a directed character's path.
   std::optional<glm::vec2> goal;
-  std::vector<direct::PathPoint> path;
+  std::vector<glm::vec2> path;  // ground points (x, z), at least two
   std::string follow;
   float speed = 1.3f;             // m/s, (0, 5]
   float radius = 0.3f;            // body radius, m, (0, 2]
