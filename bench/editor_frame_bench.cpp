@@ -229,6 +229,33 @@ void BM_KinevoMogenSupervise(benchmark::State& state) {
   Report(state, supervise);
 }
 
+// A crowd of 1,000 agents walking in the layout: bench/crowd_frames.script
+// makes the default crowd and plays it (boids at 30 Hz, every agent posed
+// and drawn instanced every frame). median_ms / p95_ms are over the frames
+// after the script's `sleep 0.5` mark.
+void BM_KinevoCrowd(benchmark::State& state) {
+  unsetenv("KINEVO_PRESENT");
+  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/crowd_frames.script";
+  std::vector<float> crowd;
+  for (auto _ : state) {
+    const auto run = EditorFrameTimes(
+        state, {DemoProject(), "--size", "1280x720", "--script", script, "--frames", "1000000"},
+        "the crowd script");
+    if (!run) return;
+    const std::vector<float>& ms = *run;
+    size_t mark = ms.size();
+    for (size_t i = 0; i < ms.size(); ++i) {
+      if (ms[i] > 400.0f) mark = i;
+    }
+    if (mark == ms.size()) {
+      state.SkipWithError("expected the script's 0.5 s mark in the frame times");
+      return;
+    }
+    crowd.assign(ms.begin() + static_cast<long>(mark) + 1, ms.end());
+  }
+  Report(state, crowd);
+}
+
 void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {
   for (auto _ : state) {
     g_shim = ExampleShim{};
@@ -287,6 +314,10 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark("BM_KinevoMogenSupervise", BM_KinevoMogenSupervise)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_KinevoCrowd", BM_KinevoCrowd)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

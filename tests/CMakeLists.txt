@@ -279,6 +279,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_direct
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/direct_test.cmake)
   set_tests_properties(ui.direct PROPERTIES LABELS ui TIMEOUT 300)
+  # The Crowd window (ui/panels/crowd_panel.h): 1,000 agents made, played, undone.
+  add_test(NAME ui.crowd
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/crowd.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_crowd
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/crowd_test.cmake)
+  set_tests_properties(ui.crowd PROPERTIES LABELS ui TIMEOUT 300)
   # The pad's pen drives the right hand; a gamepad's stick the hips path under MoGen.
   add_test(NAME ui.pad_drive
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

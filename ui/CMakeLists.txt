@@ -29,7 +29,8 @@ file(GLOB editor_folder_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/evolve/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mogen/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pad/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/pad/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/crowd/*.cpp)
 list(APPEND editor_sources ${editor_folder_sources})
 add_library(kinevo_editor STATIC ${editor_sources})
 target_include_directories(kinevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
@@ -68,7 +69,7 @@ endif()
 # so the executable needs no shader files at run time.
 set(shader_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 set(shader_outputs)
-foreach(shader scene.vert scene.frag)
+foreach(shader scene.vert scene_instanced.vert scene.frag)
   set(out ${shader_dir}/${shader}.inc)
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_dir}

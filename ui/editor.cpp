@@ -17,6 +17,8 @@
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
+#include "ui/crowd/crowd_player.h"
+#include "ui/panels/crowd_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
@@ -75,6 +77,7 @@ struct Editor::Impl {
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
+    crowd_.Draw(state_, dt);  // plays the crowd; a window over the viewport (Window > Crowd...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -83,6 +86,7 @@ struct Editor::Impl {
     if (!evolve) {
       BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
       AppendOverlays(state_.project, state_.overlays, &geometry);
+      state_.crowd().AppendTo(&geometry, state_.camera.Eye());  // instanced agents
     }
     const EditorLayout& l = state_.layout;
     const float aspect = l.view_size.x / std::max(l.view_size.y, 1.0f);
@@ -212,6 +216,7 @@ struct Editor::Impl {
   TimelinePanel timeline_;
   LearnPanel learn_;
   DirectPanel direct_;
+  CrowdPanel crowd_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;
@@ -234,7 +239,9 @@ void Editor::RequestClose() {
 bool Editor::Busy() const {
   // The Evolve grid's candidates play all the time; a MoGen run steps on
   // its own clock.
+  // A playing crowd steps on its own clock too.
   return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
+         impl_->state_.crowd().playing() ||
          impl_->state_.workspace == Workspace::kEvolve ||
          impl_->state_.mogen().mode() != MogenMode::kIdle ||
          // A stick makes no window events: poll while it drives.

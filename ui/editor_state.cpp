@@ -326,10 +326,16 @@ void EditorState::DeleteKeysAtFrame() {
 
 }  // namespace kinevo::ui
 
+#include "ui/crowd/crowd_player.h"
 #include "ui/evolve/evolve_workspace.h"
 #include "ui/mogen/mogen_workspace.h"
 
 namespace kinevo::ui {
+
+CrowdPlayer& EditorState::crowd() {
+  if (crowd_ == nullptr) crowd_ = std::make_shared<CrowdPlayer>();
+  return *crowd_;
+}
 
 EvolveWorkspace& EditorState::evolve() {
   if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();

@@ -30,6 +30,7 @@ namespace kinevo::ui {
 
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
 class MogenWorkspace;   // ui/mogen/mogen_workspace.h
+class CrowdPlayer;     // ui/crowd/crowd_player.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -194,6 +195,11 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The Crowd window (Window > Crowd..., ui/panels/crowd_panel.h) is shown.
+  bool crowd_open = false;
+  // The crowd playing the project's "crowd" document (view state, made on
+  // first use; it follows the document by itself: undo, redo, Open).
+  CrowdPlayer& crowd();
   // The pad's strokes, completer and autopilot (ui/pad/draw_ahead_pad.h):
   // made on first use, kept while the window is closed and across projects
   // (the pad is not project data; docs/PAD.md).
@@ -276,6 +282,7 @@ class EditorState {
   std::shared_ptr<EvolveWorkspace> evolve_;
   std::shared_ptr<MogenWorkspace> mogen_;
   std::shared_ptr<DrawAheadPad> pad_;
+  std::shared_ptr<CrowdPlayer> crowd_;
 };
 
 }  // namespace kinevo::ui

@@ -139,6 +139,7 @@ void BuildSceneGeometry(const core::Project& project, std::span<const std::vecto
   g.indices.clear();
   g.lines.clear();
   g.joints.clear();
+  for (InstancedMesh& m : g.instanced) m.instances.clear();
   // Ground grid: 0.5 m cells over 20 m, brighter every metre, red x and blue z axes.
   constexpr int kHalfCells = 20;
   constexpr float kCell = 0.5f;

@@ -24,6 +24,21 @@ struct JointMarker {
   glm::vec3 world{0.0f};
 };
 
+// One copy of a mesh drawn at many places in one instanced draw (the crowd's
+// limbs): world = rows * (local, 1), normals by the same rows' 3x3 then
+// normalised (the meshes' normals are radial, so a scale along them keeps
+// their direction right).
+struct MeshInstance {
+  glm::vec4 rows[3];  // the affine transform's three rows (x, y, z, translation)
+  glm::vec4 color;
+};
+
+struct InstancedMesh {
+  std::vector<Vertex> vertices;   // the mesh in its own space
+  std::vector<uint32_t> indices;  // 3 per triangle, counter-clockwise from outside
+  std::vector<MeshInstance> instances;
+};
+
 struct SceneGeometry {
   // Indexed triangle list: shared vertices keep the count (and so the
   // per-frame build, upload and vertex shading) about five times lower than
@@ -34,6 +49,9 @@ struct SceneGeometry {
   std::vector<uint32_t> indices;
   std::vector<Vertex> lines;  // pairs of vertices
   std::vector<JointMarker> joints;
+  // Drawn with one instanced draw per entry (BuildSceneGeometry empties
+  // their instance lists; the crowd fills them).
+  std::vector<InstancedMesh> instanced;
 };
 
 struct Selection {

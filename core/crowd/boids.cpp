@@ -83,6 +83,10 @@ void UniformGrid::Build(std::span<const glm::vec2> positions, float cell) {
   }
   for (size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
+  sorted_.resize(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k)
+    sorted_[static_cast<size_t>(k)] =
+        positions[static_cast<size_t>(order_[static_cast<size_t>(k)])];
 }
 
 Flock::Flock(BoidParams params, BoidTarget target, std::vector<direct::DirectProp> obstacles)
@@ -100,11 +104,21 @@ void Flock::Spawn(int count, uint64_t seed, glm::vec2 centre, glm::vec2 half_ext
   s.position.resize(static_cast<size_t>(count));
   s.velocity.resize(static_cast<size_t>(count));
   s.path_s.assign(static_cast<size_t>(count), 0.0f);
+  // A jittered grid over the rectangle (cells as square as the rectangle
+  // allows, filled row by row), so a spawn is as far apart as its area
+  // permits: agent i keeps to its cell, moved by up to a fifth of it.
+  const glm::vec2 size = 2.0f * glm::max(half_extent, glm::vec2(1e-3f));
+  const int columns = std::max(
+      1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(count) * size.x / size.y))));
+  const int rows = std::max(1, (count + columns - 1) / columns);
+  const glm::vec2 cell = size / glm::vec2(static_cast<float>(columns), static_cast<float>(rows));
   for (int i = 0; i < count; ++i) {
     Rng rng = Rng::Stream(seed, static_cast<uint64_t>(i));
-    const float x = static_cast<float>(rng.Uniform(-1.0, 1.0));
-    const float z = static_cast<float>(rng.Uniform(-1.0, 1.0));
-    s.position[static_cast<size_t>(i)] = centre + glm::vec2(x, z) * half_extent;
+    const float jx = static_cast<float>(rng.Uniform(-0.2, 0.2));
+    const float jz = static_cast<float>(rng.Uniform(-0.2, 0.2));
+    const glm::vec2 c(static_cast<float>(i % columns) + 0.5f + jx,
+                      static_cast<float>(i / columns) + 0.5f + jz);
+    s.position[static_cast<size_t>(i)] = centre - 0.5f * size + c * cell;
     s.velocity[static_cast<size_t>(i)] = heading * (0.1f * params_.speed);
   }
   SetState(std::move(s));
@@ -134,7 +148,7 @@ void Flock::SteerAgent(int i, float dt, Neighbours&& neighbours) {
   int count = 0;
   const float sep_r = P.separation_radius;
   neighbours([&](int j) {
-    if (j == i || count >= P.max_neighbours) return;
+    if (j == i) return true;
     const glm::vec2 q = state_.position[static_cast<size_t>(j)];
     const glm::vec2 d = p - q;
     const float dist = std::sqrt(glm::dot(d, d));
@@ -145,7 +159,7 @@ void Flock::SteerAgent(int i, float dt, Neighbours&& neighbours) {
     }
     velocity_sum += state_.velocity[static_cast<size_t>(j)];
     centre_sum += q;
-    ++count;
+    return ++count < P.max_neighbours;
   });
   glm::vec2 alignment(0.0f), cohesion(0.0f);
   if (count > 0) {
@@ -359,7 +373,7 @@ void Flock::StepNaive(float dt) {
       // than the cap the sums only differ by float rounding.
       for (int j = 0; j < n; ++j) {
         const glm::vec2 d = state_.position[static_cast<size_t>(j)] - p;
-        if (glm::dot(d, d) <= r2) visit(j);
+        if (glm::dot(d, d) <= r2 && !visit(j)) break;
       }
     });
   }

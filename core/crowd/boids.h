@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -43,8 +44,9 @@ class UniformGrid {
   // Sorts `positions`; `cell` > 0 is the smallest cell side (the query
   // radius). Reuses the buffers' capacity.
   void Build(std::span<const glm::vec2> positions, float cell);
-  // Calls fn(j) for every agent j with |positions[j] - p| <= radius (radius <=
-  // the cell given to Build), in the grid's fixed order; p need not be an agent.
+  // Calls fn(j) for every agent j with |positions[j] - p| <= radius, in the
+  // grid's fixed order (p need not be an agent; `positions` are the ones
+  // given to Build). An fn returning bool stops the query by returning false.
   template <typename Fn>
   void ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
                      Fn&& fn) const;
@@ -61,6 +63,8 @@ class UniformGrid {
   int columns_ = 0, rows_ = 0;
   std::vector<int> start_;  // columns_ * rows_ + 1 offsets into order_
   std::vector<int> order_;  // agent indices, cell by cell
+  std::vector<glm::vec2>
+      sorted_;  // their positions in the same order: queries read memory in a row
   std::vector<int> cell_of_;
 };
 
@@ -75,7 +79,7 @@ struct BoidWeights {
 };
 
 struct BoidParams {
-  float neighbour_radius = 2.0f;   // m: who counts as a flockmate; the grid's cell
+  float neighbour_radius = 1.5f;   // m: who counts as a flockmate; the grid's cell
   float separation_radius = 1.0f;  // m: separation pushes inside this distance
   float body_radius = 0.3f;        // m: bodies never overlap: centres >= 2 * body_radius
   float speed = 1.3f;              // m/s an agent prefers
@@ -114,9 +118,10 @@ class Flock {
   Flock() = default;
   Flock(BoidParams params, BoidTarget target, std::vector<direct::DirectProp> obstacles);
 
-  // Places `count` (clamped to [0, kMaxAgents]) agents uniformly at random
-  // in the rectangle centre +- half_extent, facing `heading` (unit) at a
-  // tenth of their speed; agent i's draws come from Rng::Stream(seed, i).
+  // Places `count` (clamped to [0, kMaxAgents]) agents on a jittered grid
+  // over the rectangle centre +- half_extent (each within a fifth of a cell
+  // of its cell's centre), facing `heading` (unit) at a tenth of their
+  // speed; agent i's jitter comes from Rng::Stream(seed, i).
   void Spawn(int count, uint64_t seed, glm::vec2 centre, glm::vec2 half_extent,
              glm::vec2 heading = {0.0f, 1.0f});
   void SetState(AgentState state);
@@ -167,6 +172,7 @@ inline int UniformGrid::CellY(float z) const {
 template <typename Fn>
 void UniformGrid::ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
                                 Fn&& fn) const {
+  (void)positions;  // read through sorted_, the same values in cell order
   if (columns_ == 0) return;
   const float r2 = radius * radius;
   const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
@@ -174,10 +180,16 @@ void UniformGrid::ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const int c = y * columns_ + x;
-      for (int k = start_[static_cast<size_t>(c)]; k < start_[static_cast<size_t>(c) + 1]; ++k) {
+      const int end = start_[static_cast<size_t>(c) + 1];
+      for (int k = start_[static_cast<size_t>(c)]; k < end; ++k) {
+        const glm::vec2 d = sorted_[static_cast<size_t>(k)] - p;
+        if (d.x * d.x + d.y * d.y > r2) continue;
         const int j = order_[static_cast<size_t>(k)];
-        const glm::vec2 d = positions[static_cast<size_t>(j)] - p;
-        if (d.x * d.x + d.y * d.y <= r2) fn(j);
+        if constexpr (std::is_same_v<decltype(fn(j)), bool>) {
+          if (!fn(j)) return;
+        } else {
+          fn(j);
+        }
       }
     }
   }

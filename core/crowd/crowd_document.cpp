@@ -1,5 +1,6 @@
 #include "core/crowd/crowd_document.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -159,6 +160,8 @@ Expected<Flock> MakeFlock(const CrowdSpec& spec, const Project& project) {
   if (!path.empty()) {
     target.kind = BoidTarget::Kind::kPath;
     target.path = direct::GroundPath(path);
+    // A crowd walks the path as a band about as wide as it spawned.
+    target.lane = std::max(target.lane, 0.4f * spec.spawn_size.x);
     heading = target.path.Tangent(0.0f);
   } else if (spec.goal) {
     target.kind = BoidTarget::Kind::kGoal;

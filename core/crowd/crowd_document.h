@@ -46,7 +46,7 @@ struct CrowdSpec {
   std::string follow;
   float speed = 1.3f;             // m/s, (0, 5]
   float radius = 0.3f;            // body radius, m, (0, 2]
-  float neighbour_radius = 2.0f;  // m, [radius * 2, 20]
+  float neighbour_radius = 1.5f;  // m, [radius * 2, 20]
   BoidWeights weights;
 
   bool operator==(const CrowdSpec&) const = default;

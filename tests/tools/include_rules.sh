@@ -54,7 +54,7 @@ if [ -n "$assimp_hits" ]; then
 fi
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
-editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/frame_pacing.h tests/editor)
+editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/crowd ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done
@@ -66,6 +66,12 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
 # skeletons, never the scene, project, IO or commands above them.
 check core/runtime "core/(scene|project|io|command|timeline)/" \
   "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# Crowds build on core/direct and core/runtime; direct never reads crowds,
+# and crowds stay out of the project's IO and commands (the editor stores
+# the document through SetExtensionCommand).
+check core/crowd "core/(io|command|timeline)/" \
+  "core/crowd/ must not include core/io, command or timeline"
+check core/direct "core/crowd/" "core/direct/ must not include core/crowd"
 # One small header holds every intrinsic, so a port touches one file.
 simd_hits=$(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.inl' \
   '^[[:space:]]*#[[:space:]]*include[[:space:]]*<([a-z]*mmintrin|arm_neon)\.h>' \

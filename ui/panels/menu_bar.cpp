@@ -388,6 +388,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:pad");
       ImGui::MenuItem("Direct...", nullptr, &s.direct_open);
       PublishItemAnchor(s, "window:direct");
+      ImGui::MenuItem("Crowd...", nullptr, &s.crowd_open);
+      PublishItemAnchor(s, "window:crowd");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");

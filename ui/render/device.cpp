@@ -45,6 +45,7 @@ Renderer::Impl::~Impl() {
   }
   vkDestroyPipeline(device_, triangle_pipeline_, nullptr);
   vkDestroyPipeline(device_, line_pipeline_, nullptr);
+  vkDestroyPipeline(device_, instanced_pipeline_, nullptr);
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyRenderPass(device_, render_pass_, nullptr);
   vkDestroyDescriptorPool(device_, imgui_pool_, nullptr);

@@ -14,6 +14,9 @@ namespace {
 const uint32_t kSceneVert[] = {
 #include "scene.vert.inc"
 };
+const uint32_t kSceneInstancedVert[] = {
+#include "scene_instanced.vert.inc"
+};
 const uint32_t kSceneFrag[] = {
 #include "scene.frag.inc"
 };
@@ -29,8 +32,10 @@ core::Status Renderer::Impl::CreatePipelines() {
     info.pCode = code;
     return vkCreateShaderModule(device_, &info, nullptr, m);
   };
-  VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE;
+  VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE, instanced_vert = VK_NULL_HANDLE;
   KINEVO_VK(make_module(kSceneVert, sizeof(kSceneVert), &vert), "vkCreateShaderModule");
+  KINEVO_VK(make_module(kSceneInstancedVert, sizeof(kSceneInstancedVert), &instanced_vert),
+            "vkCreateShaderModule");
   KINEVO_VK(make_module(kSceneFrag, sizeof(kSceneFrag), &frag), "vkCreateShaderModule");
 
   VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -120,6 +125,34 @@ core::Status Renderer::Impl::CreatePipelines() {
     rs.cullMode = VK_CULL_MODE_NONE;
     r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &line_pipeline_);
   }
+  if (r == VK_SUCCESS) {
+    // The instanced triangles: the triangle pipeline's state with a second,
+    // per-instance binding.
+    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    ds.depthWriteEnable = VK_TRUE;
+    rs.cullMode = VK_CULL_MODE_BACK_BIT;
+    stages[0].module = instanced_vert;
+    VkVertexInputBindingDescription bindings[2] = {
+        {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+        {1, sizeof(MeshInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+    VkVertexInputAttributeDescription iattrs[7] = {
+        attrs[0],
+        attrs[1],
+        attrs[2],
+        {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, static_cast<uint32_t>(offsetof(MeshInstance, rows))},
+        {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+         static_cast<uint32_t>(offsetof(MeshInstance, rows) + sizeof(glm::vec4))},
+        {5, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+         static_cast<uint32_t>(offsetof(MeshInstance, rows) + 2 * sizeof(glm::vec4))},
+        {6, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+         static_cast<uint32_t>(offsetof(MeshInstance, color))}};
+    vin.vertexBindingDescriptionCount = 2;
+    vin.pVertexBindingDescriptions = bindings;
+    vin.vertexAttributeDescriptionCount = 7;
+    vin.pVertexAttributeDescriptions = iattrs;
+    r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gpi, nullptr, &instanced_pipeline_);
+  }
+  vkDestroyShaderModule(device_, instanced_vert, nullptr);
   vkDestroyShaderModule(device_, vert, nullptr);
   vkDestroyShaderModule(device_, frag, nullptr);
   if (r != VK_SUCCESS) return VkError("vkCreateGraphicsPipelines", r);
@@ -160,6 +193,11 @@ core::Status Renderer::Impl::RecordScenes(FrameSlot& slot, std::span<const Scene
     total += v.geometry->lines.size() * sizeof(Vertex) +
              v.geometry->triangles.size() * sizeof(Vertex) +
              v.geometry->indices.size() * sizeof(uint32_t);
+    for (const InstancedMesh& m : v.geometry->instanced) {
+      if (m.instances.empty()) continue;
+      total += m.vertices.size() * sizeof(Vertex) + m.indices.size() * sizeof(uint32_t) +
+               m.instances.size() * sizeof(MeshInstance);
+    }
   }
   if (core::Status s = EnsureVertexCapacity(slot, total); !s) return s;
   char* mapped = static_cast<char*>(slot.vertex_mapped);
@@ -214,6 +252,28 @@ core::Status Renderer::Impl::RecordScenes(FrameSlot& slot, std::span<const Scene
                          sizeof(pc), &pc);
       vkCmdBindIndexBuffer(cmd, slot.vertex_buffer, index_offset, VK_INDEX_TYPE_UINT32);
       vkCmdDrawIndexed(cmd, static_cast<uint32_t>(geometry.indices.size()), 1, 0, 0, 0);
+    }
+    // Each instanced mesh: its vertices, indices and instances after the
+    // view's other data, one draw for all its instances.
+    for (const InstancedMesh& m : geometry.instanced) {
+      if (m.instances.empty() || m.indices.empty()) continue;
+      const size_t vb = m.vertices.size() * sizeof(Vertex);
+      const size_t ib = m.indices.size() * sizeof(uint32_t);
+      const size_t nb = m.instances.size() * sizeof(MeshInstance);
+      const size_t v_off = offset, i_off = v_off + vb, n_off = i_off + ib;
+      offset = n_off + nb;
+      std::memcpy(mapped + v_off, m.vertices.data(), vb);
+      std::memcpy(mapped + i_off, m.indices.data(), ib);
+      std::memcpy(mapped + n_off, m.instances.data(), nb);
+      const VkBuffer buffers[2] = {slot.vertex_buffer, slot.vertex_buffer};
+      const VkDeviceSize offsets[2] = {v_off, n_off};
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, instanced_pipeline_);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(pc), &pc);
+      vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+      vkCmdBindIndexBuffer(cmd, slot.vertex_buffer, i_off, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, static_cast<uint32_t>(m.indices.size()),
+                       static_cast<uint32_t>(m.instances.size()), 0, 0, 0);
     }
     if (!geometry.lines.empty()) {
       VkDeviceSize vertex_offset = line_offset;

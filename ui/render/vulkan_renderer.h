@@ -117,6 +117,9 @@ struct Renderer::Impl {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline triangle_pipeline_ = VK_NULL_HANDLE;
   VkPipeline line_pipeline_ = VK_NULL_HANDLE;
+  // SceneGeometry::instanced: per-vertex mesh (binding 0) and per-instance
+  // rows + colour (binding 1), scene_instanced.vert.
+  VkPipeline instanced_pipeline_ = VK_NULL_HANDLE;
   VkDescriptorPool imgui_pool_ = VK_NULL_HANDLE;
   bool imgui_ready_ = false;
 

@@ -20,6 +20,7 @@
 #include "core/project/project_io.h"
 #include "session/evolution/evolution_document.h"
 #include "ui/backend/key_input.h"
+#include "ui/crowd/crowd_player.h"
 #include "ui/mogen/mogen_workspace.h"
 #include "ui/script/monkey.h"
 #include "ui/view/view_overlays.h"
@@ -464,6 +465,29 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
                                    " keys, expected at least " + b);
       }
     }
+  } else if (cmd == "assert_crowd") {
+    // assert_crowd AGENTS MIN_TRAVEL MIN_GAP: the crowd plays AGENTS agents
+    // that have walked MIN_TRAVEL metres from their spawn on average, and no
+    // two centres are closer than MIN_GAP metres.
+    std::string c;
+    float agents = 0, travel = 0, gap = 0;
+    if (!(st = need(a, "an agent count")) || !(st = number(a, &agents))) return st;
+    if (!(st = need(b, "a mean travel in metres")) || !(st = number(b, &travel))) return st;
+    if (!(st = need(c, "a minimum gap in metres")) || !(st = number(c, &gap))) return st;
+    const CrowdPlayer& crowd = s.crowd();
+    if (!crowd.has_crowd())
+      return core::Status::Error("assert_crowd: no crowd plays" +
+                                 (crowd.error().empty() ? "" : " (" + crowd.error() + ")"));
+    const CrowdStats st2 = crowd.Stats();
+    char text[200];
+    std::snprintf(text, sizeof text, "%d agents, mean travel %.2f m, closest pair %.3f m",
+                  st2.agents, st2.mean_travel, st2.min_distance);
+    if (st2.agents != static_cast<int>(agents) || st2.mean_travel < travel ||
+        st2.min_distance < gap) {
+      return core::Status::Error("assert_crowd: " + std::string(text) + "; expected " + a +
+                                 " agents, travel >= " + b + " m, gap >= " + c + " m");
+    }
+    s.Log(std::string("assert_crowd: ") + text);
   } else if (cmd == "assert_evolution") {
     // assert_evolution GENERATION RANKED: the evolution saved in the project
     // (extensions "evolution") shows that GA generation with that many
