@@ -47,6 +47,8 @@ kinevo_add_tests(core kinevo_core)
 # transforms, so it reads the files through Assimp too.
 find_package(assimp REQUIRED)
 target_link_libraries(core_assimp_import_test PRIVATE assimp::assimp)
+# ... and runs kinevo-import, the worker the applications read Assimp's formats with.
+add_dependencies(core_assimp_import_test kinevo-import)
 if(TARGET kinevo_assets)
   kinevo_add_tests(assets "kinevo_core;kinevo_assets")
 endif()
@@ -88,6 +90,7 @@ if(TARGET kinevo_learn)
 endif()
 if(TARGET kinevo_session)
   kinevo_add_fuzz_replay(evolution_fuzz "kinevo_core;kinevo_session")
+  kinevo_add_fuzz_replay(evolve_config_fuzz "kinevo_core;kinevo_session")
 endif()
 if(TARGET kinevo_editor)
   kinevo_add_fuzz_replay(preferences_fuzz "kinevo_core;kinevo_editor")
@@ -287,6 +290,14 @@ if(TARGET kinevo_ui AND TARGET kinevo)
                    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_crowd
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/crowd_test.cmake)
   set_tests_properties(ui.crowd PROPERTIES LABELS ui TIMEOUT 300)
+  # The blend-space window (ui/panels/blend_panel.h): new space, bake, undo.
+  add_test(NAME ui.blend
+           COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>
+                   -DPROJECT=${PROJECT_SOURCE_DIR}/assets/demo/demo.kinevo
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/ui/blend.script
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/ui_blend
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/blend_test.cmake)
+  set_tests_properties(ui.blend PROPERTIES LABELS ui TIMEOUT 300)
   # The pad's pen drives the right hand; a gamepad's stick the hips path under MoGen.
   add_test(NAME ui.pad_drive
            COMMAND ${CMAKE_COMMAND} -DKINEVO=$<TARGET_FILE:kinevo>

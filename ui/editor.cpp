@@ -19,6 +19,7 @@
 #include "ui/panels/inspector.h"
 #include "ui/crowd/crowd_player.h"
 #include "ui/panels/crowd_panel.h"
+#include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/learn_panel.h"
 #include "ui/panels/menu_bar.h"
@@ -78,6 +79,7 @@ struct Editor::Impl {
     pad_.Draw(state_, dt);  // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);   // a window over the viewport (Window > Direct...)
     crowd_.Draw(state_, dt);  // plays the crowd; a window over the viewport (Window > Crowd...)
+    blend_.Draw(state_);    // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
 
@@ -217,6 +219,7 @@ struct Editor::Impl {
   LearnPanel learn_;
   DirectPanel direct_;
   CrowdPanel crowd_;
+  BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
   Viewport viewport_;

@@ -390,6 +390,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:direct");
       ImGui::MenuItem("Crowd...", nullptr, &s.crowd_open);
       PublishItemAnchor(s, "window:crowd");
+      ImGui::MenuItem("Blend spaces...", nullptr, &s.blend_open);
+      PublishItemAnchor(s, "window:blend");
       ImGui::EndMenu();
     }
     PublishItemAnchor(s, "menu:Window");
