@@ -18,6 +18,8 @@
 #include "ui/input/keymap.h"
 #include "ui/panels/evolve/evolve_panel.h"
 #include "ui/panels/inspector.h"
+#include "ui/crowd/crowd_player.h"
+#include "ui/panels/crowd_panel.h"
 #include "ui/panels/blend_panel.h"
 #include "ui/panels/direct_panel.h"
 #include "ui/panels/secondary_panel.h"
@@ -82,6 +84,7 @@ struct Editor::Impl {
     direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
     secondary_.Draw(state_);      // a window over the viewport (Window > Secondary Motion...)
     rules_.Draw(state_);          // a window over the viewport (Window > Rules...)
+    crowd_.Draw(state_, dt);      // plays the crowd; a window over the viewport (Window > Crowd...)
     blend_.Draw(state_);          // a window over the viewport (Window > Blend spaces...)
     UpdateLiveDrive(state_, dt);  // the pen or the stick: next frame's driven DOFs
     DrawStatusBar();
@@ -91,6 +94,7 @@ struct Editor::Impl {
     if (!evolve) {
       BuildSceneGeometry(state_.project, state_.poses, state_.selection, &geometry);
       AppendOverlays(state_.project, state_.overlays, &geometry);
+      state_.crowd().AppendTo(&geometry, state_.camera.Eye());  // instanced agents
     }
     const EditorLayout& l = state_.layout;
     const float aspect = l.view_size.x / std::max(l.view_size.y, 1.0f);
@@ -227,6 +231,7 @@ struct Editor::Impl {
   DirectPanel direct_;
   SecondaryPanel secondary_;
   RulesPanel rules_;
+  CrowdPanel crowd_;
   BlendPanel blend_;
   ViewOptionsPanel view_options_;
   PadPanel pad_;
@@ -250,7 +255,9 @@ void Editor::RequestClose() {
 bool Editor::Busy() const {
   // The Evolve grid's candidates play all the time; a MoGen run steps on
   // its own clock.
+  // A playing crowd steps on its own clock too.
   return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
+         impl_->state_.crowd().playing() ||
          impl_->state_.workspace == Workspace::kEvolve ||
          impl_->state_.mogen().mode() != MogenMode::kIdle ||
          // A stick makes no window events: poll while it drives.

@@ -331,11 +331,17 @@ void EditorState::DeleteKeysAtFrame() {
 
 }  // namespace kinevo::ui
 
+#include "ui/crowd/crowd_player.h"
 #include "ui/evolve/evolve_workspace.h"
 #include "ui/mogen/mogen_workspace.h"
 #include "ui/direct/direct_tool.h"
 
 namespace kinevo::ui {
+
+CrowdPlayer& EditorState::crowd() {
+  if (crowd_ == nullptr) crowd_ = std::make_shared<CrowdPlayer>();
+  return *crowd_;
+}
 
 EvolveWorkspace& EditorState::evolve() {
   if (evolve_ == nullptr) evolve_ = std::make_shared<EvolveWorkspace>();

@@ -31,6 +31,7 @@ namespace kinevo::ui {
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
 class MogenWorkspace;   // ui/mogen/mogen_workspace.h
 class DirectTool;       // ui/direct/direct_tool.h
+class CrowdPlayer;     // ui/crowd/crowd_player.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -208,6 +209,11 @@ class EditorState {
   DirectTool& direct_tool();
   // The Rules window (Window > Rules..., ui/panels/rules_panel.h) is shown.
   bool rules_open = false;
+  // The Crowd window (Window > Crowd..., ui/panels/crowd_panel.h) is shown.
+  bool crowd_open = false;
+  // The crowd playing the project's "crowd" document (view state, made on
+  // first use; it follows the document by itself: undo, redo, Open).
+  CrowdPlayer& crowd();
   // The blend-space window (Window > Blend spaces..., ui/panels/blend_panel.h)
   // is shown.
   bool blend_open = false;
@@ -294,6 +300,7 @@ class EditorState {
   std::shared_ptr<MogenWorkspace> mogen_;
   std::shared_ptr<DirectTool> direct_tool_;
   std::shared_ptr<DrawAheadPad> pad_;
+  std::shared_ptr<CrowdPlayer> crowd_;
 };
 
 }  // namespace kinevo::ui

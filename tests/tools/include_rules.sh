@@ -58,7 +58,7 @@ if [ -n "$assimp_hits" ]; then
 fi
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
-editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/direct ui/frame_pacing.h tests/editor)
+editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/direct ui/crowd ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done
@@ -80,6 +80,12 @@ check core/secondary "core/(io|direct|runtime)/" \
 # commands or the runtime themselves.
 check core/rules "core/(scene|project|io|command|timeline|runtime|direct)/" \
   "core/rules/ must include only core/base, math, skeleton, clip, curve and itself"
+# Crowds build on core/direct and core/runtime; direct never reads crowds,
+# and crowds stay out of the project's IO and commands (the editor stores
+# the document through SetExtensionCommand).
+check core/crowd "core/(io|command|timeline)/" \
+  "core/crowd/ must not include core/io, command or timeline"
+check core/direct "core/crowd/" "core/direct/ must not include core/crowd"
 # Blend spaces read gaits through core/direct's gait analysis only; the
 # directing solver reads blend spaces, so the reverse include would be a cycle.
 check core/blend "core/direct/(solver|planner|direct_scene|collision|mode_table|path)\.h|core/io/" \

@@ -392,6 +392,8 @@ void MenuBar::Draw(EditorState& s) {
       PublishItemAnchor(s, "window:secondary");
       ImGui::MenuItem("Rules...", nullptr, &s.rules_open);
       PublishItemAnchor(s, "window:rules");
+      ImGui::MenuItem("Crowd...", nullptr, &s.crowd_open);
+      PublishItemAnchor(s, "window:crowd");
       ImGui::MenuItem("Blend spaces...", nullptr, &s.blend_open);
       PublishItemAnchor(s, "window:blend");
       ImGui::EndMenu();
