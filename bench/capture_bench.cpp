@@ -1,8 +1,8 @@
 // Captures at scale (issue 17): the demo project with the 2,752-frame CMU
 // jump imported as a new character (96 channels at 120 Hz), and an hour of
 // 120 Hz capture synthesised on the humanoid's 50 DOFs (432,001 frames):
-// load and save of each, the file size, and the project copy the autosave
-// makes on the UI thread. Memory: the process's peak RSS after the hour's
+// load and save of each, the file size, the keys' bytes in memory (key_mb),
+// and the project copy the autosave makes on the UI thread. Memory: the process's peak RSS after the hour's
 // load is reported as a counter (max_rss_mb), since a bench of an hour's
 // load is also one of its memory.
 //
@@ -126,13 +126,19 @@ void Load(benchmark::State& state, const core::Project& p, const std::string& na
       break;
     }
     benchmark::DoNotOptimize(loaded->clips.data());
+    size_t key_bytes = 0;
+    for (const core::Clip& c : loaded->clips) {
+      for (const core::Channel& ch : c.channels) key_bytes += ch.curve.KeyBytes();
+    }
+    state.counters["key_mb"] = static_cast<double>(key_bytes) / 1e6;
   }
   state.counters["file_mb"] = static_cast<double>(fs::file_size(path)) / 1e6;
   state.counters["max_rss_mb"] = MaxRssMb();
   fs::remove(path);
 }
 
-// The copy Autosave::Tick makes on the UI thread before the worker writes.
+// The copy Autosave::Tick makes on the UI thread before the worker writes:
+// with keys shared copy-on-write it is one reference count per channel.
 void Copy(benchmark::State& state, const core::Project& p) {
   for (auto _ : state) {
     core::Project copy = p;

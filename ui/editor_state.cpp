@@ -108,7 +108,7 @@ void EditorState::ValidateKeySelection() {
   }
   std::erase_if(selected_keys, [&](const core::KeyRef& r) {
     return r.channel < 0 || r.channel >= static_cast<int>(clip->channels.size()) || r.key < 0 ||
-           r.key >= static_cast<int>(clip->channels[r.channel].curve.keys().size());
+           r.key >= clip->channels[r.channel].curve.KeyCount();
   });
 }
 
@@ -206,10 +206,9 @@ void EditorState::EvaluatePoses() {
   const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
     const int character = static_cast<int>(c);
-    const PoseResult& r =
-        pose_pipelines[c].Evaluate(chars[c].skeleton, SourceFor(project, clip, character),
-                                   {OverridesFor(overrides, character), OverridesFor(live_drive, character)},
-                                   time);
+    const PoseResult& r = pose_pipelines[c].Evaluate(
+        chars[c].skeleton, SourceFor(project, clip, character),
+        {OverridesFor(overrides, character), OverridesFor(live_drive, character)}, time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
   }
@@ -259,8 +258,14 @@ bool EditorState::HasKeyAt(int dof) const {
   const core::Skeleton& sk = project.scene.characters[selection.character].skeleton;
   int ch = clip->FindChannel(sk.dof(dof).name);
   if (ch < 0) return false;
-  for (const core::Key& k : clip->channels[ch].curve.keys()) {
-    if (std::abs(k.time - time) < 0.5f / FrameRate()) return true;
+  // The keys nearest the playhead, found by the curve's own search (a
+  // capture's sampled channel builds no key vector).
+  const core::Curve& curve = clip->channels[ch].curve;
+  const int n = curve.KeyCount();
+  if (n == 0) return false;
+  const int s = std::max(curve.FindSegment(time), 0);
+  for (int k = s; k <= std::min(s + 1, n - 1); ++k) {
+    if (std::abs(curve.KeyTime(k) - time) < 0.5f / FrameRate()) return true;
   }
   return false;
 }
@@ -308,9 +313,9 @@ void EditorState::DeleteKeysAtFrame() {
   for (int d : SelectedDofs()) {
     int ch = clip->FindChannel(sk.dof(d).name);
     if (ch < 0) continue;
-    const auto& keys = clip->channels[ch].curve.keys();
-    for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
-      if (std::abs(keys[k].time - time) < 0.5f / FrameRate()) {
+    const core::Curve& curve = clip->channels[ch].curve;
+    for (int k = 0; k < curve.KeyCount(); ++k) {
+      if (std::abs(curve.KeyTime(k) - time) < 0.5f / FrameRate()) {
         commands.push_back(core::RemoveKeyCommand(current_clip, ch, k));
         break;
       }

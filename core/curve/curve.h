@@ -8,6 +8,8 @@
 // Curve::RecalculateHandles(), which every editing method calls for you.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -53,18 +55,53 @@ class Curve {
   Curve() = default;
   explicit Curve(std::vector<Key> keys);  // sorts by time, then recalculates handles
 
-  // Keys are sorted by strictly increasing time.
-  const std::vector<Key>& keys() const { return keys_; }
-  int KeyCount() const { return static_cast<int>(keys_.size()); }
-  bool empty() const { return keys_.empty(); }
-  const Key& key(int i) const { return keys_[i]; }
-
-  Extrapolation extrapolation() const { return extrapolation_; }
-  // Also recalculates handles: auto handles of the end keys depend on it.
-  void set_extrapolation(Extrapolation e) {
-    extrapolation_ = e;
-    RecalculateHandles();
+  // A dense capture channel: key i is a plain linear key (default easing,
+  // auto-clamped handles) of `values[i]` at SampleTime(start, rate, i), which
+  // is what the importers and Bake make. Stored as the values alone (4 bytes
+  // a key instead of sizeof(Key)); see "Storage" below. Requires rate > 0 and
+  // finite values; fewer than kMinSampledKeys keys are stored as plain keys.
+  static Curve Sampled(float start, float rate, std::vector<float> values);
+  // The time of sample i: computed in double and rounded once, as importers
+  // and Bake compute frame times (start + i / rate).
+  static float SampleTime(float start, float rate, size_t i) {
+    return static_cast<float>(static_cast<double>(start) +
+                              static_cast<double>(i) / static_cast<double>(rate));
   }
+  static constexpr int kMinSampledKeys = 16;
+
+  // Storage. Keys live behind a shared, immutable representation, copied on
+  // write: copying a Curve (a project snapshot, an undo record) costs one
+  // reference count, and an edit of one copy never shows in another, even
+  // when the other is being read on a worker thread (the autosave).
+  //
+  // A curve of at least kMinSampledKeys plain linear keys one frame apart
+  // (every capture) is held in sampled form: start, rate and one float per
+  // key. The constructor picks it when the keys qualify; evaluation, the key
+  // count, key(i), KeyTime / KeyValue and the binary block writer read it
+  // directly. keys() must return a vector and so builds one, once per
+  // representation (about sizeof(Key) a key, freed with the representation):
+  // hot paths use KeyCount() / key(i) instead. Any edit (InsertKey, SetKey,
+  // RemoveKey, MoveHandle) first turns that curve into ordinary keys.
+  bool IsSampled() const;
+  // Sampled form only (0 otherwise): the first key's time and the rate.
+  float SampleStart() const;
+  float SampleRate() const;
+  // Bytes the keys take in memory (not counting a keys() vector built on demand).
+  size_t KeyBytes() const;
+
+  // Keys are sorted by strictly increasing time.
+  const std::vector<Key>& keys() const;
+  int KeyCount() const;
+  bool empty() const { return KeyCount() == 0; }
+  // Key i by value (0 <= i < KeyCount()), handles resolved.
+  Key key(int i) const;
+  // Key i's time and value, without building the key.
+  float KeyTime(int i) const;
+  float KeyValue(int i) const;
+
+  Extrapolation extrapolation() const;
+  // Also recalculates handles: auto handles of the end keys depend on it.
+  void set_extrapolation(Extrapolation e);
 
   // Inserts a key, or replaces the key already at that time (within 1e-6 s).
   // Returns the key's index.
@@ -78,17 +115,15 @@ class Curve {
   // a vector handle becomes free, and an aligned partner turns to stay
   // collinear with the moved handle. Returns i.
   int MoveHandle(int i, bool left, glm::vec2 position);
-  void Clear() {
-    keys_.clear();
-    segments_.clear();
-  }
+  void Clear();
 
   // Resolves auto / auto-clamped / vector / aligned handles and clamps every
   // handle's time into its segment so each bezier segment stays a function of
   // time. Idempotent.
   void RecalculateHandles();
 
-  // The value at time t. O(log k). An empty curve evaluates to 0.
+  // The value at time t. O(log k) (O(1) in sampled form). An empty curve
+  // evaluates to 0.
   float Evaluate(float t) const;
   // Index of the segment (key i to key i+1) containing t, clamped to
   // [0, KeyCount() - 2]; -1 when KeyCount() < 2.
@@ -96,12 +131,11 @@ class Curve {
   // The value at t in segment i (keys i and i+1), with no search.
   float EvaluateSegment(int i, float t) const;
 
-  float StartTime() const { return keys_.empty() ? 0.0f : keys_.front().time; }
-  float EndTime() const { return keys_.empty() ? 0.0f : keys_.back().time; }
+  float StartTime() const { return empty() ? 0.0f : KeyTime(0); }
+  float EndTime() const { return empty() ? 0.0f : KeyTime(KeyCount() - 1); }
 
-  bool operator==(const Curve& other) const {
-    return keys_ == other.keys_ && extrapolation_ == other.extrapolation_;
-  }
+  // Same keys (with handles) and extrapolation, whatever the storage.
+  bool operator==(const Curve& other) const;
 
  private:
   friend float EvaluateBezierSegment(glm::vec2, glm::vec2, glm::vec2, glm::vec2, float);
@@ -118,12 +152,15 @@ class Curve {
     // y at time t, for t strictly inside the segment.
     double Solve(double t) const;
   };
+  struct Rep;  // curve.cpp
 
-  std::vector<Key> keys_;
-  Extrapolation extrapolation_ = Extrapolation::kConstant;
-  // segments_[i] solves the segment from key i to key i+1 (only meaningful
-  // when key i's interpolation is kBezier). Rebuilt by RecalculateHandles.
-  std::vector<BezierSolver> segments_;
+  // The representation, made exclusive to this curve (copied if shared).
+  Rep& Own();
+  // Own(), in keyed form (a sampled representation is expanded).
+  Rep& OwnKeys();
+
+  // Null for an empty curve with constant extrapolation (the default).
+  std::shared_ptr<const Rep> rep_;
 };
 
 // Sequential sampling in O(1) amortised: remembers the last segment and walks

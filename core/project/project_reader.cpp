@@ -565,18 +565,18 @@ std::vector<Key> ReadKeyObjects(JsonReader& r, const At& keys_at) {
   return keys;
 }
 
-// "block" (version 2): the keys of a binary block (sample_block.h); empty
+// "block" (version 2): the curve of a binary block (sample_block.h); empty
 // after noting an error.
-std::vector<Key> ReadBlock(JsonReader& r, const At& block_at, float frame_rate) {
+Curve ReadBlock(JsonReader& r, const At& block_at, float frame_rate, size_t* count) {
   const std::string block = r.String(block_at);
   if (!r.ok()) return {};
-  std::vector<Key> keys;
+  Curve curve;
   std::string problem;
-  if (!DecodeBlock(block, frame_rate, kMaxKeys, &keys, &problem)) {
+  if (!DecodeBlock(block, frame_rate, kMaxKeys, &curve, count, &problem)) {
     r.Fail(block_at, problem);
     return {};
   }
-  return keys;
+  return curve;
 }
 
 // Version 2: a channel holds either "keys" (objects) or a "block" (a base64
@@ -604,13 +604,18 @@ void ReadChannel(JsonReader& r, const At& v, Channel& channel, int version, floa
   const Extrapolation extrapolation =
       r.EnumAt(v, "extrapolation", kExtrapolations, "extrapolation");
   const At keys_at = r.Field(v, binary ? "block" : "keys");
-  std::vector<Key> keys = binary ? ReadBlock(r, keys_at, frame_rate) : ReadKeyObjects(r, keys_at);
+  size_t n = 0;
+  if (binary) {
+    channel.curve = ReadBlock(r, keys_at, frame_rate, &n);
+  } else {
+    std::vector<Key> keys = ReadKeyObjects(r, keys_at);
+    n = keys.size();
+    // The curve recalculates handles, which every in-memory curve has already
+    // had done (RecalculateHandles is idempotent), so saved handles come back
+    // exactly; hand-edited ones are normalised the way the editor would.
+    channel.curve = Curve(std::move(keys));
+  }
   if (!r.ok()) return;
-  const size_t n = keys.size();
-  // The curve recalculates handles, which every in-memory curve has already
-  // had done (RecalculateHandles is idempotent), so saved handles come back
-  // exactly; hand-edited ones are normalised the way the editor would.
-  channel.curve = Curve(std::move(keys));
   channel.curve.set_extrapolation(extrapolation);
   if (static_cast<size_t>(channel.curve.KeyCount()) != n) {
     r.Fail(keys_at, "keys too close in time merged into one (" + std::to_string(n) +

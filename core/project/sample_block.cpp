@@ -33,10 +33,22 @@ std::string Byte(size_t at) {
 }  // namespace
 
 BlockKind BlockKindOf(const Curve& curve, float frame_rate) {
+  const int n = curve.KeyCount();
+  if (n < kMinBlockKeys) return BlockKind::kNone;
+  const bool rate_ok = frame_rate > 0.0f && std::isfinite(frame_rate);
+  const float start = curve.StartTime();
+  if (curve.IsSampled()) {
+    // Plain linear and finite by construction; sampled at the clip's rate
+    // unless it was made at another one.
+    if (curve.SampleRate() == frame_rate) return BlockKind::kSampled;
+    bool sampled = rate_ok;
+    for (int i = 0; i < n && sampled; ++i) {
+      sampled = curve.KeyTime(i) == DenseKeyTime(start, frame_rate, i);
+    }
+    return sampled ? BlockKind::kSampled : BlockKind::kKeyed;
+  }
   const std::vector<Key>& keys = curve.keys();
-  if (keys.size() < static_cast<size_t>(kMinBlockKeys)) return BlockKind::kNone;
-  bool sampled = frame_rate > 0.0f && std::isfinite(frame_rate);
-  const float start = keys.front().time;
+  bool sampled = rate_ok;
   for (size_t i = 0; i < keys.size(); ++i) {
     const Key& k = keys[i];
     if (k.interpolation != Interpolation::kLinear || k.easing != Easing{} ||
@@ -50,26 +62,28 @@ BlockKind BlockKindOf(const Curve& curve, float frame_rate) {
 }
 
 std::string EncodeBlock(const Curve& curve, BlockKind kind) {
-  const std::vector<Key>& keys = curve.keys();
+  // KeyTime / KeyValue read a sampled curve without building its keys.
+  const int n = curve.KeyCount();
   std::string bytes;
-  bytes.reserve(12 + 8 * keys.size());
+  bytes.reserve(12 + 8 * static_cast<size_t>(n));
   bytes += kind == BlockKind::kSampled ? kSampledMagic : kKeyedMagic;
-  PutU32(bytes, static_cast<uint32_t>(keys.size()));
+  PutU32(bytes, static_cast<uint32_t>(n));
   if (kind == BlockKind::kSampled) {
     PutF32(bytes, curve.StartTime());
-    for (const Key& k : keys) PutF32(bytes, k.value);
+    for (int i = 0; i < n; ++i) PutF32(bytes, curve.KeyValue(i));
   } else {
-    for (const Key& k : keys) {
-      PutF32(bytes, k.time);
-      PutF32(bytes, k.value);
+    for (int i = 0; i < n; ++i) {
+      PutF32(bytes, curve.KeyTime(i));
+      PutF32(bytes, curve.KeyValue(i));
     }
   }
   return EncodeBase64(bytes);
 }
 
-bool DecodeBlock(std::string_view base64, float frame_rate, size_t max_keys, std::vector<Key>* keys,
-                 std::string* problem) {
-  keys->clear();
+bool DecodeBlock(std::string_view base64, float frame_rate, size_t max_keys, Curve* curve,
+                 size_t* key_count, std::string* problem) {
+  *curve = Curve();
+  *key_count = 0;
   if (base64.size() % 4 != 0) {
     *problem = "not valid base64 (its length, " + std::to_string(base64.size()) +
                ", is not a multiple of 4)";
@@ -125,30 +139,39 @@ bool DecodeBlock(std::string_view base64, float frame_rate, size_t max_keys, std
     *problem = Byte(8) + "the start time is not a finite number";
     return false;
   }
-  keys->reserve(count);
-  Key key = MakeKey(0.0f, 0.0f, Interpolation::kLinear);
+  // A sampled block becomes a sampled curve (4 bytes a key in memory too);
+  // keyed blocks become keys.
+  std::vector<float> values;
+  std::vector<Key> keys;
+  (sampled ? values.reserve(count) : keys.reserve(count));
+  float previous_time = 0.0f;
   for (size_t i = 0; i < count; ++i) {
     const size_t at = header + stride * i;
-    key.time = sampled ? DenseKeyTime(start, frame_rate, i) : GetF32(bytes.data() + at);
-    key.value = GetF32(bytes.data() + at + (sampled ? 0 : 4));
+    const float time = sampled ? DenseKeyTime(start, frame_rate, i) : GetF32(bytes.data() + at);
+    const float value = GetF32(bytes.data() + at + (sampled ? 0 : 4));
     const std::string place = Byte(at) + "key " + std::to_string(i) + ": ";
-    if (!std::isfinite(key.value) || !std::isfinite(key.time)) {
-      *problem = place + (sampled || std::isfinite(key.time) ? "the value" : "the time") +
+    if (!std::isfinite(value) || !std::isfinite(time)) {
+      *problem = place + (sampled || std::isfinite(time) ? "the value" : "the time") +
                  " is not a finite number";
-      keys->clear();
       return false;
     }
-    if (i > 0 && !(key.time > keys->back().time)) {
+    if (i > 0 && !(time > previous_time)) {
       *problem =
           place + (sampled ? "falls at the same time as the key before it (the start and the "
                              "frame rate give no strictly increasing times)"
                            : "its time is not after the previous key's; keys must have strictly "
                              "increasing times");
-      keys->clear();
       return false;
     }
-    keys->push_back(key);
+    previous_time = time;
+    if (sampled) {
+      values.push_back(value);
+    } else {
+      keys.push_back(MakeKey(time, value, Interpolation::kLinear));
+    }
   }
+  *key_count = count;
+  *curve = sampled ? Curve::Sampled(start, frame_rate, std::move(values)) : Curve(std::move(keys));
   return true;
 }
 

@@ -51,12 +51,13 @@ BlockKind BlockKindOf(const Curve& curve, float frame_rate);
 // The curve's block in base64 (kind != kNone).
 std::string EncodeBlock(const Curve& curve, BlockKind kind);
 
-// The keys a block holds (linear, auto-clamped, handles not yet resolved:
-// build a Curve of them). At most `max_keys`; the size is checked against the
+// The curve a block holds: sampled form for "KVS1" (Curve::Sampled), plain
+// linear keys for "KVK1"; `key_count` is the number of keys the block holds
+// (the curve merges any closer than 1e-6 s). At most `max_keys`; the size is checked against the
 // header before anything is allocated. On failure returns false and sets
 // `problem` to a message naming the byte offset in the decoded block ("byte
 // 4: the header counts 2752 keys but the block holds 1000").
-bool DecodeBlock(std::string_view base64, float frame_rate, size_t max_keys, std::vector<Key>* keys,
-                 std::string* problem);
+bool DecodeBlock(std::string_view base64, float frame_rate, size_t max_keys, Curve* curve,
+                 size_t* key_count, std::string* problem);
 
 }  // namespace kinevo::core::project_format

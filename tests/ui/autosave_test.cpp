@@ -141,6 +141,28 @@ TEST_F(AutosaveTest, WritesTheDirtyProjectAfterTheIntervalOnAWorker) {
   EXPECT_TRUE(original.value() == NewProject());
 }
 
+TEST_F(AutosaveTest, AnEditWhileTheWriteIsInFlightDoesNotReachIt) {
+  Autosave autosave;
+  autosave.Tick(state_, 0.0);
+  Edit(0.5f);
+  const core::Project snapshot = state_.project;
+  autosave.Tick(state_, 60.0);  // starts the write of `snapshot`
+  // Edits right away, while the worker may still be reading the same curves
+  // (their keys are shared until written to).
+  Edit(0.75f);
+  ASSERT_TRUE(state_.Execute(
+      core::InsertKeyCommand(0, "l_elbow.ry", core::ChannelKind::kDof, core::MakeKey(0.5f, 2.0f))));
+  autosave.Wait();
+  autosave.Tick(state_, 60.5);
+  auto saved = core::LoadProject(recovery_path_);
+  ASSERT_TRUE(saved.ok()) << saved.message();
+  EXPECT_TRUE(saved.value() == snapshot);
+  EXPECT_FALSE(saved.value() == state_.project);
+  const int ch = saved->clips[0].FindChannel("l_elbow.ry");
+  ASSERT_GE(ch, 0);
+  EXPECT_EQ(saved->clips[0].channels[ch].curve.Evaluate(0.0f), 0.5f);
+}
+
 TEST_F(AutosaveTest, WritesOncePerChange) {
   Autosave autosave;
   state_.preferences.autosave_seconds = 10.0f;

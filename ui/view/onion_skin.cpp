@@ -23,9 +23,9 @@ void AddClipKeys(const core::Clip& clip, std::span<const std::string> dofs,
                  std::vector<float>& out) {
   for (const core::Channel& channel : clip.channels) {
     if (!Wanted(channel, dofs)) continue;
-    for (const core::Key& k : channel.curve.keys()) {
+    for (int k = 0; k < channel.curve.KeyCount(); ++k) {
       if (out.size() >= kMaxKeyTimes) return;
-      out.push_back(k.time);
+      out.push_back(channel.curve.KeyTime(k));
     }
   }
 }

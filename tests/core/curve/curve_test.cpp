@@ -560,5 +560,104 @@ TEST(CurveCursor, HandlesEmptyAndSingleKeyCurves) {
   EXPECT_EQ(b.Evaluate(3.0f), 4.0f);
 }
 
+// ---------------------------------------------------------------------------
+// Storage: shared copy on write, and the sampled form of captures
+
+// A capture's channel as the BVH importer makes it: a linear key per frame.
+Curve CaptureCurve(float start, float rate, int frames) {
+  std::vector<Key> keys;
+  for (int f = 0; f < frames; ++f) {
+    const float t = Curve::SampleTime(start, rate, static_cast<size_t>(f));
+    keys.push_back(
+        MakeKey(t, std::sin(3.0f * t) + 0.2f * std::cos(17.0f * t), Interpolation::kLinear));
+  }
+  return Curve(std::move(keys));
+}
+
+// The same keys in the ordinary keyed form: any edit expands a sampled
+// curve, and replacing a key by itself changes nothing else.
+Curve Keyed(const Curve& c) {
+  Curve k = c;
+  k.SetKey(0, c.key(0));
+  return k;
+}
+
+TEST(CurveStorage, ACopyIsUnchangedByEditsMadeAfterIt) {
+  Curve c({MakeKey(0.0f, 0.0f), MakeKey(1.0f, 1.0f), MakeKey(2.0f, 0.0f)});
+  const Curve snapshot = c;
+  const std::vector<Key> before = snapshot.keys();
+  c.InsertKey(MakeKey(1.5f, 4.0f));
+  c.SetKey(0, MakeKey(0.25f, -1.0f));
+  c.MoveHandle(1, false, {1.2f, 3.0f});
+  c.set_extrapolation(Extrapolation::kLinear);
+  EXPECT_EQ(snapshot.keys(), before);
+  EXPECT_EQ(snapshot.extrapolation(), Extrapolation::kConstant);
+  EXPECT_EQ(snapshot.Evaluate(1.5f), Curve(before).Evaluate(1.5f));
+  EXPECT_EQ(c.KeyCount(), 4);
+  // The other way round: editing the copy leaves the original alone.
+  Curve copy = c;
+  copy.RemoveKey(0);
+  EXPECT_EQ(c.KeyCount(), 4);
+  EXPECT_EQ(copy.KeyCount(), 3);
+}
+
+TEST(CurveStorage, APerFrameLinearCaptureIsHeldSampled) {
+  const Curve c = CaptureCurve(0.0f, 120.0f, 1000);
+  ASSERT_TRUE(c.IsSampled());
+  EXPECT_EQ(c.SampleRate(), 120.0f);
+  EXPECT_EQ(c.SampleStart(), 0.0f);
+  EXPECT_EQ(c.KeyBytes(), 4000u);  // 4 bytes a key
+  EXPECT_EQ(Keyed(c).KeyBytes(), 1000u * sizeof(Key));
+  EXPECT_TRUE(CaptureCurve(2.5f, 29.97f, 100).IsSampled());
+  EXPECT_EQ(CaptureCurve(2.5f, 29.97f, 100).SampleRate(), 29.97f);
+  // Too few keys, a gap, a bezier key: ordinary keys.
+  EXPECT_FALSE(CaptureCurve(0.0f, 120.0f, Curve::kMinSampledKeys - 1).IsSampled());
+  Curve gap = Keyed(CaptureCurve(0.0f, 120.0f, 40));
+  gap.RemoveKey(20);
+  EXPECT_FALSE(Curve(gap.keys()).IsSampled());
+  std::vector<Key> keys = CaptureCurve(0.0f, 120.0f, 40).keys();
+  keys[7].interpolation = Interpolation::kBezier;
+  EXPECT_FALSE(Curve(keys).IsSampled());
+}
+
+TEST(CurveStorage, SampledFormEvaluatesAsTheKeysItReplaced) {
+  for (const Extrapolation e :
+       {Extrapolation::kConstant, Extrapolation::kLinear, Extrapolation::kCycle}) {
+    Curve sampled = CaptureCurve(0.75f, 120.0f, 500);
+    sampled.set_extrapolation(e);
+    ASSERT_TRUE(sampled.IsSampled());
+    const Curve keyed = Keyed(sampled);
+    ASSERT_FALSE(keyed.IsSampled());
+    ASSERT_EQ(keyed.KeyCount(), sampled.KeyCount());
+    // Every key, handles included, without building the key vector first.
+    for (int i = 0; i < sampled.KeyCount(); ++i) ASSERT_EQ(sampled.key(i), keyed.key(i)) << i;
+    EXPECT_TRUE(sampled == keyed);
+    EXPECT_EQ(sampled.keys(), keyed.keys());
+    // Before, inside (on and between keys) and after the keys.
+    CurveCursor cs(sampled), ck(keyed);
+    for (float t = -1.0f; t < 7.0f; t += 0.0013f) {
+      ASSERT_NEAR(sampled.Evaluate(t), keyed.Evaluate(t), 1e-6f) << t;
+      ASSERT_EQ(sampled.FindSegment(t), keyed.FindSegment(t)) << t;
+      ASSERT_NEAR(cs.Evaluate(t), ck.Evaluate(t), 1e-6f) << t;
+    }
+    for (int i = 0; i < sampled.KeyCount(); ++i) {
+      ASSERT_EQ(sampled.Evaluate(sampled.KeyTime(i)), keyed.key(i).value);
+    }
+  }
+}
+
+TEST(CurveStorage, EditingASampledCurveTurnsItIntoKeys) {
+  Curve c = CaptureCurve(0.0f, 60.0f, 100);
+  const Curve before = c;
+  c.SetKey(10, MakeKey(c.KeyTime(10), 5.0f, Interpolation::kLinear));
+  EXPECT_FALSE(c.IsSampled());
+  EXPECT_EQ(c.KeyCount(), 100);
+  EXPECT_EQ(c.KeyValue(10), 5.0f);
+  EXPECT_EQ(c.key(50), before.key(50));  // far from the edit: same key, same handles
+  // The copy taken before the edit is still the sampled capture.
+  EXPECT_TRUE(before.IsSampled());
+  EXPECT_NE(before.KeyValue(10), 5.0f);
+}
+
 }  // namespace
 }  // namespace kinevo::core

@@ -184,18 +184,24 @@ TEST(SampleBlockDamage, DecoderNeverReadsPastTheBlock) {
        {SampledBlock(20, 0.5f, std::vector<float>(20, 1.0f)),
         "KVK1" + U32(3) + Floats({0.0f, 1.0f, 0.5f, 2.0f, 0.75f, 3.0f})}) {
     for (size_t n = 0; n < block.size(); ++n) {
-      std::vector<Key> keys;
+      Curve curve;
+      size_t count = 0;
       std::string problem;
-      EXPECT_FALSE(DecodeBlock(EncodeBase64(block.substr(0, n)), 30.0f, 1000, &keys, &problem))
+      EXPECT_FALSE(
+          DecodeBlock(EncodeBase64(block.substr(0, n)), 30.0f, 1000, &curve, &count, &problem))
           << n;
       EXPECT_FALSE(problem.empty());
-      EXPECT_TRUE(keys.empty());
+      EXPECT_TRUE(curve.empty());
     }
-    std::vector<Key> keys;
+    Curve curve;
+    size_t count = 0;
     std::string problem;
-    ASSERT_TRUE(DecodeBlock(EncodeBase64(block), 30.0f, 1000, &keys, &problem)) << problem;
-    EXPECT_EQ(keys.size(), block[2] == 'S' ? 20u : 3u);
-    EXPECT_EQ(keys[1].time, block[2] == 'S' ? DenseKeyTime(0.5f, 30.0f, 1) : 0.5f);
+    ASSERT_TRUE(DecodeBlock(EncodeBase64(block), 30.0f, 1000, &curve, &count, &problem)) << problem;
+    EXPECT_EQ(count, block[2] == 'S' ? 20u : 3u);
+    EXPECT_EQ(curve.KeyCount(), block[2] == 'S' ? 20 : 3);
+    // A sampled block comes back in sampled form, 4 bytes a key.
+    EXPECT_EQ(curve.IsSampled(), block[2] == 'S');
+    EXPECT_EQ(curve.KeyTime(1), block[2] == 'S' ? DenseKeyTime(0.5f, 30.0f, 1) : 0.5f);
   }
 }
 
@@ -241,6 +247,11 @@ TEST(SampleBlockRoundTrip, CaptureComesBackExactly) {
   Expected<Project> back = ProjectFromJson(text, "cap.kinevo");
   ASSERT_TRUE(back.ok()) << back.message();
   EXPECT_TRUE(*back == p);  // every key, handle and extrapolation
+  // The sampled blocks come back in sampled form: 4 bytes a key in memory.
+  EXPECT_TRUE(back->clips[0].channels[0].curve.IsSampled());
+  EXPECT_TRUE(back->clips[0].channels[1].curve.IsSampled());
+  EXPECT_EQ(back->clips[0].channels[0].curve.KeyBytes(), 4u * 300u);
+  EXPECT_FALSE(back->clips[0].channels[2].curve.IsSampled());  // the reduced one is keyed
   // Bit for bit, signed zeros and denormals included.
   for (int c = 0; c < 3; ++c) {
     const Curve& a = p.clips[0].channels[c].curve;
