@@ -8,9 +8,12 @@
 // untitled project goes to "<preferences folder>/untitled.recovery.kinevo").
 // Only a dirty project is written, and only once per change: an idle editor
 // writes nothing. The project is copied on the UI thread and written on a
-// worker thread: measured on the demo project (2 cores, /tmp), the copy takes
-// about 10 us but SaveRecovery about 13 ms (JSON, write, fsync, rename),
-// most of a 60 fps frame, and far more when fsync waits for a slow disk.
+// worker thread (serialisation, WriteFileAtomic: JSON, write, fsync,
+// rename). The copy shares every curve's keys copy-on-write (core::Curve), so
+// it costs a reference count per channel: 0.28 ms CPU for an hour of 120 Hz
+// capture on 50 DOFs (3.0 s before; bench/capture_bench BM_CopyHourCapture),
+// and an edit made while the worker writes lands in the project only, never
+// in the file being written.
 //
 // The recovery file disappears when the project is clean again (saved) and
 // when the user quits or discards without saving. So a recovery file found at the next start, newer

@@ -150,6 +150,7 @@ void PrintMapping(const session::ImportMapping& m, const core::JointMap& user_ma
 int RunImportCommand(Args args) {
   std::string input, into, out, retarget, map_path, write_map;
   float reduce = 0.0f;
+  bool foot_lock = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -163,6 +164,8 @@ int RunImportCommand(Args args) {
       map_path = args[++i];
     } else if (a == "--write-map" && has_value) {
       write_map = args[++i];
+    } else if (a == "--no-foot-lock") {
+      foot_lock = false;
     } else if (a == "--reduce" && has_value) {
       const std::string text(args[++i]);
       char* end = nullptr;
@@ -195,6 +198,7 @@ int RunImportCommand(Args args) {
   // A bare skeleton (a file without animation) still imports as a character.
   options.require_animation = false;
   options.reduce_tolerance = reduce;
+  options.foot_lock = foot_lock;
   if (!retarget.empty()) {
     if (project.scene.FindCharacter(retarget) < 0) {
       return Fail("import", (into.empty() ? std::string("the new project") : into) +

@@ -100,7 +100,7 @@ constexpr Subcommand kSubcommands[] = {
      kinevo::app::RunExportCommand},
     {"import",
      "FILE [--into PROJECT] [--retarget CHARACTER [--map MAP.json] [--write-map MAP.json]] "
-     "[--reduce TOL] -o OUT.kinevo",
+     "[--reduce TOL] [--no-foot-lock] -o OUT.kinevo",
      "import glTF / GLB, BVH, FBX, Collada or DirectX characters and animations",
      "Adds the file's characters and clips to PROJECT (or to a new project) and\n"
      "saves the result to OUT. With --retarget, the clips are retargeted onto the\n"
@@ -108,8 +108,11 @@ constexpr Subcommand kSubcommands[] = {
      "joint map (names of any common rig convention, the hierarchy and the rest\n"
      "pose; docs/RETARGETING.md), which is printed with its confidences. MAP.json\n"
      "({\"target joint\": \"source joint\"}) overrides any entry; --write-map saves\n"
-     "the map in use for editing. --reduce TOL drops the keys of the capture\n"
-     "that linear interpolation restores within TOL (degrees for rotations,\n"
+     "the map in use for editing. A retargeted clip's feet are planted while they\n"
+     "stand (within 3 cm of their lowest height, under 0.5 m/s) by the leg IK,\n"
+     "blended over 0.1 s; --no-foot-lock keeps them as retargeted. --reduce TOL\n"
+     "drops the keys of the capture that linear interpolation restores within\n"
+     "TOL (degrees for rotations,\n"
      "millimetres for translations) and prints how many keys remain.",
      kinevo::app::RunImportCommand},
     {"metrics", "PROJECT [--clip NAME] [--channels] [--json] | --table",

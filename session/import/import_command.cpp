@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/io/motion_file.h"
+#include "core/io/retarget/foot_lock.h"
 #include "core/io/retarget/rig_map.h"
 #include "core/base/unique_name.h"
 #include "core/clip/key_reduction.h"
@@ -153,6 +154,10 @@ core::Expected<std::unique_ptr<core::Command>> BuildImportCommand(
           core::RetargetClip(clip, source_skeleton, target_skeleton, onto, *map);
       if (!r) return core::Status::Error(file + ": " + r.message());
       core::Clip c = std::move(r).value();
+      if (options.foot_lock) {
+        core::Expected<core::FootLockReport> locked = core::LockFeet(c, target_skeleton);
+        if (!locked) return core::Status::Error(file + ": foot locking: " + locked.message());
+      }
       if (options.reduce_tolerance > 0.0f) core::ReduceClipKeys(c, target_skeleton, reduction);
       c.name = core::UniqueName(c.name, clip_names);
       clip_names.insert(c.name);

@@ -42,6 +42,10 @@ struct ImportOptions {
   // tolerance: degrees for rotation DOFs, millimetres for translations and
   // environment channels; 0 keeps one key per frame, as the file has them.
   float reduce_tolerance = 0.0f;
+  // With onto_character: plant the feet while they stand
+  // (core::LockFeet, core/io/retarget/foot_lock.h), before key reduction.
+  // On by default: every retargeted capture's feet slide otherwise.
+  bool foot_lock = true;
 };
 
 // Imports `file` (.gltf / .glb / .bvh by extension, any case) against

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "ui/backend/key_input.h"
 
@@ -729,11 +730,13 @@ void CurveEditor::DrawPopups(EditorState& s) {
   open_interp_ = open_easing_ = open_handles_ = open_context_ = false;
   if (clip == nullptr) return;
 
-  const core::Key* key = nullptr;
+  // Curve::key returns a copy (a sampled capture has no Key to point at).
+  std::optional<core::Key> active_key;
   if (active_.channel >= 0 && active_.channel < static_cast<int>(clip->channels.size()) &&
       active_.key < clip->channels[active_.channel].curve.KeyCount()) {
-    key = &clip->channels[active_.channel].curve.key(active_.key);
+    active_key = clip->channels[active_.channel].curve.key(active_.key);
   }
+  const core::Key* key = active_key ? &*active_key : nullptr;
   const core::EasingMode mode = key && key->interpolation == core::Interpolation::kEasing
                                     ? key->easing.mode
                                     : core::EasingMode::kInOut;

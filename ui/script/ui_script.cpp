@@ -318,6 +318,9 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
   int dof = -1;
   // Reads `DOF K` into a, b and dof: key K (0-based) of DOF's curve in the
   // current clip, for the assert_* commands on one key.
+  // Curve::key returns a copy (a sampled capture holds no Key objects): the
+  // assert_* commands read this one.
+  core::Key key_value;
   auto key_of = [&](const core::Key** key) {
     core::Status r;
     if (!(r = need(a, "a DOF name")) || !(r = need(b, "a key index (0-based)")) ||
@@ -332,7 +335,8 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error(cmd + " " + a + ": no key " + b + " (the channel has " +
                                  std::to_string(count) + " keys)");
     }
-    *key = &clip->channels[ch].curve.key(k);
+    key_value = clip->channels[ch].curve.key(k);
+    *key = &key_value;
     return core::Status::Ok();
   };
   if (cmd == "select") {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/io/bvh/bvh_import.h"
+#include "core/io/retarget/foot_lock.h"
 #include "core/io/retarget/retarget.h"
 #include "core/skeleton/skeleton_builder.h"
 #include "support/test_humanoid.h"
@@ -181,6 +182,84 @@ TEST(BvhRetarget, CmuWalkDrivesTheHumanoid) {
   const float ratio = 2.0f * (0.44f + 0.43f) / source_legs;
   EXPECT_NEAR(ground(t0[0], t1[0]), ground(s0[0], s1[0]) * ratio, 1e-3f);
   EXPECT_GT(ground(t0[0], t1[0]), 1.0f);
+}
+
+// ---------------------------------------------------------------------------
+// Foot locking (core/io/retarget/foot_lock.h)
+
+// The capture retargeted onto the humanoid with the automatic map.
+Clip RetargetedCapture(const std::string& file) {
+  Expected<ImportResult> r = ImportBvh(file);
+  EXPECT_TRUE(r.ok()) << r.message();
+  if (!r.ok()) return {};
+  const Skeleton& source = r->characters[0].skeleton;
+  Expected<Clip> c = RetargetClip(r->clips[0], source, Humanoid(), "humanoid",
+                                  DefaultJointMap(source, Humanoid()));
+  EXPECT_TRUE(c.ok()) << c.message();
+  return c.ok() ? std::move(c).value() : Clip{};
+}
+
+std::vector<glm::vec3> AnklePath(const Clip& clip, const char* ankle) {
+  Expected<BakedClip> baked = Bake(clip, Humanoid());
+  EXPECT_TRUE(baked.ok()) << baked.message();
+  const int j = Humanoid().FindJoint(ankle);
+  std::vector<glm::vec3> path;
+  std::vector<glm::mat4> global(static_cast<size_t>(Humanoid().JointCount()));
+  for (int f = 0; baked.ok() && f < baked->frame_count(); ++f) {
+    Humanoid().Forward(baked->Pose(f), global);
+    path.push_back(glm::vec3(global[j][3]));
+  }
+  return path;
+}
+
+// The stated tolerance (docs/CAPTURES.md): stance skate under 1 cm/s, and no
+// frame's ankle moved more than the 3 cm contact band plus the distance to
+// its plant allows (10 cm); most frames (the swing) not at all.
+constexpr double kStanceSkate = 0.01;    // m/s
+constexpr float kMaxAnkleShift = 0.10f;  // m
+
+TEST(FootLock, PlantsTheStanceFeetOfTheCmuWalkAndBoxingToes) {
+  for (const std::string file :
+       {kData + "/bvh/cmu/cmu_02_01_walk.bvh", kData + "/captures/Boxing_Toes.bvh"}) {
+    SCOPED_TRACE(file);
+    Clip clip = RetargetedCapture(file);
+    const Clip original = clip;
+    Expected<FootLockReport> report = LockFeet(clip, Humanoid());
+    ASSERT_TRUE(report.ok()) << report.message();
+    EXPECT_GE(report->stances, 2);
+    for (int side = 0; side < 2; ++side) {
+      // It skated before, it stands after.
+      EXPECT_GT(report->stance_speed_before[side], 0.05) << side;
+      EXPECT_LT(report->stance_speed_after[side], kStanceSkate) << side;
+      const char* ankle = side == 0 ? "l_ankle" : "r_ankle";
+      const std::vector<glm::vec3> a = AnklePath(original, ankle);
+      const std::vector<glm::vec3> b = AnklePath(clip, ankle);
+      ASSERT_EQ(a.size(), b.size());
+      int untouched = 0;
+      float shift = 0.0f;
+      for (size_t f = 0; f < a.size(); ++f) {
+        shift = std::max(shift, glm::length(a[f] - b[f]));
+        untouched += a[f] == b[f];
+      }
+      EXPECT_LE(shift, kMaxAnkleShift) << side;
+      EXPECT_GT(untouched, 0) << side;
+    }
+  }
+}
+
+TEST(FootLock, ASkeletonWithoutLegChainsIsLeftAlone) {
+  SkeletonBuilder b;
+  b.AddJoint("root", -1, {0, 1, 0}, glm::quat(1, 0, 0, 0), RotationOrder::kXYZ,
+             {{DofKind::kRotateX, -3.0f, 3.0f, 0.0f}});
+  const Skeleton sk = b.Build().value();
+  Clip clip;
+  clip.character = "x";
+  clip.GetOrAddChannel("root.rx").curve = Curve({MakeKey(0.0f, 0.0f), MakeKey(1.0f, 1.0f)});
+  const Clip before = clip;
+  Expected<FootLockReport> report = LockFeet(clip, sk);
+  ASSERT_TRUE(report.ok());
+  EXPECT_EQ(report->stances, 0);
+  EXPECT_TRUE(clip == before);
 }
 
 }  // namespace
