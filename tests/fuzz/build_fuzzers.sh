@@ -37,6 +37,7 @@ core_sources=(
   "$root"/core/base/thread_pool.cpp "$root"/core/runtime/*.cpp "$root"/core/command/*.cpp
   "$root"/core/math/euler.cpp "$root"/core/math/transform.cpp
   "$root"/core/skeleton/skeleton.cpp "$root"/core/skeleton/skeleton_builder.cpp "$root"/core/skeleton/ik.cpp
+  "$root"/core/skeleton/foot_skate.cpp
   "$root"/core/curve/curve.cpp "$root"/core/curve/easing.cpp "$root"/core/curve/curve_names.cpp
   "$root"/core/curve/modifier.cpp
   "$root"/core/clip/clip.cpp "$root"/core/project/*.cpp "$root"/core/scene/scene.cpp
