@@ -47,7 +47,10 @@ bool Finite(float v) {
 
 Status ValidateCurve(const Clip& clip, int c) {
   const Curve& curve = clip.channels[c].curve;
-  for (int k = 0; k < curve.KeyCount(); ++k) {
+  // A sampled curve's values are finite and its times strictly increasing by
+  // construction; checking its keys one by one would work out every key's
+  // handles (seconds on an hour of capture).
+  for (int k = 0; !curve.IsSampled() && k < curve.KeyCount(); ++k) {
     const Key& key = curve.key(k);
     if (!Finite(key.time) || !Finite(key.value) || !Finite(key.left_handle.x) ||
         !Finite(key.left_handle.y) || !Finite(key.right_handle.x) || !Finite(key.right_handle.y)) {

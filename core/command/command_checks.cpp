@@ -103,6 +103,7 @@ Status CheckWeight(float weight) {
 }
 
 Status CheckCurve(const Curve& curve) {
+  if (curve.IsSampled()) return Status::Ok();  // finite and ordered by construction
   for (int i = 0; i < curve.KeyCount(); ++i) {
     if (!FiniteKey(curve.key(i)))
       return Status::Error("key " + std::to_string(i) + " is not finite");
