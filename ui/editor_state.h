@@ -30,6 +30,7 @@ namespace kinevo::ui {
 
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
 class MogenWorkspace;   // ui/mogen/mogen_workspace.h
+class DirectTool;       // ui/direct/direct_tool.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -199,6 +200,12 @@ class EditorState {
   bool pad_open = false;
   // The Direct window (Window > Direct..., ui/panels/direct_panel.h) is shown.
   bool direct_open = false;
+  // The Secondary Motion window (Window > Secondary Motion...,
+  // ui/panels/secondary_panel.h) is shown.
+  bool secondary_open = false;
+  // The viewport's Direct tool and the Direct window share it (created on
+  // first use).
+  DirectTool& direct_tool();
   // The blend-space window (Window > Blend spaces..., ui/panels/blend_panel.h)
   // is shown.
   bool blend_open = false;
@@ -283,6 +290,7 @@ class EditorState {
   // included everywhere; the workspace pulls in the session layer).
   std::shared_ptr<EvolveWorkspace> evolve_;
   std::shared_ptr<MogenWorkspace> mogen_;
+  std::shared_ptr<DirectTool> direct_tool_;
   std::shared_ptr<DrawAheadPad> pad_;
 };
 

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
+
+#include "core/runtime/simd.h"
 
 namespace kinevo::evolve {
 
@@ -28,6 +32,15 @@ core::Status CheckDofs(const core::Skeleton& skeleton, const std::vector<int>& d
   return core::Status::Ok();
 }
 
+// How deep p lies inside the box (center, half extents): the distance to
+// its nearest face, 0 outside. Here rather than only in Box::Penetration so
+// that BoxAvoidanceTerm's inner loop inlines it.
+inline float PenetrationDepth(const glm::vec3& center, const glm::vec3& half, const glm::vec3& p) {
+  const glm::vec3 room = half - glm::abs(p - center);
+  const float depth = std::min(room.x, std::min(room.y, room.z));
+  return depth > 0.0f ? depth : 0.0f;
+}
+
 std::string JointName(int joint) {
   return "joint " + std::to_string(joint);
 }
@@ -41,9 +54,7 @@ bool Box::Contains(const glm::vec3& p) const {
 }
 
 float Box::Penetration(const glm::vec3& p) const {
-  const glm::vec3 room = 0.5f * size - glm::abs(p - center);
-  const float depth = std::min(room.x, std::min(room.y, room.z));
-  return depth > 0.0f ? depth : 0.0f;
+  return PenetrationDepth(center, 0.5f * size, p);
 }
 
 // --- MaxHeightTerm ---------------------------------------------------------
@@ -164,29 +175,77 @@ std::string BoxAvoidanceTerm::Name() const {
 }
 
 double BoxAvoidanceTerm::Evaluate(const Candidate& c) const {
+  using core::simd::F4;
   const int joints = c.JointCount();
   const std::vector<core::Joint>& js = c.skeleton->Joints();
   const glm::vec3 lo = box_.center - 0.5f * box_.size;
   const glm::vec3 hi = box_.center + 0.5f * box_.size;
+  const glm::vec3 half = 0.5f * box_.size;
+  // The joint origins four at a time (SSE2, core/runtime/simd.h): their
+  // penetration (the same float operations as Box::Penetration, so the same
+  // values) and an outcode per joint (Cohen-Sutherland: a bit per box face
+  // the origin lies strictly beyond; here bit 4 * face + lane of the
+  // movemasks, shifted down to the lane). A bone's bounding box misses the
+  // box exactly when both ends lie beyond the same face (their max below lo
+  // or their min above hi on one axis), so every sample on it misses too:
+  // one AND per bone instead of its bounding box.
+  const F4 cx = core::simd::Splat(box_.center.x), cy = core::simd::Splat(box_.center.y),
+           cz = core::simd::Splat(box_.center.z);
+  const F4 hx = core::simd::Splat(half.x), hy = core::simd::Splat(half.y),
+           hz = core::simd::Splat(half.z);
+  const F4 lx = core::simd::Splat(lo.x), ly = core::simd::Splat(lo.y), lz = core::simd::Splat(lo.z);
+  const F4 ux = core::simd::Splat(hi.x), uy = core::simd::Splat(hi.y), uz = core::simd::Splat(hi.z);
+  const F4 zero = core::simd::Zero();
+  // Small: the humanoid has 28 joints; larger skeletons allocate once.
+  constexpr int kInline = 64;
+  int codes_inline[kInline];
+  std::vector<int> codes_heap;
+  int* codes = codes_inline;
+  if (joints > kInline) {
+    codes_heap.resize(static_cast<size_t>(joints));
+    codes = codes_heap.data();
+  }
   double sum = 0.0;
   for (int f = 0; f < c.FrameCount(); ++f) {
-    float deepest = 0.0f;
-    for (int j = 0; j < joints; ++j) {
-      const glm::vec3 p = c.Position(f, j);
-      deepest = std::max(deepest, box_.Penetration(p));
-      const int parent = js[static_cast<size_t>(j)].parent;
-      if (parent < 0 || bone_samples_ == 0) continue;
-      const glm::vec3 q = c.Position(f, parent);
-      // Most bones are nowhere near the box: when the bone's bounding box
-      // misses it, so does every sample on the bone.
-      const glm::vec3 bone_lo = glm::min(p, q), bone_hi = glm::max(p, q);
-      if (bone_hi.x < lo.x || bone_lo.x > hi.x || bone_hi.y < lo.y || bone_lo.y > hi.y ||
-          bone_hi.z < lo.z || bone_lo.z > hi.z) {
-        continue;
+    F4 deepest4 = zero;
+    for (int j0 = 0; j0 < joints; j0 += 4) {
+      // Lanes past the last joint repeat the group's first joint: its
+      // penetration again, which leaves the maximum unchanged.
+      F4 p[4];
+      for (int lane = 0; lane < 4; ++lane) {
+        const int j = j0 + lane < joints ? j0 + lane : j0;
+        p[lane] = core::simd::Load(&c.Global(f, j)[3][0]);
       }
-      for (int s = 1; s <= bone_samples_; ++s) {
-        const float w = static_cast<float>(s) / static_cast<float>(bone_samples_ + 1);
-        deepest = std::max(deepest, box_.Penetration(q + w * (p - q)));
+      core::simd::Transpose(p[0], p[1], p[2], p[3]);  // p[0] = x of the 4 joints, ...
+      const F4 rx = hx - core::simd::Abs(p[0] - cx);
+      const F4 ry = hy - core::simd::Abs(p[1] - cy);
+      const F4 rz = hz - core::simd::Abs(p[2] - cz);
+      const F4 depth = core::simd::Min(rx, core::simd::Min(ry, rz));
+      deepest4 =
+          core::simd::Max(deepest4, core::simd::Select(core::simd::Less(zero, depth), zero, depth));
+      const int m = core::simd::MoveMask(core::simd::Less(p[0], lx)) |
+                    core::simd::MoveMask(core::simd::Less(ux, p[0])) << 4 |
+                    core::simd::MoveMask(core::simd::Less(p[1], ly)) << 8 |
+                    core::simd::MoveMask(core::simd::Less(uy, p[1])) << 12 |
+                    core::simd::MoveMask(core::simd::Less(p[2], lz)) << 16 |
+                    core::simd::MoveMask(core::simd::Less(uz, p[2])) << 20;
+      for (int lane = 0; lane < 4 && j0 + lane < joints; ++lane) {
+        codes[j0 + lane] = (m >> lane) & 0x111111;
+      }
+    }
+    alignas(16) float lanes[4];
+    core::simd::Store(lanes, deepest4);
+    float deepest = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+    if (bone_samples_ > 0) {
+      for (int j = 0; j < joints; ++j) {
+        const int parent = js[static_cast<size_t>(j)].parent;
+        if (parent < 0 || (codes[j] & codes[parent]) != 0) continue;
+        const glm::vec3 pj = c.Position(f, j);
+        const glm::vec3 q = c.Position(f, parent);
+        for (int s = 1; s <= bone_samples_; ++s) {
+          const float w = static_cast<float>(s) / static_cast<float>(bone_samples_ + 1);
+          deepest = std::max(deepest, PenetrationDepth(box_.center, half, q + w * (pj - q)));
+        }
       }
     }
     sum += deepest;
@@ -259,6 +318,33 @@ double JointLimitTerm::Evaluate(const Candidate& c) const {
   const std::vector<core::Dof>& dofs = c.skeleton->Dofs();
   const int count = dofs_.empty() ? c.skeleton->DofCount() : static_cast<int>(dofs_.size());
   double excess = 0.0;
+  if (dofs_.empty()) {
+    // Every DOF: a frame's values are contiguous, so four at a time are
+    // tested against their limits and only a group with one outside is
+    // added up, in the same order as below (the same sum to the bit).
+    std::vector<float> lo(static_cast<size_t>(count)), hi(lo.size());
+    for (int d = 0; d < count; ++d) {
+      lo[static_cast<size_t>(d)] = dofs[static_cast<size_t>(d)].min;
+      hi[static_cast<size_t>(d)] = dofs[static_cast<size_t>(d)].max;
+    }
+    for (int f = 0; f < n; ++f) {
+      const float* q = c.motion->Pose(f).data();
+      for (int d0 = 0; d0 < count; d0 += 4) {
+        if (d0 + 4 <= count) {
+          const core::simd::F4 v = core::simd::Load(q + d0);
+          const int outside = core::simd::MoveMask(core::simd::Less(core::simd::Load(&hi[d0]), v)) |
+                              core::simd::MoveMask(core::simd::Less(v, core::simd::Load(&lo[d0])));
+          if (outside == 0) continue;
+        }
+        for (int d = d0; d < d0 + 4 && d < count; ++d) {
+          const float v = q[d];
+          if (v > hi[static_cast<size_t>(d)]) excess += v - hi[static_cast<size_t>(d)];
+          if (v < lo[static_cast<size_t>(d)]) excess += lo[static_cast<size_t>(d)] - v;
+        }
+      }
+    }
+    return -excess / n;
+  }
   for (int f = 0; f < n; ++f) {
     for (int k = 0; k < count; ++k) {
       const int d = dofs_.empty() ? k : dofs_[static_cast<size_t>(k)];

@@ -5,7 +5,7 @@
 #   session/ (the layer that plugs learn into evolve) includes core, assets,
 #   evolve and learn, never ui/, app/, ImGui, GLFW or Vulkan;
 #   only ui/ (and app/, which wires ui in) include ImGui or Vulkan headers;
-#   the headless editor (kinevo_editor: ui/edit, ui/pose, ui/input, ui/learn, ui/evolve, ui/mogen, ui/view, ui/pad and the
+#   the headless editor (kinevo_editor: ui/edit, ui/pose, ui/input, ui/learn, ui/evolve, ui/mogen, ui/view, ui/pad, ui/direct and the
 #   files listed in $editor_files) and its tests include no ImGui, GLFW,
 #   Vulkan, OpenImageIO or X11 header and no window-side ui header;
 #   panels and the editor's frame name no GLFW (keys go through
@@ -56,7 +56,7 @@ if [ -n "$assimp_hits" ]; then
 fi
 
 # The headless editor library (ui/CMakeLists.txt lists the same files).
-editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/frame_pacing.h tests/editor)
+editor_files=(ui/edit ui/pose ui/input ui/learn ui/evolve ui/mogen ui/view ui/pad ui/direct ui/frame_pacing.h tests/editor)
 for f in autosave camera_framing editor_state gizmo outliner_rows preferences scene_mesh; do
   editor_files+=("ui/$f.h" "ui/$f.cpp")
 done
@@ -68,6 +68,11 @@ check "${editor_files[@]}" "$gfx|OpenImageIO/|X11/|$window_ui" \
 # skeletons, never the scene, project, IO or commands above them.
 check core/runtime "core/(scene|project|io|command|timeline)/" \
   "core/runtime/ must include only core/base, math, skeleton, clip, curve and itself"
+# Secondary motion (springs, ragdoll) works on clips, skeletons and the
+# project's commands; it never reaches into file IO, the directing tool or
+# the runtime's SIMD path.
+check core/secondary "core/(io|direct|runtime)/" \
+  "core/secondary/ must not include core/io, core/direct or core/runtime"
 # Blend spaces read gaits through core/direct's gait analysis only; the
 # directing solver reads blend spaces, so the reverse include would be a cycle.
 check core/blend "core/direct/(solver|planner|direct_scene|collision|mode_table|path)\.h|core/io/" \
@@ -114,6 +119,7 @@ if [ -z "${KINEVO_INCLUDE_RULES_SELFTEST:-}" ]; then
   }
   plant core/bad.cpp '#include "learn/mogen/mogen.h"' "core -> learn include"
   plant core/runtime/bad.cpp '#include "core/scene/scene.h"' "core/runtime -> scene include"
+  plant core/secondary/bad.cpp '#include "core/io/gltf/gltf_export.h"' "core/secondary -> io include"
   plant core/blend/bad.cpp '#include "core/direct/solver.h"' "core/blend -> direct solver include"
   plant evolve/bad.cpp '#include <emmintrin.h>' "intrinsics outside core/runtime/simd.h"
   # The session layer sits below ui/.
