@@ -206,14 +206,16 @@ void BM_KinevoEvolveGrid(benchmark::State& state) {
 // generator steps at 30 Hz on the UI thread, Predict(30) for the ghosts on a
 // background job). median_ms / p95_ms are over the frames after the
 // script's `sleep 0.5` mark.
-void BM_KinevoMogenSupervise(benchmark::State& state) {
+// Runs the editor on the demo with bench/SCRIPT and reports the frames after
+// the script's `sleep 0.5` mark (the last frame over 400 ms).
+void ReportFramesAfterMark(benchmark::State& state, const char* script_file, const char* what) {
   unsetenv("KINEVO_PRESENT");
-  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/mogen_supervise.script";
-  std::vector<float> supervise;
+  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/" + script_file;
+  std::vector<float> after;
   for (auto _ : state) {
     const auto run = EditorFrameTimes(
         state, {DemoProject(), "--size", "1280x720", "--script", script, "--frames", "1000000"},
-        "the MoGen script");
+        what);
     if (!run) return;
     const std::vector<float>& ms = *run;
     size_t mark = ms.size();
@@ -224,9 +226,13 @@ void BM_KinevoMogenSupervise(benchmark::State& state) {
       state.SkipWithError("expected the script's 0.5 s mark in the frame times");
       return;
     }
-    supervise.assign(ms.begin() + static_cast<long>(mark) + 1, ms.end());
+    after.assign(ms.begin() + static_cast<long>(mark) + 1, ms.end());
   }
-  Report(state, supervise);
+  Report(state, after);
+}
+
+void BM_KinevoMogenSupervise(benchmark::State& state) {
+  ReportFramesAfterMark(state, "mogen_supervise.script", "the MoGen script");
 }
 
 // A crowd of 1,000 agents walking in the layout: bench/crowd_frames.script
@@ -234,26 +240,7 @@ void BM_KinevoMogenSupervise(benchmark::State& state) {
 // and drawn instanced every frame). median_ms / p95_ms are over the frames
 // after the script's `sleep 0.5` mark.
 void BM_KinevoCrowd(benchmark::State& state) {
-  unsetenv("KINEVO_PRESENT");
-  const std::string script = std::string(KINEVO_SOURCE_DIR) + "/bench/crowd_frames.script";
-  std::vector<float> crowd;
-  for (auto _ : state) {
-    const auto run = EditorFrameTimes(
-        state, {DemoProject(), "--size", "1280x720", "--script", script, "--frames", "1000000"},
-        "the crowd script");
-    if (!run) return;
-    const std::vector<float>& ms = *run;
-    size_t mark = ms.size();
-    for (size_t i = 0; i < ms.size(); ++i) {
-      if (ms[i] > 400.0f) mark = i;
-    }
-    if (mark == ms.size()) {
-      state.SkipWithError("expected the script's 0.5 s mark in the frame times");
-      return;
-    }
-    crowd.assign(ms.begin() + static_cast<long>(mark) + 1, ms.end());
-  }
-  Report(state, crowd);
+  ReportFramesAfterMark(state, "crowd_frames.script", "the crowd script");
 }
 
 void BM_ImGuiExampleGlfwVulkan(benchmark::State& state) {

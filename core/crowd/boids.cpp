@@ -305,8 +305,8 @@ float Flock::NearestOnPath(glm::vec2 p, float s) const {
   int k = static_cast<int>(std::upper_bound(cum.begin(), cum.end(), s) - cum.begin()) - 1;
   k = std::clamp(k, 0, last);
   float best_s = s, best_d2 = 1e30f;
-  for (int seg = k; seg >= 0 && cum[static_cast<size_t>(seg) + 1] >= s - 1.0f; --seg) {
-    // (walk back while the segment ends within a metre behind s)
+  // The point of segment `seg` nearest p, kept when it is the nearest yet.
+  auto consider = [&](int seg) {
     const glm::vec2 a = pts[static_cast<size_t>(seg)], b = pts[static_cast<size_t>(seg) + 1];
     const glm::vec2 ab = b - a;
     const float len2 = std::max(glm::dot(ab, ab), 1e-12f);
@@ -317,19 +317,12 @@ float Flock::NearestOnPath(glm::vec2 p, float s) const {
       best_s = cum[static_cast<size_t>(seg)] +
                t * (cum[static_cast<size_t>(seg) + 1] - cum[static_cast<size_t>(seg)]);
     }
-  }
-  for (int seg = k + 1; seg <= last && cum[static_cast<size_t>(seg)] <= s + 3.0f; ++seg) {
-    const glm::vec2 a = pts[static_cast<size_t>(seg)], b = pts[static_cast<size_t>(seg) + 1];
-    const glm::vec2 ab = b - a;
-    const float len2 = std::max(glm::dot(ab, ab), 1e-12f);
-    const float t = std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
-    const glm::vec2 d = a + ab * t - p;
-    if (const float d2 = glm::dot(d, d); d2 < best_d2) {
-      best_d2 = d2;
-      best_s = cum[static_cast<size_t>(seg)] +
-               t * (cum[static_cast<size_t>(seg) + 1] - cum[static_cast<size_t>(seg)]);
-    }
-  }
+  };
+  // Walk back while the segment ends within a metre behind s, then ahead
+  // while it starts within three metres.
+  for (int seg = k; seg >= 0 && cum[static_cast<size_t>(seg) + 1] >= s - 1.0f; --seg) consider(seg);
+  for (int seg = k + 1; seg <= last && cum[static_cast<size_t>(seg)] <= s + 3.0f; ++seg)
+    consider(seg);
   return best_s;
 }
 

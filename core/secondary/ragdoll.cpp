@@ -18,14 +18,7 @@ namespace kinevo::core::secondary {
 namespace {
 
 std::string Num(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-std::string Range(const char* what, float v, float lo, float hi) {
-  if (std::isfinite(v) && v >= lo && v <= hi) return "";
-  return std::string(what) + " " + Num(v) + " is outside [" + Num(lo) + ", " + Num(hi) + "]";
+  return SettingNumber(v);
 }
 
 // The body as particles at the joints, and the pose fit back from them.
@@ -142,12 +135,12 @@ class Body {
 
 std::string RagdollProblem(const RagdollSettings& s) {
   std::string p;
-  if (!(p = Range("duration", s.duration, 0.1f, 30.0f)).empty()) return p;
-  if (!(p = Range("radius", s.radius, 0.0f, 1.0f)).empty()) return p;
-  if (!(p = Range("friction", s.friction, 0.0f, 1.0f)).empty()) return p;
-  if (!(p = Range("gravity", s.gravity, 0.0f, 100.0f)).empty()) return p;
-  if (!(p = Range("drag", s.drag, 0.0f, 100.0f)).empty()) return p;
-  if (!(p = Range("ground", s.ground, -100.0f, 100.0f)).empty()) return p;
+  if (!(p = RangeProblem("duration", s.duration, 0.1f, 30.0f)).empty()) return p;
+  if (!(p = RangeProblem("radius", s.radius, 0.0f, 1.0f)).empty()) return p;
+  if (!(p = RangeProblem("friction", s.friction, 0.0f, 1.0f)).empty()) return p;
+  if (!(p = RangeProblem("gravity", s.gravity, 0.0f, 100.0f)).empty()) return p;
+  if (!(p = RangeProblem("drag", s.drag, 0.0f, 100.0f)).empty()) return p;
+  if (!(p = RangeProblem("ground", s.ground, -100.0f, 100.0f)).empty()) return p;
   if (s.iterations < 1 || s.iterations > 32)
     return "iterations " + std::to_string(s.iterations) + " is outside [1, 32]";
   return "";

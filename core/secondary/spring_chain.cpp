@@ -15,14 +15,7 @@ namespace kinevo::core::secondary {
 namespace {
 
 std::string Num(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-std::string RangeProblem(const char* what, float v, float lo, float hi) {
-  if (std::isfinite(v) && v >= lo && v <= hi) return "";
-  return std::string(what) + " " + Num(v) + " is outside [" + Num(lo) + ", " + Num(hi) + "]";
+  return SettingNumber(v);
 }
 
 glm::vec3 Position(const glm::mat4& m) {
@@ -38,6 +31,18 @@ glm::mat4 ToMatrix(const Transform& t) {
 }
 
 }  // namespace
+
+std::string SettingNumber(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string RangeProblem(const char* what, float v, float lo, float hi) {
+  if (std::isfinite(v) && v >= lo && v <= hi) return "";
+  return std::string(what) + " " + SettingNumber(v) + " is outside [" + SettingNumber(lo) + ", " +
+         SettingNumber(hi) + "]";
+}
 
 std::string ChainProblem(const SpringChain& chain) {
   std::string p;

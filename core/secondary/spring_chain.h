@@ -75,6 +75,12 @@ struct SpringChain {
 // path prefix: "stiffness 1e6 is outside [0, 10000]", "stiffness / mass ...".
 std::string ChainProblem(const SpringChain& chain);
 
+// The words the settings checks of the chains and the ragdoll use: a number
+// as "%g" prints it, and "WHAT V is outside [LO, HI]" for a value that is not
+// finite or not within [lo, hi] ("" when it is).
+std::string SettingNumber(float v);
+std::string RangeProblem(const char* what, float v, float lo, float hi);
+
 // A chain resolved against its skeleton: joint indices, link lengths,
 // rotation DOFs. Made only by ResolveChain, which checks the joints exist,
 // each is the child of the one before, every link has a length > 1 mm and
