@@ -106,8 +106,8 @@ Status ReadTable(const JsonCursor& c, ModeTable* table) {
       for (const auto& [mode_name, v] : hold.value().items()) {
         auto mode = ParseMode(mode_name);
         if (!mode) return hold.ErrorAt(mode_name, "unknown motion mode");
-        KINEVO_TRY(
-            hold.OptionalNumber(mode_name, 0.0, 60.0, &table->hold[static_cast<int>(*mode)]));
+        KINEVO_TRY(hold.OptionalNumber(mode_name, 0.0, ModeTable::kMaxHold,
+                                       &table->hold[static_cast<int>(*mode)]));
       }
       continue;
     }
@@ -125,6 +125,8 @@ Status ReadTable(const JsonCursor& c, ModeTable* table) {
       if (!to_name.ok()) return to_name.status();
       auto to = ParseMode(*to_name);
       if (!to) return row.ErrorAt(input_name, "unknown motion mode \"" + *to_name + "\"");
+      if (const char* why = ModeTable::Refusal(*from, *input, *to))
+        return row.ErrorAt(input_name, std::string("\"") + *to_name + "\" refused: " + why);
       table->next[static_cast<int>(*from)][static_cast<int>(*input)] = *to;
     }
   }

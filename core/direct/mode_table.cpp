@@ -31,6 +31,27 @@ std::optional<Input> ParseInput(std::string_view name) {
   return std::nullopt;
 }
 
+const char* ModeTable::Refusal(Mode q, Input s, Mode to) {
+  (void)q;
+  if (to == Mode::kHandshake && s != Input::kPartner)
+    return "a handshake needs the partner at the meeting point: only the 'partner' input can "
+           "lead to it";
+  if ((to == Mode::kWait || to == Mode::kHandshake) && (s == Input::kClear || s == Input::kFast))
+    return "standing when nothing is in the way never ends: the input would not change while the "
+           "character stands";
+  return nullptr;
+}
+
+const char* ModeTable::RefuseHold(float seconds) {
+  if (!(seconds >= 0.0f && seconds <= kMaxHold)) return "a hold time is 0 to 60 seconds";
+  return nullptr;
+}
+
+bool ModeTable::Overridden(Mode q, Input s) const {
+  static const ModeTable def = Default();
+  return Next(q, s) != def.Next(q, s);
+}
+
 ModeTable ModeTable::Default() {
   ModeTable t;
   for (int q = 0; q < kModeCount; ++q) {

@@ -51,6 +51,19 @@ struct ModeTable {
   // turns into a skip.
   static ModeTable Default();
 
+  // Why δ(q, s) = `to` is refused, or nullptr when it is allowed. The
+  // refused entries are those that would stop a character for ever or make
+  // a mode the solver cannot pose: a handshake needs a partner there (only
+  // on `partner`), and waiting or shaking hands when nothing is in the way
+  // (`clear`, `fast`) never ends, since the input would not change while
+  // the character stands.
+  static const char* Refusal(Mode q, Input s, Mode to);
+  // The same for a hold time (seconds): [0, kMaxHold].
+  static const char* RefuseHold(float seconds);
+  static constexpr float kMaxHold = 60.0f;
+  // Entries that differ from Default() (what the editor highlights).
+  bool Overridden(Mode q, Input s) const;
+
   Mode Next(Mode q, Input s) const { return next[static_cast<int>(q)][static_cast<int>(s)]; }
   bool operator==(const ModeTable&) const = default;
 };

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -312,6 +313,93 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
   return out;
 }
 
+// ---- 3b. the per-character cache key (SolveCache) -------------------------------
+template <typename T>
+void AppendBytes(std::string* key, const T* data, size_t count) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  key->append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+template <typename T>
+void AppendValue(std::string* key, const T& v) {
+  AppendBytes(key, &v, 1);
+}
+
+// Everything Fit and PlantFeet read for character `index`, as bytes: equal
+// keys give byte-identical clips. States are written field by field (no
+// padding bytes in the key).
+std::string FitKey(const Actor& a, int index, const Plan& plan, const DirectScene& scene) {
+  std::string key;
+  const DirectedCharacter& c = scene.characters[index];
+  key += scene.clip_prefix + c.character;
+  key.push_back('\0');
+  AppendValue(&key, plan.frame_rate);
+  AppendValue(&key, plan.frame_count);
+  // The actor: gait cycle, node, rest pose, the biped's joints and skeleton.
+  const GaitCycle& g = a.cycle;
+  AppendValue(&key, g.period);
+  AppendValue(&key, g.advance);
+  AppendValue(&key, g.heading);
+  AppendValue(&key, g.frames);
+  AppendValue(&key, g.dof_count);
+  AppendValue(&key, g.stand_phase);
+  AppendBytes(&key, g.pose.data(), g.pose.size());
+  AppendBytes(&key, g.travel.data(), g.travel.size());
+  for (const auto& p : g.planted) key.push_back(char(p[0] | (p[1] << 1)));
+  AppendValue(&key, a.node);
+  AppendBytes(&key, a.rest.data(), a.rest.size());
+  AppendValue(&key, a.joints.root);
+  AppendValue(&key, a.joints.root_translation);
+  AppendValue(&key, a.joints.legs);
+  AppendValue(&key, a.joints.right_arm);
+  AppendValue(&key, a.joints.spine_pitch);
+  AppendValue(&key, a.joints.neck_pitch);
+  AppendValue(&key, a.joints.height);
+  AppendValue(&key, a.joints.hip_height);
+  const Skeleton& sk = *a.skeleton;
+  AppendValue(&key, sk.JointCount());
+  AppendValue(&key, sk.DofCount());
+  for (int j = 0; j < sk.JointCount(); ++j) {
+    const Joint& jt = sk.joint(j);
+    AppendValue(&key, jt.parent);
+    AppendValue(&key, jt.rest_translation);
+    AppendValue(&key, jt.rest_rotation);
+    AppendValue(&key, jt.order);
+    AppendValue(&key, jt.rotation_dof);
+    AppendValue(&key, jt.translation_dof);
+  }
+  for (int d = 0; d < sk.DofCount(); ++d) {
+    key += sk.dof(d).name;
+    key.push_back('\0');
+  }
+  // The path and the planned states.
+  for (const PathPoint& p : c.path) {
+    AppendValue(&key, p.xz);
+    AppendValue(&key, p.time);
+  }
+  for (const AgentState& st : plan.states[index]) {
+    AppendValue(&key, st.s);
+    AppendValue(&key, st.lateral);
+    AppendValue(&key, st.speed);
+    AppendValue(&key, st.mode);
+    AppendValue(&key, st.partner);
+    // A handshake reaches for the partner's planned root.
+    if (st.partner >= 0) {
+      const int f = static_cast<int>(&st - plan.states[index].data());
+      AppendValue(&key, plan.Root(st.partner, plan.states[st.partner][f]));
+    }
+  }
+  // The props (span heights, duck depths).
+  for (const DirectProp& p : scene.props) {
+    AppendValue(&key, p.kind);
+    AppendValue(&key, p.xz);
+    AppendValue(&key, p.yaw);
+    AppendValue(&key, p.width);
+    AppendValue(&key, p.depth);
+    AppendValue(&key, p.height);
+  }
+  return key;
+}
+
 // ---- 4. planting the feet ---------------------------------------------------
 struct SlideStats {
   float max = 0.0f, sum = 0.0f;
@@ -371,11 +459,33 @@ std::string Millimetres(float m) {
   return b;
 }
 
+// The report's per-character lines that come from the plan (the foot slide
+// comes from the fit).
+CharacterReport ReportFor(const DirectScene& scene, const Plan& pl, int i,
+                          const std::string& clip) {
+  CharacterReport cr;
+  cr.character = scene.characters[i].character;
+  cr.clip = clip;
+  cr.path_length = pl.paths[i].Length();
+  cr.arrival = pl.arrival[i];
+  for (const Run& r : Runs(pl.states[i])) {
+    ModeSpan m;
+    m.mode = r.mode;
+    m.t0 = r.first / pl.frame_rate;
+    m.t1 = r.last / pl.frame_rate;
+    m.s0 = pl.states[i][r.first].s;
+    m.s1 = pl.states[i][r.last].s;
+    cr.modes.push_back(m);
+  }
+  return cr;
+}
+
 }  // namespace
 
 // ---- 5. solve, check, report ------------------------------------------------
 Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scene,
-                                 const SolveOptions& options, std::string_view source) {
+                                 const SolveOptions& options, std::string_view source,
+                                 SolveCache* cache) {
   const int n = static_cast<int>(scene.characters.size());
   std::vector<Actor> actors;
   for (const DirectedCharacter& c : scene.characters) {
@@ -416,8 +526,31 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
   rep.frames = frames;
   rep.collisions = pl.collisions;
   rep.resources = pl.resources;
+  SolveCache next_cache;
   for (int i = 0; i < n; ++i) {
     const Actor& a = actors[i];
+    const std::string& name = scene.characters[i].character;
+    std::string key;
+    if (cache != nullptr) {
+      key = FitKey(a, i, pl, scene);
+      auto hit = cache->entries.find(name);
+      if (hit != cache->entries.end() && hit->second.key == key) {
+        const SolveCache::Entry& e = hit->second;
+        result.clips.push_back(e.clip);
+        result.bodies[i] = e.bodies;
+        result.shapes.push_back(a.shape);
+        CharacterReport cr = ReportFor(scene, pl, i, result.clips.back().name);
+        cr.foot_slide_max = e.slide_max;
+        cr.foot_slide_mean = e.stance_frames > 0 ? e.slide_sum / e.stance_frames : 0.0f;
+        cr.stance_frames = e.stance_frames;
+        cr.ik_unreached = e.ik_unreached;
+        rep.characters.push_back(std::move(cr));
+        next_cache.entries[name] = e;
+        ++result.reused;
+        continue;
+      }
+    }
+    ++result.fitted;
     Fitted fit = Fit(a, i, pl, scene);
     SlideStats slide;
     PlantFeet(a, pl.frame_rate, &fit, &slide);
@@ -445,26 +578,24 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
               &scratch, &result.bodies[i][f]);
     result.shapes.push_back(a.shape);
 
-    CharacterReport cr;
-    cr.character = scene.characters[i].character;
-    cr.clip = result.clips.back().name;
-    cr.path_length = pl.paths[i].Length();
-    cr.arrival = pl.arrival[i];
-    for (const Run& r : Runs(pl.states[i])) {
-      ModeSpan m;
-      m.mode = r.mode;
-      m.t0 = r.first / pl.frame_rate;
-      m.t1 = r.last / pl.frame_rate;
-      m.s0 = pl.states[i][r.first].s;
-      m.s1 = pl.states[i][r.last].s;
-      cr.modes.push_back(m);
-    }
+    CharacterReport cr = ReportFor(scene, pl, i, result.clips.back().name);
     cr.foot_slide_max = slide.max;
     cr.foot_slide_mean = slide.frames > 0 ? slide.sum / slide.frames : 0.0f;
     cr.stance_frames = slide.frames;
     cr.ik_unreached = slide.unreached;
     rep.characters.push_back(std::move(cr));
+    if (cache != nullptr) {
+      SolveCache::Entry& e = next_cache.entries[name];
+      e.key = std::move(key);
+      e.clip = result.clips.back();
+      e.bodies = result.bodies[i];
+      e.slide_max = slide.max;
+      e.slide_sum = slide.sum;
+      e.stance_frames = slide.frames;
+      e.ik_unreached = slide.unreached;
+    }
   }
+  if (cache != nullptr) *cache = std::move(next_cache);
 
   // Interpenetration on the final poses, frame by frame.
   rep.min_gap = std::numeric_limits<float>::infinity();
@@ -499,14 +630,14 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
 }
 
 Expected<SolveResult> SolveProject(const Project& project, const SolveOptions& options,
-                                   std::string_view source) {
+                                   std::string_view source, SolveCache* cache) {
   auto it = project.extensions.find(kExtensionName);
   if (it == project.extensions.end())
     return Status::Error(std::string(source) +
                          ": nothing is directed (the project has no \"direct\" extension)");
   auto scene = ReadDirectScene(it->second, std::string(source) + " /extensions/direct");
   if (!scene.ok()) return scene.status();
-  return SolveScene(project, *scene, options, source);
+  return SolveScene(project, *scene, options, source, cache);
 }
 
 std::string SolveReport::Text(const DirectScene& scene) const {

@@ -7,6 +7,7 @@
 // step by SolveCommand.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,22 +71,59 @@ struct SolveReport {
 struct SolveResult {
   std::vector<Clip> clips;  // one per directed character, in scene order
   SolveReport report;
+  // How many characters this solve fitted (cycle extension, overlays, feet)
+  // and how many it took unchanged from a SolveCache; fitted + reused = the
+  // directed characters.
+  int fitted = 0;
+  int reused = 0;
   Plan plan;
   // World joint positions per character per frame (for tests and overlays).
   std::vector<std::vector<BodyPose>> bodies;
   std::vector<BodyShape> shapes;
 };
 
+// What the last solve fitted per character, so that solving again after an
+// edit fits only the characters whose inputs changed ("changing a path or a
+// prop and solving again updates only what changed", issue 15).
+//
+// The collaboration layer (PlanScene) couples every character: a moved path
+// can change anyone's avoidance, resource queue or handshake, so the plan is
+// always made whole (it is the cheap part). What is cached is the
+// per-character fit that follows it: cycle extension, mode overlays, foot
+// IK. An entry's key is the bytes of everything that fit reads: the
+// character's gait cycle, skeleton, node and rest pose, its path, its
+// planned states frame by frame, its handshake partner's planned roots, the
+// props, the frame rate and the output clip's name. A character that
+// collided with a changed one has changed planned states, so it is fitted
+// again; everyone else's clip is taken from the cache byte for byte. The
+// result equals a solve without a cache exactly (the fit is deterministic).
+// A new input of the per-character fit must be added to the key
+// (solver.cpp, FitKey).
+struct SolveCache {
+  struct Entry {
+    std::string key;
+    Clip clip;
+    std::vector<BodyPose> bodies;
+    float slide_max = 0.0f, slide_sum = 0.0f;
+    int stance_frames = 0, ik_unreached = 0;
+  };
+  std::map<std::string, Entry> entries;  // by character name
+};
+
 // Fails, naming `source` (the project file) and the character, when a
 // directed character or its clip is missing, the clip is no walkable gait,
-// or the character's node is rotated or scaled.
+// or the character's node is rotated or scaled. With a cache, characters
+// whose fit inputs equal their entry's are not fitted again (see
+// SolveCache) and the cache is updated to this solve (characters no longer
+// directed leave it); on failure the cache is left as it was.
 Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scene,
                                  const SolveOptions& options = {},
-                                 std::string_view source = "project");
+                                 std::string_view source = "project", SolveCache* cache = nullptr);
 // Reads Project::extensions["direct"] (errors name `source` and the JSON
 // path) and solves it.
 Expected<SolveResult> SolveProject(const Project& project, const SolveOptions& options = {},
-                                   std::string_view source = "project");
+                                   std::string_view source = "project",
+                                   SolveCache* cache = nullptr);
 
 // One undo step: every output clip replaces the project's clip of that name
 // (or is added), and each character's timeline track (added if absent) plays

@@ -63,6 +63,15 @@ TEST(ReadDirectScene, RefusesBadDocumentsNamingThePath) {
               "f.kinevo /extensions/direct /table/walk/barrier: unknown motion mode \"fly\"");
   ExpectError(kTwo + R"(,"table":{"walk":{"wall":"span"}}})",
               "f.kinevo /extensions/direct /table/walk/wall: unknown input");
+  ExpectError(kTwo + R"(,"table":{"walk":{"meet":"handshake"}}})",
+              "f.kinevo /extensions/direct /table/walk/meet: \"handshake\" refused: a handshake "
+              "needs the partner at the meeting point: only the 'partner' input can lead to it");
+  ExpectError(kTwo + R"(,"table":{"run":{"clear":"wait"}}})",
+              "f.kinevo /extensions/direct /table/run/clear: \"wait\" refused: standing when "
+              "nothing is in the way never ends: the input would not change while the character "
+              "stands");
+  ExpectError(kTwo + R"(,"table":{"hold":{"skip":61}}})",
+              "f.kinevo /extensions/direct /table/hold/skip: expected a number in [0, 60], got 61");
 }
 
 TEST(ReadDirectScene, ReadsDefaultsAndRoundTripsExactly) {

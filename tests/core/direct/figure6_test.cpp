@@ -102,6 +102,52 @@ TEST_F(Figure6, SolveIsOneUndoStepThatAddsAClipPerCharacter) {
   EXPECT_TRUE(p == *project_);
 }
 
+// Issue 15's "changing a path and solving again updates only what changed":
+// with a SolveCache, moving dan's last point (after the handshake, away from
+// everyone) fits dan again and takes the other three from the cache, byte
+// for byte; the result equals a solve without a cache.
+TEST_F(Figure6, SolvingAgainFitsOnlyTheCharactersWhoseInputsChanged) {
+  SolveCache cache;
+  auto first = SolveProject(*project_, {}, "figure6.kinevo", &cache);
+  ASSERT_TRUE(first.ok()) << first.message();
+  EXPECT_EQ(first->fitted, 4);
+  EXPECT_EQ(first->reused, 0);
+  EXPECT_EQ(first->clips, solved_->clips);  // a cache changes nothing of a first solve
+  EXPECT_EQ(cache.entries.size(), 4u);
+
+  auto same = SolveProject(*project_, {}, "figure6.kinevo", &cache);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->fitted, 0);
+  EXPECT_EQ(same->reused, 4);
+  EXPECT_EQ(same->clips, solved_->clips);
+
+  Project moved = *project_;
+  auto scene = ReadDirectScene(moved.extensions.at(kExtensionName), "figure6");
+  ASSERT_TRUE(scene.ok());
+  const int dan = scene->FindCharacter("dan");
+  ASSERT_EQ(dan, 3);
+  scene->characters[dan].path.back().xz = {1.5f, -8.0f};
+  moved.extensions[kExtensionName] = WriteDirectScene(*scene);
+  auto again = SolveProject(moved, {}, "figure6.kinevo", &cache);
+  ASSERT_TRUE(again.ok()) << again.message();
+  EXPECT_EQ(again->fitted, 1);
+  EXPECT_EQ(again->reused, 3);
+  for (int i : {0, 1, 2}) EXPECT_TRUE(again->clips[i] == solved_->clips[i]) << i;
+  EXPECT_FALSE(again->clips[dan] == solved_->clips[dan]);
+  auto full = SolveProject(moved, {}, "figure6.kinevo");
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ(full->fitted, 4);
+  EXPECT_EQ(again->clips, full->clips);
+  EXPECT_EQ(again->report.Text(*scene), full->report.Text(*scene));
+
+  // A moved prop is read by every fit (span heights, duck depths).
+  scene->props[1].height = 0.3f;
+  moved.extensions[kExtensionName] = WriteDirectScene(*scene);
+  auto prop = SolveProject(moved, {}, "figure6.kinevo", &cache);
+  ASSERT_TRUE(prop.ok());
+  EXPECT_EQ(prop->fitted, 4);
+}
+
 TEST_F(Figure6, AMissingCharacterIsRefusedByName) {
   Project p = *project_;
   p.scene.characters[1].name = "bob";

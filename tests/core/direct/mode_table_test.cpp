@@ -50,5 +50,38 @@ TEST(ModeTable, DefaultRowsOutsideWalk) {
   EXPECT_EQ(walk_entries, 7);  // clear -> walk from every mode but handshake (-> skip)
 }
 
+TEST(ModeTable, RefusesEntriesThatStopACharacterForEver) {
+  // Every default entry is allowed (the editor's Reset gives a valid table).
+  const ModeTable t = ModeTable::Default();
+  for (int q = 0; q < kModeCount; ++q)
+    for (int s = 0; s < kInputCount; ++s)
+      EXPECT_EQ(ModeTable::Refusal(Mode(q), Input(s), t.Next(Mode(q), Input(s))), nullptr)
+          << q << " " << s;
+  // A handshake only with a partner there; never standing on clear or fast.
+  int refused = 0;
+  for (int q = 0; q < kModeCount; ++q)
+    for (int s = 0; s < kInputCount; ++s)
+      for (int to = 0; to < kModeCount; ++to)
+        refused += ModeTable::Refusal(Mode(q), Input(s), Mode(to)) != nullptr;
+  // Per row: handshake on the 8 inputs but partner, wait on clear and fast.
+  EXPECT_EQ(refused, kModeCount * (8 + 2));
+  EXPECT_NE(ModeTable::Refusal(Mode::kWalk, Input::kBarrier, Mode::kHandshake), nullptr);
+  EXPECT_EQ(ModeTable::Refusal(Mode::kWalk, Input::kBarrier, Mode::kWait), nullptr);
+  EXPECT_NE(ModeTable::RefuseHold(-0.1f), nullptr);
+  EXPECT_NE(ModeTable::RefuseHold(60.5f), nullptr);
+  EXPECT_EQ(ModeTable::RefuseHold(2.0f), nullptr);
+}
+
+TEST(ModeTable, OverriddenMarksOnlyChangedEntries) {
+  ModeTable t = ModeTable::Default();
+  t.next[int(Mode::kWalk)][int(Input::kBarrier)] = Mode::kWait;
+  int overridden = 0;
+  for (int q = 0; q < kModeCount; ++q)
+    for (int s = 0; s < kInputCount; ++s) overridden += t.Overridden(Mode(q), Input(s));
+  EXPECT_EQ(overridden, 1);
+  EXPECT_TRUE(t.Overridden(Mode::kWalk, Input::kBarrier));
+  EXPECT_FALSE(t.Overridden(Mode::kRun, Input::kBarrier));
+}
+
 }  // namespace
 }  // namespace kinevo::core::direct
