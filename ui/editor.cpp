@@ -82,6 +82,7 @@ struct Editor::Impl {
     if (!evolve && view_options_.Draw(state_)) menu_bar_.ViewOptionsChanged(state_);
     pad_.Draw(state_, dt);        // a window over the viewport (Window > Draw-ahead pad...)
     direct_.Draw(state_);         // a window over the viewport (Window > Direct...)
+    AddDirectOverlays(state_);    // paths and strips on the ground, depth-tested
     secondary_.Draw(state_);      // a window over the viewport (Window > Secondary Motion...)
     rules_.Draw(state_);          // a window over the viewport (Window > Rules...)
     crowd_.Draw(state_, dt);      // plays the crowd; a window over the viewport (Window > Crowd...)
@@ -256,8 +257,7 @@ bool Editor::Busy() const {
   // The Evolve grid's candidates play all the time; a MoGen run steps on
   // its own clock.
   // A playing crowd steps on its own clock too.
-  return impl_->state_.playing || ImGui::IsAnyMouseDown() ||
-         impl_->state_.crowd().playing() ||
+  return impl_->state_.playing || ImGui::IsAnyMouseDown() || impl_->state_.crowd().playing() ||
          impl_->state_.workspace == Workspace::kEvolve ||
          impl_->state_.mogen().mode() != MogenMode::kIdle ||
          // A stick makes no window events: poll while it drives.

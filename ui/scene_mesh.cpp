@@ -224,6 +224,37 @@ void AppendOverlays(const core::Project& project, const ViewportOverlays& overla
       }
     }
   }
+  for (const GroundStroke& st : overlays.ground) {
+    const size_t n = std::min(st.points.size(), st.colors.size());
+    if (n < 2) continue;
+    const float half = 0.5f * st.width;
+    for (size_t i = 0; i + (st.closed ? 0 : 1) < n; ++i) {
+      const glm::vec3 a = st.points[i], b = st.points[(i + 1) % n];
+      glm::vec2 d(b.x - a.x, b.z - a.z);
+      const float len = glm::length(d);
+      if (len < 1e-6f) continue;
+      // Each segment a quad, grown by half the width at both ends so
+      // neighbours overlap at the joints (no gaps at a corner).
+      d /= len;
+      const glm::vec3 along = glm::vec3(d.x, 0.0f, d.y) * half;
+      const glm::vec3 side = glm::vec3(-d.y, 0.0f, d.x) * half;
+      const glm::vec3 p0 = a - along, p1 = b + along;
+      const uint32_t base = static_cast<uint32_t>(g.triangles.size());
+      const glm::vec4 ca = st.colors[i], cb = st.colors[(i + 1) % n];
+      g.triangles.push_back({p0 - side, glm::vec3(0.0f), ca});
+      g.triangles.push_back({p0 + side, glm::vec3(0.0f), ca});
+      g.triangles.push_back({p1 + side, glm::vec3(0.0f), cb});
+      g.triangles.push_back({p1 - side, glm::vec3(0.0f), cb});
+      // Counter-clockwise seen from above (+Y): the face points up.
+      const glm::vec3 up = glm::cross(g.triangles[base + 1].position - g.triangles[base].position,
+                                      g.triangles[base + 2].position - g.triangles[base].position);
+      if (up.y >= 0.0f) {
+        for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) g.indices.push_back(base + k);
+      } else {
+        for (uint32_t k : {0u, 2u, 1u, 0u, 3u, 2u}) g.indices.push_back(base + k);
+      }
+    }
+  }
   for (const MotionPath& path : overlays.paths) {
     const size_t n = std::min(path.points.size(), path.colors.size());
     for (size_t i = 1; i < n; ++i)

@@ -85,15 +85,27 @@ struct MotionPath {
   float dot_radius = 0.014f;
 };
 
+// A line on the ground drawn as a flat ribbon `width` metres wide in the
+// scene's depth-tested triangles (unlit), so what stands on it hides it: the
+// Direct tool's paths, mode strips and circles.
+struct GroundStroke {
+  std::vector<glm::vec3> points;  // y = the lift over the ground
+  std::vector<glm::vec4> colors;  // as many as points
+  float width = 0.03f;            // metres
+  bool closed = false;
+};
+
 // What the viewport draws over the scene this frame. The producers (View >
 // Onion skin, motion paths, the MoGen mode) fill it after the poses are
 // evaluated; the editor clears it at the start of every frame.
 struct ViewportOverlays {
   std::vector<Ghost> ghosts;
   std::vector<MotionPath> paths;
+  std::vector<GroundStroke> ground;
   void Clear() {
     ghosts.clear();
     paths.clear();
+    ground.clear();
   }
 };
 
@@ -107,6 +119,7 @@ void BuildSceneGeometry(const core::Project& project, std::span<const std::vecto
 
 // Appends the overlays' ghosts (limbs and joints in the ghost's colour) and
 // motion paths (lines, ticks, dots) to geometry built by BuildSceneGeometry.
+// Ground strokes become ribbons facing up (culled from below the ground).
 // Ghosts are drawn thinner than the body, and faint ones (alpha < 0.35)
 // without joint spheres, so a stack of them reads as strokes, not a crowd.
 void AppendOverlays(const core::Project& project, const ViewportOverlays& overlays,

@@ -157,6 +157,13 @@ bool DirectTool::DeleteSelected(EditorState& s) {
     selected = {};
     return Commit(s, *scene, "delete " + name);
   }
+  if (selected.kind == DirectPick::Kind::kHandshake && selected.index >= 0 &&
+      selected.index < static_cast<int>(scene->collaborations.size())) {
+    const cd::Collaboration h = scene->collaborations[static_cast<size_t>(selected.index)];
+    scene->collaborations.erase(scene->collaborations.begin() + selected.index);
+    selected = {};
+    return Commit(s, *scene, "delete the handshake of " + h.a + " and " + h.b);
+  }
   return false;
 }
 
@@ -250,6 +257,65 @@ bool DirectTool::SetPropSize(EditorState& s, int prop, float width, float depth,
   return Commit(s, *scene, "size of " + p.name);
 }
 
+bool DirectTool::SetTableEntry(EditorState& s, cd::Mode from, cd::Input input, cd::Mode to) {
+  auto scene = Shown(s);
+  if (!scene || scene->characters.empty()) return false;
+  const std::string what = std::string("when ") + cd::ModeName(from) + " sees " +
+                           cd::InputName(input) + ", " + cd::ModeName(to);
+  if (const char* why = cd::ModeTable::Refusal(from, input, to)) {
+    s.LogError("Direct: " + what + " refused: " + why);
+    return false;
+  }
+  scene->table.next[static_cast<int>(from)][static_cast<int>(input)] = to;
+  return Commit(s, *scene, "mode table: " + what);
+}
+
+bool DirectTool::SetHold(EditorState& s, cd::Mode mode, float seconds) {
+  auto scene = Shown(s);
+  if (!scene || scene->characters.empty()) return false;
+  char what[96];
+  std::snprintf(what, sizeof(what), "hold %s %.2f s", cd::ModeName(mode), seconds);
+  if (const char* why = cd::ModeTable::RefuseHold(seconds)) {
+    s.LogError(std::string("Direct: ") + what + " refused: " + why);
+    return false;
+  }
+  scene->table.hold[static_cast<int>(mode)] = seconds;
+  return Commit(s, *scene, std::string("mode table: ") + what);
+}
+
+bool DirectTool::ResetTable(EditorState& s) {
+  auto scene = Shown(s);
+  if (!scene || scene->characters.empty()) return false;
+  scene->table = cd::ModeTable::Default();
+  return Commit(s, *scene, "mode table: reset to the paper's figure 2");
+}
+
+bool DirectTool::AddHandshake(EditorState& s, glm::vec2 xz) {
+  auto scene = Shown(s);
+  if (!scene) return false;
+  if (scene->FindCharacter(handshake_a) < 0 || scene->FindCharacter(handshake_b) < 0 ||
+      handshake_a == handshake_b) {
+    s.LogError(
+        "Direct: a handshake needs two different directed characters; pick them in the "
+        "Direct window");
+    return false;
+  }
+  cd::Collaboration h;
+  h.a = handshake_a;
+  h.b = handshake_b;
+  h.xz = xz;
+  scene->collaborations.push_back(h);
+  selected = {DirectPick::Kind::kHandshake, -1, static_cast<int>(scene->collaborations.size()) - 1};
+  return Commit(s, *scene, h.a + " shakes hands with " + h.b + " at " + Metres(xz));
+}
+
+bool DirectTool::SetHandshake(EditorState& s, int index, const cd::Collaboration& h) {
+  auto scene = Shown(s);
+  if (!scene || index < 0 || index >= static_cast<int>(scene->collaborations.size())) return false;
+  scene->collaborations[static_cast<size_t>(index)] = h;
+  return Commit(s, *scene, "handshake of " + h.a + " and " + h.b);
+}
+
 bool DirectTool::PlanTo(EditorState& s, glm::vec2 goal, const cd::GridPlanOptions& options) {
   auto scene = Shown(s);
   if (!scene) return false;
@@ -312,6 +378,10 @@ bool DirectTool::BeginDrag(const EditorState& s, DirectPick pick, glm::vec2 grou
     const auto& path = scene->characters[static_cast<size_t>(pick.character)].path;
     if (pick.index < 0 || pick.index >= static_cast<int>(path.size())) return false;
     at = path[static_cast<size_t>(pick.index)].xz;
+  } else if (pick.kind == DirectPick::Kind::kHandshake) {
+    if (pick.index < 0 || pick.index >= static_cast<int>(scene->collaborations.size()))
+      return false;
+    at = scene->collaborations[static_cast<size_t>(pick.index)].xz;
   } else {
     if (pick.index < 0 || pick.index >= static_cast<int>(scene->props.size())) return false;
     at = scene->props[static_cast<size_t>(pick.index)].xz;
@@ -329,6 +399,8 @@ void DirectTool::MoveDrag(glm::vec2 ground) {
     drag_->preview.characters[static_cast<size_t>(drag_->pick.character)]
         .path[static_cast<size_t>(drag_->pick.index)]
         .xz = to;
+  } else if (drag_->pick.kind == DirectPick::Kind::kHandshake) {
+    drag_->preview.collaborations[static_cast<size_t>(drag_->pick.index)].xz = to;
   } else {
     drag_->preview.props[static_cast<size_t>(drag_->pick.index)].xz = to;
   }
@@ -339,11 +411,16 @@ bool DirectTool::EndDrag(EditorState& s) {
   Drag d = std::move(*drag_);
   drag_.reset();
   if (!d.moved) return false;
-  const std::string label =
-      d.pick.kind == DirectPick::Kind::kPoint
-          ? "move a path point of " +
-                d.preview.characters[static_cast<size_t>(d.pick.character)].character
-          : "move " + d.preview.props[static_cast<size_t>(d.pick.index)].name;
+  std::string label;
+  if (d.pick.kind == DirectPick::Kind::kPoint) {
+    label = "move a path point of " +
+            d.preview.characters[static_cast<size_t>(d.pick.character)].character;
+  } else if (d.pick.kind == DirectPick::Kind::kHandshake) {
+    const cd::Collaboration& h = d.preview.collaborations[static_cast<size_t>(d.pick.index)];
+    label = "move the handshake of " + h.a + " and " + h.b;
+  } else {
+    label = "move " + d.preview.props[static_cast<size_t>(d.pick.index)].name;
+  }
   return Commit(s, d.preview, label);
 }
 
@@ -383,6 +460,9 @@ DirectPick DirectTool::Pick(const EditorState& s, const glm::mat4& view_proj, gl
                {DirectPick::Kind::kPoint, static_cast<int>(c), static_cast<int>(i)});
   if (best.kind != DirectPick::Kind::kNone) return best;
   best_d = 4.0f * radius_px * radius_px;  // a prop's centre is a bigger target
+  for (size_t i = 0; i < scene->collaborations.size(); ++i)
+    consider(scene->collaborations[i].xz, {DirectPick::Kind::kHandshake, -1, static_cast<int>(i)});
+  if (best.kind != DirectPick::Kind::kNone) return best;
   for (size_t i = 0; i < scene->props.size(); ++i)
     consider(scene->props[i].xz, {DirectPick::Kind::kProp, -1, static_cast<int>(i)});
   return best;
@@ -500,8 +580,48 @@ DirectDrawing BuildDirectDrawing(const cd::DirectScene& scene, const DirectTool&
     }
     out.labels.push_back({on_ground(ch.path.front().xz, 0.02f), kPathColor, ch.character});
   }
+  // Each handshake: a ring where the pair meets, a dot to drag, who and how long.
+  for (size_t i = 0; i < scene.collaborations.size(); ++i) {
+    const cd::Collaboration& h = scene.collaborations[i];
+    const bool sel = tool.selected.kind == DirectPick::Kind::kHandshake &&
+                     tool.selected.index == static_cast<int>(i);
+    const glm::vec4 color = sel ? kSelected : ModeColor(cd::Mode::kHandshake);
+    DirectDrawing::Stroke ring;
+    ring.width = sel ? 3.0f : 2.0f;
+    ring.closed = true;
+    for (int k = 0; k < 32; ++k) {
+      const float a = 6.2831853f * k / 32.0f;
+      ring.points.push_back(on_ground(h.xz + 0.35f * glm::vec2(std::cos(a), std::sin(a)), 0.02f));
+      ring.colors.push_back(color);
+    }
+    out.strokes.push_back(std::move(ring));
+    out.dots.push_back({on_ground(h.xz, 0.02f), color, sel ? 7.0f : 5.0f});
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "%s + %s shake hands (%.1f s)", h.a.c_str(), h.b.c_str(),
+                  h.duration);
+    out.labels.push_back({on_ground(h.xz + glm::vec2(0.35f, 0.0f), 0.02f), color, buf});
+  }
   if (tool.pending()) out.dots.push_back({on_ground(*tool.pending(), 0.02f), kSelected, 6.0f});
   return out;
+}
+
+void AddDirectOverlays(EditorState& s) {
+  DirectTool& tool = s.direct_tool();
+  if (!tool.active && !s.direct_open) return;
+  auto scene = tool.Shown(s);
+  if (!scene) return;
+  auto it = s.project.extensions.find(cd::kExtensionName);
+  const bool current = tool.solved != nullptr && it != s.project.extensions.end() &&
+                       it->second == tool.solved->document && !tool.dragging();
+  DirectDrawing d = BuildDirectDrawing(*scene, tool, current);
+  for (DirectDrawing::Stroke& st : d.strokes) {
+    GroundStroke g;
+    g.points = std::move(st.points);
+    g.colors = std::move(st.colors);
+    g.width = 0.015f * st.width;
+    g.closed = st.closed;
+    s.overlays.ground.push_back(std::move(g));
+  }
 }
 
 }  // namespace kinevo::ui

@@ -31,17 +31,18 @@ namespace kinevo::ui {
 class EditorState;
 
 enum class DirectEditMode {
-  kPath,  // clicks add path points to the selected character
-  kProp,  // clicks place a prop of `new_prop`
-  kPlan,  // the next click is the goal of an A* path from the path's start
+  kPath,       // clicks add path points to the selected character
+  kProp,       // clicks place a prop of `new_prop`
+  kPlan,       // the next click is the goal of an A* path from the path's start
+  kHandshake,  // a click places a handshake of handshake_a and handshake_b there
 };
 
 // What the pointer is over: a path point (character index into the
 // document, point index) or a prop.
 struct DirectPick {
-  enum class Kind { kNone, kPoint, kProp } kind = Kind::kNone;
+  enum class Kind { kNone, kPoint, kProp, kHandshake } kind = Kind::kNone;
   int character = -1;  // index into DirectScene::characters (kPoint)
-  int index = -1;      // point or prop index
+  int index = -1;      // point, prop or collaboration index
   bool operator==(const DirectPick&) const = default;
 };
 
@@ -60,7 +61,10 @@ class DirectTool {
   bool activate_requested = false;  // the Direct window asks the viewport to turn it on
   DirectEditMode mode = DirectEditMode::kPath;
   core::direct::PropKind new_prop = core::direct::PropKind::kBarrier;
-  DirectPick selected;  // the highlighted point or prop
+  DirectPick selected;  // the highlighted point, prop or handshake
+  // Who shakes hands in a handshake the next kHandshake click places
+  // (directed characters' names; the Direct window picks them).
+  std::string handshake_a, handshake_b;
   std::shared_ptr<const DirectSolved> solved;
 
   // The document as the viewport shows it: the drag's preview while one
@@ -86,6 +90,18 @@ class DirectTool {
   bool SetPriority(EditorState& s, int character, int priority);
   bool AddProp(EditorState& s, glm::vec2 xz);
   bool SetPropSize(EditorState& s, int prop, float width, float depth, float height, float yaw);
+  // The mode table (paper 002's δ and the hold times): one entry, one hold,
+  // or back to the paper's figure 2. Refused entries (ModeTable::Refusal)
+  // change nothing and log why.
+  bool SetTableEntry(EditorState& s, core::direct::Mode from, core::direct::Input input,
+                     core::direct::Mode to);
+  bool SetHold(EditorState& s, core::direct::Mode mode, float seconds);
+  bool ResetTable(EditorState& s);
+  // Passive collaborations: handshake_a and handshake_b shake hands at `xz`
+  // for 1.5 s (refused unless both are directed and distinct).
+  bool AddHandshake(EditorState& s, glm::vec2 xz);
+  // Replaces collaboration `index` (who, where, how long).
+  bool SetHandshake(EditorState& s, int index, const core::direct::Collaboration& h);
   // A* from the selected character's path start (or its root) to `goal`;
   // the planned points replace its path.
   bool PlanTo(EditorState& s, glm::vec2 goal, const core::direct::GridPlanOptions& options = {});
@@ -159,5 +175,12 @@ struct DirectDrawing {
 };
 DirectDrawing BuildDirectDrawing(const core::direct::DirectScene& scene, const DirectTool& tool,
                                  bool solved_current);
+
+// Each frame before the scene geometry is built (while the tool is on or the
+// Direct window open): the drawing's strokes into s.overlays.ground, a pixel
+// of a stroke's width as 1.5 cm on the ground (the mode strip 10 cm, a path
+// 3 cm), so they are depth-tested against the characters; the viewport
+// draws the points and labels on top.
+void AddDirectOverlays(EditorState& s);
 
 }  // namespace kinevo::ui

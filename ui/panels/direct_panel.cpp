@@ -59,9 +59,12 @@ void DirectPanel::Poll(EditorState& s) {
     solved->heights.push_back(top > 0.5f ? top : 1.75f);
   }
   s.direct_tool().solved = std::move(solved);
+  last_fitted_ = (*result)->fitted;
+  last_reused_ = (*result)->reused;
   const size_t n = (*result)->clips.size();
   if (s.Execute(cd::SolveCommand(std::move((*result)->clips))))
-    s.Log("Direct: solved " + std::to_string(n) + " characters");
+    s.Log("Direct: solved " + std::to_string(n) + " characters (" + std::to_string(last_fitted_) +
+          " fitted, " + std::to_string(last_reused_) + " unchanged)");
 }
 
 bool DirectPanel::Field(const char* label, const std::string& id, float value, float speed,
@@ -104,6 +107,9 @@ void DirectPanel::DrawTools(EditorState& s, const cd::DirectScene& scene) {
     tool.new_prop = static_cast<cd::PropKind>(kind);
     tool.mode = DirectEditMode::kProp;
   }
+  ImGui::NewLine();
+  mode_button("places a handshake", DirectEditMode::kHandshake, "direct.mode:handshake");
+  ImGui::NewLine();
   if (ImGui::Button("Plan path")) {
     tool.mode = DirectEditMode::kPlan;
     s.Log("Direct: click the goal on the ground; A* plans from the path's start around the props");
@@ -118,6 +124,9 @@ void DirectPanel::DrawTools(EditorState& s, const cd::DirectScene& scene) {
   ImGui::SameLine();
   if (tool.mode == DirectEditMode::kPlan) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click the goal in the viewport");
+  } else if (tool.mode == DirectEditMode::kHandshake) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click where %s and %s meet",
+                       tool.handshake_a.c_str(), tool.handshake_b.c_str());
   } else {
     const int c = s.selection.character;
     ImGui::TextDisabled("drawing: %s",
@@ -166,8 +175,21 @@ void DirectPanel::DrawSelected(EditorState& s, const cd::DirectScene& scene) {
     if (edit) tool.SetPropSize(s, sel.index, w, d, h, yaw / 57.29578f);
     ImGui::SameLine();
     if (ImGui::SmallButton("Delete prop")) tool.DeleteSelected(s);
+  } else if (sel.kind == DirectPick::Kind::kHandshake && sel.index >= 0 &&
+             sel.index < static_cast<int>(scene.collaborations.size())) {
+    cd::Collaboration h = scene.collaborations[static_cast<size_t>(sel.index)];
+    ImGui::Text("%s and %s shake hands at (%.2f, %.2f)", h.a.c_str(), h.b.c_str(), h.xz.x, h.xz.y);
+    float v;
+    ImGui::SetNextItemWidth(80);
+    if (Field("for (s)##hs", "hs_duration", h.duration, 0.05f, 0.1f, 60.0f, "%.2f", &v)) {
+      h.duration = v;
+      tool.SetHandshake(s, sel.index, h);
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Delete handshake")) tool.DeleteSelected(s);
   } else {
-    ImGui::TextDisabled("Click a point or a prop in the viewport to edit it; Delete removes it.");
+    ImGui::TextDisabled(
+        "Click a point, a prop or a handshake in the viewport to edit it; Delete removes it.");
   }
 }
 
@@ -247,6 +269,170 @@ void DirectPanel::DrawDecisions(EditorState& s, const cd::DirectScene& scene) {
   }
 }
 
+void DirectPanel::DrawHandshakes(EditorState& s, const cd::DirectScene& scene) {
+  DirectTool& tool = s.direct_tool();
+  const int n = static_cast<int>(scene.characters.size());
+  // The pair the next "places a handshake" click uses: the first two
+  // directed characters until the animator picks others.
+  if (n >= 2) {
+    if (scene.FindCharacter(tool.handshake_a) < 0) tool.handshake_a = scene.characters[0].character;
+    if (scene.FindCharacter(tool.handshake_b) < 0 || tool.handshake_b == tool.handshake_a)
+      tool.handshake_b =
+          scene.characters[tool.handshake_a == scene.characters[1].character ? 0 : 1].character;
+  }
+  if (!ImGui::TreeNodeEx("direct.handshakes", ImGuiTreeNodeFlags_DefaultOpen, "Handshakes (%zu)",
+                         scene.collaborations.size()))
+    return;
+  auto pick = [&](const char* id, std::string* name) {
+    ImGui::SetNextItemWidth(70);
+    const bool open = ImGui::BeginCombo(id, name->c_str());
+    PublishItemAnchor(s, std::string("direct.") + (id + 2));
+    if (open) {
+      for (const cd::DirectedCharacter& c : scene.characters) {
+        if (ImGui::Selectable(c.character.c_str(), c.character == *name)) {
+          *name = c.character;
+          tool.mode = DirectEditMode::kHandshake;
+        }
+        PublishItemAnchor(s, "direct.hs_pick:" + c.character);
+      }
+      ImGui::EndCombo();
+    }
+  };
+  if (n < 2) {
+    ImGui::TextDisabled("a handshake needs two directed characters");
+  } else {
+    ImGui::TextUnformatted("new:");
+    ImGui::SameLine();
+    pick("##hs_a", &tool.handshake_a);  // anchors direct.hs_a, direct.hs_pick:NAME
+    ImGui::SameLine();
+    ImGui::TextUnformatted("+");
+    ImGui::SameLine();
+    pick("##hs_b", &tool.handshake_b);
+    ImGui::SameLine();
+    ImGui::TextDisabled("then click the ground");
+  }
+  for (size_t i = 0; i < scene.collaborations.size(); ++i) {
+    const cd::Collaboration& h = scene.collaborations[i];
+    char label[160];
+    std::snprintf(label, sizeof(label), "%s + %s at (%.1f, %.1f), %.1f s##hs%zu", h.a.c_str(),
+                  h.b.c_str(), h.xz.x, h.xz.y, h.duration, i);
+    const bool sel = tool.selected.kind == DirectPick::Kind::kHandshake &&
+                     tool.selected.index == static_cast<int>(i);
+    if (ImGui::Selectable(label, sel))
+      tool.selected = {DirectPick::Kind::kHandshake, -1, static_cast<int>(i)};
+    PublishItemAnchor(s, "direct.handshake:" + std::to_string(i));
+  }
+  ImGui::TreePop();
+}
+
+void DirectPanel::DrawTable(EditorState& s, const cd::DirectScene& scene) {
+  if (!table_open_) return;
+  DirectTool& tool = s.direct_tool();
+  const EditorLayout& l = s.layout;
+  // Over the timeline, at the bottom, so the viewport's paths and mode
+  // strips stay in view while the animator edits the table.
+  const float h = 272.0f;
+  ImGui::SetNextWindowPos(
+      ImVec2(l.view_pos.x + 4.0f, std::max(l.view_pos.y, ImGui::GetIO().DisplaySize.y - h - 22.0f)),
+      ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(std::min(l.view_size.x - 8.0f, 740.0f), h), ImGuiCond_Appearing);
+  ImGui::SetNextWindowBgAlpha(1.0f);  // the timeline under it would show through
+  if (!ImGui::Begin("Direct: mode table", &table_open_)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::TextWrapped(
+      "Row: the mode a character is in; column: what it perceives, in precedence from the left "
+      "(busy = resource_busy, p.away = partner_away, low = low_opening). Each cell is the mode "
+      "it changes to; highlighted cells differ from the paper's figure 2.");
+  const ImU32 kOverride = IM_COL32(190, 110, 20, 255);
+  const int columns = 2 + cd::kInputCount;
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 1.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3.0f, 1.0f));
+  if (ImGui::BeginTable(
+          "direct.table", columns,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+    // Short headers so the grid fits a 1280-pixel window; the legend below
+    // and each cell's tooltip give the full names.
+    const char* kShort[cd::kInputCount] = {"busy", "partner", "p.away", "barrier", "trap",
+                                           "low",  "meet",    "fast",   "clear"};
+    ImGui::TableSetupColumn("mode \\ input");
+    for (int i = 0; i < cd::kInputCount; ++i) ImGui::TableSetupColumn(kShort[i]);
+    ImGui::TableSetupColumn("hold (s)");
+    ImGui::TableHeadersRow();
+    const cd::ModeTable def = cd::ModeTable::Default();
+    for (int q = 0; q < cd::kModeCount; ++q) {
+      const cd::Mode from = static_cast<cd::Mode>(q);
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const glm::vec4 c = ModeColor(from);
+      ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1.0f), "%s", cd::ModeName(from));
+      for (int i = 0; i < cd::kInputCount; ++i) {
+        const cd::Input input = static_cast<cd::Input>(i);
+        ImGui::TableNextColumn();
+        const cd::Mode to = scene.table.Next(from, input);
+        if (scene.table.Overridden(from, input))
+          ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, kOverride);
+        ImGui::PushID(q * 16 + i);
+        ImGui::SetNextItemWidth(56);
+        const std::string anchor =
+            std::string("direct.cell:") + cd::ModeName(from) + ":" + cd::InputName(input);
+        const bool open =
+            ImGui::BeginCombo("##cell", cd::ModeName(to), ImGuiComboFlags_NoArrowButton);
+        PublishItemAnchor(s, anchor);
+        if (ImGui::IsItemHovered() && !open) {
+          ImGui::SetTooltip("%s, seeing %s -> %s%s (paper: %s)", cd::ModeName(from),
+                            cd::InputName(input), cd::ModeName(to),
+                            scene.table.hold[static_cast<int>(to)] > 0.0f ? ", held" : "",
+                            cd::ModeName(def.Next(from, input)));
+        }
+        if (open) {
+          for (int m = 0; m < cd::kModeCount; ++m) {
+            const cd::Mode option = static_cast<cd::Mode>(m);
+            const char* why = cd::ModeTable::Refusal(from, input, option);
+            if (ImGui::Selectable(cd::ModeName(option), option == to,
+                                  why != nullptr ? ImGuiSelectableFlags_Disabled : 0)) {
+              table_message_.clear();
+              tool.SetTableEntry(s, from, input, option);
+            }
+            PublishItemAnchor(s, std::string("direct.option:") + cd::ModeName(option));
+            if (why != nullptr && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+              ImGui::SetTooltip("refused: %s", why);
+              table_message_ = std::string(cd::ModeName(option)) + " refused: " + why;
+            }
+          }
+          ImGui::EndCombo();
+        }
+        ImGui::PopID();
+      }
+      ImGui::TableNextColumn();
+      if (scene.table.hold[q] != def.hold[q])
+        ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, kOverride);
+      ImGui::SetNextItemWidth(44);
+      float v;
+      if (Field(("##hold" + std::to_string(q)).c_str(), "hold" + std::to_string(q),
+                scene.table.hold[q], 0.02f, 0.0f, cd::ModeTable::kMaxHold, "%.2f", &v))
+        tool.SetHold(s, from, v);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::PopStyleVar(2);
+  int overridden = 0;
+  for (int q = 0; q < cd::kModeCount; ++q)
+    for (int i = 0; i < cd::kInputCount; ++i)
+      overridden += scene.table.Overridden(static_cast<cd::Mode>(q), static_cast<cd::Input>(i));
+  if (ImGui::Button("Reset to the paper's figure 2")) tool.ResetTable(s);
+  PublishItemAnchor(s, "direct.table_reset");
+  ImGui::SameLine();
+  ImGui::TextDisabled(
+      "%d entries overridden. A hold keeps a mode that long against inputs of "
+      "equal or lower precedence.",
+      overridden);
+  if (!table_message_.empty())
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.4f, 1.0f), "%s", table_message_.c_str());
+  ImGui::End();
+}
+
 void DirectPanel::Draw(EditorState& s) {
   Poll(s);
   if (!s.direct_open) return;
@@ -289,14 +475,20 @@ void DirectPanel::Draw(EditorState& s) {
       result_.reset();
       core::Project* snapshot = snapshot_.get();
       auto* out = &result_;
-      job_.Start([snapshot, out](const std::atomic<bool>&) {
-        *out = std::make_unique<core::Expected<cd::SolveResult>>(cd::SolveProject(*snapshot));
+      cd::SolveCache* cache = cache_.get();
+      job_.Start([snapshot, out, cache](const std::atomic<bool>&) {
+        *out = std::make_unique<core::Expected<cd::SolveResult>>(
+            cd::SolveProject(*snapshot, {}, "project", cache));
       });
     }
     PublishItemAnchor(s, "direct.solve");
     if (solve_ms_ >= 0.0) {
       ImGui::SameLine();
-      ImGui::TextDisabled("last solve %.0f ms (every character is solved again)", solve_ms_);
+      if (last_fitted_ >= 0)
+        ImGui::TextDisabled("last solve %.0f ms: %d fitted, %d unchanged", solve_ms_, last_fitted_,
+                            last_reused_);
+      else
+        ImGui::TextDisabled("last solve %.0f ms", solve_ms_);
     }
   }
   ImGui::Separator();
@@ -344,19 +536,22 @@ void DirectPanel::Draw(EditorState& s) {
     }
     ImGui::EndTable();
   }
-  if (!scene->props.empty() || !scene->collaborations.empty()) {
-    if (ImGui::TreeNode("direct.props", "Props and handshakes (%zu)",
-                        scene->props.size() + scene->collaborations.size())) {
+  if (!scene->props.empty()) {
+    if (ImGui::TreeNode("direct.props", "Props (%zu)", scene->props.size())) {
       for (const cd::DirectProp& p : scene->props)
         ImGui::BulletText("%s %s at (%.1f, %.1f): %.2f x %.2f m, %.2f m high",
                           cd::PropKindName(p.kind), p.name.c_str(), p.xz.x, p.xz.y, p.width,
                           p.depth, p.height);
-      for (const cd::Collaboration& h : scene->collaborations)
-        ImGui::BulletText("%s shakes hands with %s at (%.1f, %.1f)", h.a.c_str(), h.b.c_str(),
-                          h.xz.x, h.xz.y);
       ImGui::TreePop();
     }
   }
+  DrawHandshakes(s, *scene);
+  if (ImGui::Button(table_open_ ? "Close the mode table" : "Mode table..."))
+    table_open_ = !table_open_;
+  PublishItemAnchor(s, "direct.table");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("What a character does when it perceives each input (paper 002, figure 2)");
+  DrawTable(s, *scene);
   DrawDecisions(s, *scene);
   if (!report_.empty() && ImGui::TreeNode("direct.report", "Last solve's report")) {
     ImGui::TextWrapped("%s", report_.c_str());

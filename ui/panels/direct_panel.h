@@ -13,9 +13,21 @@
 // N characters"), then shows the report. A solve started on a project that
 // has changed by the time it ends is dropped, with a log line.
 //
+// The mode table (a button opens it as its own window over the viewport):
+// paper 002's δ as a grid, a row per mode and a column per input, each cell
+// a combo of the next mode (entries that differ from the paper's figure 2
+// highlighted; entries ModeTable::Refusal refuses shown disabled with the
+// reason), a hold time per mode, Reset; each edit one undo step.
+// Handshakes: pick the two characters, then a click on the ground (mode
+// "places a handshake") or the list's fields (duration, delete).
+// Solve keeps a core::direct::SolveCache across solves, so solving again
+// fits only the characters whose inputs changed.
+//
 // Anchors for UI scripts: direct.solve (the button, while there is a
-// document and no solve is running), direct.mode:path|prop|plan,
-// direct.plan (Plan path).
+// document and no solve is running), direct.mode:path|prop|plan|handshake,
+// direct.plan (Plan path), direct.table (opens the mode table),
+// direct.cell:MODE:INPUT (a cell's combo), direct.option:MODE (an entry of
+// the open combo), direct.table_reset.
 
 #include <memory>
 #include <string>
@@ -37,6 +49,8 @@ class DirectPanel {
   void DrawTools(EditorState& s, const core::direct::DirectScene& scene);
   void DrawSelected(EditorState& s, const core::direct::DirectScene& scene);
   void DrawDecisions(EditorState& s, const core::direct::DirectScene& scene);
+  void DrawHandshakes(EditorState& s, const core::direct::DirectScene& scene);
+  void DrawTable(EditorState& s, const core::direct::DirectScene& scene);
   // A float field that commits once, when the edit ends (one undo step).
   // Returns true on that frame with the value in *out.
   bool Field(const char* label, const std::string& id, float value, float speed, float lo, float hi,
@@ -45,6 +59,11 @@ class DirectPanel {
   // What the running job reads and writes (the job owns them until it ends).
   std::unique_ptr<core::Project> snapshot_;
   std::unique_ptr<core::Expected<core::direct::SolveResult>> result_;
+  // The per-character fits of the last solve; the running job owns it.
+  std::unique_ptr<core::direct::SolveCache> cache_ = std::make_unique<core::direct::SolveCache>();
+  int last_fitted_ = -1, last_reused_ = 0;
+  bool table_open_ = false;
+  std::string table_message_;     // why the last table edit was refused
   uint64_t revision_ = 0;         // the undo revision the snapshot was taken at
   std::string report_;            // the last solve's report, or its error
   std::string solving_document_;  // the "direct" text the running job solves

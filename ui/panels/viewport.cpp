@@ -792,10 +792,12 @@ void Viewport::HandleDirect(EditorState& s, const SceneGeometry& geometry,
     tool.selected = pick;
     return;
   }
-  // A click on a character selects it (whose path the next clicks draw).
+  // A click on a character selects it (whose path the next clicks draw);
+  // placing a handshake, the click is where the pair meets, often beside one.
   float best = kPickPixels * kPickPixels;
   int character = -1;
   for (const JointMarker& m : geometry.joints) {
+    if (tool.mode == DirectEditMode::kHandshake) break;
     glm::vec2 p;
     if (!ValidCharacter(s, m.character) ||
         !ProjectToViewport(view_proj, m.world, l.view_pos, l.view_size, &p)) {
@@ -825,6 +827,9 @@ void Viewport::HandleDirect(EditorState& s, const SceneGeometry& geometry,
     case DirectEditMode::kPlan:
       tool.PlanTo(s, ground);
       break;
+    case DirectEditMode::kHandshake:
+      tool.AddHandshake(s, ground);
+      break;
   }
 }
 
@@ -843,18 +848,10 @@ void Viewport::DrawDirect(EditorState& s, const glm::mat4& view_proj) {
   auto color = [](const glm::vec4& c) {
     return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
   };
-  for (const DirectDrawing::Stroke& st : d.strokes) {
-    const size_t n = st.points.size();
-    for (size_t i = 0; i + (st.closed ? 0 : 1) < n; ++i) {
-      glm::vec2 a, b;
-      const size_t j = (i + 1) % n;
-      if (!ProjectToViewport(view_proj, st.points[i], l.view_pos, l.view_size, &a) ||
-          !ProjectToViewport(view_proj, st.points[j], l.view_pos, l.view_size, &b)) {
-        continue;
-      }
-      dl->AddLine(Im(a), Im(b), color(st.colors[i]), st.width);
-    }
-  }
+  // The strokes (paths, mode strips, circles, outlines) lie on the ground in
+  // the scene's depth-tested geometry (AddDirectOverlays), so a character
+  // walking over its path hides it; the points and labels stay on top, as
+  // handles the animator grabs.
   for (const DirectDrawing::Dot& dot : d.dots) {
     glm::vec2 p;
     if (!ProjectToViewport(view_proj, dot.at, l.view_pos, l.view_size, &p)) continue;

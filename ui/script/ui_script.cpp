@@ -504,6 +504,43 @@ core::Status UiScript::RunLine(EditorState& s, const std::string& line, std::str
       return core::Status::Error("assert_direct_points " + a + ": " + std::to_string(n) +
                                  " points, expected " + b);
     }
+  } else if (cmd == "assert_direct_table") {
+    // directui: MODE INPUT NEXT: the "direct" document's mode table sends a
+    // character in MODE that perceives INPUT to NEXT.
+    std::string c;
+    if (!(st = need(a, "a motion mode")) || !(st = need(b, "an input")) ||
+        !(st = need(c, "the next mode")))
+      return st;
+    auto from = core::direct::ParseMode(a);
+    auto input = core::direct::ParseInput(b);
+    auto to = core::direct::ParseMode(c);
+    if (!from || !input || !to)
+      return core::Status::Error("assert_direct_table: unknown mode or input in '" + a + " " + b +
+                                 " " + c + "'");
+    core::direct::ModeTable table = core::direct::ModeTable::Default();
+    auto it = s.project.extensions.find(core::direct::kExtensionName);
+    if (it != s.project.extensions.end()) {
+      auto scene = core::direct::ReadDirectScene(it->second, "direct");
+      if (!scene.ok()) return core::Status::Error("assert_direct_table: " + scene.message());
+      table = scene->table;
+    }
+    if (table.Next(*from, *input) != *to)
+      return core::Status::Error("assert_direct_table: " + a + " seeing " + b + " goes to " +
+                                 core::direct::ModeName(table.Next(*from, *input)) + ", expected " +
+                                 c);
+  } else if (cmd == "assert_direct_handshakes") {
+    // directui: N: the "direct" document has N handshakes.
+    if (!(st = need(a, "a count")) || !(st = number(a, &v))) return st;
+    size_t n = 0;
+    auto it = s.project.extensions.find(core::direct::kExtensionName);
+    if (it != s.project.extensions.end()) {
+      auto scene = core::direct::ReadDirectScene(it->second, "direct");
+      if (!scene.ok()) return core::Status::Error("assert_direct_handshakes: " + scene.message());
+      n = scene->collaborations.size();
+    }
+    if (n != static_cast<size_t>(v))
+      return core::Status::Error("assert_direct_handshakes: " + std::to_string(n) +
+                                 " handshakes, expected " + a);
   } else if (cmd == "assert_direct_root") {
     // direct (pathui): CHARACTER TOL: at the end of its solved clip the
     // character's root is within TOL m (on the ground) of its path's last point.

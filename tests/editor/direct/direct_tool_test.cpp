@@ -271,5 +271,130 @@ TEST(BuildDirectDrawing, AfterASolveDrawsTheModeStripAndTheCollisionCircles) {
   EXPECT_EQ(d.labels[0].text, "collision at 2.5 s: ben yielded (turn)");
 }
 
+bool LastLogContains(const EditorState& s, const std::string& text) {
+  return !s.log.empty() && s.log.back().text.find(text) != std::string::npos;
+}
+
+TEST_F(DirectToolTest, TableEditsAreOneStepEachRefusalsChangeNothingResetRestoresFigure2) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  const size_t steps = s_.undo.size();
+  const std::string before = Document();
+  // Refused first: a handshake without a partner, a hold past a minute.
+  EXPECT_FALSE(tool_.SetTableEntry(s_, cd::Mode::kWalk, cd::Input::kMeet, cd::Mode::kHandshake));
+  EXPECT_TRUE(LastLogContains(s_,
+                              "Direct: when walk sees meet, handshake refused: a handshake "
+                              "needs the partner at the meeting point"));
+  EXPECT_FALSE(tool_.SetHold(s_, cd::Mode::kSkip, 61.0f));
+  EXPECT_TRUE(LastLogContains(s_, "a hold time is 0 to 60 seconds"));
+  EXPECT_EQ(Document(), before);
+  EXPECT_EQ(s_.undo.size(), steps);
+
+  ASSERT_TRUE(tool_.SetTableEntry(s_, cd::Mode::kWalk, cd::Input::kMeet, cd::Mode::kSkip));
+  EXPECT_EQ(s_.undo.size(), steps + 1);
+  ASSERT_TRUE(tool_.SetHold(s_, cd::Mode::kSkip, 2.0f));
+  EXPECT_EQ(s_.undo.size(), steps + 2);
+  auto edited = cd::ReadDirectScene(Document(), "t");
+  ASSERT_TRUE(edited.ok());
+  EXPECT_EQ(edited->table.Next(cd::Mode::kWalk, cd::Input::kMeet), cd::Mode::kSkip);
+  EXPECT_TRUE(edited->table.Overridden(cd::Mode::kWalk, cd::Input::kMeet));
+  EXPECT_FLOAT_EQ(edited->table.hold[int(cd::Mode::kSkip)], 2.0f);
+  // The document stores only the overrides.
+  EXPECT_NE(Document().find(R"("table":{"hold":{"skip":2.0},"walk":{"meet":"skip"}})"),
+            std::string::npos)
+      << Document();
+
+  ASSERT_TRUE(tool_.ResetTable(s_));
+  EXPECT_EQ(Document(), before);       // figure 2 again: no "table" in the document
+  EXPECT_FALSE(tool_.ResetTable(s_));  // already the default: no empty undo step
+  s_.Undo();
+  EXPECT_EQ(cd::ReadDirectScene(Document(), "t")->table, edited->table);
+  s_.Undo();
+  s_.Undo();
+  EXPECT_EQ(Document(), before);
+}
+
+TEST_F(DirectToolTest, HandshakesAreAddedMovedEditedAndDeletedOneStepEach) {
+  cd::DirectScene scene;
+  for (const char* name : {"humanoid", "walker"}) {
+    cd::DirectedCharacter c;
+    c.character = name;
+    c.clip = "walk";
+    c.path = {{{0, 0}, -1.0f}, {{4, 0}, -1.0f}};
+    scene.characters.push_back(c);
+  }
+  s_.project.extensions[cd::kExtensionName] = cd::WriteDirectScene(scene);
+  const size_t steps = s_.undo.size();
+  // Refused: nobody picked, then one character twice.
+  EXPECT_FALSE(tool_.AddHandshake(s_, {1, 1}));
+  tool_.handshake_a = tool_.handshake_b = "walker";
+  EXPECT_FALSE(tool_.AddHandshake(s_, {1, 1}));
+  EXPECT_TRUE(LastLogContains(s_, "a handshake needs two different directed characters"));
+  EXPECT_EQ(s_.undo.size(), steps);
+
+  tool_.handshake_a = "humanoid";
+  ASSERT_TRUE(tool_.AddHandshake(s_, {1.0f, 0.5f}));
+  EXPECT_EQ(s_.undo.size(), steps + 1);
+  auto read = [&] { return *cd::ReadDirectScene(Document(), "t"); };
+  ASSERT_EQ(read().collaborations.size(), 1u);
+  EXPECT_EQ(read().collaborations[0].a, "humanoid");
+  EXPECT_EQ(read().collaborations[0].b, "walker");
+  EXPECT_EQ(read().collaborations[0].xz, glm::vec2(1.0f, 0.5f));
+  EXPECT_EQ(tool_.selected, (DirectPick{DirectPick::Kind::kHandshake, -1, 0}));
+
+  // A drag of its marker: one step, the marker where the pointer let go.
+  ASSERT_TRUE(tool_.BeginDrag(s_, {DirectPick::Kind::kHandshake, -1, 0}, {1.25f, 0.5f}));
+  for (int k = 1; k <= 4; ++k) tool_.MoveDrag({1.25f + 0.25f * k, 0.5f});
+  EXPECT_EQ(read().collaborations[0].xz, glm::vec2(1.0f, 0.5f));
+  ASSERT_TRUE(tool_.EndDrag(s_));
+  EXPECT_EQ(s_.undo.size(), steps + 2);
+  EXPECT_EQ(read().collaborations[0].xz, glm::vec2(2.0f, 0.5f));
+
+  cd::Collaboration h = read().collaborations[0];
+  h.duration = 2.5f;
+  ASSERT_TRUE(tool_.SetHandshake(s_, 0, h));
+  EXPECT_FLOAT_EQ(read().collaborations[0].duration, 2.5f);
+  ASSERT_TRUE(tool_.DeleteSelected(s_));
+  EXPECT_TRUE(read().collaborations.empty());
+  EXPECT_EQ(s_.undo.size(), steps + 4);
+  s_.Undo();
+  EXPECT_FLOAT_EQ(read().collaborations[0].duration, 2.5f);
+  s_.Undo();
+  s_.Undo();
+  s_.Undo();
+  EXPECT_EQ(Document(), cd::WriteDirectScene(scene));
+}
+
+// The strokes lie on the ground in the scene's depth-tested triangles (a
+// character standing on its path hides it), as ribbons facing up.
+TEST_F(DirectToolTest, GroundOverlaysAreUpFacingRibbonsInTheScene) {
+  tool_.AddPoint(s_, {0, 0});
+  tool_.AddPoint(s_, {2, 0});
+  tool_.AddPoint(s_, {2, -2});
+  s_.direct_tool() = tool_;
+  s_.overlays.Clear();
+  AddDirectOverlays(s_);
+  EXPECT_TRUE(s_.overlays.ground.empty());  // neither the tool nor the window is on
+  s_.direct_tool().active = true;
+  AddDirectOverlays(s_);
+  ASSERT_EQ(s_.overlays.ground.size(), 1u);  // the path
+  EXPECT_FLOAT_EQ(s_.overlays.ground[0].width, 0.03f);
+  SceneGeometry g;
+  AppendOverlays(s_.project, s_.overlays, &g);
+  ASSERT_EQ(g.triangles.size(), 8u);  // a quad per segment
+  ASSERT_EQ(g.indices.size(), 12u);
+  for (size_t t = 0; t < g.indices.size(); t += 3) {
+    const glm::vec3 a = g.triangles[g.indices[t]].position;
+    const glm::vec3 b = g.triangles[g.indices[t + 1]].position;
+    const glm::vec3 c = g.triangles[g.indices[t + 2]].position;
+    EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f) << t;  // counter-clockwise from above
+    EXPECT_FLOAT_EQ(a.y, 0.02f);
+    EXPECT_EQ(g.triangles[g.indices[t]].normal, glm::vec3(0.0f));  // unlit
+  }
+  // The first segment's ribbon: 3 cm wide, grown 1.5 cm past each end.
+  EXPECT_NEAR(g.triangles[0].position.x, -0.015f, 1e-6f);
+  EXPECT_NEAR(std::abs(g.triangles[0].position.z - g.triangles[1].position.z), 0.03f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace kinevo::ui
