@@ -65,7 +65,35 @@ void BM_SolveFourCharacters60s(benchmark::State& state) {
   Solve(state, 60.0f);
 }
 
+// Solving again after one path moved (dan's end, after the handshake): a
+// SolveCache fits dan only. Alternates between the two documents, so every
+// iteration is a re-solve with one character changed (fitted = 1).
+void BM_ResolveFigure6OnePathMoved(benchmark::State& state) {
+  const core::Project a = Figure6(0.0f);
+  core::Project b = a;
+  auto scene = core::direct::ReadDirectScene(b.extensions.at("direct"), "figure6");
+  if (!scene.ok()) std::abort();
+  scene->characters[3].path.back().xz = {1.5f, -8.0f};
+  b.extensions["direct"] = core::direct::WriteDirectScene(*scene);
+  core::direct::SolveCache cache;
+  if (!core::direct::SolveProject(a, {}, "figure6", &cache).ok()) std::abort();
+  bool flip = false;
+  int fitted = 0;
+  for (auto _ : state) {
+    flip = !flip;
+    auto r = core::direct::SolveProject(flip ? b : a, {}, "figure6", &cache);
+    if (!r.ok()) {
+      state.SkipWithError(r.message().c_str());
+      return;
+    }
+    fitted = r->fitted;
+    benchmark::DoNotOptimize(r->clips.data());
+  }
+  state.counters["fitted"] = fitted;
+}
+
 BENCHMARK(BM_SolveFigure6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResolveFigure6OnePathMoved)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveFourCharacters60s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
