@@ -264,6 +264,7 @@ Expected<Plan> PlanScene(const DirectScene& scene, const PlanOptions& options) {
       if (next != a.st.mode && !held) {
         a.st.mode = next;
         a.cause = input;
+        a.st.cause = input;
         a.mode_since = t;
       }
       switch (a.st.mode) {

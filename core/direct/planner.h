@@ -30,6 +30,9 @@ struct AgentState {
   float speed = 0.0f;    // m/s along the path
   Mode mode = Mode::kWalk;
   int partner = -1;  // the character it shakes hands with, while in kHandshake
+  // The input that made it enter `mode` (the constraint the report and the
+  // window's mode strip name).
+  Input cause = Input::kClear;
 };
 
 struct PlanOptions {

@@ -471,6 +471,7 @@ CharacterReport ReportFor(const DirectScene& scene, const Plan& pl, int i,
   for (const Run& r : Runs(pl.states[i])) {
     ModeSpan m;
     m.mode = r.mode;
+    m.cause = pl.states[i][r.first].cause;
     m.t0 = r.first / pl.frame_rate;
     m.t1 = r.last / pl.frame_rate;
     m.s0 = pl.states[i][r.first].s;

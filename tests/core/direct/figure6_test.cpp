@@ -81,6 +81,13 @@ TEST_F(Figure6, TheStateMachineChoseTheModesTheSceneAsksFor) {
   EXPECT_TRUE(HasMode(r[3], Mode::kHandshake));
   EXPECT_TRUE(HasMode(r[2], Mode::kSkip));  // happy afterwards
   EXPECT_FALSE(HasMode(r[2], Mode::kDuck));
+  // Each span names the constraint that triggered it.
+  for (const ModeSpan& m : r[0].modes) {
+    if (m.mode == Mode::kDuck) EXPECT_EQ(m.cause, Input::kLowOpening);
+    if (m.mode == Mode::kSpan) EXPECT_EQ(m.cause, Input::kBarrier);
+  }
+  for (const ModeSpan& m : r[2].modes)
+    if (m.mode == Mode::kHandshake) EXPECT_EQ(m.cause, Input::kPartner);
 }
 
 TEST_F(Figure6, SolveIsOneUndoStepThatAddsAClipPerCharacter) {
