@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/base/status.h"
 #include "core/clip/clip.h"
@@ -44,9 +45,12 @@ std::string RagdollProblem(const RagdollSettings& settings);
 // The result of a fall, for tests and the metrics row.
 struct RagdollFall {
   Clip clip;                    // the input with every DOF keyed from `start` on
-  float lowest = 0.0f;          // lowest joint height over the fall, metres
-  float final_speed = 0.0f;     // fastest joint's speed in the last substep, m/s
-  float contact_height = 0.0f;  // the joints' sphere centres rest at or above this
+  float lowest = 0.0f;          // lowest joint of the baked poses over the fall, metres
+  float final_speed = 0.0f;     // fastest sphere centre's speed at the end, m/s
+  float contact_height = 0.0f;  // the spheres' centres rest at or above this
+  std::vector<float> energy;    // kinetic energy (J) after each substep, [0] at the start
+  float rest_time = -1.0f;      // seconds after the start it fell asleep, -1 if never
+  float mass = 0.0f;            // the bodies' total mass, kg
 };
 
 // The clip with a fall from time `start` (within [0, duration]): keys before
