@@ -68,8 +68,10 @@ glm::vec3 RotationVector(glm::quat q) {
 struct RigidBody {
   int joint = 0;
   float inv_mass = 0.0f;
-  glm::mat3 inv_inertia{1.0f};  // about the centre of mass, in the body frame
-  glm::vec3 com{0.0f};          // centre of mass in the joint's frame
+  glm::mat3 inertia{1.0f};  // about the centre of mass, in the body frame
+  glm::mat3 inv_inertia{1.0f};
+  float reach = 0.0f;   // the farthest sphere centre from the centre of mass
+  glm::vec3 com{0.0f};  // centre of mass in the joint's frame
   int first_sphere = 0, sphere_count = 0;
   glm::vec3 x{0.0f}, x_prev{0.0f}, v{0.0f};  // centre of mass, model space
   glm::quat r{1.0f, 0.0f, 0.0f, 0.0f}, r_prev{1.0f, 0.0f, 0.0f, 0.0f};
@@ -163,7 +165,9 @@ class Ragdoll {
         inertia += m * (glm::dot(d, d) + ball) * glm::mat3(1.0f) - m * glm::outerProduct(d, d);
       }
       body.inv_mass = 1.0f / mass;
+      body.inertia = inertia;
       body.inv_inertia = glm::inverse(inertia);
+      for (const glm::vec3& p : spheres[b]) body.reach = std::max(body.reach, glm::length(p - com));
       body.com = com;
       body.first_sphere = static_cast<int>(sphere_.size());
       body.sphere_count = static_cast<int>(spheres[b].size());
@@ -246,8 +250,8 @@ class Ragdoll {
   float KineticEnergy() const {
     float e = 0.0f;
     for (const RigidBody& b : bodies_) {
-      const glm::vec3 iw = glm::inverse(b.InvInertiaWorld()) * b.w;
-      e += 0.5f * glm::dot(b.v, b.v) / b.inv_mass + 0.5f * glm::dot(b.w, iw);
+      const glm::vec3 w = glm::inverse(b.r) * b.w;  // in the body frame
+      e += 0.5f * glm::dot(b.v, b.v) / b.inv_mass + 0.5f * glm::dot(w, b.inertia * w);
     }
     return e;
   }
@@ -418,19 +422,23 @@ class Ragdoll {
   // Every sphere of b out of the ground (its centre at or above `contact`),
   // and held where it touched while the push allows (static friction).
   void SolveContacts(RigidBody& b, float contact) {
+    if (b.x.y - b.reach > contact) return;  // no sphere can touch
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
+    glm::mat3 inv_i;
+    bool have_inv_i = false;
     for (int i = 0; i < b.sphere_count; ++i) {
       const glm::vec3& local = sphere_[b.first_sphere + i];
       glm::vec3 r = Rotate(b.r, local);
       const float depth = contact - (b.x + r).y;
       if (depth <= 0.0f) continue;
-      glm::mat3 inv_i = b.InvInertiaWorld();
+      // One world inertia per body and pass: the pushes turn it little.
+      if (!have_inv_i) inv_i = b.InvInertiaWorld();
+      have_inv_i = true;
       const float dl = depth / Weight(b, inv_i, r, up);
       Push(b, inv_i, r, dl * up);
       float& lambda = lambda_[b.first_sphere + i];
       lambda += dl;
       r = Rotate(b.r, local);
-      inv_i = b.InvInertiaWorld();
       const glm::vec3 moved = (b.x + r) - (b.x_prev + Rotate(b.r_prev, local));
       const glm::vec3 slide(moved.x, 0.0f, moved.z);
       const float s = glm::length(slide);
@@ -445,12 +453,13 @@ class Ragdoll {
   // substep; true when any did.
   bool ContactVelocities(RigidBody& b, float h, bool friction) {
     bool any = false;
+    glm::mat3 inv_i;
     for (int i = 0; i < b.sphere_count; ++i) {
       const float lambda = lambda_[b.first_sphere + i];
       if (lambda <= 0.0f) continue;
+      if (!any) inv_i = b.InvInertiaWorld();
       any = true;
       const glm::vec3 r = Rotate(b.r, sphere_[b.first_sphere + i]);
-      glm::mat3 inv_i = b.InvInertiaWorld();
       const glm::vec3 up(0.0f, 1.0f, 0.0f);
       glm::vec3 u = b.v + glm::cross(b.w, r);
       // Normal: the sphere's vertical speed to zero, whichever way (the
@@ -562,18 +571,26 @@ Expected<RagdollFall> BakeRagdoll(const Clip& input, const Skeleton& skeleton, f
   Clip tail;  // the fall's keys alone, for key reduction
   tail.duration = out.duration;
   tail.frame_rate = rate;
-  const int fall_frames = static_cast<int>(std::floor(settings.duration * rate + 0.5f));
+  // Keys at the start, at the clip's frames after it (so a frame shows a
+  // simulated pose, not a line between two: an impact turns a body fast)
+  // and at the end.
+  std::vector<float> times = {0.0f};
+  for (int f = static_cast<int>(std::floor(start * rate)) + 1;; ++f) {
+    const float t = f / rate - start;
+    if (t >= settings.duration - 1e-5f) break;
+    if (t > 1e-5f) times.push_back(t);
+  }
+  times.push_back(settings.duration);
   for (int d = 0; d < dofs; ++d) {
     std::vector<Key> keys;
-    for (int f = 0; f <= fall_frames; ++f) {
-      const float t = std::min(f / rate, settings.duration);
+    keys.reserve(times.size());
+    for (const float t : times) {
       float u = t / kSubstep;
       if (std::abs(u - std::round(u)) < 1e-3f) u = std::round(u);
       const int s0 = std::min(substeps, static_cast<int>(std::floor(u)));
       const int s1 = std::min(substeps, s0 + 1);
       const float a = std::clamp(u - s0, 0.0f, 1.0f);
       const float v = poses[size_t(s0) * dofs + d] * (1 - a) + poses[size_t(s1) * dofs + d] * a;
-      if (!keys.empty() && start + t <= keys.back().time) continue;
       keys.push_back(MakeKey(start + t, v, Interpolation::kLinear));
     }
     tail.GetOrAddChannel(skeleton.dof(d).name).curve = Curve(std::move(keys));

@@ -1,20 +1,16 @@
 // A ragdoll fall from any time of a clip: the character goes limp and falls
 // under gravity onto a ground plane, and the fall is baked to keys.
 //
-// The body: one rigid capsule per bone (parent joint to child joint, radius
-// `radius`), joined at the joints, each joint limited by its DOFs' limits.
-// The integrator works on the joints' positions (position-based dynamics,
-// Verlet at the fixed substep kSubstep = 1/240 s): every substep moves each
-// joint by its velocity and gravity, then `iterations` times restores every
-// bone's length and pushes every joint out of the ground (a capsule against
-// a plane touches it first at an end sphere, so the joints' spheres are the
-// capsules' contacts; friction removes that share of a touching joint's
-// sliding speed), and finally fits the skeleton's pose to the positions
-// (root translation, then each joint's rotation turned toward its children,
-// clamped to the DOF limits) and puts the joints where that pose's FK puts
-// them. So the pose is within the joint limits after every substep, and the
-// velocity (Verlet's x − x_prev) is what the limited motion really did.
-// The fall starts with the animation's own velocity at that time.
+// The body: one rigid body per joint that can turn (bones as capsules of
+// radius `radius`, their contacts spheres along them), joined at the joints,
+// each joint limited by its DOFs' limits, falling onto a ground plane with
+// friction. The integrator: position-based rigid-body dynamics (XPBD-style)
+// at the fixed substep kSubstep = 1/240 s, `iterations` passes of hard
+// constraints (ground, joint points, joint limits) per substep, velocities
+// from the moves, restitution 0 and Coulomb friction at the contacts, and
+// sleep once the kinetic energy stays small (docs/PROCEDURAL.md, "Secondary
+// motion"). The pose is read out of the bodies, never written back. The
+// fall starts with the animation's own velocity at that time.
 #pragma once
 
 #include <string>
@@ -29,7 +25,7 @@ namespace kinevo::core::secondary {
 struct RagdollSettings {
   float duration = 2.5f;  // seconds of fall baked after the start, in [0.1, 30]
   float radius = 0.04f;   // capsule radius, metres, in [0, 1]
-  float friction = 0.8f;  // share of a touching joint's sliding speed removed per substep, [0, 1]
+  float friction = 0.8f;  // Coulomb coefficient at the ground contacts, [0, 1]
   float gravity = 9.81f;  // m/s² along −Y, in [0, 100]
   float drag = 0.5f;      // velocity lost per second (1/s), in [0, 100]; settles the fall
   float ground = 0.0f;    // height of the ground plane in model space, metres, in [-100, 100]
@@ -56,7 +52,7 @@ struct RagdollFall {
 // The clip with a fall from time `start` (within [0, duration]): keys before
 // `start` kept (with linear keys at the frames between the last of them and
 // `start`, so the motion up to `start` is what it was at every frame), from
-// `start` on linear keys at the clip's frames (reduced within 1e-4), the
+// `start` on linear keys at the start, the clip's frames and the end (reduced within 1e-4), the
 // clip's duration start + settings.duration. Modifiers are baked first (the
 // fall replaces what they would add). When the pose at `start` already has a
 // joint below ground + radius, the contact plane is lowered to that joint

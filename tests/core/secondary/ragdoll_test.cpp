@@ -137,9 +137,9 @@ std::vector<float> PoseAt(const Clip& c, const Skeleton& s, float t) {
   return q;
 }
 
-// Bounds of the humanoid's fall (measured: asleep after 2.15 s, every
-// sphere within 5 mm of the contact plane, the rest poses at 30 and 60 fps
-// equal to float precision).
+// Bounds of the humanoid's fall (measured: asleep after 2.72 s, every
+// joint of every baked frame at most 0.5 mm under the contact plane, the rest poses at 30 and 60
+// fps equal to float precision).
 constexpr float kRestEnergy = 1e-3f;      // J, for a 66 kg body: a mean speed of 5 mm/s
 constexpr float kRestJointSpeed = 0.02f;  // rad/s, any DOF over the last 0.5 s
 constexpr float kRateAgreement = 1e-3f;   // rad or m between the 30 and 60 fps rest poses
