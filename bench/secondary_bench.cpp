@@ -115,22 +115,27 @@ void BM_BakeTailIntoWalk(benchmark::State& state) {
 }
 BENCHMARK(BM_BakeTailIntoWalk)->Unit(benchmark::kMillisecond);
 
-// A 2.5 s ragdoll fall of the humanoid from the middle of the walk (600
-// substeps), and its cost per substep.
+// A ragdoll fall of the humanoid (21 rigid bodies, 4 solver passes) from
+// the middle of the walk, the argument its length in tenths of a second:
+// 2.5 s (600 substeps, the default, the body at rest for its last tenths)
+// and 0.5 s (120 substeps, still falling), and the cost per substep (the
+// key bake included; the difference of the two is the stepping alone).
 void BM_RagdollFall(benchmark::State& state) {
   Project p;
   p.scene.AddCharacter(kinevo::assets::kHumanoidName, kinevo::assets::MakeHumanoid());
   const auto& skeleton = p.scene.characters[0].skeleton;
   const auto walk = kinevo::assets::MakeWalk(skeleton, kinevo::assets::kHumanoidName, "walk");
-  const sec::RagdollSettings settings;
+  sec::RagdollSettings settings;
+  settings.duration = 0.1f * static_cast<float>(state.range(0));
   for (auto _ : state) {
     auto fall = sec::BakeRagdoll(walk, skeleton, 0.5f * walk.duration, settings);
     benchmark::DoNotOptimize(fall.ok());
   }
   state.counters["per_substep"] = benchmark::Counter(
-      600.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      24.0 * static_cast<double>(state.range(0)),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_RagdollFall)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RagdollFall)->Arg(25)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
