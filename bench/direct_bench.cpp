@@ -40,22 +40,31 @@ core::Project Figure6(float seconds) {
   return p;
 }
 
-void Solve(benchmark::State& state, float seconds) {
+void Solve(benchmark::State& state, float seconds, bool rectify = true) {
   const core::Project p = Figure6(seconds);
-  float solved = 0.0f;
-  int interpenetrating = 0;
+  core::direct::SolveOptions options;
+  options.spacetime = rectify;
+  options.filter_limbs = rectify;
+  float solved = 0.0f, slide = 0.0f;
+  int interpenetrating = 0, unreached = 0;
   for (auto _ : state) {
-    auto r = core::direct::SolveProject(p);
+    auto r = core::direct::SolveProject(p, options);
     if (!r.ok()) {
       state.SkipWithError(r.message().c_str());
       return;
     }
     solved = r->report.duration;
     interpenetrating = r->report.interpenetrating_frames;
+    slide = 0.0f;
+    unreached = 0;
+    for (const auto& c : r->report.characters)
+      slide = std::max(slide, c.foot_slide_max), unreached += c.ik_unreached;
     benchmark::DoNotOptimize(r->clips.data());
   }
   state.counters["motion_s"] = solved;
   state.counters["interpenetrating_frames"] = interpenetrating;
+  state.counters["foot_slide_max_mm"] = slide * 1000.0f;
+  state.counters["unreached_foot_frames"] = unreached;
 }
 
 void BM_SolveFigure6(benchmark::State& state) {
@@ -65,8 +74,15 @@ void BM_SolveFourCharacters60s(benchmark::State& state) {
   Solve(state, 60.0f);
 }
 
+// Without the space-time pass and the limb filter (the fit and the IK only):
+// the "before" of docs/DIRECTING.md's figures.
+void BM_SolveFourCharacters60sFitOnly(benchmark::State& state) {
+  Solve(state, 60.0f, false);
+}
+
 BENCHMARK(BM_SolveFigure6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveFourCharacters60s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolveFourCharacters60sFitOnly)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

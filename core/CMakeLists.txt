@@ -8,3 +8,7 @@ target_link_libraries(kinevo_core PUBLIC glm::glm nlohmann_json::nlohmann_json T
 # private so nothing above core sees Assimp's headers.
 find_package(assimp REQUIRED)
 target_link_libraries(kinevo_core PRIVATE assimp::assimp)
+# The space-time solve of directing (core/direct/spacetime): Debian's
+# libeigen3-dev (header only), private so core's headers stay Eigen-free.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(kinevo_core PRIVATE Eigen3::Eigen)

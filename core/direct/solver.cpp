@@ -15,6 +15,7 @@
 #include "core/base/status_try.h"
 #include "core/blend/blend_space.h"
 #include "core/direct/gait_fit.h"
+#include "core/direct/spacetime.h"
 #include "core/skeleton/ik.h"
 
 namespace kinevo::core::direct {
@@ -40,6 +41,7 @@ struct Actor {
   BodyShape shape;
   glm::vec3 node{0.0f};     // the character node's world position
   std::vector<float> rest;  // the standing pose (GaitCycle::stand_phase)
+  std::array<float, 2> leg_length{};  // hip to knee plus knee to ankle at rest, per side
 };
 
 Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
@@ -91,6 +93,12 @@ Expected<Actor> MakeActor(const Project& project, const DirectedCharacter& c,
   }
   a.rest.resize(ch.skeleton.DofCount());
   a.cycle.PoseAt(a.cycle.stand_phase, a.rest);
+  const std::vector<glm::mat4> rest = ch.skeleton.Forward(ch.skeleton.DefaultPose());
+  for (int side = 0; side < 2; ++side) {
+    const auto& leg = a.joints.legs[side];
+    a.leg_length[side] = glm::distance(glm::vec3(rest[leg[0]][3]), glm::vec3(rest[leg[1]][3])) +
+                         glm::distance(glm::vec3(rest[leg[1]][3]), glm::vec3(rest[leg[2]][3]));
+  }
   return a;
 }
 
@@ -312,6 +320,148 @@ Fitted Fit(const Actor& a, int index, const Plan& plan, const DirectScene& scene
   return out;
 }
 
+// ---- 3b. the space-time pass and the limb filter ------------------------------
+// A body that must move away from another at one frame: d(f) . away >= need.
+struct KeepOut {
+  int frame = 0;
+  glm::vec2 away{1.0f, 0.0f};  // unit, on the ground
+  float need = 0.0f;           // metres
+};
+
+// Cutting-plane rounds of the reach rows (each one KKT solve or a few).
+constexpr int kReachRounds = 8;
+
+struct RectifyStats {
+  int rounds = 0;
+  int active = 0;
+  float shift_max = 0.0f;
+};
+
+// The planted stretches of one foot: [first, last] frames.
+std::vector<std::pair<int, int>> Stances(const Fitted& fit, int side) {
+  std::vector<std::pair<int, int>> out;
+  const int frames = static_cast<int>(fit.planted.size());
+  for (int f = 0; f < frames; ++f) {
+    if (!fit.planted[f][side]) continue;
+    const int first = f;
+    while (f + 1 < frames && fit.planted[f + 1][side]) ++f;
+    out.push_back({first, f});
+  }
+  return out;
+}
+
+// Solving after the fit, for one character (the solver calls it per
+// character; the others enter only through `keep_out`). Unknowns: the root's
+// ground displacement d(f) = (dx, dz) per frame. Rows: d = 0 at the first
+// and last frames, at arrival and at the ends of a handshake (the path's
+// points and times and the meeting stay where the planner put them); for
+// each stance frame f of a foot planted at frame f0, the hip within reach of
+// the plant, |h(f) + d(f) - d(f0)| <= r(f) with h the hip's ground offset
+// from the planted ankle and r the ground reach left by the hip's height
+// above the ankle, linearised about the current d as
+// u . (d(f) - d(f0)) <= r - |h + d(f) - d(f0)| + u . (d(f) - d(f0)); and
+// each keep-out. Three linearisations; the IK then pins the feet.
+void Rectify(const Actor& a, int index, const Plan& plan, const std::vector<KeepOut>& keep_out,
+             const SolveOptions& o, Fitted* fit, RectifyStats* stats) {
+  const Skeleton& sk = *a.skeleton;
+  const int dofs = sk.DofCount();
+  const int frames = static_cast<int>(fit->planted.size());
+  const int tx = a.joints.root_translation[0], tz = a.joints.root_translation[2];
+  if (o.spacetime && frames >= 3) {
+    // The fitted hips and ankles once (d moves them rigidly on the ground).
+    std::vector<std::array<glm::vec3, 2>> hip(frames), ankle(frames);
+    std::vector<glm::mat4> global(sk.JointCount());
+    for (int f = 0; f < frames; ++f) {
+      sk.Forward(std::span<const float>(fit->q.data() + static_cast<size_t>(f) * dofs, dofs),
+                 global);
+      for (int side = 0; side < 2; ++side) {
+        hip[f][side] = glm::vec3(global[a.joints.legs[side][0]][3]);
+        ankle[f][side] = glm::vec3(global[a.joints.legs[side][2]][3]);
+      }
+    }
+    SpaceTimeProblem p;
+    p.frames = frames;
+    p.channels = 2;
+    p.smoothness = o.smoothness;
+    auto pin = [&](int f) {
+      for (int c = 0; c < 2; ++c) p.equalities.push_back({{{f, c, 1.0f}}, 0.0f});
+    };
+    pin(0);
+    pin(frames - 1);
+    const std::vector<AgentState>& st = plan.states[index];
+    const int arrival = plan.arrival[index] >= 0.0f
+                            ? static_cast<int>(std::lround(plan.arrival[index] * plan.frame_rate))
+                            : -1;
+    if (arrival > 0 && arrival < frames - 1) pin(arrival);
+    for (int f = 1; f + 1 < frames; ++f)
+      if ((st[f].partner >= 0) != (st[f - 1].partner >= 0) ||
+          (st[f].partner >= 0) != (st[f + 1].partner >= 0))
+        pin(f);
+    std::vector<float> d(static_cast<size_t>(frames) * 2, 0.0f);
+    std::array<std::vector<std::pair<int, int>>, 2> stances = {Stances(*fit, 0), Stances(*fit, 1)};
+    // The reach |h0 + D| <= r (h0 the fit's hip offset from the plant, D =
+    // d(f) - d(f0)) is a disc; each row is the half-plane tangent to it in the
+    // direction u of the current offset, u . D <= r - u . h0, which holds
+    // for every point of the disc. Rows accumulate (cutting planes) until no
+    // stance frame is outside its disc: first the frames within 15 cm of
+    // their reach, then each round the ones still outside.
+    for (const KeepOut& k : keep_out)
+      p.inequalities.push_back({{{k.frame, 0, -k.away.x}, {k.frame, 1, -k.away.y}}, -k.need});
+    for (int round = 0; round < kReachRounds; ++round) {
+      int added = 0;
+      for (int side = 0; side < 2; ++side) {
+        const float reach = o.reach_margin * a.leg_length[side];
+        for (const auto& [f0, f1] : stances[side]) {
+          const glm::vec2 d0(d[f0 * 2], d[f0 * 2 + 1]);
+          const glm::vec2 plant(ankle[f0][side].x, ankle[f0][side].z);
+          for (int f = f0 + 1; f <= f1; ++f) {
+            // The ground reach left by the hip's height above the ankle, and
+            // never less than the fit's own (a leg straight at mid-stance
+            // reaches its fitted ankle, whatever the margin says).
+            const float dy = hip[f][side].y - ankle[f][side].y;
+            const glm::vec2 hip_g(hip[f][side].x, hip[f][side].z);
+            const float own = glm::distance(hip_g, glm::vec2(ankle[f][side].x, ankle[f][side].z));
+            const float r = std::max(std::sqrt(std::max(0.0f, reach * reach - dy * dy)), own);
+            const glm::vec2 h0 = hip_g - plant;
+            const glm::vec2 h = h0 + glm::vec2(d[f * 2], d[f * 2 + 1]) - d0;
+            const float len = glm::length(h);
+            if (len < 1e-5f || len < (round == 0 ? r - 0.15f : r + 1e-4f)) continue;
+            const glm::vec2 u = h / len;
+            p.inequalities.push_back(
+                {{{f, 0, u.x}, {f, 1, u.y}, {f0, 0, -u.x}, {f0, 1, -u.y}}, r - glm::dot(u, h0)});
+            ++added;
+          }
+        }
+      }
+      if (added == 0 && round > 0) break;
+      if (p.inequalities.empty()) break;
+      auto sol = SolveSpaceTime(p);
+      if (!sol.ok()) break;  // keep the last displacement: the IK still pins the feet
+      d = std::move(sol->displacement);
+      stats->active = sol->active;
+      stats->rounds = round + 1;
+    }
+    for (int f = 0; f < frames; ++f) {
+      float* q = fit->q.data() + static_cast<size_t>(f) * dofs;
+      q[tx] += d[f * 2];
+      q[tz] += d[f * 2 + 1];
+      stats->shift_max =
+          std::max(stats->shift_max, glm::length(glm::vec2(d[f * 2], d[f * 2 + 1])));
+    }
+  }
+  if (o.filter_limbs && frames >= 2) {
+    KalmanSettings ks = o.limb_filter;
+    ks.dt = 1.0f / plan.frame_rate;
+    std::vector<float> channel(frames);
+    for (int dof = 0; dof < dofs; ++dof) {
+      if (sk.dof(dof).joint == a.joints.root) continue;
+      for (int f = 0; f < frames; ++f) channel[f] = fit->q[static_cast<size_t>(f) * dofs + dof];
+      SmoothConstantVelocity(channel, ks);
+      for (int f = 0; f < frames; ++f) fit->q[static_cast<size_t>(f) * dofs + dof] = channel[f];
+    }
+  }
+}
+
 // ---- 4. planting the feet ---------------------------------------------------
 struct SlideStats {
   float max = 0.0f, sum = 0.0f;
@@ -416,11 +566,77 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
   rep.frames = frames;
   rep.collisions = pl.collisions;
   rep.resources = pl.resources;
+  // Each character: fit, space-time, filter, feet; then, while bodies
+  // touch, the characters involved again with keep-out rows (the yielder of
+  // the pair moves, or both when neither yielded), a few rounds.
+  std::vector<Fitted> fitted(n);
+  for (int i = 0; i < n; ++i) fitted[i] = Fit(actors[i], i, pl, scene);
+  std::vector<SlideStats> slides(n);
+  std::vector<RectifyStats> rectified(n);
+  std::vector<std::vector<KeepOut>> keep_out(n);
+  auto produce = [&](int i) {
+    const Actor& a = actors[i];
+    Fitted fit = fitted[i];
+    slides[i] = {};
+    rectified[i] = {};
+    Rectify(a, i, pl, keep_out[i], options, &fit, &rectified[i]);
+    PlantFeet(a, pl.frame_rate, &fit, &slides[i]);
+    const int dofs = a.skeleton->DofCount();
+    result.bodies[i].resize(frames);
+    for (int f = 0; f < frames; ++f)
+      ToWorld(*a.skeleton,
+              std::span<const float>(fit.q.data() + static_cast<size_t>(f) * dofs, dofs), a.node,
+              &scratch, &result.bodies[i][f]);
+    return fit;
+  };
+  std::vector<Fitted> final_fit(n);
+  for (int i = 0; i < n; ++i) final_fit[i] = produce(i);
+  auto contact = [&](int a, int b, int f) {
+    const float d_max = 0.5f * std::max(actors[a].joints.height, actors[b].joints.height);
+    return TestContact(actors[a].shape, result.bodies[a][f], actors[b].shape, result.bodies[b][f],
+                       d_max);
+  };
+  auto shaking = [&](int a, int b, int f) {
+    return pl.states[a][f].partner == b && pl.states[b][f].partner == a;
+  };
+  for (int round = 0; options.spacetime && round < options.keep_out_rounds; ++round) {
+    std::vector<char> redo(n, 0);
+    for (int f = 0; f < frames; ++f)
+      for (int a = 0; a < n; ++a)
+        for (int b = a + 1; b < n; ++b) {
+          if (shaking(a, b, f)) continue;
+          const ContactTest c = contact(a, b, f);
+          if (!c.roots_close || c.gap >= options.keep_out) continue;
+          const glm::vec3 ra = result.bodies[a][f].joints[actors[a].joints.root];
+          const glm::vec3 rb = result.bodies[b][f].joints[actors[b].joints.root];
+          glm::vec2 away(ra.x - rb.x, ra.z - rb.z);
+          away = glm::length(away) > 1e-4f ? glm::normalize(away) : glm::vec2(1.0f, 0.0f);
+          // Asked from both (each half the shortfall) unless one of them
+          // yields to the other in the plan's collision list: then all of it.
+          const float need = 2.0f * options.keep_out - c.gap;
+          int yielder = -1;
+          for (const CollisionEvent& e : pl.collisions)
+            if ((e.a == a && e.b == b) || (e.a == b && e.b == a)) yielder = e.yielder;
+          // The rows accumulate over rounds: a frame asked again asks more.
+          auto ask = [&](int who, glm::vec2 dir, float amount) {
+            keep_out[who].push_back({f, dir, amount});
+            redo[who] = 1;
+          };
+          if (yielder == a)
+            ask(a, away, need);
+          else if (yielder == b)
+            ask(b, -away, need);
+          else
+            ask(a, away, 0.5f * need), ask(b, -away, 0.5f * need);
+        }
+    if (std::find(redo.begin(), redo.end(), 1) == redo.end()) break;
+    for (int i = 0; i < n; ++i)
+      if (redo[i]) final_fit[i] = produce(i);
+  }
   for (int i = 0; i < n; ++i) {
     const Actor& a = actors[i];
-    Fitted fit = Fit(a, i, pl, scene);
-    SlideStats slide;
-    PlantFeet(a, pl.frame_rate, &fit, &slide);
+    const Fitted& fit = final_fit[i];
+    const SlideStats& slide = slides[i];
     const int dofs = a.skeleton->DofCount();
     Clip clip;
     clip.name = scene.clip_prefix + scene.characters[i].character;
@@ -438,11 +654,6 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
           {a.skeleton->dof(d).name, ChannelKind::kDof, Curve(std::move(keys)), {}});
     }
     result.clips.push_back(std::move(clip));
-    result.bodies[i].resize(frames);
-    for (int f = 0; f < frames; ++f)
-      ToWorld(*a.skeleton,
-              std::span<const float>(fit.q.data() + static_cast<size_t>(f) * dofs, dofs), a.node,
-              &scratch, &result.bodies[i][f]);
     result.shapes.push_back(a.shape);
 
     CharacterReport cr;
@@ -463,6 +674,8 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
     cr.foot_slide_mean = slide.frames > 0 ? slide.sum / slide.frames : 0.0f;
     cr.stance_frames = slide.frames;
     cr.ik_unreached = slide.unreached;
+    cr.spacetime_active = rectified[i].active;
+    cr.root_shift_max = rectified[i].shift_max;
     rep.characters.push_back(std::move(cr));
   }
 
@@ -474,10 +687,8 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
     bool any = false;
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
-        if (pl.states[a][f].partner == b && pl.states[b][f].partner == a) continue;
-        const float d_max = 0.5f * std::max(actors[a].joints.height, actors[b].joints.height);
-        const ContactTest c = TestContact(actors[a].shape, result.bodies[a][f], actors[b].shape,
-                                          result.bodies[b][f], d_max);
+        if (shaking(a, b, f)) continue;
+        const ContactTest c = contact(a, b, f);
         if (c.roots_close) rep.min_gap = std::min(rep.min_gap, c.gap);
         if (c.touching) touching[static_cast<size_t>(a) * n + b][f] = 1, any = true;
       }
@@ -539,7 +750,8 @@ std::string SolveReport::Text(const DirectScene& scene) const {
            " foot-frames";
     if (c.ik_unreached > 0)
       out += " (" + std::to_string(c.ik_unreached) + " out of the leg's reach)";
-    out += "\n";
+    out += "\n  space-time: " + std::to_string(c.spacetime_active) +
+           " constraints held, root moved up to " + Millimetres(c.root_shift_max) + "\n";
   }
   for (const ResourceUse& r : resources)
     out += "resource " + scene.props[r.prop].name + ": " + scene.characters[r.character].character +

@@ -14,6 +14,7 @@
 #include "core/command/command.h"
 #include "core/direct/collision.h"
 #include "core/direct/direct_scene.h"
+#include "core/direct/kalman.h"
 #include "core/direct/planner.h"
 #include "core/project/project.h"
 
@@ -23,6 +24,19 @@ struct SolveOptions {
   float frame_rate = 30.0f;  // of the plan and of the output clips
   float horizon = 3.0f;      // collision prediction, seconds ahead
   float time_limit = 600.0f;
+  // The space-time pass after the gait fit (spacetime.h, DIRECTING.md
+  // "Solving: space-time"): the root's ground displacement that keeps each
+  // stance foot within its leg's reach and the bodies apart, changed least.
+  bool spacetime = true;
+  float smoothness = 200.0f;    // lambda, against the change's second difference
+  float reach_margin = 0.998f;  // a stance foot kept within this share of its leg's length
+  float keep_out = 0.01f;       // metres of clearance asked between bodies that touched
+  int keep_out_rounds = 4;      // re-solves of the characters still touching
+  // The Kalman RTS smoother on every limb DOF (below the root) after the
+  // space-time pass and before the feet are planted; off when `filter_limbs`
+  // is false. Its dt is set from frame_rate.
+  bool filter_limbs = true;
+  KalmanSettings limb_filter;
 };
 
 // A stretch of the path walked in one mode.
@@ -48,6 +62,10 @@ struct CharacterReport {
   float foot_slide_mean = 0.0f;
   int stance_frames = 0;
   int ik_unreached = 0;  // stance frames whose leg could not reach the plant
+  // The space-time pass: constraints it held (reach and keep-out rows active
+  // at the end) and the largest ground displacement of the root it made.
+  int spacetime_active = 0;
+  float root_shift_max = 0.0f;  // metres
 };
 
 struct SolveReport {
