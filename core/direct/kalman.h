@@ -17,7 +17,7 @@
 namespace kinevo::core::direct {
 
 struct KalmanSettings {
-  float dt = 1.0f / 30.0f;       // seconds between frames (> 0)
+  float dt = 1.0f / 30.0f;      // seconds between frames (> 0)
   float accel_noise = 400.0f;   // q, units^2 / s^3: how fast the true rate may change
   float measure_noise = 1e-4f;  // r, units^2: the variance of the jitter to remove
 };

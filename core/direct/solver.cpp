@@ -39,8 +39,8 @@ struct Actor {
   BipedJoints joints;
   GaitCycle cycle;
   BodyShape shape;
-  glm::vec3 node{0.0f};     // the character node's world position
-  std::vector<float> rest;  // the standing pose (GaitCycle::stand_phase)
+  glm::vec3 node{0.0f};               // the character node's world position
+  std::vector<float> rest;            // the standing pose (GaitCycle::stand_phase)
   std::array<float, 2> leg_length{};  // hip to knee plus knee to ankle at rest, per side
 };
 
@@ -445,8 +445,7 @@ void Rectify(const Actor& a, int index, const Plan& plan, const std::vector<Keep
       float* q = fit->q.data() + static_cast<size_t>(f) * dofs;
       q[tx] += d[f * 2];
       q[tz] += d[f * 2 + 1];
-      stats->shift_max =
-          std::max(stats->shift_max, glm::length(glm::vec2(d[f * 2], d[f * 2 + 1])));
+      stats->shift_max = std::max(stats->shift_max, glm::length(glm::vec2(d[f * 2], d[f * 2 + 1])));
     }
   }
   if (o.filter_limbs && frames >= 2) {

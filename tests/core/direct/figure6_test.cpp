@@ -71,6 +71,20 @@ TEST_F(Figure6, FeetSlideAtMostOneCentimetreDuringStance) {
   }
 }
 
+// The space-time pass moves a root only where a stance foot would fall out
+// of its leg's reach (ben's sidestep round anna) and then by a few
+// centimetres; afterwards every stance frame is within reach.
+TEST_F(Figure6, TheSpaceTimePassMovesTheRootsLittleAndLeavesEveryFootWithinReach) {
+  int moved = 0;
+  for (const CharacterReport& c : solved_->report.characters) {
+    EXPECT_LT(c.root_shift_max, 0.06f) << c.character;
+    EXPECT_EQ(c.ik_unreached, 0) << c.character;
+    if (c.spacetime_active > 0) ++moved;
+  }
+  EXPECT_GE(moved, 1);
+  EXPECT_GT(solved_->report.characters[1].spacetime_active, 0);  // ben
+}
+
 TEST_F(Figure6, TheStateMachineChoseTheModesTheSceneAsksFor) {
   const auto& r = solved_->report.characters;
   EXPECT_TRUE(HasMode(r[0], Mode::kDuck));  // anna through the low door
