@@ -7,7 +7,9 @@
 //   subject to a_i . d  = b_i   (equalities: a path point's time, a pinned end)
 //              a_j . d <= b_j   (inequalities: a foot's reach, a keep-out)
 //
-// solved exactly as a sparse KKT system (Eigen's SparseLU) with an active
+// solved exactly (the Schur complement of the KKT system on the constraint
+// rows, M factored once as a banded Cholesky; or Eigen's SparseLU on the
+// whole sparse KKT system when the rows are too many) with an active
 // set: the violated inequalities join the equalities until none is violated
 // (or `max_active_rounds` is spent). The caller linearises its nonlinear
 // constraints (reach, distance) about the current motion and calls again.
@@ -41,6 +43,10 @@ struct SpaceTimeProblem {
   std::vector<SpaceTimeRow> equalities;
   std::vector<SpaceTimeRow> inequalities;  // a . d <= b
   int max_active_rounds = 8;
+  // Solve the sparse KKT system directly (SparseLU) rather than the Schur
+  // complement on the active rows with a banded factor of M (the default,
+  // and the fallback when the active rows are too many): the same answer.
+  bool sparse_kkt = false;
   // Unknowns frames x channels and rows are bounded before anything is
   // allocated: a problem above either is refused.
   static constexpr int kMaxUnknowns = 200000;

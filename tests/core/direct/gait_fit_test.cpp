@@ -226,39 +226,68 @@ TEST(SpaceTime, WithoutConstraintsTheMotionIsUnchanged) {
 // lambda (d0 - 2 d1 + d2)^2 over d0 = d2 = x gives 4x + 8 lambda (x - v) = 0,
 // x = 2 lambda v / (1 + 2 lambda): the constraint met exactly, the rest
 // moved least.
+// Both ways of solving (the Schur complement, the sparse KKT) give it.
 TEST(SpaceTime, ADisplacedConstraintIsMetExactlyAndTheRestMovesLeast) {
-  for (float lambda : {0.0f, 0.5f, 3.0f}) {
-    SpaceTimeProblem p;
-    p.frames = 3;
-    p.channels = 1;
-    p.smoothness = lambda;
-    const float v = 0.1f;
-    p.equalities.push_back({{{1, 0, 1.0f}}, v});
-    auto r = SolveSpaceTime(p);
-    ASSERT_TRUE(r.ok()) << r.message();
-    const float x = 2.0f * lambda * v / (1.0f + 2.0f * lambda);
-    EXPECT_NEAR(r->displacement[1], v, 1e-6f) << lambda;
-    EXPECT_NEAR(r->displacement[0], x, 1e-6f) << lambda;
-    EXPECT_NEAR(r->displacement[2], x, 1e-6f) << lambda;
-  }
+  for (float lambda : {0.0f, 0.5f, 3.0f})
+    for (bool sparse : {false, true}) {
+      SpaceTimeProblem p;
+      p.sparse_kkt = sparse;
+      p.frames = 3;
+      p.channels = 1;
+      p.smoothness = lambda;
+      const float v = 0.1f;
+      p.equalities.push_back({{{1, 0, 1.0f}}, v});
+      auto r = SolveSpaceTime(p);
+      ASSERT_TRUE(r.ok()) << r.message();
+      const float x = 2.0f * lambda * v / (1.0f + 2.0f * lambda);
+      EXPECT_NEAR(r->displacement[1], v, 1e-6f) << lambda << sparse;
+      EXPECT_NEAR(r->displacement[0], x, 1e-6f) << lambda << sparse;
+      EXPECT_NEAR(r->displacement[2], x, 1e-6f) << lambda << sparse;
+    }
 }
 
 // A foot's reach row couples two frames: d(f) - d(f0) <= b. Violated by the
 // unchanged motion when b < 0; the least change splits it, d(f) = b / 2,
 // d(f0) = -b / 2 (no smoothness), and the row ends active.
 TEST(SpaceTime, AViolatedInequalityIsHeldAtItsBoundary) {
-  SpaceTimeProblem p;
-  p.frames = 4;
-  p.channels = 2;
-  p.inequalities.push_back({{{3, 1, 1.0f}, {0, 1, -1.0f}}, -0.08f});
-  p.inequalities.push_back({{{2, 0, 1.0f}}, 1.0f});  // met throughout
-  auto r = SolveSpaceTime(p);
-  ASSERT_TRUE(r.ok()) << r.message();
-  EXPECT_NEAR(r->displacement[3 * 2 + 1], -0.04f, 1e-6f);
-  EXPECT_NEAR(r->displacement[0 * 2 + 1], 0.04f, 1e-6f);
-  EXPECT_NEAR(r->displacement[2 * 2 + 0], 0.0f, 1e-6f);
-  EXPECT_EQ(r->active, 1);
-  EXPECT_LT(r->worst_violation, 1e-6f);
+  for (bool sparse : {false, true}) {
+    SpaceTimeProblem p;
+    p.sparse_kkt = sparse;
+    p.frames = 4;
+    p.channels = 2;
+    p.inequalities.push_back({{{3, 1, 1.0f}, {0, 1, -1.0f}}, -0.08f});
+    p.inequalities.push_back({{{2, 0, 1.0f}}, 1.0f});  // met throughout
+    auto r = SolveSpaceTime(p);
+    ASSERT_TRUE(r.ok()) << r.message();
+    EXPECT_NEAR(r->displacement[3 * 2 + 1], -0.04f, 1e-6f);
+    EXPECT_NEAR(r->displacement[0 * 2 + 1], 0.04f, 1e-6f);
+    EXPECT_NEAR(r->displacement[2 * 2 + 0], 0.0f, 1e-6f);
+    EXPECT_EQ(r->active, 1);
+    EXPECT_LT(r->worst_violation, 1e-6f);
+  }
+}
+
+// On a long smooth problem with many rows the two ways agree to 1e-6.
+TEST(SpaceTime, TheSchurComplementAndTheSparseKktAgree) {
+  std::vector<float> result[2];
+  for (bool sparse : {false, true}) {
+    SpaceTimeProblem p;
+    p.frames = 400;
+    p.channels = 2;
+    p.smoothness = 200.0f;
+    p.sparse_kkt = sparse;
+    p.equalities.push_back({{{0, 0, 1.0f}}, 0.0f});
+    p.equalities.push_back({{{399, 1, 1.0f}}, 0.0f});
+    for (int f = 20; f < 380; f += 7)
+      p.inequalities.push_back({{{f, 0, 0.6f}, {f, 1, 0.8f}, {f - 5, 0, -0.6f}, {f - 5, 1, -0.8f}},
+                                0.02f * std::sin(0.05f * f) - 0.01f});
+    auto r = SolveSpaceTime(p);
+    ASSERT_TRUE(r.ok()) << r.message();
+    EXPECT_LT(r->worst_violation, 1e-6f);
+    EXPECT_GT(r->active, 10);
+    result[sparse] = r->displacement;
+  }
+  for (size_t i = 0; i < result[0].size(); ++i) EXPECT_NEAR(result[0][i], result[1][i], 1e-6f) << i;
 }
 
 // ---- the limb filter (kalman.h) ---------------------------------------------
