@@ -27,7 +27,10 @@ double Residual(const SpaceTimeRow& row, const Eigen::VectorXd& d, int channels)
 
 std::string CheckRows(const std::vector<SpaceTimeRow>& rows, const char* what, int frames,
                       int channels) {
-  for (size_t i = 0; i < rows.size(); ++i)
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].terms.empty() || !std::isfinite(rows[i].value))
+      return std::string(what) + " " + std::to_string(i) +
+             ": has no terms or a value that is not finite";
     for (const SpaceTimeRow::Term& t : rows[i].terms)
       if (t.frame < 0 || t.frame >= frames || t.channel < 0 || t.channel >= channels ||
           !std::isfinite(t.coefficient))
@@ -35,6 +38,7 @@ std::string CheckRows(const std::vector<SpaceTimeRow>& rows, const char* what, i
                std::to_string(t.frame) + ", channel " + std::to_string(t.channel) +
                " is outside the problem (" + std::to_string(frames) + " frames x " +
                std::to_string(channels) + " channels) or not finite";
+  }
   return {};
 }
 

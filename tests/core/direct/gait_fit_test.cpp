@@ -200,6 +200,11 @@ TEST(SpaceTime, RefusesTermsOutsideTheProblemAndSizesOverTheBound) {
   EXPECT_EQ(r.message(),
             "space-time solve: equality 0: a term at frame 3, channel 0 is outside the problem (3 "
             "frames x 1 channels) or not finite");
+  p.equalities = {{{}, 0.0f}};
+  r = SolveSpaceTime(p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "space-time solve: equality 0: has no terms or a value that is not finite");
   p.equalities.clear();
   p.frames = 100001;
   p.channels = 2;
