@@ -356,11 +356,11 @@ std::vector<std::pair<int, int>> Stances(const Fitted& fit, int side) {
 // and last frames, at arrival and at the ends of a handshake (the path's
 // points and times and the meeting stay where the planner put them); for
 // each stance frame f of a foot planted at frame f0, the hip within reach of
-// the plant, |h(f) + d(f) - d(f0)| <= r(f) with h the hip's ground offset
-// from the planted ankle and r the ground reach left by the hip's height
-// above the ankle, linearised about the current d as
-// u . (d(f) - d(f0)) <= r - |h + d(f) - d(f0)| + u . (d(f) - d(f0)); and
-// each keep-out. Three linearisations; the IK then pins the feet.
+// the plant, |h0(f) + d(f) - d(f0)| <= r(f) with h0 the fit's hip offset
+// from the planted ankle on the ground and r the ground reach left by the
+// hip's height above the ankle (as cutting planes, below); and each
+// keep-out. Then the Kalman smoother on the limbs; the IK pins the feet
+// after this returns.
 void Rectify(const Actor& a, int index, const Plan& plan, const std::vector<KeepOut>& keep_out,
              const SolveOptions& o, Fitted* fit, RectifyStats* stats) {
   const Skeleton& sk = *a.skeleton;
