@@ -205,11 +205,14 @@ Expected<SpaceTimeSolution> SolveSpaceTime(const SpaceTimeProblem& p) {
         col.y[static_cast<size_t>(t.frame - col.first) * C + t.channel] += t.coefficient;
         used[t.channel] = 1;
       }
+      // Channels of one weight share the window's factor.
       BandedCholesky factor;
+      double factored = -1.0;
       for (int c = 0; c < C && schur; ++c) {
         if (!used[c]) continue;
-        schur = factor.Factor(p.frames, col.first, col.count,
-                              p.change_weight.empty() ? 1.0 : p.change_weight[c], p.smoothness);
+        const double w = p.change_weight.empty() ? 1.0 : p.change_weight[c];
+        if (w != factored)
+          schur = factor.Factor(p.frames, col.first, col.count, w, p.smoothness), factored = w;
         if (schur) factor.Solve(col.y.data() + c, C);
       }
       columns.push_back(std::move(col));
