@@ -204,6 +204,7 @@ void EditorState::EvaluatePoses() {
   poses.resize(chars.size());
   pose_stages.resize(chars.size());
   pose_pipelines.resize(chars.size());
+  live_springs.resize(chars.size());
   const core::Clip* clip = CurrentClip();
   for (size_t c = 0; c < chars.size(); ++c) {
     const int character = static_cast<int>(c);
@@ -217,6 +218,10 @@ void EditorState::EvaluatePoses() {
                                    {OverridesFor(overrides, character), std::move(driven)}, time);
     poses[c] = r.pose;
     pose_stages[c] = r.stage;
+    if (springs_live)
+      live_springs[c].Apply(project, character, SourceFor(project, clip, character),
+                            {undo.revision(), project_serial, current_clip}, time, poses[c],
+                            pose_stages[c]);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "ui/input/keymap.h"
 #include "ui/pad/draw_ahead_pad.h"
 #include "ui/pad/pad_drive.h"
+#include "ui/pose/live_springs.h"
 #include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
 #include "ui/view/motion_path.h"
@@ -31,7 +32,7 @@ namespace kinevo::ui {
 class EvolveWorkspace;  // ui/evolve/evolve_workspace.h
 class MogenWorkspace;   // ui/mogen/mogen_workspace.h
 class DirectTool;       // ui/direct/direct_tool.h
-class CrowdPlayer;     // ui/crowd/crowd_player.h
+class CrowdPlayer;      // ui/crowd/crowd_player.h
 
 inline constexpr float kRadToDeg = 57.29577951308232f;
 
@@ -135,6 +136,11 @@ class EditorState {
   // One pose pipeline per character: what EvaluatePoses shows goes through it,
   // so driven and completed DOFs (MoGen) plug in here.
   std::vector<PosePipeline> pose_pipelines;
+  // The spring chains of the "secondary" document drawn live over each
+  // character's pipeline result (ui/pose/live_springs.h), until baked; the
+  // Secondary Motion window's "Live" turns them off.
+  std::vector<LiveSprings> live_springs;
+  bool springs_live = true;
   OrbitCamera camera;
   // Ghosts and motion paths the viewport draws over the scene this frame
   // (onion skinning, MoGen's prediction); cleared at the start of each frame,

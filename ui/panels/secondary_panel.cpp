@@ -51,6 +51,11 @@ void SecondaryPanel::Draw(EditorState& s) {
   };
 
   ImGui::TextDisabled("Spring chains");
+  ImGui::SameLine();
+  // View state, not project data: no undo step.
+  ImGui::Checkbox("Live", &s.springs_live);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Simulate the chains while playing, as Bake will (until they are baked)");
   if (doc.chains.empty()) ImGui::TextWrapped("None yet: select a joint and add a spring tail.");
   int remove = -1;
   for (size_t i = 0; i < doc.chains.size(); ++i) {

@@ -10,9 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "core/project/project_io.h"
+#include "core/secondary/secondary_commands.h"
+#include "core/secondary/spring_chain.h"
 #include "core/skeleton/skeleton_builder.h"
 #include "core/timeline/timeline.h"
 #include "ui/editor_state.h"
+#include "ui/pose/live_springs.h"
 
 namespace kinevo::ui {
 namespace {
@@ -311,6 +314,109 @@ TEST(PosePipeline, TheSameCallsGiveTheSamePoses) {
   };
   EXPECT_EQ(run(7), run(7));
   EXPECT_NE(run(7), run(8));
+}
+
+}  // namespace
+}  // namespace kinevo::ui
+
+namespace kinevo::ui {
+namespace {
+
+// ---- live spring chains (ui/pose/live_springs.h) ------------------------------
+
+// The arm with a 4-link spring tail hanging from the elbow, and the wave.
+core::Project TailProject(bool loop) {
+  core::Project project;
+  project.name = "tail.kinevo";
+  project.scene.characters.push_back({"arm", -1, Arm()});
+  core::Clip wave = Wave();
+  wave.loop = loop;
+  project.clips.push_back(wave);
+  core::secondary::SpringTail tail;
+  tail.parent = "elbow";
+  tail.links = 4;
+  tail.length = 0.4f;
+  auto add = core::secondary::MakeAddSpringTail(project, tail);
+  EXPECT_TRUE(add.ok()) << add.message();
+  if (add.ok()) EXPECT_TRUE((*add)->Apply(project).ok());
+  return project;
+}
+
+// What you see while playing is what Bake gives: the editor's pose after N
+// frames of playback against the baked clip sampled at the same frames.
+void ExpectLivePlaybackEqualsTheBake(bool loop) {
+  EditorState s;
+  s.SetProject(TailProject(loop), "");
+  s.current_clip = 0;
+  const core::Skeleton& sk = s.project.scene.characters[0].skeleton;
+  auto doc = core::secondary::ProjectSecondary(s.project, "tail.kinevo");
+  ASSERT_TRUE(doc.ok()) << doc.message();
+  ASSERT_EQ(doc->chains.size(), 1u);
+  auto baked = core::secondary::BakeChain(s.project.clips[0], sk, doc->chains[0]);
+  ASSERT_TRUE(baked.ok()) << baked.message();
+  const std::vector<int> map = core::ResolveDofChannels(*baked, sk);
+  std::vector<float> want(sk.DofCount());
+  const int swing = sk.FindDof("tail_1.rz");
+  ASSERT_GE(swing, 0);
+  float moved = 0.0f;
+  const int frames = 60;  // 2 s at 30 fps
+  for (int f = 0; f <= frames; ++f) {
+    s.time = f / 30.0f;
+    s.EvaluatePoses();
+    core::SamplePose(*baked, map, sk, s.time, want);
+    for (int d = 0; d < sk.DofCount(); ++d)
+      ASSERT_NEAR(s.poses[0][d], want[d], 1e-4f) << sk.dof(d).name << " frame " << f;
+    moved = std::max(moved, std::abs(s.poses[0][swing]));
+  }
+  // The tail really swings (the comparison is not of two rest poses).
+  EXPECT_GT(moved, 0.05f);
+  // A jump back simulates again from 0 s: the same pose as the first time.
+  s.time = 0.5f;
+  s.EvaluatePoses();
+  core::SamplePose(*baked, map, sk, 0.5f, want);
+  EXPECT_NEAR(s.poses[0][swing], want[swing], 1e-4f);
+}
+
+TEST(LiveSprings, PlaybackEqualsTheBakedClip) {
+  ExpectLivePlaybackEqualsTheBake(false);
+}
+
+TEST(LiveSprings, ALoopsFirstCycleEqualsTheBakedLoop) {
+  ExpectLivePlaybackEqualsTheBake(true);
+}
+
+TEST(LiveSprings, AfterTheBakeItShowsTheKeysAndUndoBringsItBack) {
+  EditorState s;
+  s.SetProject(TailProject(false), "");
+  s.current_clip = 0;
+  const core::Skeleton& sk = s.project.scene.characters[0].skeleton;
+  const int swing = sk.FindDof("tail_1.rz");
+  auto bake = core::secondary::MakeBakeChains(s.project, 0);
+  ASSERT_TRUE(bake.ok()) << bake.message();
+  const core::Clip before = s.project.clips[0];
+  for (int f = 0; f <= 37; ++f) {
+    s.time = f / 30.0f;
+    s.EvaluatePoses();
+  }
+  const float live = s.poses[0][swing];
+  ASSERT_TRUE(s.Execute(std::move(bake).value()));
+  s.EvaluatePoses();
+  const core::Clip& baked = s.project.clips[0];
+  std::vector<float> want(sk.DofCount());
+  core::SamplePose(baked, core::ResolveDofChannels(baked, sk), sk, s.time, want);
+  EXPECT_NEAR(live, want[swing], 1e-4f);
+  // Baked: the keys are shown as they are, not simulated again on top.
+  EXPECT_EQ(s.poses[0][swing], want[swing]);
+  EXPECT_EQ(s.live_springs[0].Apply(s.project, 0, SourceFor(s.project, &baked, 0),
+                                    {s.undo.revision(), s.project_serial, 0}, s.time, s.poses[0],
+                                    s.pose_stages[0]),
+            0);
+  // Undo brings the live chain back; an override on its DOF still wins.
+  s.Undo();
+  s.overrides[{0, swing}] = 0.7f;
+  s.EvaluatePoses();
+  EXPECT_EQ(s.poses[0][swing], 0.7f);
+  EXPECT_EQ(before, s.project.clips[0]);
 }
 
 }  // namespace
