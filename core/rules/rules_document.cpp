@@ -151,17 +151,80 @@ Status ReadPlant(const JsonCursor& c, PlantSettings* plant) {
   return Status::Ok();
 }
 
+Status ReadBinding(const JsonCursor& c, RuleBinding* b) {
+  KINEVO_TRY(c.ExpectObject());
+  KINEVO_TRY(c.ExpectKeys({"signal", "cell", "clip", "dof", "scale", "offset"}));
+  auto signal = c.StringAt("signal");
+  if (!signal.ok()) return signal.status();
+  bool known = false;
+  for (RuleSignal s :
+       {RuleSignal::kLifePopulation, RuleSignal::kLifeCell, RuleSignal::kTurtleAngle})
+    if (*signal == RuleSignalName(s)) {
+      b->signal = s;
+      known = true;
+    }
+  if (!known)
+    return c.ErrorAt(
+        "signal",
+        "expected \"life_population\", \"life_cell\" or \"turtle_angle\", got \"" + *signal + "\"");
+  if (b->signal == RuleSignal::kLifeCell) {
+    auto cell = c.Find("cell");
+    if (!cell) return c.Error("a \"life_cell\" binding needs \"cell\": [x, y]");
+    KINEVO_TRY(cell->ExpectArray());
+    if (cell->size() != 2) return cell->Error("expected [x, y]");
+    // Within the largest board here; within this board at bake time (the
+    // board may be resized after the binding is made).
+    auto x = cell->Element(0).Integer(0, kMaxLifeSide - 1);
+    if (!x.ok()) return x.status();
+    auto y = cell->Element(1).Integer(0, kMaxLifeSide - 1);
+    if (!y.ok()) return y.status();
+    b->cell_x = static_cast<int>(*x);
+    b->cell_y = static_cast<int>(*y);
+  }
+  auto clip = c.StringAt("clip");
+  if (!clip.ok()) return clip.status();
+  auto dof = c.StringAt("dof");
+  if (!dof.ok()) return dof.status();
+  b->clip = *clip;
+  b->dof = *dof;
+  KINEVO_TRY(c.OptionalNumber("scale", -1e6, 1e6, &b->scale));
+  KINEVO_TRY(c.OptionalNumber("offset", -1e6, 1e6, &b->offset));
+  return Status::Ok();
+}
+
 }  // namespace
+
+const char* RuleSignalName(RuleSignal signal) {
+  switch (signal) {
+    case RuleSignal::kLifePopulation:
+      return "life_population";
+    case RuleSignal::kLifeCell:
+      return "life_cell";
+    case RuleSignal::kTurtleAngle:
+      return "turtle_angle";
+  }
+  return "?";
+}
 
 Expected<RulesDocument> ReadRulesDocument(std::string_view text, std::string_view source) {
   auto json = ParseJson(text, source);
   if (!json.ok()) return json.status();
   const JsonCursor root(*json, std::string(source), "/extensions/rules");
   KINEVO_TRY(root.ExpectObject());
-  KINEVO_TRY(root.ExpectKeys({"life", "lsystem"}));
+  KINEVO_TRY(root.ExpectKeys({"life", "lsystem", "bindings"}));
   RulesDocument doc = DefaultRulesDocument();
   if (auto life = root.Find("life")) KINEVO_TRY(ReadLife(*life, &doc.life));
   if (auto plant = root.Find("lsystem")) KINEVO_TRY(ReadPlant(*plant, &doc.plant));
+  if (auto bindings = root.Find("bindings")) {
+    KINEVO_TRY(bindings->ExpectArray());
+    if (bindings->size() > static_cast<size_t>(kMaxRuleBindings)) {
+      return bindings->Error("expected at most " + std::to_string(kMaxRuleBindings) +
+                             " bindings, got " + std::to_string(bindings->size()));
+    }
+    doc.bindings.resize(bindings->size());
+    for (size_t i = 0; i < bindings->size(); ++i)
+      KINEVO_TRY(ReadBinding(bindings->Element(i), &doc.bindings[i]));
+  }
   return doc;
 }
 
@@ -199,6 +262,19 @@ std::string WriteRulesDocument(const RulesDocument& doc) {
                            {"seed", s.seed},
                            {"step", doc.plant.step},
                            {"seconds_per_step", doc.plant.seconds_per_step}}}};
+  if (!doc.bindings.empty()) {
+    nlohmann::json bindings = nlohmann::json::array();
+    for (const RuleBinding& b : doc.bindings) {
+      nlohmann::json j = {{"signal", RuleSignalName(b.signal)},
+                          {"clip", b.clip},
+                          {"dof", b.dof},
+                          {"scale", b.scale},
+                          {"offset", b.offset}};
+      if (b.signal == RuleSignal::kLifeCell) j["cell"] = {b.cell_x, b.cell_y};
+      bindings.push_back(std::move(j));
+    }
+    root["bindings"] = std::move(bindings);
+  }
   return root.dump();
 }
 

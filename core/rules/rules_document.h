@@ -10,11 +10,14 @@
 //             "cell_size": 0.2, "rise": 0.15},
 //    "lsystem": {"axiom": "X", "rules": [{"symbol": "X", "successor": "F[+X]F[-X]+X",
 //                "weight": 1}], "angle": 25, "iterations": 4, "seed": 1,
-//                "step": 0.08, "seconds_per_step": 0.12}}
+//                "step": 0.08, "seconds_per_step": 0.12},
+//    "bindings": [{"signal": "life_population", "clip": "wave", "dof": "r_elbow.rz",
+//                  "scale": 0.05, "offset": 0}, {"signal": "life_cell", "cell": [2, 3], ...}]}
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/base/status.h"
 #include "core/clip/clip.h"
@@ -45,9 +48,39 @@ struct PlantSettings {
   bool operator==(const PlantSettings&) const = default;
 };
 
+inline constexpr int kMaxRuleBindings = 64;
+
+// What a binding reads from a rule system, one value per generation.
+enum class RuleSignal {
+  kLifePopulation,  // "life_population": live cells of the board, generation 0..generations
+  kLifeCell,        // "life_cell": 1 while cell (cell_x, cell_y) is alive, else 0
+  kTurtleAngle,     // "turtle_angle": the L-system's string after 0..iterations rewrites,
+                    // drawn by the turtle: its last segment's angle (radians, counter-
+                    // clockwise from +Y in the XY plane; 0 when it draws none)
+};
+
+// A rule system driving an existing character's joint, as the thesis's
+// rule-based section drives props and joints: the signal, mapped as
+// offset + scale * signal (clamped to the DOF's limits), is baked to keys on
+// `dof` of the clip `clip` (generation g at g * the system's seconds per
+// generation: Life's seconds_per_generation, the plant's seconds_per_step).
+struct RuleBinding {
+  RuleSignal signal = RuleSignal::kLifePopulation;
+  int cell_x = 0, cell_y = 0;  // kLifeCell: the cell, within the board
+  std::string clip;            // the clip whose channel is keyed (names its character)
+  std::string dof;             // the DOF's name in that character's skeleton ("l_elbow.rz")
+  float scale = 0.05f;         // DOF units (radians, metres) per signal unit, finite
+  float offset = 0.0f;         // DOF units, finite
+  bool operator==(const RuleBinding&) const = default;
+};
+
+// "life_population", "life_cell", "turtle_angle".
+const char* RuleSignalName(RuleSignal signal);
+
 struct RulesDocument {
   LifeSettings life;
   PlantSettings plant;
+  std::vector<RuleBinding> bindings;  // at most kMaxRuleBindings; saved only when not empty
   bool operator==(const RulesDocument&) const = default;
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/base/unique_name.h"
+#include "core/rules/rule_drive.h"
 #include "session/import/import_command.h"
 
 namespace kinevo::ui {
@@ -53,6 +54,33 @@ core::Expected<std::unique_ptr<core::Command>> BakeRulesCommand(
   std::vector<std::unique_ptr<core::Command>> commands;
   commands.push_back(session::AddCharacterCommand(character, std::move(bake->skeleton)));
   commands.push_back(core::AddClipCommand(std::move(bake->clip)));
+  return core::MacroCommand(label, std::move(commands));
+}
+
+core::Expected<std::unique_ptr<core::Command>> BakeBindingCommand(
+    const core::Project& project, const rules::RulesDocument& document, int index) {
+  auto bake = rules::BakeBinding(project, document, index, "rules");
+  if (!bake.ok()) return bake.status();
+  const core::Clip& clip = project.clips[static_cast<size_t>(bake->clip)];
+  const rules::RuleBinding& b = document.bindings[static_cast<size_t>(index)];
+  const std::string label = "Bake rule drive " + std::string(rules::RuleSignalName(b.signal)) +
+                            " -> " + bake->target + " (" + std::to_string(bake->curve.KeyCount()) +
+                            " keys)";
+  std::vector<std::unique_ptr<core::Command>> commands;
+  int channel = -1;
+  for (size_t i = 0; i < clip.channels.size(); ++i)
+    if (clip.channels[i].kind == core::ChannelKind::kDof && clip.channels[i].target == bake->target)
+      channel = static_cast<int>(i);
+  if (channel < 0) {
+    // A new channel: its first key creates it (at the end of the list).
+    commands.push_back(core::InsertKeyCommand(bake->clip, bake->target, core::ChannelKind::kDof,
+                                              bake->curve.key(0)));
+    channel = static_cast<int>(clip.channels.size());
+  }
+  commands.push_back(core::SetCurveCommand(bake->clip, channel, bake->curve));
+  if (bake->duration > clip.duration)
+    commands.push_back(core::SetClipPropertiesCommand(bake->clip, clip.name, bake->duration,
+                                                      clip.frame_rate, clip.loop));
   return core::MacroCommand(label, std::move(commands));
 }
 

@@ -36,4 +36,12 @@ enum class RuleSystem { kLife, kPlant };
 core::Expected<std::unique_ptr<core::Command>> BakeRulesCommand(
     const core::Project& project, const core::rules::RulesDocument& document, RuleSystem which);
 
+// Bakes binding `index` of the document (core/rules/rule_drive.h) into its
+// clip: the DOF's channel replaced by one key per generation (created when
+// the clip has none), the clip lengthened when the keys run past its end; one
+// undo step "Bake rule drive <signal> -> <dof> (N keys)". Fails with the JSON
+// path of what is missing ("rules /extensions/rules/bindings/0/dof: ...").
+core::Expected<std::unique_ptr<core::Command>> BakeBindingCommand(
+    const core::Project& project, const core::rules::RulesDocument& document, int index);
+
 }  // namespace kinevo::ui

@@ -11,6 +11,7 @@
 #include "core/clip/metrics.h"
 #include "core/rules/life.h"
 #include "core/rules/lsystem.h"
+#include "core/rules/rule_drive.h"
 #include "core/rules/rules_document.h"
 
 namespace kinevo::core::rules {
@@ -210,6 +211,74 @@ TEST(RulesDocument, RefusesBadInputWithTheJsonPath) {
             "40");
   EXPECT_EQ(msg(R"({"lsystem":{"rules":[{"symbol":"FF","successor":"F"}]}})"),
             "p.kinevo /extensions/rules/lsystem/rules/0/symbol: expected one character");
+}
+
+TEST(RulesDocument, RefusesABadBindingWithTheJsonPath) {
+  auto msg = [](std::string_view text) {
+    return ReadRulesDocument(text, "p.kinevo").status().message();
+  };
+  EXPECT_EQ(msg(R"({"bindings":[{"signal":"life_count","clip":"c","dof":"d"}]})"),
+            "p.kinevo /extensions/rules/bindings/0/signal: expected \"life_population\", "
+            "\"life_cell\" or \"turtle_angle\", got \"life_count\"");
+  EXPECT_EQ(
+      msg(R"({"bindings":[{"signal":"life_cell","clip":"c","dof":"d"}]})"),
+      "p.kinevo /extensions/rules/bindings/0: a \"life_cell\" binding needs \"cell\": [x, y]");
+  EXPECT_EQ(msg(R"({"bindings":[{"signal":"life_cell","cell":[1,40],"clip":"c","dof":"d"}]})"),
+            "p.kinevo /extensions/rules/bindings/0/cell/1: expected an integer in [0, 31], got 40");
+  EXPECT_EQ(msg(R"({"bindings":[{"signal":"life_population","dof":"d"}]})"),
+            "p.kinevo /extensions/rules/bindings/0: missing member \"clip\"");
+}
+
+TEST(RulesDocument, RoundTripsBindingsAndWritesNoneWhenEmpty) {
+  RulesDocument doc = DefaultRulesDocument();
+  EXPECT_EQ(WriteRulesDocument(doc).find("bindings"), std::string::npos);
+  doc.bindings.push_back({RuleSignal::kLifeCell, 3, 2, "wave", "elbow.rz", 0.5f, -0.25f});
+  doc.bindings.push_back({RuleSignal::kTurtleAngle, 0, 0, "wave", "root.rz", 1.0f, 0.0f});
+  const std::string text = WriteRulesDocument(doc);
+  auto back = ReadRulesDocument(text, "p");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(*back, doc);
+  EXPECT_EQ(WriteRulesDocument(*back), text);
+}
+
+TEST(RuleDrive, TheBlinkersCellsAndPopulationPerGeneration) {
+  RulesDocument doc = DefaultRulesDocument();
+  doc.life.grid = FromRows({".....", ".....", ".###.", ".....", "....."}, false);
+  doc.life.generations = 4;
+  RuleBinding b;
+  b.signal = RuleSignal::kLifePopulation;
+  auto population = BindingSeries(doc, b);
+  ASSERT_TRUE(population.ok()) << population.message();
+  EXPECT_EQ(population->values, (std::vector<float>{3, 3, 3, 3, 3}));
+  EXPECT_EQ(population->seconds, doc.life.seconds_per_generation);
+  b.signal = RuleSignal::kLifeCell;
+  b.cell_x = 1;  // the horizontal bar's end: alive, dead, alive, ...
+  b.cell_y = 2;
+  auto end = BindingSeries(doc, b);
+  ASSERT_TRUE(end.ok()) << end.message();
+  EXPECT_EQ(end->values, (std::vector<float>{1, 0, 1, 0, 1}));
+  b.cell_x = 2;  // the centre never dies
+  EXPECT_EQ(BindingSeries(doc, b)->values, (std::vector<float>{1, 1, 1, 1, 1}));
+  b.cell_x = 7;
+  EXPECT_EQ(BindingSeries(doc, b).status().message(), "cell 7,2 is outside the 5 x 5 board");
+}
+
+TEST(RuleDrive, TheTurtlesLastHeadingPerRewrite) {
+  RulesDocument doc = DefaultRulesDocument();
+  doc.plant.system.axiom = "F";
+  doc.plant.system.rules = {{'F', "F+F", 1.0}};
+  doc.plant.system.angle_degrees = 90.0f;
+  doc.plant.system.iterations = 2;
+  RuleBinding b;
+  b.signal = RuleSignal::kTurtleAngle;
+  auto angles = BindingSeries(doc, b);
+  ASSERT_TRUE(angles.ok()) << angles.message();
+  // "F" heads up +Y (0); "F+F" ends heading -X (a quarter turn left);
+  // "F+F+F+F" ends three quarter turns left, heading +X.
+  ASSERT_EQ(angles->values.size(), 3u);
+  EXPECT_NEAR(angles->values[0], 0.0f, 1e-6f);
+  EXPECT_NEAR(angles->values[1], 1.5707963f, 1e-5f);
+  EXPECT_NEAR(angles->values[2], -1.5707963f, 1e-5f);
 }
 
 TEST(RulesDocument, RoundTripsExactly) {
