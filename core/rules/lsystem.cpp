@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include <glm/glm.hpp>
+
 #include "core/base/random.h"
 
 namespace kinevo::core::rules {
@@ -134,13 +136,25 @@ Expected<std::string> Expand(const LSystem& system) {
 
 Expected<std::vector<PlantSegment>> DrawPlant(const std::string& symbols, float angle_degrees,
                                               float step) {
+  // The turtle's frame (The Algorithmic Beauty of Plants, §1.5): heading H,
+  // left L, up U, kept orthonormal by turning them in pairs; in double so a
+  // long string's rounding stays far below a millimetre.
   struct Turtle {
-    glm::vec2 position{0.0f};
-    double heading = 0.0;  // radians from +Y, counter-clockwise
-    int joint = -1;        // the segment whose end the turtle stands on
+    glm::dvec3 position{0.0};
+    glm::dvec3 h{0.0, 1.0, 0.0};
+    glm::dvec3 l{-1.0, 0.0, 0.0};
+    glm::dvec3 u{0.0, 0.0, 1.0};
+    int joint = -1;  // the segment whose end the turtle stands on
     int depth = 0;
   };
   const double turn = angle_degrees * 3.14159265358979323846 / 180.0;
+  const double c = std::cos(turn), sn = std::sin(turn);
+  // Turns a toward b by the angle (b away from a), sign -1 the other way.
+  auto rotate = [&](glm::dvec3& a, glm::dvec3& b, double sign) {
+    const glm::dvec3 a2 = a * c + b * (sign * sn);
+    b = b * c - a * (sign * sn);
+    a = a2;
+  };
   std::vector<PlantSegment> segments;
   std::vector<Turtle> stack;
   Turtle turtle;
@@ -155,21 +169,36 @@ Expected<std::vector<PlantSegment>> DrawPlant(const std::string& symbols, float 
         }
         PlantSegment s;
         s.parent = turtle.joint;
-        s.from = turtle.position;
-        s.to = turtle.position + glm::vec2(static_cast<float>(-std::sin(turtle.heading) * step),
-                                           static_cast<float>(std::cos(turtle.heading) * step));
+        s.from = glm::vec3(turtle.position);
+        turtle.position += turtle.h * static_cast<double>(step);
+        s.to = glm::vec3(turtle.position);
         s.depth = turtle.depth;
         segments.push_back(s);
-        turtle.position = s.to;
         turtle.joint = static_cast<int>(segments.size()) - 1;
         ++turtle.depth;
         break;
       }
-      case '+':
-        turtle.heading += turn;
+      case '+':  // yaw left: H toward L
+        rotate(turtle.h, turtle.l, 1.0);
         break;
-      case '-':
-        turtle.heading -= turn;
+      case '-':  // yaw right
+        rotate(turtle.h, turtle.l, -1.0);
+        break;
+      case '^':  // pitch up: H toward U
+        rotate(turtle.h, turtle.u, 1.0);
+        break;
+      case '&':  // pitch down
+        rotate(turtle.h, turtle.u, -1.0);
+        break;
+      case '\\':  // roll left: U toward L
+        rotate(turtle.u, turtle.l, 1.0);
+        break;
+      case '/':  // roll right
+        rotate(turtle.u, turtle.l, -1.0);
+        break;
+      case '|':  // turn around (yaw 180 degrees)
+        turtle.h = -turtle.h;
+        turtle.l = -turtle.l;
         break;
       case '[':
         if (stack.size() >= static_cast<size_t>(kMaxLSystemLength)) break;

@@ -2,7 +2,7 @@
 // every symbol in parallel; deterministic (one rule per symbol) or
 // stochastic (several weighted rules per symbol, chosen from core::Rng's
 // stream (seed, iteration, position), so a seed gives one plant everywhere).
-// A 2D turtle reads the result as a branching skeleton that grows up +Y.
+// A 3D turtle reads the result as a branching skeleton that grows up +Y.
 //
 // The string grows exponentially with the iterations, so Expand bounds the
 // length from symbol counts before it builds any string.
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "core/base/status.h"
 
@@ -57,14 +57,19 @@ Expected<std::string> Expand(const LSystem& system);
 // A drawn segment: from the end of `parent` (-1: the root at the origin).
 struct PlantSegment {
   int parent = -1;
-  glm::vec2 from{0.0f};
-  glm::vec2 to{0.0f};
+  glm::vec3 from{0.0f};
+  glm::vec3 to{0.0f};
   int depth = 0;  // segments between the root and this one's start
 };
 
-// The turtle: 'F' and 'G' draw a segment of `step` metres, '+' turns left
-// (counter-clockwise) and '-' right by the angle, '[' pushes and ']' pops
-// the state; other symbols only steer the rewriting. Heading starts at +Y.
+// The turtle, in 3D as in The Algorithmic Beauty of Plants: 'F' and 'G'
+// draw a segment of `step` metres along the heading H; by the angle, '+' and
+// '-' yaw left and right (H toward the left L, or away), '^' and '&' pitch up
+// and down (H toward the up U, or away), '\\' and '/' roll left and right (U
+// toward L, or away), '|' turns around; '[' pushes and ']' pops the state;
+// other symbols only steer the rewriting. The turtle starts at the origin
+// heading +Y, with L = -X and U = +Z, so a string of only '+' and '-' draws
+// in the XY plane, '+' counter-clockwise seen from +Z.
 // Fails on an unmatched bracket or more than kMaxPlantSegments segments.
 Expected<std::vector<PlantSegment>> DrawPlant(const std::string& symbols, float angle_degrees,
                                               float step);

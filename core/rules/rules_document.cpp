@@ -380,13 +380,19 @@ Expected<RuleBake> BakePlant(const PlantSettings& plant) {
   builder.AddJoint("plant", -1, glm::vec3(0.0f), glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
                    RotationOrder::kXYZ, {});
   const float reach = 10.0f;
+  // A plant drawn in the XY plane keeps two DOFs a segment (as before the
+  // turtle turned 3D); one that pitches or rolls out of it gets tz too.
+  bool flat = true;
+  for (const PlantSegment& s : *segments) flat = flat && s.to.z == 0.0f && s.from.z == 0.0f;
+  const int axes = flat ? 2 : 3;
   for (size_t i = 0; i < segments->size(); ++i) {
     const PlantSegment& s = (*segments)[i];
-    const glm::vec2 d = s.to - s.from;
+    const glm::vec3 d = s.to - s.from;
+    std::vector<DofSpec> dofs = {DofSpec{DofKind::kTranslateX, -reach, reach, d.x},
+                                 DofSpec{DofKind::kTranslateY, -reach, reach, d.y}};
+    if (!flat) dofs.push_back(DofSpec{DofKind::kTranslateZ, -reach, reach, d.z});
     builder.AddJoint("seg_" + std::to_string(i), s.parent + 1, glm::vec3(0.0f),
-                     glm::quat(1.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ,
-                     {DofSpec{DofKind::kTranslateX, -reach, reach, d.x},
-                      DofSpec{DofKind::kTranslateY, -reach, reach, d.y}});
+                     glm::quat(1.0f, 0.0f, 0.0f, 0.0f), RotationOrder::kXYZ, dofs);
   }
   auto skeleton = builder.Build();
   if (!skeleton.ok()) return skeleton.status();
@@ -404,12 +410,12 @@ Expected<RuleBake> BakePlant(const PlantSettings& plant) {
   clip.duration = static_cast<float>(dt * (deepest + 1));
   for (size_t i = 0; i < segments->size(); ++i) {
     const PlantSegment& s = (*segments)[i];
-    const glm::vec2 d = s.to - s.from;
+    const glm::vec3 d = s.to - s.from;
     const float t0 = static_cast<float>(dt * s.depth);
     const float t1 = static_cast<float>(dt * (s.depth + 1));
-    for (int axis = 0; axis < 2; ++axis) {
+    for (int axis = 0; axis < axes; ++axis) {
       Channel channel;
-      channel.target = "seg_" + std::to_string(i) + (axis == 0 ? ".tx" : ".ty");
+      channel.target = "seg_" + std::to_string(i) + (axis == 0 ? ".tx" : axis == 1 ? ".ty" : ".tz");
       channel.curve = Curve({MakeKey(t0, 0.0f, Interpolation::kLinear),
                              MakeKey(t1, d[axis], Interpolation::kLinear)});
       clip.channels.push_back(std::move(channel));

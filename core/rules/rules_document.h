@@ -112,9 +112,9 @@ struct RuleBake {
 Expected<RuleBake> BakeLifeBoard(const LifeSettings& life);
 
 // A "plant": the expanded L-system drawn by the turtle, one joint per
-// segment (tx, ty DOFs: the segment's vector in the parent's frame; the
-// rest pose is the grown plant). The clip grows it from the root: a segment
-// at depth d grows from 0 to full length over [d, d + 1] * seconds_per_step.
+// segment (tx, ty DOFs, and tz when the turtle leaves the XY plane: the segment's vector in the
+// parent's frame; the rest pose is the grown plant). The clip grows it from the root: a segment at
+// depth d grows from 0 to full length over [d, d + 1] * seconds_per_step.
 Expected<RuleBake> BakePlant(const PlantSettings& plant);
 
 }  // namespace kinevo::core::rules

@@ -4,7 +4,8 @@
 //   1. Document sync and the L-system rules' text form
 //   2. Life tab
 //   3. L-system tab
-//   4. The window
+//   4. Drive tab
+//   5. The window
 #include "ui/panels/rules_panel.h"
 
 #include <algorithm>
@@ -281,8 +282,9 @@ void RulesPanel::DrawPlant(EditorState& s) {
   if (segments->empty()) return;
   glm::vec2 lo(0.0f), hi(0.0f);
   for (const rules::PlantSegment& seg : *segments) {
-    lo = glm::min(lo, glm::min(seg.from, seg.to));
-    hi = glm::max(hi, glm::max(seg.from, seg.to));
+    // The front view (XY): a 3D plant's depth is not drawn.
+    lo = glm::min(lo, glm::min(glm::vec2(seg.from), glm::vec2(seg.to)));
+    hi = glm::max(hi, glm::max(glm::vec2(seg.from), glm::vec2(seg.to)));
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float box = std::min(ImGui::GetContentRegionAvail().x, 220.0f);
@@ -294,11 +296,111 @@ void RulesPanel::DrawPlant(EditorState& s) {
     return ImVec2(origin.x + (p.x - lo.x) * scale, origin.y + box - (p.y - lo.y) * scale);
   };
   for (const rules::PlantSegment& seg : *segments)
-    draw->AddLine(at(seg.from), at(seg.to), IM_COL32(140, 200, 110, 255), 1.0f);
+    draw->AddLine(at(glm::vec2(seg.from)), at(glm::vec2(seg.to)), IM_COL32(140, 200, 110, 255),
+                  1.0f);
 }
 
 // ---------------------------------------------------------------------------
-// 4. The window
+// 4. Drive tab
+
+void RulesPanel::DrawDrive(EditorState& s) {
+  auto current = ProjectRules(s.project);
+  if (!current.ok()) {
+    ImGui::TextWrapped("%s", current.status().message().c_str());
+    return;
+  }
+  const rules::RulesDocument& doc = *current;
+  ImGui::TextWrapped(
+      "Drive a joint of an existing character from a rule system: one key per generation on "
+      "the chosen DOF of the clip (offset + scale x signal).");
+  int remove = -1;
+  for (size_t i = 0; i < doc.bindings.size(); ++i) {
+    const rules::RuleBinding& b = doc.bindings[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Separator();
+    if (b.signal == rules::RuleSignal::kLifeCell) {
+      ImGui::Text("%s %d,%d -> %s / %s", rules::RuleSignalName(b.signal), b.cell_x, b.cell_y,
+                  b.clip.c_str(), b.dof.c_str());
+    } else {
+      ImGui::Text("%s -> %s / %s", rules::RuleSignalName(b.signal), b.clip.c_str(), b.dof.c_str());
+    }
+    ImGui::TextDisabled("  %+.3f + %.3f x signal", b.offset, b.scale);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Bake")) {
+      auto bake = BakeBindingCommand(s.project, doc, static_cast<int>(i));
+      if (!bake.ok()) {
+        message_ = bake.status().message();
+        s.LogError("Rules: " + message_);
+      } else if (s.Execute(std::move(*bake))) {
+        message_.clear();
+      }
+    }
+    PublishItemAnchor(s, "rules.drive_bake:" + std::to_string(i));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Remove")) remove = static_cast<int>(i);
+    PublishItemAnchor(s, "rules.drive_remove:" + std::to_string(i));
+    ImGui::PopID();
+  }
+  if (remove >= 0) {
+    rules::RulesDocument next = doc;
+    next.bindings.erase(next.bindings.begin() + remove);
+    Apply(s, next, "Rules: remove drive " + std::to_string(remove), &message_);
+    return;
+  }
+
+  ImGui::Separator();
+  ImGui::TextDisabled("New binding");
+  const std::vector<std::string> signals = {"life_population", "life_cell", "turtle_angle"};
+  ImGui::SetNextItemWidth(180);
+  NameCombo(s, "signal", "rules.drive_signal", signals, &drive_signal_);
+  if (drive_signal_ == "life_cell") {
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt2("cell x, y", drive_cell_);
+    drive_cell_[0] = std::clamp(drive_cell_[0], 0, doc.life.grid.width - 1);
+    drive_cell_[1] = std::clamp(drive_cell_[1], 0, doc.life.grid.height - 1);
+  }
+  std::vector<std::string> clips;
+  for (const core::Clip& c : s.project.clips)
+    if (s.project.SkeletonFor(c) != nullptr) clips.push_back(c.name);
+  if (drive_clip_.empty() && s.CurrentClip() != nullptr) drive_clip_ = s.CurrentClip()->name;
+  ImGui::SetNextItemWidth(180);
+  NameCombo(s, "clip", "rules.drive_clip", clips, &drive_clip_);
+  std::vector<std::string> dofs;
+  const int clip = s.project.FindClip(drive_clip_);
+  if (clip >= 0) {
+    if (const core::Skeleton* sk = s.project.SkeletonFor(s.project.clips[clip]))
+      for (int d = 0; d < sk->DofCount(); ++d) dofs.push_back(sk->dof(d).name);
+  }
+  ImGui::SetNextItemWidth(180);
+  NameCombo(s, "DOF", "rules.drive_dof", dofs, &drive_dof_);
+  ImGui::SetNextItemWidth(120);
+  ImGui::DragFloat("scale", &drive_scale_, 0.005f, -10.0f, 10.0f, "%.3f");
+  ImGui::SetNextItemWidth(120);
+  ImGui::DragFloat("offset", &drive_offset_, 0.01f, -10.0f, 10.0f, "%.3f");
+  const bool ready = !drive_clip_.empty() && !drive_dof_.empty() &&
+                     doc.bindings.size() < static_cast<size_t>(rules::kMaxRuleBindings);
+  ImGui::BeginDisabled(!ready);
+  if (ImGui::Button("Add binding")) {
+    rules::RuleBinding b;
+    for (rules::RuleSignal sig : {rules::RuleSignal::kLifePopulation, rules::RuleSignal::kLifeCell,
+                                  rules::RuleSignal::kTurtleAngle})
+      if (drive_signal_ == rules::RuleSignalName(sig)) b.signal = sig;
+    b.cell_x = drive_cell_[0];
+    b.cell_y = drive_cell_[1];
+    b.clip = drive_clip_;
+    b.dof = drive_dof_;
+    b.scale = drive_scale_;
+    b.offset = drive_offset_;
+    rules::RulesDocument next = doc;
+    next.bindings.push_back(b);
+    Apply(s, next, "Rules: drive " + b.dof + " by " + drive_signal_, &message_);
+  }
+  PublishItemAnchor(s, "rules.drive_add");
+  ImGui::EndDisabled();
+}
+
+// ---------------------------------------------------------------------------
+// 5. The window
 
 void RulesPanel::Draw(EditorState& s) {
   if (!s.rules_open) return;
@@ -341,6 +443,12 @@ void RulesPanel::Draw(EditorState& s) {
     PublishItemAnchor(s, "rules.tab_lsystem");
     if (plant) {
       DrawPlant(s);
+      ImGui::EndTabItem();
+    }
+    const bool drive = ImGui::BeginTabItem("Drive");
+    PublishItemAnchor(s, "rules.tab_drive");
+    if (drive) {
+      DrawDrive(s);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

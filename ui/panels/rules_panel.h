@@ -10,13 +10,19 @@
 //   L-system: axiom, rules (one "SYMBOL=SUCCESSOR [WEIGHT]" a line; several
 //     for one symbol make it stochastic), angle, iterations and seed, a
 //     preview of the plant, and a bake into a "Plant" character that grows.
+//   Drive: bindings that drive a DOF of an existing character's clip from a
+//     rule system (Life's population or one cell, the turtle's heading per
+//     rewrite; offset + scale), each added, removed and baked to keys on
+//     that channel as one undo step (core/rules/rule_drive.h).
 // Every change is one undo step; each bake adds a character and its clip as
 // one undo step (ui/edit/rules_edits.h). Refusals (a bad rule, a blow-up)
 // are logged with their message and shown in the window.
 //
 // Anchors for UI scripts: rules.tab_life, rules.tab_lsystem, rules.step,
 // rules.seed, rules.clear, rules.bake_life, rules.cell:X,Y (each cell's
-// centre), rules.apply_lsystem, rules.bake_plant.
+// centre), rules.apply_lsystem, rules.bake_plant, rules.tab_drive,
+// rules.drive_signal(:ITEM), rules.drive_clip(:ITEM), rules.drive_dof(:ITEM),
+// rules.drive_add, rules.drive_bake:I, rules.drive_remove:I.
 
 #include <string>
 
@@ -31,6 +37,7 @@ class RulesPanel {
  private:
   void DrawLife(EditorState& s);
   void DrawPlant(EditorState& s);
+  void DrawDrive(EditorState& s);
 
   // Edit buffers, refilled from the document when it changes underneath
   // (undo, another edit).
@@ -44,6 +51,11 @@ class RulesPanel {
   char rules_[4096] = "";
   float angle_ = 25.0f;
   int iterations_ = 4, plant_seed_ = 1;
+  // The Drive tab's new binding.
+  std::string drive_signal_ = "life_population";
+  std::string drive_clip_, drive_dof_;
+  int drive_cell_[2] = {0, 0};
+  float drive_scale_ = 0.01f, drive_offset_ = 0.0f;
   std::string message_;  // the last refusal, shown under the buttons
 };
 

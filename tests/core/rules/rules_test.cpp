@@ -5,8 +5,11 @@
 // trees.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/clip/metrics.h"
 #include "core/rules/life.h"
@@ -211,6 +214,49 @@ TEST(RulesDocument, RefusesBadInputWithTheJsonPath) {
             "40");
   EXPECT_EQ(msg(R"({"lsystem":{"rules":[{"symbol":"FF","successor":"F"}]}})"),
             "p.kinevo /extensions/rules/lsystem/rules/0/symbol: expected one character");
+}
+
+// Known 3D strings and their end points (angle 90 degrees, step 1): the
+// turtle starts at the origin heading +Y, left -X, up +Z.
+TEST(LSystem, TheTurtleTurnsIn3D) {
+  auto end = [](const std::string& symbols) {
+    auto drawn = DrawPlant(symbols, 90.0f, 1.0f);
+    EXPECT_TRUE(drawn.ok()) << drawn.status().message();
+    return drawn.ok() && !drawn->empty() ? drawn->back().to : glm::vec3(NAN);
+  };
+  auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-5f; };
+  EXPECT_TRUE(near(end("F+F"), {-1, 1, 0}));    // yaw left
+  EXPECT_TRUE(near(end("F^F"), {0, 1, 1}));     // pitch up, toward +Z
+  EXPECT_TRUE(near(end("F&F"), {0, 1, -1}));    // pitch down
+  EXPECT_TRUE(near(end("F|F"), {0, 0, 0}));     // turn around
+  EXPECT_TRUE(near(end("F\\+F"), {0, 1, -1}));  // roll left: the left is now -Z
+  EXPECT_TRUE(near(end("F/+F"), {0, 1, 1}));    // roll right: the left is now +Z
+  // A square in the XZ plane after pitching down: up, back, then around.
+  EXPECT_TRUE(near(end("F&F+F+F+F"), {0, 1, 0}));
+  EXPECT_TRUE(near(end("F&F+F"), {-1, 1, -1}));
+  // Branches restore the whole frame, not only the heading.
+  EXPECT_TRUE(near(end("F[\\&F]+F"), {-1, 1, 0}));
+}
+
+TEST(RuleBake, A3DPlantGetsADepthDofAndAFlatOneDoesNot) {
+  PlantSettings plant;
+  plant.system.axiom = "F&F";
+  plant.system.rules = {};
+  plant.system.angle_degrees = 90.0f;
+  plant.step = 0.5f;
+  auto bake = BakePlant(plant);
+  ASSERT_TRUE(bake.ok()) << bake.status().message();
+  ASSERT_EQ(bake->clip.channels.size(), 6u);
+  EXPECT_EQ(bake->clip.channels[5].target, "seg_1.tz");
+  const Skeleton& sk = bake->skeleton;
+  const std::vector<glm::mat4> rest = sk.Forward(sk.DefaultPose());
+  const glm::vec3 tip(rest[sk.FindJoint("seg_1")][3]);
+  EXPECT_NEAR(glm::length(tip - glm::vec3(0.0f, 0.5f, -0.5f)), 0.0f, 1e-6f);
+  plant.system.axiom = "F+F";
+  auto flat = BakePlant(plant);
+  ASSERT_TRUE(flat.ok()) << flat.status().message();
+  EXPECT_EQ(flat->clip.channels.size(), 4u);
+  EXPECT_EQ(flat->skeleton.FindDof("seg_1.tz"), -1);
 }
 
 TEST(RulesDocument, RefusesABadBindingWithTheJsonPath) {
