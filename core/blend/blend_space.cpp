@@ -11,6 +11,7 @@
 #include "core/base/status_try.h"
 #include "core/base/unique_name.h"
 #include "core/direct/gait_fit.h"
+#include "core/math/euler.h"
 #include "core/project/project.h"
 
 namespace kinevo::core::blend {
@@ -280,6 +281,11 @@ Expected<BlendEvaluator> BlendEvaluator::Build(const Project& project, const Ble
   }
   for (int d = 0; d < e.skeleton_.DofCount(); ++d)
     if (animated[d]) e.animated_dofs_.push_back(d);
+  for (int j = 0; j < e.skeleton_.JointCount(); ++j) {
+    const auto& r = e.skeleton_.joint(j).rotation_dof;
+    if (r[0] >= 0 && r[1] >= 0 && r[2] >= 0 && (animated[r[0]] || animated[r[1]] || animated[r[2]]))
+      e.ball_joints_.push_back(j);
+  }
   return e;
 }
 
@@ -339,6 +345,13 @@ void BlendEvaluator::PoseAt(const BlendMix& mix, float u, std::span<float> q) co
   const int dofs = skeleton_.DofCount();
   std::vector<float> one(dofs);
   for (int d = 0; d < dofs; ++d) q[d] = 0.0f;
+  // Joints with three rotation DOFs mix as rotations: the weighted sum of
+  // their quaternions, each turned into the first source's hemisphere (q and
+  // -q are one rotation), normalised (nlerp). The other DOFs (translations,
+  // hinges and two-axis joints, whose mixed rotation could need an axis they
+  // lack) mix linearly.
+  std::vector<glm::quat> sum(ball_joints_.size(), glm::quat(0.0f, 0.0f, 0.0f, 0.0f));
+  bool first = true;
   float total = 0.0f;
   for (size_t i = 0; i < clips_.size(); ++i) {
     const float w = mix.weights[i];
@@ -351,10 +364,34 @@ void BlendEvaluator::PoseAt(const BlendMix& mix, float u, std::span<float> q) co
                                       : std::clamp(u, 0.0f, 1.0f) * clips_[i].duration;
     SamplePose(clips_[i], dof_channels_[i], skeleton_, time, one);
     for (int d = 0; d < dofs; ++d) q[d] += w * one[d];
+    for (size_t k = 0; k < ball_joints_.size(); ++k) {
+      const Joint& j = skeleton_.joint(ball_joints_[k]);
+      glm::quat r = EulerToQuat(j.order, glm::vec3(one[j.rotation_dof[0]], one[j.rotation_dof[1]],
+                                                   one[j.rotation_dof[2]]));
+      if (!first && glm::dot(sum[k], r) < 0.0f) r = -r;
+      sum[k] += w * r;
+    }
+    first = false;
     total += w;
   }
   if (total > 0.0f && std::abs(total - 1.0f) > 1e-6f)
     for (int d = 0; d < dofs; ++d) q[d] /= total;
+  for (size_t k = 0; k < ball_joints_.size(); ++k) {
+    const float norm = glm::length(sum[k]);
+    if (!(norm > 1e-6f)) continue;  // opposite rotations cancel: keep the Euler mix
+    const Joint& j = skeleton_.joint(ball_joints_[k]);
+    const auto& d = j.rotation_dof;
+    // Of the Euler triples of the mixed rotation, the one nearest the
+    // angles' own mix (so a cycle's angles do not jump by 2 pi).
+    const glm::vec3 mean(q[d[0]], q[d[1]], q[d[2]]);
+    const glm::vec3 angles = QuatToEulerNear(j.order, sum[k] / norm, mean);
+    // Where the two mixes agree (one source, equal rotations, one axis
+    // moving) keep the mean exactly: the round trip through a quaternion
+    // would only add float noise to channels that are constant or linear.
+    const glm::vec3 off = glm::abs(angles - mean);
+    if (std::max({off.x, off.y, off.z}) < 1e-5f) continue;
+    for (int axis = 0; axis < 3; ++axis) q[d[axis]] = skeleton_.dof(d[axis]).Clamp(angles[axis]);
+  }
 }
 
 Clip BlendEvaluator::Bake(glm::vec2 p, std::string name, float frame_rate) const {

@@ -144,7 +144,10 @@ class BlendEvaluator {
   // mixing joint angles shortens the legs' reach a little between two gaits
   // (5 % at a walk/run half-way), which the linear estimate cannot see.
   BlendMix MixAt(glm::vec2 p, bool calibrate = true) const;
-  // The mixed pose at mix phase u in [0, 1) (wrapped) into q (DofCount()).
+  // The mixed pose at mix phase u in [0, 1) (wrapped) into q (DofCount()):
+  // rotations of three-DOF joints by weighted quaternion blend (nlerp,
+  // hemisphere-aligned), converted back to the joint's Euler DOFs; every
+  // other DOF by the weighted mean.
   void PoseAt(const BlendMix& mix, float u, std::span<float> q) const;
   // The mix at p as an ordinary looping clip: one cycle, linear keys at
   // every frame of `frame_rate` on every DOF some source animates, the last
@@ -160,6 +163,9 @@ class BlendEvaluator {
   std::vector<std::vector<int>> dof_channels_;  // per clip: channel -> DOF
   std::vector<SourceCycle> sources_;
   std::vector<int> animated_dofs_;  // DOFs any source animates, in DOF order
+  // Joints with all three rotation DOFs, one of them animated: PoseAt mixes
+  // these as quaternions.
+  std::vector<int> ball_joints_;
   std::optional<direct::BipedJoints> joints_;
 };
 

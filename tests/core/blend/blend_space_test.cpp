@@ -13,8 +13,10 @@
 #include "core/command/command.h"
 #include "core/direct/gait_fit.h"
 #include "core/direct/solver.h"
+#include "core/math/euler.h"
 #include "core/project/project.h"
 #include "core/project/project_io.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core::blend {
 namespace {
@@ -176,6 +178,58 @@ class DemoBlend : public ::testing::Test {
 };
 Project* DemoBlend::project_ = nullptr;
 
+// A ball joint turned a quarter about X by one clip and about Y by the
+// other: the half-way mix is the rotation half-way between them (nlerp of
+// the quaternions), not the Euler angles' mean, which is another rotation.
+TEST(BlendPose, ABallJointMixesRotationsNotEulerAngles) {
+  Project p;
+  SkeletonBuilder sk;
+  sk.AddJoint("ball", -1, {0, 1, 0}, {1, 0, 0, 0}, RotationOrder::kXYZ,
+              {{DofKind::kRotateX}, {DofKind::kRotateY}, {DofKind::kRotateZ}});
+  Node node;
+  node.name = "ball";
+  node.kind = NodeKind::kCharacter;
+  node.payload = 0;
+  p.scene.nodes.push_back(node);
+  p.scene.characters.push_back({"ball", 0, std::move(sk.Build()).value()});
+  const float quarter = 1.5707963f;
+  for (const char* dof : {"ball.rx", "ball.ry"}) {
+    Clip c;
+    c.name = dof;
+    c.character = "ball";
+    c.duration = 1.0f;
+    c.channels.push_back(
+        {dof, ChannelKind::kDof, Curve({MakeKey(0.0f, quarter), MakeKey(1.0f, quarter)}), {}});
+    p.clips.push_back(c);
+  }
+  BlendSpace space;
+  space.name = "turn";
+  space.character = "ball";
+  space.samples = {{"ball.rx", {0.0f, 0.0f}}, {"ball.ry", {1.0f, 0.0f}}};
+  auto e = BlendEvaluator::Build(p, space);
+  ASSERT_TRUE(e.ok()) << e.message();
+  const BlendMix mix = e->MixAt({0.5f, 0.0f});
+  ASSERT_NEAR(mix.weights[0], 0.5f, 1e-6f);
+  std::vector<float> q(3);
+  e->PoseAt(mix, 0.25f, q);
+  const glm::quat a = EulerToQuat(RotationOrder::kXYZ, {quarter, 0, 0});
+  const glm::quat b = EulerToQuat(RotationOrder::kXYZ, {0, quarter, 0});
+  const glm::quat want = glm::normalize(a + b);
+  const glm::quat got = EulerToQuat(RotationOrder::kXYZ, {q[0], q[1], q[2]});
+  EXPECT_GT(std::abs(glm::dot(got, want)), 1.0f - 1e-6f);
+  // The Euler mean (pi/4, pi/4, 0) is a different rotation: ~16 degrees away.
+  const glm::quat euler = EulerToQuat(RotationOrder::kXYZ, {quarter / 2, quarter / 2, 0});
+  const float apart = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(euler, want))));
+  EXPECT_GT(apart, 0.2f);
+  // Nor is it the Euler mean's angles: the mix reads back with a Z turn.
+  EXPECT_GT(std::abs(q[2]), 0.1f);
+  // At the corners the pure clips come back exactly.
+  e->PoseAt(e->MixAt({0.0f, 0.0f}), 0.25f, q);
+  EXPECT_NEAR(q[0], quarter, 1e-5f);
+  EXPECT_NEAR(q[1], 0.0f, 1e-5f);
+  EXPECT_NEAR(q[2], 0.0f, 1e-5f);
+}
+
 TEST_F(DemoBlend, BuildRefusesMissingClipsAndOtherCharacters) {
   BlendSpace s = WalkRun();
   s.samples[1].clip = "sprint";
@@ -320,8 +374,11 @@ TEST_F(DemoBlend, MetricsOfABakedBlend) {
               baked.channels[0].curve.KeyCount());
   // Linear keys at every frame: no deviation from the line between keys,
   // and 2 numbers per key on every channel (a bake is dense by nature; the
-  // space itself is steered by its parameter).
-  EXPECT_NEAR(m.deviation, 0.0, 1e-5);
+  // space itself is steered by its parameter). Within 1e-4, not 0: the
+  // quaternion mix gives some joints' third axis a small real motion, and D
+  // scales each segment by its own rise, so float rounding on segments of a
+  // few 1e-5 rad weighs more (2.5e-5 here; 0 with the Euler mean).
+  EXPECT_NEAR(m.deviation, 0.0, 1e-4);
   EXPECT_EQ(m.control, 2 * keys * int(baked.channels.size()));
   // One cycle: no lag up to half the clip repeats it.
   EXPECT_EQ(m.repetition.period, 0.0);
