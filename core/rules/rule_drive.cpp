@@ -50,8 +50,8 @@ Expected<RuleSeries> BindingSeries(const RulesDocument& doc, const RuleBinding& 
   return Status::Error("unknown signal");
 }
 
-Expected<BindingBake> BakeBinding(const Project& project, const RulesDocument& doc, int index,
-                                  std::string_view source) {
+Expected<BindingBake> BakeBinding(const RulesDocument& doc, int index, const Clip* clip,
+                                  const Skeleton* skeleton, std::string_view source) {
   const std::string at =
       std::string(source) + " /extensions/rules/bindings/" + std::to_string(index);
   if (index < 0 || index >= static_cast<int>(doc.bindings.size()))
@@ -59,15 +59,12 @@ Expected<BindingBake> BakeBinding(const Project& project, const RulesDocument& d
                          std::to_string(doc.bindings.size()) + ")");
   const RuleBinding& b = doc.bindings[static_cast<size_t>(index)];
   BindingBake bake;
-  bake.clip = project.FindClip(b.clip);
-  if (bake.clip < 0) return Status::Error(at + "/clip: the project has no clip '" + b.clip + "'");
-  const Clip& clip = project.clips[static_cast<size_t>(bake.clip)];
-  const Skeleton* skeleton = project.SkeletonFor(clip);
+  if (clip == nullptr) return Status::Error(at + "/clip: the project has no clip '" + b.clip + "'");
   if (skeleton == nullptr)
-    return Status::Error(at + "/clip: clip '" + clip.name + "' has no character");
+    return Status::Error(at + "/clip: clip '" + clip->name + "' has no character");
   const int dof = skeleton->FindDof(b.dof);
   if (dof < 0)
-    return Status::Error(at + "/dof: character '" + clip.character + "' has no DOF '" + b.dof +
+    return Status::Error(at + "/dof: character '" + clip->character + "' has no DOF '" + b.dof +
                          "'");
   auto series = BindingSeries(doc, b);
   if (!series.ok()) {
@@ -84,7 +81,7 @@ Expected<BindingBake> BakeBinding(const Project& project, const RulesDocument& d
     keys.push_back(MakeKey(t, v, interpolation));
   }
   bake.target = skeleton->dof(dof).name;
-  bake.duration = std::max(clip.duration, keys.empty() ? 0.0f : keys.back().time);
+  bake.duration = std::max(clip->duration, keys.empty() ? 0.0f : keys.back().time);
   bake.curve = Curve(std::move(keys));
   return bake;
 }

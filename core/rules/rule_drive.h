@@ -9,7 +9,8 @@
 
 #include "core/base/status.h"
 #include "core/curve/curve.h"
-#include "core/project/project.h"
+#include "core/clip/clip.h"
+#include "core/skeleton/skeleton.h"
 #include "core/rules/rules_document.h"
 
 namespace kinevo::core::rules {
@@ -26,23 +27,24 @@ struct RuleSeries {
 // L-system's own message (a blow-up, an unmatched bracket).
 Expected<RuleSeries> BindingSeries(const RulesDocument& doc, const RuleBinding& binding);
 
-// What baking binding `index` writes: the clip's index, the channel's target
+// What baking binding `index` writes: the channel's target
 // (the DOF's name) and its new curve, one key per generation
 // (offset + scale * value, clamped to the DOF's limits; constant keys for a
 // cell's on / off, linear otherwise), and the clip duration that covers them
 // (the clip's own when it is longer).
 struct BindingBake {
-  int clip = -1;
   std::string target;
   Curve curve;
   float duration = 0.0f;
 };
 
-// Refuses, naming `source` and the binding's JSON path, a binding whose clip
-// is missing or has no character, or whose DOF that character lacks:
-// "demo.kinevo /extensions/rules/bindings/0/dof: character 'hero' has no DOF
-// 'l_elbw.rz'".
-Expected<BindingBake> BakeBinding(const Project& project, const RulesDocument& doc, int index,
-                                  std::string_view source);
+// `clip` is the project's clip the binding names (null when it has none),
+// `skeleton` that clip's character's (null when it has none): core/rules
+// sees no project. Refuses, naming `source` and the binding's JSON path, a
+// binding whose clip is missing or has no character, or whose DOF that
+// character lacks: "demo.kinevo /extensions/rules/bindings/0/dof: character
+// 'hero' has no DOF 'l_elbw.rz'".
+Expected<BindingBake> BakeBinding(const RulesDocument& doc, int index, const Clip* clip,
+                                  const Skeleton* skeleton, std::string_view source);
 
 }  // namespace kinevo::core::rules

@@ -59,9 +59,13 @@ core::Expected<std::unique_ptr<core::Command>> BakeRulesCommand(
 
 core::Expected<std::unique_ptr<core::Command>> BakeBindingCommand(
     const core::Project& project, const rules::RulesDocument& document, int index) {
-  auto bake = rules::BakeBinding(project, document, index, "rules");
+  const bool named = index >= 0 && index < static_cast<int>(document.bindings.size());
+  const int clip_index = named ? project.FindClip(document.bindings[index].clip) : -1;
+  const core::Clip* found = clip_index >= 0 ? &project.clips[clip_index] : nullptr;
+  auto bake = rules::BakeBinding(document, index, found,
+                                 found ? project.SkeletonFor(*found) : nullptr, "rules");
   if (!bake.ok()) return bake.status();
-  const core::Clip& clip = project.clips[static_cast<size_t>(bake->clip)];
+  const core::Clip& clip = *found;
   const rules::RuleBinding& b = document.bindings[static_cast<size_t>(index)];
   const std::string label = "Bake rule drive " + std::string(rules::RuleSignalName(b.signal)) +
                             " -> " + bake->target + " (" + std::to_string(bake->curve.KeyCount()) +
@@ -73,13 +77,13 @@ core::Expected<std::unique_ptr<core::Command>> BakeBindingCommand(
       channel = static_cast<int>(i);
   if (channel < 0) {
     // A new channel: its first key creates it (at the end of the list).
-    commands.push_back(core::InsertKeyCommand(bake->clip, bake->target, core::ChannelKind::kDof,
+    commands.push_back(core::InsertKeyCommand(clip_index, bake->target, core::ChannelKind::kDof,
                                               bake->curve.key(0)));
     channel = static_cast<int>(clip.channels.size());
   }
-  commands.push_back(core::SetCurveCommand(bake->clip, channel, bake->curve));
+  commands.push_back(core::SetCurveCommand(clip_index, channel, bake->curve));
   if (bake->duration > clip.duration)
-    commands.push_back(core::SetClipPropertiesCommand(bake->clip, clip.name, bake->duration,
+    commands.push_back(core::SetClipPropertiesCommand(clip_index, clip.name, bake->duration,
                                                       clip.frame_rate, clip.loop));
   return core::MacroCommand(label, std::move(commands));
 }
