@@ -3,10 +3,13 @@
 // side (editor_frame_bench measures whole frames): the onion skin's ghost
 // poses (stage 1 + nothing else per ghost), AppendOverlays' geometry for
 // them (FK + tubes per ghost), and a motion path's recomputation after an
-// edit versus its per-frame re-colouring.
+// edit versus its per-frame re-colouring; and the live spring chains
+// (ui/pose/live_springs.h) one 60 fps frame of playback adds.
 #include <benchmark/benchmark.h>
 
 #include "assets/demo/demo_project.h"
+#include "core/secondary/secondary_commands.h"
+#include "ui/pose/live_springs.h"
 #include "ui/scene_mesh.h"
 #include "ui/view/motion_path.h"
 #include "ui/view/onion_skin.h"
@@ -103,5 +106,38 @@ BENCHMARK(BM_MotionPathRecompute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MotionPathCachedFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// One 60 fps frame of playback with an N-link spring tail under the demo
+// humanoid's hips drawn live: 4 substeps of the chain driven by the walk
+// (sampling, FK, integrator, write-back), then the interpolation into the
+// pose.
+void BM_LiveSpringsFrame60fps(benchmark::State& state) {
+  Demo d;
+  core::secondary::SpringTail tail;
+  tail.parent = "hips";
+  tail.links = static_cast<int>(state.range(0));
+  tail.length = 0.05f * tail.links;
+  auto add = core::secondary::MakeAddSpringTail(d.project, tail);
+  if (!add.ok() || !(*add)->Apply(d.project).ok()) {
+    state.SkipWithError("no tail");
+    return;
+  }
+  const int walk = d.project.FindClip("walk");
+  const core::Clip* clip = &d.project.clips[walk];
+  const ui::PoseSource source = ui::SourceFor(d.project, clip, 0);
+  const core::Skeleton& sk = d.project.scene.characters[0].skeleton;
+  std::vector<float> pose(sk.DofCount());
+  std::vector<ui::PoseStage> stage(sk.DofCount(), ui::PoseStage::kSource);
+  ui::LiveSprings live;
+  int frame = 0;
+  for (auto _ : state) {
+    // Frames 1..59 of the 1.1 s walk, then back to frame 1: a loop's wrap
+    // (the rest of the cycle run out) once every 59 frames, as playback does.
+    const float t = static_cast<float>(1 + frame++ % 59) / 60.0f;
+    ui::EvaluateSource(sk, source, t, pose);
+    benchmark::DoNotOptimize(live.Apply(d.project, 0, source, {1, 1, walk}, t, pose, stage));
+  }
+}
+BENCHMARK(BM_LiveSpringsFrame60fps)->Arg(6)->Arg(20);
 
 BENCHMARK_MAIN();
