@@ -7,6 +7,7 @@
 // step by SolveCommand.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/command/command.h"
 #include "core/direct/collision.h"
 #include "core/direct/direct_scene.h"
+#include "core/direct/kalman.h"
 #include "core/direct/planner.h"
 #include "core/project/project.h"
 
@@ -24,6 +26,19 @@ struct SolveOptions {
   float frame_rate = 30.0f;  // of the plan and of the output clips
   float horizon = 3.0f;      // collision prediction, seconds ahead
   float time_limit = 600.0f;
+  // The space-time pass after the gait fit (spacetime.h, DIRECTING.md
+  // "Solving: space-time"): the root's ground displacement that keeps each
+  // stance foot within its leg's reach and the bodies apart, changed least.
+  bool spacetime = true;
+  float smoothness = 200.0f;    // lambda, against the change's second difference
+  float reach_margin = 0.998f;  // a stance foot kept within this share of its leg's length
+  float keep_out = 0.01f;       // metres of clearance asked between bodies that touched
+  int keep_out_rounds = 4;      // re-solves of the characters still touching
+  // The Kalman RTS smoother on every limb DOF (below the root) after the
+  // space-time pass and before the feet are planted; off when `filter_limbs`
+  // is false. Its dt is set from frame_rate.
+  bool filter_limbs = true;
+  KalmanSettings limb_filter;
 };
 
 // A stretch of the path walked in one mode.
@@ -49,6 +64,10 @@ struct CharacterReport {
   float foot_slide_mean = 0.0f;
   int stance_frames = 0;
   int ik_unreached = 0;  // stance frames whose leg could not reach the plant
+  // The space-time pass: constraints it held (reach and keep-out rows active
+  // at the end) and the largest ground displacement of the root it made.
+  int spacetime_active = 0;
+  float root_shift_max = 0.0f;  // metres
 };
 
 struct SolveReport {
@@ -88,24 +107,37 @@ struct SolveResult {
 //
 // The collaboration layer (PlanScene) couples every character: a moved path
 // can change anyone's avoidance, resource queue or handshake, so the plan is
-// always made whole (it is the cheap part). What is cached is the
-// per-character fit that follows it: cycle extension, mode overlays, foot
-// IK. An entry's key is the bytes of everything that fit reads: the
-// character's gait cycle, skeleton, node and rest pose, its path, its
-// planned states frame by frame, its handshake partner's planned roots, the
-// props, the frame rate and the output clip's name. A character that
-// collided with a changed one has changed planned states, so it is fitted
-// again; everyone else's clip is taken from the cache byte for byte. The
-// result equals a solve without a cache exactly (the fit is deterministic).
+// always made whole. What is cached is the per-character work that follows
+// it: the gait fit (cycle extension, mode overlays) and the first pass of
+// the space-time solve, the limb filter and the foot IK; the keep-out
+// rounds between bodies that still touch run again every solve (they
+// couple characters), from the cached first passes. An entry's key is the
+// bytes of everything those passes read: the character's gait cycle,
+// skeleton, node and rest pose, its path, its planned states frame by
+// frame, its handshake partner's planned roots, the props, the frame rate,
+// the space-time and filter options and the output clip's name. A character
+// that collided with a changed one has changed planned states, so it is
+// fitted again; everyone else's passes come from the cache. The result
+// equals a solve without a cache byte for byte (every pass is
+// deterministic).
 // A new input of the per-character fit must be added to the key
 // (solver.cpp, FitKey).
 struct SolveCache {
   struct Entry {
     std::string key;
-    Clip clip;
-    std::vector<BodyPose> bodies;
+    // The gait fit (frames x DOFs, planted feet, heading per frame).
+    std::vector<float> fit_q;
+    std::vector<std::array<bool, 2>> fit_planted;
+    std::vector<float> fit_heading;
+    // The first pass after it (space-time without keep-out rows, the limb
+    // filter, the feet): its pose, world bodies and statistics. The
+    // keep-out rounds between touching bodies run again on every solve.
+    std::vector<float> first_q;
+    std::vector<BodyPose> first_bodies;
     float slide_max = 0.0f, slide_sum = 0.0f;
     int stance_frames = 0, ik_unreached = 0;
+    int rect_rounds = 0, rect_active = 0;
+    float rect_shift_max = 0.0f;
   };
   std::map<std::string, Entry> entries;  // by character name
 };
