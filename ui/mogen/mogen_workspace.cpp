@@ -125,10 +125,13 @@ void MogenWorkspace::ResetSetup(EditorState& state, int character) {
   layout_ = {};
   dof_names_.clear();
   character_name_.clear();
+  pen_only_ = false;
+  SetEnv(0);
   if (character_ < 0) return;
   const core::Character& ch = characters[static_cast<size_t>(character_)];
   character_name_ = ch.name;
   layout_ = lm::ChannelsFor(ch.skeleton);
+  SetEnv(0);
   dof_names_ = DofNames(ch.skeleton);
   driven_.assign(static_cast<size_t>(ch.skeleton.DofCount()), 0);
   sections_ = SectionsOf(ch.skeleton, ch.name);
@@ -224,8 +227,18 @@ core::Status MogenWorkspace::Load(EditorState& state, const std::string& text) {
     if (d < 0) return e.Error("no DOF \"" + *dof + "\" on character \"" + *name + "\"");
     mask[static_cast<size_t>(d)] = 1;
   }
+  bool pen_only = false;
+  if (root.Find("pen")) {
+    auto pen = root.StringAt("pen");
+    if (!pen) return pen.status();
+    if (*pen != "ik" && *pen != "relation") {
+      return root.ErrorAt("pen", "expected \"ik\" or \"relation\", got \"" + *pen + "\"");
+    }
+    pen_only = *pen == "relation";
+  }
   std::shared_ptr<lm::Generator> trained;
   std::string memory_text;
+  int env = 0;
   const lm::PoseChannels layout = lm::ChannelsFor(skeleton);
   if (auto memory = root.Find("memory")) {
     memory_text = memory->value().dump();
@@ -237,7 +250,15 @@ core::Status MogenWorkspace::Load(EditorState& state, const std::string& text) {
       if (why.rfind(source + " /", 0) == 0) why.erase(source.size(), 1);
       return core::Status::Error(why);
     }
-    if (core::Status s = lm::CheckChannels(layout, (*g)->channels()); !s) {
+    // The DOFs' channels, then perhaps the pen's two (a memory from before
+    // the pen channels has none).
+    std::vector<lm::DimChannel> dofs = (*g)->channels();
+    const size_t n = layout.channels.size();
+    if (dofs.size() == n + 2 && dofs[n].name == kPadX && dofs[n + 1].name == kPadY) {
+      env = 2;
+      dofs.resize(n);
+    }
+    if (core::Status s = lm::CheckChannels(layout, dofs); !s) {
       return memory->ErrorAt("channels", s.message());
     }
     trained = std::shared_ptr<lm::Generator>(std::move(*g));
@@ -245,6 +266,8 @@ core::Status MogenWorkspace::Load(EditorState& state, const std::string& text) {
   character_ = c;
   character_name_ = *name;
   layout_ = layout;
+  SetEnv(env);
+  pen_only_ = pen_only && env == 2;
   dof_names_ = DofNames(skeleton);
   driven_ = std::move(mask);
   completer_ = *completer;
@@ -265,6 +288,7 @@ std::string MogenWorkspace::DocumentText(bool with_new_memory) const {
     if (driven_[d] != 0) driven.push_back(dof_names_[d]);
   }
   doc["driven"] = std::move(driven);
+  if (pen_only_) doc["pen"] = "relation";
   if (with_new_memory && trained_ != nullptr) {
     doc["memory"] = nlohmann::json::parse(lm::MemoryToJson(*trained_));
   } else if (!memory_text_.empty()) {
@@ -381,7 +405,7 @@ std::unique_ptr<lm::Completer> MogenWorkspace::MakeRunCompleter(std::string* why
     g->LoadState(trained_->SaveState());
     return g;
   }
-  std::unique_ptr<lm::Completer> c = lm::MakeCompleter(completer_, layout_);
+  std::unique_ptr<lm::Completer> c = lm::MakeCompleter(completer_, dim_layout_);
   if (c == nullptr) {
     *why = "no completer \"" + completer_ + "\"";
     return nullptr;
@@ -391,7 +415,7 @@ std::unique_ptr<lm::Completer> MogenWorkspace::MakeRunCompleter(std::string* why
       *why = "train first: nearest matches against this session's training frames";
       return nullptr;
     }
-    const std::vector<uint8_t> all(static_cast<size_t>(layout_.size()), 1);
+    const std::vector<uint8_t> all(static_cast<size_t>(dim_layout_.size()), 1);
     for (const std::vector<float>& f : training_frames_) {
       c->Observe(f, all);
       c->Step();
@@ -412,7 +436,9 @@ bool MogenWorkspace::Start(EditorState& state, MogenMode mode) {
   }
   if (mode == MogenMode::kTrain) {
     if (trained_ == nullptr) {
-      trained_ = std::make_shared<lm::Generator>(layout_.channels, lm::GeneratorSettings{});
+      // A first training while the pad drives here learns the pen too.
+      SetEnv(PadDrivesCharacter(state) ? 2 : 0);
+      trained_ = std::make_shared<lm::Generator>(dim_layout_.channels, lm::GeneratorSettings{});
     }
     // A clip of the character plays while the generator watches.
     const core::Clip* clip = state.CurrentClip();
@@ -426,8 +452,9 @@ bool MogenWorkspace::Start(EditorState& state, MogenMode mode) {
     // learned last): one step with every DOF driven.
     if (run_->name() != "mogen" && character_ < static_cast<int>(state.poses.size()) &&
         state.poses[static_cast<size_t>(character_)].size() == driven_.size()) {
+      pen_ = state.drive_point;
       DimFrame(state.poses[static_cast<size_t>(character_)], {}, dim_);
-      run_->Observe(dim_, std::vector<uint8_t>(driven_.size(), 1));
+      run_->Observe(dim_, std::vector<uint8_t>(dim_.size(), 1));
       run_->Step();
     }
   }
@@ -484,20 +511,29 @@ bool MogenWorkspace::TrainOnClip(EditorState& state, int clip, int loops) {
   const int n = lm::DimFrameCount(layout_, frames);
   if (n < 2) return Fail(state, "MoGen: clip \"" + c.name + "\" is shorter than two steps");
   if (trained_ == nullptr) {
-    trained_ = std::make_shared<lm::Generator>(layout_.channels, lm::GeneratorSettings{});
+    SetEnv(PadDrivesCharacter(state) ? 2 : 0);
+    trained_ = std::make_shared<lm::Generator>(dim_layout_.channels, lm::GeneratorSettings{});
   }
   const size_t ch = static_cast<size_t>(layout_.size());
-  const std::vector<uint8_t> all(ch, 1);
+  const size_t dim = static_cast<size_t>(dim_layout_.size());
+  const std::vector<uint8_t> all(dim, 1);
+  // The pen holds where it is while a clip teaches the DOFs.
+  std::vector<float> f(dim);
+  const glm::vec2 pen = state.drive_point;
   // A looping clip's last frame is its first: skip it on every loop but the
   // last so the cycle has no doubled frame.
   const int per_loop = c.loop && loops > 1 ? n - 1 : n;
   for (int l = 0; l < loops; ++l) {
     for (int k = 0; k < (l + 1 == loops ? n : per_loop); ++k) {
-      std::span<const float> f(frames.data() + static_cast<size_t>(k) * ch, ch);
+      std::copy_n(frames.data() + static_cast<size_t>(k) * ch, ch, f.begin());
+      if (dim == ch + 2) {
+        f[ch] = pen.x;
+        f[ch + 1] = pen.y;
+      }
       trained_->Observe(f, all);
       trained_->Step();
       if (training_frames_.size() < static_cast<size_t>(kMaxTrainingFrames)) {
-        training_frames_.emplace_back(f.begin(), f.end());
+        training_frames_.push_back(f);
       }
     }
   }
@@ -515,6 +551,9 @@ bool MogenWorkspace::ClearMemory(EditorState& state) {
   trained_.reset();
   memory_text_.clear();
   training_frames_.clear();
+  // The next training decides again whether the pen is a channel.
+  SetEnv(0);
+  pen_only_ = false;
   return Commit(state, "Forget MoGen memory", false);
 }
 
@@ -523,7 +562,7 @@ bool MogenWorkspace::ClearMemory(EditorState& state) {
 void MogenWorkspace::DimFrame(const std::vector<float>& pose, const std::vector<float>& before,
                               std::vector<float>& out) const {
   const size_t n = static_cast<size_t>(layout_.size());
-  out.resize(n);
+  out.resize(static_cast<size_t>(dim_layout_.size()));
   for (size_t i = 0; i < n; ++i) {
     if (layout_.velocity[i] == 0) {
       out[i] = pose[i];
@@ -532,6 +571,66 @@ void MogenWorkspace::DimFrame(const std::vector<float>& pose, const std::vector<
     const float v = before.size() == n ? pose[i] - before[i] : 0.0f;
     out[i] = std::abs(v) > kMaxRootStep ? 0.0f : v;
   }
+  if (env_ == 2) {
+    out[n] = pen_.x;
+    out[n + 1] = pen_.y;
+  }
+}
+
+void MogenWorkspace::SetEnv(int env) {
+  env_ = env;
+  dim_layout_ = layout_;
+  if (env_ != 2) return;
+  // Canvas units: 0.002 is about a pixel of a 500-pixel pad.
+  for (const char* name : {kPadX, kPadY}) {
+    dim_layout_.channels.push_back({name, 0.002f});
+    dim_layout_.velocity.push_back(0);
+    dim_layout_.rotation.push_back(0);
+  }
+}
+
+std::vector<uint8_t> MogenWorkspace::DimMask(const std::vector<uint8_t>& dofs, bool env) const {
+  std::vector<uint8_t> mask = dofs;
+  mask.resize(static_cast<size_t>(dim_layout_.size()), env ? 1 : 0);
+  return mask;
+}
+
+std::string MogenWorkspace::ChannelName(int channel) const {
+  if (channel >= 0 && channel < dim_layout_.size()) {
+    return dim_layout_.channels[static_cast<size_t>(channel)].name;
+  }
+  return "?";
+}
+
+bool MogenWorkspace::PadDrivesCharacter(const EditorState& state) const {
+  return character_ >= 0 && state.pad_drive.target() != PadTarget::kNone &&
+         state.pad_drive.character() == character_;
+}
+
+bool MogenWorkspace::SetPenOnly(EditorState& state, bool on) {
+  Sync(state);
+  if (character_ < 0) return Fail(state, "MoGen: the scene has no character");
+  if (on == pen_only_) return true;
+  if (on && env_ != 2) {
+    return Fail(state,
+                "MoGen: the memory has no pen channels: forget it and train with the pad driving "
+                "the character");
+  }
+  if (!PadDrivesCharacter(state)) {
+    return Fail(state, "MoGen: the pad drives nothing on " + character_name_ +
+                           ": choose a hand or the hips in the pad's Drive combo");
+  }
+  const MogenMode was = mode_;
+  Stop(state);
+  // Pen only releases what the pad moves; off drives it again (through IK).
+  for (int d : state.pad_drive.dofs()) {
+    if (d >= 0 && d < static_cast<int>(driven_.size()))
+      driven_[static_cast<size_t>(d)] = on ? 0 : 1;
+  }
+  pen_only_ = on;
+  if (!Commit(state, on ? "MoGen: the pen only" : "MoGen: the pen through IK", false)) return false;
+  if (was == MogenMode::kSupervise || was == MogenMode::kAutopilot) Start(state, was);
+  return true;
 }
 
 void MogenWorkspace::Update(EditorState& state, float dt) {
@@ -549,6 +648,7 @@ void MogenWorkspace::Update(EditorState& state, float dt) {
 
 void MogenWorkspace::Advance(EditorState& state, const std::vector<float>& input, float dt) {
   if (mode_ == MogenMode::kIdle || input.size() != driven_.size()) return;
+  pen_ = state.drive_point;
   if (last_out_.size() != input.size()) last_out_ = input;
   if (prev_out_.size() != input.size()) prev_out_ = last_out_;
   if (std::isfinite(dt) && dt > 0.0f) accumulator_ += dt;
@@ -575,7 +675,7 @@ void MogenWorkspace::StepOnce(const std::vector<float>& input) {
   DimFrame(input, last_in_, dim_);
   std::vector<float> pose(n);
   if (mode_ == MogenMode::kTrain) {
-    const std::vector<uint8_t> all(n, 1);
+    const std::vector<uint8_t> all(dim_.size(), 1);
     trained_->Observe(dim_, all);
     trained_->Step();
     if (training_frames_.size() < static_cast<size_t>(kMaxTrainingFrames)) {
@@ -583,9 +683,10 @@ void MogenWorkspace::StepOnce(const std::vector<float>& input) {
     }
     pose = input;
   } else {
-    run_driven_.assign(n, 0);
+    run_driven_.assign(dim_.size(), 0);
     if (mode_ == MogenMode::kSupervise) {
-      run_driven_ = driven_;
+      // The pen's channels are always the user's.
+      run_driven_ = DimMask(driven_, true);
       run_->Observe(dim_, run_driven_);
     }
     const std::span<const float> out = run_->Step();
@@ -682,6 +783,11 @@ void MogenWorkspace::TakeOverTouched(EditorState& state) {
     if (d < 0 || d >= static_cast<int>(driven_.size()) || driven_[static_cast<size_t>(d)] != 0) {
       continue;
     }
+    // Pen only: the pad's IK values on its DOFs are not the user's hand on them.
+    if (pen_only_ && PadDrivesCharacter(state) && !state.overrides.contains(key)) {
+      const std::vector<int>& pad = state.pad_drive.dofs();
+      if (std::find(pad.begin(), pad.end(), d) != pad.end()) continue;
+    }
     touched.push_back(d);
     names += (names.empty() ? "" : ", ") + dof_names_[static_cast<size_t>(d)];
   }
@@ -712,13 +818,16 @@ void MogenWorkspace::StartPrediction() {
 }
 
 void MogenWorkspace::AheadFromPrediction() {
-  const std::vector<float> poses = lm::PosesFromDim(layout_, predict_frames_, predict_start_);
+  // DIM frames carry the environment after the DOFs: the ghosts take the DOFs.
+  const std::vector<float> poses = lm::PosesFromDim(dim_layout_, predict_frames_, predict_start_);
   ahead_.clear();
   const size_t n = predict_start_.size();
+  const size_t dim = static_cast<size_t>(dim_layout_.size());
+  if (n > dim) return;
   for (int k = kAheadEvery - 1;
-       k < kPredictSteps && (static_cast<size_t>(k) + 1) * n <= poses.size(); k += kAheadEvery) {
-    ahead_.emplace_back(poses.begin() + static_cast<ptrdiff_t>(k * n),
-                        poses.begin() + static_cast<ptrdiff_t>((k + 1) * n));
+       k < kPredictSteps && (static_cast<size_t>(k) + 1) * dim <= poses.size(); k += kAheadEvery) {
+    ahead_.emplace_back(poses.begin() + static_cast<ptrdiff_t>(k * dim),
+                        poses.begin() + static_cast<ptrdiff_t>(k * dim + n));
   }
 }
 

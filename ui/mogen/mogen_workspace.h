@@ -17,12 +17,20 @@
 //
 // The document: project.extensions["mogen"] (kExtension), compact JSON
 //   {"format": "kinevo-mogen-mode", "version": 1, "character": "humanoid",
-//    "completer": "mogen", "driven": ["hips.tx", ...], "memory": {...}}
+//    "completer": "mogen", "driven": ["hips.tx", ...], "pen": "relation",
+//    "memory": {...}}
 // "memory" is the trained generator (learn/mogen/memory_file.h), absent
-// before the first training. Every change — a training run, a driven-set
-// change, another completer or character — is one SetExtensionCommand, so
-// undo, save, autosave and reopening cover it; the workspace follows the
-// document by itself (undo, redo, Open), as the Evolve workspace does.
+// before the first training. "pen" (absent: "ik") says how the pad moves
+// the DOFs it drives in Supervise (see SetPenOnly).
+//
+// The pad's pen (issue 12, D = E ∪ C): a memory first trained while the pad
+// drives this character gets two environment channels after the DOFs,
+// "pad x" and "pad y" (canvas units, EditorState::drive_point), always
+// driven by the user in Train and Supervise. A memory without them (older,
+// or trained with the pad off) keeps its DOF-only channels. Every change — a training run, a
+// driven-set change, another completer or character — is one SetExtensionCommand, so undo, save,
+// autosave and reopening cover it; the workspace follows the document by itself (undo, redo, Open),
+// as the Evolve workspace does.
 //
 // Runs never write the trained memory: Supervise and Autopilot step a copy,
 // so what was learned stays what the last training made.
@@ -31,6 +39,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "core/base/background_job.h"
 #include "core/base/status.h"
@@ -101,6 +111,27 @@ class MogenWorkspace {
   bool ApplyPreset(EditorState& state, const std::string& preset);
   const std::string& completer() const { return completer_; }
   bool SetCompleter(EditorState& state, const std::string& name);
+  // ---- the pad's pen as two DIM channels ---------------------------------------
+  static constexpr const char* kPadX = "pad x";
+  static constexpr const char* kPadY = "pad y";
+  // The environment channels of the DIM space after the DOFs: 0, or 2 (the
+  // pen) when the memory has them.
+  int env_channels() const { return env_; }
+  // DIM channels in all (DOFs + environment).
+  int channel_count() const { return dim_layout_.size(); }
+  // A DIM channel's name ("l_knee.rx", "pad x"); "?" out of range.
+  std::string ChannelName(int channel) const;
+  // True when the pad drives this character, so a new memory gets the pen.
+  bool PadDrivesCharacter(const EditorState& state) const;
+  // Pen only: in Supervise the pad's pen is the user's only input for the
+  // DOFs the pad drives (released to MoGen, which completes them through
+  // what it learned with the pen: relation, not IK); off, those DOFs are
+  // driven again and follow the pad's IK (the default). Refused with a
+  // message without the pad channels or with the pad driving nothing here.
+  // One undo step.
+  bool pen_only() const { return pen_only_; }
+  bool SetPenOnly(EditorState& state, bool on);
+
   // The character's sections as the classifier reads them
   // (session::CharacterSections), then "other" for the DOFs none of them
   // reads: name and DOF indices; every DOF is in exactly one.
@@ -208,7 +239,13 @@ class MogenWorkspace {
   std::vector<uint8_t> driven_;
   std::string completer_ = "mogen";
   std::vector<Section> sections_;
-  learn::mogen::PoseChannels layout_;
+  learn::mogen::PoseChannels layout_;      // the character's DOFs
+  learn::mogen::PoseChannels dim_layout_;  // layout_ + env_ environment channels
+  int env_ = 0;
+  bool pen_only_ = false;
+  glm::vec2 pen_{0.5f};  // the pen's point the next step sees
+  void SetEnv(int env);
+  std::vector<uint8_t> DimMask(const std::vector<uint8_t>& dofs, bool env) const;
   std::vector<std::string>
       dof_names_;  // the character's DOFs (layout_ renames the root's velocities)
   // The trained memory (ALL(t)), with the document's settings; null before

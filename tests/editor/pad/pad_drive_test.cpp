@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -183,6 +185,153 @@ TEST_F(PadDriveTest, SupervisedMogenTakesOverADofThePadDrives) {
   // The pad's pen on a completed DOF: the user takes it over, one undo step.
   EXPECT_EQ(ws.driven()[static_cast<size_t>(arm)], 1);
   ws.Stop(state_);
+}
+
+// The pen as two DIM channels (issue 12): trained with the pad driving the
+// right hand over a repeated circle, the memory holds "pad x" / "pad y";
+// supervised with only the pen driven, MoGen completes the arm from what it
+// learned with the pen (relation, not IK), and the completed arm stays near
+// the IK's arm for the same pen points.
+TEST_F(PadDriveTest, PenOnlySuperviseCompletesTheArmFromTheLearnedPen) {
+  MogenWorkspace& ws = state_.mogen();
+  ws.Sync(state_);
+  ASSERT_TRUE(SetPadDrive(state_, TargetIndex(PadTarget::kRightHand), 0));
+  // Pen only needs the pen channels: refused before any training with them.
+  EXPECT_FALSE(ws.SetPenOnly(state_, true));
+  EXPECT_NE(ws.error().find("no pen channels"), std::string::npos) << ws.error();
+  // A circle every 2 s (60 steps), the body held at the walk's first frame.
+  auto circle = [](int frame) {
+    const float a = 6.2831853f * static_cast<float>(frame) / 120.0f;
+    return glm::vec2(0.5f + 0.25f * std::cos(a), 0.45f + 0.25f * std::sin(a));
+  };
+  auto frame = [&](int k) {
+    Frame(circle(k), true);
+    state_.EvaluatePoses();
+    ws.Update(state_, kDt);
+  };
+  ASSERT_TRUE(ws.Start(state_, MogenMode::kTrain));
+  state_.playing = false;
+  // The IK drive's pose for each pen point of the circle (its last lap).
+  std::vector<std::vector<float>> ik_pose(120);
+  int k = 0;
+  for (; k < 120 * 6; ++k) {
+    frame(k);
+    ik_pose[static_cast<size_t>(k % 120)] = state_.poses[0];
+  }
+  ws.Stop(state_);
+  ASSERT_TRUE(ws.has_memory());
+  const int dofs = skeleton().DofCount();
+  ASSERT_EQ(ws.env_channels(), 2);
+  ASSERT_EQ(ws.channel_count(), dofs + 2);
+  EXPECT_EQ(ws.ChannelName(dofs), "pad x");
+  EXPECT_EQ(ws.ChannelName(dofs + 1), "pad y");
+  // Saved with the memory in the project's document.
+  const std::string& doc = state_.project.extensions.at(MogenWorkspace::kExtension);
+  EXPECT_NE(doc.find("\"pad x\""), std::string::npos);
+  EXPECT_NE(doc.find("\"pad y\""), std::string::npos);
+
+  // Pen only: the pad's DOFs go to MoGen (one undo step), the rest as set.
+  const std::vector<int> arm = state_.pad_drive.dofs();
+  ASSERT_FALSE(arm.empty());
+  const std::vector<uint8_t> before = ws.driven();
+  ASSERT_TRUE(ws.SetPenOnly(state_, true)) << ws.error();
+  for (int d : arm) EXPECT_EQ(ws.driven()[static_cast<size_t>(d)], 0) << d;
+  ASSERT_TRUE(ws.Start(state_, MogenMode::kSupervise)) << ws.error();
+  double sum_deg = 0.0, max_deg = 0.0, sum_hand = 0.0, max_hand = 0.0;
+  int samples = 0;
+  const int hand = skeleton().FindJoint("r_wrist"), elbow = skeleton().FindJoint("r_elbow");
+  ASSERT_GE(hand, 0);
+  ASSERT_GE(elbow, 0);
+  for (int end = k + 120 * 2; k < end; ++k) {
+    frame(k);
+    // Over the last lap, against the IK drive's arm for the same pen point.
+    // Completed DOFs are shown interpolated between the last two committed
+    // steps (Show), so they trail the user's input by one step, ΔT = two
+    // 60 Hz frames: the pen point of two frames ago is the one to compare.
+    if (k < end - 120) continue;
+    const std::vector<float>& shown = state_.poses[0];
+    const std::vector<float>& ik = ik_pose[static_cast<size_t>((k + 120 - 2) % 120)];
+    for (int d : arm) {
+      // An angle and the same angle a turn away are one pose.
+      const double diff = std::remainder(
+          static_cast<double>(shown[static_cast<size_t>(d)] - ik[static_cast<size_t>(d)]),
+          6.283185307179586);
+      sum_deg += std::abs(diff) * 57.29578;
+      max_deg = std::max(max_deg, std::abs(diff) * 57.29578);
+    }
+    // The arm's pose is where its elbow and hand are: a forearm twist the
+    // IK left different on another lap moves neither.
+    const std::vector<glm::mat4> fa = skeleton().Forward(shown), fb = skeleton().Forward(ik);
+    double e = 0.0;
+    for (int j : {elbow, hand}) {
+      e = std::max(e, static_cast<double>(glm::length(glm::vec3(fa[static_cast<size_t>(j)][3]) -
+                                                      glm::vec3(fb[static_cast<size_t>(j)][3]))));
+    }
+    sum_hand += e;
+    max_hand = std::max(max_hand, e);
+    ++samples;
+  }
+  ws.Stop(state_);
+  ASSERT_GT(samples, 0);
+  const double mean_deg = sum_deg / (samples * static_cast<double>(arm.size()));
+  const double mean_hand = sum_hand / samples;
+  std::printf(
+      "pen only over the last circle: arm DOFs %.2f deg mean, %.2f deg max; elbow / hand "
+      "%.1f mm mean, %.1f mm max from the IK's\n",
+      mean_deg, max_deg, mean_hand * 1000.0, max_hand * 1000.0);
+  // The circle is about 28 cm across (half the canvas, an arm's reach L of
+  // 0.55 m): the elbow and hand within 5 mm on average, 3 cm at worst
+  // (measured 0.5 mm, 15 mm), go round with the pen as the IK put them. The
+  // DOFs themselves may differ by angles that move neither (an Euler triple
+  // equal to another, a twist about the bone; measured 11 degrees mean, on
+  // a few samples), so the joints' places are what is compared.
+  EXPECT_LT(mean_hand, 0.005);
+  EXPECT_LT(max_hand, 0.03);
+
+  // Reopened: the memory keeps the pen channels and the pen-only choice.
+  EditorState reopened;
+  auto copy = core::ProjectFromJson(core::ProjectToJson(state_.project), "copy.kinevo");
+  ASSERT_TRUE(copy.ok()) << copy.message();
+  reopened.SetProject(std::move(copy).value(), "copy.kinevo");
+  reopened.mogen().Sync(reopened);
+  EXPECT_EQ(reopened.mogen().error(), "");
+  EXPECT_EQ(reopened.mogen().env_channels(), 2);
+  EXPECT_TRUE(reopened.mogen().pen_only());
+  // Undo gives the arm back to the pad's IK: the driven set as it was.
+  ASSERT_EQ(state_.undo.UndoLabel(), "MoGen: the pen only");
+  state_.Undo();
+  ws.Sync(state_);
+  EXPECT_FALSE(ws.pen_only());
+  EXPECT_EQ(ws.driven(), before);
+}
+
+// A memory trained without the pad (every memory from before the pen
+// channels) keeps its DOF-only channels and still loads; the pen cannot
+// then drive alone.
+TEST_F(PadDriveTest, MemoryWithoutPenChannelsLoadsAndRefusesPenOnly) {
+  MogenWorkspace& ws = state_.mogen();
+  ws.Sync(state_);
+  ASSERT_TRUE(ws.TrainOnClip(state_, state_.current_clip, 1));
+  EXPECT_EQ(ws.env_channels(), 0);
+  EXPECT_EQ(ws.channel_count(), skeleton().DofCount());
+  EditorState reopened;
+  auto copy = core::ProjectFromJson(core::ProjectToJson(state_.project), "copy.kinevo");
+  ASSERT_TRUE(copy.ok()) << copy.message();
+  reopened.SetProject(std::move(copy).value(), "copy.kinevo");
+  reopened.mogen().Sync(reopened);
+  EXPECT_EQ(reopened.mogen().error(), "");
+  EXPECT_TRUE(reopened.mogen().has_memory());
+  EXPECT_EQ(reopened.mogen().env_channels(), 0);
+  ASSERT_TRUE(SetPadDrive(state_, TargetIndex(PadTarget::kRightHand), 0));
+  EXPECT_FALSE(ws.SetPenOnly(state_, true));
+  EXPECT_FALSE(ws.pen_only());
+  // A damaged "pen" is refused with its place named.
+  std::string doc = state_.project.extensions.at(MogenWorkspace::kExtension);
+  doc.insert(1, "\"pen\":\"elbow\",");
+  state_.project.extensions[MogenWorkspace::kExtension] = doc;
+  ++state_.project_serial;
+  ws.Sync(state_);
+  EXPECT_NE(ws.error().find("/extensions/mogen/pen"), std::string::npos) << ws.error();
 }
 
 }  // namespace

@@ -207,6 +207,17 @@ void MogenPanel::DrawSide(EditorState& s, MogenWorkspace& ws) {
                 "I drive...")) {
     ws.ApplyPreset(s, preset);
   }
+  if (ws.env_channels() > 0) {
+    ImGui::SameLine();
+    bool pen_only = ws.pen_only();
+    if (ImGui::Checkbox("Pen only", &pen_only)) ws.SetPenOnly(s, pen_only);
+    PublishItemAnchor(s, "mogen.pen_only");
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip(
+          "You drive the pad's pen alone; MoGen completes what the pad drives (a hand's arm, the\n"
+          "hips) from what it learned with the pen. Off: the pad moves them through IK");
+    }
+  }
   ImGui::SameLine();
   ImGui::TextColored(kDrivenColor, "[x] you drive");
   ImGui::SameLine();
@@ -290,6 +301,24 @@ void MogenPanel::DrawTree(EditorState& s, MogenWorkspace& ws) {
       }
       ImGui::PopID();
     }
+    // The environment channels (the pad's pen): the user's, never completed.
+    if (ws.env_channels() > 0 && ImGui::TreeNodeEx("environment", ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (int i = static_cast<int>(driven.size()); i < ws.channel_count(); ++i) {
+        const std::string name = ws.ChannelName(i);
+        ImGui::PushID(i);
+        ImGui::TextColored(kDrivenColor, "[x]");
+        ImGui::SameLine();
+        ImGui::PushStyleColor(ImGuiCol_Text, kDrivenColor);
+        if (ImGui::Selectable(name.c_str(), plot_dof_ == i)) plot_dof_ = i;
+        ImGui::PopStyleColor();
+        PublishItemAnchor(s, "mogen.plot:" + name);
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetTooltip("The pad's pen (canvas units), always yours: plot its attention");
+        }
+        ImGui::PopID();
+      }
+      ImGui::TreePop();
+    }
     ImGui::TreePop();
   }
   ImGui::EndChild();
@@ -307,7 +336,7 @@ void MogenPanel::DrawPlots(EditorState& s, MogenWorkspace& ws) {
       ws.character() >= 0
           ? &s.project.scene.characters[static_cast<size_t>(ws.character())].skeleton
           : nullptr;
-  if (sk != nullptr && (plot_dof_ < 0 || plot_dof_ >= sk->DofCount())) {
+  if (sk != nullptr && (plot_dof_ < 0 || plot_dof_ >= ws.channel_count())) {
     // The first completed DOF, else the first.
     plot_dof_ = 0;
     for (int d = 0; d < sk->DofCount(); ++d) {
@@ -366,9 +395,12 @@ void MogenPanel::DrawPlots(EditorState& s, MogenWorkspace& ws) {
   {
     const ImVec2 lo(origin.x + plot_w + 8, origin.y),
         hi(origin.x + 2 * plot_w + 8, origin.y + h - 4);
-    const std::string title =
-        "attention of " + (sk != nullptr ? sk->dof(plot_dof_).name : std::string("?")) +
-        (ws.driven()[static_cast<size_t>(plot_dof_)] != 0 ? " (driven)" : " (completed)");
+    // Past the DOFs: the environment (the pad's pen), always the user's.
+    const bool dof = plot_dof_ >= 0 && plot_dof_ < static_cast<int>(ws.driven().size());
+    const std::string title = "attention of " + ws.ChannelName(plot_dof_) +
+                              (!dof                                               ? " (environment)"
+                               : ws.driven()[static_cast<size_t>(plot_dof_)] != 0 ? " (driven)"
+                                                                                  : " (completed)");
     box(title.c_str(), lo, hi);
     const auto keys = ws.Attention(plot_dof_, kPlotWindow - 1);
     float top = 1e-6f;
@@ -392,10 +424,7 @@ void MogenPanel::DrawPlots(EditorState& s, MogenWorkspace& ws) {
   for (size_t i = 0; i < groups.size(); ++i) {
     const MogenGroup& g = groups[i];
     std::string members;
-    for (int d : g.dofs) {
-      if (sk == nullptr) break;
-      members += (members.empty() ? "" : ", ") + sk->dof(d).name;
-    }
+    for (int d : g.dofs) members += (members.empty() ? "" : ", ") + ws.ChannelName(d);
     ImGui::TextColored(ImVec4(1.0f, 0.78f, 0.35f, 1.0f), "T = now - %.1f s",
                        g.steps_ago * MogenWorkspace::kStep);
     ImGui::SameLine();
