@@ -428,7 +428,7 @@ void MogenPanel::DrawPlots(EditorState& s, MogenWorkspace& ws) {
     ImGui::TextColored(ImVec4(1.0f, 0.78f, 0.35f, 1.0f), "T = now - %.1f s",
                        g.steps_ago * MogenWorkspace::kStep);
     ImGui::SameLine();
-    ImGui::TextDisabled("area %.2f, %zu DOFs", g.area, g.dofs.size());
+    ImGui::TextDisabled("area %.2f, %zu channels", g.area, g.dofs.size());
     ImGui::TextWrapped("%s", members.c_str());
   }
   ImGui::EndChild();
