@@ -254,8 +254,8 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.column < b.column; });
   // Plain keyed channels sample with a cursor; modified ones with a
-  // ModifierCursor (the stack's set-up done once, results within 1e-6 of
-  // EvaluateChannel).
+  // ModifierCursor's batch (the stack's set-up done once, results within 1e-6
+  // of EvaluateChannel).
   std::vector<CurveCursor> cursors;
   std::vector<int> columns;
   std::vector<ModifierCursor> modified;
@@ -281,14 +281,21 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   const double rate = clip.frame_rate;
   const float duration = clip.duration;
   const size_t source_count = cursors.size();
+  std::vector<float> times(static_cast<size_t>(baked.frame_count_));
   for (int f = 0; f < baked.frame_count_; ++f) {
     float* row = baked.values_.data() + static_cast<size_t>(f) * cc;
     if (cc > 0) std::memcpy(row, defaults.data(), cc * sizeof(float));
     const float t = std::min(static_cast<float>(f / rate), duration);
+    times[f] = t;
     for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);
-    for (size_t k = 0; k < modified.size(); ++k) {
-      row[modified_columns[k]] = modified[k].Evaluate(t);
-    }
+  }
+  // A modified channel's frames in one batch (one pass per modifier), then
+  // scattered into its column.
+  std::vector<float> column(times.size());
+  for (size_t k = 0; k < modified.size(); ++k) {
+    modified[k].Evaluate(times, column);
+    float* out = baked.values_.data() + modified_columns[k];
+    for (size_t f = 0; f < column.size(); ++f) out[f * cc] = column[f];
   }
   return baked;
 }

@@ -4,8 +4,9 @@
 //   1. Names and defaults
 //   2. Validation and parameter counts
 //   3. Value noise
-//   4. Evaluation: the stack walked from the top down, recursively, so a
-//      time modifier can read the channel below it at another time
+//   4. Evaluation: the definition (the stack walked from the top down,
+//      recursively, so a time modifier can read the channel below it at
+//      another time) and the same unrolled into two loops
 #include "core/curve/modifier.h"
 
 #include <algorithm>
@@ -225,9 +226,87 @@ float Below(const Curve& curve, std::span<const Modifier> stack, float frame_rat
 
 }  // namespace
 
+float EvaluateModifiedRecursive(const Curve& curve, std::span<const Modifier> stack,
+                                float frame_rate, float t) {
+  return Below(curve, stack, frame_rate, t);
+}
+
+// The recursion unrolled: down the stack, each time modifier mapping the time
+// it is asked at to the time it asks below; the keys once; back up, each
+// value modifier at its own time. Every expression is the recursive one's
+// (same types, same order), so the results are the same floats.
 float EvaluateModified(const Curve& curve, std::span<const Modifier> stack, float frame_rate,
                        float t) {
-  return Below(curve, stack, frame_rate, t);
+  const size_t n = stack.size();
+  if (n == 0) return curve.Evaluate(t);
+  if (n > static_cast<size_t>(kMaxModifiers)) return Below(curve, stack, frame_rate, t);
+  float asked[kMaxModifiers];
+  double cycle[kMaxModifiers];  // a repeat-with-offset level's cycle number n
+  bool offset[kMaxModifiers];
+  for (size_t i = n; i-- > 0;) {
+    const Modifier& top = stack[i];
+    asked[i] = t;
+    offset[i] = false;
+    if (top.muted) continue;
+    if (const auto* m = std::get_if<CyclesModifier>(&top.params)) {
+      const float t0 = curve.StartTime();
+      const float t1 = curve.EndTime();
+      const double period = static_cast<double>(t1) - t0;
+      const CycleMode mode = t < t0 ? m->before : (t > t1 ? m->after : CycleMode::kNone);
+      if (mode == CycleMode::kNone || !(period > 0.0)) continue;
+      const double x = (static_cast<double>(t) - t0) / period;
+      const double c = std::floor(x);
+      double r = (x - c) * period;
+      if (mode == CycleMode::kMirror && std::fmod(std::fabs(c), 2.0) == 1.0) r = period - r;
+      offset[i] = mode == CycleMode::kRepeatOffset;
+      cycle[i] = c;
+      t = static_cast<float>(t0 + r);
+    } else if (const auto* m = std::get_if<SteppedModifier>(&top.params)) {
+      const double h = m->step / static_cast<double>(frame_rate);
+      const double o = m->offset / static_cast<double>(frame_rate);
+      const double held = o + std::floor((t - o) / h + 1e-6) * h;
+      t = static_cast<float>(held);
+    }
+  }
+  float v = curve.Evaluate(t);
+  for (size_t i = 0; i < n; ++i) {
+    const Modifier& top = stack[i];
+    if (top.muted) continue;
+    const float ti = asked[i];
+    switch (top.params.index()) {
+      case 0: {
+        const auto& m = *std::get_if<NoiseModifier>(&top.params);
+        v = static_cast<float>(static_cast<double>(v) +
+                               m.amplitude * ValueNoise(m.seed, ti / m.scale + m.phase));
+        break;
+      }
+      case 1:
+        if (offset[i]) {
+          const std::span<const Modifier> below = stack.first(i);
+          const double delta =
+              static_cast<double>(EvaluateModified(curve, below, frame_rate, curve.EndTime())) -
+              EvaluateModified(curve, below, frame_rate, curve.StartTime());
+          v = static_cast<float>(v + cycle[i] * delta);
+        }
+        break;
+      case 2: {
+        const auto& m = *std::get_if<EnvelopeModifier>(&top.params);
+        v = static_cast<float>(m.reference +
+                               (static_cast<double>(v) - m.reference) * EnvelopeScale(m, ti));
+        break;
+      }
+      case 3:
+        break;
+      default: {
+        const auto& g = *std::get_if<GeneratorModifier>(&top.params);
+        double p = 0.0;  // Horner
+        for (auto c = g.coefficients.rbegin(); c != g.coefficients.rend(); ++c) p = p * ti + *c;
+        v = static_cast<float>(g.additive ? static_cast<double>(v) + p : p);
+        break;
+      }
+    }
+  }
+  return v;
 }
 
 }  // namespace kinevo::core

@@ -114,8 +114,15 @@ float LatticeNoise(int seed, long long k);
 
 // The keys then the stack at time t. `frame_rate` (> 0) converts the stepped
 // modifier's frames to seconds. With an empty stack this is curve.Evaluate(t).
+// Stateless and allocation-free (one pass down the stack for the times, one
+// up for the values); for many samples of one channel, ModifierCursor
+// (core/curve/modifier_cursor.h) is faster.
 float EvaluateModified(const Curve& curve, std::span<const Modifier> stack, float frame_rate,
                        float t);
+// The definition EvaluateModified unrolls, written as the recursion
+// f_i(t) = M_i(f_{i-1}, t); the same floats. Kept as the tests' reference.
+float EvaluateModifiedRecursive(const Curve& curve, std::span<const Modifier> stack,
+                                float frame_rate, float t);
 
 // How many numbers steer the modifier (its parameters; envelope points count
 // two each), for the Control measure.

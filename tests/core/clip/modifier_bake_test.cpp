@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/bvh/bvh_import.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -33,6 +34,29 @@ TEST(BakeModifiers, MatchesTheStackAtEveryFrameWithinTheTolerance) {
   }
   EXPECT_EQ(baked.extrapolation(), Extrapolation::kConstant);
   EXPECT_LE(baked.KeyCount(), 49);
+}
+
+// Bake (the BakedClip FK, the GA and export read) samples a modified channel
+// through the batch: every frame within 1e-6 of the stateless evaluation.
+TEST(BakeClip, ModifiedChannelsMatchEvaluateChannelAtEveryFrame) {
+  SkeletonBuilder builder;
+  builder.AddJoint("hips", -1, {0.0f, 0.9f, 0.0f}, glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
+                   RotationOrder::kXYZ,
+                   {{DofKind::kTranslateX, -10, 10, 0.0f}, {DofKind::kTranslateY, -10, 10, 0.9f}});
+  const Skeleton skeleton = builder.Build().value();
+  Clip clip;
+  clip.duration = 3.0f;
+  clip.frame_rate = 24.0f;
+  Channel ch = NoisyRamp();
+  ch.target = skeleton.dof(0).name;
+  clip.channels.push_back(ch);
+  auto baked = Bake(clip, skeleton);
+  ASSERT_TRUE(baked.ok()) << baked.status().message();
+  ASSERT_EQ(baked->frame_count(), 73);
+  for (int f = 0; f < 73; ++f) {
+    EXPECT_NEAR(baked->at(f, 0), EvaluateChannel(ch, 24.0f, f / 24.0f), 1e-6) << "frame " << f;
+    EXPECT_EQ(baked->at(f, 1), 0.9f);  // unanimated: the default
+  }
 }
 
 TEST(BakeModifiers, ALinearStretchKeepsOnlyItsEnds) {

@@ -201,5 +201,93 @@ TEST(ModifierCursor, AgreesWithEvaluateModifiedOnRandomStacks) {
   EXPECT_EQ(compared, 40 * (161 * 2 + 50));
 }
 
+// A random stack of 1..6 modifiers of every kind and mode (some muted).
+std::vector<Modifier> RandomStack(Rng& rng, int trial) {
+  std::vector<Modifier> stack;
+  const int size = 1 + static_cast<int>(rng.Below(6));
+  for (int k = 0; k < size; ++k) {
+    Modifier m = MakeModifier(static_cast<int>(rng.Below(kModifierKindCount)));
+    if (auto* c = std::get_if<CyclesModifier>(&m.params)) {
+      c->before = static_cast<CycleMode>(rng.Below(4));
+      c->after = static_cast<CycleMode>(rng.Below(4));
+    }
+    if (auto* n = std::get_if<NoiseModifier>(&m.params)) {
+      n->seed = trial;
+      n->scale = 0.05f + static_cast<float>(rng.Uniform()) * 0.5f;
+      n->phase = static_cast<float>(rng.Uniform() * 3.0);
+    }
+    if (auto* st = std::get_if<SteppedModifier>(&m.params)) {
+      st->step = 1.0f + static_cast<float>(trial % 4);
+      st->offset = static_cast<float>(trial % 3);
+    }
+    m.muted = rng.Below(5) == 0;
+    stack.push_back(m);
+  }
+  return stack;
+}
+
+// The unrolled EvaluateModified, a cursor sample by sample and a cursor's
+// batch all give the recursion's floats exactly, on random stacks over holding and cycling bezier
+// keys: frames forwards past both ends (more than one batch block), backwards, and random times.
+TEST(ModifierBatch, AgreesWithTheRecursionOnRandomStacks) {
+  Curve keys({MakeKey(0.2f, 0.0f), MakeKey(0.5f, 0.8f), MakeKey(0.9f, -0.3f),
+              MakeKey(1.3f, 0.4f, Interpolation::kLinear), MakeKey(1.6f, 1.0f)});
+  Curve cycling = keys;
+  cycling.set_extrapolation(Extrapolation::kCycle);
+  Rng rng = Rng::Stream(16, 2);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Modifier> stack = RandomStack(rng, trial);
+    if (trial % 10 == 9) stack.clear();
+    const Curve& curve = trial % 2 == 0 ? keys : cycling;
+    std::vector<float> times;
+    for (int f = -60; f <= 300; ++f) times.push_back(static_cast<float>(f) / 30.0f);
+    for (int f = 300; f >= -60; --f) times.push_back(static_cast<float>(f) / 24.0f);
+    for (int j = 0; j < 100; ++j) times.push_back(static_cast<float>(rng.Uniform() * 8.0 - 2.0));
+    ModifierCursor batch(curve, stack, 30.0f);
+    ModifierCursor single(curve, stack, 30.0f);
+    std::vector<float> out(times.size());
+    batch.Evaluate(times, out);
+    for (size_t j = 0; j < times.size(); ++j) {
+      const float t = times[j];
+      const float reference = EvaluateModifiedRecursive(curve, stack, 30.0f, t);
+      ASSERT_EQ(EvaluateModified(curve, stack, 30.0f, t), reference)
+          << "trial " << trial << " t " << t;
+      ASSERT_EQ(out[j], single.Evaluate(t)) << "trial " << trial << " t " << t;
+      ASSERT_EQ(out[j], reference) << "trial " << trial << " t " << t;
+    }
+  }
+}
+
+// A batch continues where the last one stopped (the noise cell and the
+// envelope segment carried over), and splitting a run of frames into calls of
+// any length gives the same values as one call.
+TEST(ModifierBatch, SplitCallsMatchOneCall) {
+  const Curve c = Ramp();
+  const std::vector<Modifier> stack = {
+      {CyclesModifier{CycleMode::kRepeatOffset, CycleMode::kMirror}},
+      {NoiseModifier{0.2f, 0.1f, 0.5f, 9}},
+      MakeModifier(2),
+      {SteppedModifier{3.0f, 1.0f}},
+      {GeneratorModifier{{0.1f, -0.2f, 0.05f}, false}}};
+  std::vector<float> times(700);
+  for (size_t f = 0; f < times.size(); ++f) times[f] = static_cast<float>(f) / 30.0f - 3.0f;
+  ModifierCursor whole(c, stack, 30.0f);
+  std::vector<float> expected(times.size());
+  whole.Evaluate(times, expected);
+  ModifierCursor parts(c, stack, 30.0f);
+  std::vector<float> got(times.size());
+  size_t begin = 0;
+  for (size_t length : {1u, 7u, 256u, 300u, 136u}) {
+    parts.Evaluate(std::span<const float>(times).subspan(begin, length),
+                   std::span<float>(got).subspan(begin, length));
+    begin += length;
+  }
+  ASSERT_EQ(begin, times.size());
+  for (size_t f = 0; f < times.size(); ++f) {
+    ASSERT_EQ(got[f], expected[f]) << "frame " << f;
+    ASSERT_EQ(got[f], EvaluateModifiedRecursive(c, stack, 30.0f, times[f])) << "frame " << f;
+  }
+}
+
 }  // namespace
 }  // namespace kinevo::core
