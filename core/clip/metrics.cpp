@@ -9,6 +9,9 @@ namespace {
 
 constexpr int kSamplesPerPart = 256;
 constexpr double kFlat = 1e-6;
+// The autocorrelation a period longer than half the clip must reach: its
+// overlap is short (half a period or more), so only a strong likeness counts.
+constexpr double kConfidentPartial = 0.8;
 
 // (1 / (t1 - t0)) * integral over [t0, t1] of |f(t) - l(t)| dt, where l runs
 // from a at t0 to b at t1; midpoint rule.
@@ -83,21 +86,27 @@ Repetition ChannelRepetition(const Channel& ch, float frame_rate, float duration
   }
   energy /= static_cast<double>(n);
   if (energy < 1e-12) return {0.0, 1.0};
+  // Lags up to N / 2 (two periods in the clip); past that, up to 2N / 3, a
+  // period with at least half a period repeated after it (see metrics.h).
   const size_t max_lag = n / 2;
-  std::vector<double> r(max_lag + 1, 0.0);
-  for (size_t k = 1; k <= max_lag; ++k) {
+  const size_t partial_lag = std::max(max_lag, 2 * n / 3);
+  std::vector<double> r(partial_lag + 1, 0.0);
+  for (size_t k = 1; k <= partial_lag; ++k) {
     double s = 0.0;
     for (size_t i = 0; i + k < n; ++i) s += x[i] * x[i + k];
     r[k] = s / static_cast<double>(n - k) / energy;
   }
   size_t k = 1;
   while (k <= max_lag && r[k] >= 0.0) ++k;  // first drop below 0
+  const size_t first_negative = k;
   // The peaks after that; the period is the first one within 90 % of the
   // highest (multiples of the period peak about as high as the period).
   std::vector<size_t> peaks;
   double best = 0.0;
   for (; k <= max_lag; ++k) {
-    if (r[k] >= r[k - 1] && (k == max_lag || r[k] >= r[k + 1]) && r[k] > 0.0) {
+    // At the last lag, r one lag further (computed for the partial search)
+    // tells a peak from a rise that goes on past half the clip.
+    if (r[k] >= r[k - 1] && (k == partial_lag || r[k] >= r[k + 1]) && r[k] > 0.0) {
       peaks.push_back(k);
       best = std::max(best, r[k]);
     }
@@ -107,7 +116,18 @@ Repetition ChannelRepetition(const Channel& ch, float frame_rate, float duration
     if (r[p] >= 0.9 * best) {
       out.period = static_cast<double>(p) / frame_rate;
       out.strength = std::min(1.0, r[p]);
-      break;
+      return out;
+    }
+  }
+  // One period and a partial one: r went below 0 within the first half and
+  // comes back to a true local peak (not the end of the lags) beyond it,
+  // strongly enough to trust a shorter overlap.
+  if (first_negative > max_lag) return out;
+  for (k = max_lag + 1; k < partial_lag; ++k) {
+    if (r[k] >= r[k - 1] && r[k] >= r[k + 1] && r[k] >= kConfidentPartial) {
+      out.period = static_cast<double>(k) / frame_rate;
+      out.strength = std::min(1.0, r[k]);
+      return out;
     }
   }
   return out;

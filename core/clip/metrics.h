@@ -33,7 +33,11 @@ double ChannelDeviation(const Channel& channel, float frame_rate, float duration
 // period: among the peaks of r after r first drops below 0, the first one
 // within 90 % of the highest (so the fundamental, not a multiple), in
 // seconds (0 when there is none); strength: r at that lag, clamped to
-// [0, 1]. A constant channel repeats at every lag: period 0, strength 1.
+// [0, 1]. When no peak lies within N / 2 (the clip holds fewer than two
+// periods), lags up to 2N / 3 are searched for one full period followed by
+// at least half of the next: the first true local peak of r past N / 2 with
+// r >= 0.8 (a short overlap, so only a strong likeness counts). A constant
+// channel repeats at every lag: period 0, strength 1.
 struct Repetition {
   double period = 0.0;    // seconds
   double strength = 0.0;  // 0..1

@@ -3,9 +3,14 @@
 #include "core/clip/metrics.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
+
+#include "core/crowd/boids.h"
+#include "core/skeleton/ik.h"
+#include "core/skeleton/skeleton_builder.h"
 
 namespace kinevo::core {
 namespace {
@@ -94,6 +99,24 @@ TEST(Repetition, ASineRepeatsAtItsPeriod) {
   EXPECT_GT(r.strength, 0.95);
 }
 
+// A wave 0.6 s long in a 1 s clip: one period and two thirds of the next,
+// too few for lags up to half the clip, found by the partial-period search.
+// A single rise in the same clip still repeats at no period.
+TEST(Repetition, OnePeriodAndAPartialOneGiveThePeriod) {
+  std::vector<Key> keys;
+  for (int i = 0; i <= 4; ++i) keys.push_back(MakeKey(i * 0.3f, i % 2 == 0 ? 1.0f : -1.0f));
+  Channel wave;
+  wave.curve = Curve(keys);
+  const Repetition r = ChannelRepetition(wave, 30.0f, 1.0f);
+  EXPECT_NEAR(r.period, 0.6, 1.0 / 30.0);
+  EXPECT_GT(r.strength, 0.8);
+  Channel rise;
+  rise.curve = Curve({MakeKey(0.0f, 0.0f), MakeKey(1.0f, 1.0f)});
+  const Repetition none = ChannelRepetition(rise, 30.0f, 1.0f);
+  EXPECT_EQ(none.period, 0.0);
+  EXPECT_EQ(none.strength, 0.0);
+}
+
 TEST(Repetition, AConstantRepeatsTrivially) {
   Channel ch;
   ch.curve = Curve({MakeKey(0.0f, 3.0f)});
@@ -148,6 +171,90 @@ TEST(MeasureClip, SummarisesTheAnimatedChannels) {
   const Expected<ClipMetrics> timed = MeasureClip(clip, true);
   ASSERT_TRUE(timed.ok());
   EXPECT_GT(timed->ns_per_frame, 0.0);
+}
+
+// The table's rows for techniques that bake to dense linear keys (one key a
+// frame), as PROCEDURAL.md prints them: D is 0 by construction (the keys are
+// the motion), C counts the baked keys, R and P are measured.
+void PrintRow(const char* technique, const ClipMetrics& m) {
+  std::printf("| %s | %.4f | %.3f, %.2f | %d | %.0f |\n", technique, m.deviation,
+              m.repetition.period, m.repetition.strength, m.control, m.ns_per_frame);
+}
+
+// Two-bone IK: a 2-joint arm whose hand reaches out to a point and back once
+// a second (the target eased along a line between two points within reach),
+// solved at every frame of a 2 s clip at 30 fps and keyed on the 4 rotation
+// DOFs.
+TEST(MeasureClip, ATwoBoneIkReachBakedRepeatsAtItsCycle) {
+  SkeletonBuilder builder;
+  const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
+  builder.AddJoint("shoulder", -1, {0.0f, 0.0f, 0.0f}, identity, RotationOrder::kXYZ,
+                   {{DofKind::kRotateX, -3, 3, 0.0f},
+                    {DofKind::kRotateY, -3, 3, 0.0f},
+                    {DofKind::kRotateZ, -3, 3, 0.0f}});
+  builder.AddJoint("elbow", 0, {0.0f, -0.3f, 0.0f}, identity, RotationOrder::kXYZ,
+                   {{DofKind::kRotateX, -3, 3, 0.0f}});
+  builder.AddJoint("hand", 1, {0.0f, -0.3f, 0.0f}, identity, RotationOrder::kXYZ, {});
+  const Skeleton arm = builder.Build().value();
+  const std::vector<int> chain = IkChain(arm, 0, 2).value();
+  Clip clip;
+  clip.name = "ik reach";
+  clip.duration = 2.0f;
+  const int frames = clip.FrameCount();
+  for (int d = 0; d < arm.DofCount(); ++d) clip.GetOrAddChannel(arm.dof(d).name);
+  std::vector<float> q = arm.DefaultPose();
+  const glm::vec3 a(0.1f, -0.45f, 0.1f), b(0.35f, -0.1f, 0.3f);
+  for (int f = 0; f < frames; ++f) {
+    const float t = static_cast<float>(f) / clip.frame_rate;
+    const float s = 0.5f - 0.5f * std::cos(2.0f * static_cast<float>(kPi) * t);
+    const IkResult solved = SolveTwoBone(arm, chain, a + (b - a) * s, {0.0f, 0.0f, 1.0f}, q);
+    ASSERT_LT(solved.error, 1e-3f) << "frame " << f;
+    for (int d = 0; d < arm.DofCount(); ++d) {
+      clip.channels[d].curve.InsertKey(MakeKey(t, q[d], Interpolation::kLinear));
+    }
+  }
+  const Expected<ClipMetrics> m = MeasureClip(clip);
+  ASSERT_TRUE(m.ok()) << m.message();
+  PrintRow("two-bone IK reach, baked (out and back once a second, 2 s, 4 DOFs)", *m);
+  EXPECT_LT(m->deviation, 1e-6);
+  EXPECT_EQ(m->control, 2 * arm.DofCount() * frames);
+  EXPECT_NEAR(m->repetition.period, 1.0, 1.0 / 30.0);
+  EXPECT_GT(m->repetition.strength, 0.9);
+}
+
+// Boids: 12 agents spawned around the origin head for a goal 8 m away;
+// agent 0's ground track (x, z) over 6 s at 30 fps keyed at every frame, as
+// a crowd agent's baked root track.
+TEST(MeasureClip, ABoidsAgentsTrackBakedDoesNotRepeat) {
+  crowd::BoidTarget target;
+  target.kind = crowd::BoidTarget::Kind::kGoal;
+  target.goal = {0.0f, 8.0f};
+  crowd::Flock flock(crowd::BoidParams{}, target, {});
+  flock.Spawn(12, 7, {0.0f, 0.0f}, {1.5f, 1.5f});
+  Clip clip;
+  clip.name = "boid";
+  clip.duration = 6.0f;
+  const int frames = clip.FrameCount();
+  clip.GetOrAddChannel("agent0.x", ChannelKind::kEnvironment);
+  clip.GetOrAddChannel("agent0.z", ChannelKind::kEnvironment);
+  const glm::vec2 start = flock.state().position[0];
+  for (int f = 0; f < frames; ++f) {
+    if (f > 0) flock.Step(1.0f / clip.frame_rate);
+    const glm::vec2 p = flock.state().position[0];
+    const float t = static_cast<float>(f) / clip.frame_rate;
+    clip.channels[0].curve.InsertKey(MakeKey(t, p.x, Interpolation::kLinear));
+    clip.channels[1].curve.InsertKey(MakeKey(t, p.y, Interpolation::kLinear));
+  }
+  EXPECT_GT(flock.state().position[0].y - start.y, 4.0f);  // it walked toward the goal
+  const Expected<ClipMetrics> m = MeasureClip(clip);
+  ASSERT_TRUE(m.ok()) << m.message();
+  PrintRow("boids agent's ground track, baked (12 agents to a goal 8 m away, 6 s)", *m);
+  // Not 0: where the agent has nearly stopped, a segment's rise is a few
+  // micrometres and float rounding of the keys (metres from the origin)
+  // is a visible share of it.
+  EXPECT_LT(m->deviation, 1e-3);
+  EXPECT_EQ(m->control, 2 * 2 * frames);
+  EXPECT_LT(m->repetition.strength, 0.5);  // a walk to a goal does not cycle
 }
 
 }  // namespace
