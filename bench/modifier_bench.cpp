@@ -80,6 +80,31 @@ void BM_ChannelSample(benchmark::State& state) {
 }
 BENCHMARK(BM_ChannelSample)->Arg(-2)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Arg(6);
 
+// The recursive definition (EvaluateModifiedRecursive) the stateless path
+// unrolls, for the same samples as BM_ChannelSample: the 5-stack and the pair.
+void BM_ChannelSampleRecursive(benchmark::State& state) {
+  const auto skeleton = kinevo::assets::MakeHumanoid();
+  const int kind = static_cast<int>(state.range(0));
+  const Clip clip = Walk(skeleton, Stack(kind));
+  const int frames = clip.FrameCount() * 4;
+  const size_t channels = clip.channels.size();
+  int frame = 0;
+  size_t c = 0;
+  for (auto _ : state) {
+    const float t = static_cast<float>(frame) / clip.frame_rate;
+    const auto& ch = clip.channels[c];
+    benchmark::DoNotOptimize(
+        kinevo::core::EvaluateModifiedRecursive(ch.curve, ch.modifiers, clip.frame_rate, t));
+    if (++c == channels) {
+      c = 0;
+      if (++frame == frames) frame = 0;
+    }
+  }
+  SetPerSample(state, 1.0);
+  state.SetLabel("recursive, " + StackLabel(kind));
+}
+BENCHMARK(BM_ChannelSampleRecursive)->Arg(5)->Arg(6);
+
 // A whole pose of the 50-DOF humanoid (SamplePose, stateless: the editor's
 // playback path) per iteration. range(0) as BM_ChannelSample.
 void BM_PoseSample(benchmark::State& state) {

@@ -254,12 +254,17 @@ void ModifierCursor::EvaluateBlock(const float* times, int count, float* out) {
         below[j] = static_cast<float>(o + Floor((t[j] - o) / h + 1e-6) * h);
       }
     } else {
+      // The cycle numbers are only kept where a side adds the offset.
+      const bool offset =
+          level.before == CycleMode::kRepeatOffset || level.after == CycleMode::kRepeatOffset;
+      double discard;
       double* cycles = batch_cycle_.data() + static_cast<size_t>(i) * batch_block_;
       const double t0 = level.t0, t1 = level.t1, period = level.period;
       for (int j = 0; j < count; ++j) {
         const float tj = t[j];
         const CycleMode mode = tj < t0 ? level.before : (tj > t1 ? level.after : CycleMode::kNone);
-        cycles[j] = 0.0;
+        double& cycle_j = offset ? cycles[j] : discard;
+        cycle_j = 0.0;
         if (mode == CycleMode::kNone || !(period > 0.0)) {
           below[j] = tj;
           continue;
@@ -270,7 +275,7 @@ void ModifierCursor::EvaluateBlock(const float* times, int count, float* out) {
         if (mode == CycleMode::kMirror && std::fmod(std::fabs(cycle), 2.0) == 1.0) {
           r = period - r;
         }
-        if (mode == CycleMode::kRepeatOffset) cycles[j] = cycle;
+        if (mode == CycleMode::kRepeatOffset) cycle_j = cycle;
         below[j] = static_cast<float>(t0 + r);
       }
     }
@@ -307,6 +312,9 @@ void ModifierCursor::EvaluateBlock(const float* times, int count, float* out) {
       case Op::kStepped:
         break;
       case Op::kCycles: {
+        if (level.before != CycleMode::kRepeatOffset && level.after != CycleMode::kRepeatOffset) {
+          break;  // no offset: the values pass through
+        }
         const double* cycles = batch_cycle_.data() + static_cast<size_t>(i) * batch_block_;
         const double delta = level.delta;
         for (int j = 0; j < count; ++j) {
