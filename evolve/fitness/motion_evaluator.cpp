@@ -1,6 +1,8 @@
 #include "evolve/fitness/motion_evaluator.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <cassert>
 #include <string>
 
@@ -130,7 +132,6 @@ CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem, FkJ
   motion_ = base;
   const int frames = base.frame_count();
   const int joints = problem_->skeleton().JointCount();
-  (void)joints;
   globals_ = problem_->base_globals();
   times_.resize(static_cast<size_t>(frames));
   column_.resize(static_cast<size_t>(frames));
@@ -140,17 +141,55 @@ CandidateBaker::CandidateBaker(std::shared_ptr<const MotionProblem> problem, FkJ
   for (int f = 0; f < frames; ++f) {
     times_[static_cast<size_t>(f)] = std::min(static_cast<float>(f / rate), duration);
   }
+  // A table of about a megabyte at most, whatever the clip's length (64
+  // slots at the least).
+  constexpr size_t kTableFloats = size_t{1} << 20;
+  size_t slots = 64;
+  while (slots < 8192 && (2 * slots) * static_cast<size_t>(std::max(frames, 1)) <= kTableFloats) {
+    slots *= 2;
+  }
+  gene_slots_.resize(slots);
+  column_id_.assign(static_cast<size_t>(base.channel_count()), 0);
+  joint_dirty_.assign(static_cast<size_t>(joints), 0);
   candidate_.skeleton = &problem_->skeleton();
   candidate_.motion = &motion_;
   candidate_.duration = duration;
   candidate_.globals = globals_;
 }
 
+const CandidateBaker::GeneSlot& CandidateBaker::SampleGene(const Gene& gene) {
+  // FNV-1a over the DOF and the points' bits.
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](uint32_t v) {
+    for (int b = 0; b < 4; ++b) {
+      h ^= (v >> (8 * b)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  mix(static_cast<uint32_t>(gene.dof));
+  for (const ControlPoint& p : gene.points) {
+    mix(std::bit_cast<uint32_t>(p.time));
+    mix(std::bit_cast<uint32_t>(p.value));
+  }
+  GeneSlot& slot = gene_slots_[static_cast<size_t>(h ^ (h >> 29)) & (gene_slots_.size() - 1)];
+  static_assert(sizeof(ControlPoint) == 2 * sizeof(float));
+  if (slot.id != 0 && slot.dof == gene.dof && slot.points.size() == gene.points.size() &&
+      std::memcmp(slot.points.data(), gene.points.data(),
+                  gene.points.size() * sizeof(ControlPoint)) == 0) {
+    return slot;
+  }
+  slot.id = next_gene_id_++;
+  slot.dof = gene.dof;
+  slot.points = gene.points;
+  slot.samples.resize(times_.size());
+  SampleGeneCurve(CurveFromGene(gene, problem_->base().duration), times_, slot.samples);
+  return slot;
+}
+
 const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   assert(problem_->CheckGenome(genome).ok());
   const core::BakedClip& base = problem_->base_motion();
   const core::Skeleton& skeleton = problem_->skeleton();
-  const float duration = problem_->base().duration;
   const int frames = motion_.frame_count();
   // The samples: the DOFs the previous genome evolved and this one does not
   // go back to the base's (a GA's genomes share their DOFs, so usually
@@ -165,15 +204,20 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
     const core::Status s = motion_.SetChannel(d, column_);
     assert(s.ok());
     (void)s;
+    column_id_[static_cast<size_t>(d)] = 0;
+    joint_dirty_[static_cast<size_t>(skeleton.dof(d).joint)] = 1;
   }
   dofs_.swap(next_dofs_);
   for (const Gene& gene : genome.genes) {
-    const core::Curve curve = CurveFromGene(gene, duration);
-    SampleGeneCurve(curve, times_, column_);
+    const GeneSlot& slot = SampleGene(gene);
+    uint64_t& held = column_id_[static_cast<size_t>(gene.dof)];
+    if (held == slot.id) continue;  // the previous genome's gene, bit for bit
     // A checked genome has finite control points, so its curve is finite.
-    const core::Status s = motion_.SetChannel(gene.dof, column_);
+    const core::Status s = motion_.SetChannel(gene.dof, slot.samples);
     assert(s.ok());
     (void)s;
+    held = slot.id;
+    joint_dirty_[static_cast<size_t>(skeleton.dof(gene.dof).joint)] = 1;
   }
   // Local transforms: the joints the previous genome moved and this one
   // does not go back to the base's; the joints this genome moves are
@@ -195,9 +239,14 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
   }
   moved_.swap(next_moved_);
   for (const int j : moved_) {
+    // A joint that was moved before and none of whose columns changed holds
+    // these locals already; a newly moved one had base columns, so its
+    // gene's column changed and it is dirty.
+    if (joint_dirty_[static_cast<size_t>(j)] == 0) continue;
     converter.ConvertJointFrames(j, motion_.values().data(), channels, frames, locals_.data(),
                                  groups);
   }
+  std::fill(joint_dirty_.begin(), joint_dirty_.end(), uint8_t{0});
   const size_t joints = static_cast<size_t>(skeleton.JointCount());
   if (!subset_ready_ || moved_ != subset_moved_) {
     // Entries the previous subset wrote go back to the base's matrices.

@@ -111,6 +111,25 @@ class CandidateBaker {
   core::JointSubset fk_subset_;
   std::vector<int> written_;  // joints whose globals_ may differ from the base's
   bool subset_ready_ = false;
+  // Gene samples by content. A GA's child copies most of its genes unchanged
+  // from a parent (crossover cuts between genes, mutation touches a tenth of
+  // the points), and a gene's samples depend on its DOF and control points
+  // alone, so they are kept in a direct-mapped table (a slot per hash,
+  // compared bit for bit on a hit): a hit gives exactly the samples a fresh
+  // sampling would. Each fill gets a new id; a DOF column whose id did not
+  // change since the last genome is not rewritten, and a joint none of whose
+  // DOF columns changed keeps its local transforms.
+  struct GeneSlot {
+    uint64_t id = 0;  // 0: empty
+    int dof = -1;
+    std::vector<ControlPoint> points;
+    std::vector<float> samples;  // frame_count values
+  };
+  const GeneSlot& SampleGene(const Gene& gene);
+  std::vector<GeneSlot> gene_slots_;  // a power of two, bounded in floats
+  uint64_t next_gene_id_ = 1;
+  std::vector<uint64_t> column_id_;   // per DOF: the slot id its column holds, 0 = the base's
+  std::vector<uint8_t> joint_dirty_;  // per joint: a DOF column changed this Bake
   Candidate candidate_;
 };
 

@@ -5,6 +5,7 @@
 #include "evolve/fitness/motion_evaluator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -128,6 +129,40 @@ TEST(MotionEvaluator, RebakingLeavesNoTraceOfThePreviousGenome) {
       ASSERT_EQ(after.Global(f, j), alone.Global(f, j)) << "frame " << f << " joint " << j;
     }
   }
+}
+
+// The baker keeps gene samples by content and skips the columns and joints
+// a genome shares with the previous one: whatever came before, every bake
+// is the fresh bake of that genome, to the bit (samples and matrices).
+TEST(MotionEvaluator, RememberedGenesBakeAsAFreshBaker) {
+  const Leg leg = MakeLeg();
+  const Genome a = TwoGenes(leg);
+  Genome knee_changed = a;  // one control point differs by one float step
+  knee_changed.genes[1].points[1].value = std::nextafter(1.5f, 2.0f);
+  Genome swapped = a;  // the same curves on the other DOFs
+  std::swap(swapped.genes[0].dof, swapped.genes[1].dof);
+  Genome negative_zero = a;  // -0 equals 0 but is not the same bits
+  negative_zero.genes[1].points[0].value = -0.0f;
+  Genome hip_only;
+  hip_only.genes.push_back(a.genes[0]);
+  const std::vector<const Genome*> sequence = {
+      &a, &a, &knee_changed, &a, &swapped, &hip_only, &a, &negative_zero, &knee_changed};
+  CandidateBaker baker(Problem(leg));
+  for (size_t i = 0; i < sequence.size(); ++i) {
+    const Candidate& c = baker.Bake(*sequence[i], i);
+    CandidateBaker fresh(Problem(leg));
+    const Candidate& alone = fresh.Bake(*sequence[i], i);
+    ASSERT_EQ(c.motion->values(), alone.motion->values()) << "bake " << i;
+    for (int f = 0; f < alone.FrameCount(); ++f) {
+      for (int j = 0; j < alone.JointCount(); ++j) {
+        ASSERT_EQ(c.Global(f, j), alone.Global(f, j)) << "bake " << i << " frame " << f;
+      }
+    }
+  }
+  // The one-step change is seen (the tests above would pass if nothing were
+  // remembered; this one fails if a changed gene were taken for a remembered one).
+  CandidateBaker one(Problem(leg)), other(Problem(leg));
+  EXPECT_NE(one.Bake(a, 0).motion->values(), other.Bake(knee_changed, 0).motion->values());
 }
 
 TEST(MotionEvaluator, ProblemRejectsABadClipAndABadTerm) {
