@@ -1,5 +1,6 @@
 #include "core/runtime/dof_pose.h"
 
+#include "core/runtime/local_to_model_job.h"
 #include "core/runtime/simd.h"
 
 namespace kinevo::core {
@@ -85,6 +86,33 @@ void DofPoseConverter::ConvertJointFrames(int joint, const float* q, size_t q_st
     ConvertJoint(joint, q + static_cast<size_t>(f) * q_stride,
                  locals + static_cast<size_t>(f) * locals_stride);
   }
+}
+
+Expected<DofPoseFk> DofPoseFk::Build(const Skeleton& skeleton) {
+  Expected<RuntimeSkeleton> runtime = RuntimeSkeletonBuilder::Build(skeleton);
+  if (!runtime.ok()) return runtime.status();
+  DofPoseFk fk;
+  fk.skeleton_ = std::move(runtime).value();
+  fk.converter_ = DofPoseConverter(skeleton);
+  fk.locals_.assign(fk.skeleton_.RestPose().begin(), fk.skeleton_.RestPose().end());
+  fk.dof_count_ = skeleton.DofCount();
+  return fk;
+}
+
+bool DofPoseFk::Run(std::span<const float> q, std::span<glm::mat4> model,
+                    const JointSubset* subset) {
+  const int joints = skeleton_.JointCount();
+  if (joints == 0 || q.size() < static_cast<size_t>(dof_count_) ||
+      model.size() < static_cast<size_t>(joints)) {
+    return false;
+  }
+  if (subset != nullptr) {
+    if (subset->JointCountOfSkeleton() != joints) return false;
+    for (const int j : subset->joints()) converter_.ConvertJoint(j, q.data(), locals_.data());
+  } else {
+    for (int j = 0; j < joints; ++j) converter_.ConvertJoint(j, q.data(), locals_.data());
+  }
+  return LocalToModelJob{&skeleton_, locals_, subset, model}.Run();
 }
 
 }  // namespace kinevo::core

@@ -13,6 +13,10 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
+#include "core/base/status.h"
+#include "core/runtime/runtime_skeleton.h"
 #include "core/runtime/soa_transform.h"
 #include "core/skeleton/axis_rotation.h"
 #include "core/skeleton/skeleton.h"
@@ -64,6 +68,38 @@ class DofPoseConverter {
     std::array<int, 3> translation_dof{-1, -1, -1};
   };
   std::vector<JointSteps> joints_;
+};
+
+// Model matrices of a DOF pose on the runtime path: DofPoseConverter for
+// every joint, then LocalToModelJob. For consumers that hold DOF poses
+// rather than clips (MoGen's completed poses, the pose pipeline's output the
+// viewport draws). Equal to Skeleton::Forward of the same pose within float
+// rounding (tests/core/runtime/dof_pose_test.cpp: 1e-5 rad / 1e-5 m on every
+// frame of the bundled clips). Holds its own scratch, so Run is not const:
+// one per thread.
+class DofPoseFk {
+ public:
+  DofPoseFk() = default;
+  // Fails as RuntimeSkeletonBuilder::Build does (an empty skeleton, too many
+  // joints).
+  static Expected<DofPoseFk> Build(const Skeleton& skeleton);
+
+  int JointCount() const { return skeleton_.JointCount(); }
+  int DofCount() const { return dof_count_; }
+  const RuntimeSkeleton& skeleton() const { return skeleton_; }
+
+  // model[j] = joint j's model matrix for pose q (DofCount() values);
+  // `model` holds at least JointCount() matrices. With a subset (made for
+  // skeleton()) only its joints are written. Returns false, writing nothing,
+  // when a size is short or the object is default-made.
+  bool Run(std::span<const float> q, std::span<glm::mat4> model,
+           const JointSubset* subset = nullptr);
+
+ private:
+  RuntimeSkeleton skeleton_;
+  DofPoseConverter converter_;
+  std::vector<SoaTransform> locals_;  // GroupCount() groups; padding lanes hold the identity
+  int dof_count_ = 0;
 };
 
 }  // namespace kinevo::core

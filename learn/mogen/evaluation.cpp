@@ -1,5 +1,6 @@
 #include "learn/mogen/evaluation.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/runtime/dof_pose.h"
 #include "learn/mogen/baselines.h"
 #include "learn/mogen/generator.h"
 
@@ -22,7 +24,7 @@ struct Errors {
 // The errors of `completed` (DIM values) against `truth` on the undriven
 // channels; the pose for FK is the truth with the undriven non-root DOFs
 // replaced.
-Errors Measure(const core::Skeleton& skeleton, const PoseChannels& layout,
+Errors Measure(const core::Skeleton& skeleton, core::DofPoseFk& forward, const PoseChannels& layout,
                std::span<const float> truth_pose, std::span<const float> completed,
                const std::vector<uint8_t>& driven, std::vector<float>& pose,
                std::vector<glm::mat4>& fk_true, std::vector<glm::mat4>& fk) {
@@ -38,8 +40,11 @@ Errors Measure(const core::Skeleton& skeleton, const PoseChannels& layout,
       ++angles;
     }
   }
-  skeleton.Forward(truth_pose, fk_true);
-  skeleton.Forward(pose, fk);
+  // The runtime path (core/runtime): the same matrices as Skeleton::Forward
+  // within 1e-5 m, a third of its time (docs/RUNTIME.md).
+  const bool ran = forward.Run(truth_pose, fk_true) && forward.Run(pose, fk);
+  assert(ran);
+  (void)ran;
   double position = 0.0;
   for (size_t j = 0; j < fk.size(); ++j) {
     position += glm::length(glm::vec3(fk[j][3]) - glm::vec3(fk_true[j][3])) * 1000.0;
@@ -152,6 +157,9 @@ core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
       return core::Status::Error("unknown completer \"" + name + "\"");
   }
 
+  core::Expected<core::DofPoseFk> built = core::DofPoseFk::Build(skeleton);
+  if (!built.ok()) return built.status();
+  core::DofPoseFk forward = std::move(built).value();
   std::vector<EvalRow> rows;
   const int total = static_cast<int>(completers.size() * cases.size() * motions.size());
   int done = 0;
@@ -176,7 +184,7 @@ core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
           completer->Observe(truth, masks[c]);
           const std::span<const float> out = completer->Step();
           const Errors now =
-              Measure(skeleton, layout,
+              Measure(skeleton, forward, layout,
                       std::span<const float>(p.poses).subspan(static_cast<size_t>(t) * n, n), out,
                       masks[c], pose, fk_true, fk);
           row.angle_now += now.angle;
@@ -188,7 +196,7 @@ core::Expected<std::vector<EvalRow>> Evaluate(const core::Skeleton& skeleton,
             const std::span<const float> last = std::span<const float>(future).subspan(
                 static_cast<size_t>(settings.ahead_steps - 1) * n, n);
             const Errors e =
-                Measure(skeleton, layout,
+                Measure(skeleton, forward, layout,
                         std::span<const float>(p.poses).subspan(static_cast<size_t>(ahead) * n, n),
                         last, masks[c], pose, fk_true, fk);
             row.angle_ahead += e.angle;

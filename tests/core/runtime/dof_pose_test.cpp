@@ -80,5 +80,36 @@ TEST(DofPoseConverterTest, FramesAtOnceEqualConvertJointWithinRounding) {
   }
 }
 
+// DofPoseFk refuses what it cannot run and writes nothing then; with a
+// subset it writes the subset's joints only, as LocalToModelJob does.
+TEST(DofPoseFkTest, RefusesShortBuffersAndHonoursASubset) {
+  DofPoseFk empty;
+  std::vector<glm::mat4> out(4, glm::mat4(2.0f));
+  EXPECT_FALSE(empty.Run(std::vector<float>{}, out));
+  EXPECT_FALSE(DofPoseFk::Build(Skeleton{}).ok());
+
+  const Skeleton skeleton = testing::Humanoid();
+  DofPoseFk fk = DofPoseFk::Build(skeleton).value();
+  ASSERT_EQ(fk.JointCount(), skeleton.JointCount());
+  ASSERT_EQ(fk.DofCount(), skeleton.DofCount());
+  const std::vector<float> q = skeleton.DefaultPose();
+  std::vector<glm::mat4> model(static_cast<size_t>(skeleton.JointCount()), glm::mat4(2.0f));
+  EXPECT_FALSE(fk.Run(std::span<const float>(q).first(q.size() - 1), model));
+  EXPECT_FALSE(fk.Run(q, std::span<glm::mat4>(model).first(model.size() - 1)));
+  EXPECT_EQ(model[0], glm::mat4(2.0f));
+
+  const int foot = skeleton.JointCount() - 1;
+  const JointSubset subset = JointSubset::Of(fk.skeleton(), std::vector<int>{foot}).value();
+  ASSERT_TRUE(fk.Run(q, model, &subset));
+  const std::vector<glm::mat4> full = skeleton.Forward(q);
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    if (subset.Contains(j)) {
+      EXPECT_LE(glm::length(glm::vec3(model[j][3] - full[j][3])), 1e-5f) << "joint " << j;
+    } else {
+      EXPECT_EQ(model[j], glm::mat4(2.0f)) << "joint " << j;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kinevo::core

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/runtime/dof_pose.h"
 #include "core/runtime/local_to_model_job.h"
 #include "support/runtime_motions.h"
 #include "support/test_humanoid.h"
@@ -89,18 +90,27 @@ TEST(SamplingJobTest, FastPathEqualsEditablePathOnEveryBundledClipAndCapture) {
       std::vector<SoaTransform> locals(static_cast<size_t>(rs.GroupCount()));
       std::vector<glm::mat4> fast(static_cast<size_t>(rs.JointCount()));
       std::vector<glm::mat4> slow(fast.size());
+      std::vector<glm::mat4> from_dofs(fast.size());
       SamplingContext context;
+      // The DOF-pose consumers' path (MoGen, the viewport): the baked pose
+      // through DofPoseFk.
+      DofPoseFk dof_fk = DofPoseFk::Build(m.skeleton).value();
       for (int f = 0; f < baked.frame_count(); ++f) {
         ASSERT_TRUE((SamplingJob{&*rc, &context, rc->FrameTime(f), locals}.Run()));
         ASSERT_TRUE((LocalToModelJob{&rs, locals, nullptr, fast}.Run()));
         m.skeleton.Forward(baked.Pose(f), slow);
+        ASSERT_TRUE(dof_fk.Run(baked.Pose(f), from_dofs));
         for (size_t j = 0; j < fast.size(); ++j) {
           for (int c = 0; c < 3; ++c) {
             ASSERT_LE(glm::length(glm::vec3(fast[j][c] - slow[j][c])), 1e-5f)
                 << "frame " << f << " joint " << j << " axis " << c;
+            ASSERT_LE(glm::length(glm::vec3(from_dofs[j][c] - slow[j][c])), 1e-5f)
+                << "DofPoseFk frame " << f << " joint " << j << " axis " << c;
           }
           ASSERT_LE(glm::length(glm::vec3(fast[j][3] - slow[j][3])), 1e-5f)
               << "frame " << f << " joint " << j << " position";
+          ASSERT_LE(glm::length(glm::vec3(from_dofs[j][3] - slow[j][3])), 1e-5f)
+              << "DofPoseFk frame " << f << " joint " << j << " position";
         }
       }
     }
