@@ -6,7 +6,11 @@
 // edit versus its per-frame re-colouring.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "assets/demo/demo_project.h"
+#include "core/runtime/dof_pose.h"
+#include "ui/pose/pose_pipeline.h"
 #include "ui/scene_mesh.h"
 #include "ui/view/motion_path.h"
 #include "ui/view/onion_skin.h"
@@ -103,5 +107,39 @@ BENCHMARK(BM_MotionPathRecompute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MotionPathCachedFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// What the viewport computes per frame for one character while a clip plays
+// (issue 14): the pose pipeline's Evaluate on the demo humanoid playing each
+// of its clips at 60 Hz, then the model matrices the renderer draws, through
+// Skeleton::Forward (arg 0) or the runtime path's DofPoseFk (arg 1).
+void BM_PosePipelinePlayingFrame(benchmark::State& state) {
+  Demo d;
+  const core::Character& ch = d.project.scene.characters[0];
+  std::vector<const core::Clip*> clips;
+  for (const core::Clip& c : d.project.clips) {
+    if (c.character == ch.name) clips.push_back(&c);
+  }
+  ui::PosePipeline pipeline;
+  core::DofPoseFk fk = core::DofPoseFk::Build(ch.skeleton).value();
+  std::vector<glm::mat4> model(static_cast<size_t>(ch.skeleton.JointCount()));
+  const bool runtime = state.range(0) != 0;
+  long long frame = 0;
+  for (auto _ : state) {
+    const core::Clip& clip = *clips[static_cast<size_t>(frame / 600) % clips.size()];
+    const float t = std::fmod(static_cast<float>(frame % 600) / 60.0f, clip.duration);
+    ui::PoseSource source;
+    source.clip = &clip;
+    const ui::PoseResult& r = pipeline.Evaluate(ch.skeleton, source, {}, t);
+    if (runtime) {
+      fk.Run(r.pose, model);
+    } else {
+      ch.skeleton.Forward(r.pose, model);
+    }
+    benchmark::DoNotOptimize(model.data());
+    ++frame;
+  }
+  state.counters["clips"] = static_cast<double>(clips.size());
+}
+BENCHMARK(BM_PosePipelinePlayingFrame)->ArgName("runtime_fk")->Arg(0)->Arg(1);
 
 BENCHMARK_MAIN();

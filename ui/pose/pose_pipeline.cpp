@@ -40,10 +40,17 @@ PoseSource SourceFor(const core::Project& project, const core::Clip* current_cli
 
 void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
                     std::vector<float>& pose) {
+  const std::vector<int> map = source.clip != nullptr
+                                   ? core::ResolveDofChannels(*source.clip, skeleton)
+                                   : std::vector<int>{};
+  EvaluateSource(skeleton, source, t, pose, map);
+}
+
+void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
+                    std::vector<float>& pose, std::span<const int> dof_channel) {
   pose = skeleton.DefaultPose();
   if (source.clip != nullptr) {
-    const std::vector<int> map = core::ResolveDofChannels(*source.clip, skeleton);
-    core::SamplePose(*source.clip, map, skeleton, t, pose);
+    core::SamplePose(*source.clip, dof_channel, skeleton, t, pose);
   } else if (source.timeline != nullptr) {
     core::EvaluateTimeline(*source.timeline, source.clips, source.character, skeleton, t, pose);
   }
@@ -98,21 +105,47 @@ void PosePipeline::Reset() {
   std::fill(released_.begin(), released_.end(), uint8_t{0});
 }
 
+const std::vector<int>& PosePipeline::ChannelMapFor(const core::Clip& clip,
+                                                    const core::Skeleton& skeleton) {
+  ChannelMap& m = channel_map_;
+  bool same = m.valid && m.channels.size() == clip.channels.size() &&
+              m.dof_names.size() == static_cast<size_t>(skeleton.DofCount());
+  for (size_t c = 0; same && c < clip.channels.size(); ++c) {
+    same = m.channels[c].first == clip.channels[c].kind &&
+           m.channels[c].second == clip.channels[c].target;
+  }
+  for (int d = 0; same && d < skeleton.DofCount(); ++d) {
+    same = m.dof_names[static_cast<size_t>(d)] == skeleton.dof(d).name;
+  }
+  if (same) return m.dof_channel;
+  m.channels.clear();
+  for (const core::Channel& channel : clip.channels) {
+    m.channels.emplace_back(channel.kind, channel.target);
+  }
+  m.dof_names.clear();
+  for (int d = 0; d < skeleton.DofCount(); ++d) m.dof_names.push_back(skeleton.dof(d).name);
+  m.dof_channel = core::ResolveDofChannels(clip, skeleton);
+  m.valid = true;
+  return m.dof_channel;
+}
+
 void PosePipeline::EvaluateStages(const core::Skeleton& skeleton, const PoseSource& source,
                                   const PoseInputs& inputs, double t,
                                   std::vector<uint8_t>& driven) {
   const int n = skeleton.DofCount();
   const float ft = static_cast<float>(t);
   // 1. Source, as EditorState::EvaluatePoses computes it.
-  EvaluateSource(skeleton, source, ft, result_.pose);
+  const std::vector<int>& dof_channel =
+      source.clip != nullptr ? ChannelMapFor(*source.clip, skeleton) : channel_map_.dof_channel;
+  EvaluateSource(skeleton, source, ft, result_.pose, dof_channel);
   result_.stage.assign(n, PoseStage::kDefault);
-  auto mark = [&](std::span<const int> dof_channel) {
-    for (int dof : dof_channel) {
+  auto mark = [&](std::span<const int> map) {
+    for (int dof : map) {
       if (dof >= 0 && dof < n) result_.stage[dof] = PoseStage::kSource;
     }
   };
   if (source.clip != nullptr) {
-    mark(core::ResolveDofChannels(*source.clip, skeleton));
+    mark(dof_channel);
   } else if (source.timeline != nullptr) {
     // A DOF is the timeline's where a strip playing a clip that animates it
     // has weight at t.

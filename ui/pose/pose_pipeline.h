@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -65,6 +66,10 @@ PoseSource SourceFor(const core::Project& project, const core::Clip* current_cli
 // DOF count.
 void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
                     std::vector<float>& pose);
+// The same with the clip's channel map already resolved
+// (core::ResolveDofChannels(*source.clip, skeleton); unused without a clip).
+void EvaluateSource(const core::Skeleton& skeleton, const PoseSource& source, float t,
+                    std::vector<float>& pose, std::span<const int> dof_channel);
 
 // A DOF index and its value (radians, metres).
 using DofValue = std::pair<int, float>;
@@ -166,6 +171,22 @@ class PosePipeline {
   PoseStep ComputeStep(const core::Skeleton& skeleton, const PoseSource& source,
                        const PoseInputs& inputs, int64_t k, std::vector<uint8_t>& released);
   void Commit(PoseStep step);
+
+  // Stage 1's channel map (core::ResolveDofChannels: a name search over the
+  // skeleton's DOFs per channel) for the clip the pipeline last played,
+  // reused while that clip's channel kinds and targets and the skeleton's DOF
+  // names are the ones it was made from. Checked by value on every call, so
+  // an edit, an undo or another clip at the same address is never served a
+  // stale map; the check is one comparison per channel and DOF where the
+  // search was one per channel and DOF pair.
+  const std::vector<int>& ChannelMapFor(const core::Clip& clip, const core::Skeleton& skeleton);
+  struct ChannelMap {
+    std::vector<std::pair<core::ChannelKind, std::string>> channels;
+    std::vector<std::string> dof_names;
+    std::vector<int> dof_channel;
+    bool valid = false;
+  };
+  ChannelMap channel_map_;
 
   PosePipelineSettings settings_;
   std::shared_ptr<const PoseCompleter> completer_;

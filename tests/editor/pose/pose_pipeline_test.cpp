@@ -113,6 +113,50 @@ TEST(PosePipeline, MatchesSamplePoseForAClip) {
   EXPECT_EQ(r.pose[Dof(sk, "root.tx")], 0.25f);
 }
 
+// The pipeline keeps the clip's channel map between calls; editing the clip
+// in place (a channel retargeted, one added, then undone) or changing the
+// skeleton's DOF names must show at once, never a stale map.
+TEST(PosePipeline, AnEditedClipOrSkeletonIsNeverServedAStaleChannelMap) {
+  const core::Skeleton sk = Arm();
+  core::Clip clip = Wave();
+  const core::Clip original = clip;
+  PosePipeline p = Pipeline();
+  const PoseSource source = Playing(clip);  // the same address throughout
+  auto expect_sampling = [&](const core::Skeleton& skeleton, const char* what) {
+    std::vector<float> expected = skeleton.DefaultPose();
+    core::SamplePose(clip, core::ResolveDofChannels(clip, skeleton), skeleton, 0.5f, expected);
+    const PoseResult& r = p.Evaluate(skeleton, source, {}, 0.5f);
+    EXPECT_EQ(r.pose, expected) << what;
+  };
+  expect_sampling(sk, "first call");
+  const float elbow_ry = p.Evaluate(sk, source, {}, 0.5f).pose[Dof(sk, "elbow.ry")];
+  clip.channels[1].target = "elbow.rz";  // the edit
+  expect_sampling(sk, "retargeted");
+  EXPECT_EQ(p.Evaluate(sk, source, {}, 0.5f).pose[Dof(sk, "elbow.ry")], 0.1f);  // default again
+  EXPECT_EQ(p.Evaluate(sk, source, {}, 0.5f).pose[Dof(sk, "elbow.rz")], elbow_ry);
+  EXPECT_EQ(p.Evaluate(sk, source, {}, 0.5f).stage[Dof(sk, "elbow.rz")], PoseStage::kSource);
+  clip.channels.push_back({"root.tx", core::ChannelKind::kDof,
+                           core::Curve({core::MakeKey(0.0f, 2.0f), core::MakeKey(1.0f, 2.0f)})});
+  expect_sampling(sk, "a channel added");
+  EXPECT_EQ(p.Evaluate(sk, source, {}, 0.5f).pose[Dof(sk, "root.tx")], 2.0f);
+  clip = original;  // the undo
+  expect_sampling(sk, "undone");
+  EXPECT_EQ(p.Evaluate(sk, source, {}, 0.5f).pose[Dof(sk, "elbow.ry")], elbow_ry);
+  // Another skeleton with the same DOF count whose names differ: elbow.ry
+  // is not one of its DOFs, so that channel animates nothing.
+  core::SkeletonBuilder other;
+  const int root = other.AddJoint("root", -1, {0, 1, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                                  {core::DofSpec{core::DofKind::kTranslateX, -5.0f, 5.0f, 0.25f},
+                                   core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  other.AddJoint("wrist", root, {1, 0, 0}, {1, 0, 0, 0}, core::RotationOrder::kXYZ,
+                 {core::DofSpec{core::DofKind::kRotateY, -3.0f, 3.0f, 0.1f},
+                  core::DofSpec{core::DofKind::kRotateZ, -3.0f, 3.0f, 0.0f}});
+  const core::Skeleton renamed = other.Build().value();
+  ASSERT_EQ(renamed.DofCount(), sk.DofCount());
+  expect_sampling(renamed, "renamed DOFs");
+  EXPECT_EQ(p.Evaluate(renamed, source, {}, 0.5f).pose[Dof(renamed, "wrist.ry")], 0.1f);
+}
+
 TEST(PosePipeline, MatchesTheTimelineWithoutAClip) {
   const core::Skeleton sk = Arm();
   const std::vector<core::Clip> clips = {Wave()};
