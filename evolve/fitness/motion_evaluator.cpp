@@ -274,17 +274,11 @@ const Candidate& CandidateBaker::Bake(const Genome& genome, uint64_t id) {
     subset_moved_ = moved_;
     subset_ready_ = true;
   }
-  for (int f = 0; f < frames; ++f) {
-    const core::LocalToModelJob job{
-        &runtime,
-        std::span<const core::SoaTransform>(locals_.data() + static_cast<size_t>(f) * groups,
-                                            groups),
-        &fk_subset_,
-        std::span<glm::mat4>(globals_.data() + static_cast<size_t>(f) * joints, joints)};
-    const bool ran = job.Run();
-    assert(ran);
-    (void)ran;
-  }
+  // Every frame in one job: four frames per SIMD pass.
+  const core::LocalToModelJob job{&runtime, locals_, &fk_subset_, globals_, frames};
+  const bool ran = job.Run();
+  assert(ran);
+  (void)ran;
   candidate_.id = id;
   candidate_.genome = &genome;
   return candidate_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/random.h"
+#include "core/runtime/dof_pose.h"
 #include "core/runtime/runtime_clip.h"
 #include "core/runtime/sampling_job.h"
 #include "support/test_humanoid.h"
@@ -78,6 +80,51 @@ TEST(LocalToModelJobTest, PartialFkEqualsFullFkOnTheJointsRead) {
   }
   EXPECT_LT(computed, s.JointCount() / 2);
   EXPECT_GE(computed, 4);  // hips, r_thigh, r_knee, r_ankle ... r_toe_tip
+}
+
+// Seven poses in one job (four through the frame lanes, three one at a
+// time) give every matrix the one-pose job gives, bit for bit up to the
+// sign of a zero (EXPECT_EQ compares -0 and 0 equal), with and without a
+// subset; a short buffer for that many frames is refused.
+TEST(LocalToModelJobTest, ManyFramesInOneJobEqualOneFrameAtATime) {
+  const Skeleton skeleton = testing::Humanoid();
+  const RuntimeSkeleton s = RuntimeSkeletonBuilder::Build(skeleton).value();
+  const DofPoseConverter converter(skeleton);
+  constexpr int kFrames = 7;
+  const size_t groups = static_cast<size_t>(s.GroupCount());
+  const size_t joints = static_cast<size_t>(s.JointCount());
+  std::vector<SoaTransform> locals(kFrames * groups);
+  Rng rng(11);
+  std::vector<float> q(static_cast<size_t>(skeleton.DofCount()));
+  for (int f = 0; f < kFrames; ++f) {
+    for (float& v : q) v = static_cast<float>(rng.Uniform(-2.0, 2.0));
+    std::copy(s.RestPose().begin(), s.RestPose().end(), locals.begin() + f * groups);
+    for (int j = 0; j < s.JointCount(); ++j) {
+      converter.ConvertJoint(j, q.data(), locals.data() + f * groups);
+    }
+  }
+  const std::vector<int> read = {skeleton.FindJoint("r_toe_tip"), skeleton.FindJoint("l_hand_tip")};
+  ASSERT_GE(read[0], 0);
+  ASSERT_GE(read[1], 0);
+  const JointSubset subset = JointSubset::Of(s, read).value();
+  for (const JointSubset* which : {static_cast<const JointSubset*>(nullptr), &subset}) {
+    SCOPED_TRACE(which != nullptr ? "a subset" : "every joint");
+    const glm::mat4 untouched(7.0f);
+    std::vector<glm::mat4> together(kFrames * joints, untouched);
+    ASSERT_TRUE((LocalToModelJob{&s, locals, which, together, kFrames}.Run()));
+    EXPECT_FALSE(
+        (LocalToModelJob{&s, locals, which, std::span(together).first(together.size() - 1), kFrames}
+             .Validate()));
+    EXPECT_FALSE((LocalToModelJob{&s, locals, which, together, 0}.Validate()));
+    for (int f = 0; f < kFrames; ++f) {
+      std::vector<glm::mat4> alone(joints, untouched);
+      ASSERT_TRUE(
+          (LocalToModelJob{&s, std::span(locals).subspan(f * groups, groups), which, alone}.Run()));
+      for (size_t j = 0; j < joints; ++j) {
+        ASSERT_EQ(together[f * joints + j], alone[j]) << "frame " << f << " joint " << j;
+      }
+    }
+  }
 }
 
 }  // namespace
