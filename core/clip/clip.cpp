@@ -6,6 +6,7 @@
 #include "core/clip/clip.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -212,7 +213,14 @@ Status BakedClip::SetChannel(int channel, std::span<const float> samples) {
                          " samples for channel " + std::to_string(channel) + ", got " +
                          std::to_string(samples.size()));
   }
-  for (size_t f = 0; f < samples.size(); ++f) {
+  // One pass the compiler vectorises (an exponent of all ones is an
+  // infinity or a NaN); the frame is looked for only when one is there. The
+  // GA calls this for every evolved DOF of every genome.
+  uint32_t non_finite = 0;
+  for (const float v : samples) {
+    non_finite |= static_cast<uint32_t>((std::bit_cast<uint32_t>(v) & 0x7f800000u) == 0x7f800000u);
+  }
+  for (size_t f = 0; non_finite != 0 && f < samples.size(); ++f) {
     if (!std::isfinite(samples[f])) {
       return Status::Error("baked clip: frame " + std::to_string(f) + " channel " +
                            std::to_string(channel) + " is not a finite number");

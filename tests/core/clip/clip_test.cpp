@@ -44,8 +44,10 @@ Clip WalkClip() {
   clip.frame_rate = 10.0f;
   clip.channels.push_back({"box.height", ChannelKind::kEnvironment, Line(0, 0, 1, 1)});
   clip.channels.push_back({"l_knee.rx", ChannelKind::kDof, Line(0, 0, 1, 1)});
-  clip.channels.push_back(
-      {"hips.ty", ChannelKind::kDof, Curve({MakeKey(0, 1), MakeKey(0.5f, 0.8f), MakeKey(1, 1)}), {}});
+  clip.channels.push_back({"hips.ty",
+                           ChannelKind::kDof,
+                           Curve({MakeKey(0, 1), MakeKey(0.5f, 0.8f), MakeKey(1, 1)}),
+                           {}});
   clip.channels.push_back({"target.x", ChannelKind::kEnvironment, Curve({MakeKey(0, 5)}), {}});
   clip.channels.push_back(
       {"hips.rz", ChannelKind::kDof, Curve(), {}});  // no keys: stays at its default
@@ -386,6 +388,9 @@ TEST(BakedClipSetChannel, RefusesBadInputsAndChangesNothing) {
             "baked clip: expected 3 samples for channel 1, got 2");
   EXPECT_EQ(clip.SetChannel(1, std::vector<float>{7, nan, 7}).message(),
             "baked clip: frame 1 channel 1 is not a finite number");
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(clip.SetChannel(0, std::vector<float>{7, 7, -inf}).message(),
+            "baked clip: frame 2 channel 0 is not a finite number");
   EXPECT_EQ(clip.values(), (std::vector<float>{0, 1, 2, 3, 4, 5}));
 }
 
