@@ -10,6 +10,14 @@
 // result is the same bit for bit on one thread or many. Nothing is allocated
 // per step once the first step has sized the buffers.
 //
+// Speed (issue 15: 10,000 agents <= 2 ms a step on one core): each step
+// counting-sorts the agents by cell and walks them in that order, reading
+// neighbours' positions and velocities from arrays in the same order, so a
+// query touches a few contiguous runs of memory instead of 24 scattered
+// agents; distances are compared squared and a square root is taken only
+// inside the separation radius; props are turned into their axes once, and
+// an agent farther than a prop's circumcircle plus its range skips it.
+//
 // Coordinates: metres on the ground plane, glm::vec2 = (x, z) as in
 // core/direct.
 #pragma once
@@ -50,6 +58,20 @@ class UniformGrid {
   template <typename Fn>
   void ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
                      Fn&& fn) const;
+  // The same query in sorted terms: fn(k) for every sorted slot k with
+  // |sorted()[k] - p| <= radius, in the same order (order()[k] is the
+  // agent). An fn returning bool stops the query by returning false.
+  template <typename Fn>
+  void ForEachSlotWithin(glm::vec2 p, float radius, Fn&& fn) const;
+  // The runs of slots a query of radius about p scans, one per row of
+  // cells: fn(begin, end) for slots [begin, end) (not all within radius);
+  // an fn returning false stops. For callers that test a run 4 at a time.
+  template <typename Fn>
+  void ForEachRunWithin(glm::vec2 p, float radius, Fn&& fn) const;
+
+  // Agent indices cell by cell, and their positions in that order.
+  std::span<const int> order() const { return order_; }
+  std::span<const glm::vec2> sorted() const { return sorted_; }
 
   float cell() const { return cell_; }
   int columns() const { return columns_; }
@@ -60,6 +82,7 @@ class UniformGrid {
   int CellY(float z) const;
   glm::vec2 origin_{0.0f};
   float cell_ = 1.0f;
+  float inv_cell_ = 1.0f;  // 1 / cell_: cells are found by a multiply
   int columns_ = 0, rows_ = 0;
   std::vector<int> start_;  // columns_ * rows_ + 1 offsets into order_
   std::vector<int> order_;  // agent indices, cell by cell
@@ -105,6 +128,19 @@ struct BoidTarget {
   float lookahead = 2.0f;  // m
 };
 
+// A prop as the steering reads it: its centre, local axes (the ones
+// DirectProp::Contains uses: X = (cos, -sin), Z = (sin, cos)), half sizes
+// and circumradius, computed once per flock instead of per agent and step.
+struct PropFrame {
+  glm::vec2 centre{0.0f}, ax{1.0f, 0.0f}, az{0.0f, 1.0f};
+  float hx = 0.0f, hz = 0.0f;
+  float reach = 0.0f;  // sqrt(hx^2 + hz^2): no point farther from centre is on it
+  // `grow` metres added on every side.
+  static PropFrame Of(const direct::DirectProp& prop, float grow = 0.0f);
+  // The point of the rectangle nearest p, and whether p is inside it.
+  glm::vec2 Nearest(glm::vec2 p, bool* inside) const;
+};
+
 // The agents' state, structure of arrays.
 struct AgentState {
   std::vector<glm::vec2> position;
@@ -141,31 +177,54 @@ class Flock {
   int size() const { return state_.size(); }
 
  private:
-  template <typename Neighbours>
-  void SteerAgent(int i, float dt, Neighbours&& neighbours);
-  void Separate(int i, bool naive, const std::vector<glm::vec2>& from, std::vector<glm::vec2>* to);
+  // What the neighbours add up to for one agent (the three flocking rules).
+  struct Flockmates {
+    glm::vec2 separation{0.0f}, velocity_sum{0.0f}, centre_sum{0.0f};
+    int count = 0;
+  };
+  // Agent i at p with velocity v: the flocking sums plus goal and props,
+  // one step of dt, written to next_.
+  void SteerAgent(int i, glm::vec2 p, glm::vec2 v, const Flockmates& mates, float dt);
+  void SteerSlots(int begin, int end, float dt);  // sorted slots [begin, end)
+  void SteerNaive(int i, float dt);
+  // The minimum-distance projection of agent i at p given its push, then
+  // out of the grown props.
+  glm::vec2 PushOut(glm::vec2 p, glm::vec2 push) const;
+  void SeparateSlots(int begin, int end, std::vector<glm::vec2>* to) const;
+  void SeparateNaive(int i, const std::vector<glm::vec2>& from, std::vector<glm::vec2>* to) const;
   void Project(bool naive, ThreadPool* pool);
   float NearestOnPath(glm::vec2 p, float s) const;
-  void RunChunks(ThreadPool* pool, int count, void (*fn)(Flock*, int, int, float), float dt);
+  template <typename Fn>
+  static void RunChunks(ThreadPool* pool, int count, Fn&& fn);
 
   BoidParams params_;
   BoidTarget target_;
   std::vector<direct::DirectProp> obstacles_;
+  std::vector<PropFrame> props_;        // obstacles_ as steering reads them
+  std::vector<PropFrame> grown_props_;  // grown by body_radius: the projection's
+  float grown_for_ = -1.0f;             // the body_radius grown_props_ were made for
   AgentState state_;
   AgentState next_;
   std::vector<glm::vec2> scratch_;  // the projection's second buffer
+  // The grid's sorted positions and their velocities as separate x and z
+  // arrays (structure of arrays, 4 spare zeros at the end) so a run of
+  // neighbours is tested 4 at a time (core/runtime/simd.h).
+  std::vector<float> slot_x_, slot_z_, slot_vx_, slot_vz_;
+  void GatherSlots(bool velocities);
   std::vector<float> path_length_;  // arc length at each point of target_.path
   UniformGrid grid_;
 };
 
-// ---- implementation of the template ----
+// ---- implementation of the templates ----
 
+// Monotonic in x, and Build and queries use the same function, so a query
+// is exact whatever the rounding of the multiply.
 inline int UniformGrid::CellX(float x) const {
-  int c = static_cast<int>((x - origin_.x) / cell_);
+  int c = static_cast<int>((x - origin_.x) * inv_cell_);
   return c < 0 ? 0 : (c >= columns_ ? columns_ - 1 : c);
 }
 inline int UniformGrid::CellY(float z) const {
-  int c = static_cast<int>((z - origin_.y) / cell_);
+  int c = static_cast<int>((z - origin_.y) * inv_cell_);
   return c < 0 ? 0 : (c >= rows_ ? rows_ - 1 : c);
 }
 
@@ -173,26 +232,45 @@ template <typename Fn>
 void UniformGrid::ForEachWithin(std::span<const glm::vec2> positions, glm::vec2 p, float radius,
                                 Fn&& fn) const {
   (void)positions;  // read through sorted_, the same values in cell order
+  ForEachSlotWithin(p, radius, [&](int k) {
+    const int j = order_[static_cast<size_t>(k)];
+    if constexpr (std::is_same_v<decltype(fn(j)), bool>) {
+      return fn(j);
+    } else {
+      fn(j);
+      return true;
+    }
+  });
+}
+
+template <typename Fn>
+void UniformGrid::ForEachRunWithin(glm::vec2 p, float radius, Fn&& fn) const {
   if (columns_ == 0) return;
-  const float r2 = radius * radius;
   const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
   const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
   for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const int c = y * columns_ + x;
-      const int end = start_[static_cast<size_t>(c) + 1];
-      for (int k = start_[static_cast<size_t>(c)]; k < end; ++k) {
-        const glm::vec2 d = sorted_[static_cast<size_t>(k)] - p;
-        if (d.x * d.x + d.y * d.y > r2) continue;
-        const int j = order_[static_cast<size_t>(k)];
-        if constexpr (std::is_same_v<decltype(fn(j)), bool>) {
-          if (!fn(j)) return;
-        } else {
-          fn(j);
-        }
+    // Cells x0..x1 of a row are consecutive in the sort: one run of slots.
+    const int row = y * columns_;
+    if (!fn(start_[static_cast<size_t>(row + x0)], start_[static_cast<size_t>(row + x1) + 1]))
+      return;
+  }
+}
+
+template <typename Fn>
+void UniformGrid::ForEachSlotWithin(glm::vec2 p, float radius, Fn&& fn) const {
+  const float r2 = radius * radius;
+  ForEachRunWithin(p, radius, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      const glm::vec2 d = sorted_[static_cast<size_t>(k)] - p;
+      if (d.x * d.x + d.y * d.y > r2) continue;
+      if constexpr (std::is_same_v<decltype(fn(k)), bool>) {
+        if (!fn(k)) return false;
+      } else {
+        fn(k);
       }
     }
-  }
+    return true;
+  });
 }
 
 }  // namespace kinevo::core::crowd
