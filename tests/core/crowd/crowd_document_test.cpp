@@ -6,6 +6,9 @@
 #include <string>
 
 #include "core/crowd/crowd_animation.h"
+#include "core/crowd/crowd_bake.h"
+#include "core/direct/gait_fit.h"
+#include "core/skeleton/skeleton.h"
 #include "core/project/project.h"
 #include "core/project/project_io.h"
 
@@ -150,6 +153,82 @@ TEST_F(Figure6Crowd, AgentsPlayTheGaitCycleAtTheirOwnPhase) {
     differ = std::max(
         differ, std::abs(joints[static_cast<size_t>(j)].x - joints[static_cast<size_t>(n + j)].x));
   EXPECT_GT(differ, 0.05f);
+}
+
+TEST_F(Figure6Crowd, BakeRefusesBadChoicesNamingThem) {
+  CrowdSpec spec;
+  spec.count = 40;
+  spec.character = "anna";
+  spec.clip = "walk_anna";
+  spec.spawn_centre = {-9.0f, 0.0f};
+  spec.spawn_size = {4.0f, 4.0f};
+  spec.follow = "anna";
+  const int none[] = {-1};
+  EXPECT_EQ(BakeAgents(*project_, spec, none).message(),
+            "crowd bake: agent -1 of 40 does not exist");
+  std::vector<int> many(kMaxBaked + 1);
+  EXPECT_EQ(BakeAgents(*project_, spec, many).message(), "crowd bake: 33 agents, at most 32");
+  EXPECT_EQ(BakeAgents(*project_, spec, {}).message(), "crowd bake: no agents chosen");
+  spec.clip = "run";
+  const int one[] = {0};
+  EXPECT_EQ(BakeAgents(*project_, spec, one).message(), "crowd bake: no clip 'run'");
+}
+
+TEST_F(Figure6Crowd, BakedAgentsBecomeCharactersWalkingTheirTrajectoryInOneUndoStep) {
+  CrowdSpec spec;
+  spec.count = 40;
+  spec.character = "anna";
+  spec.clip = "walk_anna";
+  spec.spawn_centre = {-9.0f, 0.0f};
+  spec.spawn_size = {4.0f, 4.0f};
+  spec.follow = "anna";
+  const int chosen[] = {3, 17};
+  BakeOptions options;
+  options.seconds = 6.0f;
+  auto baked = BakeAgents(*project_, spec, chosen, options);
+  ASSERT_TRUE(baked.ok()) << baked.message();
+  ASSERT_EQ(baked->names, (std::vector<std::string>{"anna agent 3", "anna agent 17"}));
+  ASSERT_EQ(baked->clips.size(), 2u);
+
+  // Where the flock puts the two agents after the same 6 s.
+  auto flock = MakeFlock(spec, *project_);
+  ASSERT_TRUE(flock.ok());
+  const glm::vec2 start[2] = {flock->state().position[3], flock->state().position[17]};
+  for (int step = 0; step < 180; ++step) flock->Step(1.0f / 30.0f);
+  const glm::vec2 end[2] = {flock->state().position[3], flock->state().position[17]};
+
+  Project p = *project_;
+  const size_t characters = p.scene.characters.size(), clips = p.clips.size();
+  auto command = BakeCommand(*baked);
+  ASSERT_TRUE(command->Apply(p).ok());
+  EXPECT_EQ(command->Label(), "Crowd: bake 2 agents");
+  ASSERT_EQ(p.scene.characters.size(), characters + 2);
+  ASSERT_EQ(p.clips.size(), clips + 2);
+  const Skeleton& skeleton = project_->scene.characters[0].skeleton;
+  auto joints = direct::BipedJoints::Find(skeleton, "anna");
+  ASSERT_TRUE(joints.ok());
+  const std::string roots[2] = {skeleton.dof(joints->root_translation[0]).name,
+                                skeleton.dof(joints->root_translation[2]).name};
+  for (int k = 0; k < 2; ++k) {
+    const Clip& clip = p.clips[clips + static_cast<size_t>(k)];
+    EXPECT_EQ(clip.character, baked->names[static_cast<size_t>(k)]);
+    // 6 s walked (the path's points are timed) plus the planner's second
+    // of standing after the last arrival.
+    EXPECT_NEAR(clip.duration, 7.0f, 0.2f);
+    // The root starts at the agent's spawn and ends where the agent got to:
+    // the walk follows the trajectory, it is not a generic walk forward.
+    const int xi = clip.FindChannel(roots[0]), zi = clip.FindChannel(roots[1]);
+    ASSERT_TRUE(xi >= 0 && zi >= 0) << roots[0];
+    const Channel* x = &clip.channels[static_cast<size_t>(xi)];
+    const Channel* z = &clip.channels[static_cast<size_t>(zi)];
+    const glm::vec2 first(x->curve.Evaluate(0.0f), z->curve.Evaluate(0.0f));
+    const glm::vec2 last(x->curve.Evaluate(clip.duration), z->curve.Evaluate(clip.duration));
+    EXPECT_LT(glm::distance(first, start[k]), 0.15f) << k;
+    EXPECT_LT(glm::distance(last, end[k]), 0.3f) << k;
+    EXPECT_GT(glm::distance(start[k], end[k]), 3.0f) << "the agent walked";
+  }
+  command->Revert(p);
+  EXPECT_TRUE(p == *project_);
 }
 
 }  // namespace
