@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "core/command/command.h"
+#include "core/crowd/crowd_bake.h"
 #include "imgui.h"
 #include "ui/crowd/crowd_player.h"
 #include "ui/panels/panel.h"
@@ -111,6 +115,30 @@ void CrowdPanel::Draw(EditorState& s, float dt) {
       break;  // the document changed: read it again next frame
     }
   }
+  ImGui::Separator();
+  // The agents nearest the camera's target become ordinary characters with
+  // their walk solved along their first 10 s (one undo step).
+  if (ImGui::Button("Bake nearest 8 to characters") && crowd.flock() != nullptr) {
+    const core::crowd::AgentState& a = crowd.flock()->state();
+    const glm::vec2 focus(s.camera.target.x, s.camera.target.z);
+    std::vector<int> nearest(static_cast<size_t>(a.size()));
+    for (int i = 0; i < a.size(); ++i) nearest[static_cast<size_t>(i)] = i;
+    const size_t keep = std::min<size_t>(8, nearest.size());
+    std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
+                      nearest.end(), [&](int x, int y) {
+                        const float dx = glm::distance(a.position[static_cast<size_t>(x)], focus);
+                        const float dy = glm::distance(a.position[static_cast<size_t>(y)], focus);
+                        return dx != dy ? dx < dy : x < y;
+                      });
+    nearest.resize(keep);
+    auto baked = core::crowd::BakeAgents(s.project, spec, nearest);
+    if (baked.ok()) {
+      s.Execute(core::crowd::BakeCommand(std::move(*baked)));
+    } else {
+      s.LogError("Crowd: " + baked.message());
+    }
+  }
+  PublishItemAnchor(s, "crowd.bake");
   const CrowdStats st = crowd.Stats();
   ImGui::Separator();
   ImGui::Text("%d agents, %.1f s", st.agents, st.seconds);

@@ -7,7 +7,7 @@
 // play, pause and reset only move the view's simulation.
 //
 // Anchors for UI scripts: crowd.make (while there is no crowd), crowd.play,
-// crowd.reset, crowd.count, crowd.remove.
+// crowd.reset, crowd.count, crowd.remove, crowd.bake.
 
 #include "ui/editor_state.h"
 
