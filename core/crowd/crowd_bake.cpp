@@ -15,33 +15,6 @@ namespace {
 
 constexpr float kRate = 30.0f;  // boids steps per second, as the editor plays them
 
-class ApplyBake final : public Command {
- public:
-  explicit ApplyBake(BakedCrowd baked) : baked_(std::move(baked)) {}
-
-  Status Apply(Project& project) override {
-    Project next = project;
-    for (const std::string& name : baked_.names) {
-      if (next.scene.FindCharacter(name) >= 0 || next.scene.FindNode(name) >= 0)
-        return Status::Error("Crowd: bake: the scene already has '" + name + "'");
-      next.scene.AddCharacter(name, baked_.skeleton);
-    }
-    if (Status s = direct::SolveCommand(baked_.clips)->Apply(next); !s.ok()) return s;
-    if (Status s = next.Validate(); !s.ok()) return Status::Error("Crowd: bake: " + s.message());
-    before_ = std::move(project);
-    project = std::move(next);
-    return Status::Ok();
-  }
-  void Revert(Project& project) override { project = before_; }
-  std::string Label() const override {
-    return "Crowd: bake " + std::to_string(baked_.names.size()) + " agents";
-  }
-
- private:
-  BakedCrowd baked_;
-  Project before_;
-};
-
 }  // namespace
 
 Expected<BakedCrowd> BakeAgents(const Project& project, const CrowdSpec& spec,
@@ -121,8 +94,17 @@ Expected<BakedCrowd> BakeAgents(const Project& project, const CrowdSpec& spec,
   return baked;
 }
 
-std::unique_ptr<Command> BakeCommand(BakedCrowd baked) {
-  return std::make_unique<ApplyBake>(std::move(baked));
+Status AddBaked(const BakedCrowd& baked, Project* project) {
+  Project next = *project;
+  for (const std::string& name : baked.names) {
+    if (next.scene.FindCharacter(name) >= 0 || next.scene.FindNode(name) >= 0)
+      return Status::Error("Crowd: bake: the scene already has '" + name + "'");
+    next.scene.AddCharacter(name, baked.skeleton);
+  }
+  if (Status s = direct::SolveCommand(baked.clips)->Apply(next); !s.ok()) return s;
+  if (Status s = next.Validate(); !s.ok()) return Status::Error("Crowd: bake: " + s.message());
+  *project = std::move(next);
+  return Status::Ok();
 }
 
 }  // namespace kinevo::core::crowd

@@ -3,18 +3,20 @@
 // simulated from its spawn, the chosen agents' trajectories are recorded,
 // and each becomes a new character of the crowd's skeleton whose clip is
 // core/direct's solve of that trajectory as a timed path (the walk's gait
-// cycle extended along it, feet planted by two-bone IK during stance). The
-// result is one undo step: the characters, their clips and timeline tracks.
+// cycle extended along it, feet planted by two-bone IK during stance).
+// AddBaked puts the characters, their clips and tracks into a project; the
+// editor wraps it in one undo step (ui/crowd: crowds stay out of commands).
 #pragma once
 
-#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/base/status.h"
-#include "core/command/command.h"
+#include "core/clip/clip.h"
 #include "core/crowd/crowd_document.h"
+#include "core/project/project.h"
+#include "core/skeleton/skeleton.h"
 
 namespace kinevo::core::crowd {
 
@@ -39,8 +41,9 @@ struct BakedCrowd {
 Expected<BakedCrowd> BakeAgents(const Project& project, const CrowdSpec& spec,
                                 std::span<const int> agents, const BakeOptions& options = {});
 
-// One undo step adding the baked characters (nodes at the origin), their
-// clips and a track each that plays its clip from 0.
-std::unique_ptr<Command> BakeCommand(BakedCrowd baked);
+// Adds the baked characters (nodes at the origin), their clips and a track
+// each that plays its clip from 0. On failure (a name already taken, an
+// invalid result) the project is unchanged.
+Status AddBaked(const BakedCrowd& baked, Project* project);
 
 }  // namespace kinevo::core::crowd

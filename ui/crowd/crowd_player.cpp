@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -123,7 +124,30 @@ bool NameHas(const std::string& name, std::initializer_list<const char*> parts) 
   return false;
 }
 
+class ApplyBake final : public core::Command {
+ public:
+  explicit ApplyBake(core::crowd::BakedCrowd baked) : baked_(std::move(baked)) {}
+  core::Status Apply(core::Project& project) override {
+    core::Project before = project;
+    if (core::Status s = core::crowd::AddBaked(baked_, &project); !s.ok()) return s;
+    before_ = std::move(before);
+    return core::Status::Ok();
+  }
+  void Revert(core::Project& project) override { project = before_; }
+  std::string Label() const override {
+    return "Crowd: bake " + std::to_string(baked_.names.size()) + " agents";
+  }
+
+ private:
+  core::crowd::BakedCrowd baked_;
+  core::Project before_;
+};
+
 }  // namespace
+
+std::unique_ptr<core::Command> BakeCrowdCommand(core::crowd::BakedCrowd baked) {
+  return std::make_unique<ApplyBake>(std::move(baked));
+}
 
 std::optional<core::crowd::CrowdSpec> DefaultCrowdSpec(const core::Project& project) {
   for (const core::Character& character : project.scene.characters) {

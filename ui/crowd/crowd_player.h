@@ -16,7 +16,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/command/command.h"
 #include "core/crowd/crowd_animation.h"
+#include "core/crowd/crowd_bake.h"
 #include "core/crowd/crowd_document.h"
 #include "core/project/project.h"
 #include "ui/scene_mesh.h"
@@ -37,6 +39,10 @@ struct CrowdStats {
 // that has a walk (a clip named or labelled "walk"), spawned 36 m x 30 m
 // and walking an 80 m path; nullopt when no character has one.
 std::optional<core::crowd::CrowdSpec> DefaultCrowdSpec(const core::Project& project);
+
+// One undo step adding baked crowd agents as characters
+// (core::crowd::AddBaked): "Crowd: bake N agents".
+std::unique_ptr<core::Command> BakeCrowdCommand(core::crowd::BakedCrowd baked);
 
 class CrowdPlayer {
  public:

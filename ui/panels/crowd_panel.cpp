@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 
 #include "core/command/command.h"
-#include "core/crowd/crowd_bake.h"
 #include "imgui.h"
 #include "ui/crowd/crowd_player.h"
 #include "ui/panels/panel.h"
@@ -133,7 +132,7 @@ void CrowdPanel::Draw(EditorState& s, float dt) {
     nearest.resize(keep);
     auto baked = core::crowd::BakeAgents(s.project, spec, nearest);
     if (baked.ok()) {
-      s.Execute(core::crowd::BakeCommand(std::move(*baked)));
+      s.Execute(BakeCrowdCommand(std::move(*baked)));
     } else {
       s.LogError("Crowd: " + baked.message());
     }

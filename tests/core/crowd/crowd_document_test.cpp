@@ -174,7 +174,7 @@ TEST_F(Figure6Crowd, BakeRefusesBadChoicesNamingThem) {
   EXPECT_EQ(BakeAgents(*project_, spec, one).message(), "crowd bake: no clip 'run'");
 }
 
-TEST_F(Figure6Crowd, BakedAgentsBecomeCharactersWalkingTheirTrajectoryInOneUndoStep) {
+TEST_F(Figure6Crowd, BakedAgentsBecomeCharactersWalkingTheirTrajectory) {
   CrowdSpec spec;
   spec.count = 40;
   spec.character = "anna";
@@ -199,9 +199,7 @@ TEST_F(Figure6Crowd, BakedAgentsBecomeCharactersWalkingTheirTrajectoryInOneUndoS
 
   Project p = *project_;
   const size_t characters = p.scene.characters.size(), clips = p.clips.size();
-  auto command = BakeCommand(*baked);
-  ASSERT_TRUE(command->Apply(p).ok());
-  EXPECT_EQ(command->Label(), "Crowd: bake 2 agents");
+  ASSERT_TRUE(AddBaked(*baked, &p).ok());
   ASSERT_EQ(p.scene.characters.size(), characters + 2);
   ASSERT_EQ(p.clips.size(), clips + 2);
   const Skeleton& skeleton = project_->scene.characters[0].skeleton;
@@ -227,8 +225,10 @@ TEST_F(Figure6Crowd, BakedAgentsBecomeCharactersWalkingTheirTrajectoryInOneUndoS
     EXPECT_LT(glm::distance(last, end[k]), 0.3f) << k;
     EXPECT_GT(glm::distance(start[k], end[k]), 3.0f) << "the agent walked";
   }
-  command->Revert(p);
-  EXPECT_TRUE(p == *project_);
+  // Baking the same agents again would reuse the names: refused, unchanged.
+  const Project once = p;
+  EXPECT_EQ(AddBaked(*baked, &p).message(), "Crowd: bake: the scene already has 'anna agent 3'");
+  EXPECT_TRUE(p == once);
 }
 
 }  // namespace
