@@ -7,17 +7,39 @@ include(GoogleTest)
 
 set(KINEVO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# How every test file is compiled, shared by the test executables and the
+# precompiled header below (a header is only reused by a target compiled the
+# same way). The test sources themselves are built at -O1 in every tree: they
+# are a third of the build's compile time (gtest's macros expand to a lot of
+# code the optimiser works on), while what they test, the libraries, keeps
+# the tree's own optimisation; timing is measured in bench/, never in tests.
+function(kinevo_test_compile_settings target)
+  target_link_libraries(${target} PRIVATE GTest::gtest)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
+  target_compile_definitions(${target} PRIVATE
+    KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
+    KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KINEVO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_compile_options(${target} PRIVATE -O1)
+endfunction()
+
+# One precompiled header for every test executable: GoogleTest, GLM and the
+# standard headers most test files include. Parsing gtest.h alone costs about
+# a CPU-second a file, times ~160 files in each of the three trees.
+add_library(kinevo_test_pch OBJECT support/test_pch.cpp)
+kinevo_test_compile_settings(kinevo_test_pch)
+target_precompile_headers(kinevo_test_pch PRIVATE
+  <gtest/gtest.h> <algorithm> <cmath> <filesystem> <functional> <memory> <optional>
+  <string> <vector> <glm/glm.hpp> <glm/gtc/quaternion.hpp>)
+
 # kinevo_add_test(MODULE SRC LIBS): one test executable MODULE_NAME.
 function(kinevo_add_test module src libs)
   get_filename_component(name ${src} NAME_WE)
   set(target ${module}_${name})
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
-  target_compile_definitions(${target} PRIVATE
-    KINEVO_TEST_DATA_DIR="${KINEVO_TEST_DATA_DIR}"
-    KINEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    KINEVO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  kinevo_test_compile_settings(${target})
+  target_precompile_headers(${target} REUSE_FROM kinevo_test_pch)
   # *_slow_test.cpp: one ctest entry for the whole file, also labelled
   # `slow`, which the sanitizer run skips.
   if(name MATCHES "_slow_test$")
