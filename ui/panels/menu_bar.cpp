@@ -295,6 +295,16 @@ void MenuBar::RequestImport(EditorState& s) {
                  ImGui::SameLine();
                  ImGui::TextDisabled("degrees / mm (a capture keeps a key per frame otherwise)");
                  ImGui::EndDisabled();
+                 // Foot locking belongs to retargeting: a file's own skeletons
+                 // come in as the file has them.
+                 ImGui::BeginDisabled(import_target_ >= n);
+                 ImGui::Checkbox("Lock feet", &import_foot_lock_);
+                 PublishItemAnchor(s, "import:foot_lock");
+                 ImGui::SameLine();
+                 ImGui::TextDisabled(import_foot_lock_
+                                         ? "feet planted while they stand (no skating)"
+                                         : "feet as the capture has them, slide included");
+                 ImGui::EndDisabled();
                });
 }
 
@@ -522,6 +532,7 @@ void MenuBar::DrawDialog(EditorState& s) {
     options.joint_map = import_map_.map();
     options.auto_map = false;  // the table is the whole map
     if (import_reduce_) options.reduce_tolerance = import_reduce_tolerance_;
+    options.foot_lock = import_foot_lock_;
     std::vector<std::string> warnings;
     core::Expected<std::unique_ptr<core::Command>> command =
         session::BuildImportCommand(s.project, import_map_.file(), options, &warnings);

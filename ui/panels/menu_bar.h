@@ -125,6 +125,8 @@ class MenuBar {
   // (degrees / millimetres) when on.
   bool import_reduce_ = false;
   float import_reduce_tolerance_ = 0.5f;
+  // "Lock feet" when retargeting: session::ImportOptions::foot_lock.
+  bool import_foot_lock_ = true;
   bool export_all_ = false;
 };
 
