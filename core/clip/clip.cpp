@@ -6,6 +6,7 @@
 #include "core/clip/clip.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -212,7 +213,14 @@ Status BakedClip::SetChannel(int channel, std::span<const float> samples) {
                          " samples for channel " + std::to_string(channel) + ", got " +
                          std::to_string(samples.size()));
   }
-  for (size_t f = 0; f < samples.size(); ++f) {
+  // One pass the compiler vectorises (an exponent of all ones is an
+  // infinity or a NaN); the frame is looked for only when one is there. The
+  // GA calls this for every evolved DOF of every genome.
+  uint32_t non_finite = 0;
+  for (const float v : samples) {
+    non_finite |= static_cast<uint32_t>((std::bit_cast<uint32_t>(v) & 0x7f800000u) == 0x7f800000u);
+  }
+  for (size_t f = 0; non_finite != 0 && f < samples.size(); ++f) {
     if (!std::isfinite(samples[f])) {
       return Status::Error("baked clip: frame " + std::to_string(f) + " channel " +
                            std::to_string(channel) + " is not a finite number");
@@ -254,8 +262,8 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.column < b.column; });
   // Plain keyed channels sample with a cursor; modified ones with a
-  // ModifierCursor (the stack's set-up done once, results within 1e-6 of
-  // EvaluateChannel).
+  // ModifierCursor's batch (the stack's set-up done once, results within 1e-6
+  // of EvaluateChannel).
   std::vector<CurveCursor> cursors;
   std::vector<int> columns;
   std::vector<ModifierCursor> modified;
@@ -281,14 +289,21 @@ Expected<BakedClip> Bake(const Clip& clip, const Skeleton& skeleton) {
   const double rate = clip.frame_rate;
   const float duration = clip.duration;
   const size_t source_count = cursors.size();
+  std::vector<float> times(static_cast<size_t>(baked.frame_count_));
   for (int f = 0; f < baked.frame_count_; ++f) {
     float* row = baked.values_.data() + static_cast<size_t>(f) * cc;
     if (cc > 0) std::memcpy(row, defaults.data(), cc * sizeof(float));
     const float t = std::min(static_cast<float>(f / rate), duration);
+    times[f] = t;
     for (size_t k = 0; k < source_count; ++k) row[columns[k]] = cursors[k].Evaluate(t);
-    for (size_t k = 0; k < modified.size(); ++k) {
-      row[modified_columns[k]] = modified[k].Evaluate(t);
-    }
+  }
+  // A modified channel's frames in one batch (one pass per modifier), then
+  // scattered into its column.
+  std::vector<float> column(times.size());
+  for (size_t k = 0; k < modified.size(); ++k) {
+    modified[k].Evaluate(times, column);
+    float* out = baked.values_.data() + modified_columns[k];
+    for (size_t f = 0; f < column.size(); ++f) out[f * cc] = column[f];
   }
   return baked;
 }
