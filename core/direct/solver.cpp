@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -461,6 +462,103 @@ void Rectify(const Actor& a, int index, const Plan& plan, const std::vector<Keep
   }
 }
 
+// ---- 3c. the per-character cache key (SolveCache) -------------------------------
+template <typename T>
+void AppendBytes(std::string* key, const T* data, size_t count) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  key->append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+template <typename T>
+void AppendValue(std::string* key, const T& v) {
+  AppendBytes(key, &v, 1);
+}
+
+// Everything Fit and PlantFeet read for character `index`, as bytes: equal
+// keys give byte-identical clips. States are written field by field (no
+// padding bytes in the key).
+std::string FitKey(const Actor& a, int index, const Plan& plan, const DirectScene& scene,
+                   const SolveOptions& o) {
+  std::string key;
+  // The space-time pass and the limb filter.
+  AppendValue(&key, o.spacetime);
+  AppendValue(&key, o.smoothness);
+  AppendValue(&key, o.reach_margin);
+  AppendValue(&key, o.keep_out);
+  AppendValue(&key, o.keep_out_rounds);
+  AppendValue(&key, o.filter_limbs);
+  AppendValue(&key, o.limb_filter);
+  AppendBytes(&key, a.leg_length.data(), a.leg_length.size());
+  const DirectedCharacter& c = scene.characters[index];
+  key += scene.clip_prefix + c.character;
+  key.push_back('\0');
+  AppendValue(&key, plan.frame_rate);
+  AppendValue(&key, plan.frame_count);
+  // The actor: gait cycle, node, rest pose, the biped's joints and skeleton.
+  const GaitCycle& g = a.cycle;
+  AppendValue(&key, g.period);
+  AppendValue(&key, g.advance);
+  AppendValue(&key, g.heading);
+  AppendValue(&key, g.frames);
+  AppendValue(&key, g.dof_count);
+  AppendValue(&key, g.stand_phase);
+  AppendBytes(&key, g.pose.data(), g.pose.size());
+  AppendBytes(&key, g.travel.data(), g.travel.size());
+  for (const auto& p : g.planted) key.push_back(char(p[0] | (p[1] << 1)));
+  AppendValue(&key, a.node);
+  AppendBytes(&key, a.rest.data(), a.rest.size());
+  AppendValue(&key, a.joints.root);
+  AppendValue(&key, a.joints.root_translation);
+  AppendValue(&key, a.joints.legs);
+  AppendValue(&key, a.joints.right_arm);
+  AppendValue(&key, a.joints.spine_pitch);
+  AppendValue(&key, a.joints.neck_pitch);
+  AppendValue(&key, a.joints.height);
+  AppendValue(&key, a.joints.hip_height);
+  const Skeleton& sk = *a.skeleton;
+  AppendValue(&key, sk.JointCount());
+  AppendValue(&key, sk.DofCount());
+  for (int j = 0; j < sk.JointCount(); ++j) {
+    const Joint& jt = sk.joint(j);
+    AppendValue(&key, jt.parent);
+    AppendValue(&key, jt.rest_translation);
+    AppendValue(&key, jt.rest_rotation);
+    AppendValue(&key, jt.order);
+    AppendValue(&key, jt.rotation_dof);
+    AppendValue(&key, jt.translation_dof);
+  }
+  for (int d = 0; d < sk.DofCount(); ++d) {
+    key += sk.dof(d).name;
+    key.push_back('\0');
+  }
+  // The path and the planned states.
+  for (const PathPoint& p : c.path) {
+    AppendValue(&key, p.xz);
+    AppendValue(&key, p.time);
+  }
+  for (const AgentState& st : plan.states[index]) {
+    AppendValue(&key, st.s);
+    AppendValue(&key, st.lateral);
+    AppendValue(&key, st.speed);
+    AppendValue(&key, st.mode);
+    AppendValue(&key, st.partner);
+    // A handshake reaches for the partner's planned root.
+    if (st.partner >= 0) {
+      const int f = static_cast<int>(&st - plan.states[index].data());
+      AppendValue(&key, plan.Root(st.partner, plan.states[st.partner][f]));
+    }
+  }
+  // The props (span heights, duck depths).
+  for (const DirectProp& p : scene.props) {
+    AppendValue(&key, p.kind);
+    AppendValue(&key, p.xz);
+    AppendValue(&key, p.yaw);
+    AppendValue(&key, p.width);
+    AppendValue(&key, p.depth);
+    AppendValue(&key, p.height);
+  }
+  return key;
+}
+
 // ---- 4. planting the feet ---------------------------------------------------
 struct SlideStats {
   float max = 0.0f, sum = 0.0f;
@@ -520,11 +618,34 @@ std::string Millimetres(float m) {
   return b;
 }
 
+// The report's per-character lines that come from the plan (the foot slide
+// comes from the fit).
+CharacterReport ReportFor(const DirectScene& scene, const Plan& pl, int i,
+                          const std::string& clip) {
+  CharacterReport cr;
+  cr.character = scene.characters[i].character;
+  cr.clip = clip;
+  cr.path_length = pl.paths[i].Length();
+  cr.arrival = pl.arrival[i];
+  for (const Run& r : Runs(pl.states[i])) {
+    ModeSpan m;
+    m.mode = r.mode;
+    m.cause = pl.states[i][r.first].cause;
+    m.t0 = r.first / pl.frame_rate;
+    m.t1 = r.last / pl.frame_rate;
+    m.s0 = pl.states[i][r.first].s;
+    m.s1 = pl.states[i][r.last].s;
+    cr.modes.push_back(m);
+  }
+  return cr;
+}
+
 }  // namespace
 
 // ---- 5. solve, check, report ------------------------------------------------
 Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scene,
-                                 const SolveOptions& options, std::string_view source) {
+                                 const SolveOptions& options, std::string_view source,
+                                 SolveCache* cache) {
   const int n = static_cast<int>(scene.characters.size());
   std::vector<Actor> actors;
   for (const DirectedCharacter& c : scene.characters) {
@@ -568,8 +689,30 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
   // Each character: fit, space-time, filter, feet; then, while bodies
   // touch, the characters involved again with keep-out rows (the yielder of
   // the pair moves, or both when neither yielded), a few rounds.
+  //
+  // With a cache, a character whose inputs (FitKey) equal its entry's takes
+  // its fit and its first produce (no keep-out rows) from the entry; the
+  // keep-out rounds then run exactly as without a cache, so the result is
+  // the same bytes.
   std::vector<Fitted> fitted(n);
-  for (int i = 0; i < n; ++i) fitted[i] = Fit(actors[i], i, pl, scene);
+  std::vector<std::string> keys(n);
+  std::vector<const SolveCache::Entry*> hits(n, nullptr);
+  for (int i = 0; i < n; ++i) {
+    if (cache != nullptr) {
+      keys[i] = FitKey(actors[i], i, pl, scene, options);
+      auto hit = cache->entries.find(scene.characters[i].character);
+      if (hit != cache->entries.end() && hit->second.key == keys[i]) hits[i] = &hit->second;
+    }
+    if (hits[i] != nullptr) {
+      fitted[i].q = hits[i]->fit_q;
+      fitted[i].planted = hits[i]->fit_planted;
+      fitted[i].heading = hits[i]->fit_heading;
+      ++result.reused;
+    } else {
+      fitted[i] = Fit(actors[i], i, pl, scene);
+      ++result.fitted;
+    }
+  }
   std::vector<SlideStats> slides(n);
   std::vector<RectifyStats> rectified(n);
   std::vector<std::vector<KeepOut>> keep_out(n);
@@ -589,7 +732,36 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
     return fit;
   };
   std::vector<Fitted> final_fit(n);
-  for (int i = 0; i < n; ++i) final_fit[i] = produce(i);
+  SolveCache next_cache;
+  for (int i = 0; i < n; ++i) {
+    if (hits[i] != nullptr) {
+      const SolveCache::Entry& e = *hits[i];
+      final_fit[i] = fitted[i];
+      final_fit[i].q = e.first_q;
+      result.bodies[i] = e.first_bodies;
+      slides[i] = {e.slide_max, e.slide_sum, e.stance_frames, e.ik_unreached};
+      rectified[i] = {e.rect_rounds, e.rect_active, e.rect_shift_max};
+    } else {
+      final_fit[i] = produce(i);
+    }
+    if (cache != nullptr) {
+      SolveCache::Entry& e = next_cache.entries[scene.characters[i].character];
+      e.key = keys[i];
+      e.fit_q = fitted[i].q;
+      e.fit_planted = fitted[i].planted;
+      e.fit_heading = fitted[i].heading;
+      e.first_q = final_fit[i].q;
+      e.first_bodies = result.bodies[i];
+      e.slide_max = slides[i].max;
+      e.slide_sum = slides[i].sum;
+      e.stance_frames = slides[i].frames;
+      e.ik_unreached = slides[i].unreached;
+      e.rect_rounds = rectified[i].rounds;
+      e.rect_active = rectified[i].active;
+      e.rect_shift_max = rectified[i].shift_max;
+    }
+  }
+  if (cache != nullptr) *cache = std::move(next_cache);
   auto contact = [&](int a, int b, int f) {
     const float d_max = 0.5f * std::max(actors[a].joints.height, actors[b].joints.height);
     return TestContact(actors[a].shape, result.bodies[a][f], actors[b].shape, result.bodies[b][f],
@@ -655,20 +827,7 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
     result.clips.push_back(std::move(clip));
     result.shapes.push_back(a.shape);
 
-    CharacterReport cr;
-    cr.character = scene.characters[i].character;
-    cr.clip = result.clips.back().name;
-    cr.path_length = pl.paths[i].Length();
-    cr.arrival = pl.arrival[i];
-    for (const Run& r : Runs(pl.states[i])) {
-      ModeSpan m;
-      m.mode = r.mode;
-      m.t0 = r.first / pl.frame_rate;
-      m.t1 = r.last / pl.frame_rate;
-      m.s0 = pl.states[i][r.first].s;
-      m.s1 = pl.states[i][r.last].s;
-      cr.modes.push_back(m);
-    }
+    CharacterReport cr = ReportFor(scene, pl, i, result.clips.back().name);
     cr.foot_slide_max = slide.max;
     cr.foot_slide_mean = slide.frames > 0 ? slide.sum / slide.frames : 0.0f;
     cr.stance_frames = slide.frames;
@@ -709,14 +868,14 @@ Expected<SolveResult> SolveScene(const Project& project, const DirectScene& scen
 }
 
 Expected<SolveResult> SolveProject(const Project& project, const SolveOptions& options,
-                                   std::string_view source) {
+                                   std::string_view source, SolveCache* cache) {
   auto it = project.extensions.find(kExtensionName);
   if (it == project.extensions.end())
     return Status::Error(std::string(source) +
                          ": nothing is directed (the project has no \"direct\" extension)");
   auto scene = ReadDirectScene(it->second, std::string(source) + " /extensions/direct");
   if (!scene.ok()) return scene.status();
-  return SolveScene(project, *scene, options, source);
+  return SolveScene(project, *scene, options, source, cache);
 }
 
 std::string SolveReport::Text(const DirectScene& scene) const {
