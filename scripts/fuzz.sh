@@ -12,7 +12,9 @@
 #   scripts/fuzz.sh [SECONDS] [TARGET...]   SECONDS per target (default 60)
 #
 # Environment: FUZZ_OUT (default build/fuzz), FUZZ_SEED (default: from the
-# clock; printed, so a run can be repeated), JOBS (compile jobs).
+# clock; printed, so a run can be repeated), JOBS (compile jobs), FUZZ_NICE
+# (the niceness of the fuzzer, default 10; 0 for a campaign that must reach
+# its input count on a machine others are building on).
 # Exits 1 when any target found something.
 set -euo pipefail
 seconds="${1:-60}"
@@ -20,6 +22,7 @@ seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${FUZZ_OUT:-$root/build/fuzz}"
 seed="${FUZZ_SEED:-$(date +%s)}"
+niceness="${FUZZ_NICE:-10}"
 source "$root/tests/fuzz/targets.sh"
 if (($#)); then targets=("$@"); else targets=("${fuzz_targets[@]}"); fi
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "fuzz.sh: SECONDS must be a whole number >= 1"; exit 2; }
@@ -44,7 +47,7 @@ for target in "${targets[@]}"; do
   rc=0
   extra=()
   read -r -a extra <<< "${fuzz_flags[$target]:-}"
-  nice "$out/$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
+  nice -n "$niceness" "$out/$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
     -max_len="${fuzz_max_len[$target]}" -print_final_stats=1 -artifact_prefix="$dir/" \
     "${extra[@]}" "$dir/new" "${inputs[@]}" > "$dir/log" 2>&1 || rc=$?
   findings=0
@@ -58,7 +61,7 @@ for target in "${targets[@]}"; do
   if ((rc != 0 && findings == 0)); then findings=1; fi  # e.g. a failed check without an artifact
   # Merge: the smallest set of inputs (old corpus, new finds, seeds) with the
   # same coverage, into a fresh folder that then replaces the corpus.
-  nice "$out/$target" -merge=1 -timeout=10 -rss_limit_mb=2048 -max_len="${fuzz_max_len[$target]}" \
+  nice -n "$niceness" "$out/$target" -merge=1 -timeout=10 -rss_limit_mb=2048 -max_len="${fuzz_max_len[$target]}" \
     "${extra[@]}" "$dir/merged" "$corpus" "$dir/new" "${inputs[@]:1}" > "$dir/merge.log" 2>&1 || {
     echo "fuzz.sh: merging $target failed (log: $dir/merge.log); the corpus is unchanged"
     status=1
