@@ -32,6 +32,13 @@ class PadDriveTest : public ::testing::Test {
     return state_.project.scene.characters[static_cast<size_t>(c)].skeleton;
   }
   int Dof(const std::string& name) const { return skeleton().FindDof(name); }
+  // The project saved and opened again in `reopened`, its MoGen mode synced.
+  void Reopen(EditorState& reopened) const {
+    auto copy = core::ProjectFromJson(core::ProjectToJson(state_.project), "copy.kinevo");
+    ASSERT_TRUE(copy.ok()) << copy.message();
+    reopened.SetProject(std::move(copy).value(), "copy.kinevo");
+    reopened.mogen().Sync(reopened);
+  }
   glm::vec3 JointPosition(const std::string& joint) const {
     const std::vector<glm::mat4> m = skeleton().Forward(state_.poses[0]);
     return glm::vec3(m[static_cast<size_t>(skeleton().FindJoint(joint))][3]);
@@ -290,10 +297,7 @@ TEST_F(PadDriveTest, PenOnlySuperviseCompletesTheArmFromTheLearnedPen) {
 
   // Reopened: the memory keeps the pen channels and the pen-only choice.
   EditorState reopened;
-  auto copy = core::ProjectFromJson(core::ProjectToJson(state_.project), "copy.kinevo");
-  ASSERT_TRUE(copy.ok()) << copy.message();
-  reopened.SetProject(std::move(copy).value(), "copy.kinevo");
-  reopened.mogen().Sync(reopened);
+  ASSERT_NO_FATAL_FAILURE(Reopen(reopened));
   EXPECT_EQ(reopened.mogen().error(), "");
   EXPECT_EQ(reopened.mogen().env_channels(), 2);
   EXPECT_TRUE(reopened.mogen().pen_only());
@@ -315,10 +319,7 @@ TEST_F(PadDriveTest, MemoryWithoutPenChannelsLoadsAndRefusesPenOnly) {
   EXPECT_EQ(ws.env_channels(), 0);
   EXPECT_EQ(ws.channel_count(), skeleton().DofCount());
   EditorState reopened;
-  auto copy = core::ProjectFromJson(core::ProjectToJson(state_.project), "copy.kinevo");
-  ASSERT_TRUE(copy.ok()) << copy.message();
-  reopened.SetProject(std::move(copy).value(), "copy.kinevo");
-  reopened.mogen().Sync(reopened);
+  ASSERT_NO_FATAL_FAILURE(Reopen(reopened));
   EXPECT_EQ(reopened.mogen().error(), "");
   EXPECT_TRUE(reopened.mogen().has_memory());
   EXPECT_EQ(reopened.mogen().env_channels(), 0);
